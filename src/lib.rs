@@ -1,0 +1,4 @@
+//! mdof: exact and numeric vibration analysis of multi-degree-of-freedom systems.
+//! See ARCHITECTURE.md for the layers and how they depend on each other.
+
+pub mod algebra;
