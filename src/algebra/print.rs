@@ -399,6 +399,57 @@ impl Printer {
     }
 }
 
+impl Printer {
+    /// coefficient * f1^e1 * f2^e2 ...: `-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)`.
+    pub fn product(&self, coefficient: &RatFunc, factors: &[(Poly, u32)]) -> String {
+        if factors.is_empty() {
+            return self.ratfunc(coefficient);
+        }
+        let only = factors.len() == 1 && factors[0].1 == 1;
+        let mut parts: Vec<String> = Vec::new();
+        let num = coefficient.num();
+        let g = num.content();
+        let negative = num.leading_coeff().is_negative();
+        let rest = num.scale(&g.recip());
+        let rest = if negative { rest.neg() } else { rest };
+        if !g.numer().is_one() {
+            parts.push(g.numer().to_string());
+        }
+        if !rest.is_one() {
+            parts.push(self.poly_factor(&rest));
+        }
+        let bare = parts.is_empty() && coefficient.den().is_one() && g.denom().is_one();
+        for (f, e) in factors {
+            let body = if only && bare { self.poly(f) } else { self.poly_factor(f) };
+            parts.push(match (e, self.style) {
+                (1, _) => body,
+                (e, Style::Text) => format!("{body}^{e}"),
+                (e, Style::Latex) => format!("{body}^{{{e}}}"),
+            });
+        }
+        let den = coefficient.den().scale(&Q::from_integer(g.denom().clone()));
+        let sign = if negative { "-" } else { "" };
+        match self.style {
+            Style::Text => {
+                let top = parts.join("*");
+                if den.is_one() {
+                    format!("{sign}{top}")
+                } else {
+                    format!("{sign}{top}/{}", self.text_denominator(&den))
+                }
+            }
+            Style::Latex => {
+                let top = parts.join(" ");
+                if den.is_one() {
+                    format!("{sign}{top}")
+                } else {
+                    format!("{sign}\\frac{{{top}}}{{{}}}", self.poly(&den))
+                }
+            }
+        }
+    }
+}
+
 const GREEK: &[&str] = &[
     "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
     "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",

@@ -1,0 +1,345 @@
+//! The whole analysis of one problem, in pipeline order: linear system, exact frequency
+//! equation and its factors, exact eigenvalues and mode shapes where they have closed
+//! forms, the numeric modal solution where parameters have values, and the self-checks.
+
+use crate::algebra::factor::{self, Factorisation};
+use crate::algebra::matrix::Matrix;
+use crate::algebra::{ratfunc, RatFunc, Var};
+use crate::diagnostic::Diagnostic;
+use crate::mechanics::system::{linear_system, LinearSystem};
+use crate::modal::eigen::{self, Dense, ModalError, ModalSolution};
+use crate::model::problem::{Normalisation, Problem, System};
+use std::collections::HashMap;
+
+#[derive(Clone, Debug)]
+pub struct Mode {
+    pub exact_eigenvalue: Option<RatFunc>,
+    pub eigenvalue: Option<f64>,
+    /// The exact mode shape, normalised as the problem asks.
+    pub exact_shape: Option<Vec<RatFunc>>,
+    pub shape: Option<Vec<f64>>,
+    pub rigid: bool,
+}
+
+impl Mode {
+    pub fn omega(&self) -> Option<f64> {
+        self.eigenvalue.map(|l| l.max(0.0).sqrt())
+    }
+    pub fn hz(&self) -> Option<f64> {
+        self.omega().map(|w| w / (2.0 * std::f64::consts::PI))
+    }
+    pub fn rpm(&self) -> Option<f64> {
+        self.hz().map(|f| f * 60.0)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct SpeedCheck {
+    pub text: String,
+    pub rad_per_s: f64,
+    /// operating speed / natural frequency, per mode (None for rigid-body modes).
+    pub ratios: Vec<Option<f64>>,
+    /// The mode whose frequency is nearest the operating speed.
+    pub nearest: usize,
+    /// |speed - omega| / omega for that mode.
+    pub margin: f64,
+    pub safe: bool,
+}
+
+/// Designs within this fraction of a natural frequency are called close to resonance.
+pub const RESONANCE_BAND: f64 = 0.2;
+
+#[derive(Clone, Debug, Default)]
+pub struct SelfChecks {
+    pub orthogonality_mass: Option<f64>,
+    pub orthogonality_stiffness: Option<f64>,
+    pub eigen_residual: Option<f64>,
+    /// Largest relative difference between an exact eigenvalue's value and the numeric one.
+    pub exact_vs_numeric: Option<f64>,
+    /// Every exact mode shape satisfies (K - lambda M) X = 0 exactly.
+    pub exact_modes_verified: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Analysis {
+    pub problem: Problem,
+    pub system: LinearSystem,
+    pub lambda: Var,
+    /// det(K - lambda M).
+    pub characteristic: RatFunc,
+    pub factored: Factorisation,
+    pub values: HashMap<Var, f64>,
+    /// Every symbol of M, C and K has a value.
+    pub numeric: bool,
+    pub modes: Vec<Mode>,
+    pub solution: Option<ModalSolution>,
+    pub checks: SelfChecks,
+    pub speed: Option<SpeedCheck>,
+}
+
+impl Analysis {
+    pub fn normalisation(&self) -> Normalisation {
+        self.problem.options.normalise
+    }
+    pub fn eval(&self, f: &RatFunc) -> Option<f64> {
+        f.eval_f64(&|v| self.values.get(&v).copied())
+    }
+}
+
+fn numeric_matrix(m: &Matrix, value: &dyn Fn(Var) -> Option<f64>) -> Option<Dense> {
+    (0..m.rows())
+        .map(|i| (0..m.cols()).map(|j| m.get(i, j).eval_f64(value)).collect())
+        .collect()
+}
+
+fn system_key(problem: &Problem) -> (std::ops::Range<usize>, String) {
+    match &problem.system {
+        System::Energies(e) => (e.kinetic.loc.span.clone(), e.kinetic.loc.key.clone()),
+        System::Matrices(m) => (m.mass.loc.span.clone(), m.mass.loc.key.clone()),
+    }
+}
+
+pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
+    let system = linear_system(&problem)?;
+    let lin = &system.linear;
+    let n = lin.mass.rows();
+    let (mass_span, mass_key) = system_key(&problem);
+
+    if lin.mass.det().is_zero() {
+        return Err(Diagnostic::new("the mass matrix is singular (its determinant is 0)")
+            .at(&problem.source, mass_span)
+            .key(mass_key)
+            .help("every coordinate needs its own inertia; check that the kinetic energy (or mass matrix) involves each coordinate independently"));
+    }
+
+    let exact = problem.exact_values();
+    let values: HashMap<Var, f64> = exact
+        .iter()
+        .filter_map(|(v, x)| x.eval_f64(&|_| None).map(|f| (*v, f)))
+        .collect();
+    let value = |v: Var| values.get(&v).copied();
+    let num_m = numeric_matrix(&lin.mass, &value);
+    let num_k = numeric_matrix(&lin.stiffness, &value);
+    let numeric = num_m.is_some() && num_k.is_some() && numeric_matrix(&lin.damping, &value).is_some();
+
+    // M must be positive definite where it has numbers
+    let solution = match (&num_m, &num_k) {
+        (Some(m), Some(k)) => match eigen::solve(m, k, problem.options.normalise) {
+            Ok(s) => Some(s),
+            Err(ModalError::MassNotPositiveDefinite) => {
+                return Err(Diagnostic::new("the mass matrix is not positive definite with the given values")
+                    .at(&problem.source, mass_span)
+                    .key(mass_key)
+                    .help("kinetic energy must be positive for every motion: check the signs and values of the masses and inertias"))
+            }
+            Err(e) => {
+                return Err(Diagnostic::new(format!("the numeric eigen-solution failed: {e:?}"))
+                    .at(&problem.source, mass_span)
+                    .key(mass_key)
+                    .help("check that every parameter value is a finite number"))
+            }
+        },
+        _ => None,
+    };
+
+    let lambda = Var::symbol("lambda");
+    let pencil = lin.stiffness.sub(&lin.mass.scale(&RatFunc::var(lambda)));
+    let characteristic = pencil.det();
+    let factored = factor::factor(&characteristic, lambda);
+
+    // a point to order symbolic roots at: the values, or 1 for a parameter without one
+    let at_point = |v: Var| Some(values.get(&v).copied().unwrap_or(1.0));
+    let point_solution = match &solution {
+        Some(s) => Some(s.clone()),
+        None => match (numeric_matrix(&lin.mass, &at_point), numeric_matrix(&lin.stiffness, &at_point)) {
+            (Some(m), Some(k)) => eigen::solve(&m, &k, problem.options.normalise).ok(),
+            _ => None,
+        },
+    };
+
+    let mut roots: Vec<(RatFunc, f64)> = Vec::new();
+    for (r, mult) in factored.exact_roots() {
+        let v = r.eval_f64(&at_point).unwrap_or(f64::NAN);
+        for _ in 0..mult {
+            roots.push((r.clone(), v));
+        }
+    }
+    let mut modes: Vec<Mode> = Vec::with_capacity(n);
+    let mut worst_rel: Option<f64> = None;
+    match &point_solution {
+        Some(ps) => {
+            let mut used = vec![false; roots.len()];
+            for (r, &lam) in ps.eigenvalues.iter().enumerate() {
+                let scale = ps.eigenvalues.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
+                let best = roots
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| !used[*i])
+                    .map(|(i, (_, v))| (i, (v - lam).abs() / scale))
+                    .min_by(|a, b| a.1.total_cmp(&b.1));
+                let exact_eigenvalue = match best {
+                    Some((i, d)) if d < 1e-6 => {
+                        used[i] = true;
+                        Some(roots[i].0.clone())
+                    }
+                    _ => None,
+                };
+                let eigenvalue = if numeric {
+                    match &exact_eigenvalue {
+                        Some(e) => {
+                            let v = e.eval_f64(&value);
+                            if let (Some(v), Some(s)) = (v, &solution) {
+                                let rel = (v - s.eigenvalues[r]).abs() / scale;
+                                worst_rel = Some(worst_rel.unwrap_or(0.0).max(rel));
+                            }
+                            v
+                        }
+                        None => Some(lam),
+                    }
+                } else {
+                    None
+                };
+                let rigid = exact_eigenvalue.as_ref().map_or(lam == 0.0, |e| e.is_zero());
+                modes.push(Mode {
+                    exact_eigenvalue,
+                    eigenvalue,
+                    exact_shape: None,
+                    shape: solution.as_ref().map(|s| s.modes[r].clone()),
+                    rigid,
+                });
+            }
+        }
+        None => {
+            roots.sort_by(|a, b| a.1.total_cmp(&b.1));
+            for (r, _) in &roots {
+                modes.push(Mode {
+                    exact_eigenvalue: Some(r.clone()),
+                    eigenvalue: None,
+                    exact_shape: None,
+                    shape: None,
+                    rigid: r.is_zero(),
+                });
+            }
+        }
+    }
+
+    // exact mode shapes for exact eigenvalues
+    let mut verified = true;
+    let mut done: Vec<(RatFunc, Vec<Vec<RatFunc>>, usize)> = Vec::new();
+    for mode in modes.iter_mut() {
+        let Some(l) = &mode.exact_eigenvalue else { continue };
+        let slot = match done.iter().position(|d| &d.0 == l) {
+            Some(p) => p,
+            None => {
+                let a = lin.stiffness.sub(&lin.mass.scale(l));
+                let basis = mass_orthogonal(a.null_space(), &lin.mass);
+                for b in &basis {
+                    verified &= a.mul_vec(b).iter().all(RatFunc::is_zero);
+                }
+                done.push((l.clone(), basis, 0));
+                done.len() - 1
+            }
+        };
+        let (_, basis, used) = &mut done[slot];
+        if let Some(b) = basis.get(*used) {
+            mode.exact_shape = Some(normalise_exact(b, &lin.mass, problem.options.normalise, &at_point));
+        }
+        *used += 1;
+    }
+
+    let speed = problem.options.operating_speed.as_ref().and_then(|s| {
+        let w = s.rad_per_s.eval_f64(&value)?;
+        let omegas: Vec<Option<f64>> = modes.iter().map(|m| m.omega()).collect();
+        if omegas.iter().any(Option::is_none) {
+            return None;
+        }
+        let ratios: Vec<Option<f64>> = omegas
+            .iter()
+            .map(|o| o.filter(|&o| o > 0.0).map(|o| w / o))
+            .collect();
+        let (nearest, margin) = omegas
+            .iter()
+            .enumerate()
+            .filter_map(|(i, o)| o.filter(|&o| o > 0.0).map(|o| (i, (w - o).abs() / o)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))?;
+        Some(SpeedCheck {
+            text: s.text.clone(),
+            rad_per_s: w,
+            ratios,
+            nearest,
+            margin,
+            safe: margin >= RESONANCE_BAND,
+        })
+    });
+
+    let checks = SelfChecks {
+        orthogonality_mass: solution.as_ref().map(|s| s.orthogonality_mass),
+        orthogonality_stiffness: solution.as_ref().map(|s| s.orthogonality_stiffness),
+        eigen_residual: solution.as_ref().map(|s| s.eigen_residual),
+        exact_vs_numeric: worst_rel,
+        exact_modes_verified: verified,
+    };
+    Ok(Analysis {
+        problem,
+        system,
+        lambda,
+        characteristic,
+        factored,
+        values,
+        numeric,
+        modes,
+        solution,
+        checks,
+        speed,
+    })
+}
+
+/// Gram-Schmidt in the M inner product, for repeated eigenvalues.
+fn mass_orthogonal(basis: Vec<Vec<RatFunc>>, mass: &Matrix) -> Vec<Vec<RatFunc>> {
+    if basis.len() < 2 {
+        return basis;
+    }
+    let inner = |a: &[RatFunc], b: &[RatFunc]| -> RatFunc {
+        let mb = mass.mul_vec(b);
+        a.iter().zip(&mb).fold(RatFunc::zero(), |s, (x, y)| s.add(&x.mul(y)))
+    };
+    let mut out: Vec<Vec<RatFunc>> = Vec::new();
+    for v in basis {
+        let mut w = v.clone();
+        for u in &out {
+            let c = inner(u, &v).div(&inner(u, u)).expect("basis vector is not zero");
+            w = w.iter().zip(u).map(|(a, b)| a.sub(&b.mul(&c))).collect();
+        }
+        out.push(w);
+    }
+    out
+}
+
+fn normalise_exact(
+    x: &[RatFunc],
+    mass: &Matrix,
+    normalisation: Normalisation,
+    at: &dyn Fn(Var) -> Option<f64>,
+) -> Vec<RatFunc> {
+    let num: Vec<f64> = x.iter().map(|c| c.eval_f64(at).unwrap_or(0.0)).collect();
+    let first = x.iter().position(|c| !c.is_zero()).unwrap_or(0);
+    let first_sign = if num[first] < 0.0 { -1 } else { 1 };
+    let divisor = match normalisation {
+        Normalisation::First => x[first].clone(),
+        Normalisation::Max => {
+            let k = (0..x.len())
+                .max_by(|&a, &b| num[a].abs().total_cmp(&num[b].abs()))
+                .unwrap_or(0);
+            let s = if (num[k] < 0.0) == (first_sign < 0) { 1 } else { -1 };
+            x[k].scale(&crate::algebra::poly::q_int(s))
+        }
+        Normalisation::Mass => {
+            let mx = mass.mul_vec(x);
+            let q = x.iter().zip(&mx).fold(RatFunc::zero(), |s, (a, b)| s.add(&a.mul(b)));
+            ratfunc::sqrt(&q).scale(&crate::algebra::poly::q_int(first_sign))
+        }
+    };
+    x.iter()
+        .map(|c| c.div(&divisor).expect("normalising component is not zero"))
+        .collect()
+}

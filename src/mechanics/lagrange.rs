@@ -1,0 +1,293 @@
+//! Lagrange's equation for every coordinate, term by term and exactly, the static
+//! equilibrium, and the linearisation about it: M = d2T/dq'dq', C = d2D/dq'dq',
+//! K = d2U/dqdq at the equilibrium, cross-checked against the linear part of the full
+//! non-linear equations.
+
+use crate::algebra::calculus::{self, partial, substitute, time_derivative, TimeDependence};
+use crate::algebra::matrix::Matrix;
+use crate::algebra::{print, RatFunc, Var};
+use crate::diagnostic::Diagnostic;
+use crate::model::problem::{Coordinate, Energies, Problem};
+use std::collections::HashMap;
+
+/// The worked terms of Lagrange's equation for one coordinate.
+#[derive(Clone, Debug)]
+pub struct LagrangeTerms {
+    /// dT/dq'
+    pub momentum: RatFunc,
+    /// d/dt (dT/dq')
+    pub momentum_rate: RatFunc,
+    /// dT/dq
+    pub kinetic_gradient: RatFunc,
+    /// dU/dq
+    pub potential_gradient: RatFunc,
+    /// dD/dq'
+    pub dissipation_gradient: RatFunc,
+    /// Q
+    pub force: RatFunc,
+    /// The left-hand side d/dt(dT/dq') - dT/dq + dU/dq + dD/dq'.
+    pub lhs: RatFunc,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum EquilibriumSource {
+    /// q = 0 satisfies dU/dq = 0.
+    Origin,
+    /// Solved from dU/dq = 0.
+    Solved,
+    /// Given in [equilibrium] and verified.
+    Given,
+}
+
+/// The linearised equations M x'' + C x' + K x = f about the equilibrium.
+#[derive(Clone, Debug)]
+pub struct Linear {
+    pub mass: Matrix,
+    pub damping: Matrix,
+    pub stiffness: Matrix,
+    pub forces: Vec<RatFunc>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Derivation {
+    pub terms: Vec<LagrangeTerms>,
+    pub equilibrium: Vec<RatFunc>,
+    pub equilibrium_source: EquilibriumSource,
+    /// Whether T, U or D are other than quadratic in q and q' (so linearisation changed them).
+    pub nonlinear: bool,
+    /// The quadratic forms used after linearisation: T2, U2 (in the displacements from equilibrium), D2.
+    pub linear: Linear,
+}
+
+pub struct Motion<'a> {
+    pub coordinates: &'a [Coordinate],
+}
+
+impl TimeDependence for Motion<'_> {
+    fn derivative_of(&self, v: Var) -> Option<Var> {
+        self.coordinates.iter().find_map(|c| {
+            if c.var == v {
+                Some(c.velocity)
+            } else if c.velocity == v {
+                Some(c.acceleration)
+            } else {
+                None
+            }
+        })
+    }
+    fn is_time(&self, v: Var) -> bool {
+        v.symbol_name().is_some_and(|n| &*n == "t")
+    }
+}
+
+pub fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Diagnostic> {
+    let coords = &problem.coordinates;
+    let n = coords.len();
+    let motion = Motion { coordinates: coords };
+    let t = &energies.kinetic.value;
+    let u = &energies.potential.value;
+    let zero = RatFunc::zero();
+    let d = energies.dissipation.as_ref().map_or(&zero, |e| &e.value);
+
+    let mut terms = Vec::with_capacity(n);
+    for (i, c) in coords.iter().enumerate() {
+        let momentum = partial(t, c.velocity);
+        let momentum_rate = time_derivative(&momentum, &motion);
+        let kinetic_gradient = partial(t, c.var);
+        let potential_gradient = partial(u, c.var);
+        let dissipation_gradient = partial(d, c.velocity);
+        let force = energies.forces[i]
+            .as_ref()
+            .map_or_else(RatFunc::zero, |f| f.value.clone());
+        let lhs = momentum_rate
+            .sub(&kinetic_gradient)
+            .add(&potential_gradient)
+            .add(&dissipation_gradient);
+        terms.push(LagrangeTerms {
+            momentum,
+            momentum_rate,
+            kinetic_gradient,
+            potential_gradient,
+            dissipation_gradient,
+            force,
+            lhs,
+        });
+    }
+
+    let gradient: Vec<RatFunc> = terms.iter().map(|t| t.potential_gradient.clone()).collect();
+    let (equilibrium, source) = equilibrium(problem, &gradient)?;
+
+    // the point of linearisation: q = q0, q' = 0, q'' = 0
+    let mut at: HashMap<Var, RatFunc> = HashMap::new();
+    for (c, q0) in coords.iter().zip(&equilibrium) {
+        at.insert(c.var, q0.clone());
+        at.insert(c.velocity, RatFunc::zero());
+        at.insert(c.acceleration, RatFunc::zero());
+    }
+    let hessian = |f: &RatFunc, by_velocity: bool| -> Matrix {
+        let var = |c: &Coordinate| if by_velocity { c.velocity } else { c.var };
+        let first: Vec<RatFunc> = coords.iter().map(|c| partial(f, var(c))).collect();
+        Matrix::from_fn(n, n, |i, j| substitute(&partial(&first[i], var(&coords[j])), &at))
+    };
+    let mass = hessian(t, true);
+    let stiffness = hessian(u, false);
+    let damping = hessian(d, true);
+    let forces: Vec<RatFunc> = terms.iter().map(|x| substitute(&x.force, &at)).collect();
+
+    // cross-check: the linear part of each full equation gives the same matrices
+    for (i, term) in terms.iter().enumerate() {
+        for (j, c) in coords.iter().enumerate() {
+            let checks = [
+                (c.acceleration, mass.get(i, j), "mass"),
+                (c.velocity, damping.get(i, j), "damping"),
+                (c.var, stiffness.get(i, j), "stiffness"),
+            ];
+            for (v, expected, what) in checks {
+                let got = substitute(&partial(&term.lhs, v), &at);
+                if &got != expected {
+                    return Err(Diagnostic::new(format!(
+                        "the {what} term of the equation for {} does not follow from a quadratic form: \
+                         the linearised equation gives {} where d2/d{}d{} gives {}",
+                        c.name,
+                        print::text(&got),
+                        coords[i].name,
+                        c.name,
+                        print::text(expected)
+                    ))
+                    .at(&problem.source, energies.kinetic.loc.span.clone())
+                    .key("energies.kinetic")
+                    .help("gyroscopic terms (linear in the velocities) and velocity-dependent potentials are not supported; check T, U and D"));
+                }
+            }
+        }
+    }
+
+    let nonlinear = [t, u, d].iter().any(|f| !is_quadratic(f, coords));
+    Ok(Derivation {
+        terms,
+        equilibrium,
+        equilibrium_source: source,
+        nonlinear,
+        linear: Linear {
+            mass,
+            damping,
+            stiffness,
+            forces,
+        },
+    })
+}
+
+/// Whether f is a polynomial of degree <= 2 in the coordinates and velocities, free of kernels.
+fn is_quadratic(f: &RatFunc, coords: &[Coordinate]) -> bool {
+    if !f.den().is_one() {
+        return false;
+    }
+    let moving: Vec<Var> = coords.iter().flat_map(|c| [c.var, c.velocity]).collect();
+    f.num().terms().iter().all(|(m, _)| {
+        let deg: u32 = m
+            .pairs()
+            .iter()
+            .filter(|p| moving.contains(&p.0))
+            .map(|p| p.1)
+            .sum();
+        let kernel_moves = m
+            .pairs()
+            .iter()
+            .any(|p| p.0.as_kernel().is_some_and(|k| moving.iter().any(|&v| k.arg.depends_on(v))));
+        deg <= 2 && !kernel_moves
+    })
+}
+
+fn equilibrium(
+    problem: &Problem,
+    gradient: &[RatFunc],
+) -> Result<(Vec<RatFunc>, EquilibriumSource), Diagnostic> {
+    let coords = &problem.coordinates;
+    let n = coords.len();
+    let residual_at = |q0: &[RatFunc]| -> Option<Vec<RatFunc>> {
+        let at: HashMap<Var, RatFunc> = coords.iter().map(|c| c.var).zip(q0.iter().cloned()).collect();
+        gradient.iter().map(|g| calculus::try_substitute(g, &at)).collect()
+    };
+    if !problem.equilibrium.is_empty() {
+        let mut q0 = vec![RatFunc::zero(); n];
+        for (i, e) in &problem.equilibrium {
+            q0[*i] = e.value.clone();
+        }
+        let residual = residual_at(&q0);
+        let bad = match &residual {
+            None => Some(0),
+            Some(r) => r.iter().position(|x| !x.is_zero()),
+        };
+        if let Some(i) = bad {
+            let (_, e) = &problem.equilibrium[0];
+            let detail = residual
+                .map(|r| format!("dU/d{} = {} there, not 0", coords[i].name, print::text(&r[i])))
+                .unwrap_or_else(|| "the potential energy is undefined there".into());
+            return Err(Diagnostic::new(format!("the given position is not a static equilibrium: {detail}"))
+                .at(&problem.source, e.loc.span.clone())
+                .key(e.loc.key.clone())
+                .help("give the position where every dU/dq vanishes (q = 0 is tried when [equilibrium] is absent)"));
+        }
+        return Ok((q0, EquilibriumSource::Given));
+    }
+    let origin = vec![RatFunc::zero(); n];
+    if residual_at(&origin).is_some_and(|r| r.iter().all(RatFunc::is_zero)) {
+        return Ok((origin, EquilibriumSource::Origin));
+    }
+    if let Some(q0) = solve_affine(problem, gradient) {
+        if residual_at(&q0).is_some_and(|r| r.iter().all(RatFunc::is_zero)) {
+            return Ok((q0, EquilibriumSource::Solved));
+        }
+    }
+    let energies_loc = match &problem.system {
+        crate::model::problem::System::Energies(e) => e.potential.loc.clone(),
+        crate::model::problem::System::Matrices(m) => m.stiffness.loc.clone(),
+    };
+    let r = residual_at(&origin).unwrap_or_default();
+    let detail = r
+        .iter()
+        .zip(coords)
+        .find(|(x, _)| !x.is_zero())
+        .map(|(x, c)| format!(" (at q = 0, dU/d{} = {})", c.name, print::text(x)))
+        .unwrap_or_default();
+    Err(Diagnostic::new(format!("cannot find the static equilibrium{detail}"))
+        .at(&problem.source, energies_loc.span)
+        .key(energies_loc.key)
+        .help("give it under [equilibrium], e.g. r = \"L0 + m*g/k\""))
+}
+
+/// Coordinates that appear inside functions (angles) are set to 0; the gradient must
+/// then be affine in the others, which are solved for exactly.
+fn solve_affine(problem: &Problem, gradient: &[RatFunc]) -> Option<Vec<RatFunc>> {
+    let coords = &problem.coordinates;
+    let n = coords.len();
+    let in_kernel = |v: Var| {
+        gradient.iter().any(|g| {
+            g.vars()
+                .iter()
+                .any(|k| k.as_kernel().is_some_and(|k| k.arg.depends_on(v)))
+        })
+    };
+    let angles: Vec<usize> = (0..n).filter(|&i| in_kernel(coords[i].var)).collect();
+    let at: HashMap<Var, RatFunc> = angles.iter().map(|&i| (coords[i].var, RatFunc::zero())).collect();
+    let g: Vec<RatFunc> = gradient.iter().map(|x| calculus::try_substitute(x, &at)).collect::<Option<_>>()?;
+    let free: Vec<usize> = (0..n).filter(|i| !angles.contains(i)).collect();
+    // g = A q + b in the free coordinates
+    let rows: Vec<usize> = (0..n).filter(|&i| !g[i].is_zero()).collect();
+    if rows.len() != free.len() {
+        return None;
+    }
+    let zero_free: HashMap<Var, RatFunc> = free.iter().map(|&i| (coords[i].var, RatFunc::zero())).collect();
+    let a = Matrix::from_fn(rows.len(), free.len(), |r, c| partial(&g[rows[r]], coords[free[c]].var));
+    if a.to_rows().iter().flatten().any(|x| free.iter().any(|&i| x.depends_on(coords[i].var))) {
+        return None;
+    }
+    let b: Vec<RatFunc> = rows.iter().map(|&r| substitute(&g[r], &zero_free).neg()).collect();
+    let inv = a.inverse()?;
+    let sol = inv.mul_vec(&b);
+    let mut q0 = vec![RatFunc::zero(); n];
+    for (k, &i) in free.iter().enumerate() {
+        q0[i] = sol[k].clone();
+    }
+    Some(q0)
+}

@@ -1,0 +1,5 @@
+//! Mechanics: from what the user describes to linear equations of motion. Lagrange's
+//! equation and linearisation for energies; matrices taken as given (flexibility inverted).
+
+pub mod lagrange;
+pub mod system;

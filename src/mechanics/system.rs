@@ -1,0 +1,63 @@
+//! The linear system M x'' + C x' + K x = f of a problem, whichever way it was described.
+
+use super::lagrange::{self, Derivation, Linear};
+use crate::algebra::matrix::Matrix;
+use crate::algebra::RatFunc;
+use crate::diagnostic::Diagnostic;
+use crate::model::problem::{Problem, StiffnessKind, System};
+
+#[derive(Clone, Debug)]
+pub struct LinearSystem {
+    pub linear: Linear,
+    /// The Lagrange derivation, for problems given by energies.
+    pub derivation: Option<Derivation>,
+    /// The flexibility matrix, for problems given by one.
+    pub flexibility: Option<Matrix>,
+}
+
+pub fn linear_system(problem: &Problem) -> Result<LinearSystem, Diagnostic> {
+    match &problem.system {
+        System::Energies(e) => {
+            let d = lagrange::derive(problem, e)?;
+            Ok(LinearSystem {
+                linear: d.linear.clone(),
+                derivation: Some(d),
+                flexibility: None,
+            })
+        }
+        System::Matrices(m) => {
+            let n = m.mass.value.rows();
+            let (stiffness, flexibility) = match m.stiffness_kind {
+                StiffnessKind::Stiffness => (m.stiffness.value.clone(), None),
+                StiffnessKind::Flexibility => {
+                    let inv = m.stiffness.value.inverse().ok_or_else(|| {
+                        Diagnostic::new("the flexibility matrix is singular, so it has no stiffness matrix")
+                            .at(&problem.source, m.stiffness.loc.span.clone())
+                            .key(m.stiffness.loc.key.clone())
+                            .help("check the influence coefficients: a flexibility matrix of a supported structure is invertible (a free body has no flexibility matrix; give its stiffness instead)")
+                    })?;
+                    (inv, Some(m.stiffness.value.clone()))
+                }
+            };
+            let damping = m
+                .damping
+                .as_ref()
+                .map_or_else(|| Matrix::zeros(n, n), |d| d.value.clone());
+            let forces = m
+                .forces
+                .iter()
+                .map(|f| f.as_ref().map_or_else(RatFunc::zero, |e| e.value.clone()))
+                .collect();
+            Ok(LinearSystem {
+                linear: Linear {
+                    mass: m.mass.value.clone(),
+                    damping,
+                    stiffness,
+                    forces,
+                },
+                derivation: None,
+                flexibility,
+            })
+        }
+    }
+}

@@ -1,0 +1,221 @@
+//! The generalised symmetric eigenproblem K u = lambda M u in floating point, by
+//! Cholesky reduction (M = L L^T, A = L^-1 K L^-T) and faer's symmetric eigensolver,
+//! with mode normalisation and the self-checks every numeric answer carries.
+
+use crate::model::problem::Normalisation;
+use faer::{Mat, Side};
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ModalError {
+    /// M is not positive definite (Cholesky failed at this pivot).
+    MassNotPositiveDefinite,
+    /// A matrix entry is not finite.
+    NotFinite,
+    /// The eigensolver did not converge.
+    NoConvergence,
+}
+
+#[derive(Clone, Debug)]
+pub struct ModalSolution {
+    /// lambda = omega^2, ascending; rigid-body modes are exactly 0.
+    pub eigenvalues: Vec<f64>,
+    /// modes[r] is the r-th mode shape, normalised.
+    pub modes: Vec<Vec<f64>>,
+    pub modal_mass: Vec<f64>,
+    pub modal_stiffness: Vec<f64>,
+    /// max |Phi^T M Phi - diag|, relative to the largest modal mass.
+    pub orthogonality_mass: f64,
+    /// max |Phi^T K Phi - diag|, relative to the largest modal stiffness (or mass scale).
+    pub orthogonality_stiffness: f64,
+    /// max over modes of |K u - lambda M u| / (|K| |u|).
+    pub eigen_residual: f64,
+}
+
+pub type Dense = Vec<Vec<f64>>;
+
+fn to_mat(a: &Dense) -> Mat<f64> {
+    Mat::from_fn(a.len(), a.len(), |i, j| a[i][j])
+}
+
+pub fn mat_vec(a: &Dense, x: &[f64]) -> Vec<f64> {
+    a.iter()
+        .map(|row| row.iter().zip(x).map(|(a, b)| a * b).sum())
+        .collect()
+}
+
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn norm_inf(a: &Dense) -> f64 {
+    a.iter()
+        .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+/// Cholesky factor L of a symmetric positive definite M (lower triangular).
+pub fn cholesky(m: &Dense) -> Result<Dense, ModalError> {
+    if m.iter().flatten().any(|x| !x.is_finite()) {
+        return Err(ModalError::NotFinite);
+    }
+    let llt = to_mat(m)
+        .llt(Side::Lower)
+        .map_err(|_| ModalError::MassNotPositiveDefinite)?;
+    let l = llt.L();
+    let n = m.len();
+    Ok((0..n)
+        .map(|i| (0..n).map(|j| if j <= i { l[(i, j)] } else { 0.0 }).collect())
+        .collect())
+}
+
+/// X = L^-1 B for lower-triangular L, column by column.
+fn forward_solve(l: &Dense, b: &Dense) -> Dense {
+    let n = l.len();
+    let mut x = vec![vec![0.0; b[0].len()]; n];
+    for c in 0..b[0].len() {
+        for i in 0..n {
+            let mut s = b[i][c];
+            for k in 0..i {
+                s -= l[i][k] * x[k][c];
+            }
+            x[i][c] = s / l[i][i];
+        }
+    }
+    x
+}
+
+fn transpose(a: &Dense) -> Dense {
+    let (r, c) = (a.len(), a.first().map_or(0, Vec::len));
+    (0..c).map(|j| (0..r).map(|i| a[i][j]).collect()).collect()
+}
+
+pub fn solve(mass: &Dense, stiffness: &Dense, normalisation: Normalisation) -> Result<ModalSolution, ModalError> {
+    let n = mass.len();
+    if stiffness.iter().flatten().any(|x| !x.is_finite()) {
+        return Err(ModalError::NotFinite);
+    }
+    let l = cholesky(mass)?;
+    // A = L^-1 K L^-T
+    let y = forward_solve(&l, stiffness);
+    let a = transpose(&forward_solve(&l, &transpose(&y)));
+    let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[i][j] + a[j][i]));
+    let evd = a
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|_| ModalError::NoConvergence)?;
+    let s = evd.S().column_vector();
+    let u = evd.U();
+    let scale = (0..n).map(|i| s[i].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let mut pairs: Vec<(f64, Vec<f64>)> = (0..n)
+        .map(|r| {
+            let z: Vec<f64> = (0..n).map(|i| u[(i, r)]).collect();
+            // x = L^-T z
+            let mut x = vec![0.0; n];
+            for i in (0..n).rev() {
+                let mut acc = z[i];
+                for k in i + 1..n {
+                    acc -= l[k][i] * x[k];
+                }
+                x[i] = acc / l[i][i];
+            }
+            let mut lambda = s[r];
+            if lambda.abs() <= 1e-10 * scale {
+                lambda = 0.0;
+            }
+            (lambda, x)
+        })
+        .collect();
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let eigenvalues: Vec<f64> = pairs.iter().map(|p| p.0).collect();
+    let modes: Vec<Vec<f64>> = pairs
+        .into_iter()
+        .map(|(_, mut x)| {
+            normalise(&mut x, mass, normalisation);
+            x
+        })
+        .collect();
+    Ok(checks(mass, stiffness, eigenvalues, modes))
+}
+
+/// Modal masses and stiffnesses and the residuals of a set of modes.
+pub fn checks(mass: &Dense, stiffness: &Dense, eigenvalues: Vec<f64>, modes: Vec<Vec<f64>>) -> ModalSolution {
+    let n = modes.len();
+    let mm: Dense = modes
+        .iter()
+        .map(|a| modes.iter().map(|b| dot(a, &mat_vec(mass, b))).collect())
+        .collect();
+    let kk: Dense = modes
+        .iter()
+        .map(|a| modes.iter().map(|b| dot(a, &mat_vec(stiffness, b))).collect())
+        .collect();
+    let modal_mass: Vec<f64> = (0..n).map(|i| mm[i][i]).collect();
+    let modal_stiffness: Vec<f64> = (0..n).map(|i| kk[i][i]).collect();
+    let off = |a: &Dense| {
+        let mut worst: f64 = 0.0;
+        for i in 0..n {
+            for j in 0..n {
+                if i != j {
+                    worst = worst.max(a[i][j].abs());
+                }
+            }
+        }
+        worst
+    };
+    let mass_scale = modal_mass.iter().copied().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let stiff_scale = modal_stiffness
+        .iter()
+        .copied()
+        .fold(0.0, f64::max)
+        .max(mass_scale * eigenvalues.iter().copied().fold(0.0, f64::max))
+        .max(f64::MIN_POSITIVE);
+    let k_norm = norm_inf(stiffness).max(norm_inf(mass) * eigenvalues.iter().copied().fold(0.0, f64::max)).max(f64::MIN_POSITIVE);
+    let eigen_residual = modes
+        .iter()
+        .zip(&eigenvalues)
+        .map(|(u, &lambda)| {
+            let ku = mat_vec(stiffness, u);
+            let mu = mat_vec(mass, u);
+            let r = ku
+                .iter()
+                .zip(&mu)
+                .map(|(a, b)| (a - lambda * b).abs())
+                .fold(0.0, f64::max);
+            let un = u.iter().map(|x| x.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+            r / (k_norm * un)
+        })
+        .fold(0.0, f64::max);
+    ModalSolution {
+        orthogonality_mass: off(&mm) / mass_scale,
+        orthogonality_stiffness: off(&kk) / stiff_scale,
+        eigenvalues,
+        modes,
+        modal_mass,
+        modal_stiffness,
+        eigen_residual,
+    }
+}
+
+/// Scale a mode in place; afterwards its first non-zero component is positive.
+pub fn normalise(x: &mut [f64], mass: &Dense, normalisation: Normalisation) {
+    let biggest = x.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    if biggest == 0.0 {
+        return;
+    }
+    let tiny = 1e-12 * biggest;
+    for v in x.iter_mut() {
+        if v.abs() < tiny {
+            *v = 0.0;
+        }
+    }
+    let first = x.iter().copied().find(|v| *v != 0.0).unwrap_or(1.0);
+    let divisor = match normalisation {
+        Normalisation::Max => biggest * first.signum(),
+        Normalisation::First => first,
+        Normalisation::Mass => dot(x, &mat_vec(mass, x)).sqrt() * first.signum(),
+    };
+    for v in x.iter_mut() {
+        *v /= divisor;
+        if *v == 0.0 {
+            *v = 0.0; // no negative zero
+        }
+    }
+}

@@ -1,0 +1,208 @@
+//! The worked solution as a sequence of steps holding exact expressions and numbers,
+//! not strings: every renderer (text, JSON, and later Markdown and LaTeX) reads these.
+
+use crate::algebra::factor::Factorisation;
+use crate::algebra::matrix::Matrix;
+use crate::algebra::{RatFunc, Var};
+use crate::analysis::{Analysis, Mode, SelfChecks, SpeedCheck};
+use crate::mechanics::lagrange::{EquilibriumSource, LagrangeTerms};
+use crate::model::problem::{Normalisation, StiffnessKind, System};
+
+#[derive(Clone, Debug)]
+pub struct ParameterRow {
+    pub name: String,
+    /// As typed (`"2 kg"`, `"G*J/L"`), if it has a value.
+    pub typed: Option<String>,
+    /// Its exact SI value in terms of other parameters.
+    pub exact: Option<RatFunc>,
+    pub numeric: Option<f64>,
+    pub unit: Option<String>,
+    pub description: Option<String>,
+    pub implicit: bool,
+}
+
+/// One equation of motion: sum of coefficient * symbol = right-hand side.
+#[derive(Clone, Debug)]
+pub struct LinearEquation {
+    pub terms: Vec<(RatFunc, String)>,
+    pub rhs: RatFunc,
+}
+
+#[derive(Clone, Debug)]
+pub enum Step {
+    Statement {
+        description: Option<String>,
+        coordinates: Vec<String>,
+        parameters: Vec<ParameterRow>,
+    },
+    Energies {
+        kinetic: String,
+        potential: String,
+        dissipation: Option<String>,
+        forces: Vec<(String, String)>,
+    },
+    GivenMatrices {
+        mass: Matrix,
+        stiffness_kind: StiffnessKind,
+        stiffness: Matrix,
+        damping: Option<Matrix>,
+    },
+    Lagrange {
+        coordinate: String,
+        terms: LagrangeTerms,
+    },
+    Equilibrium {
+        values: Vec<(String, RatFunc)>,
+        source: EquilibriumSource,
+        nonlinear: bool,
+    },
+    MatrixForm {
+        mass: Matrix,
+        damping: Matrix,
+        stiffness: Matrix,
+        forces: Vec<RatFunc>,
+        equations: Vec<LinearEquation>,
+    },
+    FrequencyEquation {
+        lambda: Var,
+        pencil: Matrix,
+        expanded: RatFunc,
+        factored: Factorisation,
+    },
+    Frequencies {
+        modes: Vec<Mode>,
+    },
+    ModeShapes {
+        normalisation: Normalisation,
+        modes: Vec<Mode>,
+    },
+    Modal {
+        modal_mass: Vec<f64>,
+        modal_stiffness: Vec<f64>,
+    },
+    OperatingSpeed(SpeedCheck),
+    Checks(SelfChecks),
+}
+
+#[derive(Clone, Debug)]
+pub struct Document {
+    pub title: String,
+    pub steps: Vec<Step>,
+}
+
+pub fn equations_of_motion(a: &Analysis) -> Vec<LinearEquation> {
+    let lin = &a.system.linear;
+    let coords = &a.problem.coordinates;
+    (0..coords.len())
+        .map(|i| {
+            let mut terms = Vec::new();
+            for (matrix, suffix) in [(&lin.mass, "''"), (&lin.damping, "'"), (&lin.stiffness, "")] {
+                for (j, c) in coords.iter().enumerate() {
+                    terms.push((matrix.get(i, j).clone(), format!("{}{}", c.name, suffix)));
+                }
+            }
+            LinearEquation {
+                terms,
+                rhs: lin.forces[i].clone(),
+            }
+        })
+        .collect()
+}
+
+pub fn build(a: &Analysis) -> Document {
+    let p = &a.problem;
+    let mut steps = Vec::new();
+    let exact = p.exact_values();
+    let parameters = p
+        .parameters
+        .iter()
+        .map(|par| ParameterRow {
+            name: par.name.clone(),
+            typed: par.value.as_ref().map(|v| v.text.clone()),
+            exact: par.value.as_ref().map(|v| v.value.clone()),
+            numeric: exact.get(&par.var).and_then(|x| x.eval_f64(&|_| None)),
+            unit: par.unit.clone(),
+            description: par.description.clone(),
+            implicit: par.implicit,
+        })
+        .collect();
+    steps.push(Step::Statement {
+        description: p.description.clone(),
+        coordinates: p.coordinates.iter().map(|c| c.name.clone()).collect(),
+        parameters,
+    });
+    match &p.system {
+        System::Energies(e) => {
+            steps.push(Step::Energies {
+                kinetic: e.kinetic.text.clone(),
+                potential: e.potential.text.clone(),
+                dissipation: e.dissipation.as_ref().map(|d| d.text.clone()),
+                forces: p
+                    .coordinates
+                    .iter()
+                    .zip(&e.forces)
+                    .filter_map(|(c, f)| f.as_ref().map(|f| (c.name.clone(), f.text.clone())))
+                    .collect(),
+            });
+            if let Some(d) = &a.system.derivation {
+                for (c, t) in p.coordinates.iter().zip(&d.terms) {
+                    steps.push(Step::Lagrange {
+                        coordinate: c.name.clone(),
+                        terms: t.clone(),
+                    });
+                }
+                steps.push(Step::Equilibrium {
+                    values: p
+                        .coordinates
+                        .iter()
+                        .zip(&d.equilibrium)
+                        .map(|(c, v)| (c.name.clone(), v.clone()))
+                        .collect(),
+                    source: d.equilibrium_source.clone(),
+                    nonlinear: d.nonlinear,
+                });
+            }
+        }
+        System::Matrices(m) => steps.push(Step::GivenMatrices {
+            mass: m.mass.value.clone(),
+            stiffness_kind: m.stiffness_kind,
+            stiffness: m.stiffness.value.clone(),
+            damping: m.damping.as_ref().map(|d| d.value.clone()),
+        }),
+    }
+    let lin = &a.system.linear;
+    steps.push(Step::MatrixForm {
+        mass: lin.mass.clone(),
+        damping: lin.damping.clone(),
+        stiffness: lin.stiffness.clone(),
+        forces: lin.forces.clone(),
+        equations: equations_of_motion(a),
+    });
+    steps.push(Step::FrequencyEquation {
+        lambda: a.lambda,
+        pencil: lin.stiffness.sub(&lin.mass.scale(&RatFunc::var(a.lambda))),
+        expanded: a.characteristic.clone(),
+        factored: a.factored.clone(),
+    });
+    steps.push(Step::Frequencies {
+        modes: a.modes.clone(),
+    });
+    steps.push(Step::ModeShapes {
+        normalisation: a.normalisation(),
+        modes: a.modes.clone(),
+    });
+    if let Some(s) = &a.solution {
+        steps.push(Step::Modal {
+            modal_mass: s.modal_mass.clone(),
+            modal_stiffness: s.modal_stiffness.clone(),
+        });
+    }
+    if let Some(s) = &a.speed {
+        steps.push(Step::OperatingSpeed(s.clone()));
+    }
+    steps.push(Step::Checks(a.checks.clone()));
+    Document {
+        title: p.title.clone(),
+        steps,
+    }
+}

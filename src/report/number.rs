@@ -1,0 +1,43 @@
+//! Numbers for people: a fixed count of significant figures, no float noise.
+
+/// x to `digits` significant figures, without trailing zeros beyond them
+/// (`0.7071`, `18.70`, `1.581e5`).
+pub fn sig(x: f64, digits: usize) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let digits = digits.max(1);
+    let exp = x.abs().log10().floor() as i32;
+    if !(-4..=6).contains(&exp) {
+        return format!("{:.*e}", digits - 1, x);
+    }
+    let mut decimals = (digits as i32 - 1 - exp).max(0) as usize;
+    let mut s = format!("{:.*}", decimals, x);
+    if s.trim_start_matches('-').parse::<f64>().is_ok_and(|v| v >= 10f64.powi(exp + 1)) && decimals > 0 {
+        // rounding carried into a new digit (9.99996 -> 10.000)
+        decimals -= 1;
+        s = format!("{:.*}", decimals, x);
+    }
+    if s == "-0" || s.chars().all(|c| c == '0' || c == '.' || c == '-') {
+        return "0".into();
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sig;
+
+    #[test]
+    fn significant_figures() {
+        assert_eq!(sig(0.70710678, 4), "0.7071");
+        assert_eq!(sig(18.69937, 5), "18.699");
+        assert_eq!(sig(9.99996, 4), "10.00");
+        assert_eq!(sig(123456789.0, 4), "1.235e8");
+        assert_eq!(sig(-2.5, 3), "-2.50");
+        assert_eq!(sig(0.0, 4), "0");
+    }
+}

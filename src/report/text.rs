@@ -1,0 +1,280 @@
+//! Plain-text rendering of the solution document, for the terminal.
+
+use super::document::{Document, LinearEquation, ParameterRow, Step};
+use super::number::sig;
+use crate::algebra::matrix::Matrix;
+use crate::algebra::print::{self, linear_combination, Printer, Style};
+use crate::algebra::{Poly, RatFunc};
+use crate::mechanics::lagrange::{EquilibriumSource, LagrangeTerms};
+use crate::model::problem::StiffnessKind;
+use std::fmt::Write;
+
+pub struct TextOptions {
+    pub digits: usize,
+}
+
+impl Default for TextOptions {
+    fn default() -> Self {
+        TextOptions { digits: 6 }
+    }
+}
+
+fn t(f: &RatFunc) -> String {
+    print::text(f)
+}
+
+/// A matrix as aligned rows in brackets.
+pub fn matrix_lines(m: &Matrix, cell: &dyn Fn(&RatFunc) -> String) -> Vec<String> {
+    let cells: Vec<Vec<String>> = m.to_rows().iter().map(|r| r.iter().map(cell).collect()).collect();
+    let cols = m.cols();
+    let widths: Vec<usize> = (0..cols)
+        .map(|j| cells.iter().map(|r| r[j].chars().count()).max().unwrap_or(0))
+        .collect();
+    let n = cells.len();
+    cells
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let (open, close) = match (n, i) {
+                (1, _) => ("[", "]"),
+                (_, 0) => ("⎡", "⎤"),
+                (_, i) if i == n - 1 => ("⎣", "⎦"),
+                _ => ("⎢", "⎥"),
+            };
+            let body: Vec<String> = r
+                .iter()
+                .zip(&widths)
+                .map(|(c, w)| format!("{c:>w$}", w = *w))
+                .collect();
+            format!("{open} {} {close}", body.join("  "))
+        })
+        .collect()
+}
+
+fn labelled_matrix(out: &mut String, label: &str, m: &Matrix) {
+    let lines = matrix_lines(m, &t);
+    let mid = lines.len() / 2;
+    for (i, l) in lines.iter().enumerate() {
+        let head = if i == mid { format!("{label} = ") } else { " ".repeat(label.chars().count() + 3) };
+        let _ = writeln!(out, "    {head}{l}");
+    }
+}
+
+pub fn equation_text(e: &LinearEquation) -> String {
+    let printer = Printer::new(Style::Text);
+    format!("{} = {}", linear_combination(&printer, &e.terms), t(&e.rhs))
+}
+
+fn parameter_line(p: &ParameterRow, digits: usize) -> String {
+    let mut s = format!("  {:<8}", p.name);
+    match (&p.typed, &p.numeric) {
+        (Some(typed), Some(v)) => {
+            let _ = write!(s, " = {typed}");
+            let exact = p.exact.as_ref().map(t).unwrap_or_default();
+            if exact != *typed && p.unit.is_none() {
+                let _ = write!(s, " = {exact}");
+            }
+            if typed != &sig(*v, digits) {
+                let _ = write!(s, "  (= {} SI)", sig(*v, digits));
+            }
+        }
+        (Some(typed), None) => {
+            let _ = write!(s, " = {typed}  (symbolic)");
+        }
+        _ => {
+            s.push_str(" symbolic");
+        }
+    }
+    if let Some(d) = &p.description {
+        let _ = write!(s, "  — {d}");
+    }
+    if p.implicit {
+        s.push_str("  (not declared in [parameters]; kept symbolic)");
+    }
+    s
+}
+
+fn lagrange(out: &mut String, q: &str, terms: &LagrangeTerms) {
+    let _ = writeln!(out, "  {q}:");
+    let rows = [
+        (format!("dT/d{q}'"), &terms.momentum),
+        (format!("d/dt(dT/d{q}')"), &terms.momentum_rate),
+        (format!("dT/d{q}"), &terms.kinetic_gradient),
+        (format!("dU/d{q}"), &terms.potential_gradient),
+        (format!("dD/d{q}'"), &terms.dissipation_gradient),
+        (format!("Q_{q}"), &terms.force),
+    ];
+    let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(0);
+    for (label, value) in rows {
+        let _ = writeln!(out, "    {label:<w$} = {}", t(value));
+    }
+    let _ = writeln!(out, "    => {} = {}", t(&terms.lhs), t(&terms.force));
+}
+
+pub fn render(doc: &Document, opts: &TextOptions) -> String {
+    let d = opts.digits;
+    let mut out = String::new();
+    let _ = writeln!(out, "{}\n{}", doc.title, "=".repeat(doc.title.chars().count()));
+    let mut section = 0;
+    let mut heading = |out: &mut String, title: &str| {
+        section += 1;
+        let _ = writeln!(out, "\n{section}. {title}");
+    };
+    for step in &doc.steps {
+        match step {
+            Step::Statement { description, coordinates, parameters } => {
+                if let Some(desc) = description {
+                    let _ = writeln!(out, "\n{}", desc.trim());
+                }
+                let _ = writeln!(out, "\nCoordinates: {}", coordinates.join(", "));
+                if !parameters.is_empty() {
+                    let _ = writeln!(out, "Parameters (SI):");
+                    for p in parameters {
+                        let _ = writeln!(out, "{}", parameter_line(p, d));
+                    }
+                }
+            }
+            Step::Energies { kinetic, potential, dissipation, forces } => {
+                heading(&mut out, "Energies");
+                let _ = writeln!(out, "    T = {kinetic}");
+                let _ = writeln!(out, "    U = {potential}");
+                let _ = writeln!(out, "    D = {}", dissipation.as_deref().unwrap_or("0"));
+                for (q, f) in forces {
+                    let _ = writeln!(out, "    Q_{q} = {f}");
+                }
+                heading(&mut out, "Lagrange's equation: d/dt(dT/dq') - dT/dq + dU/dq + dD/dq' = Q");
+            }
+            Step::Lagrange { coordinate, terms } => lagrange(&mut out, coordinate, terms),
+            Step::Equilibrium { values, source, nonlinear } => {
+                let eq: Vec<String> = values.iter().map(|(q, v)| format!("{q} = {}", t(v))).collect();
+                let how = match source {
+                    EquilibriumSource::Origin => "q = 0 satisfies dU/dq = 0",
+                    EquilibriumSource::Solved => "solved from dU/dq = 0",
+                    EquilibriumSource::Given => "as given, and dU/dq = 0 there",
+                };
+                heading(&mut out, "Static equilibrium and linearisation");
+                let _ = writeln!(out, "    equilibrium: {} ({how})", eq.join(", "));
+                if *nonlinear {
+                    let _ = writeln!(out, "    the energies are not quadratic: linearised for small motions about the equilibrium,");
+                    let _ = writeln!(out, "    M = d2T/dq'dq', C = d2D/dq'dq', K = d2U/dqdq there (small angles: sin(u) ~ u, cos(u) ~ 1 - u^2/2)");
+                }
+                if values.iter().any(|(_, v)| !v.is_zero()) {
+                    let _ = writeln!(out, "    the coordinates below are displacements from the equilibrium");
+                }
+            }
+            Step::GivenMatrices { mass, stiffness_kind, stiffness, damping } => {
+                heading(&mut out, "Given matrices");
+                labelled_matrix(&mut out, "M", mass);
+                match stiffness_kind {
+                    StiffnessKind::Stiffness => labelled_matrix(&mut out, "K", stiffness),
+                    StiffnessKind::Flexibility => {
+                        labelled_matrix(&mut out, "a", stiffness);
+                        let _ = writeln!(out, "    K = a^-1 (inverted exactly)");
+                    }
+                }
+                if let Some(c) = damping {
+                    labelled_matrix(&mut out, "C", c);
+                }
+            }
+            Step::MatrixForm { mass, damping, stiffness, forces, equations } => {
+                heading(&mut out, "Equations of motion, M x'' + C x' + K x = f");
+                for e in equations {
+                    let _ = writeln!(out, "    {}", equation_text(e));
+                }
+                let _ = writeln!(out);
+                labelled_matrix(&mut out, "M", mass);
+                if !damping.is_zero() {
+                    labelled_matrix(&mut out, "C", damping);
+                }
+                labelled_matrix(&mut out, "K", stiffness);
+                if forces.iter().any(|f| !f.is_zero()) {
+                    let col = Matrix::from_rows(forces.iter().map(|f| vec![f.clone()]).collect());
+                    labelled_matrix(&mut out, "f", &col);
+                }
+            }
+            Step::FrequencyEquation { lambda, expanded, factored, .. } => {
+                heading(&mut out, "Frequency equation det(K - lambda*M) = 0, lambda = omega^2");
+                let p = Printer::with_main(Style::Text, *lambda);
+                let _ = writeln!(out, "    expanded: {} = 0", p.ratfunc(expanded));
+                let factors: Vec<(Poly, u32)> = factored.factors.iter().map(|f| (f.poly.clone(), f.multiplicity)).collect();
+                let _ = writeln!(out, "    factored: {} = 0", p.product(&factored.content, &factors));
+                if !factored.complete() {
+                    let _ = writeln!(out, "    (a factor of degree > 3 was not split further; it may or may not factor over Q)");
+                }
+            }
+            Step::Frequencies { modes } => {
+                heading(&mut out, "Natural frequencies");
+                let _ = writeln!(out, "    {:<5} {:<40} {:>12} {:>12} {:>12}", "mode", "lambda = omega^2 (exact)", "omega rad/s", "f Hz", "rev/min");
+                for (i, m) in modes.iter().enumerate() {
+                    let exact = m.exact_eigenvalue.as_ref().map_or_else(|| "(no closed form)".into(), t);
+                    let num = |x: Option<f64>| x.map_or_else(|| "-".into(), |v| sig(v, d));
+                    let rigid = if m.rigid { "  rigid-body mode" } else { "" };
+                    let _ = writeln!(out, "    {:<5} {:<40} {:>12} {:>12} {:>12}{rigid}", i + 1, exact, num(m.omega()), num(m.hz()), num(m.rpm()));
+                }
+            }
+            Step::ModeShapes { normalisation, modes } => {
+                heading(&mut out, &format!("Mode shapes (normalisation: {})", normalisation.name()));
+                for (i, m) in modes.iter().enumerate() {
+                    let exact = m.exact_shape.as_ref().map(|s| format!("({})", s.iter().map(t).collect::<Vec<_>>().join(", ")));
+                    let num = m.shape.as_ref().map(|s| format!("({})", s.iter().map(|x| sig(*x, d)).collect::<Vec<_>>().join(", ")));
+                    let line = match (exact, num) {
+                        (Some(e), Some(n)) if e != n => format!("{e} = {n}"),
+                        (Some(e), _) => e,
+                        (None, Some(n)) => n,
+                        (None, None) => "(needs parameter values)".into(),
+                    };
+                    let _ = writeln!(out, "    X{} = {line}", i + 1);
+                }
+                if modes.iter().all(|m| m.shape.is_some()) && !modes.is_empty() {
+                    let n = modes.len();
+                    let rows: Vec<Vec<String>> = (0..n)
+                        .map(|i| modes.iter().map(|m| sig(m.shape.as_ref().expect("checked")[i], d)).collect())
+                        .collect();
+                    let _ = writeln!(out, "    modal matrix Phi (columns are modes):");
+                    let widths: Vec<usize> = (0..n).map(|j| rows.iter().map(|r| r[j].len()).max().unwrap_or(0)).collect();
+                    for r in &rows {
+                        let cells: Vec<String> = r.iter().zip(&widths).map(|(c, w)| format!("{c:>w$}", w = *w)).collect();
+                        let _ = writeln!(out, "      [ {} ]", cells.join("  "));
+                    }
+                }
+            }
+            Step::Modal { modal_mass, modal_stiffness } => {
+                heading(&mut out, "Modal masses and stiffnesses (Phi^T M Phi, Phi^T K Phi)");
+                let f = |v: &[f64]| v.iter().map(|x| sig(*x, d)).collect::<Vec<_>>().join(", ");
+                let _ = writeln!(out, "    modal mass:      {}", f(modal_mass));
+                let _ = writeln!(out, "    modal stiffness: {}", f(modal_stiffness));
+            }
+            Step::OperatingSpeed(s) => {
+                heading(&mut out, "Operating speed");
+                let hz = s.rad_per_s / (2.0 * std::f64::consts::PI);
+                let _ = writeln!(out, "    {} = {} rad/s = {} Hz", s.text, sig(s.rad_per_s, d), sig(hz, d));
+                for (i, r) in s.ratios.iter().enumerate() {
+                    if let Some(r) = r {
+                        let _ = writeln!(out, "    speed / omega_{} = {}", i + 1, sig(*r, 4));
+                    }
+                }
+                let verdict = if s.safe {
+                    format!("safe: the nearest natural frequency (mode {}) is {:.0}% away, outside the ±{:.0}% resonance band", s.nearest + 1, s.margin * 100.0, crate::analysis::RESONANCE_BAND * 100.0)
+                } else {
+                    format!("NOT safe: within {:.0}% of natural frequency {} (resonance band ±{:.0}%)", s.margin * 100.0, s.nearest + 1, crate::analysis::RESONANCE_BAND * 100.0)
+                };
+                let _ = writeln!(out, "    verdict: {verdict}");
+            }
+            Step::Checks(c) => {
+                let _ = writeln!(out, "\nSelf-check:");
+                if let (Some(m), Some(k)) = (c.orthogonality_mass, c.orthogonality_stiffness) {
+                    let _ = writeln!(out, "    orthogonality residual max|Phi^T M Phi - diag| = {m:.1e}, max|Phi^T K Phi - diag| = {k:.1e} (relative)");
+                }
+                if let Some(r) = c.eigen_residual {
+                    let _ = writeln!(out, "    eigen residual max|K u - lambda M u| = {r:.1e} (relative)");
+                }
+                if let Some(r) = c.exact_vs_numeric {
+                    let _ = writeln!(out, "    exact and numeric eigenvalues agree to {r:.1e} (relative)");
+                }
+                let _ = writeln!(out, "    exact mode shapes satisfy (K - lambda M) X = 0 exactly: {}", if c.exact_modes_verified { "yes" } else { "NO" });
+            }
+        }
+    }
+    out
+}
+
