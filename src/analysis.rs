@@ -13,10 +13,15 @@ use std::collections::HashMap;
 
 #[derive(Clone, Debug)]
 pub struct Mode {
+    /// In the parameters, where a closed form exists.
     pub exact_eigenvalue: Option<RatFunc>,
+    /// With the parameter values substituted exactly (a number, possibly with pi and surds).
+    pub exact_value: Option<RatFunc>,
     pub eigenvalue: Option<f64>,
-    /// The exact mode shape, normalised as the problem asks.
+    /// The exact mode shape in the parameters, normalised as the problem asks.
     pub exact_shape: Option<Vec<RatFunc>>,
+    /// The exact mode shape at the parameter values.
+    pub exact_shape_value: Option<Vec<RatFunc>>,
     pub shape: Option<Vec<f64>>,
     pub rigid: bool,
 }
@@ -58,6 +63,18 @@ pub struct SelfChecks {
     pub exact_vs_numeric: Option<f64>,
     /// Every exact mode shape satisfies (K - lambda M) X = 0 exactly.
     pub exact_modes_verified: bool,
+    /// Phi^T M Phi and Phi^T K Phi of the exact shapes are exactly diagonal.
+    pub exact_orthogonal: Option<bool>,
+    /// Some symbolic mode shape was dropped because it degenerates at the given values.
+    pub symbolic_shapes_degenerate: bool,
+}
+
+/// Phi^T M Phi and Phi^T K Phi from the exact mode shapes.
+#[derive(Clone, Debug)]
+pub struct ExactModal {
+    pub modal_mass: Vec<RatFunc>,
+    pub modal_stiffness: Vec<RatFunc>,
+    pub orthogonal: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -68,6 +85,9 @@ pub struct Analysis {
     /// det(K - lambda M).
     pub characteristic: RatFunc,
     pub factored: Factorisation,
+    /// det(K - lambda M) with the parameter values substituted, and its factors.
+    pub valued: Option<(RatFunc, Factorisation)>,
+    pub exact_modal: Option<ExactModal>,
     pub values: HashMap<Var, f64>,
     /// Every symbol of M, C and K has a value.
     pub numeric: bool,
@@ -102,7 +122,6 @@ fn system_key(problem: &Problem) -> (std::ops::Range<usize>, String) {
 pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
     let system = linear_system(&problem)?;
     let lin = &system.linear;
-    let n = lin.mass.rows();
     let (mass_span, mass_key) = system_key(&problem);
 
     if lin.mass.det().is_zero() {
@@ -143,10 +162,6 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
     };
 
     let lambda = Var::symbol("lambda");
-    let pencil = lin.stiffness.sub(&lin.mass.scale(&RatFunc::var(lambda)));
-    let characteristic = pencil.det();
-    let factored = factor::factor(&characteristic, lambda);
-
     // a point to order symbolic roots at: the values, or 1 for a parameter without one
     let at_point = |v: Var| Some(values.get(&v).copied().unwrap_or(1.0));
     let point_solution = match &solution {
@@ -156,97 +171,81 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
             _ => None,
         },
     };
+    let point_eigs = point_solution.as_ref().map(|s| s.eigenvalues.as_slice());
+    let norm = problem.options.normalise;
+    let mut symbolic = exact_modes(&lin.mass, &lin.stiffness, lambda, point_eigs, &at_point, norm);
 
-    let mut roots: Vec<(RatFunc, f64)> = Vec::new();
-    for (r, mult) in factored.exact_roots() {
-        let v = r.eval_f64(&at_point).unwrap_or(f64::NAN);
-        for _ in 0..mult {
-            roots.push((r.clone(), v));
+    // the same with the parameter values substituted exactly, when they all have one
+    let valued = if numeric {
+        let at = |m: &Matrix| m.map(|x| crate::algebra::calculus::substitute(x, &exact));
+        let (mv, kv) = (at(&lin.mass), at(&lin.stiffness));
+        Some(exact_modes(&mv, &kv, lambda, point_eigs, &at_point, norm))
+    } else {
+        None
+    };
+
+    // a symbolic mode shape can degenerate at particular values (a zero denominator):
+    // keep it only where it agrees with the numeric one
+    let mut degenerate = false;
+    if let Some(sol) = &solution {
+        for (r, shape) in symbolic.shapes.iter_mut().enumerate() {
+            let agrees = shape.as_ref().is_none_or(|x| {
+                x.iter().zip(&sol.modes[r]).all(|(c, n)| {
+                    c.eval_f64(&value).is_some_and(|v| v.is_finite() && (v - n).abs() <= 1e-6 * (1.0 + n.abs()))
+                })
+            });
+            let repeated = sol.eigenvalues.iter().filter(|&&l| (l - sol.eigenvalues[r]).abs() <= 1e-9 * (1.0 + l.abs())).count() > 1;
+            if !agrees && !repeated {
+                *shape = None;
+                degenerate = true;
+            }
         }
     }
-    let mut modes: Vec<Mode> = Vec::with_capacity(n);
+
     let mut worst_rel: Option<f64> = None;
-    match &point_solution {
-        Some(ps) => {
-            let mut used = vec![false; roots.len()];
-            for (r, &lam) in ps.eigenvalues.iter().enumerate() {
-                let scale = ps.eigenvalues.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
-                let best = roots
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, _)| !used[*i])
-                    .map(|(i, (_, v))| (i, (v - lam).abs() / scale))
-                    .min_by(|a, b| a.1.total_cmp(&b.1));
-                let exact_eigenvalue = match best {
-                    Some((i, d)) if d < 1e-6 => {
-                        used[i] = true;
-                        Some(roots[i].0.clone())
+    let scale = point_eigs
+        .map(|e| e.iter().fold(0.0f64, |m, x| m.max(x.abs())))
+        .unwrap_or(1.0)
+        .max(f64::MIN_POSITIVE);
+    let count = point_eigs.map_or(symbolic.eigenvalues.len(), <[f64]>::len);
+    let modes: Vec<Mode> = (0..count)
+        .map(|r| {
+            let exact_eigenvalue = symbolic.eigenvalues.get(r).cloned().flatten();
+            let exact_value = valued.as_ref().and_then(|v| v.eigenvalues.get(r).cloned().flatten());
+            let eigenvalue = solution.as_ref().map(|s| {
+                let from_exact = exact_eigenvalue
+                    .as_ref()
+                    .or(exact_value.as_ref())
+                    .and_then(|e| e.eval_f64(&value));
+                match from_exact {
+                    Some(v) => {
+                        let rel = (v - s.eigenvalues[r]).abs() / scale;
+                        worst_rel = Some(worst_rel.unwrap_or(0.0).max(rel));
+                        v
                     }
-                    _ => None,
-                };
-                let eigenvalue = if numeric {
-                    match &exact_eigenvalue {
-                        Some(e) => {
-                            let v = e.eval_f64(&value);
-                            if let (Some(v), Some(s)) = (v, &solution) {
-                                let rel = (v - s.eigenvalues[r]).abs() / scale;
-                                worst_rel = Some(worst_rel.unwrap_or(0.0).max(rel));
-                            }
-                            v
-                        }
-                        None => Some(lam),
-                    }
-                } else {
-                    None
-                };
-                let rigid = exact_eigenvalue.as_ref().map_or(lam == 0.0, |e| e.is_zero());
-                modes.push(Mode {
-                    exact_eigenvalue,
-                    eigenvalue,
-                    exact_shape: None,
-                    shape: solution.as_ref().map(|s| s.modes[r].clone()),
-                    rigid,
-                });
-            }
-        }
-        None => {
-            roots.sort_by(|a, b| a.1.total_cmp(&b.1));
-            for (r, _) in &roots {
-                modes.push(Mode {
-                    exact_eigenvalue: Some(r.clone()),
-                    eigenvalue: None,
-                    exact_shape: None,
-                    shape: None,
-                    rigid: r.is_zero(),
-                });
-            }
-        }
-    }
-
-    // exact mode shapes for exact eigenvalues
-    let mut verified = true;
-    let mut done: Vec<(RatFunc, Vec<Vec<RatFunc>>, usize)> = Vec::new();
-    for mode in modes.iter_mut() {
-        let Some(l) = &mode.exact_eigenvalue else { continue };
-        let slot = match done.iter().position(|d| &d.0 == l) {
-            Some(p) => p,
-            None => {
-                let a = lin.stiffness.sub(&lin.mass.scale(l));
-                let basis = mass_orthogonal(a.null_space(), &lin.mass);
-                for b in &basis {
-                    verified &= a.mul_vec(b).iter().all(RatFunc::is_zero);
+                    None => s.eigenvalues[r],
                 }
-                done.push((l.clone(), basis, 0));
-                done.len() - 1
+            });
+            let rigid = match (&exact_eigenvalue, point_eigs) {
+                (Some(e), _) => e.is_zero(),
+                (None, Some(e)) => e[r] == 0.0,
+                _ => false,
+            };
+            Mode {
+                exact_eigenvalue,
+                exact_value,
+                eigenvalue,
+                exact_shape: symbolic.shapes.get(r).cloned().flatten(),
+                exact_shape_value: valued.as_ref().and_then(|v| v.shapes.get(r).cloned().flatten()),
+                shape: solution.as_ref().map(|s| s.modes[r].clone()),
+                rigid,
             }
-        };
-        let (_, basis, used) = &mut done[slot];
-        if let Some(b) = basis.get(*used) {
-            mode.exact_shape = Some(normalise_exact(b, &lin.mass, problem.options.normalise, &at_point));
-        }
-        *used += 1;
-    }
+        })
+        .collect();
+    let verified = symbolic.verified && valued.as_ref().is_none_or(|v| v.verified);
 
+    let exact_modal = exact_modal(&modes, &lin.mass, &lin.stiffness);
+    let characteristic = std::mem::take(&mut symbolic.characteristic);
     let speed = problem.options.operating_speed.as_ref().and_then(|s| {
         let w = s.rad_per_s.eval_f64(&value)?;
         let omegas: Vec<Option<f64>> = modes.iter().map(|m| m.omega()).collect();
@@ -278,19 +277,129 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
         eigen_residual: solution.as_ref().map(|s| s.eigen_residual),
         exact_vs_numeric: worst_rel,
         exact_modes_verified: verified,
+        exact_orthogonal: exact_modal.as_ref().map(|m| m.orthogonal),
+        symbolic_shapes_degenerate: degenerate,
     };
     Ok(Analysis {
         problem,
         system,
         lambda,
         characteristic,
-        factored,
+        factored: symbolic.factored,
+        valued: valued.map(|v| (v.characteristic, v.factored)),
+        exact_modal,
         values,
         numeric,
         modes,
         solution,
         checks,
         speed,
+    })
+}
+
+struct ExactModes {
+    characteristic: RatFunc,
+    factored: Factorisation,
+    /// Per mode, in the order of the numeric eigenvalues at the point.
+    eigenvalues: Vec<Option<RatFunc>>,
+    shapes: Vec<Option<Vec<RatFunc>>>,
+    verified: bool,
+}
+
+/// The exact frequency equation, its closed-form roots matched to the numeric eigenvalues
+/// at a point (or ordered by their value there), and the exact mode shapes.
+fn exact_modes(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    lambda: Var,
+    point_eigs: Option<&[f64]>,
+    at_point: &dyn Fn(Var) -> Option<f64>,
+    normalisation: Normalisation,
+) -> ExactModes {
+    let characteristic = stiffness.sub(&mass.scale(&RatFunc::var(lambda))).det();
+    let factored = factor::factor(&characteristic, lambda);
+    let mut roots: Vec<(RatFunc, f64)> = Vec::new();
+    for (r, mult) in factored.exact_roots() {
+        let v = r.eval_f64(at_point).unwrap_or(f64::NAN);
+        for _ in 0..mult {
+            roots.push((r.clone(), v));
+        }
+    }
+    let eigenvalues: Vec<Option<RatFunc>> = match point_eigs {
+        Some(eigs) => {
+            let scale = eigs.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
+            let mut used = vec![false; roots.len()];
+            eigs.iter()
+                .map(|&lam| {
+                    let best = roots
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| !used[*i])
+                        .map(|(i, (_, v))| (i, (v - lam).abs() / scale))
+                        .min_by(|a, b| a.1.total_cmp(&b.1));
+                    match best {
+                        Some((i, d)) if d < 1e-6 => {
+                            used[i] = true;
+                            Some(roots[i].0.clone())
+                        }
+                        _ => None,
+                    }
+                })
+                .collect()
+        }
+        None => {
+            roots.sort_by(|a, b| a.1.total_cmp(&b.1));
+            roots.into_iter().map(|r| Some(r.0)).collect()
+        }
+    };
+    let mut verified = true;
+    let mut done: Vec<(RatFunc, Vec<Vec<RatFunc>>, usize)> = Vec::new();
+    let shapes = eigenvalues
+        .iter()
+        .map(|l| {
+            let l = l.as_ref()?;
+            let slot = match done.iter().position(|d| &d.0 == l) {
+                Some(p) => p,
+                None => {
+                    let a = stiffness.sub(&mass.scale(l));
+                    let basis = mass_orthogonal(a.null_space(), mass);
+                    for b in &basis {
+                        verified &= a.mul_vec(b).iter().all(RatFunc::is_zero);
+                    }
+                    done.push((l.clone(), basis, 0));
+                    done.len() - 1
+                }
+            };
+            let (_, basis, used) = &mut done[slot];
+            let shape = basis.get(*used).map(|b| normalise_exact(b, mass, normalisation, at_point));
+            *used += 1;
+            shape
+        })
+        .collect();
+    ExactModes {
+        characteristic,
+        factored,
+        eigenvalues,
+        shapes,
+        verified,
+    }
+}
+
+fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> Option<ExactModal> {
+    let shapes: Vec<&Vec<RatFunc>> = modes.iter().map(|m| m.exact_shape.as_ref()).collect::<Option<_>>()?;
+    let n = shapes.len();
+    if n == 0 {
+        return None;
+    }
+    let phi = Matrix::from_fn(n, n, |i, j| shapes[j][i].clone());
+    let pt = phi.transpose();
+    let mm = pt.mul(mass).mul(&phi);
+    let kk = pt.mul(stiffness).mul(&phi);
+    let orthogonal = (0..n).all(|i| (0..n).all(|j| i == j || (mm.get(i, j).is_zero() && kk.get(i, j).is_zero())));
+    Some(ExactModal {
+        modal_mass: (0..n).map(|i| mm.get(i, i).clone()).collect(),
+        modal_stiffness: (0..n).map(|i| kk.get(i, i).clone()).collect(),
+        orthogonal,
     })
 }
 

@@ -295,7 +295,7 @@ impl Printer {
         if num.is_zero() {
             return "0".into();
         }
-        if den.is_one() {
+        if den.is_one() && !(num.len() > 1 && num.vars().into_iter().any(Var::is_numeric)) {
             return self.poly(num);
         }
         let den_monomial = den.is_monomial();
@@ -351,7 +351,11 @@ impl Printer {
                     format!("{head}*{inner}")
                 };
                 let bottom = den.scale(&Q::from_integer(g.denom().clone()));
-                format!("{}/{}", top, self.text_denominator(&bottom))
+                if bottom.is_one() {
+                    top
+                } else {
+                    format!("{}/{}", top, self.text_denominator(&bottom))
+                }
             }
             Style::Latex => {
                 let head = self.unsigned_term(&mono, &Q::from_integer(g.numer().clone()));
@@ -363,7 +367,11 @@ impl Printer {
                     format!("{head} {inner}")
                 };
                 let bottom = den.scale(&Q::from_integer(g.denom().clone()));
-                format!("\\frac{{{}}}{{{}}}", top, self.poly(&bottom))
+                if bottom.is_one() {
+                    top
+                } else {
+                    format!("\\frac{{{}}}{{{}}}", top, self.poly(&bottom))
+                }
             }
         };
         if negative {

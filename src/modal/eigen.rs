@@ -148,7 +148,13 @@ pub fn checks(mass: &Dense, stiffness: &Dense, eigenvalues: Vec<f64>, modes: Vec
         .map(|a| modes.iter().map(|b| dot(a, &mat_vec(stiffness, b))).collect())
         .collect();
     let modal_mass: Vec<f64> = (0..n).map(|i| mm[i][i]).collect();
-    let modal_stiffness: Vec<f64> = (0..n).map(|i| kk[i][i]).collect();
+    let mut modal_stiffness: Vec<f64> = (0..n).map(|i| kk[i][i]).collect();
+    let biggest = modal_stiffness.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (k, &lambda) in modal_stiffness.iter_mut().zip(&eigenvalues) {
+        if lambda == 0.0 && k.abs() <= 1e-12 * biggest {
+            *k = 0.0; // rigid-body mode
+        }
+    }
     let off = |a: &Dense| {
         let mut worst: f64 = 0.0;
         for i in 0..n {

@@ -42,6 +42,7 @@ struct FactorJson {
 #[derive(Serialize)]
 struct Eigenvalue {
     exact: Option<String>,
+    exact_value: Option<String>,
     value: Option<f64>,
     rigid_body: bool,
 }
@@ -58,6 +59,7 @@ struct ModeShapes {
     normalisation: String,
     modes: Option<Vec<Vec<f64>>>,
     exact: Vec<Option<Vec<String>>>,
+    exact_value: Vec<Option<Vec<String>>>,
 }
 
 #[derive(Serialize)]
@@ -232,6 +234,7 @@ pub fn render(a: &Analysis, doc: &Document) -> String {
             .iter()
             .map(|m| Eigenvalue {
                 exact: m.exact_eigenvalue.as_ref().map(t),
+                exact_value: m.exact_value.as_ref().map(t),
                 value: m.eigenvalue,
                 rigid_body: m.rigid,
             })
@@ -252,6 +255,11 @@ pub fn render(a: &Analysis, doc: &Document) -> String {
                 .modes
                 .iter()
                 .map(|m| m.exact_shape.as_ref().map(|s| s.iter().map(t).collect()))
+                .collect(),
+            exact_value: a
+                .modes
+                .iter()
+                .map(|m| m.exact_shape_value.as_ref().map(|s| s.iter().map(t).collect()))
                 .collect(),
         },
         modal_mass: a.solution.as_ref().map(|s| s.modal_mass.clone()),

@@ -27,6 +27,20 @@ pub fn sig(x: f64, digits: usize) -> String {
     s
 }
 
+/// Like `sig`, without trailing zeros after the decimal point (`1`, `0.25`, `18.7`).
+pub fn short(x: f64, digits: usize) -> String {
+    let s = sig(x, digits);
+    let (mantissa, exponent) = match s.find('e') {
+        Some(i) => (&s[..i], &s[i..]),
+        None => (s.as_str(), ""),
+    };
+    if !mantissa.contains('.') {
+        return s;
+    }
+    let m = mantissa.trim_end_matches('0').trim_end_matches('.');
+    format!("{m}{exponent}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::sig;
@@ -39,5 +53,8 @@ mod tests {
         assert_eq!(sig(123456789.0, 4), "1.235e8");
         assert_eq!(sig(-2.5, 3), "-2.50");
         assert_eq!(sig(0.0, 4), "0");
+        assert_eq!(super::short(1.0, 6), "1");
+        assert_eq!(super::short(0.25, 6), "0.25");
+        assert_eq!(super::short(1.5e-7, 3), "1.5e-7");
     }
 }

@@ -1,7 +1,7 @@
 //! Plain-text rendering of the solution document, for the terminal.
 
 use super::document::{Document, LinearEquation, ParameterRow, Step};
-use super::number::sig;
+use super::number::short as sig;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::print::{self, linear_combination, Printer, Style};
 use crate::algebra::{Poly, RatFunc};
@@ -198,24 +198,40 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 let _ = writeln!(out, "    expanded: {} = 0", p.ratfunc(expanded));
                 let factors: Vec<(Poly, u32)> = factored.factors.iter().map(|f| (f.poly.clone(), f.multiplicity)).collect();
                 let _ = writeln!(out, "    factored: {} = 0", p.product(&factored.content, &factors));
-                if !factored.complete() {
-                    let _ = writeln!(out, "    (a factor of degree > 3 was not split further; it may or may not factor over Q)");
+                if factored.factors.iter().any(|f| !f.irreducible && f.poly.degree(*lambda) > 2) {
+                    let _ = writeln!(out, "    (a factor of degree > 2 was not split further: no factor over Q was found)");
                 }
             }
             Step::Frequencies { modes } => {
                 heading(&mut out, "Natural frequencies");
-                let _ = writeln!(out, "    {:<5} {:<40} {:>12} {:>12} {:>12}", "mode", "lambda = omega^2 (exact)", "omega rad/s", "f Hz", "rev/min");
                 for (i, m) in modes.iter().enumerate() {
-                    let exact = m.exact_eigenvalue.as_ref().map_or_else(|| "(no closed form)".into(), t);
-                    let num = |x: Option<f64>| x.map_or_else(|| "-".into(), |v| sig(v, d));
-                    let rigid = if m.rigid { "  rigid-body mode" } else { "" };
-                    let _ = writeln!(out, "    {:<5} {:<40} {:>12} {:>12} {:>12}{rigid}", i + 1, exact, num(m.omega()), num(m.hz()), num(m.rpm()));
+                    let line = match (&m.exact_eigenvalue, &m.exact_value) {
+                        (Some(e), Some(v)) if e != v => format!("{} = {}", t(e), t(v)),
+                        (Some(e), _) => t(e),
+                        (None, Some(v)) => t(v),
+                        (None, None) => "no closed form (root of a factor of degree > 2)".into(),
+                    };
+                    let rigid = if m.rigid { "  (rigid-body mode)" } else { "" };
+                    let _ = writeln!(out, "    omega_{}^2 = {line}{rigid}", i + 1);
+                }
+                if modes.iter().any(|m| m.omega().is_some()) {
+                    let _ = writeln!(out, "    {:<5} {:>14} {:>14} {:>14} {:>14}", "mode", "omega^2 1/s^2", "omega rad/s", "f Hz", "rev/min");
+                    for (i, m) in modes.iter().enumerate() {
+                        let num = |x: Option<f64>| x.map_or_else(|| "-".into(), |v| sig(v, d));
+                        let _ = writeln!(out, "    {:<5} {:>14} {:>14} {:>14} {:>14}", i + 1, num(m.eigenvalue), num(m.omega()), num(m.hz()), num(m.rpm()));
+                    }
+                } else {
+                    let _ = writeln!(out, "    (give every parameter a value for numbers)");
                 }
             }
             Step::ModeShapes { normalisation, modes } => {
                 heading(&mut out, &format!("Mode shapes (normalisation: {})", normalisation.name()));
                 for (i, m) in modes.iter().enumerate() {
-                    let exact = m.exact_shape.as_ref().map(|s| format!("({})", s.iter().map(t).collect::<Vec<_>>().join(", ")));
+                    let exact = m
+                        .exact_shape
+                        .as_ref()
+                        .or(m.exact_shape_value.as_ref())
+                        .map(|s| format!("({})", s.iter().map(t).collect::<Vec<_>>().join(", ")));
                     let num = m.shape.as_ref().map(|s| format!("({})", s.iter().map(|x| sig(*x, d)).collect::<Vec<_>>().join(", ")));
                     let line = match (exact, num) {
                         (Some(e), Some(n)) if e != n => format!("{e} = {n}"),
