@@ -122,12 +122,62 @@ pub fn factor(f: &RatFunc, x: Var) -> Factorisation {
             });
         }
     }
+    let factors = split_rational_quadratics(factors, x, &mut scalar);
     let content = RatFunc::from(g.scale(&scalar)).div(&den).expect("denominator");
     Factorisation {
         var: x,
         content,
         factors,
     }
+}
+
+/// A quadratic factor whose discriminant is a perfect square splits into two linear ones.
+fn split_rational_quadratics(factors: Vec<Factor>, x: Var, scalar: &mut Q) -> Vec<Factor> {
+    let mut out = Vec::new();
+    for f in factors {
+        if f.poly.degree(x) != 2 {
+            out.push(f);
+            continue;
+        }
+        let single = Factorisation {
+            var: x,
+            content: RatFunc::one(),
+            factors: vec![Factor { multiplicity: 1, ..f.clone() }],
+        };
+        let roots = single.exact_roots();
+        let rational = roots.iter().all(|(r, _)| {
+            !r.vars().iter().any(|v| v.as_kernel().is_some_and(|k| k.func == super::var::Func::Sqrt))
+        });
+        if !rational {
+            out.push(f);
+            continue;
+        }
+        let mut product = Poly::one();
+        let mut linear = Vec::new();
+        for (r, _) in roots {
+            // x - num/den  ~  den*x - num
+            let mut lin = Poly::var(x).mul(r.den()).sub(r.num());
+            let c = content_in(&lin, x);
+            lin = lin.exact_div(&c).expect("content divides");
+            normalise_in(&mut lin, x);
+            product = product.mul(&lin);
+            linear.push(lin);
+        }
+        let ratio = f.poly.leading_coeff() / product.leading_coeff();
+        if product.scale(&ratio) != f.poly {
+            out.push(f);
+            continue;
+        }
+        *scalar *= num_traits::pow(ratio, f.multiplicity as usize);
+        if linear[0] == linear[1] {
+            out.push(Factor { poly: linear.swap_remove(0), multiplicity: 2 * f.multiplicity, irreducible: true });
+        } else {
+            for l in linear {
+                out.push(Factor { poly: l, multiplicity: f.multiplicity, irreducible: true });
+            }
+        }
+    }
+    out
 }
 
 /// Make p primitive with positive leading coefficient in x; returns the removed scalar.

@@ -424,7 +424,16 @@ impl Printer {
             parts.push(g.numer().to_string());
         }
         if !rest.is_one() {
-            parts.push(self.poly_factor(&rest));
+            let mono = rest.monomial_content();
+            if !mono.is_one() {
+                parts.push(self.monomial(&mono));
+            }
+            let pp = rest
+                .exact_div(&Poly::term(mono, Q::one()))
+                .expect("monomial content divides");
+            if !pp.is_one() {
+                parts.push(self.poly_factor(&pp));
+            }
         }
         let bare = parts.is_empty() && coefficient.den().is_one() && g.denom().is_one();
         for (f, e) in factors {

@@ -415,9 +415,14 @@ pub fn sqrt(u: &RatFunc) -> RatFunc {
             in_pairs.push((v, e % 2));
         }
     }
-    let rest = prim
+    let mut rest = prim
         .exact_div(&Poly::term(mono.clone(), Q::one()))
         .expect("monomial content divides");
+    let mut outside_poly = Poly::one();
+    if let Some(r) = poly_sqrt(&rest) {
+        outside_poly = r;
+        rest = Poly::one();
+    }
     let inside = rest
         .mul_monomial(&Monomial::from_pairs(in_pairs), &Q::from_integer(inside_int))
         .scale(&sign);
@@ -429,7 +434,40 @@ pub fn sqrt(u: &RatFunc) -> RatFunc {
         Some(c) if c.is_one() => RatFunc::one(),
         _ => RatFunc::var(Var::kernel(Func::Sqrt, RatFunc::from(inside))),
     };
-    root.mul(&RatFunc::new(outside, outer_den))
+    root.mul(&RatFunc::new(outside.mul(&outside_poly), outer_den))
+}
+
+/// The polynomial whose square is p (with positive leading coefficient), if there is one.
+pub fn poly_sqrt(p: &Poly) -> Option<Poly> {
+    if p.len() < 2 {
+        return None;
+    }
+    let (lead_m, lead_c) = p.leading()?.clone();
+    if lead_m.pairs().iter().any(|&(_, e)| e % 2 == 1) || lead_c.is_negative() {
+        return None;
+    }
+    let (n, d) = (lead_c.numer(), lead_c.denom());
+    let (rn, rd) = (n.sqrt(), d.sqrt());
+    if &(&rn * &rn) != n || &(&rd * &rd) != d {
+        return None;
+    }
+    let half: Vec<(Var, u32)> = lead_m.pairs().iter().map(|&(v, e)| (v, e / 2)).collect();
+    let first = Poly::term(Monomial::from_pairs(half), Q::new(rn, rd));
+    let twice_first = first.scale(&q_int(2));
+    let mut root = first;
+    for _ in 0..=p.len() {
+        let rem = p.sub(&root.mul(&root));
+        if rem.is_zero() {
+            return Some(root);
+        }
+        let (m, c) = rem.leading()?.clone();
+        let t = Poly::term(m, c).exact_div(&twice_first)?;
+        if !t.is_monomial() {
+            return None;
+        }
+        root = root.add(&t);
+    }
+    None
 }
 
 /// n = s^2 * f with f free of small square factors: returns (s, f).

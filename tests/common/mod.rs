@@ -1,0 +1,30 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use mdof::algebra::canon::canonical;
+use mdof::algebra::matrix::Matrix;
+use mdof::algebra::{parse, RatFunc, Var};
+use mdof::analysis::{analyse, Analysis};
+use mdof::model::Problem;
+
+/// An exact expression from text, every name a symbol.
+pub fn ex(s: &str) -> RatFunc {
+    let tree = parse::parse(s).unwrap_or_else(|e| panic!("{s}: {e:?}"));
+    canonical(&tree, &mut |n, p, _| Ok(Var::symbol(&format!("{n}{}", "'".repeat(p as usize)))))
+        .unwrap_or_else(|e| panic!("{s}: {e:?}"))
+}
+
+pub fn matrix(rows: &[&[&str]]) -> Matrix {
+    Matrix::from_rows(rows.iter().map(|r| r.iter().map(|s| ex(s)).collect()).collect())
+}
+
+pub fn solve(name: &str) -> Analysis {
+    let path = format!("{}/problems/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let p = Problem::load(&path).unwrap_or_else(|d| panic!("{d}"));
+    analyse(p).unwrap_or_else(|d| panic!("{d}"))
+}
+
+/// x to the given number of decimals, as the worked examples print it.
+pub fn fixed(x: f64, decimals: usize) -> String {
+    format!("{x:.decimals$}")
+}
