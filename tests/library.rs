@@ -177,3 +177,19 @@ fn double_pendulum() {
     let printed = print::text(&d.terms[0].lhs);
     assert!(printed.contains("sin(theta1)") && printed.contains("theta2''"), "{printed}");
 }
+
+#[test]
+fn elastic_pendulum_linearised_about_its_static_equilibrium() {
+    let a = solve("elastic-pendulum");
+    let d = a.system.derivation.as_ref().unwrap();
+    assert_eq!(d.equilibrium, vec![ex("L0 + m*g/k"), ex("0")]);
+    assert_eq!(print::text(&d.equilibrium[0]), "L0 + g*m/k");
+    let lin = &a.system.linear;
+    assert_eq!(lin.mass, matrix(&[&["m", "0"], &["0", "m*(L0 + m*g/k)^2"]]));
+    assert_eq!(lin.stiffness, matrix(&[&["k", "0"], &["0", "m*g*(L0 + m*g/k)"]]));
+    // swinging at g/r0, stretching at k/m
+    assert_eq!(eigen_exact(&a), vec![ex("g/(L0 + m*g/k)"), ex("k/m")]);
+    let factors: Vec<u32> = a.factored.factors.iter().map(|f| f.poly.degree(a.lambda)).collect();
+    assert_eq!(factors, vec![1, 1]);
+    assert_eq!(fixed(a.modes[1].omega().unwrap(), 6), "20.000000");
+}

@@ -396,7 +396,7 @@ impl Printer {
     fn text_denominator(&self, den: &Poly) -> String {
         let needs_paren = den.len() > 1 || {
             let (m, c) = &den.terms()[0];
-            m.pairs().len() + usize::from(!c.is_one()) > 1 || m.pairs().iter().any(|p| p.1 > 1)
+            m.pairs().len() + usize::from(!c.is_one()) > 1
         };
         let s = self.poly(den);
         if needs_paren {

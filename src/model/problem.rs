@@ -282,7 +282,7 @@ fn likely_misspelling<'a>(name: &str, known: impl Iterator<Item = &'a str>) -> O
 fn closest<'a>(name: &str, known: impl Iterator<Item = &'a str>) -> Option<&'a str> {
     known
         .map(|k| (edit_distance(k, name), k))
-        .filter(|(d, k)| *d <= 2 && *d < k.len().max(name.len()))
+        .filter(|(d, k)| *d <= if name.len() >= 5 { 3 } else { 2 } && *d < k.len().max(name.len()))
         .min()
         .map(|(_, k)| k)
 }
