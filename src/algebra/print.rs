@@ -435,7 +435,7 @@ impl Printer {
                 parts.push(self.poly_factor(&pp));
             }
         }
-        let bare = parts.is_empty() && coefficient.den().is_one() && g.denom().is_one();
+        let bare = parts.is_empty() && !negative && coefficient.den().is_one() && g.denom().is_one();
         for (f, e) in factors {
             let body = if only && bare { self.poly(f) } else { self.poly_factor(f) };
             parts.push(match (e, self.style) {
