@@ -1,1 +1,34 @@
-fn main(){}
+//! A whole `mdof solve` of every library problem, in process: read, derive, solve,
+//! build the document and render text and JSON.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use mdof::analysis::analyse;
+use mdof::model::Problem;
+use mdof::report::{document, json, text};
+use std::hint::black_box;
+
+fn solve_all(c: &mut Criterion) {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/problems");
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .expect("problems/")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    let mut group = c.benchmark_group("solve");
+    for path in files {
+        let name = path.file_stem().unwrap().to_string_lossy().into_owned();
+        let path = path.to_string_lossy().into_owned();
+        group.bench_function(&name, |b| {
+            b.iter(|| {
+                let a = analyse(Problem::load(&path).expect("valid")).expect("solves");
+                let doc = document::build(&a);
+                black_box((text::render(&doc, &Default::default()), json::render(&a, &doc)))
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, solve_all);
+criterion_main!(benches);

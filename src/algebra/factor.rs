@@ -385,8 +385,8 @@ fn u_primitive(p: &UPoly) -> UPoly {
     let mut num = BigInt::zero();
     let mut den = BigInt::one();
     for c in p {
-        num = num.gcd(c.numer());
-        den = den.lcm(c.denom());
+        num = num.gcd(&c.numer());
+        den = den.lcm(&c.denom());
     }
     let mut s = Q::new(den, num);
     if p[u_deg(p)].is_negative() {

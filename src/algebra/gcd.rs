@@ -4,7 +4,6 @@
 
 use super::poly::{Monomial, Poly, Q};
 use super::var::Var;
-use num_traits::One;
 
 pub fn gcd(a: &Poly, b: &Poly) -> Poly {
     if a.is_zero() {

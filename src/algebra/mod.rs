@@ -10,6 +10,7 @@ pub mod matrix;
 pub mod parse;
 pub mod poly;
 pub mod print;
+pub mod rational;
 pub mod ratfunc;
 pub mod var;
 

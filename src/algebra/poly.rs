@@ -4,13 +4,10 @@
 use super::var::Var;
 use num_bigint::BigInt;
 use num_integer::Integer;
-use num_rational::BigRational;
-use num_traits::{One, Signed, Zero};
+pub use super::rational::Q;
+use num_traits::{One, Zero};
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
-
-/// Exact rational numbers.
-pub type Q = BigRational;
 
 pub fn q_int(n: i64) -> Q {
     Q::from_integer(BigInt::from(n))
@@ -421,8 +418,8 @@ impl Poly {
         let mut num = BigInt::zero();
         let mut den = BigInt::one();
         for (_, c) in &self.terms {
-            num = num.gcd(c.numer());
-            den = den.lcm(c.denom());
+            num = num.gcd(&c.numer());
+            den = den.lcm(&c.denom());
         }
         if num.is_zero() {
             Q::one()

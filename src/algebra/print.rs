@@ -5,7 +5,7 @@
 use super::poly::{Monomial, Poly, Q};
 use super::ratfunc::RatFunc;
 use super::var::{Func, Var};
-use num_traits::{One, Signed};
+use num_traits::One;
 use std::cmp::Ordering;
 
 #[derive(Copy, Clone, PartialEq, Eq, Debug)]

@@ -448,7 +448,7 @@ pub fn poly_sqrt(p: &Poly) -> Option<Poly> {
     }
     let (n, d) = (lead_c.numer(), lead_c.denom());
     let (rn, rd) = (n.sqrt(), d.sqrt());
-    if &(&rn * &rn) != n || &(&rd * &rd) != d {
+    if &rn * &rn != n || &rd * &rd != d {
         return None;
     }
     let half: Vec<(Var, u32)> = lead_m.pairs().iter().map(|&(v, e)| (v, e / 2)).collect();

@@ -1,0 +1,359 @@
+//! Exact rational numbers with a fast path: a fraction of machine integers while it
+//! fits, a big rational (num-rational) when it does not. Every value has one
+//! representation (small whenever it fits, always reduced), so equality and hashing
+//! are structural.
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::cmp::Ordering;
+use std::fmt;
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Rem, Sub, SubAssign};
+
+#[derive(Clone, PartialEq, Eq, Hash)]
+enum Repr {
+    /// n/d with d > 0 and gcd(n, d) = 1.
+    Small(i64, i64),
+    /// Only for values that do not fit `Small`.
+    Big(BigRational),
+}
+
+/// An exact rational number.
+#[derive(Clone, PartialEq, Eq, Hash)]
+pub struct Q(Repr);
+
+fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    while b != 0 {
+        let t = a % b;
+        a = b;
+        b = t;
+    }
+    a
+}
+
+impl Q {
+    /// n/d from wide integers, reduced; None when it does not fit `Small`.
+    fn small(n: i128, d: i128) -> Option<Q> {
+        debug_assert!(d != 0);
+        let (n, d) = if d < 0 { (n.checked_neg()?, d.checked_neg()?) } else { (n, d) };
+        let g = gcd_u128(n.unsigned_abs(), d.unsigned_abs()) as i128;
+        let (n, d) = if g > 1 { (n / g, d / g) } else { (n, d) };
+        Some(Q(Repr::Small(i64::try_from(n).ok()?, i64::try_from(d).ok()?)))
+    }
+
+    fn from_big(r: BigRational) -> Q {
+        match (r.numer().to_i64(), r.denom().to_i64()) {
+            (Some(n), Some(d)) => Q(Repr::Small(n, d)),
+            _ => Q(Repr::Big(r)),
+        }
+    }
+
+    fn big(&self) -> BigRational {
+        match &self.0 {
+            Repr::Small(n, d) => BigRational::new_raw(BigInt::from(*n), BigInt::from(*d)),
+            Repr::Big(r) => r.clone(),
+        }
+    }
+
+    pub fn new(n: BigInt, d: BigInt) -> Q {
+        assert!(!d.is_zero(), "rational with zero denominator");
+        if let (Some(a), Some(b)) = (n.to_i128(), d.to_i128()) {
+            if let Some(q) = Q::small(a, b) {
+                return q;
+            }
+        }
+        Q::from_big(BigRational::new(n, d))
+    }
+    pub fn from_integer(n: BigInt) -> Q {
+        match n.to_i64() {
+            Some(v) => Q(Repr::Small(v, 1)),
+            None => Q(Repr::Big(BigRational::from_integer(n))),
+        }
+    }
+    pub fn int(n: i64) -> Q {
+        Q(Repr::Small(n, 1))
+    }
+    pub fn zero() -> Q {
+        Q::int(0)
+    }
+    pub fn one() -> Q {
+        Q::int(1)
+    }
+    pub fn numer(&self) -> BigInt {
+        match &self.0 {
+            Repr::Small(n, _) => BigInt::from(*n),
+            Repr::Big(r) => r.numer().clone(),
+        }
+    }
+    pub fn denom(&self) -> BigInt {
+        match &self.0 {
+            Repr::Small(_, d) => BigInt::from(*d),
+            Repr::Big(r) => r.denom().clone(),
+        }
+    }
+    pub fn is_zero(&self) -> bool {
+        matches!(self.0, Repr::Small(0, _))
+    }
+    pub fn is_one(&self) -> bool {
+        matches!(self.0, Repr::Small(1, 1))
+    }
+    pub fn is_integer(&self) -> bool {
+        match &self.0 {
+            Repr::Small(_, d) => *d == 1,
+            Repr::Big(r) => r.is_integer(),
+        }
+    }
+    pub fn is_negative(&self) -> bool {
+        match &self.0 {
+            Repr::Small(n, _) => *n < 0,
+            Repr::Big(r) => r.is_negative(),
+        }
+    }
+    pub fn is_positive(&self) -> bool {
+        match &self.0 {
+            Repr::Small(n, _) => *n > 0,
+            Repr::Big(r) => r.is_positive(),
+        }
+    }
+    pub fn abs(&self) -> Q {
+        if self.is_negative() {
+            -self
+        } else {
+            self.clone()
+        }
+    }
+    pub fn recip(&self) -> Q {
+        match &self.0 {
+            Repr::Small(n, d) => {
+                assert!(*n != 0, "reciprocal of zero");
+                Q::small(*d as i128, *n as i128).expect("fits")
+            }
+            Repr::Big(r) => Q::from_big(r.recip()),
+        }
+    }
+    pub fn to_f64(&self) -> Option<f64> {
+        match &self.0 {
+            Repr::Small(n, d) => Some(*n as f64 / *d as f64),
+            Repr::Big(r) => r.to_f64(),
+        }
+    }
+    pub fn floor(&self) -> Q {
+        match &self.0 {
+            Repr::Small(n, d) => Q::int(n.div_euclid(*d)),
+            Repr::Big(r) => Q::from_big(r.floor()),
+        }
+    }
+    /// The integer part, rounded towards zero.
+    pub fn to_integer(&self) -> BigInt {
+        match &self.0 {
+            Repr::Small(n, d) => BigInt::from(n / d),
+            Repr::Big(r) => r.to_integer(),
+        }
+    }
+}
+
+impl Default for Q {
+    fn default() -> Self {
+        Q::zero()
+    }
+}
+
+impl fmt::Display for Q {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.0 {
+            Repr::Small(n, 1) => write!(f, "{n}"),
+            Repr::Small(n, d) => write!(f, "{n}/{d}"),
+            Repr::Big(r) => write!(f, "{r}"),
+        }
+    }
+}
+
+impl fmt::Debug for Q {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+impl Ord for Q {
+    fn cmp(&self, other: &Self) -> Ordering {
+        match (&self.0, &other.0) {
+            (Repr::Small(a, b), Repr::Small(c, d)) => (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128)),
+            _ => self.big().cmp(&other.big()),
+        }
+    }
+}
+
+impl PartialOrd for Q {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+fn add(x: &Q, y: &Q) -> Q {
+    if let (Repr::Small(a, b), Repr::Small(c, d)) = (&x.0, &y.0) {
+        if *b == 1 && *d == 1 {
+            if let Some(s) = a.checked_add(*c) {
+                return Q::int(s);
+            }
+        }
+        let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
+        if let (Some(p), Some(q)) = (a.checked_mul(d), c.checked_mul(b)) {
+            if let (Some(n), Some(den)) = (p.checked_add(q), b.checked_mul(d)) {
+                if let Some(r) = Q::small(n, den) {
+                    return r;
+                }
+            }
+        }
+    }
+    Q::from_big(x.big() + y.big())
+}
+
+fn mul(x: &Q, y: &Q) -> Q {
+    if let (Repr::Small(a, b), Repr::Small(c, d)) = (&x.0, &y.0) {
+        if *b == 1 && *d == 1 {
+            if let Some(p) = a.checked_mul(*c) {
+                return Q::int(p);
+            }
+        }
+        let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
+        if let Some(r) = Q::small(a * c, b * d) {
+            return r;
+        }
+    }
+    Q::from_big(x.big() * y.big())
+}
+
+fn neg(x: &Q) -> Q {
+    match &x.0 {
+        Repr::Small(n, d) => match n.checked_neg() {
+            Some(m) => Q(Repr::Small(m, *d)),
+            None => Q::from_big(-x.big()),
+        },
+        Repr::Big(r) => Q::from_big(-r.clone()),
+    }
+}
+
+fn div(x: &Q, y: &Q) -> Q {
+    mul(x, &y.recip())
+}
+
+macro_rules! binary {
+    ($trait:ident, $method:ident, $f:expr) => {
+        impl $trait<Q> for Q {
+            type Output = Q;
+            fn $method(self, rhs: Q) -> Q {
+                $f(&self, &rhs)
+            }
+        }
+        impl $trait<&Q> for Q {
+            type Output = Q;
+            fn $method(self, rhs: &Q) -> Q {
+                $f(&self, rhs)
+            }
+        }
+        impl $trait<Q> for &Q {
+            type Output = Q;
+            fn $method(self, rhs: Q) -> Q {
+                $f(self, &rhs)
+            }
+        }
+        impl $trait<&Q> for &Q {
+            type Output = Q;
+            fn $method(self, rhs: &Q) -> Q {
+                $f(self, rhs)
+            }
+        }
+    };
+}
+
+binary!(Add, add, add);
+binary!(Sub, sub, |x: &Q, y: &Q| add(x, &neg(y)));
+binary!(Mul, mul, mul);
+binary!(Div, div, div);
+binary!(Rem, rem, |x: &Q, y: &Q| {
+    let q = div(x, y).to_integer();
+    add(x, &neg(&mul(&Q::from_integer(q), y)))
+});
+
+macro_rules! assign {
+    ($trait:ident, $method:ident, $f:expr) => {
+        impl $trait<Q> for Q {
+            fn $method(&mut self, rhs: Q) {
+                *self = $f(&*self, &rhs);
+            }
+        }
+        impl $trait<&Q> for Q {
+            fn $method(&mut self, rhs: &Q) {
+                *self = $f(&*self, rhs);
+            }
+        }
+    };
+}
+
+assign!(AddAssign, add_assign, add);
+assign!(SubAssign, sub_assign, |x: &Q, y: &Q| add(x, &neg(y)));
+assign!(MulAssign, mul_assign, mul);
+
+impl Neg for Q {
+    type Output = Q;
+    fn neg(self) -> Q {
+        neg(&self)
+    }
+}
+
+impl Neg for &Q {
+    type Output = Q;
+    fn neg(self) -> Q {
+        neg(self)
+    }
+}
+
+impl Zero for Q {
+    fn zero() -> Self {
+        Q::zero()
+    }
+    fn is_zero(&self) -> bool {
+        Q::is_zero(self)
+    }
+}
+
+impl One for Q {
+    fn one() -> Self {
+        Q::one()
+    }
+}
+
+impl From<i64> for Q {
+    fn from(n: i64) -> Self {
+        Q::int(n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_and_big_meet_in_one_representation() {
+        let big = Q::new(BigInt::from(i64::MAX) * 4, BigInt::from(2));
+        let back = &big / &Q::int(2);
+        assert_eq!(back, Q::int(i64::MAX));
+        assert!(matches!(back.0, Repr::Small(..)));
+        assert_eq!(Q::new(BigInt::from(6), BigInt::from(-4)), Q::new(BigInt::from(-3), BigInt::from(2)));
+        assert_eq!(Q::int(i64::MAX) + Q::int(1) - Q::int(1), Q::int(i64::MAX));
+        assert_eq!(-Q::int(i64::MIN), Q::from_integer(-BigInt::from(i64::MIN)));
+    }
+
+    #[test]
+    fn arithmetic() {
+        let h = Q::new(1.into(), 2.into());
+        let t = Q::new(1.into(), 3.into());
+        assert_eq!(&h + &t, Q::new(5.into(), 6.into()));
+        assert_eq!(&h * &t, Q::new(1.into(), 6.into()));
+        assert_eq!(&h / &t, Q::new(3.into(), 2.into()));
+        assert_eq!(Q::new(7.into(), 2.into()) % Q::int(2), Q::new(3.into(), 2.into()));
+        assert_eq!(Q::new((-7).into(), 2.into()).floor(), Q::int(-4));
+        assert!(h > t);
+        assert_eq!(h.to_string(), "1/2");
+    }
+}
