@@ -133,3 +133,32 @@ fn factorisation_keeps_what_does_not_factor() {
     let f = factor::factor(&ex("m*k*lambda^2 - k^2*lambda"), lambda);
     assert_eq!(show(&f), "k*lambda*(m*lambda - k)");
 }
+
+#[test]
+fn minor_expansion_agrees_with_bareiss_on_dense_matrices() {
+    use mdof::algebra::matrix::det_minors;
+    let names = ["a", "b", "c", "d", "e"];
+    for n in 1..=5 {
+        // a dense symmetric matrix of distinct-ish polynomial entries
+        let rows: Vec<Vec<Poly>> = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| {
+                        let (lo, hi) = (i.min(j), i.max(j));
+                        ex(&format!("{} - {}*{} + {}", lo + hi + 1, names[lo], names[hi], (i * j) as i64 - 2)).num().clone()
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut copy = rows.clone();
+        assert_eq!(det_minors(&rows), bareiss(&mut copy), "n = {n}");
+    }
+    // a zero pivot forces a row swap in Bareiss
+    let rows = vec![
+        vec![ex("0").num().clone(), ex("a").num().clone()],
+        vec![ex("b").num().clone(), ex("1").num().clone()],
+    ];
+    let mut copy = rows.clone();
+    assert_eq!(det_minors(&rows), ex("-a*b").num().clone());
+    assert_eq!(bareiss(&mut copy), ex("-a*b").num().clone());
+}

@@ -259,8 +259,14 @@ pub fn det_poly(mut a: Vec<Vec<Poly>>) -> Poly {
         }
         return prev;
     }
+    if n <= MINOR_EXPANSION_MAX {
+        return det_minors(&a);
+    }
     bareiss(&mut a)
 }
+
+/// Up to this size the division-free minor expansion beats Bareiss on parametric entries.
+pub const MINOR_EXPANSION_MAX: usize = 10;
 
 /// Bareiss fraction-free elimination; every division is exact.
 pub fn bareiss(a: &mut [Vec<Poly>]) -> Poly {
@@ -298,4 +304,47 @@ pub fn bareiss(a: &mut [Vec<Poly>]) -> Poly {
     } else {
         d
     }
+}
+
+/// Determinant by expansion in minors along the rows, memoising the minor of each set
+/// of columns: division-free, n 2^(n-1) products of polynomials no larger than the minors.
+pub fn det_minors(a: &[Vec<Poly>]) -> Poly {
+    let n = a.len();
+    // minors[mask] = det of rows (n - popcount(mask)).. and the columns in mask
+    let mut minors: Vec<Option<Poly>> = vec![None; 1 << n];
+    minors[0] = Some(Poly::one());
+    for size in 1..=n {
+        let row = n - size;
+        for mask in 0usize..(1 << n) {
+            if mask.count_ones() as usize != size {
+                continue;
+            }
+            let mut acc = Poly::zero();
+            let mut sign_negative = false;
+            for col in 0..n {
+                if mask & (1 << col) == 0 {
+                    continue;
+                }
+                let entry = &a[row][col];
+                if !entry.is_zero() {
+                    let rest = minors[mask & !(1 << col)].as_ref().expect("smaller minor");
+                    if !rest.is_zero() {
+                        let t = entry.mul(rest);
+                        acc = if sign_negative { acc.sub(&t) } else { acc.add(&t) };
+                    }
+                }
+                sign_negative = !sign_negative;
+            }
+            minors[mask] = Some(acc);
+        }
+        // minors of the previous size are no longer needed
+        if size >= 2 {
+            for mask in 0usize..(1 << n) {
+                if mask.count_ones() as usize == size - 1 {
+                    minors[mask] = None;
+                }
+            }
+        }
+    }
+    minors[(1 << n) - 1].take().expect("full determinant")
 }

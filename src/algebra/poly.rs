@@ -8,6 +8,35 @@ pub use super::rational::Q;
 use num_traits::{One, Zero};
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// A fast non-cryptographic hasher (the Fx hash of rustc) for monomial keys.
+#[derive(Default, Clone, Copy)]
+pub struct FxHasher(u64);
+
+impl Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut buf = [0u8; 8];
+            buf[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(buf));
+        }
+    }
+    fn write_u32(&mut self, n: u32) {
+        self.write_u64(n as u64);
+    }
+    fn write_usize(&mut self, n: usize) {
+        self.write_u64(n as u64);
+    }
+    fn write_u64(&mut self, n: u64) {
+        self.0 = (self.0.rotate_left(5) ^ n).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+pub type FxBuild = BuildHasherDefault<FxHasher>;
 
 pub fn q_int(n: i64) -> Q {
     Q::from_integer(BigInt::from(n))
@@ -338,8 +367,8 @@ impl Poly {
         if other.terms.len() == 1 {
             return self.mul_monomial(&other.terms[0].0, &other.terms[0].1);
         }
-        let mut acc: HashMap<Monomial, Q> =
-            HashMap::with_capacity(self.terms.len() * other.terms.len());
+        let mut acc: HashMap<Monomial, Q, FxBuild> =
+            HashMap::with_capacity_and_hasher(self.terms.len() * other.terms.len(), FxBuild::default());
         for (ma, ca) in &self.terms {
             for (mb, cb) in &other.terms {
                 let c = ca * cb;
