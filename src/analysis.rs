@@ -4,6 +4,7 @@
 
 use crate::algebra::factor::{self, Factorisation};
 use crate::algebra::matrix::Matrix;
+use crate::algebra::calculus::substitute;
 use crate::algebra::{ratfunc, RatFunc, Var};
 use crate::diagnostic::Diagnostic;
 use crate::mechanics::system::{linear_system, LinearSystem};
@@ -85,8 +86,10 @@ pub struct Analysis {
     /// det(K - lambda M).
     pub characteristic: RatFunc,
     pub factored: Factorisation,
-    /// det(K - lambda M) with the parameter values substituted, and its factors.
-    pub valued: Option<(RatFunc, Factorisation)>,
+    /// det(K - lambda M) with the parameter values substituted exactly.
+    pub valued_characteristic: Option<RatFunc>,
+    /// Its factors, when the symbolic factors left roots without a closed form.
+    pub valued_factored: Option<Factorisation>,
     pub exact_modal: Option<ExactModal>,
     pub values: HashMap<Var, f64>,
     /// Every symbol of M, C and K has a value.
@@ -175,15 +178,6 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
     let norm = problem.options.normalise;
     let mut symbolic = exact_modes(&lin.mass, &lin.stiffness, lambda, point_eigs, &at_point, norm);
 
-    // the same with the parameter values substituted exactly, when they all have one
-    let valued = if numeric {
-        let at = |m: &Matrix| m.map(|x| crate::algebra::calculus::substitute(x, &exact));
-        let (mv, kv) = (at(&lin.mass), at(&lin.stiffness));
-        Some(exact_modes(&mv, &kv, lambda, point_eigs, &at_point, norm))
-    } else {
-        None
-    };
-
     // a symbolic mode shape can degenerate at particular values (a zero denominator):
     // keep it only where it agrees with the numeric one
     let mut degenerate = false;
@@ -202,12 +196,39 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
         }
     }
 
+    // the same with the parameter values substituted exactly, when they all have one:
+    // by substitution where the symbolic answer is complete, else solved again at the values
+    let count = point_eigs.map_or(symbolic.eigenvalues.len(), <[f64]>::len);
+    let valued = if numeric {
+        let at = |x: &RatFunc| substitute(x, &exact);
+        let complete = symbolic.eigenvalues.len() == count
+            && symbolic.eigenvalues.iter().all(Option::is_some)
+            && symbolic.shapes.iter().all(Option::is_some);
+        Some(if complete {
+            ExactModes {
+                characteristic: at(&symbolic.characteristic),
+                factored: None,
+                eigenvalues: symbolic.eigenvalues.iter().map(|e| e.as_ref().map(at)).collect(),
+                shapes: symbolic
+                    .shapes
+                    .iter()
+                    .map(|x| x.as_ref().map(|v| v.iter().map(at).collect()))
+                    .collect(),
+                verified: true,
+            }
+        } else {
+            let (mv, kv) = (lin.mass.map(at), lin.stiffness.map(at));
+            exact_modes(&mv, &kv, lambda, point_eigs, &at_point, norm)
+        })
+    } else {
+        None
+    };
+
     let mut worst_rel: Option<f64> = None;
     let scale = point_eigs
         .map(|e| e.iter().fold(0.0f64, |m, x| m.max(x.abs())))
         .unwrap_or(1.0)
         .max(f64::MIN_POSITIVE);
-    let count = point_eigs.map_or(symbolic.eigenvalues.len(), <[f64]>::len);
     let modes: Vec<Mode> = (0..count)
         .map(|r| {
             let exact_eigenvalue = symbolic.eigenvalues.get(r).cloned().flatten();
@@ -285,8 +306,9 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
         system,
         lambda,
         characteristic,
-        factored: symbolic.factored,
-        valued: valued.map(|v| (v.characteristic, v.factored)),
+        factored: symbolic.factored.expect("the symbolic layer is always factored"),
+        valued_characteristic: valued.as_ref().map(|v| v.characteristic.clone()),
+        valued_factored: valued.and_then(|v| v.factored),
         exact_modal,
         values,
         numeric,
@@ -299,7 +321,7 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
 
 struct ExactModes {
     characteristic: RatFunc,
-    factored: Factorisation,
+    factored: Option<Factorisation>,
     /// Per mode, in the order of the numeric eigenvalues at the point.
     eigenvalues: Vec<Option<RatFunc>>,
     shapes: Vec<Option<Vec<RatFunc>>>,
@@ -378,7 +400,7 @@ fn exact_modes(
         .collect();
     ExactModes {
         characteristic,
-        factored,
+        factored: Some(factored),
         eigenvalues,
         shapes,
         verified,
