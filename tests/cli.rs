@@ -1,0 +1,151 @@
+//! The command line: `mdof solve` in text and JSON, output files, exit statuses.
+
+mod common;
+use common::ex;
+use serde_json::Value;
+use std::process::Command;
+
+fn mdof(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_mdof"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn json(problem: &str) -> Value {
+    let (status, out, err) = mdof(&["solve", &format!("problems/{problem}.toml"), "--format", "json"]);
+    assert_eq!(status, 0, "{err}");
+    serde_json::from_str(&out).unwrap()
+}
+
+fn strings(v: &Value) -> Vec<String> {
+    v.as_array().unwrap().iter().map(|x| x.as_str().unwrap().to_string()).collect()
+}
+
+#[test]
+fn json_schema_for_the_three_sledges() {
+    let v = json("three-sledges");
+    assert_eq!(v["schema"], "mdof.solution/1");
+    assert_eq!(v["title"], "Three sledges on ice");
+    assert_eq!(strings(&v["coordinates"]), ["x1", "x2", "x3"]);
+    assert_eq!(strings(&v["mass_matrix"][0]), ["2*M", "0", "0"]);
+    assert_eq!(strings(&v["stiffness_matrix"][1]), ["-k", "2*k", "-k"]);
+    assert_eq!(strings(&v["damping_matrix"][2]), ["0", "0", "0"]);
+    assert_eq!(
+        strings(&v["equations_of_motion"]),
+        ["2*M*x1'' + k*x1 - k*x2 = 0", "M*x2'' - k*x1 + 2*k*x2 - k*x3 = 0", "2*M*x3'' - k*x2 + k*x3 = 0"]
+    );
+    let cp = &v["characteristic_polynomial"];
+    assert_eq!(cp["variable"], "lambda");
+    assert_eq!(cp["expanded"], "-4*M^3*lambda^3 + 12*M^2*k*lambda^2 - 5*M*k^2*lambda");
+    assert_eq!(cp["factored"], "-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)");
+    let exact: Vec<&str> = v["eigenvalues"].as_array().unwrap().iter().map(|e| e["exact"].as_str().unwrap()).collect();
+    assert_eq!(exact, ["0", "k/(2*M)", "5*k/(2*M)"]);
+    let values: Vec<f64> = v["eigenvalues"].as_array().unwrap().iter().map(|e| e["value"].as_f64().unwrap()).collect();
+    assert_eq!(values, [0.0, 0.5, 2.5]);
+    let f = &v["natural_frequencies"][1];
+    assert_eq!(format!("{:.4}", f["rad_per_s"].as_f64().unwrap()), "0.7071");
+    assert_eq!(format!("{:.4}", f["hz"].as_f64().unwrap()), "0.1125");
+    assert_eq!(format!("{:.2}", f["rpm"].as_f64().unwrap()), "6.75");
+    let shapes = &v["mode_shapes"];
+    assert_eq!(shapes["normalisation"], "max");
+    let modes: Vec<Vec<f64>> = shapes["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m.as_array().unwrap().iter().map(|x| (x.as_f64().unwrap() * 1e12).round() / 1e12).collect())
+        .collect();
+    assert_eq!(modes, vec![vec![1.0, 1.0, 1.0], vec![1.0, 0.0, -1.0], vec![0.25, -1.0, 0.25]]);
+    assert_eq!(strings(&shapes["exact"][2]), ["1/4", "-1", "1/4"]);
+    let round = |key: &str| -> Vec<f64> {
+        v[key].as_array().unwrap().iter().map(|x| (x.as_f64().unwrap() * 1e9).round() / 1e9).collect()
+    };
+    assert_eq!(round("modal_mass"), [5.0, 4.0, 1.25]);
+    assert_eq!(round("modal_stiffness"), [0.0, 2.0, 3.125]);
+    assert!(v["orthogonality_residual"]["mass"].as_f64().unwrap() < 1e-12);
+    assert!(v["orthogonality_residual"]["stiffness"].as_f64().unwrap() < 1e-12);
+}
+
+#[test]
+fn every_exact_string_parses_back() {
+    for problem in ["double-pendulum", "clamped-rotor-three-discs", "elastic-pendulum", "cantilever-two-masses"] {
+        let v = json(problem);
+        let mut exprs: Vec<String> = Vec::new();
+        for key in ["mass_matrix", "stiffness_matrix", "damping_matrix"] {
+            for row in v[key].as_array().unwrap() {
+                exprs.extend(strings(row));
+            }
+        }
+        for e in v["eigenvalues"].as_array().unwrap() {
+            if let Some(s) = e["exact"].as_str() {
+                exprs.push(s.to_string());
+            }
+        }
+        for s in &exprs {
+            // printing the parsed value gives the same string back
+            assert_eq!(&mdof::algebra::print::text(&ex(s)), s, "{problem}");
+        }
+        let expanded = ex(v["characteristic_polynomial"]["expanded"].as_str().unwrap());
+        let factored = ex(v["characteristic_polynomial"]["factored"].as_str().unwrap());
+        assert_eq!(expanded, factored, "{problem}");
+    }
+}
+
+#[test]
+fn equilibrium_of_the_elastic_pendulum_in_json() {
+    let v = json("elastic-pendulum");
+    assert_eq!(v["equilibrium"]["r"], "L0 + g*m/k");
+    assert_eq!(v["equilibrium"]["theta"], "0");
+}
+
+#[test]
+fn symbolic_problem_has_null_numbers() {
+    let v = json("cantilever-two-masses");
+    assert!(v["eigenvalues"][0]["value"].is_null());
+    assert!(v["natural_frequencies"][0]["hz"].is_null());
+    assert!(v["mode_shapes"]["modes"].is_null());
+    assert_eq!(v["eigenvalues"][0]["exact"], "96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)");
+}
+
+#[test]
+fn text_output_shows_the_worked_steps() {
+    let (status, out, _) = mdof(&["solve", "problems/two-masses-three-springs.toml"]);
+    assert_eq!(status, 0);
+    for needle in [
+        "dT/dx1'       = m1*x1'",
+        "d/dt(dT/dx1') = m1*x1''",
+        "dU/dx1        = k1*x1 + k2*x1 - k2*x2",
+        "Q_x1          = f1",
+        "m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1",
+        "Frequency equation det(K - lambda*M) = 0",
+        "Self-check:",
+    ] {
+        assert!(out.contains(needle), "missing `{needle}` in\n{out}");
+    }
+}
+
+#[test]
+fn output_file_and_usage_errors() {
+    let path = std::env::temp_dir().join(format!("mdof-cli-{}.json", std::process::id()));
+    let (status, out, _) = mdof(&["solve", "problems/rotor-in-bearings.toml", "--format", "json", "-o", path.to_str().unwrap()]);
+    assert_eq!(status, 0);
+    assert!(out.is_empty());
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(v["eigenvalues"][2]["exact"], "2*k/I");
+    let (status, _, err) = mdof(&["solve", "problems/rotor-in-bearings.toml", "--format", "pdf"]);
+    assert_eq!(status, 2);
+    assert!(err.contains("invalid value 'pdf'"), "{err}");
+}
+
+#[test]
+fn output_is_deterministic() {
+    let a = mdof(&["solve", "problems/floor-beam.toml", "--format", "json"]).1;
+    let b = mdof(&["solve", "problems/floor-beam.toml", "--format", "json"]).1;
+    assert_eq!(a, b);
+}
