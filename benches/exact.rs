@@ -36,9 +36,17 @@ pub fn pendulum_problem(n: usize) -> String {
     let mut kinetic = Vec::new();
     let mut potential = Vec::new();
     for i in 1..=n {
-        let vx: Vec<String> = (1..=i).map(|j| format!("L{j}*cos(theta{j})*theta{j}'")).collect();
-        let vy: Vec<String> = (1..=i).map(|j| format!("L{j}*sin(theta{j})*theta{j}'")).collect();
-        kinetic.push(format!("1/2*m{i}*(({})^2 + ({})^2)", vx.join(" + "), vy.join(" + ")));
+        let vx: Vec<String> = (1..=i)
+            .map(|j| format!("L{j}*cos(theta{j})*theta{j}'"))
+            .collect();
+        let vy: Vec<String> = (1..=i)
+            .map(|j| format!("L{j}*sin(theta{j})*theta{j}'"))
+            .collect();
+        kinetic.push(format!(
+            "1/2*m{i}*(({})^2 + ({})^2)",
+            vx.join(" + "),
+            vy.join(" + ")
+        ));
         let y: Vec<String> = (1..=i).map(|j| format!("L{j}*cos(theta{j})")).collect();
         potential.push(format!("-m{i}*g*({})", y.join(" + ")));
     }

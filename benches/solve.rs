@@ -23,7 +23,10 @@ fn solve_all(c: &mut Criterion) {
             b.iter(|| {
                 let a = analyse(Problem::load(&path).expect("valid")).expect("solves");
                 let doc = document::build(&a);
-                black_box((text::render(&doc, &Default::default()), json::render(&a, &doc)))
+                black_box((
+                    text::render(&doc, &Default::default()),
+                    json::render(&a, &doc),
+                ))
             })
         });
     }

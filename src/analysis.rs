@@ -2,9 +2,9 @@
 //! equation and its factors, exact eigenvalues and mode shapes where they have closed
 //! forms, the numeric modal solution where parameters have values, and the self-checks.
 
+use crate::algebra::calculus::substitute;
 use crate::algebra::factor::{self, Factorisation};
 use crate::algebra::matrix::Matrix;
-use crate::algebra::calculus::substitute;
 use crate::algebra::{ratfunc, RatFunc, Var};
 use crate::diagnostic::Diagnostic;
 use crate::mechanics::system::{linear_system, LinearSystem};
@@ -142,7 +142,8 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
     let value = |v: Var| values.get(&v).copied();
     let num_m = numeric_matrix(&lin.mass, &value);
     let num_k = numeric_matrix(&lin.stiffness, &value);
-    let numeric = num_m.is_some() && num_k.is_some() && numeric_matrix(&lin.damping, &value).is_some();
+    let numeric =
+        num_m.is_some() && num_k.is_some() && numeric_matrix(&lin.damping, &value).is_some();
 
     // M must be positive definite where it has numbers
     let solution = match (&num_m, &num_k) {
@@ -169,14 +170,24 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
     let at_point = |v: Var| Some(values.get(&v).copied().unwrap_or(1.0));
     let point_solution = match &solution {
         Some(s) => Some(s.clone()),
-        None => match (numeric_matrix(&lin.mass, &at_point), numeric_matrix(&lin.stiffness, &at_point)) {
+        None => match (
+            numeric_matrix(&lin.mass, &at_point),
+            numeric_matrix(&lin.stiffness, &at_point),
+        ) {
             (Some(m), Some(k)) => eigen::solve(&m, &k, problem.options.normalise).ok(),
             _ => None,
         },
     };
     let point_eigs = point_solution.as_ref().map(|s| s.eigenvalues.as_slice());
     let norm = problem.options.normalise;
-    let mut symbolic = exact_modes(&lin.mass, &lin.stiffness, lambda, point_eigs, &at_point, norm);
+    let mut symbolic = exact_modes(
+        &lin.mass,
+        &lin.stiffness,
+        lambda,
+        point_eigs,
+        &at_point,
+        norm,
+    );
 
     // a symbolic mode shape can degenerate at particular values (a zero denominator):
     // keep it only where it agrees with the numeric one
@@ -185,10 +196,16 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
         for (r, shape) in symbolic.shapes.iter_mut().enumerate() {
             let agrees = shape.as_ref().is_none_or(|x| {
                 x.iter().zip(&sol.modes[r]).all(|(c, n)| {
-                    c.eval_f64(&value).is_some_and(|v| v.is_finite() && (v - n).abs() <= 1e-6 * (1.0 + n.abs()))
+                    c.eval_f64(&value)
+                        .is_some_and(|v| v.is_finite() && (v - n).abs() <= 1e-6 * (1.0 + n.abs()))
                 })
             });
-            let repeated = sol.eigenvalues.iter().filter(|&&l| (l - sol.eigenvalues[r]).abs() <= 1e-9 * (1.0 + l.abs())).count() > 1;
+            let repeated = sol
+                .eigenvalues
+                .iter()
+                .filter(|&&l| (l - sol.eigenvalues[r]).abs() <= 1e-9 * (1.0 + l.abs()))
+                .count()
+                > 1;
             if !agrees && !repeated {
                 *shape = None;
                 degenerate = true;
@@ -208,7 +225,11 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
             ExactModes {
                 characteristic: at(&symbolic.characteristic),
                 factored: None,
-                eigenvalues: symbolic.eigenvalues.iter().map(|e| e.as_ref().map(at)).collect(),
+                eigenvalues: symbolic
+                    .eigenvalues
+                    .iter()
+                    .map(|e| e.as_ref().map(at))
+                    .collect(),
                 shapes: symbolic
                     .shapes
                     .iter()
@@ -232,7 +253,9 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
     let modes: Vec<Mode> = (0..count)
         .map(|r| {
             let exact_eigenvalue = symbolic.eigenvalues.get(r).cloned().flatten();
-            let exact_value = valued.as_ref().and_then(|v| v.eigenvalues.get(r).cloned().flatten());
+            let exact_value = valued
+                .as_ref()
+                .and_then(|v| v.eigenvalues.get(r).cloned().flatten());
             let eigenvalue = solution.as_ref().map(|s| {
                 let from_exact = exact_eigenvalue
                     .as_ref()
@@ -257,7 +280,9 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
                 exact_value,
                 eigenvalue,
                 exact_shape: symbolic.shapes.get(r).cloned().flatten(),
-                exact_shape_value: valued.as_ref().and_then(|v| v.shapes.get(r).cloned().flatten()),
+                exact_shape_value: valued
+                    .as_ref()
+                    .and_then(|v| v.shapes.get(r).cloned().flatten()),
                 shape: solution.as_ref().map(|s| s.modes[r].clone()),
                 rigid,
             }
@@ -306,7 +331,9 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
         system,
         lambda,
         characteristic,
-        factored: symbolic.factored.expect("the symbolic layer is always factored"),
+        factored: symbolic
+            .factored
+            .expect("the symbolic layer is always factored"),
         valued_characteristic: valued.as_ref().map(|v| v.characteristic.clone()),
         valued_factored: valued.and_then(|v| v.factored),
         exact_modal,
@@ -349,7 +376,10 @@ fn exact_modes(
     }
     let eigenvalues: Vec<Option<RatFunc>> = match point_eigs {
         Some(eigs) => {
-            let scale = eigs.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
+            let scale = eigs
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs()))
+                .max(f64::MIN_POSITIVE);
             let mut used = vec![false; roots.len()];
             eigs.iter()
                 .map(|&lam| {
@@ -393,7 +423,9 @@ fn exact_modes(
                 }
             };
             let (_, basis, used) = &mut done[slot];
-            let shape = basis.get(*used).map(|b| normalise_exact(b, mass, normalisation, at_point));
+            let shape = basis
+                .get(*used)
+                .map(|b| normalise_exact(b, mass, normalisation, at_point));
             *used += 1;
             shape
         })
@@ -408,7 +440,10 @@ fn exact_modes(
 }
 
 fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> Option<ExactModal> {
-    let shapes: Vec<&Vec<RatFunc>> = modes.iter().map(|m| m.exact_shape.as_ref()).collect::<Option<_>>()?;
+    let shapes: Vec<&Vec<RatFunc>> = modes
+        .iter()
+        .map(|m| m.exact_shape.as_ref())
+        .collect::<Option<_>>()?;
     let n = shapes.len();
     if n == 0 {
         return None;
@@ -417,7 +452,8 @@ fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> Option<Exac
     let pt = phi.transpose();
     let mm = pt.mul(mass).mul(&phi);
     let kk = pt.mul(stiffness).mul(&phi);
-    let orthogonal = (0..n).all(|i| (0..n).all(|j| i == j || (mm.get(i, j).is_zero() && kk.get(i, j).is_zero())));
+    let orthogonal = (0..n)
+        .all(|i| (0..n).all(|j| i == j || (mm.get(i, j).is_zero() && kk.get(i, j).is_zero())));
     Some(ExactModal {
         modal_mass: (0..n).map(|i| mm.get(i, i).clone()).collect(),
         modal_stiffness: (0..n).map(|i| kk.get(i, i).clone()).collect(),
@@ -432,13 +468,17 @@ fn mass_orthogonal(basis: Vec<Vec<RatFunc>>, mass: &Matrix) -> Vec<Vec<RatFunc>>
     }
     let inner = |a: &[RatFunc], b: &[RatFunc]| -> RatFunc {
         let mb = mass.mul_vec(b);
-        a.iter().zip(&mb).fold(RatFunc::zero(), |s, (x, y)| s.add(&x.mul(y)))
+        a.iter()
+            .zip(&mb)
+            .fold(RatFunc::zero(), |s, (x, y)| s.add(&x.mul(y)))
     };
     let mut out: Vec<Vec<RatFunc>> = Vec::new();
     for v in basis {
         let mut w = v.clone();
         for u in &out {
-            let c = inner(u, &v).div(&inner(u, u)).expect("basis vector is not zero");
+            let c = inner(u, &v)
+                .div(&inner(u, u))
+                .expect("basis vector is not zero");
             w = w.iter().zip(u).map(|(a, b)| a.sub(&b.mul(&c))).collect();
         }
         out.push(w);
@@ -461,12 +501,19 @@ fn normalise_exact(
             let k = (0..x.len())
                 .max_by(|&a, &b| num[a].abs().total_cmp(&num[b].abs()))
                 .unwrap_or(0);
-            let s = if (num[k] < 0.0) == (first_sign < 0) { 1 } else { -1 };
+            let s = if (num[k] < 0.0) == (first_sign < 0) {
+                1
+            } else {
+                -1
+            };
             x[k].scale(&crate::algebra::poly::q_int(s))
         }
         Normalisation::Mass => {
             let mx = mass.mul_vec(x);
-            let q = x.iter().zip(&mx).fold(RatFunc::zero(), |s, (a, b)| s.add(&a.mul(b)));
+            let q = x
+                .iter()
+                .zip(&mx)
+                .fold(RatFunc::zero(), |s, (a, b)| s.add(&a.mul(b)));
             ratfunc::sqrt(&q).scale(&crate::algebra::poly::q_int(first_sign))
         }
     };

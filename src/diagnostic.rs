@@ -32,7 +32,7 @@ impl Source {
 }
 
 #[derive(Clone, Debug)]
-pub struct Diagnostic {
+pub struct Details {
     pub message: String,
     pub source: Option<Source>,
     pub span: Option<Range<usize>>,
@@ -40,31 +40,42 @@ pub struct Diagnostic {
     pub help: Option<String>,
 }
 
+/// An error for the user (boxed: it travels through every `Result` of the pipeline).
+#[derive(Clone, Debug)]
+pub struct Diagnostic(Box<Details>);
+
+impl std::ops::Deref for Diagnostic {
+    type Target = Details;
+    fn deref(&self) -> &Details {
+        &self.0
+    }
+}
+
 impl Diagnostic {
     pub fn new(message: impl Into<String>) -> Self {
-        Diagnostic {
+        Diagnostic(Box::new(Details {
             message: message.into(),
             source: None,
             span: None,
             key: None,
             help: None,
-        }
+        }))
     }
     pub fn at(mut self, source: &Source, span: Range<usize>) -> Self {
-        self.source = Some(source.clone());
-        self.span = Some(span);
+        self.0.source = Some(source.clone());
+        self.0.span = Some(span);
         self
     }
     pub fn in_file(mut self, source: &Source) -> Self {
-        self.source = Some(source.clone());
+        self.0.source = Some(source.clone());
         self
     }
     pub fn key(mut self, key: impl Into<String>) -> Self {
-        self.key = Some(key.into());
+        self.0.key = Some(key.into());
         self
     }
     pub fn help(mut self, help: impl Into<String>) -> Self {
-        self.help = Some(help.into());
+        self.0.help = Some(help.into());
         self
     }
     /// 1-based line and column, when the diagnostic points into a file.
@@ -98,7 +109,13 @@ impl fmt::Display for Diagnostic {
                     .chars()
                     .count()
                     .max(1);
-                writeln!(f, "{:gutter$} | {}{}", "", " ".repeat(col - 1), "^".repeat(width))?;
+                writeln!(
+                    f,
+                    "{:gutter$} | {}{}",
+                    "",
+                    " ".repeat(col - 1),
+                    "^".repeat(width)
+                )?;
             }
             (Some(src), None) => {
                 write!(f, "  --> {}", src.path)?;

@@ -2,9 +2,9 @@
 //! See ARCHITECTURE.md for the layers and how they depend on each other.
 
 pub mod algebra;
+pub mod analysis;
 pub mod diagnostic;
-pub mod model;
 pub mod mechanics;
 pub mod modal;
-pub mod analysis;
+pub mod model;
 pub mod report;

@@ -8,7 +8,11 @@ use mdof::report::{document, json, text};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "mdof", version, about = "Exact and numeric vibration analysis of multi-degree-of-freedom systems")]
+#[command(
+    name = "mdof",
+    version,
+    about = "Exact and numeric vibration analysis of multi-degree-of-freedom systems"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -41,7 +45,12 @@ enum Format {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
-        Command::Solve { file, format, output, digits } => {
+        Command::Solve {
+            file,
+            format,
+            output,
+            digits,
+        } => {
             let result = Problem::load(&file).and_then(analyse);
             let analysis = match result {
                 Ok(a) => a,
@@ -49,7 +58,12 @@ fn main() -> ExitCode {
             };
             let doc = document::build(&analysis);
             let rendered = match format {
-                Format::Text => text::render(&doc, &text::TextOptions { digits: digits as usize }),
+                Format::Text => text::render(
+                    &doc,
+                    &text::TextOptions {
+                        digits: digits as usize,
+                    },
+                ),
                 Format::Json => json::render(&analysis, &doc),
             };
             match output {

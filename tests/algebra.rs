@@ -17,7 +17,10 @@ fn prints_as_a_lecturer_writes() {
         ("k1*k2/k2", "k1"),
         ("(a^2 - b^2)/(a - b)", "a + b"),
         ("L0 + m*g/k", "L0 + g*m/k"),
-        ("96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)", "96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)"),
+        (
+            "96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)",
+            "96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)",
+        ),
         ("g*(2 - sqrt(2))/L", "g*(2 - sqrt(2))/L"),
         ("k/(2*M)", "k/(2*M)"),
         ("sqrt(44*k^2)", "2*sqrt(11)*k"),
@@ -43,10 +46,16 @@ fn prints_as_a_lecturer_writes() {
 
 #[test]
 fn latex_uses_dots_subscripts_and_greek() {
-    assert_eq!(print::latex(&ex("1/2*m1*x1'^2")), "\\frac{m_{1} {\\dot{x}_{1}}^{2}}{2}");
+    assert_eq!(
+        print::latex(&ex("1/2*m1*x1'^2")),
+        "\\frac{m_{1} {\\dot{x}_{1}}^{2}}{2}"
+    );
     assert_eq!(print::latex(&ex("theta1''")), "\\ddot{\\theta}_{1}");
     assert_eq!(print::latex(&ex("k/(2*M)")), "\\frac{k}{2 M}");
-    assert_eq!(print::latex(&ex("g*(2 - sqrt(2))/L")), "\\frac{g \\left(2 - \\sqrt{2}\\right)}{L}");
+    assert_eq!(
+        print::latex(&ex("g*(2 - sqrt(2))/L")),
+        "\\frac{g \\left(2 - \\sqrt{2}\\right)}{L}"
+    );
     assert_eq!(print::latex(&ex("EI*k_2")), "\\mathrm{EI} k_{2}");
 }
 
@@ -70,7 +79,10 @@ fn derivatives_through_kernels() {
 fn taylor_expansion_of_a_pendulum_potential() {
     let th = Var::symbol("th");
     let u = ex("-m*g*L*cos(th)");
-    assert_eq!(taylor2(&u, &[(th, RatFunc::zero())]), ex("-m*g*L + m*g*L*th^2/2"));
+    assert_eq!(
+        taylor2(&u, &[(th, RatFunc::zero())]),
+        ex("-m*g*L + m*g*L*th^2/2")
+    );
     let mut at = HashMap::new();
     at.insert(th, ex("0"));
     assert_eq!(substitute(&ex("sin(th) + cos(2*th)"), &at), ex("1"));
@@ -102,7 +114,10 @@ fn bareiss_agrees_with_the_recurrence_on_a_chain() {
 fn inverse_and_null_space() {
     let a = Matrix::from_rows(vec![vec![ex("2*k"), ex("-k")], vec![ex("-k"), ex("k")]]);
     let inv = a.inverse().unwrap();
-    assert_eq!(inv, Matrix::from_rows(vec![vec![ex("1/k"), ex("1/k")], vec![ex("1/k"), ex("2/k")]]));
+    assert_eq!(
+        inv,
+        Matrix::from_rows(vec![vec![ex("1/k"), ex("1/k")], vec![ex("1/k"), ex("2/k")]])
+    );
     assert_eq!(a.mul(&inv), Matrix::identity(2));
     let singular = Matrix::from_rows(vec![vec![ex("k"), ex("-k")], vec![ex("-k"), ex("k")]]);
     assert!(singular.inverse().is_none());
@@ -114,7 +129,11 @@ fn factorisation_keeps_what_does_not_factor() {
     let lambda = Var::symbol("lambda");
     let p = Printer::with_main(Style::Text, lambda);
     let show = |f: &factor::Factorisation| {
-        let fs: Vec<(Poly, u32)> = f.factors.iter().map(|x| (x.poly.clone(), x.multiplicity)).collect();
+        let fs: Vec<(Poly, u32)> = f
+            .factors
+            .iter()
+            .map(|x| (x.poly.clone(), x.multiplicity))
+            .collect();
         p.product(&f.content, &fs)
     };
     // an irreducible cubic stays a cubic
@@ -126,7 +145,10 @@ fn factorisation_keeps_what_does_not_factor() {
     let f = factor::factor(&ex("(m*lambda - k)^2*(2*m*lambda - 3*k)"), lambda);
     assert_eq!(show(&f), "(2*m*lambda - 3*k)*(m*lambda - k)^2");
     // two quadratics with irrational roots
-    let f = factor::factor(&ex("(lambda^2 - 2*w^2)*(lambda^2 - 3*w*lambda + w^2)"), lambda);
+    let f = factor::factor(
+        &ex("(lambda^2 - 2*w^2)*(lambda^2 - 3*w*lambda + w^2)"),
+        lambda,
+    );
     assert_eq!(f.factors.len(), 2);
     assert_eq!(f.exact_roots().len(), 4);
     // parameter content and a power of lambda
@@ -145,7 +167,15 @@ fn minor_expansion_agrees_with_bareiss_on_dense_matrices() {
                 (0..n)
                     .map(|j| {
                         let (lo, hi) = (i.min(j), i.max(j));
-                        ex(&format!("{} - {}*{} + {}", lo + hi + 1, names[lo], names[hi], (i * j) as i64 - 2)).num().clone()
+                        ex(&format!(
+                            "{} - {}*{} + {}",
+                            lo + hi + 1,
+                            names[lo],
+                            names[hi],
+                            (i * j) as i64 - 2
+                        ))
+                        .num()
+                        .clone()
                     })
                     .collect()
             })

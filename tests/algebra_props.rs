@@ -6,7 +6,7 @@ use mdof::algebra::calculus::partial;
 use mdof::algebra::canon::canonical;
 use mdof::algebra::parse::{parse, Expr, ExprKind};
 use mdof::algebra::print;
-use mdof::algebra::{Q, RatFunc, Var};
+use mdof::algebra::{RatFunc, Var, Q};
 use proptest::prelude::*;
 
 const NAMES: [&str; 4] = ["a", "b", "c", "d"];

@@ -19,13 +19,22 @@ fn mdof(args: &[&str]) -> (i32, String, String) {
 }
 
 fn json(problem: &str) -> Value {
-    let (status, out, err) = mdof(&["solve", &format!("problems/{problem}.toml"), "--format", "json"]);
+    let (status, out, err) = mdof(&[
+        "solve",
+        &format!("problems/{problem}.toml"),
+        "--format",
+        "json",
+    ]);
     assert_eq!(status, 0, "{err}");
     serde_json::from_str(&out).unwrap()
 }
 
 fn strings(v: &Value) -> Vec<String> {
-    v.as_array().unwrap().iter().map(|x| x.as_str().unwrap().to_string()).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap().to_string())
+        .collect()
 }
 
 #[test]
@@ -39,15 +48,35 @@ fn json_schema_for_the_three_sledges() {
     assert_eq!(strings(&v["damping_matrix"][2]), ["0", "0", "0"]);
     assert_eq!(
         strings(&v["equations_of_motion"]),
-        ["2*M*x1'' + k*x1 - k*x2 = 0", "M*x2'' - k*x1 + 2*k*x2 - k*x3 = 0", "2*M*x3'' - k*x2 + k*x3 = 0"]
+        [
+            "2*M*x1'' + k*x1 - k*x2 = 0",
+            "M*x2'' - k*x1 + 2*k*x2 - k*x3 = 0",
+            "2*M*x3'' - k*x2 + k*x3 = 0"
+        ]
     );
     let cp = &v["characteristic_polynomial"];
     assert_eq!(cp["variable"], "lambda");
-    assert_eq!(cp["expanded"], "-4*M^3*lambda^3 + 12*M^2*k*lambda^2 - 5*M*k^2*lambda");
-    assert_eq!(cp["factored"], "-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)");
-    let exact: Vec<&str> = v["eigenvalues"].as_array().unwrap().iter().map(|e| e["exact"].as_str().unwrap()).collect();
+    assert_eq!(
+        cp["expanded"],
+        "-4*M^3*lambda^3 + 12*M^2*k*lambda^2 - 5*M*k^2*lambda"
+    );
+    assert_eq!(
+        cp["factored"],
+        "-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)"
+    );
+    let exact: Vec<&str> = v["eigenvalues"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["exact"].as_str().unwrap())
+        .collect();
     assert_eq!(exact, ["0", "k/(2*M)", "5*k/(2*M)"]);
-    let values: Vec<f64> = v["eigenvalues"].as_array().unwrap().iter().map(|e| e["value"].as_f64().unwrap()).collect();
+    let values: Vec<f64> = v["eigenvalues"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["value"].as_f64().unwrap())
+        .collect();
     assert_eq!(values, [0.0, 0.5, 2.5]);
     let f = &v["natural_frequencies"][1];
     assert_eq!(format!("{:.4}", f["rad_per_s"].as_f64().unwrap()), "0.7071");
@@ -59,12 +88,30 @@ fn json_schema_for_the_three_sledges() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|m| m.as_array().unwrap().iter().map(|x| (x.as_f64().unwrap() * 1e12).round() / 1e12).collect())
+        .map(|m| {
+            m.as_array()
+                .unwrap()
+                .iter()
+                .map(|x| (x.as_f64().unwrap() * 1e12).round() / 1e12)
+                .collect()
+        })
         .collect();
-    assert_eq!(modes, vec![vec![1.0, 1.0, 1.0], vec![1.0, 0.0, -1.0], vec![0.25, -1.0, 0.25]]);
+    assert_eq!(
+        modes,
+        vec![
+            vec![1.0, 1.0, 1.0],
+            vec![1.0, 0.0, -1.0],
+            vec![0.25, -1.0, 0.25]
+        ]
+    );
     assert_eq!(strings(&shapes["exact"][2]), ["1/4", "-1", "1/4"]);
     let round = |key: &str| -> Vec<f64> {
-        v[key].as_array().unwrap().iter().map(|x| (x.as_f64().unwrap() * 1e9).round() / 1e9).collect()
+        v[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| (x.as_f64().unwrap() * 1e9).round() / 1e9)
+            .collect()
     };
     assert_eq!(round("modal_mass"), [5.0, 4.0, 1.25]);
     assert_eq!(round("modal_stiffness"), [0.0, 2.0, 3.125]);
@@ -74,7 +121,12 @@ fn json_schema_for_the_three_sledges() {
 
 #[test]
 fn every_exact_string_parses_back() {
-    for problem in ["double-pendulum", "clamped-rotor-three-discs", "elastic-pendulum", "cantilever-two-masses"] {
+    for problem in [
+        "double-pendulum",
+        "clamped-rotor-three-discs",
+        "elastic-pendulum",
+        "cantilever-two-masses",
+    ] {
         let v = json(problem);
         let mut exprs: Vec<String> = Vec::new();
         for key in ["mass_matrix", "stiffness_matrix", "damping_matrix"] {
@@ -110,7 +162,10 @@ fn symbolic_problem_has_null_numbers() {
     assert!(v["eigenvalues"][0]["value"].is_null());
     assert!(v["natural_frequencies"][0]["hz"].is_null());
     assert!(v["mode_shapes"]["modes"].is_null());
-    assert_eq!(v["eigenvalues"][0]["exact"], "96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)");
+    assert_eq!(
+        v["eigenvalues"][0]["exact"],
+        "96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)"
+    );
 }
 
 #[test]
@@ -133,12 +188,24 @@ fn text_output_shows_the_worked_steps() {
 #[test]
 fn output_file_and_usage_errors() {
     let path = std::env::temp_dir().join(format!("mdof-cli-{}.json", std::process::id()));
-    let (status, out, _) = mdof(&["solve", "problems/rotor-in-bearings.toml", "--format", "json", "-o", path.to_str().unwrap()]);
+    let (status, out, _) = mdof(&[
+        "solve",
+        "problems/rotor-in-bearings.toml",
+        "--format",
+        "json",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
     assert_eq!(status, 0);
     assert!(out.is_empty());
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     assert_eq!(v["eigenvalues"][2]["exact"], "2*k/I");
-    let (status, _, err) = mdof(&["solve", "problems/rotor-in-bearings.toml", "--format", "pdf"]);
+    let (status, _, err) = mdof(&[
+        "solve",
+        "problems/rotor-in-bearings.toml",
+        "--format",
+        "pdf",
+    ]);
     assert_eq!(status, 2);
     assert!(err.contains("invalid value 'pdf'"), "{err}");
 }

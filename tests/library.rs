@@ -9,7 +9,10 @@ use mdof::report::document::equations_of_motion;
 use mdof::report::text::equation_text;
 
 fn eigen_exact(a: &mdof::analysis::Analysis) -> Vec<RatFunc> {
-    a.modes.iter().map(|m| m.exact_eigenvalue.clone().expect("closed form")).collect()
+    a.modes
+        .iter()
+        .map(|m| m.exact_eigenvalue.clone().expect("closed form"))
+        .collect()
 }
 
 fn hz(a: &mdof::analysis::Analysis) -> Vec<f64> {
@@ -21,18 +24,31 @@ fn two_masses_three_springs() {
     let a = solve("two-masses-three-springs");
     let lin = &a.system.linear;
     assert_eq!(lin.mass, matrix(&[&["m1", "0"], &["0", "m2"]]));
-    assert_eq!(lin.stiffness, matrix(&[&["k1 + k2", "-k2"], &["-k2", "k2 + k3"]]));
+    assert_eq!(
+        lin.stiffness,
+        matrix(&[&["k1 + k2", "-k2"], &["-k2", "k2 + k3"]])
+    );
     assert!(lin.damping.is_zero());
     assert_eq!(lin.forces, vec![ex("f1"), ex("0")]);
     let eqs: Vec<String> = equations_of_motion(&a).iter().map(equation_text).collect();
-    assert_eq!(eqs, ["m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1", "m2*x2'' - k2*x1 + (k2 + k3)*x2 = 0"]);
+    assert_eq!(
+        eqs,
+        [
+            "m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1",
+            "m2*x2'' - k2*x1 + (k2 + k3)*x2 = 0"
+        ]
+    );
     // the Lagrange terms for x1
     let d = a.system.derivation.as_ref().unwrap();
     assert_eq!(d.terms[0].momentum, ex("m1*x1'"));
     assert_eq!(d.terms[0].momentum_rate, ex("m1*x1''"));
     assert_eq!(d.terms[0].potential_gradient, ex("k1*x1 + k2*(x1 - x2)"));
     // with values: m1 = 2, m2 = 1, k1 = 1000, k2 = 500, k3 = 1000: 2 lambda^2 - 4500 lambda + 2000000 = 0
-    let values: Vec<String> = a.modes.iter().map(|m| print::text(m.exact_value.as_ref().unwrap())).collect();
+    let values: Vec<String> = a
+        .modes
+        .iter()
+        .map(|m| print::text(m.exact_value.as_ref().unwrap()))
+        .collect();
     assert_eq!(values, ["125*(9 - sqrt(17))", "125*(9 + sqrt(17))"]);
 }
 
@@ -41,16 +57,34 @@ fn cantilever_two_masses() {
     let a = solve("cantilever-two-masses");
     let lin = &a.system.linear;
     let flex = a.system.flexibility.as_ref().unwrap();
-    assert_eq!(*flex, matrix(&[&["16", "5"], &["5", "2"]]).scale(&ex("L^3/(48*E*I)")));
+    assert_eq!(
+        *flex,
+        matrix(&[&["16", "5"], &["5", "2"]]).scale(&ex("L^3/(48*E*I)"))
+    );
     assert_eq!(lin.mass, matrix(&[&["m/2", "0"], &["0", "m/4"]]));
-    assert_eq!(lin.stiffness, matrix(&[&["2", "-5"], &["-5", "16"]]).scale(&ex("48*E*I/(7*L^3)")));
+    assert_eq!(
+        lin.stiffness,
+        matrix(&[&["2", "-5"], &["-5", "16"]]).scale(&ex("48*E*I/(7*L^3)"))
+    );
     assert_eq!(
         eigen_exact(&a),
-        vec![ex("96*E*I*(17 - 5*sqrt(11))/(7*m*L^3)"), ex("96*E*I*(17 + 5*sqrt(11))/(7*m*L^3)")]
+        vec![
+            ex("96*E*I*(17 - 5*sqrt(11))/(7*m*L^3)"),
+            ex("96*E*I*(17 + 5*sqrt(11))/(7*m*L^3)")
+        ]
     );
     let printed: Vec<String> = eigen_exact(&a).iter().map(print::text).collect();
-    assert_eq!(printed, ["96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)", "96*E*I*(17 + 5*sqrt(11))/(7*L^3*m)"]);
-    assert!(a.modes.iter().all(|m| m.eigenvalue.is_none()), "no values, no numbers");
+    assert_eq!(
+        printed,
+        [
+            "96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)",
+            "96*E*I*(17 + 5*sqrt(11))/(7*L^3*m)"
+        ]
+    );
+    assert!(
+        a.modes.iter().all(|m| m.eigenvalue.is_none()),
+        "no values, no numbers"
+    );
 }
 
 #[test]
@@ -65,34 +99,58 @@ fn aircraft_on_undercarriage() {
         .map(|r| r.iter().map(|x| a.eval(x).unwrap()).collect())
         .collect();
     assert_eq!(k, vec![vec![150000.0, 0.0], vec![0.0, 600000.0]]);
-    let omegas: Vec<String> = a.modes.iter().map(|m| fixed(m.omega().unwrap(), 4)).collect();
+    let omegas: Vec<String> = a
+        .modes
+        .iter()
+        .map(|m| fixed(m.omega().unwrap(), 4))
+        .collect();
     assert_eq!(omegas, ["2.2361", "6.1237"]);
     let f: Vec<String> = hz(&a).iter().map(|x| fixed(*x, 4)).collect();
     assert_eq!(f, ["0.3559", "0.9746"]);
-    let exact: Vec<RatFunc> = a.modes.iter().map(|m| m.exact_value.clone().unwrap()).collect();
+    let exact: Vec<RatFunc> = a
+        .modes
+        .iter()
+        .map(|m| m.exact_value.clone().unwrap())
+        .collect();
     assert_eq!(exact, vec![ex("5"), ex("75/2")]);
     // pitch first (theta), then heave (y)
-    assert_eq!(a.modes[0].exact_shape_value.as_ref().unwrap(), &vec![ex("0"), ex("1")]);
+    assert_eq!(
+        a.modes[0].exact_shape_value.as_ref().unwrap(),
+        &vec![ex("0"), ex("1")]
+    );
 }
 
 #[test]
 fn floor_beam_with_three_machines() {
     let a = solve("floor-beam");
     let lin = &a.system.linear;
-    assert_eq!(lin.mass, matrix(&[&["3*m", "0", "0"], &["0", "5*m", "0"], &["0", "0", "3*m"]]));
+    assert_eq!(
+        lin.mass,
+        matrix(&[&["3*m", "0", "0"], &["0", "5*m", "0"], &["0", "0", "3*m"]])
+    );
     let flex = a.system.flexibility.as_ref().unwrap();
     assert_eq!(
         *flex,
-        matrix(&[&["9", "11", "7"], &["11", "16", "11"], &["7", "11", "9"]]).scale(&ex("L^3/(768*EI)"))
+        matrix(&[&["9", "11", "7"], &["11", "16", "11"], &["7", "11", "9"]])
+            .scale(&ex("L^3/(768*EI)"))
     );
     let f = hz(&a);
     assert_eq!(fixed(f[0], 3), "14.682");
     assert_eq!(fixed(f[1], 2), "67.37");
     assert_eq!(fixed(f[2], 2), "128.00");
-    let mode1: Vec<String> = a.modes[0].shape.as_ref().unwrap().iter().map(|x| fixed(*x, 4)).collect();
+    let mode1: Vec<String> = a.modes[0]
+        .shape
+        .as_ref()
+        .unwrap()
+        .iter()
+        .map(|x| fixed(*x, 4))
+        .collect();
     assert_eq!(mode1, ["0.7021", "1.0000", "0.7021"]);
     let s = a.speed.as_ref().unwrap();
-    assert_eq!(fixed(s.rad_per_s / (2.0 * std::f64::consts::PI), 6), "30.000000");
+    assert_eq!(
+        fixed(s.rad_per_s / (2.0 * std::f64::consts::PI), 6),
+        "30.000000"
+    );
     assert!(s.safe);
     assert_eq!(s.nearest, 1, "67.37 Hz is the nearest to 30 Hz");
 }
@@ -103,18 +161,31 @@ fn clamped_rotor_three_discs() {
     let expected = ex("(k - I*lambda)*(4*I^2*lambda^2 - 10*I*k*lambda + k^2)");
     assert_eq!(a.characteristic, expected);
     let factors: Vec<Poly> = a.factored.factors.iter().map(|f| f.poly.clone()).collect();
-    assert_eq!(factors, vec![ex("I*lambda - k").num().clone(), ex("4*I^2*lambda^2 - 10*I*k*lambda + k^2").num().clone()]);
+    assert_eq!(
+        factors,
+        vec![
+            ex("I*lambda - k").num().clone(),
+            ex("4*I^2*lambda^2 - 10*I*k*lambda + k^2").num().clone()
+        ]
+    );
     assert_eq!(a.factored.content, ex("-1"));
     assert_eq!(
         eigen_exact(&a),
-        vec![ex("k*(5 - sqrt(21))/(4*I)"), ex("k/I"), ex("k*(5 + sqrt(21))/(4*I)")]
+        vec![
+            ex("k*(5 - sqrt(21))/(4*I)"),
+            ex("k/I"),
+            ex("k*(5 + sqrt(21))/(4*I)")
+        ]
     );
     let f = hz(&a);
     assert_eq!(fixed(f[0], 3), "18.699");
     assert_eq!(fixed(f[1], 2), "57.88");
     assert_eq!(fixed(f[2], 2), "89.59");
     let s = a.speed.as_ref().unwrap();
-    assert_eq!(fixed(s.rad_per_s / (2.0 * std::f64::consts::PI), 6), "30.000000");
+    assert_eq!(
+        fixed(s.rad_per_s / (2.0 * std::f64::consts::PI), 6),
+        "30.000000"
+    );
     assert!(s.safe);
 }
 
@@ -123,7 +194,11 @@ fn rotor_in_bearings() {
     let a = solve("rotor-in-bearings");
     assert_eq!(eigen_exact(&a), vec![ex("0"), ex("k/I"), ex("2*k/I")]);
     assert!(a.modes[0].rigid);
-    let shapes: Vec<Vec<RatFunc>> = a.modes.iter().map(|m| m.exact_shape.clone().unwrap()).collect();
+    let shapes: Vec<Vec<RatFunc>> = a
+        .modes
+        .iter()
+        .map(|m| m.exact_shape.clone().unwrap())
+        .collect();
     assert_eq!(
         shapes,
         vec![
@@ -137,12 +212,30 @@ fn rotor_in_bearings() {
 #[test]
 fn three_sledges() {
     let a = solve("three-sledges");
-    assert_eq!(eigen_exact(&a), vec![ex("0"), ex("k/(2*M)"), ex("5*k/(2*M)")]);
+    assert_eq!(
+        eigen_exact(&a),
+        vec![ex("0"), ex("k/(2*M)"), ex("5*k/(2*M)")]
+    );
     let printer = print::Printer::with_main(print::Style::Text, a.lambda);
-    assert_eq!(printer.ratfunc(&a.characteristic), "-4*M^3*lambda^3 + 12*M^2*k*lambda^2 - 5*M*k^2*lambda");
-    let factors: Vec<(Poly, u32)> = a.factored.factors.iter().map(|f| (f.poly.clone(), f.multiplicity)).collect();
-    assert_eq!(printer.product(&a.factored.content, &factors), "-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)");
-    let shapes: Vec<Vec<RatFunc>> = a.modes.iter().map(|m| m.exact_shape.clone().unwrap()).collect();
+    assert_eq!(
+        printer.ratfunc(&a.characteristic),
+        "-4*M^3*lambda^3 + 12*M^2*k*lambda^2 - 5*M*k^2*lambda"
+    );
+    let factors: Vec<(Poly, u32)> = a
+        .factored
+        .factors
+        .iter()
+        .map(|f| (f.poly.clone(), f.multiplicity))
+        .collect();
+    assert_eq!(
+        printer.product(&a.factored.content, &factors),
+        "-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)"
+    );
+    let shapes: Vec<Vec<RatFunc>> = a
+        .modes
+        .iter()
+        .map(|m| m.exact_shape.clone().unwrap())
+        .collect();
     assert_eq!(
         shapes,
         vec![
@@ -154,13 +247,27 @@ fn three_sledges() {
     let modal = a.exact_modal.as_ref().unwrap();
     assert!(modal.orthogonal);
     assert_eq!(modal.modal_mass, vec![ex("5*M"), ex("4*M"), ex("5*M/4")]);
-    assert_eq!(modal.modal_stiffness, vec![ex("0"), ex("2*k"), ex("25*k/8")]);
-    let numeric = a.modes.iter().map(|m| m.shape.clone().unwrap()).collect::<Vec<_>>();
-    assert_eq!(numeric[2].iter().map(|x| fixed(*x, 12)).collect::<Vec<_>>(), ["0.250000000000", "-1.000000000000", "0.250000000000"]);
+    assert_eq!(
+        modal.modal_stiffness,
+        vec![ex("0"), ex("2*k"), ex("25*k/8")]
+    );
+    let numeric = a
+        .modes
+        .iter()
+        .map(|m| m.shape.clone().unwrap())
+        .collect::<Vec<_>>();
+    assert_eq!(
+        numeric[2].iter().map(|x| fixed(*x, 12)).collect::<Vec<_>>(),
+        ["0.250000000000", "-1.000000000000", "0.250000000000"]
+    );
     let s = a.solution.as_ref().unwrap();
     assert!(s.orthogonality_mass < 1e-12 && s.orthogonality_stiffness < 1e-12);
     assert_eq!(s.modal_stiffness[0], 0.0);
-    let w: Vec<String> = a.modes.iter().map(|m| fixed(m.omega().unwrap(), 4)).collect();
+    let w: Vec<String> = a
+        .modes
+        .iter()
+        .map(|m| fixed(m.omega().unwrap(), 4))
+        .collect();
     assert_eq!(w, ["0.0000", "0.7071", "1.5811"]);
 }
 
@@ -168,14 +275,26 @@ fn three_sledges() {
 fn double_pendulum() {
     let a = solve("double-pendulum");
     let lin = &a.system.linear;
-    assert_eq!(lin.mass, matrix(&[&["2", "1"], &["1", "1"]]).scale(&ex("m*L^2")));
-    assert_eq!(lin.stiffness, matrix(&[&["2", "0"], &["0", "1"]]).scale(&ex("m*g*L")));
-    assert_eq!(eigen_exact(&a), vec![ex("(2 - sqrt(2))*g/L"), ex("(2 + sqrt(2))*g/L")]);
+    assert_eq!(
+        lin.mass,
+        matrix(&[&["2", "1"], &["1", "1"]]).scale(&ex("m*L^2"))
+    );
+    assert_eq!(
+        lin.stiffness,
+        matrix(&[&["2", "0"], &["0", "1"]]).scale(&ex("m*g*L"))
+    );
+    assert_eq!(
+        eigen_exact(&a),
+        vec![ex("(2 - sqrt(2))*g/L"), ex("(2 + sqrt(2))*g/L")]
+    );
     let d = a.system.derivation.as_ref().unwrap();
     assert!(d.nonlinear);
     // the full non-linear equation for theta1 keeps the coupling through theta1 - theta2
     let printed = print::text(&d.terms[0].lhs);
-    assert!(printed.contains("sin(theta1)") && printed.contains("theta2''"), "{printed}");
+    assert!(
+        printed.contains("sin(theta1)") && printed.contains("theta2''"),
+        "{printed}"
+    );
 }
 
 #[test]
@@ -186,10 +305,18 @@ fn elastic_pendulum_linearised_about_its_static_equilibrium() {
     assert_eq!(print::text(&d.equilibrium[0]), "L0 + g*m/k");
     let lin = &a.system.linear;
     assert_eq!(lin.mass, matrix(&[&["m", "0"], &["0", "m*(L0 + m*g/k)^2"]]));
-    assert_eq!(lin.stiffness, matrix(&[&["k", "0"], &["0", "m*g*(L0 + m*g/k)"]]));
+    assert_eq!(
+        lin.stiffness,
+        matrix(&[&["k", "0"], &["0", "m*g*(L0 + m*g/k)"]])
+    );
     // swinging at g/r0, stretching at k/m
     assert_eq!(eigen_exact(&a), vec![ex("g/(L0 + m*g/k)"), ex("k/m")]);
-    let factors: Vec<u32> = a.factored.factors.iter().map(|f| f.poly.degree(a.lambda)).collect();
+    let factors: Vec<u32> = a
+        .factored
+        .factors
+        .iter()
+        .map(|f| f.poly.degree(a.lambda))
+        .collect();
     assert_eq!(factors, vec![1, 1]);
     assert_eq!(fixed(a.modes[1].omega().unwrap(), 6), "20.000000");
 }

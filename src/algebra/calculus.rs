@@ -29,7 +29,9 @@ pub fn partial(f: &RatFunc, v: Var) -> RatFunc {
 fn poly_partial(p: &Poly, v: Var) -> RatFunc {
     let mut total = RatFunc::from(p.derivative(v));
     for k in p.vars() {
-        let Some(kernel) = k.as_kernel() else { continue };
+        let Some(kernel) = k.as_kernel() else {
+            continue;
+        };
         if !kernel.arg.depends_on(v) {
             continue;
         }
@@ -74,8 +76,7 @@ pub fn substitute(f: &RatFunc, values: &HashMap<Var, RatFunc>) -> RatFunc {
     let mut cache: HashMap<Var, RatFunc> = HashMap::new();
     let num = substitute_poly(f.num(), values, &mut cache);
     let den = substitute_poly(f.den(), values, &mut cache);
-    num.div(&den)
-        .expect("substitution made a denominator zero")
+    num.div(&den).expect("substitution made a denominator zero")
 }
 
 /// Like `substitute`, but None when the substitution makes a denominator zero.
@@ -137,10 +138,7 @@ pub fn apply(func: Func, arg: &RatFunc) -> RatFunc {
 /// f(p) + sum df/dv (v - p_v) + 1/2 sum d2f/dv dw (v - p_v)(w - p_w).
 pub fn taylor2(f: &RatFunc, point: &[(Var, RatFunc)]) -> RatFunc {
     let at: HashMap<Var, RatFunc> = point.iter().cloned().collect();
-    let delta: Vec<RatFunc> = point
-        .iter()
-        .map(|(v, p)| RatFunc::var(*v).sub(p))
-        .collect();
+    let delta: Vec<RatFunc> = point.iter().map(|(v, p)| RatFunc::var(*v).sub(p)).collect();
     let mut total = substitute(f, &at);
     let half = Q::new(1.into(), 2.into());
     for (i, (vi, _)) in point.iter().enumerate() {
@@ -155,4 +153,3 @@ pub fn taylor2(f: &RatFunc, point: &[(Var, RatFunc)]) -> RatFunc {
     }
     total
 }
-

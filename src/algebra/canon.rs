@@ -52,17 +52,25 @@ pub fn canonical(e: &Expr, resolve: &mut Resolver) -> Result<RatFunc, ExprError>
             match name.as_str() {
                 "sin" => ratfunc::sin(&arg),
                 "cos" => ratfunc::cos(&arg),
-                "tan" => ratfunc::sin(&arg)
-                    .div(&ratfunc::cos(&arg))
-                    .ok_or_else(|| ExprError::new(e.span.clone(), "tan is undefined here (cos = 0)"))?,
+                "tan" => ratfunc::sin(&arg).div(&ratfunc::cos(&arg)).ok_or_else(|| {
+                    ExprError::new(e.span.clone(), "tan is undefined here (cos = 0)")
+                })?,
                 "sqrt" => {
                     if arg.as_constant().is_some_and(|c| c.is_negative()) {
-                        return Err(ExprError::new(a.span.clone(), "square root of a negative number"));
+                        return Err(ExprError::new(
+                            a.span.clone(),
+                            "square root of a negative number",
+                        ));
                     }
                     ratfunc::sqrt(&arg)
                 }
                 "exp" => ratfunc::exp(&arg),
-                _ => return Err(ExprError::new(e.span.clone(), format!("unknown function `{name}`"))),
+                _ => {
+                    return Err(ExprError::new(
+                        e.span.clone(),
+                        format!("unknown function `{name}`"),
+                    ))
+                }
             }
         }
     };
@@ -90,8 +98,10 @@ fn guard_product(x: &RatFunc, y: &RatFunc, e: &Expr) -> Result<(), ExprError> {
 
 fn power(base: &RatFunc, exponent: &RatFunc, e: &Expr, b: &Expr) -> Result<RatFunc, ExprError> {
     let Some(q) = exponent.as_constant() else {
-        return Err(ExprError::new(b.span.clone(), "the exponent must be a number")
-            .with_help("write exp(x) for e^x; powers like x^n need a numeric n"));
+        return Err(
+            ExprError::new(b.span.clone(), "the exponent must be a number")
+                .with_help("write exp(x) for e^x; powers like x^n need a numeric n"),
+        );
     };
     let two = Q::from_integer(2.into());
     let (n, half) = if q.is_integer() {
@@ -99,14 +109,19 @@ fn power(base: &RatFunc, exponent: &RatFunc, e: &Expr, b: &Expr) -> Result<RatFu
     } else if (&q * &two).is_integer() {
         ((&q * &two).to_integer(), true)
     } else {
-        return Err(ExprError::new(b.span.clone(), format!("the exponent {q} is not supported"))
-            .with_help("use integer powers, or halves for square roots (x^(1/2) = sqrt(x))"));
+        return Err(
+            ExprError::new(b.span.clone(), format!("the exponent {q} is not supported"))
+                .with_help("use integer powers, or halves for square roots (x^(1/2) = sqrt(x))"),
+        );
     };
     let n = n
         .to_i64()
         .filter(|n| n.abs() <= MAX_EXPONENT)
         .ok_or_else(|| {
-            ExprError::new(b.span.clone(), format!("the exponent is larger than {MAX_EXPONENT}"))
+            ExprError::new(
+                b.span.clone(),
+                format!("the exponent is larger than {MAX_EXPONENT}"),
+            )
         })?;
     let size = base.num().len().max(base.den().len()) as f64;
     if size.powi(n.unsigned_abs().min(64) as i32) > MAX_TERMS as f64 * 4.0 {
@@ -114,13 +129,15 @@ fn power(base: &RatFunc, exponent: &RatFunc, e: &Expr, b: &Expr) -> Result<RatFu
     }
     let root = if half {
         if base.as_constant().is_some_and(|c| c.is_negative()) {
-            return Err(ExprError::new(e.span.clone(), "square root of a negative number"));
+            return Err(ExprError::new(
+                e.span.clone(),
+                "square root of a negative number",
+            ));
         }
         ratfunc::sqrt(base)
     } else {
         base.clone()
     };
-    root.pow(n).ok_or_else(|| {
-        ExprError::new(e.span.clone(), "zero raised to a negative power")
-    })
+    root.pow(n)
+        .ok_or_else(|| ExprError::new(e.span.clone(), "zero raised to a negative power"))
 }

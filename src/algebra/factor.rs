@@ -123,7 +123,9 @@ pub fn factor(f: &RatFunc, x: Var) -> Factorisation {
         }
     }
     let factors = split_rational_quadratics(factors, x, &mut scalar);
-    let content = RatFunc::from(g.scale(&scalar)).div(&den).expect("denominator");
+    let content = RatFunc::from(g.scale(&scalar))
+        .div(&den)
+        .expect("denominator");
     Factorisation {
         var: x,
         content,
@@ -142,11 +144,17 @@ fn split_rational_quadratics(factors: Vec<Factor>, x: Var, scalar: &mut Q) -> Ve
         let single = Factorisation {
             var: x,
             content: RatFunc::one(),
-            factors: vec![Factor { multiplicity: 1, ..f.clone() }],
+            factors: vec![Factor {
+                multiplicity: 1,
+                ..f.clone()
+            }],
         };
         let roots = single.exact_roots();
         let rational = roots.iter().all(|(r, _)| {
-            !r.vars().iter().any(|v| v.as_kernel().is_some_and(|k| k.func == super::var::Func::Sqrt))
+            !r.vars().iter().any(|v| {
+                v.as_kernel()
+                    .is_some_and(|k| k.func == super::var::Func::Sqrt)
+            })
         });
         if !rational {
             out.push(f);
@@ -170,10 +178,18 @@ fn split_rational_quadratics(factors: Vec<Factor>, x: Var, scalar: &mut Q) -> Ve
         }
         *scalar *= num_traits::pow(ratio, f.multiplicity as usize);
         if linear[0] == linear[1] {
-            out.push(Factor { poly: linear.swap_remove(0), multiplicity: 2 * f.multiplicity, irreducible: true });
+            out.push(Factor {
+                poly: linear.swap_remove(0),
+                multiplicity: 2 * f.multiplicity,
+                irreducible: true,
+            });
         } else {
             for l in linear {
-                out.push(Factor { poly: l, multiplicity: f.multiplicity, irreducible: true });
+                out.push(Factor {
+                    poly: l,
+                    multiplicity: f.multiplicity,
+                    irreducible: true,
+                });
             }
         }
     }
@@ -281,10 +297,16 @@ fn numeric_form(p: &Poly, x: Var) -> Option<(Vec<Q>, Monomial, Monomial)> {
     }
     let w = w.unwrap_or_default();
     let n_mono = Monomial::from_pairs(
-        w.iter().filter(|e| *e.1 > 0).map(|(&v, &e)| (v, e as u32)).collect(),
+        w.iter()
+            .filter(|e| *e.1 > 0)
+            .map(|(&v, &e)| (v, e as u32))
+            .collect(),
     );
     let d_mono = Monomial::from_pairs(
-        w.iter().filter(|e| *e.1 < 0).map(|(&v, &e)| (v, (-e) as u32)).collect(),
+        w.iter()
+            .filter(|e| *e.1 < 0)
+            .map(|(&v, &e)| (v, (-e) as u32))
+            .collect(),
     );
     Some((numeric, n_mono, d_mono))
 }
@@ -420,9 +442,7 @@ fn square_free(p: &UPoly) -> Vec<(UPoly, u32)> {
 fn sub(a: &UPoly, b: &UPoly) -> UPoly {
     let n = a.len().max(b.len());
     (0..n)
-        .map(|i| {
-            a.get(i).cloned().unwrap_or_default() - b.get(i).cloned().unwrap_or_default()
-        })
+        .map(|i| a.get(i).cloned().unwrap_or_default() - b.get(i).cloned().unwrap_or_default())
         .collect()
 }
 
@@ -464,7 +484,10 @@ impl Sturm {
 fn real_roots(p: &UPoly, eps: &Q) -> Vec<(Q, Q)> {
     let sturm = Sturm::new(p);
     let lead = p[u_deg(p)].abs();
-    let bound = Q::one() + p.iter().map(|c| c.abs() / &lead).fold(Q::zero(), |m, c| if c > m { c } else { m });
+    let bound = Q::one()
+        + p.iter()
+            .map(|c| c.abs() / &lead)
+            .fold(Q::zero(), |m, c| if c > m { c } else { m });
     let mut stack = vec![(-bound.clone(), bound)];
     let mut out = Vec::new();
     let two = Q::from_integer(2.into());
@@ -554,7 +577,10 @@ fn factor_numeric(p: &UPoly) -> Vec<(UPoly, u32, bool)> {
 fn quadratic_factor(p: &UPoly) -> Option<UPoly> {
     let lead = p[u_deg(p)].numer().abs();
     let lead_q = Q::from_integer(lead.clone());
-    let bound = Q::one() + p.iter().map(|c| c.abs() / &lead_q).fold(Q::zero(), |m, c| if c > m { c } else { m });
+    let bound = Q::one()
+        + p.iter()
+            .map(|c| c.abs() / &lead_q)
+            .fold(Q::zero(), |m, c| if c > m { c } else { m });
     let four = Q::from_integer(4.into());
     let eps = (&four * &lead_q * &lead_q * (&bound * Q::from_integer(2.into()) + Q::one())).recip();
     let roots = real_roots(p, &eps);
@@ -621,7 +647,10 @@ mod tests {
     #[test]
     fn repeated_roots_keep_their_multiplicity() {
         // (2 mu - 1)^2 (mu + 3)
-        let p = u_mul(&u_mul(&vec![q(-1), q(2)], &vec![q(-1), q(2)]), &vec![q(3), q(1)]);
+        let p = u_mul(
+            &u_mul(&vec![q(-1), q(2)], &vec![q(-1), q(2)]),
+            &vec![q(3), q(1)],
+        );
         let mut f = factor_numeric(&p);
         f.sort_by_key(|x| x.1);
         assert_eq!(f[0], (vec![q(3), q(1)], 1, true));

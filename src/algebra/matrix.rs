@@ -91,10 +91,14 @@ impl Matrix {
         Matrix::from_fn(self.cols, self.rows, |i, j| self.get(j, i).clone())
     }
     pub fn add(&self, other: &Matrix) -> Matrix {
-        Matrix::from_fn(self.rows, self.cols, |i, j| self.get(i, j).add(other.get(i, j)))
+        Matrix::from_fn(self.rows, self.cols, |i, j| {
+            self.get(i, j).add(other.get(i, j))
+        })
     }
     pub fn sub(&self, other: &Matrix) -> Matrix {
-        Matrix::from_fn(self.rows, self.cols, |i, j| self.get(i, j).sub(other.get(i, j)))
+        Matrix::from_fn(self.rows, self.cols, |i, j| {
+            self.get(i, j).sub(other.get(i, j))
+        })
     }
     pub fn scale(&self, k: &RatFunc) -> Matrix {
         self.map(|x| x.mul(k))
@@ -195,15 +199,15 @@ impl Matrix {
             };
             a.swap(row, p);
             let pv = a[row][col].clone();
-            for j in col..m {
-                a[row][j] = a[row][j].div(&pv).expect("pivot is not zero");
+            for x in &mut a[row][col..] {
+                *x = x.div(&pv).expect("pivot is not zero");
             }
-            for r in 0..n {
-                if r != row && !a[r][col].is_zero() {
-                    let f = a[r][col].clone();
-                    for j in col..m {
-                        let x = a[row][j].mul(&f);
-                        a[r][j] = a[r][j].sub(&x);
+            let pivot_row = a[row].clone();
+            for (r, target) in a.iter_mut().enumerate() {
+                if r != row && !target[col].is_zero() {
+                    let f = target[col].clone();
+                    for (x, p) in target[col..].iter_mut().zip(&pivot_row[col..]) {
+                        *x = x.sub(&p.mul(&f));
                     }
                 }
             }
@@ -330,7 +334,11 @@ pub fn det_minors(a: &[Vec<Poly>]) -> Poly {
                     let rest = minors[mask & !(1 << col)].as_ref().expect("smaller minor");
                     if !rest.is_zero() {
                         let t = entry.mul(rest);
-                        acc = if sign_negative { acc.sub(&t) } else { acc.add(&t) };
+                        acc = if sign_negative {
+                            acc.sub(&t)
+                        } else {
+                            acc.add(&t)
+                        };
                     }
                 }
                 sign_negative = !sign_negative;
@@ -339,9 +347,9 @@ pub fn det_minors(a: &[Vec<Poly>]) -> Poly {
         }
         // minors of the previous size are no longer needed
         if size >= 2 {
-            for mask in 0usize..(1 << n) {
+            for (mask, minor) in minors.iter_mut().enumerate() {
                 if mask.count_ones() as usize == size - 1 {
-                    minors[mask] = None;
+                    *minor = None;
                 }
             }
         }

@@ -10,8 +10,8 @@ pub mod matrix;
 pub mod parse;
 pub mod poly;
 pub mod print;
-pub mod rational;
 pub mod ratfunc;
+pub mod rational;
 pub mod var;
 
 pub use poly::{Monomial, Poly, Q};

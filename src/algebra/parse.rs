@@ -207,8 +207,10 @@ impl Parser<'_> {
             self.pos += 1;
             let inner = self.expr()?;
             if !self.eat(b')') {
-                return Err(ExprError::new(start..start + 1, "this parenthesis is never closed")
-                    .with_help("add the matching `)`"));
+                return Err(
+                    ExprError::new(start..start + 1, "this parenthesis is never closed")
+                        .with_help("add the matching `)`"),
+                );
             }
             return Ok(Expr {
                 kind: inner.kind,
@@ -235,20 +237,28 @@ impl Parser<'_> {
             self.skip_ws();
             if self.peek() == Some(b'(') && primes == 0 {
                 if !FUNCTIONS.contains(&name.as_str()) {
-                    return Err(ExprError::new(start..name_end, format!("unknown function `{name}`"))
-                        .with_help(format!(
-                            "the functions are {}; for a product write `{name}*(...)`",
-                            FUNCTIONS.join(", ")
-                        )));
+                    return Err(ExprError::new(
+                        start..name_end,
+                        format!("unknown function `{name}`"),
+                    )
+                    .with_help(format!(
+                        "the functions are {}; for a product write `{name}*(...)`",
+                        FUNCTIONS.join(", ")
+                    )));
                 }
                 let open = self.pos;
                 self.pos += 1;
                 let arg = self.expr()?;
                 if !self.eat(b')') {
-                    return Err(ExprError::new(open..open + 1, "this parenthesis is never closed")
-                        .with_help("add the matching `)`"));
+                    return Err(
+                        ExprError::new(open..open + 1, "this parenthesis is never closed")
+                            .with_help("add the matching `)`"),
+                    );
                 }
-                return Ok(Self::node(ExprKind::Call(name, Box::new(arg)), start..self.pos));
+                return Ok(Self::node(
+                    ExprKind::Call(name, Box::new(arg)),
+                    start..self.pos,
+                ));
             }
             self.pos = name_end;
             return Ok(Self::node(ExprKind::Symbol(name, primes), start..name_end));
@@ -301,7 +311,11 @@ pub fn parse_decimal(text: &str) -> Option<Q> {
     if int_part.is_empty() && frac_part.is_empty() {
         return None;
     }
-    if !int_part.bytes().chain(frac_part.bytes()).all(|c| c.is_ascii_digit()) {
+    if !int_part
+        .bytes()
+        .chain(frac_part.bytes())
+        .all(|c| c.is_ascii_digit())
+    {
         return None;
     }
     let digits = format!("{int_part}{frac_part}");
@@ -321,4 +335,3 @@ pub fn parse_decimal(text: &str) -> Option<Q> {
         Q::new(n, num_traits::pow(ten, (-scale) as usize))
     })
 }
-

@@ -1,10 +1,10 @@
 //! Sparse multivariate polynomials over Q: a sorted vector of (monomial, coefficient)
 //! in lexicographic order of the variables, so that every polynomial has one form.
 
+pub use super::rational::Q;
 use super::var::Var;
 use num_bigint::BigInt;
 use num_integer::Integer;
-pub use super::rational::Q;
 use num_traits::{One, Zero};
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
@@ -224,7 +224,9 @@ impl Poly {
         if c.is_zero() {
             Poly::zero()
         } else {
-            Poly { terms: vec![(m, c)] }
+            Poly {
+                terms: vec![(m, c)],
+            }
         }
     }
     /// Builds a polynomial from terms in any order, merging equal monomials.
@@ -234,7 +236,11 @@ impl Poly {
             *map.entry(m).or_insert_with(Q::zero) += c;
         }
         Poly {
-            terms: map.into_iter().rev().filter(|(_, c)| !c.is_zero()).collect(),
+            terms: map
+                .into_iter()
+                .rev()
+                .filter(|(_, c)| !c.is_zero())
+                .collect(),
         }
     }
     pub fn terms(&self) -> &[(Monomial, Q)] {
@@ -284,7 +290,11 @@ impl Poly {
         self.terms.iter().any(|(m, _)| m.degree(v) > 0)
     }
     pub fn degree(&self, v: Var) -> u32 {
-        self.terms.iter().map(|(m, _)| m.degree(v)).max().unwrap_or(0)
+        self.terms
+            .iter()
+            .map(|(m, _)| m.degree(v))
+            .max()
+            .unwrap_or(0)
     }
     pub fn total_degree(&self) -> u32 {
         self.terms
@@ -367,8 +377,10 @@ impl Poly {
         if other.terms.len() == 1 {
             return self.mul_monomial(&other.terms[0].0, &other.terms[0].1);
         }
-        let mut acc: HashMap<Monomial, Q, FxBuild> =
-            HashMap::with_capacity_and_hasher(self.terms.len() * other.terms.len(), FxBuild::default());
+        let mut acc: HashMap<Monomial, Q, FxBuild> = HashMap::with_capacity_and_hasher(
+            self.terms.len() * other.terms.len(),
+            FxBuild::default(),
+        );
         for (ma, ca) in &self.terms {
             for (mb, cb) in &other.terms {
                 let c = ca * cb;

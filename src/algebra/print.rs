@@ -52,11 +52,7 @@ pub fn compare_names(a: &str, b: &str) -> Ordering {
     let (ca, cb) = (chunks(a), chunks(b));
     for (x, y) in ca.iter().zip(cb.iter()) {
         let ord = match (x.0, y.0) {
-            (true, true) => x
-                .1
-                .len()
-                .cmp(&y.1.len())
-                .then_with(|| x.1.cmp(&y.1)),
+            (true, true) => x.1.len().cmp(&y.1.len()).then_with(|| x.1.cmp(&y.1)),
             _ => x.1.cmp(&y.1),
         };
         if ord != Ordering::Equal {
@@ -140,7 +136,13 @@ impl Printer {
             }
             i += 1;
         }
-        let numeric = |m: &Monomial| m.pairs().iter().filter(|p| p.0.is_numeric()).map(|p| p.1).sum::<u32>();
+        let numeric = |m: &Monomial| {
+            m.pairs()
+                .iter()
+                .filter(|p| p.0.is_numeric())
+                .map(|p| p.1)
+                .sum::<u32>()
+        };
         numeric(a).cmp(&numeric(b))
     }
 
@@ -183,7 +185,10 @@ impl Printer {
             Style::Latex => {
                 if v.as_kernel().is_some_and(|k| k.func != Func::Sqrt) {
                     format!("\\left({base}\\right)^{{{e}}}")
-                } else if base.contains('^') || base.starts_with("\\dot") || base.starts_with("\\ddot") {
+                } else if base.contains('^')
+                    || base.starts_with("\\dot")
+                    || base.starts_with("\\ddot")
+                {
                     format!("{{{base}}}^{{{e}}}")
                 } else {
                     format!("{base}^{{{e}}}")
@@ -435,9 +440,14 @@ impl Printer {
                 parts.push(self.poly_factor(&pp));
             }
         }
-        let bare = parts.is_empty() && !negative && coefficient.den().is_one() && g.denom().is_one();
+        let bare =
+            parts.is_empty() && !negative && coefficient.den().is_one() && g.denom().is_one();
         for (f, e) in factors {
-            let body = if only && bare { self.poly(f) } else { self.poly_factor(f) };
+            let body = if only && bare {
+                self.poly(f)
+            } else {
+                self.poly_factor(f)
+            };
             parts.push(match (e, self.style) {
                 (1, _) => body,
                 (e, Style::Text) => format!("{body}^{e}"),
@@ -482,9 +492,16 @@ pub fn latex_symbol(name: &str) -> String {
     let (stem, sub) = match base.find('_') {
         Some(i) => (&base[..i], Some(base[i + 1..].to_string())),
         None => {
-            let digits = base.chars().rev().take_while(|c| c.is_ascii_digit()).count();
+            let digits = base
+                .chars()
+                .rev()
+                .take_while(|c| c.is_ascii_digit())
+                .count();
             if digits > 0 && digits < base.len() {
-                (&base[..base.len() - digits], Some(base[base.len() - digits..].to_string()))
+                (
+                    &base[..base.len() - digits],
+                    Some(base[base.len() - digits..].to_string()),
+                )
             } else {
                 (base, None)
             }
@@ -524,7 +541,11 @@ pub fn linear_combination(printer: &Printer, terms: &[(RatFunc, String)]) -> Str
             continue;
         }
         let (negative, coeff) = signed_coefficient(printer, c);
-        let sep = if printer.style == Style::Text { "*" } else { " " };
+        let sep = if printer.style == Style::Text {
+            "*"
+        } else {
+            " "
+        };
         let body = match coeff {
             None => name.clone(),
             Some(k) => format!("{k}{sep}{name}"),

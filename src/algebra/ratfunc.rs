@@ -133,9 +133,9 @@ impl RatFunc {
     }
     /// Whether v occurs, directly or inside a kernel.
     pub fn depends_on(&self, v: Var) -> bool {
-        self.vars().into_iter().any(|w| {
-            w == v || w.as_kernel().is_some_and(|k| k.arg.depends_on(v))
-        })
+        self.vars()
+            .into_iter()
+            .any(|w| w == v || w.as_kernel().is_some_and(|k| k.arg.depends_on(v)))
     }
 
     pub fn neg(&self) -> RatFunc {
@@ -424,12 +424,12 @@ pub fn sqrt(u: &RatFunc) -> RatFunc {
         rest = Poly::one();
     }
     let inside = rest
-        .mul_monomial(&Monomial::from_pairs(in_pairs), &Q::from_integer(inside_int))
+        .mul_monomial(
+            &Monomial::from_pairs(in_pairs),
+            &Q::from_integer(inside_int),
+        )
         .scale(&sign);
-    let outside = Poly::term(
-        Monomial::from_pairs(out_pairs),
-        Q::new(outside_int, b),
-    );
+    let outside = Poly::term(Monomial::from_pairs(out_pairs), Q::new(outside_int, b));
     let root = match inside.as_constant() {
         Some(c) if c.is_one() => RatFunc::one(),
         _ => RatFunc::var(Var::kernel(Func::Sqrt, RatFunc::from(inside))),

@@ -35,10 +35,17 @@ impl Q {
     /// n/d from wide integers, reduced; None when it does not fit `Small`.
     fn small(n: i128, d: i128) -> Option<Q> {
         debug_assert!(d != 0);
-        let (n, d) = if d < 0 { (n.checked_neg()?, d.checked_neg()?) } else { (n, d) };
+        let (n, d) = if d < 0 {
+            (n.checked_neg()?, d.checked_neg()?)
+        } else {
+            (n, d)
+        };
         let g = gcd_u128(n.unsigned_abs(), d.unsigned_abs()) as i128;
         let (n, d) = if g > 1 { (n / g, d / g) } else { (n, d) };
-        Some(Q(Repr::Small(i64::try_from(n).ok()?, i64::try_from(d).ok()?)))
+        Some(Q(Repr::Small(
+            i64::try_from(n).ok()?,
+            i64::try_from(d).ok()?,
+        )))
     }
 
     fn from_big(r: BigRational) -> Q {
@@ -177,7 +184,9 @@ impl fmt::Debug for Q {
 impl Ord for Q {
     fn cmp(&self, other: &Self) -> Ordering {
         match (&self.0, &other.0) {
-            (Repr::Small(a, b), Repr::Small(c, d)) => (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128)),
+            (Repr::Small(a, b), Repr::Small(c, d)) => {
+                (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
+            }
             _ => self.big().cmp(&other.big()),
         }
     }
@@ -339,7 +348,10 @@ mod tests {
         let back = &big / &Q::int(2);
         assert_eq!(back, Q::int(i64::MAX));
         assert!(matches!(back.0, Repr::Small(..)));
-        assert_eq!(Q::new(BigInt::from(6), BigInt::from(-4)), Q::new(BigInt::from(-3), BigInt::from(2)));
+        assert_eq!(
+            Q::new(BigInt::from(6), BigInt::from(-4)),
+            Q::new(BigInt::from(-3), BigInt::from(2))
+        );
         assert_eq!(Q::int(i64::MAX) + Q::int(1) - Q::int(1), Q::int(i64::MAX));
         assert_eq!(-Q::int(i64::MIN), Q::from_integer(-BigInt::from(i64::MIN)));
     }
@@ -351,7 +363,10 @@ mod tests {
         assert_eq!(&h + &t, Q::new(5.into(), 6.into()));
         assert_eq!(&h * &t, Q::new(1.into(), 6.into()));
         assert_eq!(&h / &t, Q::new(3.into(), 2.into()));
-        assert_eq!(Q::new(7.into(), 2.into()) % Q::int(2), Q::new(3.into(), 2.into()));
+        assert_eq!(
+            Q::new(7.into(), 2.into()) % Q::int(2),
+            Q::new(3.into(), 2.into())
+        );
         assert_eq!(Q::new((-7).into(), 2.into()).floor(), Q::int(-4));
         assert!(h > t);
         assert_eq!(h.to_string(), "1/2");

@@ -83,7 +83,9 @@ impl TimeDependence for Motion<'_> {
 pub fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Diagnostic> {
     let coords = &problem.coordinates;
     let n = coords.len();
-    let motion = Motion { coordinates: coords };
+    let motion = Motion {
+        coordinates: coords,
+    };
     let t = &energies.kinetic.value;
     let u = &energies.potential.value;
     let zero = RatFunc::zero();
@@ -127,7 +129,9 @@ pub fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Diag
     let hessian = |f: &RatFunc, by_velocity: bool| -> Matrix {
         let var = |c: &Coordinate| if by_velocity { c.velocity } else { c.var };
         let first: Vec<RatFunc> = coords.iter().map(|c| partial(f, var(c))).collect();
-        Matrix::from_fn(n, n, |i, j| substitute(&partial(&first[i], var(&coords[j])), &at))
+        Matrix::from_fn(n, n, |i, j| {
+            substitute(&partial(&first[i], var(&coords[j])), &at)
+        })
     };
     let mass = hessian(t, true);
     let stiffness = hessian(u, false);
@@ -190,10 +194,10 @@ fn is_quadratic(f: &RatFunc, coords: &[Coordinate]) -> bool {
             .filter(|p| moving.contains(&p.0))
             .map(|p| p.1)
             .sum();
-        let kernel_moves = m
-            .pairs()
-            .iter()
-            .any(|p| p.0.as_kernel().is_some_and(|k| moving.iter().any(|&v| k.arg.depends_on(v))));
+        let kernel_moves = m.pairs().iter().any(|p| {
+            p.0.as_kernel()
+                .is_some_and(|k| moving.iter().any(|&v| k.arg.depends_on(v)))
+        });
         deg <= 2 && !kernel_moves
     })
 }
@@ -205,8 +209,15 @@ fn equilibrium(
     let coords = &problem.coordinates;
     let n = coords.len();
     let residual_at = |q0: &[RatFunc]| -> Option<Vec<RatFunc>> {
-        let at: HashMap<Var, RatFunc> = coords.iter().map(|c| c.var).zip(q0.iter().cloned()).collect();
-        gradient.iter().map(|g| calculus::try_substitute(g, &at)).collect()
+        let at: HashMap<Var, RatFunc> = coords
+            .iter()
+            .map(|c| c.var)
+            .zip(q0.iter().cloned())
+            .collect();
+        gradient
+            .iter()
+            .map(|g| calculus::try_substitute(g, &at))
+            .collect()
     };
     if !problem.equilibrium.is_empty() {
         let mut q0 = vec![RatFunc::zero(); n];
@@ -221,7 +232,13 @@ fn equilibrium(
         if let Some(i) = bad {
             let (_, e) = &problem.equilibrium[0];
             let detail = residual
-                .map(|r| format!("dU/d{} = {} there, not 0", coords[i].name, print::text(&r[i])))
+                .map(|r| {
+                    format!(
+                        "dU/d{} = {} there, not 0",
+                        coords[i].name,
+                        print::text(&r[i])
+                    )
+                })
                 .unwrap_or_else(|| "the potential energy is undefined there".into());
             return Err(Diagnostic::new(format!("the given position is not a static equilibrium: {detail}"))
                 .at(&problem.source, e.loc.span.clone())
@@ -250,10 +267,12 @@ fn equilibrium(
         .find(|(x, _)| !x.is_zero())
         .map(|(x, c)| format!(" (at q = 0, dU/d{} = {})", c.name, print::text(x)))
         .unwrap_or_default();
-    Err(Diagnostic::new(format!("cannot find the static equilibrium{detail}"))
-        .at(&problem.source, energies_loc.span)
-        .key(energies_loc.key)
-        .help("give it under [equilibrium], e.g. r = \"L0 + m*g/k\""))
+    Err(
+        Diagnostic::new(format!("cannot find the static equilibrium{detail}"))
+            .at(&problem.source, energies_loc.span)
+            .key(energies_loc.key)
+            .help("give it under [equilibrium], e.g. r = \"L0 + m*g/k\""),
+    )
 }
 
 /// Coordinates that appear inside functions (angles) are set to 0; the gradient must
@@ -269,20 +288,38 @@ fn solve_affine(problem: &Problem, gradient: &[RatFunc]) -> Option<Vec<RatFunc>>
         })
     };
     let angles: Vec<usize> = (0..n).filter(|&i| in_kernel(coords[i].var)).collect();
-    let at: HashMap<Var, RatFunc> = angles.iter().map(|&i| (coords[i].var, RatFunc::zero())).collect();
-    let g: Vec<RatFunc> = gradient.iter().map(|x| calculus::try_substitute(x, &at)).collect::<Option<_>>()?;
+    let at: HashMap<Var, RatFunc> = angles
+        .iter()
+        .map(|&i| (coords[i].var, RatFunc::zero()))
+        .collect();
+    let g: Vec<RatFunc> = gradient
+        .iter()
+        .map(|x| calculus::try_substitute(x, &at))
+        .collect::<Option<_>>()?;
     let free: Vec<usize> = (0..n).filter(|i| !angles.contains(i)).collect();
     // g = A q + b in the free coordinates
     let rows: Vec<usize> = (0..n).filter(|&i| !g[i].is_zero()).collect();
     if rows.len() != free.len() {
         return None;
     }
-    let zero_free: HashMap<Var, RatFunc> = free.iter().map(|&i| (coords[i].var, RatFunc::zero())).collect();
-    let a = Matrix::from_fn(rows.len(), free.len(), |r, c| partial(&g[rows[r]], coords[free[c]].var));
-    if a.to_rows().iter().flatten().any(|x| free.iter().any(|&i| x.depends_on(coords[i].var))) {
+    let zero_free: HashMap<Var, RatFunc> = free
+        .iter()
+        .map(|&i| (coords[i].var, RatFunc::zero()))
+        .collect();
+    let a = Matrix::from_fn(rows.len(), free.len(), |r, c| {
+        partial(&g[rows[r]], coords[free[c]].var)
+    });
+    if a.to_rows()
+        .iter()
+        .flatten()
+        .any(|x| free.iter().any(|&i| x.depends_on(coords[i].var)))
+    {
         return None;
     }
-    let b: Vec<RatFunc> = rows.iter().map(|&r| substitute(&g[r], &zero_free).neg()).collect();
+    let b: Vec<RatFunc> = rows
+        .iter()
+        .map(|&r| substitute(&g[r], &zero_free).neg())
+        .collect();
     let inv = a.inverse()?;
     let sol = inv.mul_vec(&b);
     let mut q0 = vec![RatFunc::zero(); n];

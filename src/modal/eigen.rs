@@ -64,7 +64,11 @@ pub fn cholesky(m: &Dense) -> Result<Dense, ModalError> {
     let l = llt.L();
     let n = m.len();
     Ok((0..n)
-        .map(|i| (0..n).map(|j| if j <= i { l[(i, j)] } else { 0.0 }).collect())
+        .map(|i| {
+            (0..n)
+                .map(|j| if j <= i { l[(i, j)] } else { 0.0 })
+                .collect()
+        })
         .collect())
 }
 
@@ -89,7 +93,11 @@ fn transpose(a: &Dense) -> Dense {
     (0..c).map(|j| (0..r).map(|i| a[i][j]).collect()).collect()
 }
 
-pub fn solve(mass: &Dense, stiffness: &Dense, normalisation: Normalisation) -> Result<ModalSolution, ModalError> {
+pub fn solve(
+    mass: &Dense,
+    stiffness: &Dense,
+    normalisation: Normalisation,
+) -> Result<ModalSolution, ModalError> {
     let n = mass.len();
     if stiffness.iter().flatten().any(|x| !x.is_finite()) {
         return Err(ModalError::NotFinite);
@@ -104,7 +112,10 @@ pub fn solve(mass: &Dense, stiffness: &Dense, normalisation: Normalisation) -> R
         .map_err(|_| ModalError::NoConvergence)?;
     let s = evd.S().column_vector();
     let u = evd.U();
-    let scale = (0..n).map(|i| s[i].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let scale = (0..n)
+        .map(|i| s[i].abs())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let mut pairs: Vec<(f64, Vec<f64>)> = (0..n)
         .map(|r| {
             let z: Vec<f64> = (0..n).map(|i| u[(i, r)]).collect();
@@ -137,7 +148,12 @@ pub fn solve(mass: &Dense, stiffness: &Dense, normalisation: Normalisation) -> R
 }
 
 /// Modal masses and stiffnesses and the residuals of a set of modes.
-pub fn checks(mass: &Dense, stiffness: &Dense, eigenvalues: Vec<f64>, modes: Vec<Vec<f64>>) -> ModalSolution {
+pub fn checks(
+    mass: &Dense,
+    stiffness: &Dense,
+    eigenvalues: Vec<f64>,
+    modes: Vec<Vec<f64>>,
+) -> ModalSolution {
     let n = modes.len();
     let mm: Dense = modes
         .iter()
@@ -145,7 +161,12 @@ pub fn checks(mass: &Dense, stiffness: &Dense, eigenvalues: Vec<f64>, modes: Vec
         .collect();
     let kk: Dense = modes
         .iter()
-        .map(|a| modes.iter().map(|b| dot(a, &mat_vec(stiffness, b))).collect())
+        .map(|a| {
+            modes
+                .iter()
+                .map(|b| dot(a, &mat_vec(stiffness, b)))
+                .collect()
+        })
         .collect();
     let modal_mass: Vec<f64> = (0..n).map(|i| mm[i][i]).collect();
     let mut modal_stiffness: Vec<f64> = (0..n).map(|i| kk[i][i]).collect();
@@ -156,24 +177,30 @@ pub fn checks(mass: &Dense, stiffness: &Dense, eigenvalues: Vec<f64>, modes: Vec
         }
     }
     let off = |a: &Dense| {
-        let mut worst: f64 = 0.0;
-        for i in 0..n {
-            for j in 0..n {
-                if i != j {
-                    worst = worst.max(a[i][j].abs());
-                }
-            }
-        }
-        worst
+        a.iter()
+            .enumerate()
+            .flat_map(|(i, row)| {
+                row.iter()
+                    .enumerate()
+                    .filter(move |(j, _)| *j != i)
+                    .map(|(_, x)| x.abs())
+            })
+            .fold(0.0, f64::max)
     };
-    let mass_scale = modal_mass.iter().copied().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let mass_scale = modal_mass
+        .iter()
+        .copied()
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let stiff_scale = modal_stiffness
         .iter()
         .copied()
         .fold(0.0, f64::max)
         .max(mass_scale * eigenvalues.iter().copied().fold(0.0, f64::max))
         .max(f64::MIN_POSITIVE);
-    let k_norm = norm_inf(stiffness).max(norm_inf(mass) * eigenvalues.iter().copied().fold(0.0, f64::max)).max(f64::MIN_POSITIVE);
+    let k_norm = norm_inf(stiffness)
+        .max(norm_inf(mass) * eigenvalues.iter().copied().fold(0.0, f64::max))
+        .max(f64::MIN_POSITIVE);
     let eigen_residual = modes
         .iter()
         .zip(&eigenvalues)
@@ -185,7 +212,11 @@ pub fn checks(mass: &Dense, stiffness: &Dense, eigenvalues: Vec<f64>, modes: Vec
                 .zip(&mu)
                 .map(|(a, b)| (a - lambda * b).abs())
                 .fold(0.0, f64::max);
-            let un = u.iter().map(|x| x.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+            let un = u
+                .iter()
+                .map(|x| x.abs())
+                .fold(0.0, f64::max)
+                .max(f64::MIN_POSITIVE);
             r / (k_norm * un)
         })
         .fold(0.0, f64::max);

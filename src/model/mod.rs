@@ -1,4 +1,4 @@
 //! What the user describes: problem files, units, parameters.
-pub mod units;
 pub mod problem;
+pub mod units;
 pub use problem::Problem;

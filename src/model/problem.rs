@@ -99,8 +99,8 @@ pub struct Matrices {
 
 #[derive(Clone, Debug)]
 pub enum System {
-    Energies(Energies),
-    Matrices(Matrices),
+    Energies(Box<Energies>),
+    Matrices(Box<Matrices>),
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -373,11 +373,15 @@ impl Reader<'_> {
                     item.span(),
                     key,
                 )
-                .help(format!("write it as a section `[{key}]` with `name = value` lines"))),
+                .help(format!(
+                    "write it as a section `[{key}]` with `name = value` lines"
+                ))),
         }
     }
 
-    fn entries<'d>(table: &'d DeTable<'d>) -> Vec<(&'d Spanned<std::borrow::Cow<'d, str>>, &'d DeItem<'d>)> {
+    fn entries<'d>(
+        table: &'d DeTable<'d>,
+    ) -> Vec<(&'d Spanned<std::borrow::Cow<'d, str>>, &'d DeItem<'d>)> {
         let mut v: Vec<_> = table.iter().collect();
         v.sort_by_key(|(k, _)| k.span().start);
         v
@@ -391,7 +395,9 @@ impl Reader<'_> {
                 if let Some(c) = closest(name, TOP_KEYS.iter().copied()) {
                     help = format!("did you mean `{c}`? ({help})");
                 }
-                return Err(self.err(format!("unknown key `{name}`"), k.span(), name).help(help));
+                return Err(self
+                    .err(format!("unknown key `{name}`"), k.span(), name)
+                    .help(help));
             }
         }
         let get = |k: &str| doc.get(k);
@@ -399,7 +405,10 @@ impl Reader<'_> {
             Some(t) => self.string(t, "title")?.to_string(),
             None => std::path::Path::new(&self.source.path)
                 .file_stem()
-                .map_or_else(|| "Untitled problem".into(), |s| s.to_string_lossy().into_owned()),
+                .map_or_else(
+                    || "Untitled problem".into(),
+                    |s| s.to_string_lossy().into_owned(),
+                ),
         };
         let description = get("description")
             .map(|d| self.string(d, "description").map(str::to_string))
@@ -431,9 +440,19 @@ impl Reader<'_> {
 
         let forces = self.forces(get("forces"), &coordinates, &mut symbols)?;
         let system = if let Some(e) = get("energies") {
-            System::Energies(self.energies(e, forces, &coordinates, &mut symbols)?)
+            System::Energies(Box::new(self.energies(
+                e,
+                forces,
+                &coordinates,
+                &mut symbols,
+            )?))
         } else {
-            System::Matrices(self.matrices(matrices.expect("checked"), forces, &coordinates, &mut symbols)?)
+            System::Matrices(Box::new(self.matrices(
+                matrices.expect("checked"),
+                forces,
+                &coordinates,
+                &mut symbols,
+            )?))
         };
         let mut coordinates = coordinates;
         if let System::Matrices(m) = &system {
@@ -494,7 +513,11 @@ impl Reader<'_> {
         };
         let DeValue::Array(arr) = item.get_ref() else {
             return Err(self
-                .err("`coordinates` must be a list of names", item.span(), "coordinates")
+                .err(
+                    "`coordinates` must be a list of names",
+                    item.span(),
+                    "coordinates",
+                )
                 .help("write coordinates = [\"x1\", \"x2\"]"));
         };
         if arr.is_empty() {
@@ -513,7 +536,11 @@ impl Reader<'_> {
             }
             if out.iter().any(|o| o.name == name) {
                 return Err(self
-                    .err(format!("coordinate `{name}` is listed twice"), c.span(), &key)
+                    .err(
+                        format!("coordinate `{name}` is listed twice"),
+                        c.span(),
+                        &key,
+                    )
                     .help("each generalised coordinate appears once"));
             }
             out.push(Coordinate {
@@ -547,7 +574,11 @@ impl Reader<'_> {
             }
             if symbols.coordinates.iter().any(|c| c == name) {
                 return Err(self
-                    .err(format!("`{name}` is both a coordinate and a parameter"), k.span(), &key)
+                    .err(
+                        format!("`{name}` is both a coordinate and a parameter"),
+                        k.span(),
+                        &key,
+                    )
                     .help("rename the parameter or remove it from [parameters]"));
             }
             symbols.declared.push(name.to_string());
@@ -561,13 +592,20 @@ impl Reader<'_> {
                     for (tk, _) in Self::entries(t) {
                         if !["value", "description", "unit"].contains(&tk.get_ref().as_ref()) {
                             return Err(self
-                                .err(format!("unknown key `{}` in parameter `{name}`", tk.get_ref()), tk.span(), &key)
+                                .err(
+                                    format!("unknown key `{}` in parameter `{name}`", tk.get_ref()),
+                                    tk.span(),
+                                    &key,
+                                )
                                 .help("a parameter table may have value, description and unit"));
                         }
                     }
                     let d = t
                         .get("description")
-                        .map(|d| self.string(d, &format!("{key}.description")).map(str::to_string))
+                        .map(|d| {
+                            self.string(d, &format!("{key}.description"))
+                                .map(str::to_string)
+                        })
                         .transpose()?;
                     let u = t
                         .get("unit")
@@ -595,7 +633,11 @@ impl Reader<'_> {
                 value,
                 unit,
                 description,
-                loc: Some(Loc { key: key.clone(), span: k.span(), content_start: None }),
+                loc: Some(Loc {
+                    key: key.clone(),
+                    span: k.span(),
+                    content_start: None,
+                }),
                 implicit: false,
             });
         }
@@ -604,7 +646,8 @@ impl Reader<'_> {
     }
 
     fn check_cycles(&self, params: &[Parameter]) -> Result<(), Diagnostic> {
-        let index: HashMap<Var, usize> = params.iter().enumerate().map(|(i, p)| (p.var, i)).collect();
+        let index: HashMap<Var, usize> =
+            params.iter().enumerate().map(|(i, p)| (p.var, i)).collect();
         // 0 = unvisited, 1 = in progress, 2 = done
         let mut state = vec![0u8; params.len()];
         fn visit(
@@ -640,10 +683,19 @@ impl Reader<'_> {
             if let Some(cycle) = visit(i, params, &index, &mut state, &mut Vec::new()) {
                 let names: Vec<&str> = cycle.iter().map(|&j| params[j].name.as_str()).collect();
                 let p = &params[cycle[0]];
-                let loc = p.value.as_ref().map(|v| v.loc.clone()).or(p.loc.clone()).expect("declared");
+                let loc = p
+                    .value
+                    .as_ref()
+                    .map(|v| v.loc.clone())
+                    .or(p.loc.clone())
+                    .expect("declared");
                 return Err(self
                     .err(
-                        format!("the parameter values refer to each other in a circle: {} -> {}", names.join(" -> "), names[0]),
+                        format!(
+                            "the parameter values refer to each other in a circle: {} -> {}",
+                            names.join(" -> "),
+                            names[0]
+                        ),
                         loc.span,
                         &loc.key,
                     )
@@ -674,7 +726,11 @@ impl Reader<'_> {
                         .or_else(|| parse_decimal(number_text.trim_start_matches('-')).map(|q| -q));
                     let Some(number) = number else {
                         return Err(self
-                            .err(format!("`{number_text}` is not a number"), loc.inner(&(0..num_end)), key)
+                            .err(
+                                format!("`{number_text}` is not a number"),
+                                loc.inner(&(0..num_end)),
+                                key,
+                            )
                             .help("write numbers as 12, 0.19, 1.5e-3 or 7e7"));
                     };
                     let unit = units::parse_unit(unit_text).map_err(|e| {
@@ -700,7 +756,14 @@ impl Reader<'_> {
                 Ok((self.expression(item, key, ctx, symbols)?, None))
             }
             other => Err(self
-                .err(format!("`{key}` must be a number or a string, not {}", other.type_str()), item.span(), key)
+                .err(
+                    format!(
+                        "`{key}` must be a number or a string, not {}",
+                        other.type_str()
+                    ),
+                    item.span(),
+                    key,
+                )
                 .help("write a number (2), a quantity (\"2 kg\") or an expression (\"G*J/L\")")),
         }
     }
@@ -711,7 +774,11 @@ impl Reader<'_> {
             DeValue::Float(f) => f.as_str().replace('_', ""),
             _ => {
                 return Err(self
-                    .err(format!("`{key}` must be a decimal number"), item.span(), key)
+                    .err(
+                        format!("`{key}` must be a decimal number"),
+                        item.span(),
+                        key,
+                    )
                     .help("write the number in decimal"))
             }
         };
@@ -788,7 +855,10 @@ impl Reader<'_> {
                 let names: Vec<&str> = coordinates.iter().map(|c| c.name.as_str()).collect();
                 return Err(self
                     .err(format!("`{name}` is not a coordinate"), k.span(), &key)
-                    .help(format!("[forces] gives the generalised force on each coordinate: {}", names.join(", "))));
+                    .help(format!(
+                        "[forces] gives the generalised force on each coordinate: {}",
+                        names.join(", ")
+                    )));
             };
             out[i] = Some(self.expression(v, &key, Context::Force, symbols)?);
         }
@@ -806,7 +876,11 @@ impl Reader<'_> {
         for (k, _) in Self::entries(table) {
             if !["kinetic", "potential", "dissipation"].contains(&k.get_ref().as_ref()) {
                 return Err(self
-                    .err(format!("unknown key `{}` in [energies]", k.get_ref()), k.span(), "energies")
+                    .err(
+                        format!("unknown key `{}` in [energies]", k.get_ref()),
+                        k.span(),
+                        "energies",
+                    )
                     .help("[energies] has kinetic, potential and (optionally) dissipation"));
             }
         }
@@ -818,9 +892,18 @@ impl Reader<'_> {
                     .help(format!("add {name} = \"...\" (use \"0\" if there is none)"))
             })
         };
-        let kinetic = self.expression(required("kinetic")?, "energies.kinetic", Context::Kinetic, symbols)?;
-        let potential =
-            self.expression(required("potential")?, "energies.potential", Context::Potential, symbols)?;
+        let kinetic = self.expression(
+            required("kinetic")?,
+            "energies.kinetic",
+            Context::Kinetic,
+            symbols,
+        )?;
+        let potential = self.expression(
+            required("potential")?,
+            "energies.potential",
+            Context::Potential,
+            symbols,
+        )?;
         let dissipation = table
             .get("dissipation")
             .map(|d| self.expression(d, "energies.dissipation", Context::Dissipation, symbols))
@@ -858,14 +941,22 @@ impl Reader<'_> {
         for (k, _) in Self::entries(table) {
             if !["mass", "stiffness", "flexibility", "damping"].contains(&k.get_ref().as_ref()) {
                 return Err(self
-                    .err(format!("unknown key `{}` in [matrices]", k.get_ref()), k.span(), "matrices")
-                    .help("[matrices] has mass, stiffness or flexibility, and (optionally) damping"));
+                    .err(
+                        format!("unknown key `{}` in [matrices]", k.get_ref()),
+                        k.span(),
+                        "matrices",
+                    )
+                    .help(
+                        "[matrices] has mass, stiffness or flexibility, and (optionally) damping",
+                    ));
             }
         }
         let Some(mass_item) = table.get("mass") else {
             return Err(self
                 .err("[matrices] has no `mass`", item.span(), "matrices")
-                .help("add mass = [[m1, 0], [0, m2]] or mass = { factor = \"m\", entries = [...] }"));
+                .help(
+                    "add mass = [[m1, 0], [0, m2]] or mass = { factor = \"m\", entries = [...] }",
+                ));
         };
         let mass = self.matrix(mass_item, "matrices.mass", symbols)?;
         let (kind, stiff_item, skey) = match (table.get("stiffness"), table.get("flexibility")) {
@@ -891,21 +982,34 @@ impl Reader<'_> {
         if !coordinates.is_empty() && coordinates.len() != n {
             return Err(self
                 .err(
-                    format!("the mass matrix is {n} x {n} but there are {} coordinates", coordinates.len()),
+                    format!(
+                        "the mass matrix is {n} x {n} but there are {} coordinates",
+                        coordinates.len()
+                    ),
                     mass.loc.span.clone(),
                     "matrices.mass",
                 )
                 .help("give one row and column per coordinate"));
         }
-        for other in std::iter::once((&stiffness, skey)).chain(damping.as_ref().map(|d| (d, "matrices.damping"))) {
+        for other in std::iter::once((&stiffness, skey))
+            .chain(damping.as_ref().map(|d| (d, "matrices.damping")))
+        {
             if other.0.value.rows() != n {
                 let m = other.0.value.rows();
                 return Err(self
-                    .err(format!("this matrix is {m} x {m} but the mass matrix is {n} x {n}"), other.0.loc.span.clone(), other.1)
+                    .err(
+                        format!("this matrix is {m} x {m} but the mass matrix is {n} x {n}"),
+                        other.0.loc.span.clone(),
+                        other.1,
+                    )
                     .help("all matrices have one row and column per coordinate"));
             }
         }
-        let forces = if coordinates.is_empty() { vec![None; n] } else { forces };
+        let forces = if coordinates.is_empty() {
+            vec![None; n]
+        } else {
+            forces
+        };
         Ok(Matrices {
             mass,
             stiffness_kind: kind,
@@ -915,13 +1019,22 @@ impl Reader<'_> {
         })
     }
 
-    fn matrix(&self, item: &DeItem, key: &str, symbols: &mut Symbols) -> Result<MatrixInput, Diagnostic> {
+    fn matrix(
+        &self,
+        item: &DeItem,
+        key: &str,
+        symbols: &mut Symbols,
+    ) -> Result<MatrixInput, Diagnostic> {
         let (factor, entries_item) = match item.get_ref() {
             DeValue::Table(t) => {
                 for (k, _) in Self::entries(t) {
                     if !["factor", "entries"].contains(&k.get_ref().as_ref()) {
                         return Err(self
-                            .err(format!("unknown key `{}` in `{key}`", k.get_ref()), k.span(), key)
+                            .err(
+                                format!("unknown key `{}` in `{key}`", k.get_ref()),
+                                k.span(),
+                                key,
+                            )
                             .help("a matrix table has `factor` and `entries`"));
                     }
                 }
@@ -940,17 +1053,31 @@ impl Reader<'_> {
         };
         let shape_help = "write a square matrix as a list of rows, e.g. [[2, -1], [-1, 2]]";
         let DeValue::Array(rows) = entries_item.get_ref() else {
-            return Err(self.err(format!("`{key}` must be a list of rows"), entries_item.span(), key).help(shape_help));
+            return Err(self
+                .err(
+                    format!("`{key}` must be a list of rows"),
+                    entries_item.span(),
+                    key,
+                )
+                .help(shape_help));
         };
         let n = rows.len();
         if n == 0 {
-            return Err(self.err(format!("`{key}` is empty"), entries_item.span(), key).help(shape_help));
+            return Err(self
+                .err(format!("`{key}` is empty"), entries_item.span(), key)
+                .help(shape_help));
         }
         let mut values = Vec::with_capacity(n);
         let mut texts = Vec::with_capacity(n);
         for (i, row) in rows.iter().enumerate() {
             let DeValue::Array(cells) = row.get_ref() else {
-                return Err(self.err(format!("row {} of `{key}` is not a list", i + 1), row.span(), key).help(shape_help));
+                return Err(self
+                    .err(
+                        format!("row {} of `{key}` is not a list", i + 1),
+                        row.span(),
+                        key,
+                    )
+                    .help(shape_help));
             };
             if cells.len() != n {
                 return Err(self
@@ -1046,13 +1173,19 @@ impl Reader<'_> {
                 "operating_speed" => {
                     let (e, _) = self.quantity(v, &key, Context::Parameter, symbols)?;
                     let unit_dims = match units::split_quantity(&e.text) {
-                        Some((_, us)) => units::parse_unit(e.text[us..].trim_end()).map(|u| u.dims).ok(),
+                        Some((_, us)) => units::parse_unit(e.text[us..].trim_end())
+                            .map(|u| u.dims)
+                            .ok(),
                         None => None,
                     };
                     if let Some(d) = unit_dims {
                         if d[0] != 0 || d[1] != 0 || d[2] != -1 {
                             return Err(self
-                                .err("the operating speed must be a speed of rotation", v.span(), &key)
+                                .err(
+                                    "the operating speed must be a speed of rotation",
+                                    v.span(),
+                                    &key,
+                                )
                                 .help("write it in rev/min, rpm, Hz or rad/s, e.g. \"1800 rpm\""));
                         }
                     }
@@ -1112,8 +1245,14 @@ fn resolve_symbol(
         return Ok(Var::symbol(&full));
     }
     if primes > 0 {
-        return Err(ExprError::new(span, format!("`{name}` is not a coordinate, so it has no time derivative"))
-            .with_help(format!("the coordinates are {}", symbols.coordinates.join(", "))));
+        return Err(ExprError::new(
+            span,
+            format!("`{name}` is not a coordinate, so it has no time derivative"),
+        )
+        .with_help(format!(
+            "the coordinates are {}",
+            symbols.coordinates.join(", ")
+        )));
     }
     if name == "pi" {
         return Ok(Var::symbol("pi"));
@@ -1122,8 +1261,10 @@ fn resolve_symbol(
         if matches!(ctx, Context::Force) {
             return Ok(Var::symbol("t"));
         }
-        return Err(ExprError::new(span, format!("{} cannot depend on the time t", ctx.what()))
-            .with_help("time enters through generalised forces in [forces]"));
+        return Err(
+            ExprError::new(span, format!("{} cannot depend on the time t", ctx.what()))
+                .with_help("time enters through generalised forces in [forces]"),
+        );
     }
     if symbols.declared.iter().any(|d| d == name) || symbols.implicit.iter().any(|d| d == name) {
         return Ok(Var::symbol(name));
@@ -1136,8 +1277,11 @@ fn resolve_symbol(
     let lenient = matches!(ctx, Context::Parameter | Context::Force);
     if lenient {
         if let Some(m) = likely_misspelling(name, known) {
-            return Err(ExprError::new(span, format!("unknown symbol `{name}`"))
-                .with_help(format!("did you mean `{m}`? Otherwise declare `{name}` under [parameters]")));
+            return Err(
+                ExprError::new(span, format!("unknown symbol `{name}`")).with_help(format!(
+                    "did you mean `{m}`? Otherwise declare `{name}` under [parameters]"
+                )),
+            );
         }
         symbols.implicit.push(name.to_string());
         return Ok(Var::symbol(name));
@@ -1149,4 +1293,3 @@ fn resolve_symbol(
         "{suggestion}declare it under [parameters] (`{name} = {{}}` keeps it symbolic), or list it in coordinates"
     )))
 }
-

@@ -4,7 +4,6 @@
 use crate::algebra::poly::Q;
 use crate::algebra::RatFunc;
 
-
 /// Exponents of kilogram, metre, second and angle.
 pub type Dims = [i32; 4];
 
@@ -43,9 +42,17 @@ fn base_unit(name: &str) -> Option<(RatFunc, Dims, bool)> {
         "W" => (one, [1, 2, -3, 0], true),
         "Hz" => (pi().scale(&Q::from_integer(2.into())), [0, 0, -1, 1], true),
         "rad" => (one, [0, 0, 0, 1], false),
-        "deg" => (pi().scale(&Q::new(1.into(), 180.into())), [0, 0, 0, 1], false),
+        "deg" => (
+            pi().scale(&Q::new(1.into(), 180.into())),
+            [0, 0, 0, 1],
+            false,
+        ),
         "rev" => (pi().scale(&Q::from_integer(2.into())), [0, 0, 0, 1], false),
-        "rpm" => (pi().scale(&Q::new(1.into(), 30.into())), [0, 0, -1, 1], false),
+        "rpm" => (
+            pi().scale(&Q::new(1.into(), 30.into())),
+            [0, 0, -1, 1],
+            false,
+        ),
         "min" => (RatFunc::int(60), [0, 0, 1, 0], false),
         "h" => (RatFunc::int(3600), [0, 0, 1, 0], false),
         "t" => (RatFunc::int(1000), [1, 0, 0, 0], false),
@@ -141,7 +148,12 @@ pub fn parse_unit(text: &str) -> Result<Unit, UnitError> {
         if denominator {
             power = -power;
         }
-        factor = factor.mul(&unit.factor.pow(power as i64).expect("unit factor is not zero"));
+        factor = factor.mul(
+            &unit
+                .factor
+                .pow(power as i64)
+                .expect("unit factor is not zero"),
+        );
         for (d, u) in dims.iter_mut().zip(unit.dims) {
             *d += u * power;
         }
@@ -201,6 +213,6 @@ pub fn split_quantity(text: &str) -> Option<(usize, usize)> {
 }
 
 /// The unit symbols a user can write, for help texts.
-pub const KNOWN_UNITS: &str = "kg, g, t, m, mm, cm, s, N, kN, N m, N/m, kN/m, N s/m, N m/rad, Pa, MPa, GPa, \
+pub const KNOWN_UNITS: &str =
+    "kg, g, t, m, mm, cm, s, N, kN, N m, N/m, kN/m, N s/m, N m/rad, Pa, MPa, GPa, \
      kg m^2, rad, deg, rev, Hz, rad/s, rpm, rev/min";
-

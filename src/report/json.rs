@@ -133,7 +133,10 @@ struct Solution {
 }
 
 fn strings(m: &Matrix) -> Vec<Vec<String>> {
-    m.to_rows().iter().map(|r| r.iter().map(print::text).collect()).collect()
+    m.to_rows()
+        .iter()
+        .map(|r| r.iter().map(print::text).collect())
+        .collect()
 }
 
 fn t(f: &RatFunc) -> String {
@@ -188,7 +191,11 @@ pub fn render(a: &Analysis, doc: &Document) -> String {
             .zip(&d.equilibrium)
             .map(|(c, v)| (c.name.clone(), t(v)))
             .collect(),
-        None => p.coordinates.iter().map(|c| (c.name.clone(), "0".to_string())).collect(),
+        None => p
+            .coordinates
+            .iter()
+            .map(|c| (c.name.clone(), "0".to_string()))
+            .collect(),
     };
     let printer = Printer::with_main(Style::Text, a.lambda);
     let factors: Vec<(Poly, u32)> = a
@@ -250,7 +257,12 @@ pub fn render(a: &Analysis, doc: &Document) -> String {
             .collect(),
         mode_shapes: ModeShapes {
             normalisation: a.normalisation().name().into(),
-            modes: all_numeric.then(|| a.modes.iter().map(|m| m.shape.clone().expect("checked")).collect()),
+            modes: all_numeric.then(|| {
+                a.modes
+                    .iter()
+                    .map(|m| m.shape.clone().expect("checked"))
+                    .collect()
+            }),
             exact: a
                 .modes
                 .iter()
@@ -259,7 +271,11 @@ pub fn render(a: &Analysis, doc: &Document) -> String {
             exact_value: a
                 .modes
                 .iter()
-                .map(|m| m.exact_shape_value.as_ref().map(|s| s.iter().map(t).collect()))
+                .map(|m| {
+                    m.exact_shape_value
+                        .as_ref()
+                        .map(|s| s.iter().map(t).collect())
+                })
                 .collect(),
         },
         modal_mass: a.solution.as_ref().map(|s| s.modal_mass.clone()),

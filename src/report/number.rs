@@ -16,7 +16,11 @@ pub fn sig(x: f64, digits: usize) -> String {
     }
     let mut decimals = (digits as i32 - 1 - exp).max(0) as usize;
     let mut s = format!("{:.*}", decimals, x);
-    if s.trim_start_matches('-').parse::<f64>().is_ok_and(|v| v >= 10f64.powi(exp + 1)) && decimals > 0 {
+    if s.trim_start_matches('-')
+        .parse::<f64>()
+        .is_ok_and(|v| v >= 10f64.powi(exp + 1))
+        && decimals > 0
+    {
         // rounding carried into a new digit (9.99996 -> 10.000)
         decimals -= 1;
         s = format!("{:.*}", decimals, x);
@@ -47,7 +51,7 @@ mod tests {
 
     #[test]
     fn significant_figures() {
-        assert_eq!(sig(0.70710678, 4), "0.7071");
+        assert_eq!(sig(0.123456, 4), "0.1235");
         assert_eq!(sig(18.69937, 5), "18.699");
         assert_eq!(sig(9.99996, 4), "10.00");
         assert_eq!(sig(123456789.0, 4), "1.235e8");

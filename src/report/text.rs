@@ -25,10 +25,20 @@ fn t(f: &RatFunc) -> String {
 
 /// A matrix as aligned rows in brackets.
 pub fn matrix_lines(m: &Matrix, cell: &dyn Fn(&RatFunc) -> String) -> Vec<String> {
-    let cells: Vec<Vec<String>> = m.to_rows().iter().map(|r| r.iter().map(cell).collect()).collect();
+    let cells: Vec<Vec<String>> = m
+        .to_rows()
+        .iter()
+        .map(|r| r.iter().map(cell).collect())
+        .collect();
     let cols = m.cols();
     let widths: Vec<usize> = (0..cols)
-        .map(|j| cells.iter().map(|r| r[j].chars().count()).max().unwrap_or(0))
+        .map(|j| {
+            cells
+                .iter()
+                .map(|r| r[j].chars().count())
+                .max()
+                .unwrap_or(0)
+        })
         .collect();
     let n = cells.len();
     cells
@@ -55,7 +65,11 @@ fn labelled_matrix(out: &mut String, label: &str, m: &Matrix) {
     let lines = matrix_lines(m, &t);
     let mid = lines.len() / 2;
     for (i, l) in lines.iter().enumerate() {
-        let head = if i == mid { format!("{label} = ") } else { " ".repeat(label.chars().count() + 3) };
+        let head = if i == mid {
+            format!("{label} = ")
+        } else {
+            " ".repeat(label.chars().count() + 3)
+        };
         let _ = writeln!(out, "    {head}{l}");
     }
 }
@@ -114,7 +128,12 @@ fn lagrange(out: &mut String, q: &str, terms: &LagrangeTerms) {
 pub fn render(doc: &Document, opts: &TextOptions) -> String {
     let d = opts.digits;
     let mut out = String::new();
-    let _ = writeln!(out, "{}\n{}", doc.title, "=".repeat(doc.title.chars().count()));
+    let _ = writeln!(
+        out,
+        "{}\n{}",
+        doc.title,
+        "=".repeat(doc.title.chars().count())
+    );
     let mut section = 0;
     let mut heading = |out: &mut String, title: &str| {
         section += 1;
@@ -122,7 +141,11 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
     };
     for step in &doc.steps {
         match step {
-            Step::Statement { description, coordinates, parameters } => {
+            Step::Statement {
+                description,
+                coordinates,
+                parameters,
+            } => {
                 if let Some(desc) = description {
                     let _ = writeln!(out, "\n{}", desc.trim());
                 }
@@ -134,7 +157,12 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                     }
                 }
             }
-            Step::Energies { kinetic, potential, dissipation, forces } => {
+            Step::Energies {
+                kinetic,
+                potential,
+                dissipation,
+                forces,
+            } => {
                 heading(&mut out, "Energies");
                 let _ = writeln!(out, "    T = {kinetic}");
                 let _ = writeln!(out, "    U = {potential}");
@@ -142,11 +170,21 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 for (q, f) in forces {
                     let _ = writeln!(out, "    Q_{q} = {f}");
                 }
-                heading(&mut out, "Lagrange's equation: d/dt(dT/dq') - dT/dq + dU/dq + dD/dq' = Q");
+                heading(
+                    &mut out,
+                    "Lagrange's equation: d/dt(dT/dq') - dT/dq + dU/dq + dD/dq' = Q",
+                );
             }
             Step::Lagrange { coordinate, terms } => lagrange(&mut out, coordinate, terms),
-            Step::Equilibrium { values, source, nonlinear } => {
-                let eq: Vec<String> = values.iter().map(|(q, v)| format!("{q} = {}", t(v))).collect();
+            Step::Equilibrium {
+                values,
+                source,
+                nonlinear,
+            } => {
+                let eq: Vec<String> = values
+                    .iter()
+                    .map(|(q, v)| format!("{q} = {}", t(v)))
+                    .collect();
                 let how = match source {
                     EquilibriumSource::Origin => "q = 0 satisfies dU/dq = 0",
                     EquilibriumSource::Solved => "solved from dU/dq = 0",
@@ -159,10 +197,18 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                     let _ = writeln!(out, "    M = d2T/dq'dq', C = d2D/dq'dq', K = d2U/dqdq there (small angles: sin(u) ~ u, cos(u) ~ 1 - u^2/2)");
                 }
                 if values.iter().any(|(_, v)| !v.is_zero()) {
-                    let _ = writeln!(out, "    the coordinates below are displacements from the equilibrium");
+                    let _ = writeln!(
+                        out,
+                        "    the coordinates below are displacements from the equilibrium"
+                    );
                 }
             }
-            Step::GivenMatrices { mass, stiffness_kind, stiffness, damping } => {
+            Step::GivenMatrices {
+                mass,
+                stiffness_kind,
+                stiffness,
+                damping,
+            } => {
                 heading(&mut out, "Given matrices");
                 labelled_matrix(&mut out, "M", mass);
                 match stiffness_kind {
@@ -176,7 +222,13 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                     labelled_matrix(&mut out, "C", c);
                 }
             }
-            Step::MatrixForm { mass, damping, stiffness, forces, equations } => {
+            Step::MatrixForm {
+                mass,
+                damping,
+                stiffness,
+                forces,
+                equations,
+            } => {
                 heading(&mut out, "Equations of motion, M x'' + C x' + K x = f");
                 for e in equations {
                     let _ = writeln!(out, "    {}", equation_text(e));
@@ -192,13 +244,33 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                     labelled_matrix(&mut out, "f", &col);
                 }
             }
-            Step::FrequencyEquation { lambda, expanded, factored, .. } => {
-                heading(&mut out, "Frequency equation det(K - lambda*M) = 0, lambda = omega^2");
+            Step::FrequencyEquation {
+                lambda,
+                expanded,
+                factored,
+                ..
+            } => {
+                heading(
+                    &mut out,
+                    "Frequency equation det(K - lambda*M) = 0, lambda = omega^2",
+                );
                 let p = Printer::with_main(Style::Text, *lambda);
                 let _ = writeln!(out, "    expanded: {} = 0", p.ratfunc(expanded));
-                let factors: Vec<(Poly, u32)> = factored.factors.iter().map(|f| (f.poly.clone(), f.multiplicity)).collect();
-                let _ = writeln!(out, "    factored: {} = 0", p.product(&factored.content, &factors));
-                if factored.factors.iter().any(|f| !f.irreducible && f.poly.degree(*lambda) > 2) {
+                let factors: Vec<(Poly, u32)> = factored
+                    .factors
+                    .iter()
+                    .map(|f| (f.poly.clone(), f.multiplicity))
+                    .collect();
+                let _ = writeln!(
+                    out,
+                    "    factored: {} = 0",
+                    p.product(&factored.content, &factors)
+                );
+                if factored
+                    .factors
+                    .iter()
+                    .any(|f| !f.irreducible && f.poly.degree(*lambda) > 2)
+                {
                     let _ = writeln!(out, "    (a factor of degree > 2 was not split further: no factor over Q was found)");
                 }
             }
@@ -215,24 +287,47 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                     let _ = writeln!(out, "    omega_{}^2 = {line}{rigid}", i + 1);
                 }
                 if modes.iter().any(|m| m.omega().is_some()) {
-                    let _ = writeln!(out, "    {:<5} {:>14} {:>14} {:>14} {:>14}", "mode", "omega^2 1/s^2", "omega rad/s", "f Hz", "rev/min");
+                    let _ = writeln!(
+                        out,
+                        "    {:<5} {:>14} {:>14} {:>14} {:>14}",
+                        "mode", "omega^2 1/s^2", "omega rad/s", "f Hz", "rev/min"
+                    );
                     for (i, m) in modes.iter().enumerate() {
                         let num = |x: Option<f64>| x.map_or_else(|| "-".into(), |v| sig(v, d));
-                        let _ = writeln!(out, "    {:<5} {:>14} {:>14} {:>14} {:>14}", i + 1, num(m.eigenvalue), num(m.omega()), num(m.hz()), num(m.rpm()));
+                        let _ = writeln!(
+                            out,
+                            "    {:<5} {:>14} {:>14} {:>14} {:>14}",
+                            i + 1,
+                            num(m.eigenvalue),
+                            num(m.omega()),
+                            num(m.hz()),
+                            num(m.rpm())
+                        );
                     }
                 } else {
                     let _ = writeln!(out, "    (give every parameter a value for numbers)");
                 }
             }
-            Step::ModeShapes { normalisation, modes } => {
-                heading(&mut out, &format!("Mode shapes (normalisation: {})", normalisation.name()));
+            Step::ModeShapes {
+                normalisation,
+                modes,
+            } => {
+                heading(
+                    &mut out,
+                    &format!("Mode shapes (normalisation: {})", normalisation.name()),
+                );
                 for (i, m) in modes.iter().enumerate() {
                     let exact = m
                         .exact_shape
                         .as_ref()
                         .or(m.exact_shape_value.as_ref())
                         .map(|s| format!("({})", s.iter().map(t).collect::<Vec<_>>().join(", ")));
-                    let num = m.shape.as_ref().map(|s| format!("({})", s.iter().map(|x| sig(*x, d)).collect::<Vec<_>>().join(", ")));
+                    let num = m.shape.as_ref().map(|s| {
+                        format!(
+                            "({})",
+                            s.iter().map(|x| sig(*x, d)).collect::<Vec<_>>().join(", ")
+                        )
+                    });
                     let line = match (exact, num) {
                         (Some(e), Some(n)) if e != n => format!("{e} = {n}"),
                         (Some(e), _) => e,
@@ -244,18 +339,35 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 if modes.iter().all(|m| m.shape.is_some()) && !modes.is_empty() {
                     let n = modes.len();
                     let rows: Vec<Vec<String>> = (0..n)
-                        .map(|i| modes.iter().map(|m| sig(m.shape.as_ref().expect("checked")[i], d)).collect())
+                        .map(|i| {
+                            modes
+                                .iter()
+                                .map(|m| sig(m.shape.as_ref().expect("checked")[i], d))
+                                .collect()
+                        })
                         .collect();
                     let _ = writeln!(out, "    modal matrix Phi (columns are modes):");
-                    let widths: Vec<usize> = (0..n).map(|j| rows.iter().map(|r| r[j].len()).max().unwrap_or(0)).collect();
+                    let widths: Vec<usize> = (0..n)
+                        .map(|j| rows.iter().map(|r| r[j].len()).max().unwrap_or(0))
+                        .collect();
                     for r in &rows {
-                        let cells: Vec<String> = r.iter().zip(&widths).map(|(c, w)| format!("{c:>w$}", w = *w)).collect();
+                        let cells: Vec<String> = r
+                            .iter()
+                            .zip(&widths)
+                            .map(|(c, w)| format!("{c:>w$}", w = *w))
+                            .collect();
                         let _ = writeln!(out, "      [ {} ]", cells.join("  "));
                     }
                 }
             }
-            Step::Modal { modal_mass, modal_stiffness } => {
-                heading(&mut out, "Modal masses and stiffnesses (Phi^T M Phi, Phi^T K Phi)");
+            Step::Modal {
+                modal_mass,
+                modal_stiffness,
+            } => {
+                heading(
+                    &mut out,
+                    "Modal masses and stiffnesses (Phi^T M Phi, Phi^T K Phi)",
+                );
                 let f = |v: &[f64]| v.iter().map(|x| sig(*x, d)).collect::<Vec<_>>().join(", ");
                 let _ = writeln!(out, "    modal mass:      {}", f(modal_mass));
                 let _ = writeln!(out, "    modal stiffness: {}", f(modal_stiffness));
@@ -263,7 +375,13 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
             Step::OperatingSpeed(s) => {
                 heading(&mut out, "Operating speed");
                 let hz = s.rad_per_s / (2.0 * std::f64::consts::PI);
-                let _ = writeln!(out, "    {} = {} rad/s = {} Hz", s.text, sig(s.rad_per_s, d), sig(hz, d));
+                let _ = writeln!(
+                    out,
+                    "    {} = {} rad/s = {} Hz",
+                    s.text,
+                    sig(s.rad_per_s, d),
+                    sig(hz, d)
+                );
                 for (i, r) in s.ratios.iter().enumerate() {
                     if let Some(r) = r {
                         let _ = writeln!(out, "    speed / omega_{} = {}", i + 1, sig(*r, 4));
@@ -272,7 +390,12 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 let verdict = if s.safe {
                     format!("safe: the nearest natural frequency (mode {}) is {:.0}% away, outside the ±{:.0}% resonance band", s.nearest + 1, s.margin * 100.0, crate::analysis::RESONANCE_BAND * 100.0)
                 } else {
-                    format!("NOT safe: within {:.0}% of natural frequency {} (resonance band ±{:.0}%)", s.margin * 100.0, s.nearest + 1, crate::analysis::RESONANCE_BAND * 100.0)
+                    format!(
+                        "NOT safe: within {:.0}% of natural frequency {} (resonance band ±{:.0}%)",
+                        s.margin * 100.0,
+                        s.nearest + 1,
+                        crate::analysis::RESONANCE_BAND * 100.0
+                    )
                 };
                 let _ = writeln!(out, "    verdict: {verdict}");
             }
@@ -282,15 +405,24 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                     let _ = writeln!(out, "    orthogonality residual max|Phi^T M Phi - diag| = {m:.1e}, max|Phi^T K Phi - diag| = {k:.1e} (relative)");
                 }
                 if let Some(r) = c.eigen_residual {
-                    let _ = writeln!(out, "    eigen residual max|K u - lambda M u| = {r:.1e} (relative)");
+                    let _ = writeln!(
+                        out,
+                        "    eigen residual max|K u - lambda M u| = {r:.1e} (relative)"
+                    );
                 }
                 if let Some(r) = c.exact_vs_numeric {
-                    let _ = writeln!(out, "    exact and numeric eigenvalues agree to {r:.1e} (relative)");
+                    let _ = writeln!(
+                        out,
+                        "    exact and numeric eigenvalues agree to {r:.1e} (relative)"
+                    );
                 }
-                let _ = writeln!(out, "    exact mode shapes satisfy (K - lambda M) X = 0 exactly: {}", if c.exact_modes_verified { "yes" } else { "NO" });
+                let _ = writeln!(
+                    out,
+                    "    exact mode shapes satisfy (K - lambda M) X = 0 exactly: {}",
+                    if c.exact_modes_verified { "yes" } else { "NO" }
+                );
             }
         }
     }
     out
 }
-

@@ -10,12 +10,18 @@ use mdof::model::Problem;
 /// An exact expression from text, every name a symbol.
 pub fn ex(s: &str) -> RatFunc {
     let tree = parse::parse(s).unwrap_or_else(|e| panic!("{s}: {e:?}"));
-    canonical(&tree, &mut |n, p, _| Ok(Var::symbol(&format!("{n}{}", "'".repeat(p as usize)))))
-        .unwrap_or_else(|e| panic!("{s}: {e:?}"))
+    canonical(&tree, &mut |n, p, _| {
+        Ok(Var::symbol(&format!("{n}{}", "'".repeat(p as usize))))
+    })
+    .unwrap_or_else(|e| panic!("{s}: {e:?}"))
 }
 
 pub fn matrix(rows: &[&[&str]]) -> Matrix {
-    Matrix::from_rows(rows.iter().map(|r| r.iter().map(|s| ex(s)).collect()).collect())
+    Matrix::from_rows(
+        rows.iter()
+            .map(|r| r.iter().map(|s| ex(s)).collect())
+            .collect(),
+    )
 }
 
 pub fn solve(name: &str) -> Analysis {
