@@ -345,40 +345,15 @@ impl Printer {
         } else {
             self.poly_factor(&pp)
         };
-        let s = match self.style {
-            Style::Text => {
-                let head = self.unsigned_term(&mono, &Q::from_integer(g.numer().clone()));
-                let top = if inner.is_empty() {
-                    head
-                } else if head == "1" {
-                    inner
-                } else {
-                    format!("{head}*{inner}")
-                };
-                let bottom = den.scale(&Q::from_integer(g.denom().clone()));
-                if bottom.is_one() {
-                    top
-                } else {
-                    format!("{}/{}", top, self.text_denominator(&bottom))
-                }
-            }
-            Style::Latex => {
-                let head = self.unsigned_term(&mono, &Q::from_integer(g.numer().clone()));
-                let top = if inner.is_empty() {
-                    head
-                } else if head == "1" {
-                    inner
-                } else {
-                    format!("{head} {inner}")
-                };
-                let bottom = den.scale(&Q::from_integer(g.denom().clone()));
-                if bottom.is_one() {
-                    top
-                } else {
-                    format!("\\frac{{{}}}{{{}}}", top, self.poly(&bottom))
-                }
-            }
+        let head = self.unsigned_term(&mono, &Q::from_integer(g.numer()));
+        let top = if inner.is_empty() {
+            head
+        } else if head == "1" {
+            inner
+        } else {
+            format!("{head}{}{inner}", self.times())
         };
+        let s = self.quotient(top, &den.scale(&Q::from_integer(g.denom())));
         if negative {
             format!("-{s}")
         } else {
@@ -389,12 +364,26 @@ impl Printer {
     /// top/den for a non-negative single-term numerator.
     fn fraction(&self, top: &Poly, den: &Poly) -> String {
         let (m, c) = &top.terms()[0];
-        let (p, q) = (c.numer().clone(), c.denom().clone());
-        let bottom = den.scale(&Q::from_integer(q));
-        let head = self.unsigned_term(m, &Q::from_integer(p));
+        let head = self.unsigned_term(m, &Q::from_integer(c.numer()));
+        self.quotient(head, &den.scale(&Q::from_integer(c.denom())))
+    }
+
+    /// The multiplication sign of the style.
+    fn times(&self) -> &'static str {
         match self.style {
-            Style::Text => format!("{}/{}", head, self.text_denominator(&bottom)),
-            Style::Latex => format!("\\frac{{{}}}{{{}}}", head, self.poly(&bottom)),
+            Style::Text => "*",
+            Style::Latex => " ",
+        }
+    }
+
+    /// top / bottom, or just top when bottom is 1.
+    fn quotient(&self, top: String, bottom: &Poly) -> String {
+        if bottom.is_one() {
+            return top;
+        }
+        match self.style {
+            Style::Text => format!("{}/{}", top, self.text_denominator(bottom)),
+            Style::Latex => format!("\\frac{{{}}}{{{}}}", top, self.poly(bottom)),
         }
     }
 
@@ -454,26 +443,9 @@ impl Printer {
                 (e, Style::Latex) => format!("{body}^{{{e}}}"),
             });
         }
-        let den = coefficient.den().scale(&Q::from_integer(g.denom().clone()));
+        let den = coefficient.den().scale(&Q::from_integer(g.denom()));
         let sign = if negative { "-" } else { "" };
-        match self.style {
-            Style::Text => {
-                let top = parts.join("*");
-                if den.is_one() {
-                    format!("{sign}{top}")
-                } else {
-                    format!("{sign}{top}/{}", self.text_denominator(&den))
-                }
-            }
-            Style::Latex => {
-                let top = parts.join(" ");
-                if den.is_one() {
-                    format!("{sign}{top}")
-                } else {
-                    format!("{sign}\\frac{{{top}}}{{{}}}", self.poly(&den))
-                }
-            }
-        }
+        format!("{sign}{}", self.quotient(parts.join(self.times()), &den))
     }
 }
 
