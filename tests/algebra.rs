@@ -192,3 +192,28 @@ fn minor_expansion_agrees_with_bareiss_on_dense_matrices() {
     assert_eq!(det_minors(&rows), ex("-a*b").num().clone());
     assert_eq!(bareiss(&mut copy), ex("-a*b").num().clone());
 }
+
+#[test]
+fn parametric_rational_roots_come_out_when_the_coefficients_mix_parameters() {
+    // fixed-fixed chain m, M, m with equal springs: the antisymmetric mode has lambda = 2k/m
+    let lambda = Var::symbol("lambda");
+    let k = Matrix::from_rows(vec![
+        vec![ex("2*k"), ex("-k"), ex("0")],
+        vec![ex("-k"), ex("2*k"), ex("-k")],
+        vec![ex("0"), ex("-k"), ex("2*k")],
+    ]);
+    let m = Matrix::from_rows(vec![
+        vec![ex("m"), ex("0"), ex("0")],
+        vec![ex("0"), ex("M"), ex("0")],
+        vec![ex("0"), ex("0"), ex("m")],
+    ]);
+    let det = k.sub(&m.scale(&RatFunc::var(lambda))).det();
+    let f = factor::factor(&det, lambda);
+    assert_eq!(f.expand(), det);
+    let degrees: Vec<u32> = f.factors.iter().map(|x| x.poly.degree(lambda)).collect();
+    assert_eq!(degrees, vec![1, 2]);
+    assert_eq!(f.factors[0].poly, ex("m*lambda - 2*k").num().clone());
+    let roots: Vec<RatFunc> = f.exact_roots().into_iter().map(|r| r.0).collect();
+    assert!(roots.contains(&ex("2*k/m")));
+    assert_eq!(roots.len(), 3);
+}

@@ -221,7 +221,7 @@ fn factor_primitive(p: &Poly, x: Var) -> Vec<Factor> {
         return unfactored();
     }
     let Some((numeric, n_mono, d_mono)) = numeric_form(p, x) else {
-        return unfactored();
+        return parametric_linear_factors(p, x);
     };
     // p(x) is a monomial times numeric(x/w) * w^d with w = N/D
     let mut out = Vec::new();
@@ -245,6 +245,119 @@ fn factor_primitive(p: &Poly, x: Var) -> Vec<Factor> {
             poly,
             multiplicity: mult,
             irreducible,
+        });
+    }
+    out
+}
+
+/// The most candidate roots `nu * B/A` tried in the parametric search.
+const MAX_CANDIDATES: usize = 512;
+
+/// Linear factors `A x - nu B` of a polynomial whose coefficients are not single terms:
+/// A runs over the monomial divisors of the leading coefficient, B over those of the
+/// constant one, and nu over the rational roots common to every parameter-coefficient of
+/// A^d p(nu B/A). What is left is returned as one factor.
+fn parametric_linear_factors(p: &Poly, x: Var) -> Vec<Factor> {
+    let mut rest = p.clone();
+    let mut out: Vec<Factor> = Vec::new();
+    let divisors = |m: &Monomial| -> Vec<Monomial> {
+        let mut all = vec![Monomial::one()];
+        for &(v, e) in m.pairs() {
+            let mut next = Vec::new();
+            for d in &all {
+                for k in 0..=e {
+                    next.push(d.mul(&Monomial::var(v, k)));
+                }
+            }
+            all = next;
+            if all.len() > MAX_CANDIDATES {
+                break;
+            }
+        }
+        all
+    };
+    'search: loop {
+        let d = rest.degree(x);
+        if d <= 1 {
+            break;
+        }
+        let coeffs = rest.coefficients_in(x);
+        let (lc, tc) = (&coeffs[d as usize], &coeffs[0]);
+        if tc.is_zero() {
+            break;
+        }
+        let (ad, bd) = (
+            divisors(&lc.monomial_content()),
+            divisors(&tc.monomial_content()),
+        );
+        let mut tried = 0;
+        for a in &ad {
+            for b in &bd {
+                tried += 1;
+                if tried > MAX_CANDIDATES {
+                    break 'search;
+                }
+                // A^d p(nu B/A) = sum_j c_j B^j A^(d-j) nu^j
+                let mut by_monomial: std::collections::HashMap<Monomial, UPoly> =
+                    std::collections::HashMap::new();
+                for (j, c) in coeffs.iter().enumerate() {
+                    let scale = b.pow(j as u32).mul(&a.pow(d - j as u32));
+                    for (m, q) in c.terms() {
+                        let u = by_monomial
+                            .entry(m.mul(&scale))
+                            .or_insert_with(|| vec![Q::zero(); d as usize + 1]);
+                        u[j] += q;
+                    }
+                }
+                let mut g: Option<UPoly> = None;
+                for u in by_monomial.values() {
+                    let u = trim(u.clone());
+                    g = Some(match g {
+                        None => u,
+                        Some(h) => u_gcd(&h, &u),
+                    });
+                    if g.as_ref().is_some_and(|h| u_deg(h) == 0) {
+                        break;
+                    }
+                }
+                let Some(g) = g.filter(|h| u_deg(h) > 0) else {
+                    continue;
+                };
+                for (lin, _, _) in factor_numeric(&g) {
+                    if lin.len() != 2 || lin[0].is_zero() {
+                        continue;
+                    }
+                    // lin = c1 nu + c0: nu = -c0/c1, factor c1 A x + c0 B
+                    let candidate = Poly::term(a.mul(&Monomial::var(x, 1)), lin[1].clone())
+                        .add(&Poly::term(b.clone(), lin[0].clone()));
+                    if let Some(q) = rest.exact_div(&candidate) {
+                        let mut f = candidate;
+                        normalise_in(&mut f, x);
+                        match out.iter_mut().find(|o| o.poly == f) {
+                            Some(o) => o.multiplicity += 1,
+                            None => out.push(Factor {
+                                poly: f,
+                                multiplicity: 1,
+                                irreducible: true,
+                            }),
+                        }
+                        rest = q;
+                        continue 'search;
+                    }
+                }
+            }
+        }
+        break;
+    }
+    if rest.degree(x) > 0 {
+        let c = content_in(&rest, x);
+        let mut r = rest.exact_div(&c).expect("content divides");
+        normalise_in(&mut r, x);
+        let deg = r.degree(x);
+        out.push(Factor {
+            poly: r,
+            multiplicity: 1,
+            irreducible: deg == 1,
         });
     }
     out

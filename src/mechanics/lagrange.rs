@@ -55,7 +55,9 @@ pub struct Derivation {
     pub equilibrium_source: EquilibriumSource,
     /// Whether T, U or D are other than quadratic in q and q' (so linearisation changed them).
     pub nonlinear: bool,
-    /// The quadratic forms used after linearisation: T2, U2 (in the displacements from equilibrium), D2.
+    /// For non-quadratic energies: their second-order Taylor polynomials about the
+    /// equilibrium (T2, U2, D2), whose Hessians are M, K and C.
+    pub quadratic: Option<[RatFunc; 3]>,
     pub linear: Linear,
 }
 
@@ -167,11 +169,20 @@ pub fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Diag
     }
 
     let nonlinear = [t, u, d].iter().any(|f| !is_quadratic(f, coords));
+    let quadratic = nonlinear.then(|| {
+        let point: Vec<(Var, RatFunc)> = coords
+            .iter()
+            .zip(&equilibrium)
+            .flat_map(|(c, q0)| [(c.var, q0.clone()), (c.velocity, RatFunc::zero())])
+            .collect();
+        [t, u, d].map(|f| calculus::taylor2(f, &point))
+    });
     Ok(Derivation {
         terms,
         equilibrium,
         equilibrium_source: source,
         nonlinear,
+        quadratic,
         linear: Linear {
             mass,
             damping,

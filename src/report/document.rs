@@ -54,7 +54,8 @@ pub enum Step {
     Equilibrium {
         values: Vec<(String, RatFunc)>,
         source: EquilibriumSource,
-        nonlinear: bool,
+        /// For non-quadratic energies, T, U and D to second order about the equilibrium.
+        quadratic: Option<[RatFunc; 3]>,
     },
     MatrixForm {
         mass: Matrix,
@@ -159,7 +160,7 @@ pub fn build(a: &Analysis) -> Document {
                         .map(|(c, v)| (c.name.clone(), v.clone()))
                         .collect(),
                     source: d.equilibrium_source.clone(),
-                    nonlinear: d.nonlinear,
+                    quadratic: d.quadratic.clone(),
                 });
             }
         }

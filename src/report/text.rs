@@ -179,7 +179,7 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
             Step::Equilibrium {
                 values,
                 source,
-                nonlinear,
+                quadratic,
             } => {
                 let eq: Vec<String> = values
                     .iter()
@@ -192,9 +192,21 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 };
                 heading(&mut out, "Static equilibrium and linearisation");
                 let _ = writeln!(out, "    equilibrium: {} ({how})", eq.join(", "));
-                if *nonlinear {
-                    let _ = writeln!(out, "    the energies are not quadratic: linearised for small motions about the equilibrium,");
-                    let _ = writeln!(out, "    M = d2T/dq'dq', C = d2D/dq'dq', K = d2U/dqdq there (small angles: sin(u) ~ u, cos(u) ~ 1 - u^2/2)");
+                if let Some([t2, u2, d2]) = quadratic {
+                    let _ = writeln!(
+                        out,
+                        "    the energies are not quadratic: to second order about the equilibrium"
+                    );
+                    let _ = writeln!(out, "    (small angles: sin(u) ~ u, cos(u) ~ 1 - u^2/2)");
+                    let _ = writeln!(out, "      T ~ {}", t(t2));
+                    let _ = writeln!(out, "      U ~ {}", t(u2));
+                    if !d2.is_zero() {
+                        let _ = writeln!(out, "      D ~ {}", t(d2));
+                    }
+                    let _ = writeln!(
+                        out,
+                        "    and M = d2T/dq'dq', C = d2D/dq'dq', K = d2U/dqdq there"
+                    );
                 }
                 if values.iter().any(|(_, v)| !v.is_zero()) {
                     let _ = writeln!(
