@@ -23,6 +23,9 @@ pub struct Mode {
     pub exact_shape: Option<Vec<RatFunc>>,
     /// The exact mode shape at the parameter values.
     pub exact_shape_value: Option<Vec<RatFunc>>,
+    /// The exact solution of (K - lambda M) X = 0 with its first non-zero component set
+    /// to 1, before normalisation (in the parameters, or else at the values).
+    pub unit_shape: Option<Vec<RatFunc>>,
     pub shape: Option<Vec<f64>>,
     pub rigid: bool,
 }
@@ -235,6 +238,7 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
                     .iter()
                     .map(|x| x.as_ref().map(|v| v.iter().map(at).collect()))
                     .collect(),
+                units: Vec::new(),
                 verified: true,
             }
         } else {
@@ -283,6 +287,18 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
                 exact_shape_value: valued
                     .as_ref()
                     .and_then(|v| v.shapes.get(r).cloned().flatten()),
+                // the symbolic unit solution where its shape survived, else the one at the values
+                unit_shape: symbolic
+                    .shapes
+                    .get(r)
+                    .cloned()
+                    .flatten()
+                    .and(symbolic.units.get(r).cloned().flatten())
+                    .or_else(|| {
+                        valued
+                            .as_ref()
+                            .and_then(|v| v.units.get(r).cloned().flatten())
+                    }),
                 shape: solution.as_ref().map(|s| s.modes[r].clone()),
                 rigid,
             }
@@ -352,6 +368,7 @@ struct ExactModes {
     /// Per mode, in the order of the numeric eigenvalues at the point.
     eigenvalues: Vec<Option<RatFunc>>,
     shapes: Vec<Option<Vec<RatFunc>>>,
+    units: Vec<Option<Vec<RatFunc>>>,
     verified: bool,
 }
 
@@ -406,10 +423,14 @@ fn exact_modes(
     };
     let mut verified = true;
     let mut done: Vec<(RatFunc, Vec<Vec<RatFunc>>, usize)> = Vec::new();
+    let mut units = Vec::new();
     let shapes = eigenvalues
         .iter()
         .map(|l| {
-            let l = l.as_ref()?;
+            let Some(l) = l.as_ref() else {
+                units.push(None);
+                return None;
+            };
             let slot = match done.iter().position(|d| &d.0 == l) {
                 Some(p) => p,
                 None => {
@@ -426,6 +447,11 @@ fn exact_modes(
             let shape = basis
                 .get(*used)
                 .map(|b| normalise_exact(b, mass, normalisation, at_point));
+            units.push(
+                basis
+                    .get(*used)
+                    .map(|b| normalise_exact(b, mass, Normalisation::First, at_point)),
+            );
             *used += 1;
             shape
         })
@@ -435,6 +461,7 @@ fn exact_modes(
         factored: Some(factored),
         eigenvalues,
         shapes,
+        units,
         verified,
     }
 }

@@ -3,8 +3,12 @@
 use clap::{Parser, Subcommand, ValueEnum};
 use mdof::analysis::analyse;
 use mdof::diagnostic::Diagnostic;
+use mdof::model::sheet::Sheet;
 use mdof::model::Problem;
-use mdof::report::{document, json, text};
+use mdof::report::blocks::BlockOptions;
+use mdof::report::files::{self, WriteError};
+use mdof::report::{document, json, key, text};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -27,12 +31,29 @@ enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
-        /// Write to this file instead of standard output.
+        /// Write to this file instead of standard output (Markdown figures go beside it).
         #[arg(short, long)]
         output: Option<String>,
-        /// Significant figures for numbers in the text output.
-        #[arg(long, default_value_t = 6, value_parser = clap::value_parser!(u8).range(1..=17))]
+        /// Significant figures of numbers (default: 6 for text, 4 for Markdown and LaTeX).
+        #[arg(long, value_parser = clap::value_parser!(u8).range(1..=17))]
+        digits: Option<u8>,
+    },
+    /// Write a tutorial sheet's question sheet and answer key (.md, .tex, .pdf, figures).
+    Sheet {
+        /// The sheet file (TOML); omit with --all.
+        file: Option<String>,
+        /// Every sheet in problems/sheets/.
+        #[arg(long, conflicts_with = "file")]
+        all: bool,
+        /// Output path without extension (one sheet), or folder (--all).
+        #[arg(short, long)]
+        output: String,
+        /// Significant figures of numbers.
+        #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u8).range(1..=17))]
         digits: u8,
+        /// Do not run pdflatex.
+        #[arg(long)]
+        no_pdf: bool,
     },
 }
 
@@ -40,50 +61,135 @@ enum Command {
 enum Format {
     Text,
     Json,
+    Md,
+    Tex,
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match cli.command {
+    match Cli::parse().command {
         Command::Solve {
             file,
             format,
             output,
             digits,
-        } => {
-            let result = Problem::load(&file).and_then(analyse);
-            let analysis = match result {
-                Ok(a) => a,
-                Err(d) => return fail(&d),
-            };
-            let doc = document::build(&analysis);
-            let rendered = match format {
-                Format::Text => text::render(
-                    &doc,
-                    &text::TextOptions {
-                        digits: digits as usize,
-                    },
-                ),
-                Format::Json => json::render(&analysis, &doc),
-            };
-            match output {
-                None => {
-                    print!("{rendered}");
-                    ExitCode::SUCCESS
-                }
-                Some(path) => match std::fs::write(&path, rendered) {
-                    Ok(()) => ExitCode::SUCCESS,
-                    Err(e) => {
-                        eprintln!("error: cannot write `{path}`: {e}");
-                        ExitCode::from(1)
-                    }
-                },
-            }
-        }
+        } => solve(&file, format, output.as_deref(), digits),
+        Command::Sheet {
+            file,
+            all,
+            output,
+            digits,
+            no_pdf,
+        } => sheet(file, all, &output, digits as usize, !no_pdf),
     }
 }
 
-fn fail(d: &Diagnostic) -> ExitCode {
+fn solve(file: &str, format: Format, output: Option<&str>, digits: Option<u8>) -> ExitCode {
+    let analysis = match Problem::load(file).and_then(analyse) {
+        Ok(a) => a,
+        Err(d) => return fail_input(&d),
+    };
+    let doc = document::build(&analysis);
+    let opts = BlockOptions {
+        digits: digits.map_or(4, usize::from),
+        ..Default::default()
+    };
+    let body = || key::problem_blocks(&doc, true, &opts);
+    let rendered = match format {
+        Format::Text => text::render(
+            &doc,
+            &text::TextOptions {
+                digits: digits.map_or(6, usize::from),
+            },
+        ),
+        Format::Json => json::render(&analysis, &doc),
+        Format::Tex => key::latex(&doc.title, None, &body()),
+        Format::Md => match output {
+            Some(path) => {
+                return match files::write_markdown(Path::new(path), None, &body()) {
+                    Ok(_) => ExitCode::SUCCESS,
+                    Err(e) => fail_write(e),
+                }
+            }
+            // without a file there is nowhere to put the figures
+            None => key::markdown(None, &body(), "").text,
+        },
+    };
+    match output {
+        None => {
+            print!("{rendered}");
+            ExitCode::SUCCESS
+        }
+        Some(path) => match std::fs::write(path, rendered) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => fail_write(WriteError::Io(format!("cannot write `{path}`: {e}"))),
+        },
+    }
+}
+
+fn sheet(file: Option<String>, all: bool, output: &str, digits: usize, pdf: bool) -> ExitCode {
+    let jobs: Vec<(String, PathBuf)> = if all {
+        let dir = Path::new("problems/sheets");
+        let mut sheets: Vec<PathBuf> = match std::fs::read_dir(dir) {
+            Ok(entries) => entries
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+                .collect(),
+            Err(e) => {
+                eprintln!("error: cannot read `{}`: {e}\n  = help: run `mdof sheet --all` from the project folder, which has problems/sheets/", dir.display());
+                return ExitCode::from(2);
+            }
+        };
+        sheets.sort();
+        sheets
+            .into_iter()
+            .map(|p| {
+                let stem = p
+                    .file_stem()
+                    .expect("a sheet file")
+                    .to_string_lossy()
+                    .into_owned();
+                (
+                    p.to_string_lossy().into_owned(),
+                    Path::new(output).join(stem),
+                )
+            })
+            .collect()
+    } else {
+        match file {
+            Some(f) => vec![(f, PathBuf::from(output))],
+            None => {
+                eprintln!("error: no sheet given\n  = help: name a sheet file, or use --all for every sheet in problems/sheets/");
+                return ExitCode::from(2);
+            }
+        }
+    };
+    for (file, base) in jobs {
+        let result = Sheet::load(&file)
+            .map_err(WriteError::from)
+            .and_then(|s| files::write_sheet(&s, &base, digits, pdf));
+        match result {
+            Ok(written) => {
+                for p in written {
+                    println!("wrote {}", p.display());
+                }
+            }
+            Err(e) => return fail_write(e),
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+fn fail_input(d: &Diagnostic) -> ExitCode {
     eprint!("{d}");
     ExitCode::from(2)
+}
+
+fn fail_write(e: WriteError) -> ExitCode {
+    match e {
+        WriteError::Input(d) => fail_input(&d),
+        WriteError::Io(msg) => {
+            eprintln!("error: {msg}");
+            ExitCode::from(1)
+        }
+    }
 }

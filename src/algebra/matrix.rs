@@ -63,6 +63,10 @@ impl Matrix {
     pub fn row(&self, i: usize) -> &[RatFunc] {
         &self.data[i * self.cols..(i + 1) * self.cols]
     }
+    /// Every entry, row by row.
+    pub fn to_rows_ref(&self) -> Vec<&RatFunc> {
+        self.data.iter().collect()
+    }
     pub fn to_rows(&self) -> Vec<Vec<RatFunc>> {
         (0..self.rows).map(|i| self.row(i).to_vec()).collect()
     }

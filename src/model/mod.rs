@@ -2,3 +2,4 @@
 pub mod problem;
 pub mod units;
 pub use problem::Problem;
+pub mod sheet;

@@ -4,9 +4,9 @@
 use crate::algebra::factor::Factorisation;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::{RatFunc, Var};
-use crate::analysis::{Analysis, Mode, SelfChecks, SpeedCheck};
+use crate::analysis::{Analysis, ExactModal, Mode, SelfChecks, SpeedCheck};
 use crate::mechanics::lagrange::{EquilibriumSource, LagrangeTerms};
-use crate::model::problem::{Normalisation, StiffnessKind, System};
+use crate::model::problem::{Expression, Normalisation, StiffnessKind, System};
 
 #[derive(Clone, Debug)]
 pub struct ParameterRow {
@@ -36,10 +36,10 @@ pub enum Step {
         parameters: Vec<ParameterRow>,
     },
     Energies {
-        kinetic: String,
-        potential: String,
-        dissipation: Option<String>,
-        forces: Vec<(String, String)>,
+        kinetic: Expression,
+        potential: Expression,
+        dissipation: Option<Expression>,
+        forces: Vec<(String, Expression)>,
     },
     GivenMatrices {
         mass: Matrix,
@@ -63,6 +63,8 @@ pub enum Step {
         stiffness: Matrix,
         forces: Vec<RatFunc>,
         equations: Vec<LinearEquation>,
+        /// M and K with the parameter values substituted exactly, when they all have one.
+        at_values: Option<(Matrix, Matrix)>,
     },
     FrequencyEquation {
         lambda: Var,
@@ -80,6 +82,10 @@ pub enum Step {
     Modal {
         modal_mass: Vec<f64>,
         modal_stiffness: Vec<f64>,
+        /// Phi^T M Phi and Phi^T K Phi from the exact shapes, where all are exact.
+        exact: Option<ExactModal>,
+        /// Phi^T f, the modal forces (exact where the shapes are).
+        forces: Vec<RatFunc>,
     },
     OperatingSpeed(SpeedCheck),
     Checks(SelfChecks),
@@ -135,14 +141,14 @@ pub fn build(a: &Analysis) -> Document {
     match &p.system {
         System::Energies(e) => {
             steps.push(Step::Energies {
-                kinetic: e.kinetic.text.clone(),
-                potential: e.potential.text.clone(),
-                dissipation: e.dissipation.as_ref().map(|d| d.text.clone()),
+                kinetic: e.kinetic.clone(),
+                potential: e.potential.clone(),
+                dissipation: e.dissipation.clone(),
                 forces: p
                     .coordinates
                     .iter()
                     .zip(&e.forces)
-                    .filter_map(|(c, f)| f.as_ref().map(|f| (c.name.clone(), f.text.clone())))
+                    .filter_map(|(c, f)| f.as_ref().map(|f| (c.name.clone(), f.clone())))
                     .collect(),
             });
             if let Some(d) = &a.system.derivation {
@@ -178,6 +184,10 @@ pub fn build(a: &Analysis) -> Document {
         stiffness: lin.stiffness.clone(),
         forces: lin.forces.clone(),
         equations: equations_of_motion(a),
+        at_values: a.numeric.then(|| {
+            let at = |m: &Matrix| m.map(|x| crate::algebra::calculus::substitute(x, &exact));
+            (at(&lin.mass), at(&lin.stiffness))
+        }),
     });
     steps.push(Step::FrequencyEquation {
         lambda: a.lambda,
@@ -192,10 +202,33 @@ pub fn build(a: &Analysis) -> Document {
         normalisation: a.normalisation(),
         modes: a.modes.clone(),
     });
-    if let Some(s) = &a.solution {
+    if a.solution.is_some() || a.exact_modal.is_some() {
+        let n = a.modes.len();
+        let shapes: Option<Vec<Vec<RatFunc>>> =
+            a.modes.iter().map(|m| m.exact_shape.clone()).collect();
+        let forces = match shapes {
+            Some(s) => (0..n)
+                .map(|r| {
+                    s[r].iter()
+                        .zip(&lin.forces)
+                        .fold(RatFunc::zero(), |acc, (u, f)| acc.add(&u.mul(f)))
+                })
+                .collect(),
+            None => Vec::new(),
+        };
         steps.push(Step::Modal {
-            modal_mass: s.modal_mass.clone(),
-            modal_stiffness: s.modal_stiffness.clone(),
+            modal_mass: a
+                .solution
+                .as_ref()
+                .map(|s| s.modal_mass.clone())
+                .unwrap_or_default(),
+            modal_stiffness: a
+                .solution
+                .as_ref()
+                .map(|s| s.modal_stiffness.clone())
+                .unwrap_or_default(),
+            exact: a.exact_modal.clone(),
+            forces,
         });
     }
     if let Some(s) = &a.speed {

@@ -164,11 +164,15 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 forces,
             } => {
                 heading(&mut out, "Energies");
-                let _ = writeln!(out, "    T = {kinetic}");
-                let _ = writeln!(out, "    U = {potential}");
-                let _ = writeln!(out, "    D = {}", dissipation.as_deref().unwrap_or("0"));
+                let _ = writeln!(out, "    T = {}", kinetic.text);
+                let _ = writeln!(out, "    U = {}", potential.text);
+                let _ = writeln!(
+                    out,
+                    "    D = {}",
+                    dissipation.as_ref().map_or("0", |d| d.text.as_str())
+                );
                 for (q, f) in forces {
-                    let _ = writeln!(out, "    Q_{q} = {f}");
+                    let _ = writeln!(out, "    Q_{q} = {}", f.text);
                 }
                 heading(
                     &mut out,
@@ -240,6 +244,7 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 stiffness,
                 forces,
                 equations,
+                ..
             } => {
                 heading(&mut out, "Equations of motion, M x'' + C x' + K x = f");
                 for e in equations {
@@ -375,6 +380,7 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
             Step::Modal {
                 modal_mass,
                 modal_stiffness,
+                ..
             } => {
                 heading(
                     &mut out,
