@@ -93,7 +93,6 @@ fn solve(file: &str, format: Format, output: Option<&str>, digits: Option<u8>) -
         digits: digits.map_or(4, usize::from),
         ..Default::default()
     };
-    let body = || key::problem_blocks(&doc, true, &opts);
     let rendered = match format {
         Format::Text => text::render(
             &doc,
@@ -102,16 +101,16 @@ fn solve(file: &str, format: Format, output: Option<&str>, digits: Option<u8>) -
             },
         ),
         Format::Json => json::render(&analysis, &doc),
-        Format::Tex => key::latex(&doc.title, None, &body()),
+        Format::Tex => key::problem_latex(&doc, &opts),
         Format::Md => match output {
             Some(path) => {
-                return match files::write_markdown(Path::new(path), None, &body()) {
+                return match files::write_problem_markdown(Path::new(path), &doc, &opts) {
                     Ok(_) => ExitCode::SUCCESS,
                     Err(e) => fail_write(e),
                 }
             }
             // without a file there is nowhere to put the figures
-            None => key::markdown(None, &body(), "").text,
+            None => key::problem_markdown(&doc, &opts, "").text,
         },
     };
     match output {

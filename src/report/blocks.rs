@@ -2,7 +2,7 @@
 //! display math, tables, figures — built from the solution document. Markdown and LaTeX
 //! serialise the same blocks, so both show the same steps.
 
-use super::document::{Document, LinearEquation, ParameterRow, Step};
+use super::document::{Document, EnergiesStep, LinearEquation, ParameterRow, Step};
 use super::figures::{self, ModeTrace};
 use super::number::short;
 use crate::algebra::matrix::Matrix;
@@ -240,6 +240,15 @@ fn num(x: f64, digits: usize) -> String {
     }
 }
 
+/// A measured value to the significant figures asked for, trailing zeros kept (`18.70`).
+fn sig_latex(x: f64, digits: usize) -> String {
+    let s = super::number::sig(x, digits);
+    match s.find('e') {
+        Some(i) => format!("{} \\times 10^{{{}}}", &s[..i], &s[i + 1..]),
+        None => s,
+    }
+}
+
 fn sym(name: &str) -> String {
     latex_symbol(name)
 }
@@ -275,12 +284,13 @@ pub fn question(doc: &Document, opts: &BlockOptions) -> Vec<Block> {
                     out.push(parameter_table(parameters, opts.digits));
                 }
             }
-            Step::Energies {
-                kinetic,
-                potential,
-                dissipation,
-                forces,
-            } => {
+            Step::Energies(e) => {
+                let EnergiesStep {
+                    kinetic,
+                    potential,
+                    dissipation,
+                    forces,
+                } = &**e;
                 let mut lines = vec![
                     format!("T &= {}", tree_latex(&kinetic.tree)),
                     format!("U &= {}", tree_latex(&potential.tree)),
@@ -321,6 +331,45 @@ pub fn question(doc: &Document, opts: &BlockOptions) -> Vec<Block> {
     out
 }
 
+/// `0.19 kg m^2` as `0.19\\ \\mathrm{kg\\,m^{2}}`.
+fn quantity_latex(typed: &str, unit: &str) -> String {
+    let number = typed.strip_suffix(unit).unwrap_or(typed).trim();
+    let number = match crate::algebra::parse::parse_decimal(number.trim_start_matches('-')) {
+        Some(_) => {
+            let (mantissa, exponent) = match number.find(['e', 'E']) {
+                Some(i) => (&number[..i], Some(&number[i + 1..])),
+                None => (number, None),
+            };
+            match exponent {
+                Some(e) => format!("{mantissa} \\times 10^{{{}}}", e.trim_start_matches('+')),
+                None => mantissa.to_string(),
+            }
+        }
+        None => number.to_string(),
+    };
+    let mut u = String::new();
+    let mut chars = unit.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            ' ' | '*' | '.' | '·' => u.push_str("\\,"),
+            '^' => {
+                let mut exp = String::new();
+                while let Some(&d) = chars.peek() {
+                    if d.is_ascii_digit() || d == '-' {
+                        exp.push(d);
+                        chars.next();
+                    } else {
+                        break;
+                    }
+                }
+                u.push_str(&format!("^{{{exp}}}"));
+            }
+            c => u.push(c),
+        }
+    }
+    format!("{number}\\ \\mathrm{{{u}}}")
+}
+
 fn parameter_table(parameters: &[ParameterRow], digits: usize) -> Block {
     let header = vec![
         vec![t("Parameter")],
@@ -332,7 +381,7 @@ fn parameter_table(parameters: &[ParameterRow], digits: usize) -> Block {
         .iter()
         .map(|p| {
             let typed = match (&p.typed, &p.unit) {
-                (Some(v), Some(_)) => vec![t(v.clone())],
+                (Some(v), Some(u)) => vec![m(quantity_latex(v, u))],
                 (Some(_), None) => vec![m(p.exact.as_ref().map(lx).unwrap_or_default())],
                 (None, _) => vec![t("symbolic")],
             };
@@ -368,15 +417,10 @@ pub fn solution(doc: &Document, opts: &BlockOptions) -> Vec<Block> {
             _ => None,
         })
         .unwrap_or_default();
-    let has_dissipation = doc.steps.iter().any(|s| {
-        matches!(
-            s,
-            Step::Energies {
-                dissipation: Some(_),
-                ..
-            }
-        )
-    });
+    let has_dissipation = doc
+        .steps
+        .iter()
+        .any(|s| matches!(s, Step::Energies(e) if e.dissipation.is_some()));
     let mut lagrange_started = false;
     let (mut mass, mut stiffness, mut valued) = (None, None, None);
     for step in &doc.steps {
@@ -643,7 +687,7 @@ pub fn solution(doc: &Document, opts: &BlockOptions) -> Vec<Block> {
                         .enumerate()
                         .map(|(i, x)| {
                             let cell = |v: Option<f64>| {
-                                vec![m(v.map_or_else(|| "-".into(), |v| num(v, d)))]
+                                vec![m(v.map_or_else(|| "-".into(), |v| sig_latex(v, d)))]
                             };
                             vec![
                                 vec![t((i + 1).to_string())],

@@ -28,6 +28,15 @@ pub struct LinearEquation {
     pub rhs: RatFunc,
 }
 
+/// The energies and forces as typed.
+#[derive(Clone, Debug)]
+pub struct EnergiesStep {
+    pub kinetic: Expression,
+    pub potential: Expression,
+    pub dissipation: Option<Expression>,
+    pub forces: Vec<(String, Expression)>,
+}
+
 #[derive(Clone, Debug)]
 pub enum Step {
     Statement {
@@ -35,12 +44,7 @@ pub enum Step {
         coordinates: Vec<String>,
         parameters: Vec<ParameterRow>,
     },
-    Energies {
-        kinetic: Expression,
-        potential: Expression,
-        dissipation: Option<Expression>,
-        forces: Vec<(String, Expression)>,
-    },
+    Energies(Box<EnergiesStep>),
     GivenMatrices {
         mass: Matrix,
         stiffness_kind: StiffnessKind,
@@ -140,7 +144,7 @@ pub fn build(a: &Analysis) -> Document {
     });
     match &p.system {
         System::Energies(e) => {
-            steps.push(Step::Energies {
+            steps.push(Step::Energies(Box::new(EnergiesStep {
                 kinetic: e.kinetic.clone(),
                 potential: e.potential.clone(),
                 dissipation: e.dissipation.clone(),
@@ -150,7 +154,7 @@ pub fn build(a: &Analysis) -> Document {
                     .zip(&e.forces)
                     .filter_map(|(c, f)| f.as_ref().map(|f| (c.name.clone(), f.clone())))
                     .collect(),
-            });
+            })));
             if let Some(d) = &a.system.derivation {
                 for (c, t) in p.coordinates.iter().zip(&d.terms) {
                     steps.push(Step::Lagrange {

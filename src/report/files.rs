@@ -39,23 +39,45 @@ fn stem(path: &Path) -> String {
         .map_or_else(|| "solution".into(), |s| s.to_string_lossy().into_owned())
 }
 
-/// Write Markdown to `path`, its figures into `<stem>-figures/` beside it.
-pub fn write_markdown(
+/// The folder beside a Markdown file that holds its figures.
+pub fn figure_dir(md: &Path) -> String {
+    format!("{}-figures", stem(md))
+}
+
+fn write_rendered(
     path: &Path,
-    title: Option<(&str, Option<&str>)>,
-    body: &[super::blocks::Block],
+    rendered: &super::markdown::Rendered,
 ) -> Result<Vec<PathBuf>, WriteError> {
-    let dir_name = format!("{}-figures", stem(path));
-    let rendered = key::markdown(title, body, &dir_name);
     let mut written = vec![path.to_path_buf()];
     write(path, &rendered.text)?;
-    let folder = path.parent().unwrap_or(Path::new("")).join(&dir_name);
+    let folder = path
+        .parent()
+        .unwrap_or(Path::new(""))
+        .join(figure_dir(path));
     for (name, svg) in &rendered.figures {
         let p = folder.join(format!("{name}.svg"));
         write(&p, svg)?;
         written.push(p);
     }
     Ok(written)
+}
+
+/// Write one problem's Markdown key to `path`, its figures into `<stem>-figures/` beside it.
+pub fn write_problem_markdown(
+    path: &Path,
+    doc: &super::document::Document,
+    opts: &BlockOptions,
+) -> Result<Vec<PathBuf>, WriteError> {
+    write_rendered(path, &key::problem_markdown(doc, opts, &figure_dir(path)))
+}
+
+/// Write Markdown to `path`, its figures into `<stem>-figures/` beside it.
+pub fn write_markdown(
+    path: &Path,
+    title: Option<(&str, Option<&str>)>,
+    body: &[super::blocks::Block],
+) -> Result<Vec<PathBuf>, WriteError> {
+    write_rendered(path, &key::markdown(title, body, &figure_dir(path)))
 }
 
 /// Compile a .tex file with pdflatex in its folder, when pdflatex is on the PATH.

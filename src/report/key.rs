@@ -35,3 +35,19 @@ pub fn markdown(
 pub fn latex(title: &str, course: Option<&str>, body: &[Block]) -> String {
     latex::document(title, course, body)
 }
+
+/// One problem's answer key in Markdown, its figures linked from `figure_dir`.
+pub fn problem_markdown(
+    doc: &Document,
+    opts: &BlockOptions,
+    figure_dir: &str,
+) -> markdown::Rendered {
+    markdown(None, &problem_blocks(doc, true, opts), figure_dir)
+}
+
+/// One problem's answer key as a standalone LaTeX document titled by the problem.
+pub fn problem_latex(doc: &Document, opts: &BlockOptions) -> String {
+    let body = problem_blocks(doc, true, opts);
+    // the document's title is the problem's: its own heading would repeat it
+    latex(&doc.title, None, &body[1..])
+}

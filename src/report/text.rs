@@ -1,6 +1,6 @@
 //! Plain-text rendering of the solution document, for the terminal.
 
-use super::document::{Document, LinearEquation, ParameterRow, Step};
+use super::document::{Document, EnergiesStep, LinearEquation, ParameterRow, Step};
 use super::number::short as sig;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::print::{self, linear_combination, Printer, Style};
@@ -157,12 +157,13 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                     }
                 }
             }
-            Step::Energies {
-                kinetic,
-                potential,
-                dissipation,
-                forces,
-            } => {
+            Step::Energies(e) => {
+                let EnergiesStep {
+                    kinetic,
+                    potential,
+                    dissipation,
+                    forces,
+                } = &**e;
                 heading(&mut out, "Energies");
                 let _ = writeln!(out, "    T = {}", kinetic.text);
                 let _ = writeln!(out, "    U = {}", potential.text);
