@@ -14,7 +14,7 @@ pub struct ModeTrace {
 }
 
 const WIDTH: f64 = 560.0;
-const PANEL: f64 = 96.0;
+const PANEL: f64 = 116.0;
 const LEFT: f64 = 40.0;
 const AMPLITUDE: f64 = 30.0;
 /// SVG points per centimetre in the TikZ version.
@@ -104,7 +104,7 @@ pub fn mode_shapes_svg(coordinates: &[String], modes: &[ModeTrace]) -> String {
                 s,
                 r##"<text x="{}" y="{}" text-anchor="middle" fill="#444">{}</text>"##,
                 f2(*xi),
-                f2(y0 + AMPLITUDE + 14.0),
+                f2(y0 + AMPLITUDE + 22.0),
                 escape_xml(name)
             );
         }
@@ -154,7 +154,7 @@ pub fn mode_shapes_tikz(coordinates: &[String], modes: &[ModeTrace]) -> String {
                 s,
                 "\\node at ({},{}) {{${}$}};",
                 cm(*xi),
-                cm(y0 - AMPLITUDE - 12.0),
+                cm(y0 - AMPLITUDE - 18.0),
                 latex_symbol(name)
             );
         }
