@@ -101,6 +101,8 @@ pub struct Analysis {
     pub solution: Option<ModalSolution>,
     pub checks: SelfChecks,
     pub speed: Option<SpeedCheck>,
+    /// Matrix iteration and the approximate methods, where the problem asks for them.
+    pub methods: crate::methods::MethodResults,
 }
 
 impl Analysis {
@@ -122,6 +124,7 @@ fn system_key(problem: &Problem) -> (std::ops::Range<usize>, String) {
     match &problem.system {
         System::Energies(e) => (e.kinetic.loc.span.clone(), e.kinetic.loc.key.clone()),
         System::Matrices(m) => (m.mass.loc.span.clone(), m.mass.loc.key.clone()),
+        System::Beam(b) => (b.loc.span.clone(), b.loc.key.clone()),
     }
 }
 
@@ -333,6 +336,7 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
         })
     });
 
+    let methods = crate::methods::run(&problem, &system, solution.as_ref(), &value)?;
     let checks = SelfChecks {
         orthogonality_mass: solution.as_ref().map(|s| s.orthogonality_mass),
         orthogonality_stiffness: solution.as_ref().map(|s| s.orthogonality_stiffness),
@@ -359,6 +363,7 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Diagnostic> {
         solution,
         checks,
         speed,
+        methods,
     })
 }
 

@@ -3,8 +3,10 @@
 
 pub mod algebra;
 pub mod analysis;
+pub mod approx;
 pub mod diagnostic;
 pub mod mechanics;
+pub mod methods;
 pub mod modal;
 pub mod model;
 pub mod report;

@@ -270,6 +270,7 @@ fn equilibrium(
     let energies_loc = match &problem.system {
         crate::model::problem::System::Energies(e) => e.potential.loc.clone(),
         crate::model::problem::System::Matrices(m) => m.stiffness.loc.clone(),
+        crate::model::problem::System::Beam(b) => b.loc.clone(),
     };
     let r = residual_at(&origin).unwrap_or_default();
     let detail = r

@@ -1,5 +1,6 @@
 //! The linear system M x'' + C x' + K x = f of a problem, whichever way it was described.
 
+use super::beam::{self, BeamModel};
 use super::lagrange::{self, Derivation, Linear};
 use crate::algebra::matrix::Matrix;
 use crate::algebra::RatFunc;
@@ -11,8 +12,10 @@ pub struct LinearSystem {
     pub linear: Linear,
     /// The Lagrange derivation, for problems given by energies.
     pub derivation: Option<Derivation>,
-    /// The flexibility matrix, for problems given by one.
+    /// The flexibility matrix, for problems given by one (or by a beam).
     pub flexibility: Option<Matrix>,
+    /// The beam model, for problems given by a beam.
+    pub beam: Option<BeamModel>,
 }
 
 pub fn linear_system(problem: &Problem) -> Result<LinearSystem, Diagnostic> {
@@ -23,6 +26,7 @@ pub fn linear_system(problem: &Problem) -> Result<LinearSystem, Diagnostic> {
                 linear: d.linear.clone(),
                 derivation: Some(d),
                 flexibility: None,
+                beam: None,
             })
         }
         System::Matrices(m) => {
@@ -57,6 +61,28 @@ pub fn linear_system(problem: &Problem) -> Result<LinearSystem, Diagnostic> {
                 },
                 derivation: None,
                 flexibility,
+                beam: None,
+            })
+        }
+        System::Beam(spec) => {
+            let model = beam::build(problem, spec)?;
+            let n = model.mass.rows();
+            let stiffness = model.flexibility.inverse().ok_or_else(|| {
+                Diagnostic::new("the beam's flexibility matrix is singular")
+                    .at(&problem.source, spec.loc.span.clone())
+                    .key("beam")
+                    .help("two lumped masses may coincide; give distinct positions")
+            })?;
+            Ok(LinearSystem {
+                linear: Linear {
+                    mass: model.mass.clone(),
+                    damping: Matrix::zeros(n, n),
+                    stiffness,
+                    forces: vec![RatFunc::zero(); n],
+                },
+                derivation: None,
+                flexibility: Some(model.flexibility.clone()),
+                beam: Some(model),
             })
         }
     }

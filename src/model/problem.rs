@@ -101,6 +101,7 @@ pub struct Matrices {
 pub enum System {
     Energies(Box<Energies>),
     Matrices(Box<Matrices>),
+    Beam(Box<super::sections::BeamSpec>),
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -148,6 +149,8 @@ pub struct Problem {
     /// The static equilibrium to linearise about, by coordinate index.
     pub equilibrium: Vec<(usize, Expression)>,
     pub options: Options,
+    /// Matrix iteration and the approximate methods asked for.
+    pub methods: super::sections::Methods,
 }
 
 const TOP_KEYS: &[&str] = &[
@@ -160,14 +163,19 @@ const TOP_KEYS: &[&str] = &[
     "matrices",
     "equilibrium",
     "solve",
+    "beam",
+    "matrix_iteration",
+    "dunkerley",
+    "rayleigh",
+    "whirling",
 ];
 
 const RESERVED: &[&str] = &["t", "pi", "lambda", "omega"];
 
-type DeItem<'a> = Spanned<DeValue<'a>>;
+pub(super) type DeItem<'a> = Spanned<DeValue<'a>>;
 
-struct Reader<'s> {
-    source: &'s Source,
+pub(super) struct Reader<'s> {
+    pub(super) source: &'s Source,
 }
 
 impl Problem {
@@ -251,6 +259,7 @@ impl Problem {
         match &self.system {
             System::Energies(e) => &e.forces,
             System::Matrices(m) => &m.forces,
+            System::Beam(_) => &[],
         }
     }
 }
@@ -297,7 +306,7 @@ fn valid_name(name: &str) -> bool {
 
 /// What an expression may refer to.
 #[derive(Copy, Clone, PartialEq, Eq)]
-enum Context {
+pub(super) enum Context {
     Kinetic,
     Potential,
     Dissipation,
@@ -321,18 +330,23 @@ impl Context {
     }
 }
 
-struct Symbols {
+pub(super) struct Symbols {
     coordinates: Vec<String>,
     declared: Vec<String>,
     implicit: Vec<String>,
 }
 
 impl Reader<'_> {
-    fn err(&self, message: impl Into<String>, span: Range<usize>, key: &str) -> Diagnostic {
+    pub(super) fn err(
+        &self,
+        message: impl Into<String>,
+        span: Range<usize>,
+        key: &str,
+    ) -> Diagnostic {
         Diagnostic::new(message).at(self.source, span).key(key)
     }
 
-    fn loc(&self, key: &str, item: &DeItem) -> Loc {
+    pub(super) fn loc(&self, key: &str, item: &DeItem) -> Loc {
         let span = item.span();
         let raw = &self.source.text[span.clone()];
         let content_start = match item.get_ref() {
@@ -351,7 +365,7 @@ impl Reader<'_> {
         }
     }
 
-    fn string<'d>(&self, item: &'d DeItem, key: &str) -> Result<&'d str, Diagnostic> {
+    pub(super) fn string<'d>(&self, item: &'d DeItem, key: &str) -> Result<&'d str, Diagnostic> {
         match item.get_ref() {
             DeValue::String(s) => Ok(s.as_ref()),
             other => Err(self
@@ -364,7 +378,11 @@ impl Reader<'_> {
         }
     }
 
-    fn table<'d>(&self, item: &'d DeItem<'d>, key: &str) -> Result<&'d DeTable<'d>, Diagnostic> {
+    pub(super) fn table<'d>(
+        &self,
+        item: &'d DeItem<'d>,
+        key: &str,
+    ) -> Result<&'d DeTable<'d>, Diagnostic> {
         match item.get_ref() {
             DeValue::Table(t) => Ok(t),
             other => Err(self
@@ -379,7 +397,7 @@ impl Reader<'_> {
         }
     }
 
-    fn entries<'d>(
+    pub(super) fn entries<'d>(
         table: &'d DeTable<'d>,
     ) -> Vec<(&'d Spanned<std::borrow::Cow<'d, str>>, &'d DeItem<'d>)> {
         let mut v: Vec<_> = table.iter().collect();
@@ -414,22 +432,26 @@ impl Reader<'_> {
             .map(|d| self.string(d, "description").map(str::to_string))
             .transpose()?;
 
-        let has_energies = get("energies").is_some();
-        let matrices = get("matrices");
-        if has_energies && matrices.is_some() {
+        let given: Vec<&str> = ["energies", "matrices", "beam"]
+            .into_iter()
+            .filter(|k| get(k).is_some())
+            .collect();
+        if given.len() > 1 {
+            let second = get(given[1]).expect("present");
             return Err(self
                 .err(
-                    "a problem gives either [energies] or [matrices], not both",
-                    matrices.map(|m| m.span()).unwrap_or(0..0),
-                    "matrices",
+                    format!("a problem gives one of [energies], [matrices] or [beam]; this one gives [{}] and [{}]", given[0], given[1]),
+                    second.span(),
+                    given[1],
                 )
-                .help("remove one of the two sections"));
+                .help("keep one description of the system"));
         }
-        if !has_energies && matrices.is_none() {
-            return Err(Diagnostic::new("the problem has neither [energies] nor [matrices]")
+        if given.is_empty() {
+            return Err(Diagnostic::new("the problem has neither [energies] nor [matrices] nor [beam]")
                 .in_file(self.source)
-                .help("add an [energies] section with kinetic and potential, or a [matrices] section with mass and stiffness (see README.md)"));
+                .help("add an [energies] section with kinetic and potential, a [matrices] section with mass and stiffness, or a [beam] (see README.md)"));
         }
+        let matrices = get("matrices").or(get("beam"));
         let coordinates = self.coordinates(get("coordinates"), matrices)?;
         let mut symbols = Symbols {
             coordinates: coordinates.iter().map(|c| c.name.clone()).collect(),
@@ -446,6 +468,8 @@ impl Reader<'_> {
                 &coordinates,
                 &mut symbols,
             )?))
+        } else if let Some(b) = get("beam") {
+            System::Beam(Box::new(self.beam(b, &coordinates, &mut symbols)?))
         } else {
             System::Matrices(Box::new(self.matrices(
                 matrices.expect("checked"),
@@ -455,22 +479,28 @@ impl Reader<'_> {
             )?))
         };
         let mut coordinates = coordinates;
-        if let System::Matrices(m) = &system {
+        let implied = match &system {
+            System::Matrices(m) => Some((m.mass.value.rows(), m.mass.loc.clone())),
+            System::Beam(b) => Some((b.station_count(), b.loc.clone())),
+            System::Energies(_) => None,
+        };
+        if let Some((n, loc)) = implied {
             if coordinates.is_empty() {
-                coordinates = (1..=m.mass.value.rows())
+                coordinates = (1..=n)
                     .map(|i| {
                         let name = format!("x{i}");
                         Coordinate {
                             var: Var::symbol(&name),
                             velocity: Var::symbol(&format!("{name}'")),
                             acceleration: Var::symbol(&format!("{name}''")),
-                            loc: m.mass.loc.clone(),
+                            loc: loc.clone(),
                             name,
                         }
                     })
                     .collect();
             }
         }
+        let methods = self.methods(doc, coordinates.len(), &mut symbols)?;
         let equilibrium = self.equilibrium(get("equilibrium"), &coordinates, &mut symbols)?;
         let options = self.options(get("solve"), &mut symbols)?;
         for name in &symbols.implicit {
@@ -495,6 +525,7 @@ impl Reader<'_> {
             system,
             equilibrium,
             options,
+            methods,
         })
     }
 
@@ -706,7 +737,7 @@ impl Reader<'_> {
     }
 
     /// A value that is a number, a quantity with a unit, or an expression.
-    fn quantity(
+    pub(super) fn quantity(
         &self,
         item: &DeItem,
         key: &str,
@@ -768,7 +799,7 @@ impl Reader<'_> {
         }
     }
 
-    fn number(&self, item: &DeItem, key: &str) -> Result<Expression, Diagnostic> {
+    pub(super) fn number(&self, item: &DeItem, key: &str) -> Result<Expression, Diagnostic> {
         let text = match item.get_ref() {
             DeValue::Integer(i) if i.radix() == 10 => i.as_str().replace('_', ""),
             DeValue::Float(f) => f.as_str().replace('_', ""),
@@ -805,7 +836,7 @@ impl Reader<'_> {
         })
     }
 
-    fn expression(
+    pub(super) fn expression(
         &self,
         item: &DeItem,
         key: &str,

@@ -5,7 +5,9 @@ use crate::algebra::factor::Factorisation;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::{RatFunc, Var};
 use crate::analysis::{Analysis, ExactModal, Mode, SelfChecks, SpeedCheck};
+use crate::approx::estimates::{Dunkerley, Rayleigh, Whirling};
 use crate::mechanics::lagrange::{EquilibriumSource, LagrangeTerms};
+use crate::methods::IterationResult;
 use crate::model::problem::{Expression, Normalisation, StiffnessKind, System};
 
 #[derive(Clone, Debug)]
@@ -45,6 +47,7 @@ pub enum Step {
         parameters: Vec<ParameterRow>,
     },
     Energies(Box<EnergiesStep>),
+    Beam(Box<crate::mechanics::beam::BeamModel>),
     GivenMatrices {
         mass: Matrix,
         stiffness_kind: StiffnessKind,
@@ -92,7 +95,25 @@ pub enum Step {
         forces: Vec<RatFunc>,
     },
     OperatingSpeed(SpeedCheck),
+    Iteration(Box<IterationResult>),
+    Dunkerley(Dunkerley, Compared),
+    Rayleigh(Rayleigh, Compared),
+    Whirling(Box<Whirling>, Compared),
     Checks(SelfChecks),
+}
+
+/// An estimate of omega_1^2 beside the determinant method's value.
+#[derive(Clone, Copy, Debug)]
+pub struct Compared {
+    pub estimate: Option<f64>,
+    pub exact: Option<f64>,
+}
+
+impl Compared {
+    /// (estimate - exact) / exact for omega (not omega^2).
+    pub fn error(&self) -> Option<f64> {
+        Some((self.estimate?.sqrt() - self.exact?.sqrt()) / self.exact?.sqrt())
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -174,6 +195,11 @@ pub fn build(a: &Analysis) -> Document {
                 });
             }
         }
+        System::Beam(_) => {
+            if let Some(b) = &a.system.beam {
+                steps.push(Step::Beam(Box::new(b.clone())));
+            }
+        }
         System::Matrices(m) => steps.push(Step::GivenMatrices {
             mass: m.mass.value.clone(),
             stiffness_kind: m.stiffness_kind,
@@ -237,6 +263,26 @@ pub fn build(a: &Analysis) -> Document {
     }
     if let Some(s) = &a.speed {
         steps.push(Step::OperatingSpeed(s.clone()));
+    }
+    let m = &a.methods;
+    if let Some(it) = &m.iteration {
+        steps.push(Step::Iteration(Box::new(it.clone())));
+    }
+    let compared = |f: &RatFunc| Compared {
+        estimate: a.eval(f),
+        exact: m.exact_omega_squared,
+    };
+    if let Some(d) = &m.dunkerley {
+        steps.push(Step::Dunkerley(d.clone(), compared(&d.omega_squared)));
+    }
+    if let Some(r) = &m.rayleigh {
+        steps.push(Step::Rayleigh(r.clone(), compared(&r.omega_squared)));
+    }
+    if let Some(w) = &m.whirling {
+        steps.push(Step::Whirling(
+            Box::new(w.clone()),
+            compared(&w.energy_omega_squared),
+        ));
     }
     steps.push(Step::Checks(a.checks.clone()));
     Document {

@@ -1,11 +1,13 @@
 //! Plain-text rendering of the solution document, for the terminal.
 
-use super::document::{Document, EnergiesStep, LinearEquation, ParameterRow, Step};
+use super::document::{Compared, Document, EnergiesStep, LinearEquation, ParameterRow, Step};
 use super::number::short as sig;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::print::{self, linear_combination, Printer, Style};
 use crate::algebra::{Poly, RatFunc};
+use crate::approx::iteration::Operator;
 use crate::mechanics::lagrange::{EquilibriumSource, LagrangeTerms};
+use crate::methods::IterationResult;
 use crate::model::problem::StiffnessKind;
 use std::fmt::Write;
 
@@ -418,6 +420,119 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 };
                 let _ = writeln!(out, "    verdict: {verdict}");
             }
+            Step::Beam(b) => {
+                heading(
+                    &mut out,
+                    &format!(
+                        "Beam ({}): lumped masses and influence coefficients",
+                        b.support.name()
+                    ),
+                );
+                let _ = writeln!(
+                    out,
+                    "    length L = {}, bending stiffness EI = {}",
+                    t(&b.length),
+                    t(&b.ei)
+                );
+                if let Some(s) = b.segments {
+                    let _ = writeln!(out, "    load sharing: {s} segments, each segment's mass split between its two end stations");
+                }
+                for (i, st) in b.stations.iter().enumerate() {
+                    let _ = writeln!(
+                        out,
+                        "    station {}: x = {}, mass {} (point {}, beam share {})",
+                        i + 1,
+                        t(&st.at),
+                        t(&st.mass()),
+                        t(&st.point),
+                        t(&st.share)
+                    );
+                }
+                for (at, m) in &b.dropped {
+                    let _ = writeln!(out, "    dropped at the support x = {}: {}", t(at), t(m));
+                }
+                for c in &b.coefficients {
+                    if c.row <= c.col {
+                        let _ = writeln!(
+                            out,
+                            "    a{}{} = {}   from {}",
+                            c.row + 1,
+                            c.col + 1,
+                            t(&c.value),
+                            c.formula
+                        );
+                    }
+                }
+                let _ = writeln!(
+                    out,
+                    "    a_ij = a_ji for every pair (Maxwell's reciprocal theorem): checked"
+                );
+            }
+            Step::Iteration(it) => {
+                heading(&mut out, "Matrix iteration");
+                iteration_text(&mut out, it, d);
+            }
+            Step::Dunkerley(dk, c) => {
+                heading(&mut out, "Dunkerley's estimate");
+                let terms: Vec<String> = dk.terms.iter().map(t).collect();
+                let _ = writeln!(
+                    out,
+                    "    1/omega_1^2 ~ trace(D) = {} = {}",
+                    terms.join(" + "),
+                    t(&dk.trace)
+                );
+                let _ = writeln!(
+                    out,
+                    "    omega_1^2 ~ {}{}",
+                    t(&dk.omega_squared),
+                    compared_text(c, d, "lower")
+                );
+            }
+            Step::Rayleigh(r, c) => {
+                heading(&mut out, "Rayleigh's estimate");
+                let how = if r.static_shape {
+                    "the static deflection under the weights"
+                } else {
+                    "the trial vector"
+                };
+                let _ = writeln!(
+                    out,
+                    "    u = ({}), {how}",
+                    r.trial.iter().map(t).collect::<Vec<_>>().join(", ")
+                );
+                let _ = writeln!(
+                    out,
+                    "    u^T K u = {}, u^T M u = {}",
+                    t(&r.stiffness_form),
+                    t(&r.mass_form)
+                );
+                let _ = writeln!(
+                    out,
+                    "    omega_1^2 ~ {}{}",
+                    t(&r.omega_squared),
+                    compared_text(c, d, "upper")
+                );
+            }
+            Step::Whirling(w, c) => {
+                heading(&mut out, "Whirling speed of the shaft");
+                let _ = writeln!(
+                    out,
+                    "    static deflections y = ({})",
+                    w.deflections.iter().map(t).collect::<Vec<_>>().join(", ")
+                );
+                let _ = writeln!(
+                    out,
+                    "    energy method: omega^2 = g*sum(m*y)/sum(m*y^2) = {}{}",
+                    t(&w.energy_omega_squared),
+                    compared_text(c, d, "upper")
+                );
+                let _ = writeln!(
+                    out,
+                    "    Dunkerley: 1/omega^2 = sum 1/omega_ii^2 = {}, omega^2 ~ {}",
+                    t(&w.dunkerley.trace),
+                    t(&w.dunkerley.omega_squared)
+                );
+            }
             Step::Checks(c) => {
                 let _ = writeln!(out, "\nSelf-check:");
                 if let (Some(m), Some(k)) = (c.orthogonality_mass, c.orthogonality_stiffness) {
@@ -444,4 +559,147 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
         }
     }
     out
+}
+
+fn compared_text(c: &Compared, d: usize, bound: &str) -> String {
+    let Some(e) = c.estimate else {
+        return String::new();
+    };
+    let mut s = format!(" = {} (omega_1 ~ {} rad/s)", sig(e, d), sig(e.sqrt(), d));
+    if let (Some(x), Some(err)) = (c.exact, c.error()) {
+        let holds = if bound == "lower" {
+            e <= x * (1.0 + 1e-12)
+        } else {
+            e >= x * (1.0 - 1e-12)
+        };
+        let _ = write!(
+            s,
+            "; determinant method omega_1 = {} rad/s, error {:+.2}%; {bound} bound: {}",
+            sig(x.sqrt(), d),
+            err * 100.0,
+            if holds { "holds" } else { "FAILS" }
+        );
+    }
+    s
+}
+
+fn iteration_text(out: &mut String, it: &IterationResult, d: usize) {
+    if it.singular_stiffness {
+        let _ = writeln!(
+            out,
+            "    K is singular (a rigid-body mode): D = K^-1 M does not exist."
+        );
+    }
+    match &it.operator {
+        Operator::Dynamic => {
+            let _ = writeln!(
+                out,
+                "    D = {} (D u = u/omega^2; the factor taken out estimates 1/omega^2)",
+                it.formed_as
+            );
+        }
+        Operator::Inverse => {
+            let _ = writeln!(
+                out,
+                "    iterating D^-1 = {} towards the highest mode (the factor estimates omega^2)",
+                it.formed_as
+            );
+        }
+        Operator::Shifted(s) => {
+            let _ = writeln!(out, "    iterating with {} instead, shift s = {} (the factor estimates 1/(omega^2 + s))", it.formed_as, t(s));
+        }
+    }
+    if it.at_values {
+        let _ = writeln!(out, "    (with the parameter values substituted)");
+    }
+    labelled_matrix(out, "D", &it.dynamic);
+    let _ = writeln!(
+        out,
+        "    start u0 = ({})",
+        it.start.iter().map(t).collect::<Vec<_>>().join(", ")
+    );
+    for run in &it.runs {
+        let _ = writeln!(out, "    mode {}:", run.mode);
+        if let Some(s) = &run.sweep {
+            let _ = writeln!(
+                out,
+                "    sweeping out the modes found so far with S = I - sum u u^T M/(u^T M u):"
+            );
+            labelled_matrix(out, "S", s);
+        }
+        for (k, step) in run.numeric.iter().enumerate() {
+            let exact = run.exact.as_ref().and_then(|e| e.get(k));
+            match exact {
+                Some(e) => {
+                    let decimals = step
+                        .vector
+                        .iter()
+                        .map(|x| sig(*x, d))
+                        .collect::<Vec<_>>()
+                        .join(", ");
+                    let _ = writeln!(
+                        out,
+                        "      {:>2}: D u = ({}) = {} * ({}) = {} * ({decimals}); omega^2 ~ {} = {}",
+                        k + 1,
+                        e.product.iter().map(t).collect::<Vec<_>>().join(", "),
+                        t(&e.factor),
+                        e.vector.iter().map(t).collect::<Vec<_>>().join(", "),
+                        sig(step.factor, d),
+                        t(&e.estimate),
+                        sig(step.estimate, d)
+                    );
+                }
+                None => {
+                    let _ = writeln!(
+                        out,
+                        "      {:>2}: u = ({}); omega^2 ~ {}",
+                        k + 1,
+                        step.vector
+                            .iter()
+                            .map(|x| sig(*x, d))
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                        sig(step.estimate, d)
+                    );
+                }
+            }
+        }
+        if run.numeric.is_empty() {
+            if let Some(steps) = &run.exact {
+                for (k, e) in steps.iter().enumerate() {
+                    let _ = writeln!(
+                        out,
+                        "      {:>2}: D u = ({}) = {} * ({}); omega^2 ~ {}",
+                        k + 1,
+                        e.product.iter().map(t).collect::<Vec<_>>().join(", "),
+                        t(&e.factor),
+                        e.vector.iter().map(t).collect::<Vec<_>>().join(", "),
+                        t(&e.estimate)
+                    );
+                }
+            }
+        }
+        if let Some(last) = run.numeric.last() {
+            let w = last.estimate.max(0.0).sqrt();
+            let _ = write!(
+                out,
+                "      after {} iterations: omega = {} rad/s, f = {} Hz",
+                run.numeric.len(),
+                sig(w, d),
+                sig(w / (2.0 * std::f64::consts::PI), d)
+            );
+            if let (Some(r), Some(e)) = (run.reference, run.error) {
+                let _ = write!(
+                    out,
+                    "; determinant method {} rad/s, error {:.2e}",
+                    sig(r.sqrt(), d),
+                    e
+                );
+            }
+            if let Some(c) = run.cosine {
+                let _ = write!(out, "; cosine to the mode {:.10}", c);
+            }
+            let _ = writeln!(out);
+        }
+    }
 }

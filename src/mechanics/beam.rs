@@ -1,0 +1,288 @@
+//! Beams with lumped masses: flexibility influence coefficients from the beam-deflection
+//! formulas (cantilever, simply supported, clamped-clamped; load anywhere, deflection
+//! anywhere on either side of it), exact in the parameters, with Maxwell's reciprocity
+//! checked; and the load-sharing lumping of a beam's own mass.
+
+use crate::algebra::matrix::Matrix;
+use crate::algebra::{RatFunc, Var};
+use crate::diagnostic::Diagnostic;
+use crate::model::problem::{Expression, Problem};
+use crate::model::sections::{BeamSpec, Support};
+use std::collections::HashMap;
+
+/// One influence coefficient and the formula it came from.
+#[derive(Clone, Debug)]
+pub struct Coefficient {
+    pub row: usize,
+    pub col: usize,
+    /// The formula for the deflection at x under a unit load at a, in problem-file syntax.
+    pub formula: &'static str,
+    pub value: RatFunc,
+}
+
+/// A lumped mass: its position and where its mass came from.
+#[derive(Clone, Debug)]
+pub struct Station {
+    pub at: RatFunc,
+    /// A point mass placed there.
+    pub point: RatFunc,
+    /// Its share of the beam's own mass.
+    pub share: RatFunc,
+}
+
+impl Station {
+    pub fn mass(&self) -> RatFunc {
+        self.point.add(&self.share)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct BeamModel {
+    pub support: Support,
+    pub length: RatFunc,
+    pub ei: RatFunc,
+    pub stations: Vec<Station>,
+    /// Mass shares that fall on the supports (inactive stations), dropped.
+    pub dropped: Vec<(RatFunc, RatFunc)>,
+    /// The number of segments of the load-sharing, when the beam has its own mass.
+    pub segments: Option<usize>,
+    pub coefficients: Vec<Coefficient>,
+    pub flexibility: Matrix,
+    pub mass: Matrix,
+}
+
+fn int(n: i64) -> RatFunc {
+    RatFunc::int(n)
+}
+
+/// Deflection at x under a unit load at a; `left` when x <= a.
+pub fn deflection(
+    support: Support,
+    l: &RatFunc,
+    ei: &RatFunc,
+    a: &RatFunc,
+    x: &RatFunc,
+    left: bool,
+) -> (RatFunc, &'static str) {
+    let div = |n: RatFunc, d: RatFunc| n.div(&d).expect("EI and L are not zero");
+    let six_ei = ei.mul(&int(6));
+    match (support, left) {
+        (Support::Cantilever, true) => (
+            div(x.mul(x).mul(&a.mul(&int(3)).sub(x)), six_ei),
+            "x^2*(3*a - x)/(6*EI)",
+        ),
+        (Support::Cantilever, false) => (
+            div(a.mul(a).mul(&x.mul(&int(3)).sub(a)), six_ei),
+            "a^2*(3*x - a)/(6*EI)",
+        ),
+        (Support::SimplySupported, true) => {
+            let b = l.sub(a);
+            (
+                div(
+                    b.mul(x).mul(&l.mul(l).sub(&b.mul(&b)).sub(&x.mul(x))),
+                    six_ei.mul(l),
+                ),
+                "b*x*(L^2 - b^2 - x^2)/(6*EI*L), b = L - a",
+            )
+        }
+        (Support::SimplySupported, false) => {
+            let xr = l.sub(x);
+            (
+                div(
+                    a.mul(&xr).mul(&l.mul(l).sub(&a.mul(a)).sub(&xr.mul(&xr))),
+                    six_ei.mul(l),
+                ),
+                "a*(L - x)*(L^2 - a^2 - (L - x)^2)/(6*EI*L)",
+            )
+        }
+        (Support::ClampedClamped, true) => {
+            let b = l.sub(a);
+            let inner = a
+                .mul(l)
+                .mul(&int(3))
+                .sub(&a.mul(x).mul(&int(3)))
+                .sub(&b.mul(x));
+            (
+                div(
+                    b.mul(&b).mul(x).mul(x).mul(&inner),
+                    six_ei.mul(&l.pow(3).expect("power")),
+                ),
+                "b^2*x^2*(3*a*L - 3*a*x - b*x)/(6*EI*L^3), b = L - a",
+            )
+        }
+        (Support::ClampedClamped, false) => {
+            let (b, xr) = (l.sub(a), l.sub(x));
+            let inner = b
+                .mul(l)
+                .mul(&int(3))
+                .sub(&b.mul(&xr).mul(&int(3)))
+                .sub(&a.mul(&xr));
+            (
+                div(
+                    a.mul(a).mul(&xr).mul(&xr).mul(&inner),
+                    six_ei.mul(&l.pow(3).expect("power")),
+                ),
+                "a^2*(L - x)^2*(3*b*L - 3*b*(L - x) - a*(L - x))/(6*EI*L^3), b = L - a",
+            )
+        }
+    }
+}
+
+fn err(problem: &Problem, e: &Expression, message: String, help: &str) -> Diagnostic {
+    Diagnostic::new(message)
+        .at(&problem.source, e.loc.span.clone())
+        .key(e.loc.key.clone())
+        .help(help)
+}
+
+/// Positions are compared at the parameter values, or with 1 for a parameter without one.
+fn position(f: &RatFunc, values: &HashMap<Var, f64>) -> f64 {
+    f.eval_f64(&|v| Some(values.get(&v).copied().unwrap_or(1.0)))
+        .unwrap_or(f64::NAN)
+}
+
+pub fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Diagnostic> {
+    let values = problem.numeric_values();
+    let (l, ei) = (spec.length.value.clone(), spec.ei.value.clone());
+    let l_num = position(&l, &values);
+    if !(l_num > 0.0) {
+        return Err(err(
+            problem,
+            &spec.length,
+            "the beam's length must be positive".into(),
+            "give the length as a parameter or a positive number",
+        ));
+    }
+    if ei.is_zero() {
+        return Err(err(
+            problem,
+            &spec.ei,
+            "the bending stiffness EI is zero".into(),
+            "give EI as a parameter or a positive number",
+        ));
+    }
+    let mut stations: Vec<Station> = Vec::new();
+    let mut dropped = Vec::new();
+    let mut segments = None;
+    if let Some(d) = &spec.distributed {
+        let n = d.stations;
+        let s = match spec.support {
+            Support::Cantilever => n,
+            _ => n + 1,
+        };
+        segments = Some(s);
+        let share = d.mass.value.div(&int(s as i64)).expect("segments");
+        let half = share.div(&int(2)).expect("two");
+        for i in 1..=n {
+            let at = l.mul(&int(i as i64)).div(&int(s as i64)).expect("segments");
+            let own = if spec.support == Support::Cantilever && i == n {
+                half.clone()
+            } else {
+                share.clone()
+            };
+            stations.push(Station {
+                at,
+                point: RatFunc::zero(),
+                share: own,
+            });
+        }
+        dropped.push((RatFunc::zero(), half.clone()));
+        if spec.support != Support::Cantilever {
+            dropped.push((l.clone(), half));
+        }
+    }
+    for pm in &spec.masses {
+        let x = position(&pm.at.value, &values);
+        let at_support = x.abs() <= 1e-12 * l_num
+            || (spec.support != Support::Cantilever && (x - l_num).abs() <= 1e-12 * l_num);
+        if at_support {
+            return Err(err(problem, &pm.at, format!("this mass sits on a support (x = {}), where it cannot move", crate::algebra::print::text(&pm.at.value)), "a mass at a support adds nothing to the dynamics; remove it or move it onto the span"));
+        }
+        if !(x > 0.0 && x <= l_num * (1.0 + 1e-12)) {
+            return Err(err(
+                problem,
+                &pm.at,
+                format!(
+                    "this mass is outside the beam (x = {}, the beam runs from 0 to {})",
+                    crate::algebra::print::text(&pm.at.value),
+                    crate::algebra::print::text(&l)
+                ),
+                "give `at` as a distance from x = 0 between 0 and the length",
+            ));
+        }
+        if spec.distributed.is_some() {
+            match stations.iter_mut().find(|s| s.at == pm.at.value) {
+                Some(s) => s.point = s.point.add(&pm.mass.value),
+                None => {
+                    let places: Vec<String> = stations
+                        .iter()
+                        .map(|s| crate::algebra::print::text(&s.at))
+                        .collect();
+                    return Err(err(problem, &pm.at, "with the beam's own mass lumped at stations, a point mass must sit at a station".into(), &format!("the stations are at {}; move the mass there or change `stations`", places.join(", "))));
+                }
+            }
+        } else {
+            if stations.iter().any(|s| s.at == pm.at.value) {
+                return Err(err(
+                    problem,
+                    &pm.at,
+                    "two point masses are at the same place".into(),
+                    "add them into one mass",
+                ));
+            }
+            stations.push(Station {
+                at: pm.at.value.clone(),
+                point: pm.mass.value.clone(),
+                share: RatFunc::zero(),
+            });
+        }
+    }
+    stations.sort_by(|a, b| position(&a.at, &values).total_cmp(&position(&b.at, &values)));
+    let n = stations.len();
+    let pos: Vec<f64> = stations.iter().map(|s| position(&s.at, &values)).collect();
+    let mut coefficients = Vec::with_capacity(n * n);
+    let mut flexibility = Matrix::zeros(n, n);
+    for i in 0..n {
+        for j in 0..n {
+            let (value, formula) = deflection(
+                spec.support,
+                &l,
+                &ei,
+                &stations[j].at,
+                &stations[i].at,
+                pos[i] <= pos[j],
+            );
+            flexibility.set(i, j, value.clone());
+            coefficients.push(Coefficient {
+                row: i,
+                col: j,
+                formula,
+                value,
+            });
+        }
+    }
+    if let Some((i, j)) = flexibility.asymmetry() {
+        return Err(Diagnostic::new(format!("the influence coefficients a_{}{} and a_{}{} differ: Maxwell's reciprocal theorem fails", i + 1, j + 1, j + 1, i + 1))
+            .at(&problem.source, spec.loc.span.clone())
+            .key("beam")
+            .help("this is a bug in mdof's beam formulas; please report it with this file"));
+    }
+    let mass = Matrix::from_fn(n, n, |i, j| {
+        if i == j {
+            stations[i].mass()
+        } else {
+            RatFunc::zero()
+        }
+    });
+    Ok(BeamModel {
+        support: spec.support,
+        length: l,
+        ei,
+        stations,
+        dropped,
+        segments,
+        coefficients,
+        flexibility,
+        mass,
+    })
+}
