@@ -4,6 +4,7 @@
 pub mod algebra;
 pub mod analysis;
 pub mod approx;
+pub mod convergence;
 pub mod diagnostic;
 pub mod mechanics;
 pub mod methods;

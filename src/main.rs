@@ -55,6 +55,24 @@ enum Command {
         #[arg(long)]
         no_pdf: bool,
     },
+    /// Lump a uniform cantilever and a simply supported beam at N stations and compare their first frequencies with the exact Euler-Bernoulli values.
+    BeamConvergence {
+        /// The numbers of stations.
+        #[arg(long, value_delimiter = ',', default_values_t = [1u8, 2, 4, 8, 16], value_parser = clap::value_parser!(u8).range(1..=40))]
+        stations: Vec<u8>,
+        #[arg(long, value_enum, default_value_t = StudyFormat::Text)]
+        format: StudyFormat,
+        /// Write to this file (Markdown figures go beside it).
+        #[arg(short, long)]
+        output: Option<String>,
+    },
+}
+
+#[derive(Copy, Clone, ValueEnum)]
+enum StudyFormat {
+    Text,
+    Json,
+    Md,
 }
 
 #[derive(Copy, Clone, ValueEnum)]
@@ -80,6 +98,14 @@ fn main() -> ExitCode {
             digits,
             no_pdf,
         } => sheet(file, all, &output, digits as usize, !no_pdf),
+        Command::BeamConvergence {
+            stations,
+            format,
+            output,
+        } => {
+            let stations: Vec<usize> = stations.into_iter().map(usize::from).collect();
+            beam_convergence(&stations, format, output.as_deref())
+        }
     }
 }
 
@@ -176,6 +202,42 @@ fn sheet(file: Option<String>, all: bool, output: &str, digits: usize, pdf: bool
         }
     }
     ExitCode::SUCCESS
+}
+
+fn beam_convergence(stations: &[usize], format: StudyFormat, output: Option<&str>) -> ExitCode {
+    use mdof::convergence::study;
+    use mdof::model::sections::Support;
+    let studies = [
+        study(Support::Cantilever, stations),
+        study(Support::SimplySupported, stations),
+    ];
+    let rendered = match format {
+        StudyFormat::Text => mdof::report::convergence::text(&studies),
+        StudyFormat::Json => mdof::report::convergence::json(&studies),
+        StudyFormat::Md => {
+            let body = mdof::report::convergence::blocks(&studies);
+            return match output {
+                Some(path) => match files::write_markdown(Path::new(path), None, &body) {
+                    Ok(_) => ExitCode::SUCCESS,
+                    Err(e) => fail_write(e),
+                },
+                None => {
+                    print!("{}", key::markdown(None, &body, "").text);
+                    ExitCode::SUCCESS
+                }
+            };
+        }
+    };
+    match output {
+        None => {
+            print!("{rendered}");
+            ExitCode::SUCCESS
+        }
+        Some(path) => match std::fs::write(path, rendered) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => fail_write(WriteError::Io(format!("cannot write `{path}`: {e}"))),
+        },
+    }
 }
 
 fn fail_input(d: &Diagnostic) -> ExitCode {

@@ -125,11 +125,11 @@ fn committed_solutions_are_up_to_date() {
 /// The commands the generated Markdown may use: all supported by KaTeX (and MathJax).
 const KATEX_COMMANDS: &[&str] = &[
     "frac", "partial", "dot", "ddot", "left", "right", "begin", "end", "quad", "qquad", "sqrt",
-    "mathrm", "text", "det", "approx", "cdot", "times", "Big", "sin", "cos", "tan", "exp", "pi",
-    "lambda", "omega", "Omega", "Phi", "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta",
-    "theta", "iota", "kappa", "mu", "nu", "xi", "rho", "sigma", "tau", "upsilon", "phi", "chi",
-    "psi", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon", "Psi", "varphi",
-    "vartheta",
+    "mathrm", "text", "det", "approx", "cdot", "times", "Big", "sum", "sin", "cos", "tan", "exp",
+    "pi", "lambda", "omega", "Omega", "Phi", "alpha", "beta", "gamma", "delta", "epsilon", "zeta",
+    "eta", "theta", "iota", "kappa", "mu", "nu", "xi", "rho", "sigma", "tau", "upsilon", "phi",
+    "chi", "psi", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon", "Psi",
+    "varphi", "vartheta",
 ];
 const KATEX_ENVIRONMENTS: &[&str] = &["aligned", "bmatrix", "Bmatrix", "vmatrix"];
 

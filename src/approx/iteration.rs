@@ -180,9 +180,18 @@ pub fn iterate_numeric(
         let factor = product[k];
         let vector: Vec<f64> = product.iter().map(|x| x / factor).collect();
         let estimate = estimate_numeric(op, factor, shift);
-        let change = steps
-            .last()
-            .map(|s| ((estimate - s.estimate) / estimate).abs());
+        // relative to omega^2 + s, which is not zero even for a rigid-body mode
+        let scale = (estimate + shift)
+            .abs()
+            .max(estimate.abs())
+            .max(f64::MIN_POSITIVE);
+        let change = steps.last().map(|s| (estimate - s.estimate).abs() / scale);
+        let moved = steps.last().map_or(f64::INFINITY, |s| {
+            s.vector
+                .iter()
+                .zip(&vector)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+        });
         u = vector.clone();
         steps.push(NumericStep {
             product,
@@ -190,14 +199,24 @@ pub fn iterate_numeric(
             vector,
             estimate,
         });
-        if fixed.is_none() && change.is_some_and(|c| c < tolerance) {
+        if fixed.is_none() && change.is_some_and(|c| c < tolerance) && moved < tolerance.sqrt() {
             return Ok(steps);
         }
     }
     if fixed.is_none() {
         let n = steps.len();
         let change = if n >= 2 {
-            ((steps[n - 1].estimate - steps[n - 2].estimate) / steps[n - 1].estimate).abs()
+            let (a, b) = (&steps[n - 1], &steps[n - 2]);
+            let scale = (a.estimate + shift)
+                .abs()
+                .max(a.estimate.abs())
+                .max(f64::MIN_POSITIVE);
+            let moved = a
+                .vector
+                .iter()
+                .zip(&b.vector)
+                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+            ((a.estimate - b.estimate).abs() / scale).max(moved)
         } else {
             f64::INFINITY
         };

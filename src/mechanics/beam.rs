@@ -145,7 +145,7 @@ pub fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Diagnostic
     let values = problem.numeric_values();
     let (l, ei) = (spec.length.value.clone(), spec.ei.value.clone());
     let l_num = position(&l, &values);
-    if !(l_num > 0.0) {
+    if l_num.is_nan() || l_num <= 0.0 {
         return Err(err(
             problem,
             &spec.length,
@@ -161,36 +161,10 @@ pub fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Diagnostic
             "give EI as a parameter or a positive number",
         ));
     }
-    let mut stations: Vec<Station> = Vec::new();
-    let mut dropped = Vec::new();
-    let mut segments = None;
-    if let Some(d) = &spec.distributed {
-        let n = d.stations;
-        let s = match spec.support {
-            Support::Cantilever => n,
-            _ => n + 1,
-        };
-        segments = Some(s);
-        let share = d.mass.value.div(&int(s as i64)).expect("segments");
-        let half = share.div(&int(2)).expect("two");
-        for i in 1..=n {
-            let at = l.mul(&int(i as i64)).div(&int(s as i64)).expect("segments");
-            let own = if spec.support == Support::Cantilever && i == n {
-                half.clone()
-            } else {
-                share.clone()
-            };
-            stations.push(Station {
-                at,
-                point: RatFunc::zero(),
-                share: own,
-            });
-        }
-        dropped.push((RatFunc::zero(), half.clone()));
-        if spec.support != Support::Cantilever {
-            dropped.push((l.clone(), half));
-        }
-    }
+    let (mut stations, dropped, segments) = match &spec.distributed {
+        Some(d) => load_sharing(spec.support, &l, &d.mass.value, d.stations),
+        None => (Vec::new(), Vec::new(), None),
+    };
     for pm in &spec.masses {
         let x = position(&pm.at.value, &values);
         let at_support = x.abs() <= 1e-12 * l_num
@@ -238,35 +212,15 @@ pub fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Diagnostic
         }
     }
     stations.sort_by(|a, b| position(&a.at, &values).total_cmp(&position(&b.at, &values)));
-    let n = stations.len();
     let pos: Vec<f64> = stations.iter().map(|s| position(&s.at, &values)).collect();
-    let mut coefficients = Vec::with_capacity(n * n);
-    let mut flexibility = Matrix::zeros(n, n);
-    for i in 0..n {
-        for j in 0..n {
-            let (value, formula) = deflection(
-                spec.support,
-                &l,
-                &ei,
-                &stations[j].at,
-                &stations[i].at,
-                pos[i] <= pos[j],
-            );
-            flexibility.set(i, j, value.clone());
-            coefficients.push(Coefficient {
-                row: i,
-                col: j,
-                formula,
-                value,
-            });
-        }
-    }
+    let (flexibility, coefficients) = influence(spec.support, &l, &ei, &stations, &pos);
     if let Some((i, j)) = flexibility.asymmetry() {
         return Err(Diagnostic::new(format!("the influence coefficients a_{}{} and a_{}{} differ: Maxwell's reciprocal theorem fails", i + 1, j + 1, j + 1, i + 1))
             .at(&problem.source, spec.loc.span.clone())
             .key("beam")
             .help("this is a bug in mdof's beam formulas; please report it with this file"));
     }
+    let n = stations.len();
     let mass = Matrix::from_fn(n, n, |i, j| {
         if i == j {
             stations[i].mass()
@@ -285,4 +239,75 @@ pub fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Diagnostic
         flexibility,
         mass,
     })
+}
+
+/// Load sharing: `stations` active stations along the beam, each segment's mass split
+/// between its end stations; returns the stations, the shares dropped at the supports and
+/// the number of segments.
+pub fn load_sharing(
+    support: Support,
+    l: &RatFunc,
+    mass: &RatFunc,
+    stations: usize,
+) -> (Vec<Station>, Vec<(RatFunc, RatFunc)>, Option<usize>) {
+    let n = stations;
+    let s = match support {
+        Support::Cantilever => n,
+        _ => n + 1,
+    };
+    let share = mass.div(&int(s as i64)).expect("segments");
+    let half = share.div(&int(2)).expect("two");
+    let mut out = Vec::with_capacity(n);
+    for i in 1..=n {
+        let at = l.mul(&int(i as i64)).div(&int(s as i64)).expect("segments");
+        let own = if support == Support::Cantilever && i == n {
+            half.clone()
+        } else {
+            share.clone()
+        };
+        out.push(Station {
+            at,
+            point: RatFunc::zero(),
+            share: own,
+        });
+    }
+    let mut dropped = vec![(RatFunc::zero(), half.clone())];
+    if support != Support::Cantilever {
+        dropped.push((l.clone(), half));
+    }
+    (out, dropped, Some(s))
+}
+
+/// The flexibility matrix of stations at the given (numeric, for ordering) positions, and
+/// the formula behind each coefficient.
+pub fn influence(
+    support: Support,
+    l: &RatFunc,
+    ei: &RatFunc,
+    stations: &[Station],
+    pos: &[f64],
+) -> (Matrix, Vec<Coefficient>) {
+    let n = stations.len();
+    let mut coefficients = Vec::with_capacity(n * n);
+    let mut flexibility = Matrix::zeros(n, n);
+    for i in 0..n {
+        for j in 0..n {
+            let (value, formula) = deflection(
+                support,
+                l,
+                ei,
+                &stations[j].at,
+                &stations[i].at,
+                pos[i] <= pos[j],
+            );
+            flexibility.set(i, j, value.clone());
+            coefficients.push(Coefficient {
+                row: i,
+                col: j,
+                formula,
+                value,
+            });
+        }
+    }
+    (flexibility, coefficients)
 }

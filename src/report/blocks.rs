@@ -2,7 +2,7 @@
 //! display math, tables, figures — built from the solution document. Markdown and LaTeX
 //! serialise the same blocks, so both show the same steps.
 
-use super::document::{Document, EnergiesStep, LinearEquation, ParameterRow, Step};
+use super::document::{Compared, Document, EnergiesStep, LinearEquation, ParameterRow, Step};
 use super::figures::{self, ModeTrace};
 use super::number::short;
 use crate::algebra::matrix::Matrix;
@@ -856,6 +856,102 @@ pub fn solution(doc: &Document, opts: &BlockOptions) -> Vec<Block> {
                     t(format!(" {verdict}")),
                 ]));
             }
+            Step::Beam(b) => out.extend(beam_blocks(b, sub)),
+            Step::Iteration(it) => out.extend(iteration_blocks(it, sub, d, opts)),
+            Step::Dunkerley(dk, c) => {
+                out.push(Block::Heading(sub, "Dunkerley's estimate".into()));
+                out.push(Block::Para(vec![
+                    t("The trace of the dynamic matrix "),
+                    m("[D] = [a][M]"),
+                    t(" sums the inverse squared frequencies of each mass alone, so"),
+                ]));
+                let terms: Vec<String> = dk.terms.iter().map(lx).collect();
+                out.push(Block::Math(vec![
+                    format!(
+                        "\\frac{{1}}{{\\omega_1^2}} &\\approx \\mathrm{{tr}}[D] = {}",
+                        terms.join(" + ")
+                    ),
+                    format!("&= {}", lx(&dk.trace)),
+                ]));
+                out.extend(compared_blocks(
+                    "\\omega_1^2",
+                    &dk.omega_squared,
+                    c,
+                    true,
+                    d,
+                ));
+            }
+            Step::Rayleigh(r, c) => {
+                out.push(Block::Heading(sub, "Rayleigh's estimate".into()));
+                let what = if r.static_shape {
+                    "With the static deflection under the weights as the trial shape,"
+                } else {
+                    "With the trial vector"
+                };
+                out.push(Block::Para(vec![t(what)]));
+                out.push(Block::Math(vec![format!(
+                    "\\{{u\\}} = {}",
+                    shape_latex(&r.trial)
+                )]));
+                out.push(Block::Para(vec![t("Rayleigh's quotient gives")]));
+                out.push(Block::Math(vec![format!(
+                    "\\omega_1^2 \\approx \\frac{{u^T K u}}{{u^T M u}} = \\frac{{{}}}{{{}}}",
+                    lx(&r.stiffness_form),
+                    lx(&r.mass_form)
+                )]));
+                out.extend(compared_blocks(
+                    "\\omega_1^2",
+                    &r.omega_squared,
+                    c,
+                    false,
+                    d,
+                ));
+            }
+            Step::Whirling(w, c) => {
+                out.push(Block::Heading(sub, "Whirling speed of the shaft".into()));
+                out.push(Block::Para(vec![
+                    t("The static deflections under the weights "),
+                    m("m_i g"),
+                    t(" are"),
+                ]));
+                out.push(Block::Math(vec![format!(
+                    "\\{{y\\}} = [a]\\{{m g\\}} = {}",
+                    shape_latex(&w.deflections)
+                )]));
+                out.push(Block::Para(vec![
+                    t("and the energy method ("),
+                    m("T_{max} = V_{max}"),
+                    t(") gives"),
+                ]));
+                out.push(Block::Math(vec![format!(
+                    "\\omega^2 \\approx \\frac{{g \\sum m_i y_i}}{{\\sum m_i y_i^2}} = {}",
+                    lx(&w.energy_omega_squared)
+                )]));
+                out.extend(compared_blocks(
+                    "\\omega^2",
+                    &w.energy_omega_squared,
+                    c,
+                    false,
+                    d,
+                ));
+                out.push(Block::Para(vec![
+                    t("Dunkerley's method for the same shaft, "),
+                    m("1/\\omega^2 \\approx \\sum 1/\\omega_{ii}^2"),
+                    t(" with "),
+                    m("1/\\omega_{ii}^2 = a_{ii} m_i"),
+                    t(":"),
+                ]));
+                out.push(Block::Math(vec![format!(
+                    "\\frac{{1}}{{\\omega^2}} \\approx {} = {}",
+                    w.dunkerley
+                        .terms
+                        .iter()
+                        .map(lx)
+                        .collect::<Vec<_>>()
+                        .join(" + "),
+                    lx(&w.dunkerley.trace)
+                )]));
+            }
             Step::Checks(c) => {
                 let mut items = Vec::new();
                 if let (Some(a), Some(b)) = (c.orthogonality_mass, c.orthogonality_stiffness) {
@@ -903,6 +999,325 @@ fn frequency_figure(doc: &Document, modes: &[Mode], opts: &BlockOptions) -> Opti
         svg: figures::frequencies_svg(&freqs, operating),
         tikz: figures::frequencies_tikz(&freqs, operating),
     }))
+}
+
+fn compared_blocks(label: &str, f: &RatFunc, c: &Compared, lower: bool, d: usize) -> Vec<Block> {
+    let mut out = vec![Block::Math(vec![format!("{label} \\approx {}", lx(f))])];
+    if let Some(e) = c.estimate {
+        let mut items = vec![
+            t("that is "),
+            m(format!(
+                "{label} \\approx {}\\ \\mathrm{{s^{{-2}}}}",
+                num(e, d)
+            )),
+            t(", "),
+            m(format!(
+                "\\omega \\approx {}\\ \\mathrm{{rad/s}}",
+                sig_latex(e.sqrt(), d)
+            )),
+        ];
+        if let (Some(x), Some(err)) = (c.exact, c.error()) {
+            let holds = if lower {
+                e <= x * (1.0 + 1e-12)
+            } else {
+                e >= x * (1.0 - 1e-12)
+            };
+            let bound = if lower {
+                "a lower bound"
+            } else {
+                "an upper bound"
+            };
+            items.push(t(format!(
+                ", against {} rad/s by the determinant method: an error of {:+.2}%. As {bound} it {}.",
+                super::number::sig(x.sqrt(), d),
+                err * 100.0,
+                if holds { "holds" } else { "FAILS" }
+            )));
+        } else {
+            items.push(t("."));
+        }
+        out.push(Block::Para(items));
+    }
+    out
+}
+
+fn beam_blocks(b: &crate::mechanics::beam::BeamModel, sub: u8) -> Vec<Block> {
+    let mut out = vec![Block::Heading(
+        sub,
+        format!(
+            "Lumped masses and influence coefficients ({} beam)",
+            b.support.name()
+        ),
+    )];
+    if let Some(n) = b.segments {
+        out.push(Block::Para(vec![t(format!("Load sharing: the beam is divided into {n} equal segments; each segment's mass is split equally between its two end stations, and the shares that fall on a support are dropped (a support does not move)."))]));
+    }
+    let header = vec![
+        vec![t("Station")],
+        vec![m("x")],
+        vec![t("point mass")],
+        vec![t("beam share")],
+        vec![t("lumped mass")],
+    ];
+    let rows = b
+        .stations
+        .iter()
+        .enumerate()
+        .map(|(i, st)| {
+            vec![
+                vec![t((i + 1).to_string())],
+                vec![m(lx(&st.at))],
+                vec![m(lx(&st.point))],
+                vec![m(lx(&st.share))],
+                vec![m(lx(&st.mass()))],
+            ]
+        })
+        .collect();
+    out.push(Block::Table { header, rows });
+    if !b.dropped.is_empty() {
+        let parts: Vec<String> = b
+            .dropped
+            .iter()
+            .map(|(x, w)| {
+                format!(
+                    "{} at x = {}",
+                    crate::algebra::print::text(w),
+                    crate::algebra::print::text(x)
+                )
+            })
+            .collect();
+        out.push(Block::Para(vec![t(format!(
+            "Dropped at the supports: {}.",
+            parts.join(", ")
+        ))]));
+    }
+    out.push(Block::Para(vec![
+        t("The flexibility influence coefficient "),
+        m("a_{ij}"),
+        t(" is the deflection at station i under a unit load at station j; with the load at "),
+        m("a"),
+        t(" and the deflection at "),
+        m("x"),
+        t(":"),
+    ]));
+    let mut lines = Vec::new();
+    for c in b.coefficients.iter().filter(|c| c.row <= c.col) {
+        lines.push(format!(
+            "a_{{{}{}}} &= {} \\quad \\text{{from }} {}",
+            c.row + 1,
+            c.col + 1,
+            lx(&c.value),
+            formula_latex(c.formula)
+        ));
+    }
+    out.push(Block::Math(lines));
+    out.push(Block::Para(vec![
+        t("Each "),
+        m("a_{ji}"),
+        t(" was computed from the formula for the other side of the load and equals "),
+        m("a_{ij}"),
+        t(" (Maxwell's reciprocal theorem, checked)."),
+    ]));
+    out.push(Block::Math(vec![
+        format!("[a] &= {}", matrix_latex(&b.flexibility, "bmatrix")),
+        format!("[M] &= {}", matrix_latex(&b.mass, "bmatrix")),
+    ]));
+    out
+}
+
+/// A beam formula in problem-file syntax, typeset.
+fn formula_latex(formula: &str) -> String {
+    let (body, note) = match formula.split_once(", ") {
+        Some((f, n)) => (f, Some(n)),
+        None => (formula, None),
+    };
+    let tex = match crate::algebra::parse::parse(body) {
+        Ok(tree) => tree_latex(&tree).replace("\\mathrm{EI}", "EI"),
+        Err(_) => body.to_string(),
+    };
+    match note {
+        Some(n) => format!("{tex},\\ {}", n.replace('*', " ")),
+        None => tex,
+    }
+}
+
+fn iteration_blocks(
+    it: &crate::methods::IterationResult,
+    sub: u8,
+    d: usize,
+    opts: &BlockOptions,
+) -> Vec<Block> {
+    use crate::approx::iteration::Operator;
+    let mut out = vec![Block::Heading(sub, "Matrix iteration".into())];
+    if it.singular_stiffness {
+        out.push(Block::Para(vec![
+            t("K is singular (the system has a rigid-body mode), so "),
+            m("[D] = [K]^{-1}[M]"),
+            t(" does not exist."),
+        ]));
+    }
+    let (intro, estimate) = match &it.operator {
+        Operator::Dynamic => (format!("The dynamic matrix [D] = {} satisfies D u = u/omega^2: iterating D u and taking out a factor converges to the lowest mode, and the factor to 1/omega_1^2.", it.formed_as), "\\omega^2 \\approx 1/\\text{factor}".to_string()),
+        Operator::Inverse => ("Iterating with D^-1 = M^-1 K converges to the highest mode; the factor estimates omega^2.".into(), "\\omega^2 \\approx \\text{factor}".to_string()),
+        Operator::Shifted(sh) => (format!("Iterating instead with (K + s M)^-1 M, whose eigenvalues are 1/(omega^2 + s), with the shift s = {}.", crate::algebra::print::text(sh)), "\\omega^2 \\approx 1/\\text{factor} - s".to_string()),
+    };
+    out.push(Block::Para(vec![t(intro)]));
+    let with = if it.at_values {
+        " (with the parameter values)"
+    } else {
+        ""
+    };
+    out.push(Block::Math(vec![format!(
+        "[D] = {}",
+        matrix_latex(&it.dynamic, "bmatrix")
+    )]));
+    if !with.is_empty() {
+        out.push(Block::Para(vec![t(
+            "The entries are exact, with the parameter values substituted.",
+        )]));
+    }
+    for run in &it.runs {
+        out.push(Block::Para(vec![
+            Inline::Bold(format!("Mode {}.", run.mode)),
+            t(" Starting from "),
+            m(format!("u_0 = {}", shape_latex(&it.start))),
+            t(":"),
+        ]));
+        if let Some(sw) = &run.sweep {
+            out.push(Block::Para(vec![
+                t("the modes found so far are swept out with the M-orthogonal sweeping matrix "),
+                m("[S] = [I] - \\sum \\frac{u u^T M}{u^T M u}"),
+                t(", iterating "),
+                m("[D][S]"),
+                t(":"),
+            ]));
+            out.push(Block::Math(vec![format!(
+                "[S] = {}",
+                matrix_latex(sw, "bmatrix")
+            )]));
+        }
+        let mut lines = Vec::new();
+        for (k, step) in run.numeric.iter().enumerate() {
+            let decimals = format!(
+                "\\left({}\\right)",
+                step.vector
+                    .iter()
+                    .map(|x| num(*x, d))
+                    .collect::<Vec<_>>()
+                    .join(",\\ ")
+            );
+            match run.exact.as_ref().and_then(|e| e.get(k)) {
+                Some(e) => {
+                    let (f, rest) = common_factor(&Matrix::from_rows(vec![e.product.clone()]));
+                    let product = match f {
+                        Some(f) => {
+                            format!("{} {}", paren(&lx(&f)), shape_latex(&rest.to_rows()[0]))
+                        }
+                        None => shape_latex(&e.product),
+                    };
+                    lines.push(format!(
+                        "[D] u_{{{}}} &= {product} = {} {}",
+                        k,
+                        paren(&lx(&e.factor)),
+                        shape_latex(&e.vector)
+                    ));
+                    lines.push(format!(
+                        "&= {} {decimals}, \\quad \\omega^2 \\approx {} = {}",
+                        num(step.factor, d),
+                        lx(&e.estimate),
+                        num(step.estimate, d)
+                    ));
+                }
+                None => lines.push(format!(
+                    "u_{{{}}} &= {decimals}, \\quad \\omega^2 \\approx {}",
+                    k + 1,
+                    num(step.estimate, d)
+                )),
+            }
+        }
+        if run.numeric.len() <= 12 {
+            out.push(Block::Math(lines));
+        }
+        out.push(Block::Para(vec![t("with "), m(estimate.clone()), t(".")]));
+        // the convergence history
+        let header = vec![
+            vec![t("Iteration")],
+            vec![m("\\omega^2")],
+            vec![m("\\omega"), t(" (rad/s)")],
+            vec![m("f"), t(" (Hz)")],
+        ];
+        let shown: Vec<(usize, &crate::approx::iteration::NumericStep)> = if run.numeric.len() <= 12
+        {
+            run.numeric.iter().enumerate().collect()
+        } else {
+            let n = run.numeric.len();
+            run.numeric
+                .iter()
+                .enumerate()
+                .filter(|(k, _)| *k < 5 || *k + 5 >= n)
+                .collect()
+        };
+        let rows = shown
+            .iter()
+            .map(|(k, s)| {
+                let w = s.estimate.max(0.0).sqrt();
+                vec![
+                    vec![t((k + 1).to_string())],
+                    vec![m(num(s.estimate, d))],
+                    vec![m(sig_latex(w, d))],
+                    vec![m(sig_latex(w / (2.0 * std::f64::consts::PI), d))],
+                ]
+            })
+            .collect();
+        out.push(Block::Table { header, rows });
+        if let Some(last) = run.numeric.last() {
+            let w = last.estimate.max(0.0).sqrt();
+            let mut items = vec![
+                t(format!("After {} iterations ", run.numeric.len())),
+                m(format!(
+                    "\\omega_{{{}}} \\approx {}\\ \\mathrm{{rad/s}}",
+                    run.mode,
+                    sig_latex(w, d)
+                )),
+                t(", "),
+                m(format!(
+                    "f_{{{}}} \\approx {}\\ \\mathrm{{Hz}}",
+                    run.mode,
+                    sig_latex(w / (2.0 * std::f64::consts::PI), d)
+                )),
+            ];
+            if let (Some(r), Some(e)) = (run.reference, run.error) {
+                items.push(t(format!(
+                    "; the determinant method gives {} rad/s (relative error {e:.1e})",
+                    super::number::sig(r.sqrt(), d)
+                )));
+            }
+            if let Some(c) = run.cosine {
+                items.push(t(format!("; the iterate's M-cosine to the mode is {c:.8}")));
+            }
+            items.push(t("."));
+            out.push(Block::Para(items));
+            let points: Vec<(f64, f64)> = run
+                .numeric
+                .iter()
+                .enumerate()
+                .map(|(k, s)| ((k + 1) as f64, s.estimate.max(0.0).sqrt()))
+                .collect();
+            let chart = figures::LineChart {
+                points: &points,
+                reference: run.reference.map(|r| r.sqrt()),
+                x_label: "iteration",
+                y_label: "omega estimate (rad/s)",
+            };
+            out.push(Block::Figure(Figure {
+                name: format!("{}-iteration-{}", opts.figure_prefix, run.mode),
+                caption: format!("Matrix iteration, mode {}: the estimate of omega per iteration (the dashed line is the determinant method).", run.mode),
+                svg: chart.svg(),
+                tikz: chart.tikz(),
+            }));
+        }
+    }
+    out
 }
 
 fn paren(s: &str) -> String {

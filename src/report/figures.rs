@@ -386,6 +386,201 @@ pub fn escape_tex(s: &str) -> String {
     out
 }
 
+/// A line chart of one series of (x, y) points with an optional reference level, in
+/// SVG and TikZ: the convergence of an iteration or of a discretisation.
+pub struct LineChart<'a> {
+    pub points: &'a [(f64, f64)],
+    pub reference: Option<f64>,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+}
+
+struct Frame {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+}
+
+const PLOT_W: f64 = 480.0;
+const PLOT_H: f64 = 200.0;
+const PLOT_LEFT: f64 = 70.0;
+const PLOT_TOP: f64 = 14.0;
+
+impl LineChart<'_> {
+    fn frame(&self) -> Frame {
+        let xs = self.points.iter().map(|p| p.0);
+        let ys = self.points.iter().map(|p| p.1).chain(self.reference);
+        let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+        let (mut y0, mut y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+            (a.min(y), b.max(y))
+        });
+        if y1 - y0 < 1e-12 * y1.abs().max(1.0) {
+            y0 -= 0.5 * y0.abs().max(1.0) * 0.1;
+            y1 += 0.5 * y1.abs().max(1.0) * 0.1;
+        }
+        let pad = 0.08 * (y1 - y0);
+        Frame {
+            x0,
+            x1: if x1 > x0 { x1 } else { x0 + 1.0 },
+            y0: y0 - pad,
+            y1: y1 + pad,
+        }
+    }
+    fn map(&self, f: &Frame, x: f64, y: f64) -> (f64, f64) {
+        (
+            PLOT_LEFT + PLOT_W * (x - f.x0) / (f.x1 - f.x0),
+            PLOT_TOP + PLOT_H * (1.0 - (y - f.y0) / (f.y1 - f.y0)),
+        )
+    }
+
+    pub fn svg(&self) -> String {
+        let f = self.frame();
+        let (w, h) = (PLOT_LEFT + PLOT_W + 20.0, PLOT_TOP + PLOT_H + 40.0);
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
+        );
+        let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+        let _ = writeln!(
+            s,
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="black"/>"#,
+            f2(PLOT_LEFT),
+            f2(PLOT_TOP),
+            f2(PLOT_W),
+            f2(PLOT_H)
+        );
+        if let Some(r) = self.reference {
+            let (_, y) = self.map(&f, f.x0, r);
+            let _ = writeln!(
+                s,
+                r##"<line x1="{}" y1="{y}" x2="{}" y2="{y}" stroke="#c0392b" stroke-dasharray="5 3"/>"##,
+                f2(PLOT_LEFT),
+                f2(PLOT_LEFT + PLOT_W),
+                y = f2(y)
+            );
+        }
+        let pts: Vec<String> = self
+            .points
+            .iter()
+            .map(|&(x, y)| {
+                let (a, b) = self.map(&f, x, y);
+                format!("{},{}", f2(a), f2(b))
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            r##"<polyline points="{}" fill="none" stroke="#1f5fa8" stroke-width="2"/>"##,
+            pts.join(" ")
+        );
+        for &(x, y) in self.points {
+            let (a, b) = self.map(&f, x, y);
+            let _ = writeln!(
+                s,
+                r##"<circle cx="{}" cy="{}" r="3.5" fill="#1f5fa8"/>"##,
+                f2(a),
+                f2(b)
+            );
+            let _ = writeln!(
+                s,
+                r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+                f2(a),
+                f2(PLOT_TOP + PLOT_H + 16.0),
+                short(x, 4)
+            );
+        }
+        for y in [f.y0, 0.5 * (f.y0 + f.y1), f.y1] {
+            let (_, b) = self.map(&f, f.x0, y);
+            let _ = writeln!(
+                s,
+                r#"<text x="{}" y="{}" text-anchor="end">{}</text>"#,
+                f2(PLOT_LEFT - 6.0),
+                f2(b + 4.0),
+                short(y, 4)
+            );
+        }
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+            f2(PLOT_LEFT + PLOT_W / 2.0),
+            f2(PLOT_TOP + PLOT_H + 34.0),
+            escape_xml(self.x_label)
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="12" y="{}" text-anchor="middle" transform="rotate(-90 12 {y})">{}</text>"#,
+            f2(PLOT_TOP + PLOT_H / 2.0),
+            escape_xml(self.y_label),
+            y = f2(PLOT_TOP + PLOT_H / 2.0)
+        );
+        s.push_str("</svg>\n");
+        s
+    }
+
+    pub fn tikz(&self) -> String {
+        let f = self.frame();
+        let c = |(x, y): (f64, f64)| format!("({},{})", cm(x), cm(PLOT_TOP + PLOT_H - y));
+        let mut s = String::from("\\begin{tikzpicture}[font=\\small]\n");
+        let _ = writeln!(
+            s,
+            "\\draw {} rectangle {};",
+            c((PLOT_LEFT, PLOT_TOP)),
+            c((PLOT_LEFT + PLOT_W, PLOT_TOP + PLOT_H))
+        );
+        if let Some(r) = self.reference {
+            let (_, y) = self.map(&f, f.x0, r);
+            let _ = writeln!(
+                s,
+                "\\draw[red!70!black,dashed] {} -- {};",
+                c((PLOT_LEFT, y)),
+                c((PLOT_LEFT + PLOT_W, y))
+            );
+        }
+        let pts: Vec<String> = self
+            .points
+            .iter()
+            .map(|&(x, y)| c(self.map(&f, x, y)))
+            .collect();
+        let _ = writeln!(s, "\\draw[blue!70!black,thick] {};", pts.join(" -- "));
+        for &(x, y) in self.points {
+            let p = self.map(&f, x, y);
+            let _ = writeln!(s, "\\fill[blue!70!black] {} circle (0.07);", c(p));
+            let _ = writeln!(
+                s,
+                "\\node[below] at {} {{{}}};",
+                c((p.0, PLOT_TOP + PLOT_H)),
+                short(x, 4)
+            );
+        }
+        for y in [f.y0, 0.5 * (f.y0 + f.y1), f.y1] {
+            let (_, b) = self.map(&f, f.x0, y);
+            let _ = writeln!(
+                s,
+                "\\node[left] at {} {{{}}};",
+                c((PLOT_LEFT, b)),
+                short(y, 4)
+            );
+        }
+        let _ = writeln!(
+            s,
+            "\\node at {} {{{}}};",
+            c((PLOT_LEFT + PLOT_W / 2.0, PLOT_TOP + PLOT_H + 32.0)),
+            escape_tex(self.x_label)
+        );
+        let _ = writeln!(
+            s,
+            "\\node[rotate=90] at {} {{{}}};",
+            c((8.0, PLOT_TOP + PLOT_H / 2.0)),
+            escape_tex(self.y_label)
+        );
+        s.push_str("\\end{tikzpicture}\n");
+        s
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,12 +2,14 @@
 //! problem-file syntax (they parse back with the same parser), numbers as numbers,
 //! null where there is no closed form or no value.
 
-use super::document::{equations_of_motion, Document, Step};
+use super::document::{equations_of_motion, Compared, Document, Step};
 use super::text::equation_text;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::print::{self, Printer, Style};
 use crate::algebra::{Poly, RatFunc};
 use crate::analysis::Analysis;
+use crate::approx::iteration::Operator;
+use crate::methods::IterationResult;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -105,6 +107,158 @@ struct SelfCheck {
 }
 
 #[derive(Serialize)]
+struct BeamJson {
+    support: &'static str,
+    length: String,
+    ei: String,
+    stations: Vec<StationJson>,
+    dropped_at_supports: Vec<[String; 2]>,
+    coefficients: Vec<CoefficientJson>,
+}
+
+#[derive(Serialize)]
+struct StationJson {
+    at: String,
+    mass: String,
+    point_mass: String,
+    beam_share: String,
+}
+
+#[derive(Serialize)]
+struct CoefficientJson {
+    row: usize,
+    col: usize,
+    formula: &'static str,
+    value: String,
+}
+
+#[derive(Serialize)]
+struct IterateJson {
+    product: Option<Vec<String>>,
+    factor: Option<String>,
+    vector: Option<Vec<String>>,
+    estimate: Option<String>,
+    vector_value: Vec<f64>,
+    estimate_value: f64,
+}
+
+#[derive(Serialize)]
+struct RunJson {
+    mode: usize,
+    sweeping_matrix: Option<Vec<Vec<String>>>,
+    iterations: Vec<IterateJson>,
+    omega_squared: Option<f64>,
+    rad_per_s: Option<f64>,
+    hz: Option<f64>,
+    determinant_method_omega_squared: Option<f64>,
+    relative_error: Option<f64>,
+    mode_cosine: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct IterationJson {
+    operator: &'static str,
+    shift: Option<String>,
+    singular_stiffness: bool,
+    with_values: bool,
+    dynamic_matrix: Vec<Vec<String>>,
+    start: Vec<String>,
+    fixed_iterations: Option<usize>,
+    tolerance: f64,
+    runs: Vec<RunJson>,
+}
+
+#[derive(Serialize)]
+struct EstimateJson {
+    omega_squared: String,
+    value: Option<f64>,
+    determinant_method: Option<f64>,
+    relative_error: Option<f64>,
+    bound: &'static str,
+    bound_holds: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    terms: Option<Vec<String>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    trial: Option<Vec<String>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    deflections: Option<Vec<String>>,
+}
+
+fn estimate(f: &RatFunc, c: &Compared, lower: bool) -> EstimateJson {
+    EstimateJson {
+        omega_squared: t(f),
+        value: c.estimate,
+        determinant_method: c.exact,
+        relative_error: c.error(),
+        bound: if lower { "lower" } else { "upper" },
+        bound_holds: c.estimate.zip(c.exact).map(|(e, x)| {
+            if lower {
+                e <= x * (1.0 + 1e-12)
+            } else {
+                e >= x * (1.0 - 1e-12)
+            }
+        }),
+        terms: None,
+        trial: None,
+        deflections: None,
+    }
+}
+
+fn iteration_json(it: &IterationResult) -> IterationJson {
+    let strings_of = |v: &[RatFunc]| v.iter().map(t).collect::<Vec<_>>();
+    IterationJson {
+        operator: match it.operator {
+            Operator::Dynamic => "D = K^-1 M",
+            Operator::Inverse => "D^-1 = M^-1 K",
+            Operator::Shifted(_) => "(K + s M)^-1 M",
+        },
+        shift: match &it.operator {
+            Operator::Shifted(s) => Some(t(s)),
+            _ => None,
+        },
+        singular_stiffness: it.singular_stiffness,
+        with_values: it.at_values,
+        dynamic_matrix: strings(&it.dynamic),
+        start: strings_of(&it.start),
+        fixed_iterations: it.fixed,
+        tolerance: it.tolerance,
+        runs: it
+            .runs
+            .iter()
+            .map(|r| {
+                let last = r.numeric.last().map(|s| s.estimate);
+                RunJson {
+                    mode: r.mode,
+                    sweeping_matrix: r.sweep.as_ref().map(strings),
+                    iterations: r
+                        .numeric
+                        .iter()
+                        .enumerate()
+                        .map(|(k, n)| {
+                            let e = r.exact.as_ref().and_then(|e| e.get(k));
+                            IterateJson {
+                                product: e.map(|e| strings_of(&e.product)),
+                                factor: e.map(|e| t(&e.factor)),
+                                vector: e.map(|e| strings_of(&e.vector)),
+                                estimate: e.map(|e| t(&e.estimate)),
+                                vector_value: n.vector.clone(),
+                                estimate_value: n.estimate,
+                            }
+                        })
+                        .collect(),
+                    omega_squared: last,
+                    rad_per_s: last.map(|l| l.max(0.0).sqrt()),
+                    hz: last.map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)),
+                    determinant_method_omega_squared: r.reference,
+                    relative_error: r.error,
+                    mode_cosine: r.cosine,
+                }
+            })
+            .collect(),
+    }
+}
+
+#[derive(Serialize)]
 struct Solution {
     schema: &'static str,
     title: String,
@@ -129,6 +283,16 @@ struct Solution {
     orthogonality_residual: Option<Residual>,
     #[serde(skip_serializing_if = "Option::is_none")]
     operating_speed: Option<Speed>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    beam: Option<BeamJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    matrix_iteration: Option<IterationJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dunkerley: Option<EstimateJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rayleigh: Option<EstimateJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    whirling: Option<EstimateJson>,
     self_check: SelfCheck,
 }
 
@@ -292,6 +456,57 @@ pub fn render(a: &Analysis, doc: &Document) -> String {
             nearest_mode: s.nearest + 1,
             margin: s.margin,
             safe: s.safe,
+        }),
+        beam: a.system.beam.as_ref().map(|b| BeamJson {
+            support: b.support.name(),
+            length: t(&b.length),
+            ei: t(&b.ei),
+            stations: b
+                .stations
+                .iter()
+                .map(|s| StationJson {
+                    at: t(&s.at),
+                    mass: t(&s.mass()),
+                    point_mass: t(&s.point),
+                    beam_share: t(&s.share),
+                })
+                .collect(),
+            dropped_at_supports: b.dropped.iter().map(|(x, m)| [t(x), t(m)]).collect(),
+            coefficients: b
+                .coefficients
+                .iter()
+                .map(|c| CoefficientJson {
+                    row: c.row + 1,
+                    col: c.col + 1,
+                    formula: c.formula,
+                    value: t(&c.value),
+                })
+                .collect(),
+        }),
+        matrix_iteration: doc.steps.iter().find_map(|s| match s {
+            Step::Iteration(it) => Some(iteration_json(it)),
+            _ => None,
+        }),
+        dunkerley: doc.steps.iter().find_map(|s| match s {
+            Step::Dunkerley(d, c) => Some(EstimateJson {
+                terms: Some(d.terms.iter().map(t).collect()),
+                ..estimate(&d.omega_squared, c, true)
+            }),
+            _ => None,
+        }),
+        rayleigh: doc.steps.iter().find_map(|s| match s {
+            Step::Rayleigh(r, c) => Some(EstimateJson {
+                trial: Some(r.trial.iter().map(t).collect()),
+                ..estimate(&r.omega_squared, c, false)
+            }),
+            _ => None,
+        }),
+        whirling: doc.steps.iter().find_map(|s| match s {
+            Step::Whirling(w, c) => Some(EstimateJson {
+                deflections: Some(w.deflections.iter().map(t).collect()),
+                ..estimate(&w.energy_omega_squared, c, false)
+            }),
+            _ => None,
         }),
         self_check: SelfCheck {
             eigen_residual: a.checks.eigen_residual,

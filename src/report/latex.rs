@@ -6,7 +6,7 @@ use super::figures::escape_tex;
 use super::markdown::strip_alignment;
 
 /// Wider display lines are scaled to the text width.
-const MAX_DISPLAY_WIDTH: usize = 80;
+const MAX_DISPLAY_WIDTH: usize = 66;
 
 const PREAMBLE: &str = r"\documentclass[11pt,a4paper]{article}
 \usepackage[margin=2.2cm]{geometry}

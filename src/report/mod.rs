@@ -1,6 +1,7 @@
 //! The solution document and its renderers.
 
 pub mod blocks;
+pub mod convergence;
 pub mod document;
 pub mod figures;
 pub mod files;
