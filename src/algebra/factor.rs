@@ -559,7 +559,43 @@ fn sub(a: &UPoly, b: &UPoly) -> UPoly {
         .collect()
 }
 
-struct Sturm(Vec<UPoly>);
+/// A Sturm chain, each member scaled by a positive number to integer coefficients so
+/// that signs are found in integer arithmetic.
+struct Sturm(Vec<Vec<BigInt>>);
+
+/// p scaled by a positive rational to coprime integers (signs unchanged).
+fn positive_integer(p: &UPoly) -> Vec<BigInt> {
+    let mut num = BigInt::zero();
+    let mut den = BigInt::one();
+    for c in p {
+        num = num.gcd(&c.numer());
+        den = den.lcm(&c.denom());
+    }
+    if num.is_zero() {
+        return vec![BigInt::zero(); p.len()];
+    }
+    p.iter()
+        .map(|c| (c.numer() * (&den / c.denom())) / &num)
+        .collect()
+}
+
+/// The sign of p(n/d), d > 0, from the homogeneous form sum c_i n^i d^(k-i).
+fn sign_at(p: &[BigInt], n: &BigInt, d: &BigInt) -> i8 {
+    let mut acc = BigInt::zero();
+    let mut dpow = BigInt::one();
+    for c in p.iter().rev() {
+        acc = acc * n + c * &dpow;
+        dpow *= d;
+    }
+    // acc = sum c_i n^i d^(k-i) * d^?: the extra powers of d > 0 keep the sign
+    if acc.is_zero() {
+        0
+    } else if acc.is_positive() {
+        1
+    } else {
+        -1
+    }
+}
 
 impl Sturm {
     fn new(p: &UPoly) -> Self {
@@ -573,17 +609,22 @@ impl Sturm {
             if u_is_zero(&r) {
                 break;
             }
-            chain.push(r.into_iter().map(|c| -c).collect());
+            // positive scaling keeps the chain a Sturm chain and its numbers small
+            let r: UPoly = positive_integer(&r)
+                .into_iter()
+                .map(|c| -Q::from_integer(c))
+                .collect();
+            chain.push(r);
         }
-        Sturm(chain)
+        Sturm(chain.iter().map(positive_integer).collect())
     }
     fn changes(&self, x: &Q) -> usize {
-        let signs: Vec<bool> = self
+        let (n, d) = (x.numer(), x.denom());
+        let signs: Vec<i8> = self
             .0
             .iter()
-            .map(|p| u_eval(p, x))
-            .filter(|v| !v.is_zero())
-            .map(|v| v.is_positive())
+            .map(|p| sign_at(p, &n, &d))
+            .filter(|s| *s != 0)
             .collect();
         signs.windows(2).filter(|w| w[0] != w[1]).count()
     }
@@ -646,13 +687,21 @@ fn convergents(x: &Q, max_den: &BigInt) -> Vec<Q> {
     out
 }
 
+/// Rational roots and quadratic factors are searched with denominators up to this bound
+/// (the leading coefficient's, when it is smaller): the isolating intervals are refined
+/// until one rational of that size at most can lie in each.
+pub const MAX_DENOMINATOR: i64 = 1_000_000_000;
+
 /// Factor a numeric polynomial over Q: (factor, multiplicity, proven irreducible).
 fn factor_numeric(p: &UPoly) -> Vec<(UPoly, u32, bool)> {
     let p = u_primitive(&trim(p.clone()));
     let mut out = Vec::new();
     for (sf, mult) in square_free(&p) {
         let mut rest = u_primitive(&sf);
-        let lead = rest[u_deg(&rest)].numer().abs();
+        let full_lead = rest[u_deg(&rest)].numer().abs();
+        // without the whole search, no proof that a cubic without roots is irreducible
+        let complete = full_lead <= BigInt::from(MAX_DENOMINATOR);
+        let lead = full_lead.min(BigInt::from(MAX_DENOMINATOR));
         let two = Q::from_integer(2.into());
         let lead_q = Q::from_integer(lead.clone());
         let eps = (&two * &lead_q * &lead_q).recip();
@@ -680,7 +729,7 @@ fn factor_numeric(p: &UPoly) -> Vec<(UPoly, u32, bool)> {
         }
         if u_deg(&rest) > 0 {
             let d = u_deg(&rest);
-            out.push((u_primitive(&rest), mult, d <= 3));
+            out.push((u_primitive(&rest), mult, d <= 3 && complete));
         }
     }
     out
@@ -688,7 +737,7 @@ fn factor_numeric(p: &UPoly) -> Vec<(UPoly, u32, bool)> {
 
 /// A quadratic factor with rational coefficients, from pairs of real roots.
 fn quadratic_factor(p: &UPoly) -> Option<UPoly> {
-    let lead = p[u_deg(p)].numer().abs();
+    let lead = p[u_deg(p)].numer().abs().min(BigInt::from(MAX_DENOMINATOR));
     let lead_q = Q::from_integer(lead.clone());
     let bound = Q::one()
         + p.iter()
