@@ -139,16 +139,7 @@ fn solve(file: &str, format: Format, output: Option<&str>, digits: Option<u8>) -
             None => key::problem_markdown(&doc, &opts, "").text,
         },
     };
-    match output {
-        None => {
-            print!("{rendered}");
-            ExitCode::SUCCESS
-        }
-        Some(path) => match std::fs::write(path, rendered) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => fail_write(WriteError::Io(format!("cannot write `{path}`: {e}"))),
-        },
-    }
+    emit(&rendered, output)
 }
 
 fn sheet(file: Option<String>, all: bool, output: &str, digits: usize, pdf: bool) -> ExitCode {
@@ -228,6 +219,11 @@ fn beam_convergence(stations: &[usize], format: StudyFormat, output: Option<&str
             };
         }
     };
+    emit(&rendered, output)
+}
+
+/// Print to standard output, or write the file.
+fn emit(rendered: &str, output: Option<&str>) -> ExitCode {
     match output {
         None => {
             print!("{rendered}");

@@ -15,6 +15,13 @@ fn eigen_exact(a: &mdof::analysis::Analysis) -> Vec<RatFunc> {
         .collect()
 }
 
+fn exact_shapes(a: &mdof::analysis::Analysis) -> Vec<Vec<RatFunc>> {
+    a.modes
+        .iter()
+        .map(|m| m.exact_shape.clone().expect("exact shape"))
+        .collect()
+}
+
 fn hz(a: &mdof::analysis::Analysis) -> Vec<f64> {
     a.modes.iter().map(|m| m.hz().expect("numeric")).collect()
 }
@@ -194,11 +201,7 @@ fn rotor_in_bearings() {
     let a = solve("rotor-in-bearings");
     assert_eq!(eigen_exact(&a), vec![ex("0"), ex("k/I"), ex("2*k/I")]);
     assert!(a.modes[0].rigid);
-    let shapes: Vec<Vec<RatFunc>> = a
-        .modes
-        .iter()
-        .map(|m| m.exact_shape.clone().unwrap())
-        .collect();
+    let shapes = exact_shapes(&a);
     assert_eq!(
         shapes,
         vec![
@@ -231,11 +234,7 @@ fn three_sledges() {
         printer.product(&a.factored.content, &factors),
         "-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)"
     );
-    let shapes: Vec<Vec<RatFunc>> = a
-        .modes
-        .iter()
-        .map(|m| m.exact_shape.clone().unwrap())
-        .collect();
+    let shapes = exact_shapes(&a);
     assert_eq!(
         shapes,
         vec![
