@@ -128,14 +128,7 @@ fn inverse_and_null_space() {
 fn factorisation_keeps_what_does_not_factor() {
     let lambda = Var::symbol("lambda");
     let p = Printer::with_main(Style::Text, lambda);
-    let show = |f: &factor::Factorisation| {
-        let fs: Vec<(Poly, u32)> = f
-            .factors
-            .iter()
-            .map(|x| (x.poly.clone(), x.multiplicity))
-            .collect();
-        p.product(&f.content, &fs)
-    };
+    let show = |f: &factor::Factorisation| p.factorisation(f);
     // an irreducible cubic stays a cubic
     let f = factor::factor(&ex("k^3 - 2*m^3*lambda^3"), lambda);
     assert_eq!(show(&f), "-(2*m^3*lambda^3 - k^3)");

@@ -224,14 +224,8 @@ fn three_sledges() {
         printer.ratfunc(&a.characteristic),
         "-4*M^3*lambda^3 + 12*M^2*k*lambda^2 - 5*M*k^2*lambda"
     );
-    let factors: Vec<(Poly, u32)> = a
-        .factored
-        .factors
-        .iter()
-        .map(|f| (f.poly.clone(), f.multiplicity))
-        .collect();
     assert_eq!(
-        printer.product(&a.factored.content, &factors),
+        printer.factorisation(&a.factored),
         "-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)"
     );
     let shapes = exact_shapes(&a);

@@ -411,6 +411,16 @@ impl Printer {
 }
 
 impl Printer {
+    /// A factorisation as its content times its factors.
+    pub fn factorisation(&self, f: &super::factor::Factorisation) -> String {
+        let factors: Vec<(Poly, u32)> = f
+            .factors
+            .iter()
+            .map(|x| (x.poly.clone(), x.multiplicity))
+            .collect();
+        self.product(&f.content, &factors)
+    }
+
     /// coefficient * f1^e1 * f2^e2 ...: `-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)`.
     pub fn product(&self, coefficient: &RatFunc, factors: &[(Poly, u32)]) -> String {
         if factors.is_empty() {

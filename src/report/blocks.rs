@@ -7,7 +7,7 @@ use super::figures::{self, ModeTrace};
 use super::number::short;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::print::{latex_symbol, linear_combination, tree_latex, Printer, Style};
-use crate::algebra::{Poly, RatFunc};
+use crate::algebra::RatFunc;
 use crate::analysis::{Mode, RESONANCE_BAND};
 use crate::mechanics::lagrange::EquilibriumSource;
 use crate::model::problem::{Normalisation, StiffnessKind};
@@ -605,15 +605,10 @@ pub fn solution(doc: &Document, opts: &BlockOptions) -> Vec<Block> {
                     lines[0] = lines[0].replacen("&= ", &format!("&= {lhs}"), 1);
                 }
                 out.push(Block::Math(lines));
-                let fs: Vec<(Poly, u32)> = factored
-                    .factors
-                    .iter()
-                    .map(|f| (f.poly.clone(), f.multiplicity))
-                    .collect();
                 out.push(Block::Para(vec![t("In factors over the rationals:")]));
                 out.push(Block::Math(vec![format!(
                     "{} = 0",
-                    p.product(&factored.content, &fs)
+                    p.factorisation(factored)
                 )]));
                 if factored
                     .factors

@@ -6,7 +6,7 @@ use super::document::{equations_of_motion, Compared, Document, Step};
 use super::text::equation_text;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::print::{self, Printer, Style};
-use crate::algebra::{Poly, RatFunc};
+use crate::algebra::RatFunc;
 use crate::analysis::Analysis;
 use crate::approx::iteration::Operator;
 use crate::methods::IterationResult;
@@ -362,16 +362,10 @@ pub fn render(a: &Analysis, doc: &Document) -> String {
             .collect(),
     };
     let printer = Printer::with_main(Style::Text, a.lambda);
-    let factors: Vec<(Poly, u32)> = a
-        .factored
-        .factors
-        .iter()
-        .map(|f| (f.poly.clone(), f.multiplicity))
-        .collect();
     let characteristic = Characteristic {
         variable: "lambda".into(),
         expanded: printer.ratfunc(&a.characteristic),
-        factored: printer.product(&a.factored.content, &factors),
+        factored: printer.factorisation(&a.factored),
         content: t(&a.factored.content),
         factors: a
             .factored

@@ -4,7 +4,7 @@ use super::document::{Compared, Document, EnergiesStep, LinearEquation, Paramete
 use super::number::short as sig;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::print::{self, linear_combination, Printer, Style};
-use crate::algebra::{Poly, RatFunc};
+use crate::algebra::RatFunc;
 use crate::approx::iteration::Operator;
 use crate::mechanics::lagrange::{EquilibriumSource, LagrangeTerms};
 use crate::methods::IterationResult;
@@ -276,16 +276,7 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 );
                 let p = Printer::with_main(Style::Text, *lambda);
                 let _ = writeln!(out, "    expanded: {} = 0", p.ratfunc(expanded));
-                let factors: Vec<(Poly, u32)> = factored
-                    .factors
-                    .iter()
-                    .map(|f| (f.poly.clone(), f.multiplicity))
-                    .collect();
-                let _ = writeln!(
-                    out,
-                    "    factored: {} = 0",
-                    p.product(&factored.content, &factors)
-                );
+                let _ = writeln!(out, "    factored: {} = 0", p.factorisation(factored));
                 if factored
                     .factors
                     .iter()
