@@ -1292,6 +1292,24 @@ fn iteration_blocks(
             }
             items.push(t("."));
             out.push(Block::Para(items));
+            let biggest =
+                last.vector
+                    .iter()
+                    .copied()
+                    .fold(0.0f64, |m, x| if x.abs() > m.abs() { x } else { m });
+            if biggest != 0.0 {
+                let shape = last
+                    .vector
+                    .iter()
+                    .map(|x| num(x / biggest, d))
+                    .collect::<Vec<_>>()
+                    .join(",\\ ");
+                out.push(Block::Para(vec![
+                    t("The last iterate scaled to its largest component is the mode shape "),
+                    m(format!("\\left({shape}\\right)")),
+                    t("."),
+                ]));
+            }
             let points: Vec<(f64, f64)> = run
                 .numeric
                 .iter()

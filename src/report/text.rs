@@ -691,6 +691,20 @@ fn iteration_text(out: &mut String, it: &IterationResult, d: usize) {
                 let _ = write!(out, "; cosine to the mode {:.10}", c);
             }
             let _ = writeln!(out);
+            // the last iterate scaled so that its largest component is 1
+            let biggest =
+                last.vector
+                    .iter()
+                    .copied()
+                    .fold(0.0f64, |m, x| if x.abs() > m.abs() { x } else { m });
+            if biggest != 0.0 {
+                let shape: Vec<String> = last.vector.iter().map(|x| sig(x / biggest, d)).collect();
+                let _ = writeln!(
+                    out,
+                    "      mode shape (largest component 1): ({})",
+                    shape.join(", ")
+                );
+            }
         }
     }
 }
