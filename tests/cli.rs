@@ -216,3 +216,99 @@ fn output_is_deterministic() {
     let b = mdof(&["solve", "problems/floor-beam.toml", "--format", "json"]).1;
     assert_eq!(a, b);
 }
+
+#[test]
+fn answer_keys_from_the_command_line() {
+    let dir = std::env::temp_dir().join(format!("mdof-keys-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let md = dir.join("rotor.md");
+    let (status, _, err) = mdof(&[
+        "solve",
+        "problems/clamped-rotor-three-discs.toml",
+        "--format",
+        "md",
+        "-o",
+        md.to_str().unwrap(),
+    ]);
+    assert_eq!(status, 0, "{err}");
+    let text = std::fs::read_to_string(&md).unwrap();
+    assert!(
+        text.contains("![Mode shapes") && text.contains("rotor-figures/figure-modes.svg"),
+        "{text}"
+    );
+    assert!(dir.join("rotor-figures/figure-modes.svg").is_file());
+    let (status, tex, _) = mdof(&[
+        "solve",
+        "problems/clamped-rotor-three-discs.toml",
+        "--format",
+        "tex",
+    ]);
+    assert_eq!(status, 0);
+    assert!(tex.starts_with("\\documentclass") && tex.trim_end().ends_with("\\end{document}"));
+    assert!(tex.contains("\\begin{tikzpicture}"));
+    let base = dir.join("sheet");
+    let (status, out, err) = mdof(&[
+        "sheet",
+        "problems/sheets/tutorial-3.toml",
+        "-o",
+        base.to_str().unwrap(),
+        "--no-pdf",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    assert!(
+        out.contains("sheet-questions.md") && out.contains("sheet.tex"),
+        "{out}"
+    );
+    let questions = std::fs::read_to_string(dir.join("sheet-questions.md")).unwrap();
+    assert!(
+        questions.contains("Problem 1: Three sledges on ice") && !questions.contains("Solution")
+    );
+    let answers = std::fs::read_to_string(dir.join("sheet.md")).unwrap();
+    assert!(answers.contains("### Solution") && answers.contains("*Vibrations"));
+}
+
+#[test]
+fn a_sheet_with_a_missing_problem_says_where() {
+    let dir = std::env::temp_dir().join(format!("mdof-sheet-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let sheet = dir.join("bad.toml");
+    std::fs::write(
+        &sheet,
+        "title = \"T\"\nproblems = [\n  \"nowhere.toml\",\n]\n",
+    )
+    .unwrap();
+    let (status, _, err) = mdof(&[
+        "sheet",
+        sheet.to_str().unwrap(),
+        "-o",
+        dir.join("x").to_str().unwrap(),
+    ]);
+    assert_eq!(status, 2);
+    assert!(
+        err.contains("no problem file at")
+            && err.contains(":3:3")
+            && err.contains("key `problems[0]`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn beam_convergence_study() {
+    let (status, out, _) = mdof(&["beam-convergence", "--stations", "2,8", "--format", "json"]);
+    assert_eq!(status, 0);
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["schema"], "mdof.beam-convergence/1");
+    let rows = v["studies"][0]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    assert_eq!(
+        format!("{:.4}", rows[0]["coefficients"][0].as_f64().unwrap()),
+        "3.1562"
+    );
+    let (status, text, _) = mdof(&["beam-convergence"]);
+    assert_eq!(status, 0);
+    assert!(
+        text.contains("Uniform cantilever beam") && text.contains("-0.179%"),
+        "{text}"
+    );
+}

@@ -216,3 +216,53 @@ pub fn split_quantity(text: &str) -> Option<(usize, usize)> {
 pub const KNOWN_UNITS: &str =
     "kg, g, t, m, mm, cm, s, N, kN, N m, N/m, kN/m, N s/m, N m/rad, Pa, MPa, GPa, \
      kg m^2, rad, deg, rev, Hz, rad/s, rpm, rev/min";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::print::text;
+
+    fn si(s: &str) -> String {
+        text(&parse_unit(s).expect("a unit").factor)
+    }
+
+    #[test]
+    fn units_convert_exactly_to_si() {
+        assert_eq!(si("kN/m"), "1000");
+        assert_eq!(si("mm"), "1/1000");
+        assert_eq!(si("GPa"), "1000000000");
+        assert_eq!(si("g"), "1/1000");
+        assert_eq!(si("kg m^2"), "1");
+        assert_eq!(si("N m/rad"), "1");
+        assert_eq!(si("N s/m"), "1");
+        assert_eq!(si("rpm"), "pi/30");
+        assert_eq!(si("rev/min"), "pi/30");
+        assert_eq!(si("Hz"), "2*pi");
+        assert_eq!(si("deg"), "pi/180");
+        assert_eq!(si("t"), "1000");
+        assert_eq!(si("cm"), "1/100");
+        assert_eq!(parse_unit("N/m").unwrap().dims, [1, 0, -2, 0]);
+        assert_eq!(parse_unit("m/s^2").unwrap().dims, [0, 1, -2, 0]);
+    }
+
+    #[test]
+    fn bad_units_say_where() {
+        let e = parse_unit("kN/mm/s").unwrap_err();
+        assert_eq!(e.span, 5..6);
+        let e = parse_unit("kgs").unwrap_err();
+        assert_eq!(
+            (e.span.clone(), e.message.as_str()),
+            (0..3, "unknown unit `kgs`")
+        );
+        assert!(parse_unit("m^x").is_err());
+    }
+
+    #[test]
+    fn quantities_split_into_number_and_unit() {
+        assert_eq!(split_quantity("2 kg"), Some((1, 2)));
+        assert_eq!(split_quantity("7e7 N m^2"), Some((3, 4)));
+        assert_eq!(split_quantity("0.19kg"), Some((4, 4)));
+        assert_eq!(split_quantity("2*m"), None);
+        assert_eq!(split_quantity("pi*d^4/32"), None);
+    }
+}
