@@ -192,8 +192,16 @@ pub fn run(
                 None => dynamic.clone(),
             };
             let exact = match spec.iterations {
-                Some(k) => Some(iteration::iterate_exact(&d_r, &start, &operator, k).ok_or_else(|| {
-                    err(problem, &spec.loc, format!("for mode {}, D u vanished: the trial vector lies in the modes already swept out", r + 1), "use another trial vector")
+                Some(k) => Some(iteration::iterate_exact(&d_r, &start, &operator, k).map_err(|stall| match stall {
+                    iteration::ExactStall::Vanished => {
+                        err(problem, &spec.loc, format!("for mode {}, D u vanished: the trial vector lies in the modes already swept out", r + 1), "use another trial vector")
+                    }
+                    iteration::ExactStall::TooLarge(done) => err(
+                        problem,
+                        &spec.loc,
+                        format!("the exact iterates in the parameters grow too large after {done} iterations"),
+                        "give the parameters values (the iteration is then exact in numbers), or fewer iterations",
+                    ),
                 })?),
                 None => None,
             };

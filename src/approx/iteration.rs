@@ -111,17 +111,41 @@ fn pivot_exact(v: &[RatFunc]) -> Option<usize> {
 }
 
 /// A fixed number of exact iterations from `start`.
+/// Why an exact iteration stopped.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ExactStall {
+    /// D u vanished: the trial vector lies in what has been swept out.
+    Vanished,
+    /// The iterates in the parameters outgrew `MAX_ITERATE_SIZE` (after this many steps).
+    TooLarge(usize),
+}
+
+/// The largest size an exact iterate's entry may reach: its terms weighted by the bits of
+/// their coefficients (beyond this, exact arithmetic in the parameters gets slow).
+pub const MAX_ITERATE_SIZE: u64 = 2500;
+
+fn size(f: &RatFunc) -> u64 {
+    [f.num(), f.den()]
+        .iter()
+        .flat_map(|p| p.terms())
+        .map(|(_, c)| 1 + c.numer().bits() + c.denom().bits())
+        .sum()
+}
+
 pub fn iterate_exact(
     d: &Matrix,
     start: &[RatFunc],
     op: &Operator,
     iterations: usize,
-) -> Option<Vec<ExactStep>> {
+) -> Result<Vec<ExactStep>, ExactStall> {
     let mut u = start.to_vec();
     let mut steps = Vec::with_capacity(iterations);
-    for _ in 0..iterations {
+    for done in 0..iterations {
         let product = d.mul_vec(&u);
-        let k = pivot_exact(&product)?;
+        if product.iter().any(|x| size(x) > MAX_ITERATE_SIZE) {
+            return Err(ExactStall::TooLarge(done));
+        }
+        let k = pivot_exact(&product).ok_or(ExactStall::Vanished)?;
         let factor = product[k].clone();
         let vector: Vec<RatFunc> = product
             .iter()
@@ -136,7 +160,7 @@ pub fn iterate_exact(
             estimate,
         });
     }
-    Some(steps)
+    Ok(steps)
 }
 
 /// Why a numeric iteration stopped without an answer.
