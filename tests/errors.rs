@@ -325,3 +325,27 @@ fn gyroscopic_terms_are_refused() {
         "energies.kinetic",
     );
 }
+
+#[test]
+fn expressions_nested_too_deeply_or_too_long() {
+    let deep = format!("{}x1{}", "(".repeat(150), ")".repeat(150));
+    let toml = SPRINGS.replace("1/2*k*x1^2 + 1/2*k*(x1 - x2)^2", &deep);
+    expect_error(
+        "deep",
+        &toml,
+        "nested more than 100 levels deep",
+        8,
+        114,
+        "energies.potential",
+    );
+    let long = vec!["x1"; 4000].join(" + ");
+    let toml = SPRINGS.replace("1/2*k*x1^2 + 1/2*k*(x1 - x2)^2", &long);
+    expect_error(
+        "long",
+        &toml,
+        "longer than 10000 characters",
+        8,
+        14,
+        "energies.potential",
+    );
+}

@@ -52,11 +52,24 @@ impl ExprError {
 
 pub const FUNCTIONS: &[&str] = &["sin", "cos", "tan", "sqrt", "exp"];
 
+/// The longest expression accepted, in bytes.
+pub const MAX_LENGTH: usize = 10_000;
+/// The deepest nesting of parentheses, functions and powers accepted.
+pub const MAX_DEPTH: usize = 100;
+
 pub fn parse(text: &str) -> Result<Expr, ExprError> {
+    if text.len() > MAX_LENGTH {
+        return Err(ExprError::new(
+            0..text.len().min(1),
+            format!("this expression is longer than {MAX_LENGTH} characters"),
+        )
+        .with_help("introduce parameters for repeated parts, or give the matrices instead"));
+    }
     let mut p = Parser {
         src: text,
         bytes: text.as_bytes(),
         pos: 0,
+        depth: 0,
     };
     p.skip_ws();
     if p.pos >= p.bytes.len() {
@@ -84,6 +97,7 @@ struct Parser<'a> {
     src: &'a str,
     bytes: &'a [u8],
     pos: usize,
+    depth: usize,
 }
 
 impl Parser<'_> {
@@ -157,6 +171,20 @@ impl Parser<'_> {
     fn unary(&mut self) -> Result<Expr, ExprError> {
         self.skip_ws();
         let start = self.pos;
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(ExprError::new(
+                start..start + 1,
+                format!("this expression is nested more than {MAX_DEPTH} levels deep"),
+            )
+            .with_help("simplify the expression or split it with parameters"));
+        }
+        let result = self.unary_inner(start);
+        self.depth -= 1;
+        result
+    }
+
+    fn unary_inner(&mut self, start: usize) -> Result<Expr, ExprError> {
         if self.eat(b'-') {
             let inner = self.unary()?;
             let span = start..inner.span.end;
