@@ -277,7 +277,7 @@ impl Reader<'_> {
             (Some(mi), Some(si)) => {
                 let (mass, _) =
                     self.quantity(mi, "beam.distributed_mass", Context::Matrix, symbols)?;
-                let stations = self.count(si, "beam.stations", 1..=40)?;
+                let stations = self.count(si, "beam.stations", 1..=16)?;
                 Some(Distributed {
                     mass,
                     stations,
