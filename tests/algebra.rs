@@ -24,7 +24,7 @@ fn prints_as_a_lecturer_writes() {
         ("g*(2 - sqrt(2))/L", "g*(2 - sqrt(2))/L"),
         ("k/(2*M)", "k/(2*M)"),
         ("sqrt(44*k^2)", "2*sqrt(11)*k"),
-        ("1/(1 + sqrt(2))", "-1 + sqrt(2)"),
+        ("1/(1 + sqrt(2))", "sqrt(2) - 1"),
         ("pi*d^4/32", "pi*d^4/32"),
         ("-k2", "-k2"),
         ("m*L^2", "L^2*m"),

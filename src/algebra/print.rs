@@ -150,6 +150,14 @@ impl Printer {
     fn ordered_terms<'p>(&self, p: &'p Poly) -> Vec<&'p (Monomial, Q)> {
         let mut terms: Vec<&(Monomial, Q)> = p.terms().iter().collect();
         terms.sort_by(|x, y| self.compare_terms(&x.0, &y.0));
+        // among purely numeric terms, a positive one leads: `sqrt(2) - 1`, not `-1 + sqrt(2)`
+        let numeric = |m: &Monomial| m.pairs().iter().all(|p| p.0.is_numeric());
+        if terms.len() > 1 && terms.iter().all(|t| numeric(&t.0)) && terms[0].1.is_negative() {
+            if let Some(i) = terms.iter().position(|t| !t.1.is_negative()) {
+                let t = terms.remove(i);
+                terms.insert(0, t);
+            }
+        }
         terms
     }
 
