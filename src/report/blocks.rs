@@ -311,9 +311,9 @@ pub fn question(doc: &Document, opts: &BlockOptions) -> Vec<Block> {
                 damping,
             } => {
                 out.push(Block::Para(vec![Inline::Bold("Given.".into())]));
-                let (name, label) = match stiffness_kind {
-                    StiffnessKind::Stiffness => ("[K]", "stiffness"),
-                    StiffnessKind::Flexibility => ("[a]", "flexibility"),
+                let name = match stiffness_kind {
+                    StiffnessKind::Stiffness => "[K]",
+                    StiffnessKind::Flexibility => "[a]",
                 };
                 let mut lines = vec![
                     format!("[M] &= {}", matrix_latex(mass, "bmatrix")),
@@ -323,7 +323,6 @@ pub fn question(doc: &Document, opts: &BlockOptions) -> Vec<Block> {
                     lines.push(format!("[C] &= {}", matrix_latex(c, "bmatrix")));
                 }
                 out.push(Block::Math(lines));
-                let _ = label;
             }
             _ => {}
         }
@@ -1012,11 +1011,7 @@ fn compared_blocks(label: &str, f: &RatFunc, c: &Compared, lower: bool, d: usize
             )),
         ];
         if let (Some(x), Some(err)) = (c.exact, c.error()) {
-            let holds = if lower {
-                e <= x * (1.0 + 1e-12)
-            } else {
-                e >= x * (1.0 - 1e-12)
-            };
+            let holds = c.bound_holds(lower).unwrap_or(false);
             let bound = if lower {
                 "a lower bound"
             } else {

@@ -111,6 +111,16 @@ pub struct Compared {
 
 impl Compared {
     /// (estimate - exact) / exact for omega (not omega^2).
+    /// Whether the estimate is on the side of the exact value it should be (to rounding).
+    pub fn bound_holds(&self, lower: bool) -> Option<bool> {
+        let (e, x) = (self.estimate?, self.exact?);
+        Some(if lower {
+            e <= x * (1.0 + 1e-12)
+        } else {
+            e >= x * (1.0 - 1e-12)
+        })
+    }
+
     pub fn error(&self) -> Option<f64> {
         Some((self.estimate?.sqrt() - self.exact?.sqrt()) / self.exact?.sqrt())
     }

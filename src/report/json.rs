@@ -191,13 +191,7 @@ fn estimate(f: &RatFunc, c: &Compared, lower: bool) -> EstimateJson {
         determinant_method: c.exact,
         relative_error: c.error(),
         bound: if lower { "lower" } else { "upper" },
-        bound_holds: c.estimate.zip(c.exact).map(|(e, x)| {
-            if lower {
-                e <= x * (1.0 + 1e-12)
-            } else {
-                e >= x * (1.0 - 1e-12)
-            }
-        }),
+        bound_holds: c.bound_holds(lower),
         terms: None,
         trial: None,
         deflections: None,

@@ -25,6 +25,11 @@ fn t(f: &RatFunc) -> String {
     print::text(f)
 }
 
+/// Entries separated by commas: `1, 9/5, 11/5`.
+fn list(v: &[RatFunc]) -> String {
+    v.iter().map(t).collect::<Vec<_>>().join(", ")
+}
+
 /// A matrix as aligned rows in brackets.
 pub fn matrix_lines(m: &Matrix, cell: &dyn Fn(&RatFunc) -> String) -> Vec<String> {
     let cells: Vec<Vec<String>> = m
@@ -332,7 +337,7 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                         .exact_shape
                         .as_ref()
                         .or(m.exact_shape_value.as_ref())
-                        .map(|s| format!("({})", s.iter().map(t).collect::<Vec<_>>().join(", ")));
+                        .map(|s| format!("({})", list(s)));
                     let num = m.shape.as_ref().map(|s| {
                         format!(
                             "({})",
@@ -486,11 +491,7 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
                 } else {
                     "the trial vector"
                 };
-                let _ = writeln!(
-                    out,
-                    "    u = ({}), {how}",
-                    r.trial.iter().map(t).collect::<Vec<_>>().join(", ")
-                );
+                let _ = writeln!(out, "    u = ({}), {how}", list(&r.trial));
                 let _ = writeln!(
                     out,
                     "    u^T K u = {}, u^T M u = {}",
@@ -506,11 +507,7 @@ pub fn render(doc: &Document, opts: &TextOptions) -> String {
             }
             Step::Whirling(w, c) => {
                 heading(&mut out, "Whirling speed of the shaft");
-                let _ = writeln!(
-                    out,
-                    "    static deflections y = ({})",
-                    w.deflections.iter().map(t).collect::<Vec<_>>().join(", ")
-                );
+                let _ = writeln!(out, "    static deflections y = ({})", list(&w.deflections));
                 let _ = writeln!(
                     out,
                     "    energy method: omega^2 = g*sum(m*y)/sum(m*y^2) = {}{}",
@@ -558,11 +555,7 @@ fn compared_text(c: &Compared, d: usize, bound: &str) -> String {
     };
     let mut s = format!(" = {} (omega_1 ~ {} rad/s)", sig(e, d), sig(e.sqrt(), d));
     if let (Some(x), Some(err)) = (c.exact, c.error()) {
-        let holds = if bound == "lower" {
-            e <= x * (1.0 + 1e-12)
-        } else {
-            e >= x * (1.0 - 1e-12)
-        };
+        let holds = c.bound_holds(bound == "lower").unwrap_or(false);
         let _ = write!(
             s,
             "; determinant method omega_1 = {} rad/s, error {:+.2}%; {bound} bound: {}",
@@ -604,11 +597,7 @@ fn iteration_text(out: &mut String, it: &IterationResult, d: usize) {
         let _ = writeln!(out, "    (with the parameter values substituted)");
     }
     labelled_matrix(out, "D", &it.dynamic);
-    let _ = writeln!(
-        out,
-        "    start u0 = ({})",
-        it.start.iter().map(t).collect::<Vec<_>>().join(", ")
-    );
+    let _ = writeln!(out, "    start u0 = ({})", list(&it.start));
     for run in &it.runs {
         let _ = writeln!(out, "    mode {}:", run.mode);
         if let Some(s) = &run.sweep {
@@ -632,9 +621,9 @@ fn iteration_text(out: &mut String, it: &IterationResult, d: usize) {
                         out,
                         "      {:>2}: D u = ({}) = {} * ({}) = {} * ({decimals}); omega^2 ~ {} = {}",
                         k + 1,
-                        e.product.iter().map(t).collect::<Vec<_>>().join(", "),
+                        list(&e.product),
                         t(&e.factor),
-                        e.vector.iter().map(t).collect::<Vec<_>>().join(", "),
+                        list(&e.vector),
                         sig(step.factor, d),
                         t(&e.estimate),
                         sig(step.estimate, d)
@@ -662,9 +651,9 @@ fn iteration_text(out: &mut String, it: &IterationResult, d: usize) {
                         out,
                         "      {:>2}: D u = ({}) = {} * ({}); omega^2 ~ {}",
                         k + 1,
-                        e.product.iter().map(t).collect::<Vec<_>>().join(", "),
+                        list(&e.product),
                         t(&e.factor),
-                        e.vector.iter().map(t).collect::<Vec<_>>().join(", "),
+                        list(&e.vector),
                         t(&e.estimate)
                     );
                 }
