@@ -3,10 +3,10 @@
 //! check analyses the student's own matrices).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use mdof::analysis::analyse;
-use mdof::check::answers::AnswerFile;
-use mdof::check::{check, render};
-use mdof::input::Problem;
+use mdof_analysis::analyse;
+use mdof_check::answers::AnswerFile;
+use mdof_check::{check, render};
+use mdof_input::Problem;
 use std::hint::black_box;
 
 fn check_examples(c: &mut Criterion) {

@@ -5,9 +5,9 @@
 //! roots and modes, under the budgets; `scripts/many_symbols.py` runs SymPy beside it).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use mdof::input::diagnostic::Source;
-use mdof::input::Problem;
-use mdof::mechanics::system::linear_system;
+use mdof_input::diagnostic::Source;
+use mdof_input::Problem;
+use mdof_model::mechanics::system::linear_system;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
 use std::hint::black_box;
@@ -130,7 +130,7 @@ fn many_symbols(c: &mut Criterion) {
             b.iter(|| {
                 let problem = Problem::parse(Source::new("chain.toml", text.as_str()))
                     .expect("valid problem");
-                black_box(mdof::analysis::analyse(problem).expect("analysed"))
+                black_box(mdof_analysis::analyse(problem).expect("analysed"))
             })
         });
     }

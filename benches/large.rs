@@ -5,12 +5,12 @@
 //! `python3 scripts/large_vs_scipy.py` measures the same work at 100,000 DOF beside SciPy.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use mdof::input::response::{Frequencies, FrequencySpec, Input, InputKind, Method};
-use mdof::input::schema::Loc;
-use mdof::modal::eigen::Scaling;
-use mdof::modal::sparse::{self, Lower};
-use mdof::response::sparse as frf;
-use mdof::response::{Origin, Request};
+use mdof_input::response::{Frequencies, FrequencySpec, Input, InputKind, Method};
+use mdof_input::schema::Loc;
+use mdof_model::modal::eigen::Scaling;
+use mdof_model::modal::sparse::{self, Lower};
+use mdof_model::response::sparse as frf;
+use mdof_model::response::{Origin, Request};
 use mdof_algebra::poly::Q;
 use mdof_algebra::RatFunc;
 use std::hint::black_box;
@@ -140,7 +140,7 @@ fn bench(c: &mut Criterion) {
         from: w(top / 20.0),
         to: w(top),
         points: 200,
-        spacing: mdof::input::response::Spacing::Log,
+        spacing: mdof_input::response::Spacing::Log,
     };
     group.bench_function("200-point modal FRF at 2 outputs", |b| {
         b.iter(|| {

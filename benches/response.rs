@@ -5,10 +5,10 @@
 //! and the modes themselves.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use mdof::input::response::Spacing;
-use mdof::modal::eigen::{self, Dense, Scaling};
-use mdof::response::sweep::{self, Excitation, RealModes};
-use mdof::response::sweep_points;
+use mdof_input::response::Spacing;
+use mdof_model::modal::eigen::{self, Dense, Scaling};
+use mdof_model::response::sweep::{self, Excitation, RealModes};
+use mdof_model::response::sweep_points;
 use std::hint::black_box;
 use std::time::Duration;
 

@@ -2,8 +2,8 @@
 //! build the document and render text and JSON.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use mdof::analysis::analyse;
-use mdof::input::Problem;
+use mdof_analysis::analyse;
+use mdof_input::Problem;
 use std::hint::black_box;
 
 fn solve_all(c: &mut Criterion) {

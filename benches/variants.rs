@@ -2,7 +2,7 @@
 //! drawn variant parsed, solved and checked exactly) and the writing of its quiz.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use mdof::input::Problem;
+use mdof_input::Problem;
 use std::hint::black_box;
 
 fn variants(c: &mut Criterion) {
@@ -16,16 +16,16 @@ fn variants(c: &mut Criterion) {
     group.bench_function("choose-10-rational", |b| {
         b.iter(|| {
             black_box(
-                mdof::variants::choose(&problem, 10, 1)
+                mdof_check::variants::choose(&problem, 10, 1)
                     .expect("chosen")
                     .tried,
             )
         })
     });
-    let search = mdof::variants::choose(&problem, 10, 1).expect("chosen");
+    let search = mdof_check::variants::choose(&problem, 10, 1).expect("chosen");
     group.bench_function("moodle-quiz-10", |b| {
         b.iter(|| {
-            black_box(mdof::variants::moodle::quiz(
+            black_box(mdof_check::variants::moodle::quiz(
                 &problem,
                 &search.variants,
                 0.01,

@@ -1,16 +1,16 @@
 //! The `mdof` command: parse arguments, call the library, print.
 
 use clap::{Parser, Subcommand, ValueEnum};
-use mdof::analysis::analyse;
-use mdof::check::answers::AnswerFile;
-use mdof::input::diagnostic::{describe_io, printable, Diagnostic};
-use mdof::input::sheet::Sheet;
-use mdof::input::Problem;
-use mdof::keys::files::{self, Target, WriteError};
-use mdof::keys::key;
-use mdof::report::render::text::Text;
-use mdof::report::steps::Context;
-use mdof::report::{document, json};
+use mdof_analysis::analyse;
+use mdof_check::answers::AnswerFile;
+use mdof_input::diagnostic::{describe_io, printable, Diagnostic};
+use mdof_input::sheet::Sheet;
+use mdof_input::Problem;
+use mdof_report::keys::files::{self, Target, WriteError};
+use mdof_report::keys::key;
+use mdof_report::render::text::Text;
+use mdof_report::steps::Context;
+use mdof_report::{document, json};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -113,7 +113,7 @@ enum Command {
         #[arg(long)]
         feedback_dir: Option<String>,
         /// Batch marking: the time budget per answer file, in seconds.
-        #[arg(long, default_value_t = mdof::check::batch::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..=3600))]
+        #[arg(long, default_value_t = mdof_check::batch::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..=3600))]
         time_limit: u64,
     },
     /// Serve the problems of a folder as course pages that check a student's answers, and a JSON API (README.md, `mdof serve`).
@@ -134,10 +134,10 @@ enum Command {
         #[arg(long, value_parser = clap::value_parser!(u16).range(1..=256))]
         workers: Option<u16>,
         /// How many requests may wait for a worker; more are refused with 503.
-        #[arg(long, default_value_t = mdof::serve::DEFAULT_QUEUE as u16, value_parser = clap::value_parser!(u16).range(1..))]
+        #[arg(long, default_value_t = mdof_serve::DEFAULT_QUEUE as u16, value_parser = clap::value_parser!(u16).range(1..))]
         queue: u16,
         /// The wall-clock budget of a request's work, in seconds.
-        #[arg(long, default_value_t = mdof::serve::DEFAULT_BUDGET_SECONDS, value_parser = budget_seconds)]
+        #[arg(long, default_value_t = mdof_serve::DEFAULT_BUDGET_SECONDS, value_parser = budget_seconds)]
         budget_s: f64,
     },
     /// Print the JSON Schema (draft 2020-12) of a JSON document mdof writes.
@@ -328,16 +328,16 @@ fn run() -> ExitCode {
             queue,
             budget_s,
         } => {
-            let options = mdof::serve::Options {
+            let options = mdof_serve::Options {
                 problems: PathBuf::from(problems),
                 addr,
                 show_keys,
                 playground,
-                workers: workers.map_or_else(mdof::serve::default_workers, usize::from),
+                workers: workers.map_or_else(mdof_serve::default_workers, usize::from),
                 queue: usize::from(queue),
                 budget: std::time::Duration::from_secs_f64(budget_s),
             };
-            match mdof::serve::run(options) {
+            match mdof_serve::run(options) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
                     report(&format!("error: {e}\n"));
@@ -347,7 +347,7 @@ fn run() -> ExitCode {
         }
         Command::Schema { document } => match document {
             SchemaDocument::Solution => emit(&json::schema(), None),
-            SchemaDocument::Check => emit(&mdof::check::render::schema(), None),
+            SchemaDocument::Check => emit(&mdof_check::render::schema(), None),
         },
         Command::BeamConvergence {
             stations,
@@ -438,7 +438,7 @@ fn solve(
 }
 
 /// `--modes-out`: the computed modes of a model given by files, as a Matrix Market array.
-fn write_modes(analysis: &mdof::analysis::Analysis, target: &Target) -> ExitCode {
+fn write_modes(analysis: &mdof_analysis::Analysis, target: &Target) -> ExitCode {
     let Some(large) = &analysis.large else {
         return fail_input(
             &Diagnostic::new("--modes-out is for models given by Matrix Market files")
@@ -452,7 +452,7 @@ fn write_modes(analysis: &mdof::analysis::Analysis, target: &Target) -> ExitCode
         modes.ncols(),
         analysis.problem.source.path
     );
-    let text = mdof::input::matrix_market::array_text(
+    let text = mdof_input::matrix_market::array_text(
         modes.nrows(),
         modes.ncols(),
         |i, j| modes[(i, j)],
@@ -467,7 +467,7 @@ fn write_modes(analysis: &mdof::analysis::Analysis, target: &Target) -> ExitCode
 /// Render a solved problem in a format and write it.
 fn render(
     doc: &document::Document,
-    analysis: &mdof::analysis::Analysis,
+    analysis: &mdof_analysis::Analysis,
     format: Format,
     target: Option<&Target>,
     digits: Option<u8>,
@@ -541,7 +541,7 @@ fn sheet(file: Option<String>, all: bool, output: &str, digits: usize, pdf: bool
     for (file, base) in jobs {
         let result = Sheet::load(&file)
             .map_err(WriteError::from)
-            .and_then(|s| mdof::variants::sheet::write(&s, &base, digits, pdf).map(|w| (s, w)));
+            .and_then(|s| mdof_check::variants::sheet::write(&s, &base, digits, pdf).map(|w| (s, w)));
         match result {
             Ok((sheet, written)) => {
                 let lines: String = written
@@ -586,7 +586,7 @@ fn variants(
         Ok(p) => p,
         Err(d) => return fail_input(&d),
     };
-    let search = match mdof::variants::choose(&problem, count, seed) {
+    let search = match mdof_check::variants::choose(&problem, count, seed) {
         Ok(s) => s,
         Err(d) => return fail_input(&d),
     };
@@ -596,14 +596,14 @@ fn variants(
         report("error: no variant to write\n  = help: widen the ranges of [variants], or drop `nice` for variants whose answers are not as clean\n");
         return ExitCode::from(2);
     }
-    let out = mdof::variants::Output {
+    let out = mdof_check::variants::Output {
         dir,
         moodle,
         pdf,
         digits,
         tolerance: tolerance / 100.0,
     };
-    match mdof::variants::write(&problem, &search, &out, seed) {
+    match mdof_check::variants::write(&problem, &search, &out, seed) {
         Ok(written) => {
             let lines: String = written
                 .iter()
@@ -616,8 +616,8 @@ fn variants(
 }
 
 fn beam_convergence(stations: &[usize], format: StudyFormat, output: Option<&str>) -> ExitCode {
-    use mdof::input::schema::Support;
-    use mdof::methods::convergence::study;
+    use mdof_input::schema::Support;
+    use mdof_model::methods::convergence::study;
     let target = match target(output, "") {
         Ok(t) => t,
         Err(code) => return code,
@@ -627,10 +627,10 @@ fn beam_convergence(stations: &[usize], format: StudyFormat, output: Option<&str
         study(Support::SimplySupported, stations),
     ];
     let rendered = match format {
-        StudyFormat::Text => mdof::report::convergence::text(&studies),
-        StudyFormat::Json => mdof::report::convergence::json(&studies),
+        StudyFormat::Text => mdof_report::convergence::text(&studies),
+        StudyFormat::Json => mdof_report::convergence::json(&studies),
         StudyFormat::Md => {
-            let body = mdof::report::convergence::blocks(&studies);
+            let body = mdof_report::convergence::blocks(&studies);
             return match &target {
                 Some(t) => match files::write_markdown(t, None, &body, 4) {
                     Ok(_) => ExitCode::SUCCESS,
@@ -659,7 +659,7 @@ fn answered_problem(file: &AnswerFile, problem: Option<&str>) -> Result<Problem,
                 .key("problem")
                 .help(format!(
                     "add variant = \"ID\" with the student's variant{}",
-                    mdof::check::batch::variants_there(&path)
+                    mdof_check::batch::variants_there(&path)
                 )));
             }
             if !path.is_file() && !path.is_dir() {
@@ -689,7 +689,7 @@ fn answered_problem(file: &AnswerFile, problem: Option<&str>) -> Result<Problem,
     } else {
         path.parent().unwrap_or(Path::new(""))
     };
-    let variant = mdof::check::batch::variant_file(folder, id).map_err(|message| {
+    let variant = mdof_check::batch::variant_file(folder, id).map_err(|message| {
         Diagnostic::new(message)
         .at(&file.source, span.clone())
         .key("variant")
@@ -721,11 +721,11 @@ fn check(
         Ok(a) => a,
         Err(e) => return fail_input(&Diagnostic::from(e)),
     };
-    let report = mdof::check::check(&analysis, &file, tolerance);
+    let report = mdof_check::check(&analysis, &file, tolerance);
     let rendered = match format {
-        CheckFormat::Text => mdof::check::render::text(&report),
-        CheckFormat::Md => mdof::check::render::markdown(&report),
-        CheckFormat::Json => mdof::check::render::json(&report),
+        CheckFormat::Text => mdof_check::render::text(&report),
+        CheckFormat::Md => mdof_check::render::markdown(&report),
+        CheckFormat::Json => mdof_check::render::json(&report),
     };
     let code = emit(&rendered, target.as_ref());
     if code != ExitCode::SUCCESS {
@@ -746,7 +746,7 @@ fn check_folder(
     feedback_dir: Option<&str>,
     seconds: u64,
 ) -> ExitCode {
-    use mdof::check::batch;
+    use mdof_check::batch;
     let Some(problem) = problem else {
         report("error: batch marking needs the problem\n  = help: mdof check --problem PROBLEM.toml FOLDER --gradebook marks.csv --feedback-dir out/ (or --problem VARIANTS-FOLDER when each answer names its variant)\n");
         return ExitCode::from(2);

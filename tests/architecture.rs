@@ -160,9 +160,9 @@ fn the_algebra_crate_knows_nothing_of_mdof() {
 
 #[test]
 fn the_check_sees_an_upward_import() {
-    assert_eq!(named_layers("use crate::report::math::Math;"), ["report"]);
+    assert_eq!(named_layers("use mdof_report::math::Math;"), ["report"]);
     assert_eq!(
-        named_layers("x: crate::analysis::Mode, y: crate::input::schema::Loc"),
+        named_layers("x: mdof_analysis::Mode, y: mdof_input::schema::Loc"),
         ["analysis", "input"]
     );
 }

@@ -2,9 +2,9 @@
 //! carried forward, invalid entries graded (never a crash), the JSON contract, the exit
 //! statuses, batch marking, and property tests of rescaled equations and modes.
 
-use mdof::check::answers::AnswerFile;
-use mdof::check::{check, render, Report, Verdict};
-use mdof::input::diagnostic::Source;
+use mdof_check::answers::AnswerFile;
+use mdof_check::{check, render, Report, Verdict};
+use mdof_input::diagnostic::Source;
 use mdof::{analyse, Analysis, Problem};
 use proptest::prelude::*;
 use std::path::PathBuf;
@@ -32,7 +32,7 @@ fn mark(a: &Analysis, text: &str) -> Report {
     check(a, &answers(&format!("[answers]\n{text}")), None)
 }
 
-fn part<'a>(r: &'a Report, name: &str) -> &'a mdof::check::PartReport {
+fn part<'a>(r: &'a Report, name: &str) -> &'a mdof_check::PartReport {
     r.parts.iter().find(|p| p.part == name).unwrap()
 }
 
@@ -137,7 +137,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     let e = &p.entries[0];
     assert_eq!(
         (e.place.clone(), e.expected.as_str(), e.given.as_str()),
-        (mdof::check::Place::Entry { row: 1, col: 1 }, "2*M", "M")
+        (mdof_check::Place::Entry { row: 1, col: 1 }, "2*M", "M")
     );
     assert_eq!(e.diagnosis, ["factor"]);
     assert!(
@@ -231,7 +231,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     let r = mark(a, "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, 4, 1]]");
     let p = part(&r, "mode_shapes");
     assert_eq!(p.diagnosis, ["sign"]);
-    assert_eq!(p.entries[0].place, mdof::check::Place::Mode(3));
+    assert_eq!(p.entries[0].place, mdof_check::Place::Mode(3));
     assert_eq!(p.entries[0].expected, "(1, -4, 1)");
     // modes in another order than the frequencies: accepted, named
     let r = mark(a, "mode_shapes = [[1, -4, 1], [1, 1, 1], [1, 0, -1]]");
@@ -244,7 +244,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     );
     let p = part(&r, "equations_of_motion");
     assert_eq!(p.verdict, Verdict::Incorrect);
-    assert_eq!(p.entries[0].place, mdof::check::Place::Equation(2));
+    assert_eq!(p.entries[0].place, mdof_check::Place::Equation(2));
     assert_eq!(p.entries[0].diagnosis, ["sign"]);
     assert!(
         p.feedback[0].contains("the coefficient of x1 is `k`, expected `-k`"),
@@ -599,7 +599,7 @@ proptest! {
         let r = mark(a, &format!("mode_shapes = [[1, 1, 1], [1, 0, -1], [{}, {}, {}]]", mode[0], mode[1], mode[2]));
         let p = part(&r, "mode_shapes");
         prop_assert_eq!(p.verdict, Verdict::Incorrect);
-        prop_assert_eq!(&p.entries[0].place, &mdof::check::Place::Mode(3));
+        prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::Mode(3));
         let located = format!("component {} (x{})", i + 1, i + 1);
         prop_assert!(p.feedback[0].contains(&located), "{:?}", p.feedback);
     }
@@ -618,7 +618,7 @@ proptest! {
         let p = part(&r, "equations_of_motion");
         prop_assert_eq!(p.verdict, Verdict::Incorrect);
         prop_assert_eq!(p.entries.len(), 1);
-        prop_assert_eq!(&p.entries[0].place, &mdof::check::Place::Equation(which + 1));
+        prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::Equation(which + 1));
         prop_assert!(p.feedback[0].contains("the coefficient of x2"), "{:?}", p.feedback);
     }
 
@@ -632,7 +632,7 @@ proptest! {
         let p = part(&r, "stiffness_matrix");
         prop_assert_eq!(p.verdict, Verdict::Incorrect);
         prop_assert_eq!(p.entries.len(), 1);
-        prop_assert_eq!(&p.entries[0].place, &mdof::check::Place::Entry { row: i + 1, col: j + 1 });
+        prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::Entry { row: i + 1, col: j + 1 });
         if i != j {
             prop_assert!(p.diagnosis.contains(&"not_symmetric"));
         }
@@ -909,7 +909,7 @@ fn lagrange_steps_of_a_double_pendulum() {
     assert_eq!(p.diagnosis, ["missing_term"]);
     assert!(p.feedback[0].contains("chain rule"), "{:?}", p.feedback);
     assert!(
-        matches!(&p.entries[0].place, mdof::check::Place::Step { equation: 1, step, .. } if step == "d_dt_dT_dqdot")
+        matches!(&p.entries[0].place, mdof_check::Place::Step { equation: 1, step, .. } if step == "d_dt_dT_dqdot")
     );
 }
 

@@ -4,9 +4,9 @@
 //! golden files; `mdof sheet --all -o solutions` rewrites solutions/.
 
 mod common;
-use mdof::input::sheet::Sheet;
-use mdof::keys::{files, key};
-use mdof::report::document;
+use mdof_input::sheet::Sheet;
+use mdof_report::keys::{files, key};
+use mdof_report::document;
 use pretty_assertions::assert_eq;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};

@@ -6,7 +6,7 @@
 
 mod common;
 use common::{ex, matrix, solve};
-use mdof::mechanics::equations::equations_of_motion;
+use mdof_model::mechanics::equations::equations_of_motion;
 use serde_json::Value;
 use std::process::Command;
 
@@ -315,7 +315,7 @@ fn every_element_problem_has_its_sketch() {
         let a = solve(name);
         let doc = mdof::render::document(&a);
         let sketch = doc.question.iter().find_map(|b| match b {
-            mdof::report::block::Block::Figure(f) if f.name.ends_with("-sketch") => Some(f),
+            mdof_report::block::Block::Figure(f) if f.name.ends_with("-sketch") => Some(f),
             _ => None,
         });
         let f = sketch.unwrap_or_else(|| panic!("{name}: no sketch in the question"));
@@ -325,15 +325,15 @@ fn every_element_problem_has_its_sketch() {
             "{name}"
         );
         for c in &a.problem.coordinates {
-            let (stem, _, _) = mdof::report::figures::scene::split_symbol(&c.name);
-            let shown = mdof::report::figures::scene::greek(stem)
+            let (stem, _, _) = mdof_report::figures::scene::split_symbol(&c.name);
+            let shown = mdof_report::figures::scene::greek(stem)
                 .map_or(stem.to_string(), |g| g.to_string());
             assert!(f.svg.contains(&shown), "{name}: {} not labelled", c.name);
         }
         assert!(f.tikz.starts_with("\\begin{tikzpicture}"), "{name}");
         // the question shows the sketch and the elements, not the energies
-        if !matches!(a.problem.system, mdof::input::schema::System::Beam(_)) {
-            let q = mdof::report::render::text::Text { digits: 4 }.render(&doc.question);
+        if !matches!(a.problem.system, mdof_input::schema::System::Beam(_)) {
+            let q = mdof_report::render::text::Text { digits: 4 }.render(&doc.question);
             assert!(!q.contains("Energies."), "{name}: {q}");
             assert!(q.contains("Elements."), "{name}");
         }
@@ -595,7 +595,7 @@ fn a_spring_at_a_lever_arm_is_not_a_shaft() {
 
 #[test]
 fn arbitrary_element_networks_never_panic() {
-    use mdof::input::diagnostic::Source;
+    use mdof_input::diagnostic::Source;
     // one alternative from each group: valid networks and broken ones
     let groups: &[&[&str]] = &[
         &[

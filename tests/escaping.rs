@@ -1,7 +1,7 @@
 //! Text from problem files and sheets in the answer keys: LaTeX that always compiles (or a
 //! refusal naming the file, key and character) and Markdown without raw HTML or script links.
 
-use mdof::report::render::{latex, markdown};
+use mdof_report::render::{latex, markdown};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

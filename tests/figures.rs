@@ -4,12 +4,12 @@
 //! fits an A4 text width, and SVG and TikZ draw the same scene.
 
 mod common;
-use mdof::input::schema::Support;
-use mdof::methods::convergence::study;
-use mdof::report::block::Block;
-use mdof::report::figures::{End, Ends, Frequencies, LineChart, ModeShapes, ModeTrace};
-use mdof::report::steps::Context;
-use mdof::report::{convergence, document};
+use mdof_input::schema::Support;
+use mdof_model::methods::convergence::study;
+use mdof_report::block::Block;
+use mdof_report::figures::{End, Ends, Frequencies, LineChart, ModeShapes, ModeTrace};
+use mdof_report::steps::Context;
+use mdof_report::{convergence, document};
 
 // --- a small reader of the SVG the figures write --------------------------------------
 
@@ -330,7 +330,7 @@ fn names_in_svg_are_typeset_like_the_latex() {
     // the iteration's axis: ω, not `omega`
     let pts = [(1.0, 102.17), (2.0, 92.39), (3.0, 92.25)];
     let chart = LineChart {
-        series: vec![mdof::report::figures::Series::dotted(&pts)],
+        series: vec![mdof_report::figures::Series::dotted(&pts)],
         reference: Some(92.25),
         x_label: "iteration",
         y_label: "$omega$ estimate (rad/s)",
@@ -488,7 +488,7 @@ fn axis_ticks_sit_at_round_values() {
         (5.0, 92.25),
     ];
     let chart = LineChart {
-        series: vec![mdof::report::figures::Series::dotted(&pts)],
+        series: vec![mdof_report::figures::Series::dotted(&pts)],
         reference: Some(92.25),
         x_label: "iteration",
         y_label: "$omega$ estimate (rad/s)",
@@ -517,7 +517,7 @@ fn axis_ticks_sit_at_round_values() {
         (vec![(1.0, 7.0)], None),
     ] {
         let svg = LineChart {
-            series: vec![mdof::report::figures::Series::dotted(&points)],
+            series: vec![mdof_report::figures::Series::dotted(&points)],
             reference,
             x_label: "x",
             y_label: "y",

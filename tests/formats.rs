@@ -3,10 +3,10 @@
 //! heading over nothing, no table with only a header; and each defect the restructuring
 //! fixed stays fixed.
 
-use mdof::keys::key;
-use mdof::report::block::Block;
-use mdof::report::document;
-use mdof::report::steps::Context;
+use mdof_report::keys::key;
+use mdof_report::block::Block;
+use mdof_report::document;
+use mdof_report::steps::Context;
 use mdof::{analyse, render, Analysis, Problem};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -395,14 +395,14 @@ fn mode_shapes_with_surds_are_drawn() {
 fn a_beam_question_states_the_beam() {
     let a = library("cantilever-beam");
     let doc = document::build(&a, &Context::default());
-    let text = mdof::report::render::text::Text { digits: 4 }.render(&doc.question);
+    let text = mdof_report::render::text::Text { digits: 4 }.render(&doc.question);
     assert!(
         text.contains("Given. A cantilever beam of length L and bending stiffness EI, whose own mass m is lumped at 2 stations"),
         "{text}"
     );
     let a = library("floor-beam-iteration");
     let doc = document::build(&a, &Context::default());
-    let text = mdof::report::render::text::Text { digits: 4 }.render(&doc.question);
+    let text = mdof_report::render::text::Text { digits: 4 }.render(&doc.question);
     assert!(text.contains("point mass"), "{text}");
 }
 
@@ -535,7 +535,7 @@ fn a_formula_too_wide_names_its_long_factors() {
 fn question_text(a: &Analysis) -> String {
     let cx = Context::default();
     let doc = document::build(a, &cx);
-    mdof::report::render::text::Text { digits: 4 }.render(&doc.blocks(false, &cx))
+    mdof_report::render::text::Text { digits: 4 }.render(&doc.blocks(false, &cx))
 }
 
 #[test]

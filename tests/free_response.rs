@@ -3,9 +3,9 @@
 
 mod common;
 use common::{ex, solve};
-use mdof::analysis::free::Motion;
-use mdof::analysis::{analyse, Analysis};
-use mdof::input::Problem;
+use mdof_analysis::free::Motion;
+use mdof_analysis::{analyse, Analysis};
+use mdof_input::Problem;
 use serde_json::Value;
 
 fn from_text(text: &str) -> Analysis {
@@ -316,7 +316,7 @@ fn a_free_response_beyond_floating_point_is_not_given_nor_checked() {
     let f = a.free.as_ref().unwrap();
     assert_eq!(
         f.unavailable,
-        Some(mdof::analysis::free::Unavailable::Overflow)
+        Some(mdof_analysis::free::Unavailable::Overflow)
     );
     assert!(f.modes.is_empty() && f.samples.is_empty() && f.residual.is_none());
     for shown in [mdof::render::text(&a, 6), mdof::render::json(&a)] {
@@ -339,15 +339,15 @@ fn a_free_response_beyond_floating_point_is_not_given_nor_checked() {
 
 #[test]
 fn long_histories_are_broken_at_plus_and_minus_into_rows_of_the_line_width() {
-    use mdof::report::block::Block;
-    use mdof::report::render::tex::{visible_width, Tex, LINE_WIDTH};
+    use mdof_report::block::Block;
+    use mdof_report::render::tex::{visible_width, Tex, LINE_WIDTH};
     let path = format!(
         "{}/tests/problems/free-response-long.toml",
         env!("CARGO_MANIFEST_DIR")
     );
     let a = analyse(Problem::load(&path).unwrap()).unwrap();
-    let cx = mdof::report::steps::Context::default();
-    let doc = mdof::report::document::build(&a, &cx);
+    let cx = mdof_report::steps::Context::default();
+    let doc = mdof_report::document::build(&a, &cx);
     let tex = Tex { digits: 4 };
     let display = doc
         .solution

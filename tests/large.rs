@@ -187,7 +187,7 @@ fn a_small_model_by_files_is_the_same_model_inline() {
 
 #[test]
 fn the_json_validates_and_holds_the_modes_at_the_outputs() {
-    let schema: Value = serde_json::from_str(&mdof::report::json::schema()).unwrap();
+    let schema: Value = serde_json::from_str(&mdof_report::json::schema()).unwrap();
     let validator = jsonschema::validator_for(&schema).expect("a valid schema");
     for name in ["lattice.toml", "lattice-sweep.toml", "free.toml"] {
         let a = solve(name);
@@ -351,7 +351,7 @@ fn what_a_model_by_files_cannot_have_is_refused() {
             format!("{base}{extra}")
         };
         let path = dir.join("refused.toml");
-        let source = mdof::input::diagnostic::Source::new(path.to_string_lossy(), text);
+        let source = mdof_input::diagnostic::Source::new(path.to_string_lossy(), text);
         let d = Problem::parse(source).expect_err("refused");
         assert!(d.to_string().contains(message), "{d}\nwants: {message}");
     }

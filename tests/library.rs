@@ -3,25 +3,25 @@
 
 mod common;
 use common::{ex, fixed, matrix, solve};
-use mdof::mechanics::equations::equations_of_motion;
+use mdof_model::mechanics::equations::equations_of_motion;
 use mdof_algebra::print;
 use mdof_algebra::{Poly, RatFunc};
 
-fn eigen_exact(a: &mdof::analysis::Analysis) -> Vec<RatFunc> {
+fn eigen_exact(a: &mdof_analysis::Analysis) -> Vec<RatFunc> {
     a.modes
         .iter()
         .map(|m| m.exact_eigenvalue.clone().expect("closed form"))
         .collect()
 }
 
-fn exact_shapes(a: &mdof::analysis::Analysis) -> Vec<Vec<RatFunc>> {
+fn exact_shapes(a: &mdof_analysis::Analysis) -> Vec<Vec<RatFunc>> {
     a.modes
         .iter()
         .map(|m| m.exact_shape.clone().expect("exact shape"))
         .collect()
 }
 
-fn hz(a: &mdof::analysis::Analysis) -> Vec<f64> {
+fn hz(a: &mdof_analysis::Analysis) -> Vec<f64> {
     a.modes.iter().map(|m| m.hz().expect("numeric")).collect()
 }
 

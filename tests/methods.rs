@@ -3,11 +3,11 @@
 
 mod common;
 use common::{ex, fixed, matrix, solve};
-use mdof::analysis::{analyse, Analysis};
-use mdof::input::diagnostic::Source;
-use mdof::input::schema::Support;
-use mdof::input::Problem;
-use mdof::methods::iteration::{
+use mdof_analysis::{analyse, Analysis};
+use mdof_input::diagnostic::Source;
+use mdof_input::schema::Support;
+use mdof_input::Problem;
+use mdof_model::methods::iteration::{
     iterate_numeric, mass_cosine, sweeping_numeric, Operator, Orthogonality,
 };
 use mdof_algebra::RatFunc;
@@ -115,7 +115,7 @@ fn cantilever_from_its_beam_formulas() {
 
 #[test]
 fn every_beam_formula_is_reciprocal_and_continuous() {
-    use mdof::mechanics::beam::deflection;
+    use mdof_model::mechanics::beam::deflection;
     let (l, ei) = (ex("L"), ex("EI"));
     for support in [
         Support::Cantilever,
@@ -225,7 +225,7 @@ fn inverse3(a: &[Vec<f64>]) -> Vec<Vec<f64>> {
 fn mass_orthogonal_sweeping_finds_the_higher_modes_and_plain_does_not() {
     let (m, k) = unequal();
     let exact =
-        mdof::modal::eigen::solve(&m, &k, mdof::modal::eigen::Scaling::LargestComponent).unwrap();
+        mdof_model::modal::eigen::solve(&m, &k, mdof_model::modal::eigen::Scaling::LargestComponent).unwrap();
     let good = sweep_modes(Orthogonality::Mass);
     for (r, (found, mode)) in good.iter().zip(&exact.modes).enumerate() {
         let c = mass_cosine(found, mode, &m);
@@ -379,7 +379,7 @@ fn beam_input_errors() {
 
 #[test]
 fn lumping_converges_to_euler_bernoulli() {
-    use mdof::methods::convergence::study;
+    use mdof_model::methods::convergence::study;
     let c = study(Support::Cantilever, &[1, 2, 4, 8, 16]);
     assert_eq!(fixed(c.exact[0], 4), "3.5160");
     let first: Vec<f64> = c.rows.iter().map(|r| r.errors[0].abs()).collect();

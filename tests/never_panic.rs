@@ -2,8 +2,8 @@
 
 #[test]
 fn arbitrary_problem_files_never_panic() {
-    use mdof::input::diagnostic::Source;
-    use mdof::input::Problem;
+    use mdof_input::diagnostic::Source;
+    use mdof_input::Problem;
     // one alternative from each group, in order: many valid files and many broken ones
     let groups: &[&[&str]] = &[
         &["title = \"t\"\n", ""],
@@ -36,7 +36,7 @@ fn arbitrary_problem_files_never_panic() {
         }
         let result = std::panic::catch_unwind(|| {
             match Problem::parse(Source::new("fuzz.toml", text.as_str())) {
-                Ok(p) => mdof::analysis::analyse(p)
+                Ok(p) => mdof_analysis::analyse(p)
                     .map(|a| {
                         let _ = mdof::render::json(&a);
                         let _ = mdof::render::latex(&a, 4);

@@ -4,10 +4,10 @@
 
 mod common;
 use common::ex;
-use mdof::analysis::{analyse, Analysis};
-use mdof::input::Problem;
-use mdof::response::closed::ClosedForm;
-use mdof::response::{DampingModel, Frf, Response};
+use mdof_analysis::{analyse, Analysis};
+use mdof_input::Problem;
+use mdof_model::response::closed::ClosedForm;
+use mdof_model::response::{DampingModel, Frf, Response};
 use mdof_algebra::complex::Complex;
 use mdof_algebra::{RatFunc, Var};
 use serde_json::Value;
@@ -431,7 +431,7 @@ fn car_with_non_proportional_damping_by_complex_modes() {
         .solution
         .iter()
         .filter_map(|x| match x {
-            mdof::report::block::Block::Figure(f) => Some(f.name.clone()),
+            mdof_report::block::Block::Figure(f) => Some(f.name.clone()),
             _ => None,
         })
         .collect();

@@ -33,7 +33,7 @@ fn committed(path: &Path, generated: &str) -> String {
 
 #[test]
 fn the_committed_schema_is_the_generated_one() {
-    let generated = mdof::report::json::schema();
+    let generated = mdof_report::json::schema();
     let path = root().join("schema/solution.schema.json");
     assert_eq!(
         committed(&path, &generated),
@@ -47,7 +47,7 @@ fn the_committed_schema_is_the_generated_one() {
 
 #[test]
 fn every_solution_validates_and_has_every_key() {
-    let schema: Value = serde_json::from_str(&mdof::report::json::schema()).unwrap();
+    let schema: Value = serde_json::from_str(&mdof_report::json::schema()).unwrap();
     let validator = jsonschema::validator_for(&schema).expect("a valid schema");
     let keys: Vec<&String> = schema["properties"].as_object().unwrap().keys().collect();
     for path in problems() {
@@ -75,7 +75,7 @@ fn every_solution_validates_and_has_every_key() {
 
 #[test]
 fn the_schema_rejects_what_breaks_the_contract() {
-    let schema: Value = serde_json::from_str(&mdof::report::json::schema()).unwrap();
+    let schema: Value = serde_json::from_str(&mdof_report::json::schema()).unwrap();
     let validator = jsonschema::validator_for(&schema).unwrap();
     let a =
         analyse(Problem::from_path(root().join("problems/three-sledges.toml")).unwrap()).unwrap();

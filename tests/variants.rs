@@ -3,8 +3,8 @@
 //! variant's omega^2 checked exactly), the CSV and the Moodle quiz give the solved values,
 //! and every bad value of `[variants]` is refused at its line and column with status 2.
 
-use mdof::analysis::analyse;
-use mdof::input::variants::{Asked, Nice};
+use mdof_analysis::analyse;
+use mdof_input::variants::{Asked, Nice};
 use mdof::Problem;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -200,13 +200,13 @@ fn variants_are_distinct_inside_their_ranges_and_nice() {
 #[test]
 fn the_search_rejects_variants_that_are_not_nice() {
     let problem = Problem::from_path(LIBRARY).unwrap();
-    let search = mdof::variants::choose(&problem, 10, 11).unwrap();
+    let search = mdof_check::variants::choose(&problem, 10, 11).unwrap();
     assert_eq!(search.variants.len(), 10);
     assert!(search.not_nice > 0, "the criterion rejected nothing");
     assert_eq!(search.tried, 10 + search.not_nice + search.failed);
     for v in &search.variants {
-        assert!(mdof::variants::is_nice(&v.analysis, Nice::Rational));
-        assert!(mdof::variants::is_nice(&v.analysis, Nice::Factors));
+        assert!(mdof_check::variants::is_nice(&v.analysis, Nice::Rational));
+        assert!(mdof_check::variants::is_nice(&v.analysis, Nice::Factors));
         let f = v.analysis.valued_factored.as_ref().unwrap();
         assert!(f.factors.iter().all(|x| x.poly.degree(f.var) == 1));
     }
@@ -216,12 +216,12 @@ fn the_search_rejects_variants_that_are_not_nice() {
         .replace("nice = \"rational\"\n", "");
     let plain: Problem = text.parse().unwrap();
     assert_eq!(plain.variants.as_ref().unwrap().nice, None);
-    let search = mdof::variants::choose(&plain, 10, 11).unwrap();
+    let search = mdof_check::variants::choose(&plain, 10, 11).unwrap();
     assert_eq!((search.tried, search.not_nice), (10, 0));
     assert!(search
         .variants
         .iter()
-        .any(|v| !mdof::variants::is_nice(&v.analysis, Nice::Rational)));
+        .any(|v| !mdof_check::variants::is_nice(&v.analysis, Nice::Rational)));
 }
 
 #[test]
@@ -238,7 +238,7 @@ fn fewer_nice_variants_than_asked_are_all_written_with_a_note() {
     let out = dir.join("out");
     let r = variants(&file, 5, 1, &out);
     let problem = Problem::from_path(&file).unwrap();
-    let search = mdof::variants::choose(&problem, 5, 1).unwrap();
+    let search = mdof_check::variants::choose(&problem, 5, 1).unwrap();
     assert!(search.exhausted);
     let found = search.variants.len();
     assert!((1..5).contains(&found), "{found} nice variants");

@@ -1,8 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use mdof::analysis::{analyse, Analysis};
-use mdof::input::Problem;
+use mdof_analysis::{analyse, Analysis};
+use mdof_input::Problem;
 use mdof_algebra::canon::canonical;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{parse, RatFunc, Var};

@@ -1,0 +1,222 @@
+//! The exact layer of the eigen-solution: the frequency equation and its factors, the
+//! closed-form roots matched to the numeric eigenvalues, exact mode shapes (an M-orthogonal
+//! basis for a repeated root) normalised as the problem asks, and Phi^T M Phi, Phi^T K Phi.
+
+use super::{ExactModal, Mode};
+use mdof_input::schema::Normalisation;
+use mdof_algebra::factor::{self, Factorisation};
+use mdof_algebra::matrix::Matrix;
+use mdof_algebra::{ratfunc, RatFunc, Var};
+
+/// How far the exact solution goes, by the size of the problem.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Depth {
+    /// The frequency equation factored, its closed-form roots and exact modes.
+    Full,
+    /// The frequency equation expanded exactly, not factored (too large to factor).
+    Expanded,
+    /// No exact frequency equation: the solution is numeric.
+    Numeric,
+}
+
+/// Up to this many coordinates the solution is exact in full.
+pub const EXACT_DOF: usize = 12;
+/// Up to this many coordinates, with numeric matrices, the frequency equation is expanded.
+pub const EXPAND_DOF: usize = 64;
+
+pub(super) struct ExactModes {
+    pub characteristic: Option<RatFunc>,
+    pub factored: Option<Factorisation>,
+    /// Per mode, in the order of the numeric eigenvalues at the point.
+    pub eigenvalues: Vec<Option<RatFunc>>,
+    pub shapes: Vec<Option<Vec<RatFunc>>>,
+    pub units: Vec<Option<Vec<RatFunc>>>,
+    pub verified: bool,
+}
+
+/// What an exact solution is asked for.
+#[derive(Clone, Copy)]
+pub(super) struct Request<'a> {
+    pub lambda: Var,
+    /// The numeric eigenvalues at a point, to match the exact roots to.
+    pub point_eigs: Option<&'a [f64]>,
+    pub normalisation: Normalisation,
+    pub depth: Depth,
+}
+
+/// The exact frequency equation, its closed-form roots matched to the numeric eigenvalues
+/// at a point (or ordered by their value there), and the exact mode shapes.
+pub(super) fn exact_modes(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    at_point: &dyn Fn(Var) -> Option<f64>,
+    request: Request,
+) -> ExactModes {
+    let Request {
+        lambda,
+        point_eigs,
+        normalisation,
+        depth,
+    } = request;
+    let n = mass.rows();
+    if depth == Depth::Numeric {
+        return ExactModes {
+            characteristic: None,
+            factored: None,
+            eigenvalues: vec![None; n],
+            shapes: vec![None; n],
+            units: vec![None; n],
+            verified: true,
+        };
+    }
+    let characteristic = stiffness.sub(&mass.scale(&RatFunc::var(lambda))).det();
+    if depth == Depth::Expanded {
+        return ExactModes {
+            characteristic: Some(characteristic),
+            factored: None,
+            eigenvalues: vec![None; n],
+            shapes: vec![None; n],
+            units: vec![None; n],
+            verified: true,
+        };
+    }
+    let factored = factor::factor(&characteristic, lambda);
+    let mut roots: Vec<(RatFunc, f64)> = Vec::new();
+    for (r, mult) in factored.exact_roots() {
+        let v = r.eval_f64(at_point).unwrap_or(f64::NAN);
+        for _ in 0..mult {
+            roots.push((r.clone(), v));
+        }
+    }
+    let eigenvalues: Vec<Option<RatFunc>> = match point_eigs {
+        Some(eigs) => {
+            let scale = eigs
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs()))
+                .max(f64::MIN_POSITIVE);
+            let mut used = vec![false; roots.len()];
+            eigs.iter()
+                .map(|&lam| {
+                    let best = roots
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| !used[*i])
+                        .map(|(i, (_, v))| (i, (v - lam).abs() / scale))
+                        .min_by(|a, b| a.1.total_cmp(&b.1));
+                    match best {
+                        Some((i, d)) if d < 1e-6 => {
+                            used[i] = true;
+                            Some(roots[i].0.clone())
+                        }
+                        _ => None,
+                    }
+                })
+                .collect()
+        }
+        None => {
+            roots.sort_by(|a, b| a.1.total_cmp(&b.1));
+            roots.into_iter().map(|r| Some(r.0)).collect()
+        }
+    };
+    let mut verified = true;
+    let mut done: Vec<(RatFunc, Vec<Vec<RatFunc>>, usize)> = Vec::new();
+    let mut units = Vec::new();
+    let shapes = eigenvalues
+        .iter()
+        .map(|l| {
+            let Some(l) = l.as_ref() else {
+                units.push(None);
+                return None;
+            };
+            let slot = match done.iter().position(|d| &d.0 == l) {
+                Some(p) => p,
+                None => {
+                    let a = stiffness.sub(&mass.scale(l));
+                    let basis = mass.orthogonalise(a.null_space());
+                    for b in &basis {
+                        verified &= a.mul_vec(b).iter().all(RatFunc::is_zero);
+                    }
+                    done.push((l.clone(), basis, 0));
+                    done.len() - 1
+                }
+            };
+            let (_, basis, used) = &mut done[slot];
+            let shape = basis
+                .get(*used)
+                .map(|b| normalise_exact(b, mass, normalisation, at_point));
+            units.push(
+                basis
+                    .get(*used)
+                    .map(|b| normalise_exact(b, mass, Normalisation::First, at_point)),
+            );
+            *used += 1;
+            shape
+        })
+        .collect();
+    ExactModes {
+        characteristic: Some(characteristic),
+        factored: Some(factored),
+        eigenvalues,
+        shapes,
+        units,
+        verified,
+    }
+}
+
+pub(super) fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> Option<ExactModal> {
+    let shapes: Vec<&Vec<RatFunc>> = modes
+        .iter()
+        .map(|m| m.exact_shape.as_ref())
+        .collect::<Option<_>>()?;
+    let n = shapes.len();
+    if n == 0 {
+        return None;
+    }
+    let phi = Matrix::from_fn(n, n, |i, j| shapes[j][i].clone());
+    let pt = phi.transpose();
+    let mm = pt.mul(mass).mul(&phi);
+    let kk = pt.mul(stiffness).mul(&phi);
+    let orthogonal = (0..n)
+        .all(|i| (0..n).all(|j| i == j || (mm.get(i, j).is_zero() && kk.get(i, j).is_zero())));
+    Some(ExactModal {
+        modal_mass: (0..n).map(|i| mm.get(i, i).clone()).collect(),
+        modal_stiffness: (0..n).map(|i| kk.get(i, i).clone()).collect(),
+        orthogonal,
+    })
+}
+
+fn normalise_exact(
+    x: &[RatFunc],
+    mass: &Matrix,
+    normalisation: Normalisation,
+    at: &dyn Fn(Var) -> Option<f64>,
+) -> Vec<RatFunc> {
+    let num: Vec<f64> = x.iter().map(|c| c.eval_f64(at).unwrap_or(0.0)).collect();
+    let first = x.iter().position(|c| !c.is_zero()).unwrap_or(0);
+    let first_sign = if num[first] < 0.0 { -1 } else { 1 };
+    let divisor = match normalisation {
+        Normalisation::First => x[first].clone(),
+        Normalisation::Max => {
+            let k = (0..x.len())
+                .max_by(|&a, &b| num[a].abs().total_cmp(&num[b].abs()))
+                .unwrap_or(0);
+            let s = if (num[k] < 0.0) == (first_sign < 0) {
+                1
+            } else {
+                -1
+            };
+            x[k].scale(&mdof_algebra::poly::q_int(s))
+        }
+        Normalisation::Mass => {
+            let mx = mass.mul_vec(x);
+            let q = x
+                .iter()
+                .zip(&mx)
+                .fold(RatFunc::zero(), |s, (a, b)| s.add(&a.mul(b)));
+            ratfunc::sqrt(&q).scale(&mdof_algebra::poly::q_int(first_sign))
+        }
+    };
+    x.iter()
+        .map(|c| c.div(&divisor).expect("normalising component is not zero"))
+        .collect()
+}

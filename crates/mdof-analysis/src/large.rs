@@ -1,0 +1,234 @@
+//! The stage of a model given by Matrix Market files, numeric only: the modes nearest the
+//! shift by the sparse solver (`modal::sparse`), then the forced response by the modal and
+//! direct routes (`response::sparse`). It never reaches the exact layer: there are no exact
+//! matrices and no frequency equation.
+
+use super::progress::Progress;
+use super::{fail, scaling, Analysis, Depth, Error, Kind, Mode, Stability, StabilityBasis};
+use mdof_input::matrix_market::{MatrixFile, DEFAULT_MODES};
+use mdof_input::schema::{Problem, System};
+use mdof_model::mechanics::lagrange::Linear;
+use mdof_model::mechanics::system::LinearSystem;
+use mdof_model::modal::sparse::{self, Effort, Lower};
+use mdof_algebra::matrix::Matrix;
+use mdof_algebra::Var;
+
+/// Above this many numbers (degrees of freedom times modes) the JSON gives the modes only
+/// at the output coordinates.
+pub const MAX_MODE_NUMBERS: usize = 200_000;
+
+/// What the sparse stage found.
+#[derive(Clone, Debug)]
+pub struct Large {
+    pub n: usize,
+    /// Stored entries (the lower triangle) of M, K and C.
+    pub entries: [Option<usize>; 3],
+    /// The modes asked for, and whether `[solve] modes` gave the number.
+    pub requested: usize,
+    pub requested_given: bool,
+    /// sigma in (rad/s)^2, and whether `[solve] shift` gave it.
+    pub shift: f64,
+    pub shift_given: bool,
+    pub eigenvalues: Vec<f64>,
+    pub modal_mass: Vec<f64>,
+    pub modal_stiffness: Vec<f64>,
+    pub residuals: Vec<f64>,
+    pub orthogonality: f64,
+    pub effort: Effort,
+    /// Every mode at every coordinate (`modes[r][i]`), when the model is small enough.
+    pub modes: Option<Vec<Vec<f64>>>,
+    /// Every mode at every coordinate, whatever the size: n x N, column r the r-th mode
+    /// (for `mdof solve --modes-out`).
+    pub all_modes: faer::Mat<f64>,
+    /// The modes at the response's output coordinates: (coordinate, one value per mode).
+    pub at_outputs: Vec<(usize, Vec<f64>)>,
+    pub response: Option<mdof_model::response::sparse::Extras>,
+    pub residual_flexibility: bool,
+}
+
+fn lower(f: &MatrixFile) -> Lower<'_> {
+    let m = &f.matrix;
+    Lower {
+        n: m.n,
+        col_ptr: &m.col_ptr,
+        row_idx: &m.row_idx,
+        values: &m.values,
+    }
+}
+
+pub fn analyse(problem: Problem) -> Result<Analysis, Error> {
+    let System::MatrixFiles(files) = &problem.system else {
+        return super::analyse(problem);
+    };
+    let n = files.n();
+    let (mass, stiffness) = (lower(&files.mass), lower(&files.stiffness));
+    let damping = files.damping.as_ref().map(lower);
+    let options = &problem.options;
+    let requested = options.modes.as_ref().map_or(DEFAULT_MODES, |m| m.0).min(n);
+    let shift = options.shift.as_ref().map(|s| {
+        let w = s.rad_per_s.eval_f64(&|_| None).unwrap_or(0.0);
+        w * w
+    });
+    let at = |loc: Option<&mdof_input::schema::Loc>| {
+        loc.cloned().unwrap_or_else(|| files.stiffness.loc.clone())
+    };
+    let at_modes = at(options.modes.as_ref().map(|m| &m.1));
+    let mut progress = Progress::default();
+    let found = sparse::solve(
+        mass,
+        stiffness,
+        sparse::Request {
+            count: requested,
+            shift,
+            scaling: scaling(options.normalise),
+        },
+        &mut |done, total| progress.update("mdof: modes converged", done, total),
+    )
+    .map_err(|error| {
+        let at = match (&error, &options.shift) {
+            (mdof_model::modal::eigen::ModalError::SingularShift, Some(s)) => s.loc.clone(),
+            (mdof_model::modal::eigen::ModalError::MassNotPositiveDefinite, _) => files.mass.loc.clone(),
+            _ => at_modes.clone(),
+        };
+        fail(&problem, Kind::Sparse { error, at })
+    })?;
+    let (found, factor) = found;
+    let outputs: Vec<usize> = problem
+        .response
+        .as_ref()
+        .map(|r| r.outputs.clone())
+        .unwrap_or_default();
+    let count = found.eigenvalues.len();
+    let at_outputs = outputs
+        .iter()
+        .map(|&o| (o, (0..count).map(|r| found.modes[(o, r)]).collect()))
+        .collect();
+    let (response, extras) = match &problem.response {
+        Some(spec) => {
+            progress.update("mdof: forced response", 0, 1);
+            let setup = mdof_model::response::sparse::Setup {
+                mass,
+                stiffness,
+                damping,
+                eigenvalues: &found.eigenvalues,
+                modes: found.modes.as_ref(),
+                modal_mass: &found.modal_mass,
+                shift: found.shift,
+                factor: &factor,
+                threads: std::thread::available_parallelism().map_or(1, |p| p.get()),
+            };
+            let (r, x) = mdof_model::response::sparse::solve(
+                &setup,
+                mdof_model::response::Request::from_spec(spec),
+                spec.residual_flexibility,
+                spec.direct_checks
+                    .unwrap_or(mdof_model::response::sparse::CHECKS),
+            )
+            .map_err(|error| {
+                fail(
+                    &problem,
+                    Kind::Sparse {
+                        error,
+                        at: spec.loc.clone(),
+                    },
+                )
+            })?;
+            (Some(r), Some(x))
+        }
+        None => (None, None),
+    };
+    drop(progress);
+    let modes_whole = (n * count <= MAX_MODE_NUMBERS).then(|| {
+        (0..count)
+            .map(|r| (0..n).map(|i| found.modes[(i, r)]).collect())
+            .collect()
+    });
+    let modes: Vec<Mode> = found
+        .eigenvalues
+        .iter()
+        .map(|&l| Mode {
+            exact_eigenvalue: None,
+            exact_value: None,
+            eigenvalue: Some(l),
+            exact_shape: None,
+            exact_shape_value: None,
+            unit_shape: None,
+            shape: None,
+            rigid: l == 0.0,
+            multiplicity: 1,
+        })
+        .collect();
+    let unstable: Vec<usize> = modes
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.unstable())
+        .map(|(r, _)| r + 1)
+        .collect();
+    let large = Large {
+        n,
+        entries: [
+            Some(files.mass.matrix.nnz()),
+            Some(files.stiffness.matrix.nnz()),
+            files.damping.as_ref().map(|d| d.matrix.nnz()),
+        ],
+        requested,
+        requested_given: options.modes.is_some(),
+        shift: found.shift,
+        shift_given: shift.is_some(),
+        eigenvalues: found.eigenvalues,
+        modal_mass: found.modal_mass,
+        modal_stiffness: found.modal_stiffness,
+        residuals: found.residuals,
+        orthogonality: found.orthogonality,
+        effort: found.effort,
+        modes: modes_whole,
+        all_modes: found.modes,
+        at_outputs,
+        response: extras,
+        residual_flexibility: problem
+            .response
+            .as_ref()
+            .is_some_and(|r| r.residual_flexibility),
+    };
+    Ok(Analysis {
+        system: LinearSystem {
+            linear: Linear {
+                mass: Matrix::zeros(0, 0),
+                damping: Matrix::zeros(0, 0),
+                stiffness: Matrix::zeros(0, 0),
+                forces: Vec::new(),
+            },
+            derivation: None,
+            flexibility: None,
+            beam: None,
+            network: None,
+        },
+        lambda: Var::symbol("lambda"),
+        cuts: Vec::new(),
+        values: Default::default(),
+        characteristic: None,
+        factored: None,
+        depth: Depth::Numeric,
+        valued_characteristic: None,
+        valued_factored: None,
+        exact_modal: None,
+        numeric: true,
+        modes,
+        solution: None,
+        checks: Default::default(),
+        speed: None,
+        methods: Default::default(),
+        damping: None,
+        unproven_order: Vec::new(),
+        stability: Stability {
+            stable: Some(unstable.is_empty()),
+            unstable_modes: unstable,
+            growing_damped_modes: Vec::new(),
+            basis: StabilityBasis::Numbers,
+        },
+        response,
+        free: None,
+        large: Some(Box::new(large)),
+        problem,
+    })
+}

@@ -1,0 +1,62 @@
+//! The operating speed against the natural frequencies: the ratio to each, the nearest
+//! mode and the verdict.
+
+use super::{Mode, Values};
+use mdof_input::schema::Problem;
+use mdof_algebra::RatFunc;
+
+/// Designs within this fraction of a natural frequency are called close to resonance.
+pub const RESONANCE_BAND: f64 = 0.2;
+
+#[derive(Clone, Debug)]
+pub struct Verdict {
+    /// operating speed / natural frequency, per mode (None for rigid-body modes).
+    pub ratios: Vec<Option<f64>>,
+    /// The mode whose frequency is nearest the operating speed.
+    pub nearest: usize,
+    /// |speed - omega| / omega for that mode.
+    pub margin: f64,
+    pub safe: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct SpeedCheck {
+    /// As typed.
+    pub text: String,
+    /// In rad/s, exactly.
+    pub exact: RatFunc,
+    pub rad_per_s: f64,
+    /// None when the natural frequencies have no numbers.
+    pub verdict: Option<Verdict>,
+}
+
+pub(super) fn check(problem: &Problem, modes: &[Mode], values: &Values) -> Option<SpeedCheck> {
+    let s = problem.options.operating_speed.as_ref()?;
+    let w = s.rad_per_s.eval_f64(&|v| values.get(v))?;
+    // the stable modes are compared; an unstable one has no frequency
+    let numbers = modes.iter().all(|m| m.eigenvalue.is_some());
+    let omegas: Vec<Option<f64>> = modes.iter().map(Mode::omega).collect();
+    let verdict = numbers.then_some(()).and_then(|()| {
+        let ratios: Vec<Option<f64>> = omegas
+            .iter()
+            .map(|o| o.filter(|&o| o > 0.0).map(|o| w / o))
+            .collect();
+        let (nearest, margin) = omegas
+            .iter()
+            .enumerate()
+            .filter_map(|(i, o)| o.filter(|&o| o > 0.0).map(|o| (i, (w - o).abs() / o)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))?;
+        Some(Verdict {
+            ratios,
+            nearest,
+            margin,
+            safe: margin >= RESONANCE_BAND,
+        })
+    });
+    Some(SpeedCheck {
+        text: s.text.clone(),
+        exact: s.rad_per_s.clone(),
+        rad_per_s: w,
+        verdict,
+    })
+}

@@ -1,0 +1,470 @@
+//! Batch marking: every answer file of a folder against one problem, or each against its
+//! own variant of it (one analysis per variant), each in its own thread with a size and a
+//! time budget so that a malformed or hostile file affects only its own row; a gradebook
+//! (CSV), a feedback sheet per student and a class summary.
+
+use super::answers::AnswerFile;
+use super::{check, part_title, render, Report, Verdict};
+use mdof_analysis::analyse;
+use mdof_analysis::Analysis;
+use mdof_input::diagnostic::{printable, Source};
+use mdof_input::marking::Marking;
+use mdof_input::Problem;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::{mpsc, Arc, Mutex};
+use std::time::Duration;
+
+/// The largest answer file batch marking reads (64 KiB): an answer is a page of TOML.
+pub const MAX_ANSWER_BYTES: u64 = 64 << 10;
+/// The default time budget per answer file.
+pub const DEFAULT_SECONDS: u64 = 10;
+const STACK_BYTES: usize = 256 << 20;
+
+/// One answer file, marked or not.
+pub struct Row {
+    /// The answer file.
+    pub file: PathBuf,
+    /// The student's id, or the file's name without `.toml`.
+    pub student: String,
+    /// The variant the file answers (`variant = "07"`).
+    pub variant: Option<String>,
+    /// Its report, or why it was left unmarked.
+    pub outcome: Result<Report, String>,
+}
+
+/// The file of variant `id` in the folder `mdof variants` wrote.
+pub fn variant_file(folder: &Path, id: &str) -> Result<PathBuf, String> {
+    let path = folder.join(format!("variant-{id}.toml"));
+    if path.is_file() {
+        Ok(path)
+    } else {
+        Err(format!(
+            "there is no variant `{id}`: `{}` is not a file{}",
+            printable(&path.to_string_lossy()),
+            variants_there(folder)
+        ))
+    }
+}
+
+/// The ids of the variant files in a folder (`variant-07.toml`), sorted.
+fn variant_ids(folder: &Path) -> Vec<String> {
+    let mut ids: Vec<String> = std::fs::read_dir(folder)
+        .into_iter()
+        .flatten()
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter_map(|name| {
+            let id = name.strip_prefix("variant-")?.strip_suffix(".toml")?;
+            (!id.is_empty() && id.bytes().all(|b| b.is_ascii_digit())).then(|| id.to_string())
+        })
+        .collect();
+    ids.sort();
+    ids
+}
+
+/// `; the variants there are 01 to 06`, or nothing when there are none.
+pub fn variants_there(folder: &Path) -> String {
+    let ids = variant_ids(folder);
+    match (ids.first(), ids.last()) {
+        (Some(a), Some(b)) if a == b => format!("; the only variant there is {a}"),
+        (Some(a), Some(b)) => format!("; the variants there are {a} to {b}"),
+        _ => "; there are no variant files there (mdof variants writes them)".into(),
+    }
+}
+
+/// What answer files are marked against: a problem, and the variants of it in a folder
+/// that `mdof variants` wrote, each analysed once, when the first answer to it comes.
+pub struct Problems {
+    base: Option<Arc<Analysis>>,
+    folder: PathBuf,
+    variants: Mutex<BTreeMap<String, Result<Arc<Analysis>, String>>>,
+}
+
+impl Problems {
+    /// One problem; answers naming a variant are marked against the variants beside it.
+    pub fn problem(analysis: Analysis, folder: &Path) -> Problems {
+        Problems {
+            base: Some(Arc::new(analysis)),
+            folder: folder.to_path_buf(),
+            variants: Mutex::default(),
+        }
+    }
+
+    /// The variants in `folder`: every answer file must name its variant.
+    pub fn variants(folder: &Path) -> Problems {
+        Problems {
+            base: None,
+            folder: folder.to_path_buf(),
+            variants: Mutex::default(),
+        }
+    }
+
+    /// What the summary says was marked.
+    pub fn title(&self) -> String {
+        match &self.base {
+            Some(a) => a.problem.title.clone(),
+            None => format!(
+                "the variants in `{}`",
+                printable(&self.folder.display().to_string())
+            ),
+        }
+    }
+
+    /// The marking scheme (every variant has its problem's).
+    fn marking(&self) -> Option<Marking> {
+        if let Some(a) = &self.base {
+            return Some(a.problem.marking.clone());
+        }
+        let solved = self.variants.lock().ok()?;
+        solved
+            .values()
+            .find_map(|r| r.as_ref().ok())
+            .map(|a| a.problem.marking.clone())
+    }
+
+    fn variant(&self, id: &str) -> Result<Arc<Analysis>, String> {
+        if let Some(known) = self.variants.lock().ok().and_then(|m| m.get(id).cloned()) {
+            return known;
+        }
+        let solved = variant_file(&self.folder, id).and_then(|path| {
+            let problem = Problem::load(&path.to_string_lossy()).map_err(|d| d.to_string())?;
+            let analysis = analyse(problem).map_err(|e| mdof_input::diagnostic::Diagnostic::from(e).to_string())?;
+            Ok(Arc::new(analysis))
+        });
+        if let Ok(mut m) = self.variants.lock() {
+            m.insert(id.to_string(), solved.clone());
+        }
+        solved
+    }
+
+    /// The solution an answer file is marked against.
+    fn for_file(&self, file: &AnswerFile) -> Result<Arc<Analysis>, String> {
+        match (&file.variant, &self.base) {
+            (Some((id, _)), _) => self.variant(id),
+            (None, Some(a)) => Ok(Arc::clone(a)),
+            (None, None) => Err(format!(
+                "`{}` does not say which variant it answers: add variant = \"ID\" with the id of the student's variant{}",
+                printable(&file.source.path),
+                variants_there(&self.folder)
+            )),
+        }
+    }
+}
+
+/// The `.toml` files of a folder, sorted.
+pub fn answer_files(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+fn read_bounded(path: &Path) -> Result<AnswerFile, String> {
+    let shown = printable(&path.display().to_string());
+    let meta = std::fs::symlink_metadata(path).map_err(|e| {
+        format!(
+            "cannot read `{shown}`: {}",
+            mdof_input::diagnostic::describe_io(&e)
+        )
+    })?;
+    if !meta.is_file() {
+        return Err(format!("`{shown}` is not a regular file"));
+    }
+    if meta.len() > MAX_ANSWER_BYTES {
+        return Err(format!(
+            "`{shown}` is {} bytes, more than the {MAX_ANSWER_BYTES} bytes an answer file may have",
+            meta.len()
+        ));
+    }
+    let source = Source::read(&path.to_string_lossy(), super::answers::ANSWER_FILE)
+        .map_err(|d| d.to_string())?;
+    AnswerFile::parse(source).map_err(|d| d.to_string())
+}
+
+/// What marking one file found: the student and variant it names, when it could be read.
+struct Marked {
+    student: Option<String>,
+    variant: Option<String>,
+    outcome: Result<Report, String>,
+}
+
+impl Marked {
+    fn unread(why: String) -> Marked {
+        Marked {
+            student: None,
+            variant: None,
+            outcome: Err(why),
+        }
+    }
+}
+
+/// Mark one file in a thread of its own within the time budget.
+fn mark_one(
+    problems: &Arc<Problems>,
+    path: &Path,
+    tolerance: Option<f64>,
+    budget: Duration,
+) -> Row {
+    let stem = path
+        .file_stem()
+        .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let (tx, rx) = mpsc::channel();
+    let problems = Arc::clone(problems);
+    let p = path.to_path_buf();
+    let spawned = std::thread::Builder::new()
+        .name("mdof-check".into())
+        .stack_size(STACK_BYTES)
+        .spawn(move || {
+            let result =
+                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match read_bounded(&p) {
+                    Err(e) => Marked::unread(e),
+                    Ok(file) => Marked {
+                        student: file.student.clone(),
+                        variant: file.variant.as_ref().map(|(id, _)| id.clone()),
+                        outcome: problems
+                            .for_file(&file)
+                            .map(|analysis| check(&analysis, &file, tolerance)),
+                    },
+                }));
+            let _ = tx.send(result.unwrap_or_else(|_| {
+                Marked::unread("internal error while marking this file (a bug in mdof)".into())
+            }));
+        });
+    let marked = match spawned {
+        Err(e) => Marked::unread(format!("cannot start marking: {e}")),
+        Ok(_) => rx.recv_timeout(budget).unwrap_or_else(|_| {
+            Marked::unread(format!(
+                "marking took longer than the budget of {} s; the file is left unmarked",
+                budget.as_secs()
+            ))
+        }),
+    };
+    Row {
+        file: path.to_path_buf(),
+        student: marked.student.unwrap_or(stem),
+        variant: marked.variant,
+        outcome: marked.outcome,
+    }
+}
+
+/// Mark every answer file of `dir`.
+pub fn mark(
+    problems: &Arc<Problems>,
+    files: &[PathBuf],
+    tolerance: Option<f64>,
+    seconds: u64,
+) -> Vec<Row> {
+    let budget = Duration::from_secs(seconds.max(1));
+    files
+        .iter()
+        .map(|f| mark_one(problems, f, tolerance, budget))
+        .collect()
+}
+
+/// The parts the gradebook has a column for: those the scheme marks, so that the marks
+/// of a row add up to its total (without a scheme, as when no variant could be analysed,
+/// those any student answered).
+fn columns(rows: &[Row], problems: &Problems) -> Vec<&'static str> {
+    let m = problems.marking();
+    mdof_input::marking::PARTS
+        .iter()
+        .map(|(p, _)| *p)
+        .filter(|p| match &m {
+            Some(m) => m.marks(p).is_some(),
+            None => rows.iter().any(|r| {
+                r.outcome.as_ref().is_ok_and(|rep| {
+                    rep.parts
+                        .iter()
+                        .any(|x| x.part == *p && x.verdict != Verdict::Missing)
+                })
+            }),
+        })
+        .collect()
+}
+
+fn csv_field(s: &str) -> String {
+    // a leading = + - @ would be a formula in a spreadsheet
+    let s: String = printable(s);
+    let s = if s.starts_with(['=', '+', '-', '@']) {
+        format!("'{s}")
+    } else {
+        s
+    };
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s
+    }
+}
+
+/// The gradebook: student (and variant, when any file names one), marks per part, total,
+/// max.
+pub fn gradebook(rows: &[Row], problems: &Problems) -> String {
+    let cols = columns(rows, problems);
+    let variants = rows.iter().any(|r| r.variant.is_some());
+    let mut out = String::from("student");
+    if variants {
+        out.push_str(",variant");
+    }
+    for c in &cols {
+        out.push(',');
+        out.push_str(c);
+    }
+    out.push_str(",total,max\n");
+    for r in rows {
+        out.push_str(&csv_field(&r.student));
+        if variants {
+            out.push(',');
+            out.push_str(&csv_field(r.variant.as_deref().unwrap_or("")));
+        }
+        match &r.outcome {
+            Ok(rep) => {
+                for c in &cols {
+                    let m = rep
+                        .parts
+                        .iter()
+                        .find(|p| p.part == *c)
+                        .map_or(0.0, |p| p.marks);
+                    out.push_str(&format!(",{}", render::marks(m)));
+                }
+                out.push_str(&format!(
+                    ",{},{}\n",
+                    render::marks(rep.marks),
+                    render::marks(rep.max)
+                ));
+            }
+            Err(_) => {
+                // not marked: empty, not a zero a spreadsheet would average in
+                out.push_str(&",".repeat(cols.len() + 2));
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
+/// The class summary: files marked, the share with each part right, the common diagnoses.
+pub fn summary(rows: &[Row], problems: &Problems) -> String {
+    let marked: Vec<&Report> = rows
+        .iter()
+        .filter_map(|r| r.outcome.as_ref().ok())
+        .collect();
+    let mut out = format!(
+        "Marked {} of {} answer files for {}.\n",
+        marked.len(),
+        rows.len(),
+        problems.title()
+    );
+    let variants: std::collections::BTreeSet<&str> = rows
+        .iter()
+        .filter(|r| r.outcome.is_ok())
+        .filter_map(|r| r.variant.as_deref())
+        .collect();
+    if !variants.is_empty() {
+        out.push_str(&format!(
+            "Each against its own variant: {} variant(s) answered ({}).\n",
+            variants.len(),
+            variants.into_iter().collect::<Vec<_>>().join(", ")
+        ));
+    }
+    for r in rows {
+        if let Err(e) = &r.outcome {
+            let first = e.lines().next().unwrap_or("").trim_start_matches("error: ");
+            out.push_str(&format!(
+                "  not marked: {}: {}\n",
+                printable(&r.file.display().to_string()),
+                first
+            ));
+        }
+    }
+    if marked.is_empty() {
+        return out;
+    }
+    let total: f64 = marked.iter().map(|r| r.marks).sum();
+    let max = marked.iter().map(|r| r.max).fold(0.0, f64::max);
+    out.push_str(&format!(
+        "Mean mark {} / {}.\n\nPart                         right (of all marked)  answered  right (of those answering)\n",
+        render::marks((total / marked.len() as f64 * 10.0).round() / 10.0),
+        render::marks(max)
+    ));
+    for col in columns(rows, problems) {
+        let answered = marked
+            .iter()
+            .filter(|r| {
+                r.parts
+                    .iter()
+                    .any(|p| p.part == col && p.verdict != Verdict::Missing)
+            })
+            .count();
+        let right = marked
+            .iter()
+            .filter(|r| {
+                r.parts
+                    .iter()
+                    .any(|p| p.part == col && p.verdict == Verdict::Correct)
+            })
+            .count();
+        let of_answering = if answered == 0 {
+            "-".to_string()
+        } else {
+            format!("{:.0} %", 100.0 * right as f64 / answered as f64)
+        };
+        out.push_str(&format!(
+            "{:<28} {:>19.0} %  {answered:>8}  {of_answering:>26}\n",
+            part_title(col),
+            100.0 * right as f64 / marked.len() as f64
+        ));
+    }
+    let mut codes: BTreeMap<&str, usize> = BTreeMap::new();
+    for r in &marked {
+        for p in &r.parts {
+            for d in &p.diagnosis {
+                *codes.entry(d).or_default() += 1;
+            }
+        }
+    }
+    let mut common: Vec<(&str, usize)> = codes.into_iter().collect();
+    common.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
+    if !common.is_empty() {
+        out.push_str("\nMost common diagnoses:\n");
+        for (code, count) in common.iter().take(8) {
+            out.push_str(&format!("  {code:<26} {count}\n"));
+        }
+    }
+    out
+}
+
+/// A feedback sheet's file name for a row: the student id made safe as a file name.
+pub fn sheet_name(row: &Row) -> String {
+    let safe: String = row
+        .student
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' || c == '.' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let safe = safe.trim_start_matches('.').to_string();
+    if safe.is_empty() {
+        "student".into()
+    } else {
+        safe
+    }
+}
+
+/// The feedback sheet of a row: the Markdown of the report, or why the file was not marked.
+pub fn sheet(row: &Row) -> String {
+    match &row.outcome {
+        Ok(r) => render::markdown(r),
+        Err(e) => format!(
+            "# Feedback on your answer\n\nYour answer file `{}` could not be marked:\n\n```\n{}\n```\n",
+            printable(&row.file.display().to_string()).replace('`', "'"),
+            e.replace("```", "'''")
+        ),
+    }
+}

@@ -1,0 +1,825 @@
+//! Models given by Matrix Market files (`[matrices] mass = { file = "M.mtx" }`): the
+//! streaming reader of a real `coordinate` file, `general` (checked symmetric) or
+//! `symmetric` (the lower triangle), into the lower triangle by columns; and the
+//! `[matrices]` section that names the files, relative to the problem file. Such a model
+//! is numeric only: it never reaches the exact layer.
+
+use super::diagnostic::{describe_io, file_type_name, printable, Diagnostic, Source};
+use super::reader::{DeItem, Reader};
+use super::schema::Loc;
+use std::io::BufRead;
+use std::path::{Path, PathBuf};
+use toml::de::DeValue;
+
+/// A real symmetric n x n matrix as its lower triangle, by columns (compressed sparse
+/// column): the rows of column j are `row_idx[col_ptr[j]..col_ptr[j + 1]]`, ascending,
+/// the first at or below the diagonal; duplicates summed, explicit zeros kept.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SparseSymmetric {
+    /// The order of the matrix.
+    pub n: usize,
+    /// Where each column starts in `row_idx` and `values`; n + 1 entries, the last nnz.
+    pub col_ptr: Vec<usize>,
+    /// The row of each stored entry.
+    pub row_idx: Vec<usize>,
+    /// The value of each stored entry.
+    pub values: Vec<f64>,
+}
+
+impl SparseSymmetric {
+    /// The stored entries (the lower triangle).
+    pub fn nnz(&self) -> usize {
+        self.values.len()
+    }
+
+    /// Entry (i, i).
+    pub fn diagonal(&self, i: usize) -> f64 {
+        let rows = &self.row_idx[self.col_ptr[i]..self.col_ptr[i + 1]];
+        match rows.first() {
+            Some(&r) if r == i => self.values[self.col_ptr[i]],
+            _ => 0.0,
+        }
+    }
+
+    /// The lower triangle from (row, column, value) triples with row >= column.
+    pub fn from_lower_triplets(n: usize, mut entries: Vec<(usize, usize, f64)>) -> Self {
+        entries.sort_unstable_by_key(|&(i, j, _)| (j, i));
+        let mut col_ptr = vec![0usize; n + 1];
+        let mut row_idx = Vec::with_capacity(entries.len());
+        let mut values: Vec<f64> = Vec::with_capacity(entries.len());
+        let mut last: Option<(usize, usize)> = None;
+        for (i, j, v) in entries {
+            if last == Some((i, j)) {
+                *values.last_mut().expect("an entry") += v;
+                continue;
+            }
+            last = Some((i, j));
+            row_idx.push(i);
+            values.push(v);
+            col_ptr[j + 1] += 1;
+        }
+        for j in 0..n {
+            col_ptr[j + 1] += col_ptr[j];
+        }
+        SparseSymmetric {
+            n,
+            col_ptr,
+            row_idx,
+            values,
+        }
+    }
+}
+
+/// One matrix of the model: the path as written, where it was read, and its entries.
+#[derive(Clone, Debug)]
+pub struct MatrixFile {
+    /// The path as written in the problem file.
+    pub path: String,
+    /// The path read: relative to the problem file's folder.
+    pub resolved: PathBuf,
+    /// The symmetry the file's header declares.
+    pub symmetry: Symmetry,
+    /// The matrix, its lower triangle.
+    pub matrix: SparseSymmetric,
+    /// Where the file is named.
+    pub loc: Loc,
+}
+
+/// The symmetry a Matrix Market header declares.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Symmetry {
+    General,
+    Symmetric,
+}
+
+impl Symmetry {
+    pub fn name(self) -> &'static str {
+        match self {
+            Symmetry::General => "general",
+            Symmetry::Symmetric => "symmetric",
+        }
+    }
+}
+
+/// `[matrices]` given by files: numeric, of any size.
+#[derive(Clone, Debug)]
+pub struct MatrixFiles {
+    /// M.
+    pub mass: MatrixFile,
+    /// K.
+    pub stiffness: MatrixFile,
+    /// C, if there is damping.
+    pub damping: Option<MatrixFile>,
+    /// Where `[matrices]` is.
+    pub loc: Loc,
+}
+
+impl MatrixFiles {
+    /// The number of degrees of freedom.
+    pub fn n(&self) -> usize {
+        self.mass.matrix.n
+    }
+}
+
+/// A dense matrix as a Matrix Market array file (`array real general`, column by column),
+/// each value to the digits that read back to the same double.
+pub fn array_text(
+    rows: usize,
+    cols: usize,
+    value: impl Fn(usize, usize) -> f64,
+    comment: &str,
+) -> String {
+    use std::fmt::Write;
+    let mut out = String::with_capacity(rows * cols * 24 + 128);
+    out.push_str("%%MatrixMarket matrix array real general\n");
+    for line in comment.lines() {
+        let _ = writeln!(out, "% {line}");
+    }
+    let _ = writeln!(out, "{rows} {cols}");
+    for j in 0..cols {
+        for i in 0..rows {
+            let _ = writeln!(out, "{:e}", value(i, j));
+        }
+    }
+    out
+}
+
+/// Whether a `[matrices]` value names files (`mass = { file = ... }`).
+pub(crate) fn names_files(matrices: &DeItem) -> bool {
+    let DeValue::Table(t) = matrices.get_ref() else {
+        return false;
+    };
+    t.iter().any(|(_, v)| match v.get_ref() {
+        DeValue::Table(m) => m.contains_key("file"),
+        _ => false,
+    })
+}
+
+/// Why a file cannot be read, with where it was.
+struct Fault {
+    message: String,
+    /// 1-based line, the line's text, and the byte range in it.
+    line: Option<(usize, String, std::ops::Range<usize>)>,
+    help: String,
+}
+
+impl Fault {
+    fn whole(message: impl Into<String>, help: impl Into<String>) -> Fault {
+        Fault {
+            message: message.into(),
+            line: None,
+            help: help.into(),
+        }
+    }
+    fn at(
+        message: impl Into<String>,
+        line: usize,
+        text: &str,
+        span: std::ops::Range<usize>,
+        help: impl Into<String>,
+    ) -> Fault {
+        Fault {
+            message: message.into(),
+            line: Some((line, text.to_string(), span)),
+            help: help.into(),
+        }
+    }
+}
+
+const HEADER_HELP: &str = "the first line of a Matrix Market file is `%%MatrixMarket matrix coordinate real symmetric` (or `general`); write it with scipy.io.mmwrite or MATLAB's mmwrite";
+
+/// The spans of the whitespace-separated fields of a line.
+fn fields(line: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, c) in line.char_indices() {
+        match (c.is_whitespace(), start) {
+            (false, None) => start = Some(i),
+            (true, Some(s)) => {
+                out.push((s, &line[s..i]));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(s) = start {
+        out.push((s, &line[s..]));
+    }
+    out
+}
+
+/// Read a Matrix Market coordinate file line by line: memory in proportion to its entries.
+pub(crate) fn read(path: &Path) -> Result<(SparseSymmetric, Symmetry), Diagnostic> {
+    read_faults(path).map_err(|f| diagnostic(path, f))
+}
+
+fn diagnostic(path: &Path, f: Fault) -> Diagnostic {
+    let shown = path.display().to_string();
+    let d = Diagnostic::new(f.message).help(f.help);
+    match f.line {
+        // a source holding only the line, at its place, so the location reads FILE:LINE:COL
+        Some((line, text, span)) => {
+            let mut padded = "\n".repeat(line - 1);
+            let offset = padded.len();
+            padded.push_str(&text);
+            let source = Source::new(shown, padded);
+            d.at(
+                &source,
+                offset + span.start..offset + span.end.max(span.start + 1),
+            )
+        }
+        None => d.in_file(&Source::new(shown, "")),
+    }
+}
+
+fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
+    let shown = printable(&path.display().to_string());
+    let meta = std::fs::metadata(path).map_err(|e| {
+        Fault::whole(
+            format!("cannot read `{shown}`: {}", describe_io(&e)),
+            "check the path: it is relative to the problem file",
+        )
+    })?;
+    if !meta.is_file() {
+        return Err(Fault::whole(
+            format!(
+                "`{shown}` is {}, not a Matrix Market file",
+                file_type_name(&meta)
+            ),
+            "name a .mtx file",
+        ));
+    }
+    let file = std::fs::File::open(path).map_err(|e| {
+        Fault::whole(
+            format!("cannot read `{shown}`: {}", describe_io(&e)),
+            "check the file's permissions",
+        )
+    })?;
+    let mut reader = std::io::BufReader::with_capacity(1 << 16, file);
+    let mut line = String::new();
+    let mut number = 0usize;
+    let mut next = |line: &mut String, number: &mut usize| -> Result<bool, Fault> {
+        line.clear();
+        *number += 1;
+        let number = *number;
+        match reader.read_line(line) {
+            Ok(0) => Ok(false),
+            Ok(_) => {
+                let trimmed = line.trim_end_matches(['\n', '\r']).len();
+                line.truncate(trimmed);
+                Ok(true)
+            }
+            Err(e) => Err(Fault::whole(
+                format!(
+                    "cannot read line {number} of `{shown}`: {}",
+                    if e.kind() == std::io::ErrorKind::InvalidData {
+                        "it is not text".to_string()
+                    } else {
+                        describe_io(&e)
+                    }
+                ),
+                "a Matrix Market file is plain text",
+            )),
+        }
+    };
+    // the header
+    if !next(&mut line, &mut number)? {
+        return Err(Fault::whole(format!("`{shown}` is empty"), HEADER_HELP));
+    }
+    let header = fields(&line);
+    let words: Vec<String> = header.iter().map(|(_, w)| w.to_ascii_lowercase()).collect();
+    if words.first().map(String::as_str) != Some("%%matrixmarket") {
+        return Err(Fault::at(
+            "this is not a Matrix Market file: the first line does not start with %%MatrixMarket",
+            1,
+            &line,
+            0..line.len().min(14),
+            HEADER_HELP,
+        ));
+    }
+    let word = |k: usize| -> (&str, std::ops::Range<usize>) {
+        match header.get(k) {
+            Some(&(s, w)) => (words[k].as_str(), s..s + w.len()),
+            None => ("", line.len()..line.len()),
+        }
+    };
+    let (object, r) = word(1);
+    if object != "matrix" {
+        return Err(Fault::at(
+            format!("the object is `{object}`, not `matrix`"),
+            1,
+            &line,
+            r,
+            HEADER_HELP,
+        ));
+    }
+    let (format, r) = word(2);
+    if format != "coordinate" {
+        return Err(Fault::at(
+            format!("the format is `{format}`: mdof reads the sparse `coordinate` format"),
+            1,
+            &line,
+            r,
+            "write the matrix in coordinate format (scipy.io.mmwrite of a scipy.sparse matrix does)",
+        ));
+    }
+    let (field, r) = word(3);
+    if field != "real" && field != "integer" {
+        return Err(Fault::at(
+            format!("the field is `{field}`: mass, stiffness and damping matrices are `real`"),
+            1,
+            &line,
+            r,
+            "write the values as real numbers (a `pattern` file has no values; a `complex` one is not a physical M, C or K)",
+        ));
+    }
+    let (symmetry, r) = word(4);
+    let symmetry = match symmetry {
+        "general" => Symmetry::General,
+        "symmetric" => Symmetry::Symmetric,
+        other => {
+            return Err(Fault::at(
+                format!("the symmetry is `{other}`: mass, stiffness and damping matrices are `symmetric` (or `general` with both triangles)"),
+                1,
+                &line,
+                r,
+                HEADER_HELP,
+            ))
+        }
+    };
+    // comments, then the size line
+    let size = loop {
+        if !next(&mut line, &mut number)? {
+            return Err(Fault::whole(
+                format!("`{shown}` ends before its size line"),
+                "after the header and comments comes `ROWS COLUMNS ENTRIES`",
+            ));
+        }
+        if !line.starts_with('%') && !line.trim().is_empty() {
+            break number;
+        }
+    };
+    let parts = fields(&line);
+    let size_help = "the size line is `ROWS COLUMNS ENTRIES`, three whole numbers";
+    if parts.len() != 3 {
+        return Err(Fault::at(
+            format!("the size line has {} fields, not 3", parts.len()),
+            size,
+            &line,
+            0..line.len(),
+            size_help,
+        ));
+    }
+    let mut sizes = [0usize; 3];
+    for (k, &(s, w)) in parts.iter().enumerate() {
+        sizes[k] = w.parse().map_err(|_| {
+            Fault::at(
+                format!("`{}` is not a whole number", printable(w)),
+                size,
+                &line,
+                s..s + w.len(),
+                size_help,
+            )
+        })?;
+    }
+    let [rows, cols, count] = sizes;
+    if rows != cols {
+        return Err(Fault::at(
+            format!(
+                "the matrix is {rows} x {cols}: mass, stiffness and damping matrices are square"
+            ),
+            size,
+            &line,
+            0..line.len(),
+            "one row and one column per degree of freedom",
+        ));
+    }
+    if rows == 0 {
+        return Err(Fault::at(
+            "the matrix is 0 x 0",
+            size,
+            &line,
+            0..line.len(),
+            "one row and one column per degree of freedom",
+        ));
+    }
+    let n = rows;
+    let mut entries: Vec<(usize, usize, f64)> = Vec::new();
+    // the upper triangle of a general file, transposed, to compare with the lower one
+    let mut upper: Vec<(usize, usize, f64)> = Vec::new();
+    let mut read = 0usize;
+    while next(&mut line, &mut number)? {
+        if line.starts_with('%') || line.trim().is_empty() {
+            continue;
+        }
+        read += 1;
+        if read > count {
+            return Err(Fault::at(
+                format!("more entries than the {count} the size line gives"),
+                number,
+                &line,
+                0..line.len(),
+                "correct the count on the size line, or remove the extra entries",
+            ));
+        }
+        // the usual line, without allocating; anything else is diagnosed field by field
+        let mut it = line.split_ascii_whitespace();
+        let quick = match (it.next(), it.next(), it.next(), it.next()) {
+            (Some(a), Some(b), Some(c), None) => {
+                match (a.parse::<usize>(), b.parse::<usize>(), c.parse::<f64>()) {
+                    (Ok(i), Ok(j), Ok(v))
+                        if (1..=n).contains(&i) && (1..=n).contains(&j) && v.is_finite() =>
+                    {
+                        Some((i - 1, j - 1, v))
+                    }
+                    _ => None,
+                }
+            }
+            _ => None,
+        };
+        let (i, j, value) = match quick {
+            Some(x) => x,
+            None => return Err(entry_fault(&line, number, read, n)),
+        };
+        match symmetry {
+            Symmetry::Symmetric if i < j => {
+                return Err(Fault::at(
+                    format!(
+                        "entry {read} ({}, {}) is above the diagonal: a symmetric file holds the lower triangle",
+                        i + 1,
+                        j + 1
+                    ),
+                    number,
+                    &line,
+                    0..line.len(),
+                    "write entry (i, j) with i >= j, or declare the file `general` with both triangles",
+                ))
+            }
+            Symmetry::General if i < j => upper.push((j, i, value)),
+            _ => entries.push((i, j, value)),
+        }
+    }
+    if read < count {
+        return Err(Fault::whole(
+            format!("`{shown}` has {read} entries, fewer than the {count} its size line (line {size}) gives"),
+            "the file may be cut short: write it again",
+        ));
+    }
+    let lower = SparseSymmetric::from_lower_triplets(n, entries);
+    if symmetry == Symmetry::General {
+        let transposed = SparseSymmetric::from_lower_triplets(n, upper);
+        if let Some((i, j, a, b)) = asymmetry(&lower, &transposed) {
+            let (line_no, text, span) = locate(path, j, i).unwrap_or((size, String::new(), 0..0));
+            return Err(Fault {
+                message: format!(
+                    "the matrix is not symmetric: entry ({}, {}) is {} but entry ({}, {}) is {}",
+                    j + 1,
+                    i + 1,
+                    b,
+                    i + 1,
+                    j + 1,
+                    a
+                ),
+                line: (!text.is_empty()).then_some((line_no, text, span)),
+                help: "mass, stiffness and damping matrices are symmetric; check the entries (or write the lower triangle as a `symmetric` file)".into(),
+            });
+        }
+    }
+    Ok((lower, symmetry))
+}
+
+/// Why an entry line is not `ROW COLUMN VALUE` within the matrix.
+fn entry_fault(line: &str, number: usize, read: usize, n: usize) -> Fault {
+    let entry_help = "an entry is `ROW COLUMN VALUE`, the row and column from 1 to the size";
+    let parts = fields(line);
+    if parts.len() != 3 {
+        return Fault::at(
+            format!("entry {read} has {} fields, not 3", parts.len()),
+            number,
+            line,
+            0..line.len(),
+            entry_help,
+        );
+    }
+    let mut index = [0usize; 2];
+    for k in 0..2 {
+        let (s, w) = parts[k];
+        match w.parse::<usize>() {
+            Ok(i) if (1..=n).contains(&i) => index[k] = i - 1,
+            Ok(i) => {
+                return Fault::at(
+                    format!(
+                        "entry {read}: {} {i} is outside the {n} x {n} matrix",
+                        if k == 0 { "row" } else { "column" }
+                    ),
+                    number,
+                    line,
+                    s..s + w.len(),
+                    entry_help,
+                )
+            }
+            Err(_) => {
+                return Fault::at(
+                    format!("entry {read}: `{}` is not a whole number", printable(w)),
+                    number,
+                    line,
+                    s..s + w.len(),
+                    entry_help,
+                )
+            }
+        }
+    }
+    let (s, w) = parts[2];
+    match w.parse::<f64>() {
+        Ok(_) => Fault::at(
+            format!(
+                "entry {read} ({}, {}) is `{}`, not a finite number",
+                index[0] + 1,
+                index[1] + 1,
+                printable(w)
+            ),
+            number,
+            line,
+            s..s + w.len(),
+            "every entry is a finite number: check the program that wrote the file",
+        ),
+        Err(_) => Fault::at(
+            format!("entry {read}: `{}` is not a number", printable(w)),
+            number,
+            line,
+            s..s + w.len(),
+            entry_help,
+        ),
+    }
+}
+
+/// The first entry (i, j) with i > j where the lower triangle and the transposed upper
+/// one differ by more than rounding: (i, j, lower value, upper value).
+fn asymmetry(lower: &SparseSymmetric, upper: &SparseSymmetric) -> Option<(usize, usize, f64, f64)> {
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+    for j in 0..lower.n {
+        let column = |m: &SparseSymmetric| -> Vec<(usize, f64)> {
+            (m.col_ptr[j]..m.col_ptr[j + 1])
+                .map(|k| (m.row_idx[k], m.values[k]))
+                .filter(|&(i, v)| i > j && v != 0.0)
+                .collect()
+        };
+        let (a, b) = (column(lower), column(upper));
+        let (mut p, mut q) = (0, 0);
+        while p < a.len() || q < b.len() {
+            let (ia, va) = a.get(p).copied().unwrap_or((usize::MAX, 0.0));
+            let (ib, vb) = b.get(q).copied().unwrap_or((usize::MAX, 0.0));
+            let i = ia.min(ib);
+            let x = if ia == i { va } else { 0.0 };
+            let y = if ib == i { vb } else { 0.0 };
+            if !close(x, y) {
+                return Some((i, j, x, y));
+            }
+            p += usize::from(ia == i);
+            q += usize::from(ib == i);
+        }
+    }
+    None
+}
+
+/// The line of a file's entry (row, column), 0-based, read again for an error message.
+fn locate(path: &Path, row: usize, col: usize) -> Option<(usize, String, std::ops::Range<usize>)> {
+    let file = std::fs::File::open(path).ok()?;
+    let reader = std::io::BufReader::new(file);
+    for (k, line) in reader.lines().enumerate().skip(1) {
+        let line = line.ok()?;
+        let parts = fields(&line);
+        if parts.len() == 3
+            && parts[0].1.parse::<usize>().ok() == Some(row + 1)
+            && parts[1].1.parse::<usize>().ok() == Some(col + 1)
+        {
+            let len = line.len();
+            return Some((k + 1, line, 0..len));
+        }
+    }
+    None
+}
+
+impl Reader<'_> {
+    /// `[matrices]` naming Matrix Market files, relative to the problem file.
+    pub(super) fn matrix_files(&self, item: &DeItem) -> Result<MatrixFiles, Diagnostic> {
+        let table = self.table(item, "matrices")?;
+        self.known_keys(table, "matrices", &["mass", "stiffness", "damping"])
+            .map_err(|d| {
+                d.help("[matrices] given by files has mass, stiffness and (optionally) damping, each as { file = \"NAME.mtx\" }")
+            })?;
+        let file = |name: &str| -> Result<Option<MatrixFile>, Diagnostic> {
+            let key = format!("matrices.{name}");
+            let Some(v) = table.get(name) else {
+                return Ok(None);
+            };
+            let help = format!("write {name} = {{ file = \"{}.mtx\" }}, a Matrix Market file beside the problem file", &name[..1].to_uppercase());
+            let DeValue::Table(t) = v.get_ref() else {
+                return Err(self
+                    .err(format!("`{key}` must name a file like the other matrices, since this model is given by files"), v.span(), &key)
+                    .help(help));
+            };
+            self.known_keys(t, &key, &["file"])?;
+            let Some(f) = t.get("file") else {
+                return Err(self
+                    .err(format!("`{key}` has no `file`"), v.span(), &key)
+                    .help(help));
+            };
+            let written = self.string(f, &format!("{key}.file"))?;
+            let base = Path::new(&self.source.path)
+                .parent()
+                .unwrap_or(Path::new(""));
+            let resolved = base.join(written);
+            let (matrix, symmetry) = read(&resolved).map_err(|d| d.key(format!("{key}.file")))?;
+            Ok(Some(MatrixFile {
+                path: written.to_string(),
+                resolved,
+                symmetry,
+                matrix,
+                loc: self.loc(&format!("{key}.file"), f),
+            }))
+        };
+        let mass = file("mass")?.ok_or_else(|| {
+            self.err("[matrices] has no `mass`", item.span(), "matrices")
+                .help("add mass = { file = \"M.mtx\" }")
+        })?;
+        let stiffness = file("stiffness")?.ok_or_else(|| {
+            self.err("[matrices] has no `stiffness`", item.span(), "matrices")
+                .help("add stiffness = { file = \"K.mtx\" } (a flexibility matrix cannot be given by a file)")
+        })?;
+        let damping = file("damping")?;
+        let n = mass.matrix.n;
+        for other in std::iter::once(&stiffness).chain(&damping) {
+            if other.matrix.n != n {
+                let m = other.matrix.n;
+                return Err(self
+                    .err(
+                        format!(
+                            "`{}` is {m} x {m} but the mass matrix `{}` is {n} x {n}",
+                            printable(&other.path),
+                            printable(&mass.path)
+                        ),
+                        other.loc.span.clone(),
+                        &other.loc.key,
+                    )
+                    .help("all matrices have one row and column per degree of freedom"));
+            }
+        }
+        Ok(MatrixFiles {
+            mass,
+            stiffness,
+            damping,
+            loc: self.loc("matrices", item),
+        })
+    }
+}
+
+/// The most modes `[solve] modes` may ask for.
+pub const MAX_MODES: usize = 1000;
+
+/// What a model given by files cannot have: everything the exact layer derives.
+const EXACT_ONLY: &[(&str, &str)] = &[
+    ("forces", "a force on a coordinate of a model given by files goes under [response] inputs"),
+    ("equilibrium", "a model given by files is linear already: it has no equilibrium to find"),
+    ("matrix_iteration", "matrix iteration is for small models; [solve] modes = N gives the lowest modes of a large one"),
+    ("dunkerley", "Dunkerley's estimate is for small models; [solve] modes = N gives the lowest modes"),
+    ("rayleigh", "Rayleigh's estimate is for small models; [solve] modes = N gives the lowest modes"),
+    ("whirling", "the whirling speed is for small models given by their matrices or a beam"),
+    ("show", "a model given by files has no energies to show"),
+    ("initial", "the free response from initial conditions is for models in the problem file"),
+];
+
+impl Reader<'_> {
+    /// Refuse, for a model given by files, the sections that need the exact matrices.
+    pub(super) fn numeric_only(
+        &self,
+        doc: &toml::de::DeTable,
+        coordinates: Option<&DeItem>,
+    ) -> Result<(), Diagnostic> {
+        for (key, help) in EXACT_ONLY {
+            if let Some((k, _)) = doc.get_key_value(*key) {
+                return Err(self
+                    .err(
+                        format!("`{key}` is not available for a model given by Matrix Market files (numeric only)"),
+                        k.span(),
+                        key,
+                    )
+                    .help(*help));
+            }
+        }
+        if let Some(DeValue::Table(t)) = doc.get("solve").map(|s| s.get_ref()) {
+            if let Some((k, _)) = t.get_key_value("operating_speed") {
+                return Err(self
+                    .err(
+                        "`operating_speed` is not available for a model given by Matrix Market files",
+                        k.span(),
+                        "solve.operating_speed",
+                    )
+                    .help("compare the natural frequencies in the output with the operating speed"));
+            }
+        }
+        if let Some(c) = coordinates {
+            return Err(self
+                .err(
+                    "a model given by files names its coordinates x1, x2, ... in the order of the matrices' rows",
+                    c.span(),
+                    "coordinates",
+                )
+                .help("remove `coordinates`; refer to degree of freedom i as \"xi\" in [response]"));
+        }
+        Ok(())
+    }
+
+    /// `[solve] shift`: a frequency, exactly in rad/s.
+    pub(super) fn shift(
+        &self,
+        item: &DeItem,
+        key: &str,
+        symbols: &mut super::reader::Symbols,
+    ) -> Result<super::schema::Speed, Diagnostic> {
+        let (rad_per_s, _) = self.frequency(item, key, symbols)?;
+        let text = match item.get_ref() {
+            DeValue::String(s) => s.to_string(),
+            _ => self.source.text[item.span()].to_string(),
+        };
+        Ok(super::schema::Speed {
+            text,
+            rad_per_s,
+            loc: self.loc(key, item),
+        })
+    }
+}
+
+/// The modes found without `[solve] modes`.
+pub const DEFAULT_MODES: usize = 10;
+
+/// The most receptances (outputs times inputs) of a model given by files.
+pub const MAX_RECEPTANCES: usize = 100;
+
+impl Reader<'_> {
+    /// `[response] residual_flexibility` and `direct_checks`, which only a model given by
+    /// files has.
+    pub(super) fn large_keys(
+        &self,
+        table: &toml::de::DeTable,
+        files: bool,
+        receptances: usize,
+    ) -> Result<(bool, Option<usize>), Diagnostic> {
+        for key in ["residual_flexibility", "direct_checks"] {
+            if let (Some((k, _)), false) = (table.get_key_value(key), files) {
+                return Err(self
+                    .err(
+                        format!("`{key}` is for models given by Matrix Market files, whose modes are found only in part"),
+                        k.span(),
+                        &format!("response.{key}"),
+                    )
+                    .help("every mode of a model in the problem file is computed; remove the key"));
+            }
+        }
+        if files && receptances > MAX_RECEPTANCES {
+            let (k, _) = table
+                .get_key_value("outputs")
+                .or_else(|| table.get_key_value("inputs"))
+                .expect("outputs given");
+            return Err(self
+                .err(
+                    format!("{receptances} receptances (outputs times inputs) are asked; at most {MAX_RECEPTANCES} for a model given by files"),
+                    k.span(),
+                    "response.outputs",
+                )
+                .help("list fewer outputs or inputs"));
+        }
+        let residual = match table.get("residual_flexibility") {
+            None => false,
+            Some(v) => match v.get_ref() {
+                DeValue::Boolean(b) => *b,
+                _ => {
+                    return Err(self
+                        .err("`residual_flexibility` must be true or false", v.span(), "response.residual_flexibility")
+                        .help("write residual_flexibility = true to add the static contribution of the modes not computed"))
+                }
+            },
+        };
+        let checks = table
+            .get("direct_checks")
+            .map(|v| self.count(v, "response.direct_checks", 0..=20))
+            .transpose()?;
+        Ok((residual, checks))
+    }
+}
+
+/// The coordinates x1..xn of a model given by files. No expression can name them (the
+/// model has no energies, forces or equilibrium), so rather than intern n symbols they
+/// share one placeholder whose name is not a valid identifier.
+pub(super) fn coordinates(n: usize, loc: &Loc) -> Vec<super::schema::Coordinate> {
+    let placeholder = mdof_algebra::Var::symbol("(degree of freedom of a matrix file)");
+    (1..=n)
+        .map(|i| super::schema::Coordinate {
+            name: format!("x{i}"),
+            var: placeholder,
+            velocity: placeholder,
+            acceleration: placeholder,
+            loc: loc.clone(),
+        })
+        .collect()
+}

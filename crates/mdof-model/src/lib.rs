@@ -1,0 +1,10 @@
+#![warn(missing_docs)]
+//! The model of a vibrating system, knowing nothing of how it is reported: `mechanics`
+//! (from a problem to the linear system M x'' + C x' + K x = f), `modal` (numeric
+//! eigen-solutions), `methods` (matrix iteration and the approximate methods) and
+//! `response` (the forced response).
+
+pub mod mechanics;
+pub mod methods;
+pub mod modal;
+pub mod response;

@@ -1,0 +1,399 @@
+//! Lagrange's equation for every coordinate, term by term and exactly, the static
+//! equilibrium, and the linearisation about it: M = d2T/dq'dq', C = d2D/dq'dq',
+//! K = d2U/dqdq at the equilibrium, cross-checked against the linear part of the full
+//! non-linear equations.
+
+use super::error::Error;
+use mdof_input::schema::{Coordinate, Energies, Loc, Problem};
+use mdof_algebra::calculus::{self, partial, substitute, time_derivative, TimeDependence};
+use mdof_algebra::matrix::Matrix;
+use mdof_algebra::{print, RatFunc, Var};
+use std::collections::HashMap;
+
+/// The worked terms of Lagrange's equation for one coordinate.
+#[derive(Clone, Debug)]
+pub struct LagrangeTerms {
+    /// dT/dq'
+    pub momentum: RatFunc,
+    /// d/dt (dT/dq')
+    pub momentum_rate: RatFunc,
+    /// dT/dq
+    pub kinetic_gradient: RatFunc,
+    /// dU/dq
+    pub potential_gradient: RatFunc,
+    /// dD/dq'
+    pub dissipation_gradient: RatFunc,
+    /// Q
+    pub force: RatFunc,
+    /// The left-hand side d/dt(dT/dq') - dT/dq + dU/dq + dD/dq'.
+    pub lhs: RatFunc,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum EquilibriumSource {
+    /// q = 0 satisfies dU/dq = 0.
+    Origin,
+    /// Solved from dU/dq = 0.
+    Solved,
+    /// Given in the `[equilibrium]` section and verified.
+    Given,
+}
+
+/// The linearised equations M x'' + C x' + K x = f about the equilibrium.
+#[derive(Clone, Debug)]
+pub struct Linear {
+    pub mass: Matrix,
+    pub damping: Matrix,
+    pub stiffness: Matrix,
+    pub forces: Vec<RatFunc>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Derivation {
+    pub terms: Vec<LagrangeTerms>,
+    pub equilibrium: Vec<RatFunc>,
+    pub equilibrium_source: EquilibriumSource,
+    /// Whether T, U or D are other than quadratic in q and q' (so linearisation changed them).
+    pub nonlinear: bool,
+    /// For non-quadratic energies: their second-order Taylor polynomials about the
+    /// equilibrium (T2, U2, D2), whose Hessians are M, K and C.
+    pub quadratic: Option<[RatFunc; 3]>,
+    pub linear: Linear,
+}
+
+pub struct Motion<'a> {
+    pub coordinates: &'a [Coordinate],
+    /// Base motions (a parameter, its velocity, its acceleration): known functions of time.
+    pub moving: &'a [(Var, Var, Var)],
+}
+
+impl TimeDependence for Motion<'_> {
+    fn derivative_of(&self, v: Var) -> Option<Var> {
+        let moved = self.moving.iter().map(|m| (m.0, m.1, m.2));
+        let coordinates = self
+            .coordinates
+            .iter()
+            .map(|c| (c.var, c.velocity, c.acceleration));
+        coordinates.chain(moved).find_map(|(x, x1, x2)| {
+            if x == v {
+                Some(x1)
+            } else if x1 == v {
+                Some(x2)
+            } else {
+                None
+            }
+        })
+    }
+    fn is_time(&self, v: Var) -> bool {
+        v.symbol_name().is_some_and(|n| &*n == "t")
+    }
+}
+
+pub fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Error> {
+    let coords = &problem.coordinates;
+    let n = coords.len();
+    let moving = problem.base_motion();
+    let motion = Motion {
+        coordinates: coords,
+        moving: &moving,
+    };
+    // base motions are zero at the equilibrium and in the linearisation
+    let still: HashMap<Var, RatFunc> = moving
+        .iter()
+        .flat_map(|m| [m.0, m.1, m.2])
+        .map(|v| (v, RatFunc::zero()))
+        .collect();
+    let t = &energies.kinetic.value;
+    let u = &energies.potential.value;
+    let zero = RatFunc::zero();
+    let d = energies.dissipation.as_ref().map_or(&zero, |e| &e.value);
+
+    let mut terms = Vec::with_capacity(n);
+    for (i, c) in coords.iter().enumerate() {
+        let momentum = partial(t, c.velocity);
+        let momentum_rate = time_derivative(&momentum, &motion);
+        let kinetic_gradient = partial(t, c.var);
+        let potential_gradient = partial(u, c.var);
+        let dissipation_gradient = partial(d, c.velocity);
+        let force = energies.forces[i]
+            .as_ref()
+            .map_or_else(RatFunc::zero, |f| f.value.clone());
+        let lhs = momentum_rate
+            .sub(&kinetic_gradient)
+            .add(&potential_gradient)
+            .add(&dissipation_gradient);
+        terms.push(LagrangeTerms {
+            momentum,
+            momentum_rate,
+            kinetic_gradient,
+            potential_gradient,
+            dissipation_gradient,
+            force,
+            lhs,
+        });
+    }
+
+    let gradient: Vec<RatFunc> = terms
+        .iter()
+        .map(|t| substitute(&t.potential_gradient, &still))
+        .collect();
+    let (equilibrium, source) = equilibrium(problem, &gradient)?;
+
+    // the point of linearisation: q = q0, q' = 0, q'' = 0
+    let mut at: HashMap<Var, RatFunc> = HashMap::new();
+    for (c, q0) in coords.iter().zip(&equilibrium) {
+        at.insert(c.var, q0.clone());
+        at.insert(c.velocity, RatFunc::zero());
+        at.insert(c.acceleration, RatFunc::zero());
+    }
+    at.extend(still.clone());
+    // an energy with a velocity or a coordinate in a denominator may be undefined there
+    let kinetic_loc = &energies.kinetic.loc;
+    let undefined = |what: &str, at: &Loc| Error::UndefinedAtEquilibrium {
+        what: what.to_string(),
+        at: at.clone(),
+    };
+    let at_point = |f: &RatFunc, what: &str, loc: &Loc| {
+        calculus::try_substitute(f, &at).ok_or_else(|| undefined(what, loc))
+    };
+    let hessian = |f: &RatFunc, by_velocity: bool, what: &str, loc: &Loc| {
+        let var = |c: &Coordinate| if by_velocity { c.velocity } else { c.var };
+        let first: Vec<RatFunc> = coords.iter().map(|c| partial(f, var(c))).collect();
+        let mut rows = Vec::with_capacity(n);
+        for d in &first {
+            let row: Result<Vec<RatFunc>, Error> = coords
+                .iter()
+                .map(|c| at_point(&partial(d, var(c)), what, loc))
+                .collect();
+            rows.push(row?);
+        }
+        Ok::<Matrix, Error>(Matrix::from_rows(rows))
+    };
+    let dissipation_loc = energies
+        .dissipation
+        .as_ref()
+        .map_or(kinetic_loc, |e| &e.loc);
+    let mass = hessian(t, true, "kinetic energy", kinetic_loc)?;
+    let stiffness = hessian(u, false, "potential energy", &energies.potential.loc)?;
+    let damping = hessian(d, true, "dissipation function", dissipation_loc)?;
+    // a base motion h moves the equations by its linear terms: the forces k h + c h' (+ m h'')
+    let mut forces: Vec<RatFunc> = Vec::with_capacity(n);
+    for (i, x) in terms.iter().enumerate() {
+        let loc = energies.forces[i].as_ref().map_or(kinetic_loc, |f| &f.loc);
+        let mut f = at_point(&x.force, "generalised force", loc)?;
+        for v in moving.iter().flat_map(|m| [m.0, m.1, m.2]) {
+            let rate = at_point(&partial(&x.lhs, v), "equation of motion", kinetic_loc)?;
+            f = f.sub(&rate.mul(&RatFunc::var(v)));
+        }
+        forces.push(f);
+    }
+
+    // cross-check: the linear part of each full equation gives the same matrices
+    for (i, term) in terms.iter().enumerate() {
+        for (j, c) in coords.iter().enumerate() {
+            let checks = [
+                (c.acceleration, mass.get(i, j), "mass"),
+                (c.velocity, damping.get(i, j), "damping"),
+                (c.var, stiffness.get(i, j), "stiffness"),
+            ];
+            for (v, expected, what) in checks {
+                let got = at_point(&partial(&term.lhs, v), "equation of motion", kinetic_loc)?;
+                if &got != expected {
+                    return Err(Error::NotQuadratic {
+                        detail: format!(
+                            "the {what} term of the equation for {} does not follow from a quadratic form: \
+                             the linearised equation gives {} where d2/d{}d{} gives {}",
+                            c.name,
+                            print::text(&got),
+                            coords[i].name,
+                            c.name,
+                            print::text(expected)
+                        ),
+                        at: energies.kinetic.loc.clone(),
+                    });
+                }
+            }
+        }
+    }
+
+    let nonlinear = [t, u, d].iter().any(|f| !is_quadratic(f, coords));
+    let quadratic = if nonlinear {
+        let point: Vec<(Var, RatFunc)> = coords
+            .iter()
+            .zip(&equilibrium)
+            .flat_map(|(c, q0)| [(c.var, q0.clone()), (c.velocity, RatFunc::zero())])
+            .collect();
+        let expand = |f: &RatFunc, what: &str, loc: &Loc| {
+            calculus::taylor2(f, &point).ok_or_else(|| undefined(what, loc))
+        };
+        Some([
+            expand(t, "kinetic energy", kinetic_loc)?,
+            expand(u, "potential energy", &energies.potential.loc)?,
+            expand(d, "dissipation function", dissipation_loc)?,
+        ])
+    } else {
+        None
+    };
+    Ok(Derivation {
+        terms,
+        equilibrium,
+        equilibrium_source: source,
+        nonlinear,
+        quadratic,
+        linear: Linear {
+            mass,
+            damping,
+            stiffness,
+            forces,
+        },
+    })
+}
+
+/// Whether f is a polynomial of degree <= 2 in the coordinates and velocities, free of kernels.
+fn is_quadratic(f: &RatFunc, coords: &[Coordinate]) -> bool {
+    if !f.den().is_one() {
+        return false;
+    }
+    let moving: Vec<Var> = coords.iter().flat_map(|c| [c.var, c.velocity]).collect();
+    f.num().terms().iter().all(|(m, _)| {
+        let deg: u32 = m
+            .pairs()
+            .iter()
+            .filter(|p| moving.contains(&p.0))
+            .map(|p| p.1)
+            .sum();
+        let kernel_moves = m.pairs().iter().any(|p| {
+            p.0.as_kernel()
+                .is_some_and(|k| moving.iter().any(|&v| k.arg.depends_on(v)))
+        });
+        deg <= 2 && !kernel_moves
+    })
+}
+
+fn equilibrium(
+    problem: &Problem,
+    gradient: &[RatFunc],
+) -> Result<(Vec<RatFunc>, EquilibriumSource), Error> {
+    let coords = &problem.coordinates;
+    let n = coords.len();
+    let residual_at = |q0: &[RatFunc]| -> Option<Vec<RatFunc>> {
+        let at: HashMap<Var, RatFunc> = coords
+            .iter()
+            .map(|c| c.var)
+            .zip(q0.iter().cloned())
+            .collect();
+        gradient
+            .iter()
+            .map(|g| calculus::try_substitute(g, &at))
+            .collect()
+    };
+    if !problem.equilibrium.is_empty() {
+        let mut q0 = vec![RatFunc::zero(); n];
+        for (i, e) in &problem.equilibrium {
+            q0[*i] = e.value.clone();
+        }
+        let residual = residual_at(&q0);
+        let bad = match &residual {
+            None => Some(0),
+            Some(r) => r.iter().position(|x| !x.is_zero()),
+        };
+        if let Some(i) = bad {
+            let (_, e) = &problem.equilibrium[0];
+            let detail = residual
+                .map(|r| {
+                    format!(
+                        "dU/d{} = {} there, not 0",
+                        coords[i].name,
+                        print::text(&r[i])
+                    )
+                })
+                .unwrap_or_else(|| "the potential energy is undefined there".into());
+            return Err(Error::NotEquilibrium {
+                detail,
+                at: e.loc.clone(),
+            });
+        }
+        return Ok((q0, EquilibriumSource::Given));
+    }
+    let origin = vec![RatFunc::zero(); n];
+    if residual_at(&origin).is_some_and(|r| r.iter().all(RatFunc::is_zero)) {
+        return Ok((origin, EquilibriumSource::Origin));
+    }
+    if let Some(q0) = solve_affine(problem, gradient) {
+        if residual_at(&q0).is_some_and(|r| r.iter().all(RatFunc::is_zero)) {
+            return Ok((q0, EquilibriumSource::Solved));
+        }
+    }
+    let energies_loc = match &problem.system {
+        mdof_input::schema::System::Energies(e) => e.potential.loc.clone(),
+        mdof_input::schema::System::Matrices(m) => m.stiffness.loc.clone(),
+        mdof_input::schema::System::Beam(b) => b.loc.clone(),
+        mdof_input::schema::System::Elements(e) => e.loc.clone(),
+        mdof_input::schema::System::MatrixFiles(m) => m.loc.clone(),
+    };
+    let r = residual_at(&origin).unwrap_or_default();
+    let detail = r
+        .iter()
+        .zip(coords)
+        .find(|(x, _)| !x.is_zero())
+        .map(|(x, c)| format!(" (at q = 0, dU/d{} = {})", c.name, print::text(x)))
+        .unwrap_or_default();
+    Err(Error::NoEquilibrium {
+        detail,
+        at: energies_loc,
+    })
+}
+
+/// Coordinates that appear inside functions (angles) are set to 0; the gradient must
+/// then be affine in the others, which are solved for exactly.
+fn solve_affine(problem: &Problem, gradient: &[RatFunc]) -> Option<Vec<RatFunc>> {
+    let coords = &problem.coordinates;
+    let n = coords.len();
+    let in_kernel = |v: Var| {
+        gradient.iter().any(|g| {
+            g.vars()
+                .iter()
+                .any(|k| k.as_kernel().is_some_and(|k| k.arg.depends_on(v)))
+        })
+    };
+    let angles: Vec<usize> = (0..n).filter(|&i| in_kernel(coords[i].var)).collect();
+    let at: HashMap<Var, RatFunc> = angles
+        .iter()
+        .map(|&i| (coords[i].var, RatFunc::zero()))
+        .collect();
+    let g: Vec<RatFunc> = gradient
+        .iter()
+        .map(|x| calculus::try_substitute(x, &at))
+        .collect::<Option<_>>()?;
+    let free: Vec<usize> = (0..n).filter(|i| !angles.contains(i)).collect();
+    // g = A q + b in the free coordinates
+    let rows: Vec<usize> = (0..n).filter(|&i| !g[i].is_zero()).collect();
+    if rows.len() != free.len() {
+        return None;
+    }
+    let zero_free: HashMap<Var, RatFunc> = free
+        .iter()
+        .map(|&i| (coords[i].var, RatFunc::zero()))
+        .collect();
+    let a = Matrix::from_fn(rows.len(), free.len(), |r, c| {
+        partial(&g[rows[r]], coords[free[c]].var)
+    });
+    if a.to_rows()
+        .iter()
+        .flatten()
+        .any(|x| free.iter().any(|&i| x.depends_on(coords[i].var)))
+    {
+        return None;
+    }
+    let b: Vec<RatFunc> = rows
+        .iter()
+        .map(|&r| substitute(&g[r], &zero_free).neg())
+        .collect();
+    let inv = a.inverse()?;
+    let sol = inv.mul_vec(&b);
+    let mut q0 = vec![RatFunc::zero(); n];
+    for (k, &i) in free.iter().enumerate() {
+        q0[i] = sol[k].clone();
+    }
+    Some(q0)
+}

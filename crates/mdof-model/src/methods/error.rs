@@ -1,0 +1,99 @@
+//! Why a method the problem asks for cannot run: a singular shift, a trial vector that
+//! misses its mode, iterates that vanish, outgrow exact arithmetic or do not converge, or
+//! a flexibility matrix that does not exist.
+
+use mdof_input::diagnostic::Cause;
+use mdof_input::schema::Loc;
+use std::fmt;
+
+/// The methods that need the flexibility matrix.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum NeedsFlexibility {
+    Dunkerley,
+    StaticDeflection,
+    Whirling,
+}
+
+#[derive(Clone, Debug)]
+pub enum Error {
+    SingularShift {
+        at: Loc,
+    },
+    ToleranceNeedsValues {
+        at: Loc,
+    },
+    /// The trial vector is M-orthogonal to the mode the iteration should find.
+    OrthogonalStart {
+        mode: usize,
+        at: Loc,
+    },
+    Vanished {
+        mode: usize,
+        at: Loc,
+    },
+    /// The exact iterates outgrew the size exact arithmetic handles.
+    TooLarge {
+        done: usize,
+        at: Loc,
+    },
+    NotConverged {
+        mode: usize,
+        cap: usize,
+        last: f64,
+        change: f64,
+        at: Loc,
+    },
+    SingularStiffness {
+        needs: NeedsFlexibility,
+        at: Loc,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::SingularShift { .. } => write!(f, "K + s M is singular for this shift"),
+            Error::ToleranceNeedsValues { .. } => write!(f, "iterating to a tolerance needs numbers, and some parameters have no value"),
+            Error::OrthogonalStart { mode, .. } => write!(f, "the trial vector is M-orthogonal to mode {mode}, so the iteration would converge to another mode"),
+            Error::Vanished { mode, .. } => write!(f, "for mode {mode}, D u vanished: the trial vector lies in the modes already swept out"),
+            Error::TooLarge { done, .. } => write!(f, "the exact iterates in the parameters grow too large after {done} iterations"),
+            Error::NotConverged { mode, cap, last, change, .. } => write!(f, "matrix iteration for mode {mode} did not converge in {cap} iterations: the last estimate is omega^2 = {last:.6e}, still changing by {change:.1e}"),
+            Error::SingularStiffness { needs, .. } => f.write_str(match needs {
+                NeedsFlexibility::Dunkerley => "Dunkerley's method needs the flexibility matrix, and K is singular (a rigid-body mode)",
+                NeedsFlexibility::StaticDeflection => "the static deflection needs K to be invertible, and it is singular (a rigid-body mode)",
+                NeedsFlexibility::Whirling => "the whirling speed needs the shaft's flexibility, and K is singular",
+            }),
+        }
+    }
+}
+
+impl Cause for Error {
+    fn help(&self) -> String {
+        match self {
+            Error::SingularShift { .. } => "choose another shift (s = -omega^2 of a mode makes K + s M singular)",
+            Error::ToleranceNeedsValues { .. } => "give every parameter a value, or a fixed number of iterations (iterations = 5) for an exact iteration in the parameters",
+            Error::OrthogonalStart { .. } => "start from a vector with some of that mode in it; all ones usually works",
+            Error::Vanished { .. } => "use another trial vector",
+            Error::TooLarge { .. } => "give the parameters values (the iteration is then exact in numbers), or fewer iterations",
+            Error::NotConverged { .. } => "two modes with (nearly) equal frequencies converge slowly; loosen the tolerance or give a fixed number of iterations",
+            Error::SingularStiffness { needs, .. } => match needs {
+                NeedsFlexibility::Dunkerley => "Dunkerley's estimate applies to systems fixed against rigid-body motion",
+                NeedsFlexibility::StaticDeflection => "give a trial vector instead, e.g. trial = [1, 2, 3]",
+                NeedsFlexibility::Whirling => "give the shaft's supports (a beam) or its flexibility matrix",
+            },
+        }
+        .to_string()
+    }
+
+    fn loc(&self) -> Option<&Loc> {
+        match self {
+            Error::SingularShift { at }
+            | Error::ToleranceNeedsValues { at }
+            | Error::OrthogonalStart { at, .. }
+            | Error::Vanished { at, .. }
+            | Error::TooLarge { at, .. }
+            | Error::NotConverged { at, .. }
+            | Error::SingularStiffness { at, .. } => Some(at),
+        }
+    }
+}

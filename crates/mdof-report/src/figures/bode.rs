@@ -1,0 +1,561 @@
+//! Frequency-response plots: the Bode plot (the magnitude in decibels over the phase,
+//! against frequency on a logarithmic or linear axis, one curve per output, the natural
+//! frequencies marked) and the Nyquist plot of a receptance (Im against Re).
+
+use super::axis::{spread, Axis};
+use super::scene::{
+    label_width, Anchor, Colour, Dash, Label, Rect, Scene, Size, Stroke, Text, Weight, ASCENT,
+    DESCENT,
+};
+use super::{MARGIN, WIDTH};
+use crate::number::short;
+
+/// One curve: its legend and, per frequency, (|H|, phase in degrees) where defined.
+#[derive(Clone, Debug)]
+pub struct BodeSeries {
+    pub label: Label,
+    pub points: Vec<Option<(f64, f64)>>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Bode<'a> {
+    /// The frequencies, in the unit of `x_label`, ascending.
+    pub x: &'a [f64],
+    pub series: Vec<BodeSeries>,
+    /// Natural frequencies to mark (same unit), with their labels.
+    pub marks: Vec<(f64, Label)>,
+    pub log_x: bool,
+    pub x_label: &'a str,
+    pub magnitude_label: &'a str,
+}
+
+const TICK: f64 = 4.0;
+const MAG_H: f64 = 170.0;
+const PHASE_H: f64 = 110.0;
+const GAP: f64 = 18.0;
+/// The most points a curve is drawn with.
+const MAX_POINTS: usize = 600;
+/// The magnitude axis spans at most this many decibels below the largest value.
+const MAX_DB_SPAN: f64 = 160.0;
+
+/// The stroke of the i-th curve.
+pub fn series_stroke(i: usize) -> Stroke {
+    match i % 4 {
+        0 => Stroke::solid(Colour::Blue, 1.8),
+        1 => Stroke::dashed(Colour::Red, 1.8, Dash::DASHED),
+        2 => Stroke::dashed(Colour::Ink, 1.8, Dash::DOTTED),
+        _ => Stroke::dashed(Colour::Grey, 1.8, Dash::Pattern(9.0, 3.0)),
+    }
+}
+
+/// Draws a legend, a sample of each series' stroke and its label, in rows from `top`
+/// between `left` and `right`; returns where the content below it starts.
+pub(super) fn legend(
+    scene: &mut Scene,
+    labels: &[&Label],
+    (left, right): (f64, f64),
+    top: f64,
+) -> f64 {
+    let size = Size::Normal.units();
+    let sample = 26.0;
+    let line_h = ASCENT * size + DESCENT * size;
+    let (mut x, mut y) = (left, top);
+    for (i, label) in labels.iter().enumerate() {
+        let w = sample + 5.0 + label_width(label, size, Weight::Normal);
+        if x + w > right && x > left {
+            x = left;
+            y += line_h + 4.0;
+        }
+        let mid = y + ASCENT * size * 0.6;
+        scene.line((x, mid), (x + sample, mid), series_stroke(i));
+        scene.text(Text::new(
+            (x + sample + 5.0, y + ASCENT * size),
+            (*label).clone(),
+            Anchor::Start,
+        ));
+        x += w + 14.0;
+    }
+    y + line_h + 6.0
+}
+
+/// Ticks of a logarithmic axis from `lo` to `hi` (> 0): decades, or 1-2-5 in each decade
+/// when the range holds fewer than two decades.
+fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let first = lo.log10().floor() as i32 - 1;
+    let last = hi.log10().ceil() as i32 + 1;
+    for mantissas in [
+        &[1.0][..],
+        &[1.0, 2.0, 5.0],
+        &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0],
+    ] {
+        let ticks: Vec<f64> = (first..=last)
+            .flat_map(|e| mantissas.iter().map(move |m| m * 10f64.powi(e)))
+            .filter(|t| *t >= lo * (1.0 - 1e-9) && *t <= hi * (1.0 + 1e-9))
+            .collect();
+        if ticks.len() >= 2 {
+            // at most about eight labels
+            let every = ticks.len().div_ceil(8);
+            return ticks.into_iter().step_by(every).collect();
+        }
+    }
+    vec![lo, hi]
+}
+
+/// Phases made continuous along a curve (jumps over 180 degrees removed).
+pub fn unwrap_degrees(points: &[Option<(f64, f64)>]) -> Vec<Option<(f64, f64)>> {
+    let mut last: Option<f64> = None;
+    points
+        .iter()
+        .map(|p| {
+            let (m, ph) = (*p)?;
+            let mut ph = ph;
+            if let Some(l) = last {
+                while ph - l > 180.0 {
+                    ph -= 360.0;
+                }
+                while l - ph > 180.0 {
+                    ph += 360.0;
+                }
+            }
+            last = Some(ph);
+            Some((m, ph))
+        })
+        .collect()
+}
+
+fn decibels(m: f64) -> f64 {
+    20.0 * m.log10()
+}
+
+/// Every k-th index so that at most MAX_POINTS remain (the ends kept).
+fn thinned(n: usize) -> Vec<usize> {
+    let every = n.div_ceil(MAX_POINTS).max(1);
+    let mut v: Vec<usize> = (0..n).step_by(every).collect();
+    if v.last() != Some(&(n.saturating_sub(1))) && n > 0 {
+        v.push(n - 1);
+    }
+    v
+}
+
+impl Bode<'_> {
+    pub(crate) fn scene(&self) -> Scene {
+        let mut scene = Scene::new(WIDTH);
+        let (size, small) = (Size::Normal.units(), Size::Small.units());
+        let series: Vec<BodeSeries> = self
+            .series
+            .iter()
+            .map(|s| BodeSeries {
+                label: s.label.clone(),
+                points: unwrap_degrees(&s.points),
+            })
+            .collect();
+        // the ranges
+        let finite = |x: &f64| x.is_finite();
+        let xs: Vec<f64> = self.x.iter().copied().filter(finite).collect();
+        let (x0, x1) = xs
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        let (x0, x1) = if x0 < x1 {
+            (x0, x1)
+        } else {
+            (x0 * 0.9, x0 * 1.1 + 1.0)
+        };
+        let log_x = self.log_x && x0 > 0.0;
+        let db: Vec<f64> = series
+            .iter()
+            .flat_map(|s| s.points.iter().flatten().map(|p| decibels(p.0)))
+            .filter(finite)
+            .collect();
+        let top_db = db.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let low_db = db
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min)
+            .max(top_db - MAX_DB_SPAN);
+        let (top_db, low_db) = if top_db.is_finite() {
+            (top_db, low_db)
+        } else {
+            (1.0, 0.0)
+        };
+        let ay = Axis::loose(low_db, top_db, 4, false);
+        let ph: Vec<f64> = series
+            .iter()
+            .flat_map(|s| s.points.iter().flatten().map(|p| p.1))
+            .collect();
+        let (p0, p1) = ph
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        let (p0, p1) = if p0.is_finite() {
+            (p0, p1)
+        } else {
+            (-180.0, 0.0)
+        };
+        let pstep = if p1 - p0 > 360.0 {
+            180.0
+        } else if p1 - p0 > 180.0 {
+            90.0
+        } else {
+            45.0
+        };
+        let pa = Axis {
+            lo: (p0 / pstep - 1e-9).floor() * pstep,
+            hi: ((p1 / pstep + 1e-9).ceil() * pstep)
+                .max((p0 / pstep - 1e-9).floor() * pstep + pstep),
+            step: pstep,
+            decimals: 0,
+        };
+
+        // the legend
+        let tick_width = |l: &str| label_width(&Label::number(l), small, Weight::Normal);
+        let y_labels: Vec<String> = ay.ticks().iter().map(|t| ay.label(*t)).collect();
+        let p_labels: Vec<String> = pa.ticks().iter().map(|t| pa.label(*t)).collect();
+        let widest = y_labels
+            .iter()
+            .chain(&p_labels)
+            .map(|l| tick_width(l))
+            .fold(0.0, f64::max);
+        let y_title_x = MARGIN + ASCENT * size;
+        let left = y_title_x + DESCENT * size + 8.0 + widest + 3.0 + TICK;
+        let x_ticks: Vec<f64> = if log_x {
+            log_ticks(x0, x1)
+        } else {
+            Axis::loose(x0, x1, 5, false)
+                .ticks()
+                .into_iter()
+                .filter(|t| *t >= x0 - 1e-9 * x1.abs() && *t <= x1 + 1e-9 * x1.abs())
+                .collect()
+        };
+        let x_tick_labels: Vec<String> = x_ticks.iter().map(|t| short(*t, 4)).collect();
+        let last_half = x_tick_labels.last().map_or(0.0, |l| tick_width(l) / 2.0);
+        let right = WIDTH - MARGIN - last_half.max(8.0);
+        let labels: Vec<&Label> = series.iter().map(|s| &s.label).collect();
+        let y = legend(&mut scene, &labels, (left, right), MARGIN);
+
+        // the natural frequencies' labels, above the magnitude panel
+        let xmap = |v: f64| {
+            let t = if log_x {
+                (v.ln() - x0.ln()) / (x1.ln() - x0.ln())
+            } else {
+                (v - x0) / (x1 - x0)
+            };
+            left + (right - left) * t
+        };
+        let marks: Vec<&(f64, Label)> = self
+            .marks
+            .iter()
+            .filter(|(f, _)| f.is_finite() && *f >= x0 && *f <= x1)
+            .collect();
+        let widths: Vec<f64> = marks
+            .iter()
+            .map(|(_, l)| label_width(l, small, Weight::Normal))
+            .collect();
+        let want: Vec<f64> = marks.iter().map(|(f, _)| xmap(*f)).collect();
+        let placed = spread(&want, &widths, 6.0, MARGIN, WIDTH - MARGIN);
+        let mark_baseline = y + ASCENT * small;
+        if let Some(centres) = &placed {
+            for ((_, l), c) in marks.iter().zip(centres) {
+                scene.text(
+                    Text::new((*c, mark_baseline), l.clone(), Anchor::Middle)
+                        .size(Size::Small)
+                        .colour(Colour::Muted),
+                );
+            }
+        }
+        let mag_top = if marks.is_empty() {
+            y
+        } else {
+            mark_baseline + DESCENT * small + 4.0
+        };
+        let mag_bottom = mag_top + MAG_H;
+        let ph_top = mag_bottom + GAP;
+        let ph_bottom = ph_top + PHASE_H;
+        let ymap = |v: f64| mag_bottom - MAG_H * ay.at(v.clamp(ay.lo, ay.hi));
+        let pmap = |v: f64| ph_bottom - PHASE_H * pa.at(v.clamp(pa.lo, pa.hi));
+
+        let faint = Stroke::solid(Colour::Faint, 1.0);
+        for t in ay.ticks() {
+            let yy = ymap(t);
+            scene.line((left, yy), (right, yy), faint);
+        }
+        for t in pa.ticks() {
+            let yy = pmap(t);
+            scene.line((left, yy), (right, yy), faint);
+        }
+        for &t in &x_ticks {
+            let xx = xmap(t);
+            scene.line((xx, mag_top), (xx, mag_bottom), faint);
+            scene.line((xx, ph_top), (xx, ph_bottom), faint);
+        }
+        for (f, _) in &marks {
+            let xx = xmap(*f);
+            let st = Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED);
+            scene.line((xx, mag_top), (xx, mag_bottom), st);
+            scene.line((xx, ph_top), (xx, ph_bottom), st);
+        }
+        // the curves, broken where a value is missing
+        let keep = thinned(self.x.len());
+        for (i, s) in series.iter().enumerate() {
+            for (panel, f) in [(0, &ymap as &dyn Fn(f64) -> f64), (1, &pmap)] {
+                let mut run: Vec<(f64, f64)> = Vec::new();
+                let flush = |run: &mut Vec<(f64, f64)>, scene: &mut Scene| {
+                    if run.len() > 1 {
+                        scene.polyline(std::mem::take(run), series_stroke(i));
+                    }
+                    run.clear();
+                };
+                for &k in &keep {
+                    let Some(p) = s.points.get(k).copied().flatten() else {
+                        flush(&mut run, &mut scene);
+                        continue;
+                    };
+                    let v = if panel == 0 { decibels(p.0) } else { p.1 };
+                    if !v.is_finite() || !self.x[k].is_finite() {
+                        flush(&mut run, &mut scene);
+                        continue;
+                    }
+                    run.push((xmap(self.x[k]), f(v)));
+                }
+                flush(&mut run, &mut scene);
+            }
+        }
+        let ink = Stroke::solid(Colour::Ink, 1.0);
+        scene.rect(
+            Rect::new((left, mag_top), (right, mag_bottom)),
+            None,
+            Some(ink),
+        );
+        scene.rect(
+            Rect::new((left, ph_top), (right, ph_bottom)),
+            None,
+            Some(ink),
+        );
+        for (ticks, labels, map) in [
+            (ay.ticks(), &y_labels, &ymap as &dyn Fn(f64) -> f64),
+            (pa.ticks(), &p_labels, &pmap),
+        ] {
+            for (t, l) in ticks.iter().zip(labels.iter()) {
+                let yy = map(*t);
+                scene.line((left - TICK, yy), (left, yy), ink);
+                scene.text(
+                    Text::new(
+                        (left - TICK - 3.0, yy + 0.35 * small),
+                        Label::number(l),
+                        Anchor::End,
+                    )
+                    .size(Size::Small),
+                );
+            }
+        }
+        let tick_baseline = ph_bottom + TICK + 3.0 + ASCENT * small;
+        for (t, l) in x_ticks.iter().zip(&x_tick_labels) {
+            let xx = xmap(*t);
+            scene.line((xx, mag_bottom), (xx, mag_bottom - TICK), ink);
+            scene.line((xx, ph_bottom), (xx, ph_bottom + TICK), ink);
+            scene.text(
+                Text::new((xx, tick_baseline), Label::number(l), Anchor::Middle).size(Size::Small),
+            );
+        }
+        let title = tick_baseline + DESCENT * small + 5.0 + ASCENT * size;
+        scene.text(Text::new(
+            ((left + right) / 2.0, title),
+            Label::markup(self.x_label),
+            Anchor::Middle,
+        ));
+        scene.text(
+            Text::new(
+                (y_title_x, (mag_top + mag_bottom) / 2.0),
+                Label::markup(self.magnitude_label),
+                Anchor::Middle,
+            )
+            .vertical(),
+        );
+        scene.text(
+            Text::new(
+                (y_title_x, (ph_top + ph_bottom) / 2.0),
+                Label::text("phase (deg)"),
+                Anchor::Middle,
+            )
+            .vertical(),
+        );
+        scene.height = title + DESCENT * size + MARGIN;
+        scene
+    }
+
+    /// The figure as an SVG document.
+    pub fn svg(&self) -> String {
+        super::svg::render(&self.scene())
+    }
+
+    /// The figure as a TikZ picture.
+    pub fn tikz(&self) -> String {
+        super::tikz::render(&self.scene())
+    }
+}
+
+/// The Nyquist plot of a receptance: Im H against Re H, equal scales, the origin marked.
+#[derive(Clone, Debug)]
+pub struct Nyquist<'a> {
+    pub points: &'a [(f64, f64)],
+    pub label: Label,
+}
+
+const NYQUIST_H: f64 = 260.0;
+
+impl Nyquist<'_> {
+    pub(crate) fn scene(&self) -> Scene {
+        let mut scene = Scene::new(WIDTH);
+        let (size, small) = (Size::Normal.units(), Size::Small.units());
+        let raw: Vec<(f64, f64)> = self
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
+        // values scaled by a power of ten, given in the axis titles
+        let biggest = raw
+            .iter()
+            .fold(0.0f64, |a, p| a.max(p.0.abs()).max(p.1.abs()));
+        let e = if biggest > 0.0 {
+            biggest.log10().floor() as i32
+        } else {
+            0
+        };
+        let e = if (-2..=2).contains(&e) { 0 } else { e };
+        let k = 10f64.powi(e);
+        let pts: Vec<(f64, f64)> = raw.iter().map(|p| (p.0 / k, p.1 / k)).collect();
+        let titled = |t: &str| {
+            if e == 0 {
+                Label::text(t)
+            } else {
+                Label::text(format!("{t} (×"))
+                    .then_number(format!("1e{e}"))
+                    .then_text(")")
+            }
+        };
+        let range = |f: &dyn Fn(&(f64, f64)) -> f64| {
+            pts.iter()
+                .map(f)
+                .chain(std::iter::once(0.0))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                    (a.min(x), b.max(x))
+                })
+        };
+        let (r0, r1) = range(&|p| p.0);
+        let (i0, i1) = range(&|p| p.1);
+        let ax = Axis::loose(r0, r1, 4, false);
+        let ay = Axis::loose(i0, i1, 4, false);
+        let tick_width = |l: &str| label_width(&Label::number(l), small, Weight::Normal);
+        let y_labels: Vec<String> = ay.ticks().iter().map(|t| ay.label(*t)).collect();
+        let x_labels: Vec<String> = ax.ticks().iter().map(|t| ax.label(*t)).collect();
+        let widest = y_labels.iter().map(|l| tick_width(l)).fold(0.0, f64::max);
+        let y_title_x = MARGIN + ASCENT * size;
+        let left = y_title_x + DESCENT * size + 8.0 + widest + 3.0 + TICK;
+        let last_half = x_labels.last().map_or(0.0, |l| tick_width(l) / 2.0);
+        let room_w = WIDTH - MARGIN - last_half.max(8.0) - left;
+        // equal scales: the smaller of the two fits
+        let scale = (room_w / (ax.hi - ax.lo)).min(NYQUIST_H / (ay.hi - ay.lo));
+        let (w, h) = ((ax.hi - ax.lo) * scale, (ay.hi - ay.lo) * scale);
+        let top = MARGIN + ASCENT * size + DESCENT * size + 6.0;
+        let right = left + w;
+        let bottom = top + h;
+        let map = |(x, y): (f64, f64)| (left + (x - ax.lo) * scale, bottom - (y - ay.lo) * scale);
+        scene.text(Text::new(
+            (left, MARGIN + ASCENT * size),
+            self.label.clone(),
+            Anchor::Start,
+        ));
+        let faint = Stroke::solid(Colour::Faint, 1.0);
+        for t in ax.ticks() {
+            let x = map((t, ay.lo)).0;
+            scene.line((x, top), (x, bottom), faint);
+        }
+        for t in ay.ticks() {
+            let y = map((ax.lo, t)).1;
+            scene.line((left, y), (right, y), faint);
+        }
+        let grey = Stroke::solid(Colour::Grey, 1.0);
+        let (ox, oy) = map((0.0, 0.0));
+        scene.line((ox, top), (ox, bottom), grey);
+        scene.line((left, oy), (right, oy), grey);
+        let keep = thinned(pts.len());
+        let line: Vec<(f64, f64)> = keep.iter().map(|&k| map(pts[k])).collect();
+        if line.len() > 1 {
+            scene.polyline(line, series_stroke(0));
+        }
+        let ink = Stroke::solid(Colour::Ink, 1.0);
+        scene.rect(Rect::new((left, top), (right, bottom)), None, Some(ink));
+        for (t, l) in ay.ticks().iter().zip(&y_labels) {
+            let y = map((ax.lo, *t)).1;
+            scene.line((left - TICK, y), (left, y), ink);
+            scene.text(
+                Text::new(
+                    (left - TICK - 3.0, y + 0.35 * small),
+                    Label::number(l),
+                    Anchor::End,
+                )
+                .size(Size::Small),
+            );
+        }
+        let tick_baseline = bottom + TICK + 3.0 + ASCENT * small;
+        for (t, l) in ax.ticks().iter().zip(&x_labels) {
+            let x = map((*t, ay.lo)).0;
+            scene.line((x, bottom), (x, bottom + TICK), ink);
+            scene.text(
+                Text::new((x, tick_baseline), Label::number(l), Anchor::Middle).size(Size::Small),
+            );
+        }
+        let title = tick_baseline + DESCENT * small + 5.0 + ASCENT * size;
+        scene.text(Text::new(
+            ((left + right) / 2.0, title),
+            titled("Re H"),
+            Anchor::Middle,
+        ));
+        scene.text(
+            Text::new(
+                (y_title_x, (top + bottom) / 2.0),
+                titled("Im H"),
+                Anchor::Middle,
+            )
+            .vertical(),
+        );
+        scene.height = title + DESCENT * size + MARGIN;
+        scene
+    }
+
+    /// The figure as an SVG document.
+    pub fn svg(&self) -> String {
+        super::svg::render(&self.scene())
+    }
+
+    /// The figure as a TikZ picture.
+    pub fn tikz(&self) -> String {
+        super::tikz::render(&self.scene())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_ticks_are_decades_or_one_two_five() {
+        assert_eq!(log_ticks(0.1, 20.0), vec![0.1, 1.0, 10.0]);
+        assert_eq!(log_ticks(0.5, 3.0), vec![0.5, 1.0, 2.0]);
+    }
+
+    #[test]
+    fn phases_unwrap() {
+        let p = unwrap_degrees(&[
+            Some((1.0, -170.0)),
+            Some((1.0, 175.0)),
+            None,
+            Some((1.0, 160.0)),
+        ]);
+        assert_eq!(p[1], Some((1.0, -185.0)));
+        assert_eq!(p[3], Some((1.0, -200.0)));
+    }
+}

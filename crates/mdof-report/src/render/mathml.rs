@@ -1,0 +1,388 @@
+//! Formulas as presentation MathML (MathML Core, drawn by browsers without a script): one
+//! function per construct of `report::math`, the structure `tex` gives them in LaTeX;
+//! displays set the rows `Tex::layout` breaks them into. Every `<math>` carries the LaTeX
+//! of `tex` in an `<annotation encoding="application/x-tex">`, for copying.
+
+use super::tex::{bound_exponent, term_sign, Cell, Row, Tex};
+use crate::block::Line;
+use crate::math::{Fence, Math, Notation, NumberStyle, Op};
+use crate::number;
+use mdof_algebra::print::{
+    mathml_index, mathml_symbol, mathml_tall, signed_coefficient, tree_mathml,
+    xml_escape as escape, Printer, Style,
+};
+use mdof_algebra::RatFunc;
+
+/// Formulas to MathML, numbers to `digits` significant figures.
+pub struct MathMl {
+    /// Significant figures of computed numbers.
+    pub digits: usize,
+}
+
+fn printer(main: Option<mdof_algebra::Var>) -> Printer {
+    Printer {
+        style: Style::MathMl,
+        main,
+    }
+}
+
+fn mrow(items: &[String]) -> String {
+    if items.len() == 1 {
+        items[0].clone()
+    } else {
+        format!("<mrow>{}</mrow>", items.concat())
+    }
+}
+
+/// What the printer wrote (a sequence of elements) as one element: as it is when it is one,
+/// in a row when it is several.
+fn one(elements: String) -> String {
+    let mut depth = 0usize;
+    let mut rest = elements.as_str();
+    while let Some(k) = rest.find('<') {
+        let end = rest[k..].find('>').map_or(rest.len(), |e| k + e + 1);
+        let tag = &rest[k..end];
+        if tag.starts_with("</") {
+            depth = depth.saturating_sub(1);
+        } else if !tag.ends_with("/>") {
+            depth += 1;
+        }
+        rest = &rest[end..];
+        if depth == 0 && !rest.is_empty() {
+            return format!("<mrow>{elements}</mrow>");
+        }
+    }
+    elements
+}
+
+fn mo(s: &str) -> String {
+    format!("<mo>{s}</mo>")
+}
+
+const MINUS: &str = "&#x2212;";
+
+/// A number as printed (`-3.2`, `1.5e-7`): a true minus, the exponent raised.
+fn decimal(s: &str) -> String {
+    let (mantissa, exponent) = match s.find('e') {
+        Some(i) => (&s[..i], Some(&s[i + 1..])),
+        None => (s, None),
+    };
+    let signed = |t: &str| match t.strip_prefix('-') {
+        Some(rest) => format!("<mrow>{}<mn>{}</mn></mrow>", mo(MINUS), escape(rest)),
+        None => format!("<mn>{}</mn>", escape(t.trim_start_matches('+'))),
+    };
+    match exponent {
+        None => signed(mantissa),
+        Some(e) => format!(
+            "<mrow>{}{}<msup><mn>10</mn>{}</msup></mrow>",
+            signed(mantissa),
+            mo("&#xD7;"),
+            signed(e)
+        ),
+    }
+}
+
+/// A unit as typed, upright: `kg m^2` is kg m² with a thin space between the factors.
+pub fn unit(u: &str) -> String {
+    let mut items: Vec<String> = Vec::new();
+    let mut word = String::new();
+    let flush = |word: &mut String, items: &mut Vec<String>| {
+        if !word.is_empty() {
+            items.push(format!(r#"<mi mathvariant="normal">{}</mi>"#, escape(word)));
+            word.clear();
+        }
+    };
+    let mut chars = u.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            ' ' | '*' | '.' | '·' => {
+                flush(&mut word, &mut items);
+                items.push(r#"<mspace width="0.1667em"/>"#.into());
+            }
+            '/' => {
+                flush(&mut word, &mut items);
+                items.push(r#"<mo lspace="0" rspace="0">/</mo>"#.into());
+            }
+            '^' => {
+                flush(&mut word, &mut items);
+                let mut exp = String::new();
+                while let Some(&d) = chars.peek() {
+                    if d.is_ascii_digit() || d == '-' {
+                        exp.push(d);
+                        chars.next();
+                    } else {
+                        break;
+                    }
+                }
+                let base = items.pop().unwrap_or_else(|| "<mrow></mrow>".into());
+                let exp = match exp.strip_prefix('-') {
+                    Some(rest) => format!("<mn>{MINUS}{rest}</mn>"),
+                    None => format!("<mn>{exp}</mn>"),
+                };
+                items.push(format!("<msup>{base}{exp}</msup>"));
+            }
+            c => word.push(c),
+        }
+    }
+    flush(&mut word, &mut items);
+    mrow(&items)
+}
+
+/// Upright text inside math: a function's name, a word, or a phrase.
+fn words(s: &str) -> String {
+    if s.is_empty() {
+        return String::new();
+    }
+    if s.chars().all(|c| c.is_ascii_alphabetic()) {
+        let variant = if s.chars().count() == 1 {
+            r#" mathvariant="normal""#
+        } else {
+            ""
+        };
+        format!("<mi{variant}>{s}</mi>")
+    } else {
+        format!("<mtext>{}</mtext>", escape(s))
+    }
+}
+
+fn op(o: Op) -> String {
+    match o {
+        Op::Eq => mo("="),
+        Op::Approx => mo("&#x2248;"),
+        Op::Le => mo("&#x2264;"),
+        Op::Lt => mo("&lt;"),
+        Op::Ge => mo("&#x2265;"),
+        Op::Implies => mo("&#x21D2;"),
+        Op::Plus => mo("+"),
+        Op::Minus => mo(MINUS),
+        Op::PlusMinus => mo("&#x2213;"),
+        Op::Times => String::new(),
+        Op::Partial => "<mi>&#x2202;</mi>".into(),
+        Op::Sep => format!("{}{}", mo(","), r#"<mspace width="1em"/>"#),
+        Op::Gap => r#"<mspace width="1em"/>"#.into(),
+    }
+}
+
+/// The opening and closing fences, growing with their content or not.
+fn fences(f: Fence, stretchy: bool) -> (String, String) {
+    let attr = if stretchy { "" } else { r#" stretchy="false""# };
+    let (open, close) = match f {
+        Fence::Paren => ("(", ")"),
+        Fence::Bracket => ("[", "]"),
+        Fence::Brace => ("{", "}"),
+        Fence::Bar => ("|", "|"),
+    };
+    (
+        format!("<mo{attr}>{open}</mo>"),
+        format!("<mo{attr}>{close}</mo>"),
+    )
+}
+
+impl MathMl {
+    fn tex(&self) -> Tex {
+        Tex {
+            digits: self.digits,
+        }
+    }
+
+    /// A formula as one MathML element.
+    pub fn math(&self, m: &Math) -> String {
+        match m {
+            // the printer writes a sequence of elements: one row holds them
+            Math::Exact { value, main } => one(printer(*main).ratfunc(value)),
+            Math::Factored(f) => one(printer(Some(f.var)).factorisation(f)),
+            Math::Typed { tree, .. } => tree_mathml(tree),
+            Math::Combination(terms) => self.combination(terms),
+            Math::Number { value, style } => match style {
+                NumberStyle::Sig => decimal(&number::sig(*value, self.digits)),
+                NumberStyle::Short => decimal(&number::short(*value, self.digits)),
+                NumberStyle::Bound => format!(
+                    "<msup><mn>10</mn>{}</msup>",
+                    decimal(&bound_exponent(*value).to_string())
+                ),
+            },
+            Math::Int(n) => decimal(&n.to_string()),
+            Math::Index(s) => mathml_index(s),
+            Math::Literal(s) => decimal(&s.replace('E', "e").replace("e+", "e")),
+            Math::Symbol(s) => mathml_symbol(s),
+            Math::Text(s) => words(s),
+            Math::Unit(u) => format!(r#"<mrow><mspace width="0.3333em"/>{}</mrow>"#, unit(u)),
+            Math::Op(o) => op(*o),
+            Math::Row(items) => self.row(items),
+            Math::Frac(a, b) => format!("<mfrac>{}{}</mfrac>", self.math(a), self.math(b)),
+            Math::Root(a) => format!("<msqrt>{}</msqrt>", self.math(a)),
+            Math::Sub(a, b) => format!("<msub>{}{}</msub>", self.math(a), self.math(b)),
+            Math::Sup(a, b) => match &**a {
+                Math::Sub(x, y) => {
+                    format!(
+                        "<msubsup>{}{}{}</msubsup>",
+                        self.math(x),
+                        self.math(y),
+                        self.math(b)
+                    )
+                }
+                _ => format!("<msup>{}{}</msup>", self.math(a), self.math(b)),
+            },
+            Math::Fenced(f, a) => {
+                let inner = self.math(a);
+                // LaTeX's `[M]` and `\{x\}` keep their size; its `\left(` grows
+                let grows = matches!(f, Fence::Paren | Fence::Bar) && mathml_tall(&inner);
+                let (open, close) = fences(*f, grows);
+                format!("<mrow>{open}{inner}{close}</mrow>")
+            }
+            Math::List(f, items) => {
+                let sep = format!("{}{}", mo(","), r#"<mspace width="0.3333em"/>"#);
+                let inner = items
+                    .iter()
+                    .map(|x| self.math(x))
+                    .collect::<Vec<_>>()
+                    .join(&sep);
+                let (open, close) = fences(*f, mathml_tall(&inner));
+                format!("<mrow>{open}{inner}{close}</mrow>")
+            }
+            Math::Matrix(f, rows) => self.matrix(*f, rows),
+            Math::Notation(n) => match n {
+                Notation::TimeDerivative => {
+                    "<mfrac><mi>d</mi><mrow><mi>d</mi><mi>t</mi></mrow></mfrac>".into()
+                }
+                Notation::Transpose => "<mi>T</mi>".into(),
+                Notation::VDots => mo("&#x22EE;"),
+                Notation::HDots => mo("&#x22EF;"),
+                Notation::DDots => mo("&#x22F1;"),
+                Notation::Sum => r#"<mo largeop="true" movablelimits="true">&#x2211;</mo>"#.into(),
+            },
+        }
+    }
+
+    /// A matrix in its brackets; a determinant's bars are the table's borders (a bar
+    /// grows only with a mathematical font, and many systems have none).
+    fn matrix(&self, f: Fence, rows: &[Vec<Math>]) -> String {
+        let body: String = rows
+            .iter()
+            .map(|r| {
+                let cells: String = r
+                    .iter()
+                    .map(|x| format!("<mtd>{}</mtd>", self.math(x)))
+                    .collect();
+                format!("<mtr>{cells}</mtr>")
+            })
+            .collect();
+        if f == Fence::Bar {
+            return format!(r#"<mrow><mtable class="det">{body}</mtable></mrow>"#);
+        }
+        let (open, close) = fences(f, true);
+        format!(r#"<mrow>{open}<mtable class="matrix">{body}</mtable>{close}</mrow>"#)
+    }
+
+    fn row(&self, items: &[Math]) -> String {
+        let parts: Vec<String> = items
+            .iter()
+            .map(|x| self.math(x))
+            .filter(|s| !s.is_empty())
+            .collect();
+        if parts.is_empty() {
+            return "<mrow></mrow>".into();
+        }
+        mrow(&parts)
+    }
+
+    fn combination(&self, terms: &[(RatFunc, Math)]) -> String {
+        let p = printer(None);
+        let mut out = Vec::new();
+        for (c, name) in terms {
+            if c.is_zero() {
+                continue;
+            }
+            let (negative, coeff) = signed_coefficient(&p, c);
+            if negative {
+                out.push(mo(MINUS));
+            } else if !out.is_empty() {
+                out.push(mo("+"));
+            }
+            if let Some(k) = coeff {
+                out.push(k);
+            }
+            out.push(self.math(name));
+        }
+        if out.is_empty() {
+            return "<mn>0</mn>".into();
+        }
+        mrow(&out)
+    }
+
+    /// The terms of a sum as [`Tex::terms`] orders them, in MathML.
+    fn terms(&self, m: &Math) -> Vec<(bool, String)> {
+        match m {
+            Math::Exact { value, main } if value.den().is_one() && value.num().len() > 1 => {
+                printer(*main).signed_terms(value.num())
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    /// The cells of one laid-out row: the left-hand side, and what follows the alignment.
+    fn row_cells(&self, row: &Row) -> (String, String) {
+        let lhs = row.lhs.map(|m| self.math(m)).unwrap_or_default();
+        let mut right = Vec::new();
+        for cell in &row.cells {
+            match cell {
+                Cell::Op(o) => right.push(op(*o)),
+                Cell::Math(x) => right.push(self.math(x)),
+                Cell::Quad => right.push(r#"<mspace width="1em"/>"#.into()),
+                Cell::Terms { of, from, to } => {
+                    for (k, (negative, body)) in
+                        self.terms(of).into_iter().enumerate().take(*to).skip(*from)
+                    {
+                        match term_sign(k, k == *from, negative).trim() {
+                            "" => {}
+                            "-" => right.push(mo(MINUS)),
+                            _ => right.push(mo("+")),
+                        }
+                        right.push(body);
+                    }
+                }
+            }
+        }
+        (lhs, format!("<mrow>{}</mrow>", right.concat()))
+    }
+
+    /// A `<math>` element around `body`, with the LaTeX for copying.
+    fn wrap(body: &str, tex: &str, block: bool) -> String {
+        let display = if block { r#" display="block""# } else { "" };
+        format!(
+            r#"<math{display}><semantics>{body}<annotation encoding="application/x-tex">{}</annotation></semantics></math>"#,
+            escape(tex.trim())
+        )
+    }
+
+    /// An inline formula.
+    pub fn inline(&self, m: &Math) -> String {
+        Self::wrap(&self.math(m), &self.tex().math(m), false)
+    }
+
+    /// Displayed lines, aligned at their first relation: one row a plain formula, several a
+    /// table of right- and left-aligned cells.
+    pub fn display(&self, lines: &[Line]) -> String {
+        let tex = self.tex();
+        let rows: Vec<Row> = lines.iter().flat_map(|l| tex.layout(l)).collect();
+        let cells: Vec<(String, String)> = rows.iter().map(|r| self.row_cells(r)).collect();
+        let body = match cells.as_slice() {
+            [(lhs, right)] => format!("<mrow>{lhs}{right}</mrow>"),
+            _ => {
+                let body: String = cells
+                    .iter()
+                    .map(|(l, r)| format!("<mtr><mtd>{l}</mtd><mtd>{r}</mtd></mtr>"))
+                    .collect();
+                format!(r#"<mtable class="align" columnalign="right left">{body}</mtable>"#)
+            }
+        };
+        Self::wrap(&body, &tex.display(lines), true)
+    }
+
+    /// A formula typed as TeX in a problem's description, as MathML when it is
+    /// one this reads (`\theta_1`, `x^2`, `\frac{k}{m}`; see `report::markup`).
+    pub fn typed_tex(&self, tex: &str) -> Option<String> {
+        let m = crate::markup::tex_math(tex)?;
+        Some(Self::wrap(&self.math(&m), tex, false))
+    }
+}

@@ -1,0 +1,119 @@
+//! The self-checks of the answer: residuals of the numeric eigen-solution and of its
+//! orthogonality, written as bounds, the agreement of exact and numeric eigenvalues, and
+//! the exact verification of the exact mode shapes.
+
+use mdof_analysis::{Analysis, Cut};
+use crate::block::{b, m, note, para, t, Block, Inline};
+use crate::json::Solution;
+use crate::math::{bound, eigen_equation, phi_t};
+use crate::note::NoteCode;
+use schemars::JsonSchema;
+use serde::Serialize;
+
+#[derive(Serialize, JsonSchema)]
+pub struct SelfCheckJson {
+    /// max |K u - lambda M u| relative, over the numeric modes; null without numbers.
+    pub eigen_residual: Option<f64>,
+    /// The largest off-diagonal of Phi^T M Phi relative to its diagonal.
+    pub orthogonality_mass: Option<f64>,
+    pub orthogonality_stiffness: Option<f64>,
+    /// The largest relative difference of an exact eigenvalue's value and the numeric one.
+    pub exact_vs_numeric: Option<f64>,
+    /// Every exact mode shape satisfies (K - lambda M) X = 0 exactly; null without exact modes.
+    pub exact_modes_verified: Option<bool>,
+    /// Phi^T M Phi and Phi^T K Phi of the exact modes are exactly diagonal; null unless
+    /// every mode is exact.
+    pub exact_orthogonal: Option<bool>,
+}
+
+fn any_exact_mode(a: &Analysis) -> bool {
+    a.modes
+        .iter()
+        .any(|x| x.exact_shape.is_some() || x.exact_shape_value.is_some())
+}
+
+pub fn blocks(a: &Analysis) -> Vec<Block> {
+    let c = &a.checks;
+    let mut items: Vec<Vec<Inline>> = Vec::new();
+    let one = super::one_degree::applies(a);
+    if let (Some(x), Some(y), false) = (c.orthogonality_mass, c.orthogonality_stiffness, one) {
+        items.push(vec![
+            t("the numeric modes are orthogonal: the off-diagonal terms of "),
+            m(phi_t("M")),
+            t(" and "),
+            m(phi_t("K")),
+            t(" are "),
+            m(bound(x.max(y))),
+            t(" of the diagonal"),
+        ]);
+    }
+    if let Some(r) = c.eigen_residual {
+        items.push(vec![
+            t("the numeric modes satisfy "),
+            m(eigen_equation()),
+            t(" to a relative residual "),
+            m(bound(r)),
+        ]);
+    }
+    if let Some(r) = c.exact_vs_numeric {
+        items.push(vec![
+            t("the exact and numeric eigenvalues agree to "),
+            m(bound(r)),
+            t(" (relative)"),
+        ]);
+    }
+    if any_exact_mode(a) {
+        items.push(if c.exact_modes_verified {
+            vec![
+                t("the exact mode shapes satisfy "),
+                m(eigen_equation()),
+                t(" exactly"),
+            ]
+        } else {
+            vec![t("an exact mode shape FAILED its exact check")]
+        });
+    }
+    if let (Some(o), false) = (c.exact_orthogonal, one) {
+        items.push(vec![t(if o {
+            "the exact modes are exactly M- and K-orthogonal"
+        } else {
+            "the exact modes are NOT exactly orthogonal"
+        })]);
+    }
+    let mut out = if items.is_empty() {
+        Vec::new()
+    } else {
+        vec![para(vec![b("Self-check.")]), Block::Bullets(items)]
+    };
+    out.extend(cut_notes(a));
+    out
+}
+
+/// What the budgets of the exact layer left out besides the frequency equation (which
+/// says so itself).
+fn cut_notes(a: &Analysis) -> Vec<Block> {
+    a.cuts
+        .iter()
+        .filter_map(|cut| {
+            let (path, message) = match cut {
+                Cut::AtValues => ("characteristic_polynomial", "Solving again exactly with the parameter values substituted exceeds the exact layer's work budget: the results at the values are numeric."),
+                Cut::ModalMatrices => ("modal_mass_exact", "Forming Phi^T M Phi and Phi^T K Phi exactly exceeds the exact layer's work budget: the modal matrices are numeric."),
+                Cut::Methods => ("matrix_iteration", "The exact working of matrix iteration and the approximate methods exceeds the exact layer's work budget, so they are not worked here: the natural frequencies above are the determinant method's."),
+                Cut::Factorisation | Cut::Expansion => return None,
+            };
+            Some(note(NoteCode::BudgetExceeded, path, message))
+        })
+        .collect()
+}
+
+pub fn json(a: &Analysis, out: &mut Solution) {
+    let c = &a.checks;
+    out.self_check = Some(SelfCheckJson {
+        eigen_residual: c.eigen_residual,
+        orthogonality_mass: c.orthogonality_mass,
+        orthogonality_stiffness: c.orthogonality_stiffness,
+        exact_vs_numeric: c.exact_vs_numeric,
+        exact_modes_verified: any_exact_mode(a).then_some(c.exact_modes_verified),
+        exact_orthogonal: c.exact_orthogonal,
+    });
+}

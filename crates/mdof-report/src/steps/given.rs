@@ -1,0 +1,30 @@
+//! The matrices a problem gives (mass, stiffness or flexibility, damping), for the question.
+
+use super::matrix;
+use mdof_analysis::Analysis;
+use mdof_input::schema::{StiffnessKind, System};
+use crate::block::{b, para, Block, Line};
+use crate::json::Solution;
+use crate::math::named_matrix;
+
+pub fn blocks(a: &Analysis) -> Vec<Block> {
+    let System::Matrices(given) = &a.problem.system else {
+        return super::beam::question_blocks(a);
+    };
+    let name = match given.stiffness_kind {
+        StiffnessKind::Stiffness => "K",
+        StiffnessKind::Flexibility => "a",
+    };
+    let mut lines = vec![
+        Line::eq(named_matrix("M"), matrix(&given.mass.value)),
+        Line::eq(named_matrix(name), matrix(&given.stiffness.value)),
+    ];
+    if let Some(c) = &given.damping {
+        lines.push(Line::eq(named_matrix("C"), matrix(&c.value)));
+    }
+    vec![para(vec![b("Given.")]), Block::Display(lines)]
+}
+
+/// The given matrices are in the JSON as `mass_matrix`, `stiffness_matrix`,
+/// `damping_matrix` and `flexibility_matrix` (the equations step).
+pub fn json(_: &Analysis, _: &mut Solution) {}

@@ -1,0 +1,536 @@
+//! Matrix iteration: the operator, every iterate (exact where the count is fixed, numeric
+//! beside), the sweeping matrices, the convergence history as a table and a plot, and the
+//! comparison with the determinant method.
+
+use super::{list, matrix, s, strings, Context};
+use mdof_analysis::Analysis;
+use mdof_model::methods::iteration::{NumericStep, Operator};
+use mdof_model::methods::{IterationResult, IterationRun};
+use crate::block::{b, m, note, para, prose, t, table, Block, Figure, Line};
+use crate::figures;
+use crate::json::Solution;
+use crate::math::{
+    exact, frac, indexed, named_matrix, named_vector, number, number_tuple, op, paren, quantity,
+    row, sub, sup, sym, text, tuple, Fence, Math, Op,
+};
+use crate::note::NoteCode;
+use schemars::JsonSchema;
+use serde::Serialize;
+
+/// Iterates shown in the keys before the list is abridged (the JSON has them all).
+const SHOWN: usize = 12;
+
+#[derive(Serialize, JsonSchema)]
+pub struct IterateJson {
+    /// D u exactly; null for a numeric iteration.
+    pub product: Option<Vec<String>>,
+    pub factor: Option<String>,
+    pub vector: Option<Vec<String>>,
+    /// omega^2 from this iterate, exactly.
+    pub estimate: Option<String>,
+    /// The normalised iterate in numbers; null when a parameter has no value.
+    pub vector_value: Option<Vec<f64>>,
+    pub estimate_value: Option<f64>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub struct RunJson {
+    /// The mode it converges to, counted from the lowest (1-based).
+    pub mode: usize,
+    /// The sweeping matrix used, exactly; null for the first mode or a numeric sweep.
+    pub sweeping_matrix: Option<Vec<Vec<String>>>,
+    /// The sweeping matrix used, in numbers; null for the first mode.
+    pub sweeping_matrix_values: Option<Vec<Vec<f64>>>,
+    pub iterations: Vec<IterateJson>,
+    /// The last estimate of omega^2, exactly (fixed count) or null.
+    pub omega_squared_exact: Option<String>,
+    pub omega_squared: Option<f64>,
+    pub rad_per_s: Option<f64>,
+    pub hz: Option<f64>,
+    /// The last iterate scaled to its largest component.
+    pub mode_shape: Option<Vec<f64>>,
+    pub determinant_method_omega_squared: Option<f64>,
+    /// (omega_iteration - omega_determinant) / omega_determinant, signed.
+    pub relative_error: Option<f64>,
+    /// The M-cosine between the last iterate and the mode (1: the mode itself).
+    pub mode_cosine: Option<f64>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub struct IterationJson {
+    /// The operator iterated, as used: `D = a M`, `D = K^-1 M`, `D^-1 = M^-1 K`,
+    /// `D = (K + s M)^-1 M`.
+    pub operator: String,
+    pub shift: Option<String>,
+    pub singular_stiffness: bool,
+    /// D has the parameter values substituted (exact numbers).
+    pub with_values: bool,
+    pub dynamic_matrix: Vec<Vec<String>>,
+    pub start: Vec<String>,
+    /// The fixed number of iterations; null when iterating to a tolerance.
+    pub fixed_iterations: Option<usize>,
+    /// The tolerance iterated to; null for a fixed number of iterations.
+    pub tolerance: Option<f64>,
+    pub runs: Vec<RunJson>,
+}
+
+fn operator_text(it: &IterationResult) -> String {
+    match it.operator {
+        Operator::Inverse => format!("D^-1 = {}", it.formed_as),
+        _ => format!("D = {}", it.formed_as),
+    }
+}
+
+/// How D was formed, as a formula: `[a][M]`, `[K]^{-1}[M]`, ...
+fn formed_math(formed_as: &str) -> Math {
+    let inverse = |x: &str| sup(named_matrix(x), Math::Int(-1));
+    match formed_as {
+        "a M" => row(vec![named_matrix("a"), named_matrix("M")]),
+        "K^-1 M" => row(vec![inverse("K"), named_matrix("M")]),
+        "M^-1 K" => row(vec![inverse("M"), named_matrix("K")]),
+        _ => row(vec![
+            sup(
+                paren(row(vec![
+                    named_matrix("K"),
+                    op(Op::Plus),
+                    sym("s"),
+                    named_matrix("M"),
+                ])),
+                Math::Int(-1),
+            ),
+            named_matrix("M"),
+        ]),
+    }
+}
+
+/// The largest component of the last iterate set to 1.
+fn scaled_shape(last: &NumericStep) -> Option<Vec<f64>> {
+    let biggest =
+        last.vector
+            .iter()
+            .copied()
+            .fold(0.0f64, |acc, x| if x.abs() > acc.abs() { x } else { acc });
+    (biggest != 0.0).then(|| last.vector.iter().map(|x| x / biggest).collect())
+}
+
+fn signed_error(run: &IterationRun) -> Option<f64> {
+    let last = run.numeric.last()?.estimate;
+    let reference = run.reference.filter(|r| *r > 0.0)?;
+    Some((last.max(0.0).sqrt() - reference.sqrt()) / reference.sqrt())
+}
+
+/// The iterations shown in the keys: all, or the first and last few.
+fn shown(count: usize) -> Vec<usize> {
+    if count <= SHOWN {
+        (0..count).collect()
+    } else {
+        (0..count).filter(|k| *k < 5 || *k + 5 >= count).collect()
+    }
+}
+
+fn run_blocks(
+    it: &IterationResult,
+    run: &IterationRun,
+    cx: &Context,
+    estimate: &Math,
+) -> Vec<Block> {
+    let mut out = vec![para(vec![
+        b(format!("Mode {}.", run.mode)),
+        t(" Starting from "),
+        m(row(vec![
+            sub(sym("u"), Math::Int(0)),
+            op(Op::Eq),
+            tuple(&it.start),
+        ])),
+        t(":"),
+    ])];
+    let sweep = match (&run.sweep, &run.sweep_numeric) {
+        (Some(exact_sweep), _) if run.exact.is_some() => Some(matrix(exact_sweep)),
+        (_, Some(d)) => Some(crate::math::number_grid(Fence::Bracket, d)),
+        (Some(exact_sweep), None) => Some(matrix(exact_sweep)),
+        (None, None) => None,
+    };
+    if let Some(sw) = sweep {
+        out.push(para(vec![
+            t(if it.rigid.is_empty() || run.mode > it.rigid.len() + 1 {
+                "the modes found so far are swept out with the M-orthogonal sweeping matrix "
+            } else {
+                "the rigid-body modes are swept out with the M-orthogonal sweeping matrix "
+            }),
+            m(row(vec![
+                named_matrix("S"),
+                op(Op::Eq),
+                named_matrix("I"),
+                op(Op::Minus),
+                Math::Notation(crate::math::Notation::Sum),
+                frac(
+                    row(vec![sym("u"), sup(sym("u"), sym("T")), sym("M")]),
+                    row(vec![sup(sym("u"), sym("T")), sym("M"), sym("u")]),
+                ),
+            ])),
+            t(", iterating "),
+            m(row(vec![named_matrix("D"), named_matrix("S")])),
+            t(":"),
+        ]));
+        out.push(Block::Display(vec![Line::eq(named_matrix("S"), sw)]));
+        if run.start != it.start {
+            out.push(para(vec![
+                t("Swept and scaled, the trial vector is "),
+                m(row(vec![
+                    named_matrix("S"),
+                    sub(sym("u"), Math::Int(0)),
+                    op(Op::Eq),
+                    tuple(&run.start),
+                ])),
+                t("."),
+            ]));
+        }
+    }
+    let count = run
+        .numeric
+        .len()
+        .max(run.exact.as_ref().map_or(0, Vec::len));
+    let mut lines = Vec::new();
+    for k in shown(count) {
+        let exact_step = run.exact.as_ref().and_then(|e| e.get(k));
+        let numeric_step = run.numeric.get(k);
+        match (exact_step, numeric_step) {
+            (Some(e), n) => {
+                let (f, rest) = mdof_algebra::matrix::Matrix::from_rows(vec![e.product.clone()])
+                    .common_factor();
+                let product = match f {
+                    Some(f) => Math::product(vec![
+                        if f.num().len() > 1 {
+                            paren(exact(&f))
+                        } else {
+                            exact(&f)
+                        },
+                        tuple(&rest.to_rows()[0]),
+                    ]),
+                    None => tuple(&e.product),
+                };
+                let factor = if e.factor.num().len() > 1 {
+                    paren(exact(&e.factor))
+                } else {
+                    exact(&e.factor)
+                };
+                let first = Line::eq(
+                    row(vec![named_matrix("D"), sub(sym("u"), Math::Int(k as i64))]),
+                    product,
+                )
+                .then(Op::Eq, Math::product(vec![factor, tuple(&e.vector)]));
+                let estimate = row(vec![
+                    sup(sym("omega"), Math::Int(2)),
+                    op(Op::Approx),
+                    exact(&e.estimate),
+                ]);
+                match n {
+                    Some(n) => {
+                        lines.push(first);
+                        lines.push(Line {
+                            lhs: Math::Text(String::new()),
+                            chain: vec![(
+                                Op::Eq,
+                                row(vec![
+                                    Math::product(vec![number(n.factor), number_tuple(&n.vector)]),
+                                    op(Op::Sep),
+                                    estimate,
+                                    op(Op::Eq),
+                                    number(n.estimate),
+                                ]),
+                            )],
+                        });
+                    }
+                    None => lines.push(first.then(Op::Sep, estimate)),
+                }
+            }
+            (None, Some(n)) => lines.push(
+                Line::eq(
+                    sub(sym("u"), Math::Int(k as i64 + 1)),
+                    number_tuple(&n.vector),
+                )
+                .then(
+                    Op::Sep,
+                    row(vec![
+                        sup(sym("omega"), Math::Int(2)),
+                        op(Op::Approx),
+                        number(n.estimate),
+                    ]),
+                ),
+            ),
+            (None, None) => {}
+        }
+    }
+    if !lines.is_empty() {
+        out.push(Block::Display(lines));
+    }
+    if count > SHOWN {
+        out.push(note(
+            NoteCode::Abridged,
+            "matrix_iteration.runs.iterations",
+            format!(
+                "Iterations 6 to {} are left out here; the JSON output has every iterate.",
+                count - 5
+            ),
+        ));
+    }
+    out.push(para(vec![t("with "), m(estimate.clone()), t(".")]));
+    let header = vec![
+        vec![t("Iteration")],
+        vec![m(sup(sym("omega"), Math::Int(2)))],
+        vec![m(sym("omega")), t(" (rad/s)")],
+        vec![m(sym("f")), t(" (Hz)")],
+    ];
+    let rows = shown(run.numeric.len())
+        .into_iter()
+        .map(|k| {
+            let s = &run.numeric[k];
+            let w = s.estimate.max(0.0).sqrt();
+            vec![
+                vec![t((k + 1).to_string())],
+                vec![m(number(s.estimate))],
+                vec![m(number(w))],
+                vec![m(number(w / (2.0 * std::f64::consts::PI)))],
+            ]
+        })
+        .collect();
+    out.extend(table(header, rows));
+    match run.numeric.last() {
+        Some(last) => {
+            let w = last.estimate.max(0.0).sqrt();
+            let mut items = vec![
+                t(format!("After {} iterations ", run.numeric.len())),
+                m(row(vec![
+                    indexed("omega", run.mode),
+                    op(Op::Approx),
+                    quantity(number(w), "rad/s"),
+                ])),
+                t(", "),
+                m(row(vec![
+                    indexed("f", run.mode),
+                    op(Op::Approx),
+                    quantity(number(w / (2.0 * std::f64::consts::PI)), "Hz"),
+                ])),
+            ];
+            if let (Some(r), Some(e)) = (run.reference, signed_error(run)) {
+                items.push(t("; the determinant method gives "));
+                items.push(m(quantity(number(r.sqrt()), "rad/s")));
+                items.push(t(format!(" (relative error {e:+.1e})")));
+            }
+            if let Some(c) = run.cosine {
+                items.push(t(format!("; the iterate's M-cosine to the mode is {c:.8}")));
+            }
+            items.push(t("."));
+            out.push(para(items));
+            if let Some(shape) = scaled_shape(last) {
+                out.push(para(vec![
+                    t("The last iterate scaled to its largest component is the mode shape "),
+                    m(number_tuple(&shape)),
+                    t("."),
+                ]));
+            }
+            let points: Vec<(f64, f64)> = run
+                .numeric
+                .iter()
+                .enumerate()
+                .map(|(k, s)| ((k + 1) as f64, s.estimate.max(0.0).sqrt()))
+                .collect();
+            let chart = figures::LineChart {
+                series: vec![figures::Series::dotted(&points)],
+                reference: run.reference.map(f64::sqrt),
+                x_label: "iteration",
+                y_label: "$omega$ estimate (rad/s)",
+            };
+            out.push(Block::Figure(Figure {
+                name: format!("{}-iteration-{}", cx.figure_prefix, run.mode),
+                caption: format!("Matrix iteration, mode {}: the estimate of omega per iteration (the dashed line is the determinant method).", run.mode),
+                svg: chart.svg(),
+                tikz: chart.tikz(),
+            }));
+        }
+        None => {
+            if let Some(last) = run.exact.as_ref().and_then(|e| e.last()) {
+                out.push(para(vec![
+                    t(format!("After {count} iterations ")),
+                    m(row(vec![
+                        sup(indexed("omega", run.mode), Math::Int(2)),
+                        op(Op::Approx),
+                        exact(&last.estimate),
+                    ])),
+                    t("."),
+                ]));
+            }
+            out.push(note(
+                NoteCode::NoValues,
+                "matrix_iteration.runs.omega_squared",
+                "Some parameters have no value, so the iteration is not given in numbers.",
+            ));
+        }
+    }
+    out
+}
+
+pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+    let Some(it) = &a.methods.iteration else {
+        return Vec::new();
+    };
+    let mut out = vec![Block::Heading(cx.sub(), "Matrix iteration".into())];
+    if it.singular_stiffness {
+        out.push(para(vec![
+            t("K is singular (the system has a rigid-body mode), so "),
+            m(row(vec![
+                named_matrix("D"),
+                op(Op::Eq),
+                formed_math("K^-1 M"),
+            ])),
+            t(" does not exist."),
+        ]));
+    }
+    if !it.rigid.is_empty() {
+        let mut items = vec![t(if it.rigid.len() == 1 {
+            "Its rigid-body mode "
+        } else {
+            "Its rigid-body modes "
+        })];
+        for (i, u) in it.rigid.iter().enumerate() {
+            if i > 0 {
+                items.push(t(", "));
+            }
+            items.push(m(tuple(u)));
+        }
+        items.push(t(" (the solutions of "));
+        items.push(m(row(vec![
+            named_matrix("K"),
+            named_vector("u"),
+            op(Op::Eq),
+            Math::Int(0),
+        ])));
+        items.push(t(", made M-orthogonal) would dominate the iteration: they are swept out before the first run, so the iteration converges to the first elastic mode."));
+        out.push(para(items));
+    }
+    let omega2 = sup(sym("omega"), Math::Int(2));
+    let factor = text("factor");
+    let (intro, estimate) = match &it.operator {
+        Operator::Dynamic => (
+            vec![
+                t("The dynamic matrix "),
+                m(row(vec![named_matrix("D"), op(Op::Eq), formed_math(it.formed_as)])),
+                t(" satisfies "),
+                m(row(vec![
+                    named_matrix("D"),
+                    named_vector("u"),
+                    op(Op::Eq),
+                    frac(named_vector("u"), omega2.clone()),
+                ])),
+                t(": iterating and taking out a factor converges to the lowest mode, and the factor to "),
+                m(frac(Math::Int(1), sup(indexed("omega", 1), Math::Int(2)))),
+                t("."),
+            ],
+            row(vec![omega2.clone(), op(Op::Approx), frac(Math::Int(1), factor.clone())]),
+        ),
+        Operator::Inverse => (
+            vec![
+                t("Iterating with "),
+                m(row(vec![sup(named_matrix("D"), Math::Int(-1)), op(Op::Eq), formed_math(it.formed_as)])),
+                t(" converges to the highest mode; the factor estimates "),
+                m(omega2.clone()),
+                t("."),
+            ],
+            row(vec![omega2.clone(), op(Op::Approx), factor.clone()]),
+        ),
+        Operator::Shifted(sh) => (
+            vec![
+                t("Iterating instead with "),
+                m(formed_math(it.formed_as)),
+                t(", whose eigenvalues are "),
+                m(frac(Math::Int(1), paren(row(vec![omega2.clone(), op(Op::Plus), sym("s")])))),
+                t(", with the shift "),
+                m(row(vec![sym("s"), op(Op::Eq), exact(sh)])),
+                t("."),
+            ],
+            row(vec![
+                omega2.clone(),
+                op(Op::Approx),
+                frac(Math::Int(1), factor.clone()),
+                op(Op::Minus),
+                sym("s"),
+            ]),
+        ),
+    };
+    out.push(para(intro));
+    out.push(Block::Display(vec![Line::eq(
+        named_matrix("D"),
+        matrix(&it.dynamic),
+    )]));
+    if it.at_values {
+        out.push(prose(
+            "The entries are exact, with the parameter values substituted.",
+        ));
+    }
+    for run in &it.runs {
+        out.extend(run_blocks(it, run, cx, &estimate));
+    }
+    out
+}
+
+pub fn json(a: &Analysis, out: &mut Solution) {
+    let Some(it) = &a.methods.iteration else {
+        return;
+    };
+    out.matrix_iteration = Some(IterationJson {
+        operator: operator_text(it),
+        shift: match &it.operator {
+            Operator::Shifted(sh) => Some(s(sh)),
+            _ => None,
+        },
+        singular_stiffness: it.singular_stiffness,
+        with_values: it.at_values,
+        dynamic_matrix: strings(&it.dynamic),
+        start: list(&it.start),
+        fixed_iterations: it.fixed,
+        tolerance: if it.fixed.is_some() {
+            None
+        } else {
+            Some(it.tolerance)
+        },
+        runs: it
+            .runs
+            .iter()
+            .map(|r| {
+                let count = r.numeric.len().max(r.exact.as_ref().map_or(0, Vec::len));
+                let last = r.numeric.last();
+                RunJson {
+                    mode: r.mode,
+                    sweeping_matrix: r.sweep.as_ref().filter(|_| r.exact.is_some()).map(strings),
+                    sweeping_matrix_values: r.sweep_numeric.clone(),
+                    iterations: (0..count)
+                        .map(|k| {
+                            let e = r.exact.as_ref().and_then(|e| e.get(k));
+                            let n = r.numeric.get(k);
+                            IterateJson {
+                                product: e.map(|e| list(&e.product)),
+                                factor: e.map(|e| s(&e.factor)),
+                                vector: e.map(|e| list(&e.vector)),
+                                estimate: e.map(|e| s(&e.estimate)),
+                                vector_value: n.map(|n| n.vector.clone()),
+                                estimate_value: n.map(|n| n.estimate),
+                            }
+                        })
+                        .collect(),
+                    omega_squared_exact: r
+                        .exact
+                        .as_ref()
+                        .and_then(|e| e.last())
+                        .map(|e| s(&e.estimate)),
+                    omega_squared: last.map(|l| l.estimate),
+                    rad_per_s: last.map(|l| l.estimate.max(0.0).sqrt()),
+                    hz: last.map(|l| l.estimate.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)),
+                    mode_shape: last.and_then(scaled_shape),
+                    determinant_method_omega_squared: r.reference,
+                    relative_error: signed_error(r),
+                    mode_cosine: r.cosine,
+                }
+            })
+            .collect(),
+    });
+}

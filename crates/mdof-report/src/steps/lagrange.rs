@@ -1,0 +1,149 @@
+//! Lagrange's equation worked term by term for each coordinate.
+
+use super::{s, Context};
+use mdof_analysis::Analysis;
+use mdof_input::schema::System;
+use mdof_model::mechanics::lagrange::LagrangeTerms;
+use crate::block::{m, para, t, Block, Line};
+use crate::json::Solution;
+use crate::math::{exact, op, partial, row, sub, sym, time_derivative, Math, Op};
+use crate::note::{Note, NoteCode};
+use mdof_algebra::trig::contract;
+use schemars::JsonSchema;
+use serde::Serialize;
+
+#[derive(Serialize, JsonSchema)]
+pub struct LagrangeJson {
+    pub coordinate: String,
+    #[serde(rename = "dT_dqdot")]
+    pub momentum: String,
+    #[serde(rename = "d_dt_dT_dqdot")]
+    pub momentum_rate: String,
+    #[serde(rename = "dT_dq")]
+    pub kinetic_gradient: String,
+    #[serde(rename = "dU_dq")]
+    pub potential_gradient: String,
+    #[serde(rename = "dD_dqdot")]
+    pub dissipation_gradient: String,
+    #[serde(rename = "Q")]
+    pub force: String,
+    /// `lhs = Q`.
+    pub equation: String,
+}
+
+/// Lagrange's equation in general.
+pub fn equation() -> Math {
+    row(vec![
+        time_derivative(partial("T", sym("q_i'"))),
+        op(Op::Minus),
+        partial("T", sym("q_i")),
+        op(Op::Plus),
+        partial("U", sym("q_i")),
+        op(Op::Plus),
+        partial("D", sym("q_i'")),
+        op(Op::Eq),
+        sub(sym("Q"), sym("i")),
+    ])
+}
+
+fn terms(a: &Analysis) -> Option<Vec<(&str, &LagrangeTerms)>> {
+    let d = a.system.derivation.as_ref()?;
+    Some(
+        a.problem
+            .coordinates
+            .iter()
+            .map(|c| c.name.as_str())
+            .zip(&d.terms)
+            .collect(),
+    )
+}
+
+/// Why there is no derivation, for problems not given by energies.
+fn no_derivation(a: &Analysis) -> Option<Note> {
+    match &a.problem.system {
+        System::Energies(_) | System::Elements(_) => None,
+        System::Matrices(_) | System::MatrixFiles(_) => Some(Note::new(
+            NoteCode::MatrixInput,
+            "lagrange",
+            "The problem gives its matrices, so there is no derivation from energies and no equilibrium to find.",
+        )),
+        System::Beam(_) => Some(Note::new(
+            NoteCode::BeamInput,
+            "lagrange",
+            "The matrices come from the beam's deflection formulas, so there is no derivation from energies and no equilibrium to find.",
+        )),
+    }
+}
+
+pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+    let Some(terms) = terms(a) else {
+        return no_derivation(a)
+            .map(|n| Block::Note(n.into()))
+            .into_iter()
+            .collect();
+    };
+    let has_dissipation = terms.iter().any(|(_, t)| !t.dissipation_gradient.is_zero())
+        || matches!(&a.problem.system, mdof_input::schema::System::Energies(e) if e.dissipation.is_some())
+        || matches!(&a.problem.system, System::Elements(e) if !e.dampers.is_empty());
+    let mut out = vec![
+        Block::Heading(cx.sub(), "Lagrange's equation".into()),
+        para(vec![
+            t("For each coordinate "),
+            m(sym("q_i")),
+            t(", "),
+            m(equation()),
+            t(":"),
+        ]),
+    ];
+    for (q, x) in terms {
+        let qd = format!("{q}'");
+        out.push(para(vec![t("Coordinate "), m(sym(q)), t(":")]));
+        let mut lines = vec![
+            Line::eq(partial("T", sym(&qd)), shown(&x.momentum)),
+            Line::eq(
+                time_derivative(partial("T", sym(&qd))),
+                shown(&x.momentum_rate),
+            ),
+            Line::eq(partial("T", sym(q)), shown(&x.kinetic_gradient)),
+            Line::eq(partial("U", sym(q)), shown(&x.potential_gradient)),
+        ];
+        if has_dissipation {
+            lines.push(Line::eq(
+                partial("D", sym(&qd)),
+                shown(&x.dissipation_gradient),
+            ));
+        }
+        lines.push(Line::eq(sub(sym("Q"), sym(q)), shown(&x.force)));
+        out.push(Block::Display(lines));
+        out.push(para(vec![t("so the equation of motion is")]));
+        out.push(Block::Display(vec![Line::eq(
+            shown(&x.lhs),
+            shown(&x.force),
+        )]));
+    }
+    out
+}
+
+/// A derivation term as shown: products of sines and cosines of two angles contracted
+/// (`cos(theta1 - theta2)`).
+fn shown(f: &mdof_algebra::RatFunc) -> Math {
+    exact(&contract(f))
+}
+
+pub fn json(a: &Analysis, out: &mut Solution) {
+    out.lagrange = terms(a).map(|terms| {
+        terms
+            .into_iter()
+            .map(|(q, x)| LagrangeJson {
+                coordinate: q.to_string(),
+                momentum: s(&contract(&x.momentum)),
+                momentum_rate: s(&contract(&x.momentum_rate)),
+                kinetic_gradient: s(&contract(&x.kinetic_gradient)),
+                potential_gradient: s(&contract(&x.potential_gradient)),
+                dissipation_gradient: s(&contract(&x.dissipation_gradient)),
+                force: s(&contract(&x.force)),
+                equation: format!("{} = {}", s(&contract(&x.lhs)), s(&contract(&x.force))),
+            })
+            .collect()
+    });
+}

@@ -1,0 +1,481 @@
+//! The worked solution of a model given by Matrix Market files, step by step: what the
+//! files hold, how the modes were found (shift-invert Lanczos) with each one's residual,
+//! the modes at the output coordinates, and the forced response by the modal route with
+//! its check against the direct route. Numeric only: the steps that need exact matrices say
+//! so once, in a note.
+
+use super::{abridged_rows, response, statement, Context, Step};
+use mdof_analysis::large::Large;
+use mdof_analysis::Analysis;
+use crate::block::{b, m, note, para, prose, t, table, Block, Inline};
+use crate::json::Solution;
+use crate::math::{bound, number, sub, sym, text};
+use crate::note::NoteCode;
+use crate::steps::frequencies::{EigenvalueJson, FrequencyJson};
+use crate::steps::mode_shapes::{ModeRowJson, ModeShapesJson};
+use schemars::JsonSchema;
+use serde::Serialize;
+
+/// What the JSON adds for a model given by files (`sparse`).
+#[derive(Serialize, JsonSchema)]
+pub struct SparseJson {
+    /// Degrees of freedom.
+    pub dof: usize,
+    /// The files as written in the problem file.
+    pub mass_file: String,
+    pub stiffness_file: String,
+    pub damping_file: Option<String>,
+    /// Stored entries (the lower triangle) of M, K and C.
+    pub mass_entries: usize,
+    pub stiffness_entries: usize,
+    pub damping_entries: Option<usize>,
+    /// `shift-invert block Lanczos` or `dense` (a model too small for Lanczos).
+    pub method: &'static str,
+    /// sigma in (rad/s)^2: the modes found are those nearest it.
+    pub shift: f64,
+    /// Whether `[solve] shift` gave it (else just below zero: the lowest modes).
+    pub shift_given: bool,
+    pub modes_requested: usize,
+    /// ||K phi - lambda M phi|| / ||K phi|| per mode.
+    pub residuals: Vec<f64>,
+    /// Entries of the LDL^T factor of K - sigma M.
+    pub factor_entries: usize,
+    /// Applications of (K - sigma M)^-1 M.
+    pub solves: usize,
+    pub restarts: usize,
+    pub block_size: usize,
+    pub basis_size: usize,
+    /// The response's modal route: how many modes it sums, and its check.
+    pub response: Option<SparseResponseJson>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub struct SparseResponseJson {
+    pub modes_summed: usize,
+    /// Whether the residual flexibility of the modes left out is added.
+    pub residual_flexibility: bool,
+    /// The static correction per receptance (in the order of `response.frf`); null
+    /// unless asked.
+    pub residual: Option<Vec<f64>>,
+    /// The largest off-diagonal of Phi^T C Phi relative to its diagonal, which the modal
+    /// route leaves out; null without a damping matrix.
+    pub damping_coupling: Option<f64>,
+    /// The modal route against the direct route at check frequencies.
+    pub checks: Vec<CheckJson>,
+    /// Modal damping without a damping matrix: the direct route is not computed.
+    pub direct_unavailable: bool,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub struct CheckJson {
+    pub rad_per_s: f64,
+    pub hz: f64,
+    /// Per receptance, in the order of `response.frf`.
+    pub modal: Vec<Option<response::PointJson>>,
+    pub direct: Vec<Option<response::PointJson>>,
+    /// With the residual flexibility: the modal sum without it; null otherwise.
+    pub modal_modes_only: Option<Vec<Option<response::PointJson>>>,
+    /// max |H_modal - H_direct| / |H_direct| at this frequency.
+    pub difference: Option<f64>,
+}
+
+fn name(a: &Analysis, c: usize) -> String {
+    a.problem.coordinates[c].name.clone()
+}
+
+fn files(a: &Analysis) -> Option<&mdof_input::matrix_market::MatrixFiles> {
+    match &a.problem.system {
+        mdof_input::schema::System::MatrixFiles(f) => Some(f),
+        _ => None,
+    }
+}
+
+/// A step's blocks for a model given by files.
+pub fn blocks(step: Step, a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
+    match step {
+        Step::Statement => statement::blocks(a, cx),
+        Step::Given => given(a, l),
+        Step::Frequencies => frequencies(a, l, cx),
+        Step::ModeShapes => mode_shapes(a, l, cx),
+        Step::Response => forced(a, l, cx),
+        Step::Checks => checks(l),
+        _ => Vec::new(),
+    }
+}
+
+fn given(a: &Analysis, l: &Large) -> Vec<Block> {
+    let Some(f) = files(a) else {
+        return Vec::new();
+    };
+    let describe = |what: &str, x: &mdof_input::matrix_market::MatrixFile| -> Vec<Inline> {
+        vec![
+            t(format!("{what} from ")),
+            b(x.path.clone()),
+            t(format!(
+                " ({} x {}, {}, {} stored entries)",
+                x.matrix.n,
+                x.matrix.n,
+                x.symmetry.name(),
+                x.matrix.nnz()
+            )),
+        ]
+    };
+    let mut items = vec![t("The matrices are given by Matrix Market files: ")];
+    items.extend(describe("M", &f.mass));
+    items.push(t("; "));
+    items.extend(describe("K", &f.stiffness));
+    if let Some(c) = &f.damping {
+        items.push(t("; "));
+        items.extend(describe("C", c));
+    }
+    items.push(t(format!(
+        ". The degrees of freedom are x1 to x{}, in the order of the rows.",
+        l.n
+    )));
+    let mut out = vec![para(items)];
+    let asked = match (&a.problem.options.shift, l.requested_given) {
+        (Some(s), _) => format!("Find the {} modes nearest {}.", l.requested, s.text),
+        (None, true) => format!("Find the {} lowest modes.", l.requested),
+        (None, false) => format!(
+            "Find the {} lowest modes (the default; [solve] modes = N asks for N).",
+            l.requested
+        ),
+    };
+    out.push(prose(asked));
+    out
+}
+
+fn frequencies(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
+    let mut out = vec![Block::Heading(cx.sub(), "Natural frequencies".into())];
+    out.push(note(
+        NoteCode::NumericOnly,
+        "characteristic_polynomial",
+        "A model given by Matrix Market files is numeric only: there are no exact matrices, no frequency equation and no closed forms; the modes are found in floating point.",
+    ));
+    let e = &l.effort;
+    let method = if e.dense {
+        "The model is small, so every mode is found densely (Cholesky reduction and the symmetric eigensolver) and the nearest kept.".to_string()
+    } else {
+        format!(
+            "K - sigma M is factorised once (sparse LDL^T after an approximate-minimum-degree ordering, {} entries in the factor), then shift-invert block Lanczos on (K - sigma M)^-1 M in the M inner product (blocks of {}, a basis of {} vectors, full reorthogonalisation, thick restarts) converged after {} solves and {} restart{}.",
+            e.factor_entries, e.block, e.basis, e.solves, e.restarts, if e.restarts == 1 { "" } else { "s" }
+        )
+    };
+    let shift = if l.shift_given {
+        format!(
+            "The shift is sigma = {} (rad/s)^2.",
+            crate::number::sig(l.shift, 6)
+        )
+    } else {
+        "The shift sigma is just below zero, so the modes found are the lowest, rigid-body modes included.".to_string()
+    };
+    out.push(prose(format!("{method} {shift} Each mode is checked by its residual ||K phi - lambda M phi|| / ||K phi||.")));
+    let header = vec![
+        vec![t("Mode")],
+        vec![m(sub(sym("omega"), sym("r"))), t(" (rad/s)")],
+        vec![m(sub(sym("f"), sym("r"))), t(" (Hz)")],
+        vec![t("modal mass")],
+        vec![t("residual")],
+    ];
+    let rows = a
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(r, mode)| {
+            let w = mode.omega();
+            vec![
+                vec![t((r + 1).to_string())],
+                w.map_or(vec![t("unstable")], |w| vec![m(number(w))]),
+                mode.hz().map_or(vec![t("—")], |f| vec![m(number(f))]),
+                vec![m(number(l.modal_mass[r]))],
+                vec![m(bound(l.residuals[r]))],
+            ]
+        })
+        .collect();
+    out.extend(table(header, abridged_rows(rows)));
+    if a.modes.len() > super::LARGE {
+        out.push(super::abridged_note(&["natural_frequencies"]));
+    }
+    out
+}
+
+fn mode_shapes(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
+    let mut out = vec![Block::Heading(cx.sub(), "Mode shapes".into())];
+    if l.modes.is_none() {
+        out.push(note(
+            NoteCode::ModesAtOutputs,
+            "mode_shapes.modes",
+            format!("With {} degrees of freedom the modes are given only at the output coordinates of [response] (mode_shapes.at_outputs), not whole.", l.n),
+        ));
+    }
+    if l.at_outputs.is_empty() {
+        return out;
+    }
+    out.push(prose(format!(
+        "The modes at the output coordinates ({}):",
+        super::mode_shapes::normalisation_rule(a.normalisation())
+    )));
+    let count = l.eigenvalues.len();
+    let shown: Vec<usize> = (0..count).take(8).collect();
+    let mut header = vec![vec![t("coordinate")]];
+    header.extend(shown.iter().map(|r| vec![t(format!("mode {}", r + 1))]));
+    let rows = l
+        .at_outputs
+        .iter()
+        .map(|(c, v)| {
+            let mut row = vec![vec![m(sym(name(a, *c)))]];
+            row.extend(shown.iter().map(|&r| vec![m(number(v[r]))]));
+            row
+        })
+        .collect();
+    out.extend(table(header, abridged_rows(rows)));
+    if count > shown.len() {
+        out.push(prose(format!(
+            "The first {} of the {count} modes are shown; the JSON has every one.",
+            shown.len()
+        )));
+    }
+    out
+}
+
+fn forced(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
+    let (Some(r), Some(x)) = (&a.response, &l.response) else {
+        return Vec::new();
+    };
+    let mut out = vec![Block::Heading(cx.sub(), "Forced response".into())];
+    let mut items = vec![t(format!(
+        "The modal route sums exactly the {} computed modes, ",
+        x.modes
+    ))];
+    items.push(m(crate::math::row(vec![
+        sub(sym("H"), text("jk")),
+        text("(omega) = sum_r phi_jr phi_kr / (m_r (omega_r^2 - omega^2) + j omega c_r)"),
+    ])));
+    let damping = match (r.damping, x.coupling) {
+        (mdof_model::response::DampingModel::Modal, _) => {
+            " with c_r = 2 zeta_r omega_r m_r from the modal damping ratios".to_string()
+        }
+        (_, Some(c)) => format!(
+            " with c_r = phi_r^T C phi_r, the diagonal of Phi^T C Phi (its largest off-diagonal, relative, is {}, which the modal route leaves out)",
+            crate::number::sig(c, 3)
+        ),
+        _ => " (undamped: c_r = 0)".to_string(),
+    };
+    items.push(t(format!("{damping}.")));
+    if l.residual_flexibility {
+        items.push(t(" The residual flexibility of the modes left out, (K - sigma M)^-1 less the computed modes' part of it, is added at every frequency."));
+    }
+    out.push(para(items));
+    out.push(note(
+        NoteCode::Truncated,
+        "response.frf.modal",
+        format!(
+            "The modal route is truncated to the {} computed modes: higher modes are left out{}.",
+            x.modes,
+            if l.residual_flexibility {
+                " except for their static (residual) flexibility"
+            } else {
+                ""
+            }
+        ),
+    ));
+    if x.no_direct {
+        out.push(note(
+            NoteCode::Truncated,
+            "response.frf.direct",
+            "The damping is given as modal damping ratios, which have no sparse damping matrix, so the direct route is not computed; give damping = { file = ... } for it.",
+        ));
+    }
+    out.extend(response::numbers(a, r, cx));
+    out.extend(response::peaks(a, r));
+    out.extend(check_table(a, r, x));
+    out
+}
+
+fn check_table(
+    a: &Analysis,
+    r: &mdof_model::response::Response,
+    x: &mdof_model::response::sparse::Extras,
+) -> Vec<Block> {
+    if x.checks.is_empty() {
+        return Vec::new();
+    }
+    let (_, unit) = response::omega_unit(r);
+    let mut out = vec![prose(
+        "The truncation error: the modal route against the direct route (a sparse complex LU of Z(omega) = K - omega^2 M + j omega C) at check frequencies, each difference relative to the direct value:",
+    )];
+    let corrected = x.checks.iter().any(|c| c.uncorrected.is_some());
+    let mut header = vec![
+        vec![t("FRF")],
+        vec![m(sym("omega")), t(format!(" ({unit})"))],
+    ];
+    if corrected {
+        header.push(vec![t("modal, modes only")]);
+        header.push(vec![t("difference")]);
+        header.push(vec![t("with residual flexibility")]);
+    } else {
+        header.push(vec![t("modal")]);
+    }
+    header.push(vec![t("direct")]);
+    header.push(vec![t("difference")]);
+    let cell = |h: &Option<faer::c64>| match h {
+        Some(h) => vec![m(response::complex_number(*h))],
+        None => vec![t("unbounded")],
+    };
+    let diff = |p: &Option<faer::c64>, q: &Option<faer::c64>| match (p, q) {
+        (Some(p), Some(q)) if q.norm() > 0.0 => vec![m(number((p - q).norm() / q.norm()))],
+        _ => vec![t("—")],
+    };
+    let mut rows = Vec::new();
+    for c in &x.checks {
+        for (k, (f, (hm, hd))) in r.frf.iter().zip(&c.values).enumerate() {
+            let mut row = vec![
+                vec![m(response::frf_name(a, r, f.output, f.input))],
+                vec![m(number(response::in_unit(r, c.omega)))],
+            ];
+            if let Some(u) = &c.uncorrected {
+                row.push(cell(&u[k]));
+                row.push(diff(&u[k], hd));
+            }
+            row.push(cell(hm));
+            row.push(cell(hd));
+            row.push(diff(hm, hd));
+            rows.push(row);
+        }
+    }
+    out.extend(table(header, abridged_rows(rows)));
+    out
+}
+
+fn checks(l: &Large) -> Vec<Block> {
+    let worst = l.residuals.iter().copied().fold(0.0, f64::max);
+    vec![para(vec![
+        b("Checks."),
+        t(" The modes are M-orthogonal to "),
+        m(bound(l.orthogonality)),
+        t(" (the largest off-diagonal of Phi^T M Phi relative to the largest modal mass), and every residual ||K phi - lambda M phi|| / ||K phi|| is "),
+        m(bound(worst)),
+        t("."),
+    ])]
+}
+
+/// A step's part of the JSON for a model given by files.
+pub fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
+    match step {
+        Step::Statement => statement::json(a, out),
+        Step::Frequencies => {
+            out.eigenvalues = a
+                .modes
+                .iter()
+                .map(|mode| EigenvalueJson {
+                    exact: None,
+                    exact_value: None,
+                    value: mode.eigenvalue,
+                    rigid_body: mode.rigid,
+                    multiplicity: 1,
+                })
+                .collect();
+            out.natural_frequencies = a
+                .modes
+                .iter()
+                .map(|mode| FrequencyJson {
+                    exact: None,
+                    rad_per_s: mode.omega(),
+                    hz: mode.hz(),
+                    rpm: mode.rpm(),
+                    growth_rate: mode.growth_rate(),
+                    group: None,
+                    group_coefficient: None,
+                })
+                .collect();
+            out.stability = super::frequencies::stability_json(a);
+            out.sparse = Some(sparse_json(a, l));
+        }
+        Step::ModeShapes => {
+            let count = l.eigenvalues.len();
+            out.mode_shapes = Some(ModeShapesJson {
+                normalisation: a.normalisation().name(),
+                modes: l.modes.clone(),
+                exact: vec![None; count],
+                exact_value: vec![None; count],
+                unit: vec![None; count],
+                nodes: vec![None; count],
+                at_outputs: Some(
+                    l.at_outputs
+                        .iter()
+                        .map(|(c, v)| ModeRowJson {
+                            coordinate: name(a, *c),
+                            values: v.clone(),
+                        })
+                        .collect(),
+                ),
+            });
+        }
+        Step::Modal => {
+            out.modal_mass = Some(l.modal_mass.clone());
+            out.modal_stiffness = Some(l.modal_stiffness.clone());
+        }
+        Step::Response => response::json(a, out),
+        Step::Checks => {
+            out.self_check = Some(super::checks::SelfCheckJson {
+                eigen_residual: Some(l.residuals.iter().copied().fold(0.0, f64::max)),
+                orthogonality_mass: Some(l.orthogonality),
+                orthogonality_stiffness: None,
+                exact_vs_numeric: None,
+                exact_modes_verified: None,
+                exact_orthogonal: None,
+            });
+        }
+        _ => {}
+    }
+}
+
+fn sparse_json(a: &Analysis, l: &Large) -> SparseJson {
+    let f = files(a);
+    let two_pi = 2.0 * std::f64::consts::PI;
+    SparseJson {
+        dof: l.n,
+        mass_file: f.map(|f| f.mass.path.clone()).unwrap_or_default(),
+        stiffness_file: f.map(|f| f.stiffness.path.clone()).unwrap_or_default(),
+        damping_file: f.and_then(|f| f.damping.as_ref().map(|d| d.path.clone())),
+        mass_entries: l.entries[0].unwrap_or(0),
+        stiffness_entries: l.entries[1].unwrap_or(0),
+        damping_entries: l.entries[2],
+        method: if l.effort.dense {
+            "dense"
+        } else {
+            "shift-invert block Lanczos"
+        },
+        shift: l.shift,
+        shift_given: l.shift_given,
+        modes_requested: l.requested,
+        residuals: l.residuals.clone(),
+        factor_entries: l.effort.factor_entries,
+        solves: l.effort.solves,
+        restarts: l.effort.restarts,
+        block_size: l.effort.block,
+        basis_size: l.effort.basis,
+        response: l.response.as_ref().map(|x| SparseResponseJson {
+            modes_summed: x.modes,
+            residual_flexibility: l.residual_flexibility,
+            residual: x.residual.clone(),
+            damping_coupling: x.coupling,
+            checks: x
+                .checks
+                .iter()
+                .map(|c| CheckJson {
+                    rad_per_s: c.omega,
+                    hz: c.omega / two_pi,
+                    modal: c.values.iter().map(|v| response::point(&v.0)).collect(),
+                    direct: c.values.iter().map(|v| response::point(&v.1)).collect(),
+                    modal_modes_only: c
+                        .uncorrected
+                        .as_ref()
+                        .map(|u| u.iter().map(response::point).collect()),
+                    difference: c.difference,
+                })
+                .collect(),
+            direct_unavailable: x.no_direct,
+        }),
+    }
+}

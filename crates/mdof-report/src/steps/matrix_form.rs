@@ -1,0 +1,120 @@
+//! The equations of motion, one per coordinate, and in matrix form M x'' + C x' + K x = f.
+
+use super::{coordinates, list, matrix, strings, Context};
+use mdof_analysis::Analysis;
+use mdof_model::mechanics::equations::equations_of_motion;
+use crate::block::{m, para, prose, t, Block, Line};
+use crate::json::Solution;
+use crate::math::{column, exact, named_matrix, named_vector, op, row, sym, Math, Op};
+
+pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+    let lin = &a.system.linear;
+    let names = coordinates(a);
+    let equations = equations_of_motion(lin, &names);
+    let mut out = vec![Block::Heading(
+        cx.sub(),
+        "Equations of motion in matrix form".into(),
+    )];
+    if super::large(a) {
+        out.push(super::abridged_note(&[
+            "equations_of_motion",
+            "mass_matrix",
+            "stiffness_matrix",
+            "damping_matrix",
+        ]));
+    }
+    out.push(Block::Display(super::abridged_lines(
+        equations
+            .iter()
+            .map(|e| {
+                Line::eq(
+                    Math::Combination(e.terms.iter().map(|(c, n)| (c.clone(), sym(n))).collect()),
+                    exact(&e.rhs),
+                )
+            })
+            .collect(),
+    )));
+    let damped = !lin.damping.is_zero();
+    let mut form = vec![named_matrix("M"), named_vector("x''")];
+    if damped {
+        form.extend([op(Op::Plus), named_matrix("C"), named_vector("x'")]);
+    }
+    form.extend([
+        op(Op::Plus),
+        named_matrix("K"),
+        named_vector("x"),
+        op(Op::Eq),
+        named_vector("f"),
+    ]);
+    out.push(para(vec![t("that is "), m(row(form)), t(" with")]));
+    let mut lines = vec![Line::eq(named_matrix("M"), matrix(&lin.mass))];
+    if damped {
+        lines.push(Line::eq(named_matrix("C"), matrix(&lin.damping)));
+    }
+    lines.push(Line::eq(named_matrix("K"), matrix(&lin.stiffness)));
+    out.push(Block::Display(lines));
+    let vector = |suffix: &str| column(names.iter().map(|c| sym(format!("{c}{suffix}"))).collect());
+    out.push(Block::Display(vec![Line::just(row(vec![
+        named_vector("x"),
+        op(Op::Eq),
+        vector(""),
+        op(Op::Sep),
+        named_vector("x'"),
+        op(Op::Eq),
+        vector("'"),
+        op(Op::Sep),
+        named_vector("x''"),
+        op(Op::Eq),
+        vector("''"),
+        op(Op::Sep),
+        named_vector("f"),
+        op(Op::Eq),
+        column(lin.forces.iter().map(exact).collect()),
+    ]))]));
+    out.extend(valued(a));
+    out
+}
+
+/// M, C and K with the parameter values, when they all have values and are not numbers
+/// already.
+fn valued(a: &Analysis) -> Vec<Block> {
+    let lin = &a.system.linear;
+    let symbolic = |m: &mdof_algebra::matrix::Matrix| {
+        m.to_rows_ref()
+            .iter()
+            .any(|x| x.vars().iter().any(|v| !v.is_numeric()))
+    };
+    if !a.numeric || !(symbolic(&lin.mass) || symbolic(&lin.stiffness) || symbolic(&lin.damping)) {
+        return Vec::new();
+    }
+    let at = |m: &mdof_algebra::matrix::Matrix| {
+        m.map(|x| mdof_algebra::calculus::substitute(x, &a.values.exact))
+    };
+    let mut lines = vec![Line::eq(named_matrix("M"), matrix(&at(&lin.mass)))];
+    let c = at(&lin.damping);
+    if !lin.damping.is_zero()
+        && c.to_rows_ref()
+            .iter()
+            .all(|x| x.vars().iter().all(|v| v.is_numeric()))
+    {
+        lines.push(Line::eq(named_matrix("C"), matrix(&c)));
+    }
+    lines.push(Line::eq(named_matrix("K"), matrix(&at(&lin.stiffness))));
+    vec![
+        prose("With the parameter values (SI units):"),
+        Block::Display(lines),
+    ]
+}
+
+pub fn json(a: &Analysis, out: &mut Solution) {
+    let lin = &a.system.linear;
+    out.mass_matrix = strings(&lin.mass);
+    out.stiffness_matrix = strings(&lin.stiffness);
+    out.damping_matrix = strings(&lin.damping);
+    out.flexibility_matrix = a.system.flexibility.as_ref().map(strings);
+    out.forces = list(&lin.forces);
+    out.equations_of_motion = equations_of_motion(lin, &coordinates(a))
+        .iter()
+        .map(|e| e.text())
+        .collect();
+}

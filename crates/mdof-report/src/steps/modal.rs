@@ -1,0 +1,362 @@
+//! Orthogonality and modal coordinates: Phi^T M Phi and Phi^T K Phi (exact where the modes
+//! are), the modal forces Phi^T f and the uncoupled modal equations.
+
+use super::{list, long_form, presentable, s, Context};
+use mdof_analysis::Analysis;
+use crate::block::{m, note, para, t, Block, Line};
+use crate::json::Solution;
+use crate::math::{
+    diag, exact, named_matrix, named_vector, op, phi_t, row, short, sub, sym, Math, Op,
+};
+use crate::note::NoteCode;
+use crate::render::text::Text;
+use mdof_algebra::RatFunc;
+use schemars::JsonSchema;
+use serde::Serialize;
+
+#[derive(Serialize, JsonSchema)]
+pub struct ModalForcesJson {
+    /// Phi^T f with the exact modes, in the parameters; null unless every mode is exact.
+    pub exact: Option<Vec<String>>,
+    /// Phi^T f with Phi the numeric modes (`mode_shapes.modes`), coefficients to 6
+    /// significant figures; null without numeric modes.
+    pub values: Option<Vec<String>>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub struct ResidualJson {
+    /// The largest off-diagonal of Phi^T M Phi, relative to its diagonal.
+    pub mass: f64,
+    /// The same for Phi^T K Phi.
+    pub stiffness: f64,
+}
+
+/// A modal coefficient: exact where the modes are, else a number.
+#[derive(Clone)]
+enum Coefficient {
+    Exact(RatFunc),
+    Number(f64),
+    /// Too long to print, with no values to give instead: named (`M_2`), the JSON has it.
+    Named(&'static str, usize),
+}
+
+impl Coefficient {
+    fn math(&self) -> Math {
+        match self {
+            Coefficient::Exact(f) => exact(f),
+            Coefficient::Number(x) => short(*x),
+            Coefficient::Named(letter, r) => sub(sym(*letter), Math::Int(*r as i64 + 1)),
+        }
+    }
+    fn is_zero(&self) -> bool {
+        match self {
+            Coefficient::Exact(f) => f.is_zero(),
+            Coefficient::Number(x) => *x == 0.0,
+            Coefficient::Named(..) => false,
+        }
+    }
+}
+
+/// Phi^T f with numeric modes: `0.7071 f1 + 0.5 f2` (exactly 0 where f is).
+fn numeric_force(shape: &[f64], forces: &[RatFunc]) -> Math {
+    let mut items = Vec::new();
+    for (phi, f) in shape.iter().zip(forces) {
+        if f.is_zero() || *phi == 0.0 {
+            continue;
+        }
+        let negative = *phi < 0.0;
+        if !items.is_empty() {
+            items.push(op(if negative { Op::Minus } else { Op::Plus }));
+        } else if negative {
+            items.push(op(Op::Minus));
+        }
+        let body = if f.num().len() > 1 {
+            crate::math::paren(exact(f))
+        } else {
+            exact(f)
+        };
+        items.push(Math::product(vec![short(phi.abs()), body]));
+    }
+    if items.is_empty() {
+        Math::Int(0)
+    } else {
+        row(items)
+    }
+}
+
+struct Modal {
+    mass: Vec<Coefficient>,
+    stiffness: Vec<Coefficient>,
+    forces: Vec<Math>,
+    exact: bool,
+}
+
+fn modal(a: &Analysis) -> Option<Modal> {
+    let forces_vec = &a.system.linear.forces;
+    if let Some(e) = &a.exact_modal {
+        let forces = a
+            .modes
+            .iter()
+            .filter_map(|x| x.exact_shape.as_ref())
+            .map(|shape| {
+                exact(
+                    &shape
+                        .iter()
+                        .zip(forces_vec)
+                        .fold(RatFunc::zero(), |acc, (u, f)| acc.add(&u.mul(f))),
+                )
+            })
+            .collect();
+        return Some(Modal {
+            mass: e
+                .modal_mass
+                .iter()
+                .cloned()
+                .map(Coefficient::Exact)
+                .collect(),
+            stiffness: e
+                .modal_stiffness
+                .iter()
+                .cloned()
+                .map(Coefficient::Exact)
+                .collect(),
+            forces,
+            exact: e.orthogonal,
+        });
+    }
+    let sol = a.solution.as_ref()?;
+    Some(Modal {
+        mass: sol
+            .modal_mass
+            .iter()
+            .map(|x| Coefficient::Number(*x))
+            .collect(),
+        stiffness: sol
+            .modal_stiffness
+            .iter()
+            .map(|x| Coefficient::Number(*x))
+            .collect(),
+        forces: a
+            .modes
+            .iter()
+            .filter_map(|x| x.shape.as_deref())
+            .map(|shape| numeric_force(shape, forces_vec))
+            .collect(),
+        exact: false,
+    })
+}
+
+/// `M_r p_r'' + K_r p_r = F_r`.
+fn equation(
+    r: usize,
+    mass: &Coefficient,
+    damping: Option<&Coefficient>,
+    stiffness: &Coefficient,
+    force: &Math,
+) -> Line {
+    let p = |suffix: &str| sym(format!("p{}{suffix}", r + 1));
+    let term = |c: &Coefficient, x: Math| match c {
+        Coefficient::Exact(f) => Math::Combination(vec![(f.clone(), x)]),
+        Coefficient::Number(_) | Coefficient::Named(..) => Math::product(vec![c.math(), x]),
+    };
+    let mut lhs = vec![term(mass, p("''"))];
+    if let Some(c) = damping.filter(|c| !c.is_zero()) {
+        lhs.push(op(Op::Plus));
+        lhs.push(term(c, p("'")));
+    }
+    if !stiffness.is_zero() {
+        lhs.push(op(Op::Plus));
+        lhs.push(term(stiffness, p("")));
+    }
+    Line::eq(row(lhs), force.clone())
+}
+
+/// The modal damping coefficients, where the damping is proportional: exact where the
+/// modes are and the forms are short, else in numbers.
+fn modal_damping(a: &Analysis, n: usize) -> Option<Vec<Coefficient>> {
+    let d = a
+        .damping
+        .as_ref()
+        .filter(|d| d.proportional == Some(true))?;
+    match (&d.modal_exact, &d.modal) {
+        (Some(e), _) if (0..n).all(|r| presentable(e.get(r, r))) => Some(
+            (0..n)
+                .map(|r| Coefficient::Exact(e.get(r, r).clone()))
+                .collect(),
+        ),
+        (_, Some(c)) => Some((0..n).map(|r| Coefficient::Number(c[r][r])).collect()),
+        _ => None,
+    }
+}
+
+/// Closed forms too long for the keys give way to the numbers, where there are numbers.
+fn presentable_modal(a: &Analysis, mut md: Modal) -> (Modal, bool) {
+    let mut long = false;
+    let numeric = a.solution.as_ref();
+    for (list, values, letter) in [
+        (&mut md.mass, numeric.map(|s| &s.modal_mass), "M"),
+        (&mut md.stiffness, numeric.map(|s| &s.modal_stiffness), "K"),
+    ] {
+        for (r, c) in list.iter_mut().enumerate() {
+            if let Coefficient::Exact(f) = c {
+                if !presentable(f) {
+                    long = true;
+                    *c = match values {
+                        Some(v) => Coefficient::Number(v[r]),
+                        None => Coefficient::Named(letter, r),
+                    };
+                }
+            }
+        }
+    }
+    (md, long)
+}
+
+pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+    if super::one_degree::applies(a) {
+        return Vec::new();
+    }
+    let Some(md) = modal(a) else {
+        return vec![note(
+            NoteCode::NoValues,
+            "modal_mass",
+            "Without exact mode shapes or parameter values there are no modal masses or modal equations.",
+        )];
+    };
+    let (md, long) = presentable_modal(a, md);
+    let mut out = vec![Block::Heading(
+        cx.sub(),
+        "Orthogonality and modal coordinates".into(),
+    )];
+    let named = md
+        .mass
+        .iter()
+        .chain(&md.stiffness)
+        .any(|c| matches!(c, Coefficient::Named(..)));
+    let paths = [
+        "modal_mass_exact",
+        "modal_stiffness_exact",
+        "modal_equations",
+    ];
+    if named {
+        out.push(crate::block::remark(
+            NoteCode::LongForm,
+            &paths,
+            "Some modal masses and stiffnesses are too long to print here and there are no parameter values to give them at: they are written M_r and K_r, and in full in the JSON output.",
+        ));
+    } else if long {
+        out.push(long_form(
+            &paths,
+            "the modal masses, stiffnesses and equations",
+        ));
+    }
+    out.push(Block::Display(vec![
+        Line::eq(
+            phi_t("M"),
+            diag(md.mass.iter().map(Coefficient::math).collect()),
+        ),
+        Line::eq(
+            phi_t("K"),
+            diag(md.stiffness.iter().map(Coefficient::math).collect()),
+        ),
+    ]));
+    let damped = !a.system.linear.damping.is_zero();
+    let modal_damping = modal_damping(a, md.mass.len());
+    out.push(para(vec![
+        t(if md.exact {
+            "The off-diagonal terms vanish exactly, and "
+        } else {
+            "The off-diagonal terms vanish (to rounding), and "
+        }),
+        m(row(vec![
+            crate::math::omega_squared_r(),
+            op(Op::Eq),
+            Math::Frac(
+                Box::new(sub(sym("K"), crate::math::ix("rr"))),
+                Box::new(sub(sym("M"), crate::math::ix("rr"))),
+            ),
+        ])),
+        t(" for every mode. With "),
+        m(row(vec![
+            named_vector("x"),
+            op(Op::Eq),
+            named_matrix("Phi"),
+            named_vector("p"),
+        ])),
+        t(match (damped, &modal_damping) {
+            (false, _) => " the equations uncouple:",
+            (true, Some(_)) => " the damping is proportional and the damped equations uncouple:",
+            (true, None) => " the mass and stiffness terms uncouple, but the damping does not (see the damping below); without it the modal equations are",
+        }),
+    ]));
+    out.push(Block::Display(super::abridged_lines(
+        (0..md.mass.len())
+            .map(|r| {
+                let c = modal_damping.as_ref().map(|c| &c[r]);
+                equation(r, &md.mass[r], c, &md.stiffness[r], &md.forces[r])
+            })
+            .collect(),
+    )));
+    out
+}
+
+pub fn json(a: &Analysis, out: &mut Solution) {
+    let text = Text { digits: 6 };
+    if let Some(sol) = &a.solution {
+        out.modal_mass = Some(sol.modal_mass.clone());
+        out.modal_stiffness = Some(sol.modal_stiffness.clone());
+        out.orthogonality_residual = Some(ResidualJson {
+            mass: sol.orthogonality_mass,
+            stiffness: sol.orthogonality_stiffness,
+        });
+    }
+    let forces_vec = &a.system.linear.forces;
+    if let Some(e) = &a.exact_modal {
+        out.modal_mass_exact = Some(list(&e.modal_mass));
+        out.modal_stiffness_exact = Some(list(&e.modal_stiffness));
+    }
+    let exact_forces: Option<Vec<String>> = a.exact_modal.as_ref().map(|_| {
+        a.modes
+            .iter()
+            .filter_map(|x| x.exact_shape.as_ref())
+            .map(|shape| {
+                s(&shape
+                    .iter()
+                    .zip(forces_vec)
+                    .fold(RatFunc::zero(), |acc, (u, f)| acc.add(&u.mul(f))))
+            })
+            .collect()
+    });
+    let numeric_forces: Option<Vec<String>> = a
+        .modes
+        .iter()
+        .map(|x| {
+            x.shape
+                .as_deref()
+                .map(|sh| text.math(&numeric_force(sh, forces_vec)))
+        })
+        .collect();
+    if exact_forces.is_some() || numeric_forces.is_some() {
+        out.modal_forces = Some(ModalForcesJson {
+            exact: exact_forces,
+            values: numeric_forces,
+        });
+    }
+    out.modal_equations = modal(a)
+        .filter(|_| !super::one_degree::applies(a))
+        .map(|md| {
+            let damping = modal_damping(a, md.mass.len());
+            (0..md.mass.len())
+                .map(|r| {
+                    let c = damping.as_ref().map(|c| &c[r]);
+                    let l = equation(r, &md.mass[r], c, &md.stiffness[r], &md.forces[r]);
+                    let rhs = l
+                        .chain
+                        .first()
+                        .map(|(_, x)| text.math(x))
+                        .unwrap_or_default();
+                    format!("{} = {rhs}", text.math(&l.lhs))
+                })
+                .collect()
+        });
+}

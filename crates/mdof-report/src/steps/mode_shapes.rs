@@ -1,0 +1,503 @@
+//! Mode shapes: each eigenvalue substituted into (K - lambda M) X = 0, the unit component
+//! and the solved shape, the normalised mode exactly and numerically, the modal matrix and
+//! a figure of the modes.
+
+use super::{list, matrix, nodes, Context};
+use mdof_analysis::{Analysis, Mode};
+use mdof_input::schema::Normalisation;
+use crate::block::{b, m, note, para, prose, t, Block, Figure, Line};
+use crate::figures::{ModeShapes, ModeTrace};
+use crate::json::Solution;
+use crate::math::{
+    exact, grid, indexed, named_matrix, named_vector, number, number_tuple, op, row, short, sub,
+    sup, sym, tuple, Fence, Math, Op,
+};
+use crate::note::NoteCode;
+use crate::render::tex::{visible_width, Tex, LINE_WIDTH};
+use mdof_algebra::matrix::Matrix;
+use mdof_algebra::RatFunc;
+use schemars::JsonSchema;
+use serde::Serialize;
+
+#[derive(Serialize, JsonSchema)]
+pub struct ModeShapesJson {
+    /// `max` (largest component 1), `first` (first non-zero component 1) or `mass` (u^T M u = 1).
+    pub normalisation: &'static str,
+    /// The numeric modes, one list per mode; null when a parameter has no value.
+    pub modes: Option<Vec<Vec<f64>>>,
+    /// Each mode exactly in the parameters, normalised; null where it has no closed form.
+    pub exact: Vec<Option<Vec<String>>>,
+    /// Each mode exactly at the parameter values; null without values or closed form.
+    pub exact_value: Vec<Option<Vec<String>>>,
+    /// The exact solution of (K - lambda M) X = 0 with its first non-zero component 1,
+    /// before normalisation; null where there is none.
+    pub unit: Vec<Option<Vec<String>>>,
+    /// The nodes of each numeric mode (a chain, or a bar in bounce and pitch); null where
+    /// nodes are not defined simply or there are no numbers.
+    pub nodes: Vec<Option<Vec<nodes::NodeJson>>>,
+    /// For a model given by files: each output coordinate's row of the modal matrix (one
+    /// value per mode); null otherwise.
+    pub at_outputs: Option<Vec<ModeRowJson>>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub struct ModeRowJson {
+    pub coordinate: String,
+    /// The component of each mode at the coordinate, in the order of the modes.
+    pub values: Vec<f64>,
+}
+
+pub(super) fn normalisation_rule(n: Normalisation) -> &'static str {
+    match n {
+        Normalisation::Max => "scaled so that the largest component is 1 in magnitude",
+        Normalisation::First => "scaled so that the first component is 1",
+        Normalisation::Mass => "scaled so that its modal mass is 1",
+    }
+}
+
+fn fits(f: &RatFunc) -> bool {
+    visible_width(&Tex { digits: 4 }.math(&exact(f))) <= LINE_WIDTH
+}
+
+fn first_unit(v: &[RatFunc]) -> Option<Vec<RatFunc>> {
+    let first = v.iter().find(|x| !x.is_zero())?;
+    v.iter().map(|x| x.div(first)).collect()
+}
+
+fn mode_label(r: usize) -> Math {
+    Math::Fenced(
+        Fence::Brace,
+        Box::new(sup(
+            sym("X"),
+            Math::Fenced(Fence::Paren, Box::new(Math::Int(r as i64 + 1))),
+        )),
+    )
+}
+
+/// Whether two modes belong to the same eigenvalue.
+fn same_eigenvalue(a: &Mode, b: &Mode) -> bool {
+    match (&a.exact_eigenvalue, &b.exact_eigenvalue) {
+        (Some(x), Some(y)) => x == y,
+        _ => {
+            a.multiplicity > 1 && a.multiplicity == b.multiplicity && a.eigenvalue.is_some() && {
+                let (x, y) = (a.eigenvalue.unwrap_or(0.0), b.eigenvalue.unwrap_or(0.0));
+                (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1.0)
+            }
+        }
+    }
+}
+
+/// M and K with the parameter values substituted exactly, when they all have one.
+pub fn valued_matrices(a: &Analysis) -> Option<(Matrix, Matrix)> {
+    if !a.numeric {
+        return None;
+    }
+    let values = a.problem.exact_values();
+    let at = |m: &Matrix| m.map(|x| mdof_algebra::calculus::substitute(x, &values));
+    Some((at(&a.system.linear.mass), at(&a.system.linear.stiffness)))
+}
+
+fn mode_blocks(
+    r: usize,
+    mode: &Mode,
+    (mass, stiffness): (&Matrix, &Matrix),
+    at_values: Option<&(Matrix, Matrix)>,
+    repeat: usize,
+) -> Vec<Block> {
+    let mut out = Vec::new();
+    let label = indexed("lambda", r + 1);
+    // the closed form in the parameters where it is short enough to work with by hand,
+    // else the exact value at the parameter values
+    let symbolic = mode
+        .exact_eigenvalue
+        .as_ref()
+        .filter(|e| fits(e) || mode.exact_value.is_none());
+    let (lambda, shape, unit) = match (symbolic, &mode.exact_value) {
+        (Some(e), _) => (
+            Some(e.clone()),
+            mode.exact_shape.clone().or(mode.exact_shape_value.clone()),
+            mode.unit_shape.clone(),
+        ),
+        (None, Some(v)) => {
+            let shape = mode.exact_shape_value.clone();
+            let unit = shape.as_deref().and_then(first_unit);
+            (Some(v.clone()), shape, unit)
+        }
+        (None, None) => (None, None, None),
+    };
+    let (mass, stiffness) = match (symbolic, at_values) {
+        (None, Some((mv, kv))) => (mv, kv),
+        _ => (mass, stiffness),
+    };
+    let numeric = mode.shape.as_deref().map(number_tuple);
+    let heading = b(format!("Mode {}.", r + 1));
+    let Some(l) = lambda else {
+        match (mode.eigenvalue, numeric) {
+            (Some(v), Some(n)) => {
+                out.push(para(vec![
+                    heading,
+                    t(" With the numeric root "),
+                    m(row(vec![label, op(Op::Approx), number(v)])),
+                    t(", the mode shape is found numerically:"),
+                ]));
+                out.push(Block::Display(vec![Line::eq(mode_label(r), n)]));
+            }
+            _ => out.push(para(vec![
+                heading,
+                t(" This root has no closed form and the parameters have no values, so its mode shape is not given."),
+            ])),
+        }
+        return out;
+    };
+    out.push(para(vec![heading, t(" With")]));
+    out.push(Block::Display(vec![Line::eq(label.clone(), exact(&l))]));
+    let pencil = stiffness.sub(&mass.scale(&l));
+    out.push(Block::Display(vec![Line::eq(
+        row(vec![
+            named_matrix("K"),
+            op(Op::Minus),
+            label,
+            named_matrix("M"),
+        ]),
+        matrix(&pencil),
+    )]));
+    if let Some(u) = &unit {
+        let k = u.iter().position(|x| !x.is_zero()).unwrap_or(0);
+        if repeat == 0 {
+            out.push(para(vec![
+                t("Setting "),
+                m(row(vec![indexed("X", k + 1), op(Op::Eq), Math::Int(1)])),
+                t(" and solving the remaining rows gives"),
+            ]));
+        } else {
+            out.push(para(vec![
+                t("The eigenvalue is repeated, so these equations have more than one independent solution: one M-orthogonal to the mode above (by Gram-Schmidt), with "),
+                m(row(vec![indexed("X", k + 1), op(Op::Eq), Math::Int(1)])),
+                t(", is"),
+            ]));
+        }
+        out.push(Block::Display(vec![Line::eq(named_vector("X"), tuple(u))]));
+    }
+    match (&shape, numeric) {
+        (Some(x), Some(n)) => {
+            out.push(para(vec![t("and normalised")]));
+            // integers need no decimals; other rationals equal theirs; surds approximate
+            let line = Line::eq(mode_label(r), tuple(x));
+            let integers = x
+                .iter()
+                .all(|e| e.as_constant().is_some_and(|q| q.is_integer()));
+            let rational = x.iter().all(RatFunc::is_constant);
+            out.push(Block::Display(vec![match (integers, rational) {
+                (true, _) => line,
+                (false, true) => line.then(Op::Eq, n),
+                (false, false) => line.then(Op::Approx, n),
+            }]));
+        }
+        (Some(x), None) => {
+            out.push(para(vec![t("and normalised")]));
+            out.push(Block::Display(vec![Line::eq(mode_label(r), tuple(x))]));
+        }
+        (None, Some(n)) => {
+            out.push(para(vec![t("and normalised (numerically)")]));
+            out.push(Block::Display(vec![Line::eq(mode_label(r), n)]));
+        }
+        (None, None) => {}
+    }
+    out
+}
+
+/// Modes worked in full in the keys: all, or the first few of a large problem.
+fn worked(a: &Analysis) -> usize {
+    if super::large(a) {
+        3
+    } else {
+        a.modes.len()
+    }
+}
+
+/// Where each mode has its nodes, in words.
+fn nodes_blocks(a: &Analysis) -> Vec<Block> {
+    let layout = nodes::layout(a);
+    if layout == nodes::Layout::Other {
+        return Vec::new();
+    }
+    let names = super::coordinates(a);
+    let mut items = Vec::new();
+    for (r, mode) in a.modes.iter().enumerate().take(worked(a)) {
+        let Some(list) = nodes::nodes(layout, mode) else {
+            continue;
+        };
+        let mut line = vec![b(format!("Mode {}:", r + 1)), t(" ")];
+        let words: Vec<Vec<crate::block::Inline>> = list
+            .iter()
+            .map(|n| match (n.after, n.fraction, n.position) {
+                (Some(i), Some(0.0), _) => {
+                    vec![m(sym(&names[i - 1])), t(" does not move")]
+                }
+                (Some(i), Some(f), _) => vec![
+                    t("between "),
+                    m(sym(&names[i - 1])),
+                    t(" and "),
+                    m(sym(&names[i])),
+                    t(", "),
+                    m(short(f)),
+                    t(" of the way"),
+                ],
+                (_, _, Some(x)) => vec![
+                    t("at "),
+                    m(row(vec![sym("x"), op(Op::Eq), frac_node(), op(Op::Eq), quantity_node(x)])),
+                    t(" from the reference point (positive where a positive rotation raises the body)"),
+                ],
+                _ => vec![t("none: the body moves without turning")],
+            })
+            .collect();
+        if words.is_empty() {
+            line.push(t("no node."));
+        } else {
+            for (k, w) in words.into_iter().enumerate() {
+                if k > 0 {
+                    line.push(t("; "));
+                }
+                line.extend(w);
+            }
+            line.push(t("."));
+        }
+        items.push(line);
+    }
+    if items.is_empty() {
+        return Vec::new();
+    }
+    vec![
+        para(vec![t(match layout {
+            nodes::Layout::BounceAndPitch { .. } => {
+                "The nodes, the points of the body that do not move (where its displacement, the translation plus x times the rotation, vanishes):"
+            }
+            _ if worked(a) < a.modes.len() => "The nodes of these modes, where the displacement changes sign between neighbouring coordinates:",
+            _ => "The nodes, where the displacement changes sign between neighbouring coordinates:",
+        })]),
+        Block::Bullets(items),
+    ]
+}
+
+fn frac_node() -> Math {
+    crate::math::frac(row(vec![op(Op::Minus), sym("Y")]), sym("Theta"))
+}
+
+fn quantity_node(x: f64) -> Math {
+    crate::math::number(x)
+}
+
+fn modal_matrix(modes: &[Mode]) -> Option<Math> {
+    let n = modes.len();
+    if n == 0 {
+        return None;
+    }
+    let numeric: Option<Vec<&Vec<f64>>> = modes.iter().map(|x| x.shape.as_ref()).collect();
+    if let Some(nm) = numeric {
+        return Some(grid(Fence::Bracket, n, n, |i, j| short(nm[j][i])));
+    }
+    let exact_modes: Option<Vec<&Vec<RatFunc>>> = modes
+        .iter()
+        .map(|x| x.exact_shape.as_ref().or(x.exact_shape_value.as_ref()))
+        .collect();
+    exact_modes.map(|e| grid(Fence::Bracket, n, n, |i, j| exact(&e[j][i])))
+}
+
+/// The modes as numbers to draw: numeric, or exact numbers (surds included).
+fn traces(a: &Analysis) -> Option<Vec<ModeTrace>> {
+    a.modes
+        .iter()
+        .enumerate()
+        .map(|(r, x)| {
+            let shape = x.shape.clone().or_else(|| {
+                x.exact_shape
+                    .as_ref()
+                    .and_then(|s| s.iter().map(|c| c.eval_f64(&|_| None)).collect())
+            })?;
+            Some(ModeTrace {
+                label: format!("Mode {}", r + 1),
+                hz: if x.rigid { Some(0.0) } else { x.hz() },
+                shape,
+            })
+        })
+        .collect::<Option<Vec<_>>>()
+        .filter(|t| !t.is_empty())
+}
+
+pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+    if super::one_degree::applies(a) {
+        return Vec::new();
+    }
+    let lin = &a.system.linear;
+    let mut out = vec![Block::Heading(cx.sub(), "Mode shapes".into())];
+    out.push(para(vec![
+        t("Each eigenvalue is substituted back into "),
+        m(row(vec![
+            Math::Fenced(
+                Fence::Paren,
+                Box::new(row(vec![
+                    named_matrix("K"),
+                    op(Op::Minus),
+                    sub(sym("lambda"), sym("r")),
+                    named_matrix("M"),
+                ])),
+            ),
+            named_vector("X"),
+            op(Op::Eq),
+            Math::Int(0),
+        ])),
+        t("; one component is set to 1 and the others solved for; the mode is then "),
+        t(normalisation_rule(a.normalisation())),
+        t(", with its first non-zero component positive."),
+    ]));
+    let valued = valued_matrices(a);
+    let worked = worked(a);
+    if worked < a.modes.len() {
+        out.push(super::abridged_note(&[
+            "mode_shapes.modes",
+            "mode_shapes.exact",
+        ]));
+        out.push(prose(format!(
+            "The first {worked} modes are worked below; the others are found the same way and are in the modal matrix."
+        )));
+    }
+    for (r, mode) in a.modes.iter().enumerate().take(worked) {
+        let repeat = (0..r)
+            .filter(|&s| same_eigenvalue(&a.modes[s], mode))
+            .count();
+        out.extend(mode_blocks(
+            r,
+            mode,
+            (&lin.mass, &lin.stiffness),
+            valued.as_ref(),
+            repeat,
+        ));
+        if mode.multiplicity > 1 && repeat + 1 == mode.multiplicity {
+            let first = r + 1 - mode.multiplicity;
+            out.push(para(vec![
+                t(format!(
+                    "The eigenvalue of modes {} to {} is a root of multiplicity {}: its modes span a {}-dimensional space, and any combination of them is also a mode; the ones above are one M-orthogonal choice.",
+                    first + 1,
+                    r + 1,
+                    mode.multiplicity,
+                    mode.multiplicity
+                )),
+            ]));
+        }
+    }
+    let depends = a.solution.is_none()
+        && a.normalisation() == Normalisation::Max
+        && a.modes.iter().any(|m| {
+            m.exact_shape
+                .as_ref()
+                .is_some_and(|s| s.iter().any(|c| !c.vars().iter().all(|v| v.is_numeric())))
+        });
+    if depends {
+        out.push(note(
+            NoteCode::NormalisationDependsOnValues,
+            "mode_shapes.normalisation",
+            "The component set to 1 in a mode in the parameters is the largest when every parameter is 1; for other values another component may be larger.",
+        ));
+    }
+    if a.modes.iter().any(|m| m.multiplicity > 1) {
+        out.push(note(
+            NoteCode::RepeatedEigenvalue,
+            "mode_shapes.exact",
+            "A repeated eigenvalue has a space of modes: the modes given for it are one M-orthogonal basis of that space.",
+        ));
+    }
+    out.extend(nodes_blocks(a));
+    let long: Vec<String> = a
+        .modes
+        .iter()
+        .enumerate()
+        .filter(|(_, x)| {
+            x.exact_value.is_some() && x.exact_eigenvalue.as_ref().is_some_and(|e| !fits(e))
+        })
+        .map(|(r, _)| (r + 1).to_string())
+        .collect();
+    if !long.is_empty() {
+        out.push(note(
+            NoteCode::LongForm,
+            "mode_shapes.exact",
+            format!(
+                "The closed form of mode {} in the parameters is too long to work by hand here, so the mode is worked at the parameter values; the JSON output has the closed form.",
+                long.join(", ")
+            ),
+        ));
+    }
+    if a.checks.symbolic_shapes_degenerate {
+        out.push(note(
+            NoteCode::DegenerateAtValues,
+            "mode_shapes.exact",
+            "A mode shape in the parameters does not hold at the given values (a denominator vanishes there); that mode is given at the values instead.",
+        ));
+    }
+    // modes whose exact components are numbers are given in numbers already
+    let numbers_already = !a.modes.is_empty()
+        && a.modes.iter().all(|m| {
+            m.exact_shape
+                .as_ref()
+                .is_some_and(|s| s.iter().all(|x| x.as_constant().is_some()))
+        });
+    if a.solution.is_none() {
+        out.push(note(
+            NoteCode::NoValues,
+            "mode_shapes.modes",
+            if numbers_already {
+                "Some parameters have no value: the mode shapes are the exact numbers above, but what depends on the parameters (the modal masses, the numeric checks) is not given in numbers."
+            } else {
+                "Some parameters have no value, so the mode shapes are not given in numbers."
+            },
+        ));
+    }
+    if let Some(phi) = modal_matrix(&a.modes) {
+        out.push(para(vec![t("The modal matrix (columns are the modes) is")]));
+        out.push(Block::Display(vec![Line::eq(named_matrix("Phi"), phi)]));
+    }
+    if let Some(traces) = traces(a) {
+        let names = super::coordinates(a);
+        let chart = ModeShapes {
+            coordinates: &names,
+            modes: &traces,
+            ..Default::default()
+        };
+        out.push(Block::Figure(Figure {
+            name: format!("{}-modes", cx.figure_prefix),
+            caption: "Mode shapes: the displacement of each coordinate, scaled to the largest."
+                .into(),
+            svg: chart.svg(),
+            tikz: chart.tikz(),
+        }));
+    }
+    out
+}
+
+pub fn json(a: &Analysis, out: &mut Solution) {
+    let all_numeric = !a.modes.is_empty() && a.modes.iter().all(|x| x.shape.is_some());
+    out.mode_shapes = Some(ModeShapesJson {
+        normalisation: a.normalisation().name(),
+        modes: all_numeric.then(|| a.modes.iter().filter_map(|x| x.shape.clone()).collect()),
+        exact: a
+            .modes
+            .iter()
+            .map(|x| x.exact_shape.as_deref().map(list))
+            .collect(),
+        exact_value: a
+            .modes
+            .iter()
+            .map(|x| x.exact_shape_value.as_deref().map(list))
+            .collect(),
+        unit: a
+            .modes
+            .iter()
+            .map(|x| x.unit_shape.as_deref().map(list))
+            .collect(),
+        nodes: a
+            .modes
+            .iter()
+            .map(|x| nodes::nodes(nodes::layout(a), x))
+            .collect(),
+        at_outputs: None,
+    });
+}

@@ -1,0 +1,41 @@
+//! The check that the three routes to the equations of motion of an element network
+//! agree: Newton's second law rearranged, the influence coefficients and Lagrange's
+//! equation give the same M, C, K and f (compared exactly when they were derived).
+
+use super::Context;
+use mdof_analysis::Analysis;
+use crate::block::{b, m, para, t, Block};
+use crate::json::Solution;
+use crate::math::{named_matrix, named_vector};
+
+pub fn blocks(a: &Analysis, _cx: &Context) -> Vec<Block> {
+    let Some(net) = &a.system.network else {
+        return Vec::new();
+    };
+    let mut items = vec![
+        b("The three routes agree."),
+        t(" Newton's second law, rearranged, gives the same equations as Lagrange's equation, coefficient by coefficient, and the influence coefficients give the same "),
+        m(named_matrix("K")),
+    ];
+    if !net.influence.damping.is_empty() {
+        items.push(t(" and "));
+        items.push(m(named_matrix("C")));
+    }
+    items.push(t(": "));
+    items.push(m(named_matrix("M")));
+    if !a.system.linear.damping.is_zero() {
+        items.push(t(", "));
+        items.push(m(named_matrix("C")));
+    }
+    items.push(t(", "));
+    items.push(m(named_matrix("K")));
+    items.push(t(" and "));
+    items.push(m(named_vector("f")));
+    items.push(t(" were compared exactly, term by term."));
+    vec![para(items)]
+}
+
+pub fn json(a: &Analysis, out: &mut Solution) {
+    // reached only when the comparison held: a disagreement stops the analysis
+    out.routes_agree = a.system.network.as_ref().map(|_| true);
+}

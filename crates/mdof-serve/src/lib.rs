@@ -1,0 +1,57 @@
+#![warn(missing_docs)]
+//! `mdof serve`: the problems of a folder as course pages that check a student's working,
+//! and a JSON API (`/api/check`, `/api/solve`). `server` owns the HTTP stack (hyper on a
+//! single-threaded tokio runtime: connections, limits, the log line, shutdown), `routes`
+//! the endpoints, `pool` the bounded pool of blocking workers that does the exact work,
+//! `problems` the folder (names resolved by listing it), `api` the marking and solving,
+//! `reply` the JSON errors and headers, `pages` the HTML pages, `form` percent-coding.
+
+mod api;
+mod form;
+mod pages;
+mod pool;
+mod problems;
+mod reply;
+mod routes;
+mod server;
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// The largest request body, in bytes (1 MiB, the size of the largest problem file).
+pub const MAX_BODY_BYTES: usize = mdof_input::diagnostic::MAX_FILE_BYTES as usize;
+/// The default wall-clock budget of a request.
+pub const DEFAULT_BUDGET_SECONDS: f64 = 10.0;
+/// The default number of requests that may wait for a worker.
+pub const DEFAULT_QUEUE: usize = 64;
+
+/// How the server is run (`mdof serve`'s flags).
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// The folder of problem files.
+    pub problems: PathBuf,
+    /// Where to listen (loopback by default).
+    pub addr: SocketAddr,
+    /// Serve `/problems/NAME/key`.
+    pub show_keys: bool,
+    /// Serve `/playground` and `/api/solve`.
+    pub playground: bool,
+    /// The number of blocking workers.
+    pub workers: usize,
+    /// The number of requests that may wait for a worker.
+    pub queue: usize,
+    /// The wall-clock budget of a request's work.
+    pub budget: Duration,
+}
+
+/// The number of workers by default: one per core.
+pub fn default_workers() -> usize {
+    std::thread::available_parallelism().map_or(2, |n| n.get())
+}
+
+/// Run the server until SIGTERM or Ctrl-C. An error (the folder unreadable, the address
+/// taken) is a message for the user.
+pub fn run(options: Options) -> Result<(), String> {
+    server::run(options)
+}

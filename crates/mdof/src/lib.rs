@@ -1,0 +1,61 @@
+#![warn(missing_docs)]
+//! mdof: exact and numeric vibration analysis of multi-degree-of-freedom systems, with the
+//! worked solution a student should see.
+//!
+//! ```
+//! let problem: mdof::Problem = r#"
+//! title = "Two masses"
+//! coordinates = ["x1", "x2"]
+//! [parameters]
+//! m = "1 kg"
+//! k = "100 N/m"
+//! [energies]
+//! kinetic = "1/2*m*x1'^2 + 1/2*m*x2'^2"
+//! potential = "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2"
+//! "#.parse()?;
+//! let analysis = mdof::analyse(problem)?;
+//! let exact: Vec<String> = analysis.modes.iter()
+//!     .filter_map(|m| m.exact_eigenvalue.as_ref())
+//!     .map(mdof_algebra::print::text)
+//!     .collect();
+//! assert_eq!(exact, ["k/m", "3*k/m"]);
+//! assert_eq!(format!("{:.3}", analysis.modes[0].omega().unwrap()), "10.000");
+//! assert!(mdof::render::text(&analysis, 6).contains("Natural frequencies"));
+//! # Ok::<(), mdof::Diagnostic>(())
+//! ```
+//!
+//! The crates behind this front, lowest first: [`algebra`] (`mdof-algebra`, the exact
+//! layer), `mdof-input` (problem files, units, sheets), `mdof-model` (the linear system,
+//! numeric modes, methods and the forced response), `mdof-analysis` (the pipeline),
+//! `mdof-report` (the worked solution, its formats and answer keys), `mdof-check` (marking
+//! students' answers, variants). ARCHITECTURE.md says what each owns and may import.
+
+pub use mdof_algebra as algebra;
+pub use mdof_analysis::{analyse, Analysis, Mode};
+pub use mdof_input::diagnostic::Diagnostic;
+pub use mdof_input::Problem;
+pub use mdof_report::document::Document;
+
+/// Every format of a worked solution, from one analysis.
+///
+/// ```
+/// let problem: mdof::Problem = r#"
+/// title = "Two masses"
+/// coordinates = ["x1", "x2"]
+/// [parameters]
+/// m = "1 kg"
+/// k = "100 N/m"
+/// [energies]
+/// kinetic = "1/2*m*x1'^2 + 1/2*m*x2'^2"
+/// potential = "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2"
+/// "#.parse()?;
+/// let page = mdof::render::html(&mdof::analyse(problem)?, 4);
+/// assert!(page.starts_with("<!DOCTYPE html>"));
+/// assert!(page.contains("<title>Two masses</title>"));
+/// assert!(page.contains(r#"<math display="block">"#));
+/// assert!(!page.contains("<script"));
+/// # Ok::<(), mdof::Diagnostic>(())
+/// ```
+pub mod render {
+    pub use mdof_report::formats::{document, html, json, latex, markdown, text};
+}
