@@ -1,168 +1,227 @@
-//! The layers import downwards only (ARCHITECTURE.md): a module of a lower layer that
-//! names a higher one fails this test.
+//! The crate graph is the layering (ARCHITECTURE.md): each package of the workspace depends
+//! only on the packages below it, the external crates each may use are listed, and the
+//! library front `mdof` pulls in no command-line or server crate, not even transitively.
 
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-/// The application's layers, lowest first, with the layers each may import.
-const LAYERS: &[(&str, &[&str])] = &[
-    ("input", &[]),
-    ("mechanics", &["input"]),
-    ("modal", &[]),
-    ("methods", &["input", "mechanics", "modal"]),
-    ("response", &["input", "mechanics", "modal", "methods"]),
+/// Each package of the workspace, lowest first, with the workspace packages it may depend on
+/// and the external crates it may use.
+const LAYERS: &[(&str, &[&str], &[&str])] = &[
     (
-        "analysis",
-        &["input", "mechanics", "modal", "methods", "response"],
+        "mdof-algebra",
+        &[],
+        &["num-bigint", "num-rational", "num-traits", "num-integer"],
     ),
     (
-        "report",
+        "mdof-input",
+        &["mdof-algebra"],
+        &["num-bigint", "num-traits", "toml"],
+    ),
+    ("mdof-model", &["mdof-algebra", "mdof-input"], &["faer"]),
+    (
+        "mdof-analysis",
+        &["mdof-algebra", "mdof-input", "mdof-model"],
+        &["faer"],
+    ),
+    (
+        "mdof-report",
+        &["mdof-algebra", "mdof-input", "mdof-model", "mdof-analysis"],
+        &["faer", "serde", "serde_json", "schemars", "toml"],
+    ),
+    (
+        "mdof-check",
         &[
-            "input",
-            "mechanics",
-            "modal",
-            "methods",
-            "response",
-            "analysis",
+            "mdof-algebra",
+            "mdof-input",
+            "mdof-model",
+            "mdof-analysis",
+            "mdof-report",
+        ],
+        &["serde", "serde_json", "schemars", "toml"],
+    ),
+    (
+        "mdof",
+        &[
+            "mdof-algebra",
+            "mdof-input",
+            "mdof-model",
+            "mdof-analysis",
+            "mdof-report",
+            "mdof-check",
+        ],
+        &[],
+    ),
+    (
+        "mdof-serve",
+        &[
+            "mdof-algebra",
+            "mdof-input",
+            "mdof-model",
+            "mdof-analysis",
+            "mdof-report",
+            "mdof-check",
+            "mdof",
+        ],
+        &[
+            "serde_json",
+            "toml",
+            "tokio",
+            "hyper",
+            "hyper-util",
+            "http-body-util",
         ],
     ),
     (
-        "keys",
+        "mdof-cli",
         &[
-            "input",
-            "mechanics",
-            "modal",
-            "methods",
-            "response",
-            "analysis",
-            "report",
+            "mdof-algebra",
+            "mdof-input",
+            "mdof-model",
+            "mdof-analysis",
+            "mdof-report",
+            "mdof-check",
+            "mdof",
+            "mdof-serve",
         ],
-    ),
-    (
-        "check",
-        &[
-            "input",
-            "mechanics",
-            "modal",
-            "methods",
-            "response",
-            "analysis",
-            "report",
-        ],
-    ),
-    (
-        "variants",
-        &[
-            "input",
-            "mechanics",
-            "modal",
-            "methods",
-            "response",
-            "analysis",
-            "report",
-            "keys",
-        ],
-    ),
-    (
-        "serve",
-        &[
-            "input",
-            "mechanics",
-            "modal",
-            "methods",
-            "response",
-            "analysis",
-            "report",
-            "keys",
-            "check",
-        ],
+        &["clap"],
     ),
 ];
 
-fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
-    for e in std::fs::read_dir(dir).unwrap() {
-        let p = e.unwrap().path();
-        if p.is_dir() {
-            rust_files(&p, out);
-        } else if p.extension().is_some_and(|x| x == "rs") {
-            out.push(p);
-        }
-    }
+/// Crates the library front must not pull in, directly or through any dependency.
+const NOT_IN_THE_LIBRARY: &[&str] = &["clap", "tokio", "hyper", "hyper-util", "http-body-util"];
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The layers a source text names as `crate::layer`.
-fn named_layers(text: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    for (i, _) in text.match_indices("crate::") {
-        let rest = &text[i + "crate::".len()..];
-        let name: String = rest
-            .chars()
-            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
-            .collect();
-        if !name.is_empty() {
-            out.push(name);
-        }
-    }
-    out
+/// The manifest of a workspace package.
+fn manifest(package: &str) -> toml::Table {
+    let path = if package == "mdof-cli" {
+        root().join("Cargo.toml")
+    } else {
+        root().join("crates").join(package).join("Cargo.toml")
+    };
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    text.parse().unwrap_or_else(|e| panic!("{path:?}: {e}"))
+}
+
+/// The names in a manifest's `[dependencies]` (not its dev-dependencies).
+fn dependencies(manifest: &toml::Table) -> Vec<String> {
+    manifest
+        .get("dependencies")
+        .and_then(|d| d.as_table())
+        .map(|t| t.keys().cloned().collect())
+        .unwrap_or_default()
+}
+
+/// What is wrong with a package's dependencies against the layering: a workspace package it
+/// may not depend on, or an external crate it may not use.
+fn violations(package: &str, deps: &[String]) -> Vec<String> {
+    let workspace: Vec<&str> = LAYERS.iter().map(|l| l.0).collect();
+    let Some((_, below, external)) = LAYERS.iter().find(|l| l.0 == package) else {
+        return vec![format!("{package} is not in the layering of tests/architecture.rs")];
+    };
+    deps.iter()
+        .filter_map(|d| {
+            if workspace.contains(&d.as_str()) {
+                (!below.contains(&d.as_str()))
+                    .then(|| format!("{package} depends on {d}, which is not below it"))
+            } else {
+                (!external.contains(&d.as_str()))
+                    .then(|| format!("{package} uses {d}, which its layer does not list"))
+            }
+        })
+        .collect()
 }
 
 #[test]
-fn layers_import_downwards_only() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let known: Vec<&str> = LAYERS.iter().map(|l| l.0).collect();
-    let mut violations = Vec::new();
-    for (layer, allowed) in LAYERS {
-        let mut files = Vec::new();
-        rust_files(&src.join(layer), &mut files);
-        assert!(!files.is_empty(), "src/{layer}/ has no files");
-        for f in files {
-            let text = std::fs::read_to_string(&f).unwrap();
-            for named in named_layers(&text) {
-                if named != *layer
-                    && known.contains(&named.as_str())
-                    && !allowed.contains(&named.as_str())
-                {
-                    violations.push(format!("{} imports `{named}`", f.display()));
-                }
+fn packages_depend_downwards_only() {
+    let mut found = Vec::new();
+    for (package, _, _) in LAYERS {
+        found.extend(violations(package, &dependencies(&manifest(package))));
+    }
+    assert!(found.is_empty(), "against the layering:\n{}", found.join("\n"));
+}
+
+#[test]
+fn every_crate_of_the_workspace_is_in_the_layering() {
+    let members: Vec<String> = manifest("mdof-cli")["workspace"]["members"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m.as_str().unwrap().trim_start_matches("crates/").to_string())
+        .collect();
+    let layered: BTreeSet<&str> = LAYERS.iter().map(|l| l.0).collect();
+    for m in &members {
+        assert!(layered.contains(m.as_str()), "{m} is not in the layering");
+    }
+    assert_eq!(members.len() + 1, LAYERS.len(), "members {members:?}");
+}
+
+/// Every package Cargo.lock says `package` depends on, directly or not.
+fn closure(lock: &toml::Table, package: &str) -> BTreeSet<String> {
+    let mut graph: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for p in lock["package"].as_array().unwrap() {
+        let deps: Vec<String> = p
+            .get("dependencies")
+            .and_then(|d| d.as_array())
+            .map(|d| {
+                d.iter()
+                    .map(|x| x.as_str().unwrap().split(' ').next().unwrap().to_string())
+                    .collect()
+            })
+            .unwrap_or_default();
+        graph
+            .entry(p["name"].as_str().unwrap().to_string())
+            .or_default()
+            .extend(deps);
+    }
+    let mut seen = BTreeSet::new();
+    let mut stack = vec![package.to_string()];
+    while let Some(p) = stack.pop() {
+        for d in graph.get(&p).into_iter().flatten() {
+            if seen.insert(d.clone()) {
+                stack.push(d.clone());
             }
         }
     }
-    assert!(
-        violations.is_empty(),
-        "imports against the layering:\n{}",
-        violations.join("\n")
-    );
+    seen
+}
+
+#[test]
+fn the_library_builds_without_the_command_line_or_the_server() {
+    let lock: toml::Table = std::fs::read_to_string(root().join("Cargo.lock"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    let all = closure(&lock, "mdof");
+    assert!(all.contains("mdof-check"), "the closure of mdof: {all:?}");
+    for banned in NOT_IN_THE_LIBRARY {
+        assert!(!all.contains(*banned), "mdof pulls in {banned}");
+    }
+    // and the binary does pull them in, so the closure is real
+    let cli = closure(&lock, "mdof-cli");
+    assert!(cli.contains("clap") && cli.contains("tokio"), "{cli:?}");
 }
 
 #[test]
 fn the_algebra_crate_knows_nothing_of_mdof() {
-    let mut files = Vec::new();
-    rust_files(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("crates/mdof-algebra/src"),
-        &mut files,
-    );
-    for f in files {
-        let text = std::fs::read_to_string(&f).unwrap();
-        assert!(
-            !text.contains("mdof::"),
-            "{} names the application",
-            f.display()
-        );
-    }
-    let manifest = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("crates/mdof-algebra/Cargo.toml"),
-    )
-    .unwrap();
-    assert!(
-        !manifest.contains("mdof ="),
-        "the algebra crate depends on the application"
-    );
+    assert!(dependencies(&manifest("mdof-algebra"))
+        .iter()
+        .all(|d| !d.starts_with("mdof")));
 }
 
 #[test]
-fn the_check_sees_an_upward_import() {
-    assert_eq!(named_layers("use mdof_report::math::Math;"), ["report"]);
+fn the_check_sees_an_upward_dependency() {
+    let deps = |names: &[&str]| names.iter().map(|s| s.to_string()).collect::<Vec<_>>();
     assert_eq!(
-        named_layers("x: mdof_analysis::Mode, y: mdof_input::schema::Loc"),
-        ["analysis", "input"]
+        violations("mdof-model", &deps(&["mdof-input", "mdof-report"])),
+        ["mdof-model depends on mdof-report, which is not below it"]
     );
+    assert_eq!(
+        violations("mdof", &deps(&["mdof-check", "tokio"])),
+        ["mdof uses tokio, which its layer does not list"]
+    );
+    assert!(violations("mdof-cli", &deps(&["mdof", "clap"])).is_empty());
 }

@@ -15,6 +15,7 @@ use mdof_algebra::{RatFunc, Var};
 /// Above this many coordinates the proportional-damping test is made in numbers only.
 const EXACT_TEST_LIMIT: usize = 8;
 
+/// Damped free vibration: the damping matrix C against the modes, the modal damping ratios and the damped modes.
 #[derive(Clone, Debug)]
 pub struct Damping {
     /// C for every positive value of the parameters.
@@ -39,6 +40,7 @@ pub struct Damping {
     pub residual: Option<f64>,
 }
 
+/// On what grounds the stability of the equilibrium is decided.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum StabilityBasis {
     /// Decided from the numbers at the parameter values.
@@ -51,6 +53,7 @@ pub enum StabilityBasis {
     Undecided,
 }
 
+/// Whether the equilibrium is stable, and on what grounds.
 #[derive(Clone, Debug)]
 pub struct Stability {
     /// None when it depends on the values.
@@ -59,6 +62,7 @@ pub struct Stability {
     pub unstable_modes: Vec<usize>,
     /// 1-based damped modes that grow (negative damping).
     pub growing_damped_modes: Vec<usize>,
+    /// How it was decided.
     pub basis: StabilityBasis,
 }
 

@@ -20,20 +20,29 @@ pub const MAX_MODE_NUMBERS: usize = 200_000;
 /// What the sparse stage found.
 #[derive(Clone, Debug)]
 pub struct Large {
+    /// The number of degrees of freedom.
     pub n: usize,
     /// Stored entries (the lower triangle) of M, K and C.
     pub entries: [Option<usize>; 3],
     /// The modes asked for, and whether `[solve] modes` gave the number.
     pub requested: usize,
+    /// Whether `[solve] modes` gave the number of modes.
     pub requested_given: bool,
     /// sigma in (rad/s)^2, and whether `[solve] shift` gave it.
     pub shift: f64,
+    /// Whether `[solve] shift` gave the shift.
     pub shift_given: bool,
+    /// The eigenvalues omega^2 found, in (rad/s)^2, lowest first.
     pub eigenvalues: Vec<f64>,
+    /// The modal masses u_r^T M u_r.
     pub modal_mass: Vec<f64>,
+    /// The modal stiffnesses u_r^T K u_r.
     pub modal_stiffness: Vec<f64>,
+    /// The relative eigen-residual of each mode, |K u - lambda M u| / (|K u| + |lambda M u|).
     pub residuals: Vec<f64>,
+    /// The largest |u_r^T M u_s| off the diagonal, relative to the modal masses.
     pub orthogonality: f64,
+    /// What the sparse eigensolver did (factorisations, solves, restarts, time).
     pub effort: Effort,
     /// Every mode at every coordinate (`modes[r][i]`), when the model is small enough.
     pub modes: Option<Vec<Vec<f64>>>,
@@ -42,7 +51,9 @@ pub struct Large {
     pub all_modes: faer::Mat<f64>,
     /// The modes at the response's output coordinates: (coordinate, one value per mode).
     pub at_outputs: Vec<(usize, Vec<f64>)>,
+    /// The forced response over the computed modes, where the problem asks for one.
     pub response: Option<mdof_model::response::sparse::Extras>,
+    /// Whether the modal route adds the residual flexibility of the modes left out.
     pub residual_flexibility: bool,
 }
 
@@ -56,6 +67,7 @@ fn lower(f: &MatrixFile) -> Lower<'_> {
     }
 }
 
+/// The numeric-only analysis of a model given by Matrix Market files: its lowest modes by shift-invert Lanczos, then the forced response it asks for.
 pub fn analyse(problem: Problem) -> Result<Analysis, Error> {
     let System::MatrixFiles(files) = &problem.system else {
         return super::analyse(problem);

@@ -19,12 +19,14 @@ pub struct Verdict {
     pub safe: bool,
 }
 
+/// An operating speed against the natural frequencies.
 #[derive(Clone, Debug)]
 pub struct SpeedCheck {
     /// As typed.
     pub text: String,
     /// In rad/s, exactly.
     pub exact: RatFunc,
+    /// In rad/s, in floating point.
     pub rad_per_s: f64,
     /// None when the natural frequencies have no numbers.
     pub verdict: Option<Verdict>,

@@ -81,6 +81,7 @@ fn q(n: i64) -> Q {
 }
 
 impl Dimension {
+    /// The dimension of a unit, as exponents of kg, m, s and rad.
     pub fn of_unit(d: Dims) -> Dimension {
         Dimension(d.map(|x| q(i64::from(x))))
     }
@@ -183,7 +184,9 @@ impl Dimension {
 /// What the user is told that is not an error: a bare number taken as SI.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Warning {
+    /// What kind of warning it is.
     pub kind: WarningKind,
+    /// The message, as printed after `warning: `.
     pub message: String,
     /// The problem-file key it concerns (`parameters.d`).
     pub key: String,
@@ -191,6 +194,7 @@ pub struct Warning {
     pub span: Option<Range<usize>>,
 }
 
+/// The kinds of warning.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum WarningKind {
     /// A number without a unit is used as a dimensioned quantity, so it is read in SI.
@@ -212,6 +216,7 @@ impl Warning {
 /// The outcome of a successful check.
 #[derive(Debug, Default)]
 pub struct Checked {
+    /// The warnings to print, in the order of the file.
     pub warnings: Vec<Warning>,
     /// Each parameter's dimension where it is known (in the order of `Problem::parameters`).
     pub dimensions: Vec<Option<Dimension>>,

@@ -24,7 +24,9 @@ use toml::de::DeValue;
 /// rotation).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum InertiaKind {
+    /// The inertia of a translation (kg).
     Mass,
+    /// The moment of inertia of a rotation (kg m^2).
     Inertia,
 }
 
@@ -32,19 +34,26 @@ pub enum InertiaKind {
 /// `n` times as fast: its inertia is reflected as `n^2 J`).
 #[derive(Clone, Debug)]
 pub struct InertiaElement {
+    /// A mass or a moment of inertia.
     pub kind: InertiaKind,
+    /// The index of the coordinate it moves with.
     pub coordinate: usize,
     /// The multiple of the coordinate the inertia moves with (1 for most).
     pub ratio: RatFunc,
+    /// The coordinate (or multiple of one) as typed in `at`.
     pub at: Expression,
+    /// The mass or inertia as typed.
     pub value: Expression,
+    /// The name given to the element, if any.
     pub name: Option<String>,
+    /// Where the element is written.
     pub loc: Loc,
 }
 
 /// A point: a coordinate or a linear expression of the coordinates.
 #[derive(Clone, Debug)]
 pub struct Point {
+    /// The point as typed.
     pub expr: Expression,
     /// The coefficient of each coordinate (a lever arm, a gear ratio, 1).
     pub coefficients: Vec<RatFunc>,
@@ -53,15 +62,20 @@ pub struct Point {
 /// What an end of a spring or damper is attached to.
 #[derive(Clone, Debug)]
 pub enum End {
+    /// The fixed ground.
     Ground,
     /// A moving ground: a base-motion parameter, a known function of time (`h`).
     Base {
+        /// The parameter as typed.
         name: String,
+        /// The parameter: its displacement.
         var: Var,
         /// `h'`.
         velocity: Var,
+        /// Where the end is written.
         loc: Loc,
     },
+    /// A point of the system: a coordinate or a linear expression of them.
     Point(Point),
 }
 
@@ -74,6 +88,7 @@ impl End {
         }
     }
 
+    /// The end does not move with the coordinates (the ground or a moving ground).
     pub fn is_fixed(&self) -> bool {
         !matches!(self, End::Point(_))
     }
@@ -93,6 +108,7 @@ pub enum BendingSupport {
 }
 
 impl BendingSupport {
+    /// Every support, in the order of the appendix.
     pub const ALL: [BendingSupport; 4] = [
         BendingSupport::Cantilever,
         BendingSupport::FixedGuided,
@@ -138,20 +154,29 @@ impl BendingSupport {
 pub enum Formula {
     /// A bar in tension or compression: E A / L.
     Axial {
+        /// Young's modulus E.
         e: Expression,
+        /// The cross-section area A.
         a: Expression,
+        /// The length L.
         l: Expression,
     },
     /// A shaft in torsion: G J / L.
     Torsion {
+        /// The shear modulus G.
         g: Expression,
+        /// The polar second moment of area J.
         j: Expression,
+        /// The length L.
         l: Expression,
     },
     /// A beam in bending: c EI / L^3.
     Bending {
+        /// How the beam is supported (which gives c).
         support: BendingSupport,
+        /// The bending stiffness EI.
         ei: Expression,
+        /// The length L.
         l: Expression,
     },
 }
@@ -189,9 +214,12 @@ impl Formula {
     }
 }
 
+/// Whether a connector is a spring or a damper.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum ConnectorKind {
+    /// A spring: a force in proportion to its elongation.
     Spring,
+    /// A damper: a force in proportion to the rate of its elongation.
     Damper,
 }
 
@@ -199,15 +227,21 @@ pub enum ConnectorKind {
 /// less that of `from`.
 #[derive(Clone, Debug)]
 pub struct Connector {
+    /// A spring or a damper.
     pub kind: ConnectorKind,
+    /// The end its elongation is measured from.
     pub from: End,
+    /// The end its elongation is measured to.
     pub to: End,
     /// The stiffness or damping coefficient, exactly (a formula's result for a formula).
     pub value: RatFunc,
     /// As typed, where the value is not a formula.
     pub typed: Option<Expression>,
+    /// The formula of the notes' appendix its stiffness comes from, if any.
     pub formula: Option<Formula>,
+    /// The name given to the element, if any.
     pub name: Option<String>,
+    /// Where the element is written.
     pub loc: Loc,
 }
 
@@ -221,21 +255,30 @@ impl Connector {
 /// An applied force (or moment) at a point.
 #[derive(Clone, Debug)]
 pub struct Load {
+    /// Where the force acts.
     pub at: Point,
+    /// The force as typed (a moment on a rotation).
     pub force: Expression,
+    /// The name given to the force, if any.
     pub name: Option<String>,
+    /// Where the force is written.
     pub loc: Loc,
 }
 
 /// The `[elements]` section.
 #[derive(Clone, Debug)]
 pub struct Elements {
+    /// The masses and inertias, in the order of the file.
     pub masses: Vec<InertiaElement>,
+    /// The springs, in the order of the file.
     pub springs: Vec<Connector>,
+    /// The dampers, in the order of the file.
     pub dampers: Vec<Connector>,
+    /// The applied forces, in the order of the file.
     pub forces: Vec<Load>,
     /// Whether each coordinate is a rotation (it carries an inertia, not a mass).
     pub rotational: Vec<bool>,
+    /// Where the section is written.
     pub loc: Loc,
 }
 

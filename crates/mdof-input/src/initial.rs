@@ -13,8 +13,11 @@ pub const KEYS: &[&str] = &["displacements", "velocities"];
 /// x(0) and x'(0), by coordinate index; coordinates not named start at rest at zero.
 #[derive(Clone, Debug)]
 pub struct InitialSpec {
+    /// x_i(0) as typed, by coordinate index.
     pub displacements: Vec<(usize, Expression)>,
+    /// x_i'(0) as typed, by coordinate index.
     pub velocities: Vec<(usize, Expression)>,
+    /// Where the section is written.
     pub loc: Loc,
 }
 

@@ -43,6 +43,7 @@ pub struct Marking {
     pub tolerance: f64,
     /// Marks lost per wrong entry of a matrix (a symmetric pair counts once).
     pub per_entry: f64,
+    /// Where the `[marking]` section is written, if it is.
     pub loc: Option<Loc>,
 }
 

@@ -88,11 +88,14 @@ pub struct MatrixFile {
 /// The symmetry a Matrix Market header declares.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Symmetry {
+    /// Every entry is stored.
     General,
+    /// Only the lower triangle is stored; the upper mirrors it.
     Symmetric,
 }
 
 impl Symmetry {
+    /// The name the header gives it.
     pub fn name(self) -> &'static str {
         match self {
             Symmetry::General => "general",

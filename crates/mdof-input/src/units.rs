@@ -7,17 +7,21 @@ use mdof_algebra::RatFunc;
 /// Exponents of kilogram, metre, second and angle.
 pub type Dims = [i32; 4];
 
+/// A unit: its SI value and its dimension.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unit {
     /// The SI value of one of this unit (may contain pi).
     pub factor: RatFunc,
+    /// Its dimension, as exponents of kg, m, s and rad.
     pub dims: Dims,
 }
 
+/// A unit that cannot be read, with where in its text.
 #[derive(Debug, PartialEq)]
 pub struct UnitError {
     /// Byte range within the unit text.
     pub span: std::ops::Range<usize>,
+    /// What is wrong with it.
     pub message: String,
 }
 

@@ -16,11 +16,36 @@
 //! let analysis = mdof::analyse(problem)?;
 //! let exact: Vec<String> = analysis.modes.iter()
 //!     .filter_map(|m| m.exact_eigenvalue.as_ref())
-//!     .map(mdof_algebra::print::text)
+//!     .map(mdof::algebra::print::text)
 //!     .collect();
 //! assert_eq!(exact, ["k/m", "3*k/m"]);
 //! assert_eq!(format!("{:.3}", analysis.modes[0].omega().unwrap()), "10.000");
 //! assert!(mdof::render::text(&analysis, 6).contains("Natural frequencies"));
+//! # Ok::<(), mdof::Diagnostic>(())
+//! ```
+//!
+//! A problem built in code, by its energies or its matrices:
+//!
+//! ```
+//! let problem = mdof::Problem::builder("Two masses")
+//!     .coordinates(["x1", "x2"])
+//!     .parameter("m", "2 kg")
+//!     .parameter("k", "1 kN/m")
+//!     .energies(
+//!         "1/2*m*x1'^2 + 1/2*m*x2'^2",
+//!         "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2",
+//!     )
+//!     .build()?;
+//! let analysis = mdof::analyse(problem)?;
+//! assert_eq!(format!("{:.4}", analysis.modes[0].omega().unwrap()), "22.3607");
+//!
+//! let matrices = mdof::Problem::builder("The same by its matrices")
+//!     .parameter("m", "2 kg")
+//!     .parameter("k", "1 kN/m")
+//!     .mass_matrix([["m", "0"], ["0", "m"]])
+//!     .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
+//!     .build()?;
+//! assert_eq!(mdof::analyse(matrices)?.modes[1].eigenvalue, Some(1500.0));
 //! # Ok::<(), mdof::Diagnostic>(())
 //! ```
 //!

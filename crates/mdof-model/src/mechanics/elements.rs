@@ -28,6 +28,7 @@ impl Combo {
         self.0.len() == 1 && self.0[0].0.is_one()
     }
 
+    /// The combination as an exact expression in its names.
     pub fn value(&self) -> RatFunc {
         self.0.iter().fold(RatFunc::zero(), |s, (c, n)| {
             s.add(&c.mul(&RatFunc::var(Var::symbol(n))))
@@ -44,6 +45,7 @@ impl Combo {
         )
     }
 
+    /// The combination negated.
     pub fn neg(&self) -> Combo {
         Combo(self.0.iter().map(|(c, n)| (c.neg(), n.clone())).collect())
     }
@@ -118,7 +120,9 @@ pub fn elongation(c: &Connector, names: &[String]) -> Combo {
 /// One term of an implied energy, as written: `1/2*k2*(x2 - x1)^2`.
 #[derive(Clone, Debug)]
 pub struct EnergyTerm {
+    /// In the problem-file syntax.
     pub text: String,
+    /// The term exactly.
     pub value: RatFunc,
 }
 
@@ -127,7 +131,9 @@ pub struct EnergyTerm {
 pub struct Implied {
     /// One term per mass, spring and damper, in order (with the moving grounds in U and D).
     pub kinetic: Vec<EnergyTerm>,
+    /// One term per spring, with the moving grounds: U.
     pub potential: Vec<EnergyTerm>,
+    /// One term per damper, with the moving grounds: D.
     pub dissipation: Vec<EnergyTerm>,
     /// What Lagrange's equation is applied to: U and D without the terms in the moving
     /// grounds, Q with them.
@@ -352,9 +358,11 @@ pub fn is_rotational(c: &Connector, problem: &Problem, el: &Elements) -> bool {
 /// Everything the three routes give for an element network.
 #[derive(Clone, Debug)]
 pub struct Network {
+    /// The energies and forces the elements imply, for Lagrange's equation.
     pub implied: Implied,
     /// Newton's second law, per coordinate.
     pub newton: Vec<super::newton::NewtonEquation>,
+    /// The stiffness and damping influence coefficients, column by column.
     pub influence: super::influence::Influence,
 }
 

@@ -5,76 +5,114 @@ use mdof_input::diagnostic::Cause;
 use mdof_input::schema::Loc;
 use std::fmt;
 
+/// What the mechanics cannot derive, with where it is written.
 #[derive(Clone, Debug)]
 pub enum Error {
+    /// A beam whose length is zero or negative.
     BeamLengthNotPositive {
+        /// Where it is written.
         at: Loc,
     },
+    /// A beam whose EI is zero.
     BeamStiffnessZero {
+        /// Where it is written.
         at: Loc,
     },
+    /// A point mass on a support.
     MassOnSupport {
+        /// Its position, as typed.
         x: String,
+        /// Where it is written.
         at: Loc,
     },
+    /// A point mass beyond the ends of the beam.
     MassOutsideBeam {
+        /// Its position, as typed.
         x: String,
+        /// The beam's length, as typed.
         length: String,
+        /// Where it is written.
         at: Loc,
     },
+    /// A point mass between the stations of a beam with its own mass lumped.
     MassBetweenStations {
+        /// The stations, as typed.
         stations: String,
+        /// Where it is written.
         at: Loc,
     },
+    /// Two point masses at the same place.
     CoincidentMasses {
+        /// Where it is written.
         at: Loc,
     },
     /// a_ij and a_ji differ: a defect of the beam formulas.
     Reciprocity {
+        /// The row (0-based).
         i: usize,
+        /// The column (0-based).
         j: usize,
+        /// Where it is written.
         at: Loc,
     },
+    /// A flexibility matrix with no inverse.
     SingularFlexibility {
+        /// Where it is written.
         at: Loc,
     },
+    /// A beam's flexibility matrix with no inverse.
     SingularBeamFlexibility {
+        /// Where it is written.
         at: Loc,
     },
     /// The linearised equation disagrees with the Hessian of the energies.
     NotQuadratic {
+        /// Which term disagrees, and how.
         detail: String,
+        /// Where it is written.
         at: Loc,
     },
     /// The given position does not make every dU/dq vanish.
     NotEquilibrium {
+        /// Which dU/dq does not vanish, and its value.
         detail: String,
+        /// Where it is written.
         at: Loc,
     },
+    /// dU/dq = 0 has no solution mdof can find.
     NoEquilibrium {
+        /// Why, as a clause after the message.
         detail: String,
+        /// Where it is written.
         at: Loc,
     },
     /// A mass, stiffness or damping coefficient of an element that is zero or negative.
     ElementNotPositive {
+        /// Which element and which coefficient.
         what: String,
+        /// The value, as typed.
         value: String,
+        /// Where it is written.
         at: Loc,
     },
     /// An energy (or a force) that divides by zero at the equilibrium, where the
     /// linearisation takes its derivatives: a velocity or a vanishing coordinate in a
     /// denominator.
     UndefinedAtEquilibrium {
+        /// Which energy or force.
         what: String,
+        /// Where it is written.
         at: Loc,
     },
     /// Newton's law or the influence coefficients disagree with Lagrange's equation: a
     /// defect of mdof.
     RoutesDisagree {
+        /// Which route disagrees, and in which term.
         detail: String,
     },
     /// A model given by Matrix Market files has numbers, not exact matrices.
     NumericOnly {
+        /// Where it is written.
         at: Loc,
     },
 }

@@ -24,14 +24,18 @@ pub struct Contribution {
 /// Column j: the unit displacement of coordinate j.
 #[derive(Clone, Debug)]
 pub struct Column {
+    /// The index of the coordinate given the unit displacement (j).
     pub coordinate: usize,
+    /// What each element contributes: the forces that hold the displacement.
     pub contributions: Vec<Contribution>,
     /// k_1j ... k_nj.
     pub entries: Vec<RatFunc>,
 }
 
+/// The influence coefficients of an element network, column by column.
 #[derive(Clone, Debug)]
 pub struct Influence {
+    /// K, column by column.
     pub stiffness: Vec<Column>,
     /// Empty without dampers.
     pub damping: Vec<Column>,
@@ -72,6 +76,7 @@ fn columns(list: &[Connector], n: usize) -> Vec<Column> {
         .collect()
 }
 
+/// The stiffness and damping influence coefficients of an element network, from its springs and dampers.
 pub fn influence(problem: &Problem, el: &Elements) -> Influence {
     let n = problem.coordinates.len();
     Influence {

@@ -29,6 +29,7 @@ pub struct LagrangeTerms {
     pub lhs: RatFunc,
 }
 
+/// Where the static equilibrium came from.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum EquilibriumSource {
     /// q = 0 satisfies dU/dq = 0.
@@ -42,26 +43,37 @@ pub enum EquilibriumSource {
 /// The linearised equations M x'' + C x' + K x = f about the equilibrium.
 #[derive(Clone, Debug)]
 pub struct Linear {
+    /// M.
     pub mass: Matrix,
+    /// C (zero without a dissipation function).
     pub damping: Matrix,
+    /// K.
     pub stiffness: Matrix,
+    /// f: the generalised forces, in the coordinates.
     pub forces: Vec<RatFunc>,
 }
 
+/// Lagrange's equation applied to the energies: each coordinate's terms, the equilibrium and the linear system about it.
 #[derive(Clone, Debug)]
 pub struct Derivation {
+    /// Each coordinate's terms of Lagrange's equation, in order.
     pub terms: Vec<LagrangeTerms>,
+    /// The static equilibrium q0, in the order of the coordinates.
     pub equilibrium: Vec<RatFunc>,
+    /// Where the equilibrium came from.
     pub equilibrium_source: EquilibriumSource,
     /// Whether T, U or D are other than quadratic in q and q' (so linearisation changed them).
     pub nonlinear: bool,
     /// For non-quadratic energies: their second-order Taylor polynomials about the
     /// equilibrium (T2, U2, D2), whose Hessians are M, K and C.
     pub quadratic: Option<[RatFunc; 3]>,
+    /// The linearised equations about the equilibrium.
     pub linear: Linear,
 }
 
+/// What varies in time: the coordinates, and the base motions.
 pub struct Motion<'a> {
+    /// The generalised coordinates.
     pub coordinates: &'a [Coordinate],
     /// Base motions (a parameter, its velocity, its acceleration): known functions of time.
     pub moving: &'a [(Var, Var, Var)],
@@ -89,6 +101,7 @@ impl TimeDependence for Motion<'_> {
     }
 }
 
+/// Lagrange's equation for each coordinate of the energies, the static equilibrium, and the linear system about it (cross-checked against the full non-linear equations).
 pub fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Error> {
     let coords = &problem.coordinates;
     let n = coords.len();

@@ -17,8 +17,11 @@ use std::collections::HashMap;
 /// Which element a force comes from.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Source {
+    /// The spring of this index.
     Spring(usize),
+    /// The damper of this index.
     Damper(usize),
+    /// The applied force of this index.
     Force(usize),
 }
 
@@ -26,6 +29,7 @@ pub enum Source {
 /// is the elongation (or its rate, for a damper), written with its leading term positive.
 #[derive(Clone, Debug)]
 pub struct ForceTerm {
+    /// The element it comes from.
     pub source: Source,
     /// How far the element's end moves for a unit of the coordinate (1, -1, a lever arm,
     /// a gear ratio).
@@ -37,6 +41,7 @@ pub struct ForceTerm {
     pub compressed: bool,
     /// The signed coefficient of the deformation in the force on the coordinate.
     pub coefficient: RatFunc,
+    /// The force on the coordinate, exactly.
     pub value: RatFunc,
     /// In the problem-file syntax: `k2*(x2 - x1)`, `-k1*x1`.
     pub text: String,
@@ -47,11 +52,13 @@ pub struct ForceTerm {
 /// Newton's second law for one coordinate.
 #[derive(Clone, Debug)]
 pub struct NewtonEquation {
+    /// The index of the coordinate.
     pub coordinate: usize,
     /// The masses at the coordinate (by index) with their share of its inertia (m r^2).
     pub inertia: Vec<(usize, RatFunc)>,
     /// Their sum: the inertia in `m q'' = sum F`.
     pub mass: RatFunc,
+    /// Each element's force on the coordinate, in the order of the elements.
     pub forces: Vec<ForceTerm>,
     /// `m*x1'' = -k1*x1 + k2*(x2 - x1) + f1`.
     pub law: String,

@@ -9,42 +9,66 @@ use std::fmt;
 /// The methods that need the flexibility matrix.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum NeedsFlexibility {
+    /// Dunkerley's estimate.
     Dunkerley,
+    /// Rayleigh's quotient with the static deflection.
     StaticDeflection,
+    /// The whirling speed of a shaft.
     Whirling,
 }
 
+/// What stops matrix iteration or an estimate, with where it is asked for.
 #[derive(Clone, Debug)]
 pub enum Error {
+    /// The shift makes the iteration matrix singular.
     SingularShift {
+        /// Where it is written.
         at: Loc,
     },
+    /// A tolerance needs numbers, and a parameter has no value.
     ToleranceNeedsValues {
+        /// Where it is written.
         at: Loc,
     },
     /// The trial vector is M-orthogonal to the mode the iteration should find.
     OrthogonalStart {
+        /// The mode (1-based).
         mode: usize,
+        /// Where it is written.
         at: Loc,
     },
+    /// The iterate became zero (the sweeping removed every component).
     Vanished {
+        /// The mode (1-based).
         mode: usize,
+        /// Where it is written.
         at: Loc,
     },
     /// The exact iterates outgrew the size exact arithmetic handles.
     TooLarge {
+        /// How many iterations were done.
         done: usize,
+        /// Where it is written.
         at: Loc,
     },
+    /// The iteration did not reach its tolerance within its cap.
     NotConverged {
+        /// The mode (1-based).
         mode: usize,
+        /// The cap on the iterations.
         cap: usize,
+        /// The last estimate of omega^2.
         last: f64,
+        /// Its last relative change.
         change: f64,
+        /// Where it is written.
         at: Loc,
     },
+    /// A method needs the flexibility matrix and K is singular.
     SingularStiffness {
+        /// Which method.
         needs: NeedsFlexibility,
+        /// Where it is written.
         at: Loc,
     },
 }

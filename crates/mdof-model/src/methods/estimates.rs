@@ -17,11 +17,13 @@ fn quadratic(a: &Matrix, u: &[RatFunc]) -> RatFunc {
 pub struct Dunkerley {
     /// D_ii = (a M)_ii, the inverse square of each mass's frequency alone.
     pub terms: Vec<RatFunc>,
+    /// trace(D) = sum of the terms: the estimate of 1/omega_1^2.
     pub trace: RatFunc,
     /// The estimate of omega_1^2 (a lower bound).
     pub omega_squared: RatFunc,
 }
 
+/// Dunkerley's estimate from the dynamic matrix D = a M; None when its trace is zero.
 pub fn dunkerley(dynamic: &Matrix) -> Option<Dunkerley> {
     let terms: Vec<RatFunc> = (0..dynamic.rows())
         .map(|i| dynamic.get(i, i).clone())
@@ -38,11 +40,15 @@ pub fn dunkerley(dynamic: &Matrix) -> Option<Dunkerley> {
 /// Rayleigh's quotient u^T K u / u^T M u (an upper bound on omega_1^2).
 #[derive(Clone, Debug)]
 pub struct Rayleigh {
+    /// The trial vector u.
     pub trial: Vec<RatFunc>,
     /// Whether the trial is the static deflection under the weights.
     pub static_shape: bool,
+    /// u^T K u.
     pub stiffness_form: RatFunc,
+    /// u^T M u.
     pub mass_form: RatFunc,
+    /// u^T K u / u^T M u: the estimate of omega^2.
     pub omega_squared: RatFunc,
 }
 
@@ -52,6 +58,7 @@ pub fn static_shape(flexibility: &Matrix, mass: &Matrix) -> Vec<RatFunc> {
     flexibility.mul_vec(&mass.mul_vec(&ones))
 }
 
+/// Rayleigh's quotient of a trial vector; None when u^T M u is zero.
 pub fn rayleigh(
     mass: &Matrix,
     stiffness: &Matrix,
@@ -74,13 +81,19 @@ pub fn rayleigh(
 /// omega^2 = g sum m y / sum m y^2, and Dunkerley 1/omega^2 = sum 1/omega_ii^2.
 #[derive(Clone, Debug)]
 pub struct Whirling {
+    /// The static deflections y = F (m g).
     pub deflections: Vec<RatFunc>,
+    /// sum m_i y_i.
     pub sum_my: RatFunc,
+    /// sum m_i y_i^2.
     pub sum_my2: RatFunc,
+    /// g sum m y / sum m y^2: the energy method's omega^2.
     pub energy_omega_squared: RatFunc,
+    /// Dunkerley's estimate of the same.
     pub dunkerley: Dunkerley,
 }
 
+/// The whirling speed of a shaft with point loads by the energy method and by Dunkerley's; None when a sum is zero.
 pub fn whirling(flexibility: &Matrix, mass: &Matrix, g: &RatFunc) -> Option<Whirling> {
     let n = mass.rows();
     let weights: Vec<RatFunc> = (0..n).map(|i| mass.get(i, i).mul(g)).collect();

@@ -11,6 +11,7 @@ use faer::Mat;
 pub struct DampedMode {
     /// The eigenvalue with non-negative imaginary part.
     pub re: f64,
+    /// The imaginary part, the damped frequency (non-negative).
     pub im: f64,
     /// |s|: the undamped natural frequency of the pair.
     pub undamped: f64,

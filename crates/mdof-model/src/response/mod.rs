@@ -151,8 +151,11 @@ impl Request {
 
 /// What the stage needs from below.
 pub struct Setup<'a> {
+    /// M, C, K and f, exactly.
     pub linear: &'a Linear,
+    /// The parameters' exact values.
     pub exact_values: &'a HashMap<Var, RatFunc>,
+    /// A parameter's numeric value, None without one.
     pub value: &'a dyn Fn(Var) -> Option<f64>,
     /// The numeric (undamped) modes, when every value is given.
     pub solution: Option<&'a ModalSolution>,

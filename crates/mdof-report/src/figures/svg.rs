@@ -18,6 +18,7 @@ pub(super) fn f2(x: f64) -> String {
     }
 }
 
+/// Text escaped for XML: `&`, `<`, `>` and the quotes.
 pub fn escape_xml(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
@@ -181,7 +182,7 @@ fn points(ps: &[(f64, f64)]) -> String {
         .join(" ")
 }
 
-pub fn render(scene: &super::scene::Scene) -> String {
+pub(crate) fn render(scene: &super::scene::Scene) -> String {
     let mut s = String::new();
     let (w, h) = (f2(scene.width), f2(scene.height));
     let _ = writeln!(
