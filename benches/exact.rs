@@ -5,11 +5,11 @@
 //! roots and modes, under the budgets; `scripts/many_symbols.py` runs SymPy beside it).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use mdof_algebra::matrix::Matrix;
+use mdof_algebra::{RatFunc, Var};
 use mdof_input::diagnostic::Source;
 use mdof_input::Problem;
 use mdof_model::mechanics::system::linear_system;
-use mdof_algebra::matrix::Matrix;
-use mdof_algebra::{RatFunc, Var};
 use std::hint::black_box;
 
 /// Fixed-fixed chain: k0 - m1 - k1 - m2 - ... - mn - kn.

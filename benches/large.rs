@@ -5,14 +5,14 @@
 //! `python3 scripts/large_vs_scipy.py` measures the same work at 100,000 DOF beside SciPy.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use mdof_algebra::poly::Q;
+use mdof_algebra::RatFunc;
 use mdof_input::response::{Frequencies, FrequencySpec, Input, InputKind, Method};
 use mdof_input::schema::Loc;
 use mdof_model::modal::eigen::Scaling;
 use mdof_model::modal::sparse::{self, Lower};
 use mdof_model::response::sparse as frf;
 use mdof_model::response::{Origin, Request};
-use mdof_algebra::poly::Q;
-use mdof_algebra::RatFunc;
 use std::hint::black_box;
 use std::time::Duration;
 

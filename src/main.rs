@@ -539,9 +539,9 @@ fn sheet(file: Option<String>, all: bool, output: &str, digits: usize, pdf: bool
         }
     };
     for (file, base) in jobs {
-        let result = Sheet::load(&file)
-            .map_err(WriteError::from)
-            .and_then(|s| mdof_check::variants::sheet::write(&s, &base, digits, pdf).map(|w| (s, w)));
+        let result = Sheet::load(&file).map_err(WriteError::from).and_then(|s| {
+            mdof_check::variants::sheet::write(&s, &base, digits, pdf).map(|w| (s, w))
+        });
         match result {
             Ok((sheet, written)) => {
                 let lines: String = written

@@ -120,7 +120,9 @@ fn dependencies(manifest: &toml::Table) -> Vec<String> {
 fn violations(package: &str, deps: &[String]) -> Vec<String> {
     let workspace: Vec<&str> = LAYERS.iter().map(|l| l.0).collect();
     let Some((_, below, external)) = LAYERS.iter().find(|l| l.0 == package) else {
-        return vec![format!("{package} is not in the layering of tests/architecture.rs")];
+        return vec![format!(
+            "{package} is not in the layering of tests/architecture.rs"
+        )];
     };
     deps.iter()
         .filter_map(|d| {
@@ -141,7 +143,11 @@ fn packages_depend_downwards_only() {
     for (package, _, _) in LAYERS {
         found.extend(violations(package, &dependencies(&manifest(package))));
     }
-    assert!(found.is_empty(), "against the layering:\n{}", found.join("\n"));
+    assert!(
+        found.is_empty(),
+        "against the layering:\n{}",
+        found.join("\n")
+    );
 }
 
 #[test]
@@ -150,7 +156,12 @@ fn every_crate_of_the_workspace_is_in_the_layering() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|m| m.as_str().unwrap().trim_start_matches("crates/").to_string())
+        .map(|m| {
+            m.as_str()
+                .unwrap()
+                .trim_start_matches("crates/")
+                .to_string()
+        })
         .collect();
     let layered: BTreeSet<&str> = LAYERS.iter().map(|l| l.0).collect();
     for m in &members {

@@ -2,10 +2,10 @@
 //! carried forward, invalid entries graded (never a crash), the JSON contract, the exit
 //! statuses, batch marking, and property tests of rescaled equations and modes.
 
+use mdof::{analyse, Analysis, Problem};
 use mdof_check::answers::AnswerFile;
 use mdof_check::{check, render, Report, Verdict};
 use mdof_input::diagnostic::Source;
-use mdof::{analyse, Analysis, Problem};
 use proptest::prelude::*;
 use std::path::PathBuf;
 use std::sync::OnceLock;

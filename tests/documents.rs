@@ -5,8 +5,8 @@
 
 mod common;
 use mdof_input::sheet::Sheet;
-use mdof_report::keys::{files, key};
 use mdof_report::document;
+use mdof_report::keys::{files, key};
 use pretty_assertions::assert_eq;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};

@@ -3,11 +3,11 @@
 //! heading over nothing, no table with only a header; and each defect the restructuring
 //! fixed stays fixed.
 
-use mdof_report::keys::key;
+use mdof::{analyse, render, Analysis, Problem};
 use mdof_report::block::Block;
 use mdof_report::document;
+use mdof_report::keys::key;
 use mdof_report::steps::Context;
-use mdof::{analyse, render, Analysis, Problem};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 

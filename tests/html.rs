@@ -5,11 +5,11 @@
 //! and tables; text from problem files stays text; and the MathML of a fraction, a square
 //! root and a matrix is exactly what MathML Core draws.
 
+use mdof::{analyse, render, Analysis, Problem};
 use mdof_report::block::Line;
 use mdof_report::math::{self, Fence, Math};
 use mdof_report::render::html::{self, Html};
 use mdof_report::render::mathml::MathMl;
-use mdof::{analyse, render, Analysis, Problem};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 

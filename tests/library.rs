@@ -3,9 +3,9 @@
 
 mod common;
 use common::{ex, fixed, matrix, solve};
-use mdof_model::mechanics::equations::equations_of_motion;
 use mdof_algebra::print;
 use mdof_algebra::{Poly, RatFunc};
+use mdof_model::mechanics::equations::equations_of_motion;
 
 fn eigen_exact(a: &mdof_analysis::Analysis) -> Vec<RatFunc> {
     a.modes

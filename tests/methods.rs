@@ -3,6 +3,7 @@
 
 mod common;
 use common::{ex, fixed, matrix, solve};
+use mdof_algebra::RatFunc;
 use mdof_analysis::{analyse, Analysis};
 use mdof_input::diagnostic::Source;
 use mdof_input::schema::Support;
@@ -10,7 +11,6 @@ use mdof_input::Problem;
 use mdof_model::methods::iteration::{
     iterate_numeric, mass_cosine, sweeping_numeric, Operator, Orthogonality,
 };
-use mdof_algebra::RatFunc;
 
 fn parse(text: &str) -> Result<Analysis, String> {
     Problem::parse(Source::new("test.toml", text))
@@ -224,8 +224,12 @@ fn inverse3(a: &[Vec<f64>]) -> Vec<Vec<f64>> {
 #[test]
 fn mass_orthogonal_sweeping_finds_the_higher_modes_and_plain_does_not() {
     let (m, k) = unequal();
-    let exact =
-        mdof_model::modal::eigen::solve(&m, &k, mdof_model::modal::eigen::Scaling::LargestComponent).unwrap();
+    let exact = mdof_model::modal::eigen::solve(
+        &m,
+        &k,
+        mdof_model::modal::eigen::Scaling::LargestComponent,
+    )
+    .unwrap();
     let good = sweep_modes(Orthogonality::Mass);
     for (r, (found, mode)) in good.iter().zip(&exact.modes).enumerate() {
         let c = mass_cosine(found, mode, &m);

@@ -4,12 +4,12 @@
 
 mod common;
 use common::ex;
+use mdof_algebra::complex::Complex;
+use mdof_algebra::{RatFunc, Var};
 use mdof_analysis::{analyse, Analysis};
 use mdof_input::Problem;
 use mdof_model::response::closed::ClosedForm;
 use mdof_model::response::{DampingModel, Frf, Response};
-use mdof_algebra::complex::Complex;
-use mdof_algebra::{RatFunc, Var};
 use serde_json::Value;
 
 fn library(name: &str) -> Analysis {

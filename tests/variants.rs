@@ -3,9 +3,9 @@
 //! variant's omega^2 checked exactly), the CSV and the Moodle quiz give the solved values,
 //! and every bad value of `[variants]` is refused at its line and column with status 2.
 
+use mdof::Problem;
 use mdof_analysis::analyse;
 use mdof_input::variants::{Asked, Nice};
-use mdof::Problem;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -1,11 +1,11 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use mdof_analysis::{analyse, Analysis};
-use mdof_input::Problem;
 use mdof_algebra::canon::canonical;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{parse, RatFunc, Var};
+use mdof_analysis::{analyse, Analysis};
+use mdof_input::Problem;
 
 /// An exact expression from text, every name a symbol.
 pub fn ex(s: &str) -> RatFunc {

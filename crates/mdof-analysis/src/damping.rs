@@ -5,12 +5,12 @@
 
 use super::definite::{classify, Definiteness};
 use super::{Mode, Values};
-use mdof_model::mechanics::lagrange::Linear;
-use mdof_model::modal::damped::{self, DampedMode};
-use mdof_model::modal::eigen::{dot, mat_vec, Dense, ModalError, ModalSolution};
 use mdof_algebra::calculus::substitute;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
+use mdof_model::mechanics::lagrange::Linear;
+use mdof_model::modal::damped::{self, DampedMode};
+use mdof_model::modal::eigen::{dot, mat_vec, Dense, ModalError, ModalSolution};
 
 /// Above this many coordinates the proportional-damping test is made in numbers only.
 const EXACT_TEST_LIMIT: usize = 8;

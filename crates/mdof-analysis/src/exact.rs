@@ -3,10 +3,10 @@
 //! basis for a repeated root) normalised as the problem asks, and Phi^T M Phi, Phi^T K Phi.
 
 use super::{ExactModal, Mode};
-use mdof_input::schema::Normalisation;
 use mdof_algebra::factor::{self, Factorisation};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{ratfunc, RatFunc, Var};
+use mdof_input::schema::Normalisation;
 
 /// How far the exact solution goes, by the size of the problem.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]

@@ -6,13 +6,13 @@
 //! where there are values, with the initial conditions reproduced as its self-check.
 
 use super::{Damping, Mode, Values};
-use mdof_input::initial::InitialSpec;
-use mdof_model::mechanics::system::LinearSystem;
-use mdof_model::modal::eigen::ModalSolution;
 use mdof_algebra::calculus::try_substitute;
 use mdof_algebra::elementary::{cos, sin, sqrt};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
+use mdof_input::initial::InitialSpec;
+use mdof_model::mechanics::system::LinearSystem;
+use mdof_model::modal::eigen::ModalSolution;
 
 /// How a modal coordinate moves.
 #[derive(Clone, Debug, PartialEq)]

@@ -5,13 +5,13 @@
 
 use super::progress::Progress;
 use super::{fail, scaling, Analysis, Depth, Error, Kind, Mode, Stability, StabilityBasis};
+use mdof_algebra::matrix::Matrix;
+use mdof_algebra::Var;
 use mdof_input::matrix_market::{MatrixFile, DEFAULT_MODES};
 use mdof_input::schema::{Problem, System};
 use mdof_model::mechanics::lagrange::Linear;
 use mdof_model::mechanics::system::LinearSystem;
 use mdof_model::modal::sparse::{self, Effort, Lower};
-use mdof_algebra::matrix::Matrix;
-use mdof_algebra::Var;
 
 /// Above this many numbers (degrees of freedom times modes) the JSON gives the modes only
 /// at the output coordinates.
@@ -99,7 +99,9 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Error> {
     .map_err(|error| {
         let at = match (&error, &options.shift) {
             (mdof_model::modal::eigen::ModalError::SingularShift, Some(s)) => s.loc.clone(),
-            (mdof_model::modal::eigen::ModalError::MassNotPositiveDefinite, _) => files.mass.loc.clone(),
+            (mdof_model::modal::eigen::ModalError::MassNotPositiveDefinite, _) => {
+                files.mass.loc.clone()
+            }
             _ => at_modes.clone(),
         };
         fail(&problem, Kind::Sparse { error, at })

@@ -19,10 +19,6 @@ pub use error::Error;
 pub(crate) use error::Kind;
 pub use speed::{SpeedCheck, RESONANCE_BAND};
 
-use mdof_input::schema::{Loc, Normalisation, Problem, System};
-use mdof_model::mechanics::system::{linear_system, LinearSystem};
-use mdof_model::methods::MethodResults;
-use mdof_model::modal::eigen::{self, Dense, ModalError, ModalSolution, Scaling};
 pub(crate) use exact::Depth;
 use exact::{exact_modal, exact_modes, ExactModes};
 use mdof_algebra::budget::{self, Budget};
@@ -30,6 +26,10 @@ use mdof_algebra::calculus::try_substitute;
 use mdof_algebra::factor::Factorisation;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
+use mdof_input::schema::{Loc, Normalisation, Problem, System};
+use mdof_model::mechanics::system::{linear_system, LinearSystem};
+use mdof_model::methods::MethodResults;
+use mdof_model::modal::eigen::{self, Dense, ModalError, ModalSolution, Scaling};
 use std::collections::HashMap;
 
 /// One mode of free vibration, lowest first: its eigenvalue lambda = omega^2 and its

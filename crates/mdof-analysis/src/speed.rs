@@ -2,8 +2,8 @@
 //! mode and the verdict.
 
 use super::{Mode, Values};
-use mdof_input::schema::Problem;
 use mdof_algebra::RatFunc;
+use mdof_input::schema::Problem;
 
 /// Designs within this fraction of a natural frequency are called close to resonance.
 pub const RESONANCE_BAND: f64 = 0.2;

@@ -128,7 +128,8 @@ impl Problems {
         }
         let solved = variant_file(&self.folder, id).and_then(|path| {
             let problem = Problem::load(&path.to_string_lossy()).map_err(|d| d.to_string())?;
-            let analysis = analyse(problem).map_err(|e| mdof_input::diagnostic::Diagnostic::from(e).to_string())?;
+            let analysis = analyse(problem)
+                .map_err(|e| mdof_input::diagnostic::Diagnostic::from(e).to_string())?;
             Ok(Arc::new(analysis))
         });
         if let Ok(mut m) = self.variants.lock() {

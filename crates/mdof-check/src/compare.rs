@@ -3,12 +3,12 @@
 //! within the relative tolerance for a numeric answer; and, when they differ, what the
 //! difference is (`sign`, `factor`, `missing_term`, `extra_term`).
 
-use mdof_analysis::Analysis;
 use mdof_algebra::calculus::try_substitute;
 use mdof_algebra::elementary::{cos, sin};
 use mdof_algebra::poly::{Poly, Q};
 use mdof_algebra::var::Func;
 use mdof_algebra::{print, RatFunc, Var};
+use mdof_analysis::Analysis;
 use std::collections::HashMap;
 
 /// How two values were found equal.

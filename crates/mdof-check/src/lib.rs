@@ -23,13 +23,13 @@ pub mod render;
 mod solution;
 pub mod variants;
 
-use mdof_analysis::Analysis;
-use mdof_input::marking::PARTS;
 use answers::{AnswerFile, Given, Item};
 use compare::Scale;
 use mdof_algebra::canon::canonical;
 use mdof_algebra::parse::{self, ExprError};
 use mdof_algebra::{RatFunc, Var};
+use mdof_analysis::Analysis;
+use mdof_input::marking::PARTS;
 use solution::Solution;
 
 /// A part's or an entry's grade.

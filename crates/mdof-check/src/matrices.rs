@@ -5,9 +5,9 @@
 use super::compare::{difference, is_number, number, text, Difference};
 use super::{wrong_shape, Checker, Outcome, Place, Symbols, Verdict};
 use crate::answers::Given;
-use mdof_input::schema::System;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
+use mdof_input::schema::System;
 
 struct Kind {
     /// "M", "K", "C".

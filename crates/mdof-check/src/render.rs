@@ -306,10 +306,7 @@ pub fn schema() -> String {
         with(json!({ "equation": index, "coordinate": { "type": "string" }, "step": { "type": "string" } }), &["equation", "coordinate", "step"]),
         with(json!({ "mode": index }), &["mode"]),
     ]});
-    let parts: Vec<&str> = mdof_input::marking::PARTS
-        .iter()
-        .map(|(p, _)| *p)
-        .collect();
+    let parts: Vec<&str> = mdof_input::marking::PARTS.iter().map(|(p, _)| *p).collect();
     let part = json!({
         "type": "object",
         "properties": {

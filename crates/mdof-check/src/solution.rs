@@ -3,12 +3,12 @@
 //! problem built from them) or the roots of the student's own frequency equation.
 
 use super::compare::{real_roots, Scale};
-use mdof_analysis::{analyse, Analysis};
-use mdof_input::schema::Problem;
 use mdof_algebra::calculus::try_substitute;
 use mdof_algebra::factor::factor;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{print, RatFunc, Var};
+use mdof_analysis::{analyse, Analysis};
+use mdof_input::schema::Problem;
 use std::collections::HashMap;
 
 /// One mode of a solution.

@@ -1,11 +1,11 @@
 //! Every format of a worked solution, from one analysis: the document, text, Markdown,
 //! LaTeX, HTML and JSON.
 
-use mdof_analysis::Analysis;
-use crate::keys::key;
 use crate::document::{self, Document};
+use crate::keys::key;
 use crate::render::text::Text;
 use crate::steps::Context;
+use mdof_analysis::Analysis;
 
 /// The document of a problem on its own (heading level 1).
 pub fn document(a: &Analysis) -> Document {

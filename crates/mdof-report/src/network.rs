@@ -3,10 +3,10 @@
 //! masses, each end by what it is attached to. Shared by the Newton, influence and sketch
 //! steps so that they call every element the same.
 
-use mdof_input::elements::{Connector, ConnectorKind, Elements, End, InertiaKind};
-use mdof_input::schema::{Expression, Problem};
 use crate::block::{m, t, Inline};
 use crate::math::{exact, sym, text, Math};
+use mdof_input::elements::{Connector, ConnectorKind, Elements, End, InertiaKind};
+use mdof_input::schema::{Expression, Problem};
 
 /// Whether a typed value is a bare name, which then names the element.
 fn plain_name(e: &Expression) -> Option<&str> {

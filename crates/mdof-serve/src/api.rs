@@ -4,6 +4,7 @@
 
 use super::problems::{analyse_within, matrix_files, plausible, Library, NameError};
 use super::reply::Failure;
+use mdof_algebra::budget::{self, Budget};
 use mdof_analysis::Analysis;
 use mdof_check::answers::{AnswerFile, ANSWER_FILE};
 use mdof_check::{check, Report};
@@ -11,7 +12,6 @@ use mdof_input::diagnostic::{printable, Diagnostic, Source, PROBLEM_FILE};
 use mdof_input::Problem;
 use mdof_report::document;
 use mdof_report::steps::Context;
-use mdof_algebra::budget::{self, Budget};
 use std::time::{Duration, Instant};
 
 /// The name a posted answer file gives a posted problem, for messages.

@@ -4,10 +4,10 @@
 //! kept; a problem that names Matrix Market files may name only files inside the folder.
 
 use super::reply::Failure;
+use mdof_algebra::budget::{self, Budget};
 use mdof_analysis::{analyse, Analysis};
 use mdof_input::diagnostic::{printable, Diagnostic, Source, PROBLEM_FILE};
 use mdof_input::Problem;
-use mdof_algebra::budget::{self, Budget};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};

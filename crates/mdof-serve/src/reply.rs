@@ -2,11 +2,11 @@
 //! and the HTTP responses with the headers every reply carries.
 
 use super::problems::NameError;
-use mdof_input::diagnostic::{printable, Diagnostic};
 use http_body_util::Full;
 use hyper::body::Bytes;
 use hyper::header::{HeaderValue, ALLOW, CONTENT_TYPE, RETRY_AFTER};
 use hyper::{Response, StatusCode};
+use mdof_input::diagnostic::{printable, Diagnostic};
 use serde_json::{json, Map, Value};
 use std::time::Duration;
 

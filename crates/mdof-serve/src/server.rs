@@ -6,13 +6,13 @@
 use super::pool::Pool;
 use super::problems::Library;
 use super::{reply, routes, Options};
-use mdof_input::diagnostic::{describe_io, printable};
 use hyper::body::Incoming;
 use hyper::server::conn::http1;
 use hyper::service::service_fn;
 use hyper::{Request, Response};
 use hyper_util::rt::{TokioIo, TokioTimer};
 use hyper_util::server::graceful::GracefulShutdown;
+use mdof_input::diagnostic::{describe_io, printable};
 use std::convert::Infallible;
 use std::sync::Arc;
 use std::time::{Duration, Instant};

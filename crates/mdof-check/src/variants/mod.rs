@@ -13,9 +13,9 @@ use mdof_input::builder::quoted;
 use mdof_input::diagnostic::{Diagnostic, Source};
 use mdof_input::variants::{Asked, Nice, VariantsSpec};
 use mdof_input::Problem;
+use mdof_report::document::{self, Document};
 use mdof_report::keys::files::{self, Target, WriteError};
 use mdof_report::keys::key;
-use mdof_report::document::{self, Document};
 use mdof_report::steps::Context;
 use std::path::{Path, PathBuf};
 

@@ -11,8 +11,8 @@ use mdof_input::diagnostic::Diagnostic;
 use mdof_input::sheet::Sheet;
 use mdof_input::variants::VariantsSpec;
 use mdof_input::Problem;
-use mdof_report::keys::files::{self, Target, WriteError};
 use mdof_report::document::{self, Document};
+use mdof_report::keys::files::{self, Target, WriteError};
 use std::path::{Path, PathBuf};
 
 /// A problem of the sheet: the same in every variant, or one variant each.

@@ -4,10 +4,10 @@
 //! checked; and the load-sharing lumping of a beam's own mass.
 
 use super::error::Error;
-use mdof_input::schema::Problem;
-use mdof_input::schema::{BeamSpec, Support};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
+use mdof_input::schema::Problem;
+use mdof_input::schema::{BeamSpec, Support};
 use std::collections::HashMap;
 
 /// One influence coefficient and the formula it came from.

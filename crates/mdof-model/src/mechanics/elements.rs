@@ -6,11 +6,11 @@
 //! `k h + c h'`, so the equilibrium stays at q = 0.
 
 use super::error::Error;
-use mdof_input::elements::{Connector, ConnectorKind, Elements, End, InertiaKind};
-use mdof_input::schema::{Energies, Expression, Loc, Problem};
 use mdof_algebra::calculus::substitute;
 use mdof_algebra::print::{self, linear_combination, signed_coefficient, Printer, Style};
 use mdof_algebra::{RatFunc, Var};
+use mdof_input::elements::{Connector, ConnectorKind, Elements, End, InertiaKind};
+use mdof_input::schema::{Energies, Expression, Loc, Problem};
 
 /// A linear combination of named displacements (coordinates and moving grounds), in the
 /// order it is written: `x2 - x1`, `y - l1*theta`, `theta3 - n*theta2`.

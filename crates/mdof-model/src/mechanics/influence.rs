@@ -5,10 +5,10 @@
 //! `k_ij = sum_e k_e a_ei a_ej`.
 
 use super::error::Error;
-use mdof_input::elements::{Connector, Elements};
-use mdof_input::schema::Problem;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{print, RatFunc};
+use mdof_input::elements::{Connector, Elements};
+use mdof_input::schema::Problem;
 
 /// One element's part of a column.
 #[derive(Clone, Debug)]

@@ -4,10 +4,10 @@
 //! non-linear equations.
 
 use super::error::Error;
-use mdof_input::schema::{Coordinate, Energies, Loc, Problem};
 use mdof_algebra::calculus::{self, partial, substitute, time_derivative, TimeDependence};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{print, RatFunc, Var};
+use mdof_input::schema::{Coordinate, Energies, Loc, Problem};
 use std::collections::HashMap;
 
 /// The worked terms of Lagrange's equation for one coordinate.

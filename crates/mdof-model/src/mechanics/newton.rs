@@ -7,11 +7,11 @@ use super::elements::{elongation, product_text, Combo};
 use super::equations::LinearEquation;
 use super::error::Error;
 use super::lagrange::Linear;
-use mdof_input::elements::{ConnectorKind, Elements};
-use mdof_input::schema::Problem;
 use mdof_algebra::calculus::{partial, substitute};
 use mdof_algebra::print;
 use mdof_algebra::{RatFunc, Var};
+use mdof_input::elements::{ConnectorKind, Elements};
+use mdof_input::schema::Problem;
 use std::collections::HashMap;
 
 /// Which element a force comes from.

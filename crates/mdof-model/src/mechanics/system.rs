@@ -3,9 +3,9 @@
 use super::beam::{self, BeamModel};
 use super::error::Error;
 use super::lagrange::{self, Derivation, Linear};
-use mdof_input::schema::{Problem, StiffnessKind, System};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
+use mdof_input::schema::{Problem, StiffnessKind, System};
 
 /// A problem's linear system and how it was obtained.
 #[derive(Clone, Debug)]

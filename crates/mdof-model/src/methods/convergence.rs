@@ -2,11 +2,11 @@
 //! natural frequencies against the exact Euler-Bernoulli values
 //! (omega_n = C_n sqrt(EI/(m L^3)), m the beam's mass).
 
-use mdof_input::schema::Support;
 use crate::mechanics::beam;
 use crate::modal::eigen::Scaling;
 use crate::modal::eigen::{self, Dense};
 use mdof_algebra::RatFunc;
+use mdof_input::schema::Support;
 
 /// beta_n L of a uniform cantilever's first three modes.
 pub const CANTILEVER_BETA_L: [f64; 3] = [

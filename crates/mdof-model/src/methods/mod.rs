@@ -7,8 +7,6 @@ pub mod error;
 pub mod estimates;
 pub mod iteration;
 
-use mdof_input::schema::Problem;
-use mdof_input::schema::Trial;
 use crate::mechanics::system::LinearSystem;
 use crate::modal::eigen::{Dense, ModalSolution};
 use error::{Error, NeedsFlexibility};
@@ -16,6 +14,8 @@ use estimates::{Dunkerley, Rayleigh, Whirling};
 use iteration::{ExactStep, NumericStep, Operator, Orthogonality, Stall};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
+use mdof_input::schema::Problem;
+use mdof_input::schema::Trial;
 
 /// Iterations allowed when iterating to a tolerance.
 pub const ITERATION_CAP: usize = 2000;

@@ -11,9 +11,6 @@ pub(crate) mod peaks;
 pub mod sparse;
 pub mod sweep;
 
-use mdof_input::response::{
-    Frequencies, FrequencySpec, Input, InputKind, Method, ModalDamping, ResponseSpec, Spacing,
-};
 use crate::mechanics::lagrange::Linear;
 use crate::modal::eigen::{self, Dense, ModalError, ModalSolution};
 use closed::{ClosedForm, Direct, Modal, ModalDampingExact, EXACT_RESPONSE_DOF};
@@ -22,6 +19,9 @@ use mdof_algebra::calculus::{partial, substitute};
 use mdof_algebra::complex::Complex;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
+use mdof_input::response::{
+    Frequencies, FrequencySpec, Input, InputKind, Method, ModalDamping, ResponseSpec, Spacing,
+};
 use peaks::Peak;
 use std::collections::HashMap;
 use sweep::{ComplexModes, Excitation, RealModes, Sweep};

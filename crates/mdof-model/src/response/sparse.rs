@@ -5,7 +5,6 @@
 //! two routes compared at check frequencies, so the truncation error is seen.
 
 use super::{peaks, DampingModel, Frf, PeakAt, Request, Response};
-use mdof_input::response::{InputKind, Method};
 use crate::modal::eigen::ModalError;
 use crate::modal::sparse::{Factor, Lower};
 use faer::c64;
@@ -13,6 +12,7 @@ use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Mat, MatRef};
+use mdof_input::response::{InputKind, Method};
 
 /// The model and its computed modes.
 pub struct Setup<'a> {

@@ -7,8 +7,8 @@ use super::scene::{
     DESCENT,
 };
 use super::{MARGIN, WIDTH};
-use mdof_analysis::RESONANCE_BAND;
 use crate::number::sig;
+use mdof_analysis::RESONANCE_BAND;
 
 /// The frequency chart: natural frequencies in Hz, the operating speed in Hz.
 #[derive(Clone, Debug)]

@@ -12,9 +12,9 @@ use super::scene::{
     Weight, ASCENT, DESCENT,
 };
 use super::{svg, tikz, MARGIN, WIDTH};
+use mdof_algebra::{RatFunc, Var};
 use mdof_input::elements::{Connector, ConnectorKind, Elements, End};
 use mdof_input::schema::{BeamSpec, Problem, Support};
-use mdof_algebra::{RatFunc, Var};
 
 /// A drawn sketch.
 #[derive(Clone, Debug)]

@@ -9,15 +9,15 @@
 //! for an option.
 
 use super::key;
-use mdof_analysis::analyse;
-use mdof_input::diagnostic::{describe_io, file_type_name, printable, Diagnostic, Source};
-use mdof_input::sheet::{same_file, Sheet, SheetMode};
-use mdof_input::Problem;
 use crate::block::Block;
 use crate::document::{self, Document};
 use crate::render::latex;
 use crate::render::markdown::Rendered;
 use crate::steps::Context;
+use mdof_analysis::analyse;
+use mdof_input::diagnostic::{describe_io, file_type_name, printable, Diagnostic, Source};
+use mdof_input::sheet::{same_file, Sheet, SheetMode};
+use mdof_input::Problem;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

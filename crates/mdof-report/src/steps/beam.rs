@@ -2,12 +2,12 @@
 //! by load sharing and each flexibility influence coefficient from its deflection formula.
 
 use super::{matrix, s, Context};
-use mdof_analysis::Analysis;
-use mdof_model::mechanics::beam::BeamModel;
 use crate::block::{b, m, para, prose, t, table, Block, Line};
 use crate::json::Solution;
 use crate::math::{exact, named_matrix, sub, sym, text, Math};
 use mdof_algebra::parse;
+use mdof_analysis::Analysis;
+use mdof_model::mechanics::beam::BeamModel;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -2,11 +2,11 @@
 //! orthogonality, written as bounds, the agreement of exact and numeric eigenvalues, and
 //! the exact verification of the exact mode shapes.
 
-use mdof_analysis::{Analysis, Cut};
 use crate::block::{b, m, note, para, t, Block, Inline};
 use crate::json::Solution;
 use crate::math::{bound, eigen_equation, phi_t};
 use crate::note::NoteCode;
+use mdof_analysis::{Analysis, Cut};
 use schemars::JsonSchema;
 use serde::Serialize;
 

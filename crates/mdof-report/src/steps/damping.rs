@@ -3,7 +3,6 @@
 //! eigenvalues and complex modes.
 
 use super::{strings, Context};
-use mdof_analysis::Analysis;
 use crate::block::{m, note, para, prose, t, table, Block, Inline, Line};
 use crate::json::Solution;
 use crate::math::{
@@ -11,6 +10,7 @@ use crate::math::{
     Math, Op,
 };
 use crate::note::NoteCode;
+use mdof_analysis::Analysis;
 use schemars::JsonSchema;
 use serde::Serialize;
 

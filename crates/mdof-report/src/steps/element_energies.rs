@@ -3,14 +3,14 @@
 //! as Lagrange's equation takes them.
 
 use super::Context;
-use mdof_analysis::Analysis;
-use mdof_input::schema::System;
-use mdof_model::mechanics::elements::EnergyTerm;
 use crate::block::{b, m, para, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{sub, sym, Math};
 use crate::network;
 use crate::steps::energies::EnergiesJson;
+use mdof_analysis::Analysis;
+use mdof_input::schema::System;
+use mdof_model::mechanics::elements::EnergyTerm;
 
 /// A formula mdof writes, as typed.
 fn formula(text: &str) -> Math {

@@ -1,10 +1,10 @@
 //! The energies and generalised forces as typed, in mathematical notation.
 
-use mdof_analysis::Analysis;
-use mdof_input::schema::{Expression, System};
 use crate::block::{b, para, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{sym, Math};
+use mdof_analysis::Analysis;
+use mdof_input::schema::{Expression, System};
 use schemars::JsonSchema;
 use serde::Serialize;
 

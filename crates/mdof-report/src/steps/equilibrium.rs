@@ -1,11 +1,11 @@
 //! The static equilibrium, how it was found, and the energies to second order about it.
 
 use super::{s, Context};
-use mdof_analysis::Analysis;
-use mdof_model::mechanics::lagrange::EquilibriumSource;
 use crate::block::{m, para, prose, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{du_dq, exact, frac, number, op, row, sub, sup, sym, Math, Op};
+use mdof_analysis::Analysis;
+use mdof_model::mechanics::lagrange::EquilibriumSource;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -2,7 +2,6 @@
 //! of a shaft, each with its working and the check against the determinant method.
 
 use super::{list, s, Context};
-use mdof_analysis::Analysis;
 use crate::block::{m, para, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{
@@ -10,6 +9,7 @@ use crate::math::{
     text, transpose, Math, Op,
 };
 use mdof_algebra::RatFunc;
+use mdof_analysis::Analysis;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -226,10 +226,7 @@ pub fn rayleigh_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
         } else {
             "With the trial vector"
         })]),
-        Block::Display(vec![Line::eq(
-            u.clone(),
-            crate::math::tuple(&r.trial),
-        )]),
+        Block::Display(vec![Line::eq(u.clone(), crate::math::tuple(&r.trial))]),
         para(vec![t("Rayleigh's quotient gives")]),
         Block::Display(vec![Line {
             lhs: sup(indexed("omega", 1), Math::Int(2)),
@@ -337,20 +334,14 @@ pub fn whirling_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
             Math::Notation(crate::math::Notation::Sum),
             frac(
                 Math::Int(1),
-                sup(
-                    sub(sym("omega"), crate::math::ix("ii")),
-                    Math::Int(2),
-                ),
+                sup(sub(sym("omega"), crate::math::ix("ii")), Math::Int(2)),
             ),
         ])),
         t(" with "),
         m(row(vec![
             frac(
                 Math::Int(1),
-                sup(
-                    sub(sym("omega"), crate::math::ix("ii")),
-                    Math::Int(2),
-                ),
+                sup(sub(sym("omega"), crate::math::ix("ii")), Math::Int(2)),
             ),
             op(Op::Eq),
             sub(sym("a"), crate::math::ix("ii")),

@@ -4,8 +4,6 @@
 
 use super::frequencies::omega_exact;
 use super::{presentable, s, Context};
-use mdof_analysis::free::{FreeResponse, ModalStart, Motion, Unavailable};
-use mdof_analysis::Analysis;
 use crate::block::{display, m, note, para, t, table, Block, Figure, Inline, Line};
 use crate::figures::{scene::Label, LineChart, Series};
 use crate::json::Solution;
@@ -16,6 +14,8 @@ use crate::math::{
 use crate::note::NoteCode;
 use crate::render::tex::{visible_width, Tex, LINE_WIDTH};
 use mdof_algebra::RatFunc;
+use mdof_analysis::free::{FreeResponse, ModalStart, Motion, Unavailable};
+use mdof_analysis::Analysis;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -534,7 +534,11 @@ fn by_mode(f: &FreeResponse, i: usize) -> Option<Math> {
 }
 
 /// sum_r phi_ir q_r(t) with the numbers combined per mode.
-fn numeric_terms(f: &FreeResponse, sol: &mdof_model::modal::eigen::ModalSolution, i: usize) -> Math {
+fn numeric_terms(
+    f: &FreeResponse,
+    sol: &mdof_model::modal::eigen::ModalSolution,
+    i: usize,
+) -> Math {
     let scale = f
         .modes
         .iter()
@@ -583,10 +587,7 @@ fn numeric_terms(f: &FreeResponse, sol: &mdof_model::modal::eigen::ModalSolution
                 damped,
             } => {
                 let decay = || {
-                    crate::math::sup(
-                        sym("e"),
-                        row(vec![op(Op::Minus), short(zeta * omega), t()]),
-                    )
+                    crate::math::sup(sym("e"), row(vec![op(Op::Minus), short(zeta * omega), t()]))
                 };
                 let arg = || paren(row(vec![short(damped), t()]));
                 push(ca, vec![decay(), text("cos"), arg()], &mut items);

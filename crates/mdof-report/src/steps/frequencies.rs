@@ -2,7 +2,6 @@
 //! and numeric, omega in rad/s, Hz and rev/min, and a chart of the frequencies.
 
 use super::{long_form, presentable_root, s, Context};
-use mdof_analysis::{Analysis, Mode, StabilityBasis};
 use crate::block::{m, note, para, prose, t, table, Block, Figure, Line};
 use crate::figures;
 use crate::json::Solution;
@@ -11,6 +10,7 @@ use crate::math::{
 };
 use crate::note::NoteCode;
 use mdof_algebra::RatFunc;
+use mdof_analysis::{Analysis, Mode, StabilityBasis};
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -2,16 +2,14 @@
 //! the rationals, and the same at the parameter values.
 
 use super::Context;
-use mdof_analysis::{Analysis, Cut};
 use crate::block::{m, note, para, prose, t, Block, Line};
 use crate::json::Solution;
-use crate::math::{
-    exact, exact_in, named_matrix, named_vector, op, row, sym, Fence, Math, Op,
-};
+use crate::math::{exact, exact_in, named_matrix, named_vector, op, row, sym, Fence, Math, Op};
 use crate::note::NoteCode;
 use mdof_algebra::factor::Factorisation;
 use mdof_algebra::print::{Printer, Style};
 use mdof_algebra::{RatFunc, Var};
+use mdof_analysis::{Analysis, Cut};
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -1,11 +1,11 @@
 //! The matrices a problem gives (mass, stiffness or flexibility, damping), for the question.
 
 use super::matrix;
-use mdof_analysis::Analysis;
-use mdof_input::schema::{StiffnessKind, System};
 use crate::block::{b, para, Block, Line};
 use crate::json::Solution;
 use crate::math::named_matrix;
+use mdof_analysis::Analysis;
+use mdof_input::schema::{StiffnessKind, System};
 
 pub fn blocks(a: &Analysis) -> Vec<Block> {
     let System::Matrices(given) = &a.problem.system else {

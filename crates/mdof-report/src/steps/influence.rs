@@ -3,16 +3,16 @@
 //! forces each element then needs at each coordinate, summed into column j of `[K]` (`[C]`).
 
 use super::{matrix, s, Context};
-use mdof_analysis::Analysis;
-use mdof_input::elements::{ConnectorKind, Elements};
-use mdof_input::schema::System;
-use mdof_model::mechanics::elements::is_rotational;
-use mdof_model::mechanics::influence::{self, Column};
 use crate::block::{m, para, t, Block, Inline, Line};
 use crate::json::Solution;
 use crate::math::{exact, int, ix, named_matrix, op, row, sub, sym, Math, Op};
 use crate::network;
 use mdof_algebra::print::{signed_coefficient, Printer, Style};
+use mdof_analysis::Analysis;
+use mdof_input::elements::{ConnectorKind, Elements};
+use mdof_input::schema::System;
+use mdof_model::mechanics::elements::is_rotational;
+use mdof_model::mechanics::influence::{self, Column};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -93,10 +93,7 @@ fn columns_blocks(
         ConnectorKind::Damper => ("c", "velocity"),
     };
     let mut out = Vec::new();
-    for k in crate::math::abridged(columns.len())
-        .into_iter()
-        .flatten()
-    {
+    for k in crate::math::abridged(columns.len()).into_iter().flatten() {
         let col = &columns[k];
         let j = col.coordinate;
         let q = &p.coordinates[j].name;

@@ -3,9 +3,6 @@
 //! comparison with the determinant method.
 
 use super::{list, matrix, s, strings, Context};
-use mdof_analysis::Analysis;
-use mdof_model::methods::iteration::{NumericStep, Operator};
-use mdof_model::methods::{IterationResult, IterationRun};
 use crate::block::{b, m, note, para, prose, t, table, Block, Figure, Line};
 use crate::figures;
 use crate::json::Solution;
@@ -14,6 +11,9 @@ use crate::math::{
     row, sub, sup, sym, text, tuple, Fence, Math, Op,
 };
 use crate::note::NoteCode;
+use mdof_analysis::Analysis;
+use mdof_model::methods::iteration::{NumericStep, Operator};
+use mdof_model::methods::{IterationResult, IterationRun};
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -1,14 +1,14 @@
 //! Lagrange's equation worked term by term for each coordinate.
 
 use super::{s, Context};
-use mdof_analysis::Analysis;
-use mdof_input::schema::System;
-use mdof_model::mechanics::lagrange::LagrangeTerms;
 use crate::block::{m, para, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{exact, op, partial, row, sub, sym, time_derivative, Math, Op};
 use crate::note::{Note, NoteCode};
 use mdof_algebra::trig::contract;
+use mdof_analysis::Analysis;
+use mdof_input::schema::System;
+use mdof_model::mechanics::lagrange::LagrangeTerms;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -5,14 +5,14 @@
 //! so once, in a note.
 
 use super::{abridged_rows, response, statement, Context, Step};
-use mdof_analysis::large::Large;
-use mdof_analysis::Analysis;
 use crate::block::{b, m, note, para, prose, t, table, Block, Inline};
 use crate::json::Solution;
 use crate::math::{bound, number, sub, sym, text};
 use crate::note::NoteCode;
 use crate::steps::frequencies::{EigenvalueJson, FrequencyJson};
 use crate::steps::mode_shapes::{ModeRowJson, ModeShapesJson};
+use mdof_analysis::large::Large;
+use mdof_analysis::Analysis;
 use schemars::JsonSchema;
 use serde::Serialize;
 

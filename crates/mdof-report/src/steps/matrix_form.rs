@@ -1,11 +1,11 @@
 //! The equations of motion, one per coordinate, and in matrix form M x'' + C x' + K x = f.
 
 use super::{coordinates, list, matrix, strings, Context};
-use mdof_analysis::Analysis;
-use mdof_model::mechanics::equations::equations_of_motion;
 use crate::block::{m, para, prose, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{column, exact, named_matrix, named_vector, op, row, sym, Math, Op};
+use mdof_analysis::Analysis;
+use mdof_model::mechanics::equations::equations_of_motion;
 
 pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let lin = &a.system.linear;

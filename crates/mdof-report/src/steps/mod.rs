@@ -32,9 +32,9 @@ pub(crate) mod statement;
 use super::block::Block;
 use super::json::Solution;
 use super::math::{exact, paren, row, Fence, Math};
-use mdof_analysis::Analysis;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
+use mdof_analysis::Analysis;
 
 /// Where a problem's blocks go: the level of its heading and a prefix for its figures.
 #[derive(Clone, Debug)]
@@ -251,9 +251,7 @@ pub(crate) fn matrix(mat: &Matrix) -> Math {
 pub(crate) const LARGE: usize = crate::math::LONGEST_LIST;
 
 /// Display lines, abridged like a list.
-pub(crate) fn abridged_lines(
-    lines: Vec<crate::block::Line>,
-) -> Vec<crate::block::Line> {
+pub(crate) fn abridged_lines(lines: Vec<crate::block::Line>) -> Vec<crate::block::Line> {
     let n = lines.len();
     if n <= LARGE {
         return lines;

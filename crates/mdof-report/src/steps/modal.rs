@@ -2,7 +2,6 @@
 //! are), the modal forces Phi^T f and the uncoupled modal equations.
 
 use super::{list, long_form, presentable, s, Context};
-use mdof_analysis::Analysis;
 use crate::block::{m, note, para, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{
@@ -11,6 +10,7 @@ use crate::math::{
 use crate::note::NoteCode;
 use crate::render::text::Text;
 use mdof_algebra::RatFunc;
+use mdof_analysis::Analysis;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -3,8 +3,6 @@
 //! a figure of the modes.
 
 use super::{list, matrix, nodes, Context};
-use mdof_analysis::{Analysis, Mode};
-use mdof_input::schema::Normalisation;
 use crate::block::{b, m, note, para, prose, t, Block, Figure, Line};
 use crate::figures::{ModeShapes, ModeTrace};
 use crate::json::Solution;
@@ -16,6 +14,8 @@ use crate::note::NoteCode;
 use crate::render::tex::{visible_width, Tex, LINE_WIDTH};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
+use mdof_analysis::{Analysis, Mode};
+use mdof_input::schema::Normalisation;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -3,15 +3,15 @@
 //! and the equation rearranged.
 
 use super::Context;
+use crate::block::{b, m, para, t, Block, Inline, Line};
+use crate::json::Solution;
+use crate::math::{exact, op, paren, row, sym, Math, Op};
+use crate::network;
 use mdof_analysis::Analysis;
 use mdof_input::elements::{ConnectorKind, Elements, InertiaKind};
 use mdof_input::schema::System;
 use mdof_model::mechanics::elements::{is_rotational, Combo};
 use mdof_model::mechanics::newton::{ForceTerm, NewtonEquation, Source};
-use crate::block::{b, m, para, t, Block, Inline, Line};
-use crate::json::Solution;
-use crate::math::{exact, op, paren, row, sym, Math, Op};
-use crate::network;
 use schemars::JsonSchema;
 use serde::Serialize;
 

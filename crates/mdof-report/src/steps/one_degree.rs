@@ -4,11 +4,11 @@
 //! (frequency determinant, mode shapes, modal matrix) is left out for one coordinate.
 
 use super::Context;
-use mdof_analysis::Analysis;
 use crate::block::{m, note, para, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{exact, frac, op, row, sub, sup, sym, text, Math, Op};
 use crate::note::NoteCode;
+use mdof_analysis::Analysis;
 
 /// Whether the problem has one coordinate.
 pub fn applies(a: &Analysis) -> bool {

@@ -7,8 +7,6 @@
 //! motion, the participation of the modes.
 
 use super::{abridged_rows, presentable, Context, PRESENTABLE_CHARS};
-use mdof_analysis::Analysis;
-use mdof_input::response::{Frequencies, InputKind};
 use crate::block::{m, note, para, prose, remark, t, table, Block, Figure, Inline, Line};
 use crate::figures::scene::Label;
 use crate::figures::{Bode, BodeSeries, Nyquist};
@@ -18,11 +16,13 @@ use crate::math::{
     sup, sym, text, Fence, Math, Op,
 };
 use crate::note::NoteCode;
-use mdof_model::response::closed::{self, ClosedForm, Direct};
-use mdof_model::response::{DampingModel, ExactGap, Frf, Origin, Response};
 use faer::c64;
 use mdof_algebra::complex::Complex;
 use mdof_algebra::RatFunc;
+use mdof_analysis::Analysis;
+use mdof_input::response::{Frequencies, InputKind};
+use mdof_model::response::closed::{self, ClosedForm, Direct};
+use mdof_model::response::{DampingModel, ExactGap, Frf, Origin, Response};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -1836,10 +1836,7 @@ fn participation(r: &Response) -> Vec<Block> {
                         vec![m(number(*g))],
                         vec![m(number(*e))],
                         if total > 0.0 {
-                            vec![t(format!(
-                                "{} %",
-                                crate::number::sig(100.0 * e / total, 3)
-                            ))]
+                            vec![t(format!("{} %", crate::number::sig(100.0 * e / total, 3)))]
                         } else {
                             vec![t("—")]
                         },

@@ -3,10 +3,10 @@
 //! equation give the same M, C, K and f (compared exactly when they were derived).
 
 use super::Context;
-use mdof_analysis::Analysis;
 use crate::block::{b, m, para, t, Block};
 use crate::json::Solution;
 use crate::math::{named_matrix, named_vector};
+use mdof_analysis::Analysis;
 
 pub fn blocks(a: &Analysis, _cx: &Context) -> Vec<Block> {
     let Some(net) = &a.system.network else {

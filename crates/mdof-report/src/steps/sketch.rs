@@ -4,14 +4,14 @@
 //! each number comes from. Part of the question.
 
 use super::Context;
-use mdof_analysis::Analysis;
-use mdof_input::elements::{Connector, ConnectorKind, Elements, Formula, InertiaKind};
-use mdof_input::schema::{Expression, System};
-use mdof_model::mechanics::elements::is_rotational;
 use crate::block::{b, m, para, t, table, Block, Figure, Inline};
 use crate::json::Solution;
 use crate::math::{exact, frac, int, op, row, short, sup, sym, Math, Op};
 use crate::network;
+use mdof_analysis::Analysis;
+use mdof_input::elements::{Connector, ConnectorKind, Elements, Formula, InertiaKind};
+use mdof_input::schema::{Expression, System};
+use mdof_model::mechanics::elements::is_rotational;
 use schemars::JsonSchema;
 use serde::Serialize;
 

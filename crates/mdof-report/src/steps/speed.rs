@@ -1,12 +1,12 @@
 //! The operating speed against the natural frequencies, and the verdict.
 
 use super::{s, Context};
-use mdof_analysis::{Analysis, RESONANCE_BAND};
 use crate::block::{b, m, note, para, t, table, Block};
 use crate::json::Solution;
 use crate::math::{frac, number, op, quantity, row, sub, sym, text, Op};
 use crate::note::NoteCode;
 use mdof_algebra::RatFunc;
+use mdof_analysis::{Analysis, RESONANCE_BAND};
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -2,11 +2,11 @@
 //! and what each stands for).
 
 use super::{s, Context};
-use mdof_analysis::Analysis;
-use mdof_input::units;
 use crate::block::{b, m, para, t, table, Block};
 use crate::json::Solution;
 use crate::math::{exact, short, sym, Math};
+use mdof_analysis::Analysis;
+use mdof_input::units;
 use schemars::JsonSchema;
 use serde::Serialize;
 
