@@ -21,7 +21,7 @@ pub struct Damping {
     /// C for every positive value of the parameters.
     pub definiteness: Definiteness,
     /// C is not positive semi-definite (proven, or at the values).
-    pub negative: bool,
+    pub(crate) negative: bool,
     /// C M^-1 K = K M^-1 C; None when it cannot be decided (no values, no exact answer).
     pub proportional: Option<bool>,
     /// The test was exact (in the parameters, or with the values substituted exactly).

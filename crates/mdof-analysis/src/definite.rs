@@ -8,6 +8,7 @@ use mdof_algebra::matrix::Matrix;
 use mdof_algebra::poly::{Monomial, Poly, Q};
 use std::collections::BTreeMap;
 
+/// Whether a symmetric matrix in the parameters is positive definite, as far as can be proven.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Definiteness {
     /// Positive definite for every positive value of the parameters.
@@ -56,7 +57,7 @@ fn rational_definiteness(mut a: Vec<Vec<Q>>) -> (bool, bool) {
     (true, pivots == n)
 }
 
-pub fn classify(m: &Matrix) -> Definiteness {
+pub(crate) fn classify(m: &Matrix) -> Definiteness {
     let n = m.rows();
     let entries = m.to_rows();
     // a common denominator that is a positive monomial, to multiply through

@@ -8,7 +8,7 @@ use mdof_model::modal::eigen::ModalError;
 use std::fmt;
 
 #[derive(Clone, Debug)]
-pub enum Kind {
+pub(crate) enum Kind {
     Mechanics(mdof_model::mechanics::error::Error),
     Methods(mdof_model::methods::error::Error),
     SingularMass {
@@ -43,9 +43,9 @@ pub enum Kind {
 pub struct Error(Box<Failure>);
 
 #[derive(Clone, Debug)]
-pub struct Failure {
-    pub kind: Kind,
-    pub source: Source,
+pub(crate) struct Failure {
+    pub(crate) kind: Kind,
+    pub(crate) source: Source,
 }
 
 impl Error {

@@ -20,28 +20,28 @@ pub enum Depth {
 }
 
 /// Up to this many coordinates the solution is exact in full.
-pub const EXACT_DOF: usize = 12;
+pub(crate) const EXACT_DOF: usize = 12;
 /// Up to this many coordinates, with numeric matrices, the frequency equation is expanded.
-pub const EXPAND_DOF: usize = 64;
+pub(crate) const EXPAND_DOF: usize = 64;
 
 pub(super) struct ExactModes {
-    pub characteristic: Option<RatFunc>,
-    pub factored: Option<Factorisation>,
+    pub(crate) characteristic: Option<RatFunc>,
+    pub(crate) factored: Option<Factorisation>,
     /// Per mode, in the order of the numeric eigenvalues at the point.
-    pub eigenvalues: Vec<Option<RatFunc>>,
-    pub shapes: Vec<Option<Vec<RatFunc>>>,
-    pub units: Vec<Option<Vec<RatFunc>>>,
-    pub verified: bool,
+    pub(crate) eigenvalues: Vec<Option<RatFunc>>,
+    pub(crate) shapes: Vec<Option<Vec<RatFunc>>>,
+    pub(crate) units: Vec<Option<Vec<RatFunc>>>,
+    pub(crate) verified: bool,
 }
 
 /// What an exact solution is asked for.
 #[derive(Clone, Copy)]
 pub(super) struct Request<'a> {
-    pub lambda: Var,
+    pub(crate) lambda: Var,
     /// The numeric eigenvalues at a point, to match the exact roots to.
-    pub point_eigs: Option<&'a [f64]>,
-    pub normalisation: Normalisation,
-    pub depth: Depth,
+    pub(crate) point_eigs: Option<&'a [f64]>,
+    pub(crate) normalisation: Normalisation,
+    pub(crate) depth: Depth,
 }
 
 /// The exact frequency equation, its closed-form roots matched to the numeric eigenvalues

@@ -43,7 +43,7 @@ pub enum Motion {
 
 impl Motion {
     /// q(t) for the coefficients a and b.
-    pub fn at(&self, a: f64, b: f64, t: f64) -> f64 {
+    pub(crate) fn at(&self, a: f64, b: f64, t: f64) -> f64 {
         match *self {
             Motion::Oscillating { omega } => a * (omega * t).cos() + b * (omega * t).sin(),
             Motion::Rigid => a + b * t,
@@ -95,9 +95,9 @@ pub struct ModalStart {
     /// How its modal coordinate moves.
     pub motion: Motion,
     /// q_r(0) = phi_r^T M x(0) / m_r.
-    pub q0: f64,
+    pub(crate) q0: f64,
     /// q_r'(0).
-    pub v0: f64,
+    pub(crate) v0: f64,
     /// The coefficient a of `motion`: q_r(0).
     pub a: f64,
     /// The coefficient b of `motion`, from q_r(0) and q_r'(0).
@@ -149,7 +149,7 @@ pub struct FreeResponse {
 }
 
 /// The time variable of x(t).
-pub fn time() -> Var {
+pub(crate) fn time() -> Var {
     Var::symbol("t")
 }
 

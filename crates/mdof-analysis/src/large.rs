@@ -15,7 +15,7 @@ use mdof_model::modal::sparse::{self, Effort, Lower};
 
 /// Above this many numbers (degrees of freedom times modes) the JSON gives the modes only
 /// at the output coordinates.
-pub const MAX_MODE_NUMBERS: usize = 200_000;
+pub(crate) const MAX_MODE_NUMBERS: usize = 200_000;
 
 /// What the sparse stage found.
 #[derive(Clone, Debug)]
@@ -68,7 +68,7 @@ fn lower(f: &MatrixFile) -> Lower<'_> {
 }
 
 /// The numeric-only analysis of a model given by Matrix Market files: its lowest modes by shift-invert Lanczos, then the forced response it asks for.
-pub fn analyse(problem: Problem) -> Result<Analysis, Error> {
+pub(crate) fn analyse(problem: Problem) -> Result<Analysis, Error> {
     let System::MatrixFiles(files) = &problem.system else {
         return super::analyse(problem);
     };

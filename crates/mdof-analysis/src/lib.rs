@@ -15,11 +15,12 @@ mod progress;
 mod speed;
 
 pub use damping::{Damping, Stability, StabilityBasis};
-pub use error::Error;
+pub use definite::Definiteness;
+pub(crate) use error::Error;
 pub(crate) use error::Kind;
 pub use speed::{SpeedCheck, RESONANCE_BAND};
 
-pub(crate) use exact::Depth;
+pub use exact::Depth;
 use exact::{exact_modal, exact_modes, ExactModes};
 use mdof_algebra::budget::{self, Budget};
 use mdof_algebra::calculus::try_substitute;
@@ -172,23 +173,23 @@ pub enum Cut {
 /// product each: a million is about a second of polynomial arithmetic). Fixed counts, so that the same input
 /// is cut at the same place on any machine; the deadline of the whole analysis is a
 /// backstop only.
-pub mod budgets {
+pub(crate) mod budgets {
     /// Lagrange's equation and the linearisation (or the beam's influence coefficients).
-    pub const DERIVATION: u64 = 3_000_000;
+    pub(crate) const DERIVATION: u64 = 3_000_000;
     /// The frequency equation, its factors, closed-form roots and exact modes.
-    pub const EXACT_MODES: u64 = 1_500_000;
+    pub(crate) const EXACT_MODES: u64 = 1_500_000;
     /// The frequency equation alone, when the full exact solution is over budget.
-    pub const EXPANSION: u64 = 1_000_000;
+    pub(crate) const EXPANSION: u64 = 1_000_000;
     /// The exact solution at the values.
-    pub const AT_VALUES: u64 = 1_000_000;
+    pub(crate) const AT_VALUES: u64 = 1_000_000;
     /// Phi^T M Phi and Phi^T K Phi.
-    pub const MODAL_MATRICES: u64 = 1_000_000;
+    pub(crate) const MODAL_MATRICES: u64 = 1_000_000;
     /// Matrix iteration, Dunkerley, Rayleigh and whirling.
-    pub const METHODS: u64 = 2_000_000;
+    pub(crate) const METHODS: u64 = 2_000_000;
     /// The whole analysis (the report is not in it).
-    pub const TOTAL: u64 = 10_000_000;
+    pub(crate) const TOTAL: u64 = 10_000_000;
     /// The backstop deadline of the whole analysis, in seconds.
-    pub const DEADLINE_SECONDS: u64 = 20;
+    pub(crate) const DEADLINE_SECONDS: u64 = 20;
 }
 
 /// Everything known about a problem once analysed: its linear system, the exact and
@@ -675,7 +676,7 @@ fn sign_with_surds(
 }
 
 /// The analysis of a problem: numeric only for a model given by files; else exact and
-/// numeric, its exact work under the [`budgets`]: a part over its budget is left out (listed
+/// numeric, its exact work under the `budgets`: a part over its budget is left out (listed
 /// in [`Analysis::cuts`]), and only work that cannot be left out (the derivation of M, C and
 /// K) over budget is an error.
 pub fn analyse(problem: Problem) -> Result<Analysis, Error> {

@@ -4,7 +4,7 @@
 use std::io::{IsTerminal, Write};
 use std::time::{Duration, Instant};
 
-pub struct Progress {
+pub(crate) struct Progress {
     start: Instant,
     terminal: bool,
     shown: bool,
@@ -22,7 +22,7 @@ impl Default for Progress {
 
 impl Progress {
     /// Show `what: done/total` once a second has passed.
-    pub fn update(&mut self, what: &str, done: usize, total: usize) {
+    pub(crate) fn update(&mut self, what: &str, done: usize, total: usize) {
         if !self.terminal || self.start.elapsed() < Duration::from_secs(1) {
             return;
         }

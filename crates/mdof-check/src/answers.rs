@@ -1,7 +1,7 @@
 //! Answer files (TOML): the problem they answer, the student, and each answer with the place
 //! it was written, so that feedback names the line and column of an entry. A file that is
 //! not TOML, has an unknown key or names no problem is a [`Diagnostic`]; an entry of the
-//! wrong shape is kept as [`Given::Malformed`] and graded `invalid`.
+//! wrong shape is kept as `Given::Malformed` and graded `invalid`.
 
 use mdof_input::diagnostic::{printable, Diagnostic, FileKind, Source};
 use mdof_input::marking::PARTS;
@@ -19,18 +19,18 @@ pub const ANSWER_FILE: FileKind = FileKind {
 
 /// One entry as the student wrote it: its text and where it is in the file.
 #[derive(Clone, Debug)]
-pub struct Item {
+pub(crate) struct Item {
     /// The entry as written: a string's text, or a TOML number's digits.
-    pub text: String,
+    pub(crate) text: String,
     /// The whole TOML value.
-    pub span: Range<usize>,
+    pub(crate) span: Range<usize>,
     /// Where the string's characters start, when they map one to one onto the file.
-    pub content_start: Option<usize>,
+    pub(crate) content_start: Option<usize>,
 }
 
 impl Item {
     /// The file range of a range inside the entry's text.
-    pub fn inner(&self, r: &Range<usize>) -> Range<usize> {
+    pub(crate) fn inner(&self, r: &Range<usize>) -> Range<usize> {
         match self.content_start {
             Some(s) => s + r.start..s + r.end.max(r.start + 1),
             None => self.span.clone(),
@@ -39,11 +39,11 @@ impl Item {
 }
 
 /// Lagrange's steps for one coordinate: its name, the span of its key, each step and entry.
-pub type CoordinateSteps = (String, Range<usize>, Vec<(String, Item)>);
+pub(crate) type CoordinateSteps = (String, Range<usize>, Vec<(String, Item)>);
 
 /// An answer, by its shape.
 #[derive(Clone, Debug)]
-pub enum Given {
+pub(crate) enum Given {
     /// A single expression or equation.
     One(Item),
     /// A list of expressions.
@@ -67,10 +67,10 @@ pub struct AnswerFile {
     /// variants` wrote), and where.
     pub variant: Option<(String, Range<usize>)>,
     /// The student's name or id (`student = "..."`), if given.
-    pub student: Option<String>,
+    pub(crate) student: Option<String>,
     /// The answers in the order of the parts an answer file may hold (`input::marking::PARTS`),
     /// each with the span of its key.
-    pub answers: Vec<(&'static str, Range<usize>, Given)>,
+    pub(crate) answers: Vec<(&'static str, Range<usize>, Given)>,
 }
 
 impl AnswerFile {
@@ -80,7 +80,7 @@ impl AnswerFile {
     }
 
     /// The answer to a part, by its key, if given.
-    pub fn get(&self, part: &str) -> Option<&Given> {
+    pub(crate) fn get(&self, part: &str) -> Option<&Given> {
         self.answers
             .iter()
             .find(|(p, _, _)| *p == part)
@@ -88,7 +88,7 @@ impl AnswerFile {
     }
 
     /// 1-based line and column of a byte offset.
-    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+    pub(crate) fn line_col(&self, offset: usize) -> (usize, usize) {
         self.source.line_col(offset)
     }
 
@@ -241,7 +241,7 @@ fn sorted<'d>(t: &'d DeTable<'d>) -> Vec<(&'d Spanned<std::borrow::Cow<'d, str>>
 }
 
 /// A known name a few edits away, for "did you mean".
-pub fn suggestion<'a>(name: &str, known: &[&'a str]) -> Option<&'a str> {
+pub(crate) fn suggestion<'a>(name: &str, known: &[&'a str]) -> Option<&'a str> {
     mdof_input::reader::closest(name, known.iter().copied())
 }
 
@@ -355,7 +355,7 @@ fn steps(source: &Source, v: &DeItem) -> Result<Given, Diagnostic> {
 }
 
 /// The steps of Lagrange's equation an answer may give, with how they read.
-pub const STEPS: &[(&str, &str)] = &[
+pub(crate) const STEPS: &[(&str, &str)] = &[
     ("dT_dqdot", "dT/dq'"),
     ("d_dt_dT_dqdot", "d/dt(dT/dq')"),
     ("dT_dq", "dT/dq"),

@@ -16,7 +16,7 @@ use std::sync::{mpsc, Arc, Mutex};
 use std::time::Duration;
 
 /// The largest answer file batch marking reads (64 KiB): an answer is a page of TOML.
-pub const MAX_ANSWER_BYTES: u64 = 64 << 10;
+pub(crate) const MAX_ANSWER_BYTES: u64 = 64 << 10;
 /// The default time budget per answer file.
 pub const DEFAULT_SECONDS: u64 = 10;
 const STACK_BYTES: usize = 256 << 20;
@@ -24,11 +24,11 @@ const STACK_BYTES: usize = 256 << 20;
 /// One answer file, marked or not.
 pub struct Row {
     /// The answer file.
-    pub file: PathBuf,
+    pub(crate) file: PathBuf,
     /// The student's id, or the file's name without `.toml`.
-    pub student: String,
+    pub(crate) student: String,
     /// The variant the file answers (`variant = "07"`).
-    pub variant: Option<String>,
+    pub(crate) variant: Option<String>,
     /// Its report, or why it was left unmarked.
     pub outcome: Result<Report, String>,
 }
@@ -100,7 +100,7 @@ impl Problems {
     }
 
     /// What the summary says was marked.
-    pub fn title(&self) -> String {
+    pub(crate) fn title(&self) -> String {
         match &self.base {
             Some(a) => a.problem.title.clone(),
             None => format!(

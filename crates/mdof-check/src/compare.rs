@@ -13,22 +13,22 @@ use std::collections::HashMap;
 
 /// How two values were found equal.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub enum Match {
+pub(crate) enum Match {
     Exact,
     /// At the parameter values, within the tolerance.
     Numeric,
 }
 
 /// The parameter values of a problem and the tolerance of numeric answers.
-pub struct Scale {
+pub(crate) struct Scale {
     /// Derived parameters (`k = G*J/L`) written in the parameters they are defined by.
     derived: HashMap<Var, RatFunc>,
-    pub numeric: HashMap<Var, f64>,
-    pub tolerance: f64,
+    pub(crate) numeric: HashMap<Var, f64>,
+    pub(crate) tolerance: f64,
 }
 
 impl Scale {
-    pub fn of(a: &Analysis, tolerance: f64) -> Scale {
+    pub(crate) fn of(a: &Analysis, tolerance: f64) -> Scale {
         let derived = a
             .problem
             .parameters
@@ -48,7 +48,7 @@ impl Scale {
 
     /// With the derived parameters written out in the parameters that define them (kept
     /// as it is if that fails).
-    pub fn expand(&self, f: &RatFunc) -> RatFunc {
+    pub(crate) fn expand(&self, f: &RatFunc) -> RatFunc {
         let mut f = expand_angles(f);
         for _ in 0..self.derived.len() {
             if !f.symbols().iter().any(|v| self.derived.contains_key(v)) {
@@ -63,26 +63,26 @@ impl Scale {
     }
 
     /// The value at the parameter values.
-    pub fn value(&self, f: &RatFunc) -> Option<f64> {
+    pub(crate) fn value(&self, f: &RatFunc) -> Option<f64> {
         f.eval_f64(&|v| self.numeric.get(&v).copied())
             .filter(|x| x.is_finite())
     }
 
     /// The value at the parameter values, or at 1 for a parameter without one: for signs.
-    pub fn at_point(&self, f: &RatFunc) -> Option<f64> {
+    pub(crate) fn at_point(&self, f: &RatFunc) -> Option<f64> {
         f.eval_f64(&|v| Some(self.numeric.get(&v).copied().unwrap_or(1.0)))
             .filter(|x| x.is_finite())
     }
 
     /// Whether two numbers agree within the tolerance, relative to |b| (to `size` when b is zero).
-    pub fn close(&self, a: f64, b: f64, size: f64) -> bool {
+    pub(crate) fn close(&self, a: f64, b: f64, size: f64) -> bool {
         let zero = b.abs() <= 1e-9 * size.abs();
         let size = if zero { size.abs() } else { b.abs() }.max(f64::MIN_POSITIVE);
         (a - b).abs() <= self.tolerance * size
     }
 
     /// Whether `given` equals `expected`; `size` is the magnitude a zero is compared at.
-    pub fn equal(&self, given: &RatFunc, expected: &RatFunc, size: f64) -> Option<Match> {
+    pub(crate) fn equal(&self, given: &RatFunc, expected: &RatFunc, size: f64) -> Option<Match> {
         if given == expected || self.expand(given) == self.expand(expected) {
             return Some(Match::Exact);
         }
@@ -97,7 +97,7 @@ impl Scale {
     }
 
     /// Whether `given` equals `expected` where expected is only known as a number.
-    pub fn equal_number(&self, given: &RatFunc, expected: f64, size: f64) -> bool {
+    pub(crate) fn equal_number(&self, given: &RatFunc, expected: f64, size: f64) -> bool {
         self.value(given)
             .is_some_and(|g| self.close(g, expected, size))
     }
@@ -106,7 +106,7 @@ impl Scale {
 /// The sine or cosine of a sum written out by the addition formulas, so that
 /// `cos(theta1 - theta2)` and `cos(theta1)*cos(theta2) + sin(theta1)*sin(theta2)` (the
 /// form the energies give) compare equal.
-pub fn expand_angles(f: &RatFunc) -> RatFunc {
+pub(crate) fn expand_angles(f: &RatFunc) -> RatFunc {
     fn of_sum(v: Var) -> bool {
         v.as_kernel().is_some_and(|k| {
             matches!(k.func, Func::Sin | Func::Cos)
@@ -151,17 +151,17 @@ pub fn expand_angles(f: &RatFunc) -> RatFunc {
 }
 
 /// No symbol but fixed numbers (pi, sqrt(2)).
-pub fn is_number(f: &RatFunc) -> bool {
+pub(crate) fn is_number(f: &RatFunc) -> bool {
     f.symbols().iter().all(|s| s.is_numeric())
 }
 
 /// A value as the problem file would write it (angles contracted: `cos(theta1 - theta2)`).
-pub fn text(f: &RatFunc) -> String {
+pub(crate) fn text(f: &RatFunc) -> String {
     print::text(&mdof_algebra::trig::contract(f))
 }
 
 /// A number to four significant figures, without trailing zeros.
-pub fn number(x: f64) -> String {
+pub(crate) fn number(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return "0".into();
     }
@@ -181,7 +181,7 @@ pub fn number(x: f64) -> String {
 
 /// What is wrong with a value, as a diagnosis code and a phrase.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Difference {
+pub(crate) enum Difference {
     /// given = -expected.
     Sign,
     /// given = c * expected, c a constant other than 1 and -1.
@@ -193,7 +193,7 @@ pub enum Difference {
 }
 
 impl Difference {
-    pub fn code(&self) -> &'static str {
+    pub(crate) fn code(&self) -> &'static str {
         match self {
             Difference::Sign => "sign",
             Difference::Factor(_) => "factor",
@@ -259,7 +259,7 @@ fn numeric_terms(scale: &Scale, gv: f64, expected: &RatFunc) -> Option<Differenc
 }
 
 /// The difference between a wrong value and the expected one, where it has a name.
-pub fn difference(scale: &Scale, given: &RatFunc, expected: &RatFunc) -> Option<Difference> {
+pub(crate) fn difference(scale: &Scale, given: &RatFunc, expected: &RatFunc) -> Option<Difference> {
     let (g, e) = (scale.expand(given), scale.expand(expected));
     if e.is_zero() {
         return (!g.is_zero()).then(|| Difference::ExtraTerm(vec![text(given)]));
@@ -306,14 +306,14 @@ pub fn difference(scale: &Scale, given: &RatFunc, expected: &RatFunc) -> Option<
 }
 
 /// The ratio given/expected when it is free of `vars` and not zero (a rescaling).
-pub fn ratio_free_of(given: &RatFunc, expected: &RatFunc, vars: &[Var]) -> Option<RatFunc> {
+pub(crate) fn ratio_free_of(given: &RatFunc, expected: &RatFunc, vars: &[Var]) -> Option<RatFunc> {
     let r = given.div(expected)?;
     (!r.is_zero() && vars.iter().all(|v| !r.depends_on(*v))).then_some(r)
 }
 
 /// Real roots of a polynomial with real coefficients (lowest power first), by
 /// Durand-Kerner iteration: for frequency equations given with decimals.
-pub fn real_roots(coeffs: &[f64]) -> Vec<f64> {
+pub(crate) fn real_roots(coeffs: &[f64]) -> Vec<f64> {
     let mut c: Vec<f64> = coeffs.to_vec();
     while c.last().is_some_and(|x| *x == 0.0) {
         c.pop();

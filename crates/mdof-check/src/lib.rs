@@ -49,7 +49,7 @@ pub enum Verdict {
 
 impl Verdict {
     /// Its name in the JSON (`correct`, `carried_forward`, ...).
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Verdict::Correct => "correct",
             Verdict::Incorrect => "incorrect",
@@ -93,7 +93,7 @@ pub struct Entry {
     /// Where it is.
     pub place: Place,
     /// Its grade.
-    pub verdict: Verdict,
+    pub(crate) verdict: Verdict,
     /// The solution's value, printed.
     pub expected: String,
     /// The student's value, as written.
@@ -116,7 +116,7 @@ pub struct PartReport {
     /// Whether the marking scheme marks this part (it counts in the total).
     pub marked: bool,
     /// For work carried forward: what it follows from (`[M]`, `frequency equation`).
-    pub carried_from: Vec<String>,
+    pub(crate) carried_from: Vec<String>,
     /// Remarks for the student, in words.
     pub feedback: Vec<String>,
     /// The mistakes named, as codes.
@@ -129,9 +129,9 @@ pub struct PartReport {
 #[derive(Clone, Debug)]
 pub struct Report {
     /// The problem's title.
-    pub problem: String,
+    pub(crate) problem: String,
     /// The student's name or id, if the answer file gives one.
-    pub student: Option<String>,
+    pub(crate) student: Option<String>,
     /// Each part, in the order of the marking parts.
     pub parts: Vec<PartReport>,
     /// The marks awarded over the marked parts.
@@ -249,13 +249,13 @@ impl Outcome {
 #[derive(Clone, Debug)]
 pub(crate) struct Invalid {
     /// What is wrong.
-    pub message: String,
+    pub(crate) message: String,
     /// The line in the answer file, 1-based.
-    pub line: usize,
+    pub(crate) line: usize,
     /// The column, 1-based.
-    pub col: usize,
+    pub(crate) col: usize,
     /// What to write instead, if there is a hint.
-    pub help: Option<String>,
+    pub(crate) help: Option<String>,
 }
 
 impl Invalid {

@@ -5,7 +5,7 @@ use super::{part_title, Entry, PartReport, Place, Report, Verdict};
 use serde_json::{json, Value};
 
 /// The `schema` of the JSON of a marked answer.
-pub const SCHEMA: &str = "mdof.check/1";
+pub(crate) const SCHEMA: &str = "mdof.check/1";
 
 /// Marks as written: whole numbers without a decimal point.
 pub fn marks(x: f64) -> String {
@@ -17,7 +17,7 @@ pub fn marks(x: f64) -> String {
 }
 
 /// A part's marks as written: `2 / 3`, or `not marked`.
-pub fn score(p: &PartReport) -> String {
+pub(crate) fn score(p: &PartReport) -> String {
     if p.marked {
         format!("{} / {}", marks(p.marks), marks(p.max))
     } else {

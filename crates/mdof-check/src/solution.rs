@@ -13,34 +13,34 @@ use std::collections::HashMap;
 
 /// One mode of a solution.
 #[derive(Clone, Debug)]
-pub struct ModeRef {
+pub(crate) struct ModeRef {
     /// The eigenvalue lambda = omega^2 in the parameters.
-    pub lambda: Option<RatFunc>,
+    pub(crate) lambda: Option<RatFunc>,
     /// At the parameter values, exactly.
-    pub lambda_value: Option<RatFunc>,
-    pub lambda_number: Option<f64>,
+    pub(crate) lambda_value: Option<RatFunc>,
+    pub(crate) lambda_number: Option<f64>,
     /// The mode shape in the parameters (or at the values), and as numbers.
-    pub shape: Option<Vec<RatFunc>>,
-    pub shape_number: Option<Vec<f64>>,
-    pub rigid: bool,
+    pub(crate) shape: Option<Vec<RatFunc>>,
+    pub(crate) shape_number: Option<Vec<f64>>,
+    pub(crate) rigid: bool,
 }
 
 /// M, C, K and f, and the modes, of one solution.
 #[derive(Clone, Debug)]
-pub struct Solution {
-    pub mass: Matrix,
-    pub stiffness: Matrix,
-    pub damping: Matrix,
-    pub forces: Vec<RatFunc>,
-    pub characteristic: Option<RatFunc>,
-    pub valued_characteristic: Option<RatFunc>,
-    pub modes: Vec<ModeRef>,
+pub(crate) struct Solution {
+    pub(crate) mass: Matrix,
+    pub(crate) stiffness: Matrix,
+    pub(crate) damping: Matrix,
+    pub(crate) forces: Vec<RatFunc>,
+    pub(crate) characteristic: Option<RatFunc>,
+    pub(crate) valued_characteristic: Option<RatFunc>,
+    pub(crate) modes: Vec<ModeRef>,
     /// The exact parameter values (for M and K at the values).
     values: HashMap<Var, RatFunc>,
 }
 
 impl Solution {
-    pub fn of(a: &Analysis) -> Solution {
+    pub(crate) fn of(a: &Analysis) -> Solution {
         let lin = &a.system.linear;
         let modes = a
             .modes
@@ -76,12 +76,12 @@ impl Solution {
     }
 
     /// n, the number of coordinates.
-    pub fn size(&self) -> usize {
+    pub(crate) fn size(&self) -> usize {
         self.mass.rows()
     }
 
     /// A matrix at the parameter values, exactly (None when a value is missing).
-    pub fn at_values(&self, m: &Matrix) -> Option<Matrix> {
+    pub(crate) fn at_values(&self, m: &Matrix) -> Option<Matrix> {
         let rows: Option<Vec<Vec<RatFunc>>> = (0..m.rows())
             .map(|i| {
                 (0..m.cols())
@@ -93,17 +93,17 @@ impl Solution {
     }
 
     /// An expression at the parameter values, exactly.
-    pub fn valued(&self, f: &RatFunc) -> Option<RatFunc> {
+    pub(crate) fn valued(&self, f: &RatFunc) -> Option<RatFunc> {
         try_substitute(f, &self.values)
     }
 
     /// Whether an expression names a parameter that has a value.
-    pub fn names_a_value(&self, f: &RatFunc) -> bool {
+    pub(crate) fn names_a_value(&self, f: &RatFunc) -> bool {
         f.symbols().iter().any(|v| self.values.contains_key(v))
     }
 
     /// The largest eigenvalue's magnitude, for comparing a zero eigenvalue.
-    pub fn lambda_size(&self) -> f64 {
+    pub(crate) fn lambda_size(&self) -> f64 {
         self.modes
             .iter()
             .filter_map(|m| m.lambda_number)
@@ -113,7 +113,7 @@ impl Solution {
     /// The eigen-solution of a student's own M and K (and C), for error carried forward:
     /// the problem rebuilt with the student's matrices and analysed. None when the
     /// student's matrices cannot be analysed (singular, not symmetric, ...).
-    pub fn own(
+    pub(crate) fn own(
         problem: &Problem,
         mass: &Matrix,
         stiffness: &Matrix,
@@ -145,7 +145,7 @@ impl Solution {
 
     /// The roots of a student's own frequency equation (a polynomial in lambda), as the
     /// eigenvalues of a solution with the problem's matrices.
-    pub fn roots_of(&self, polynomial: &RatFunc, lambda: Var, scale: &Scale) -> Solution {
+    pub(crate) fn roots_of(&self, polynomial: &RatFunc, lambda: Var, scale: &Scale) -> Solution {
         let mut modes = Vec::new();
         let f = factor(polynomial, lambda);
         for (root, multiplicity) in f.exact_roots() {

@@ -205,7 +205,7 @@ impl ProblemBuilder {
     }
 
     /// The problem as its file would read.
-    pub fn to_toml(&self) -> String {
+    pub(crate) fn to_toml(&self) -> String {
         let mut out = String::new();
         let _ = writeln!(out, "title = {}", quoted(&self.title));
         if let Some(d) = &self.description {
@@ -259,7 +259,7 @@ impl ProblemBuilder {
     }
 
     /// The problem, checked as a problem file is; an error names the key at fault (in the
-    /// file [`to_toml`](Self::to_toml) writes, called `built problem`).
+    /// file `to_toml` writes, called `built problem`).
     pub fn build(self) -> Result<Problem, Diagnostic> {
         Problem::parse(Source::new("built problem", self.to_toml()))
     }

@@ -114,7 +114,7 @@ pub fn file_type_name(meta: &std::fs::Metadata) -> &'static str {
 /// Why a path cannot be read as an input file (a problem file or a sheet), checked before
 /// anything is read: it must exist and be a regular file of at most [`MAX_FILE_BYTES`].
 /// The message and help; the file's content is never read here.
-pub fn check_input_file(path: &Path, kind: FileKind) -> Result<(), (String, String)> {
+pub(crate) fn check_input_file(path: &Path, kind: FileKind) -> Result<(), (String, String)> {
     let shown = printable(&path.display().to_string());
     let meta = match std::fs::metadata(path) {
         Ok(m) => m,
@@ -311,9 +311,9 @@ pub struct Details {
     /// What went wrong, one line.
     pub message: String,
     /// The file it concerns, if any.
-    pub source: Option<Source>,
+    pub(crate) source: Option<Source>,
     /// The byte range in that file it points at, if any.
-    pub span: Option<Range<usize>>,
+    pub(crate) span: Option<Range<usize>>,
     /// The key of the value concerned (`parameters.m`), if any.
     pub key: Option<String>,
     /// What to do about it, if there is advice.

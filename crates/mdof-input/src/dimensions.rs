@@ -82,7 +82,7 @@ fn q(n: i64) -> Q {
 
 impl Dimension {
     /// The dimension of a unit, as exponents of kg, m, s and rad.
-    pub fn of_unit(d: Dims) -> Dimension {
+    pub(crate) fn of_unit(d: Dims) -> Dimension {
         Dimension(d.map(|x| q(i64::from(x))))
     }
 
@@ -111,7 +111,7 @@ impl Dimension {
     }
 
     /// "a mass", "a stiffness", or None for a dimension without a usual name.
-    pub fn name(&self) -> Option<&'static str> {
+    pub(crate) fn name(&self) -> Option<&'static str> {
         self.entry(false).map(|e| e.0)
     }
 
@@ -160,7 +160,7 @@ impl Dimension {
     }
 
     /// "a mass (kg)", or "kg m^3/s^2" for a dimension without a name.
-    pub fn describe(&self) -> String {
+    pub(crate) fn describe(&self) -> String {
         match self.name() {
             Some(n) if n == "a pure number" => n.to_string(),
             Some(n) => format!("{n} ({})", self.si()),
@@ -189,9 +189,9 @@ pub struct Warning {
     /// The message, as printed after `warning: `.
     pub message: String,
     /// The problem-file key it concerns (`parameters.d`).
-    pub key: String,
+    pub(crate) key: String,
     /// Where in the file.
-    pub span: Option<Range<usize>>,
+    pub(crate) span: Option<Range<usize>>,
 }
 
 /// The kinds of warning.
@@ -215,11 +215,11 @@ impl Warning {
 
 /// The outcome of a successful check.
 #[derive(Debug, Default)]
-pub struct Checked {
+pub(crate) struct Checked {
     /// The warnings to print, in the order of the file.
-    pub warnings: Vec<Warning>,
+    pub(crate) warnings: Vec<Warning>,
     /// Each parameter's dimension where it is known (in the order of `Problem::parameters`).
-    pub dimensions: Vec<Option<Dimension>>,
+    pub(crate) dimensions: Vec<Option<Dimension>>,
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1172,7 +1172,7 @@ enum Shown {
 
 /// Check the dimensions of a problem: the dimension of each parameter where it is known,
 /// and the warnings (bare numbers read as SI), or the diagnostic of what is inconsistent.
-pub fn check(problem: &Problem) -> Result<Checked, Diagnostic> {
+pub(crate) fn check(problem: &Problem) -> Result<Checked, Diagnostic> {
     let with_unit = |p: &Parameter| matches!(kind(p), Kind::Unit(_));
     let beam_units = match &problem.system {
         System::Beam(b) => {

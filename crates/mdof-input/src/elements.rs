@@ -109,7 +109,7 @@ pub enum BendingSupport {
 
 impl BendingSupport {
     /// Every support, in the order of the appendix.
-    pub const ALL: [BendingSupport; 4] = [
+    pub(crate) const ALL: [BendingSupport; 4] = [
         BendingSupport::Cantilever,
         BendingSupport::FixedGuided,
         BendingSupport::SimplySupported,
@@ -183,7 +183,7 @@ pub enum Formula {
 
 impl Formula {
     /// The stiffness the formula gives, exactly.
-    pub fn value(&self) -> RatFunc {
+    pub(crate) fn value(&self) -> RatFunc {
         let div = |a: RatFunc, b: &RatFunc| a.div(b).unwrap_or_else(RatFunc::zero);
         match self {
             Formula::Axial { e, a, l } => div(e.value.mul(&a.value), &l.value),
@@ -290,7 +290,7 @@ impl Elements {
 
     /// Every value typed in the section (masses, stiffnesses and their formulas' inputs,
     /// damping coefficients, forces).
-    pub fn values(&self) -> impl Iterator<Item = &Expression> {
+    pub(crate) fn values(&self) -> impl Iterator<Item = &Expression> {
         let masses = self.masses.iter().map(|m| &m.value);
         let connectors = self.connectors().flat_map(|c| {
             let formula: Vec<&Expression> = c
@@ -306,7 +306,7 @@ impl Elements {
     }
 
     /// Where a parameter is used, in words (for the dimension check's messages).
-    pub fn usage(&self, name: &str) -> Option<String> {
+    pub(crate) fn usage(&self, name: &str) -> Option<String> {
         let var = Var::symbol(name);
         let uses = |e: &Expression| e.value.depends_on(var);
         for (i, m) in self.masses.iter().enumerate() {

@@ -8,7 +8,7 @@ use crate::diagnostic::Diagnostic;
 use toml::de::DeValue;
 
 /// The keys of `[initial]`.
-pub const KEYS: &[&str] = &["displacements", "velocities"];
+pub(crate) const KEYS: &[&str] = &["displacements", "velocities"];
 
 /// x(0) and x'(0), by coordinate index; coordinates not named start at rest at zero.
 #[derive(Clone, Debug)]

@@ -29,9 +29,9 @@ use mdof_algebra::budget::Budget;
 /// The exact work one input expression, or one parameter's chain of definitions, may
 /// take to expand (work units of `mdof_algebra::budget`: a few seconds of work at most). Past it
 /// the input is refused with its key named.
-pub fn expression_budget() -> Budget {
+pub(crate) fn expression_budget() -> Budget {
     Budget::work(EXPRESSION_WORK).within(std::time::Duration::from_secs(4))
 }
 
 /// Work units of [`expression_budget`].
-pub const EXPRESSION_WORK: u64 = 3_000_000;
+pub(crate) const EXPRESSION_WORK: u64 = 3_000_000;

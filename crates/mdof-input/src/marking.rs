@@ -25,15 +25,15 @@ pub const PARTS: &[(&str, f64)] = &[
 ];
 
 /// The default relative tolerance of a numeric answer (0.5 %).
-pub const DEFAULT_TOLERANCE: f64 = 0.005;
+pub(crate) const DEFAULT_TOLERANCE: f64 = 0.005;
 /// The default share of a part's marks for an answer carried forward.
-pub const DEFAULT_CARRIED_FORWARD: f64 = 0.5;
+pub(crate) const DEFAULT_CARRIED_FORWARD: f64 = 0.5;
 
 /// How a problem's answers are marked.
 #[derive(Clone, Debug)]
 pub struct Marking {
     /// The marks of each part; with `[marking.parts]` only the parts listed are marked.
-    pub parts: Vec<(String, f64)>,
+    pub(crate) parts: Vec<(String, f64)>,
     /// Whether the parts marked were chosen, by `[marking.parts]` or by what a quiz of
     /// variants asks (otherwise every part has its default).
     pub chosen: bool,
@@ -44,7 +44,7 @@ pub struct Marking {
     /// Marks lost per wrong entry of a matrix (a symmetric pair counts once).
     pub per_entry: f64,
     /// Where the `[marking]` section is written, if it is.
-    pub loc: Option<Loc>,
+    pub(crate) loc: Option<Loc>,
 }
 
 impl Default for Marking {
@@ -68,7 +68,7 @@ impl Marking {
 
     /// Without `[marking.parts]`, a problem of variants marks only the parts its quiz
     /// asks for (`[variants] answers`), at their default marks.
-    pub fn mark_only_asked(&mut self, asked: &[Asked]) {
+    pub(crate) fn mark_only_asked(&mut self, asked: &[Asked]) {
         if self.chosen {
             return;
         }

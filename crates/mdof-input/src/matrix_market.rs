@@ -42,7 +42,7 @@ impl SparseSymmetric {
     }
 
     /// The lower triangle from (row, column, value) triples with row >= column.
-    pub fn from_lower_triplets(n: usize, mut entries: Vec<(usize, usize, f64)>) -> Self {
+    pub(crate) fn from_lower_triplets(n: usize, mut entries: Vec<(usize, usize, f64)>) -> Self {
         entries.sort_unstable_by_key(|&(i, j, _)| (j, i));
         let mut col_ptr = vec![0usize; n + 1];
         let mut row_idx = Vec::with_capacity(entries.len());
@@ -678,7 +678,7 @@ impl Reader<'_> {
 }
 
 /// The most modes `[solve] modes` may ask for.
-pub const MAX_MODES: usize = 1000;
+pub(crate) const MAX_MODES: usize = 1000;
 
 /// What a model given by files cannot have: everything the exact layer derives.
 const EXACT_ONLY: &[(&str, &str)] = &[
@@ -757,7 +757,7 @@ impl Reader<'_> {
 pub const DEFAULT_MODES: usize = 10;
 
 /// The most receptances (outputs times inputs) of a model given by files.
-pub const MAX_RECEPTANCES: usize = 100;
+pub(crate) const MAX_RECEPTANCES: usize = 100;
 
 impl Reader<'_> {
     /// `[response] residual_flexibility` and `direct_checks`, which only a model given by

@@ -50,7 +50,7 @@ fn decimal_exponent(value: &RatFunc) -> Option<i64> {
 
 /// Why a parameter's chain of definitions does not resolve.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ChainError {
+pub(crate) enum ChainError {
     /// Its definition divides by zero at the values of the parameters it names.
     ZeroDenominator,
     /// Its expansion exceeds the expression budget.
@@ -110,7 +110,7 @@ impl Problem {
     /// Each parameter's exact value with the chain of definitions resolved, leaving only
     /// `pi` and parameters without values.
     ///
-    /// A file's chains were resolved when it was read ([`Problem::resolve_values`]); a
+    /// A file's chains were resolved when it was read (`Problem::resolve_values`); a
     /// chain changed since that no longer resolves keeps the parameters it names.
     pub fn exact_values(&self) -> HashMap<Var, RatFunc> {
         let mut out = HashMap::new();
@@ -125,7 +125,7 @@ impl Problem {
     /// Resolves every parameter's chain of definitions exactly, each under the expression
     /// budget: the first parameter whose chain divides by zero, or whose expansion is too
     /// large, with what went wrong.
-    pub fn resolve_values(&self) -> Result<HashMap<Var, RatFunc>, (&Parameter, ChainError)> {
+    pub(crate) fn resolve_values(&self) -> Result<HashMap<Var, RatFunc>, (&Parameter, ChainError)> {
         let mut out = HashMap::new();
         for p in &self.parameters {
             if p.value.is_none() {

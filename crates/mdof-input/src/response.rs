@@ -11,7 +11,7 @@ use mdof_algebra::{RatFunc, Var};
 use toml::de::{DeTable, DeValue};
 
 /// The keys of `[response]`.
-pub const KEYS: &[&str] = &[
+pub(crate) const KEYS: &[&str] = &[
     "inputs",
     "outputs",
     "frequencies",
@@ -24,7 +24,7 @@ pub const KEYS: &[&str] = &[
 ];
 
 /// The most frequencies a sweep may have.
-pub const MAX_POINTS: usize = 20_000;
+pub(crate) const MAX_POINTS: usize = 20_000;
 
 /// Where an input acts.
 #[derive(Clone, Debug, PartialEq)]

@@ -24,7 +24,7 @@ pub struct Loc {
 
 impl Loc {
     /// The file range of a range inside the string value.
-    pub fn inner(&self, r: &Range<usize>) -> Range<usize> {
+    pub(crate) fn inner(&self, r: &Range<usize>) -> Range<usize> {
         match self.content_start {
             Some(s) => s + r.start..s + r.end.max(r.start + 1),
             None => self.span.clone(),
@@ -76,7 +76,7 @@ pub struct Parameter {
     /// What it is, in words, if the file says.
     pub description: Option<String>,
     /// Where it is declared; None for an implicit parameter.
-    pub loc: Option<Loc>,
+    pub(crate) loc: Option<Loc>,
     /// Used in a value or force without being declared: symbolic.
     pub implicit: bool,
     /// The dimension, from its unit, its expression or its use, where it is known.
@@ -103,11 +103,11 @@ pub struct MatrixInput {
     /// The exact matrix, the factor multiplied in.
     pub value: Matrix,
     /// The common factor of the entries, if given.
-    pub factor: Option<Expression>,
+    pub(crate) factor: Option<Expression>,
     /// The entries as typed (without the factor).
     pub entries: Vec<Vec<String>>,
     /// The entries as read (without the factor), located in the file.
-    pub cells: Vec<Vec<Expression>>,
+    pub(crate) cells: Vec<Vec<Expression>>,
     /// Where the matrix is given.
     pub loc: Loc,
 }
@@ -212,10 +212,10 @@ pub enum Shown {
 
 impl Shown {
     /// What `show` may list, as written.
-    pub const NAMES: &'static str = "\"energies\"";
+    pub(crate) const NAMES: &'static str = "\"energies\"";
 
     /// The part `show` names, None for a name it may not list.
-    pub fn parse(s: &str) -> Option<Shown> {
+    pub(crate) fn parse(s: &str) -> Option<Shown> {
         match s {
             "energies" => Some(Shown::Energies),
             _ => None,
@@ -327,7 +327,7 @@ pub struct BeamSpec {
 
 impl BeamSpec {
     /// The number of lumped masses, which is the number of coordinates.
-    pub fn station_count(&self) -> usize {
+    pub(crate) fn station_count(&self) -> usize {
         match &self.distributed {
             Some(d) => d.stations,
             None => self.masses.len(),
@@ -387,4 +387,4 @@ pub struct Methods {
 }
 
 /// The most iterations an exact (fixed-count) iteration may ask for.
-pub const MAX_EXACT_ITERATIONS: usize = 30;
+pub(crate) const MAX_EXACT_ITERATIONS: usize = 30;

@@ -45,7 +45,7 @@ pub struct Sheet {
 }
 
 /// The most variants of a sheet written at once.
-pub const MAX_SHEET_VARIANTS: i64 = 500;
+pub(crate) const MAX_SHEET_VARIANTS: i64 = 500;
 
 impl Sheet {
     /// Reads a sheet file; a diagnostic for a file that cannot be read or a bad value.

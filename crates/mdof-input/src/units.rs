@@ -11,7 +11,7 @@ pub type Dims = [i32; 4];
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unit {
     /// The SI value of one of this unit (may contain pi).
-    pub factor: RatFunc,
+    pub(crate) factor: RatFunc,
     /// Its dimension, as exponents of kg, m, s and rad.
     pub dims: Dims,
 }
@@ -20,9 +20,9 @@ pub struct Unit {
 #[derive(Debug, PartialEq)]
 pub struct UnitError {
     /// Byte range within the unit text.
-    pub span: std::ops::Range<usize>,
+    pub(crate) span: std::ops::Range<usize>,
     /// What is wrong with it.
-    pub message: String,
+    pub(crate) message: String,
 }
 
 fn pi() -> RatFunc {
@@ -239,7 +239,7 @@ pub fn split_quantity(text: &str) -> Option<(usize, usize)> {
 }
 
 /// The unit symbols a user can write, for help texts.
-pub const KNOWN_UNITS: &str =
+pub(crate) const KNOWN_UNITS: &str =
     "kg, g, t, m, mm, cm, s, N, kN, N m, N/m, kN/m, N s/m, N m/rad, Pa, MPa, GPa, \
      kg m^2, rad, deg, rev, Hz, rad/s, 1/s, rpm, rev/min";
 

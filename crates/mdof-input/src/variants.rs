@@ -15,10 +15,10 @@ use std::ops::Range;
 use toml::de::DeValue;
 
 /// The keys of `[variants]` that are not parameters.
-pub const OPTION_KEYS: &[&str] = &["nice", "answers"];
+pub(crate) const OPTION_KEYS: &[&str] = &["nice", "answers"];
 
 /// The most combinations of values a `[variants]` section may describe.
-pub const MAX_COMBINATIONS: u64 = 100_000;
+pub(crate) const MAX_COMBINATIONS: u64 = 100_000;
 
 /// What makes a variant's answers clean.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -52,7 +52,7 @@ pub enum Asked {
 
 impl Asked {
     /// What `answers` may list, as written.
-    pub const NAMES: &'static [&'static str] =
+    pub(crate) const NAMES: &'static [&'static str] =
         &["natural_frequencies", "frequencies_hz", "mode_shapes"];
 
     /// As written in a problem file.
@@ -114,7 +114,7 @@ pub struct VariantsSpec {
 }
 
 impl VariantsSpec {
-    /// The number of combinations of values (at most [`MAX_COMBINATIONS`]).
+    /// The number of combinations of values (at most `MAX_COMBINATIONS`).
     pub fn combinations(&self) -> u64 {
         self.parameters
             .iter()
@@ -141,7 +141,7 @@ pub fn variant_title(title: &str, id: &str) -> String {
 }
 
 /// A rational number as a terminating decimal (`3/2` is `1.5`), if it is one.
-pub fn decimal(q: &Q) -> Option<String> {
+pub(crate) fn decimal(q: &Q) -> Option<String> {
     let mut den = q.denom();
     let (two, five) = (BigInt::from(2), BigInt::from(5));
     let (mut twos, mut fives) = (0u32, 0u32);

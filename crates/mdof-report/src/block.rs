@@ -26,9 +26,9 @@ pub enum Inline {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Line {
     /// What stands before the first relation.
-    pub lhs: Math,
+    pub(crate) lhs: Math,
     /// Each relation and its right-hand side, in order.
-    pub chain: Vec<(Op, Math)>,
+    pub(crate) chain: Vec<(Op, Math)>,
 }
 
 impl Line {
@@ -41,7 +41,7 @@ impl Line {
     }
 
     /// A line with no relation.
-    pub fn just(m: Math) -> Line {
+    pub(crate) fn just(m: Math) -> Line {
         Line {
             lhs: m,
             chain: Vec::new(),
@@ -49,7 +49,7 @@ impl Line {
     }
 
     /// A further relation: `... = a` then `.then(Op::Approx, b)` gives `... = a ≈ b`.
-    pub fn then(mut self, op: Op, m: Math) -> Line {
+    pub(crate) fn then(mut self, op: Op, m: Math) -> Line {
         self.chain.push((op, m));
         self
     }
@@ -70,7 +70,7 @@ pub struct Figure {
     /// File stem, unique within a document.
     pub name: String,
     /// The caption, plain text.
-    pub caption: String,
+    pub(crate) caption: String,
     /// The drawing as an SVG document (for Markdown).
     pub svg: String,
     /// The same as a TikZ picture (for LaTeX).

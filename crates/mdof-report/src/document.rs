@@ -72,7 +72,7 @@ impl Document {
     }
 
     /// Every note of the document, in order.
-    pub fn notes(&self) -> Vec<Note> {
+    pub(crate) fn notes(&self) -> Vec<Note> {
         self.question
             .iter()
             .chain(&self.solution)

@@ -1,7 +1,7 @@
 //! Every format of a worked solution, from one analysis: the document, text, Markdown,
 //! LaTeX, HTML and JSON.
 
-use crate::document::{self, Document};
+pub use crate::document::{self, Document};
 use crate::keys::key;
 use crate::render::text::Text;
 use crate::steps::Context;

@@ -17,77 +17,77 @@ pub(crate) const SCHEMA: &str = "mdof.solution/2";
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Solution {
     /// `mdof.solution/2`.
-    pub schema: &'static str,
-    pub title: String,
-    pub description: Option<String>,
-    pub coordinates: Vec<String>,
-    pub parameters: Vec<statement::ParameterJson>,
+    pub(crate) schema: &'static str,
+    pub(crate) title: String,
+    pub(crate) description: Option<String>,
+    pub(crate) coordinates: Vec<String>,
+    pub(crate) parameters: Vec<statement::ParameterJson>,
     /// The energies and forces as typed (for `[elements]`: as the elements imply them, as
     /// Lagrange's equation takes them); null for matrix and beam input.
-    pub energies: Option<energies::EnergiesJson>,
+    pub(crate) energies: Option<energies::EnergiesJson>,
     /// The element network as given, for `[elements]` input; null otherwise.
-    pub elements: Option<sketch::ElementsJson>,
+    pub(crate) elements: Option<sketch::ElementsJson>,
     /// Newton's second law per coordinate, in the order of `coordinates`, for `[elements]`
     /// input; null otherwise.
-    pub newton: Option<Vec<newton::NewtonJson>>,
+    pub(crate) newton: Option<Vec<newton::NewtonJson>>,
     /// The stiffness influence coefficients, one entry per column of K, for `[elements]`
     /// input; null otherwise.
-    pub stiffness_influence: Option<Vec<influence::InfluenceJson>>,
+    pub(crate) stiffness_influence: Option<Vec<influence::InfluenceJson>>,
     /// The damping influence coefficients, one entry per column of C, for `[elements]`
     /// input with dampers; null otherwise.
-    pub damping_influence: Option<Vec<influence::InfluenceJson>>,
+    pub(crate) damping_influence: Option<Vec<influence::InfluenceJson>>,
     /// Newton's law and the influence coefficients agree with Lagrange's equation (checked
     /// exactly), for `[elements]` input; null otherwise.
-    pub routes_agree: Option<bool>,
+    pub(crate) routes_agree: Option<bool>,
     /// Lagrange's equation term by term, per coordinate; null for matrix and beam input.
-    pub lagrange: Option<Vec<lagrange::LagrangeJson>>,
+    pub(crate) lagrange: Option<Vec<lagrange::LagrangeJson>>,
     /// The static equilibrium, in coordinate order; null for matrix and beam input.
-    pub equilibrium: Option<Vec<equilibrium::EquilibriumJson>>,
+    pub(crate) equilibrium: Option<Vec<equilibrium::EquilibriumJson>>,
     /// For energies that are not quadratic: their second-order forms; null otherwise.
-    pub second_order_energies: Option<equilibrium::QuadraticJson>,
+    pub(crate) second_order_energies: Option<equilibrium::QuadraticJson>,
     /// The beam model, for `[beam]` input; null otherwise.
-    pub beam: Option<beam::BeamJson>,
-    pub mass_matrix: Vec<Vec<String>>,
-    pub stiffness_matrix: Vec<Vec<String>>,
-    pub damping_matrix: Vec<Vec<String>>,
+    pub(crate) beam: Option<beam::BeamJson>,
+    pub(crate) mass_matrix: Vec<Vec<String>>,
+    pub(crate) stiffness_matrix: Vec<Vec<String>>,
+    pub(crate) damping_matrix: Vec<Vec<String>>,
     /// The flexibility matrix, where the problem gives one or is a beam; null otherwise.
-    pub flexibility_matrix: Option<Vec<Vec<String>>>,
-    pub forces: Vec<String>,
+    pub(crate) flexibility_matrix: Option<Vec<Vec<String>>>,
+    pub(crate) forces: Vec<String>,
     /// `lhs = rhs` per coordinate, in the problem-file syntax.
-    pub equations_of_motion: Vec<String>,
-    pub characteristic_polynomial: Option<frequency_equation::CharacteristicJson>,
+    pub(crate) equations_of_motion: Vec<String>,
+    pub(crate) characteristic_polynomial: Option<frequency_equation::CharacteristicJson>,
     /// One per mode, in ascending order.
-    pub eigenvalues: Vec<frequencies::EigenvalueJson>,
-    pub natural_frequencies: Vec<frequencies::FrequencyJson>,
+    pub(crate) eigenvalues: Vec<frequencies::EigenvalueJson>,
+    pub(crate) natural_frequencies: Vec<frequencies::FrequencyJson>,
     /// Whether the equilibrium is stable, and which modes are not.
-    pub stability: Option<frequencies::StabilityJson>,
-    pub mode_shapes: Option<mode_shapes::ModeShapesJson>,
+    pub(crate) stability: Option<frequencies::StabilityJson>,
+    pub(crate) mode_shapes: Option<mode_shapes::ModeShapesJson>,
     /// The diagonal of Phi^T M Phi with the numeric modes; null without numbers.
-    pub modal_mass: Option<Vec<f64>>,
-    pub modal_stiffness: Option<Vec<f64>>,
+    pub(crate) modal_mass: Option<Vec<f64>>,
+    pub(crate) modal_stiffness: Option<Vec<f64>>,
     /// The diagonal of Phi^T M Phi with the exact modes; null unless every mode is exact.
-    pub modal_mass_exact: Option<Vec<String>>,
-    pub modal_stiffness_exact: Option<Vec<String>>,
-    pub modal_forces: Option<modal::ModalForcesJson>,
+    pub(crate) modal_mass_exact: Option<Vec<String>>,
+    pub(crate) modal_stiffness_exact: Option<Vec<String>>,
+    pub(crate) modal_forces: Option<modal::ModalForcesJson>,
     /// `M_r*p_r'' + K_r*p_r = F_r` per mode; null without exact or numeric modes.
-    pub modal_equations: Option<Vec<String>>,
-    pub orthogonality_residual: Option<modal::ResidualJson>,
+    pub(crate) modal_equations: Option<Vec<String>>,
+    pub(crate) orthogonality_residual: Option<modal::ResidualJson>,
     /// Damped free vibration, when the damping is not zero; null otherwise.
-    pub damping: Option<damping::DampingJson>,
+    pub(crate) damping: Option<damping::DampingJson>,
     /// The free response from the initial conditions of `[initial]`; null otherwise.
-    pub free_response: Option<steps::free_response::FreeResponseJson>,
+    pub(crate) free_response: Option<steps::free_response::FreeResponseJson>,
     /// The forced response (`[response]`, or harmonic forces in `[forces]`); null otherwise.
-    pub response: Option<steps::response::ResponseJson>,
-    pub operating_speed: Option<speed::SpeedJson>,
-    pub matrix_iteration: Option<iteration::IterationJson>,
-    pub dunkerley: Option<estimates::DunkerleyJson>,
-    pub rayleigh: Option<estimates::RayleighJson>,
-    pub whirling: Option<estimates::WhirlingJson>,
-    pub self_check: Option<checks::SelfCheckJson>,
+    pub(crate) response: Option<steps::response::ResponseJson>,
+    pub(crate) operating_speed: Option<speed::SpeedJson>,
+    pub(crate) matrix_iteration: Option<iteration::IterationJson>,
+    pub(crate) dunkerley: Option<estimates::DunkerleyJson>,
+    pub(crate) rayleigh: Option<estimates::RayleighJson>,
+    pub(crate) whirling: Option<estimates::WhirlingJson>,
+    pub(crate) self_check: Option<checks::SelfCheckJson>,
     /// The sparse solution of a model given by Matrix Market files; null otherwise.
-    pub sparse: Option<steps::large::SparseJson>,
+    pub(crate) sparse: Option<steps::large::SparseJson>,
     /// Why values a reader would expect are null or qualified.
-    pub notes: Vec<Note>,
+    pub(crate) notes: Vec<Note>,
 }
 
 /// The solution as a JSON value with every step's part and the document's notes.

@@ -71,7 +71,7 @@ fn list_item(line: &str) -> Option<(bool, &str)> {
 }
 
 /// Inline markup: bold, emphasis, code and math; unclosed markers are text.
-pub fn inlines(s: &str) -> Vec<Inline> {
+pub(crate) fn inlines(s: &str) -> Vec<Inline> {
     let s: String = s.split_whitespace().collect::<Vec<_>>().join(" ");
     let mut out = Vec::new();
     let mut text = String::new();
@@ -165,7 +165,7 @@ const UNSAFE_TEX: &[&str] = &[
 
 /// Whether TeX from a description is safe to pass to the clients: balanced braces, no
 /// command that reads, writes or redefines.
-pub fn safe_tex(tex: &str) -> bool {
+pub(crate) fn safe_tex(tex: &str) -> bool {
     let mut depth = 0i32;
     let chars: Vec<char> = tex.chars().collect();
     let mut i = 0;
@@ -196,7 +196,7 @@ pub fn safe_tex(tex: &str) -> bool {
 
 /// TeX as plain text: `\theta_1` is `theta_1`; TeX with an environment (a matrix) as typed,
 /// which stripped of its commands would not read.
-pub fn tex_as_text(tex: &str) -> String {
+pub(crate) fn tex_as_text(tex: &str) -> String {
     if tex.contains("\\begin") {
         return format!("${}$", tex.trim());
     }
@@ -344,7 +344,7 @@ fn argument_end(chars: &[char], mut i: usize) -> Option<usize> {
 /// environments of `TEX_ENVIRONMENTS` properly nested, `\left` and `\right` paired with
 /// delimiters, one subscript and one superscript per base, each with its argument. An `&`
 /// outside an environment, where TeX reads an alignment tab, is `\&`.
-pub fn engine_tex(tex: &str) -> Option<String> {
+pub(crate) fn engine_tex(tex: &str) -> Option<String> {
     let tex = tex.trim();
     if !tex.is_ascii() || !safe_tex(&tex.replace("\\begin", "").replace("\\end", "")) {
         return None;
@@ -451,7 +451,7 @@ pub fn engine_tex(tex: &str) -> Option<String> {
 /// TeX typed in a description as a formula, when it uses only what a formula of the
 /// report has: letters, Greek letters (`\theta`), numbers, `+ - = <`, parentheses, braces,
 /// `_` and `^`, `\frac` and `\sqrt`. None for anything else, which the HTML shows as typed.
-pub fn tex_math(tex: &str) -> Option<Math> {
+pub(crate) fn tex_math(tex: &str) -> Option<Math> {
     let mut p = TexReader {
         chars: tex.chars().collect(),
         at: 0,

@@ -48,16 +48,6 @@ pub enum Op {
     Gap,
 }
 
-impl Op {
-    /// A relation (`=`, `≈`, `≤`, `<`, `≥`, `⇒`): where a display's lines align.
-    pub fn is_relation(self) -> bool {
-        matches!(
-            self,
-            Op::Eq | Op::Approx | Op::Le | Op::Lt | Op::Ge | Op::Implies
-        )
-    }
-}
-
 /// Brackets.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Fence {
@@ -152,7 +142,7 @@ pub enum Notation {
 
 impl Math {
     /// A product of separate factors, side by side (with `*` in text).
-    pub fn product(items: Vec<Math>) -> Math {
+    pub(crate) fn product(items: Vec<Math>) -> Math {
         let mut out = Vec::new();
         for (i, m) in items.into_iter().enumerate() {
             if i > 0 {
@@ -162,19 +152,10 @@ impl Math {
         }
         Math::Row(out)
     }
-
-    /// Whether the formula is an exact zero.
-    pub fn is_zero(&self) -> bool {
-        match self {
-            Math::Exact { value, .. } => value.is_zero(),
-            Math::Int(0) => true,
-            _ => false,
-        }
-    }
 }
 
 /// An exact value.
-pub fn exact(f: &RatFunc) -> Math {
+pub(crate) fn exact(f: &RatFunc) -> Math {
     Math::Exact {
         value: f.clone(),
         main: None,
@@ -182,7 +163,7 @@ pub fn exact(f: &RatFunc) -> Math {
 }
 
 /// An exact value with the powers of `main` leading (lambda in a frequency equation).
-pub fn exact_in(f: &RatFunc, main: Var) -> Math {
+pub(crate) fn exact_in(f: &RatFunc, main: Var) -> Math {
     Math::Exact {
         value: f.clone(),
         main: Some(main),
@@ -190,7 +171,7 @@ pub fn exact_in(f: &RatFunc, main: Var) -> Math {
 }
 
 /// Index letters: `K_rr`, `a_ij`.
-pub fn ix(letters: &str) -> Math {
+pub(crate) fn ix(letters: &str) -> Math {
     Math::Index(letters.into())
 }
 
@@ -200,7 +181,7 @@ pub fn sym(name: impl Into<String>) -> Math {
 }
 
 /// An upright word in a formula.
-pub fn text(s: impl Into<String>) -> Math {
+pub(crate) fn text(s: impl Into<String>) -> Math {
     Math::Text(s.into())
 }
 
@@ -223,7 +204,7 @@ pub fn number(x: f64) -> Math {
 }
 
 /// A number without trailing zeros.
-pub fn short(x: f64) -> Math {
+pub(crate) fn short(x: f64) -> Math {
     Math::Number {
         value: x,
         style: NumberStyle::Short,
@@ -231,7 +212,7 @@ pub fn short(x: f64) -> Math {
 }
 
 /// A residual as a bound: `< 1e-15`.
-pub fn bound(x: f64) -> Math {
+pub(crate) fn bound(x: f64) -> Math {
     Math::Row(vec![
         op(Op::Lt),
         Math::Number {
@@ -252,17 +233,17 @@ pub fn frac(a: Math, b: Math) -> Math {
 }
 
 /// `a` with subscript `b`.
-pub fn sub(a: Math, b: Math) -> Math {
+pub(crate) fn sub(a: Math, b: Math) -> Math {
     Math::Sub(Box::new(a), Box::new(b))
 }
 
 /// `a` with superscript `b`.
-pub fn sup(a: Math, b: Math) -> Math {
+pub(crate) fn sup(a: Math, b: Math) -> Math {
     Math::Sup(Box::new(a), Box::new(b))
 }
 
 /// `a` in round brackets.
-pub fn paren(a: Math) -> Math {
+pub(crate) fn paren(a: Math) -> Math {
     Math::Fenced(Fence::Paren, Box::new(a))
 }
 
@@ -272,17 +253,17 @@ pub fn indexed(name: &str, i: usize) -> Math {
 }
 
 /// `omega_r^2`.
-pub fn omega_squared(r: usize) -> Math {
+pub(crate) fn omega_squared(r: usize) -> Math {
     sup(indexed("omega", r), int(2))
 }
 
 /// `omega_r^2`, for a general mode.
-pub fn omega_squared_r() -> Math {
+pub(crate) fn omega_squared_r() -> Math {
     sup(sub(sym("omega"), sym("r")), int(2))
 }
 
 /// `[Phi]^T [X] [Phi]`.
-pub fn phi_t(x: &str) -> Math {
+pub(crate) fn phi_t(x: &str) -> Math {
     row(vec![
         transpose(named_matrix("Phi")),
         named_matrix(x),
@@ -291,7 +272,7 @@ pub fn phi_t(x: &str) -> Math {
 }
 
 /// `([K] - lambda [M]) {X} = 0`.
-pub fn eigen_equation() -> Math {
+pub(crate) fn eigen_equation() -> Math {
     row(vec![
         Math::Fenced(
             Fence::Paren,
@@ -309,12 +290,12 @@ pub fn eigen_equation() -> Math {
 }
 
 /// `omega^2`.
-pub fn omega2() -> Math {
+pub(crate) fn omega2() -> Math {
     sup(sym("omega"), int(2))
 }
 
 /// `dU/dq` (partial).
-pub fn du_dq() -> Math {
+pub(crate) fn du_dq() -> Math {
     partial("U", sym("q"))
 }
 
@@ -324,20 +305,20 @@ pub fn quantity(value: Math, unit: &str) -> Math {
 }
 
 /// A matrix by name: `[M]`.
-pub fn named_matrix(name: &str) -> Math {
+pub(crate) fn named_matrix(name: &str) -> Math {
     Math::Fenced(Fence::Bracket, Box::new(sym(name)))
 }
 
 /// A vector by name: `{x}`.
-pub fn named_vector(name: &str) -> Math {
+pub(crate) fn named_vector(name: &str) -> Math {
     Math::Fenced(Fence::Brace, Box::new(sym(name)))
 }
 
 /// Lists longer than this are shown abridged: the first six items, a gap, the last two.
-pub const LONGEST_LIST: usize = 12;
+pub(crate) const LONGEST_LIST: usize = 12;
 
 /// The items to show of a long list, with a gap marked by `gap`.
-pub fn abridge(items: Vec<Math>, gap: Notation) -> Vec<Math> {
+pub(crate) fn abridge(items: Vec<Math>, gap: Notation) -> Vec<Math> {
     let n = items.len();
     if n <= LONGEST_LIST {
         return items;
@@ -355,7 +336,7 @@ pub fn abridge(items: Vec<Math>, gap: Notation) -> Vec<Math> {
 }
 
 /// `(a, b, c)` of exact values.
-pub fn tuple(values: &[RatFunc]) -> Math {
+pub(crate) fn tuple(values: &[RatFunc]) -> Math {
     Math::List(
         Fence::Paren,
         abridge(values.iter().map(exact).collect(), Notation::HDots),
@@ -363,7 +344,7 @@ pub fn tuple(values: &[RatFunc]) -> Math {
 }
 
 /// `(0.7021, 1, 0.7021)` of numbers.
-pub fn number_tuple(values: &[f64]) -> Math {
+pub(crate) fn number_tuple(values: &[f64]) -> Math {
     Math::List(
         Fence::Paren,
         abridge(values.iter().map(|x| short(*x)).collect(), Notation::HDots),
@@ -372,7 +353,7 @@ pub fn number_tuple(values: &[f64]) -> Math {
 
 /// The indices to show of a list of `n`: all, or the first six and the last two with a
 /// gap (None) between.
-pub fn abridged(n: usize) -> Vec<Option<usize>> {
+pub(crate) fn abridged(n: usize) -> Vec<Option<usize>> {
     if n <= LONGEST_LIST {
         (0..n).map(Some).collect()
     } else {
@@ -386,7 +367,7 @@ pub fn abridged(n: usize) -> Vec<Option<usize>> {
 
 /// A `rows` by `cols` matrix of `entry(i, j)`, abridged in both directions when large
 /// (only the entries shown are formed).
-pub fn grid(
+pub(crate) fn grid(
     fence: Fence,
     rows: usize,
     cols: usize,
@@ -413,7 +394,7 @@ pub fn grid(
 }
 
 /// A matrix of numbers, abridged when large.
-pub fn number_grid(fence: Fence, rows: &[Vec<f64>]) -> Math {
+pub(crate) fn number_grid(fence: Fence, rows: &[Vec<f64>]) -> Math {
     grid(
         fence,
         rows.len(),
@@ -423,7 +404,7 @@ pub fn number_grid(fence: Fence, rows: &[Vec<f64>]) -> Math {
 }
 
 /// A column vector of formulas.
-pub fn column(items: Vec<Math>) -> Math {
+pub(crate) fn column(items: Vec<Math>) -> Math {
     Math::Matrix(
         Fence::Brace,
         abridge(items, Notation::VDots)
@@ -434,7 +415,7 @@ pub fn column(items: Vec<Math>) -> Math {
 }
 
 /// `diag(a, b, c)`.
-pub fn diag(items: Vec<Math>) -> Math {
+pub(crate) fn diag(items: Vec<Math>) -> Math {
     row(vec![
         text("diag"),
         Math::List(Fence::Paren, abridge(items, Notation::HDots)),
@@ -442,7 +423,7 @@ pub fn diag(items: Vec<Math>) -> Math {
 }
 
 /// `\partial T / \partial q`.
-pub fn partial(of: &str, by: Math) -> Math {
+pub(crate) fn partial(of: &str, by: Math) -> Math {
     frac(
         row(vec![op(Op::Partial), sym(of)]),
         row(vec![op(Op::Partial), by]),
@@ -450,11 +431,11 @@ pub fn partial(of: &str, by: Math) -> Math {
 }
 
 /// `d/dt (inner)`.
-pub fn time_derivative(inner: Math) -> Math {
+pub(crate) fn time_derivative(inner: Math) -> Math {
     row(vec![Math::Notation(Notation::TimeDerivative), inner])
 }
 
 /// `a^T`.
-pub fn transpose(a: Math) -> Math {
+pub(crate) fn transpose(a: Math) -> Math {
     sup(a, Math::Notation(Notation::Transpose))
 }

@@ -284,7 +284,7 @@ fn name_line(l: &Line, names: &mut Names) -> (Line, Vec<usize>) {
 }
 
 /// Whether f is short enough to print once its long square-root arguments are named.
-pub fn readable_when_named(f: &RatFunc, longest: usize) -> bool {
+pub(crate) fn readable_when_named(f: &RatFunc, longest: usize) -> bool {
     let mut names = Names {
         taken: BTreeSet::new(),
         given: Vec::new(),
@@ -301,7 +301,7 @@ pub fn readable_when_named(f: &RatFunc, longest: usize) -> bool {
 
 /// The blocks with long factors named, each defined after the display that first uses it.
 /// `taken` holds the names already in use (the problem's symbols).
-pub fn name_long_factors(blocks: Vec<Block>, taken: BTreeSet<String>) -> Vec<Block> {
+pub(crate) fn name_long_factors(blocks: Vec<Block>, taken: BTreeSet<String>) -> Vec<Block> {
     let mut names = Names {
         taken,
         given: Vec::new(),

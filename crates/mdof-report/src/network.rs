@@ -21,20 +21,20 @@ fn plain_name(e: &Expression) -> Option<&str> {
 
 /// An element's label: its symbol, or its kind and number.
 #[derive(Clone, Debug)]
-pub struct Label {
+pub(crate) struct Label {
     /// As in the JSON and the text: `k2`, `spring 3`.
-    pub text: String,
+    pub(crate) text: String,
     /// As in a formula: the symbol, or the words.
-    pub math: Math,
+    pub(crate) math: Math,
     /// The kind in words: `spring`, `shaft`, `damper`, `torsional damper`, `force`.
-    pub kind: &'static str,
+    pub(crate) kind: &'static str,
     /// The element's description from the file (`push rod`).
-    pub name: Option<String>,
+    pub(crate) name: Option<String>,
 }
 
 impl Label {
     /// `spring k2 (push rod)` as inline pieces.
-    pub fn inline(&self) -> Vec<Inline> {
+    pub(crate) fn inline(&self) -> Vec<Inline> {
         let mut out = if matches!(self.math, Math::Text(_)) {
             vec![t(self.text.clone())]
         } else {
@@ -48,7 +48,12 @@ impl Label {
 }
 
 /// The label of a connector (by its index in its list).
-pub fn connector(problem: &Problem, el: &Elements, kind: ConnectorKind, index: usize) -> Label {
+pub(crate) fn connector(
+    problem: &Problem,
+    el: &Elements,
+    kind: ConnectorKind,
+    index: usize,
+) -> Label {
     let c = match kind {
         ConnectorKind::Spring => &el.springs[index],
         ConnectorKind::Damper => &el.dampers[index],
@@ -87,7 +92,7 @@ pub fn connector(problem: &Problem, el: &Elements, kind: ConnectorKind, index: u
 }
 
 /// The label of an applied force.
-pub fn force(el: &Elements, index: usize) -> Label {
+pub(crate) fn force(el: &Elements, index: usize) -> Label {
     let f = &el.forces[index];
     let (text, math) = match plain_name(&f.force) {
         Some(n) => (n.to_string(), sym(n)),
@@ -102,7 +107,7 @@ pub fn force(el: &Elements, index: usize) -> Label {
 }
 
 /// The masses at coordinate `i`, as a formula: `m1`, `m1 + me`, `Jg1 + n^2*Jg2`.
-pub fn body_math(el: &Elements, i: usize) -> Math {
+pub(crate) fn body_math(el: &Elements, i: usize) -> Math {
     let shares: Vec<Math> = el
         .masses
         .iter()
@@ -133,7 +138,7 @@ pub fn body_math(el: &Elements, i: usize) -> Math {
 }
 
 /// What moves with coordinate `i`, in words and symbols: `m1`, `disc J1`.
-pub fn body(el: &Elements, i: usize) -> Vec<Inline> {
+pub(crate) fn body(el: &Elements, i: usize) -> Vec<Inline> {
     let first = el.masses.iter().find(|x| x.coordinate == i);
     let word = match first.map(|x| x.kind) {
         Some(InertiaKind::Inertia) => "disc ",
@@ -143,14 +148,14 @@ pub fn body(el: &Elements, i: usize) -> Vec<Inline> {
 }
 
 /// What the other end of a connector is, seen from coordinate `i`.
-pub fn other_end(problem: &Problem, el: &Elements, c: &Connector, i: usize) -> Vec<Inline> {
+pub(crate) fn other_end(problem: &Problem, el: &Elements, c: &Connector, i: usize) -> Vec<Inline> {
     let at_to = !c.to.coefficient(i).is_zero();
     let other = if at_to { &c.from } else { &c.to };
     end(problem, el, other)
 }
 
 /// An end in words: `the ground`, `the moving ground h`, `m2`, `the point y + l2 theta`.
-pub fn end(problem: &Problem, el: &Elements, e: &End) -> Vec<Inline> {
+pub(crate) fn end(problem: &Problem, el: &Elements, e: &End) -> Vec<Inline> {
     match e {
         End::Ground => vec![t("the ground")],
         End::Base { name, .. } => vec![t("the moving ground "), m(sym(name))],
@@ -168,7 +173,7 @@ pub fn end(problem: &Problem, el: &Elements, e: &End) -> Vec<Inline> {
 }
 
 /// An expression as typed (a point, the place of a mass), as a formula.
-pub fn typed(e: &Expression) -> Math {
+pub(crate) fn typed(e: &Expression) -> Math {
     Math::Typed {
         tree: Box::new(e.tree.clone()),
         text: e.text.clone(),
@@ -176,7 +181,7 @@ pub fn typed(e: &Expression) -> Math {
 }
 
 /// An end as typed, for the table of elements and the JSON.
-pub fn end_text(e: &End) -> String {
+pub(crate) fn end_text(e: &End) -> String {
     match e {
         End::Ground => "ground".into(),
         End::Base { name, .. } => name.clone(),

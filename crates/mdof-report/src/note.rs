@@ -8,7 +8,7 @@ use serde::Serialize;
 /// The documented reasons (README, "Notes").
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
-pub enum NoteCode {
+pub(crate) enum NoteCode {
     /// A parameter has no value, so there are no numbers.
     NoValues,
     /// A root of the frequency equation has no closed form.
@@ -63,15 +63,15 @@ pub enum NoteCode {
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, JsonSchema)]
-pub struct Note {
-    pub code: NoteCode,
+pub(crate) struct Note {
+    pub(crate) code: NoteCode,
     /// The JSON key it explains, dotted (`natural_frequencies`, `mode_shapes.exact`).
-    pub path: String,
-    pub message: String,
+    pub(crate) path: String,
+    pub(crate) message: String,
 }
 
 impl Note {
-    pub fn new(code: NoteCode, path: impl Into<String>, message: impl Into<String>) -> Note {
+    pub(crate) fn new(code: NoteCode, path: impl Into<String>, message: impl Into<String>) -> Note {
         Note {
             code,
             path: path.into(),
@@ -84,13 +84,13 @@ impl Note {
 /// note once per key.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Remark {
-    pub code: NoteCode,
-    pub paths: Vec<String>,
-    pub message: String,
+    pub(crate) code: NoteCode,
+    pub(crate) paths: Vec<String>,
+    pub(crate) message: String,
 }
 
 impl Remark {
-    pub fn notes(&self) -> impl Iterator<Item = Note> + '_ {
+    pub(crate) fn notes(&self) -> impl Iterator<Item = Note> + '_ {
         self.paths
             .iter()
             .map(|p| Note::new(self.code, p.clone(), self.message.clone()))

@@ -2,7 +2,7 @@
 
 /// x to `digits` significant figures, without trailing zeros beyond them
 /// (`0.7071`, `18.70`, `1.581e5`).
-pub fn sig(x: f64, digits: usize) -> String {
+pub(crate) fn sig(x: f64, digits: usize) -> String {
     if x == 0.0 {
         return "0".into();
     }
@@ -33,7 +33,7 @@ pub fn sig(x: f64, digits: usize) -> String {
 }
 
 /// Like `sig`, without trailing zeros after the decimal point (`1`, `0.25`, `18.7`).
-pub fn short(x: f64, digits: usize) -> String {
+pub(crate) fn short(x: f64, digits: usize) -> String {
     let s = sig(x, digits);
     let (mantissa, exponent) = match s.find('e') {
         Some(i) => (&s[..i], &s[i..]),

@@ -20,7 +20,7 @@ const ANSWERS_NAME: &str = "answers.toml";
 const PROBLEM_NAME: &str = "problem.toml";
 
 /// Which problem an answer file is marked against.
-pub enum Against<'a> {
+pub(crate) enum Against<'a> {
     /// The answer file's own `problem`, a served problem's name (`/api/check`).
     Named,
     /// The problem of the page it was posted on; its `problem`, if any, is not read.
@@ -28,7 +28,7 @@ pub enum Against<'a> {
 }
 
 /// An answer file's text marked against a served problem within `wall`.
-pub fn mark(
+pub(crate) fn mark(
     library: &Library,
     text: Vec<u8>,
     against: Against,
@@ -97,7 +97,7 @@ fn problem_name(file: &AnswerFile) -> Result<String, Failure> {
 }
 
 /// A posted problem file's text solved within `wall`.
-pub fn solve(text: Vec<u8>, wall: Duration) -> Result<Analysis, Failure> {
+pub(crate) fn solve(text: Vec<u8>, wall: Duration) -> Result<Analysis, Failure> {
     let source =
         Source::from_bytes(PROBLEM_NAME, text, PROBLEM_FILE).map_err(|d| Failure::input(&d))?;
     // a posted problem may not make the server read a file
@@ -114,6 +114,6 @@ pub fn solve(text: Vec<u8>, wall: Duration) -> Result<Analysis, Failure> {
 }
 
 /// The `mdof.solution/2` JSON of an analysis, as `mdof solve --format json` writes it.
-pub fn solution_json(a: &Analysis) -> String {
+pub(crate) fn solution_json(a: &Analysis) -> String {
     mdof_report::json::render(a, &document::build(a, &Context::default()))
 }

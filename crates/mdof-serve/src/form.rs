@@ -3,7 +3,7 @@
 
 /// The text of a percent-encoded string (`+` a space when `plus` is set); None when an
 /// escape is malformed or the bytes are not UTF-8.
-pub fn decode(s: &str, plus: bool) -> Option<String> {
+pub(crate) fn decode(s: &str, plus: bool) -> Option<String> {
     let bytes = s.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
@@ -29,7 +29,7 @@ pub fn decode(s: &str, plus: bool) -> Option<String> {
 }
 
 /// A path segment percent-encoded: everything but letters, digits and `-._~`.
-pub fn encode(s: &str) -> String {
+pub(crate) fn encode(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for b in s.bytes() {
         if b.is_ascii_alphanumeric() || matches!(b, b'-' | b'.' | b'_' | b'~') {
@@ -42,7 +42,7 @@ pub fn encode(s: &str) -> String {
 }
 
 /// The value of the field `name` of a form body; None when it is absent or not text.
-pub fn field(body: &[u8], name: &str) -> Option<String> {
+pub(crate) fn field(body: &[u8], name: &str) -> Option<String> {
     let body = std::str::from_utf8(body).ok()?;
     body.split('&').find_map(|pair| {
         let (k, v) = pair.split_once('=').unwrap_or((pair, ""));

@@ -20,7 +20,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 /// The largest request body, in bytes (1 MiB, the size of the largest problem file).
-pub const MAX_BODY_BYTES: usize = mdof_input::diagnostic::MAX_FILE_BYTES as usize;
+pub(crate) const MAX_BODY_BYTES: usize = mdof_input::diagnostic::MAX_FILE_BYTES as usize;
 /// The default wall-clock budget of a request.
 pub const DEFAULT_BUDGET_SECONDS: f64 = 10.0;
 /// The default number of requests that may wait for a worker.

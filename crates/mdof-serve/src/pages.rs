@@ -55,7 +55,7 @@ fn address(name: &str) -> String {
 }
 
 /// `GET /`: every problem of the folder, with its title and description, linked.
-pub fn index(library: &Library) -> Result<String, Failure> {
+pub(crate) fn index(library: &Library) -> Result<String, Failure> {
     let listed = library
         .list()
         .map_err(|_| Failure::internal("the problems folder cannot be read"))?;
@@ -131,7 +131,7 @@ const ANSWERS_HINT: &str = "One line per answer, as in the [answers] table of an
 
 /// `GET` and `POST /problems/NAME`: the question, the form, and after a submission the
 /// feedback (or what is wrong with the text), the text kept in the form. The status.
-pub fn question(
+pub(crate) fn question(
     library: &Library,
     name: &str,
     posted: Option<Vec<u8>>,
@@ -190,7 +190,7 @@ fn problem_with(f: &Failure, what: &str) -> String {
 }
 
 /// `GET /problems/NAME/key`: the answer key, as `mdof solve --format html` writes it.
-pub fn key(library: &Library, name: &str, wall: Duration) -> Result<String, Failure> {
+pub(crate) fn key(library: &Library, name: &str, wall: Duration) -> Result<String, Failure> {
     let analysis = library.load(name)?.analysis(wall)?;
     Ok(mdof_report::formats::html(&analysis, DIGITS))
 }
@@ -210,7 +210,7 @@ potential = "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2"
 
 /// `GET` and `POST /playground`: a problem file in a form and, once posted, its worked
 /// solution under it (or what is wrong with it). The status.
-pub fn playground(posted: Option<Vec<u8>>, wall: Duration) -> (u16, String) {
+pub(crate) fn playground(posted: Option<Vec<u8>>, wall: Duration) -> (u16, String) {
     let text = match &posted {
         Some(b) => form::field(b, "problem").unwrap_or_default(),
         None => EXAMPLE.to_string(),
@@ -240,7 +240,7 @@ pub fn playground(posted: Option<Vec<u8>>, wall: Duration) -> (u16, String) {
 }
 
 /// The page of a refused request.
-pub fn error(f: &Failure) -> String {
+pub(crate) fn error(f: &Failure) -> String {
     let title = match f.status {
         400 => "Bad request",
         404 => "Not found",

@@ -15,31 +15,31 @@ type Job = Box<dyn FnOnce() + Send>;
 
 /// The workers and their queue. Dropping the pool lets the workers finish the jobs queued
 /// and stop.
-pub struct Pool {
+pub(crate) struct Pool {
     queue: SyncSender<Job>,
     /// The number of workers.
-    pub workers: usize,
+    pub(crate) workers: usize,
     /// The number of jobs that may wait for a worker.
-    pub capacity: usize,
+    pub(crate) capacity: usize,
 }
 
 /// The queue is full: the job was not taken.
 #[derive(Debug)]
-pub struct Full;
+pub(crate) struct Full;
 
 /// A queued job: word when a worker starts it, and its value (or [`Panicked`]).
-pub struct Ticket<T> {
-    pub started: oneshot::Receiver<()>,
-    pub done: oneshot::Receiver<Result<T, Panicked>>,
+pub(crate) struct Ticket<T> {
+    pub(crate) started: oneshot::Receiver<()>,
+    pub(crate) done: oneshot::Receiver<Result<T, Panicked>>,
 }
 
 /// A job ended by a panic (a bug), already reported by the panic hook.
 #[derive(Debug)]
-pub struct Panicked;
+pub(crate) struct Panicked;
 
 impl Pool {
     /// Start `workers` threads with a queue of `capacity` jobs.
-    pub fn new(workers: usize, capacity: usize) -> std::io::Result<Pool> {
+    pub(crate) fn new(workers: usize, capacity: usize) -> std::io::Result<Pool> {
         let (queue, jobs) = sync_channel::<Job>(capacity);
         let jobs = Arc::new(Mutex::new(jobs));
         for i in 0..workers {
@@ -57,7 +57,7 @@ impl Pool {
     }
 
     /// Queue `f`. [`Full`] when the queue has no room.
-    pub fn submit<T: Send + 'static>(
+    pub(crate) fn submit<T: Send + 'static>(
         &self,
         f: impl FnOnce() -> T + Send + 'static,
     ) -> Result<Ticket<T>, Full> {

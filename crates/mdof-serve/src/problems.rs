@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 use toml::de::{DeTable, DeValue};
 
 /// The folder of problem files and what has been read from it.
-pub struct Library {
+pub(crate) struct Library {
     dir: PathBuf,
     /// The folder itself, resolved, to tell whether a file it names is inside it.
     real: PathBuf,
@@ -23,17 +23,17 @@ pub struct Library {
 }
 
 /// A problem file as read: its text, the problem, and its analysis once computed.
-pub struct Loaded {
+pub(crate) struct Loaded {
     /// The file stem, the problem's name on the server.
-    pub name: String,
-    pub text: Arc<str>,
-    pub problem: Result<Problem, Diagnostic>,
+    pub(crate) name: String,
+    pub(crate) text: Arc<str>,
+    pub(crate) problem: Result<Problem, Diagnostic>,
     analysis: Mutex<Option<Arc<Analysis>>>,
 }
 
 /// Why a requested name is not a problem of the folder.
 #[derive(Debug, PartialEq, Eq)]
-pub enum NameError {
+pub(crate) enum NameError {
     /// It has a `/`, `\`, `..`, a NUL or another character no file stem of the folder may
     /// have: it tries to leave the folder.
     Refused,
@@ -43,7 +43,7 @@ pub enum NameError {
 
 /// Whether `name` could be a file stem of the folder at all: not empty, no path separator,
 /// no `..`, no control character, not hidden.
-pub fn plausible(name: &str) -> bool {
+pub(crate) fn plausible(name: &str) -> bool {
     !name.is_empty()
         && !name.starts_with('.')
         && !name.contains("..")
@@ -54,7 +54,7 @@ pub fn plausible(name: &str) -> bool {
 
 impl Library {
     /// The library of a folder, which must be readable.
-    pub fn open(dir: &Path) -> Result<Library, String> {
+    pub(crate) fn open(dir: &Path) -> Result<Library, String> {
         let real = std::fs::canonicalize(dir).map_err(|e| {
             format!(
                 "cannot read the problems folder `{}`: {}",
@@ -76,13 +76,13 @@ impl Library {
     }
 
     /// The folder as given.
-    pub fn dir(&self) -> &Path {
+    pub(crate) fn dir(&self) -> &Path {
         &self.dir
     }
 
     /// The names of the problems (the stems of the folder's regular `.toml` files; links
     /// are not followed), sorted, with their paths as the listing gave them.
-    pub fn list(&self) -> std::io::Result<Vec<(String, PathBuf)>> {
+    pub(crate) fn list(&self) -> std::io::Result<Vec<(String, PathBuf)>> {
         let mut out = Vec::new();
         for entry in std::fs::read_dir(&self.dir)? {
             let Ok(entry) = entry else { continue };
@@ -105,7 +105,7 @@ impl Library {
     }
 
     /// The path of the problem called `name`, found in the listing.
-    pub fn find(&self, name: &str) -> Result<PathBuf, NameError> {
+    pub(crate) fn find(&self, name: &str) -> Result<PathBuf, NameError> {
         if !plausible(name) {
             return Err(NameError::Refused);
         }
@@ -118,7 +118,7 @@ impl Library {
     }
 
     /// The problem called `name`, read (again only when its text has changed).
-    pub fn load(&self, name: &str) -> Result<Arc<Loaded>, Failure> {
+    pub(crate) fn load(&self, name: &str) -> Result<Arc<Loaded>, Failure> {
         let path = self.find(name).map_err(|e| Failure::name(e, name))?;
         let shown = path.to_string_lossy().into_owned();
         let source = Source::read(&shown, PROBLEM_FILE).map_err(|d| {
@@ -171,7 +171,7 @@ impl Library {
 
 impl Loaded {
     /// The problem, or a 500 reply naming what is wrong with the lecturer's file.
-    pub fn problem(&self) -> Result<&Problem, Failure> {
+    pub(crate) fn problem(&self) -> Result<&Problem, Failure> {
         self.problem.as_ref().map_err(|d| {
             let at = d
                 .location()
@@ -188,7 +188,7 @@ impl Loaded {
     /// within the budget was not cut by it and is kept (the work budgets cut the same
     /// work every time); one that took longer is not kept, so a busy moment does not
     /// leave a degraded key behind.
-    pub fn analysis(&self, wall: Duration) -> Result<Arc<Analysis>, Failure> {
+    pub(crate) fn analysis(&self, wall: Duration) -> Result<Arc<Analysis>, Failure> {
         if let Some(a) = self
             .analysis
             .lock()
@@ -221,7 +221,7 @@ impl Loaded {
 /// Analyse under a wall-clock budget: the exact stages still running at the deadline are
 /// cut as their work budgets would cut them (the solution says so); work that cannot be
 /// left out is refused (422).
-pub fn analyse_within(problem: Problem, wall: Duration) -> Result<Analysis, Failure> {
+pub(crate) fn analyse_within(problem: Problem, wall: Duration) -> Result<Analysis, Failure> {
     match budget::run(Budget::work(u64::MAX).within(wall), || analyse(problem)) {
         Ok(Ok(a)) => Ok(a),
         Ok(Err(e)) => {
@@ -243,7 +243,7 @@ pub fn analyse_within(problem: Problem, wall: Duration) -> Result<Analysis, Fail
 /// The files a problem's `[matrices]` names (`mass = { file = "M.mtx" }`), with the span of
 /// each name, in the order of the file. A text that is not TOML names none (its parse
 /// reports the error).
-pub fn matrix_files(source: &Source) -> Vec<(String, std::ops::Range<usize>)> {
+pub(crate) fn matrix_files(source: &Source) -> Vec<(String, std::ops::Range<usize>)> {
     let Ok(doc) = DeTable::parse(&source.text) else {
         return Vec::new();
     };

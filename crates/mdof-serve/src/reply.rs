@@ -11,34 +11,34 @@ use serde_json::{json, Map, Value};
 use std::time::Duration;
 
 /// A reply body.
-pub type Body = Full<Bytes>;
+pub(crate) type Body = Full<Bytes>;
 
 /// The content type of JSON replies.
-pub const JSON: &str = "application/json";
+pub(crate) const JSON: &str = "application/json";
 /// The content type of pages.
-pub const HTML: &str = "text/html; charset=utf-8";
+pub(crate) const HTML: &str = "text/html; charset=utf-8";
 /// The content type of `/healthz`.
-pub const TEXT: &str = "text/plain; charset=utf-8";
+pub(crate) const TEXT: &str = "text/plain; charset=utf-8";
 
 /// The seconds a client is asked to wait when the queue is full.
-pub const RETRY_AFTER_SECONDS: u64 = 2;
+pub(crate) const RETRY_AFTER_SECONDS: u64 = 2;
 
 /// A request that cannot be answered as asked (boxed: it travels through every `Result`).
 #[derive(Clone, Debug)]
-pub struct Failure(Box<Details>);
+pub(crate) struct Failure(Box<Details>);
 
 /// The status and what to tell the client.
 #[derive(Clone, Debug)]
-pub struct Details {
-    pub status: u16,
-    pub error: String,
+pub(crate) struct Details {
+    pub(crate) status: u16,
+    pub(crate) error: String,
     /// Where in the posted file, 1-based, when the error points into it.
-    pub line: Option<usize>,
-    pub column: Option<usize>,
+    pub(crate) line: Option<usize>,
+    pub(crate) column: Option<usize>,
     pub key: Option<String>,
     pub help: Option<String>,
     /// The methods the path takes, for 405.
-    pub allow: Option<&'static str>,
+    pub(crate) allow: Option<&'static str>,
 }
 
 impl std::ops::Deref for Failure {
@@ -55,7 +55,7 @@ impl std::ops::DerefMut for Failure {
 }
 
 impl Failure {
-    pub fn new(status: u16, error: impl Into<String>) -> Failure {
+    pub(crate) fn new(status: u16, error: impl Into<String>) -> Failure {
         Failure(Box::new(Details {
             status,
             error: error.into(),
@@ -67,13 +67,13 @@ impl Failure {
         }))
     }
 
-    pub fn help(mut self, help: impl Into<String>) -> Failure {
+    pub(crate) fn help(mut self, help: impl Into<String>) -> Failure {
         self.help = Some(help.into());
         self
     }
 
     /// Bad input in the posted file (400), pointing at the line and column.
-    pub fn input(d: &Diagnostic) -> Failure {
+    pub(crate) fn input(d: &Diagnostic) -> Failure {
         Failure::diagnostic(400, d)
     }
 
@@ -91,7 +91,7 @@ impl Failure {
     }
 
     /// Work that cannot be left out exceeds a budget (422).
-    pub fn over_budget(d: &Diagnostic, wall: Duration) -> Failure {
+    pub(crate) fn over_budget(d: &Diagnostic, wall: Duration) -> Failure {
         let mut f = Failure::diagnostic(422, d);
         f.help = Some(format!(
             "the server gives each request {} s and the exact layer's work budgets: {}",
@@ -105,12 +105,12 @@ impl Failure {
 
     /// Something wrong on the server's side (500): a problem file of the folder that does
     /// not load, or a bug.
-    pub fn internal(error: impl Into<String>) -> Failure {
+    pub(crate) fn internal(error: impl Into<String>) -> Failure {
         Failure::new(500, error)
     }
 
     /// A requested problem name that is refused (400) or not served (404).
-    pub fn name(e: NameError, name: &str) -> Failure {
+    pub(crate) fn name(e: NameError, name: &str) -> Failure {
         match e {
             NameError::Refused => Failure::new(
                 400,
@@ -126,7 +126,7 @@ impl Failure {
     }
 
     /// The JSON body.
-    pub fn json(&self) -> String {
+    pub(crate) fn json(&self) -> String {
         let mut m = Map::new();
         m.insert("error".into(), json!(self.error));
         if let (Some(l), Some(c)) = (self.line, self.column) {
@@ -145,13 +145,13 @@ impl Failure {
     }
 
     /// The reply with the JSON body.
-    pub fn reply(&self) -> Response<Body> {
+    pub(crate) fn reply(&self) -> Response<Body> {
         let r = respond(self.status, JSON, self.json());
         self.headers(r)
     }
 
     /// `Retry-After` for 503, `Allow` for 405.
-    pub fn headers(&self, mut r: Response<Body>) -> Response<Body> {
+    pub(crate) fn headers(&self, mut r: Response<Body>) -> Response<Body> {
         if self.status == 503 {
             r.headers_mut()
                 .insert(RETRY_AFTER, HeaderValue::from(RETRY_AFTER_SECONDS));
@@ -165,7 +165,7 @@ impl Failure {
 }
 
 /// A duration in seconds as people write it: `10`, `0.5`.
-pub fn seconds(d: Duration) -> String {
+pub(crate) fn seconds(d: Duration) -> String {
     let s = d.as_secs_f64();
     if s.fract() == 0.0 {
         format!("{s:.0}")
@@ -175,7 +175,11 @@ pub fn seconds(d: Duration) -> String {
 }
 
 /// A reply with a status, a content type and a body.
-pub fn respond(status: u16, content_type: &'static str, body: impl Into<Bytes>) -> Response<Body> {
+pub(crate) fn respond(
+    status: u16,
+    content_type: &'static str,
+    body: impl Into<Bytes>,
+) -> Response<Body> {
     let mut r = Response::new(Full::new(body.into()));
     *r.status_mut() = StatusCode::from_u16(status).unwrap_or(StatusCode::INTERNAL_SERVER_ERROR);
     r.headers_mut()
@@ -185,10 +189,10 @@ pub fn respond(status: u16, content_type: &'static str, body: impl Into<Bytes>) 
 
 /// The policy of every reply: the pages need no script, fetch nothing, may only post forms
 /// to this server and may not be framed.
-pub const CONTENT_SECURITY_POLICY: &str = "default-src 'none'; style-src 'unsafe-inline'; img-src data:; form-action 'self'; frame-ancestors 'none'; base-uri 'none'";
+pub(crate) const CONTENT_SECURITY_POLICY: &str = "default-src 'none'; style-src 'unsafe-inline'; img-src data:; form-action 'self'; frame-ancestors 'none'; base-uri 'none'";
 
 /// Add the headers every reply carries.
-pub fn secure(r: &mut Response<Body>) {
+pub(crate) fn secure(r: &mut Response<Body>) {
     let h = r.headers_mut();
     h.insert(
         "content-security-policy",

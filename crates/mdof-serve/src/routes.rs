@@ -22,7 +22,7 @@ const QUEUE_WAIT: Duration = Duration::from_secs(30);
 const BODY_TIMEOUT: Duration = Duration::from_secs(30);
 
 /// The reply to a request: JSON under `/api/` and for `/healthz`, HTML pages elsewhere.
-pub async fn route(state: &Arc<State>, req: Request<Incoming>) -> Response<Body> {
+pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Response<Body> {
     let path = req.uri().path().to_string();
     let segments: Vec<&str> = path.split('/').skip(1).collect();
     let o = &state.options;

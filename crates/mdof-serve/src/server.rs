@@ -20,10 +20,10 @@ use tokio::net::TcpListener;
 use tokio::sync::Semaphore;
 
 /// What every request sees.
-pub struct State {
-    pub options: Options,
-    pub library: Library,
-    pub pool: Pool,
+pub(crate) struct State {
+    pub(crate) options: Options,
+    pub(crate) library: Library,
+    pub(crate) pool: Pool,
 }
 
 /// The most connections open at once; more wait in the listen backlog.
@@ -36,7 +36,7 @@ const MAX_HEAD_BYTES: usize = 64 << 10;
 /// the budget of a request.
 const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 
-pub fn run(options: Options) -> Result<(), String> {
+pub(crate) fn run(options: Options) -> Result<(), String> {
     let library = Library::open(&options.problems)?;
     let pool = Pool::new(options.workers, options.queue)
         .map_err(|e| format!("cannot start the workers: {}", describe_io(&e)))?;

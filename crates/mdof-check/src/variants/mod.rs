@@ -21,37 +21,37 @@ use std::path::{Path, PathBuf};
 
 /// The most variants solved in one search: a search stops there even when fewer than the
 /// variants asked for were found.
-pub const SEARCH_BUDGET: usize = 2000;
+pub(crate) const SEARCH_BUDGET: usize = 2000;
 
 /// One answer a variant's quiz question asks for.
 #[derive(Clone, Debug)]
-pub struct Answer {
+pub(crate) struct Answer {
     /// The CSV column: `omega1 (rad/s)`, `mode1 x2`.
-    pub column: String,
+    pub(crate) column: String,
     /// What the question asks, in words: `ω1 (rad/s)`.
-    pub label: String,
+    pub(crate) label: String,
     /// The answer, in the unit its column names.
-    pub value: f64,
+    pub(crate) value: f64,
 }
 
 /// A chosen variant, solved.
 #[derive(Clone, Debug)]
 pub struct Variant {
     /// `01`, `02`, ...: its place in the order chosen.
-    pub id: String,
+    pub(crate) id: String,
     /// The index of each varied parameter's value (as `[variants]` lists them).
-    pub choice: Vec<usize>,
+    pub(crate) choice: Vec<usize>,
     /// Its problem file.
-    pub text: String,
+    pub(crate) text: String,
     /// Its analysis.
     pub analysis: Analysis,
     /// The answers its quiz question asks for, in the order of `answers`.
-    pub answers: Vec<Answer>,
+    pub(crate) answers: Vec<Answer>,
 }
 
 impl Variant {
     /// `variant-07`: the stem of its files.
-    pub fn stem(&self) -> String {
+    pub(crate) fn stem(&self) -> String {
         format!("variant-{}", self.id)
     }
 }
@@ -67,9 +67,9 @@ pub struct Search {
     /// Of those, how many could not be solved (the first reason kept).
     pub failed: usize,
     /// Why the first of those could not be solved.
-    pub first_failure: Option<String>,
+    pub(crate) first_failure: Option<String>,
     /// The number of combinations of values.
-    pub space: u64,
+    pub(crate) space: u64,
     /// Every combination was tried.
     pub exhausted: bool,
 }
@@ -123,7 +123,12 @@ impl Search {
 
 /// The problem file of a variant: the original text with each varied parameter's value
 /// replaced by the chosen one and the variant's id added to the title.
-pub fn variant_text(problem: &Problem, spec: &VariantsSpec, choice: &[usize], id: &str) -> String {
+pub(crate) fn variant_text(
+    problem: &Problem,
+    spec: &VariantsSpec,
+    choice: &[usize],
+    id: &str,
+) -> String {
     let text = &problem.source.text;
     let title = quoted(&mdof_input::variants::variant_title(&problem.title, id));
     let mut edits: Vec<(std::ops::Range<usize>, String)> = spec
@@ -216,7 +221,7 @@ fn answers(a: &Analysis, asked: &[Asked]) -> Option<Vec<Answer>> {
 
 /// The id of the `i`-th variant (from 1) of `count`: `07`, zero-padded to at least two
 /// digits and to the width of `count`.
-pub fn variant_id(i: usize, count: usize) -> String {
+pub(crate) fn variant_id(i: usize, count: usize) -> String {
     let width = count.to_string().len().max(2);
     format!("{i:0width$}")
 }
@@ -321,7 +326,7 @@ fn csv_field(s: &str) -> String {
 
 /// `variants.csv`: the id, each varied parameter's value in SI units, each answer, and
 /// each omega^2 exactly where it is known.
-pub fn csv(problem: &Problem, spec: &VariantsSpec, variants: &[Variant]) -> String {
+pub(crate) fn csv(problem: &Problem, spec: &VariantsSpec, variants: &[Variant]) -> String {
     let mut head = vec!["id".to_string()];
     head.extend(columns(problem, spec, variants.first()));
     let mut rows = Vec::new();
@@ -334,7 +339,7 @@ pub fn csv(problem: &Problem, spec: &VariantsSpec, variants: &[Variant]) -> Stri
 }
 
 /// A CSV table.
-pub fn csv_table(head: &[String], rows: &[Vec<String>]) -> String {
+pub(crate) fn csv_table(head: &[String], rows: &[Vec<String>]) -> String {
     let line = |fields: &[String]| {
         let mut l = fields
             .iter()
@@ -353,7 +358,11 @@ pub fn csv_table(head: &[String], rows: &[Vec<String>]) -> String {
 
 /// The CSV columns of a variant: each varied parameter with its SI unit, each answer, each
 /// omega^2 exactly.
-pub fn columns(problem: &Problem, spec: &VariantsSpec, first: Option<&Variant>) -> Vec<String> {
+pub(crate) fn columns(
+    problem: &Problem,
+    spec: &VariantsSpec,
+    first: Option<&Variant>,
+) -> Vec<String> {
     let mut head = Vec::new();
     for p in &spec.parameters {
         let unit = problem
@@ -374,7 +383,7 @@ pub fn columns(problem: &Problem, spec: &VariantsSpec, first: Option<&Variant>) 
 }
 
 /// A variant's cells under `columns`.
-pub fn cells(spec: &VariantsSpec, v: &Variant) -> Vec<String> {
+pub(crate) fn cells(spec: &VariantsSpec, v: &Variant) -> Vec<String> {
     let mut row = Vec::new();
     for (p, &i) in spec.parameters.iter().zip(&v.choice) {
         let value = &p.choices[i].value;

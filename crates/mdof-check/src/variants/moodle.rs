@@ -24,7 +24,7 @@ fn cdata(s: &str) -> String {
 }
 
 /// A number for a NUMERICAL answer: a plain decimal with `significant` figures.
-pub fn cloze_number(x: f64, significant: usize) -> String {
+pub(crate) fn cloze_number(x: f64, significant: usize) -> String {
     if x == 0.0 || !x.is_finite() {
         return "0".into();
     }

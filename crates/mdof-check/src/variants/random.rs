@@ -1,14 +1,14 @@
 //! SplitMix64 (Steele, Lea and Flood 2014): a small, fast generator whose stream is a
 //! function of the seed alone, so the same seed chooses the same variants everywhere.
 
-pub struct SplitMix64(u64);
+pub(crate) struct SplitMix64(u64);
 
 impl SplitMix64 {
-    pub fn new(seed: u64) -> SplitMix64 {
+    pub(crate) fn new(seed: u64) -> SplitMix64 {
         SplitMix64(seed)
     }
 
-    pub fn next_u64(&mut self) -> u64 {
+    pub(crate) fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -18,21 +18,21 @@ impl SplitMix64 {
 
     /// A number in 0..n (n > 0), by multiplication (Lemire 2019) without the rejection
     /// step: the bias is below n / 2^64.
-    pub fn below(&mut self, n: u64) -> u64 {
+    pub(crate) fn below(&mut self, n: u64) -> u64 {
         ((u128::from(self.next_u64()) * u128::from(n)) >> 64) as u64
     }
 }
 
 /// The combinations 0..n in a random order, drawn one at a time (a lazy Fisher-Yates
 /// shuffle), so a search that stops early costs only what it drew.
-pub struct Shuffle {
+pub(crate) struct Shuffle {
     rest: Vec<u64>,
     drawn: usize,
     random: SplitMix64,
 }
 
 impl Shuffle {
-    pub fn new(n: u64, seed: u64) -> Shuffle {
+    pub(crate) fn new(n: u64, seed: u64) -> Shuffle {
         Shuffle {
             rest: (0..n).collect(),
             drawn: 0,

@@ -26,7 +26,7 @@ enum Part {
 }
 
 /// The seed that chooses the variants of the sheet's `k`-th problem (from 0).
-pub fn problem_seed(seed: u64, k: usize) -> u64 {
+pub(crate) fn problem_seed(seed: u64, k: usize) -> u64 {
     seed.wrapping_add(k as u64)
 }
 

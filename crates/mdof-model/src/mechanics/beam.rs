@@ -245,7 +245,7 @@ pub(crate) fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Err
 /// Load sharing: `stations` active stations along the beam, each segment's mass split
 /// between its end stations; returns the stations, the shares dropped at the supports and
 /// the number of segments.
-pub fn load_sharing(
+pub(crate) fn load_sharing(
     support: Support,
     l: &RatFunc,
     mass: &RatFunc,
@@ -281,7 +281,7 @@ pub fn load_sharing(
 
 /// The flexibility matrix of stations at the given (numeric, for ordering) positions, and
 /// the formula behind each coefficient.
-pub fn influence(
+pub(crate) fn influence(
     support: Support,
     l: &RatFunc,
     ei: &RatFunc,

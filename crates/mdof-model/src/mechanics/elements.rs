@@ -19,7 +19,7 @@ pub struct Combo(pub Vec<(RatFunc, String)>);
 
 impl Combo {
     /// In the problem-file syntax.
-    pub fn text(&self) -> String {
+    pub(crate) fn text(&self) -> String {
         linear_combination(&Printer::new(Style::Text), &self.0)
     }
 
@@ -29,14 +29,14 @@ impl Combo {
     }
 
     /// The combination as an exact expression in its names.
-    pub fn value(&self) -> RatFunc {
+    pub(crate) fn value(&self) -> RatFunc {
         self.0.iter().fold(RatFunc::zero(), |s, (c, n)| {
             s.add(&c.mul(&RatFunc::var(Var::symbol(n))))
         })
     }
 
     /// The time derivative: every name primed.
-    pub fn rate(&self) -> Combo {
+    pub(crate) fn rate(&self) -> Combo {
         Combo(
             self.0
                 .iter()
@@ -46,19 +46,19 @@ impl Combo {
     }
 
     /// The combination negated.
-    pub fn neg(&self) -> Combo {
+    pub(crate) fn neg(&self) -> Combo {
         Combo(self.0.iter().map(|(c, n)| (c.neg(), n.clone())).collect())
     }
 
     /// Whether the first term is negative (the combination reads better negated).
-    pub fn leads_negative(&self) -> bool {
+    pub(crate) fn leads_negative(&self) -> bool {
         self.0
             .first()
             .is_some_and(|(c, _)| signed_coefficient(&Printer::new(Style::Text), c).0)
     }
 
     /// Without the names of moving grounds.
-    pub fn without(&self, names: &[String]) -> Combo {
+    pub(crate) fn without(&self, names: &[String]) -> Combo {
         Combo(
             self.0
                 .iter()
@@ -78,7 +78,7 @@ impl Combo {
 }
 
 /// `c*name` or `c*(a + b)`, in the problem-file syntax, with `c`'s sign in front.
-pub fn product_text(c: &RatFunc, of: &str, single: bool) -> String {
+pub(crate) fn product_text(c: &RatFunc, of: &str, single: bool) -> String {
     let (negative, coeff) = signed_coefficient(&Printer::new(Style::Text), c);
     let body = match (coeff, single) {
         (None, _) => of.to_string(),
@@ -109,7 +109,7 @@ fn end_combo(end: &End, names: &[String]) -> Combo {
 }
 
 /// The elongation of a connector: the displacement of `to` less that of `from`.
-pub fn elongation(c: &Connector, names: &[String]) -> Combo {
+pub(crate) fn elongation(c: &Connector, names: &[String]) -> Combo {
     let mut out = end_combo(&c.to, names);
     for (k, n) in end_combo(&c.from, names).0 {
         out.push(k.neg(), &n);
@@ -123,7 +123,7 @@ pub struct EnergyTerm {
     /// In the problem-file syntax.
     pub text: String,
     /// The term exactly.
-    pub value: RatFunc,
+    pub(crate) value: RatFunc,
 }
 
 /// The energies and forces the elements imply.
@@ -255,7 +255,7 @@ fn check_positive(problem: &Problem, el: &Elements) -> Result<(), Error> {
 }
 
 /// The energies and forces the elements imply.
-pub fn implied(problem: &Problem, el: &Elements) -> Result<Implied, Error> {
+pub(crate) fn implied(problem: &Problem, el: &Elements) -> Result<Implied, Error> {
     check_positive(problem, el)?;
     let names: Vec<String> = problem.coordinates.iter().map(|c| c.name.clone()).collect();
     let n = names.len();
@@ -369,7 +369,7 @@ pub struct Network {
 /// The three routes to the equations of motion: Lagrange's equation from the implied
 /// energies, Newton's second law per coordinate, the influence coefficients; the last two
 /// checked against the first, exactly.
-pub fn derive(
+pub(crate) fn derive(
     problem: &Problem,
     el: &Elements,
 ) -> Result<(super::lagrange::Derivation, Network), Error> {

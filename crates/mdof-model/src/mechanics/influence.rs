@@ -77,7 +77,7 @@ fn columns(list: &[Connector], n: usize) -> Vec<Column> {
 }
 
 /// The stiffness and damping influence coefficients of an element network, from its springs and dampers.
-pub fn influence(problem: &Problem, el: &Elements) -> Influence {
+pub(crate) fn influence(problem: &Problem, el: &Elements) -> Influence {
     let n = problem.coordinates.len();
     Influence {
         stiffness: columns(&el.springs, n),
@@ -99,7 +99,7 @@ pub fn matrix(columns: &[Column], n: usize) -> Matrix {
 }
 
 /// The influence coefficients against Lagrange's K and C.
-pub fn check(
+pub(crate) fn check(
     problem: &Problem,
     inf: &Influence,
     stiffness: &Matrix,

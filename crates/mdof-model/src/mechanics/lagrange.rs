@@ -68,15 +68,15 @@ pub struct Derivation {
     /// equilibrium (T2, U2, D2), whose Hessians are M, K and C.
     pub quadratic: Option<[RatFunc; 3]>,
     /// The linearised equations about the equilibrium.
-    pub linear: Linear,
+    pub(crate) linear: Linear,
 }
 
 /// What varies in time: the coordinates, and the base motions.
-pub struct Motion<'a> {
+pub(crate) struct Motion<'a> {
     /// The generalised coordinates.
-    pub coordinates: &'a [Coordinate],
+    pub(crate) coordinates: &'a [Coordinate],
     /// Base motions (a parameter, its velocity, its acceleration): known functions of time.
-    pub moving: &'a [(Var, Var, Var)],
+    pub(crate) moving: &'a [(Var, Var, Var)],
 }
 
 impl TimeDependence for Motion<'_> {
@@ -102,7 +102,7 @@ impl TimeDependence for Motion<'_> {
 }
 
 /// Lagrange's equation for each coordinate of the energies, the static equilibrium, and the linear system about it (cross-checked against the full non-linear equations).
-pub fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Error> {
+pub(crate) fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Error> {
     let coords = &problem.coordinates;
     let n = coords.len();
     let moving = problem.base_motion();

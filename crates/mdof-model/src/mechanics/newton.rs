@@ -42,7 +42,7 @@ pub struct ForceTerm {
     /// The signed coefficient of the deformation in the force on the coordinate.
     pub coefficient: RatFunc,
     /// The force on the coordinate, exactly.
-    pub value: RatFunc,
+    pub(crate) value: RatFunc,
     /// In the problem-file syntax: `k2*(x2 - x1)`, `-k1*x1`.
     pub text: String,
     /// For an applied force: the force (the deformation then holds its printed form).
@@ -67,7 +67,7 @@ pub struct NewtonEquation {
 }
 
 /// The sum of the forces as text: `-k1*x1 + k2*(x2 - x1)`.
-pub fn sum_text(forces: &[ForceTerm]) -> String {
+pub(crate) fn sum_text(forces: &[ForceTerm]) -> String {
     let mut out = String::new();
     for f in forces {
         let t = &f.text;
@@ -112,7 +112,7 @@ fn term(source: Source, lever: RatFunc, deformation: Combo, scale: RatFunc) -> F
 }
 
 /// Newton's second law for every coordinate, in the order of the coordinates.
-pub fn equations(problem: &Problem, el: &Elements) -> Vec<NewtonEquation> {
+pub(crate) fn equations(problem: &Problem, el: &Elements) -> Vec<NewtonEquation> {
     let names: Vec<String> = problem.coordinates.iter().map(|c| c.name.clone()).collect();
     let n = names.len();
     (0..n)
@@ -214,7 +214,11 @@ fn rearrange(problem: &Problem, mass: &RatFunc, i: usize, forces: &[ForceTerm]) 
 }
 
 /// Newton's rearranged equations against Lagrange's linear system: M, C, K and f alike.
-pub fn check(problem: &Problem, newton: &[NewtonEquation], linear: &Linear) -> Result<(), Error> {
+pub(crate) fn check(
+    problem: &Problem,
+    newton: &[NewtonEquation],
+    linear: &Linear,
+) -> Result<(), Error> {
     let n = problem.coordinates.len();
     for eq in newton {
         let i = eq.coordinate;

@@ -9,14 +9,14 @@ use mdof_algebra::RatFunc;
 use mdof_input::schema::Support;
 
 /// beta_n L of a uniform cantilever's first three modes.
-pub const CANTILEVER_BETA_L: [f64; 3] = [
+pub(crate) const CANTILEVER_BETA_L: [f64; 3] = [
     1.875_104_068_711_961,
     4.694_091_132_974_175,
     7.854_757_438_237_613,
 ];
 
 /// C_n = omega_n sqrt(m L^3/EI) of the exact Euler-Bernoulli beam.
-pub fn exact_coefficients(support: Support) -> [f64; 3] {
+pub(crate) fn exact_coefficients(support: Support) -> [f64; 3] {
     match support {
         Support::Cantilever => CANTILEVER_BETA_L.map(|b| b * b),
         Support::SimplySupported => {
@@ -55,7 +55,7 @@ pub struct Study {
 }
 
 /// The lumped model with L = EI = m = 1: exact flexibility, then the numeric eigen-solution.
-pub fn lumped_coefficients(support: Support, stations: usize) -> Vec<f64> {
+pub(crate) fn lumped_coefficients(support: Support, stations: usize) -> Vec<f64> {
     let one = RatFunc::one();
     let (st, _, _) = beam::load_sharing(support, &one, &one, stations);
     let pos: Vec<f64> = st

@@ -24,7 +24,7 @@ pub struct Dunkerley {
 }
 
 /// Dunkerley's estimate from the dynamic matrix D = a M; None when its trace is zero.
-pub fn dunkerley(dynamic: &Matrix) -> Option<Dunkerley> {
+pub(crate) fn dunkerley(dynamic: &Matrix) -> Option<Dunkerley> {
     let terms: Vec<RatFunc> = (0..dynamic.rows())
         .map(|i| dynamic.get(i, i).clone())
         .collect();
@@ -53,13 +53,13 @@ pub struct Rayleigh {
 }
 
 /// The static deflection under the weights m_i g, up to the factor g: F (M 1).
-pub fn static_shape(flexibility: &Matrix, mass: &Matrix) -> Vec<RatFunc> {
+pub(crate) fn static_shape(flexibility: &Matrix, mass: &Matrix) -> Vec<RatFunc> {
     let ones = vec![RatFunc::one(); mass.rows()];
     flexibility.mul_vec(&mass.mul_vec(&ones))
 }
 
 /// Rayleigh's quotient of a trial vector; None when u^T M u is zero.
-pub fn rayleigh(
+pub(crate) fn rayleigh(
     mass: &Matrix,
     stiffness: &Matrix,
     trial: Vec<RatFunc>,
@@ -94,7 +94,7 @@ pub struct Whirling {
 }
 
 /// The whirling speed of a shaft with point loads by the energy method and by Dunkerley's; None when a sum is zero.
-pub fn whirling(flexibility: &Matrix, mass: &Matrix, g: &RatFunc) -> Option<Whirling> {
+pub(crate) fn whirling(flexibility: &Matrix, mass: &Matrix, g: &RatFunc) -> Option<Whirling> {
     let n = mass.rows();
     let weights: Vec<RatFunc> = (0..n).map(|i| mass.get(i, i).mul(g)).collect();
     let deflections = flexibility.mul_vec(&weights);

@@ -71,7 +71,7 @@ fn estimate_numeric(op: &Operator, factor: f64, shift: f64) -> f64 {
 }
 
 /// The sweeping matrix that removes the given modes (exact).
-pub fn sweeping_exact(modes: &[Vec<RatFunc>], mass: &Matrix, kind: Orthogonality) -> Matrix {
+pub(crate) fn sweeping_exact(modes: &[Vec<RatFunc>], mass: &Matrix, kind: Orthogonality) -> Matrix {
     let n = mass.rows();
     let mut s = Matrix::identity(n);
     for u in modes {
@@ -122,7 +122,7 @@ fn pivot_exact(v: &[RatFunc]) -> Option<usize> {
 /// A fixed number of exact iterations from `start`.
 /// Why an exact iteration stopped.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub enum ExactStall {
+pub(crate) enum ExactStall {
     /// D u vanished: the trial vector lies in what has been swept out.
     Vanished,
     /// The iterates in the parameters outgrew `MAX_ITERATE_SIZE` (after this many steps).
@@ -131,7 +131,7 @@ pub enum ExactStall {
 
 /// The largest size an exact iterate's entry may reach: its terms weighted by the bits of
 /// their coefficients (beyond this, exact arithmetic in the parameters gets slow).
-pub const MAX_ITERATE_SIZE: u64 = 2500;
+pub(crate) const MAX_ITERATE_SIZE: u64 = 2500;
 
 fn size(f: &RatFunc) -> u64 {
     [f.num(), f.den()]
@@ -278,7 +278,7 @@ pub fn mass_cosine(u: &[f64], v: &[f64], mass: &Dense) -> f64 {
 }
 
 /// A vector of rationals as constant rational functions.
-pub fn q_vector(v: &[Q]) -> Vec<RatFunc> {
+pub(crate) fn q_vector(v: &[Q]) -> Vec<RatFunc> {
     v.iter().map(|q| RatFunc::constant(q.clone())).collect()
 }
 

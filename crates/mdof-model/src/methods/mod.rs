@@ -18,7 +18,7 @@ use mdof_input::schema::Problem;
 use mdof_input::schema::Trial;
 
 /// Iterations allowed when iterating to a tolerance.
-pub const ITERATION_CAP: usize = 2000;
+pub(crate) const ITERATION_CAP: usize = 2000;
 
 /// One run of matrix iteration, converging to one mode.
 #[derive(Clone, Debug)]

@@ -93,7 +93,7 @@ fn norm_inf(a: &Dense) -> f64 {
 }
 
 /// Cholesky factor L of a symmetric positive definite M (lower triangular).
-pub fn cholesky(m: &Dense) -> Result<Dense, ModalError> {
+pub(crate) fn cholesky(m: &Dense) -> Result<Dense, ModalError> {
     if m.iter().flatten().any(|x| !x.is_finite()) {
         return Err(ModalError::NotFinite);
     }
@@ -270,7 +270,7 @@ pub fn checks(
 }
 
 /// Scale a mode in place; afterwards its first non-zero component is positive.
-pub fn normalise(x: &mut [f64], mass: &Dense, scaling: Scaling) {
+pub(crate) fn normalise(x: &mut [f64], mass: &Dense, scaling: Scaling) {
     let biggest = x.iter().map(|v| v.abs()).fold(0.0, f64::max);
     if biggest == 0.0 {
         return;

@@ -28,7 +28,7 @@ pub struct Lower<'a> {
 
 impl Lower<'_> {
     /// Y = A X for the whole symmetric A, column by column.
-    pub fn mul(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+    pub(crate) fn mul(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
         for c in 0..x.ncols() {
             let xc = x.col(c).try_as_col_major().expect("a column").as_slice();
             let yc = y
@@ -110,12 +110,12 @@ pub struct Factor {
     symbolic: SymbolicCholesky<usize>,
     values: Vec<f64>,
     /// Entries of the factor L.
-    pub factor_entries: usize,
+    pub(crate) factor_entries: usize,
 }
 
 impl Factor {
     /// Factorise the symmetric matrix given by its lower triangle.
-    pub fn new(a: Lower<'_>) -> Result<Factor, ModalError> {
+    pub(crate) fn new(a: Lower<'_>) -> Result<Factor, ModalError> {
         let pattern = SymbolicSparseColMatRef::new_checked(a.n, a.n, a.col_ptr, None, a.row_idx);
         let matrix = SparseColMatRef::new(pattern, a.values);
         let symbolic = factorize_symbolic_cholesky(
@@ -157,7 +157,7 @@ impl Factor {
     }
 
     /// X = A^-1 X in place, for every column of X.
-    pub fn solve(&self, x: MatMut<'_, f64>) {
+    pub(crate) fn solve(&self, x: MatMut<'_, f64>) {
         let mut scratch = MemBuffer::new(
             self.symbolic
                 .solve_in_place_scratch::<f64>(x.ncols(), Par::Seq),

@@ -18,7 +18,7 @@ use std::collections::HashMap;
 pub const EXACT_RESPONSE_DOF: usize = 4;
 
 /// The imaginary unit's symbol in closed forms.
-pub fn unit() -> Var {
+pub(crate) fn unit() -> Var {
     Var::symbol("j")
 }
 
@@ -46,13 +46,13 @@ fn map(c: &Complex, f: impl Fn(&RatFunc) -> RatFunc) -> Complex {
 
 impl Ratio {
     /// num/den simplified; None when den is zero.
-    pub fn new(num: Complex, den: Complex) -> Option<Ratio> {
+    pub(crate) fn new(num: Complex, den: Complex) -> Option<Ratio> {
         Ratio::simplified(num, den, true)
     }
 
     /// num/den with common factors cancelled but the scale kept (a modal term keeps its
     /// modal mass, stiffness and damping in the denominator).
-    pub fn scaled(num: Complex, den: Complex) -> Option<Ratio> {
+    pub(crate) fn scaled(num: Complex, den: Complex) -> Option<Ratio> {
         Ratio::simplified(num, den, false)
     }
 
@@ -122,7 +122,7 @@ impl Ratio {
     }
 
     /// In the problem-file syntax, `j` the imaginary unit.
-    pub fn text(&self) -> String {
+    pub(crate) fn text(&self) -> String {
         let n = complex_text(&self.num);
         if self.den == Complex::one() {
             return n;
@@ -142,7 +142,7 @@ impl Ratio {
     }
 
     /// Its value at omega = `w` (rad/s) and the parameter values; None where one is missing.
-    pub fn eval(&self, w: f64, value: &dyn Fn(Var) -> Option<f64>) -> Option<c64> {
+    pub(crate) fn eval(&self, w: f64, value: &dyn Fn(Var) -> Option<f64>) -> Option<c64> {
         let o = omega();
         let at = |v: Var| if v == o { Some(w) } else { value(v) };
         let (nr, ni) = self.num.eval_f64(&at)?;
@@ -163,7 +163,7 @@ fn terms(c: &Complex) -> usize {
 
 /// A real part in the problem-file syntax, grouped by ascending powers of omega
 /// (`k1*k2 - (k1*m2 + k2*m1 + k2*m2)*omega^2 + m1*m2*omega^4`).
-pub fn text(x: &RatFunc) -> String {
+pub(crate) fn text(x: &RatFunc) -> String {
     let w = omega();
     if !x.den().is_constant() || !x.depends_on(w) {
         return print::text(x);
@@ -322,14 +322,14 @@ impl ClosedForm {
     }
 
     /// Its value at omega = `w` (rad/s) and the parameter values.
-    pub fn eval(&self, w: f64, value: &dyn Fn(Var) -> Option<f64>) -> Option<c64> {
+    pub(crate) fn eval(&self, w: f64, value: &dyn Fn(Var) -> Option<f64>) -> Option<c64> {
         self.terms
             .iter()
             .try_fold(c64::new(0.0, 0.0), |s, t| Some(s + t.eval(w, value)?))
     }
 
     /// The two sums are the same function (cross-multiplied, exactly).
-    pub fn same(&self, other: &ClosedForm) -> Option<bool> {
+    pub(crate) fn same(&self, other: &ClosedForm) -> Option<bool> {
         let (a, b) = (self.combined()?, other.combined()?);
         Some(a.num.mul(&b.den).sub(&b.num.mul(&a.den)).is_zero())
     }
@@ -341,7 +341,7 @@ impl ClosedForm {
 }
 
 /// The impedance `Z(omega) = K - omega^2 M + j omega C`.
-pub fn impedance(m: &Matrix, c: &Matrix, k: &Matrix) -> Vec<Vec<Complex>> {
+pub(crate) fn impedance(m: &Matrix, c: &Matrix, k: &Matrix) -> Vec<Vec<Complex>> {
     let w = RatFunc::var(omega());
     let w2 = w.mul(&w);
     let n = m.rows();
@@ -369,7 +369,7 @@ pub struct Direct {
     /// det Z factored over the rationals in omega, when it is real (undamped) and factors.
     pub factored: Option<Factorisation>,
     /// `[output][input]`.
-    pub frf: Vec<Vec<ClosedForm>>,
+    pub(crate) frf: Vec<Vec<ClosedForm>>,
 }
 
 /// `det(Z with column k replaced by b) / det Z` simplified.
@@ -424,7 +424,7 @@ pub(crate) fn direct(
 }
 
 /// The steady-state amplitude `X_k = det(Z with column k replaced by F) / det Z`.
-pub fn amplitude(direct: &Direct, k: usize, load: &[Complex]) -> Option<ClosedForm> {
+pub(crate) fn amplitude(direct: &Direct, k: usize, load: &[Complex]) -> Option<ClosedForm> {
     let zm = as_matrix(&direct.impedance);
     let r = cramer(&zm, &direct.det, k, load)?;
     Some(ClosedForm {
@@ -442,7 +442,7 @@ pub struct Modal {
     /// c_r: phi_r^T C phi_r, or 2 zeta_r omega_r m_r for modal damping.
     pub damping: Vec<RatFunc>,
     /// The modal forces phi_r^T b of each input: `[input][mode]`.
-    pub forces: Vec<Vec<Complex>>,
+    pub(crate) forces: Vec<Vec<Complex>>,
     /// `[output][input]`, one term per mode that the pair sees.
     pub frf: Vec<Vec<ClosedForm>>,
     /// The mode of each term: `[output][input][term]`.
@@ -450,7 +450,7 @@ pub struct Modal {
 }
 
 /// What damps the modes in the modal route.
-pub enum ModalDampingExact<'a> {
+pub(crate) enum ModalDampingExact<'a> {
     /// phi^T C phi (zero for an undamped system).
     Matrix(&'a Matrix),
     /// zeta_r: c_r = 2 zeta_r sqrt(k_r m_r).
@@ -531,7 +531,7 @@ pub(crate) fn modal(
 }
 
 /// The modal sum for a load `F` (by input): the amplitude of output `k`.
-pub fn modal_amplitude(
+pub(crate) fn modal_amplitude(
     shapes: &[Vec<RatFunc>],
     modal: &Modal,
     k: usize,

@@ -8,13 +8,13 @@ use mdof_algebra::var::Func;
 use mdof_algebra::{Monomial, Poly, RatFunc, Var};
 
 #[derive(Clone, Debug)]
-pub struct Harmonic {
+pub(crate) struct Harmonic {
     /// Omega, exactly (in the parameters).
-    pub frequency: RatFunc,
+    pub(crate) frequency: RatFunc,
     /// The complex amplitude A + j B on each forced coordinate.
-    pub amplitudes: Vec<(usize, Complex)>,
+    pub(crate) amplitudes: Vec<(usize, Complex)>,
     /// The parts of forces that are not harmonic at Omega (constant loads, other frequencies).
-    pub rest: Vec<(usize, RatFunc)>,
+    pub(crate) rest: Vec<(usize, RatFunc)>,
 }
 
 /// The harmonic kernel of a term: (is it a sine, the frequency w of sin(w t) or cos(w t)).
@@ -33,7 +33,7 @@ fn harmonic_kernel(v: Var, t: Var) -> Option<(bool, RatFunc)> {
 }
 
 /// The harmonic forces, when some force is harmonic in time.
-pub fn harmonic(forces: &[RatFunc]) -> Option<Harmonic> {
+pub(crate) fn harmonic(forces: &[RatFunc]) -> Option<Harmonic> {
     let t = Var::symbol("t");
     let mut frequency: Option<RatFunc> = None;
     let mut amplitudes = Vec::new();

@@ -426,7 +426,7 @@ pub(crate) fn frequencies(
 }
 
 /// Points of a sweep without a `frequencies` key.
-pub const DEFAULT_POINTS: usize = 400;
+pub(crate) const DEFAULT_POINTS: usize = 400;
 
 /// `points` frequencies from `a` to `b`, both ends included.
 pub fn sweep_points(a: f64, b: f64, points: usize, spacing: Spacing) -> Vec<f64> {

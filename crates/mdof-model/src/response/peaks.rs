@@ -82,7 +82,7 @@ fn crossing(eval: &dyn Fn(f64) -> Option<c64>, mut lo: f64, mut hi: f64, level: 
 }
 
 /// The peaks of |H| inside the sweep, refined, with their half-power points.
-pub fn peaks(
+pub(crate) fn peaks(
     omegas: &[f64],
     values: &[Option<c64>],
     eval: &dyn Fn(f64) -> Option<c64>,
@@ -141,7 +141,7 @@ pub fn peaks(
 }
 
 /// The minima of |H| inside the sweep, refined: (omega, |H|).
-pub fn minima(
+pub(crate) fn minima(
     omegas: &[f64],
     values: &[Option<c64>],
     eval: &dyn Fn(f64) -> Option<c64>,

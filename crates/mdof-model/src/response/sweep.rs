@@ -14,11 +14,11 @@ use faer::{c64, Mat};
 #[derive(Clone, Debug)]
 pub struct Excitation {
     /// The stiffness part, one entry per coordinate.
-    pub b0: Vec<f64>,
+    pub(crate) b0: Vec<f64>,
     /// The damping part (times j omega).
-    pub b1: Vec<f64>,
+    pub(crate) b1: Vec<f64>,
     /// The inertia part (times -omega^2).
-    pub b2: Vec<f64>,
+    pub(crate) b2: Vec<f64>,
 }
 
 impl Excitation {
@@ -34,7 +34,7 @@ impl Excitation {
     }
 
     /// b at omega = `w` (rad/s).
-    pub fn at(&self, w: f64) -> Vec<c64> {
+    pub(crate) fn at(&self, w: f64) -> Vec<c64> {
         (0..self.b0.len())
             .map(|a| c64::new(self.b0[a] - w * w * self.b2[a], w * self.b1[a]))
             .collect()
@@ -48,7 +48,7 @@ impl Excitation {
 }
 
 /// Responses `[frequency][input][output]`; None at a frequency where Z is singular.
-pub type Sweep = Vec<Option<Vec<Vec<c64>>>>;
+pub(crate) type Sweep = Vec<Option<Vec<Vec<c64>>>>;
 
 fn finite(a: &Dense) -> bool {
     a.iter().flatten().all(|x| x.is_finite())
@@ -79,7 +79,7 @@ fn pick(x: &[Vec<c64>], outputs: &[usize]) -> Vec<Vec<c64>> {
 }
 
 /// `Z(omega)^-1 b` for every input (every coordinate), or None when Z is singular there.
-pub fn solve_at(
+pub(crate) fn solve_at(
     m: &Dense,
     c: &Dense,
     k: &Dense,
@@ -191,16 +191,16 @@ pub struct ComplexModes {
     /// The eigenvalues s_r, both of each conjugate pair.
     pub poles: Vec<c64>,
     /// The displacement parts psi_r (every coordinate).
-    pub shapes: Vec<Vec<c64>>,
+    pub(crate) shapes: Vec<Vec<c64>>,
     /// a_r = psi_r^T (2 s_r M + C) psi_r.
     pub norms: Vec<c64>,
     /// Rigid-body modes without damping, kept as real modes: (shape, modal mass).
-    pub rigid: Vec<(Vec<f64>, f64)>,
+    pub(crate) rigid: Vec<(Vec<f64>, f64)>,
 }
 
 /// The complex modes, in the coordinates of the real modes (rigid-body modes that the
 /// damping does not touch kept apart): None when the eigenproblem is defective.
-pub fn complex_modes(
+pub(crate) fn complex_modes(
     m: &Dense,
     c: &Dense,
     k: &Dense,
@@ -314,7 +314,7 @@ pub fn complex_modes(
 }
 
 /// The modal route over the complex modes.
-pub fn state_space(
+pub(crate) fn state_space(
     cm: &ComplexModes,
     inputs: &[Excitation],
     outputs: &[usize],

@@ -4,15 +4,15 @@
 /// An axis from `lo` to `hi` with a tick every `step`, a round value
 /// (1, 2, 2.5 or 5 × 10^k); every tick label has the same decimals.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Axis {
-    pub lo: f64,
-    pub hi: f64,
-    pub step: f64,
-    pub decimals: usize,
+pub(crate) struct Axis {
+    pub(crate) lo: f64,
+    pub(crate) hi: f64,
+    pub(crate) step: f64,
+    pub(crate) decimals: usize,
 }
 
 /// The smallest round step at least `raw`; a whole number when `integer`.
-pub fn nice_step(raw: f64, integer: bool) -> f64 {
+pub(crate) fn nice_step(raw: f64, integer: bool) -> f64 {
     if !(raw.is_finite() && raw > 0.0) {
         return 1.0;
     }
@@ -30,7 +30,7 @@ pub fn nice_step(raw: f64, integer: bool) -> f64 {
 }
 
 /// The decimals that print every multiple of `step` exactly.
-pub fn decimals_of(step: f64) -> usize {
+pub(crate) fn decimals_of(step: f64) -> usize {
     (0..=12)
         .find(|&d| {
             let v = step * 10f64.powi(d as i32);
@@ -42,7 +42,7 @@ pub fn decimals_of(step: f64) -> usize {
 impl Axis {
     /// Loose labelling: the ticks at or around `min` and `max` end the axis, about
     /// `intervals` intervals apart; whole-number steps for `integer` data.
-    pub fn loose(min: f64, max: f64, intervals: usize, integer: bool) -> Axis {
+    pub(crate) fn loose(min: f64, max: f64, intervals: usize, integer: bool) -> Axis {
         let (mut min, mut max) = (min.min(max), min.max(max));
         if !(min.is_finite() && max.is_finite()) {
             (min, max) = (0.0, 1.0);
@@ -64,7 +64,7 @@ impl Axis {
 
     /// Ticks at round values inside `min .. max` widened by `pad` of the span on each
     /// side, which ends the axis: no point sits on the frame.
-    pub fn inside(min: f64, max: f64, intervals: usize, integer: bool, pad: f64) -> Axis {
+    pub(crate) fn inside(min: f64, max: f64, intervals: usize, integer: bool, pad: f64) -> Axis {
         let loose = Axis::loose(min, max, intervals, integer);
         let (min, max) = (min.min(max), min.max(max));
         let span = if max > min {
@@ -81,7 +81,13 @@ impl Axis {
 
     /// Loose labelling, the ends pushed out by `pad` of the span where a value sits on
     /// them (the ticks stay at round values): no point sits on the frame.
-    pub fn loose_clear(min: f64, max: f64, intervals: usize, integer: bool, pad: f64) -> Axis {
+    pub(crate) fn loose_clear(
+        min: f64,
+        max: f64,
+        intervals: usize,
+        integer: bool,
+        pad: f64,
+    ) -> Axis {
         let mut a = Axis::loose(min, max, intervals, integer);
         let room = pad * (a.hi - a.lo);
         if min.min(max) - a.lo < room {
@@ -94,7 +100,7 @@ impl Axis {
     }
 
     /// From 0 to the tick at or above `max`.
-    pub fn from_zero(max: f64, intervals: usize) -> Axis {
+    pub(crate) fn from_zero(max: f64, intervals: usize) -> Axis {
         let max = if max.is_finite() && max > 0.0 {
             max
         } else {
@@ -104,7 +110,7 @@ impl Axis {
     }
 
     /// The multiples of the step from `lo` to `hi`.
-    pub fn ticks(&self) -> Vec<f64> {
+    pub(crate) fn ticks(&self) -> Vec<f64> {
         let first = (self.lo / self.step - 1e-9).ceil() as i64;
         let last = (self.hi / self.step + 1e-9).floor() as i64;
         let k = 10f64.powi(self.decimals as i32);
@@ -114,7 +120,7 @@ impl Axis {
     }
 
     /// A tick value with the axis's decimals.
-    pub fn label(&self, v: f64) -> String {
+    pub(crate) fn label(&self, v: f64) -> String {
         let s = format!("{:.*}", self.decimals, v);
         match s.strip_prefix('-') {
             Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
@@ -123,7 +129,7 @@ impl Axis {
     }
 
     /// `v` as a fraction of the axis.
-    pub fn at(&self, v: f64) -> f64 {
+    pub(crate) fn at(&self, v: f64) -> f64 {
         (v - self.lo) / (self.hi - self.lo)
     }
 }
@@ -132,7 +138,7 @@ impl Axis {
 /// apart edge to edge and inside `[lo, hi]`, each moved as little as the others allow:
 /// labels that would touch form a cluster centred on their wishes. None when the labels
 /// are wider than the room.
-pub fn spread(want: &[f64], widths: &[f64], gap: f64, lo: f64, hi: f64) -> Option<Vec<f64>> {
+pub(crate) fn spread(want: &[f64], widths: &[f64], gap: f64, lo: f64, hi: f64) -> Option<Vec<f64>> {
     let n = want.len().min(widths.len());
     let total: f64 = widths[..n].iter().sum::<f64>() + gap * n.saturating_sub(1) as f64;
     if total > hi - lo {

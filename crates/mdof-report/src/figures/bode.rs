@@ -12,21 +12,21 @@ use crate::number::short;
 
 /// One curve: its legend and, per frequency, (|H|, phase in degrees) where defined.
 #[derive(Clone, Debug)]
-pub struct BodeSeries {
-    pub label: Label,
-    pub points: Vec<Option<(f64, f64)>>,
+pub(crate) struct BodeSeries {
+    pub(crate) label: Label,
+    pub(crate) points: Vec<Option<(f64, f64)>>,
 }
 
 #[derive(Clone, Debug)]
-pub struct Bode<'a> {
+pub(crate) struct Bode<'a> {
     /// The frequencies, in the unit of `x_label`, ascending.
-    pub x: &'a [f64],
-    pub series: Vec<BodeSeries>,
+    pub(crate) x: &'a [f64],
+    pub(crate) series: Vec<BodeSeries>,
     /// Natural frequencies to mark (same unit), with their labels.
-    pub marks: Vec<(f64, Label)>,
-    pub log_x: bool,
-    pub x_label: &'a str,
-    pub magnitude_label: &'a str,
+    pub(crate) marks: Vec<(f64, Label)>,
+    pub(crate) log_x: bool,
+    pub(crate) x_label: &'a str,
+    pub(crate) magnitude_label: &'a str,
 }
 
 const TICK: f64 = 4.0;
@@ -39,7 +39,7 @@ const MAX_POINTS: usize = 600;
 const MAX_DB_SPAN: f64 = 160.0;
 
 /// The stroke of the i-th curve.
-pub fn series_stroke(i: usize) -> Stroke {
+pub(crate) fn series_stroke(i: usize) -> Stroke {
     match i % 4 {
         0 => Stroke::solid(Colour::Blue, 1.8),
         1 => Stroke::dashed(Colour::Red, 1.8, Dash::DASHED),
@@ -102,7 +102,7 @@ fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
 }
 
 /// Phases made continuous along a curve (jumps over 180 degrees removed).
-pub fn unwrap_degrees(points: &[Option<(f64, f64)>]) -> Vec<Option<(f64, f64)>> {
+pub(crate) fn unwrap_degrees(points: &[Option<(f64, f64)>]) -> Vec<Option<(f64, f64)>> {
     let mut last: Option<f64> = None;
     points
         .iter()
@@ -386,21 +386,21 @@ impl Bode<'_> {
     }
 
     /// The figure as an SVG document.
-    pub fn svg(&self) -> String {
+    pub(crate) fn svg(&self) -> String {
         super::svg::render(&self.scene())
     }
 
     /// The figure as a TikZ picture.
-    pub fn tikz(&self) -> String {
+    pub(crate) fn tikz(&self) -> String {
         super::tikz::render(&self.scene())
     }
 }
 
 /// The Nyquist plot of a receptance: Im H against Re H, equal scales, the origin marked.
 #[derive(Clone, Debug)]
-pub struct Nyquist<'a> {
-    pub points: &'a [(f64, f64)],
-    pub label: Label,
+pub(crate) struct Nyquist<'a> {
+    pub(crate) points: &'a [(f64, f64)],
+    pub(crate) label: Label,
 }
 
 const NYQUIST_H: f64 = 260.0;
@@ -527,12 +527,12 @@ impl Nyquist<'_> {
     }
 
     /// The figure as an SVG document.
-    pub fn svg(&self) -> String {
+    pub(crate) fn svg(&self) -> String {
         super::svg::render(&self.scene())
     }
 
     /// The figure as a TikZ picture.
-    pub fn tikz(&self) -> String {
+    pub(crate) fn tikz(&self) -> String {
         super::tikz::render(&self.scene())
     }
 }

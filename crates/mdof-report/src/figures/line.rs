@@ -29,11 +29,11 @@ pub struct LineChart<'a> {
 #[derive(Clone, Debug)]
 pub struct Series<'a> {
     /// The (x, y) points, in order along the curve.
-    pub points: &'a [(f64, f64)],
+    pub(crate) points: &'a [(f64, f64)],
     /// In the legend; None for a chart of one unlabelled series.
     pub(crate) label: Option<Label>,
     /// A dot at every point (a sequence of estimates), or a plain curve (a history).
-    pub dots: bool,
+    pub(crate) dots: bool,
 }
 
 impl<'a> Series<'a> {

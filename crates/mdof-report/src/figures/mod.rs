@@ -6,7 +6,7 @@
 //!
 //! Names are typeset the way the LaTeX does (`theta1` is θ₁ in SVG, `$\theta_{1}$` in
 //! TikZ); numbers carry the tables' significant figures; axes tick at round values.
-//! A figure is at most [`WIDTH`] units wide: 560 px in SVG, 16.4 cm in TikZ, inside an
+//! A figure is at most `WIDTH` units wide: 560 px in SVG, 16.4 cm in TikZ, inside an
 //! A4 page's text width with 2.2 cm margins (16.6 cm), so it never needs scaling.
 
 mod axis;
@@ -25,8 +25,8 @@ pub use line::{LineChart, Series};
 pub use modes::{End, Ends, ModeShapes, ModeTrace};
 
 /// The width of every figure, in scene units (SVG px; 10/12 pt in TikZ).
-pub const WIDTH: f64 = 560.0;
+pub(crate) const WIDTH: f64 = 560.0;
 /// The blank border around a figure's content.
 const MARGIN: f64 = 8.0;
 /// Significant figures of the numbers in a figure unless told: as in the tables.
-pub const DIGITS: usize = 4;
+pub(crate) const DIGITS: usize = 4;

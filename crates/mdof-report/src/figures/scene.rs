@@ -26,7 +26,7 @@ pub(crate) enum Colour {
 
 impl Colour {
     /// `RRGGBB`.
-    pub fn hex(self) -> &'static str {
+    pub(crate) fn hex(self) -> &'static str {
         match self {
             Colour::Ink => "222222",
             Colour::Muted => "444444",
@@ -40,7 +40,7 @@ impl Colour {
     }
 
     /// The name the TikZ back end defines the colour under.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Colour::Ink => "mdofink",
             Colour::Muted => "mdofmuted",
@@ -62,26 +62,26 @@ pub(crate) enum Dash {
 }
 
 impl Dash {
-    pub const DASHED: Dash = Dash::Pattern(5.0, 3.0);
-    pub const DOTTED: Dash = Dash::Pattern(1.5, 2.0);
+    pub(crate) const DASHED: Dash = Dash::Pattern(5.0, 3.0);
+    pub(crate) const DOTTED: Dash = Dash::Pattern(1.5, 2.0);
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Stroke {
-    pub colour: Colour,
-    pub width: f64,
-    pub dash: Dash,
+    pub(crate) colour: Colour,
+    pub(crate) width: f64,
+    pub(crate) dash: Dash,
 }
 
 impl Stroke {
-    pub fn solid(colour: Colour, width: f64) -> Stroke {
+    pub(crate) fn solid(colour: Colour, width: f64) -> Stroke {
         Stroke {
             colour,
             width,
             dash: Dash::Solid,
         }
     }
-    pub fn dashed(colour: Colour, width: f64, dash: Dash) -> Stroke {
+    pub(crate) fn dashed(colour: Colour, width: f64, dash: Dash) -> Stroke {
         Stroke {
             colour,
             width,
@@ -90,7 +90,8 @@ impl Stroke {
     }
 }
 
-pub(crate) type Point = (f64, f64);
+/// A point of a scene, (x, y) in its units.
+pub type Point = (f64, f64);
 
 /// One piece of a label.
 #[derive(Clone, Debug, PartialEq)]
@@ -111,31 +112,31 @@ pub(crate) enum Span {
 pub(crate) struct Label(pub Vec<Span>);
 
 impl Label {
-    pub fn text(s: impl Into<String>) -> Label {
+    pub(crate) fn text(s: impl Into<String>) -> Label {
         Label(vec![Span::Text(s.into())])
     }
-    pub fn symbol(name: impl Into<String>) -> Label {
+    pub(crate) fn symbol(name: impl Into<String>) -> Label {
         Label(vec![Span::Symbol(name.into())])
     }
-    pub fn number(s: impl Into<String>) -> Label {
+    pub(crate) fn number(s: impl Into<String>) -> Label {
         Label(vec![Span::Number(s.into())])
     }
-    pub fn then_text(mut self, s: impl Into<String>) -> Label {
+    pub(crate) fn then_text(mut self, s: impl Into<String>) -> Label {
         self.0.push(Span::Text(s.into()));
         self
     }
-    pub fn then_symbol(mut self, name: impl Into<String>) -> Label {
+    pub(crate) fn then_symbol(mut self, name: impl Into<String>) -> Label {
         self.0.push(Span::Symbol(name.into()));
         self
     }
-    pub fn then_number(mut self, s: impl Into<String>) -> Label {
+    pub(crate) fn then_number(mut self, s: impl Into<String>) -> Label {
         self.0.push(Span::Number(s.into()));
         self
     }
 
     /// A label from text in which `$name$` marks a symbol: `"$omega$ estimate (rad/s)"`.
     /// For the program's own captions; names from user files go in as `Span::Symbol`.
-    pub fn markup(s: &str) -> Label {
+    pub(crate) fn markup(s: &str) -> Label {
         let mut spans = Vec::new();
         for (k, part) in s.split('$').enumerate() {
             if part.is_empty() {
@@ -168,7 +169,7 @@ pub(crate) enum Size {
 }
 
 impl Size {
-    pub fn units(self) -> f64 {
+    pub(crate) fn units(self) -> f64 {
         match self {
             Size::Normal => 12.0,
             Size::Small => 10.8,
@@ -185,18 +186,18 @@ pub(crate) enum Weight {
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Text {
     /// A point on the baseline (on the rotated baseline when `vertical`).
-    pub at: Point,
-    pub label: Label,
-    pub anchor: Anchor,
-    pub size: Size,
-    pub weight: Weight,
-    pub colour: Colour,
+    pub(crate) at: Point,
+    pub(crate) label: Label,
+    pub(crate) anchor: Anchor,
+    pub(crate) size: Size,
+    pub(crate) weight: Weight,
+    pub(crate) colour: Colour,
     /// Turned a quarter anticlockwise, reading upwards.
-    pub vertical: bool,
+    pub(crate) vertical: bool,
 }
 
 impl Text {
-    pub fn new(at: Point, label: Label, anchor: Anchor) -> Text {
+    pub(crate) fn new(at: Point, label: Label, anchor: Anchor) -> Text {
         Text {
             at,
             label,
@@ -207,25 +208,25 @@ impl Text {
             vertical: false,
         }
     }
-    pub fn size(mut self, size: Size) -> Text {
+    pub(crate) fn size(mut self, size: Size) -> Text {
         self.size = size;
         self
     }
-    pub fn bold(mut self) -> Text {
+    pub(crate) fn bold(mut self) -> Text {
         self.weight = Weight::Bold;
         self
     }
-    pub fn colour(mut self, colour: Colour) -> Text {
+    pub(crate) fn colour(mut self, colour: Colour) -> Text {
         self.colour = colour;
         self
     }
-    pub fn vertical(mut self) -> Text {
+    pub(crate) fn vertical(mut self) -> Text {
         self.vertical = true;
         self
     }
 
     /// The box the text covers, by the metrics below.
-    pub fn bounds(&self) -> Rect {
+    pub(crate) fn bounds(&self) -> Rect {
         let s = self.size.units();
         let w = label_width(&self.label, s, self.weight);
         let start = match self.anchor {
@@ -252,33 +253,33 @@ impl Text {
 /// An axis-aligned rectangle, `min` the top-left corner.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Rect {
-    pub min: Point,
-    pub max: Point,
+    pub(crate) min: Point,
+    pub(crate) max: Point,
 }
 
 impl Rect {
-    pub fn new(a: Point, b: Point) -> Rect {
+    pub(crate) fn new(a: Point, b: Point) -> Rect {
         Rect {
             min: (a.0.min(b.0), a.1.min(b.1)),
             max: (a.0.max(b.0), a.1.max(b.1)),
         }
     }
-    pub fn around(c: Point, r: f64) -> Rect {
+    pub(crate) fn around(c: Point, r: f64) -> Rect {
         Rect::new((c.0 - r, c.1 - r), (c.0 + r, c.1 + r))
     }
-    pub fn intersects(&self, o: &Rect) -> bool {
+    pub(crate) fn intersects(&self, o: &Rect) -> bool {
         self.min.0 < o.max.0 && o.min.0 < self.max.0 && self.min.1 < o.max.1 && o.min.1 < self.max.1
     }
-    pub fn inside(&self, o: &Rect) -> bool {
+    pub(crate) fn inside(&self, o: &Rect) -> bool {
         self.min.0 >= o.min.0
             && self.max.0 <= o.max.0
             && self.min.1 >= o.min.1
             && self.max.1 <= o.max.1
     }
-    pub fn width(&self) -> f64 {
+    pub(crate) fn width(&self) -> f64 {
         self.max.0 - self.min.0
     }
-    pub fn height(&self) -> f64 {
+    pub(crate) fn height(&self) -> f64 {
         self.max.1 - self.min.1
     }
 }
@@ -314,23 +315,23 @@ pub(crate) enum Item {
 /// A figure: its size and what is drawn, in order (later items on top).
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Scene {
-    pub width: f64,
-    pub height: f64,
-    pub items: Vec<Item>,
+    pub(crate) width: f64,
+    pub(crate) height: f64,
+    pub(crate) items: Vec<Item>,
 }
 
 impl Scene {
-    pub fn new(width: f64) -> Scene {
+    pub(crate) fn new(width: f64) -> Scene {
         Scene {
             width,
             height: 0.0,
             items: Vec::new(),
         }
     }
-    pub fn line(&mut self, from: Point, to: Point, stroke: Stroke) {
+    pub(crate) fn line(&mut self, from: Point, to: Point, stroke: Stroke) {
         self.items.push(Item::Line { from, to, stroke });
     }
-    pub fn polyline(&mut self, points: Vec<Point>, stroke: Stroke) {
+    pub(crate) fn polyline(&mut self, points: Vec<Point>, stroke: Stroke) {
         self.items.push(Item::Polyline {
             points,
             stroke,
@@ -338,7 +339,7 @@ impl Scene {
             fill: None,
         });
     }
-    pub fn polygon(&mut self, points: Vec<Point>, stroke: Stroke, fill: Option<Colour>) {
+    pub(crate) fn polygon(&mut self, points: Vec<Point>, stroke: Stroke, fill: Option<Colour>) {
         self.items.push(Item::Polyline {
             points,
             stroke,
@@ -346,7 +347,7 @@ impl Scene {
             fill,
         });
     }
-    pub fn dot(&mut self, centre: Point, radius: f64, fill: Colour) {
+    pub(crate) fn dot(&mut self, centre: Point, radius: f64, fill: Colour) {
         self.items.push(Item::Circle {
             centre,
             radius,
@@ -354,7 +355,7 @@ impl Scene {
             stroke: None,
         });
     }
-    pub fn ring(&mut self, centre: Point, radius: f64, stroke: Stroke) {
+    pub(crate) fn ring(&mut self, centre: Point, radius: f64, stroke: Stroke) {
         self.items.push(Item::Circle {
             centre,
             radius,
@@ -362,15 +363,15 @@ impl Scene {
             stroke: Some(stroke),
         });
     }
-    pub fn rect(&mut self, rect: Rect, fill: Option<Colour>, stroke: Option<Stroke>) {
+    pub(crate) fn rect(&mut self, rect: Rect, fill: Option<Colour>, stroke: Option<Stroke>) {
         self.items.push(Item::Rect { rect, fill, stroke });
     }
-    pub fn text(&mut self, t: Text) {
+    pub(crate) fn text(&mut self, t: Text) {
         self.items.push(Item::Text(t));
     }
 
     /// The texts and circles of the scene, for checks of the layout.
-    pub fn marks(&self) -> Vec<Rect> {
+    pub(crate) fn marks(&self) -> Vec<Rect> {
         self.items
             .iter()
             .filter_map(|i| match i {
@@ -382,7 +383,7 @@ impl Scene {
     }
 
     /// The colours used, in palette order.
-    pub fn colours(&self) -> Vec<Colour> {
+    pub(crate) fn colours(&self) -> Vec<Colour> {
         let mut used = Vec::new();
         let mut add = |c: Colour| {
             if !used.contains(&c) {

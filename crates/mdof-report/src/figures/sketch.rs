@@ -18,23 +18,23 @@ use mdof_input::schema::{BeamSpec, Problem, Support};
 
 /// A drawn sketch.
 #[derive(Clone, Debug)]
-pub struct Sketch {
-    pub scene: Scene,
+pub(crate) struct Sketch {
+    pub(crate) scene: Scene,
 }
 
 impl Sketch {
     /// The figure as an SVG document.
-    pub fn svg(&self) -> String {
+    pub(crate) fn svg(&self) -> String {
         svg::render(&self.scene)
     }
     /// The figure as a TikZ picture.
-    pub fn tikz(&self) -> String {
+    pub(crate) fn tikz(&self) -> String {
         tikz::render(&self.scene)
     }
 }
 
 /// The most masses a chain or a torsional sketch draws; larger systems get none.
-pub const MOST: usize = 8;
+pub(crate) const MOST: usize = 8;
 
 const INK: Colour = Colour::Ink;
 const LEAD: f64 = 8.0;
@@ -50,7 +50,7 @@ fn ink(w: f64) -> Stroke {
 /// A label from a name or an expression in the problem-file syntax: names as symbols,
 /// whole-number powers raised, the rest as text (`*` dropped): `2*m` is 2m, `m1 + me` is
 /// m₁ + mₑ, `L^3` is L³.
-pub fn label_of(text: &str) -> Label {
+pub(crate) fn label_of(text: &str) -> Label {
     let mut spans = Vec::new();
     let mut rest = text;
     let mut plain = String::new();
@@ -402,7 +402,11 @@ fn moved(end: &End) -> Vec<usize> {
 }
 
 /// The sketch of an element network, or None when it is too large to draw.
-pub fn of(problem: &Problem, el: &Elements, v: &dyn Fn(Var) -> Option<f64>) -> Option<Sketch> {
+pub(crate) fn of(
+    problem: &Problem,
+    el: &Elements,
+    v: &dyn Fn(Var) -> Option<f64>,
+) -> Option<Sketch> {
     let n = problem.coordinates.len();
     if n == 0 {
         return None;
@@ -1194,7 +1198,7 @@ fn torsional(problem: &Problem, el: &Elements) -> Option<Scene> {
 // --- a beam with lumped masses --------------------------------------------------------------
 
 /// A beam's sketch: its supports, the lumped masses at scale, their deflections as arrows.
-pub fn beam(
+pub(crate) fn beam(
     problem: &Problem,
     spec: &BeamSpec,
     stations: &[(f64, String)],

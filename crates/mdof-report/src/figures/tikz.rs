@@ -10,7 +10,7 @@ use mdof_algebra::print::latex_symbol;
 use std::fmt::Write;
 
 /// Points per scene unit.
-pub const PT_PER_UNIT: f64 = 10.0 / 12.0;
+pub(crate) const PT_PER_UNIT: f64 = 10.0 / 12.0;
 
 fn pt(units: f64) -> String {
     format!("{}pt", f2(units * PT_PER_UNIT))
@@ -93,7 +93,7 @@ fn node(t: &Text) -> String {
     )
 }
 
-pub fn render(scene: &Scene) -> String {
+pub(crate) fn render(scene: &Scene) -> String {
     let mut s = format!(
         "\\begin{{tikzpicture}}[x={u}pt,y=-{u}pt,inner sep=0pt,line cap=butt]\n",
         u = "0.83333"

@@ -238,7 +238,7 @@ fn stem(path: &Path) -> String {
 }
 
 /// The folder beside a Markdown file that holds its figures.
-pub fn figure_dir(md: &Path) -> String {
+pub(crate) fn figure_dir(md: &Path) -> String {
     format!("{}-figures", stem(md))
 }
 
@@ -325,7 +325,7 @@ impl Drop for TempDir {
 }
 
 /// Whether pdflatex can be run.
-pub fn have_pdflatex() -> bool {
+pub(crate) fn have_pdflatex() -> bool {
     Command::new("pdflatex")
         .arg("--version")
         .stdin(Stdio::null())

@@ -257,9 +257,9 @@ pub fn unsupported(s: &str) -> Option<char> {
 }
 
 /// The LaTeX renderer: blocks as a document body or a whole document.
-pub struct Latex {
+pub(crate) struct Latex {
     /// How formulas are written.
-    pub tex: Tex,
+    pub(crate) tex: Tex,
 }
 
 impl Latex {
@@ -308,7 +308,7 @@ impl Latex {
     }
 
     /// The blocks as LaTeX body text.
-    pub fn blocks(&self, blocks: &[Block]) -> String {
+    pub(crate) fn blocks(&self, blocks: &[Block]) -> String {
         let mut out = String::new();
         for (i, b) in blocks.iter().enumerate() {
             match b {
@@ -394,7 +394,7 @@ impl Latex {
     }
 
     /// A standalone document: title, optional course line, and the body blocks.
-    pub fn document(&self, title: &str, course: Option<&str>, body: &[Block]) -> String {
+    pub(crate) fn document(&self, title: &str, course: Option<&str>, body: &[Block]) -> String {
         let mut out = String::from(PREAMBLE);
         out.push_str("\\begin{document}\n\\begin{center}\n");
         out.push_str(&format!("{{\\Large\\bfseries {}}}", escape(title)));

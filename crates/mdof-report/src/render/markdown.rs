@@ -124,11 +124,11 @@ pub fn escape(s: &str) -> String {
 }
 
 /// The Markdown renderer (GitHub's dialect, formulas as `$...$` TeX).
-pub struct Markdown {
+pub(crate) struct Markdown {
     /// How formulas are written.
-    pub tex: Tex,
+    pub(crate) tex: Tex,
     /// Where the figures are linked from; None when they are not written (standard output).
-    pub figure_dir: Option<String>,
+    pub(crate) figure_dir: Option<String>,
 }
 
 impl Markdown {
@@ -150,7 +150,7 @@ impl Markdown {
     }
 
     /// The blocks as Markdown, with the figures to write beside it.
-    pub fn render(&self, blocks: &[Block]) -> Rendered {
+    pub(crate) fn render(&self, blocks: &[Block]) -> Rendered {
         let mut text = String::new();
         let mut figures = Vec::new();
         for b in blocks {

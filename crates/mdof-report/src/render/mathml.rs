@@ -83,7 +83,7 @@ fn decimal(s: &str) -> String {
 }
 
 /// A unit as typed, upright: `kg m^2` is kg m² with a thin space between the factors.
-pub fn unit(u: &str) -> String {
+pub(crate) fn unit(u: &str) -> String {
     let mut items: Vec<String> = Vec::new();
     let mut word = String::new();
     let flush = |word: &mut String, items: &mut Vec<String>| {
@@ -356,7 +356,7 @@ impl MathMl {
     }
 
     /// An inline formula.
-    pub fn inline(&self, m: &Math) -> String {
+    pub(crate) fn inline(&self, m: &Math) -> String {
         Self::wrap(&self.math(m), &self.tex().math(m), false)
     }
 
@@ -381,7 +381,7 @@ impl MathMl {
 
     /// A formula typed as TeX in a problem's description, as MathML when it is
     /// one this reads (`\theta_1`, `x^2`, `\frac{k}{m}`; see `report::markup`).
-    pub fn typed_tex(&self, tex: &str) -> Option<String> {
+    pub(crate) fn typed_tex(&self, tex: &str) -> Option<String> {
         let m = crate::markup::tex_math(tex)?;
         Some(Self::wrap(&self.math(&m), tex, false))
     }

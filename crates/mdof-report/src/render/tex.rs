@@ -32,7 +32,7 @@ fn scientific(s: &str) -> String {
 }
 
 /// The power of ten above a residual: 1.9e-16 is below 1e-15.
-pub fn bound_exponent(x: f64) -> i32 {
+pub(crate) fn bound_exponent(x: f64) -> i32 {
     if x <= 0.0 || !x.is_finite() {
         return -16;
     }
@@ -40,7 +40,7 @@ pub fn bound_exponent(x: f64) -> i32 {
 }
 
 /// A unit as typed, upright: `kg m^2` is `\mathrm{kg\,m^{2}}`.
-pub fn unit(u: &str) -> String {
+pub(crate) fn unit(u: &str) -> String {
     let mut out = String::new();
     let mut chars = u.chars().peekable();
     while let Some(c) = chars.next() {
@@ -116,7 +116,7 @@ fn braced_base(s: &str) -> String {
 
 impl Tex {
     /// A formula as LaTeX math (without delimiters).
-    pub fn math(&self, m: &Math) -> String {
+    pub(crate) fn math(&self, m: &Math) -> String {
         match m {
             Math::Exact { value, main } => printer(*main).ratfunc(value),
             Math::Factored(f) => printer(Some(f.var)).factorisation(f),
@@ -246,7 +246,7 @@ impl Tex {
     }
 
     /// The signed terms of a sum to break across lines, when the formula is one.
-    pub fn terms(&self, m: &Math) -> Option<Vec<(bool, String)>> {
+    pub(crate) fn terms(&self, m: &Math) -> Option<Vec<(bool, String)>> {
         match m {
             Math::Exact { value, main } if value.den().is_one() && value.num().len() > 1 => {
                 Some(printer(*main).signed_terms(value.num()))
@@ -258,7 +258,7 @@ impl Tex {
     /// A display line laid out as rows of an aligned display (`lhs &= rhs ...`), a sum at
     /// its end broken at + and - where the line is too wide. The widths are measured in
     /// LaTeX; every format sets the same rows.
-    pub fn layout<'a>(&self, line: &'a Line) -> Vec<Row<'a>> {
+    pub(crate) fn layout<'a>(&self, line: &'a Line) -> Vec<Row<'a>> {
         let lhs = self.math(&line.lhs);
         let Some(((first_op, _), _)) = line.chain.split_first() else {
             return vec![Row {
@@ -376,7 +376,7 @@ impl Tex {
 /// The sign before the `k`-th term of a broken sum, `first` in its row: none or `-` for
 /// the sum's first term, `+ ` or `- ` at the start of a continuation row, ` + ` or ` - `
 /// between terms.
-pub fn term_sign(k: usize, first: bool, negative: bool) -> &'static str {
+pub(crate) fn term_sign(k: usize, first: bool, negative: bool) -> &'static str {
     match (k, first, negative) {
         (0, _, true) => "-",
         (0, _, false) => "",
@@ -392,14 +392,14 @@ pub fn term_sign(k: usize, first: bool, negative: bool) -> &'static str {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row<'a> {
     /// The left-hand side; None on a continuation row.
-    pub lhs: Option<&'a Math>,
+    pub(crate) lhs: Option<&'a Math>,
     /// What follows the alignment point.
-    pub cells: Vec<Cell<'a>>,
+    pub(crate) cells: Vec<Cell<'a>>,
 }
 
 /// What a row sets after its alignment point.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Cell<'a> {
+pub(crate) enum Cell<'a> {
     /// A relation or operator.
     Op(Op),
     /// A formula.
@@ -500,7 +500,7 @@ pub fn visible_width(latex: &str) -> usize {
 }
 
 /// Remove the alignment `&` outside environments (a single display line needs none).
-pub fn strip_alignment(line: &str) -> String {
+pub(crate) fn strip_alignment(line: &str) -> String {
     let mut depth = 0i32;
     let mut out = String::with_capacity(line.len());
     let mut rest = line;

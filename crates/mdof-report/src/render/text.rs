@@ -115,7 +115,7 @@ fn hconcat(boxes: Vec<TextBox>) -> TextBox {
 
 impl Text {
     /// A formula on one line.
-    pub fn math(&self, m: &Math) -> String {
+    pub(crate) fn math(&self, m: &Math) -> String {
         match m {
             Math::Exact { value, main } => printer(*main).ratfunc(value),
             Math::Factored(f) => printer(Some(f.var)).factorisation(f),

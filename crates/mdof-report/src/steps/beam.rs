@@ -12,38 +12,38 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct StationJson {
+pub(crate) struct StationJson {
     /// Distance from x = 0 (the clamp of a cantilever, the left support otherwise).
-    pub at: String,
+    pub(crate) at: String,
     /// The lumped mass: the point mass plus the beam's share.
-    pub mass: String,
-    pub point_mass: String,
-    pub beam_share: String,
+    pub(crate) mass: String,
+    pub(crate) point_mass: String,
+    pub(crate) beam_share: String,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct CoefficientJson {
-    pub row: usize,
-    pub col: usize,
+pub(crate) struct CoefficientJson {
+    pub(crate) row: usize,
+    pub(crate) col: usize,
     /// The deflection at x under a unit load at a, in the problem-file syntax.
-    pub formula: String,
+    pub(crate) formula: String,
     /// Definitions the formula uses (`"b = L - a"`).
-    pub definitions: Vec<String>,
-    pub value: String,
+    pub(crate) definitions: Vec<String>,
+    pub(crate) value: String,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct BeamJson {
+pub(crate) struct BeamJson {
     /// As in the problem file: `cantilever`, `simply-supported`, `clamped-clamped`.
-    pub support: String,
-    pub length: String,
-    pub ei: String,
+    pub(crate) support: String,
+    pub(crate) length: String,
+    pub(crate) ei: String,
     /// The number of load-sharing segments; null without a distributed mass.
-    pub segments: Option<usize>,
-    pub stations: Vec<StationJson>,
+    pub(crate) segments: Option<usize>,
+    pub(crate) stations: Vec<StationJson>,
     /// Mass shares dropped at the supports: `[position, mass]`.
-    pub dropped_at_supports: Vec<[String; 2]>,
-    pub coefficients: Vec<CoefficientJson>,
+    pub(crate) dropped_at_supports: Vec<[String; 2]>,
+    pub(crate) coefficients: Vec<CoefficientJson>,
 }
 
 fn model(a: &Analysis) -> Option<&BeamModel> {
@@ -51,7 +51,7 @@ fn model(a: &Analysis) -> Option<&BeamModel> {
 }
 
 /// The beam as the question states it.
-pub fn question_blocks(a: &Analysis) -> Vec<Block> {
+pub(crate) fn question_blocks(a: &Analysis) -> Vec<Block> {
     let Some(beam) = model(a) else {
         return Vec::new();
     };
@@ -127,7 +127,7 @@ fn formula_math(formula: &str) -> Math {
     Math::Row(items)
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(beam) = model(a) else {
         return Vec::new();
     };
@@ -222,7 +222,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let Some(beam) = model(a) else {
         return;
     };

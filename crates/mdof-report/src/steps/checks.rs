@@ -11,19 +11,19 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct SelfCheckJson {
+pub(crate) struct SelfCheckJson {
     /// max |K u - lambda M u| relative, over the numeric modes; null without numbers.
-    pub eigen_residual: Option<f64>,
+    pub(crate) eigen_residual: Option<f64>,
     /// The largest off-diagonal of Phi^T M Phi relative to its diagonal.
-    pub orthogonality_mass: Option<f64>,
-    pub orthogonality_stiffness: Option<f64>,
+    pub(crate) orthogonality_mass: Option<f64>,
+    pub(crate) orthogonality_stiffness: Option<f64>,
     /// The largest relative difference of an exact eigenvalue's value and the numeric one.
-    pub exact_vs_numeric: Option<f64>,
+    pub(crate) exact_vs_numeric: Option<f64>,
     /// Every exact mode shape satisfies (K - lambda M) X = 0 exactly; null without exact modes.
-    pub exact_modes_verified: Option<bool>,
+    pub(crate) exact_modes_verified: Option<bool>,
     /// Phi^T M Phi and Phi^T K Phi of the exact modes are exactly diagonal; null unless
     /// every mode is exact.
-    pub exact_orthogonal: Option<bool>,
+    pub(crate) exact_orthogonal: Option<bool>,
 }
 
 fn any_exact_mode(a: &Analysis) -> bool {
@@ -32,7 +32,7 @@ fn any_exact_mode(a: &Analysis) -> bool {
         .any(|x| x.exact_shape.is_some() || x.exact_shape_value.is_some())
 }
 
-pub fn blocks(a: &Analysis) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis) -> Vec<Block> {
     let c = &a.checks;
     let mut items: Vec<Vec<Inline>> = Vec::new();
     let one = super::one_degree::applies(a);
@@ -106,7 +106,7 @@ fn cut_notes(a: &Analysis) -> Vec<Block> {
         .collect()
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let c = &a.checks;
     out.self_check = Some(SelfCheckJson {
         eigen_residual: c.eigen_residual,

@@ -15,45 +15,45 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct ComplexJson {
-    pub re: f64,
-    pub im: f64,
+pub(crate) struct ComplexJson {
+    pub(crate) re: f64,
+    pub(crate) im: f64,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct DampedModeJson {
+pub(crate) struct DampedModeJson {
     /// zeta = -Re(s)/|s|; null for an over-damped (real) root.
-    pub damping_ratio: Option<f64>,
+    pub(crate) damping_ratio: Option<f64>,
     /// omega_d = Im(s); null for an over-damped root.
-    pub damped_rad_per_s: Option<f64>,
+    pub(crate) damped_rad_per_s: Option<f64>,
     /// |s|; null for an over-damped root.
-    pub undamped_rad_per_s: Option<f64>,
+    pub(crate) undamped_rad_per_s: Option<f64>,
     /// s with Im(s) >= 0 (its conjugate is the other root of the pair).
-    pub eigenvalue: ComplexJson,
+    pub(crate) eigenvalue: ComplexJson,
     /// A real root: the motion does not oscillate.
-    pub overdamped: bool,
+    pub(crate) overdamped: bool,
     /// The displacement part of the complex mode, largest component 1.
-    pub shape: Vec<ComplexJson>,
+    pub(crate) shape: Vec<ComplexJson>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct DampingJson {
+pub(crate) struct DampingJson {
     /// C M^-1 K = K M^-1 C; null when it cannot be decided without values.
-    pub proportional: Option<bool>,
+    pub(crate) proportional: Option<bool>,
     /// The test was exact (in the parameters, or with the values substituted exactly).
-    pub proportional_exact: bool,
+    pub(crate) proportional_exact: bool,
     /// Phi^T C Phi with the exact modes; null unless every mode is exact.
-    pub modal_damping_matrix_exact: Option<Vec<Vec<String>>>,
+    pub(crate) modal_damping_matrix_exact: Option<Vec<Vec<String>>>,
     /// Phi^T C Phi with the numeric modes (`mode_shapes.modes`); null without values.
-    pub modal_damping_matrix: Option<Vec<Vec<f64>>>,
+    pub(crate) modal_damping_matrix: Option<Vec<Vec<f64>>>,
     /// The largest |(Phi^T C Phi)_ij| / sqrt(c_ii c_jj) off the diagonal.
-    pub coupling: Option<f64>,
+    pub(crate) coupling: Option<f64>,
     /// c_r / (2 m_r omega_r) for each undamped mode (null for rigid-body modes).
-    pub modal_damping_ratios: Vec<Option<f64>>,
+    pub(crate) modal_damping_ratios: Vec<Option<f64>>,
     /// The damped modes of the state-space form, ascending in |s|, one per conjugate pair.
-    pub modes: Vec<DampedModeJson>,
+    pub(crate) modes: Vec<DampedModeJson>,
     /// max |(K + s C + s^2 M) x| relative, over the damped modes.
-    pub residual: Option<f64>,
+    pub(crate) residual: Option<f64>,
 }
 
 fn complex(re: f64, im: f64) -> Math {
@@ -64,7 +64,7 @@ fn complex(re: f64, im: f64) -> Math {
     row(vec![number(re), op(sign), number(im.abs()), sym("j")])
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(d) = &a.damping else {
         return Vec::new();
     };
@@ -329,7 +329,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     out.damping = a.damping.as_ref().map(|d| DampingJson {
         proportional: d.proportional,
         proportional_exact: d.proportional_exact,

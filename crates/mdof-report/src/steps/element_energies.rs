@@ -37,7 +37,7 @@ fn terms_math(terms: &[EnergyTerm]) -> Math {
     formula(&text)
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
         return Vec::new();
     };
@@ -95,7 +95,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let Some(net) = &a.system.network else {
         return;
     };

@@ -9,15 +9,15 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct EnergiesJson {
+pub(crate) struct EnergiesJson {
     /// T as typed.
-    pub kinetic: String,
+    pub(crate) kinetic: String,
     /// U as typed.
-    pub potential: String,
+    pub(crate) potential: String,
     /// D as typed, null when there is none.
-    pub dissipation: Option<String>,
+    pub(crate) dissipation: Option<String>,
     /// The generalised forces as typed, one per coordinate (null where none is given).
-    pub forces: Vec<Option<String>>,
+    pub(crate) forces: Vec<Option<String>>,
 }
 
 fn typed(e: &Expression) -> Math {
@@ -27,7 +27,7 @@ fn typed(e: &Expression) -> Math {
     }
 }
 
-pub fn blocks(a: &Analysis) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis) -> Vec<Block> {
     let System::Energies(e) = &a.problem.system else {
         return Vec::new();
     };
@@ -64,7 +64,7 @@ pub fn blocks(a: &Analysis) -> Vec<Block> {
     ]
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let System::Energies(e) = &a.problem.system else {
         return;
     };

@@ -10,22 +10,22 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct EquilibriumJson {
-    pub coordinate: String,
+pub(crate) struct EquilibriumJson {
+    pub(crate) coordinate: String,
     /// The exact position in the parameters.
-    pub value: String,
+    pub(crate) value: String,
     /// The position at the parameter values, null when some have none.
-    pub numeric: Option<f64>,
+    pub(crate) numeric: Option<f64>,
     /// `origin` (q = 0 makes every dU/dq vanish), `solved` (from dU/dq = 0) or `given`.
-    pub method: &'static str,
+    pub(crate) method: &'static str,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct QuadraticJson {
+pub(crate) struct QuadraticJson {
     /// T, U and D to second order about the equilibrium (their Hessians are M, K, C).
-    pub kinetic: String,
-    pub potential: String,
-    pub dissipation: String,
+    pub(crate) kinetic: String,
+    pub(crate) potential: String,
+    pub(crate) dissipation: String,
 }
 
 fn method(source: &EquilibriumSource) -> &'static str {
@@ -36,7 +36,7 @@ fn method(source: &EquilibriumSource) -> &'static str {
     }
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(d) = &a.system.derivation else {
         return Vec::new();
     };
@@ -130,7 +130,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let Some(d) = &a.system.derivation else {
         return;
     };

@@ -15,9 +15,9 @@ use serde::Serialize;
 
 /// An estimate of omega_1^2 beside the determinant method's value.
 #[derive(Clone, Copy, Debug)]
-pub struct Compared {
-    pub estimate: Option<f64>,
-    pub exact: Option<f64>,
+pub(crate) struct Compared {
+    pub(crate) estimate: Option<f64>,
+    pub(crate) exact: Option<f64>,
 }
 
 impl Compared {
@@ -29,7 +29,7 @@ impl Compared {
     }
 
     /// Whether the estimate is on the side of the exact value it should be (to rounding).
-    pub fn bound_holds(&self, lower: bool) -> Option<bool> {
+    pub(crate) fn bound_holds(&self, lower: bool) -> Option<bool> {
         let (e, x) = (self.estimate?, self.exact?);
         Some(if lower {
             e <= x * (1.0 + 1e-12)
@@ -39,65 +39,65 @@ impl Compared {
     }
 
     /// (estimate - exact) / exact for omega (not omega^2).
-    pub fn error(&self) -> Option<f64> {
+    pub(crate) fn error(&self) -> Option<f64> {
         let (e, x) = (self.estimate?, self.exact?);
         Some((e.sqrt() - x.sqrt()) / x.sqrt())
     }
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct DunkerleyJson {
+pub(crate) struct DunkerleyJson {
     /// D_ii = a_ii m_ii: the inverse squared frequency of each mass alone.
-    pub terms: Vec<String>,
+    pub(crate) terms: Vec<String>,
     /// trace(D) = sum of the terms, the estimate of 1/omega_1^2.
-    pub trace: String,
+    pub(crate) trace: String,
     /// The estimate of omega_1^2, exactly (a lower bound).
-    pub omega_squared: String,
-    pub value: Option<f64>,
+    pub(crate) omega_squared: String,
+    pub(crate) value: Option<f64>,
     /// omega_1^2 by the determinant method.
-    pub determinant_method: Option<f64>,
+    pub(crate) determinant_method: Option<f64>,
     /// (omega_estimate - omega_1) / omega_1, signed.
-    pub relative_error: Option<f64>,
+    pub(crate) relative_error: Option<f64>,
     /// Always `lower`.
-    pub bound: &'static str,
-    pub bound_holds: Option<bool>,
+    pub(crate) bound: &'static str,
+    pub(crate) bound_holds: Option<bool>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct RayleighJson {
-    pub trial: Vec<String>,
+pub(crate) struct RayleighJson {
+    pub(crate) trial: Vec<String>,
     /// The trial is the static deflection under the weights m_i g.
-    pub static_deflection: bool,
+    pub(crate) static_deflection: bool,
     /// u^T K u.
-    pub stiffness_form: String,
+    pub(crate) stiffness_form: String,
     /// u^T M u.
-    pub mass_form: String,
-    pub omega_squared: String,
-    pub value: Option<f64>,
-    pub determinant_method: Option<f64>,
-    pub relative_error: Option<f64>,
+    pub(crate) mass_form: String,
+    pub(crate) omega_squared: String,
+    pub(crate) value: Option<f64>,
+    pub(crate) determinant_method: Option<f64>,
+    pub(crate) relative_error: Option<f64>,
     /// Always `upper`.
-    pub bound: &'static str,
-    pub bound_holds: Option<bool>,
+    pub(crate) bound: &'static str,
+    pub(crate) bound_holds: Option<bool>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct WhirlingJson {
+pub(crate) struct WhirlingJson {
     /// The static deflections `y = [a]{m g}`.
-    pub deflections: Vec<String>,
+    pub(crate) deflections: Vec<String>,
     /// sum m_i y_i and sum m_i y_i^2.
-    pub sum_my: String,
-    pub sum_my2: String,
+    pub(crate) sum_my: String,
+    pub(crate) sum_my2: String,
     /// The energy method's omega^2 = g sum m y / sum m y^2 (an upper bound).
-    pub omega_squared: String,
-    pub value: Option<f64>,
-    pub determinant_method: Option<f64>,
-    pub relative_error: Option<f64>,
+    pub(crate) omega_squared: String,
+    pub(crate) value: Option<f64>,
+    pub(crate) determinant_method: Option<f64>,
+    pub(crate) relative_error: Option<f64>,
     /// Always `upper` (the energy method).
-    pub bound: &'static str,
-    pub bound_holds: Option<bool>,
+    pub(crate) bound: &'static str,
+    pub(crate) bound_holds: Option<bool>,
     /// Dunkerley's estimate for the same shaft.
-    pub dunkerley: DunkerleyJson,
+    pub(crate) dunkerley: DunkerleyJson,
 }
 
 fn compared_blocks(label: Math, f: &RatFunc, c: &Compared, lower: bool) -> Vec<Block> {
@@ -167,7 +167,7 @@ fn dunkerley_part(d: &mdof_model::methods::estimates::Dunkerley, c: &Compared) -
     }
 }
 
-pub fn dunkerley_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn dunkerley_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(d) = &a.methods.dunkerley else {
         return Vec::new();
     };
@@ -206,7 +206,7 @@ pub fn dunkerley_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn dunkerley_json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn dunkerley_json(a: &Analysis, out: &mut Solution) {
     out.dunkerley = a
         .methods
         .dunkerley
@@ -214,7 +214,7 @@ pub fn dunkerley_json(a: &Analysis, out: &mut Solution) {
         .map(|d| dunkerley_part(d, &Compared::new(a, &d.omega_squared)));
 }
 
-pub fn rayleigh_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn rayleigh_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(r) = &a.methods.rayleigh else {
         return Vec::new();
     };
@@ -251,7 +251,7 @@ pub fn rayleigh_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn rayleigh_json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn rayleigh_json(a: &Analysis, out: &mut Solution) {
     out.rayleigh = a.methods.rayleigh.as_ref().map(|r| {
         let c = Compared::new(a, &r.omega_squared);
         RayleighJson {
@@ -269,7 +269,7 @@ pub fn rayleigh_json(a: &Analysis, out: &mut Solution) {
     });
 }
 
-pub fn whirling_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn whirling_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(w) = &a.methods.whirling else {
         return Vec::new();
     };
@@ -365,7 +365,7 @@ pub fn whirling_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn whirling_json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn whirling_json(a: &Analysis, out: &mut Solution) {
     out.whirling = a.methods.whirling.as_ref().map(|w| {
         let c = Compared::new(a, &w.energy_omega_squared);
         WhirlingJson {

@@ -20,55 +20,55 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct FreeResponseJson {
+pub(crate) struct FreeResponseJson {
     /// x(0) per coordinate, exactly in SI units.
-    pub displacements: Vec<String>,
+    pub(crate) displacements: Vec<String>,
     /// x'(0) per coordinate, exactly in SI units.
-    pub velocities: Vec<String>,
+    pub(crate) velocities: Vec<String>,
     /// One per mode, in the order of `mode_shapes.modes`; empty without numbers.
-    pub modes: Vec<FreeModeJson>,
+    pub(crate) modes: Vec<FreeModeJson>,
     /// a_r = q_r(0) and b_r exactly, one per mode in the order of `mode_shapes.exact`, where
     /// every mode is exact (with or without values); null otherwise.
-    pub modal_exact: Option<Vec<FreeModalExactJson>>,
+    pub(crate) modal_exact: Option<Vec<FreeModalExactJson>>,
     /// x_i(t) per coordinate, exactly (in `t`); null unless every mode is exact and
     /// undamped.
-    pub expression: Option<Vec<String>>,
+    pub(crate) expression: Option<Vec<String>>,
     /// The exact forms are at the parameter values (false: in the parameters).
-    pub exact_at_values: bool,
+    pub(crate) exact_at_values: bool,
     /// The modal sum at t = 0 against x(0) and x'(0): the largest difference relative to
     /// the largest initial value; null without numbers.
-    pub residual: Option<f64>,
+    pub(crate) residual: Option<f64>,
 }
 
 /// A mode's free-response coefficients, exactly.
 #[derive(Serialize, JsonSchema)]
-pub struct FreeModalExactJson {
+pub(crate) struct FreeModalExactJson {
     /// 1-based.
-    pub mode: usize,
+    pub(crate) mode: usize,
     /// a_r = q_r(0).
-    pub a: String,
+    pub(crate) a: String,
     /// b_r (q'_r(0)/omega_r, or q'_r(0) for a rigid-body mode); null where the mode is
     /// damped or diverges.
-    pub b: Option<String>,
+    pub(crate) b: Option<String>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct FreeModeJson {
+pub(crate) struct FreeModeJson {
     /// 1-based.
-    pub mode: usize,
+    pub(crate) mode: usize,
     /// `oscillating` (a cos(omega t) + b sin(omega t)), `rigid` (a + b t), `diverging`
     /// (a cosh(s t) + b sinh(s t)) or `damped` (e^(-zeta omega t) (a cos(omega_d t) +
     /// b sin(omega_d t))).
-    pub motion: &'static str,
+    pub(crate) motion: &'static str,
     /// omega (rad/s) for an oscillating or damped mode, the growth rate s (1/s) for a
     /// diverging one, null for a rigid-body mode.
-    pub rate: Option<f64>,
+    pub(crate) rate: Option<f64>,
     /// The damped frequency omega_d (rad/s) of a damped mode; null otherwise.
-    pub damped_rad_per_s: Option<f64>,
-    pub a: f64,
-    pub b: f64,
-    pub a_exact: Option<String>,
-    pub b_exact: Option<String>,
+    pub(crate) damped_rad_per_s: Option<f64>,
+    pub(crate) a: f64,
+    pub(crate) b: f64,
+    pub(crate) a_exact: Option<String>,
+    pub(crate) b_exact: Option<String>,
 }
 
 fn motion_name(m: &Motion) -> &'static str {
@@ -80,7 +80,7 @@ fn motion_name(m: &Motion) -> &'static str {
     }
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     out.free_response = a.free.as_ref().map(|f| FreeResponseJson {
         displacements: f.x0_exact.iter().map(s).collect(),
         velocities: f.v0_exact.iter().map(s).collect(),
@@ -145,7 +145,7 @@ fn projection(of: &str) -> Math {
     )
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(f) = &a.free else {
         return Vec::new();
     };

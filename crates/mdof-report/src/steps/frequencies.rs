@@ -15,51 +15,51 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct EigenvalueJson {
+pub(crate) struct EigenvalueJson {
     /// omega^2 in the parameters; null when the root has no closed form.
-    pub exact: Option<String>,
+    pub(crate) exact: Option<String>,
     /// omega^2 with the parameter values substituted exactly; null without values or closed form.
-    pub exact_value: Option<String>,
+    pub(crate) exact_value: Option<String>,
     /// omega^2 in 1/s^2; null when a parameter has no value.
-    pub value: Option<f64>,
-    pub rigid_body: bool,
+    pub(crate) value: Option<f64>,
+    pub(crate) rigid_body: bool,
     /// How many times the eigenvalue is a root (1 for a simple root; a double root appears
     /// twice in the list, each with multiplicity 2).
-    pub multiplicity: usize,
+    pub(crate) multiplicity: usize,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct FrequencyJson {
+pub(crate) struct FrequencyJson {
     /// omega in the parameters (`sqrt(k/I)`); null when the root has no closed form or the
     /// mode is unstable.
-    pub exact: Option<String>,
+    pub(crate) exact: Option<String>,
     /// Null without values, and for an unstable mode (omega^2 < 0), which does not vibrate.
-    pub rad_per_s: Option<f64>,
-    pub hz: Option<f64>,
-    pub rpm: Option<f64>,
+    pub(crate) rad_per_s: Option<f64>,
+    pub(crate) hz: Option<f64>,
+    pub(crate) rpm: Option<f64>,
     /// sqrt(-omega^2) in 1/s for an unstable mode (it grows as e^(rate t)); null otherwise.
-    pub growth_rate: Option<f64>,
+    pub(crate) growth_rate: Option<f64>,
     /// When omega^2 is a number times a ratio of monomials: that ratio (`E*I/(L^3*m)`),
     /// so that omega = group_coefficient * sqrt(group); null otherwise.
-    pub group: Option<String>,
-    pub group_coefficient: Option<f64>,
+    pub(crate) group: Option<String>,
+    pub(crate) group_coefficient: Option<f64>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct StabilityJson {
+pub(crate) struct StabilityJson {
     /// Whether the equilibrium is stable; null when it depends on the parameter values.
-    pub stable: Option<bool>,
+    pub(crate) stable: Option<bool>,
     /// 1-based modes with omega^2 < 0 (they diverge).
-    pub unstable_modes: Vec<usize>,
+    pub(crate) unstable_modes: Vec<usize>,
     /// 1-based entries of `damping.modes` that grow (negative damping).
-    pub growing_damped_modes: Vec<usize>,
+    pub(crate) growing_damped_modes: Vec<usize>,
     /// `numbers` (decided at the values), `proven` (K is positive semi-definite for every
     /// positive value of the parameters), `proven_unstable`, or `undecided`.
-    pub basis: &'static str,
+    pub(crate) basis: &'static str,
 }
 
 /// omega = sqrt(lambda) exactly, as the closed form a lecturer writes.
-pub fn omega_exact(lambda: &RatFunc) -> Math {
+pub(crate) fn omega_exact(lambda: &RatFunc) -> Math {
     let root = mdof_algebra::ratfunc::sqrt(lambda);
     if root.vars().iter().all(|v| v.as_kernel().is_none()) || lambda.is_zero() {
         exact(&root)
@@ -70,7 +70,7 @@ pub fn omega_exact(lambda: &RatFunc) -> Math {
 
 /// omega = C sqrt(group) when omega^2 is a number times a ratio of monomials in the
 /// parameters (`96*E*I*(17 - 5*sqrt(11))/(7*L^3*m)`: C = 3.156, group E*I/(L^3*m)).
-pub fn natural_group(lambda: &RatFunc) -> Option<(f64, RatFunc)> {
+pub(crate) fn natural_group(lambda: &RatFunc) -> Option<(f64, RatFunc)> {
     use mdof_algebra::poly::{Monomial, Poly, Q};
     let symbolic = |m: &Monomial| -> Monomial {
         Monomial::from_pairs(
@@ -167,7 +167,7 @@ fn line(r: usize, mode: &Mode) -> Line {
     }
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let modes = &a.modes;
     let mut out = vec![Block::Heading(cx.sub(), "Natural frequencies".into())];
     if super::large(a) {
@@ -362,7 +362,7 @@ fn figure(a: &Analysis, cx: &Context) -> Option<Block> {
     }))
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let text = crate::render::text::Text { digits: 6 };
     out.eigenvalues = a
         .modes

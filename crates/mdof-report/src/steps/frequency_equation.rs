@@ -14,36 +14,36 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct FactorJson {
-    pub factor: String,
-    pub multiplicity: u32,
+pub(crate) struct FactorJson {
+    pub(crate) factor: String,
+    pub(crate) multiplicity: u32,
     /// `proven`: no further factor over the rationals exists; `not_proven`: none was found.
-    pub irreducible: &'static str,
+    pub(crate) irreducible: &'static str,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct PolynomialJson {
+pub(crate) struct PolynomialJson {
     /// det(K - lambda M) expanded, in `lambda`.
-    pub expanded: String,
+    pub(crate) expanded: String,
     /// Null when the polynomial is too large to factor (more than 12 coordinates).
-    pub factored: Option<String>,
+    pub(crate) factored: Option<String>,
     /// The factor free of lambda (sign, number and parameters).
-    pub content: Option<String>,
-    pub factors: Option<Vec<FactorJson>>,
+    pub(crate) content: Option<String>,
+    pub(crate) factors: Option<Vec<FactorJson>>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct CharacteristicJson {
+pub(crate) struct CharacteristicJson {
     /// Always `lambda` (= omega^2).
-    pub variable: &'static str,
-    pub expanded: String,
+    pub(crate) variable: &'static str,
+    pub(crate) expanded: String,
     /// Null when the polynomial is too large to factor (more than 12 coordinates).
-    pub factored: Option<String>,
-    pub content: Option<String>,
-    pub factors: Option<Vec<FactorJson>>,
+    pub(crate) factored: Option<String>,
+    pub(crate) content: Option<String>,
+    pub(crate) factors: Option<Vec<FactorJson>>,
     /// The same with every parameter value substituted exactly; null when a parameter
     /// has no value or the polynomial has no parameters.
-    pub at_values: Option<PolynomialJson>,
+    pub(crate) at_values: Option<PolynomialJson>,
 }
 
 fn polynomial(expanded: &RatFunc, factored: Option<&Factorisation>, lambda: Var) -> PolynomialJson {
@@ -195,7 +195,7 @@ fn has_values_form(a: &Analysis) -> Option<(&RatFunc, Option<&Factorisation>)> {
     ))
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     if super::one_degree::applies(a) {
         return Vec::new();
     }
@@ -292,7 +292,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let Some(characteristic) = &a.characteristic else {
         return;
     };

@@ -17,11 +17,11 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct InfluenceJson {
+pub(crate) struct InfluenceJson {
     /// The coordinate given the unit displacement (velocity): column j.
-    pub coordinate: String,
+    pub(crate) coordinate: String,
     /// The forces needed at each coordinate, in order: k_1j ... k_nj.
-    pub forces: Vec<String>,
+    pub(crate) forces: Vec<String>,
 }
 
 fn coefficient_name(letter: &str, i: usize, j: usize, n: usize) -> Math {
@@ -129,7 +129,7 @@ fn columns_blocks(
     out
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
         return Vec::new();
     };
@@ -184,7 +184,7 @@ fn json_columns(a: &Analysis, columns: &[Column]) -> Vec<InfluenceJson> {
         .collect()
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let Some(net) = &a.system.network else {
         return;
     };

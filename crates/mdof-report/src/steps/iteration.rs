@@ -21,57 +21,57 @@ use serde::Serialize;
 const SHOWN: usize = 12;
 
 #[derive(Serialize, JsonSchema)]
-pub struct IterateJson {
+pub(crate) struct IterateJson {
     /// D u exactly; null for a numeric iteration.
-    pub product: Option<Vec<String>>,
-    pub factor: Option<String>,
-    pub vector: Option<Vec<String>>,
+    pub(crate) product: Option<Vec<String>>,
+    pub(crate) factor: Option<String>,
+    pub(crate) vector: Option<Vec<String>>,
     /// omega^2 from this iterate, exactly.
-    pub estimate: Option<String>,
+    pub(crate) estimate: Option<String>,
     /// The normalised iterate in numbers; null when a parameter has no value.
-    pub vector_value: Option<Vec<f64>>,
-    pub estimate_value: Option<f64>,
+    pub(crate) vector_value: Option<Vec<f64>>,
+    pub(crate) estimate_value: Option<f64>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct RunJson {
+pub(crate) struct RunJson {
     /// The mode it converges to, counted from the lowest (1-based).
-    pub mode: usize,
+    pub(crate) mode: usize,
     /// The sweeping matrix used, exactly; null for the first mode or a numeric sweep.
-    pub sweeping_matrix: Option<Vec<Vec<String>>>,
+    pub(crate) sweeping_matrix: Option<Vec<Vec<String>>>,
     /// The sweeping matrix used, in numbers; null for the first mode.
-    pub sweeping_matrix_values: Option<Vec<Vec<f64>>>,
-    pub iterations: Vec<IterateJson>,
+    pub(crate) sweeping_matrix_values: Option<Vec<Vec<f64>>>,
+    pub(crate) iterations: Vec<IterateJson>,
     /// The last estimate of omega^2, exactly (fixed count) or null.
-    pub omega_squared_exact: Option<String>,
-    pub omega_squared: Option<f64>,
-    pub rad_per_s: Option<f64>,
-    pub hz: Option<f64>,
+    pub(crate) omega_squared_exact: Option<String>,
+    pub(crate) omega_squared: Option<f64>,
+    pub(crate) rad_per_s: Option<f64>,
+    pub(crate) hz: Option<f64>,
     /// The last iterate scaled to its largest component.
-    pub mode_shape: Option<Vec<f64>>,
-    pub determinant_method_omega_squared: Option<f64>,
+    pub(crate) mode_shape: Option<Vec<f64>>,
+    pub(crate) determinant_method_omega_squared: Option<f64>,
     /// (omega_iteration - omega_determinant) / omega_determinant, signed.
-    pub relative_error: Option<f64>,
+    pub(crate) relative_error: Option<f64>,
     /// The M-cosine between the last iterate and the mode (1: the mode itself).
-    pub mode_cosine: Option<f64>,
+    pub(crate) mode_cosine: Option<f64>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct IterationJson {
+pub(crate) struct IterationJson {
     /// The operator iterated, as used: `D = a M`, `D = K^-1 M`, `D^-1 = M^-1 K`,
     /// `D = (K + s M)^-1 M`.
-    pub operator: String,
-    pub shift: Option<String>,
-    pub singular_stiffness: bool,
+    pub(crate) operator: String,
+    pub(crate) shift: Option<String>,
+    pub(crate) singular_stiffness: bool,
     /// D has the parameter values substituted (exact numbers).
-    pub with_values: bool,
-    pub dynamic_matrix: Vec<Vec<String>>,
-    pub start: Vec<String>,
+    pub(crate) with_values: bool,
+    pub(crate) dynamic_matrix: Vec<Vec<String>>,
+    pub(crate) start: Vec<String>,
     /// The fixed number of iterations; null when iterating to a tolerance.
-    pub fixed_iterations: Option<usize>,
+    pub(crate) fixed_iterations: Option<usize>,
     /// The tolerance iterated to; null for a fixed number of iterations.
-    pub tolerance: Option<f64>,
-    pub runs: Vec<RunJson>,
+    pub(crate) tolerance: Option<f64>,
+    pub(crate) runs: Vec<RunJson>,
 }
 
 fn operator_text(it: &IterationResult) -> String {
@@ -370,7 +370,7 @@ fn run_blocks(
     out
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(it) = &a.methods.iteration else {
         return Vec::new();
     };
@@ -473,7 +473,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let Some(it) = &a.methods.iteration else {
         return;
     };

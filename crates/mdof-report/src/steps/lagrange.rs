@@ -13,26 +13,26 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct LagrangeJson {
-    pub coordinate: String,
+pub(crate) struct LagrangeJson {
+    pub(crate) coordinate: String,
     #[serde(rename = "dT_dqdot")]
-    pub momentum: String,
+    pub(crate) momentum: String,
     #[serde(rename = "d_dt_dT_dqdot")]
-    pub momentum_rate: String,
+    pub(crate) momentum_rate: String,
     #[serde(rename = "dT_dq")]
-    pub kinetic_gradient: String,
+    pub(crate) kinetic_gradient: String,
     #[serde(rename = "dU_dq")]
-    pub potential_gradient: String,
+    pub(crate) potential_gradient: String,
     #[serde(rename = "dD_dqdot")]
-    pub dissipation_gradient: String,
+    pub(crate) dissipation_gradient: String,
     #[serde(rename = "Q")]
-    pub force: String,
+    pub(crate) force: String,
     /// `lhs = Q`.
-    pub equation: String,
+    pub(crate) equation: String,
 }
 
 /// Lagrange's equation in general.
-pub fn equation() -> Math {
+pub(crate) fn equation() -> Math {
     row(vec![
         time_derivative(partial("T", sym("q_i'"))),
         op(Op::Minus),
@@ -75,7 +75,7 @@ fn no_derivation(a: &Analysis) -> Option<Note> {
     }
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(terms) = terms(a) else {
         return no_derivation(a)
             .map(|n| Block::Note(n.into()))
@@ -130,7 +130,7 @@ fn shown(f: &mdof_algebra::RatFunc) -> Math {
     exact(&contract(f))
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     out.lagrange = terms(a).map(|terms| {
         terms
             .into_iter()

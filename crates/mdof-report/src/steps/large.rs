@@ -18,65 +18,65 @@ use serde::Serialize;
 
 /// What the JSON adds for a model given by files (`sparse`).
 #[derive(Serialize, JsonSchema)]
-pub struct SparseJson {
+pub(crate) struct SparseJson {
     /// Degrees of freedom.
-    pub dof: usize,
+    pub(crate) dof: usize,
     /// The files as written in the problem file.
-    pub mass_file: String,
-    pub stiffness_file: String,
-    pub damping_file: Option<String>,
+    pub(crate) mass_file: String,
+    pub(crate) stiffness_file: String,
+    pub(crate) damping_file: Option<String>,
     /// Stored entries (the lower triangle) of M, K and C.
-    pub mass_entries: usize,
-    pub stiffness_entries: usize,
-    pub damping_entries: Option<usize>,
+    pub(crate) mass_entries: usize,
+    pub(crate) stiffness_entries: usize,
+    pub(crate) damping_entries: Option<usize>,
     /// `shift-invert block Lanczos` or `dense` (a model too small for Lanczos).
-    pub method: &'static str,
+    pub(crate) method: &'static str,
     /// sigma in (rad/s)^2: the modes found are those nearest it.
-    pub shift: f64,
+    pub(crate) shift: f64,
     /// Whether `[solve] shift` gave it (else just below zero: the lowest modes).
-    pub shift_given: bool,
-    pub modes_requested: usize,
+    pub(crate) shift_given: bool,
+    pub(crate) modes_requested: usize,
     /// ||K phi - lambda M phi|| / ||K phi|| per mode.
-    pub residuals: Vec<f64>,
+    pub(crate) residuals: Vec<f64>,
     /// Entries of the LDL^T factor of K - sigma M.
-    pub factor_entries: usize,
+    pub(crate) factor_entries: usize,
     /// Applications of (K - sigma M)^-1 M.
-    pub solves: usize,
-    pub restarts: usize,
-    pub block_size: usize,
-    pub basis_size: usize,
+    pub(crate) solves: usize,
+    pub(crate) restarts: usize,
+    pub(crate) block_size: usize,
+    pub(crate) basis_size: usize,
     /// The response's modal route: how many modes it sums, and its check.
-    pub response: Option<SparseResponseJson>,
+    pub(crate) response: Option<SparseResponseJson>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct SparseResponseJson {
-    pub modes_summed: usize,
+pub(crate) struct SparseResponseJson {
+    pub(crate) modes_summed: usize,
     /// Whether the residual flexibility of the modes left out is added.
-    pub residual_flexibility: bool,
+    pub(crate) residual_flexibility: bool,
     /// The static correction per receptance (in the order of `response.frf`); null
     /// unless asked.
-    pub residual: Option<Vec<f64>>,
+    pub(crate) residual: Option<Vec<f64>>,
     /// The largest off-diagonal of Phi^T C Phi relative to its diagonal, which the modal
     /// route leaves out; null without a damping matrix.
-    pub damping_coupling: Option<f64>,
+    pub(crate) damping_coupling: Option<f64>,
     /// The modal route against the direct route at check frequencies.
-    pub checks: Vec<CheckJson>,
+    pub(crate) checks: Vec<CheckJson>,
     /// Modal damping without a damping matrix: the direct route is not computed.
-    pub direct_unavailable: bool,
+    pub(crate) direct_unavailable: bool,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct CheckJson {
-    pub rad_per_s: f64,
-    pub hz: f64,
+pub(crate) struct CheckJson {
+    pub(crate) rad_per_s: f64,
+    pub(crate) hz: f64,
     /// Per receptance, in the order of `response.frf`.
-    pub modal: Vec<Option<response::PointJson>>,
-    pub direct: Vec<Option<response::PointJson>>,
+    pub(crate) modal: Vec<Option<response::PointJson>>,
+    pub(crate) direct: Vec<Option<response::PointJson>>,
     /// With the residual flexibility: the modal sum without it; null otherwise.
-    pub modal_modes_only: Option<Vec<Option<response::PointJson>>>,
+    pub(crate) modal_modes_only: Option<Vec<Option<response::PointJson>>>,
     /// max |H_modal - H_direct| / |H_direct| at this frequency.
-    pub difference: Option<f64>,
+    pub(crate) difference: Option<f64>,
 }
 
 fn name(a: &Analysis, c: usize) -> String {
@@ -91,7 +91,7 @@ fn files(a: &Analysis) -> Option<&mdof_input::matrix_market::MatrixFiles> {
 }
 
 /// A step's blocks for a model given by files.
-pub fn blocks(step: Step, a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(step: Step, a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
     match step {
         Step::Statement => statement::blocks(a, cx),
         Step::Given => given(a, l),
@@ -360,7 +360,7 @@ fn checks(l: &Large) -> Vec<Block> {
 }
 
 /// A step's part of the JSON for a model given by files.
-pub fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
+pub(crate) fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
     match step {
         Step::Statement => statement::json(a, out),
         Step::Frequencies => {

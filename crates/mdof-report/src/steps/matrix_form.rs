@@ -7,7 +7,7 @@ use crate::math::{column, exact, named_matrix, named_vector, op, row, sym, Math,
 use mdof_analysis::Analysis;
 use mdof_model::mechanics::equations::equations_of_motion;
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let lin = &a.system.linear;
     let names = coordinates(a);
     let equations = equations_of_motion(lin, &names);
@@ -106,7 +106,7 @@ fn valued(a: &Analysis) -> Vec<Block> {
     ]
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let lin = &a.system.linear;
     out.mass_matrix = strings(&lin.mass);
     out.stiffness_matrix = strings(&lin.stiffness);

@@ -40,9 +40,9 @@ use mdof_analysis::Analysis;
 #[derive(Clone, Debug)]
 pub struct Context {
     /// The heading level of the problem's title (1 alone, 2 in a sheet).
-    pub level: u8,
+    pub(crate) level: u8,
     /// The start of its figures' file names (`figure` alone, `problem-N` in a sheet).
-    pub figure_prefix: String,
+    pub(crate) figure_prefix: String,
 }
 
 impl Default for Context {
@@ -56,7 +56,7 @@ impl Default for Context {
 
 impl Context {
     /// The level of a step's heading.
-    pub fn sub(&self) -> u8 {
+    pub(crate) fn sub(&self) -> u8 {
         self.level + 2
     }
 }

@@ -15,20 +15,20 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct ModalForcesJson {
+pub(crate) struct ModalForcesJson {
     /// Phi^T f with the exact modes, in the parameters; null unless every mode is exact.
-    pub exact: Option<Vec<String>>,
+    pub(crate) exact: Option<Vec<String>>,
     /// Phi^T f with Phi the numeric modes (`mode_shapes.modes`), coefficients to 6
     /// significant figures; null without numeric modes.
-    pub values: Option<Vec<String>>,
+    pub(crate) values: Option<Vec<String>>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct ResidualJson {
+pub(crate) struct ResidualJson {
     /// The largest off-diagonal of Phi^T M Phi, relative to its diagonal.
-    pub mass: f64,
+    pub(crate) mass: f64,
     /// The same for Phi^T K Phi.
-    pub stiffness: f64,
+    pub(crate) stiffness: f64,
 }
 
 /// A modal coefficient: exact where the modes are, else a number.
@@ -212,7 +212,7 @@ fn presentable_modal(a: &Analysis, mut md: Modal) -> (Modal, bool) {
     (md, long)
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     if super::one_degree::applies(a) {
         return Vec::new();
     }
@@ -300,7 +300,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let text = Text { digits: 6 };
     if let Some(sol) = &a.solution {
         out.modal_mass = Some(sol.modal_mass.clone());

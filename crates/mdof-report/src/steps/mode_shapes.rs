@@ -20,31 +20,31 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct ModeShapesJson {
+pub(crate) struct ModeShapesJson {
     /// `max` (largest component 1), `first` (first non-zero component 1) or `mass` (u^T M u = 1).
-    pub normalisation: &'static str,
+    pub(crate) normalisation: &'static str,
     /// The numeric modes, one list per mode; null when a parameter has no value.
-    pub modes: Option<Vec<Vec<f64>>>,
+    pub(crate) modes: Option<Vec<Vec<f64>>>,
     /// Each mode exactly in the parameters, normalised; null where it has no closed form.
-    pub exact: Vec<Option<Vec<String>>>,
+    pub(crate) exact: Vec<Option<Vec<String>>>,
     /// Each mode exactly at the parameter values; null without values or closed form.
-    pub exact_value: Vec<Option<Vec<String>>>,
+    pub(crate) exact_value: Vec<Option<Vec<String>>>,
     /// The exact solution of (K - lambda M) X = 0 with its first non-zero component 1,
     /// before normalisation; null where there is none.
-    pub unit: Vec<Option<Vec<String>>>,
+    pub(crate) unit: Vec<Option<Vec<String>>>,
     /// The nodes of each numeric mode (a chain, or a bar in bounce and pitch); null where
     /// nodes are not defined simply or there are no numbers.
-    pub nodes: Vec<Option<Vec<nodes::NodeJson>>>,
+    pub(crate) nodes: Vec<Option<Vec<nodes::NodeJson>>>,
     /// For a model given by files: each output coordinate's row of the modal matrix (one
     /// value per mode); null otherwise.
-    pub at_outputs: Option<Vec<ModeRowJson>>,
+    pub(crate) at_outputs: Option<Vec<ModeRowJson>>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct ModeRowJson {
-    pub coordinate: String,
+pub(crate) struct ModeRowJson {
+    pub(crate) coordinate: String,
     /// The component of each mode at the coordinate, in the order of the modes.
-    pub values: Vec<f64>,
+    pub(crate) values: Vec<f64>,
 }
 
 pub(super) fn normalisation_rule(n: Normalisation) -> &'static str {
@@ -88,7 +88,7 @@ fn same_eigenvalue(a: &Mode, b: &Mode) -> bool {
 }
 
 /// M and K with the parameter values substituted exactly, when they all have one.
-pub fn valued_matrices(a: &Analysis) -> Option<(Matrix, Matrix)> {
+pub(crate) fn valued_matrices(a: &Analysis) -> Option<(Matrix, Matrix)> {
     if !a.numeric {
         return None;
     }
@@ -324,7 +324,7 @@ fn traces(a: &Analysis) -> Option<Vec<ModeTrace>> {
         .filter(|t| !t.is_empty())
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     if super::one_degree::applies(a) {
         return Vec::new();
     }
@@ -473,7 +473,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let all_numeric = !a.modes.is_empty() && a.modes.iter().all(|x| x.shape.is_some());
     out.mode_shapes = Some(ModeShapesJson {
         normalisation: a.normalisation().name(),

@@ -16,24 +16,24 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct NewtonForceJson {
+pub(crate) struct NewtonForceJson {
     /// The element: its symbol (`k2`) or its kind and number (`spring 3`).
-    pub element: String,
+    pub(crate) element: String,
     /// Its force (or moment) on the coordinate, signed: `k2*(x2 - x1)`, `-k1*x1`.
-    pub force: String,
+    pub(crate) force: String,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct NewtonJson {
-    pub coordinate: String,
-    pub forces: Vec<NewtonForceJson>,
+pub(crate) struct NewtonJson {
+    pub(crate) coordinate: String,
+    pub(crate) forces: Vec<NewtonForceJson>,
     /// Newton's second law, `m1*x1'' = -k1*x1 + k2*(x2 - x1) + f1`; rearranged, it is the
     /// coordinate's entry of `equations_of_motion`.
-    pub equation: String,
+    pub(crate) equation: String,
 }
 
 /// A combination of names as a formula.
-pub fn combo(c: &Combo) -> Math {
+pub(crate) fn combo(c: &Combo) -> Math {
     Math::Combination(c.0.iter().map(|(k, n)| (k.clone(), sym(n))).collect())
 }
 
@@ -47,7 +47,7 @@ fn factor(f: &ForceTerm) -> Math {
 }
 
 /// The sum of the forces as a formula.
-pub fn sum(forces: &[ForceTerm]) -> Math {
+pub(crate) fn sum(forces: &[ForceTerm]) -> Math {
     if forces.is_empty() {
         return Math::Int(0);
     }
@@ -175,7 +175,7 @@ fn heading(a: &Analysis, el: &Elements, i: usize) -> Vec<Inline> {
     out
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
         return Vec::new();
     };
@@ -251,7 +251,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
         return;
     };

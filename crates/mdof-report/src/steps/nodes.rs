@@ -21,18 +21,18 @@ fn is_angle(name: &str) -> bool {
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
-pub struct NodeJson {
+pub(crate) struct NodeJson {
     /// Along a chain: the node lies between this coordinate (1-based) and the next.
-    pub after: Option<usize>,
+    pub(crate) after: Option<usize>,
     /// How far from `after` towards the next, 0 to 1 (0: the coordinate itself is still).
-    pub fraction: Option<f64>,
+    pub(crate) fraction: Option<f64>,
     /// For a bar in bounce and pitch: the node's distance x from the reference point, where
     /// the displacement y + x theta vanishes; null for a pure translation.
-    pub position: Option<f64>,
+    pub(crate) position: Option<f64>,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub enum Layout {
+pub(crate) enum Layout {
     /// Coordinates of one kind, in order: a chain of masses or discs on a shaft.
     Chain,
     /// A translation and a rotation of one rigid body, in this order of coordinates.
@@ -80,7 +80,7 @@ fn neighbours_only(a: &Analysis) -> bool {
     (0..n).all(|i| (0..n).all(|j| i.abs_diff(j) <= 1 || k.get(i, j).is_zero()))
 }
 
-pub fn layout(a: &Analysis) -> Layout {
+pub(crate) fn layout(a: &Analysis) -> Layout {
     if !linear_model(a) {
         return Layout::Other;
     }
@@ -106,7 +106,7 @@ pub fn layout(a: &Analysis) -> Layout {
     }
 }
 
-pub fn nodes(layout: Layout, mode: &Mode) -> Option<Vec<NodeJson>> {
+pub(crate) fn nodes(layout: Layout, mode: &Mode) -> Option<Vec<NodeJson>> {
     let shape = mode.shape.as_ref()?;
     if mode.rigid || mode.unstable() {
         return None;

@@ -11,11 +11,11 @@ use crate::note::NoteCode;
 use mdof_analysis::Analysis;
 
 /// Whether the problem has one coordinate.
-pub fn applies(a: &Analysis) -> bool {
+pub(crate) fn applies(a: &Analysis) -> bool {
     a.problem.coordinates.len() == 1
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     if !applies(a) {
         return Vec::new();
     }
@@ -105,4 +105,4 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
 }
 
 /// The JSON keeps `mode_shapes` (`[[1]]`) and the modal mass (m_eq) for programs.
-pub fn json(_: &Analysis, _: &mut Solution) {}
+pub(crate) fn json(_: &Analysis, _: &mut Solution) {}

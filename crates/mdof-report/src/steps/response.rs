@@ -29,163 +29,163 @@ use serde::Serialize;
 // ---------------------------------------------------------------- JSON
 
 #[derive(Serialize, JsonSchema, Clone)]
-pub struct PointJson {
-    pub re: f64,
-    pub im: f64,
-    pub magnitude: f64,
+pub(crate) struct PointJson {
+    pub(crate) re: f64,
+    pub(crate) im: f64,
+    pub(crate) magnitude: f64,
     /// The phase in degrees, in (-180, 180].
-    pub phase_deg: f64,
+    pub(crate) phase_deg: f64,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct InputJson {
-    pub name: String,
+pub(crate) struct InputJson {
+    pub(crate) name: String,
     /// `force` (a unit harmonic force on a coordinate) or `base_motion`.
-    pub kind: &'static str,
+    pub(crate) kind: &'static str,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct FrequenciesJson {
-    pub rad_per_s: Vec<f64>,
-    pub hz: Vec<f64>,
+pub(crate) struct FrequenciesJson {
+    pub(crate) rad_per_s: Vec<f64>,
+    pub(crate) hz: Vec<f64>,
     /// `log`, `linear` or `list`.
-    pub spacing: &'static str,
+    pub(crate) spacing: &'static str,
     /// The frequencies exactly in rad/s, for a list; null for a sweep.
-    pub exact: Option<Vec<String>>,
+    pub(crate) exact: Option<Vec<String>>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct FrfJson {
-    pub output: String,
-    pub input: String,
+pub(crate) struct FrfJson {
+    pub(crate) output: String,
+    pub(crate) input: String,
     /// `receptance` (output over a force) or `transmissibility` (over a base motion).
-    pub kind: &'static str,
+    pub(crate) kind: &'static str,
     /// The closed form in `omega` with `j` the imaginary unit, of the damping model used
     /// (with modal damping, the modal sum); null beyond the closed forms' size.
-    pub exact: Option<String>,
+    pub(crate) exact: Option<String>,
     /// The same with the parameter values substituted exactly; null without values.
-    pub exact_value: Option<String>,
+    pub(crate) exact_value: Option<String>,
     /// By the direct route, in the order of `frequencies` (null where Z is singular);
     /// null when not asked for or without values.
-    pub direct: Option<Vec<Option<PointJson>>>,
+    pub(crate) direct: Option<Vec<Option<PointJson>>>,
     /// By the modal route; null when not asked for or without values.
-    pub modal: Option<Vec<Option<PointJson>>>,
+    pub(crate) modal: Option<Vec<Option<PointJson>>>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct ModalJson {
+pub(crate) struct ModalJson {
     /// m_r = phi_r^T M phi_r, with the modes of `mode_shapes.modes`.
-    pub mass: Vec<f64>,
-    pub stiffness: Vec<f64>,
+    pub(crate) mass: Vec<f64>,
+    pub(crate) stiffness: Vec<f64>,
     /// c_r = phi_r^T C phi_r (or 2 zeta_r omega_r m_r for modal damping).
-    pub damping: Vec<f64>,
+    pub(crate) damping: Vec<f64>,
     /// zeta_r = c_r / (2 m_r omega_r); null for a rigid-body mode.
-    pub damping_ratio: Vec<Option<f64>>,
+    pub(crate) damping_ratio: Vec<Option<f64>>,
     /// The same exactly, with the exact modes; null unless every mode is exact.
-    pub mass_exact: Option<Vec<String>>,
-    pub stiffness_exact: Option<Vec<String>>,
-    pub damping_exact: Option<Vec<String>>,
+    pub(crate) mass_exact: Option<Vec<String>>,
+    pub(crate) stiffness_exact: Option<Vec<String>>,
+    pub(crate) damping_exact: Option<Vec<String>>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct PeakJson {
-    pub output: String,
-    pub input: String,
-    pub rad_per_s: f64,
-    pub hz: f64,
-    pub magnitude: f64,
+pub(crate) struct PeakJson {
+    pub(crate) output: String,
+    pub(crate) input: String,
+    pub(crate) rad_per_s: f64,
+    pub(crate) hz: f64,
+    pub(crate) magnitude: f64,
     /// The half-power points (|H| = |H|max/sqrt 2); null where the curve does not fall so far.
-    pub lower_rad_per_s: Option<f64>,
-    pub upper_rad_per_s: Option<f64>,
-    pub bandwidth_rad_per_s: Option<f64>,
+    pub(crate) lower_rad_per_s: Option<f64>,
+    pub(crate) upper_rad_per_s: Option<f64>,
+    pub(crate) bandwidth_rad_per_s: Option<f64>,
     /// (upper - lower) / (2 omega_peak).
-    pub damping_ratio_estimate: Option<f64>,
+    pub(crate) damping_ratio_estimate: Option<f64>,
     /// The nearest mode (1-based) and its damping ratio.
-    pub mode: Option<usize>,
-    pub mode_damping_ratio: Option<f64>,
+    pub(crate) mode: Option<usize>,
+    pub(crate) mode_damping_ratio: Option<f64>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct AntiResonanceJson {
-    pub coordinate: String,
+pub(crate) struct AntiResonanceJson {
+    pub(crate) coordinate: String,
     /// omega^2 exactly (a root of the cofactor of Z, undamped); null otherwise.
-    pub omega_squared_exact: Option<String>,
-    pub rad_per_s: Option<f64>,
-    pub hz: Option<f64>,
+    pub(crate) omega_squared_exact: Option<String>,
+    pub(crate) rad_per_s: Option<f64>,
+    pub(crate) hz: Option<f64>,
     /// |H| there (0 undamped).
-    pub magnitude: Option<f64>,
+    pub(crate) magnitude: Option<f64>,
     /// Inside the frequencies of the response.
-    pub in_range: bool,
+    pub(crate) in_range: bool,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct AmplitudeJson {
-    pub output: String,
+pub(crate) struct AmplitudeJson {
+    pub(crate) output: String,
     /// X = H F exactly in `omega`; null beyond the closed forms' size.
-    pub exact: Option<String>,
-    pub exact_value: Option<String>,
+    pub(crate) exact: Option<String>,
+    pub(crate) exact_value: Option<String>,
     /// At each frequency; null without values.
-    pub values: Option<Vec<Option<PointJson>>>,
+    pub(crate) values: Option<Vec<Option<PointJson>>>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct TimeResponseJson {
-    pub output: String,
+pub(crate) struct TimeResponseJson {
+    pub(crate) output: String,
     /// x(t) in the problem-file syntax (t the time); null without a closed form.
-    pub exact: Option<String>,
+    pub(crate) exact: Option<String>,
     /// x(t) = amplitude sin(w t + phase) for forces written with sin and cos (`sin`), or
     /// amplitude cos(w t + phase) for the F e^{j w t} of `[response] force` (`cos`).
-    pub form: &'static str,
-    pub amplitude: Option<f64>,
-    pub phase_deg: Option<f64>,
+    pub(crate) form: &'static str,
+    pub(crate) amplitude: Option<f64>,
+    pub(crate) phase_deg: Option<f64>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct ParticipationJson {
-    pub input: String,
+pub(crate) struct ParticipationJson {
+    pub(crate) input: String,
     /// iota = K^-1 b0: the static motion for a unit base displacement.
-    pub influence: Option<Vec<f64>>,
-    pub influence_exact: Option<Vec<String>>,
+    pub(crate) influence: Option<Vec<f64>>,
+    pub(crate) influence_exact: Option<Vec<String>>,
     /// Gamma_r = phi_r^T M iota / m_r, with the modes of `mode_shapes.modes`.
-    pub participation_factors: Option<Vec<f64>>,
-    pub participation_factors_exact: Option<Vec<String>>,
+    pub(crate) participation_factors: Option<Vec<f64>>,
+    pub(crate) participation_factors_exact: Option<Vec<String>>,
     /// (phi_r^T M iota)^2 / m_r.
-    pub effective_masses: Option<Vec<f64>>,
+    pub(crate) effective_masses: Option<Vec<f64>>,
     /// iota^T M iota, which the effective masses sum to.
-    pub total_mass: Option<f64>,
+    pub(crate) total_mass: Option<f64>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct ResponseJson {
+pub(crate) struct ResponseJson {
     /// `section` (a `[response]` section) or `forces` (harmonic forces in `[forces]`).
-    pub origin: &'static str,
+    pub(crate) origin: &'static str,
     /// `direct`, `modal` or `both`.
-    pub method: &'static str,
+    pub(crate) method: &'static str,
     /// `none`, `proportional`, `modal` or `general`.
-    pub damping: &'static str,
-    pub inputs: Vec<InputJson>,
-    pub outputs: Vec<String>,
-    pub frequencies: FrequenciesJson,
+    pub(crate) damping: &'static str,
+    pub(crate) inputs: Vec<InputJson>,
+    pub(crate) outputs: Vec<String>,
+    pub(crate) frequencies: FrequenciesJson,
     /// The forcing frequency of harmonic forces, exactly; null for a `[response]` section.
-    pub forcing_frequency_exact: Option<String>,
+    pub(crate) forcing_frequency_exact: Option<String>,
     /// One per output and input, outputs first.
-    pub frf: Vec<FrfJson>,
+    pub(crate) frf: Vec<FrfJson>,
     /// The modal masses, stiffnesses and damping; null without numeric modes.
-    pub modal: Option<ModalJson>,
-    pub peaks: Vec<PeakJson>,
-    pub antiresonances: Vec<AntiResonanceJson>,
+    pub(crate) modal: Option<ModalJson>,
+    pub(crate) peaks: Vec<PeakJson>,
+    pub(crate) antiresonances: Vec<AntiResonanceJson>,
     /// X = H F for the given amplitudes (`[response] force`, or the harmonic forces).
-    pub amplitudes: Vec<AmplitudeJson>,
+    pub(crate) amplitudes: Vec<AmplitudeJson>,
     /// The steady state in time at a single forcing frequency; empty otherwise.
-    pub time_response: Vec<TimeResponseJson>,
+    pub(crate) time_response: Vec<TimeResponseJson>,
     /// Per base-motion input.
-    pub base_excitation: Vec<ParticipationJson>,
+    pub(crate) base_excitation: Vec<ParticipationJson>,
     /// max |H_direct - H_modal| / |H| over every receptance and frequency; null unless both.
-    pub agreement: Option<f64>,
+    pub(crate) agreement: Option<f64>,
     /// max |H_exact - H_numeric| / |H| at sampled frequencies; null without both.
-    pub exact_check: Option<f64>,
+    pub(crate) exact_check: Option<f64>,
     /// The modal sum equals the direct closed form exactly; null unless both are formed.
-    pub modal_closed_form_verified: Option<bool>,
+    pub(crate) modal_closed_form_verified: Option<bool>,
 }
 
 pub(super) fn point(h: &Option<c64>) -> Option<PointJson> {
@@ -217,7 +217,7 @@ fn strings(v: &[RatFunc]) -> Vec<String> {
     v.iter().map(mdof_algebra::print::text).collect()
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let Some(r) = &a.response else {
         return;
     };
@@ -425,7 +425,7 @@ fn phase_deg(h: c64) -> f64 {
 
 // ---------------------------------------------------------------- blocks
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(r) = &a.response else {
         return Vec::new();
     };

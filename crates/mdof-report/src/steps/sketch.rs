@@ -16,65 +16,65 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct MassJson {
+pub(crate) struct MassJson {
     /// `mass` or `inertia`.
-    pub kind: String,
+    pub(crate) kind: String,
     /// The coordinate it moves with, and the place as typed (`theta2`, `n*theta2`).
-    pub coordinate: String,
-    pub at: String,
+    pub(crate) coordinate: String,
+    pub(crate) at: String,
     /// As typed.
-    pub value: String,
-    pub name: Option<String>,
+    pub(crate) value: String,
+    pub(crate) name: Option<String>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct FormulaJson {
+pub(crate) struct FormulaJson {
     /// `axial`, `torsion` or `bending`.
-    pub kind: String,
+    pub(crate) kind: String,
     /// For bending: `cantilever`, `fixed-guided`, `simply-supported`, `clamped-clamped`.
-    pub support: Option<String>,
+    pub(crate) support: Option<String>,
     /// `E*A/L`, `G*J/L`, `3*EI/L^3`.
-    pub formula: String,
+    pub(crate) formula: String,
     /// The inputs as typed, by name.
-    pub inputs: Vec<FormulaInputJson>,
+    pub(crate) inputs: Vec<FormulaInputJson>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct FormulaInputJson {
-    pub name: String,
-    pub value: String,
+pub(crate) struct FormulaInputJson {
+    pub(crate) name: String,
+    pub(crate) value: String,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct ConnectorJson {
+pub(crate) struct ConnectorJson {
     /// The element's label, as in `newton[].forces[].element`.
-    pub element: String,
+    pub(crate) element: String,
     /// `ground`, a coordinate, a point (`y - l1*theta`) or a moving ground (`h`), as typed.
-    pub from: String,
-    pub to: String,
+    pub(crate) from: String,
+    pub(crate) to: String,
     /// The stiffness or damping coefficient, exactly (a formula's result).
-    pub value: String,
+    pub(crate) value: String,
     /// The stiffness formula, for a spring given by one; null otherwise.
-    pub formula: Option<FormulaJson>,
-    pub name: Option<String>,
+    pub(crate) formula: Option<FormulaJson>,
+    pub(crate) name: Option<String>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct ForceJson {
-    pub element: String,
-    pub at: String,
-    pub force: String,
-    pub name: Option<String>,
+pub(crate) struct ForceJson {
+    pub(crate) element: String,
+    pub(crate) at: String,
+    pub(crate) force: String,
+    pub(crate) name: Option<String>,
 }
 
 #[derive(Serialize, JsonSchema)]
-pub struct ElementsJson {
-    pub masses: Vec<MassJson>,
-    pub springs: Vec<ConnectorJson>,
-    pub dampers: Vec<ConnectorJson>,
-    pub forces: Vec<ForceJson>,
+pub(crate) struct ElementsJson {
+    pub(crate) masses: Vec<MassJson>,
+    pub(crate) springs: Vec<ConnectorJson>,
+    pub(crate) dampers: Vec<ConnectorJson>,
+    pub(crate) forces: Vec<ForceJson>,
     /// The moving grounds (base-motion parameters), in order of use.
-    pub base_motions: Vec<String>,
+    pub(crate) base_motions: Vec<String>,
 }
 
 fn typed(e: &Expression) -> Math {
@@ -211,7 +211,7 @@ fn rows(a: &Analysis, el: &Elements) -> Vec<Vec<Vec<Inline>>> {
     rows
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     if let System::Beam(spec) = &a.problem.system {
         return beam_figure(a, spec, cx).into_iter().collect();
     }
@@ -277,7 +277,7 @@ fn figure(a: &Analysis, el: &Elements, cx: &Context) -> Option<Block> {
     }))
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let System::Elements(el) = &a.problem.system else {
         return;
     };

@@ -11,24 +11,24 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct SpeedJson {
+pub(crate) struct SpeedJson {
     /// As typed (`"1800 rpm"`).
-    pub text: String,
-    pub rad_per_s: f64,
+    pub(crate) text: String,
+    pub(crate) rad_per_s: f64,
     /// rad/s exactly (`"60*pi"`).
-    pub rad_per_s_exact: String,
-    pub hz: f64,
+    pub(crate) rad_per_s_exact: String,
+    pub(crate) hz: f64,
     /// Revolutions per second exactly (`"30"`).
-    pub hz_exact: String,
+    pub(crate) hz_exact: String,
     /// Operating speed / natural frequency, per mode (null for a rigid-body mode);
     /// null when the frequencies have no numbers.
-    pub ratios: Option<Vec<Option<f64>>>,
+    pub(crate) ratios: Option<Vec<Option<f64>>>,
     /// 1-based; null without numbers.
-    pub nearest_mode: Option<usize>,
+    pub(crate) nearest_mode: Option<usize>,
     /// |speed - omega| / omega for the nearest mode.
-    pub margin: Option<f64>,
+    pub(crate) margin: Option<f64>,
     /// Outside the resonance band of every mode (±20 %).
-    pub safe: Option<bool>,
+    pub(crate) safe: Option<bool>,
 }
 
 fn hz_exact(rad_per_s: &RatFunc) -> RatFunc {
@@ -37,7 +37,7 @@ fn hz_exact(rad_per_s: &RatFunc) -> RatFunc {
         .unwrap_or_else(RatFunc::zero)
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let Some(sp) = &a.speed else {
         return Vec::new();
     };
@@ -89,7 +89,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     out.operating_speed = a.speed.as_ref().map(|sp| SpeedJson {
         text: sp.text.clone(),
         rad_per_s: sp.rad_per_s,

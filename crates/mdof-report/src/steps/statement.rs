@@ -11,26 +11,26 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
-pub struct ParameterJson {
-    pub name: String,
+pub(crate) struct ParameterJson {
+    pub(crate) name: String,
     /// As typed (`"2 kg"`, `"G*J/L"`), null when the parameter is symbolic.
-    pub value: Option<String>,
+    pub(crate) value: Option<String>,
     /// The unit as typed (`"kN/m"`), null when none was written.
-    pub unit: Option<String>,
+    pub(crate) unit: Option<String>,
     /// The SI unit of `numeric` and `exact` (`"N/m"`), null when unknown.
-    pub si_unit: Option<String>,
+    pub(crate) si_unit: Option<String>,
     /// The exact SI value, a number (`"1000"`, `"pi/12500"`), null without a value.
-    pub exact: Option<String>,
+    pub(crate) exact: Option<String>,
     /// For a parameter defined by an expression of others: that expression (`"G*J/L"`).
-    pub expression: Option<String>,
-    pub numeric: Option<f64>,
-    pub description: Option<String>,
+    pub(crate) expression: Option<String>,
+    pub(crate) numeric: Option<f64>,
+    pub(crate) description: Option<String>,
     /// False for a symbol used in a value or force without being declared.
-    pub declared: bool,
+    pub(crate) declared: bool,
 }
 
 /// An SI unit for exponents of kg, m, s and rad, the way an engineer writes it.
-pub fn si_unit(dims: units::Dims) -> String {
+pub(crate) fn si_unit(dims: units::Dims) -> String {
     let named: &[(units::Dims, &str)] = &[
         ([0, 0, 0, 0], "1"),
         ([1, 0, 0, 0], "kg"),
@@ -91,7 +91,7 @@ fn typed_quantity(typed: &str, unit: &str) -> Math {
     ])
 }
 
-pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     let p = &a.problem;
     let mut out = vec![Block::Heading(cx.level, p.title.clone())];
     if let Some(d) = &p.description {
@@ -159,7 +159,7 @@ pub fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Analysis, out: &mut Solution) {
     let p = &a.problem;
     let exact_values = a.problem.exact_values();
     out.title = p.title.clone();
