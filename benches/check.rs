@@ -19,7 +19,9 @@ fn check_examples(c: &mut Criterion) {
     ] {
         let file = AnswerFile::load(&format!("{dir}/{name}.toml")).expect("valid");
         let problem = format!("{dir}/{}", file.problem.as_ref().expect("named").0);
-        let analysis = analyse(Problem::load(&problem).expect("valid")).expect("solves");
+        let analysis =
+            mdof_check::markable(analyse(Problem::load(&problem).expect("valid")).expect("solves"))
+                .expect("a lumped model");
         group.bench_function(name, |b| {
             b.iter(|| {
                 let r = check(&analysis, &file, None);

@@ -16,7 +16,7 @@ fn main() -> Result<(), mdof::Diagnostic> {
     "#
     .parse()?;
     let analysis = analyse(problem)?;
-    for (r, mode) in analysis.modes.iter().enumerate() {
+    for (r, mode) in analysis.modes().iter().enumerate() {
         let exact = mode
             .exact_eigenvalue
             .as_ref()

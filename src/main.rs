@@ -430,7 +430,7 @@ fn solve(
     let code = render(&doc, &analysis, format, target.as_ref(), digits, key_digits);
     // the warnings (a bare number read as SI) after a successful solve, never in the document
     if code == ExitCode::SUCCESS {
-        let p = &analysis.problem;
+        let p = analysis.problem();
         let warnings: String = p.warnings.iter().map(|w| w.render(&p.source)).collect();
         report(&warnings);
     }
@@ -439,10 +439,10 @@ fn solve(
 
 /// `--modes-out`: the computed modes of a model given by files, as a Matrix Market array.
 fn write_modes(analysis: &mdof_analysis::Analysis, target: &Target) -> ExitCode {
-    let Some(large) = &analysis.large else {
+    let Some(large) = analysis.sparse() else {
         return fail_input(
             &Diagnostic::new("--modes-out is for models given by Matrix Market files")
-                .in_file(&analysis.problem.source)
+                .in_file(&analysis.problem().source)
                 .help("the modes of this problem are in the JSON (`--format json`, key mode_shapes.modes)"),
         );
     };
@@ -450,7 +450,7 @@ fn write_modes(analysis: &mdof_analysis::Analysis, target: &Target) -> ExitCode 
     let comment = format!(
         "the {} lowest modes of {} (column r: mode r, scaled as the solution says), from mdof",
         modes.ncols(),
-        analysis.problem.source.path
+        analysis.problem().source.path
     );
     let text = mdof_input::matrix_market::array_text(
         modes.nrows(),
@@ -721,6 +721,13 @@ fn check(
         Ok(a) => a,
         Err(e) => return fail_input(&Diagnostic::from(e)),
     };
+    let analysis = match mdof_check::markable(analysis) {
+        Ok(a) => a,
+        Err(message) => {
+            report(&format!("error: {message}\n"));
+            return ExitCode::from(2);
+        }
+    };
     let report = mdof_check::check(&analysis, &file, tolerance);
     let rendered = match format {
         CheckFormat::Text => mdof_check::render::text(&report),
@@ -758,11 +765,18 @@ fn check_folder(
             Ok(p) => p,
             Err(d) => return fail_input(&d),
         };
-        match analyse(loaded) {
-            Ok(a) => {
-                batch::Problems::problem(a, Path::new(problem).parent().unwrap_or(Path::new("")))
-            }
+        let analysis = match analyse(loaded) {
+            Ok(a) => a,
             Err(e) => return fail_input(&Diagnostic::from(e)),
+        };
+        match mdof_check::markable(analysis) {
+            Ok(a) => {
+                batch::Problems::problem(*a, Path::new(problem).parent().unwrap_or(Path::new("")))
+            }
+            Err(message) => {
+                report(&format!("error: {message}\n"));
+                return ExitCode::from(2);
+            }
         }
     };
     let problems = std::sync::Arc::new(problems);

@@ -2,13 +2,19 @@
 //! carried forward, invalid entries graded (never a crash), the JSON contract, the exit
 //! statuses, batch marking, and property tests of rescaled equations and modes.
 
-use mdof::{analyse, Analysis, Problem};
+use mdof::Problem;
+use mdof_analysis::Lumped as Analysis;
 use mdof_check::answers::AnswerFile;
 use mdof_check::{check, render, Report, Verdict};
 use mdof_input::diagnostic::Source;
 use proptest::prelude::*;
 use std::path::PathBuf;
 use std::sync::OnceLock;
+
+/// The analysis of a problem with exact matrices (every problem these tests mark).
+fn analyse(p: Problem) -> Result<Analysis, mdof_analysis::Error> {
+    mdof::analyse(p).map(|a| *a.into_lumped().expect("a lumped model"))
+}
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

@@ -44,7 +44,7 @@ fn compare_or_update(path: &Path, generated: &str) {
 #[test]
 fn golden_markdown_and_latex_for_the_library() {
     for name in library() {
-        let a = common::solve(&name);
+        let a = common::analysis(&name);
         let doc = document::build(&a, &Default::default());
         let md = key::problem_markdown(&doc, Some(&format!("{name}-figures")), 4);
         compare_or_update(&root().join(format!("tests/golden/{name}.md")), &md.text);

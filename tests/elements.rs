@@ -10,7 +10,7 @@ use mdof_model::mechanics::equations::equations_of_motion;
 use serde_json::Value;
 use std::process::Command;
 
-fn hz(a: &mdof::Analysis) -> Vec<f64> {
+fn hz(a: &mdof_analysis::Lumped) -> Vec<f64> {
     a.modes.iter().map(|m| m.hz().expect("numeric")).collect()
 }
 
@@ -23,11 +23,11 @@ fn assert_close(got: &[f64], want: &[f64], digits: i32, what: &str) {
     }
 }
 
-fn json(a: &mdof::Analysis) -> Value {
-    serde_json::from_str(&mdof::render::json(a)).expect("JSON")
+fn json(a: &mdof_analysis::Lumped) -> Value {
+    serde_json::from_str(&mdof::render::json(&common::whole(a))).expect("JSON")
 }
 
-fn equations(a: &mdof::Analysis) -> Vec<String> {
+fn equations(a: &mdof_analysis::Lumped) -> Vec<String> {
     let names: Vec<String> = a
         .problem
         .coordinates
@@ -109,7 +109,7 @@ fn two_masses_and_a_damper_three_ways() {
         "1/2*k1*x1^2 + 1/2*k2*(x2 - x1)^2 + 1/2*k3*x2^2"
     );
     assert_eq!(j["energies"]["dissipation"], "1/2*c2*(x2' - x1')^2");
-    let text = mdof::render::text(&a, 6);
+    let text = mdof::render::text(&common::whole(&a), 6);
     assert!(
         text.contains(
             "spring k2 is stretched by x2 - x1 and pulls mass m1 towards mass m2: k2*(x2 - x1)"
@@ -313,7 +313,7 @@ fn every_element_problem_has_its_sketch() {
         "wing-engine",
     ] {
         let a = solve(name);
-        let doc = mdof::render::document(&a);
+        let doc = mdof::render::document(&common::whole(&a));
         let sketch = doc.question.iter().find_map(|b| match b {
             mdof_report::block::Block::Figure(f) if f.name.ends_with("-sketch") => Some(f),
             _ => None,
@@ -553,7 +553,7 @@ fn the_text_shows_the_json_strings_of_newton_and_the_influence_coefficients() {
     ] {
         let a = solve(name);
         let j = json(&a);
-        let text = mdof::render::text(&a, 6);
+        let text = mdof::render::text(&common::whole(&a), 6);
         let squeezed: String = text.split_whitespace().collect::<Vec<_>>().join(" ");
         for n in j["newton"].as_array().unwrap() {
             let law = n["equation"].as_str().unwrap();
@@ -581,11 +581,11 @@ fn the_text_shows_the_json_strings_of_newton_and_the_influence_coefficients() {
 fn a_spring_at_a_lever_arm_is_not_a_shaft() {
     // a bar pivoted at one end, held by a spring a distance a from the pivot: U = k (a theta)^2/2
     let text = "coordinates = [\"theta\"]\n[parameters]\nJ = \"2 kg m^2\"\nk = \"1 kN/m\"\na = \"0.5 m\"\n[elements]\nmasses = [{ at = \"theta\", inertia = \"J\" }]\nsprings = [{ from = \"ground\", to = \"a*theta\", k = \"k\" }]\n";
-    let a = mdof::analyse(text.parse::<mdof::Problem>().unwrap()).unwrap();
+    let a = common::lumped(mdof::analyse(text.parse::<mdof::Problem>().unwrap()).unwrap());
     assert_eq!(a.system.linear.stiffness.get(0, 0), &ex("a^2*k"));
     // omega^2 = k a^2/J = 1000 * 0.25 / 2 = 125
     assert!((a.modes[0].eigenvalue.unwrap() - 125.0).abs() < 1e-9);
-    let t = mdof::render::text(&a, 6);
+    let t = mdof::render::text(&common::whole(&a), 6);
     assert!(t.contains("spring k is stretched by a*theta"), "{t}");
     assert!(
         t.contains("so its moment on theta is -a*k*(a*theta)"),

@@ -737,7 +737,7 @@ fn library_figures() -> Vec<(String, String, String)> {
     let mut blocks: Vec<(String, Block)> = Vec::new();
     for name in names {
         let a = common::solve(&name);
-        let doc = document::build(&a, &Context::default());
+        let doc = document::build(&common::whole(&a), &Context::default());
         for b in doc.blocks(true, &Context::default()) {
             blocks.push((name.clone(), b));
         }

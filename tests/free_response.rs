@@ -3,18 +3,18 @@
 
 mod common;
 use common::{ex, solve};
-use mdof_analysis::free::Motion;
-use mdof_analysis::{analyse, Analysis};
+use mdof_analysis::Motion;
+use mdof_analysis::{analyse, Lumped};
 use mdof_input::Problem;
 use serde_json::Value;
 
-fn from_text(text: &str) -> Analysis {
+fn from_text(text: &str) -> Lumped {
     let p: Problem = text.parse().unwrap_or_else(|d| panic!("{d}"));
-    analyse(p).unwrap_or_else(|d| panic!("{d}"))
+    common::lumped(analyse(p).unwrap_or_else(|d| panic!("{d}")))
 }
 
-fn json(a: &Analysis) -> Value {
-    serde_json::from_str(&mdof::render::json(a)).unwrap()
+fn json(a: &Lumped) -> Value {
+    serde_json::from_str(&mdof::render::json(&common::whole(a))).unwrap()
 }
 
 #[test]
@@ -72,7 +72,7 @@ velocities = { th1 = "1 rad/s" }
     let exact = f.exact.as_ref().unwrap();
     assert_eq!(exact[0], ex("t/2 + sqrt(2)/40*sin(10*sqrt(2)*t)"));
     assert_eq!(exact[1], ex("t/2 - sqrt(2)/40*sin(10*sqrt(2)*t)"));
-    let text = mdof::render::text(&a, 6);
+    let text = mdof::render::text(&common::whole(&a), 6);
     assert!(text.contains("rigid-body mode moves as"), "{text}");
 }
 
@@ -314,12 +314,12 @@ fn a_free_response_beyond_floating_point_is_not_given_nor_checked() {
         + "displacements = { x1 = \"1e50 m\" }\n";
     let a = from_text(&text);
     let f = a.free.as_ref().unwrap();
-    assert_eq!(
-        f.unavailable,
-        Some(mdof_analysis::free::Unavailable::Overflow)
-    );
+    assert_eq!(f.unavailable, Some(mdof_analysis::Unavailable::Overflow));
     assert!(f.modes.is_empty() && f.samples.is_empty() && f.residual.is_none());
-    for shown in [mdof::render::text(&a, 6), mdof::render::json(&a)] {
+    for shown in [
+        mdof::render::text(&common::whole(&a), 6),
+        mdof::render::json(&common::whole(&a)),
+    ] {
         let words = shown.split(|c: char| !c.is_alphanumeric());
         assert!(
             words

@@ -349,7 +349,7 @@ fn every_problem_gives_a_well_formed_self_contained_page_with_every_formula() {
         );
         let seen = shown(&page);
         // what a problem file types as text (`F e^{j omega t}`) is shown as typed
-        let typed = &a.problem.source.text;
+        let typed = &a.problem().source.text;
         for raw in [
             "$", "\\frac", "\\begin", "\\left", "\\sqrt", "^{", "_{", "\\mathrm",
         ] {
@@ -381,7 +381,7 @@ fn every_problem_gives_a_well_formed_self_contained_page_with_every_formula() {
         let mut ours = html_headings(&page);
         assert_eq!(
             ours.remove(0),
-            a.problem.title,
+            a.problem().title,
             "{name}: the page's heading"
         );
         assert_eq!(ours, md_headings, "{name}: headings");

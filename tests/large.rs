@@ -28,7 +28,7 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 #[test]
 fn the_lowest_modes_are_scipys() {
     let a = solve("lattice.toml");
-    let l = a.large.as_ref().expect("a model given by files");
+    let l = a.sparse().expect("a model given by files");
     let want: Vec<f64> = reference()["lattice"]["eigenvalues"]
         .as_array()
         .unwrap()
@@ -44,13 +44,13 @@ fn the_lowest_modes_are_scipys() {
     assert!(l.orthogonality < 1e-10);
     assert!(!l.effort.dense);
     // the exact layer was never reached
-    assert!(a.characteristic.is_none() && a.system.linear.mass.rows() == 0);
+    assert!(a.lumped().is_none(), "no exact matrices");
 }
 
 #[test]
 fn the_receptances_are_scipys_by_both_routes() {
     let a = solve("lattice.toml");
-    let r = a.response.as_ref().unwrap();
+    let r = a.response().unwrap();
     let reference = reference();
     let point = |v: &Value| (v[0].as_f64().unwrap(), v[1].as_f64().unwrap());
     let modal: Vec<(f64, f64)> = reference["lattice"]["modal"]
@@ -96,9 +96,9 @@ fn the_receptances_are_scipys_by_both_routes() {
 #[test]
 fn the_residual_flexibility_brings_the_modal_route_closer_to_the_direct() {
     let a = solve("lattice-sweep.toml");
-    let x = a.large.as_ref().unwrap().response.as_ref().unwrap();
+    let x = a.sparse().unwrap().extras.as_ref().unwrap();
     assert_eq!(x.checks.len(), 3);
-    let r = a.response.as_ref().unwrap();
+    let r = a.response().unwrap();
     for c in &x.checks {
         let uncorrected = c.uncorrected.as_ref().unwrap();
         for (k, (hm, hd)) in c.values.iter().enumerate() {
@@ -120,7 +120,7 @@ fn the_residual_flexibility_brings_the_modal_route_closer_to_the_direct() {
 #[test]
 fn a_free_lattice_has_three_rigid_body_modes() {
     let a = solve("free.toml");
-    let l = a.large.as_ref().unwrap();
+    let l = a.sparse().unwrap();
     let want: Vec<f64> = reference()["free"]["eigenvalues"]
         .as_array()
         .unwrap()
@@ -128,7 +128,7 @@ fn a_free_lattice_has_three_rigid_body_modes() {
         .map(|v| v.as_f64().unwrap())
         .collect();
     assert_eq!(&l.eigenvalues[..3], &[0.0, 0.0, 0.0]);
-    assert!(a.modes[..3].iter().all(|m| m.rigid));
+    assert!(a.modes()[..3].iter().all(|m| m.rigid));
     for (got, want) in l.eigenvalues[3..].iter().zip(&want[3..]) {
         assert!(close(*got, *want, 1e-9), "{got} against {want}");
     }
@@ -155,7 +155,7 @@ fn a_small_model_by_files_is_the_same_model_inline() {
     )
     .unwrap();
     let a = analyse(Problem::from_path(dir.join("sledges.toml")).unwrap()).unwrap();
-    let l = a.large.as_ref().unwrap();
+    let l = a.sparse().unwrap();
     assert!(l.effort.dense);
     // 0, k/(2M), 5k/(2M) with M = 1, k = 1
     assert_eq!(l.eigenvalues[0], 0.0);
@@ -165,7 +165,7 @@ fn a_small_model_by_files_is_the_same_model_inline() {
         .parse()
         .unwrap();
     let b = analyse(inline).unwrap();
-    for (x, y) in a.modes.iter().zip(&b.modes) {
+    for (x, y) in a.modes().iter().zip(b.modes()) {
         assert!((x.eigenvalue.unwrap() - y.eigenvalue.unwrap()).abs() < 1e-12);
     }
     // the whole modes are in the JSON of a small model, scaled as the dense path scales them
@@ -199,7 +199,7 @@ fn the_json_validates_and_holds_the_modes_at_the_outputs() {
         assert!(errors.is_empty(), "{name}: {}", errors.join("\n"));
         assert_eq!(
             v["sparse"]["dof"].as_u64().unwrap() as usize,
-            a.large.as_ref().unwrap().n
+            a.sparse().unwrap().n
         );
         assert!(v["notes"]
             .as_array()

@@ -7,21 +7,21 @@ use mdof_algebra::print;
 use mdof_algebra::{Poly, RatFunc};
 use mdof_model::mechanics::equations::equations_of_motion;
 
-fn eigen_exact(a: &mdof_analysis::Analysis) -> Vec<RatFunc> {
+fn eigen_exact(a: &mdof_analysis::Lumped) -> Vec<RatFunc> {
     a.modes
         .iter()
         .map(|m| m.exact_eigenvalue.clone().expect("closed form"))
         .collect()
 }
 
-fn exact_shapes(a: &mdof_analysis::Analysis) -> Vec<Vec<RatFunc>> {
+fn exact_shapes(a: &mdof_analysis::Lumped) -> Vec<Vec<RatFunc>> {
     a.modes
         .iter()
         .map(|m| m.exact_shape.clone().expect("exact shape"))
         .collect()
 }
 
-fn hz(a: &mdof_analysis::Analysis) -> Vec<f64> {
+fn hz(a: &mdof_analysis::Lumped) -> Vec<f64> {
     a.modes.iter().map(|m| m.hz().expect("numeric")).collect()
 }
 
@@ -383,7 +383,8 @@ fn shear_building_in_numbers() {
     let f: Vec<String> = hz(&a).iter().map(|x| fixed(*x, 4)).collect();
     assert_eq!(f, ["2.4956", "6.2664", "9.3422", "12.4220"]);
     // the frequency equation at the values has integer coefficients
-    let json: serde_json::Value = serde_json::from_str(&mdof::render::json(&a)).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&mdof::render::json(&common::whole(&a))).unwrap();
     assert!(json["characteristic_polynomial"]["at_values"]["expanded"]
         .as_str()
         .unwrap()
@@ -397,7 +398,7 @@ fn pivoted_rod_has_one_degree_of_freedom() {
     assert_eq!(a.modes.len(), 1);
     assert_eq!(a.modes[0].exact_eigenvalue, Some(ex("a^2*k/(L^2*m)")));
     assert_eq!(fixed(a.modes[0].omega().unwrap(), 6), "10.000000"); // sqrt(k/(9 m))
-    let text = mdof::render::text(&a, 6);
+    let text = mdof::render::text(&common::whole(&a), 6);
     assert!(
         text.contains("m_eq = L^2*m") && text.contains("k_eq = a^2*k"),
         "{text}"

@@ -4,7 +4,7 @@
 mod common;
 use common::{ex, fixed, matrix, solve};
 use mdof_algebra::RatFunc;
-use mdof_analysis::{analyse, Analysis};
+use mdof_analysis::{analyse, Lumped};
 use mdof_input::diagnostic::Source;
 use mdof_input::schema::Support;
 use mdof_input::Problem;
@@ -12,9 +12,10 @@ use mdof_model::methods::iteration::{
     iterate_numeric, mass_cosine, sweeping_numeric, Operator, Orthogonality,
 };
 
-fn parse(text: &str) -> Result<Analysis, String> {
+fn parse(text: &str) -> Result<Lumped, String> {
     Problem::parse(Source::new("test.toml", text))
         .and_then(|p| analyse(p).map_err(Into::into))
+        .map(common::lumped)
         .map_err(|d| d.to_string())
 }
 

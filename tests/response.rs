@@ -6,7 +6,7 @@ mod common;
 use common::ex;
 use mdof_algebra::complex::Complex;
 use mdof_algebra::{RatFunc, Var};
-use mdof_analysis::{analyse, Analysis};
+use mdof_analysis::{analyse, Lumped as Analysis};
 use mdof_input::Problem;
 use mdof_model::response::closed::ClosedForm;
 use mdof_model::response::{DampingModel, Frf, Response};
@@ -15,7 +15,10 @@ use serde_json::Value;
 fn library(name: &str) -> Analysis {
     let path = format!("{}/problems/{name}.toml", env!("CARGO_MANIFEST_DIR"));
     let p = Problem::load(&path).unwrap_or_else(|d| panic!("{d}"));
-    analyse(p).unwrap_or_else(|d| panic!("{d}"))
+    *analyse(p)
+        .unwrap_or_else(|d| panic!("{d}"))
+        .into_lumped()
+        .expect("lumped")
 }
 
 /// A library problem with its `[response]` frequencies replaced.
@@ -42,7 +45,10 @@ fn library_at(name: &str, frequencies: &str) -> Analysis {
         )
     };
     let p: Problem = text.parse().unwrap_or_else(|d| panic!("{d}"));
-    analyse(p).unwrap_or_else(|d| panic!("{d}"))
+    *analyse(p)
+        .unwrap_or_else(|d| panic!("{d}"))
+        .into_lumped()
+        .expect("lumped")
 }
 
 fn response(a: &Analysis) -> &Response {
@@ -88,7 +94,7 @@ fn assert_close(x: f64, y: f64, rel: f64, what: &str) {
 }
 
 fn json(a: &Analysis) -> Value {
-    serde_json::from_str(&mdof::render::json(a)).unwrap()
+    serde_json::from_str(&mdof::render::json(&common::whole(a))).unwrap()
 }
 
 #[test]
@@ -200,7 +206,7 @@ fn undamped_absorber_under_a_harmonic_force() {
         "-sin(60*t)/1600"
     );
     assert_eq!(v["response"]["time_response"][0]["form"], "sin");
-    let text = mdof::render::text(&a, 6);
+    let text = mdof::render::text(&common::whole(&a), 6);
     assert!(text.contains("X_x1 = -0.000625000"), "{text}");
 }
 
@@ -426,7 +432,7 @@ fn car_with_non_proportional_damping_by_complex_modes() {
     assert_close(p.peak.lower.unwrap(), 4.75283563115934, 1e-8, "lower");
     assert_close(p.peak.upper.unwrap(), 7.6519963447853385, 1e-8, "upper");
     // the Nyquist plots of the driving points are drawn
-    let doc = mdof::render::document(&b);
+    let doc = mdof::render::document(&common::whole(&b));
     let figures: Vec<String> = doc
         .solution
         .iter()
@@ -715,13 +721,13 @@ potential = "1/2*k*(x2 - x1)^2"
         "[response]\ninputs = [\"x2\"]\nmethod = \"modal\"\nnyquist = true",
     ] {
         let text = format!("{free}{section}\n");
-        let a = analyse(text.parse::<Problem>().unwrap()).unwrap();
+        let a = common::lumped(analyse(text.parse::<Problem>().unwrap()).unwrap());
         let v = json(&a);
         assert!(!v["response"].is_null());
-        let _ = mdof::render::text(&a, 6);
-        let _ = mdof::render::latex(&a, 4);
-        let _ = mdof::render::markdown(&a, 4);
-        let s = mdof::render::json(&a);
+        let _ = mdof::render::text(&common::whole(&a), 6);
+        let _ = mdof::render::latex(&common::whole(&a), 4);
+        let _ = mdof::render::markdown(&common::whole(&a), 4);
+        let s = mdof::render::json(&common::whole(&a));
         assert!(!s.contains("NaN") && !s.contains("inf\"") && !s.contains(": inf"), "{section}");
     }
 }
@@ -742,7 +748,7 @@ fn large_systems_give_numbers_with_a_note() {
         u.join(" + ")
     );
     text += "[response]\ninputs = [\"x1\"]\n";
-    let a = analyse(text.parse::<Problem>().unwrap()).unwrap();
+    let a = common::lumped(analyse(text.parse::<Problem>().unwrap()).unwrap());
     let v = json(&a);
     assert!(v["response"]["frf"][0]["exact"].is_null());
     assert!(v["notes"]
@@ -761,7 +767,7 @@ fn a_damped_cosine_force_and_a_static_part() {
         "{}/tests/problems/damped-harmonic-force.toml",
         env!("CARGO_MANIFEST_DIR")
     );
-    let a = analyse(Problem::load(&path).unwrap()).unwrap();
+    let a = common::lumped(analyse(Problem::load(&path).unwrap()).unwrap());
     let r = response(&a);
     assert_eq!(r.request.rest.len(), 1);
     assert_eq!(r.request.rest[0].1, ex("3"));
@@ -796,6 +802,6 @@ fn a_damped_cosine_force_and_a_static_part() {
             "{v}"
         );
     }
-    let text = mdof::render::text(&a, 6);
+    let text = mdof::render::text(&common::whole(&a), 6);
     assert!(text.contains("left out of the steady state"), "{text}");
 }

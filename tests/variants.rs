@@ -175,8 +175,8 @@ fn variants_are_distinct_inside_their_ranges_and_nice() {
         seen.push(values);
         // nice = "rational": every omega^2 exactly rational at the values
         let a = analyse(problem).unwrap();
-        assert_eq!(a.modes.len(), 2);
-        for m in &a.modes {
+        assert_eq!(a.modes().len(), 2);
+        for m in a.modes() {
             let exact = m.exact_value.as_ref().expect("exact at the values");
             let q = exact.as_constant().expect("rational omega^2");
             let numeric = m.eigenvalue.unwrap();
@@ -205,9 +205,21 @@ fn the_search_rejects_variants_that_are_not_nice() {
     assert!(search.not_nice > 0, "the criterion rejected nothing");
     assert_eq!(search.tried, 10 + search.not_nice + search.failed);
     for v in &search.variants {
-        assert!(mdof_check::variants::is_nice(&v.analysis, Nice::Rational));
-        assert!(mdof_check::variants::is_nice(&v.analysis, Nice::Factors));
-        let f = v.analysis.valued_factored.as_ref().unwrap();
+        assert!(mdof_check::variants::is_nice(
+            v.analysis.lumped().unwrap(),
+            Nice::Rational
+        ));
+        assert!(mdof_check::variants::is_nice(
+            v.analysis.lumped().unwrap(),
+            Nice::Factors
+        ));
+        let f = v
+            .analysis
+            .lumped()
+            .unwrap()
+            .valued_factored
+            .as_ref()
+            .unwrap();
         assert!(f.factors.iter().all(|x| x.poly.degree(f.var) == 1));
     }
     // without `nice` the first draws are kept as they come
@@ -221,7 +233,7 @@ fn the_search_rejects_variants_that_are_not_nice() {
     assert!(search
         .variants
         .iter()
-        .any(|v| !mdof_check::variants::is_nice(&v.analysis, Nice::Rational)));
+        .any(|v| !mdof_check::variants::is_nice(v.analysis.lumped().unwrap(), Nice::Rational)));
 }
 
 #[test]
@@ -291,7 +303,7 @@ fn the_csv_gives_the_solved_values() {
             assert_eq!(row[1 + i].parse::<f64>().unwrap(), value, "{name}");
         }
         let a = analyse(problem).unwrap();
-        for (r, m) in a.modes.iter().enumerate() {
+        for (r, m) in a.modes().iter().enumerate() {
             let omega: f64 = row[5 + r].parse().unwrap();
             assert_eq!(omega, m.omega().unwrap());
             let exact = mdof_algebra::print::text(m.exact_value.as_ref().unwrap());

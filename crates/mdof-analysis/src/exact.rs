@@ -2,7 +2,8 @@
 //! closed-form roots matched to the numeric eigenvalues, exact mode shapes (an M-orthogonal
 //! basis for a repeated root) normalised as the problem asks, and Phi^T M Phi, Phi^T K Phi.
 
-use super::{ExactModal, Mode};
+use crate::lumped::ExactModal;
+use crate::modes::Mode;
 use mdof_algebra::factor::{self, Factorisation};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{ratfunc, RatFunc, Var};
@@ -24,7 +25,7 @@ pub(crate) const EXACT_DOF: usize = 12;
 /// Up to this many coordinates, with numeric matrices, the frequency equation is expanded.
 pub(crate) const EXPAND_DOF: usize = 64;
 
-pub(super) struct ExactModes {
+pub(crate) struct ExactModes {
     pub(crate) characteristic: Option<RatFunc>,
     pub(crate) factored: Option<Factorisation>,
     /// Per mode, in the order of the numeric eigenvalues at the point.
@@ -36,7 +37,7 @@ pub(super) struct ExactModes {
 
 /// What an exact solution is asked for.
 #[derive(Clone, Copy)]
-pub(super) struct Request<'a> {
+pub(crate) struct Request<'a> {
     pub(crate) lambda: Var,
     /// The numeric eigenvalues at a point, to match the exact roots to.
     pub(crate) point_eigs: Option<&'a [f64]>,
@@ -46,7 +47,7 @@ pub(super) struct Request<'a> {
 
 /// The exact frequency equation, its closed-form roots matched to the numeric eigenvalues
 /// at a point (or ordered by their value there), and the exact mode shapes.
-pub(super) fn exact_modes(
+pub(crate) fn exact_modes(
     mass: &Matrix,
     stiffness: &Matrix,
     at_point: &dyn Fn(Var) -> Option<f64>,
@@ -163,7 +164,7 @@ pub(super) fn exact_modes(
     }
 }
 
-pub(super) fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> Option<ExactModal> {
+pub(crate) fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> Option<ExactModal> {
     let shapes: Vec<&Vec<RatFunc>> = modes
         .iter()
         .map(|m| m.exact_shape.as_ref())

@@ -8,6 +8,8 @@ use mdof_input::schema::Problem;
 /// Designs within this fraction of a natural frequency are called close to resonance.
 pub const RESONANCE_BAND: f64 = 0.2;
 
+/// The verdict on an operating speed: its ratio to each natural frequency and how near the
+/// nearest one it is.
 #[derive(Clone, Debug)]
 pub struct Verdict {
     /// operating speed / natural frequency, per mode (None for rigid-body modes).
@@ -16,6 +18,7 @@ pub struct Verdict {
     pub nearest: usize,
     /// |speed - omega| / omega for that mode.
     pub margin: f64,
+    /// Outside the resonance band of every mode.
     pub safe: bool,
 }
 

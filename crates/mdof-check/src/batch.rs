@@ -6,7 +6,7 @@
 use super::answers::AnswerFile;
 use super::{check, part_title, render, Report, Verdict};
 use mdof_analysis::analyse;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::diagnostic::{printable, Source};
 use mdof_input::marking::Marking;
 use mdof_input::Problem;
@@ -75,14 +75,14 @@ pub fn variants_there(folder: &Path) -> String {
 /// What answer files are marked against: a problem, and the variants of it in a folder
 /// that `mdof variants` wrote, each analysed once, when the first answer to it comes.
 pub struct Problems {
-    base: Option<Arc<Analysis>>,
+    base: Option<Arc<Lumped>>,
     folder: PathBuf,
-    variants: Mutex<BTreeMap<String, Result<Arc<Analysis>, String>>>,
+    variants: Mutex<BTreeMap<String, Result<Arc<Lumped>, String>>>,
 }
 
 impl Problems {
     /// One problem; answers naming a variant are marked against the variants beside it.
-    pub fn problem(analysis: Analysis, folder: &Path) -> Problems {
+    pub fn problem(analysis: Lumped, folder: &Path) -> Problems {
         Problems {
             base: Some(Arc::new(analysis)),
             folder: folder.to_path_buf(),
@@ -122,7 +122,7 @@ impl Problems {
             .map(|a| a.problem.marking.clone())
     }
 
-    fn variant(&self, id: &str) -> Result<Arc<Analysis>, String> {
+    fn variant(&self, id: &str) -> Result<Arc<Lumped>, String> {
         if let Some(known) = self.variants.lock().ok().and_then(|m| m.get(id).cloned()) {
             return known;
         }
@@ -130,7 +130,7 @@ impl Problems {
             let problem = Problem::load(&path.to_string_lossy()).map_err(|d| d.to_string())?;
             let analysis = analyse(problem)
                 .map_err(|e| mdof_input::diagnostic::Diagnostic::from(e).to_string())?;
-            Ok(Arc::new(analysis))
+            crate::markable(analysis).map(|l| Arc::new(*l))
         });
         if let Ok(mut m) = self.variants.lock() {
             m.insert(id.to_string(), solved.clone());
@@ -139,7 +139,7 @@ impl Problems {
     }
 
     /// The solution an answer file is marked against.
-    fn for_file(&self, file: &AnswerFile) -> Result<Arc<Analysis>, String> {
+    fn for_file(&self, file: &AnswerFile) -> Result<Arc<Lumped>, String> {
         match (&file.variant, &self.base) {
             (Some((id, _)), _) => self.variant(id),
             (None, Some(a)) => Ok(Arc::clone(a)),

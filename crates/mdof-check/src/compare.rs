@@ -8,7 +8,7 @@ use mdof_algebra::elementary::{cos, sin};
 use mdof_algebra::poly::{Poly, Q};
 use mdof_algebra::var::Func;
 use mdof_algebra::{print, RatFunc, Var};
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use std::collections::HashMap;
 
 /// How two values were found equal.
@@ -28,7 +28,7 @@ pub(crate) struct Scale {
 }
 
 impl Scale {
-    pub(crate) fn of(a: &Analysis, tolerance: f64) -> Scale {
+    pub(crate) fn of(a: &Lumped, tolerance: f64) -> Scale {
         let derived = a
             .problem
             .parameters

@@ -28,7 +28,7 @@ use compare::Scale;
 use mdof_algebra::canon::canonical;
 use mdof_algebra::parse::{self, ExprError};
 use mdof_algebra::{RatFunc, Var};
-use mdof_analysis::Analysis;
+use mdof_analysis::{Analysis, Lumped};
 use mdof_input::marking::PARTS;
 use solution::Solution;
 
@@ -285,7 +285,7 @@ enum Symbols {
 
 /// Everything a part's check needs.
 struct Checker<'a> {
-    analysis: &'a Analysis,
+    analysis: &'a Lumped,
     file: &'a AnswerFile,
     scale: Scale,
     reference: Solution,
@@ -444,8 +444,19 @@ fn marks(o: &Outcome, max: f64, per_entry: f64, matrix: bool, cf: f64) -> f64 {
     ((max * score) + 0.5 + 1e-9).floor().min(max)
 }
 
+/// The analysis to mark answers against: a lumped model's. A model given by Matrix Market
+/// files has no exact matrices or equations to mark, and is refused with the reason.
+pub fn markable(analysis: Analysis) -> Result<Box<Lumped>, String> {
+    analysis.into_lumped().map_err(|s| {
+        format!(
+            "`{}` is a model given by Matrix Market files: it has numbers only, no exact matrices, equations or frequencies to mark answers against",
+            mdof_input::diagnostic::printable(&s.problem.source.path)
+        )
+    })
+}
+
 /// Check an answer file against the analysis of its problem.
-pub fn check(analysis: &Analysis, file: &AnswerFile, tolerance: Option<f64>) -> Report {
+pub fn check(analysis: &Lumped, file: &AnswerFile, tolerance: Option<f64>) -> Report {
     let problem = &analysis.problem;
     let marking = &problem.marking;
     let scale = Scale::of(analysis, tolerance.unwrap_or(marking.tolerance));

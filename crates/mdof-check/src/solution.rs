@@ -7,7 +7,7 @@ use mdof_algebra::calculus::try_substitute;
 use mdof_algebra::factor::factor;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{print, RatFunc, Var};
-use mdof_analysis::{analyse, Analysis};
+use mdof_analysis::{analyse, Lumped};
 use mdof_input::schema::Problem;
 use std::collections::HashMap;
 
@@ -40,7 +40,7 @@ pub(crate) struct Solution {
 }
 
 impl Solution {
-    pub(crate) fn of(a: &Analysis) -> Solution {
+    pub(crate) fn of(a: &Lumped) -> Solution {
         let lin = &a.system.linear;
         let modes = a
             .modes
@@ -137,7 +137,10 @@ impl Solution {
             if !damping.is_zero() {
                 b = b.damping_matrix(rows(damping));
             }
-            b.build().ok().and_then(|p| analyse(p).ok())
+            b.build()
+                .ok()
+                .and_then(|p| analyse(p).ok())
+                .and_then(|a| a.into_lumped().ok())
         };
         let a = build(true).or_else(|| build(false))?;
         Some(Solution::of(&a))

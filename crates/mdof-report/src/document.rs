@@ -24,7 +24,7 @@ pub fn build(a: &Analysis, cx: &Context) -> Document {
     };
     // the energies are data where the question states them, else the solution's start
     let energies_given = a
-        .problem
+        .problem()
         .options
         .show
         .contains(&mdof_input::schema::Shown::Energies);
@@ -43,7 +43,7 @@ pub fn build(a: &Analysis, cx: &Context) -> Document {
         )
     };
     Document {
-        title: a.problem.title.clone(),
+        title: a.problem().title.clone(),
         question: collect(&question),
         solution: super::named::name_long_factors(collect(&solution), taken_names(a)),
     }
@@ -51,7 +51,7 @@ pub fn build(a: &Analysis, cx: &Context) -> Document {
 
 /// Every name a formula of the problem may use.
 fn taken_names(a: &Analysis) -> std::collections::BTreeSet<String> {
-    let p = &a.problem;
+    let p = &a.problem();
     p.parameters
         .iter()
         .map(|x| x.name.clone())

@@ -101,7 +101,7 @@ pub(crate) fn solution(a: &Analysis, doc: &Document) -> Solution {
     }
     out.notes = doc.notes();
     // the input's warnings: in the JSON and on standard error, not in the worked solution
-    out.notes.extend(a.problem.warnings.iter().map(|w| {
+    out.notes.extend(a.problem().warnings.iter().map(|w| {
         let code = match w.kind {
             WarningKind::NoUnit => NoteCode::NoUnit,
         };

@@ -61,9 +61,14 @@ pub(crate) fn mark(
     };
     let loaded = library.load(&name)?;
     let analysis = loaded.analysis(wall)?;
+    let Some(lumped) = analysis.lumped() else {
+        return Err(Failure::input(&Diagnostic::new(format!(
+            "`{name}` is a model given by Matrix Market files: it has numbers only, no exact answers to mark"
+        ))));
+    };
     let left = wall.saturating_sub(started.elapsed());
     budget::run(Budget::work(u64::MAX).within(left), || {
-        check(&analysis, &file, None)
+        check(lumped, &file, None)
     })
     .map_err(|_| {
         Failure::over_budget(

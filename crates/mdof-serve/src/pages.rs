@@ -89,8 +89,10 @@ pub(crate) fn index(library: &Library) -> Result<String, Failure> {
 
 /// The parts a student is asked for: those the marking scheme marks, or the usual ones.
 fn asked(a: &Analysis) -> Block {
-    let m = &a.problem.marking;
-    let damped = !a.system.linear.damping.is_zero();
+    let m = &a.problem().marking;
+    let damped = a
+        .lumped()
+        .is_some_and(|l| !l.system.linear.damping.is_zero());
     let parts: Vec<(&str, f64)> = PARTS
         .iter()
         .filter_map(|(p, _)| {

@@ -14,12 +14,12 @@
 //! potential = "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2"
 //! "#.parse()?;
 //! let analysis = mdof::analyse(problem)?;
-//! let exact: Vec<String> = analysis.modes.iter()
+//! let exact: Vec<String> = analysis.modes().iter()
 //!     .filter_map(|m| m.exact_eigenvalue.as_ref())
 //!     .map(mdof::algebra::print::text)
 //!     .collect();
 //! assert_eq!(exact, ["k/m", "3*k/m"]);
-//! assert_eq!(format!("{:.3}", analysis.modes[0].omega().unwrap()), "10.000");
+//! assert_eq!(format!("{:.3}", analysis.modes()[0].omega().unwrap()), "10.000");
 //! assert!(mdof::render::text(&analysis, 6).contains("Natural frequencies"));
 //! # Ok::<(), mdof::Diagnostic>(())
 //! ```
@@ -37,7 +37,7 @@
 //!     )
 //!     .build()?;
 //! let analysis = mdof::analyse(problem)?;
-//! assert_eq!(format!("{:.4}", analysis.modes[0].omega().unwrap()), "22.3607");
+//! assert_eq!(format!("{:.4}", analysis.modes()[0].omega().unwrap()), "22.3607");
 //!
 //! let matrices = mdof::Problem::builder("The same by its matrices")
 //!     .parameter("m", "2 kg")
@@ -45,7 +45,7 @@
 //!     .mass_matrix([["m", "0"], ["0", "m"]])
 //!     .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
 //!     .build()?;
-//! assert_eq!(mdof::analyse(matrices)?.modes[1].eigenvalue, Some(1500.0));
+//! assert_eq!(mdof::analyse(matrices)?.modes()[1].eigenvalue, Some(1500.0));
 //! # Ok::<(), mdof::Diagnostic>(())
 //! ```
 //!

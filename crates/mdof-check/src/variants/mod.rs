@@ -8,7 +8,7 @@ pub mod moodle;
 pub(crate) mod random;
 pub mod sheet;
 
-use mdof_analysis::{analyse, Analysis};
+use mdof_analysis::{analyse, Analysis, Lumped};
 use mdof_input::builder::quoted;
 use mdof_input::diagnostic::{Diagnostic, Source};
 use mdof_input::variants::{Asked, Nice, VariantsSpec};
@@ -150,7 +150,7 @@ pub(crate) fn variant_text(
 }
 
 /// Whether a solved variant is as clean as `nice` asks, decided exactly.
-pub fn is_nice(a: &Analysis, nice: Nice) -> bool {
+pub fn is_nice(a: &Lumped, nice: Nice) -> bool {
     match nice {
         Nice::Rational => {
             !a.modes.is_empty()
@@ -176,7 +176,7 @@ pub fn is_nice(a: &Analysis, nice: Nice) -> bool {
 
 /// The answers a variant's question asks for; None when a frequency is not real (an
 /// unstable mode).
-fn answers(a: &Analysis, asked: &[Asked]) -> Option<Vec<Answer>> {
+fn answers(a: &Lumped, asked: &[Asked]) -> Option<Vec<Answer>> {
     let mut out = Vec::new();
     let modes: Vec<(usize, &mdof_analysis::Mode)> = a
         .modes
@@ -275,11 +275,18 @@ pub fn choose(problem: &Problem, count: usize, seed: u64) -> Result<Search, Diag
                 continue;
             }
         };
-        if spec.nice.is_some_and(|n| !is_nice(&analysis, n)) {
+        let Some(lumped) = analysis.lumped() else {
+            search.failed += 1;
+            search.first_failure.get_or_insert_with(|| {
+                "a model given by Matrix Market files has no exact answers to vary".into()
+            });
+            continue;
+        };
+        if spec.nice.is_some_and(|n| !is_nice(lumped, n)) {
             search.not_nice += 1;
             continue;
         }
-        let Some(answers) = answers(&analysis, &spec.answers) else {
+        let Some(answers) = answers(lumped, &spec.answers) else {
             search.failed += 1;
             search
                 .first_failure
@@ -375,7 +382,7 @@ pub(crate) fn columns(
     }
     if let Some(v) = first {
         head.extend(v.answers.iter().map(|a| a.column.clone()));
-        for (r, _) in v.analysis.modes.iter().enumerate() {
+        for (r, _) in v.analysis.modes().iter().enumerate() {
             head.push(format!("omega{}^2 exact", r + 1));
         }
     }
@@ -394,7 +401,7 @@ pub(crate) fn cells(spec: &VariantsSpec, v: &Variant) -> Vec<String> {
         );
     }
     row.extend(v.answers.iter().map(|a| csv_number(a.value)));
-    for m in &v.analysis.modes {
+    for m in v.analysis.modes() {
         row.push(
             m.exact_value
                 .as_ref()

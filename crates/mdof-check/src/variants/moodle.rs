@@ -166,7 +166,7 @@ pub fn quiz(
         out.push_str("  <question type=\"cloze\">\n");
         out.push_str(&format!(
             "    <name>\n      <text>{}</text>\n    </name>\n",
-            escape_xml(&v.analysis.problem.title)
+            escape_xml(&v.analysis.problem().title)
         ));
         out.push_str(&format!(
             "    <questiontext format=\"html\">\n      <text>{}</text>\n    </questiontext>\n",

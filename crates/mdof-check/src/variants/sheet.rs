@@ -87,7 +87,7 @@ fn parts(sheet: &Sheet, count: usize) -> Result<Vec<Part>, WriteError> {
         }
         let mut variants = search.variants;
         for v in &mut variants {
-            files::show_on_sheet(sheet, &mut v.analysis.problem);
+            files::show_on_sheet(sheet, v.analysis.problem_mut());
         }
         parts.push(Part::Varied {
             problem: Box::new(problem),

@@ -6,7 +6,7 @@ use crate::block::{b, m, para, prose, t, table, Block, Line};
 use crate::json::Solution;
 use crate::math::{exact, named_matrix, sub, sym, text, Math};
 use mdof_algebra::parse;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_model::mechanics::beam::BeamModel;
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -46,12 +46,12 @@ pub(crate) struct BeamJson {
     pub(crate) coefficients: Vec<CoefficientJson>,
 }
 
-fn model(a: &Analysis) -> Option<&BeamModel> {
+fn model(a: &Lumped) -> Option<&BeamModel> {
     a.system.beam.as_ref()
 }
 
 /// The beam as the question states it.
-pub(crate) fn question_blocks(a: &Analysis) -> Vec<Block> {
+pub(crate) fn question_blocks(a: &Lumped) -> Vec<Block> {
     let Some(beam) = model(a) else {
         return Vec::new();
     };
@@ -127,7 +127,7 @@ fn formula_math(formula: &str) -> Math {
     Math::Row(items)
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(beam) = model(a) else {
         return Vec::new();
     };
@@ -222,7 +222,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let Some(beam) = model(a) else {
         return;
     };

@@ -6,7 +6,7 @@ use crate::block::{b, m, note, para, t, Block, Inline};
 use crate::json::Solution;
 use crate::math::{bound, eigen_equation, phi_t};
 use crate::note::NoteCode;
-use mdof_analysis::{Analysis, Cut};
+use mdof_analysis::{Cut, Lumped};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -26,13 +26,13 @@ pub(crate) struct SelfCheckJson {
     pub(crate) exact_orthogonal: Option<bool>,
 }
 
-fn any_exact_mode(a: &Analysis) -> bool {
+fn any_exact_mode(a: &Lumped) -> bool {
     a.modes
         .iter()
         .any(|x| x.exact_shape.is_some() || x.exact_shape_value.is_some())
 }
 
-pub(crate) fn blocks(a: &Analysis) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {
     let c = &a.checks;
     let mut items: Vec<Vec<Inline>> = Vec::new();
     let one = super::one_degree::applies(a);
@@ -91,7 +91,7 @@ pub(crate) fn blocks(a: &Analysis) -> Vec<Block> {
 
 /// What the budgets of the exact layer left out besides the frequency equation (which
 /// says so itself).
-fn cut_notes(a: &Analysis) -> Vec<Block> {
+fn cut_notes(a: &Lumped) -> Vec<Block> {
     a.cuts
         .iter()
         .filter_map(|cut| {
@@ -106,7 +106,7 @@ fn cut_notes(a: &Analysis) -> Vec<Block> {
         .collect()
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let c = &a.checks;
     out.self_check = Some(SelfCheckJson {
         eigen_residual: c.eigen_residual,

@@ -10,7 +10,7 @@ use crate::math::{
     Math, Op,
 };
 use crate::note::NoteCode;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -64,7 +64,7 @@ fn complex(re: f64, im: f64) -> Math {
     row(vec![number(re), op(sign), number(im.abs()), sym("j")])
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(d) = &a.damping else {
         return Vec::new();
     };
@@ -329,7 +329,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     out.damping = a.damping.as_ref().map(|d| DampingJson {
         proportional: d.proportional,
         proportional_exact: d.proportional_exact,

@@ -8,7 +8,7 @@ use crate::json::Solution;
 use crate::math::{sub, sym, Math};
 use crate::network;
 use crate::steps::energies::EnergiesJson;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::schema::System;
 use mdof_model::mechanics::elements::EnergyTerm;
 
@@ -37,7 +37,7 @@ fn terms_math(terms: &[EnergyTerm]) -> Math {
     formula(&text)
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
         return Vec::new();
     };
@@ -95,7 +95,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let Some(net) = &a.system.network else {
         return;
     };

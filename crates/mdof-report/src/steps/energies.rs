@@ -3,7 +3,7 @@
 use crate::block::{b, para, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{sym, Math};
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::schema::{Expression, System};
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -27,7 +27,7 @@ fn typed(e: &Expression) -> Math {
     }
 }
 
-pub(crate) fn blocks(a: &Analysis) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {
     let System::Energies(e) = &a.problem.system else {
         return Vec::new();
     };
@@ -64,7 +64,7 @@ pub(crate) fn blocks(a: &Analysis) -> Vec<Block> {
     ]
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let System::Energies(e) = &a.problem.system else {
         return;
     };

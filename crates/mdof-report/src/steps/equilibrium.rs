@@ -4,7 +4,7 @@ use super::{s, Context};
 use crate::block::{m, para, prose, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{du_dq, exact, frac, number, op, row, sub, sup, sym, Math, Op};
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_model::mechanics::lagrange::EquilibriumSource;
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -36,7 +36,7 @@ fn method(source: &EquilibriumSource) -> &'static str {
     }
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(d) = &a.system.derivation else {
         return Vec::new();
     };
@@ -130,7 +130,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let Some(d) = &a.system.derivation else {
         return;
     };

@@ -9,7 +9,7 @@ use crate::math::{
     text, transpose, Math, Op,
 };
 use mdof_algebra::RatFunc;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -21,7 +21,7 @@ pub(crate) struct Compared {
 }
 
 impl Compared {
-    fn new(a: &Analysis, f: &RatFunc) -> Compared {
+    fn new(a: &Lumped, f: &RatFunc) -> Compared {
         Compared {
             estimate: a.eval(f),
             exact: a.methods.exact_omega_squared,
@@ -167,7 +167,7 @@ fn dunkerley_part(d: &mdof_model::methods::estimates::Dunkerley, c: &Compared) -
     }
 }
 
-pub(crate) fn dunkerley_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn dunkerley_blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(d) = &a.methods.dunkerley else {
         return Vec::new();
     };
@@ -206,7 +206,7 @@ pub(crate) fn dunkerley_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn dunkerley_json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn dunkerley_json(a: &Lumped, out: &mut Solution) {
     out.dunkerley = a
         .methods
         .dunkerley
@@ -214,7 +214,7 @@ pub(crate) fn dunkerley_json(a: &Analysis, out: &mut Solution) {
         .map(|d| dunkerley_part(d, &Compared::new(a, &d.omega_squared)));
 }
 
-pub(crate) fn rayleigh_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn rayleigh_blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(r) = &a.methods.rayleigh else {
         return Vec::new();
     };
@@ -251,7 +251,7 @@ pub(crate) fn rayleigh_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn rayleigh_json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn rayleigh_json(a: &Lumped, out: &mut Solution) {
     out.rayleigh = a.methods.rayleigh.as_ref().map(|r| {
         let c = Compared::new(a, &r.omega_squared);
         RayleighJson {
@@ -269,7 +269,7 @@ pub(crate) fn rayleigh_json(a: &Analysis, out: &mut Solution) {
     });
 }
 
-pub(crate) fn whirling_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn whirling_blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(w) = &a.methods.whirling else {
         return Vec::new();
     };
@@ -365,7 +365,7 @@ pub(crate) fn whirling_blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn whirling_json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn whirling_json(a: &Lumped, out: &mut Solution) {
     out.whirling = a.methods.whirling.as_ref().map(|w| {
         let c = Compared::new(a, &w.energy_omega_squared);
         WhirlingJson {

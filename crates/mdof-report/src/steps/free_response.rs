@@ -14,8 +14,8 @@ use crate::math::{
 use crate::note::NoteCode;
 use crate::render::tex::{visible_width, Tex, LINE_WIDTH};
 use mdof_algebra::RatFunc;
-use mdof_analysis::free::{FreeResponse, ModalStart, Motion, Unavailable};
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
+use mdof_analysis::{FreeResponse, ModalStart, Motion, Unavailable};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -80,7 +80,7 @@ fn motion_name(m: &Motion) -> &'static str {
     }
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     out.free_response = a.free.as_ref().map(|f| FreeResponseJson {
         displacements: f.x0_exact.iter().map(s).collect(),
         velocities: f.v0_exact.iter().map(s).collect(),
@@ -145,7 +145,7 @@ fn projection(of: &str) -> Math {
     )
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(f) = &a.free else {
         return Vec::new();
     };
@@ -333,7 +333,7 @@ fn coefficient(exact_value: Option<&RatFunc>, value: Option<f64>) -> Math {
     }
 }
 
-fn modal_table(a: &Analysis, f: &FreeResponse) -> Option<Block> {
+fn modal_table(a: &Lumped, f: &FreeResponse) -> Option<Block> {
     let count = f
         .modes
         .len()
@@ -384,7 +384,7 @@ fn modal_table(a: &Analysis, f: &FreeResponse) -> Option<Block> {
 }
 
 /// x_i(t) per coordinate: exactly where it is short enough, and in numbers.
-fn histories(a: &Analysis, f: &FreeResponse, names: &[String]) -> Vec<Block> {
+fn histories(a: &Lumped, f: &FreeResponse, names: &[String]) -> Vec<Block> {
     let mut lines = Vec::new();
     let solution = a.solution.as_ref();
     for (i, name) in names.iter().enumerate() {

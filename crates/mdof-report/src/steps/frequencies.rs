@@ -10,7 +10,7 @@ use crate::math::{
 };
 use crate::note::NoteCode;
 use mdof_algebra::RatFunc;
-use mdof_analysis::{Analysis, Mode, StabilityBasis};
+use mdof_analysis::{Lumped, Mode, StabilityBasis};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -167,10 +167,10 @@ fn line(r: usize, mode: &Mode) -> Line {
     }
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let modes = &a.modes;
     let mut out = vec![Block::Heading(cx.sub(), "Natural frequencies".into())];
-    if super::large(a) {
+    if super::large(&a.problem) {
         out.push(super::abridged_note(&[
             "eigenvalues",
             "natural_frequencies",
@@ -280,7 +280,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
 }
 
 /// Whether the equilibrium is stable, and why.
-fn stability_blocks(a: &Analysis) -> Vec<Block> {
+fn stability_blocks(a: &Lumped) -> Vec<Block> {
     let s = &a.stability;
     match (s.basis, s.stable) {
         (StabilityBasis::Numbers, Some(true)) => vec![para(if a.modes.iter().any(|m| m.rigid) {
@@ -338,7 +338,7 @@ fn stability_blocks(a: &Analysis) -> Vec<Block> {
 }
 
 /// The natural frequencies against the operating speed.
-fn figure(a: &Analysis, cx: &Context) -> Option<Block> {
+fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     let freqs: Vec<f64> = a.modes.iter().map(Mode::hz).collect::<Option<_>>()?;
     let operating = a
         .speed
@@ -362,7 +362,7 @@ fn figure(a: &Analysis, cx: &Context) -> Option<Block> {
     }))
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let text = crate::render::text::Text { digits: 6 };
     out.eigenvalues = a
         .modes
@@ -400,11 +400,10 @@ pub(crate) fn json(a: &Analysis, out: &mut Solution) {
                 .map(|(c, _)| c),
         })
         .collect();
-    out.stability = stability_json(a);
+    out.stability = stability_json(&a.stability);
 }
 
-pub(super) fn stability_json(a: &Analysis) -> Option<StabilityJson> {
-    let s = &a.stability;
+pub(super) fn stability_json(s: &mdof_analysis::Stability) -> Option<StabilityJson> {
     Some(StabilityJson {
         stable: s.stable,
         unstable_modes: s.unstable_modes.clone(),

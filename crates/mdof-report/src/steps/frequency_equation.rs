@@ -9,7 +9,7 @@ use crate::note::NoteCode;
 use mdof_algebra::factor::Factorisation;
 use mdof_algebra::print::{Printer, Style};
 use mdof_algebra::{RatFunc, Var};
-use mdof_analysis::{Analysis, Cut};
+use mdof_analysis::{Cut, Lumped};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -179,7 +179,7 @@ fn pencil_entry(k: &RatFunc, m: &RatFunc) -> Math {
 }
 
 /// The frequency equation at the values, when the symbolic one has parameters.
-fn has_values_form(a: &Analysis) -> Option<(&RatFunc, Option<&Factorisation>)> {
+fn has_values_form(a: &Lumped) -> Option<(&RatFunc, Option<&Factorisation>)> {
     let symbolic = a
         .characteristic
         .as_ref()?
@@ -195,7 +195,7 @@ fn has_values_form(a: &Analysis) -> Option<(&RatFunc, Option<&Factorisation>)> {
     ))
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     if super::one_degree::applies(a) {
         return Vec::new();
     }
@@ -292,7 +292,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let Some(characteristic) = &a.characteristic else {
         return;
     };

@@ -4,10 +4,10 @@ use super::matrix;
 use crate::block::{b, para, Block, Line};
 use crate::json::Solution;
 use crate::math::named_matrix;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::schema::{StiffnessKind, System};
 
-pub(crate) fn blocks(a: &Analysis) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {
     let System::Matrices(given) = &a.problem.system else {
         return super::beam::question_blocks(a);
     };
@@ -27,4 +27,4 @@ pub(crate) fn blocks(a: &Analysis) -> Vec<Block> {
 
 /// The given matrices are in the JSON as `mass_matrix`, `stiffness_matrix`,
 /// `damping_matrix` and `flexibility_matrix` (the equations step).
-pub(crate) fn json(_: &Analysis, _: &mut Solution) {}
+pub(crate) fn json(_: &Lumped, _: &mut Solution) {}

@@ -8,7 +8,7 @@ use crate::json::Solution;
 use crate::math::{exact, int, ix, named_matrix, op, row, sub, sym, Math, Op};
 use crate::network;
 use mdof_algebra::print::{signed_coefficient, Printer, Style};
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::elements::{ConnectorKind, Elements};
 use mdof_input::schema::System;
 use mdof_model::mechanics::elements::is_rotational;
@@ -34,7 +34,7 @@ fn coefficient_name(letter: &str, i: usize, j: usize, n: usize) -> Math {
 }
 
 fn contribution(
-    a: &Analysis,
+    a: &Lumped,
     el: &Elements,
     kind: ConnectorKind,
     c: &mdof_model::mechanics::influence::Contribution,
@@ -81,7 +81,7 @@ fn contribution(
 }
 
 fn columns_blocks(
-    a: &Analysis,
+    a: &Lumped,
     el: &Elements,
     kind: ConnectorKind,
     columns: &[Column],
@@ -129,7 +129,7 @@ fn columns_blocks(
     out
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
         return Vec::new();
     };
@@ -145,7 +145,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
             t(". A spring deformed by d needs the force k d at each of its ends, times how far each coordinate moves that end."),
         ]),
     ];
-    if super::large(a) {
+    if super::large(&a.problem) {
         out.push(super::abridged_note(&[
             "stiffness_influence",
             "damping_influence",
@@ -174,7 +174,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-fn json_columns(a: &Analysis, columns: &[Column]) -> Vec<InfluenceJson> {
+fn json_columns(a: &Lumped, columns: &[Column]) -> Vec<InfluenceJson> {
     columns
         .iter()
         .map(|c| InfluenceJson {
@@ -184,7 +184,7 @@ fn json_columns(a: &Analysis, columns: &[Column]) -> Vec<InfluenceJson> {
         .collect()
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let Some(net) = &a.system.network else {
         return;
     };

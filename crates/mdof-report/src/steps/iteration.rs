@@ -11,7 +11,7 @@ use crate::math::{
     row, sub, sup, sym, text, tuple, Fence, Math, Op,
 };
 use crate::note::NoteCode;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_model::methods::iteration::{NumericStep, Operator};
 use mdof_model::methods::{IterationResult, IterationRun};
 use schemars::JsonSchema;
@@ -370,7 +370,7 @@ fn run_blocks(
     out
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(it) = &a.methods.iteration else {
         return Vec::new();
     };
@@ -473,7 +473,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let Some(it) = &a.methods.iteration else {
         return;
     };

@@ -6,7 +6,7 @@ use crate::json::Solution;
 use crate::math::{exact, op, partial, row, sub, sym, time_derivative, Math, Op};
 use crate::note::{Note, NoteCode};
 use mdof_algebra::trig::contract;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::schema::System;
 use mdof_model::mechanics::lagrange::LagrangeTerms;
 use schemars::JsonSchema;
@@ -46,7 +46,7 @@ pub(crate) fn equation() -> Math {
     ])
 }
 
-fn terms(a: &Analysis) -> Option<Vec<(&str, &LagrangeTerms)>> {
+fn terms(a: &Lumped) -> Option<Vec<(&str, &LagrangeTerms)>> {
     let d = a.system.derivation.as_ref()?;
     Some(
         a.problem
@@ -59,7 +59,7 @@ fn terms(a: &Analysis) -> Option<Vec<(&str, &LagrangeTerms)>> {
 }
 
 /// Why there is no derivation, for problems not given by energies.
-fn no_derivation(a: &Analysis) -> Option<Note> {
+fn no_derivation(a: &Lumped) -> Option<Note> {
     match &a.problem.system {
         System::Energies(_) | System::Elements(_) => None,
         System::Matrices(_) | System::MatrixFiles(_) => Some(Note::new(
@@ -75,7 +75,7 @@ fn no_derivation(a: &Analysis) -> Option<Note> {
     }
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(terms) = terms(a) else {
         return no_derivation(a)
             .map(|n| Block::Note(n.into()))
@@ -130,7 +130,7 @@ fn shown(f: &mdof_algebra::RatFunc) -> Math {
     exact(&contract(f))
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     out.lagrange = terms(a).map(|terms| {
         terms
             .into_iter()

@@ -11,8 +11,7 @@ use crate::math::{bound, number, sub, sym, text};
 use crate::note::NoteCode;
 use crate::steps::frequencies::{EigenvalueJson, FrequencyJson};
 use crate::steps::mode_shapes::{ModeRowJson, ModeShapesJson};
-use mdof_analysis::large::Large;
-use mdof_analysis::Analysis;
+use mdof_analysis::Sparse;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -79,32 +78,54 @@ pub(crate) struct CheckJson {
     pub(crate) difference: Option<f64>,
 }
 
-fn name(a: &Analysis, c: usize) -> String {
-    a.problem.coordinates[c].name.clone()
+fn name(l: &Sparse, c: usize) -> String {
+    l.problem.coordinates[c].name.clone()
 }
 
-fn files(a: &Analysis) -> Option<&mdof_input::matrix_market::MatrixFiles> {
-    match &a.problem.system {
+fn files(l: &Sparse) -> Option<&mdof_input::matrix_market::MatrixFiles> {
+    match &l.problem.system {
         mdof_input::schema::System::MatrixFiles(f) => Some(f),
         _ => None,
     }
 }
 
 /// A step's blocks for a model given by files.
-pub(crate) fn blocks(step: Step, a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(step: Step, l: &Sparse, cx: &Context) -> Vec<Block> {
     match step {
-        Step::Statement => statement::blocks(a, cx),
-        Step::Given => given(a, l),
-        Step::Frequencies => frequencies(a, l, cx),
-        Step::ModeShapes => mode_shapes(a, l, cx),
-        Step::Response => forced(a, l, cx),
+        Step::Statement => statement::blocks(&l.problem, cx),
+        Step::Given => given(l),
+        Step::Frequencies => frequencies(l, cx),
+        Step::ModeShapes => mode_shapes(l, cx),
+        Step::Response => forced(l, cx),
         Step::Checks => checks(l),
-        _ => Vec::new(),
+        // what needs exact matrices, energies or a derivation: none here (the note of
+        // `frequencies` says so once); the problem file refuses the rest (damping ratios,
+        // initial conditions, an operating speed, the methods) at their keys
+        Step::Sketch
+        | Step::Energies
+        | Step::Beam
+        | Step::Newton
+        | Step::Influence
+        | Step::ElementEnergies
+        | Step::Lagrange
+        | Step::Routes
+        | Step::Equilibrium
+        | Step::MatrixForm
+        | Step::OneDegree
+        | Step::FrequencyEquation
+        | Step::Modal
+        | Step::Damping
+        | Step::FreeResponse
+        | Step::OperatingSpeed
+        | Step::Iteration
+        | Step::Dunkerley
+        | Step::Rayleigh
+        | Step::Whirling => Vec::new(),
     }
 }
 
-fn given(a: &Analysis, l: &Large) -> Vec<Block> {
-    let Some(f) = files(a) else {
+fn given(l: &Sparse) -> Vec<Block> {
+    let Some(f) = files(l) else {
         return Vec::new();
     };
     let describe = |what: &str, x: &mdof_input::matrix_market::MatrixFile| -> Vec<Inline> {
@@ -133,7 +154,7 @@ fn given(a: &Analysis, l: &Large) -> Vec<Block> {
         l.n
     )));
     let mut out = vec![para(items)];
-    let asked = match (&a.problem.options.shift, l.requested_given) {
+    let asked = match (&l.problem.options.shift, l.requested_given) {
         (Some(s), _) => format!("Find the {} modes nearest {}.", l.requested, s.text),
         (None, true) => format!("Find the {} lowest modes.", l.requested),
         (None, false) => format!(
@@ -145,7 +166,7 @@ fn given(a: &Analysis, l: &Large) -> Vec<Block> {
     out
 }
 
-fn frequencies(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
+fn frequencies(l: &Sparse, cx: &Context) -> Vec<Block> {
     let mut out = vec![Block::Heading(cx.sub(), "Natural frequencies".into())];
     out.push(note(
         NoteCode::NumericOnly,
@@ -177,7 +198,7 @@ fn frequencies(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
         vec![t("modal mass")],
         vec![t("residual")],
     ];
-    let rows = a
+    let rows = l
         .modes
         .iter()
         .enumerate()
@@ -193,15 +214,15 @@ fn frequencies(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
         })
         .collect();
     out.extend(table(header, abridged_rows(rows)));
-    if a.modes.len() > super::LARGE {
+    if l.modes.len() > super::LARGE {
         out.push(super::abridged_note(&["natural_frequencies"]));
     }
     out
 }
 
-fn mode_shapes(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
+fn mode_shapes(l: &Sparse, cx: &Context) -> Vec<Block> {
     let mut out = vec![Block::Heading(cx.sub(), "Mode shapes".into())];
-    if l.modes.is_none() {
+    if l.shapes.is_none() {
         out.push(note(
             NoteCode::ModesAtOutputs,
             "mode_shapes.modes",
@@ -213,7 +234,7 @@ fn mode_shapes(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
     }
     out.push(prose(format!(
         "The modes at the output coordinates ({}):",
-        super::mode_shapes::normalisation_rule(a.normalisation())
+        super::mode_shapes::normalisation_rule(l.problem.options.normalise)
     )));
     let count = l.eigenvalues.len();
     let shown: Vec<usize> = (0..count).take(8).collect();
@@ -223,7 +244,7 @@ fn mode_shapes(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
         .at_outputs
         .iter()
         .map(|(c, v)| {
-            let mut row = vec![vec![m(sym(name(a, *c)))]];
+            let mut row = vec![vec![m(sym(name(l, *c)))]];
             row.extend(shown.iter().map(|&r| vec![m(number(v[r]))]));
             row
         })
@@ -238,8 +259,8 @@ fn mode_shapes(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
     out
 }
 
-fn forced(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
-    let (Some(r), Some(x)) = (&a.response, &l.response) else {
+fn forced(l: &Sparse, cx: &Context) -> Vec<Block> {
+    let (Some(r), Some(x)) = (&l.response, &l.extras) else {
         return Vec::new();
     };
     let mut out = vec![Block::Heading(cx.sub(), "Forced response".into())];
@@ -286,14 +307,14 @@ fn forced(a: &Analysis, l: &Large, cx: &Context) -> Vec<Block> {
             "The damping is given as modal damping ratios, which have no sparse damping matrix, so the direct route is not computed; give damping = { file = ... } for it.",
         ));
     }
-    out.extend(response::numbers(a, r, cx));
-    out.extend(response::peaks(a, r));
-    out.extend(check_table(a, r, x));
+    out.extend(response::numbers(&l.problem, r, cx));
+    out.extend(response::peaks(&l.problem, r));
+    out.extend(check_table(l, r, x));
     out
 }
 
 fn check_table(
-    a: &Analysis,
+    l: &Sparse,
     r: &mdof_model::response::Response,
     x: &mdof_model::response::sparse::Extras,
 ) -> Vec<Block> {
@@ -330,7 +351,7 @@ fn check_table(
     for c in &x.checks {
         for (k, (f, (hm, hd))) in r.frf.iter().zip(&c.values).enumerate() {
             let mut row = vec![
-                vec![m(response::frf_name(a, r, f.output, f.input))],
+                vec![m(response::frf_name(&l.problem, r, f.output, f.input))],
                 vec![m(number(response::in_unit(r, c.omega)))],
             ];
             if let Some(u) = &c.uncorrected {
@@ -347,7 +368,7 @@ fn check_table(
     out
 }
 
-fn checks(l: &Large) -> Vec<Block> {
+fn checks(l: &Sparse) -> Vec<Block> {
     let worst = l.residuals.iter().copied().fold(0.0, f64::max);
     vec![para(vec![
         b("Checks."),
@@ -360,11 +381,11 @@ fn checks(l: &Large) -> Vec<Block> {
 }
 
 /// A step's part of the JSON for a model given by files.
-pub(crate) fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
+pub(crate) fn json(step: Step, l: &Sparse, out: &mut Solution) {
     match step {
-        Step::Statement => statement::json(a, out),
+        Step::Statement => statement::json(&l.problem, out),
         Step::Frequencies => {
-            out.eigenvalues = a
+            out.eigenvalues = l
                 .modes
                 .iter()
                 .map(|mode| EigenvalueJson {
@@ -375,7 +396,7 @@ pub(crate) fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
                     multiplicity: 1,
                 })
                 .collect();
-            out.natural_frequencies = a
+            out.natural_frequencies = l
                 .modes
                 .iter()
                 .map(|mode| FrequencyJson {
@@ -388,14 +409,14 @@ pub(crate) fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
                     group_coefficient: None,
                 })
                 .collect();
-            out.stability = super::frequencies::stability_json(a);
-            out.sparse = Some(sparse_json(a, l));
+            out.stability = super::frequencies::stability_json(&l.stability);
+            out.sparse = Some(sparse_json(l));
         }
         Step::ModeShapes => {
             let count = l.eigenvalues.len();
             out.mode_shapes = Some(ModeShapesJson {
-                normalisation: a.normalisation().name(),
-                modes: l.modes.clone(),
+                normalisation: l.problem.options.normalise.name(),
+                modes: l.shapes.clone(),
                 exact: vec![None; count],
                 exact_value: vec![None; count],
                 unit: vec![None; count],
@@ -404,7 +425,7 @@ pub(crate) fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
                     l.at_outputs
                         .iter()
                         .map(|(c, v)| ModeRowJson {
-                            coordinate: name(a, *c),
+                            coordinate: name(l, *c),
                             values: v.clone(),
                         })
                         .collect(),
@@ -415,7 +436,7 @@ pub(crate) fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
             out.modal_mass = Some(l.modal_mass.clone());
             out.modal_stiffness = Some(l.modal_stiffness.clone());
         }
-        Step::Response => response::json(a, out),
+        Step::Response => response::json(&l.problem, l.response.as_ref(), out),
         Step::Checks => {
             out.self_check = Some(super::checks::SelfCheckJson {
                 eigen_residual: Some(l.residuals.iter().copied().fold(0.0, f64::max)),
@@ -426,12 +447,33 @@ pub(crate) fn json(step: Step, a: &Analysis, l: &Large, out: &mut Solution) {
                 exact_orthogonal: None,
             });
         }
-        _ => {}
+        // as in `blocks`: no exact matrices, energies or derivation, and the problem file
+        // refuses what a numeric-only model cannot have
+        Step::Sketch
+        | Step::Energies
+        | Step::Given
+        | Step::Beam
+        | Step::Newton
+        | Step::Influence
+        | Step::ElementEnergies
+        | Step::Lagrange
+        | Step::Routes
+        | Step::Equilibrium
+        | Step::MatrixForm
+        | Step::OneDegree
+        | Step::FrequencyEquation
+        | Step::Damping
+        | Step::FreeResponse
+        | Step::OperatingSpeed
+        | Step::Iteration
+        | Step::Dunkerley
+        | Step::Rayleigh
+        | Step::Whirling => {}
     }
 }
 
-fn sparse_json(a: &Analysis, l: &Large) -> SparseJson {
-    let f = files(a);
+fn sparse_json(l: &Sparse) -> SparseJson {
+    let f = files(l);
     let two_pi = 2.0 * std::f64::consts::PI;
     SparseJson {
         dof: l.n,
@@ -455,7 +497,7 @@ fn sparse_json(a: &Analysis, l: &Large) -> SparseJson {
         restarts: l.effort.restarts,
         block_size: l.effort.block,
         basis_size: l.effort.basis,
-        response: l.response.as_ref().map(|x| SparseResponseJson {
+        response: l.extras.as_ref().map(|x| SparseResponseJson {
             modes_summed: x.modes,
             residual_flexibility: l.residual_flexibility,
             residual: x.residual.clone(),

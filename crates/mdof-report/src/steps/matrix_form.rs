@@ -4,18 +4,18 @@ use super::{coordinates, list, matrix, strings, Context};
 use crate::block::{m, para, prose, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{column, exact, named_matrix, named_vector, op, row, sym, Math, Op};
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_model::mechanics::equations::equations_of_motion;
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let lin = &a.system.linear;
-    let names = coordinates(a);
+    let names = coordinates(&a.problem);
     let equations = equations_of_motion(lin, &names);
     let mut out = vec![Block::Heading(
         cx.sub(),
         "Equations of motion in matrix form".into(),
     )];
-    if super::large(a) {
+    if super::large(&a.problem) {
         out.push(super::abridged_note(&[
             "equations_of_motion",
             "mass_matrix",
@@ -77,7 +77,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
 
 /// M, C and K with the parameter values, when they all have values and are not numbers
 /// already.
-fn valued(a: &Analysis) -> Vec<Block> {
+fn valued(a: &Lumped) -> Vec<Block> {
     let lin = &a.system.linear;
     let symbolic = |m: &mdof_algebra::matrix::Matrix| {
         m.to_rows_ref()
@@ -106,14 +106,14 @@ fn valued(a: &Analysis) -> Vec<Block> {
     ]
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let lin = &a.system.linear;
     out.mass_matrix = strings(&lin.mass);
     out.stiffness_matrix = strings(&lin.stiffness);
     out.damping_matrix = strings(&lin.damping);
     out.flexibility_matrix = a.system.flexibility.as_ref().map(strings);
     out.forces = list(&lin.forces);
-    out.equations_of_motion = equations_of_motion(lin, &coordinates(a))
+    out.equations_of_motion = equations_of_motion(lin, &coordinates(&a.problem))
         .iter()
         .map(|e| e.text())
         .collect();

@@ -34,7 +34,8 @@ use super::json::Solution;
 use super::math::{exact, paren, row, Fence, Math};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
-use mdof_analysis::Analysis;
+use mdof_analysis::{Analysis, Lumped};
+use mdof_input::schema::Problem;
 
 /// Where a problem's blocks go: the level of its heading and a prefix for its figures.
 #[derive(Clone, Debug)]
@@ -123,11 +124,16 @@ pub(crate) const SOLUTION: &[Step] = &[
 
 /// A step's blocks (empty when the problem does not have that step).
 pub(crate) fn blocks(step: Step, a: &Analysis, cx: &Context) -> Vec<Block> {
-    if let Some(l) = &a.large {
-        return large::blocks(step, a, l, cx);
+    match a {
+        Analysis::Lumped(l) => lumped_blocks(step, l, cx),
+        Analysis::Sparse(s) => large::blocks(step, s, cx),
     }
+}
+
+/// A step's blocks for a lumped model.
+fn lumped_blocks(step: Step, a: &Lumped, cx: &Context) -> Vec<Block> {
     match step {
-        Step::Statement => statement::blocks(a, cx),
+        Step::Statement => statement::blocks(&a.problem, cx),
         Step::Sketch => sketch::blocks(a, cx),
         Step::Energies => energies::blocks(a),
         Step::Given => given::blocks(a),
@@ -158,11 +164,16 @@ pub(crate) fn blocks(step: Step, a: &Analysis, cx: &Context) -> Vec<Block> {
 
 /// A step's part of the JSON solution.
 pub(crate) fn json(step: Step, a: &Analysis, out: &mut Solution) {
-    if let Some(l) = &a.large {
-        return large::json(step, a, l, out);
+    match a {
+        Analysis::Lumped(l) => lumped_json(step, l, out),
+        Analysis::Sparse(s) => large::json(step, s, out),
     }
+}
+
+/// A step's part of the JSON for a lumped model.
+fn lumped_json(step: Step, a: &Lumped, out: &mut Solution) {
     match step {
-        Step::Statement => statement::json(a, out),
+        Step::Statement => statement::json(&a.problem, out),
         Step::Sketch => sketch::json(a, out),
         Step::Energies => energies::json(a, out),
         Step::Given => given::json(a, out),
@@ -181,7 +192,7 @@ pub(crate) fn json(step: Step, a: &Analysis, out: &mut Solution) {
         Step::Modal => modal::json(a, out),
         Step::Damping => damping::json(a, out),
         Step::FreeResponse => free_response::json(a, out),
-        Step::Response => response::json(a, out),
+        Step::Response => response::json(&a.problem, a.response.as_ref(), out),
         Step::OperatingSpeed => speed::json(a, out),
         Step::Iteration => iteration::json(a, out),
         Step::Dunkerley => estimates::dunkerley_json(a, out),
@@ -290,8 +301,8 @@ pub(crate) fn abridged_rows(
 }
 
 /// Whether the problem is large enough to be shown abridged.
-pub(crate) fn large(a: &Analysis) -> bool {
-    a.problem.coordinates.len() > LARGE
+pub(crate) fn large(p: &Problem) -> bool {
+    p.coordinates.len() > LARGE
 }
 
 /// The note for a problem shown abridged.
@@ -304,10 +315,6 @@ pub(crate) fn abridged_note(paths: &[&str]) -> Block {
 }
 
 /// The coordinates' names.
-pub(crate) fn coordinates(a: &Analysis) -> Vec<String> {
-    a.problem
-        .coordinates
-        .iter()
-        .map(|c| c.name.clone())
-        .collect()
+pub(crate) fn coordinates(p: &Problem) -> Vec<String> {
+    p.coordinates.iter().map(|c| c.name.clone()).collect()
 }

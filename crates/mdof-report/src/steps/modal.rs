@@ -10,7 +10,7 @@ use crate::math::{
 use crate::note::NoteCode;
 use crate::render::text::Text;
 use mdof_algebra::RatFunc;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -91,7 +91,7 @@ struct Modal {
     exact: bool,
 }
 
-fn modal(a: &Analysis) -> Option<Modal> {
+fn modal(a: &Lumped) -> Option<Modal> {
     let forces_vec = &a.system.linear.forces;
     if let Some(e) = &a.exact_modal {
         let forces = a
@@ -173,7 +173,7 @@ fn equation(
 
 /// The modal damping coefficients, where the damping is proportional: exact where the
 /// modes are and the forms are short, else in numbers.
-fn modal_damping(a: &Analysis, n: usize) -> Option<Vec<Coefficient>> {
+fn modal_damping(a: &Lumped, n: usize) -> Option<Vec<Coefficient>> {
     let d = a
         .damping
         .as_ref()
@@ -190,7 +190,7 @@ fn modal_damping(a: &Analysis, n: usize) -> Option<Vec<Coefficient>> {
 }
 
 /// Closed forms too long for the keys give way to the numbers, where there are numbers.
-fn presentable_modal(a: &Analysis, mut md: Modal) -> (Modal, bool) {
+fn presentable_modal(a: &Lumped, mut md: Modal) -> (Modal, bool) {
     let mut long = false;
     let numeric = a.solution.as_ref();
     for (list, values, letter) in [
@@ -212,7 +212,7 @@ fn presentable_modal(a: &Analysis, mut md: Modal) -> (Modal, bool) {
     (md, long)
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     if super::one_degree::applies(a) {
         return Vec::new();
     }
@@ -300,7 +300,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let text = Text { digits: 6 };
     if let Some(sol) = &a.solution {
         out.modal_mass = Some(sol.modal_mass.clone());

@@ -14,7 +14,7 @@ use crate::note::NoteCode;
 use crate::render::tex::{visible_width, Tex, LINE_WIDTH};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
-use mdof_analysis::{Analysis, Mode};
+use mdof_analysis::{Lumped, Mode};
 use mdof_input::schema::Normalisation;
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -88,7 +88,7 @@ fn same_eigenvalue(a: &Mode, b: &Mode) -> bool {
 }
 
 /// M and K with the parameter values substituted exactly, when they all have one.
-pub(crate) fn valued_matrices(a: &Analysis) -> Option<(Matrix, Matrix)> {
+pub(crate) fn valued_matrices(a: &Lumped) -> Option<(Matrix, Matrix)> {
     if !a.numeric {
         return None;
     }
@@ -207,8 +207,8 @@ fn mode_blocks(
 }
 
 /// Modes worked in full in the keys: all, or the first few of a large problem.
-fn worked(a: &Analysis) -> usize {
-    if super::large(a) {
+fn worked(a: &Lumped) -> usize {
+    if super::large(&a.problem) {
         3
     } else {
         a.modes.len()
@@ -216,12 +216,12 @@ fn worked(a: &Analysis) -> usize {
 }
 
 /// Where each mode has its nodes, in words.
-fn nodes_blocks(a: &Analysis) -> Vec<Block> {
+fn nodes_blocks(a: &Lumped) -> Vec<Block> {
     let layout = nodes::layout(a);
     if layout == nodes::Layout::Other {
         return Vec::new();
     }
-    let names = super::coordinates(a);
+    let names = super::coordinates(&a.problem);
     let mut items = Vec::new();
     for (r, mode) in a.modes.iter().enumerate().take(worked(a)) {
         let Some(list) = nodes::nodes(layout, mode) else {
@@ -304,7 +304,7 @@ fn modal_matrix(modes: &[Mode]) -> Option<Math> {
 }
 
 /// The modes as numbers to draw: numeric, or exact numbers (surds included).
-fn traces(a: &Analysis) -> Option<Vec<ModeTrace>> {
+fn traces(a: &Lumped) -> Option<Vec<ModeTrace>> {
     a.modes
         .iter()
         .enumerate()
@@ -324,7 +324,7 @@ fn traces(a: &Analysis) -> Option<Vec<ModeTrace>> {
         .filter(|t| !t.is_empty())
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     if super::one_degree::applies(a) {
         return Vec::new();
     }
@@ -456,7 +456,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
         out.push(Block::Display(vec![Line::eq(named_matrix("Phi"), phi)]));
     }
     if let Some(traces) = traces(a) {
-        let names = super::coordinates(a);
+        let names = super::coordinates(&a.problem);
         let chart = ModeShapes {
             coordinates: &names,
             modes: &traces,
@@ -473,7 +473,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let all_numeric = !a.modes.is_empty() && a.modes.iter().all(|x| x.shape.is_some());
     out.mode_shapes = Some(ModeShapesJson {
         normalisation: a.normalisation().name(),

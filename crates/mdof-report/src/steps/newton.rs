@@ -7,7 +7,7 @@ use crate::block::{b, m, para, t, Block, Inline, Line};
 use crate::json::Solution;
 use crate::math::{exact, op, paren, row, sym, Math, Op};
 use crate::network;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::elements::{ConnectorKind, Elements, InertiaKind};
 use mdof_input::schema::System;
 use mdof_model::mechanics::elements::{is_rotational, Combo};
@@ -75,7 +75,7 @@ fn inertia_math(eq: &NewtonEquation, q: &str) -> Math {
 }
 
 /// Why each force has its sign, in words: one bullet per element.
-fn bullet(a: &Analysis, el: &Elements, eq: &NewtonEquation, f: &ForceTerm) -> Vec<Inline> {
+fn bullet(a: &Lumped, el: &Elements, eq: &NewtonEquation, f: &ForceTerm) -> Vec<Inline> {
     let p = &a.problem;
     let i = eq.coordinate;
     let q = &p.coordinates[i].name;
@@ -155,7 +155,7 @@ fn bullet(a: &Analysis, el: &Elements, eq: &NewtonEquation, f: &ForceTerm) -> Ve
     out
 }
 
-fn heading(a: &Analysis, el: &Elements, i: usize) -> Vec<Inline> {
+fn heading(a: &Lumped, el: &Elements, i: usize) -> Vec<Inline> {
     let p = &a.problem;
     let q = &p.coordinates[i].name;
     let masses: Vec<&mdof_input::elements::InertiaElement> =
@@ -175,7 +175,7 @@ fn heading(a: &Analysis, el: &Elements, i: usize) -> Vec<Inline> {
     out
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
         return Vec::new();
     };
@@ -186,7 +186,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
             "Each coordinate is measured from the static equilibrium (where gravity and the springs' static forces balance), positive in its own direction. The free-body diagram of each mass shows the force of every element attached to it, with its sign; Newton's second law, mass times acceleration equals the sum of the forces (moment of inertia times angular acceleration equals the sum of the moments), gives its equation of motion.",
         )]),
     ];
-    if super::large(a) {
+    if super::large(&a.problem) {
         out.push(super::abridged_note(&["newton"]));
     }
     for k in crate::math::abridged(net.newton.len())
@@ -251,7 +251,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
         return;
     };

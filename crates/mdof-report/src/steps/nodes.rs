@@ -3,7 +3,7 @@
 //! coordinate stays still; for a rigid bar in bounce and pitch (y, theta), the point
 //! x = -Y/Theta where y + x theta vanishes.
 
-use mdof_analysis::{Analysis, Mode};
+use mdof_analysis::{Lumped, Mode};
 use mdof_input::schema::System;
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -44,7 +44,7 @@ pub(crate) enum Layout {
 /// Whether the energies are those of a linear model as typed: polynomials of degree at
 /// most two in the coordinates and velocities, with no sine, cosine or root of a coordinate
 /// (a pendulum's angle or a spring's length is not a place along a body).
-fn linear_model(a: &Analysis) -> bool {
+fn linear_model(a: &Lumped) -> bool {
     let System::Energies(e) = &a.problem.system else {
         return true;
     };
@@ -74,13 +74,13 @@ fn linear_model(a: &Analysis) -> bool {
 }
 
 /// Whether each coordinate is coupled only to its neighbours in K (a chain or a shaft).
-fn neighbours_only(a: &Analysis) -> bool {
+fn neighbours_only(a: &Lumped) -> bool {
     let k = &a.system.linear.stiffness;
     let n = k.rows();
     (0..n).all(|i| (0..n).all(|j| i.abs_diff(j) <= 1 || k.get(i, j).is_zero()))
 }
 
-pub(crate) fn layout(a: &Analysis) -> Layout {
+pub(crate) fn layout(a: &Lumped) -> Layout {
     if !linear_model(a) {
         return Layout::Other;
     }

@@ -8,14 +8,14 @@ use crate::block::{m, note, para, t, Block, Line};
 use crate::json::Solution;
 use crate::math::{exact, frac, op, row, sub, sup, sym, text, Math, Op};
 use crate::note::NoteCode;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 
 /// Whether the problem has one coordinate.
-pub(crate) fn applies(a: &Analysis) -> bool {
+pub(crate) fn applies(a: &Lumped) -> bool {
     a.problem.coordinates.len() == 1
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     if !applies(a) {
         return Vec::new();
     }
@@ -105,4 +105,4 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
 }
 
 /// The JSON keeps `mode_shapes` (`[[1]]`) and the modal mass (m_eq) for programs.
-pub(crate) fn json(_: &Analysis, _: &mut Solution) {}
+pub(crate) fn json(_: &Lumped, _: &mut Solution) {}

@@ -19,8 +19,9 @@ use crate::note::NoteCode;
 use faer::c64;
 use mdof_algebra::complex::Complex;
 use mdof_algebra::RatFunc;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::response::{Frequencies, InputKind};
+use mdof_input::schema::Problem;
 use mdof_model::response::closed::{self, ClosedForm, Direct};
 use mdof_model::response::{DampingModel, ExactGap, Frf, Origin, Response};
 use schemars::JsonSchema;
@@ -209,16 +210,16 @@ fn points(v: &Option<Vec<Option<c64>>>) -> Option<Vec<Option<PointJson>>> {
     v.as_ref().map(|v| v.iter().map(point).collect())
 }
 
-fn name(a: &Analysis, c: usize) -> String {
-    a.problem.coordinates[c].name.clone()
+fn name(problem: &Problem, c: usize) -> String {
+    problem.coordinates[c].name.clone()
 }
 
 fn strings(v: &[RatFunc]) -> Vec<String> {
     v.iter().map(mdof_algebra::print::text).collect()
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
-    let Some(r) = &a.response else {
+pub(crate) fn json(problem: &Problem, r: Option<&Response>, out: &mut Solution) {
+    let Some(r) = r else {
         return;
     };
     let req = &r.request;
@@ -228,7 +229,7 @@ pub(crate) fn json(a: &Analysis, out: &mut Solution) {
         .frf
         .iter()
         .map(|f| FrfJson {
-            output: name(a, f.output),
+            output: name(problem, f.output),
             input: inputs[f.input].name.clone(),
             kind: if inputs[f.input].is_base() {
                 "transmissibility"
@@ -260,7 +261,7 @@ pub(crate) fn json(a: &Analysis, out: &mut Solution) {
         .peaks
         .iter()
         .map(|p| PeakJson {
-            output: name(a, p.output),
+            output: name(problem, p.output),
             input: inputs[p.input].name.clone(),
             rad_per_s: p.peak.omega,
             hz: p.peak.omega / two_pi,
@@ -277,7 +278,7 @@ pub(crate) fn json(a: &Analysis, out: &mut Solution) {
         .antiresonances
         .iter()
         .map(|x| AntiResonanceJson {
-            coordinate: name(a, x.coordinate),
+            coordinate: name(problem, x.coordinate),
             omega_squared_exact: x.exact.as_ref().map(mdof_algebra::print::text),
             rad_per_s: x.omega,
             hz: x.omega.map(|w| w / two_pi),
@@ -289,7 +290,7 @@ pub(crate) fn json(a: &Analysis, out: &mut Solution) {
         .amplitudes
         .iter()
         .map(|x| AmplitudeJson {
-            output: name(a, x.output),
+            output: name(problem, x.output),
             exact: x.exact.as_ref().map(ClosedForm::text),
             exact_value: x.exact_value.as_ref().map(ClosedForm::text),
             values: points(&x.values),
@@ -300,7 +301,7 @@ pub(crate) fn json(a: &Analysis, out: &mut Solution) {
         .time
         .iter()
         .map(|x| TimeResponseJson {
-            output: name(a, x.output),
+            output: name(problem, x.output),
             exact: x.exact.as_ref().map(mdof_algebra::print::text),
             form: if sine { "sin" } else { "cos" },
             amplitude: x.amplitude,
@@ -334,7 +335,7 @@ pub(crate) fn json(a: &Analysis, out: &mut Solution) {
                 kind: if i.is_base() { "base_motion" } else { "force" },
             })
             .collect(),
-        outputs: req.outputs.iter().map(|&o| name(a, o)).collect(),
+        outputs: req.outputs.iter().map(|&o| name(problem, o)).collect(),
         frequencies: FrequenciesJson {
             rad_per_s: r.omegas.clone(),
             hz: r.omegas.iter().map(|w| w / two_pi).collect(),
@@ -373,13 +374,17 @@ fn complex_math(c: &Complex) -> Math {
 }
 
 /// `H_{x1,x1}(omega)` (or T for a base motion).
-pub(super) fn frf_name(a: &Analysis, r: &Response, f_output: usize, input: usize) -> Math {
+pub(super) fn frf_name(problem: &Problem, r: &Response, f_output: usize, input: usize) -> Math {
     let i = &r.request.inputs[input];
     let letter = if i.is_base() { "T" } else { "H" };
     row(vec![
         sub(
             sym(letter),
-            row(vec![sym(name(a, f_output)), text(","), sym(i.name.clone())]),
+            row(vec![
+                sym(name(problem, f_output)),
+                text(","),
+                sym(i.name.clone()),
+            ]),
         ),
         paren(sym("omega")),
     ])
@@ -425,24 +430,25 @@ fn phase_deg(h: c64) -> f64 {
 
 // ---------------------------------------------------------------- blocks
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(r) = &a.response else {
         return Vec::new();
     };
     let mut out = vec![Block::Heading(cx.sub(), "Forced response".into())];
     out.extend(excitation(a, r));
-    out.extend(direct_route(a, r));
-    out.extend(modal_route(a, r));
-    out.extend(numbers(a, r, cx));
-    out.extend(peaks(a, r));
-    out.extend(antiresonances(a, r));
-    out.extend(amplitudes(a, r));
-    out.extend(time_response(a, r));
+    let p = &a.problem;
+    out.extend(direct_route(p, r));
+    out.extend(modal_route(p, r));
+    out.extend(numbers(p, r, cx));
+    out.extend(peaks(p, r));
+    out.extend(antiresonances(p, r));
+    out.extend(amplitudes(p, r));
+    out.extend(time_response(p, r));
     out.extend(participation(r));
     out
 }
 
-fn excitation(a: &Analysis, r: &Response) -> Vec<Block> {
+fn excitation(a: &Lumped, r: &Response) -> Vec<Block> {
     let mut out = Vec::new();
     let req = &r.request;
     let forces: Vec<Math> = req
@@ -551,7 +557,7 @@ fn excitation(a: &Analysis, r: &Response) -> Vec<Block> {
                     items.push(t(", "));
                 }
                 items.push(m(row(vec![
-                    sub(sym("f"), sym(name(a, *c))),
+                    sub(sym("f"), sym(name(&a.problem, *c))),
                     op(Op::Eq),
                     exact(f),
                 ])));
@@ -787,7 +793,7 @@ fn long(paths: &[&str], what: &str) -> Block {
     )
 }
 
-fn direct_route(a: &Analysis, r: &Response) -> Vec<Block> {
+fn direct_route(problem: &Problem, r: &Response) -> Vec<Block> {
     let mut out = Vec::new();
     let asked = r.request.method.direct() && r.damping != DampingModel::Modal;
     if let Some(ExactGap::TooLarge) = r.direct_gap {
@@ -814,7 +820,7 @@ fn direct_route(a: &Analysis, r: &Response) -> Vec<Block> {
             continue;
         };
         let at_values = f.exact.as_ref() != Some(e);
-        let mut line = Line::eq(frf_name(a, r, f.output, f.input), typed(&e.text()));
+        let mut line = Line::eq(frf_name(problem, r, f.output, f.input), typed(&e.text()));
         if at_values {
             line = line.then(Op::Gap, text("(at the values)"));
         }
@@ -883,7 +889,7 @@ fn impedance_blocks(d: &Direct) -> Vec<Block> {
     out
 }
 
-fn modal_route(a: &Analysis, r: &Response) -> Vec<Block> {
+fn modal_route(problem: &Problem, r: &Response) -> Vec<Block> {
     let mut out = Vec::new();
     let asked = r.request.method.modal() || r.damping == DampingModel::Modal;
     if !asked {
@@ -1093,7 +1099,7 @@ fn modal_route(a: &Analysis, r: &Response) -> Vec<Block> {
                     too_long = true;
                     continue;
                 }
-                let mut line = Line::eq(frf_name(a, r, f.output, f.input), typed(&s));
+                let mut line = Line::eq(frf_name(problem, r, f.output, f.input), typed(&s));
                 if *at_values {
                     line = line.then(Op::Gap, text("(at the values)"));
                 }
@@ -1169,7 +1175,7 @@ impl DiagEntry for Math {
     }
 }
 
-pub(super) fn numbers(a: &Analysis, r: &Response, cx: &Context) -> Vec<Block> {
+pub(super) fn numbers(problem: &Problem, r: &Response, cx: &Context) -> Vec<Block> {
     let mut out = Vec::new();
     if r.omegas.is_empty() || r.frf.iter().all(|f| f.values().is_none()) {
         if r.request.origin == Origin::Section || r.request.forcing.is_some() {
@@ -1245,14 +1251,14 @@ pub(super) fn numbers(a: &Analysis, r: &Response, cx: &Context) -> Vec<Block> {
                 let w = in_unit(r, r.omegas[k]);
                 rows.push(match h {
                     Some(h) => vec![
-                        vec![m(frf_name(a, r, f.output, f.input))],
+                        vec![m(frf_name(problem, r, f.output, f.input))],
                         vec![m(number(w))],
                         vec![m(complex_number(*h))],
                         vec![m(number(h.norm()))],
                         vec![m(number(phase_deg(*h)))],
                     ],
                     None => vec![
-                        vec![m(frf_name(a, r, f.output, f.input))],
+                        vec![m(frf_name(problem, r, f.output, f.input))],
                         vec![m(number(w))],
                         vec![t("unbounded")],
                         vec![t("—")],
@@ -1286,7 +1292,7 @@ pub(super) fn numbers(a: &Analysis, r: &Response, cx: &Context) -> Vec<Block> {
                 .filter_map(|f| {
                     let v = f.values()?;
                     Some(BodeSeries {
-                        label: Label::symbol(name(a, f.output)),
+                        label: Label::symbol(name(problem, f.output)),
                         points: v
                             .iter()
                             .map(|h| h.map(|h| (h.norm(), phase_deg(h))))
@@ -1355,7 +1361,7 @@ pub(super) fn numbers(a: &Analysis, r: &Response, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(super) fn peaks(a: &Analysis, r: &Response) -> Vec<Block> {
+pub(super) fn peaks(problem: &Problem, r: &Response) -> Vec<Block> {
     let mut out = Vec::new();
     if r.omegas.len() < 3 || r.spacing.is_none() {
         return out;
@@ -1428,7 +1434,7 @@ pub(super) fn peaks(a: &Analysis, r: &Response) -> Vec<Block> {
                 _ => vec![t("—")],
             };
             vec![
-                vec![m(frf_name(a, r, p.output, p.input))],
+                vec![m(frf_name(problem, r, p.output, p.input))],
                 vec![m(number(in_unit(r, p.peak.omega)))],
                 vec![m(number(p.peak.magnitude))],
                 band,
@@ -1444,7 +1450,7 @@ pub(super) fn peaks(a: &Analysis, r: &Response) -> Vec<Block> {
     out
 }
 
-fn antiresonances(a: &Analysis, r: &Response) -> Vec<Block> {
+fn antiresonances(problem: &Problem, r: &Response) -> Vec<Block> {
     let mut out = Vec::new();
     if r.antiresonances.is_empty() {
         return out;
@@ -1460,7 +1466,7 @@ fn antiresonances(a: &Analysis, r: &Response) -> Vec<Block> {
     for x in &r.antiresonances {
         let lhs = row(vec![
             sub(sym("omega"), text("a")),
-            paren(sym(name(a, x.coordinate))),
+            paren(sym(name(problem, x.coordinate))),
         ]);
         let mut line = Line::just(lhs);
         if let Some(e) = x.exact.as_ref().filter(|e| presentable(e)) {
@@ -1501,7 +1507,7 @@ fn antiresonances(a: &Analysis, r: &Response) -> Vec<Block> {
     out
 }
 
-fn amplitudes(a: &Analysis, r: &Response) -> Vec<Block> {
+fn amplitudes(problem: &Problem, r: &Response) -> Vec<Block> {
     let mut out = Vec::new();
     if r.amplitudes.is_empty() {
         return out;
@@ -1550,7 +1556,7 @@ fn amplitudes(a: &Analysis, r: &Response) -> Vec<Block> {
         if x.exact.is_some() && form.is_none() {
             too_long = true;
         }
-        let lhs = sub(sym("X"), sym(name(a, x.output)));
+        let lhs = sub(sym("X"), sym(name(problem, x.output)));
         let mut line = Line::just(lhs.clone());
         if let Some(f) = form {
             line = line.then(Op::Eq, typed(&f.text()));
@@ -1599,7 +1605,7 @@ fn amplitudes(a: &Analysis, r: &Response) -> Vec<Block> {
                     .filter_map(|(k, h)| h.map(|h| (k, h.norm())))
                     .max_by(|a, b| a.1.total_cmp(&b.1))?;
                 Some(vec![
-                    vec![m(sym(name(a, x.output)))],
+                    vec![m(sym(name(problem, x.output)))],
                     vec![m(number(h))],
                     vec![m(number(in_unit(r, r.omegas[k])))],
                 ])
@@ -1622,7 +1628,7 @@ fn amplitudes(a: &Analysis, r: &Response) -> Vec<Block> {
     out
 }
 
-fn time_response(a: &Analysis, r: &Response) -> Vec<Block> {
+fn time_response(problem: &Problem, r: &Response) -> Vec<Block> {
     let mut out = Vec::new();
     if r.time.is_empty() {
         return out;
@@ -1691,7 +1697,7 @@ fn time_response(a: &Analysis, r: &Response) -> Vec<Block> {
     ]));
     let mut lines = Vec::new();
     for x in &r.time {
-        let lhs = row(vec![sym(name(a, x.output)), paren(sym("t"))]);
+        let lhs = row(vec![sym(name(problem, x.output)), paren(sym("t"))]);
         let mut line = Line::just(lhs);
         if let Some(e) = x.exact.as_ref().filter(|e| presentable(e)) {
             line = line.then(Op::Eq, exact(e));
@@ -1739,7 +1745,7 @@ fn time_response(a: &Analysis, r: &Response) -> Vec<Block> {
                 items.push(t(", "));
             }
             items.push(m(row(vec![
-                sub(sym("X"), sym(name(a, *o))),
+                sub(sym("X"), sym(name(problem, *o))),
                 op(Op::Eq),
                 number(*v),
             ])));

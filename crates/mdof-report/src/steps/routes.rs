@@ -6,9 +6,9 @@ use super::Context;
 use crate::block::{b, m, para, t, Block};
 use crate::json::Solution;
 use crate::math::{named_matrix, named_vector};
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 
-pub(crate) fn blocks(a: &Analysis, _cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, _cx: &Context) -> Vec<Block> {
     let Some(net) = &a.system.network else {
         return Vec::new();
     };
@@ -35,7 +35,7 @@ pub(crate) fn blocks(a: &Analysis, _cx: &Context) -> Vec<Block> {
     vec![para(items)]
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     // reached only when the comparison held: a disagreement stops the analysis
     out.routes_agree = a.system.network.as_ref().map(|_| true);
 }

@@ -8,7 +8,7 @@ use crate::block::{b, m, para, t, table, Block, Figure, Inline};
 use crate::json::Solution;
 use crate::math::{exact, frac, int, op, row, short, sup, sym, Math, Op};
 use crate::network;
-use mdof_analysis::Analysis;
+use mdof_analysis::Lumped;
 use mdof_input::elements::{Connector, ConnectorKind, Elements, Formula, InertiaKind};
 use mdof_input::schema::{Expression, System};
 use mdof_model::mechanics::elements::is_rotational;
@@ -93,7 +93,7 @@ fn value(e: &Expression) -> Math {
 }
 
 /// The formula, its inputs, and its value: `k = E A/L = (210 GPa)(80 mm^2)/(0.25 m) = ...`.
-fn formula_math(a: &Analysis, c: &Connector, f: &Formula, rotational: bool) -> Math {
+fn formula_math(a: &Lumped, c: &Connector, f: &Formula, rotational: bool) -> Math {
     let (_, inputs) = f.inputs();
     let symbolic = match f {
         Formula::Axial { .. } => frac(row(vec![sym("E"), sym("A")]), sym("L")),
@@ -153,7 +153,7 @@ fn ends(c: &Connector) -> Vec<Inline> {
     out
 }
 
-fn rows(a: &Analysis, el: &Elements) -> Vec<Vec<Vec<Inline>>> {
+fn rows(a: &Lumped, el: &Elements) -> Vec<Vec<Vec<Inline>>> {
     let mut rows = Vec::new();
     for x in &el.masses {
         let what = match x.kind {
@@ -211,7 +211,7 @@ fn rows(a: &Analysis, el: &Elements) -> Vec<Vec<Vec<Inline>>> {
     rows
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     if let System::Beam(spec) = &a.problem.system {
         return beam_figure(a, spec, cx).into_iter().collect();
     }
@@ -237,7 +237,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
 }
 
 /// A beam's sketch: its supports and its lumped masses at their stations.
-fn beam_figure(a: &Analysis, spec: &mdof_input::schema::BeamSpec, cx: &Context) -> Option<Block> {
+fn beam_figure(a: &Lumped, spec: &mdof_input::schema::BeamSpec, cx: &Context) -> Option<Block> {
     let model = a.system.beam.as_ref()?;
     let value = |v| a.values.get(v);
     let stations: Vec<(f64, String)> = model
@@ -260,7 +260,7 @@ fn beam_figure(a: &Analysis, spec: &mdof_input::schema::BeamSpec, cx: &Context) 
     }))
 }
 
-fn figure(a: &Analysis, el: &Elements, cx: &Context) -> Option<Block> {
+fn figure(a: &Lumped, el: &Elements, cx: &Context) -> Option<Block> {
     let sketch = crate::figures::sketch::of(&a.problem, el, &|v| a.values.get(v))?;
     Some(Block::Figure(Figure {
         name: format!("{}-sketch", cx.figure_prefix),
@@ -277,7 +277,7 @@ fn figure(a: &Analysis, el: &Elements, cx: &Context) -> Option<Block> {
     }))
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let System::Elements(el) = &a.problem.system else {
         return;
     };

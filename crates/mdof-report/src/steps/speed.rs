@@ -6,7 +6,7 @@ use crate::json::Solution;
 use crate::math::{frac, number, op, quantity, row, sub, sym, text, Op};
 use crate::note::NoteCode;
 use mdof_algebra::RatFunc;
-use mdof_analysis::{Analysis, RESONANCE_BAND};
+use mdof_analysis::{Lumped, RESONANCE_BAND};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -37,7 +37,7 @@ fn hz_exact(rad_per_s: &RatFunc) -> RatFunc {
         .unwrap_or_else(RatFunc::zero)
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(sp) = &a.speed else {
         return Vec::new();
     };
@@ -89,7 +89,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
+pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     out.operating_speed = a.speed.as_ref().map(|sp| SpeedJson {
         text: sp.text.clone(),
         rad_per_s: sp.rad_per_s,

@@ -5,7 +5,7 @@ use super::{s, Context};
 use crate::block::{b, m, para, t, table, Block};
 use crate::json::Solution;
 use crate::math::{exact, short, sym, Math};
-use mdof_analysis::Analysis;
+use mdof_input::schema::Problem;
 use mdof_input::units;
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -91,8 +91,7 @@ fn typed_quantity(typed: &str, unit: &str) -> Math {
     ])
 }
 
-pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
-    let p = &a.problem;
+pub(crate) fn blocks(p: &Problem, cx: &Context) -> Vec<Block> {
     let mut out = vec![Block::Heading(cx.level, p.title.clone())];
     if let Some(d) = &p.description {
         out.extend(crate::markup::blocks(d));
@@ -112,7 +111,7 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     }
     coords.push(t("."));
     out.push(para(coords));
-    let exact_values = a.problem.exact_values();
+    let exact_values = p.exact_values();
     let header = vec![
         vec![t("Parameter")],
         vec![t("Value")],
@@ -159,12 +158,11 @@ pub(crate) fn blocks(a: &Analysis, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Analysis, out: &mut Solution) {
-    let p = &a.problem;
-    let exact_values = a.problem.exact_values();
+pub(crate) fn json(p: &Problem, out: &mut Solution) {
+    let exact_values = p.exact_values();
     out.title = p.title.clone();
     out.description = p.description.clone();
-    out.coordinates = super::coordinates(a);
+    out.coordinates = super::coordinates(p);
     out.parameters = p
         .parameters
         .iter()

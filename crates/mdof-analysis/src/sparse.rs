@@ -3,23 +3,31 @@
 //! direct routes (`response::sparse`). It never reaches the exact layer: there are no exact
 //! matrices and no frequency equation.
 
-use super::progress::Progress;
-use super::{fail, scaling, Analysis, Depth, Error, Kind, Mode, Stability, StabilityBasis};
-use mdof_algebra::matrix::Matrix;
-use mdof_algebra::Var;
+use crate::damping::{Stability, StabilityBasis};
+use crate::modes::Mode;
+use crate::progress::Progress;
+use crate::{fail, scaling, Error, Kind};
 use mdof_input::matrix_market::{MatrixFile, DEFAULT_MODES};
 use mdof_input::schema::{Problem, System};
-use mdof_model::mechanics::lagrange::Linear;
-use mdof_model::mechanics::system::LinearSystem;
 use mdof_model::modal::sparse::{self, Effort, Lower};
 
 /// Above this many numbers (degrees of freedom times modes) the JSON gives the modes only
 /// at the output coordinates.
-pub(crate) const MAX_MODE_NUMBERS: usize = 200_000;
+pub const MAX_MODE_NUMBERS: usize = 200_000;
 
-/// What the sparse stage found.
+/// The analysis of a model given by Matrix Market files: numbers only, the lowest modes by
+/// shift-invert Lanczos, and the forced response over them.
 #[derive(Clone, Debug)]
-pub struct Large {
+pub struct Sparse {
+    /// The problem as read.
+    pub problem: Problem,
+    /// The modes found, lowest first: eigenvalues only (no exact forms; the shapes are
+    /// `shapes` and `all_modes`).
+    pub modes: Vec<Mode>,
+    /// Whether the equilibrium is stable (every eigenvalue found non-negative).
+    pub stability: Stability,
+    /// The forced response over the modes found, where the problem asks for one.
+    pub response: Option<mdof_model::response::Response>,
     /// The number of degrees of freedom.
     pub n: usize,
     /// Stored entries (the lower triangle) of M, K and C.
@@ -44,15 +52,15 @@ pub struct Large {
     pub orthogonality: f64,
     /// What the sparse eigensolver did (factorisations, solves, restarts, time).
     pub effort: Effort,
-    /// Every mode at every coordinate (`modes[r][i]`), when the model is small enough.
-    pub modes: Option<Vec<Vec<f64>>>,
+    /// Every mode at every coordinate (`shapes[r][i]`), when the model is small enough.
+    pub shapes: Option<Vec<Vec<f64>>>,
     /// Every mode at every coordinate, whatever the size: n x N, column r the r-th mode
     /// (for `mdof solve --modes-out`).
     pub all_modes: faer::Mat<f64>,
     /// The modes at the response's output coordinates: (coordinate, one value per mode).
     pub at_outputs: Vec<(usize, Vec<f64>)>,
     /// The forced response over the computed modes, where the problem asks for one.
-    pub response: Option<mdof_model::response::sparse::Extras>,
+    pub extras: Option<mdof_model::response::sparse::Extras>,
     /// Whether the modal route adds the residual flexibility of the modes left out.
     pub residual_flexibility: bool,
 }
@@ -68,9 +76,9 @@ fn lower(f: &MatrixFile) -> Lower<'_> {
 }
 
 /// The numeric-only analysis of a model given by Matrix Market files: its lowest modes by shift-invert Lanczos, then the forced response it asks for.
-pub(crate) fn analyse(problem: Problem) -> Result<Analysis, Error> {
+pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
     let System::MatrixFiles(files) = &problem.system else {
-        return super::analyse(problem);
+        unreachable!("the sparse stage is only called for a model given by files")
     };
     let n = files.n();
     let (mass, stiffness) = (lower(&files.mass), lower(&files.stiffness));
@@ -178,7 +186,15 @@ pub(crate) fn analyse(problem: Problem) -> Result<Analysis, Error> {
         .filter(|(_, m)| m.unstable())
         .map(|(r, _)| r + 1)
         .collect();
-    let large = Large {
+    Ok(Sparse {
+        modes,
+        stability: Stability {
+            stable: Some(unstable.is_empty()),
+            unstable_modes: unstable,
+            growing_damped_modes: Vec::new(),
+            basis: StabilityBasis::Numbers,
+        },
+        response,
         n,
         entries: [
             Some(files.mass.matrix.nnz()),
@@ -195,54 +211,14 @@ pub(crate) fn analyse(problem: Problem) -> Result<Analysis, Error> {
         residuals: found.residuals,
         orthogonality: found.orthogonality,
         effort: found.effort,
-        modes: modes_whole,
+        shapes: modes_whole,
         all_modes: found.modes,
         at_outputs,
-        response: extras,
+        extras,
         residual_flexibility: problem
             .response
             .as_ref()
             .is_some_and(|r| r.residual_flexibility),
-    };
-    Ok(Analysis {
-        system: LinearSystem {
-            linear: Linear {
-                mass: Matrix::zeros(0, 0),
-                damping: Matrix::zeros(0, 0),
-                stiffness: Matrix::zeros(0, 0),
-                forces: Vec::new(),
-            },
-            derivation: None,
-            flexibility: None,
-            beam: None,
-            network: None,
-        },
-        lambda: Var::symbol("lambda"),
-        cuts: Vec::new(),
-        values: Default::default(),
-        characteristic: None,
-        factored: None,
-        depth: Depth::Numeric,
-        valued_characteristic: None,
-        valued_factored: None,
-        exact_modal: None,
-        numeric: true,
-        modes,
-        solution: None,
-        checks: Default::default(),
-        speed: None,
-        methods: Default::default(),
-        damping: None,
-        unproven_order: Vec::new(),
-        stability: Stability {
-            stable: Some(unstable.is_empty()),
-            unstable_modes: unstable,
-            growing_damped_modes: Vec::new(),
-            basis: StabilityBasis::Numbers,
-        },
-        response,
-        free: None,
-        large: Some(Box::new(large)),
         problem,
     })
 }
