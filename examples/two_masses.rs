@@ -18,14 +18,15 @@ fn main() -> Result<(), mdof::Diagnostic> {
     let analysis = analyse(problem)?;
     for (r, mode) in analysis.modes().iter().enumerate() {
         let exact = mode
-            .exact_eigenvalue
+            .eigenvalue
+            .symbolic
             .as_ref()
             .map(mdof_algebra::print::text)
             .unwrap_or_default();
         println!(
             "mode {}: omega^2 = {exact} = {:.4} 1/s^2, f = {:.4} Hz",
             r + 1,
-            mode.eigenvalue.unwrap_or(f64::NAN),
+            mode.eigenvalue.numeric.unwrap_or(f64::NAN),
             mode.hz().unwrap_or(f64::NAN)
         );
     }

@@ -751,10 +751,11 @@ fn equivalent_answer(a: &Analysis) -> String {
         .iter()
         .rev()
         .map(|m| {
-            m.exact_eigenvalue
+            m.eigenvalue
+                .symbolic
                 .as_ref()
                 .map(text)
-                .or(m.eigenvalue.map(|l| format!("{l:.10e}")))
+                .or(m.eigenvalue.numeric.map(|l| format!("{l:.10e}")))
         })
         .map(|s| s.map(q))
         .collect();
@@ -777,12 +778,12 @@ fn equivalent_answer(a: &Analysis) -> String {
         .iter()
         .rev()
         .map(|m| {
-            let exact = m.exact_shape.as_ref().map(|s| {
+            let exact = m.shape.symbolic.as_ref().map(|s| {
                 s.iter()
                     .map(|x| q(text(&x.mul(&mdof_algebra::RatFunc::int(-2)))))
                     .collect::<Vec<_>>()
             });
-            let numeric = m.shape.as_ref().map(|s| {
+            let numeric = m.shape.numeric.as_ref().map(|s| {
                 s.iter()
                     .map(|x| format!("{:.10e}", -2.0 * x))
                     .collect::<Vec<_>>()

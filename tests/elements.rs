@@ -133,7 +133,7 @@ fn tutorial_1_systems_as_elements() {
     let values: Vec<String> = a
         .modes
         .iter()
-        .map(|m| mdof_algebra::print::text(m.exact_value.as_ref().unwrap()))
+        .map(|m| mdof_algebra::print::text(m.eigenvalue.at_values.as_ref().unwrap()))
         .collect();
     assert_eq!(values, ["125*(9 - sqrt(17))", "125*(9 + sqrt(17))"]);
     assert_close(&hz(&a), &[3.92959, 6.44605], 6, "two masses");
@@ -160,14 +160,14 @@ fn tutorial_3_question_2() {
     let exact: Vec<RatFuncText> = a
         .modes
         .iter()
-        .map(|m| RatFuncText(m.exact_eigenvalue.clone().unwrap()))
+        .map(|m| RatFuncText(m.eigenvalue.symbolic.clone().unwrap()))
         .collect();
     assert_eq!(exact[0].0, ex("k*(5 - sqrt(17))/(2*m)"));
     assert_eq!(exact[1].0, ex("3*k/m"));
     assert_eq!(exact[2].0, ex("k*(5 + sqrt(17))/(2*m)"));
     assert_close(&hz(&a), &[10.5385, 27.5664, 33.992], 5, "m, 2m, m");
     // the middle mode is antisymmetric: (1, 0, -1)
-    let shape = a.modes[1].exact_shape.clone().unwrap();
+    let shape = a.modes[1].shape.symbolic.clone().unwrap();
     assert_eq!(shape, vec![ex("1"), ex("0"), ex("-1")]);
 }
 
@@ -235,8 +235,8 @@ fn rail_bogie_in_bounce_and_pitch() {
     // by hand: bounce omega^2 = 2 kp/m, pitch omega^2 = 2 kp a^2/J: 5.58352, 9.18881 Hz;
     // zeta = cp/sqrt(2 kp m) = 0.219265 and cp a/sqrt(2 kp J) = 0.360844
     let a = solve("rail-bogie");
-    assert_eq!(a.modes[0].exact_eigenvalue, Some(ex("2*k_p/m")));
-    assert_eq!(a.modes[1].exact_eigenvalue, Some(ex("2*a^2*k_p/J")));
+    assert_eq!(a.modes[0].eigenvalue.symbolic, Some(ex("2*k_p/m")));
+    assert_eq!(a.modes[1].eigenvalue.symbolic, Some(ex("2*a^2*k_p/J")));
     assert_close(&hz(&a), &[5.583525, 9.188815], 6, "bogie");
     let d = a.damping.as_ref().expect("damped");
     let zetas: Vec<f64> = d.ratios.iter().map(|z| z.unwrap()).collect();
@@ -584,7 +584,7 @@ fn a_spring_at_a_lever_arm_is_not_a_shaft() {
     let a = common::lumped(mdof::analyse(text.parse::<mdof::Problem>().unwrap()).unwrap());
     assert_eq!(a.system.linear.stiffness.get(0, 0), &ex("a^2*k"));
     // omega^2 = k a^2/J = 1000 * 0.25 / 2 = 125
-    assert!((a.modes[0].eigenvalue.unwrap() - 125.0).abs() < 1e-9);
+    assert!((a.modes[0].eigenvalue.numeric.unwrap() - 125.0).abs() < 1e-9);
     let t = mdof::render::text(&common::whole(&a), 6);
     assert!(t.contains("spring k is stretched by a*theta"), "{t}");
     assert!(

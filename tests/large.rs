@@ -166,7 +166,7 @@ fn a_small_model_by_files_is_the_same_model_inline() {
         .unwrap();
     let b = analyse(inline).unwrap();
     for (x, y) in a.modes().iter().zip(b.modes()) {
-        assert!((x.eigenvalue.unwrap() - y.eigenvalue.unwrap()).abs() < 1e-12);
+        assert!((x.eigenvalue.numeric.unwrap() - y.eigenvalue.numeric.unwrap()).abs() < 1e-12);
     }
     // the whole modes are in the JSON of a small model, scaled as the dense path scales them
     let json: Value = serde_json::from_str(&render::json(&a)).unwrap();

@@ -10,14 +10,14 @@ use mdof_model::mechanics::equations::equations_of_motion;
 fn eigen_exact(a: &mdof_analysis::Lumped) -> Vec<RatFunc> {
     a.modes
         .iter()
-        .map(|m| m.exact_eigenvalue.clone().expect("closed form"))
+        .map(|m| m.eigenvalue.symbolic.clone().expect("closed form"))
         .collect()
 }
 
 fn exact_shapes(a: &mdof_analysis::Lumped) -> Vec<Vec<RatFunc>> {
     a.modes
         .iter()
-        .map(|m| m.exact_shape.clone().expect("exact shape"))
+        .map(|m| m.shape.symbolic.clone().expect("exact shape"))
         .collect()
 }
 
@@ -62,7 +62,7 @@ fn two_masses_three_springs() {
     let values: Vec<String> = a
         .modes
         .iter()
-        .map(|m| print::text(m.exact_value.as_ref().unwrap()))
+        .map(|m| print::text(m.eigenvalue.at_values.as_ref().unwrap()))
         .collect();
     assert_eq!(values, ["125*(9 - sqrt(17))", "125*(9 + sqrt(17))"]);
 }
@@ -97,7 +97,7 @@ fn cantilever_two_masses() {
         ]
     );
     assert!(
-        a.modes.iter().all(|m| m.eigenvalue.is_none()),
+        a.modes.iter().all(|m| m.eigenvalue.numeric.is_none()),
         "no values, no numbers"
     );
 }
@@ -125,12 +125,12 @@ fn aircraft_on_undercarriage() {
     let exact: Vec<RatFunc> = a
         .modes
         .iter()
-        .map(|m| m.exact_value.clone().unwrap())
+        .map(|m| m.eigenvalue.at_values.clone().unwrap())
         .collect();
     assert_eq!(exact, vec![ex("5"), ex("75/2")]);
     // pitch first (theta), then heave (y)
     assert_eq!(
-        a.modes[0].exact_shape_value.as_ref().unwrap(),
+        a.modes[0].shape.at_values.as_ref().unwrap(),
         &vec![ex("0"), ex("1")]
     );
 }
@@ -155,6 +155,7 @@ fn floor_beam_with_three_machines() {
     assert_eq!(fixed(f[2], 2), "128.00");
     let mode1: Vec<String> = a.modes[0]
         .shape
+        .numeric
         .as_ref()
         .unwrap()
         .iter()
@@ -263,7 +264,7 @@ fn three_sledges() {
     let numeric = a
         .modes
         .iter()
-        .map(|m| m.shape.clone().unwrap())
+        .map(|m| m.shape.numeric.clone().unwrap())
         .collect::<Vec<_>>();
     assert_eq!(
         numeric[2].iter().map(|x| fixed(*x, 12)).collect::<Vec<_>>(),
@@ -339,7 +340,7 @@ fn elastic_pendulum_linearised_about_its_static_equilibrium() {
 fn inverted_pendulum_is_unstable() {
     let a = solve("inverted-pendulum");
     let m = &a.modes[0];
-    assert_eq!(m.exact_value, Some(ex("-481/100")));
+    assert_eq!(m.eigenvalue.at_values, Some(ex("-481/100")));
     assert!(m.unstable() && m.omega().is_none() && m.hz().is_none());
     assert_eq!(fixed(m.growth_rate().unwrap(), 5), "2.19317"); // sqrt(4.81)
     assert_eq!(a.stability.stable, Some(false));
@@ -396,7 +397,7 @@ fn shear_building_in_numbers() {
 fn pivoted_rod_has_one_degree_of_freedom() {
     let a = solve("pivoted-rod");
     assert_eq!(a.modes.len(), 1);
-    assert_eq!(a.modes[0].exact_eigenvalue, Some(ex("a^2*k/(L^2*m)")));
+    assert_eq!(a.modes[0].eigenvalue.symbolic, Some(ex("a^2*k/(L^2*m)")));
     assert_eq!(fixed(a.modes[0].omega().unwrap(), 6), "10.000000"); // sqrt(k/(9 m))
     let text = mdof::render::text(&common::whole(&a), 6);
     assert!(
@@ -416,13 +417,14 @@ fn ring_of_three_masses_has_a_double_root() {
     assert!(s.orthogonality_mass < 1e-12);
     for m in &a.modes {
         let exact: Vec<f64> = m
-            .exact_shape
+            .shape
+            .symbolic
             .as_ref()
             .unwrap()
             .iter()
             .map(|c| c.eval_f64(&|_| None).unwrap())
             .collect();
-        let numeric = m.shape.as_ref().unwrap();
+        let numeric = m.shape.numeric.as_ref().unwrap();
         assert!(exact
             .iter()
             .zip(numeric)

@@ -103,7 +103,7 @@ fn cantilever_from_its_beam_formulas() {
     let w: Vec<RatFunc> = a
         .modes
         .iter()
-        .map(|m| m.exact_eigenvalue.clone().unwrap())
+        .map(|m| m.eigenvalue.symbolic.clone().unwrap())
         .collect();
     assert_eq!(
         w,

@@ -177,9 +177,13 @@ fn variants_are_distinct_inside_their_ranges_and_nice() {
         let a = analyse(problem).unwrap();
         assert_eq!(a.modes().len(), 2);
         for m in a.modes() {
-            let exact = m.exact_value.as_ref().expect("exact at the values");
+            let exact = m
+                .eigenvalue
+                .at_values
+                .as_ref()
+                .expect("exact at the values");
             let q = exact.as_constant().expect("rational omega^2");
-            let numeric = m.eigenvalue.unwrap();
+            let numeric = m.eigenvalue.numeric.unwrap();
             assert!((q.to_f64().unwrap() - numeric).abs() <= 1e-9 * numeric.abs());
         }
         // the rest of the file is as written: only the title and varied values changed
@@ -306,9 +310,9 @@ fn the_csv_gives_the_solved_values() {
         for (r, m) in a.modes().iter().enumerate() {
             let omega: f64 = row[5 + r].parse().unwrap();
             assert_eq!(omega, m.omega().unwrap());
-            let exact = mdof_algebra::print::text(m.exact_value.as_ref().unwrap());
+            let exact = mdof_algebra::print::text(m.eigenvalue.at_values.as_ref().unwrap());
             assert_eq!(row[11 + r], exact);
-            let shape = m.exact_shape_value.as_ref().unwrap();
+            let shape = m.shape.at_values.as_ref().unwrap();
             for (c, x) in shape.iter().enumerate() {
                 let x = x.eval_f64(&|_| None).unwrap();
                 assert_eq!(row[7 + 2 * r + c].parse::<f64>().unwrap(), x);

@@ -194,7 +194,8 @@ pub(super) fn analyse(
         None => false,
     };
     let (proportional, proportional_exact) = proportional(lin, values, c.as_ref());
-    let shapes: Option<Vec<&Vec<RatFunc>>> = modes.iter().map(|m| m.exact_shape.as_ref()).collect();
+    let shapes: Option<Vec<&Vec<RatFunc>>> =
+        modes.iter().map(|m| m.shape.symbolic.as_ref()).collect();
     let modal_exact = shapes.filter(|s| !s.is_empty()).map(|s| {
         let n = s.len();
         let phi = Matrix::from_fn(n, n, |i, j| s[j][i].clone());
@@ -262,7 +263,7 @@ pub(super) fn stability(lin: &Linear, modes: &[Mode], damping: Option<&Damping>)
         .filter(|(_, m)| m.unstable())
         .map(|(i, _)| i + 1)
         .collect();
-    if modes.iter().all(|m| m.eigenvalue.is_some()) {
+    if modes.iter().all(|m| m.eigenvalue.numeric.is_some()) {
         return Stability {
             stable: Some(unstable.is_empty() && growing.is_empty()),
             unstable_modes: unstable,

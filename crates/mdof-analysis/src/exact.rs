@@ -167,7 +167,7 @@ pub(crate) fn exact_modes(
 pub(crate) fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> Option<ExactModal> {
     let shapes: Vec<&Vec<RatFunc>> = modes
         .iter()
-        .map(|m| m.exact_shape.as_ref())
+        .map(|m| m.shape.symbolic.as_ref())
         .collect::<Option<_>>()?;
     let n = shapes.len();
     if n == 0 {

@@ -57,8 +57,8 @@ pub(crate) fn response_stage(
         exact_values: &values.exact,
         value: &value,
         solution,
-        shapes: all(|m| m.exact_shape.as_ref()),
-        shapes_at_values: all(|m| m.exact_shape_value.as_ref()),
+        shapes: all(|m| m.shape.symbolic.as_ref()),
+        shapes_at_values: all(|m| m.shape.at_values.as_ref()),
         proportional: damping.and_then(|d| d.proportional),
     };
     response::solve(&setup, request)

@@ -399,9 +399,15 @@ fn exact_response(
         .iter()
         .map(|m| {
             if at_values {
-                m.exact_shape_value.as_ref().zip(m.exact_value.as_ref())
+                m.shape
+                    .at_values
+                    .as_ref()
+                    .zip(m.eigenvalue.at_values.as_ref())
             } else {
-                m.exact_shape.as_ref().zip(m.exact_eigenvalue.as_ref())
+                m.shape
+                    .symbolic
+                    .as_ref()
+                    .zip(m.eigenvalue.symbolic.as_ref())
             }
         })
         .collect();

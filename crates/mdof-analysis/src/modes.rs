@@ -13,26 +13,21 @@ use mdof_algebra::{RatFunc, Var};
 use mdof_input::schema::Problem;
 use mdof_model::mechanics::lagrange::Linear;
 use mdof_model::modal::eigen::{self, ModalError, ModalSolution};
+use mdof_model::Forms;
 
 /// One mode of free vibration, lowest first: its eigenvalue lambda = omega^2 and its
 /// shape, exactly where there is a closed form and in numbers where there are values.
 #[derive(Clone, Debug)]
 pub struct Mode {
-    /// In the parameters, where a closed form exists.
-    pub exact_eigenvalue: Option<RatFunc>,
-    /// With the parameter values substituted exactly (a number, possibly with pi and surds).
-    pub exact_value: Option<RatFunc>,
-    /// lambda = omega^2 in s^-2 (negative for an unstable mode); None without values.
-    pub eigenvalue: Option<f64>,
-    /// The exact mode shape in the parameters, normalised as the problem asks.
-    pub exact_shape: Option<Vec<RatFunc>>,
-    /// The exact mode shape at the parameter values.
-    pub exact_shape_value: Option<Vec<RatFunc>>,
+    /// lambda = omega^2: in the parameters where a closed form exists, exactly at the
+    /// values, and in s^-2 (negative for an unstable mode) where every value is given.
+    pub eigenvalue: Forms<RatFunc, f64>,
+    /// The mode shape, normalised as the problem asks: in the parameters, exactly at the
+    /// values, and in numbers.
+    pub shape: Forms<Vec<RatFunc>, Vec<f64>>,
     /// The exact solution of (K - lambda M) X = 0 with its first non-zero component set
     /// to 1, before normalisation (in the parameters, or else at the values).
     pub unit_shape: Option<Vec<RatFunc>>,
-    /// The numeric mode shape, normalised as the problem asks; None without values.
-    pub shape: Option<Vec<f64>>,
     /// A rigid-body mode: lambda = 0 (exactly, where there is a closed form).
     pub rigid: bool,
     /// How many times the eigenvalue is a root (1 for a simple root).
@@ -43,23 +38,25 @@ impl Mode {
     /// lambda < 0: the equilibrium is unstable in this mode (it diverges, it does not vibrate).
     pub fn unstable(&self) -> bool {
         let exact_negative = self
-            .exact_value
+            .eigenvalue
+            .at_values
             .as_ref()
-            .or(self.exact_eigenvalue.as_ref())
+            .or(self.eigenvalue.symbolic.as_ref())
             .and_then(|e| e.eval_f64(&|_| None))
             .is_some_and(|v| v < 0.0);
-        exact_negative || (!self.rigid && self.eigenvalue.is_some_and(|l| l < 0.0))
+        exact_negative || (!self.rigid && self.eigenvalue.numeric.is_some_and(|l| l < 0.0))
     }
     /// The natural frequency in rad/s; None without values or for an unstable mode.
     pub fn omega(&self) -> Option<f64> {
         if self.unstable() {
             return None;
         }
-        self.eigenvalue.map(|l| l.max(0.0).sqrt())
+        self.eigenvalue.numeric.map(|l| l.max(0.0).sqrt())
     }
     /// sqrt(-lambda) in 1/s for an unstable mode: the motion grows as e^(rate t).
     pub fn growth_rate(&self) -> Option<f64> {
         self.eigenvalue
+            .numeric
             .filter(|_| self.unstable())
             .map(|l| (-l).sqrt())
     }
@@ -414,17 +411,21 @@ fn assemble_modes(
             };
             let symbolic_shape = symbolic.shapes.get(r).cloned().flatten();
             Mode {
-                exact_eigenvalue,
-                exact_value,
-                eigenvalue,
                 // the symbolic unit solution where its shape survived, else the one at the values
                 unit_shape: symbolic_shape
                     .as_ref()
                     .and(symbolic.units.get(r).cloned().flatten())
                     .or_else(|| valued.and_then(|v| v.units.get(r).cloned().flatten())),
-                exact_shape: symbolic_shape,
-                exact_shape_value: valued.and_then(|v| v.shapes.get(r).cloned().flatten()),
-                shape: solution.map(|s| s.modes[r].clone()),
+                eigenvalue: Forms {
+                    symbolic: exact_eigenvalue,
+                    at_values: exact_value,
+                    numeric: eigenvalue,
+                },
+                shape: Forms {
+                    symbolic: symbolic_shape,
+                    at_values: valued.and_then(|v| v.shapes.get(r).cloned().flatten()),
+                    numeric: solution.map(|s| s.modes[r].clone()),
+                },
                 rigid,
                 multiplicity: 1,
             }
@@ -444,8 +445,9 @@ fn repeated_stage(
 ) -> Option<ModalSolution> {
     let n = modes.len();
     let key = |m: &Mode| -> Option<f64> {
-        m.eigenvalue.or_else(|| {
-            m.exact_eigenvalue
+        m.eigenvalue.numeric.or_else(|| {
+            m.eigenvalue
+                .symbolic
                 .as_ref()
                 .and_then(|e| e.eval_f64(&|v| values.at_point(v)))
         })
@@ -457,7 +459,7 @@ fn repeated_stage(
         .max(f64::MIN_POSITIVE);
     for r in 0..n {
         let same = |s: usize| -> bool {
-            match (&modes[r].exact_eigenvalue, &modes[s].exact_eigenvalue) {
+            match (&modes[r].eigenvalue.symbolic, &modes[s].eigenvalue.symbolic) {
                 (Some(a), Some(b)) => a == b,
                 _ => match (key(&modes[r]), key(&modes[s])) {
                     (Some(a), Some(b)) => (a - b).abs() <= 1e-9 * scale,
@@ -473,12 +475,12 @@ fn repeated_stage(
         if m.multiplicity < 2 {
             continue;
         }
-        let exact = m.exact_shape_value.as_ref().or(m.exact_shape.as_ref());
+        let exact = m.shape.at_values.as_ref().or(m.shape.symbolic.as_ref());
         let numbers: Option<Vec<f64>> =
             exact.and_then(|x| x.iter().map(|c| c.eval_f64(&|v| values.get(v))).collect());
         if let Some(v) = numbers {
             solution.modes[r] = v.clone();
-            m.shape = Some(v);
+            m.shape.numeric = Some(v);
             changed = true;
         }
     }

@@ -12,12 +12,15 @@ pub(crate) fn unproven(modes: &[Mode], numbers: bool) -> Vec<(usize, usize)> {
         return Vec::new();
     }
     (1..modes.len())
-        .filter(
-            |&r| match (&modes[r - 1].exact_eigenvalue, &modes[r].exact_eigenvalue) {
+        .filter(|&r| {
+            match (
+                &modes[r - 1].eigenvalue.symbolic,
+                &modes[r].eigenvalue.symbolic,
+            ) {
                 (Some(a), Some(b)) => !provably_ordered(a, b),
                 _ => true,
-            },
-        )
+            }
+        })
         .map(|r| (r, r + 1))
         .collect()
 }

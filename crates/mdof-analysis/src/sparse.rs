@@ -10,6 +10,7 @@ use crate::{fail, scaling, Error, Kind};
 use mdof_input::matrix_market::{MatrixFile, DEFAULT_MODES};
 use mdof_input::schema::{Problem, System};
 use mdof_model::modal::sparse::{self, Effort, Lower};
+use mdof_model::Forms;
 
 /// Above this many numbers (degrees of freedom times modes) the JSON gives the modes only
 /// at the output coordinates.
@@ -169,13 +170,12 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
         .eigenvalues
         .iter()
         .map(|&l| Mode {
-            exact_eigenvalue: None,
-            exact_value: None,
-            eigenvalue: Some(l),
-            exact_shape: None,
-            exact_shape_value: None,
+            eigenvalue: Forms {
+                numeric: Some(l),
+                ..Forms::default()
+            },
+            shape: Forms::default(),
             unit_shape: None,
-            shape: None,
             rigid: l == 0.0,
             multiplicity: 1,
         })

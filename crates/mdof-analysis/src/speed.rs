@@ -39,7 +39,7 @@ pub(super) fn check(problem: &Problem, modes: &[Mode], values: &Values) -> Optio
     let s = problem.options.operating_speed.as_ref()?;
     let w = s.rad_per_s.eval_f64(&|v| values.get(v))?;
     // the stable modes are compared; an unstable one has no frequency
-    let numbers = modes.iter().all(|m| m.eigenvalue.is_some());
+    let numbers = modes.iter().all(|m| m.eigenvalue.numeric.is_some());
     let omegas: Vec<Option<f64>> = modes.iter().map(Mode::omega).collect();
     let verdict = numbers.then_some(()).and_then(|()| {
         let ratios: Vec<Option<f64>> = omegas

@@ -46,20 +46,22 @@ impl Solution {
             .modes
             .iter()
             .map(|m| ModeRef {
-                lambda: m.exact_eigenvalue.clone(),
-                lambda_value: m.exact_value.clone().or_else(|| {
-                    m.exact_eigenvalue
+                lambda: m.eigenvalue.symbolic.clone(),
+                lambda_value: m.eigenvalue.at_values.clone().or_else(|| {
+                    m.eigenvalue
+                        .symbolic
                         .as_ref()
                         .filter(|l| super::compare::is_number(l))
                         .cloned()
                 }),
-                lambda_number: m.eigenvalue,
+                lambda_number: m.eigenvalue.numeric,
                 shape: m
-                    .exact_shape
+                    .shape
+                    .symbolic
                     .clone()
                     .or_else(|| m.unit_shape.clone())
-                    .or_else(|| m.exact_shape_value.clone()),
-                shape_number: m.shape.clone(),
+                    .or_else(|| m.shape.at_values.clone()),
+                shape_number: m.shape.numeric.clone(),
                 rigid: m.rigid,
             })
             .collect();

@@ -15,7 +15,7 @@
 //! "#.parse()?;
 //! let analysis = mdof::analyse(problem)?;
 //! let exact: Vec<String> = analysis.modes().iter()
-//!     .filter_map(|m| m.exact_eigenvalue.as_ref())
+//!     .filter_map(|m| m.eigenvalue.symbolic.as_ref())
 //!     .map(mdof::algebra::print::text)
 //!     .collect();
 //! assert_eq!(exact, ["k/m", "3*k/m"]);
@@ -45,7 +45,7 @@
 //!     .mass_matrix([["m", "0"], ["0", "m"]])
 //!     .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
 //!     .build()?;
-//! assert_eq!(mdof::analyse(matrices)?.modes()[1].eigenvalue, Some(1500.0));
+//! assert_eq!(mdof::analyse(matrices)?.modes()[1].eigenvalue.numeric, Some(1500.0));
 //! # Ok::<(), mdof::Diagnostic>(())
 //! ```
 //!

@@ -155,7 +155,8 @@ pub fn is_nice(a: &Lumped, nice: Nice) -> bool {
         Nice::Rational => {
             !a.modes.is_empty()
                 && a.modes.iter().all(|m| {
-                    m.exact_value
+                    m.eigenvalue
+                        .at_values
                         .as_ref()
                         .is_some_and(|v| v.as_constant().is_some())
                 })
@@ -201,10 +202,11 @@ fn answers(a: &Lumped, asked: &[Asked]) -> Option<Vec<Answer>> {
                 Asked::ModeShapes => {
                     // the exact shape at the values where there is one, else the numeric one
                     let exact: Option<Vec<f64>> = m
-                        .exact_shape_value
+                        .shape
+                        .at_values
                         .as_ref()
                         .and_then(|s| s.iter().map(|x| x.eval_f64(&|_| None)).collect());
-                    let shape = exact.or_else(|| m.shape.clone())?;
+                    let shape = exact.or_else(|| m.shape.numeric.clone())?;
                     for (c, x) in a.problem.coordinates.iter().zip(shape) {
                         out.push(Answer {
                             column: format!("mode{r} {}", c.name),
@@ -403,7 +405,8 @@ pub(crate) fn cells(spec: &VariantsSpec, v: &Variant) -> Vec<String> {
     row.extend(v.answers.iter().map(|a| csv_number(a.value)));
     for m in v.analysis.modes() {
         row.push(
-            m.exact_value
+            m.eigenvalue
+                .at_values
                 .as_ref()
                 .map_or_else(String::new, mdof_algebra::print::text),
         );

@@ -29,7 +29,7 @@ pub(crate) struct SelfCheckJson {
 fn any_exact_mode(a: &Lumped) -> bool {
     a.modes
         .iter()
-        .any(|x| x.exact_shape.is_some() || x.exact_shape_value.is_some())
+        .any(|x| x.shape.symbolic.is_some() || x.shape.at_values.is_some())
 }
 
 pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {

@@ -363,7 +363,7 @@ fn modal_table(a: &Lumped, f: &FreeResponse) -> Option<Block> {
                     vec![t("unstable, s = "), m(number(*rate)), t(" 1/s")]
                 }
                 Some(Motion::Rigid) => vec![t("0 (rigid-body mode)")],
-                None => match a.modes.get(r).and_then(|m| m.exact_eigenvalue.as_ref()) {
+                None => match a.modes.get(r).and_then(|m| m.eigenvalue.symbolic.as_ref()) {
                     Some(l) if l.is_zero() => vec![t("0 (rigid-body mode)")],
                     Some(l) => vec![m(omega_exact(l))],
                     None => vec![t("—")],

@@ -102,15 +102,16 @@ pub(crate) fn natural_group(lambda: &RatFunc) -> Option<(f64, RatFunc)> {
 
 /// A short exact number worth showing beside the closed form: `5120*(64 - sqrt(3886))`.
 fn short_value(mode: &Mode) -> Option<&RatFunc> {
-    let v = mode.exact_value.as_ref()?;
+    let v = mode.eigenvalue.at_values.as_ref()?;
     let short = v.vars().iter().all(|x| x.is_numeric()) && v.num().len() <= 2;
-    (short && Some(v) != mode.exact_eigenvalue.as_ref()).then_some(v)
+    (short && Some(v) != mode.eigenvalue.symbolic.as_ref()).then_some(v)
 }
 
 fn line(r: usize, mode: &Mode) -> Line {
     let mut chain: Vec<(Op, Math)> = Vec::new();
     let symbolic = mode
-        .exact_eigenvalue
+        .eigenvalue
+        .symbolic
         .as_ref()
         .filter(|e| presentable_root(e));
     let mut last = symbolic.cloned();
@@ -121,12 +122,17 @@ fn line(r: usize, mode: &Mode) -> Line {
         chain.push((Op::Eq, exact(v)));
         last = Some(v.clone());
     } else if symbolic.is_none() {
-        if let Some(v) = mode.exact_value.as_ref().filter(|v| presentable_root(v)) {
+        if let Some(v) = mode
+            .eigenvalue
+            .at_values
+            .as_ref()
+            .filter(|v| presentable_root(v))
+        {
             chain.push((Op::Eq, exact(v)));
             last = Some(v.clone());
         }
     }
-    if let Some(v) = mode.eigenvalue {
+    if let Some(v) = mode.eigenvalue.numeric {
         let integer = last
             .as_ref()
             .and_then(|e| e.as_constant())
@@ -184,7 +190,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         .enumerate()
         .filter_map(|(r, x)| {
             let e = x
-                .exact_eigenvalue
+                .eigenvalue
+                .symbolic
                 .as_ref()
                 .filter(|e| !e.is_zero() && !x.unstable() && presentable_root(e))?;
             let line = Line::eq(indexed("omega", r + 1), omega_exact(e));
@@ -202,7 +209,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         out.push(Block::Display(super::abridged_lines(roots)));
     }
     if modes.iter().any(|x| {
-        x.exact_eigenvalue
+        x.eigenvalue
+            .symbolic
             .as_ref()
             .is_some_and(|e| !presentable_root(e))
     }) {
@@ -213,7 +221,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     }
     if modes
         .iter()
-        .any(|x| x.exact_eigenvalue.is_none() && x.exact_value.is_none())
+        .any(|x| x.eigenvalue.symbolic.is_none() && x.eigenvalue.at_values.is_none())
     {
         out.push(note(
             NoteCode::NoClosedForm,
@@ -368,9 +376,9 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
         .modes
         .iter()
         .map(|x| EigenvalueJson {
-            exact: x.exact_eigenvalue.as_ref().map(s),
-            exact_value: x.exact_value.as_ref().map(s),
-            value: x.eigenvalue,
+            exact: x.eigenvalue.symbolic.as_ref().map(s),
+            exact_value: x.eigenvalue.at_values.as_ref().map(s),
+            value: x.eigenvalue.numeric,
             rigid_body: x.rigid,
             multiplicity: x.multiplicity,
         })
@@ -380,7 +388,8 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
         .iter()
         .map(|x| FrequencyJson {
             exact: x
-                .exact_eigenvalue
+                .eigenvalue
+                .symbolic
                 .as_ref()
                 .filter(|_| !x.unstable())
                 .map(|e| text.math(&omega_exact(e))),
@@ -389,12 +398,14 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             rpm: x.rpm(),
             growth_rate: x.growth_rate(),
             group: x
-                .exact_eigenvalue
+                .eigenvalue
+                .symbolic
                 .as_ref()
                 .and_then(natural_group)
                 .map(|(_, g)| s(&g)),
             group_coefficient: x
-                .exact_eigenvalue
+                .eigenvalue
+                .symbolic
                 .as_ref()
                 .and_then(natural_group)
                 .map(|(c, _)| c),

@@ -391,7 +391,7 @@ pub(crate) fn json(step: Step, l: &Sparse, out: &mut Solution) {
                 .map(|mode| EigenvalueJson {
                     exact: None,
                     exact_value: None,
-                    value: mode.eigenvalue,
+                    value: mode.eigenvalue.numeric,
                     rigid_body: mode.rigid,
                     multiplicity: 1,
                 })

@@ -97,7 +97,7 @@ fn modal(a: &Lumped) -> Option<Modal> {
         let forces = a
             .modes
             .iter()
-            .filter_map(|x| x.exact_shape.as_ref())
+            .filter_map(|x| x.shape.symbolic.as_ref())
             .map(|shape| {
                 exact(
                     &shape
@@ -139,7 +139,7 @@ fn modal(a: &Lumped) -> Option<Modal> {
         forces: a
             .modes
             .iter()
-            .filter_map(|x| x.shape.as_deref())
+            .filter_map(|x| x.shape.numeric.as_deref())
             .map(|shape| numeric_force(shape, forces_vec))
             .collect(),
         exact: false,
@@ -318,7 +318,7 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
     let exact_forces: Option<Vec<String>> = a.exact_modal.as_ref().map(|_| {
         a.modes
             .iter()
-            .filter_map(|x| x.exact_shape.as_ref())
+            .filter_map(|x| x.shape.symbolic.as_ref())
             .map(|shape| {
                 s(&shape
                     .iter()
@@ -332,6 +332,7 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
         .iter()
         .map(|x| {
             x.shape
+                .numeric
                 .as_deref()
                 .map(|sh| text.math(&numeric_force(sh, forces_vec)))
         })

@@ -76,13 +76,19 @@ fn mode_label(r: usize) -> Math {
 
 /// Whether two modes belong to the same eigenvalue.
 fn same_eigenvalue(a: &Mode, b: &Mode) -> bool {
-    match (&a.exact_eigenvalue, &b.exact_eigenvalue) {
+    match (&a.eigenvalue.symbolic, &b.eigenvalue.symbolic) {
         (Some(x), Some(y)) => x == y,
         _ => {
-            a.multiplicity > 1 && a.multiplicity == b.multiplicity && a.eigenvalue.is_some() && {
-                let (x, y) = (a.eigenvalue.unwrap_or(0.0), b.eigenvalue.unwrap_or(0.0));
-                (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1.0)
-            }
+            a.multiplicity > 1
+                && a.multiplicity == b.multiplicity
+                && a.eigenvalue.numeric.is_some()
+                && {
+                    let (x, y) = (
+                        a.eigenvalue.numeric.unwrap_or(0.0),
+                        b.eigenvalue.numeric.unwrap_or(0.0),
+                    );
+                    (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1.0)
+                }
         }
     }
 }
@@ -109,17 +115,18 @@ fn mode_blocks(
     // the closed form in the parameters where it is short enough to work with by hand,
     // else the exact value at the parameter values
     let symbolic = mode
-        .exact_eigenvalue
+        .eigenvalue
+        .symbolic
         .as_ref()
-        .filter(|e| fits(e) || mode.exact_value.is_none());
-    let (lambda, shape, unit) = match (symbolic, &mode.exact_value) {
+        .filter(|e| fits(e) || mode.eigenvalue.at_values.is_none());
+    let (lambda, shape, unit) = match (symbolic, &mode.eigenvalue.at_values) {
         (Some(e), _) => (
             Some(e.clone()),
-            mode.exact_shape.clone().or(mode.exact_shape_value.clone()),
+            mode.shape.symbolic.clone().or(mode.shape.at_values.clone()),
             mode.unit_shape.clone(),
         ),
         (None, Some(v)) => {
-            let shape = mode.exact_shape_value.clone();
+            let shape = mode.shape.at_values.clone();
             let unit = shape.as_deref().and_then(first_unit);
             (Some(v.clone()), shape, unit)
         }
@@ -129,10 +136,10 @@ fn mode_blocks(
         (None, Some((mv, kv))) => (mv, kv),
         _ => (mass, stiffness),
     };
-    let numeric = mode.shape.as_deref().map(number_tuple);
+    let numeric = mode.shape.numeric.as_deref().map(number_tuple);
     let heading = b(format!("Mode {}.", r + 1));
     let Some(l) = lambda else {
-        match (mode.eigenvalue, numeric) {
+        match (mode.eigenvalue.numeric, numeric) {
             (Some(v), Some(n)) => {
                 out.push(para(vec![
                     heading,
@@ -292,14 +299,11 @@ fn modal_matrix(modes: &[Mode]) -> Option<Math> {
     if n == 0 {
         return None;
     }
-    let numeric: Option<Vec<&Vec<f64>>> = modes.iter().map(|x| x.shape.as_ref()).collect();
+    let numeric: Option<Vec<&Vec<f64>>> = modes.iter().map(|x| x.shape.numeric.as_ref()).collect();
     if let Some(nm) = numeric {
         return Some(grid(Fence::Bracket, n, n, |i, j| short(nm[j][i])));
     }
-    let exact_modes: Option<Vec<&Vec<RatFunc>>> = modes
-        .iter()
-        .map(|x| x.exact_shape.as_ref().or(x.exact_shape_value.as_ref()))
-        .collect();
+    let exact_modes: Option<Vec<&Vec<RatFunc>>> = modes.iter().map(|x| x.shape.exact()).collect();
     exact_modes.map(|e| grid(Fence::Bracket, n, n, |i, j| exact(&e[j][i])))
 }
 
@@ -309,8 +313,9 @@ fn traces(a: &Lumped) -> Option<Vec<ModeTrace>> {
         .iter()
         .enumerate()
         .map(|(r, x)| {
-            let shape = x.shape.clone().or_else(|| {
-                x.exact_shape
+            let shape = x.shape.numeric.clone().or_else(|| {
+                x.shape
+                    .symbolic
                     .as_ref()
                     .and_then(|s| s.iter().map(|c| c.eval_f64(&|_| None)).collect())
             })?;
@@ -388,7 +393,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let depends = a.solution.is_none()
         && a.normalisation() == Normalisation::Max
         && a.modes.iter().any(|m| {
-            m.exact_shape
+            m.shape
+                .symbolic
                 .as_ref()
                 .is_some_and(|s| s.iter().any(|c| !c.vars().iter().all(|v| v.is_numeric())))
         });
@@ -412,7 +418,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         .iter()
         .enumerate()
         .filter(|(_, x)| {
-            x.exact_value.is_some() && x.exact_eigenvalue.as_ref().is_some_and(|e| !fits(e))
+            x.eigenvalue.at_values.is_some()
+                && x.eigenvalue.symbolic.as_ref().is_some_and(|e| !fits(e))
         })
         .map(|(r, _)| (r + 1).to_string())
         .collect();
@@ -436,7 +443,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     // modes whose exact components are numbers are given in numbers already
     let numbers_already = !a.modes.is_empty()
         && a.modes.iter().all(|m| {
-            m.exact_shape
+            m.shape
+                .symbolic
                 .as_ref()
                 .is_some_and(|s| s.iter().all(|x| x.as_constant().is_some()))
         });
@@ -474,19 +482,24 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 pub(crate) fn json(a: &Lumped, out: &mut Solution) {
-    let all_numeric = !a.modes.is_empty() && a.modes.iter().all(|x| x.shape.is_some());
+    let all_numeric = !a.modes.is_empty() && a.modes.iter().all(|x| x.shape.numeric.is_some());
     out.mode_shapes = Some(ModeShapesJson {
         normalisation: a.normalisation().name(),
-        modes: all_numeric.then(|| a.modes.iter().filter_map(|x| x.shape.clone()).collect()),
+        modes: all_numeric.then(|| {
+            a.modes
+                .iter()
+                .filter_map(|x| x.shape.numeric.clone())
+                .collect()
+        }),
         exact: a
             .modes
             .iter()
-            .map(|x| x.exact_shape.as_deref().map(list))
+            .map(|x| x.shape.symbolic.as_deref().map(list))
             .collect(),
         exact_value: a
             .modes
             .iter()
-            .map(|x| x.exact_shape_value.as_deref().map(list))
+            .map(|x| x.shape.at_values.as_deref().map(list))
             .collect(),
         unit: a
             .modes

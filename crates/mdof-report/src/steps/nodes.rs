@@ -107,7 +107,7 @@ pub(crate) fn layout(a: &Lumped) -> Layout {
 }
 
 pub(crate) fn nodes(layout: Layout, mode: &Mode) -> Option<Vec<NodeJson>> {
-    let shape = mode.shape.as_ref()?;
+    let shape = mode.shape.numeric.as_ref()?;
     if mode.rigid || mode.unstable() {
         return None;
     }
