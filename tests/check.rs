@@ -739,7 +739,7 @@ fn equivalent_answer(a: &Analysis) -> String {
         "equations_of_motion = [{}]\n",
         equations.join(", ")
     ));
-    if let Some(p) = &a.characteristic {
+    if let Some(p) = a.frequency_equation.symbolic.as_ref().map(|p| &p.expanded) {
         out.push_str(&format!(
             "characteristic_polynomial = {}\n",
             q(format!("3*({}) = 0", text(p)))

@@ -176,10 +176,15 @@ fn floor_beam_with_three_machines() {
 fn clamped_rotor_three_discs() {
     let a = solve("clamped-rotor-three-discs");
     let expected = ex("(k - I*lambda)*(4*I^2*lambda^2 - 10*I*k*lambda + k^2)");
-    assert_eq!(a.characteristic, Some(expected));
+    assert_eq!(
+        a.frequency_equation.symbolic.as_ref().map(|p| &p.expanded),
+        Some(&expected)
+    );
     let factors: Vec<Poly> = a
-        .factored
+        .frequency_equation
+        .symbolic
         .as_ref()
+        .and_then(|p| p.factored.as_ref())
         .unwrap()
         .factors
         .iter()
@@ -192,7 +197,17 @@ fn clamped_rotor_three_discs() {
             ex("4*I^2*lambda^2 - 10*I*k*lambda + k^2").num().clone()
         ]
     );
-    assert_eq!(a.factored.as_ref().unwrap().content, ex("-1"));
+    assert_eq!(
+        a.frequency_equation
+            .symbolic
+            .as_ref()
+            .unwrap()
+            .factored
+            .as_ref()
+            .unwrap()
+            .content,
+        ex("-1")
+    );
     assert_eq!(
         eigen_exact(&a),
         vec![
@@ -238,11 +253,19 @@ fn three_sledges() {
     );
     let printer = print::Printer::with_main(print::Style::Text, a.lambda);
     assert_eq!(
-        printer.ratfunc(a.characteristic.as_ref().unwrap()),
+        printer.ratfunc(&a.frequency_equation.symbolic.as_ref().unwrap().expanded),
         "-4*M^3*lambda^3 + 12*M^2*k*lambda^2 - 5*M*k^2*lambda"
     );
     assert_eq!(
-        printer.factorisation(a.factored.as_ref().unwrap()),
+        printer.factorisation(
+            a.frequency_equation
+                .symbolic
+                .as_ref()
+                .unwrap()
+                .factored
+                .as_ref()
+                .unwrap()
+        ),
         "-M*lambda*(2*M*lambda - k)*(2*M*lambda - 5*k)"
     );
     let shapes = exact_shapes(&a);
@@ -322,8 +345,10 @@ fn elastic_pendulum_linearised_about_its_static_equilibrium() {
     // swinging at g/r0, stretching at k/m
     assert_eq!(eigen_exact(&a), vec![ex("g/(L0 + m*g/k)"), ex("k/m")]);
     let factors: Vec<u32> = a
-        .factored
+        .frequency_equation
+        .symbolic
         .as_ref()
+        .and_then(|p| p.factored.as_ref())
         .unwrap()
         .factors
         .iter()

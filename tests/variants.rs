@@ -221,8 +221,10 @@ fn the_search_rejects_variants_that_are_not_nice() {
             .analysis
             .lumped()
             .unwrap()
-            .valued_factored
+            .frequency_equation
+            .at_values
             .as_ref()
+            .and_then(|p| p.factored.as_ref())
             .unwrap();
         assert!(f.factors.iter().all(|x| x.poly.degree(f.var) == 1));
     }

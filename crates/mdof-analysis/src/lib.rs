@@ -26,7 +26,7 @@ pub use definite::Definiteness;
 pub use error::Error;
 pub use exact::Depth;
 pub use free::{FreeResponse, ModalStart, Motion, Unavailable};
-pub use lumped::{budgets, Cut, ExactModal, Lumped, SelfChecks, Values};
+pub use lumped::{budgets, Cut, ExactModal, Lumped, Polynomial, SelfChecks, Values};
 pub use modes::Mode;
 pub use sparse::{Sparse, MAX_MODE_NUMBERS};
 pub use speed::{SpeedCheck, Verdict, RESONANCE_BAND};

@@ -18,6 +18,7 @@ use mdof_model::mechanics::system::{linear_system, LinearSystem};
 use mdof_model::methods::MethodResults;
 use mdof_model::modal::eigen::ModalSolution;
 use mdof_model::response::Response;
+use mdof_model::Forms;
 use std::collections::HashMap;
 
 /// The self-checks of the numeric and exact modes; the numeric ones None without values.
@@ -120,6 +121,15 @@ pub mod budgets {
     pub(crate) const DEADLINE_SECONDS: u64 = 20;
 }
 
+/// A polynomial in lambda, expanded, and its factors where it was factored.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polynomial {
+    /// Expanded.
+    pub expanded: RatFunc,
+    /// Its factors over the rationals; None when its factorisation was cut by its budget.
+    pub factored: Option<Factorisation>,
+}
+
 /// Everything known about a lumped model (its matrices exact) once analysed: its linear
 /// system, the exact and numeric modes, the methods asked for, the damping, the forced and free responses, and
 /// the self-checks. What the worked solution and the JSON are written from.
@@ -133,16 +143,12 @@ pub struct Lumped {
     pub lambda: Var,
     /// The parameter values, exact and numeric.
     pub values: Values,
-    /// det(K - lambda M); None when the system is too large for the exact layer.
-    pub characteristic: Option<RatFunc>,
-    /// Its factors; None when it is too large to factor.
-    pub factored: Option<Factorisation>,
+    /// The frequency equation det(K - lambda M) = 0: in the parameters (None when the
+    /// system is too large for the exact layer), exactly at the values, and its coefficients
+    /// in numbers.
+    pub frequency_equation: Forms<Polynomial, Vec<f64>>,
     /// How far the exact solution goes.
     pub depth: Depth,
-    /// det(K - lambda M) with the parameter values substituted exactly, and its factors.
-    pub valued_characteristic: Option<RatFunc>,
-    /// The factors of `valued_characteristic`.
-    pub valued_factored: Option<Factorisation>,
     /// Phi^T M Phi and Phi^T K Phi of the exact mode shapes, where every mode has one.
     pub exact_modal: Option<ExactModal>,
     /// Every symbol of M and K has a value.
@@ -219,11 +225,8 @@ pub(crate) fn analyse(problem: Problem) -> Result<Lumped, Error> {
         system,
         lambda: found.lambda,
         values,
-        characteristic: found.characteristic,
-        factored: found.factored,
+        frequency_equation: found.frequency_equation,
         depth: found.depth,
-        valued_characteristic: found.valued_characteristic,
-        valued_factored: found.valued_factored,
         exact_modal: found.exact_modal,
         numeric: found.numeric,
         modes: found.modes,

@@ -3,11 +3,10 @@
 //! at the values, each mode assembled from both, repeated eigenvalues, and Phi^T M Phi.
 
 use crate::exact::{exact_modal, exact_modes, Depth, ExactModes, Request};
-use crate::lumped::{budgets, Cut, ExactModal, SelfChecks, Values};
+use crate::lumped::{budgets, Cut, ExactModal, Polynomial, SelfChecks, Values};
 use crate::{fail, mass_loc, numeric_matrix, scaling, Error, Kind};
 use mdof_algebra::budget::{self, Budget};
 use mdof_algebra::calculus::try_substitute;
-use mdof_algebra::factor::Factorisation;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
 use mdof_input::schema::Problem;
@@ -79,14 +78,8 @@ pub(crate) struct Found {
     pub(crate) lambda: Var,
     /// How far the exact solution went.
     pub(crate) depth: Depth,
-    /// det(K - lambda M) in the parameters.
-    pub(crate) characteristic: Option<RatFunc>,
-    /// Its factors.
-    pub(crate) factored: Option<Factorisation>,
-    /// det(K - lambda M) at the values.
-    pub(crate) valued_characteristic: Option<RatFunc>,
-    /// Its factors.
-    pub(crate) valued_factored: Option<Factorisation>,
+    /// det(K - lambda M) in the parameters, at the values, and in numbers.
+    pub(crate) frequency_equation: Forms<Polynomial, Vec<f64>>,
     /// The modes, lowest first.
     pub(crate) modes: Vec<Mode>,
     /// The numeric eigen-solution, where every value is given.
@@ -167,18 +160,22 @@ pub(crate) fn solve(
         cuts.push(Cut::ModalMatrices);
         None
     });
-    let (valued_characteristic, valued_factored) = match valued {
-        Some(v) => (v.characteristic, v.factored),
-        None => (None, None),
+    let polynomial = |expanded: Option<RatFunc>, factored| {
+        expanded.map(|expanded| Polynomial { expanded, factored })
+    };
+    let at_values = valued.and_then(|v| polynomial(v.characteristic, v.factored));
+    let frequency_equation = Forms {
+        numeric: at_values
+            .as_ref()
+            .and_then(|p| coefficients(&p.expanded, request.lambda)),
+        symbolic: polynomial(symbolic.characteristic, symbolic.factored),
+        at_values,
     };
     Ok(Found {
         numeric,
         lambda: request.lambda,
         depth: request.depth,
-        characteristic: symbolic.characteristic,
-        factored: symbolic.factored,
-        valued_characteristic,
-        valued_factored,
+        frequency_equation,
         modes,
         solution,
         exact_modal,
@@ -186,6 +183,19 @@ pub(crate) fn solve(
         verified,
         degenerate,
     })
+}
+
+/// The coefficients of a polynomial in `lambda` whose coefficients are numbers, lowest
+/// power first, in floating point; None when one is not a number.
+fn coefficients(p: &RatFunc, lambda: Var) -> Option<Vec<f64>> {
+    let number =
+        |c: mdof_algebra::Poly| RatFunc::new(c, mdof_algebra::Poly::one()).eval_f64(&|_| None);
+    let den = number(p.den().clone())?;
+    p.num()
+        .coefficients_in(lambda)
+        .into_iter()
+        .map(|c| number(c).map(|x| x / den))
+        .collect()
 }
 
 /// Stage: the exact frequency equation and modes in the parameters, in full within its

@@ -70,8 +70,16 @@ impl Solution {
             stiffness: lin.stiffness.clone(),
             damping: lin.damping.clone(),
             forces: lin.forces.clone(),
-            characteristic: a.characteristic.clone(),
-            valued_characteristic: a.valued_characteristic.clone(),
+            characteristic: a
+                .frequency_equation
+                .symbolic
+                .as_ref()
+                .map(|p| p.expanded.clone()),
+            valued_characteristic: a
+                .frequency_equation
+                .at_values
+                .as_ref()
+                .map(|p| p.expanded.clone()),
             modes,
             values: a.values.exact.clone(),
         }

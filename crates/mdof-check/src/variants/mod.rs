@@ -161,17 +161,22 @@ pub fn is_nice(a: &Lumped, nice: Nice) -> bool {
                         .is_some_and(|v| v.as_constant().is_some())
                 })
         }
-        Nice::Factors => a.valued_factored.as_ref().is_some_and(|f| {
-            let degree: u32 = f
-                .factors
-                .iter()
-                .map(|x| x.poly.degree(f.var) * x.multiplicity)
-                .sum();
-            degree as usize == a.problem.coordinates.len()
-                && f.factors
+        Nice::Factors => a
+            .frequency_equation
+            .at_values
+            .as_ref()
+            .and_then(|p| p.factored.as_ref())
+            .is_some_and(|f| {
+                let degree: u32 = f
+                    .factors
                     .iter()
-                    .all(|x| x.poly.degree(f.var) == 1 && x.poly.vars().iter().all(|&v| v == f.var))
-        }),
+                    .map(|x| x.poly.degree(f.var) * x.multiplicity)
+                    .sum();
+                degree as usize == a.problem.coordinates.len()
+                    && f.factors.iter().all(|x| {
+                        x.poly.degree(f.var) == 1 && x.poly.vars().iter().all(|&v| v == f.var)
+                    })
+            }),
     }
 }
 

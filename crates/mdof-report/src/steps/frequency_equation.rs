@@ -181,18 +181,18 @@ fn pencil_entry(k: &RatFunc, m: &RatFunc) -> Math {
 /// The frequency equation at the values, when the symbolic one has parameters.
 fn has_values_form(a: &Lumped) -> Option<(&RatFunc, Option<&Factorisation>)> {
     let symbolic = a
-        .characteristic
+        .frequency_equation
+        .symbolic
         .as_ref()?
+        .expanded
         .vars()
         .iter()
         .any(|v| *v != a.lambda && !v.is_numeric());
     if !symbolic {
         return None;
     }
-    Some((
-        a.valued_characteristic.as_ref()?,
-        a.valued_factored.as_ref(),
-    ))
+    let valued = a.frequency_equation.at_values.as_ref()?;
+    Some((&valued.expanded, valued.factored.as_ref()))
 }
 
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
@@ -256,7 +256,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         det,
     )
     .then(Op::Eq, Math::Int(0))]));
-    let Some(characteristic) = &a.characteristic else {
+    let Some(equation) = &a.frequency_equation.symbolic else {
         let message = if a.cuts.contains(&Cut::Expansion) {
             "Expanding this determinant exactly exceeds the exact layer's work budget, so the frequency equation is neither expanded nor factored: the natural frequencies come from the numeric eigen-solution where every parameter has a value."
         } else {
@@ -270,7 +270,13 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         return out;
     };
     let cut = a.cuts.contains(&Cut::Factorisation);
-    expansion(&mut out, characteristic, a.factored.as_ref(), l, cut);
+    expansion(
+        &mut out,
+        &equation.expanded,
+        equation.factored.as_ref(),
+        l,
+        cut,
+    );
     if let Some((valued, factored)) = has_values_form(a) {
         // a constant factor does not change the roots: integer coefficients read best
         let primitive = RatFunc::from(valued.num().primitive());
@@ -293,10 +299,10 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 pub(crate) fn json(a: &Lumped, out: &mut Solution) {
-    let Some(characteristic) = &a.characteristic else {
+    let Some(equation) = &a.frequency_equation.symbolic else {
         return;
     };
-    let p = polynomial(characteristic, a.factored.as_ref(), a.lambda);
+    let p = polynomial(&equation.expanded, equation.factored.as_ref(), a.lambda);
     out.characteristic_polynomial = Some(CharacteristicJson {
         variable: "lambda",
         expanded: p.expanded,
