@@ -1,13 +1,14 @@
 //! Batch marking: every answer file of a folder against one problem, or each against its
 //! own variant of it (one analysis per variant), each in its own thread with a size and a
 //! time budget so that a malformed or hostile file affects only its own row; a gradebook
-//! (CSV), a feedback sheet per student and a class summary.
+//! (CSV), a feedback sheet per student and a class summary. `mark_folder` does all of it
+//! (what `mdof check FOLDER` does); `problem_of` finds the problem one answer file answers.
 
 use super::answers::AnswerFile;
 use super::{check, part_title, render, Report, Verdict};
 use mdof_analysis::analyse;
 use mdof_analysis::Lumped;
-use mdof_input::diagnostic::{printable, Source};
+use mdof_input::diagnostic::{describe_io, printable, Diagnostic, Source};
 use mdof_input::marking::Marking;
 use mdof_input::Problem;
 use std::collections::BTreeMap;
@@ -468,4 +469,197 @@ pub fn sheet(row: &Row) -> String {
             e.replace("```", "'''")
         ),
     }
+}
+
+/// The problem an answer file answers: `given` (a problem file, or the folder `mdof
+/// variants` wrote), else the file's own `problem`, relative to it; and when the file names
+/// its `variant`, that variant's file in the folder.
+pub fn problem_of(file: &AnswerFile, given: Option<&Path>) -> Result<Problem, Diagnostic> {
+    let path = match (given, &file.problem) {
+        (Some(p), _) => p.to_path_buf(),
+        (None, Some((p, span))) => {
+            let base = Path::new(&file.source.path).parent().unwrap_or(Path::new(""));
+            let path = base.join(p);
+            if path.is_dir() && file.variant.is_none() {
+                return Err(Diagnostic::new(format!(
+                    "the problem `{}` of this answer file is a folder, and the file does not say which variant it answers",
+                    printable(p)
+                ))
+                .at(&file.source, span.clone())
+                .key("problem")
+                .help(format!(
+                    "add variant = \"ID\" with the student's variant{}",
+                    variants_there(&path)
+                )));
+            }
+            if !path.is_file() && !path.is_dir() {
+                return Problem::load(&path.to_string_lossy()).map_err(|d| {
+                    Diagnostic::new(format!("the problem `{}` of this answer file: {}", printable(p), d.message))
+                        .at(&file.source, span.clone())
+                        .key("problem")
+                        .help(d.help.clone().unwrap_or_else(|| "the path is relative to the answer file; or give --problem".into()))
+                });
+            }
+            path
+        }
+        (None, None) => {
+            return Err(Diagnostic::new("this answer file does not name its problem")
+                .in_file(&file.source)
+                .key("problem")
+                .help("add `problem = \"path/to/problem.toml\"` (relative to the answer file), or give --problem"))
+        }
+    };
+    let Some((id, span)) = &file.variant else {
+        return Problem::load(&path.to_string_lossy());
+    };
+    // the variant's own file, in the folder `mdof variants` wrote (given, or holding the
+    // problem given)
+    let folder = if path.is_dir() {
+        path.as_path()
+    } else {
+        path.parent().unwrap_or(Path::new(""))
+    };
+    let variant = variant_file(folder, id).map_err(|message| {
+        Diagnostic::new(message)
+        .at(&file.source, span.clone())
+        .key("variant")
+        .help("name the folder `mdof variants ... -o DIR` wrote as the problem (problem = \"DIR\" or --problem DIR), or a file in it")
+    })?;
+    Problem::load(&variant.to_string_lossy())
+}
+
+/// Why a folder could not be marked, or what marking it found not written.
+#[derive(Debug)]
+pub enum FolderError {
+    /// The problem could not be read or analysed.
+    Input(Diagnostic),
+    /// The problem has nothing to mark answers against (a model given by files): why.
+    Unmarkable(String),
+    /// The folder of answer files could not be read: why, in one line.
+    Unreadable(String),
+    /// The gradebook or a feedback sheet could not be written: why, in one line.
+    Write(String),
+}
+
+impl From<Diagnostic> for FolderError {
+    fn from(d: Diagnostic) -> Self {
+        FolderError::Input(d)
+    }
+}
+
+/// What a folder is marked against: a problem file, analysed once, or a folder of the
+/// variants `mdof variants` wrote (each answer file naming its own).
+pub fn problems_at(problem: &Path) -> Result<Problems, FolderError> {
+    if problem.is_dir() {
+        return Ok(Problems::variants(problem));
+    }
+    let loaded = Problem::load(&problem.to_string_lossy())?;
+    let analysis = analyse(loaded).map_err(Diagnostic::from)?;
+    let analysis = crate::markable(analysis).map_err(FolderError::Unmarkable)?;
+    Ok(Problems::problem(
+        *analysis,
+        problem.parent().unwrap_or(Path::new("")),
+    ))
+}
+
+/// How a folder is marked, and what is written besides the class summary.
+#[derive(Clone, Debug)]
+pub struct FolderOptions<'a> {
+    /// The relative tolerance of numeric answers (None: the problem's `[marking]`).
+    pub tolerance: Option<f64>,
+    /// The time budget per answer file, in seconds.
+    pub seconds: u64,
+    /// Where to write the gradebook (CSV), if anywhere.
+    pub gradebook: Option<&'a Path>,
+    /// The folder for one Markdown feedback sheet per student, if any.
+    pub feedback_dir: Option<&'a Path>,
+}
+
+/// A folder marked.
+pub struct FolderMarks {
+    /// Each answer file, in the order of their names.
+    pub rows: Vec<Row>,
+    /// The class summary.
+    pub summary: String,
+    /// The files written: the gradebook, then the feedback sheets.
+    pub written: Vec<PathBuf>,
+}
+
+impl FolderMarks {
+    /// Whether every answer file could be marked.
+    pub fn all_marked(&self) -> bool {
+        self.rows.iter().all(|r| r.outcome.is_ok())
+    }
+}
+
+/// Mark every answer file of the folder `dir` against `problem` (a problem file, or the
+/// folder of its variants), each in its own thread within the time budget; write the
+/// gradebook and the feedback sheets asked for; and sum the class up.
+pub fn mark_folder(
+    problem: &Path,
+    dir: &Path,
+    options: &FolderOptions,
+) -> Result<FolderMarks, FolderError> {
+    let problems = Arc::new(problems_at(problem)?);
+    let files = answer_files(dir).map_err(|e| {
+        FolderError::Unreadable(format!(
+            "cannot read the folder `{}`: {}",
+            printable(&dir.to_string_lossy()),
+            describe_io(&e)
+        ))
+    })?;
+    let rows = mark(&problems, &files, options.tolerance, options.seconds);
+    let mut written = Vec::new();
+    if let Some(path) = options.gradebook {
+        std::fs::write(path, gradebook(&rows, &problems)).map_err(|e| {
+            FolderError::Write(format!(
+                "cannot write `{}`: {}",
+                printable(&path.to_string_lossy()),
+                describe_io(&e)
+            ))
+        })?;
+        written.push(path.to_path_buf());
+    }
+    if let Some(folder) = options.feedback_dir {
+        written.extend(write_feedback(folder, &rows)?);
+    }
+    let summary = summary(&rows, &problems);
+    Ok(FolderMarks {
+        rows,
+        summary,
+        written,
+    })
+}
+
+/// One feedback sheet per row in `dir`, named after the student (`s017.md`, `s017-2.md`
+/// for a second file of the same student).
+fn write_feedback(dir: &Path, rows: &[Row]) -> Result<Vec<PathBuf>, FolderError> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        FolderError::Write(format!(
+            "cannot create `{}`: {}",
+            printable(&dir.to_string_lossy()),
+            describe_io(&e)
+        ))
+    })?;
+    let mut taken = std::collections::HashSet::new();
+    let mut written = Vec::new();
+    for row in rows {
+        let base = sheet_name(row);
+        let mut name = format!("{base}.md");
+        let mut k = 2;
+        while !taken.insert(name.clone()) {
+            name = format!("{base}-{k}.md");
+            k += 1;
+        }
+        let path = dir.join(name);
+        std::fs::write(&path, sheet(row)).map_err(|e| {
+            FolderError::Write(format!(
+                "cannot write `{}`: {}",
+                printable(&path.display().to_string()),
+                describe_io(&e)
+            ))
+        })?;
+        written.push(path);
+    }
+    Ok(written)
 }

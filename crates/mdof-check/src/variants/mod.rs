@@ -3,6 +3,7 @@
 //! problem file (the original text with the chosen values), solved by the whole pipeline
 //! and kept only when its answers are as clean as `nice` asks (checked exactly); then the
 //! table of the variants, each one's question sheet and answer key, and a Moodle quiz.
+//! `choose_and_write` does both (what `mdof variants` does).
 
 pub mod moodle;
 pub(crate) mod random;
@@ -572,6 +573,28 @@ pub fn write(
         written.push(path.to_path_buf());
     }
     Ok(written)
+}
+
+/// Choose `count` variants of a problem and write them (what `mdof variants` does):
+/// `summary` is handed the search's paragraph (what was chosen, from how many, why fewer)
+/// before anything is written; a search that finds no variant writes nothing and is an
+/// error. Returns the files written.
+pub fn choose_and_write(
+    problem: &Problem,
+    count: usize,
+    seed: u64,
+    out: &Output,
+    summary: &mut dyn FnMut(&str),
+) -> Result<Vec<PathBuf>, WriteError> {
+    let search = choose(problem, count, seed)?;
+    let spec = problem.variants.as_ref().expect("chosen from [variants]");
+    summary(&search.summary(spec, count));
+    if search.variants.is_empty() {
+        return Err(Diagnostic::new("no variant to write")
+            .help("widen the ranges of [variants], or drop `nice` for variants whose answers are not as clean")
+            .into());
+    }
+    write(problem, &search, out, seed)
 }
 
 #[cfg(test)]
