@@ -1,18 +1,18 @@
-//! The `mdof` command: parse arguments, call the library, print.
+//! The `mdof` command: clap parses the arguments into the options of `mdof_cli`'s
+//! commands, the command runs, and `finish` shows its outcome or its error and turns it
+//! into the exit status.
 
 use clap::{Parser, Subcommand, ValueEnum};
-use mdof_analysis::analyse;
-use mdof_check::answers::AnswerFile;
-use mdof_input::diagnostic::{describe_io, printable, Diagnostic};
-use mdof_input::sheet::Sheet;
-use mdof_input::Problem;
-use mdof_report::keys::files::{self, Target, WriteError};
-use mdof_report::keys::key;
-use mdof_report::render::text::Text;
-use mdof_report::steps::Context;
-use mdof_report::{document, json};
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use mdof_cli::commands::check::{self, CheckOptions};
+use mdof_cli::commands::convergence::{self, ConvergenceOptions};
+use mdof_cli::commands::schema;
+use mdof_cli::commands::serve::ServeOptions;
+use mdof_cli::commands::sheet::SheetOptions;
+use mdof_cli::commands::solve::{self, SolveOptions};
+use mdof_cli::commands::variants::VariantsOptions;
+use mdof_cli::error::INTERNAL_STATUS;
+use mdof_cli::{commands, CommandError, Console, Outcome, Terminal};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -208,6 +208,47 @@ enum Format {
     Html,
 }
 
+impl From<Format> for solve::SolveFormat {
+    fn from(f: Format) -> Self {
+        match f {
+            Format::Text => solve::SolveFormat::Text,
+            Format::Json => solve::SolveFormat::Json,
+            Format::Md => solve::SolveFormat::Md,
+            Format::Tex => solve::SolveFormat::Tex,
+            Format::Html => solve::SolveFormat::Html,
+        }
+    }
+}
+
+impl From<CheckFormat> for check::CheckFormat {
+    fn from(f: CheckFormat) -> Self {
+        match f {
+            CheckFormat::Text => check::CheckFormat::Text,
+            CheckFormat::Md => check::CheckFormat::Md,
+            CheckFormat::Json => check::CheckFormat::Json,
+        }
+    }
+}
+
+impl From<StudyFormat> for convergence::StudyFormat {
+    fn from(f: StudyFormat) -> Self {
+        match f {
+            StudyFormat::Text => convergence::StudyFormat::Text,
+            StudyFormat::Json => convergence::StudyFormat::Json,
+            StudyFormat::Md => convergence::StudyFormat::Md,
+        }
+    }
+}
+
+impl From<SchemaDocument> for schema::SchemaDocument {
+    fn from(d: SchemaDocument) -> Self {
+        match d {
+            SchemaDocument::Solution => schema::SchemaDocument::Solution,
+            SchemaDocument::Check => schema::SchemaDocument::Check,
+        }
+    }
+}
+
 /// The stack of the thread that does the work. Expressions are walked recursively, one
 /// level per operator of a sum or product as typed; an expression is at most 10000
 /// characters, which 256 MiB of (reserved, mostly untouched) stack covers with room to spare
@@ -222,49 +263,63 @@ fn main() -> ExitCode {
         .spawn(run)
     {
         // a panic has been reported by the hook
-        Ok(worker) => worker.join().unwrap_or(ExitCode::from(101)),
+        Ok(worker) => worker.join().unwrap_or(ExitCode::from(INTERNAL_STATUS)),
         Err(_) => run(),
     }
 }
 
 fn run() -> ExitCode {
-    let cli = match Cli::try_parse() {
-        Ok(cli) => cli,
+    let mut terminal = Terminal;
+    let result = match Cli::try_parse() {
+        Ok(cli) => call(cli.command, &mut terminal),
         Err(e) => {
             use clap::error::ErrorKind;
-            return match e.kind() {
+            let text = e.render().to_string();
+            match e.kind() {
                 // --help and --version go to standard output, checked like any output
-                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
-                    print_stdout(&e.render().to_string())
-                }
-                _ => {
-                    report(&e.render().to_string());
-                    ExitCode::from(2)
-                }
-            };
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => Ok(Outcome {
+                    stdout: text,
+                    ..Outcome::default()
+                }),
+                _ => Err(CommandError::Arguments(text)),
+            }
         }
     };
-    match cli.command {
+    finish(result, &mut terminal)
+}
+
+/// The arguments as a command's options, and the command called.
+fn call(command: Command, console: &mut dyn Console) -> Result<Outcome, CommandError> {
+    match command {
         Command::Solve {
             file,
             format,
             output,
             digits,
             modes_out,
-        } => solve(
-            &file,
-            format,
-            output.as_deref(),
-            digits,
-            modes_out.as_deref(),
-        ),
+        } => commands::solve::solve(&SolveOptions {
+            file: file.into(),
+            format: format.into(),
+            output: output.map(PathBuf::from),
+            digits: digits.map(usize::from),
+            modes_out: modes_out.map(PathBuf::from),
+        }),
         Command::Sheet {
             file,
             all,
             output,
             digits,
             no_pdf,
-        } => sheet(file, all, &output, digits as usize, !no_pdf),
+        } => commands::sheet::sheet(
+            &SheetOptions {
+                file: file.map(PathBuf::from),
+                all,
+                output: output.into(),
+                digits: usize::from(digits),
+                pdf: !no_pdf,
+            },
+            console,
+        ),
         Command::Variants {
             file,
             count,
@@ -274,15 +329,18 @@ fn run() -> ExitCode {
             tolerance,
             digits,
             no_pdf,
-        } => variants(
-            &file,
-            usize::from(count),
-            seed,
-            Path::new(&output),
-            moodle.as_deref().map(Path::new),
-            tolerance,
-            usize::from(digits),
-            !no_pdf,
+        } => commands::variants::variants(
+            &VariantsOptions {
+                file: file.into(),
+                count: usize::from(count),
+                seed,
+                output: output.into(),
+                moodle: moodle.map(PathBuf::from),
+                tolerance_percent: tolerance,
+                digits: usize::from(digits),
+                pdf: !no_pdf,
+            },
+            console,
         ),
         Command::Check {
             answers,
@@ -293,32 +351,16 @@ fn run() -> ExitCode {
             gradebook,
             feedback_dir,
             time_limit,
-        } => {
-            if Path::new(&answers).is_dir() {
-                check_folder(
-                    &answers,
-                    problem.as_deref(),
-                    tolerance,
-                    gradebook.as_deref(),
-                    feedback_dir.as_deref(),
-                    time_limit,
-                )
-            } else if gradebook.is_some() || feedback_dir.is_some() {
-                report(&format!(
-                    "error: `{}` is not a folder: --gradebook and --feedback-dir are for batch marking\n  = help: name the folder of answer files, e.g. mdof check --problem P answers/ --gradebook marks.csv\n",
-                    printable(&answers)
-                ));
-                ExitCode::from(2)
-            } else {
-                check(
-                    &answers,
-                    problem.as_deref(),
-                    format,
-                    tolerance,
-                    output.as_deref(),
-                )
-            }
-        }
+        } => commands::check::check(&CheckOptions {
+            answers: answers.into(),
+            problem: problem.map(PathBuf::from),
+            format: format.into(),
+            tolerance,
+            output: output.map(PathBuf::from),
+            gradebook: gradebook.map(PathBuf::from),
+            feedback_dir: feedback_dir.map(PathBuf::from),
+            time_limit,
+        }),
         Command::Serve {
             problems,
             addr,
@@ -327,35 +369,41 @@ fn run() -> ExitCode {
             workers,
             queue,
             budget_s,
-        } => {
-            let options = mdof_serve::Options {
-                problems: PathBuf::from(problems),
-                addr,
-                show_keys,
-                playground,
-                workers: workers.map_or_else(mdof_serve::default_workers, usize::from),
-                queue: usize::from(queue),
-                budget: std::time::Duration::from_secs_f64(budget_s),
-            };
-            match mdof_serve::run(options) {
-                Ok(()) => ExitCode::SUCCESS,
-                Err(e) => {
-                    report(&format!("error: {e}\n"));
-                    ExitCode::from(2)
-                }
-            }
-        }
-        Command::Schema { document } => match document {
-            SchemaDocument::Solution => emit(&json::schema(), None),
-            SchemaDocument::Check => emit(&mdof_check::render::schema(), None),
-        },
+        } => commands::serve::serve(&ServeOptions {
+            problems: problems.into(),
+            addr,
+            show_keys,
+            playground,
+            workers: workers.map(usize::from),
+            queue: usize::from(queue),
+            budget: std::time::Duration::from_secs_f64(budget_s),
+        }),
+        Command::Schema { document } => Ok(commands::schema::schema(document.into())),
         Command::BeamConvergence {
             stations,
             format,
             output,
-        } => {
-            let stations: Vec<usize> = stations.into_iter().map(usize::from).collect();
-            beam_convergence(&stations, format, output.as_deref())
+        } => commands::convergence::beam_convergence(&ConvergenceOptions {
+            stations: stations.into_iter().map(usize::from).collect(),
+            format: format.into(),
+            output: output.map(PathBuf::from),
+        }),
+    }
+}
+
+/// The one place a command's result is shown: its standard output, then its warnings, or
+/// its error on standard error; and its exit status.
+fn finish(result: Result<Outcome, CommandError>, console: &mut dyn Console) -> ExitCode {
+    let shown = result.and_then(|outcome| {
+        console.out(&outcome.stdout)?;
+        console.err(&outcome.warnings);
+        Ok(outcome)
+    });
+    match shown {
+        Ok(outcome) => ExitCode::from(outcome.exit_status()),
+        Err(e) => {
+            console.err(&e.render());
+            ExitCode::from(e.exit_status())
         }
     }
 }
@@ -373,520 +421,6 @@ fn quiet_panics() {
             .location()
             .map(|l| format!(" at {}:{}", l.file(), l.line()))
             .unwrap_or_default();
-        report(&format!(
-            "error: internal error (a bug in mdof): {}{place}\n  = help: please report it with the input file\n",
-            printable(&what)
-        ));
+        Terminal.err(&CommandError::Internal { what, place }.render());
     }));
-}
-
-/// The output target of `-o`, checked against the input file.
-fn target(output: Option<&str>, input: &str) -> Result<Option<Target>, ExitCode> {
-    match output {
-        None => Ok(None),
-        Some(path) => files::output_target(Path::new(path), &[Path::new(input)])
-            .map(Some)
-            .map_err(fail_write),
-    }
-}
-
-fn solve(
-    file: &str,
-    format: Format,
-    output: Option<&str>,
-    digits: Option<u8>,
-    modes_out: Option<&str>,
-) -> ExitCode {
-    let modes_target = match target(modes_out, file) {
-        Ok(t) => t,
-        Err(code) => return code,
-    };
-    let target = match target(output, file) {
-        Ok(t) => t,
-        Err(code) => return code,
-    };
-    let problem = match Problem::load(file) {
-        Ok(p) => p,
-        Err(d) => return fail_input(&d),
-    };
-    if matches!(format, Format::Tex) {
-        if let Err(d) = files::check_problem_latex(&problem) {
-            return fail_input(&d);
-        }
-    }
-    let analysis = match analyse(problem) {
-        Ok(a) => a,
-        Err(e) => return fail_input(&Diagnostic::from(e)),
-    };
-    if let Some(t) = &modes_target {
-        let code = write_modes(&analysis, t);
-        if code != ExitCode::SUCCESS {
-            return code;
-        }
-    }
-    let cx = Context::default();
-    let doc = document::build(&analysis, &cx);
-    let key_digits = digits.map_or(4, usize::from);
-    let code = render(&doc, &analysis, format, target.as_ref(), digits, key_digits);
-    // the warnings (a bare number read as SI) after a successful solve, never in the document
-    if code == ExitCode::SUCCESS {
-        let p = analysis.problem();
-        let warnings: String = p.warnings.iter().map(|w| w.render(&p.source)).collect();
-        report(&warnings);
-    }
-    code
-}
-
-/// `--modes-out`: the computed modes of a model given by files, as a Matrix Market array.
-fn write_modes(analysis: &mdof_analysis::Analysis, target: &Target) -> ExitCode {
-    let Some(large) = analysis.sparse() else {
-        return fail_input(
-            &Diagnostic::new("--modes-out is for models given by Matrix Market files")
-                .in_file(&analysis.problem().source)
-                .help("the modes of this problem are in the JSON (`--format json`, key mode_shapes.modes)"),
-        );
-    };
-    let modes = &large.all_modes;
-    let comment = format!(
-        "the {} lowest modes of {} (column r: mode r, scaled as the solution says), from mdof",
-        modes.ncols(),
-        analysis.problem().source.path
-    );
-    let text = mdof_input::matrix_market::array_text(
-        modes.nrows(),
-        modes.ncols(),
-        |i, j| modes[(i, j)],
-        &comment,
-    );
-    match files::write_target(target, &text) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => fail_write(e),
-    }
-}
-
-/// Render a solved problem in a format and write it.
-fn render(
-    doc: &document::Document,
-    analysis: &mdof_analysis::Analysis,
-    format: Format,
-    target: Option<&Target>,
-    digits: Option<u8>,
-    key_digits: usize,
-) -> ExitCode {
-    let cx = Context::default();
-    let rendered = match format {
-        Format::Text => Text {
-            digits: digits.map_or(6, usize::from),
-        }
-        .render(&doc.blocks(true, &cx)),
-        Format::Json => json::render(analysis, doc),
-        Format::Tex => key::problem_latex(doc, key_digits),
-        Format::Html => key::problem_html(doc, key_digits),
-        Format::Md => match target {
-            Some(t) => {
-                return match files::write_problem_markdown(t, doc, key_digits) {
-                    Ok(_) => ExitCode::SUCCESS,
-                    Err(e) => fail_write(e),
-                }
-            }
-            // without a file there is nowhere to put the figures
-            None => key::problem_markdown(doc, None, key_digits).text,
-        },
-    };
-    emit(&rendered, target)
-}
-
-fn sheet(file: Option<String>, all: bool, output: &str, digits: usize, pdf: bool) -> ExitCode {
-    let jobs: Vec<(String, PathBuf)> = if all {
-        let dir = Path::new("problems/sheets");
-        let mut sheets: Vec<PathBuf> = match std::fs::read_dir(dir) {
-            Ok(entries) => entries
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-                .collect(),
-            Err(e) => {
-                report(&format!("error: cannot read `{}`: {}\n  = help: run `mdof sheet --all` from the project folder, which has problems/sheets/\n", dir.display(), describe_io(&e)));
-                return ExitCode::from(2);
-            }
-        };
-        sheets.sort();
-        if let Ok(m) = std::fs::metadata(output) {
-            if !m.is_dir() {
-                report(&format!(
-                    "error: `{}` is not a folder: with --all, -o names the folder for the keys\n  = help: e.g. --all -o solutions\n",
-                    printable(output)
-                ));
-                return ExitCode::from(2);
-            }
-        }
-        sheets
-            .into_iter()
-            .filter_map(|p| {
-                let stem = p.file_stem()?.to_string_lossy().into_owned();
-                Some((
-                    p.to_string_lossy().into_owned(),
-                    Path::new(output).join(stem),
-                ))
-            })
-            .collect()
-    } else {
-        match file {
-            Some(f) => vec![(f, PathBuf::from(output))],
-            None => {
-                report("error: no sheet given\n  = help: name a sheet file, or use --all for every sheet in problems/sheets/\n");
-                return ExitCode::from(2);
-            }
-        }
-    };
-    for (file, base) in jobs {
-        let result = Sheet::load(&file).map_err(WriteError::from).and_then(|s| {
-            mdof_check::variants::sheet::write(&s, &base, digits, pdf).map(|w| (s, w))
-        });
-        match result {
-            Ok((sheet, written)) => {
-                let lines: String = written
-                    .iter()
-                    .map(|p| format!("wrote {}\n", printable(&p.display().to_string())))
-                    .collect();
-                let code = print_stdout(&lines);
-                if code != ExitCode::SUCCESS {
-                    return code;
-                }
-                // the problems' warnings (bare numbers read as SI), as `mdof solve` gives them
-                for path in &sheet.problems {
-                    if let Ok(p) = Problem::load(&path.to_string_lossy()) {
-                        let warnings: String =
-                            p.warnings.iter().map(|w| w.render(&p.source)).collect();
-                        report(&warnings);
-                    }
-                }
-            }
-            Err(e) => return fail_write(e),
-        }
-    }
-    ExitCode::SUCCESS
-}
-
-#[allow(clippy::too_many_arguments)]
-fn variants(
-    file: &str,
-    count: usize,
-    seed: u64,
-    dir: &Path,
-    moodle: Option<&Path>,
-    tolerance: f64,
-    digits: usize,
-    pdf: bool,
-) -> ExitCode {
-    if !(tolerance > 0.0 && tolerance < 100.0) {
-        report(&format!("error: the tolerance {tolerance} % is not between 0 and 100\n  = help: e.g. --tolerance 1 accepts answers within 1 % of the exact value\n"));
-        return ExitCode::from(2);
-    }
-    let problem = match Problem::load(file) {
-        Ok(p) => p,
-        Err(d) => return fail_input(&d),
-    };
-    let search = match mdof_check::variants::choose(&problem, count, seed) {
-        Ok(s) => s,
-        Err(d) => return fail_input(&d),
-    };
-    let spec = problem.variants.as_ref().expect("chosen from [variants]");
-    report(&search.summary(spec, count));
-    if search.variants.is_empty() {
-        report("error: no variant to write\n  = help: widen the ranges of [variants], or drop `nice` for variants whose answers are not as clean\n");
-        return ExitCode::from(2);
-    }
-    let out = mdof_check::variants::Output {
-        dir,
-        moodle,
-        pdf,
-        digits,
-        tolerance: tolerance / 100.0,
-    };
-    match mdof_check::variants::write(&problem, &search, &out, seed) {
-        Ok(written) => {
-            let lines: String = written
-                .iter()
-                .map(|p| format!("wrote {}\n", printable(&p.display().to_string())))
-                .collect();
-            print_stdout(&lines)
-        }
-        Err(e) => fail_write(e),
-    }
-}
-
-fn beam_convergence(stations: &[usize], format: StudyFormat, output: Option<&str>) -> ExitCode {
-    use mdof_input::schema::Support;
-    use mdof_model::methods::convergence::study;
-    let target = match target(output, "") {
-        Ok(t) => t,
-        Err(code) => return code,
-    };
-    let studies = [
-        study(Support::Cantilever, stations),
-        study(Support::SimplySupported, stations),
-    ];
-    let rendered = match format {
-        StudyFormat::Text => mdof_report::convergence::text(&studies),
-        StudyFormat::Json => mdof_report::convergence::json(&studies),
-        StudyFormat::Md => {
-            let body = mdof_report::convergence::blocks(&studies);
-            return match &target {
-                Some(t) => match files::write_markdown(t, None, &body, 4) {
-                    Ok(_) => ExitCode::SUCCESS,
-                    Err(e) => fail_write(e),
-                },
-                None => print_stdout(&key::markdown(None, &body, None, 4).text),
-            };
-        }
-    };
-    emit(&rendered, target.as_ref())
-}
-
-/// The problem an answer file answers: `--problem`, or its `problem` relative to it.
-fn answered_problem(file: &AnswerFile, problem: Option<&str>) -> Result<Problem, Diagnostic> {
-    let path = match (problem, &file.problem) {
-        (Some(p), _) => PathBuf::from(p),
-        (None, Some((p, span))) => {
-            let base = Path::new(&file.source.path).parent().unwrap_or(Path::new(""));
-            let path = base.join(p);
-            if path.is_dir() && file.variant.is_none() {
-                return Err(Diagnostic::new(format!(
-                    "the problem `{}` of this answer file is a folder, and the file does not say which variant it answers",
-                    printable(p)
-                ))
-                .at(&file.source, span.clone())
-                .key("problem")
-                .help(format!(
-                    "add variant = \"ID\" with the student's variant{}",
-                    mdof_check::batch::variants_there(&path)
-                )));
-            }
-            if !path.is_file() && !path.is_dir() {
-                return Problem::load(&path.to_string_lossy()).map_err(|d| {
-                    Diagnostic::new(format!("the problem `{}` of this answer file: {}", printable(p), d.message))
-                        .at(&file.source, span.clone())
-                        .key("problem")
-                        .help(d.help.clone().unwrap_or_else(|| "the path is relative to the answer file; or give --problem".into()))
-                });
-            }
-            path
-        }
-        (None, None) => {
-            return Err(Diagnostic::new("this answer file does not name its problem")
-                .in_file(&file.source)
-                .key("problem")
-                .help("add `problem = \"path/to/problem.toml\"` (relative to the answer file), or give --problem"))
-        }
-    };
-    let Some((id, span)) = &file.variant else {
-        return Problem::load(&path.to_string_lossy());
-    };
-    // the variant's own file, in the folder `mdof variants` wrote (given, or holding the
-    // problem given)
-    let folder = if path.is_dir() {
-        path.as_path()
-    } else {
-        path.parent().unwrap_or(Path::new(""))
-    };
-    let variant = mdof_check::batch::variant_file(folder, id).map_err(|message| {
-        Diagnostic::new(message)
-        .at(&file.source, span.clone())
-        .key("variant")
-        .help("name the folder `mdof variants ... -o DIR` wrote as the problem (problem = \"DIR\" or --problem DIR), or a file in it")
-    })?;
-    Problem::load(&variant.to_string_lossy())
-}
-
-fn check(
-    answers: &str,
-    problem: Option<&str>,
-    format: CheckFormat,
-    tolerance: Option<f64>,
-    output: Option<&str>,
-) -> ExitCode {
-    let target = match target(output, answers) {
-        Ok(t) => t,
-        Err(code) => return code,
-    };
-    let file = match AnswerFile::load(answers) {
-        Ok(f) => f,
-        Err(d) => return fail_input(&d),
-    };
-    let problem = match answered_problem(&file, problem) {
-        Ok(p) => p,
-        Err(d) => return fail_input(&d),
-    };
-    let analysis = match analyse(problem) {
-        Ok(a) => a,
-        Err(e) => return fail_input(&Diagnostic::from(e)),
-    };
-    let analysis = match mdof_check::markable(analysis) {
-        Ok(a) => a,
-        Err(message) => {
-            report(&format!("error: {message}\n"));
-            return ExitCode::from(2);
-        }
-    };
-    let report = mdof_check::check(&analysis, &file, tolerance);
-    let rendered = match format {
-        CheckFormat::Text => mdof_check::render::text(&report),
-        CheckFormat::Md => mdof_check::render::markdown(&report),
-        CheckFormat::Json => mdof_check::render::json(&report),
-    };
-    let code = emit(&rendered, target.as_ref());
-    if code != ExitCode::SUCCESS {
-        return code;
-    }
-    if report.all_correct() {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    }
-}
-
-fn check_folder(
-    dir: &str,
-    problem: Option<&str>,
-    tolerance: Option<f64>,
-    gradebook: Option<&str>,
-    feedback_dir: Option<&str>,
-    seconds: u64,
-) -> ExitCode {
-    use mdof_check::batch;
-    let Some(problem) = problem else {
-        report("error: batch marking needs the problem\n  = help: mdof check --problem PROBLEM.toml FOLDER --gradebook marks.csv --feedback-dir out/ (or --problem VARIANTS-FOLDER when each answer names its variant)\n");
-        return ExitCode::from(2);
-    };
-    let problems = if Path::new(problem).is_dir() {
-        batch::Problems::variants(Path::new(problem))
-    } else {
-        let loaded = match Problem::load(problem) {
-            Ok(p) => p,
-            Err(d) => return fail_input(&d),
-        };
-        let analysis = match analyse(loaded) {
-            Ok(a) => a,
-            Err(e) => return fail_input(&Diagnostic::from(e)),
-        };
-        match mdof_check::markable(analysis) {
-            Ok(a) => {
-                batch::Problems::problem(*a, Path::new(problem).parent().unwrap_or(Path::new("")))
-            }
-            Err(message) => {
-                report(&format!("error: {message}\n"));
-                return ExitCode::from(2);
-            }
-        }
-    };
-    let problems = std::sync::Arc::new(problems);
-    let files = match batch::answer_files(Path::new(dir)) {
-        Ok(f) => f,
-        Err(e) => {
-            report(&format!(
-                "error: cannot read the folder `{}`: {}\n",
-                printable(dir),
-                describe_io(&e)
-            ));
-            return ExitCode::from(2);
-        }
-    };
-    let rows = batch::mark(&problems, &files, tolerance, seconds);
-    if let Some(path) = gradebook {
-        if let Err(e) = std::fs::write(path, batch::gradebook(&rows, &problems)) {
-            report(&format!(
-                "error: cannot write `{}`: {}\n",
-                printable(path),
-                describe_io(&e)
-            ));
-            return ExitCode::from(1);
-        }
-    }
-    if let Some(dir) = feedback_dir {
-        if let Err(e) = std::fs::create_dir_all(dir) {
-            report(&format!(
-                "error: cannot create `{}`: {}\n",
-                printable(dir),
-                describe_io(&e)
-            ));
-            return ExitCode::from(1);
-        }
-        let mut taken = std::collections::HashSet::new();
-        for row in &rows {
-            let base = batch::sheet_name(row);
-            let mut name = format!("{base}.md");
-            let mut k = 2;
-            while !taken.insert(name.clone()) {
-                name = format!("{base}-{k}.md");
-                k += 1;
-            }
-            let path = Path::new(dir).join(name);
-            if let Err(e) = std::fs::write(&path, batch::sheet(row)) {
-                report(&format!(
-                    "error: cannot write `{}`: {}\n",
-                    printable(&path.display().to_string()),
-                    describe_io(&e)
-                ));
-                return ExitCode::from(1);
-            }
-        }
-    }
-    let code = print_stdout(&batch::summary(&rows, &problems));
-    if code != ExitCode::SUCCESS {
-        return code;
-    }
-    if rows.iter().all(|r| r.outcome.is_ok()) {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    }
-}
-
-/// Print to standard output, or write the file.
-fn emit(rendered: &str, output: Option<&Target>) -> ExitCode {
-    match output {
-        None => print_stdout(rendered),
-        Some(t) => match files::write_target(t, rendered) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => fail_write(e),
-        },
-    }
-}
-
-/// Write to standard output. A closed pipe (`mdof solve p.toml | head`) ends the program
-/// quietly with status 1; any other failure (a full disk) is one line on stderr, status 1.
-fn print_stdout(text: &str) -> ExitCode {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::from(1),
-        Err(e) => {
-            report(&format!(
-                "error: cannot write standard output: {}\n",
-                describe_io(&e)
-            ));
-            ExitCode::from(1)
-        }
-    }
-}
-
-/// Write to standard error; if even that fails there is no one to tell.
-fn report(text: &str) {
-    let mut err = std::io::stderr().lock();
-    let _ = err.write_all(text.as_bytes()).and_then(|()| err.flush());
-}
-
-fn fail_input(d: &Diagnostic) -> ExitCode {
-    report(&d.to_string());
-    ExitCode::from(2)
-}
-
-fn fail_write(e: WriteError) -> ExitCode {
-    match e {
-        WriteError::Input(d) => fail_input(&d),
-        WriteError::Io(msg) => {
-            report(&format!("error: {msg}\n"));
-            ExitCode::from(1)
-        }
-    }
 }
