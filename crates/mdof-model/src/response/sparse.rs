@@ -276,7 +276,11 @@ pub fn solve(
         .iter()
         .map(|l| l.max(0.0).sqrt())
         .collect();
-    let (omegas, omegas_exact, spacing) = super::frequencies(
+    let super::frame::Grid {
+        omegas,
+        exact: omegas_exact,
+        spacing,
+    } = super::frequencies(
         &request.frequencies,
         &natural,
         &std::collections::HashMap::new(),
