@@ -276,26 +276,105 @@ pub fn solve(
         .iter()
         .map(|l| l.max(0.0).sqrt())
         .collect();
-    let super::frame::Grid {
-        omegas,
-        exact: omegas_exact,
-        spacing,
-    } = super::frequencies(
+    let grid = super::frequencies(
         &request.frequencies,
         &natural,
         &std::collections::HashMap::new(),
     );
-    let inputs: Vec<usize> = request
+    let inputs = forced_coordinates(&request);
+    let outputs = request.outputs.clone();
+    let (c, coupling) = modal_damping(setup, &request);
+    let damping = damping_model(&request, coupling);
+    let no_direct = request.modal_damping.is_some() && setup.damping.is_none();
+    let sum = ModalSum {
+        setup,
+        damping: &c,
+        inputs: &inputs,
+        outputs: &outputs,
+        correction: residual.then(|| residual_flexibility(setup, &inputs, &outputs)),
+    };
+    let modal_wanted = request.method.modal();
+    let direct_wanted = request.method.direct() && !no_direct;
+    let direct_values = if direct_wanted {
+        Some(direct(setup, &inputs, &outputs, &grid.omegas)?)
+    } else {
+        None
+    };
+    let frf = receptances(&sum, &grid.omegas, modal_wanted, direct_values.as_ref());
+    let uncorrected = residual.then(|| sum.uncorrected_sweep(&grid.omegas));
+    let agreement = (modal_wanted && direct_wanted)
+        .then(|| agreement(&frf))
+        .flatten();
+    let check_points = if request.method == Method::Modal && !no_direct {
+        check_points(&sum, &grid.omegas, checks, residual)?
+    } else {
+        Vec::new()
+    };
+    let ratios = damping_ratios(setup, &c);
+    let peaks = resonance_peaks(&frf, &grid, damping, &natural, &ratios, &sum);
+    let singular = frf
+        .iter()
+        .any(|f| f.values().is_some_and(|v| v.iter().any(Option::is_none)));
+    let extras = Extras {
+        modes: setup.eigenvalues.len(),
+        residual: sum.correction.as_ref().map(|r| {
+            // per receptance, outputs first
+            (0..outputs.len())
+                .flat_map(|oi| r.iter().map(move |row| row[oi]).collect::<Vec<_>>())
+                .collect()
+        }),
+        uncorrected,
+        checks: check_points,
+        coupling,
+        no_direct,
+    };
+    let real_modes = real_modes(setup, c);
+    let response = Response {
+        request,
+        damping,
+        omegas: grid.omegas,
+        omegas_exact: grid.exact,
+        spacing: grid.spacing,
+        excitations: Vec::new(),
+        direct: None,
+        modal: None,
+        modal_shapes: None,
+        direct_gap: Some(super::ExactGap::TooLarge),
+        modal_gap: Some(super::ExactGap::TooLarge),
+        modal_verified: None,
+        frf,
+        real_modes: Some(real_modes),
+        ratios,
+        complex_modes: None,
+        damping_matrix: None,
+        peaks,
+        antiresonances: Vec::new(),
+        amplitudes: Vec::new(),
+        time: Vec::new(),
+        participation: Vec::new(),
+        agreement,
+        exact_check: None,
+        singular,
+        natural,
+    };
+    Ok((response, extras))
+}
+
+/// The coordinate of each force input (base motions have none in a model given by files).
+fn forced_coordinates(request: &Request) -> Vec<usize> {
+    request
         .inputs
         .iter()
         .filter_map(|i| match i.kind {
             InputKind::Force(c) => Some(c),
             InputKind::Base { .. } => None,
         })
-        .collect();
-    let outputs = request.outputs.clone();
-    let (c, coupling) = modal_damping(setup, &request);
-    let damping = if request.modal_damping.is_some() {
+        .collect()
+}
+
+/// The damping model: modal ratios when given, else how far C couples the modes.
+fn damping_model(request: &Request, coupling: Option<f64>) -> DampingModel {
+    if request.modal_damping.is_some() {
         DampingModel::Modal
     } else {
         match coupling {
@@ -303,37 +382,61 @@ pub fn solve(
             Some(x) if x <= 1e-6 => DampingModel::Proportional,
             Some(_) => DampingModel::General,
         }
-    };
-    let no_direct = request.modal_damping.is_some() && setup.damping.is_none();
-    let correction = residual.then(|| residual_flexibility(setup, &inputs, &outputs));
-    let modal_sum = |l: usize, oi: usize, w: f64| -> Option<c64> {
-        let h = modal_at(setup, &c, outputs[oi], inputs[l], w)?;
-        Some(match &correction {
+    }
+}
+
+/// The modal route: the sum over the computed modes with their damping c_r, plus the
+/// residual flexibility of the modes left out when that is asked.
+struct ModalSum<'a> {
+    setup: &'a Setup<'a>,
+    /// c_r of each mode.
+    damping: &'a [f64],
+    /// The coordinate of each input.
+    inputs: &'a [usize],
+    /// The coordinate of each output.
+    outputs: &'a [usize],
+    /// The residual flexibility `[input][output]`, when asked.
+    correction: Option<Vec<Vec<f64>>>,
+}
+
+impl ModalSum<'_> {
+    /// H of output `oi` to input `l` (indices into the outputs and inputs) at `w`.
+    fn at(&self, l: usize, oi: usize, w: f64) -> Option<c64> {
+        let h = self.uncorrected(self.outputs[oi], self.inputs[l], w)?;
+        Some(match &self.correction {
             Some(r) => h + c64::new(r[l][oi], 0.0),
             None => h,
         })
-    };
-    let modal_wanted = request.method.modal();
-    let direct_wanted = request.method.direct() && !no_direct;
-    let direct_values = if direct_wanted {
-        Some(direct(setup, &inputs, &outputs, &omegas)?)
-    } else {
-        None
-    };
+    }
+
+    /// The modal sum alone for coordinates `o` and `i` at `w`.
+    fn uncorrected(&self, o: usize, i: usize, w: f64) -> Option<c64> {
+        modal_at(self.setup, self.damping, o, i, w)
+    }
+
+    /// Every receptance (outputs first) without the correction, at every frequency.
+    fn uncorrected_sweep(&self, omegas: &[f64]) -> Vec<Vec<Option<c64>>> {
+        self.outputs
+            .iter()
+            .flat_map(|&o| self.inputs.iter().map(move |&i| (o, i)))
+            .map(|(o, i)| omegas.iter().map(|&w| self.uncorrected(o, i, w)).collect())
+            .collect()
+    }
+}
+
+/// Every receptance, outputs first: the modal sum where wanted, the direct values where
+/// computed.
+fn receptances(
+    sum: &ModalSum,
+    omegas: &[f64],
+    modal_wanted: bool,
+    direct_values: Option<&Vec<Option<Vec<Vec<c64>>>>>,
+) -> Vec<Frf> {
     let mut frf = Vec::new();
-    let mut uncorrected = Vec::new();
-    for (oi, &o) in outputs.iter().enumerate() {
-        for (l, _) in inputs.iter().enumerate() {
-            let modal = modal_wanted.then(|| omegas.iter().map(|&w| modal_sum(l, oi, w)).collect());
-            if residual {
-                uncorrected.push(
-                    omegas
-                        .iter()
-                        .map(|&w| modal_at(setup, &c, o, inputs[l], w))
-                        .collect(),
-                );
-            }
-            let direct = direct_values.as_ref().map(|d| {
+    for (oi, &o) in sum.outputs.iter().enumerate() {
+        for l in 0..sum.inputs.len() {
+            let modal = modal_wanted.then(|| omegas.iter().map(|&w| sum.at(l, oi, w)).collect());
+            let direct = direct_values.map(|d| {
                 d.iter()
                     .map(|x| x.as_ref().map(|x| x[l][oi]))
                     .collect::<Vec<Option<c64>>>()
@@ -348,128 +451,115 @@ pub fn solve(
             });
         }
     }
-    let agreement = if modal_wanted && direct_wanted {
-        relative_difference(frf.iter().flat_map(|f| {
-            f.modal
-                .iter()
-                .flatten()
-                .zip(f.direct.iter().flatten())
-                .filter_map(|(a, b)| Some(((*a)?, (*b)?)))
-        }))
-    } else {
-        None
-    };
-    // the routes at check frequencies: the modal route alone is checked against the direct
-    let mut check_points = Vec::new();
-    if request.method == Method::Modal && !no_direct && checks > 0 && !omegas.is_empty() {
-        let picks: Vec<f64> = (1..=checks)
-            .map(|k| omegas[(k * omegas.len() / (checks + 1)).min(omegas.len() - 1)])
-            .collect();
-        let direct_at = direct(setup, &inputs, &outputs, &picks)?;
-        for (k, &w) in picks.iter().enumerate() {
-            let values: Vec<(Option<c64>, Option<c64>)> = outputs
-                .iter()
-                .enumerate()
-                .flat_map(|(oi, _)| (0..inputs.len()).map(move |l| (oi, l)))
-                .map(|(oi, l)| (modal_sum(l, oi, w), direct_at[k].as_ref().map(|x| x[l][oi])))
+    frf
+}
+
+/// max |H_modal - H_direct| / |H_direct| over every receptance and frequency.
+fn agreement(frf: &[Frf]) -> Option<f64> {
+    relative_difference(frf.iter().flat_map(|f| {
+        f.modal
+            .iter()
+            .flatten()
+            .zip(f.direct.iter().flatten())
+            .filter_map(|(a, b)| Some(((*a)?, (*b)?)))
+    }))
+}
+
+/// The routes at `checks` frequencies spread over the sweep: the modal route alone is
+/// checked against the direct.
+fn check_points(
+    sum: &ModalSum,
+    omegas: &[f64],
+    checks: usize,
+    residual: bool,
+) -> Result<Vec<Check>, ModalError> {
+    if checks == 0 || omegas.is_empty() {
+        return Ok(Vec::new());
+    }
+    let picks: Vec<f64> = (1..=checks)
+        .map(|k| omegas[(k * omegas.len() / (checks + 1)).min(omegas.len() - 1)])
+        .collect();
+    let direct_at = direct(sum.setup, sum.inputs, sum.outputs, &picks)?;
+    let points = picks
+        .iter()
+        .zip(&direct_at)
+        .map(|(&w, direct)| {
+            let values: Vec<(Option<c64>, Option<c64>)> = (0..sum.outputs.len())
+                .flat_map(|oi| (0..sum.inputs.len()).map(move |l| (oi, l)))
+                .map(|(oi, l)| (sum.at(l, oi, w), direct.as_ref().map(|x| x[l][oi])))
                 .collect();
             let difference =
                 relative_difference(values.iter().filter_map(|(a, b)| Some(((*a)?, (*b)?))));
             let uncorrected = residual.then(|| {
-                outputs
+                sum.outputs
                     .iter()
-                    .flat_map(|&o| inputs.iter().map(move |&i| (o, i)))
-                    .map(|(o, i)| modal_at(setup, &c, o, i, w))
+                    .flat_map(|&o| sum.inputs.iter().map(move |&i| (o, i)))
+                    .map(|(o, i)| sum.uncorrected(o, i, w))
                     .collect()
             });
-            check_points.push(Check {
+            Check {
                 omega: w,
                 values,
                 uncorrected,
                 difference,
-            });
-        }
-    }
-    // peaks of the modal (else direct) receptances over a sweep
-    let ratios: Vec<Option<f64>> = (0..setup.eigenvalues.len())
+            }
+        })
+        .collect();
+    Ok(points)
+}
+
+/// zeta_r = c_r / (2 sqrt(k_r m_r)) of each mode, None for a rigid-body mode.
+fn damping_ratios(setup: &Setup<'_>, c: &[f64]) -> Vec<Option<f64>> {
+    (0..setup.eigenvalues.len())
         .map(|r| {
             let k = setup.modal_mass[r] * setup.eigenvalues[r];
             (k > 0.0).then(|| c[r] / (2.0 * (k * setup.modal_mass[r]).sqrt()))
         })
-        .collect();
-    let mut peaks_out = Vec::new();
-    if spacing.is_some() && damping != DampingModel::None {
-        for f in &frf {
-            let Some(v) = f.values() else { continue };
-            let oi = outputs.iter().position(|&o| o == f.output).unwrap_or(0);
-            let l = f.input;
-            let eval = |w: f64| modal_sum(l, oi, w);
-            for p in peaks::peaks(&omegas, v, &eval) {
-                let (mode, mode_ratio) =
-                    super::nearest_mode(p.omega, damping, &natural, &ratios, None);
-                peaks_out.push(PeakAt {
-                    output: f.output,
-                    input: f.input,
-                    peak: p,
-                    mode,
-                    mode_ratio,
-                });
-            }
+        .collect()
+}
+
+/// The peaks of the modal (else direct) receptances over a sweep of a damped system.
+fn resonance_peaks(
+    frf: &[Frf],
+    grid: &super::frame::Grid,
+    damping: DampingModel,
+    natural: &[f64],
+    ratios: &[Option<f64>],
+    sum: &ModalSum,
+) -> Vec<PeakAt> {
+    let mut found = Vec::new();
+    if grid.spacing.is_none() || damping == DampingModel::None {
+        return found;
+    }
+    for f in frf {
+        let Some(v) = f.values() else { continue };
+        let oi = sum.outputs.iter().position(|&o| o == f.output).unwrap_or(0);
+        let l = f.input;
+        let eval = |w: f64| sum.at(l, oi, w);
+        for p in peaks::peaks(&grid.omegas, v, &eval) {
+            let (mode, mode_ratio) = super::nearest_mode(p.omega, damping, natural, ratios, None);
+            found.push(PeakAt {
+                output: f.output,
+                input: f.input,
+                peak: p,
+                mode,
+                mode_ratio,
+            });
         }
     }
-    let singular = frf
-        .iter()
-        .any(|f| f.values().is_some_and(|v| v.iter().any(Option::is_none)));
-    let real_modes = super::sweep::RealModes {
+    found
+}
+
+/// The computed modes as the modal route uses them (no shapes kept).
+fn real_modes(setup: &Setup<'_>, damping: Vec<f64>) -> super::sweep::RealModes {
+    super::sweep::RealModes {
         shapes: Vec::new(),
         mass: setup.modal_mass.to_vec(),
         stiffness: (0..setup.eigenvalues.len())
             .map(|r| setup.modal_mass[r] * setup.eigenvalues[r])
             .collect(),
-        damping: c,
-    };
-    let response = Response {
-        request,
         damping,
-        omegas,
-        omegas_exact,
-        spacing,
-        excitations: Vec::new(),
-        direct: None,
-        modal: None,
-        modal_shapes: None,
-        direct_gap: Some(super::ExactGap::TooLarge),
-        modal_gap: Some(super::ExactGap::TooLarge),
-        modal_verified: None,
-        frf,
-        real_modes: Some(real_modes),
-        ratios,
-        complex_modes: None,
-        damping_matrix: None,
-        peaks: peaks_out,
-        antiresonances: Vec::new(),
-        amplitudes: Vec::new(),
-        time: Vec::new(),
-        participation: Vec::new(),
-        agreement,
-        exact_check: None,
-        singular,
-        natural,
-    };
-    let extras = Extras {
-        modes: setup.eigenvalues.len(),
-        residual: correction.map(|r| {
-            // per receptance, outputs first
-            (0..outputs.len())
-                .flat_map(|oi| r.iter().map(move |row| row[oi]).collect::<Vec<_>>())
-                .collect()
-        }),
-        uncorrected: residual.then_some(uncorrected),
-        checks: check_points,
-        coupling,
-        no_direct,
-    };
-    Ok((response, extras))
+    }
 }
 
 /// max |a - b| / |b| over pairs (modal, direct), the denominator at least a millionth of
