@@ -235,46 +235,81 @@ fn diagnostic(path: &Path, f: Fault) -> Diagnostic {
     }
 }
 
+/// The stages of reading a file: open it, its header, its size line, its entries, and the
+/// check that a `general` file is symmetric.
 fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
     let shown = printable(&path.display().to_string());
-    let meta = std::fs::metadata(path).map_err(|e| {
-        Fault::whole(
-            format!("cannot read `{shown}`: {}", describe_io(&e)),
-            "check the path: it is relative to the problem file",
-        )
-    })?;
-    if !meta.is_file() {
-        return Err(Fault::whole(
-            format!(
-                "`{shown}` is {}, not a Matrix Market file",
-                file_type_name(&meta)
-            ),
-            "name a .mtx file",
-        ));
+    let mut lines = Lines::open(path, &shown)?;
+    let symmetry = header(&mut lines)?;
+    let size = size_line(&mut lines)?;
+    let triangles = entries(&mut lines, &size, symmetry)?;
+    let lower = SparseSymmetric::from_lower_triplets(size.n, triangles.lower);
+    if symmetry == Symmetry::General {
+        let transposed = SparseSymmetric::from_lower_triplets(size.n, triangles.upper);
+        symmetric(path, &lower, &transposed, size.line)?;
     }
-    let file = std::fs::File::open(path).map_err(|e| {
-        Fault::whole(
-            format!("cannot read `{shown}`: {}", describe_io(&e)),
-            "check the file's permissions",
-        )
-    })?;
-    let mut reader = std::io::BufReader::with_capacity(1 << 16, file);
-    let mut line = String::new();
-    let mut number = 0usize;
-    let mut next = |line: &mut String, number: &mut usize| -> Result<bool, Fault> {
-        line.clear();
-        *number += 1;
-        let number = *number;
-        match reader.read_line(line) {
+    Ok((lower, symmetry))
+}
+
+/// A file read line by line, each line without its line ending.
+struct Lines<'a> {
+    reader: std::io::BufReader<std::fs::File>,
+    /// The path as shown in a message.
+    shown: &'a str,
+    /// The line read last.
+    text: String,
+    /// Its 1-based number (one past the last line at the end).
+    number: usize,
+}
+
+impl<'a> Lines<'a> {
+    /// The file at `path`, which must be a readable file.
+    fn open(path: &Path, shown: &'a str) -> Result<Lines<'a>, Fault> {
+        let meta = std::fs::metadata(path).map_err(|e| {
+            Fault::whole(
+                format!("cannot read `{shown}`: {}", describe_io(&e)),
+                "check the path: it is relative to the problem file",
+            )
+        })?;
+        if !meta.is_file() {
+            return Err(Fault::whole(
+                format!(
+                    "`{shown}` is {}, not a Matrix Market file",
+                    file_type_name(&meta)
+                ),
+                "name a .mtx file",
+            ));
+        }
+        let file = std::fs::File::open(path).map_err(|e| {
+            Fault::whole(
+                format!("cannot read `{shown}`: {}", describe_io(&e)),
+                "check the file's permissions",
+            )
+        })?;
+        Ok(Lines {
+            reader: std::io::BufReader::with_capacity(1 << 16, file),
+            shown,
+            text: String::new(),
+            number: 0,
+        })
+    }
+
+    /// Reads the next line into `text`; false at the end of the file.
+    fn next(&mut self) -> Result<bool, Fault> {
+        self.text.clear();
+        self.number += 1;
+        match self.reader.read_line(&mut self.text) {
             Ok(0) => Ok(false),
             Ok(_) => {
-                let trimmed = line.trim_end_matches(['\n', '\r']).len();
-                line.truncate(trimmed);
+                let trimmed = self.text.trim_end_matches(['\n', '\r']).len();
+                self.text.truncate(trimmed);
                 Ok(true)
             }
             Err(e) => Err(Fault::whole(
                 format!(
-                    "cannot read line {number} of `{shown}`: {}",
+                    "cannot read line {} of `{}`: {}",
+                    self.number,
+                    self.shown,
                     if e.kind() == std::io::ErrorKind::InvalidData {
                         "it is not text".to_string()
                     } else {
@@ -284,18 +319,26 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
                 "a Matrix Market file is plain text",
             )),
         }
-    };
-    // the header
-    if !next(&mut line, &mut number)? {
-        return Err(Fault::whole(format!("`{shown}` is empty"), HEADER_HELP));
     }
-    let header = fields(&line);
+}
+
+/// The header, `%%MatrixMarket matrix coordinate real|integer general|symmetric`: the
+/// symmetry it declares.
+fn header(lines: &mut Lines) -> Result<Symmetry, Fault> {
+    if !lines.next()? {
+        return Err(Fault::whole(
+            format!("`{}` is empty", lines.shown),
+            HEADER_HELP,
+        ));
+    }
+    let line = &lines.text;
+    let header = fields(line);
     let words: Vec<String> = header.iter().map(|(_, w)| w.to_ascii_lowercase()).collect();
     if words.first().map(String::as_str) != Some("%%matrixmarket") {
         return Err(Fault::at(
             "this is not a Matrix Market file: the first line does not start with %%MatrixMarket",
             1,
-            &line,
+            line,
             0..line.len().min(14),
             HEADER_HELP,
         ));
@@ -311,7 +354,7 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
         return Err(Fault::at(
             format!("the object is `{object}`, not `matrix`"),
             1,
-            &line,
+            line,
             r,
             HEADER_HELP,
         ));
@@ -321,7 +364,7 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
         return Err(Fault::at(
             format!("the format is `{format}`: mdof reads the sparse `coordinate` format"),
             1,
-            &line,
+            line,
             r,
             "write the matrix in coordinate format (scipy.io.mmwrite of a scipy.sparse matrix does)",
         ));
@@ -331,44 +374,56 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
         return Err(Fault::at(
             format!("the field is `{field}`: mass, stiffness and damping matrices are `real`"),
             1,
-            &line,
+            line,
             r,
             "write the values as real numbers (a `pattern` file has no values; a `complex` one is not a physical M, C or K)",
         ));
     }
     let (symmetry, r) = word(4);
-    let symmetry = match symmetry {
-        "general" => Symmetry::General,
-        "symmetric" => Symmetry::Symmetric,
-        other => {
-            return Err(Fault::at(
-                format!("the symmetry is `{other}`: mass, stiffness and damping matrices are `symmetric` (or `general` with both triangles)"),
-                1,
-                &line,
-                r,
-                HEADER_HELP,
-            ))
-        }
-    };
-    // comments, then the size line
+    match symmetry {
+        "general" => Ok(Symmetry::General),
+        "symmetric" => Ok(Symmetry::Symmetric),
+        other => Err(Fault::at(
+            format!("the symmetry is `{other}`: mass, stiffness and damping matrices are `symmetric` (or `general` with both triangles)"),
+            1,
+            line,
+            r,
+            HEADER_HELP,
+        )),
+    }
+}
+
+/// What the size line says.
+struct Size {
+    /// The order of the (square) matrix.
+    n: usize,
+    /// The entries that follow.
+    count: usize,
+    /// The size line's number.
+    line: usize,
+}
+
+/// The size line `ROWS COLUMNS ENTRIES`, after the comments: a square matrix, not empty.
+fn size_line(lines: &mut Lines) -> Result<Size, Fault> {
     let size = loop {
-        if !next(&mut line, &mut number)? {
+        if !lines.next()? {
             return Err(Fault::whole(
-                format!("`{shown}` ends before its size line"),
+                format!("`{}` ends before its size line", lines.shown),
                 "after the header and comments comes `ROWS COLUMNS ENTRIES`",
             ));
         }
-        if !line.starts_with('%') && !line.trim().is_empty() {
-            break number;
+        if !lines.text.starts_with('%') && !lines.text.trim().is_empty() {
+            break lines.number;
         }
     };
-    let parts = fields(&line);
+    let line = &lines.text;
+    let parts = fields(line);
     let size_help = "the size line is `ROWS COLUMNS ENTRIES`, three whole numbers";
     if parts.len() != 3 {
         return Err(Fault::at(
             format!("the size line has {} fields, not 3", parts.len()),
             size,
-            &line,
+            line,
             0..line.len(),
             size_help,
         ));
@@ -379,7 +434,7 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
             Fault::at(
                 format!("`{}` is not a whole number", printable(w)),
                 size,
-                &line,
+                line,
                 s..s + w.len(),
                 size_help,
             )
@@ -392,7 +447,7 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
                 "the matrix is {rows} x {cols}: mass, stiffness and damping matrices are square"
             ),
             size,
-            &line,
+            line,
             0..line.len(),
             "one row and one column per degree of freedom",
         ));
@@ -401,17 +456,34 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
         return Err(Fault::at(
             "the matrix is 0 x 0",
             size,
-            &line,
+            line,
             0..line.len(),
             "one row and one column per degree of freedom",
         ));
     }
-    let n = rows;
-    let mut entries: Vec<(usize, usize, f64)> = Vec::new();
-    // the upper triangle of a general file, transposed, to compare with the lower one
+    Ok(Size {
+        n: rows,
+        count,
+        line: size,
+    })
+}
+
+/// The entries read, 0-based: the lower triangle (with the diagonal), and the upper
+/// triangle of a general file transposed, to compare with the lower one.
+struct Triangles {
+    lower: Vec<(usize, usize, f64)>,
+    upper: Vec<(usize, usize, f64)>,
+}
+
+/// The entry lines, after the size line: as many as it says, each within the matrix, none
+/// above the diagonal of a symmetric file.
+fn entries(lines: &mut Lines, size: &Size, symmetry: Symmetry) -> Result<Triangles, Fault> {
+    let (n, count) = (size.n, size.count);
+    let mut lower: Vec<(usize, usize, f64)> = Vec::new();
     let mut upper: Vec<(usize, usize, f64)> = Vec::new();
     let mut read = 0usize;
-    while next(&mut line, &mut number)? {
+    while lines.next()? {
+        let (line, number) = (&lines.text, lines.number);
         if line.starts_with('%') || line.trim().is_empty() {
             continue;
         }
@@ -420,29 +492,13 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
             return Err(Fault::at(
                 format!("more entries than the {count} the size line gives"),
                 number,
-                &line,
+                line,
                 0..line.len(),
                 "correct the count on the size line, or remove the extra entries",
             ));
         }
-        // the usual line, without allocating; anything else is diagnosed field by field
-        let mut it = line.split_ascii_whitespace();
-        let quick = match (it.next(), it.next(), it.next(), it.next()) {
-            (Some(a), Some(b), Some(c), None) => {
-                match (a.parse::<usize>(), b.parse::<usize>(), c.parse::<f64>()) {
-                    (Ok(i), Ok(j), Ok(v))
-                        if (1..=n).contains(&i) && (1..=n).contains(&j) && v.is_finite() =>
-                    {
-                        Some((i - 1, j - 1, v))
-                    }
-                    _ => None,
-                }
-            }
-            _ => None,
-        };
-        let (i, j, value) = match quick {
-            Some(x) => x,
-            None => return Err(entry_fault(&line, number, read, n)),
+        let Some((i, j, value)) = quick_entry(line, n) else {
+            return Err(entry_fault(line, number, read, n));
         };
         match symmetry {
             Symmetry::Symmetric if i < j => {
@@ -453,42 +509,71 @@ fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
                         j + 1
                     ),
                     number,
-                    &line,
+                    line,
                     0..line.len(),
                     "write entry (i, j) with i >= j, or declare the file `general` with both triangles",
                 ))
             }
             Symmetry::General if i < j => upper.push((j, i, value)),
-            _ => entries.push((i, j, value)),
+            _ => lower.push((i, j, value)),
         }
     }
     if read < count {
         return Err(Fault::whole(
-            format!("`{shown}` has {read} entries, fewer than the {count} its size line (line {size}) gives"),
+            format!(
+                "`{}` has {read} entries, fewer than the {count} its size line (line {}) gives",
+                lines.shown, size.line
+            ),
             "the file may be cut short: write it again",
         ));
     }
-    let lower = SparseSymmetric::from_lower_triplets(n, entries);
-    if symmetry == Symmetry::General {
-        let transposed = SparseSymmetric::from_lower_triplets(n, upper);
-        if let Some((i, j, a, b)) = asymmetry(&lower, &transposed) {
-            let (line_no, text, span) = locate(path, j, i).unwrap_or((size, String::new(), 0..0));
-            return Err(Fault {
-                message: format!(
-                    "the matrix is not symmetric: entry ({}, {}) is {} but entry ({}, {}) is {}",
-                    j + 1,
-                    i + 1,
-                    b,
-                    i + 1,
-                    j + 1,
-                    a
-                ),
-                line: (!text.is_empty()).then_some((line_no, text, span)),
-                help: "mass, stiffness and damping matrices are symmetric; check the entries (or write the lower triangle as a `symmetric` file)".into(),
-            });
+    Ok(Triangles { lower, upper })
+}
+
+/// The usual entry line `ROW COLUMN VALUE` within an n x n matrix, 0-based, without
+/// allocating; None for anything else (diagnosed field by field by `entry_fault`).
+fn quick_entry(line: &str, n: usize) -> Option<(usize, usize, f64)> {
+    let mut it = line.split_ascii_whitespace();
+    match (it.next(), it.next(), it.next(), it.next()) {
+        (Some(a), Some(b), Some(c), None) => {
+            match (a.parse::<usize>(), b.parse::<usize>(), c.parse::<f64>()) {
+                (Ok(i), Ok(j), Ok(v))
+                    if (1..=n).contains(&i) && (1..=n).contains(&j) && v.is_finite() =>
+                {
+                    Some((i - 1, j - 1, v))
+                }
+                _ => None,
+            }
         }
+        _ => None,
     }
-    Ok((lower, symmetry))
+}
+
+/// A general file's two triangles agree: else the first entry that differs from its
+/// mirror, located in the file (at the size line when it cannot be found).
+fn symmetric(
+    path: &Path,
+    lower: &SparseSymmetric,
+    transposed: &SparseSymmetric,
+    size_line: usize,
+) -> Result<(), Fault> {
+    let Some((i, j, a, b)) = asymmetry(lower, transposed) else {
+        return Ok(());
+    };
+    let (line_no, text, span) = locate(path, j, i).unwrap_or((size_line, String::new(), 0..0));
+    Err(Fault {
+        message: format!(
+            "the matrix is not symmetric: entry ({}, {}) is {} but entry ({}, {}) is {}",
+            j + 1,
+            i + 1,
+            b,
+            i + 1,
+            j + 1,
+            a
+        ),
+        line: (!text.is_empty()).then_some((line_no, text, span)),
+        help: "mass, stiffness and damping matrices are symmetric; check the entries (or write the lower triangle as a `symmetric` file)".into(),
+    })
 }
 
 /// Why an entry line is not `ROW COLUMN VALUE` within the matrix.
