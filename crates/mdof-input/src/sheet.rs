@@ -60,14 +60,68 @@ impl Sheet {
                 None => d.in_file(&source),
             }
         })?;
-        let doc = doc.get_ref();
-        let err = |msg: String, span: std::ops::Range<usize>, key: &str, help: &str| {
-            Diagnostic::new(msg).at(&source, span).key(key).help(help)
+        let keys = SheetKeys {
+            source: &source,
+            doc: doc.get_ref(),
         };
+        keys.known()?;
+        let title = keys.string("title")?.ok_or_else(|| {
+            Diagnostic::new("the sheet has no `title`")
+                .in_file(&source)
+                .help("add title = \"Tutorial 1: ...\"")
+        })?;
+        let course = keys.string("course")?;
+        let mode = keys.mode()?;
+        let (problems, problem_spans) = keys.problems(path)?;
+        let show = keys.show()?;
+        let Variants {
+            count: variants,
+            seed,
+        } = keys.variants()?;
+        Ok(Sheet {
+            source,
+            title,
+            course,
+            mode,
+            problems,
+            problem_spans,
+            show,
+            variants,
+            seed,
+        })
+    }
+}
+
+/// How many variants a sheet asks for (with where that is written) and their seed.
+struct Variants {
+    count: Option<(usize, std::ops::Range<usize>)>,
+    seed: u64,
+}
+
+/// The keys of a sheet file, read one by one.
+struct SheetKeys<'a, 'de> {
+    /// The sheet file, for the diagnostics.
+    source: &'a Source,
+    /// Its top-level table.
+    doc: &'a DeTable<'de>,
+}
+
+impl SheetKeys<'_, '_> {
+    /// A diagnostic at `span`, about `key`.
+    fn err(&self, msg: String, span: std::ops::Range<usize>, key: &str, help: &str) -> Diagnostic {
+        Diagnostic::new(msg)
+            .at(self.source, span)
+            .key(key)
+            .help(help)
+    }
+
+    /// A problem file is not a sheet; a sheet has only the sheet's keys.
+    fn known(&self) -> Result<(), Diagnostic> {
+        let doc = self.doc;
         if let Some((k, _)) = doc.iter().find(|(k, _)| {
             PROBLEM_KEYS.contains(&k.get_ref().as_ref()) && !doc.contains_key("problems")
         }) {
-            return Err(err(
+            return Err(self.err(
                 "this is a problem file, not a sheet".into(),
                 k.span(),
                 k.get_ref().as_ref(),
@@ -81,7 +135,7 @@ impl Sheet {
             ]
             .contains(&name)
             {
-                return Err(err(
+                return Err(self.err(
                     format!("unknown key `{name}` in a sheet"),
                     k.span(),
                     name,
@@ -89,49 +143,58 @@ impl Sheet {
                 ));
             }
         }
-        let string = |key: &str| -> Result<Option<String>, Diagnostic> {
-            match doc.get(key) {
-                None => Ok(None),
-                Some(v) => match v.get_ref() {
-                    DeValue::String(s) => Ok(Some(s.to_string())),
-                    _ => Err(err(
-                        format!("`{key}` must be a string"),
-                        v.span(),
-                        key,
-                        "put the value in double quotes",
-                    )),
-                },
-            }
-        };
-        let title = string("title")?.ok_or_else(|| {
-            Diagnostic::new("the sheet has no `title`")
-                .in_file(&source)
-                .help("add title = \"Tutorial 1: ...\"")
-        })?;
-        let course = string("course")?;
-        let mode = match string("mode")?.as_deref() {
-            None | Some("both") => SheetMode::Both,
-            Some("questions") => SheetMode::Questions,
-            Some("answers") => SheetMode::Answers,
+        Ok(())
+    }
+
+    /// A string value, None when the key is absent.
+    fn string(&self, key: &str) -> Result<Option<String>, Diagnostic> {
+        match self.doc.get(key) {
+            None => Ok(None),
+            Some(v) => match v.get_ref() {
+                DeValue::String(s) => Ok(Some(s.to_string())),
+                _ => Err(self.err(
+                    format!("`{key}` must be a string"),
+                    v.span(),
+                    key,
+                    "put the value in double quotes",
+                )),
+            },
+        }
+    }
+
+    /// `mode`: questions, answers or both (the default).
+    fn mode(&self) -> Result<SheetMode, Diagnostic> {
+        match self.string("mode")?.as_deref() {
+            None | Some("both") => Ok(SheetMode::Both),
+            Some("questions") => Ok(SheetMode::Questions),
+            Some("answers") => Ok(SheetMode::Answers),
             Some(other) => {
-                let span = doc.get("mode").map(|v| v.span()).unwrap_or(0..0);
-                return Err(err(
+                let span = self.doc.get("mode").map(|v| v.span()).unwrap_or(0..0);
+                Err(self.err(
                     format!("unknown mode `{other}`"),
                     span,
                     "mode",
                     "use \"questions\" (for students), \"answers\" (the key) or \"both\"",
-                ));
+                ))
             }
-        };
-        let Some(list) = doc.get("problems") else {
+        }
+    }
+
+    /// `problems`: at least one path, each resolved against the folder of the sheet at
+    /// `path` and a problem file; with where each is written.
+    fn problems(
+        &self,
+        path: &str,
+    ) -> Result<(Vec<PathBuf>, Vec<std::ops::Range<usize>>), Diagnostic> {
+        let Some(list) = self.doc.get("problems") else {
             return Err(Diagnostic::new("the sheet has no `problems`")
-                .in_file(&source)
+                .in_file(self.source)
                 .help(
                     "add problems = [\"../three-sledges.toml\", ...] (paths relative to the sheet)",
                 ));
         };
         let DeValue::Array(items) = list.get_ref() else {
-            return Err(err(
+            return Err(self.err(
                 "`problems` must be a list of paths".into(),
                 list.span(),
                 "problems",
@@ -145,7 +208,7 @@ impl Sheet {
         for (i, item) in items.iter().enumerate() {
             let key = format!("problems[{i}]");
             let DeValue::String(p) = item.get_ref() else {
-                return Err(err(
+                return Err(self.err(
                     format!("`{key}` must be a path string"),
                     item.span(),
                     &key,
@@ -154,98 +217,103 @@ impl Sheet {
             };
             let resolved = folder.join(p.as_ref());
             if let Err((message, help)) = check_problem_path(&resolved, this.as_deref()) {
-                return Err(err(message, item.span(), &key, &help));
+                return Err(self.err(message, item.span(), &key, &help));
             }
             problems.push(resolved);
             problem_spans.push(item.span());
         }
         if problems.is_empty() {
-            return Err(err(
+            return Err(self.err(
                 "`problems` is empty".into(),
                 list.span(),
                 "problems",
                 "list at least one problem file",
             ));
         }
+        Ok((problems, problem_spans))
+    }
+
+    /// `show`: what every question states besides its data, each once.
+    fn show(&self) -> Result<Vec<Shown>, Diagnostic> {
         let mut show = Vec::new();
-        if let Some(v) = doc.get("show") {
-            let help = format!(
-                "write show = [\"energies\"] to state every problem's energies on the question sheet (what may be shown: {})",
-                Shown::NAMES
-            );
-            let DeValue::Array(items) = v.get_ref() else {
-                return Err(err("`show` must be a list".into(), v.span(), "show", &help));
-            };
-            for item in items {
-                let parsed = match item.get_ref() {
-                    DeValue::String(s) => Shown::parse(s),
-                    _ => None,
-                };
-                let Some(s) = parsed else {
-                    return Err(err(
-                        "unknown entry of `show`".into(),
-                        item.span(),
-                        "show",
-                        &help,
-                    ));
-                };
-                if !show.contains(&s) {
-                    show.push(s);
-                }
-            }
-        }
-        let integer = |key: &str,
-                       low: i64,
-                       high: i64,
-                       help: &str|
-         -> Result<Option<(i64, std::ops::Range<usize>)>, Diagnostic> {
-            let Some(v) = doc.get(key) else {
-                return Ok(None);
-            };
-            let n = match v.get_ref() {
-                DeValue::Integer(i) => i.as_str().replace('_', "").parse::<i64>().ok(),
+        let Some(v) = self.doc.get("show") else {
+            return Ok(show);
+        };
+        let help = format!(
+            "write show = [\"energies\"] to state every problem's energies on the question sheet (what may be shown: {})",
+            Shown::NAMES
+        );
+        let DeValue::Array(items) = v.get_ref() else {
+            return Err(self.err("`show` must be a list".into(), v.span(), "show", &help));
+        };
+        for item in items {
+            let parsed = match item.get_ref() {
+                DeValue::String(s) => Shown::parse(s),
                 _ => None,
             };
-            match n {
-                Some(n) if (low..=high).contains(&n) => Ok(Some((n, v.span()))),
-                _ => Err(err(
-                    format!("`{key}` must be a whole number from {low} to {high}"),
-                    v.span(),
-                    key,
-                    help,
-                )),
+            let Some(s) = parsed else {
+                return Err(self.err("unknown entry of `show`".into(), item.span(), "show", &help));
+            };
+            if !show.contains(&s) {
+                show.push(s);
             }
+        }
+        Ok(show)
+    }
+
+    /// A whole number from `low` to `high`, with where it is written; None when absent.
+    fn integer(
+        &self,
+        key: &str,
+        low: i64,
+        high: i64,
+        help: &str,
+    ) -> Result<Option<(i64, std::ops::Range<usize>)>, Diagnostic> {
+        let Some(v) = self.doc.get(key) else {
+            return Ok(None);
         };
-        let variants = integer(
-            "variants",
-            1,
-            MAX_SHEET_VARIANTS,
-            "write variants = 30 for 30 question sheets and keys, each problem with [variants] in its own variant",
-        )?
-        .map(|(n, span)| (n as usize, span));
-        let seed = integer(
+        let n = match v.get_ref() {
+            DeValue::Integer(i) => i.as_str().replace('_', "").parse::<i64>().ok(),
+            _ => None,
+        };
+        match n {
+            Some(n) if (low..=high).contains(&n) => Ok(Some((n, v.span()))),
+            _ => Err(self.err(
+                format!("`{key}` must be a whole number from {low} to {high}"),
+                v.span(),
+                key,
+                help,
+            )),
+        }
+    }
+
+    /// `variants` (with where it is written) and `seed` (0 by default), a seed only with
+    /// variants.
+    fn variants(&self) -> Result<Variants, Diagnostic> {
+        let variants = self
+            .integer(
+                "variants",
+                1,
+                MAX_SHEET_VARIANTS,
+                "write variants = 30 for 30 question sheets and keys, each problem with [variants] in its own variant",
+            )?
+            .map(|(n, span)| (n as usize, span));
+        let seed = self.integer(
             "seed",
             0,
             i64::MAX,
             "write seed = 7: the same seed gives the same variants",
         )?;
         if let (Some((_, span)), None) = (&seed, &variants) {
-            return Err(err(
+            return Err(self.err(
                 "`seed` without `variants`".into(),
                 span.clone(),
                 "seed",
                 "the seed chooses the variants of a sheet: add variants = 30, or remove seed",
             ));
         }
-        Ok(Sheet {
-            source,
-            title,
-            course,
-            mode,
-            problems,
-            problem_spans,
-            show,
-            variants,
+        Ok(Variants {
+            count: variants,
             seed: seed.map_or(0, |(s, _)| s as u64),
         })
     }
