@@ -201,51 +201,13 @@ impl Problem {
 
 impl Reader<'_> {
     fn problem(&self, doc: &DeTable) -> Result<Problem, Diagnostic> {
-        for (k, _) in Self::entries(doc) {
-            if !TOP_KEYS.contains(&k.get_ref().as_ref()) {
-                let name = k.get_ref().as_ref();
-                let mut help = format!("the known keys are {}", TOP_KEYS.join(", "));
-                if let Some(c) = closest(name, TOP_KEYS.iter().copied()) {
-                    help = format!("did you mean `{c}`? ({help})");
-                }
-                return Err(self
-                    .err(format!("unknown key `{name}`"), k.span(), name)
-                    .help(help));
-            }
-        }
+        self.top_level_keys(doc)?;
         let get = |k: &str| doc.get(k);
-        let title = match get("title") {
-            Some(t) => self.string(t, "title")?.to_string(),
-            None => std::path::Path::new(&self.source.path)
-                .file_stem()
-                .map_or_else(
-                    || "Untitled problem".into(),
-                    |s| s.to_string_lossy().into_owned(),
-                ),
-        };
+        let title = self.title(get("title"))?;
         let description = get("description")
             .map(|d| self.string(d, "description").map(str::to_string))
             .transpose()?;
-
-        let given: Vec<&str> = ["energies", "matrices", "beam", "elements"]
-            .into_iter()
-            .filter(|k| get(k).is_some())
-            .collect();
-        if given.len() > 1 {
-            let second = get(given[1]).expect("present");
-            return Err(self
-                .err(
-                    format!("a problem gives one of [energies], [matrices], [beam] or [elements]; this one gives [{}] and [{}]", given[0], given[1]),
-                    second.span(),
-                    given[1],
-                )
-                .help("keep one description of the system"));
-        }
-        if given.is_empty() {
-            return Err(Diagnostic::new("the problem has neither [energies] nor [matrices] nor [beam] nor [elements]")
-                .in_file(self.source)
-                .help("add an [energies] section with kinetic and potential, a [matrices] section with mass and stiffness, a [beam], or [elements] with masses and springs (see README.md)"));
-        }
+        self.one_system(doc)?;
         let matrices = get("matrices").or(get("beam"));
         let coordinates = self.coordinates(get("coordinates"), matrices)?;
         let mut symbols = Symbols {
@@ -256,65 +218,9 @@ impl Reader<'_> {
         };
         let mut parameters = self.parameters(get("parameters"), &mut symbols)?;
         symbols.moving = super::response::moving_names(doc, &symbols);
-
         let forces = self.forces(get("forces"), &coordinates, &mut symbols)?;
-        let system = if let Some(e) = get("energies") {
-            System::Energies(Box::new(self.energies(
-                e,
-                forces,
-                &coordinates,
-                &mut symbols,
-            )?))
-        } else if let Some(e) = get("elements") {
-            self.no_forces_with_elements(get("forces"))?;
-            let values = parameters
-                .iter()
-                .map(|p| (p.name.clone(), p.value.is_some()))
-                .collect();
-            System::Elements(Box::new(self.elements(
-                e,
-                &coordinates,
-                &mut symbols,
-                &values,
-            )?))
-        } else if let Some(b) = get("beam") {
-            System::Beam(Box::new(self.beam(b, &coordinates, &mut symbols)?))
-        } else if let Some(m) = matrices.filter(|m| super::matrix_market::names_files(m)) {
-            self.numeric_only(doc, get("coordinates"))?;
-            System::MatrixFiles(Box::new(self.matrix_files(m)?))
-        } else {
-            System::Matrices(Box::new(self.matrices(
-                matrices.expect("checked"),
-                forces,
-                &coordinates,
-                &mut symbols,
-            )?))
-        };
-        let mut coordinates = coordinates;
-        let implied = match &system {
-            System::Matrices(m) => Some((m.mass.value.rows(), m.mass.loc.clone())),
-            System::Beam(b) => Some((b.station_count(), b.loc.clone())),
-            System::MatrixFiles(m) => Some((m.n(), m.loc.clone())),
-            System::Energies(_) | System::Elements(_) => None,
-        };
-        if let Some((n, loc)) = implied {
-            if let System::MatrixFiles(_) = &system {
-                coordinates = super::matrix_market::coordinates(n, &loc);
-            } else if coordinates.is_empty() {
-                coordinates = (1..=n)
-                    .map(|i| {
-                        let name = format!("x{i}");
-                        Coordinate {
-                            var: Var::symbol(&name),
-                            velocity: Var::symbol(&format!("{name}'")),
-                            acceleration: Var::symbol(&format!("{name}''")),
-                            loc: loc.clone(),
-                            name,
-                        }
-                    })
-                    .collect();
-            }
-        }
+        let system = self.system(doc, forces, &coordinates, &parameters, &mut symbols)?;
+        let coordinates = implied_coordinates(&system, coordinates);
         let methods = self.methods(doc, coordinates.len(), &mut symbols)?;
         let equilibrium = self.equilibrium(get("equilibrium"), &coordinates, &mut symbols)?;
         let mut options = self.options(get("solve"), &mut symbols)?;
@@ -335,20 +241,7 @@ impl Reader<'_> {
             .map(|i| self.initial(i, &coordinates, &mut symbols))
             .transpose()?;
         let marking = self.marking(get("marking"))?;
-        for name in &symbols.implicit {
-            if parameters.iter().all(|p| &p.name != name) {
-                parameters.push(Parameter {
-                    name: name.clone(),
-                    var: Var::symbol(name),
-                    value: None,
-                    unit: None,
-                    description: None,
-                    loc: None,
-                    implicit: true,
-                    dimension: None,
-                });
-            }
-        }
+        implicit_parameters(&mut parameters, &symbols.implicit);
         let mut problem = Problem {
             source: self.source.clone(),
             title,
@@ -381,6 +274,147 @@ impl Reader<'_> {
         Ok(problem)
     }
 
+    /// Every top-level key is one a problem file has.
+    fn top_level_keys(&self, doc: &DeTable) -> Result<(), Diagnostic> {
+        for (k, _) in Self::entries(doc) {
+            if !TOP_KEYS.contains(&k.get_ref().as_ref()) {
+                let name = k.get_ref().as_ref();
+                let mut help = format!("the known keys are {}", TOP_KEYS.join(", "));
+                if let Some(c) = closest(name, TOP_KEYS.iter().copied()) {
+                    help = format!("did you mean `{c}`? ({help})");
+                }
+                return Err(self
+                    .err(format!("unknown key `{name}`"), k.span(), name)
+                    .help(help));
+            }
+        }
+        Ok(())
+    }
+
+    /// `title`, else the file's name.
+    fn title(&self, item: Option<&DeItem>) -> Result<String, Diagnostic> {
+        Ok(match item {
+            Some(t) => self.string(t, "title")?.to_string(),
+            None => std::path::Path::new(&self.source.path)
+                .file_stem()
+                .map_or_else(
+                    || "Untitled problem".into(),
+                    |s| s.to_string_lossy().into_owned(),
+                ),
+        })
+    }
+
+    /// A problem describes its system once: by energies, matrices, a beam or elements.
+    fn one_system(&self, doc: &DeTable) -> Result<(), Diagnostic> {
+        let given: Vec<&str> = ["energies", "matrices", "beam", "elements"]
+            .into_iter()
+            .filter(|k| doc.get(*k).is_some())
+            .collect();
+        if given.len() > 1 {
+            let second = doc.get(given[1]).expect("present");
+            return Err(self
+                .err(
+                    format!("a problem gives one of [energies], [matrices], [beam] or [elements]; this one gives [{}] and [{}]", given[0], given[1]),
+                    second.span(),
+                    given[1],
+                )
+                .help("keep one description of the system"));
+        }
+        if given.is_empty() {
+            return Err(Diagnostic::new("the problem has neither [energies] nor [matrices] nor [beam] nor [elements]")
+                .in_file(self.source)
+                .help("add an [energies] section with kinetic and potential, a [matrices] section with mass and stiffness, a [beam], or [elements] with masses and springs (see README.md)"));
+        }
+        Ok(())
+    }
+
+    /// The system as described: energies, elements, a beam, matrix files or matrices.
+    fn system(
+        &self,
+        doc: &DeTable,
+        forces: Vec<Option<Expression>>,
+        coordinates: &[Coordinate],
+        parameters: &[Parameter],
+        symbols: &mut Symbols,
+    ) -> Result<System, Diagnostic> {
+        let get = |k: &str| doc.get(k);
+        let matrices = get("matrices").or(get("beam"));
+        Ok(if let Some(e) = get("energies") {
+            System::Energies(Box::new(self.energies(e, forces, coordinates, symbols)?))
+        } else if let Some(e) = get("elements") {
+            self.no_forces_with_elements(get("forces"))?;
+            let values = parameters
+                .iter()
+                .map(|p| (p.name.clone(), p.value.is_some()))
+                .collect();
+            System::Elements(Box::new(self.elements(e, coordinates, symbols, &values)?))
+        } else if let Some(b) = get("beam") {
+            System::Beam(Box::new(self.beam(b, coordinates, symbols)?))
+        } else if let Some(m) = matrices.filter(|m| super::matrix_market::names_files(m)) {
+            self.numeric_only(doc, get("coordinates"))?;
+            System::MatrixFiles(Box::new(self.matrix_files(m)?))
+        } else {
+            System::Matrices(Box::new(self.matrices(
+                matrices.expect("checked"),
+                forces,
+                coordinates,
+                symbols,
+            )?))
+        })
+    }
+}
+
+/// The coordinates a system implies: one per degree of freedom of matrix files, else
+/// x1, x2, ... for matrices or a beam without `coordinates`; else those given.
+fn implied_coordinates(system: &System, coordinates: Vec<Coordinate>) -> Vec<Coordinate> {
+    let implied = match system {
+        System::Matrices(m) => Some((m.mass.value.rows(), m.mass.loc.clone())),
+        System::Beam(b) => Some((b.station_count(), b.loc.clone())),
+        System::MatrixFiles(m) => Some((m.n(), m.loc.clone())),
+        System::Energies(_) | System::Elements(_) => None,
+    };
+    let Some((n, loc)) = implied else {
+        return coordinates;
+    };
+    if let System::MatrixFiles(_) = system {
+        return super::matrix_market::coordinates(n, &loc);
+    }
+    if !coordinates.is_empty() {
+        return coordinates;
+    }
+    (1..=n)
+        .map(|i| {
+            let name = format!("x{i}");
+            Coordinate {
+                var: Var::symbol(&name),
+                velocity: Var::symbol(&format!("{name}'")),
+                acceleration: Var::symbol(&format!("{name}''")),
+                loc: loc.clone(),
+                name,
+            }
+        })
+        .collect()
+}
+
+/// The symbols used without a `[parameters]` entry become parameters without a value.
+fn implicit_parameters(parameters: &mut Vec<Parameter>, implicit: &[String]) {
+    for name in implicit {
+        if parameters.iter().all(|p| &p.name != name) {
+            parameters.push(Parameter {
+                name: name.clone(),
+                var: Var::symbol(name),
+                value: None,
+                unit: None,
+                description: None,
+                loc: None,
+                implicit: true,
+                dimension: None,
+            });
+        }
+    }
+}
+
+impl Reader<'_> {
     fn coordinates(
         &self,
         item: Option<&DeItem>,
