@@ -8,6 +8,7 @@ use mdof_algebra::calculus::{self, partial, substitute, time_derivative, TimeDep
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{print, RatFunc, Var};
 use mdof_input::schema::{Coordinate, Energies, Loc, Problem};
+use std::borrow::Cow;
 use std::collections::HashMap;
 
 /// The worked terms of Lagrange's equation for one coordinate.
@@ -104,7 +105,6 @@ impl TimeDependence for Motion<'_> {
 /// Lagrange's equation for each coordinate of the energies, the static equilibrium, and the linear system about it (cross-checked against the full non-linear equations).
 pub(crate) fn derive(problem: &Problem, energies: &Energies) -> Result<Derivation, Error> {
     let coords = &problem.coordinates;
-    let n = coords.len();
     let moving = problem.base_motion();
     let motion = Motion {
         coordinates: coords,
@@ -116,134 +116,19 @@ pub(crate) fn derive(problem: &Problem, energies: &Energies) -> Result<Derivatio
         .flat_map(|m| [m.0, m.1, m.2])
         .map(|v| (v, RatFunc::zero()))
         .collect();
-    let t = &energies.kinetic.value;
-    let u = &energies.potential.value;
-    let zero = RatFunc::zero();
-    let d = energies.dissipation.as_ref().map_or(&zero, |e| &e.value);
-
-    let mut terms = Vec::with_capacity(n);
-    for (i, c) in coords.iter().enumerate() {
-        let momentum = partial(t, c.velocity);
-        let momentum_rate = time_derivative(&momentum, &motion);
-        let kinetic_gradient = partial(t, c.var);
-        let potential_gradient = partial(u, c.var);
-        let dissipation_gradient = partial(d, c.velocity);
-        let force = energies.forces[i]
-            .as_ref()
-            .map_or_else(RatFunc::zero, |f| f.value.clone());
-        let lhs = momentum_rate
-            .sub(&kinetic_gradient)
-            .add(&potential_gradient)
-            .add(&dissipation_gradient);
-        terms.push(LagrangeTerms {
-            momentum,
-            momentum_rate,
-            kinetic_gradient,
-            potential_gradient,
-            dissipation_gradient,
-            force,
-            lhs,
-        });
-    }
-
+    let forms = Forms::of(energies);
+    let terms = lagrange_terms(energies, &forms, &motion);
     let gradient: Vec<RatFunc> = terms
         .iter()
         .map(|t| substitute(&t.potential_gradient, &still))
         .collect();
     let (equilibrium, source) = equilibrium(problem, &gradient)?;
-
-    // the point of linearisation: q = q0, q' = 0, q'' = 0
-    let mut at: HashMap<Var, RatFunc> = HashMap::new();
-    for (c, q0) in coords.iter().zip(&equilibrium) {
-        at.insert(c.var, q0.clone());
-        at.insert(c.velocity, RatFunc::zero());
-        at.insert(c.acceleration, RatFunc::zero());
-    }
-    at.extend(still.clone());
-    // an energy with a velocity or a coordinate in a denominator may be undefined there
-    let kinetic_loc = &energies.kinetic.loc;
-    let undefined = |what: &str, at: &Loc| Error::UndefinedAtEquilibrium {
-        what: what.to_string(),
-        at: at.clone(),
-    };
-    let at_point = |f: &RatFunc, what: &str, loc: &Loc| {
-        calculus::try_substitute(f, &at).ok_or_else(|| undefined(what, loc))
-    };
-    let hessian = |f: &RatFunc, by_velocity: bool, what: &str, loc: &Loc| {
-        let var = |c: &Coordinate| if by_velocity { c.velocity } else { c.var };
-        let first: Vec<RatFunc> = coords.iter().map(|c| partial(f, var(c))).collect();
-        let mut rows = Vec::with_capacity(n);
-        for d in &first {
-            let row: Result<Vec<RatFunc>, Error> = coords
-                .iter()
-                .map(|c| at_point(&partial(d, var(c)), what, loc))
-                .collect();
-            rows.push(row?);
-        }
-        Ok::<Matrix, Error>(Matrix::from_rows(rows))
-    };
-    let dissipation_loc = energies
-        .dissipation
-        .as_ref()
-        .map_or(kinetic_loc, |e| &e.loc);
-    let mass = hessian(t, true, "kinetic energy", kinetic_loc)?;
-    let stiffness = hessian(u, false, "potential energy", &energies.potential.loc)?;
-    let damping = hessian(d, true, "dissipation function", dissipation_loc)?;
-    // a base motion h moves the equations by its linear terms: the forces k h + c h' (+ m h'')
-    let mut forces: Vec<RatFunc> = Vec::with_capacity(n);
-    for (i, x) in terms.iter().enumerate() {
-        let loc = energies.forces[i].as_ref().map_or(kinetic_loc, |f| &f.loc);
-        let mut f = at_point(&x.force, "generalised force", loc)?;
-        for v in moving.iter().flat_map(|m| [m.0, m.1, m.2]) {
-            let rate = at_point(&partial(&x.lhs, v), "equation of motion", kinetic_loc)?;
-            f = f.sub(&rate.mul(&RatFunc::var(v)));
-        }
-        forces.push(f);
-    }
-
-    // cross-check: the linear part of each full equation gives the same matrices
-    for (i, term) in terms.iter().enumerate() {
-        for (j, c) in coords.iter().enumerate() {
-            let checks = [
-                (c.acceleration, mass.get(i, j), "mass"),
-                (c.velocity, damping.get(i, j), "damping"),
-                (c.var, stiffness.get(i, j), "stiffness"),
-            ];
-            for (v, expected, what) in checks {
-                let got = at_point(&partial(&term.lhs, v), "equation of motion", kinetic_loc)?;
-                if &got != expected {
-                    return Err(Error::NotQuadratic {
-                        detail: format!(
-                            "the {what} term of the equation for {} does not follow from a quadratic form: \
-                             the linearised equation gives {} where d2/d{}d{} gives {}",
-                            c.name,
-                            print::text(&got),
-                            coords[i].name,
-                            c.name,
-                            print::text(expected)
-                        ),
-                        at: energies.kinetic.loc.clone(),
-                    });
-                }
-            }
-        }
-    }
-
-    let nonlinear = [t, u, d].iter().any(|f| !is_quadratic(f, coords));
+    let point = Point::at(coords, &equilibrium, &still);
+    let linear = point.linear(&forms, &terms, energies, &moving)?;
+    point.cross_check(&terms, &linear, forms.kinetic_loc)?;
+    let nonlinear = forms.all().iter().any(|f| !is_quadratic(f, coords));
     let quadratic = if nonlinear {
-        let point: Vec<(Var, RatFunc)> = coords
-            .iter()
-            .zip(&equilibrium)
-            .flat_map(|(c, q0)| [(c.var, q0.clone()), (c.velocity, RatFunc::zero())])
-            .collect();
-        let expand = |f: &RatFunc, what: &str, loc: &Loc| {
-            calculus::taylor2(f, &point).ok_or_else(|| undefined(what, loc))
-        };
-        Some([
-            expand(t, "kinetic energy", kinetic_loc)?,
-            expand(u, "potential energy", &energies.potential.loc)?,
-            expand(d, "dissipation function", dissipation_loc)?,
-        ])
+        Some(quadratic_forms(coords, &equilibrium, &forms)?)
     } else {
         None
     };
@@ -253,13 +138,241 @@ pub(crate) fn derive(problem: &Problem, energies: &Energies) -> Result<Derivatio
         equilibrium_source: source,
         nonlinear,
         quadratic,
-        linear: Linear {
+        linear,
+    })
+}
+
+/// T, U and D (zero without a dissipation function), each with where it is written.
+struct Forms<'a> {
+    kinetic: &'a RatFunc,
+    potential: &'a RatFunc,
+    dissipation: Cow<'a, RatFunc>,
+    kinetic_loc: &'a Loc,
+    potential_loc: &'a Loc,
+    /// Where D is written, else where T is.
+    dissipation_loc: &'a Loc,
+}
+
+impl<'a> Forms<'a> {
+    fn of(energies: &'a Energies) -> Forms<'a> {
+        let kinetic_loc = &energies.kinetic.loc;
+        Forms {
+            kinetic: &energies.kinetic.value,
+            potential: &energies.potential.value,
+            dissipation: energies
+                .dissipation
+                .as_ref()
+                .map_or(Cow::Owned(RatFunc::zero()), |e| Cow::Borrowed(&e.value)),
+            kinetic_loc,
+            potential_loc: &energies.potential.loc,
+            dissipation_loc: energies
+                .dissipation
+                .as_ref()
+                .map_or(kinetic_loc, |e| &e.loc),
+        }
+    }
+
+    /// T, U and D.
+    fn all(&self) -> [&RatFunc; 3] {
+        [self.kinetic, self.potential, &self.dissipation]
+    }
+}
+
+/// Each coordinate's terms of Lagrange's equation, d/dt(dT/dq') - dT/dq + dU/dq + dD/dq' = Q.
+fn lagrange_terms(energies: &Energies, forms: &Forms, motion: &Motion) -> Vec<LagrangeTerms> {
+    let (t, u, d) = (forms.kinetic, forms.potential, &*forms.dissipation);
+    motion
+        .coordinates
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let momentum = partial(t, c.velocity);
+            let momentum_rate = time_derivative(&momentum, motion);
+            let kinetic_gradient = partial(t, c.var);
+            let potential_gradient = partial(u, c.var);
+            let dissipation_gradient = partial(d, c.velocity);
+            let force = energies.forces[i]
+                .as_ref()
+                .map_or_else(RatFunc::zero, |f| f.value.clone());
+            let lhs = momentum_rate
+                .sub(&kinetic_gradient)
+                .add(&potential_gradient)
+                .add(&dissipation_gradient);
+            LagrangeTerms {
+                momentum,
+                momentum_rate,
+                kinetic_gradient,
+                potential_gradient,
+                dissipation_gradient,
+                force,
+                lhs,
+            }
+        })
+        .collect()
+}
+
+fn undefined(what: &str, at: &Loc) -> Error {
+    Error::UndefinedAtEquilibrium {
+        what: what.to_string(),
+        at: at.clone(),
+    }
+}
+
+/// The point of linearisation: q = q0, q' = 0, q'' = 0, every base motion zero.
+struct Point<'a> {
+    coords: &'a [Coordinate],
+    at: HashMap<Var, RatFunc>,
+}
+
+impl<'a> Point<'a> {
+    fn at(
+        coords: &'a [Coordinate],
+        equilibrium: &[RatFunc],
+        still: &HashMap<Var, RatFunc>,
+    ) -> Point<'a> {
+        let mut at: HashMap<Var, RatFunc> = HashMap::new();
+        for (c, q0) in coords.iter().zip(equilibrium) {
+            at.insert(c.var, q0.clone());
+            at.insert(c.velocity, RatFunc::zero());
+            at.insert(c.acceleration, RatFunc::zero());
+        }
+        at.extend(still.clone());
+        Point { coords, at }
+    }
+
+    /// f at the point; an energy with a velocity or a coordinate in a denominator may be
+    /// undefined there.
+    fn value(&self, f: &RatFunc, what: &str, loc: &Loc) -> Result<RatFunc, Error> {
+        calculus::try_substitute(f, &self.at).ok_or_else(|| undefined(what, loc))
+    }
+
+    /// The Hessian of f in the velocities (or the coordinates) at the point.
+    fn hessian(
+        &self,
+        f: &RatFunc,
+        by_velocity: bool,
+        what: &str,
+        loc: &Loc,
+    ) -> Result<Matrix, Error> {
+        let var = |c: &Coordinate| if by_velocity { c.velocity } else { c.var };
+        let first: Vec<RatFunc> = self.coords.iter().map(|c| partial(f, var(c))).collect();
+        let mut rows = Vec::with_capacity(self.coords.len());
+        for d in &first {
+            let row: Result<Vec<RatFunc>, Error> = self
+                .coords
+                .iter()
+                .map(|c| self.value(&partial(d, var(c)), what, loc))
+                .collect();
+            rows.push(row?);
+        }
+        Ok(Matrix::from_rows(rows))
+    }
+
+    /// M, K and C as the Hessians of T, U and D, and the forces: Q at the point, moved by
+    /// a base motion h's linear terms k h + c h' (+ m h'').
+    fn linear(
+        &self,
+        forms: &Forms,
+        terms: &[LagrangeTerms],
+        energies: &Energies,
+        moving: &[(Var, Var, Var)],
+    ) -> Result<Linear, Error> {
+        let mass = self.hessian(forms.kinetic, true, "kinetic energy", forms.kinetic_loc)?;
+        let stiffness = self.hessian(
+            forms.potential,
+            false,
+            "potential energy",
+            forms.potential_loc,
+        )?;
+        let damping = self.hessian(
+            &forms.dissipation,
+            true,
+            "dissipation function",
+            forms.dissipation_loc,
+        )?;
+        let mut forces: Vec<RatFunc> = Vec::with_capacity(terms.len());
+        for (i, x) in terms.iter().enumerate() {
+            let loc = energies.forces[i]
+                .as_ref()
+                .map_or(forms.kinetic_loc, |f| &f.loc);
+            let mut f = self.value(&x.force, "generalised force", loc)?;
+            for v in moving.iter().flat_map(|m| [m.0, m.1, m.2]) {
+                let rate =
+                    self.value(&partial(&x.lhs, v), "equation of motion", forms.kinetic_loc)?;
+                f = f.sub(&rate.mul(&RatFunc::var(v)));
+            }
+            forces.push(f);
+        }
+        Ok(Linear {
             mass,
             damping,
             stiffness,
             forces,
-        },
-    })
+        })
+    }
+
+    /// The linear part of each full equation gives the same matrices.
+    fn cross_check(
+        &self,
+        terms: &[LagrangeTerms],
+        linear: &Linear,
+        kinetic_loc: &Loc,
+    ) -> Result<(), Error> {
+        let coords = self.coords;
+        for (i, term) in terms.iter().enumerate() {
+            for (j, c) in coords.iter().enumerate() {
+                let checks = [
+                    (c.acceleration, linear.mass.get(i, j), "mass"),
+                    (c.velocity, linear.damping.get(i, j), "damping"),
+                    (c.var, linear.stiffness.get(i, j), "stiffness"),
+                ];
+                for (v, expected, what) in checks {
+                    let got =
+                        self.value(&partial(&term.lhs, v), "equation of motion", kinetic_loc)?;
+                    if &got != expected {
+                        return Err(Error::NotQuadratic {
+                            detail: format!(
+                                "the {what} term of the equation for {} does not follow from a quadratic form: \
+                                 the linearised equation gives {} where d2/d{}d{} gives {}",
+                                c.name,
+                                print::text(&got),
+                                coords[i].name,
+                                c.name,
+                                print::text(expected)
+                            ),
+                            at: kinetic_loc.clone(),
+                        });
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The second-order Taylor polynomials of T, U and D about the equilibrium (q = q0, q' = 0).
+fn quadratic_forms(
+    coords: &[Coordinate],
+    equilibrium: &[RatFunc],
+    forms: &Forms,
+) -> Result<[RatFunc; 3], Error> {
+    let point: Vec<(Var, RatFunc)> = coords
+        .iter()
+        .zip(equilibrium)
+        .flat_map(|(c, q0)| [(c.var, q0.clone()), (c.velocity, RatFunc::zero())])
+        .collect();
+    let expand = |f: &RatFunc, what: &str, loc: &Loc| {
+        calculus::taylor2(f, &point).ok_or_else(|| undefined(what, loc))
+    };
+    Ok([
+        expand(forms.kinetic, "kinetic energy", forms.kinetic_loc)?,
+        expand(forms.potential, "potential energy", forms.potential_loc)?,
+        expand(
+            &forms.dissipation,
+            "dissipation function",
+            forms.dissipation_loc,
+        )?,
+    ])
 }
 
 /// Whether f is a polynomial of degree <= 2 in the coordinates and velocities, free of kernels.
