@@ -1,9 +1,9 @@
 //! The answer keys: golden Markdown and LaTeX for every library problem, the committed
-//! sheets in solutions/ regenerated and compared (tests/math_clients.rs parses their math
-//! with KaTeX and MathJax). `UPDATE_GOLDEN=1 cargo test --test documents` rewrites the
-//! golden files; `mdof sheet --all -o solutions` rewrites solutions/.
+//! sheets in solutions/ regenerated and compared (tests/it/math_clients.rs parses their
+//! math with KaTeX and MathJax). `UPDATE_GOLDEN=1 cargo test --test it documents::`
+//! rewrites the golden files; `mdof sheet --all -o solutions` rewrites solutions/.
 
-mod common;
+use crate::common;
 use mdof_input::sheet::Sheet;
 use mdof_report::document;
 use mdof_report::keys::{files, key};
@@ -34,7 +34,7 @@ fn compare_or_update(path: &Path, generated: &str) {
     }
     let expected = std::fs::read_to_string(path).unwrap_or_else(|_| {
         panic!(
-            "{} is missing: run UPDATE_GOLDEN=1 cargo test --test documents",
+            "{} is missing: run UPDATE_GOLDEN=1 cargo test --test it documents::",
             path.display()
         )
     });

@@ -2,7 +2,7 @@
 //! with values computed independently by `scripts/forced_reference.py` (NumPy/SciPy, no mdof
 //! code), to the digits stated.
 
-mod common;
+use crate::common;
 use common::ex;
 use mdof_algebra::complex::Complex;
 use mdof_algebra::{RatFunc, Var};

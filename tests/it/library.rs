@@ -1,7 +1,7 @@
 //! The worked examples of the course (domain brief, section 5), as shipped in problems/:
 //! exact forms compared exactly, numbers to the digits the examples show.
 
-mod common;
+use crate::common;
 use common::{ex, fixed, matrix, solve};
 use mdof_algebra::print;
 use mdof_algebra::{Poly, RatFunc};

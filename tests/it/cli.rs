@@ -1,6 +1,6 @@
 //! The command line: `mdof solve` in text and JSON, output files, exit statuses.
 
-mod common;
+use crate::common;
 use common::ex;
 use serde_json::Value;
 use std::process::Command;

@@ -1,6 +1,7 @@
 //! The JSON contract: the committed schema is the one the output types generate, and the
 //! JSON of every library and regression problem validates against it.
-//! `UPDATE_GOLDEN=1 cargo test --test schema` rewrites `schema/solution.schema.json`.
+//! `UPDATE_GOLDEN=1 cargo test --test it schema::` rewrites
+//! `schema/solution.schema.json`.
 
 use mdof::{analyse, render, Problem};
 use serde_json::Value;
@@ -38,7 +39,7 @@ fn the_committed_schema_is_the_generated_one() {
     assert_eq!(
         committed(&path, &generated),
         generated,
-        "schema/solution.schema.json is stale: run UPDATE_GOLDEN=1 cargo test --test schema"
+        "schema/solution.schema.json is stale: run UPDATE_GOLDEN=1 cargo test --test it schema::"
     );
     let v: Value = serde_json::from_str(&generated).unwrap();
     assert_eq!(v["$schema"], "https://json-schema.org/draft/2020-12/schema");

@@ -444,7 +444,7 @@ fn the_json_follows_its_schema() {
     assert_eq!(
         std::fs::read_to_string(&path).unwrap(),
         generated,
-        "schema/check.schema.json is stale: UPDATE_GOLDEN=1 cargo test --test check"
+        "schema/check.schema.json is stale: UPDATE_GOLDEN=1 cargo test --test it check::"
     );
     let schema: serde_json::Value = serde_json::from_str(&generated).unwrap();
     let validator = jsonschema::validator_for(&schema).unwrap();

@@ -121,7 +121,7 @@ fn violations(package: &str, deps: &[String]) -> Vec<String> {
     let workspace: Vec<&str> = LAYERS.iter().map(|l| l.0).collect();
     let Some((_, below, external)) = LAYERS.iter().find(|l| l.0 == package) else {
         return vec![format!(
-            "{package} is not in the layering of tests/architecture.rs"
+            "{package} is not in the layering of tests/it/architecture.rs"
         )];
     };
     deps.iter()

@@ -1,7 +1,7 @@
 //! The free response of `[initial]`: exact forms worked by hand (the modal initial values
 //! q_r(0) = phi_r^T M x(0) / m_r), the numbers, the self-check, and the errors.
 
-mod common;
+use crate::common;
 use common::{ex, solve};
 use mdof_analysis::free::Motion;
 use mdof_analysis::{analyse, Analysis};

@@ -4,7 +4,7 @@
 //! the JSON keys `newton` and `stiffness_influence`, and every bad value of `[elements]`
 //! refused with its file, line, column, key and help (exit status 2).
 
-mod common;
+use crate::common;
 use common::{ex, matrix, solve};
 use mdof_model::mechanics::equations::equations_of_motion;
 use serde_json::Value;

@@ -3,7 +3,7 @@
 //! axes tick at round values, fixed ends and rigid-body modes are shown, every figure
 //! fits an A4 text width, and SVG and TikZ draw the same scene.
 
-mod common;
+use crate::common;
 use mdof_input::schema::Support;
 use mdof_model::methods::convergence::study;
 use mdof_report::block::Block;

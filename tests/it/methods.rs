@@ -1,7 +1,7 @@
 //! Matrix iteration (exact and numeric, with sweeping, highest mode, shifted form),
 //! Dunkerley, Rayleigh, whirling, beams from their formulas, and the lumping study.
 
-mod common;
+use crate::common;
 use common::{ex, fixed, matrix, solve};
 use mdof_algebra::RatFunc;
 use mdof_analysis::{analyse, Analysis};
