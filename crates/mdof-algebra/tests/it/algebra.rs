@@ -1,7 +1,7 @@
 //! The exact layer: parsing and printing round trips, canonical forms, calculus,
 //! determinants (Bareiss against the tridiagonal recurrence), factorisation.
 
-mod common;
+use crate::common;
 use common::ex;
 use mdof_algebra::calculus::{partial, substitute, taylor2};
 use mdof_algebra::matrix::{bareiss, det_poly, Matrix};

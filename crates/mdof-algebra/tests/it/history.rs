@@ -1,15 +1,42 @@
 //! Canonical forms and printed text do not depend on which symbols the process met
-//! first. This binary is its own process: it interns names in an adversarial order
-//! before building anything from them.
+//! first. Each test runs in a process of its own (`alone`: the test binary started again for
+//! that test only), so that it interns names in an adversarial order before anything else
+//! of the suite has interned them.
 
-mod common;
+use crate::common;
 use common::ex;
 use mdof_algebra::print;
 use mdof_algebra::{RatFunc, Var};
 use pretty_assertions::assert_eq;
 
+/// Whether the test `name` of this module is in its process of its own. If not, runs this
+/// binary again for that test only (`--exact`, one thread, `MDOF_ALONE` set), checks that it
+/// ran and passed, and returns false: the caller returns at once.
+fn alone(name: &str) -> bool {
+    let module = module_path!().split_once("::").map_or("", |m| m.1);
+    let test = format!("{module}::{name}");
+    if std::env::var("MDOF_ALONE").is_ok_and(|t| t == test) {
+        return true;
+    }
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([test.as_str(), "--exact", "--test-threads=1"])
+        .env("MDOF_ALONE", &test)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && stdout.contains("test result: ok. 1 passed"),
+        "{test} alone:\n{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    false
+}
+
 #[test]
 fn adversarial_interning_order_changes_nothing() {
+    if !alone("adversarial_interning_order_changes_nothing") {
+        return;
+    }
     // first use in reverse alphabetical order: interning order is the opposite of names'
     for name in ["zz", "x", "k2", "k10", "k1", "b", "a", "A"] {
         Var::symbol(name);
@@ -38,6 +65,9 @@ fn adversarial_interning_order_changes_nothing() {
 
 #[test]
 fn kernels_order_by_their_printed_text() {
+    if !alone("kernels_order_by_their_printed_text") {
+        return;
+    }
     // sin(q) interned before cos(p): kernels still order cos(p) < sin(q)
     let s = ex("sin(q)");
     let c = ex("cos(p)");

@@ -1,7 +1,7 @@
 //! GCDs on polynomials in many symbols finish: sums of several of 19 symbols as masses
 //! and springs made the pseudo-remainder sequence try to allocate hundreds of gigabytes.
 
-mod common;
+use crate::common;
 use common::ex;
 use mdof_algebra::gcd::gcd;
 use mdof_algebra::matrix::Matrix;

@@ -1,7 +1,6 @@
 //! Property tests of the exact layer: ring laws, one canonical form, derivative rules,
 //! and exact evaluation of the canonical form agreeing with evaluating the tree.
 
-mod common;
 use mdof_algebra::calculus::partial;
 use mdof_algebra::canon::canonical;
 use mdof_algebra::parse::{parse, Expr, ExprKind};

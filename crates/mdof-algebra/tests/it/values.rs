@@ -1,7 +1,7 @@
 //! The value types as Rust values: operators by reference and by value agree with the
 //! methods, `Display` is the problem-file text, `FromStr` parses it back.
 
-mod common;
+use crate::common;
 use common::ex;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::rational::NonZeroQ;
