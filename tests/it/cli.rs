@@ -272,31 +272,6 @@ fn answer_keys_from_the_command_line() {
 }
 
 #[test]
-fn a_sheet_with_a_missing_problem_says_where() {
-    let dir = std::env::temp_dir().join(format!("mdof-sheet-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let sheet = dir.join("bad.toml");
-    std::fs::write(
-        &sheet,
-        "title = \"T\"\nproblems = [\n  \"nowhere.toml\",\n]\n",
-    )
-    .unwrap();
-    let (status, _, err) = mdof(&[
-        "sheet",
-        sheet.to_str().unwrap(),
-        "-o",
-        dir.join("x").to_str().unwrap(),
-    ]);
-    assert_eq!(status, 2);
-    assert!(
-        err.contains("no problem file at")
-            && err.contains(":3:3")
-            && err.contains("key `problems[0]`"),
-        "{err}"
-    );
-}
-
-#[test]
 fn beam_convergence_study() {
     let (status, out, _) = mdof(&["beam-convergence", "--stations", "2,8", "--format", "json"]);
     assert_eq!(status, 0);

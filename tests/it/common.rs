@@ -66,8 +66,8 @@ pub fn diff(expected: &str, actual: &str) -> String {
             j += 1;
         }
     }
-    if expected.ends_with('\n') != actual.ends_with('\n') {
-        ops.push(('!', a.len(), "(the two differ in the newline at the end)"));
+    if ops.iter().all(|o| o.0 == ' ') && expected != actual {
+        ops.push(('!', a.len(), "(the two differ only in their line ends)"));
     }
     let near = |k: usize| {
         ops[k.saturating_sub(2)..(k + 3).min(ops.len())]

@@ -2,7 +2,8 @@
 //! consistent and solves without a warning; a parameter whose unit does not fit its use, an
 //! energy whose terms differ in dimension, a matrix or a force of the wrong dimension are
 //! refused with status 2 naming the key; a bare number used as a dimensioned quantity is a
-//! warning (on standard error and in the JSON notes, never in the worked solution).
+//! warning (on standard error and in the JSON notes, never in the worked solution). More
+//! refusals are the cases `tests/errors/dimensions-*.toml`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -150,53 +151,6 @@ fn every_library_and_regression_problem_is_consistent_and_warns_of_nothing() {
 }
 
 #[test]
-fn a_mass_in_kilonewtons_is_refused() {
-    let toml = SPRINGS.replace("m1 = \"2 kg\"", "m1 = \"2 kN\"");
-    let e = refused(
-        "mass-in-kn",
-        &toml,
-        "`m1` is a force (`2 kN`) but it multiplies `x1'^2/2` in the kinetic energy, where a mass is expected",
-        4,
-        6,
-        "parameters.m1",
-    );
-    assert!(e.contains("write `m1` in kg"), "{e}");
-}
-
-#[test]
-fn a_mass_in_newtons_per_metre_is_refused() {
-    let toml = r#"coordinates = ["x"]
-[parameters]
-m = "1 N/m"
-k = "100 N/m"
-[energies]
-kinetic = "1/2*m*x'^2"
-potential = "1/2*k*x^2"
-"#;
-    refused(
-        "mass-in-n-per-m",
-        toml,
-        "`m` is a stiffness (`1 N/m`) but it multiplies `x'^2/2` in the kinetic energy, where a mass is expected",
-        3,
-        5,
-        "parameters.m",
-    );
-}
-
-#[test]
-fn a_stiffness_in_rpm_is_refused() {
-    let toml = SPRINGS.replace("k1 = \"1 kN/m\"", "k1 = \"35 rpm\"");
-    refused(
-        "stiffness-in-rpm",
-        &toml,
-        "`k1` is a speed of rotation (`35 rpm`) but it multiplies `x1^2/2` in the potential energy, where a stiffness is expected",
-        6,
-        6,
-        "parameters.k1",
-    );
-}
-
-#[test]
 fn an_inhomogeneous_potential_is_refused_with_two_of_its_terms() {
     let toml = r#"coordinates = ["x"]
 [parameters]
@@ -217,27 +171,6 @@ potential = "1/2*k*x^2 + m*g*x^2"
     );
     // m*g*x is an energy
     solves("homogeneous", &toml.replace("m*g*x^2", "m*g*x"));
-}
-
-#[test]
-fn arguments_of_functions_are_pure_numbers() {
-    let toml = r#"coordinates = ["x"]
-[parameters]
-m = "1 kg"
-k = "100 N/m"
-g = "9.81 m/s^2"
-[energies]
-kinetic = "1/2*m*x'^2"
-potential = "1/2*k*x^2 - m*g*cos(x)"
-"#;
-    refused(
-        "cos-of-a-length",
-        toml,
-        "the argument of cos in the potential energy must be a pure number (or an angle), but `x` is a length (m)",
-        8,
-        34,
-        "energies.potential",
-    );
 }
 
 #[test]
@@ -273,22 +206,6 @@ fn a_bare_shaft_diameter_is_read_in_metres_with_a_warning() {
     // with the unit, nothing to say
     let fixed = solves("shaft-mm", &SHAFT.replace("d = \"25\"", "d = \"25 mm\""));
     assert!(fixed.stderr.is_empty(), "{}", fixed.stderr);
-}
-
-#[test]
-fn a_dimension_comes_through_a_chain_of_definitions() {
-    // G in kg: it reaches the energy through k = G*J/L
-    let toml = SHAFT
-        .replace("G = \"80 GPa\"", "G = \"80 kg\"")
-        .replace("d = \"25\"", "d = \"25 mm\"");
-    refused(
-        "modulus-in-kg",
-        &toml,
-        "`G` is a mass (`80 kg`) but it is used in `k = G*J/L`, where a pressure or modulus is expected",
-        5,
-        5,
-        "parameters.G",
-    );
 }
 
 #[test]

@@ -1,14 +1,14 @@
 //! Element networks: the library's real systems against answers computed independently
 //! (numpy and sympy, by hand-built matrices, reflected inertias and load sharing; the
 //! script is in the comments of each test), the three routes to the equations of motion,
-//! the JSON keys `newton` and `stiffness_influence`, and every bad value of `[elements]`
-//! refused with its file, line, column, key and help (exit status 2).
+//! the JSON keys `newton` and `stiffness_influence`; every bad value of `[elements]` is
+//! refused with its file, line, column, key and help (exit status 2): the cases
+//! `tests/errors/elements-*.toml`.
 
 use crate::common;
 use common::{ex, matrix, solve};
 use mdof_model::mechanics::equations::equations_of_motion;
 use serde_json::Value;
-use std::process::Command;
 
 fn hz(a: &mdof::Analysis) -> Vec<f64> {
     a.modes.iter().map(|m| m.hz().expect("numeric")).collect()
@@ -338,172 +338,6 @@ fn every_element_problem_has_its_sketch() {
             assert!(q.contains("Elements."), "{name}");
         }
     }
-}
-
-// --- bad values ------------------------------------------------------------------------
-
-const HEAD: &str = "title = \"x\"\ncoordinates = [\"x1\", \"x2\"]\n[parameters]\nm = \"1 kg\"\nk = \"1 kN/m\"\nh = { unit = \"m\" }\n[elements]\n";
-
-fn refused(body: &str, message: &str, line: usize, key: &str) {
-    let text = format!("{HEAD}{body}");
-    let dir = std::env::temp_dir().join(format!("mdof-elements-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!(
-        "case-{line}-{}.toml",
-        key.replace(['[', ']', '.'], "_")
-    ));
-    std::fs::write(&path, &text).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_mdof"))
-        .args(["solve", path.to_str().unwrap()])
-        .output()
-        .unwrap();
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(2), "{text}\n{err}");
-    assert!(err.contains(message), "expected `{message}` in:\n{err}");
-    assert!(
-        err.contains(&format!("{}:{line}:", path.display())),
-        "expected line {line} in:\n{err}"
-    );
-    if !key.is_empty() {
-        assert!(
-            err.contains(&format!("(key `{key}`)")),
-            "expected key `{key}` in:\n{err}"
-        );
-    }
-    assert!(err.contains("= help: "), "{err}");
-    assert!(!err.contains("panicked"), "{err}");
-}
-
-const MASSES: &str = "masses = [{ at = \"x1\", mass = \"m\" }, { at = \"x2\", mass = \"m\" }]\n";
-
-#[test]
-fn bad_elements_are_refused_where_they_are() {
-    refused(
-        "masses = [{ at = \"x1\", mass = \"m\" }]\n",
-        "`x2` has no mass or inertia",
-        8,
-        "elements.masses",
-    );
-    refused(
-        "masses = [{ at = \"x1 + x2\", mass = \"m\" }]\n",
-        "a mass moves with one coordinate",
-        8,
-        "elements.masses[0].at",
-    );
-    refused(
-        "masses = [{ at = \"x1\", mass = \"m\", inertia = \"m\" }]\n",
-        "has both `mass` and `inertia`",
-        8,
-        "elements.masses[0]",
-    );
-    refused(
-        "masses = [{ at = \"x1\", weight = \"m\" }]\n",
-        "unknown key `weight`",
-        8,
-        "elements.masses[0]",
-    );
-    refused(
-        "springs = [{ from = \"ground\", to = \"x1\", k = \"k\" }]\n",
-        "[elements] has no masses",
-        7,
-        "elements",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x3\", k = \"k\" }}]\n"),
-        "unknown end `x3`",
-        9,
-        "elements.springs[0].to",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1*x2\", k = \"k\" }}]\n"),
-        "is not linear in the coordinates",
-        9,
-        "elements.springs[0].to",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1 - 0.1\", k = \"k\" }}]\n"),
-        "not a coordinate's displacement",
-        9,
-        "elements.springs[0].to",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"h\", k = \"k\" }}]\n"),
-        "joins two fixed ends",
-        9,
-        "elements.springs[0]",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"x1\", to = \"x1\", k = \"k\" }}]\n"),
-        "joins a point to itself",
-        9,
-        "elements.springs[0]",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"m\", to = \"x1\", k = \"k\" }}]\n"),
-        "has a value, so it cannot be a moving ground",
-        9,
-        "elements.springs[0].from",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1\", k = \"x2\" }}]\n"),
-        "cannot depend on the coordinate `x2`",
-        9,
-        "elements.springs[0].k",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1\", k = \"-k\" }}]\n"),
-        "a stiffness must be positive",
-        9,
-        "elements.springs[0].k",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1\", k = {{ shear = {{ G = \"1\" }} }} }}]\n"),
-        "unknown stiffness formula `shear`",
-        9,
-        "elements.springs[0].k",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1\", k = {{ bending = {{ support = \"pinned\", EI = \"1\", L = \"1\" }} }} }}]\n"),
-        "unknown support `pinned`",
-        9,
-        "elements.springs[0].k.bending.support",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1\", k = {{ axial = {{ E = \"200 GPa\", A = \"1 mm^2\" }} }} }}]\n"),
-        "has no `L`",
-        9,
-        "elements.springs[0].k.axial",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1\", k = \"2 kg\" }}]\n"),
-        "where a stiffness (N/m) is expected",
-        9,
-        "elements.springs[0].k",
-    );
-    refused(
-        &format!("{MASSES}springs = [{{ from = \"ground\", to = \"x1\", k = {{ axial = {{ E = \"200 GPa\", A = \"1 mm\", L = \"1 m\" }} }} }}]\n"),
-        "where an area (m^2) is expected",
-        9,
-        "elements.springs[0].k.axial.A",
-    );
-    refused(
-        &format!("{MASSES}dampers = [{{ from = \"ground\", to = \"x1\" }}]\n"),
-        "has no `c`",
-        9,
-        "elements.dampers[0]",
-    );
-    refused(
-        &format!("{MASSES}forces = [{{ at = \"ground\", force = \"1\" }}]\n"),
-        "the ground does not move",
-        9,
-        "elements.forces[0].at",
-    );
-    refused(
-        &format!("{MASSES}springs = \"k\"\n"),
-        "`elements.springs` must be a list",
-        9,
-        "elements.springs",
-    );
 }
 
 #[test]

@@ -17,6 +17,7 @@ mod cli;
 mod dimensions;
 mod documents;
 mod elements;
+mod error_cases;
 mod errors;
 mod escaping;
 mod figures;

@@ -1,7 +1,8 @@
 //! `mdof variants` and the `[variants]` section: the same seed gives the same bytes in any
 //! folder, the variants are distinct and inside their ranges, `nice` is honoured (every
 //! variant's omega^2 checked exactly), the CSV and the Moodle quiz give the solved values,
-//! and every bad value of `[variants]` is refused at its line and column with status 2.
+//! and every bad value of `[variants]` is refused at its line and column with status 2 (the
+//! cases `tests/errors/variants-*.toml`).
 
 use mdof::Problem;
 use mdof_analysis::analyse;
@@ -477,31 +478,6 @@ fn a_tolerance_option_sets_the_quiz_tolerance() {
 }
 
 #[test]
-fn a_problem_without_variants_is_refused() {
-    let dir = scratch("none");
-    let plain = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/problems/two-masses-three-springs.toml"
-    );
-    let r = mdof(&[
-        "variants",
-        plain,
-        "--count",
-        "2",
-        "-o",
-        dir.to_str().unwrap(),
-    ]);
-    assert_eq!(r.status, 2);
-    assert!(
-        r.stderr.contains("the problem has no [variants] section"),
-        "{}",
-        r.stderr
-    );
-    assert!(r.stderr.contains("= help: "));
-    assert!(r.stdout.is_empty());
-}
-
-#[test]
 fn the_section_is_read_as_written() {
     let p = Problem::from_path(LIBRARY).unwrap();
     let spec = p.variants.unwrap();
@@ -539,159 +515,6 @@ fn with_variants(body: &str) -> String {
     let text = std::fs::read_to_string(LIBRARY).unwrap();
     let start = text.find("[variants]").unwrap();
     format!("{}[variants]\n{body}\n", &text[..start])
-}
-
-/// Line and column (1-based) of the first `needle` after `[variants]`.
-fn position(text: &str, needle: &str) -> (usize, usize) {
-    let from = text.find("[variants]").unwrap();
-    let at = from + text[from..].find(needle).unwrap();
-    let line = text[..at].matches('\n').count() + 1;
-    let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1) + 1;
-    (line, col)
-}
-
-fn expect_error(name: &str, text: &str, message: &str, at: &str, key: &str) {
-    let dir = scratch(&format!("error-{name}"));
-    let file = dir.join("problem.toml");
-    std::fs::write(&file, text).unwrap();
-    let r = mdof(&[
-        "variants",
-        file.to_str().unwrap(),
-        "--count",
-        "2",
-        "-o",
-        dir.join("out").to_str().unwrap(),
-        "--no-pdf",
-    ]);
-    assert_eq!(r.status, 2, "{name}: {}", r.stderr);
-    assert!(r.stdout.is_empty());
-    assert!(r.stderr.starts_with("error: "), "{}", r.stderr);
-    assert!(
-        r.stderr.contains(message),
-        "{name}: expected `{message}` in:\n{}",
-        r.stderr
-    );
-    let (line, col) = position(text, at);
-    let place = format!("--> {}:{line}:{col}", file.display());
-    assert!(
-        r.stderr.contains(&place),
-        "{name}: expected `{place}` in:\n{}",
-        r.stderr
-    );
-    assert!(
-        r.stderr.contains(&format!("(key `{key}`)")),
-        "{name}: key `{key}` in:\n{}",
-        r.stderr
-    );
-    assert!(
-        r.stderr.contains("= help: "),
-        "{name}: no help:\n{}",
-        r.stderr
-    );
-    assert!(!r.stderr.contains("panicked"));
-    assert!(!dir.join("out").exists(), "{name}: wrote output");
-}
-
-#[test]
-fn every_bad_value_is_refused_at_its_place() {
-    let cases: &[(&str, &str, &str, &str, &str)] = &[
-        ("not-a-parameter", "m3 = [\"1 kg\"]", "`m3` is not a parameter", "m3", "variants.m3"),
-        ("coordinate", "x1 = [\"1 kg\"]", "`x1` is a coordinate, not a parameter", "x1", "variants.x1"),
-        ("misspelt", "m11 = [\"1 kg\"]", "did you mean `m1`?", "m11", "variants.m11"),
-        ("dimension", "m1 = [\"1 kg\", \"100 N/m\"]", "`N/m` is the unit of a stiffness (N/m), but `m1` is a mass (kg)", "\"100 N/m\"", "variants.m1[1]"),
-        ("range-dimension", "k1 = { from = \"1 kg\", to = \"4 kg\", step = \"1 kg\" }", "`kg` is the unit of a mass (kg), but `k1` is a stiffness (N/m)", "\"1 kg\"", "variants.k1.from"),
-        ("no-unit", "m1 = [2, 3]", "this value has no unit, but `m1` is a mass (kg)", "2", "variants.m1[0]"),
-        ("expression", "m1 = [\"2*m2\"]", "a value of a variant is a number, not an expression", "\"2*m2\"", "variants.m1[0]"),
-        ("empty-range", "m1 = { from = \"4 kg\", to = \"1 kg\", step = \"1 kg\" }", "the range of `m1` is empty: `to` is below `from`", "\"1 kg\"", "variants.m1.to"),
-        ("zero-step", "m1 = { from = \"1 kg\", to = \"4 kg\", step = \"0 kg\" }", "the step of `m1` is not positive", "\"0 kg\"", "variants.m1.step"),
-        ("negative-step", "m1 = { from = \"1 kg\", to = \"4 kg\", step = \"-1 kg\" }", "the step of `m1` is not positive", "\"-1 kg\"", "variants.m1.step"),
-        ("range-too-long", "k1 = { from = \"1 N/m\", to = \"1000 kN/m\", step = \"1 N/m\" }", "the range of `k1` has 1000000 values, more than the 100000 mdof searches", "\"1 N/m\" }", "variants.k1.step"),
-        ("too-many", "m1 = { from = \"1 kg\", to = \"4 kg\", step = \"1 kg\" }\nk1 = { from = \"1 N/m\", to = \"100 kN/m\", step = \"1 N/m\" }", "[variants] describes 400000 combinations of values, more than the 100000 mdof searches", "{ from = \"1 N/m\"", "variants.k1"),
-        ("unknown-range-key", "m1 = { from = \"1 kg\", to = \"4 kg\", stride = \"1 kg\" }", "unknown key `stride` in the range of `m1`", "stride", "variants.m1.stride"),
-        ("missing-step", "m1 = { from = \"1 kg\", to = \"4 kg\" }", "the range of `m1` has no `step`", "{ from", "variants.m1"),
-        ("empty-list", "m1 = []", "the list of values of `m1` is empty", "[]", "variants.m1"),
-        ("repeated", "m1 = [\"1 kg\", \"1000 g\"]", "`1000 g` is the value `1 kg` again", "\"1000 g\"", "variants.m1[1]"),
-        ("not-range-or-list", "m1 = \"2 kg\"", "the values of `m1` must be a range or a list", "\"2 kg\"", "variants.m1"),
-        ("unknown-nice", "m1 = [\"1 kg\"]\nnice = \"pretty\"", "unknown criterion `pretty`", "\"pretty\"", "variants.nice"),
-        ("nice-not-string", "m1 = [\"1 kg\"]\nnice = true", "`nice` must be a string", "true", "variants.nice"),
-        ("unknown-answer", "m1 = [\"1 kg\"]\nanswers = [\"modes\"]", "unknown entry of `answers`", "\"modes\"", "variants.answers"),
-        ("empty-answers", "m1 = [\"1 kg\"]\nanswers = []", "`answers` is empty", "[]", "variants.answers"),
-        ("nothing-varied", "nice = \"rational\"", "[variants] varies no parameter", "[variants]", "variants"),
-        ("zero-mass", "m1 = [\"1 kg\", \"0 kg\"]", "this value of `m1` is zero, but `m1` is a mass, which is positive", "\"0 kg\"", "variants.m1[1]"),
-        ("negative-mass", "m1 = [\"-1 kg\", \"1 kg\"]", "this value of `m1` is negative, but `m1` is a mass, which is positive", "\"-1 kg\"", "variants.m1[0]"),
-        ("range-from-zero", "k1 = { from = \"0 N/m\", to = \"400 N/m\", step = \"100 N/m\" }", "this value of `k1` is zero, but `k1` is a stiffness, which is positive", "\"0 N/m\"", "variants.k1.from"),
-        ("expression-with-unit", "m1 = [\"2*3 kg\"]", "a value of a variant is a number, not an expression", "\"2*3 kg\"", "variants.m1[0]"),
-        ("fraction", "m1 = [\"1/4 kg\"]", "write the decimal, \"0.25 kg\"", "\"1/4 kg\"", "variants.m1[0]"),
-        ("no-decimal", "m1 = [\"1/3 kg\"]", "1/3 kg has no decimal form", "\"1/3 kg\"", "variants.m1[0]"),
-        ("huge", "m1 = [\"1e400 kg\"]", "this value of `m1` is too large for the numeric solution (about 1e400)", "\"1e400 kg\"", "variants.m1[0]"),
-    ];
-    for (name, body, message, at, key) in cases {
-        expect_error(name, &with_variants(body), message, at, key);
-    }
-    // a parameter without a value has nothing to vary
-    let text = with_variants("k2 = [\"100 N/m\"]").replace(
-        "k2 = { value = \"200 N/m\", description = \"spring between the masses\" }",
-        "k2 = { unit = \"N/m\", description = \"spring between the masses\" }",
-    );
-    expect_error(
-        "no-value",
-        &text,
-        "`k2` has no value in [parameters], so there is none to vary",
-        "k2",
-        "variants.k2",
-    );
-    // a derived parameter follows the ones it is derived from
-    let text = with_variants("k2 = [\"100 N/m\", \"200 N/m\"]")
-        .replace("k2 = { value = \"200 N/m\"", "k2 = { value = \"k1/2\"");
-    expect_error(
-        "derived",
-        &text,
-        "`k2` is derived from `k1` in [parameters] (`k2 = \"k1/2\"`), so it cannot be varied on its own",
-        "k2",
-        "variants.k2",
-    );
-    // a parameter without a unit takes numbers, never expressions
-    let text = with_variants("m1 = [\"2*3\", \"1\"]").replace("value = \"2 kg\"", "value = 2");
-    expect_error(
-        "unitless-expression",
-        &text,
-        "a value of a variant is a number, not an expression",
-        "\"2*3\"",
-        "variants.m1[0]",
-    );
-    // no help suggests an expression
-    for body in ["m1 = [\"2*3 kg\"]", "m1 = [\"1/3 kg\"]"] {
-        let dir = scratch("no-expression-help");
-        let file = dir.join("problem.toml");
-        std::fs::write(&file, with_variants(body)).unwrap();
-        let r = mdof(&["solve", file.to_str().unwrap()]);
-        assert_eq!(r.status, 2, "{}", r.stderr);
-        assert!(
-            !r.stderr.contains("expression without a unit"),
-            "{}",
-            r.stderr
-        );
-        assert!(!r.stderr.contains("(`1 kg`)"), "{}", r.stderr);
-    }
-    // not a table
-    let text = std::fs::read_to_string(LIBRARY).unwrap();
-    let start = text.find("[variants]").unwrap();
-    let top = format!("variants = 3\n{}", &text[..start]);
-    let dir = scratch("error-not-table");
-    let file = dir.join("p.toml");
-    std::fs::write(&file, &top).unwrap();
-    let r = mdof(&["solve", file.to_str().unwrap()]);
-    assert_eq!(r.status, 2);
-    assert!(
-        r.stderr.contains("`variants` must be a table"),
-        "{}",
-        r.stderr
-    );
-    assert!(
-        r.stderr.contains(&format!("--> {}:1:12", file.display())),
-        "{}",
-        r.stderr
-    );
 }
 
 #[test]
