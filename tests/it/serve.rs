@@ -64,6 +64,20 @@ impl Server {
         self.log.lock().unwrap().clone()
     }
 
+    /// The log once `done` holds of it, or as it is after 30 s: the server writes a request's
+    /// line before its reply, but the line reaches `log` through a pipe and a thread, which
+    /// may lag behind a busy machine.
+    fn log_when(&self, done: impl Fn(&str) -> bool) -> String {
+        let started = Instant::now();
+        loop {
+            let log = self.log();
+            if done(&log) || started.elapsed() > Duration::from_secs(30) {
+                return log;
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
+
     fn get(&self, path: &str) -> Reply {
         request(self.addr, "GET", path, &[], b"")
     }
@@ -327,7 +341,7 @@ fn the_api_answers_as_the_command_line_does() {
     assert!(reply.body.contains("\"budget_exceeded\""));
     assert!(reply.body == cli(&["solve", &file.to_string_lossy(), "--format", "json"]));
 
-    let log = server.log();
+    let log = server.log_when(|l| l.matches("POST /api/solve ").count() > problems.len());
     for line in [
         "GET /healthz 200 ",
         "POST /api/check 200 ",
@@ -422,7 +436,9 @@ fn bad_requests_are_refused_with_a_json_error() {
     let r = server.get("/api/nothing");
     assert_eq!(r.status, 404);
     assert!(r.json()["error"].is_string());
-    assert!(server.log().contains("POST /api/check 413 "));
+    assert!(server
+        .log_when(|l| l.contains("GET /api/nothing 404 "))
+        .contains("POST /api/check 413 "));
 }
 
 #[test]
