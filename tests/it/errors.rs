@@ -40,6 +40,19 @@ fn the_base_file_is_valid() {
     );
 }
 
+#[test]
+fn missing_file() {
+    let out = Command::new(env!("CARGO_BIN_EXE_mdof"))
+        .args(["solve", "no/such/file.toml"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let e = String::from_utf8(out.stderr).unwrap();
+    assert!(e.contains("cannot read `no/such/file.toml`"), "{e}");
+}
+
+// ---- files that are not problem files (issue 8) ----
+
 /// Runs `mdof ARGS` with a deadline (a regression must fail, not hang the suite).
 fn mdof_within(args: &[&str], seconds: u64) -> Failure {
     use std::process::Stdio;
