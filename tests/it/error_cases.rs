@@ -20,7 +20,7 @@
 //! kept byte for byte (`tests/errors/.gitattributes`): the lines and columns of the
 //! messages are those of the files as committed.
 
-use crate::common;
+use crate::diff;
 use std::collections::BTreeSet;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -191,7 +191,7 @@ fn check(name: &str) -> Vec<String> {
         Ok(expected) if expected == stderr => {}
         Ok(expected) => wrong.push(format!(
             "standard error differs from {name}.stderr (- expected, + now):\n{}",
-            common::diff(&expected, &stderr)
+            diff::lines(&expected, &stderr)
         )),
         Err(_) => wrong.push(format!("{name}.stderr is missing; it would be:\n{stderr}")),
     }

@@ -6,14 +6,15 @@
 //! `cargo test --test it MODULE::` (e.g. `cargo test --test it documents::`).
 //!
 //! Paths are relative to `CARGO_MANIFEST_DIR` (the repository root); the data stays beside
-//! this folder: `tests/golden/`, `tests/problems/`. `common` holds the helpers the modules
-//! share (`use crate::common;`).
+//! this folder: `tests/golden/`, `tests/problems/`, `tests/errors/`. `common` holds the
+//! helpers the modules share (`use crate::common;`), `diff` a line diff.
 
 mod common;
 
 mod architecture;
 mod check;
 mod cli;
+mod diff;
 mod dimensions;
 mod documents;
 mod elements;
@@ -23,6 +24,7 @@ mod escaping;
 mod figures;
 mod formats;
 mod free_response;
+mod golden;
 mod html;
 mod large;
 mod library;
