@@ -1,0 +1,238 @@
+//! The crate graph is the layering (ARCHITECTURE.md): each package of the workspace depends
+//! only on the packages below it, the external crates each may use are listed, and the
+//! library front `mdof` pulls in no command-line or server crate, not even transitively.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+/// Each package of the workspace, lowest first, with the workspace packages it may depend on
+/// and the external crates it may use.
+const LAYERS: &[(&str, &[&str], &[&str])] = &[
+    (
+        "mdof-algebra",
+        &[],
+        &["num-bigint", "num-rational", "num-traits", "num-integer"],
+    ),
+    (
+        "mdof-input",
+        &["mdof-algebra"],
+        &["num-bigint", "num-traits", "toml"],
+    ),
+    ("mdof-model", &["mdof-algebra", "mdof-input"], &["faer"]),
+    (
+        "mdof-analysis",
+        &["mdof-algebra", "mdof-input", "mdof-model"],
+        &["faer"],
+    ),
+    (
+        "mdof-report",
+        &["mdof-algebra", "mdof-input", "mdof-model", "mdof-analysis"],
+        &["faer", "serde", "serde_json", "schemars", "toml"],
+    ),
+    (
+        "mdof-check",
+        &[
+            "mdof-algebra",
+            "mdof-input",
+            "mdof-model",
+            "mdof-analysis",
+            "mdof-report",
+        ],
+        &["serde", "serde_json", "schemars", "toml"],
+    ),
+    (
+        "mdof",
+        &[
+            "mdof-algebra",
+            "mdof-input",
+            "mdof-model",
+            "mdof-analysis",
+            "mdof-report",
+            "mdof-check",
+        ],
+        &[],
+    ),
+    (
+        "mdof-serve",
+        &[
+            "mdof-algebra",
+            "mdof-input",
+            "mdof-model",
+            "mdof-analysis",
+            "mdof-report",
+            "mdof-check",
+            "mdof",
+        ],
+        &[
+            "serde_json",
+            "toml",
+            "tokio",
+            "hyper",
+            "hyper-util",
+            "http-body-util",
+        ],
+    ),
+    (
+        "mdof-cli",
+        &[
+            "mdof-algebra",
+            "mdof-input",
+            "mdof-model",
+            "mdof-analysis",
+            "mdof-report",
+            "mdof-check",
+            "mdof",
+            "mdof-serve",
+        ],
+        &["clap"],
+    ),
+];
+
+/// Crates the library front must not pull in, directly or through any dependency.
+const NOT_IN_THE_LIBRARY: &[&str] = &["clap", "tokio", "hyper", "hyper-util", "http-body-util"];
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The manifest of a workspace package.
+fn manifest(package: &str) -> toml::Table {
+    let path = if package == "mdof-cli" {
+        root().join("Cargo.toml")
+    } else {
+        root().join("crates").join(package).join("Cargo.toml")
+    };
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    text.parse().unwrap_or_else(|e| panic!("{path:?}: {e}"))
+}
+
+/// The names in a manifest's `[dependencies]` (not its dev-dependencies).
+fn dependencies(manifest: &toml::Table) -> Vec<String> {
+    manifest
+        .get("dependencies")
+        .and_then(|d| d.as_table())
+        .map(|t| t.keys().cloned().collect())
+        .unwrap_or_default()
+}
+
+/// What is wrong with a package's dependencies against the layering: a workspace package it
+/// may not depend on, or an external crate it may not use.
+fn violations(package: &str, deps: &[String]) -> Vec<String> {
+    let workspace: Vec<&str> = LAYERS.iter().map(|l| l.0).collect();
+    let Some((_, below, external)) = LAYERS.iter().find(|l| l.0 == package) else {
+        return vec![format!(
+            "{package} is not in the layering of tests/it/architecture.rs"
+        )];
+    };
+    deps.iter()
+        .filter_map(|d| {
+            if workspace.contains(&d.as_str()) {
+                (!below.contains(&d.as_str()))
+                    .then(|| format!("{package} depends on {d}, which is not below it"))
+            } else {
+                (!external.contains(&d.as_str()))
+                    .then(|| format!("{package} uses {d}, which its layer does not list"))
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn packages_depend_downwards_only() {
+    let mut found = Vec::new();
+    for (package, _, _) in LAYERS {
+        found.extend(violations(package, &dependencies(&manifest(package))));
+    }
+    assert!(
+        found.is_empty(),
+        "against the layering:\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn every_crate_of_the_workspace_is_in_the_layering() {
+    let members: Vec<String> = manifest("mdof-cli")["workspace"]["members"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| {
+            m.as_str()
+                .unwrap()
+                .trim_start_matches("crates/")
+                .to_string()
+        })
+        .collect();
+    let layered: BTreeSet<&str> = LAYERS.iter().map(|l| l.0).collect();
+    for m in &members {
+        assert!(layered.contains(m.as_str()), "{m} is not in the layering");
+    }
+    assert_eq!(members.len() + 1, LAYERS.len(), "members {members:?}");
+}
+
+/// Every package Cargo.lock says `package` depends on, directly or not.
+fn closure(lock: &toml::Table, package: &str) -> BTreeSet<String> {
+    let mut graph: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for p in lock["package"].as_array().unwrap() {
+        let deps: Vec<String> = p
+            .get("dependencies")
+            .and_then(|d| d.as_array())
+            .map(|d| {
+                d.iter()
+                    .map(|x| x.as_str().unwrap().split(' ').next().unwrap().to_string())
+                    .collect()
+            })
+            .unwrap_or_default();
+        graph
+            .entry(p["name"].as_str().unwrap().to_string())
+            .or_default()
+            .extend(deps);
+    }
+    let mut seen = BTreeSet::new();
+    let mut stack = vec![package.to_string()];
+    while let Some(p) = stack.pop() {
+        for d in graph.get(&p).into_iter().flatten() {
+            if seen.insert(d.clone()) {
+                stack.push(d.clone());
+            }
+        }
+    }
+    seen
+}
+
+#[test]
+fn the_library_builds_without_the_command_line_or_the_server() {
+    let lock: toml::Table = std::fs::read_to_string(root().join("Cargo.lock"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    let all = closure(&lock, "mdof");
+    assert!(all.contains("mdof-check"), "the closure of mdof: {all:?}");
+    for banned in NOT_IN_THE_LIBRARY {
+        assert!(!all.contains(*banned), "mdof pulls in {banned}");
+    }
+    // and the binary does pull them in, so the closure is real
+    let cli = closure(&lock, "mdof-cli");
+    assert!(cli.contains("clap") && cli.contains("tokio"), "{cli:?}");
+}
+
+#[test]
+fn the_algebra_crate_knows_nothing_of_mdof() {
+    assert!(dependencies(&manifest("mdof-algebra"))
+        .iter()
+        .all(|d| !d.starts_with("mdof")));
+}
+
+#[test]
+fn the_check_sees_an_upward_dependency() {
+    let deps = |names: &[&str]| names.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    assert_eq!(
+        violations("mdof-model", &deps(&["mdof-input", "mdof-report"])),
+        ["mdof-model depends on mdof-report, which is not below it"]
+    );
+    assert_eq!(
+        violations("mdof", &deps(&["mdof-check", "tokio"])),
+        ["mdof uses tokio, which its layer does not list"]
+    );
+    assert!(violations("mdof-cli", &deps(&["mdof", "clap"])).is_empty());
+}
