@@ -1,4 +1,4 @@
-"""Independent reference values for tests/response.rs (NumPy/SciPy, no mdof code).
+"""Independent reference values for tests/it/response.rs (NumPy/SciPy, no mdof code).
 
 Run: python3 scripts/forced_reference.py. Each block prints the numbers a test asserts, to
 more digits than the tests use.

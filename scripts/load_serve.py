@@ -34,7 +34,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 def heavy_problem():
     """Eight masses, each mass and spring a sum of three of sixteen symbols: the exact
-    frequency equation is over the work budget (tests/serve.rs has the same problem)."""
+    frequency equation is over the work budget (tests/it/serve.rs has the same problem)."""
     masses = ["a + b + c", "d + e + f", "g + h + l", "n + o + p", "q + r + s", "u + v + w",
               "a + e + z", "b + h + q"]
     springs = ["c + d + g", "f + l + n", "o + r + u", "p + s + w", "v + z + a", "e + q + b",

@@ -1,4 +1,4 @@
-"""Reference numbers for tests/large.rs from SciPy: a clamped lattice of 480 degrees of
+"""Reference numbers for tests/it/large.rs from SciPy: a clamped lattice of 480 degrees of
 freedom (M, K and Rayleigh damping C as Matrix Market files) with its 12 lowest modes by
 ARPACK's shift-invert eigsh (SuperLU), the 12-mode modal receptances with c_r = phi_r^T C
 phi_r and the direct receptances by spsolve at a few frequencies; and a free lattice of
