@@ -65,6 +65,10 @@ fn one(options: &CheckOptions) -> Result<Outcome, CommandError> {
     let target = output_target(options.output.as_deref(), &options.answers)?;
     let file = AnswerFile::load(&options.answers.to_string_lossy())?;
     let problem = batch::problem_of(&file, options.problem.as_deref())?;
+    if let Some(out) = options.output.as_deref().filter(|_| target.is_some()) {
+        let reads = [options.answers.as_path(), problem.source.path.as_ref()];
+        mdof_report::keys::files::Plan::reading(reads).claim(out, "-o")?;
+    }
     let analysis = analyse(problem).map_err(Diagnostic::from)?;
     let analysis = mdof_check::markable(analysis).map_err(CommandError::Unmarkable)?;
     let report = mdof_check::check(&analysis, &file, options.tolerance);

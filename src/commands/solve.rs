@@ -52,6 +52,7 @@ pub fn solve(options: &SolveOptions) -> Result<Outcome, CommandError> {
     let modes_target = output_target(options.modes_out.as_deref(), input)?;
     let target = output_target(options.output.as_deref(), input)?;
     let problem = Problem::load(&input.to_string_lossy())?;
+    claim_outputs(&problem, options)?;
     if options.format == SolveFormat::Tex {
         files::check_problem_latex(&problem)?;
     }
@@ -68,6 +69,35 @@ pub fn solve(options: &SolveOptions) -> Result<Outcome, CommandError> {
     let p = analysis.problem();
     outcome.warnings = p.warnings.iter().map(|w| w.render(&p.source)).collect();
     Ok(outcome)
+}
+
+/// The outputs against every file the problem reads (the problem file, its Matrix Market
+/// files) and against each other.
+fn claim_outputs(problem: &Problem, options: &SolveOptions) -> Result<(), CommandError> {
+    let mut plan = files::Plan::reading([options.file.as_path()]);
+    if let mdof_input::schema::System::MatrixFiles(m) = &problem.system {
+        for f in [Some(&m.mass), Some(&m.stiffness), m.damping.as_ref()]
+            .into_iter()
+            .flatten()
+        {
+            plan.read(&f.resolved);
+        }
+    }
+    let named = [
+        (options.modes_out.as_deref(), "--modes-out"),
+        (options.output.as_deref(), "-o"),
+    ];
+    for (path, what) in named {
+        if let Some(path) = path.filter(|p| !is_device(p)) {
+            plan.claim(path, what)?;
+        }
+    }
+    Ok(())
+}
+
+/// An existing device or pipe (`/dev/stdout`): written directly, never a file of the run.
+fn is_device(path: &std::path::Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
 }
 
 /// `--modes-out`: the computed modes of a model given by files, as a Matrix Market array.

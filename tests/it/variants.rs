@@ -699,3 +699,56 @@ fn a_sheet_of_variants_gives_each_variant_its_sheet_and_key() {
     assert!(e.contains("`seed` must be a whole number from 0"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn variants_never_overwrite_or_remove_their_input_or_each_other() {
+    let dir = scratch("no-overwrite");
+    let first = dir.join("first");
+    variants(Path::new(LIBRARY), 3, 1, &first);
+    let written = variant_files(&first);
+    // a variant given as the problem, its own folder the output: nothing is removed
+    let inside = dir.join("inside");
+    std::fs::create_dir_all(&inside).unwrap();
+    let input = inside.join("variant-09.toml");
+    std::fs::copy(first.join(&written[0]), &input).unwrap();
+    let before = tree(&inside);
+    let r = mdof(&[
+        "variants",
+        input.to_str().unwrap(),
+        "--count",
+        "2",
+        "-o",
+        inside.to_str().unwrap(),
+        "--no-pdf",
+    ]);
+    assert_eq!(r.status, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("holds the problem given"), "{}", r.stderr);
+    assert_eq!(tree(&inside), before, "the folder is as it was");
+    // the quiz onto one of the variant files: refused before anything is written
+    let again = dir.join("again");
+    let quiz = again.join(&written[0]);
+    let r = mdof(&[
+        "variants",
+        LIBRARY,
+        "--count",
+        "3",
+        "--seed",
+        "1",
+        "-o",
+        again.to_str().unwrap(),
+        "--moodle",
+        quiz.to_str().unwrap(),
+        "--no-pdf",
+    ]);
+    assert_eq!(r.status, 2, "{}", r.stderr);
+    assert!(
+        r.stderr
+            .contains("would be written twice, as a variant's problem file and as --moodle"),
+        "{}",
+        r.stderr
+    );
+    assert!(
+        !again.exists() || tree(&again).is_empty(),
+        "nothing written"
+    );
+}

@@ -11,6 +11,7 @@ use mdof_analysis::Lumped;
 use mdof_input::diagnostic::{describe_io, printable, Diagnostic, Source};
 use mdof_input::marking::Marking;
 use mdof_input::Problem;
+use mdof_report::keys::files;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::{mpsc, Arc, Mutex};
@@ -97,6 +98,17 @@ impl Problems {
             base: None,
             folder: folder.to_path_buf(),
             variants: Mutex::default(),
+        }
+    }
+
+    /// The problem files marked against: the problem's, or every variant file of the folder.
+    pub fn files(&self) -> Vec<PathBuf> {
+        match &self.base {
+            Some(a) => vec![PathBuf::from(&a.problem.source.path)],
+            None => variant_ids(&self.folder)
+                .iter()
+                .map(|id| self.folder.join(format!("variant-{id}.toml")))
+                .collect(),
         }
     }
 
@@ -547,6 +559,15 @@ impl From<Diagnostic> for FolderError {
     }
 }
 
+impl From<files::WriteError> for FolderError {
+    fn from(e: files::WriteError) -> Self {
+        match e {
+            files::WriteError::Input(d) => FolderError::Input(d),
+            files::WriteError::Io(why) => FolderError::Write(why),
+        }
+    }
+}
+
 /// What a folder is marked against: a problem file, analysed once, or a folder of the
 /// variants `mdof variants` wrote (each answer file naming its own).
 pub fn problems_at(problem: &Path) -> Result<Problems, FolderError> {
@@ -608,20 +629,19 @@ pub fn mark_folder(
             describe_io(&e)
         ))
     })?;
+    let mut plan = files::Plan::reading(files.iter().cloned().chain(problems.files()));
+    if let Some(path) = options.gradebook {
+        plan.claim(path, "--gradebook").map_err(FolderError::from)?;
+    }
     let rows = mark(&problems, &files, options.tolerance, options.seconds);
     let mut written = Vec::new();
     if let Some(path) = options.gradebook {
-        std::fs::write(path, gradebook(&rows, &problems)).map_err(|e| {
-            FolderError::Write(format!(
-                "cannot write `{}`: {}",
-                printable(&path.to_string_lossy()),
-                describe_io(&e)
-            ))
-        })?;
+        let target = files::output_target(path, &[])?;
+        files::write_target(&target, &gradebook(&rows, &problems))?;
         written.push(path.to_path_buf());
     }
     if let Some(folder) = options.feedback_dir {
-        written.extend(write_feedback(folder, &rows)?);
+        written.extend(write_feedback(folder, &rows, &mut plan)?);
     }
     let summary = summary(&rows, &problems);
     Ok(FolderMarks {
@@ -633,7 +653,11 @@ pub fn mark_folder(
 
 /// One feedback sheet per row in `dir`, named after the student (`s017.md`, `s017-2.md`
 /// for a second file of the same student).
-fn write_feedback(dir: &Path, rows: &[Row]) -> Result<Vec<PathBuf>, FolderError> {
+fn write_feedback(
+    dir: &Path,
+    rows: &[Row],
+    plan: &mut files::Plan,
+) -> Result<Vec<PathBuf>, FolderError> {
     std::fs::create_dir_all(dir).map_err(|e| {
         FolderError::Write(format!(
             "cannot create `{}`: {}",
@@ -652,13 +676,8 @@ fn write_feedback(dir: &Path, rows: &[Row]) -> Result<Vec<PathBuf>, FolderError>
             k += 1;
         }
         let path = dir.join(name);
-        std::fs::write(&path, sheet(row)).map_err(|e| {
-            FolderError::Write(format!(
-                "cannot write `{}`: {}",
-                printable(&path.display().to_string()),
-                describe_io(&e)
-            ))
-        })?;
+        plan.claim(&path, "a feedback sheet")?;
+        files::write_target(&files::Target::File(path.clone()), &sheet(row))?;
         written.push(path);
     }
     Ok(written)

@@ -448,19 +448,28 @@ fn variant_file_id(name: &str) -> Option<&str> {
 
 /// Remove the files of variants an earlier run wrote into `dir` that this run does not
 /// write, so that `dir` holds exactly the variants chosen.
-fn remove_stale(dir: &Path, ids: &[&str]) -> Result<(), WriteError> {
+fn remove_stale(dir: &Path, ids: &[&str], plan: &files::Plan) -> Result<(), WriteError> {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return Ok(());
     };
-    for e in entries.flatten() {
-        let name = e.file_name().to_string_lossy().into_owned();
-        let Some(id) = variant_file_id(&name) else {
-            continue;
-        };
-        if ids.contains(&id) {
-            continue;
-        }
-        let path = e.path();
+    let stale: Vec<PathBuf> = entries
+        .flatten()
+        .filter(|e| {
+            variant_file_id(&e.file_name().to_string_lossy()).is_some_and(|id| !ids.contains(&id))
+        })
+        .map(|e| e.path())
+        .collect();
+    // nothing is removed when one of them is an input (the problem given is a variant file)
+    if let Some(input) = stale.iter().find(|p| plan.is_read(p)) {
+        return Err(Diagnostic::new(format!(
+            "the folder `{}` holds the problem given, `{}`, which writing the new variants would remove",
+            dir.display(),
+            input.display()
+        ))
+        .help("write the variants to another folder, e.g. -o variants/new")
+        .into());
+    }
+    for path in stale {
         let removed = if path.is_dir() {
             std::fs::remove_dir_all(&path)
         } else {
@@ -472,6 +481,27 @@ fn remove_stale(dir: &Path, ids: &[&str]) -> Result<(), WriteError> {
                 path.display()
             ))
         })?;
+    }
+    Ok(())
+}
+
+/// Claim every file the variants will be written to, before any is: no output is the
+/// problem given or another output (the quiz onto a variant's problem file).
+fn claim_outputs(search: &Search, out: &Output, plan: &mut files::Plan) -> Result<(), WriteError> {
+    for v in &search.variants {
+        plan.claim(
+            &out.dir.join(format!("{}.toml", v.stem())),
+            "a variant's problem file",
+        )?;
+        for base in [v.stem(), format!("{}-questions", v.stem())] {
+            for ext in ["md", "tex", "html", "pdf"] {
+                plan.claim(&out.dir.join(format!("{base}.{ext}")), "a variant's key")?;
+            }
+        }
+    }
+    plan.claim(&out.dir.join("variants.csv"), "the table of variants")?;
+    if let Some(path) = out.moodle {
+        plan.claim(path, "--moodle")?;
     }
     Ok(())
 }
@@ -559,8 +589,10 @@ pub fn write(
         .help("e.g. -o variants/tutorial-3")
         .into());
     }
+    let mut plan = files::Plan::reading(inputs);
+    claim_outputs(search, out, &mut plan)?;
     let ids: Vec<&str> = search.variants.iter().map(|v| v.id.as_str()).collect();
-    remove_stale(out.dir, &ids)?;
+    remove_stale(out.dir, &ids, &plan)?;
     let mut written = Vec::new();
     for v in &search.variants {
         let path = out.dir.join(format!("{}.toml", v.stem()));

@@ -139,6 +139,67 @@ pub fn output_target(path: &Path, inputs: &[&Path]) -> Result<Target, WriteError
     }
 }
 
+/// Whether two paths name the same place: the same existing file (through links and other
+/// spellings), or the same name in the same folder for a file not yet written.
+fn same_place(a: &Path, b: &Path) -> bool {
+    same_file(a, b) || absolute_folder(a) == absolute_folder(b)
+}
+
+/// The files a run reads and the files it will write, compared before anything is written
+/// so that no output overwrites one of the run's inputs or another of its outputs (files
+/// compared through links and other spellings of the path).
+#[derive(Debug, Default)]
+pub struct Plan {
+    reads: Vec<PathBuf>,
+    writes: Vec<(PathBuf, String)>,
+}
+
+impl Plan {
+    /// A plan for a run that reads these files.
+    pub fn reading<P: AsRef<Path>>(inputs: impl IntoIterator<Item = P>) -> Plan {
+        Plan {
+            reads: inputs
+                .into_iter()
+                .map(|p| p.as_ref().to_path_buf())
+                .collect(),
+            writes: Vec::new(),
+        }
+    }
+
+    /// One more file the run reads.
+    pub fn read(&mut self, path: &Path) {
+        self.reads.push(path.to_path_buf());
+    }
+
+    /// Whether the run reads this file.
+    pub fn is_read(&self, path: &Path) -> bool {
+        self.reads.iter().any(|r| same_place(r, path))
+    }
+
+    /// Claim an output, `what` naming it for the user (`--gradebook`, `the quiz`): refused
+    /// as bad input when it is one of the inputs or another output of the run.
+    pub fn claim(&mut self, path: &Path, what: &str) -> Result<(), WriteError> {
+        let p = shown(path);
+        if let Some(input) = self.reads.iter().find(|r| same_place(r, path)) {
+            return Err(Diagnostic::new(format!(
+                "the output `{p}` ({what}) is the input `{}`: writing it would overwrite the input",
+                shown(input)
+            ))
+            .help(format!("choose another name or folder for {what}"))
+            .into());
+        }
+        if let Some((_, other)) = self.writes.iter().find(|(w, _)| same_place(w, path)) {
+            return Err(Diagnostic::new(format!(
+                "`{p}` would be written twice, as {other} and as {what}: one would overwrite the other"
+            ))
+            .help(format!("choose another name or folder for {what}"))
+            .into());
+        }
+        self.writes.push((path.to_path_buf(), what.to_string()));
+        Ok(())
+    }
+}
+
 /// A name no other write of this process, nor another process, uses at the same moment.
 fn unique() -> String {
     static COUNTER: AtomicUsize = AtomicUsize::new(0);
@@ -534,6 +595,22 @@ pub fn write_sheet(
 /// Check a sheet's output base and its title and course as LaTeX text.
 pub fn check_sheet(sheet: &Sheet, base: &Path) -> Result<(), WriteError> {
     check_sheet_base(base)?;
+    let mut plan = Plan::reading(
+        std::iter::once(Path::new(&sheet.source.path))
+            .chain(sheet.problems.iter().map(PathBuf::as_path)),
+    );
+    let name = base
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    for stem in [name.clone(), format!("{name}-questions")] {
+        for ext in ["md", "tex", "html", "pdf"] {
+            plan.claim(
+                &base.with_file_name(format!("{stem}.{ext}")),
+                "a key of the sheet",
+            )?;
+        }
+    }
     check_latex_text(&sheet.source, &["title"], &sheet.title)?;
     if let Some(c) = &sheet.course {
         check_latex_text(&sheet.source, &["course"], c)?;
