@@ -4,9 +4,12 @@
 
 use super::document::Document;
 use super::note::{Note, NoteCode};
-use super::steps::{self, beam, checks, damping, energies, equilibrium, estimates, frequencies};
-use super::steps::{frequency_equation, iteration, lagrange, modal, mode_shapes, speed, statement};
-use super::steps::{influence, newton, sketch};
+use super::steps::{self, large, Fragments};
+use super::steps::{beam, checks, damping, element_energies, energies, equilibrium};
+use super::steps::{dunkerley, rayleigh, whirling};
+use super::steps::{free_response, frequencies, frequency_equation, given, influence, iteration};
+use super::steps::{lagrange, matrix_form, modal, mode_shapes, newton, one_degree, response};
+use super::steps::{routes, sketch, speed, statement};
 use mdof_analysis::Analysis;
 use mdof_input::dimensions::WarningKind;
 use schemars::JsonSchema;
@@ -14,100 +17,143 @@ use serde::Serialize;
 
 pub(crate) const SCHEMA: &str = "mdof.solution/2";
 
-#[derive(Serialize, JsonSchema, Default)]
+/// The document: every step's fragment (its keys, flattened) in the order of the keys,
+/// which is the schema's; steps without keys of their own are placed where theirs would
+/// be. The energies come before the elements, and the beam after the equilibrium, unlike
+/// the order of the blocks.
+#[derive(Serialize, JsonSchema)]
 pub(crate) struct Solution {
     /// `mdof.solution/2`.
-    pub(crate) schema: &'static str,
-    pub(crate) title: String,
-    pub(crate) description: Option<String>,
-    pub(crate) coordinates: Vec<String>,
-    pub(crate) parameters: Vec<statement::ParameterJson>,
-    /// The energies and forces as typed (for `[elements]`: as the elements imply them, as
-    /// Lagrange's equation takes them); null for matrix and beam input.
-    pub(crate) energies: Option<energies::EnergiesJson>,
-    /// The element network as given, for `[elements]` input; null otherwise.
-    pub(crate) elements: Option<sketch::ElementsJson>,
-    /// Newton's second law per coordinate, in the order of `coordinates`, for `[elements]`
-    /// input; null otherwise.
-    pub(crate) newton: Option<Vec<newton::NewtonJson>>,
-    /// The stiffness influence coefficients, one entry per column of K, for `[elements]`
-    /// input; null otherwise.
-    pub(crate) stiffness_influence: Option<Vec<influence::InfluenceJson>>,
-    /// The damping influence coefficients, one entry per column of C, for `[elements]`
-    /// input with dampers; null otherwise.
-    pub(crate) damping_influence: Option<Vec<influence::InfluenceJson>>,
-    /// Newton's law and the influence coefficients agree with Lagrange's equation (checked
-    /// exactly), for `[elements]` input; null otherwise.
-    pub(crate) routes_agree: Option<bool>,
-    /// Lagrange's equation term by term, per coordinate; null for matrix and beam input.
-    pub(crate) lagrange: Option<Vec<lagrange::LagrangeJson>>,
-    /// The static equilibrium, in coordinate order; null for matrix and beam input.
-    pub(crate) equilibrium: Option<Vec<equilibrium::EquilibriumJson>>,
-    /// For energies that are not quadratic: their second-order forms; null otherwise.
-    pub(crate) second_order_energies: Option<equilibrium::QuadraticJson>,
-    /// The beam model, for `[beam]` input; null otherwise.
-    pub(crate) beam: Option<beam::BeamJson>,
-    pub(crate) mass_matrix: Vec<Vec<String>>,
-    pub(crate) stiffness_matrix: Vec<Vec<String>>,
-    pub(crate) damping_matrix: Vec<Vec<String>>,
-    /// The flexibility matrix, where the problem gives one or is a beam; null otherwise.
-    pub(crate) flexibility_matrix: Option<Vec<Vec<String>>>,
-    pub(crate) forces: Vec<String>,
-    /// `lhs = rhs` per coordinate, in the problem-file syntax.
-    pub(crate) equations_of_motion: Vec<String>,
-    pub(crate) characteristic_polynomial: Option<frequency_equation::CharacteristicJson>,
-    /// One per mode, in ascending order.
-    pub(crate) eigenvalues: Vec<frequencies::EigenvalueJson>,
-    pub(crate) natural_frequencies: Vec<frequencies::FrequencyJson>,
-    /// Whether the equilibrium is stable, and which modes are not.
-    pub(crate) stability: Option<frequencies::StabilityJson>,
-    pub(crate) mode_shapes: Option<mode_shapes::ModeShapesJson>,
-    /// The diagonal of Phi^T M Phi with the numeric modes; null without numbers.
-    pub(crate) modal_mass: Option<Vec<f64>>,
-    pub(crate) modal_stiffness: Option<Vec<f64>>,
-    /// The diagonal of Phi^T M Phi with the exact modes; null unless every mode is exact.
-    pub(crate) modal_mass_exact: Option<Vec<String>>,
-    pub(crate) modal_stiffness_exact: Option<Vec<String>>,
-    pub(crate) modal_forces: Option<modal::ModalForcesJson>,
-    /// `M_r*p_r'' + K_r*p_r = F_r` per mode; null without exact or numeric modes.
-    pub(crate) modal_equations: Option<Vec<String>>,
-    pub(crate) orthogonality_residual: Option<modal::ResidualJson>,
-    /// Damped free vibration, when the damping is not zero; null otherwise.
-    pub(crate) damping: Option<damping::DampingJson>,
-    /// The free response from the initial conditions of `[initial]`; null otherwise.
-    pub(crate) free_response: Option<steps::free_response::FreeResponseJson>,
-    /// The forced response (`[response]`, or harmonic forces in `[forces]`); null otherwise.
-    pub(crate) response: Option<steps::response::ResponseJson>,
-    pub(crate) operating_speed: Option<speed::SpeedJson>,
-    pub(crate) matrix_iteration: Option<iteration::IterationJson>,
-    pub(crate) dunkerley: Option<estimates::DunkerleyJson>,
-    pub(crate) rayleigh: Option<estimates::RayleighJson>,
-    pub(crate) whirling: Option<estimates::WhirlingJson>,
-    pub(crate) self_check: Option<checks::SelfCheckJson>,
+    schema: &'static str,
+    #[serde(flatten)]
+    statement: statement::Fragment,
+    #[serde(flatten)]
+    energies: energies::Fragment,
+    #[serde(flatten)]
+    element_energies: element_energies::Fragment,
+    #[serde(flatten)]
+    sketch: sketch::Fragment,
+    #[serde(flatten)]
+    given: given::Fragment,
+    #[serde(flatten)]
+    newton: newton::Fragment,
+    #[serde(flatten)]
+    influence: influence::Fragment,
+    #[serde(flatten)]
+    routes: routes::Fragment,
+    #[serde(flatten)]
+    lagrange: lagrange::Fragment,
+    #[serde(flatten)]
+    equilibrium: equilibrium::Fragment,
+    #[serde(flatten)]
+    beam: beam::Fragment,
+    #[serde(flatten)]
+    matrix_form: matrix_form::Fragment,
+    #[serde(flatten)]
+    one_degree: one_degree::Fragment,
+    #[serde(flatten)]
+    frequency_equation: frequency_equation::Fragment,
+    #[serde(flatten)]
+    frequencies: frequencies::Fragment,
+    #[serde(flatten)]
+    mode_shapes: mode_shapes::Fragment,
+    #[serde(flatten)]
+    modal: modal::Fragment,
+    #[serde(flatten)]
+    damping: damping::Fragment,
+    #[serde(flatten)]
+    free_response: free_response::Fragment,
+    #[serde(flatten)]
+    response: response::Fragment,
+    #[serde(flatten)]
+    speed: speed::Fragment,
+    #[serde(flatten)]
+    iteration: iteration::Fragment,
+    #[serde(flatten)]
+    dunkerley: dunkerley::Fragment,
+    #[serde(flatten)]
+    rayleigh: rayleigh::Fragment,
+    #[serde(flatten)]
+    whirling: whirling::Fragment,
+    #[serde(flatten)]
+    checks: checks::Fragment,
     /// The sparse solution of a model given by Matrix Market files; null otherwise.
-    pub(crate) sparse: Option<steps::large::SparseJson>,
+    sparse: Option<large::SparseJson>,
     /// Why values a reader would expect are null or qualified.
-    pub(crate) notes: Vec<Note>,
+    notes: Vec<Note>,
 }
 
 /// The solution as a JSON value with every step's part and the document's notes.
 pub(crate) fn solution(a: &Analysis, doc: &Document) -> Solution {
-    let mut out = Solution {
-        schema: SCHEMA,
-        ..Default::default()
-    };
-    for step in steps::QUESTION.iter().chain(steps::SOLUTION) {
-        steps::json(*step, a, &mut out);
-    }
-    out.notes = doc.notes();
+    let (fragments, sparse) = steps::json(a);
+    // every field named: a step left out of the document does not compile
+    let Fragments {
+        statement,
+        sketch,
+        energies,
+        given,
+        beam,
+        newton,
+        influence,
+        element_energies,
+        lagrange,
+        routes,
+        equilibrium,
+        matrix_form,
+        one_degree,
+        frequency_equation,
+        frequencies,
+        mode_shapes,
+        modal,
+        damping,
+        free_response,
+        response,
+        speed,
+        iteration,
+        dunkerley,
+        rayleigh,
+        whirling,
+        checks,
+    } = fragments;
+    let mut notes = doc.notes();
     // the input's warnings: in the JSON and on standard error, not in the worked solution
-    out.notes.extend(a.problem().warnings.iter().map(|w| {
+    notes.extend(a.problem().warnings.iter().map(|w| {
         let code = match w.kind {
             WarningKind::NoUnit => NoteCode::NoUnit,
         };
         Note::new(code, "parameters", w.message.clone())
     }));
-    out
+    Solution {
+        schema: SCHEMA,
+        statement,
+        energies,
+        element_energies,
+        sketch,
+        given,
+        newton,
+        influence,
+        routes,
+        lagrange,
+        equilibrium,
+        beam,
+        matrix_form,
+        one_degree,
+        frequency_equation,
+        frequencies,
+        mode_shapes,
+        modal,
+        damping,
+        free_response,
+        response,
+        speed,
+        iteration,
+        dunkerley,
+        rayleigh,
+        whirling,
+        checks,
+        sparse,
+        notes,
+    }
 }
 
 /// The JSON text, pretty-printed, with a final newline.

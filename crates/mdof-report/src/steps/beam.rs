@@ -3,7 +3,6 @@
 
 use super::{matrix, s, Context};
 use crate::block::{b, m, para, prose, t, table, Block, Line};
-use crate::json::Solution;
 use crate::math::{exact, named_matrix, sub, sym, text, Math};
 use mdof_algebra::parse;
 use mdof_analysis::Lumped;
@@ -222,11 +221,18 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The beam model in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The beam model, for `[beam]` input; null otherwise.
+    pub(crate) beam: Option<BeamJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let Some(beam) = model(a) else {
-        return;
+        return Fragment::default();
     };
-    out.beam = Some(BeamJson {
+    let beam = Some(BeamJson {
         support: beam.support.key().into(),
         length: s(&beam.length),
         ei: s(&beam.ei),
@@ -257,4 +263,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             })
             .collect(),
     });
+    Fragment { beam }
 }

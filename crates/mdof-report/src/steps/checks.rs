@@ -3,7 +3,6 @@
 //! the exact verification of the exact mode shapes.
 
 use crate::block::{b, m, note, para, t, Block, Inline};
-use crate::json::Solution;
 use crate::math::{bound, eigen_equation, phi_t};
 use crate::note::NoteCode;
 use mdof_analysis::{Cut, Lumped};
@@ -32,7 +31,7 @@ fn any_exact_mode(a: &Lumped) -> bool {
         .any(|x| x.shape.symbolic.is_some() || x.shape.at_values.is_some())
 }
 
-pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, _cx: &super::Context) -> Vec<Block> {
     let c = &a.checks;
     let mut items: Vec<Vec<Inline>> = Vec::new();
     let one = super::one_degree::applies(a);
@@ -106,9 +105,15 @@ fn cut_notes(a: &Lumped) -> Vec<Block> {
         .collect()
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The self-checks in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    pub(crate) self_check: Option<SelfCheckJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let c = &a.checks;
-    out.self_check = Some(SelfCheckJson {
+    let self_check = Some(SelfCheckJson {
         eigen_residual: c.eigen_residual,
         orthogonality_mass: c.orthogonality_mass,
         orthogonality_stiffness: c.orthogonality_stiffness,
@@ -116,4 +121,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
         exact_modes_verified: any_exact_mode(a).then_some(c.exact_modes_verified),
         exact_orthogonal: c.exact_orthogonal,
     });
+    Fragment { self_check }
 }

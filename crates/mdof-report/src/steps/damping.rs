@@ -4,7 +4,6 @@
 
 use super::{strings, Context};
 use crate::block::{m, note, para, prose, t, table, Block, Inline, Line};
-use crate::json::Solution;
 use crate::math::{
     bound, frac, indexed, named_matrix, named_vector, number, op, phi_t, row, sub, sym, Fence,
     Math, Op,
@@ -329,8 +328,15 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
-    out.damping = a.damping.as_ref().map(|d| DampingJson {
+/// Damped free vibration in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// Damped free vibration, when the damping is not zero; null otherwise.
+    pub(crate) damping: Option<DampingJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    let damping = a.damping.as_ref().map(|d| DampingJson {
         proportional: d.proportional,
         proportional_exact: d.proportional_exact,
         modal_damping_matrix_exact: d.modal_exact.as_ref().map(strings),
@@ -358,4 +364,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             .collect(),
         residual: d.residual,
     });
+    Fragment { damping }
 }

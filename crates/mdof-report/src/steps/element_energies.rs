@@ -4,13 +4,13 @@
 
 use super::Context;
 use crate::block::{b, m, para, t, Block, Line};
-use crate::json::Solution;
 use crate::math::{sub, sym, Math};
 use crate::network;
-use crate::steps::energies::EnergiesJson;
 use mdof_analysis::Lumped;
 use mdof_input::schema::System;
 use mdof_model::mechanics::elements::EnergyTerm;
+use schemars::JsonSchema;
+use serde::Serialize;
 
 /// A formula mdof writes, as typed.
 fn formula(text: &str) -> Math {
@@ -95,19 +95,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
-    let Some(net) = &a.system.network else {
-        return;
-    };
-    let e = &net.implied.energies;
-    out.energies = Some(EnergiesJson {
-        kinetic: e.kinetic.text.clone(),
-        potential: e.potential.text.clone(),
-        dissipation: e.dissipation.as_ref().map(|d| d.text.clone()),
-        forces: e
-            .forces
-            .iter()
-            .map(|f| f.as_ref().map(|f| f.text.clone()))
-            .collect(),
-    });
+/// The energies the elements imply are the JSON's `energies`, which the energies step
+/// writes for both kinds of input: no keys of its own.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {}
+
+pub(crate) fn json(_: &Lumped) -> Fragment {
+    Fragment {}
 }

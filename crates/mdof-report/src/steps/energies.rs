@@ -1,7 +1,6 @@
 //! The energies and generalised forces as typed, in mathematical notation.
 
 use crate::block::{b, para, t, Block, Line};
-use crate::json::Solution;
 use crate::math::{sym, Math};
 use mdof_analysis::Lumped;
 use mdof_input::schema::{Expression, System};
@@ -27,7 +26,7 @@ fn typed(e: &Expression) -> Math {
     }
 }
 
-pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, _cx: &super::Context) -> Vec<Block> {
     let System::Energies(e) = &a.problem.system else {
         return Vec::new();
     };
@@ -64,18 +63,31 @@ pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {
     ]
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
-    let System::Energies(e) = &a.problem.system else {
-        return;
+/// The energies in the JSON, for energies as typed and for an element network (whose
+/// energies the element energies step shows) alike.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The energies and forces as typed (for `[elements]`: as the elements imply them, as
+    /// Lagrange's equation takes them); null for matrix and beam input.
+    pub(crate) energies: Option<EnergiesJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    let typed = match &a.problem.system {
+        System::Energies(e) => Some(&**e),
+        _ => None,
     };
-    out.energies = Some(EnergiesJson {
-        kinetic: e.kinetic.text.clone(),
-        potential: e.potential.text.clone(),
-        dissipation: e.dissipation.as_ref().map(|d| d.text.clone()),
-        forces: e
-            .forces
-            .iter()
-            .map(|f| f.as_ref().map(|f| f.text.clone()))
-            .collect(),
-    });
+    let implied = a.system.network.as_ref().map(|net| &net.implied.energies);
+    Fragment {
+        energies: implied.or(typed).map(|e| EnergiesJson {
+            kinetic: e.kinetic.text.clone(),
+            potential: e.potential.text.clone(),
+            dissipation: e.dissipation.as_ref().map(|d| d.text.clone()),
+            forces: e
+                .forces
+                .iter()
+                .map(|f| f.as_ref().map(|f| f.text.clone()))
+                .collect(),
+        }),
+    }
 }

@@ -2,7 +2,6 @@
 
 use super::{s, Context};
 use crate::block::{m, para, prose, t, Block, Line};
-use crate::json::Solution;
 use crate::math::{du_dq, exact, frac, number, op, row, sub, sup, sym, Math, Op};
 use mdof_analysis::Lumped;
 use mdof_model::mechanics::lagrange::EquilibriumSource;
@@ -130,11 +129,20 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The equilibrium in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The static equilibrium, in coordinate order; null for matrix and beam input.
+    pub(crate) equilibrium: Option<Vec<EquilibriumJson>>,
+    /// For energies that are not quadratic: their second-order forms; null otherwise.
+    pub(crate) second_order_energies: Option<QuadraticJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let Some(d) = &a.system.derivation else {
-        return;
+        return Fragment::default();
     };
-    out.equilibrium = Some(
+    let equilibrium = Some(
         a.problem
             .coordinates
             .iter()
@@ -147,9 +155,13 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             })
             .collect(),
     );
-    out.second_order_energies = d.quadratic.as_ref().map(|[t2, u2, d2]| QuadraticJson {
+    let second_order_energies = d.quadratic.as_ref().map(|[t2, u2, d2]| QuadraticJson {
         kinetic: s(t2),
         potential: s(u2),
         dissipation: s(d2),
     });
+    Fragment {
+        equilibrium,
+        second_order_energies,
+    }
 }

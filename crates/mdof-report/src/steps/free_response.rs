@@ -6,7 +6,6 @@ use super::frequencies::omega_exact;
 use super::{presentable, s, Context};
 use crate::block::{display, m, note, para, t, table, Block, Figure, Inline, Line};
 use crate::figures::{scene::Label, LineChart, Series};
-use crate::json::Solution;
 use crate::math::{
     bound, column, exact, frac, int, named_matrix, number, op, paren, row, short, sub, sym, text,
     transpose, Fence, Math, Op,
@@ -80,8 +79,15 @@ fn motion_name(m: &Motion) -> &'static str {
     }
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
-    out.free_response = a.free.as_ref().map(|f| FreeResponseJson {
+/// The free response in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The free response from the initial conditions of `[initial]`; null otherwise.
+    pub(crate) free_response: Option<FreeResponseJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    let free_response = a.free.as_ref().map(|f| FreeResponseJson {
         displacements: f.x0_exact.iter().map(s).collect(),
         velocities: f.v0_exact.iter().map(s).collect(),
         modes: f
@@ -120,6 +126,7 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
         exact_at_values: f.exact_at_values,
         residual: f.residual,
     });
+    Fragment { free_response }
 }
 
 fn at_zero(name: &str) -> Math {

@@ -4,7 +4,6 @@
 use super::{long_form, presentable_root, s, Context};
 use crate::block::{m, note, para, prose, t, table, Block, Figure, Line};
 use crate::figures;
-use crate::json::Solution;
 use crate::math::{
     exact, indexed, number, omega2, omega_squared, op, quantity, row, sym, text, Math, Op,
 };
@@ -370,9 +369,19 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     }))
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The eigenvalues and natural frequencies in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// One per mode, in ascending order.
+    pub(crate) eigenvalues: Vec<EigenvalueJson>,
+    pub(crate) natural_frequencies: Vec<FrequencyJson>,
+    /// Whether the equilibrium is stable, and which modes are not.
+    pub(crate) stability: Option<StabilityJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let text = crate::render::text::Text { digits: 6 };
-    out.eigenvalues = a
+    let eigenvalues = a
         .modes
         .iter()
         .map(|x| EigenvalueJson {
@@ -383,7 +392,7 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             multiplicity: x.multiplicity,
         })
         .collect();
-    out.natural_frequencies = a
+    let natural_frequencies = a
         .modes
         .iter()
         .map(|x| FrequencyJson {
@@ -411,7 +420,12 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
                 .map(|(c, _)| c),
         })
         .collect();
-    out.stability = stability_json(&a.stability);
+    let stability = stability_json(&a.stability);
+    Fragment {
+        eigenvalues,
+        natural_frequencies,
+        stability,
+    }
 }
 
 pub(super) fn stability_json(s: &mdof_analysis::Stability) -> Option<StabilityJson> {

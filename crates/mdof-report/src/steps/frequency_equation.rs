@@ -3,7 +3,6 @@
 
 use super::Context;
 use crate::block::{m, note, para, prose, t, Block, Line};
-use crate::json::Solution;
 use crate::math::{exact, exact_in, named_matrix, named_vector, op, row, sym, Fence, Math, Op};
 use crate::note::NoteCode;
 use mdof_algebra::factor::Factorisation;
@@ -298,12 +297,18 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The frequency equation in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    pub(crate) characteristic_polynomial: Option<CharacteristicJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let Some(equation) = &a.frequency_equation.symbolic else {
-        return;
+        return Fragment::default();
     };
     let p = polynomial(&equation.expanded, equation.factored.as_ref(), a.lambda);
-    out.characteristic_polynomial = Some(CharacteristicJson {
+    let characteristic_polynomial = Some(CharacteristicJson {
         variable: "lambda",
         expanded: p.expanded,
         factored: p.factored,
@@ -311,4 +316,7 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
         factors: p.factors,
         at_values: has_values_form(a).map(|(v, f)| polynomial(v, f, a.lambda)),
     });
+    Fragment {
+        characteristic_polynomial,
+    }
 }

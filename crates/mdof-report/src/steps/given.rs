@@ -1,13 +1,14 @@
 //! The matrices a problem gives (mass, stiffness or flexibility, damping), for the question.
 
-use super::matrix;
+use super::{matrix, Context};
 use crate::block::{b, para, Block, Line};
-use crate::json::Solution;
 use crate::math::named_matrix;
 use mdof_analysis::Lumped;
 use mdof_input::schema::{StiffnessKind, System};
+use schemars::JsonSchema;
+use serde::Serialize;
 
-pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, _cx: &Context) -> Vec<Block> {
     let System::Matrices(given) = &a.problem.system else {
         return super::beam::question_blocks(a);
     };
@@ -26,5 +27,11 @@ pub(crate) fn blocks(a: &Lumped) -> Vec<Block> {
 }
 
 /// The given matrices are in the JSON as `mass_matrix`, `stiffness_matrix`,
-/// `damping_matrix` and `flexibility_matrix` (the equations step).
-pub(crate) fn json(_: &Lumped, _: &mut Solution) {}
+/// The given matrices are in the JSON as `mass_matrix`, `stiffness_matrix`,
+/// `damping_matrix` and `flexibility_matrix` (the equations step): no keys of its own.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {}
+
+pub(crate) fn json(_: &Lumped) -> Fragment {
+    Fragment {}
+}

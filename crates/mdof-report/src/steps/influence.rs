@@ -4,7 +4,6 @@
 
 use super::{matrix, s, Context};
 use crate::block::{m, para, t, Block, Inline, Line};
-use crate::json::Solution;
 use crate::math::{exact, int, ix, named_matrix, op, row, sub, sym, Math, Op};
 use crate::network;
 use mdof_algebra::print::{signed_coefficient, Printer, Style};
@@ -184,11 +183,26 @@ fn json_columns(a: &Lumped, columns: &[Column]) -> Vec<InfluenceJson> {
         .collect()
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The influence coefficients in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The stiffness influence coefficients, one entry per column of K, for `[elements]`
+    /// input; null otherwise.
+    pub(crate) stiffness_influence: Option<Vec<InfluenceJson>>,
+    /// The damping influence coefficients, one entry per column of C, for `[elements]`
+    /// input with dampers; null otherwise.
+    pub(crate) damping_influence: Option<Vec<InfluenceJson>>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let Some(net) = &a.system.network else {
-        return;
+        return Fragment::default();
     };
-    out.stiffness_influence = Some(json_columns(a, &net.influence.stiffness));
-    out.damping_influence =
+    let stiffness_influence = Some(json_columns(a, &net.influence.stiffness));
+    let damping_influence =
         (!net.influence.damping.is_empty()).then(|| json_columns(a, &net.influence.damping));
+    Fragment {
+        stiffness_influence,
+        damping_influence,
+    }
 }

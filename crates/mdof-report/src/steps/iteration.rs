@@ -5,7 +5,6 @@
 use super::{list, matrix, s, strings, Context};
 use crate::block::{b, m, note, para, prose, t, table, Block, Figure, Line};
 use crate::figures;
-use crate::json::Solution;
 use crate::math::{
     exact, frac, indexed, named_matrix, named_vector, number, number_tuple, op, paren, quantity,
     row, sub, sup, sym, text, tuple, Fence, Math, Op,
@@ -473,11 +472,17 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The matrix iteration in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    pub(crate) matrix_iteration: Option<IterationJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let Some(it) = &a.methods.iteration else {
-        return;
+        return Fragment::default();
     };
-    out.matrix_iteration = Some(IterationJson {
+    let matrix_iteration = Some(IterationJson {
         operator: operator_text(it),
         shift: match &it.operator {
             Operator::Shifted(sh) => Some(s(sh)),
@@ -533,4 +538,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             })
             .collect(),
     });
+    Fragment { matrix_iteration }
 }

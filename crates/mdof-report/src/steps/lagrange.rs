@@ -2,7 +2,6 @@
 
 use super::{s, Context};
 use crate::block::{m, para, t, Block, Line};
-use crate::json::Solution;
 use crate::math::{exact, op, partial, row, sub, sym, time_derivative, Math, Op};
 use crate::note::{Note, NoteCode};
 use mdof_algebra::trig::contract;
@@ -130,8 +129,15 @@ fn shown(f: &mdof_algebra::RatFunc) -> Math {
     exact(&contract(f))
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
-    out.lagrange = terms(a).map(|terms| {
+/// Lagrange's equation in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// Lagrange's equation term by term, per coordinate; null for matrix and beam input.
+    pub(crate) lagrange: Option<Vec<LagrangeJson>>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    let lagrange = terms(a).map(|terms| {
         terms
             .into_iter()
             .map(|(q, x)| LagrangeJson {
@@ -146,4 +152,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             })
             .collect()
     });
+    Fragment { lagrange }
 }

@@ -4,9 +4,9 @@
 //! its check against the direct route. Numeric only: the steps that need exact matrices say
 //! so once, in a note.
 
-use super::{abridged_rows, response, statement, Context, Step};
+use super::{abridged_rows, checks, frequencies, modal, mode_shapes, response, statement};
+use super::{Context, Fragments, Step};
 use crate::block::{b, m, note, para, prose, t, table, Block, Inline};
-use crate::json::Solution;
 use crate::math::{bound, number, sub, sym, text};
 use crate::note::NoteCode;
 use crate::steps::frequencies::{EigenvalueJson, FrequencyJson};
@@ -92,7 +92,7 @@ fn files(l: &Sparse) -> Option<&mdof_input::matrix_market::MatrixFiles> {
 /// A step's blocks for a model given by files.
 pub(crate) fn blocks(step: Step, l: &Sparse, cx: &Context) -> Vec<Block> {
     match step {
-        Step::Statement => statement::blocks(&l.problem, cx),
+        Step::Statement => statement::problem_blocks(&l.problem, cx),
         Step::Given => given(l),
         Step::Frequencies => frequencies(l, cx),
         Step::ModeShapes => mode_shapes(l, cx),
@@ -380,12 +380,14 @@ fn checks(l: &Sparse) -> Vec<Block> {
     ])]
 }
 
-/// A step's part of the JSON for a model given by files.
-pub(crate) fn json(step: Step, l: &Sparse, out: &mut Solution) {
-    match step {
-        Step::Statement => statement::json(&l.problem, out),
-        Step::Frequencies => {
-            out.eigenvalues = l
+/// Every step's part of the JSON for a model given by files: one field per step, so a new
+/// step must be placed here too.
+pub(crate) fn json(l: &Sparse) -> Fragments {
+    let count = l.eigenvalues.len();
+    Fragments {
+        statement: statement::problem_json(&l.problem),
+        frequencies: frequencies::Fragment {
+            eigenvalues: l
                 .modes
                 .iter()
                 .map(|mode| EigenvalueJson {
@@ -395,8 +397,8 @@ pub(crate) fn json(step: Step, l: &Sparse, out: &mut Solution) {
                     rigid_body: mode.rigid,
                     multiplicity: 1,
                 })
-                .collect();
-            out.natural_frequencies = l
+                .collect(),
+            natural_frequencies: l
                 .modes
                 .iter()
                 .map(|mode| FrequencyJson {
@@ -408,13 +410,11 @@ pub(crate) fn json(step: Step, l: &Sparse, out: &mut Solution) {
                     group: None,
                     group_coefficient: None,
                 })
-                .collect();
-            out.stability = super::frequencies::stability_json(&l.stability);
-            out.sparse = Some(sparse_json(l));
-        }
-        Step::ModeShapes => {
-            let count = l.eigenvalues.len();
-            out.mode_shapes = Some(ModeShapesJson {
+                .collect(),
+            stability: frequencies::stability_json(&l.stability),
+        },
+        mode_shapes: mode_shapes::Fragment {
+            mode_shapes: Some(ModeShapesJson {
                 normalisation: l.problem.options.normalise.name(),
                 modes: l.shapes.clone(),
                 exact: vec![None; count],
@@ -430,49 +430,51 @@ pub(crate) fn json(step: Step, l: &Sparse, out: &mut Solution) {
                         })
                         .collect(),
                 ),
-            });
-        }
-        Step::Modal => {
-            out.modal_mass = Some(l.modal_mass.clone());
-            out.modal_stiffness = Some(l.modal_stiffness.clone());
-        }
-        Step::Response => response::json(&l.problem, l.response.as_ref(), out),
-        Step::Checks => {
-            out.self_check = Some(super::checks::SelfCheckJson {
+            }),
+        },
+        modal: modal::Fragment {
+            modal_mass: Some(l.modal_mass.clone()),
+            modal_stiffness: Some(l.modal_stiffness.clone()),
+            ..Default::default()
+        },
+        response: response::response_json(&l.problem, l.response.as_ref()),
+        checks: checks::Fragment {
+            self_check: Some(checks::SelfCheckJson {
                 eigen_residual: Some(l.residuals.iter().copied().fold(0.0, f64::max)),
                 orthogonality_mass: Some(l.orthogonality),
                 orthogonality_stiffness: None,
                 exact_vs_numeric: None,
                 exact_modes_verified: None,
                 exact_orthogonal: None,
-            });
-        }
+            }),
+        },
         // as in `blocks`: no exact matrices, energies or derivation, and the problem file
         // refuses what a numeric-only model cannot have
-        Step::Sketch
-        | Step::Energies
-        | Step::Given
-        | Step::Beam
-        | Step::Newton
-        | Step::Influence
-        | Step::ElementEnergies
-        | Step::Lagrange
-        | Step::Routes
-        | Step::Equilibrium
-        | Step::MatrixForm
-        | Step::OneDegree
-        | Step::FrequencyEquation
-        | Step::Damping
-        | Step::FreeResponse
-        | Step::OperatingSpeed
-        | Step::Iteration
-        | Step::Dunkerley
-        | Step::Rayleigh
-        | Step::Whirling => {}
+        sketch: Default::default(),
+        energies: Default::default(),
+        given: Default::default(),
+        beam: Default::default(),
+        newton: Default::default(),
+        influence: Default::default(),
+        element_energies: Default::default(),
+        lagrange: Default::default(),
+        routes: Default::default(),
+        equilibrium: Default::default(),
+        matrix_form: Default::default(),
+        one_degree: Default::default(),
+        frequency_equation: Default::default(),
+        damping: Default::default(),
+        free_response: Default::default(),
+        speed: Default::default(),
+        iteration: Default::default(),
+        dunkerley: Default::default(),
+        rayleigh: Default::default(),
+        whirling: Default::default(),
     }
 }
 
-fn sparse_json(l: &Sparse) -> SparseJson {
+/// What the JSON adds for a model given by files: the `sparse` key.
+pub(crate) fn sparse_json(l: &Sparse) -> SparseJson {
     let f = files(l);
     let two_pi = 2.0 * std::f64::consts::PI;
     SparseJson {

@@ -2,10 +2,11 @@
 
 use super::{coordinates, list, matrix, strings, Context};
 use crate::block::{m, para, prose, t, Block, Line};
-use crate::json::Solution;
 use crate::math::{column, exact, named_matrix, named_vector, op, row, sym, Math, Op};
 use mdof_analysis::Lumped;
 use mdof_model::mechanics::equations::equations_of_motion;
+use schemars::JsonSchema;
+use serde::Serialize;
 
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let lin = &a.system.linear;
@@ -106,15 +107,36 @@ fn valued(a: &Lumped) -> Vec<Block> {
     ]
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The matrices and the equations of motion in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    pub(crate) mass_matrix: Vec<Vec<String>>,
+    pub(crate) stiffness_matrix: Vec<Vec<String>>,
+    pub(crate) damping_matrix: Vec<Vec<String>>,
+    /// The flexibility matrix, where the problem gives one or is a beam; null otherwise.
+    pub(crate) flexibility_matrix: Option<Vec<Vec<String>>>,
+    pub(crate) forces: Vec<String>,
+    /// `lhs = rhs` per coordinate, in the problem-file syntax.
+    pub(crate) equations_of_motion: Vec<String>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let lin = &a.system.linear;
-    out.mass_matrix = strings(&lin.mass);
-    out.stiffness_matrix = strings(&lin.stiffness);
-    out.damping_matrix = strings(&lin.damping);
-    out.flexibility_matrix = a.system.flexibility.as_ref().map(strings);
-    out.forces = list(&lin.forces);
-    out.equations_of_motion = equations_of_motion(lin, &coordinates(&a.problem))
+    let mass_matrix = strings(&lin.mass);
+    let stiffness_matrix = strings(&lin.stiffness);
+    let damping_matrix = strings(&lin.damping);
+    let flexibility_matrix = a.system.flexibility.as_ref().map(strings);
+    let forces = list(&lin.forces);
+    let equations_of_motion = equations_of_motion(lin, &coordinates(&a.problem))
         .iter()
         .map(|e| e.text())
         .collect();
+    Fragment {
+        mass_matrix,
+        stiffness_matrix,
+        damping_matrix,
+        flexibility_matrix,
+        forces,
+        equations_of_motion,
+    }
 }

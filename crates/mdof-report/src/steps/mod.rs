@@ -1,6 +1,10 @@
-//! The steps of a worked solution, one module each. A step turns the analysis into blocks
-//! (what every key and the text show) and into its part of the JSON. `blocks` and `json`
-//! match every step, so a new step cannot be left out of a format.
+//! The steps of a worked solution, one module each, and the one list of them (`register!`
+//! below). A step module has `blocks(&Lumped, &Context) -> Vec<Block>` (what every key and
+//! the text show), a `Fragment` (its keys of the JSON, in the document's order) and
+//! `json(&Lumped) -> Fragment`. The list makes the `Step` enum, the order of the blocks
+//! and `Fragments`, every step's fragment, which `json::Solution` places in the document;
+//! `large` gives every step of a model given by files. A step listed once is in every
+//! format, and the compiler names any place that leaves one out.
 
 pub(crate) mod beam;
 pub(crate) mod checks;
@@ -30,8 +34,8 @@ pub(crate) mod speed;
 pub(crate) mod statement;
 
 use super::block::Block;
-use super::json::Solution;
 use super::math::{exact, paren, row, Fence, Math};
+pub(crate) use estimates::{dunkerley, rayleigh, whirling};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
 use mdof_analysis::{Analysis, Lumped};
@@ -62,65 +66,114 @@ impl Context {
     }
 }
 
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub(crate) enum Step {
-    Statement,
-    Sketch,
-    Energies,
-    Given,
-    Beam,
-    Newton,
-    Influence,
-    ElementEnergies,
-    Lagrange,
-    Routes,
-    Equilibrium,
-    MatrixForm,
-    OneDegree,
-    FrequencyEquation,
-    Frequencies,
-    ModeShapes,
-    Modal,
-    Damping,
-    FreeResponse,
-    Response,
-    OperatingSpeed,
-    Iteration,
-    Dunkerley,
-    Rayleigh,
-    Whirling,
-    Checks,
+/// Makes, from the list of steps, the `Step` enum, `QUESTION` and `SOLUTION` (the order
+/// of the blocks), the blocks of a step of a lumped model and `Fragments` (every step's
+/// part of the JSON, a field per step named after its module).
+macro_rules! register {
+    (
+        question: [$($(#[$qdoc:meta])* $q:ident => $qm:ident,)*]
+        solution: [$($(#[$sdoc:meta])* $s:ident => $sm:ident,)*]
+    ) => {
+        /// A step of a worked solution.
+        #[derive(Copy, Clone, Debug, PartialEq, Eq)]
+        pub(crate) enum Step {
+            $($(#[$qdoc])* $q,)*
+            $($(#[$sdoc])* $s,)*
+        }
+
+        /// The steps that make the question (what is given), in order.
+        pub(crate) const QUESTION: &[Step] = &[$(Step::$q),*];
+
+        /// The steps of the solution, in order.
+        pub(crate) const SOLUTION: &[Step] = &[$(Step::$s),*];
+
+        /// A step's blocks for a lumped model.
+        fn lumped_blocks(step: Step, a: &Lumped, cx: &Context) -> Vec<Block> {
+            match step {
+                $(Step::$q => $qm::blocks(a, cx),)*
+                $(Step::$s => $sm::blocks(a, cx),)*
+            }
+        }
+
+        /// Every step's part of the JSON, one fragment each; `json::Solution` places them
+        /// in the document's order.
+        pub(crate) struct Fragments {
+            $(pub(crate) $qm: $qm::Fragment,)*
+            $(pub(crate) $sm: $sm::Fragment,)*
+        }
+
+        impl Fragments {
+            /// Every step's fragment for a lumped model.
+            fn lumped(a: &Lumped) -> Fragments {
+                Fragments {
+                    $($qm: $qm::json(a),)*
+                    $($sm: $sm::json(a),)*
+                }
+            }
+        }
+    };
 }
 
-/// The steps that make the question (what is given): for an element network its sketch
-/// and table of elements, not energies.
-pub(crate) const QUESTION: &[Step] = &[Step::Statement, Step::Sketch, Step::Energies, Step::Given];
-
-/// The steps of the solution, in order.
-pub(crate) const SOLUTION: &[Step] = &[
-    Step::Beam,
-    Step::Newton,
-    Step::Influence,
-    Step::ElementEnergies,
-    Step::Lagrange,
-    Step::Routes,
-    Step::Equilibrium,
-    Step::MatrixForm,
-    Step::OneDegree,
-    Step::FrequencyEquation,
-    Step::Frequencies,
-    Step::ModeShapes,
-    Step::Modal,
-    Step::Damping,
-    Step::FreeResponse,
-    Step::Response,
-    Step::OperatingSpeed,
-    Step::Iteration,
-    Step::Dunkerley,
-    Step::Rayleigh,
-    Step::Whirling,
-    Step::Checks,
-];
+register! {
+    // for an element network its sketch and table of elements, not energies; the energies
+    // move to the solution's start unless `show` lists them (`document::build`)
+    question: [
+        /// The title, the description, the coordinates and the parameters.
+        Statement => statement,
+        /// The drawing of an element network or a beam, and the table of elements.
+        Sketch => sketch,
+        /// The energies and generalised forces as typed.
+        Energies => energies,
+        /// The given matrices (the beam as given, for `[beam]` input).
+        Given => given,
+    ]
+    solution: [
+        /// A beam's lumped masses by load sharing and its influence coefficients.
+        Beam => beam,
+        /// Newton's second law per coordinate, for an element network.
+        Newton => newton,
+        /// The stiffness and damping influence coefficients, for an element network.
+        Influence => influence,
+        /// The energies an element network implies, element by element.
+        ElementEnergies => element_energies,
+        /// Lagrange's equation term by term.
+        Lagrange => lagrange,
+        /// The check that Newton, the influence coefficients and Lagrange agree.
+        Routes => routes,
+        /// The static equilibrium, and the energies to second order about it.
+        Equilibrium => equilibrium,
+        /// M, C, K, f and the equations of motion.
+        MatrixForm => matrix_form,
+        /// One degree of freedom, as the notes treat it.
+        OneDegree => one_degree,
+        /// det(K - lambda M) = 0.
+        FrequencyEquation => frequency_equation,
+        /// Its roots: the natural frequencies.
+        Frequencies => frequencies,
+        /// The mode shapes.
+        ModeShapes => mode_shapes,
+        /// Orthogonality and the modal coordinates.
+        Modal => modal,
+        /// Damped free vibration.
+        Damping => damping,
+        /// The free response from initial conditions.
+        FreeResponse => free_response,
+        /// The forced response.
+        Response => response,
+        /// The operating speed against the natural frequencies.
+        OperatingSpeed => speed,
+        /// The matrix iteration (power method and sweeping).
+        Iteration => iteration,
+        /// Dunkerley's estimate.
+        Dunkerley => dunkerley,
+        /// Rayleigh's estimate.
+        Rayleigh => rayleigh,
+        /// The whirling speed of a shaft.
+        Whirling => whirling,
+        /// The self-checks of the answer.
+        Checks => checks,
+    ]
+}
 
 /// A step's blocks (empty when the problem does not have that step).
 pub(crate) fn blocks(step: Step, a: &Analysis, cx: &Context) -> Vec<Block> {
@@ -130,75 +183,11 @@ pub(crate) fn blocks(step: Step, a: &Analysis, cx: &Context) -> Vec<Block> {
     }
 }
 
-/// A step's blocks for a lumped model.
-fn lumped_blocks(step: Step, a: &Lumped, cx: &Context) -> Vec<Block> {
-    match step {
-        Step::Statement => statement::blocks(&a.problem, cx),
-        Step::Sketch => sketch::blocks(a, cx),
-        Step::Energies => energies::blocks(a),
-        Step::Given => given::blocks(a),
-        Step::Beam => beam::blocks(a, cx),
-        Step::Newton => newton::blocks(a, cx),
-        Step::Influence => influence::blocks(a, cx),
-        Step::ElementEnergies => element_energies::blocks(a, cx),
-        Step::Lagrange => lagrange::blocks(a, cx),
-        Step::Routes => routes::blocks(a, cx),
-        Step::Equilibrium => equilibrium::blocks(a, cx),
-        Step::MatrixForm => matrix_form::blocks(a, cx),
-        Step::OneDegree => one_degree::blocks(a, cx),
-        Step::FrequencyEquation => frequency_equation::blocks(a, cx),
-        Step::Frequencies => frequencies::blocks(a, cx),
-        Step::ModeShapes => mode_shapes::blocks(a, cx),
-        Step::Modal => modal::blocks(a, cx),
-        Step::Damping => damping::blocks(a, cx),
-        Step::FreeResponse => free_response::blocks(a, cx),
-        Step::Response => response::blocks(a, cx),
-        Step::OperatingSpeed => speed::blocks(a, cx),
-        Step::Iteration => iteration::blocks(a, cx),
-        Step::Dunkerley => estimates::dunkerley_blocks(a, cx),
-        Step::Rayleigh => estimates::rayleigh_blocks(a, cx),
-        Step::Whirling => estimates::whirling_blocks(a, cx),
-        Step::Checks => checks::blocks(a),
-    }
-}
-
-/// A step's part of the JSON solution.
-pub(crate) fn json(step: Step, a: &Analysis, out: &mut Solution) {
+/// Every step's part of the JSON, and what a model given by files adds (`sparse`).
+pub(crate) fn json(a: &Analysis) -> (Fragments, Option<large::SparseJson>) {
     match a {
-        Analysis::Lumped(l) => lumped_json(step, l, out),
-        Analysis::Sparse(s) => large::json(step, s, out),
-    }
-}
-
-/// A step's part of the JSON for a lumped model.
-fn lumped_json(step: Step, a: &Lumped, out: &mut Solution) {
-    match step {
-        Step::Statement => statement::json(&a.problem, out),
-        Step::Sketch => sketch::json(a, out),
-        Step::Energies => energies::json(a, out),
-        Step::Given => given::json(a, out),
-        Step::Beam => beam::json(a, out),
-        Step::Newton => newton::json(a, out),
-        Step::Influence => influence::json(a, out),
-        Step::ElementEnergies => element_energies::json(a, out),
-        Step::Lagrange => lagrange::json(a, out),
-        Step::Routes => routes::json(a, out),
-        Step::Equilibrium => equilibrium::json(a, out),
-        Step::MatrixForm => matrix_form::json(a, out),
-        Step::OneDegree => one_degree::json(a, out),
-        Step::FrequencyEquation => frequency_equation::json(a, out),
-        Step::Frequencies => frequencies::json(a, out),
-        Step::ModeShapes => mode_shapes::json(a, out),
-        Step::Modal => modal::json(a, out),
-        Step::Damping => damping::json(a, out),
-        Step::FreeResponse => free_response::json(a, out),
-        Step::Response => response::json(&a.problem, a.response.as_ref(), out),
-        Step::OperatingSpeed => speed::json(a, out),
-        Step::Iteration => iteration::json(a, out),
-        Step::Dunkerley => estimates::dunkerley_json(a, out),
-        Step::Rayleigh => estimates::rayleigh_json(a, out),
-        Step::Whirling => estimates::whirling_json(a, out),
-        Step::Checks => checks::json(a, out),
+        Analysis::Lumped(l) => (Fragments::lumped(l), None),
+        Analysis::Sparse(s) => (large::json(s), Some(large::sparse_json(s))),
     }
 }
 

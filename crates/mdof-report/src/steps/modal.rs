@@ -3,7 +3,6 @@
 
 use super::{list, long_form, presentable, s, Context};
 use crate::block::{m, note, para, t, Block, Line};
-use crate::json::Solution;
 use crate::math::{
     diag, exact, named_matrix, named_vector, op, phi_t, row, short, sub, sym, Math, Op,
 };
@@ -300,21 +299,26 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// Orthogonality and the modal coordinates in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The diagonal of Phi^T M Phi with the numeric modes; null without numbers.
+    pub(crate) modal_mass: Option<Vec<f64>>,
+    pub(crate) modal_stiffness: Option<Vec<f64>>,
+    /// The diagonal of Phi^T M Phi with the exact modes; null unless every mode is exact.
+    pub(crate) modal_mass_exact: Option<Vec<String>>,
+    pub(crate) modal_stiffness_exact: Option<Vec<String>>,
+    pub(crate) modal_forces: Option<ModalForcesJson>,
+    /// `M_r*p_r'' + K_r*p_r = F_r` per mode; null without exact or numeric modes.
+    pub(crate) modal_equations: Option<Vec<String>>,
+    pub(crate) orthogonality_residual: Option<ResidualJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let text = Text { digits: 6 };
-    if let Some(sol) = &a.solution {
-        out.modal_mass = Some(sol.modal_mass.clone());
-        out.modal_stiffness = Some(sol.modal_stiffness.clone());
-        out.orthogonality_residual = Some(ResidualJson {
-            mass: sol.orthogonality_mass,
-            stiffness: sol.orthogonality_stiffness,
-        });
-    }
+    let sol = a.solution.as_ref();
     let forces_vec = &a.system.linear.forces;
-    if let Some(e) = &a.exact_modal {
-        out.modal_mass_exact = Some(list(&e.modal_mass));
-        out.modal_stiffness_exact = Some(list(&e.modal_stiffness));
-    }
+    let exact = a.exact_modal.as_ref();
     let exact_forces: Option<Vec<String>> = a.exact_modal.as_ref().map(|_| {
         a.modes
             .iter()
@@ -337,13 +341,12 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
                 .map(|sh| text.math(&numeric_force(sh, forces_vec)))
         })
         .collect();
-    if exact_forces.is_some() || numeric_forces.is_some() {
-        out.modal_forces = Some(ModalForcesJson {
+    let modal_forces =
+        (exact_forces.is_some() || numeric_forces.is_some()).then_some(ModalForcesJson {
             exact: exact_forces,
             values: numeric_forces,
         });
-    }
-    out.modal_equations = modal(a)
+    let modal_equations = modal(a)
         .filter(|_| !super::one_degree::applies(a))
         .map(|md| {
             let damping = modal_damping(a, md.mass.len());
@@ -360,4 +363,16 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
                 })
                 .collect()
         });
+    Fragment {
+        modal_mass: sol.map(|sol| sol.modal_mass.clone()),
+        modal_stiffness: sol.map(|sol| sol.modal_stiffness.clone()),
+        modal_mass_exact: exact.map(|e| list(&e.modal_mass)),
+        modal_stiffness_exact: exact.map(|e| list(&e.modal_stiffness)),
+        modal_forces,
+        modal_equations,
+        orthogonality_residual: sol.map(|sol| ResidualJson {
+            mass: sol.orthogonality_mass,
+            stiffness: sol.orthogonality_stiffness,
+        }),
+    }
 }

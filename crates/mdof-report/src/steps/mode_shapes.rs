@@ -5,7 +5,6 @@
 use super::{list, matrix, nodes, Context};
 use crate::block::{b, m, note, para, prose, t, Block, Figure, Line};
 use crate::figures::{ModeShapes, ModeTrace};
-use crate::json::Solution;
 use crate::math::{
     exact, grid, indexed, named_matrix, named_vector, number, number_tuple, op, row, short, sub,
     sup, sym, tuple, Fence, Math, Op,
@@ -481,9 +480,15 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The mode shapes in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    pub(crate) mode_shapes: Option<ModeShapesJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let all_numeric = !a.modes.is_empty() && a.modes.iter().all(|x| x.shape.numeric.is_some());
-    out.mode_shapes = Some(ModeShapesJson {
+    let mode_shapes = Some(ModeShapesJson {
         normalisation: a.normalisation().name(),
         modes: all_numeric.then(|| {
             a.modes
@@ -513,4 +518,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             .collect(),
         at_outputs: None,
     });
+    Fragment { mode_shapes }
 }

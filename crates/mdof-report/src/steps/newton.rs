@@ -4,7 +4,6 @@
 
 use super::Context;
 use crate::block::{b, m, para, t, Block, Inline, Line};
-use crate::json::Solution;
 use crate::math::{exact, op, paren, row, sym, Math, Op};
 use crate::network;
 use mdof_analysis::Lumped;
@@ -251,11 +250,19 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// Newton's second law in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// Newton's second law per coordinate, in the order of `coordinates`, for `[elements]`
+    /// input; null otherwise.
+    pub(crate) newton: Option<Vec<NewtonJson>>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let (System::Elements(el), Some(net)) = (&a.problem.system, &a.system.network) else {
-        return;
+        return Fragment::default();
     };
-    out.newton = Some(
+    let newton = Some(
         net.newton
             .iter()
             .map(|eq| NewtonJson {
@@ -280,4 +287,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             })
             .collect(),
     );
+    Fragment { newton }
 }

@@ -5,10 +5,11 @@
 
 use super::Context;
 use crate::block::{m, note, para, t, Block, Line};
-use crate::json::Solution;
 use crate::math::{exact, frac, op, row, sub, sup, sym, text, Math, Op};
 use crate::note::NoteCode;
 use mdof_analysis::Lumped;
+use schemars::JsonSchema;
+use serde::Serialize;
 
 /// Whether the problem has one coordinate.
 pub(crate) fn applies(a: &Lumped) -> bool {
@@ -104,5 +105,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-/// The JSON keeps `mode_shapes` (`[[1]]`) and the modal mass (m_eq) for programs.
-pub(crate) fn json(_: &Lumped, _: &mut Solution) {}
+/// The JSON keeps `mode_shapes` (`[[1]]`) and the modal mass (m_eq) for programs: no keys
+/// of its own.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {}
+
+pub(crate) fn json(_: &Lumped) -> Fragment {
+    Fragment {}
+}

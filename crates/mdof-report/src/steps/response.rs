@@ -10,7 +10,6 @@ use super::{abridged_rows, presentable, Context, PRESENTABLE_CHARS};
 use crate::block::{m, note, para, prose, remark, t, table, Block, Figure, Inline, Line};
 use crate::figures::scene::Label;
 use crate::figures::{Bode, BodeSeries, Nyquist};
-use crate::json::Solution;
 use crate::math::{
     bound, exact, frac, indexed, named_matrix, named_vector, number, op, paren, row, short, sub,
     sup, sym, text, Fence, Math, Op,
@@ -218,9 +217,21 @@ fn strings(v: &[RatFunc]) -> Vec<String> {
     v.iter().map(mdof_algebra::print::text).collect()
 }
 
-pub(crate) fn json(problem: &Problem, r: Option<&Response>, out: &mut Solution) {
+/// The forced response in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The forced response (`[response]`, or harmonic forces in `[forces]`); null otherwise.
+    pub(crate) response: Option<ResponseJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    response_json(&a.problem, a.response.as_ref())
+}
+
+/// The forced response's part of the JSON for any model.
+pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment {
     let Some(r) = r else {
-        return;
+        return Fragment::default();
     };
     let req = &r.request;
     let two_pi = 2.0 * std::f64::consts::PI;
@@ -321,7 +332,7 @@ pub(crate) fn json(problem: &Problem, r: Option<&Response>, out: &mut Solution) 
             total_mass: p.total,
         })
         .collect();
-    out.response = Some(ResponseJson {
+    let response = Some(ResponseJson {
         origin: match req.origin {
             Origin::Section => "section",
             Origin::Forces => "forces",
@@ -354,6 +365,7 @@ pub(crate) fn json(problem: &Problem, r: Option<&Response>, out: &mut Solution) 
         exact_check: r.exact_check,
         modal_closed_form_verified: r.modal_verified,
     });
+    Fragment { response }
 }
 
 // ---------------------------------------------------------------- formulas

@@ -4,9 +4,10 @@
 
 use super::Context;
 use crate::block::{b, m, para, t, Block};
-use crate::json::Solution;
 use crate::math::{named_matrix, named_vector};
 use mdof_analysis::Lumped;
+use schemars::JsonSchema;
+use serde::Serialize;
 
 pub(crate) fn blocks(a: &Lumped, _cx: &Context) -> Vec<Block> {
     let Some(net) = &a.system.network else {
@@ -35,7 +36,16 @@ pub(crate) fn blocks(a: &Lumped, _cx: &Context) -> Vec<Block> {
     vec![para(items)]
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The routes' agreement in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// Newton's law and the influence coefficients agree with Lagrange's equation (checked
+    /// exactly), for `[elements]` input; null otherwise.
+    pub(crate) routes_agree: Option<bool>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     // reached only when the comparison held: a disagreement stops the analysis
-    out.routes_agree = a.system.network.as_ref().map(|_| true);
+    let routes_agree = a.system.network.as_ref().map(|_| true);
+    Fragment { routes_agree }
 }

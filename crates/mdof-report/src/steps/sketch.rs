@@ -5,7 +5,6 @@
 
 use super::Context;
 use crate::block::{b, m, para, t, table, Block, Figure, Inline};
-use crate::json::Solution;
 use crate::math::{exact, frac, int, op, row, short, sup, sym, Math, Op};
 use crate::network;
 use mdof_analysis::Lumped;
@@ -277,9 +276,16 @@ fn figure(a: &Lumped, el: &Elements, cx: &Context) -> Option<Block> {
     }))
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
+/// The element network in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The element network as given, for `[elements]` input; null otherwise.
+    pub(crate) elements: Option<ElementsJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
     let System::Elements(el) = &a.problem.system else {
-        return;
+        return Fragment::default();
     };
     let p = &a.problem;
     let connectors = |kind: ConnectorKind, list: &[Connector]| -> Vec<ConnectorJson> {
@@ -312,7 +318,7 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             })
             .collect()
     };
-    out.elements = Some(ElementsJson {
+    let elements = Some(ElementsJson {
         masses: el
             .masses
             .iter()
@@ -342,4 +348,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
             .collect(),
         base_motions: el.base_motions().into_iter().map(|b| b.0).collect(),
     });
+    Fragment { elements }
 }

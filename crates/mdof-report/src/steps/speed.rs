@@ -2,7 +2,6 @@
 
 use super::{s, Context};
 use crate::block::{b, m, note, para, t, table, Block};
-use crate::json::Solution;
 use crate::math::{frac, number, op, quantity, row, sub, sym, text, Op};
 use crate::note::NoteCode;
 use mdof_algebra::RatFunc;
@@ -89,8 +88,14 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(a: &Lumped, out: &mut Solution) {
-    out.operating_speed = a.speed.as_ref().map(|sp| SpeedJson {
+/// The operating speed in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    pub(crate) operating_speed: Option<SpeedJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    let operating_speed = a.speed.as_ref().map(|sp| SpeedJson {
         text: sp.text.clone(),
         rad_per_s: sp.rad_per_s,
         rad_per_s_exact: s(&sp.exact),
@@ -101,4 +106,5 @@ pub(crate) fn json(a: &Lumped, out: &mut Solution) {
         margin: sp.verdict.as_ref().map(|v| v.margin),
         safe: sp.verdict.as_ref().map(|v| v.safe),
     });
+    Fragment { operating_speed }
 }

@@ -3,8 +3,8 @@
 
 use super::{s, Context};
 use crate::block::{b, m, para, t, table, Block};
-use crate::json::Solution;
 use crate::math::{exact, short, sym, Math};
+use mdof_analysis::Lumped;
 use mdof_input::schema::Problem;
 use mdof_input::units;
 use schemars::JsonSchema;
@@ -91,7 +91,12 @@ fn typed_quantity(typed: &str, unit: &str) -> Math {
     ])
 }
 
-pub(crate) fn blocks(p: &Problem, cx: &Context) -> Vec<Block> {
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
+    problem_blocks(&a.problem, cx)
+}
+
+/// The statement of any problem (a model given by files too).
+pub(crate) fn problem_blocks(p: &Problem, cx: &Context) -> Vec<Block> {
     let mut out = vec![Block::Heading(cx.level, p.title.clone())];
     if let Some(d) = &p.description {
         out.extend(crate::markup::blocks(d));
@@ -158,12 +163,26 @@ pub(crate) fn blocks(p: &Problem, cx: &Context) -> Vec<Block> {
     out
 }
 
-pub(crate) fn json(p: &Problem, out: &mut Solution) {
+/// The question's part of the JSON: the title, description, coordinates and parameters.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    pub(crate) title: String,
+    pub(crate) description: Option<String>,
+    pub(crate) coordinates: Vec<String>,
+    pub(crate) parameters: Vec<ParameterJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    problem_json(&a.problem)
+}
+
+/// The statement's part of the JSON for any problem.
+pub(crate) fn problem_json(p: &Problem) -> Fragment {
     let exact_values = p.exact_values();
-    out.title = p.title.clone();
-    out.description = p.description.clone();
-    out.coordinates = super::coordinates(p);
-    out.parameters = p
+    let title = p.title.clone();
+    let description = p.description.clone();
+    let coordinates = super::coordinates(p);
+    let parameters = p
         .parameters
         .iter()
         .map(|par| {
@@ -192,4 +211,10 @@ pub(crate) fn json(p: &Problem, out: &mut Solution) {
             }
         })
         .collect();
+    Fragment {
+        title,
+        description,
+        coordinates,
+        parameters,
+    }
 }

@@ -1,0 +1,92 @@
+//! Rayleigh's estimate of the fundamental frequency: the quotient of a trial vector, an
+//! upper bound, checked against the determinant method.
+
+use super::{compared_blocks, Compared};
+use crate::block::{para, t, Block, Line};
+use crate::math::{
+    exact, frac, indexed, named_matrix, named_vector, row, sup, transpose, Math, Op,
+};
+use crate::steps::{list, s, Context};
+use mdof_analysis::Lumped;
+use schemars::JsonSchema;
+use serde::Serialize;
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct RayleighJson {
+    pub(crate) trial: Vec<String>,
+    /// The trial is the static deflection under the weights m_i g.
+    pub(crate) static_deflection: bool,
+    /// u^T K u.
+    pub(crate) stiffness_form: String,
+    /// u^T M u.
+    pub(crate) mass_form: String,
+    pub(crate) omega_squared: String,
+    pub(crate) value: Option<f64>,
+    pub(crate) determinant_method: Option<f64>,
+    pub(crate) relative_error: Option<f64>,
+    /// Always `upper`.
+    pub(crate) bound: &'static str,
+    pub(crate) bound_holds: Option<bool>,
+}
+
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
+    let Some(r) = &a.methods.rayleigh else {
+        return Vec::new();
+    };
+    let u = named_vector("u");
+    let mut out = vec![
+        Block::Heading(cx.sub(), "Rayleigh's estimate".into()),
+        para(vec![t(if r.static_shape {
+            "With the static deflection under the weights as the trial shape,"
+        } else {
+            "With the trial vector"
+        })]),
+        Block::Display(vec![Line::eq(u.clone(), crate::math::tuple(&r.trial))]),
+        para(vec![t("Rayleigh's quotient gives")]),
+        Block::Display(vec![Line {
+            lhs: sup(indexed("omega", 1), Math::Int(2)),
+            chain: vec![
+                (
+                    Op::Approx,
+                    frac(
+                        row(vec![transpose(u.clone()), named_matrix("K"), u.clone()]),
+                        row(vec![transpose(u.clone()), named_matrix("M"), u]),
+                    ),
+                ),
+                (Op::Eq, frac(exact(&r.stiffness_form), exact(&r.mass_form))),
+            ],
+        }]),
+    ];
+    out.extend(compared_blocks(
+        sup(indexed("omega", 1), Math::Int(2)),
+        &r.omega_squared,
+        &Compared::new(a, &r.omega_squared),
+        false,
+    ));
+    out
+}
+
+/// Rayleigh's estimate in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    pub(crate) rayleigh: Option<RayleighJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    let rayleigh = a.methods.rayleigh.as_ref().map(|r| {
+        let c = Compared::new(a, &r.omega_squared);
+        RayleighJson {
+            trial: list(&r.trial),
+            static_deflection: r.static_shape,
+            stiffness_form: s(&r.stiffness_form),
+            mass_form: s(&r.mass_form),
+            omega_squared: s(&r.omega_squared),
+            value: c.estimate,
+            determinant_method: c.exact,
+            relative_error: c.error(),
+            bound: "upper",
+            bound_holds: c.bound_holds(false),
+        }
+    });
+    Fragment { rayleigh }
+}
