@@ -307,8 +307,8 @@ fn forced(l: &Sparse, cx: &Context) -> Vec<Block> {
             "The damping is given as modal damping ratios, which have no sparse damping matrix, so the direct route is not computed; give damping = { file = ... } for it.",
         ));
     }
-    out.extend(response::numbers(&l.problem, r, cx));
-    out.extend(response::peaks(&l.problem, r));
+    out.extend(response::numbers::blocks(&l.problem, r, cx));
+    out.extend(response::peaks::blocks(&l.problem, r));
     out.extend(check_table(l, r, x));
     out
 }

@@ -1,0 +1,349 @@
+//! The forced response's part of the JSON: the request, the receptances by each route, the
+//! modal quantities, the peaks, anti-resonances, amplitudes, time response and
+//! participation, and the checks of the routes against each other.
+
+use super::name;
+use faer::c64;
+use mdof_algebra::RatFunc;
+use mdof_analysis::Lumped;
+use mdof_input::schema::Problem;
+use mdof_model::response::closed::ClosedForm;
+use mdof_model::response::{Origin, Response};
+use schemars::JsonSchema;
+use serde::Serialize;
+
+#[derive(Serialize, JsonSchema, Clone)]
+pub(crate) struct PointJson {
+    pub(crate) re: f64,
+    pub(crate) im: f64,
+    pub(crate) magnitude: f64,
+    /// The phase in degrees, in (-180, 180].
+    pub(crate) phase_deg: f64,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct InputJson {
+    pub(crate) name: String,
+    /// `force` (a unit harmonic force on a coordinate) or `base_motion`.
+    pub(crate) kind: &'static str,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct FrequenciesJson {
+    pub(crate) rad_per_s: Vec<f64>,
+    pub(crate) hz: Vec<f64>,
+    /// `log`, `linear` or `list`.
+    pub(crate) spacing: &'static str,
+    /// The frequencies exactly in rad/s, for a list; null for a sweep.
+    pub(crate) exact: Option<Vec<String>>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct FrfJson {
+    pub(crate) output: String,
+    pub(crate) input: String,
+    /// `receptance` (output over a force) or `transmissibility` (over a base motion).
+    pub(crate) kind: &'static str,
+    /// The closed form in `omega` with `j` the imaginary unit, of the damping model used
+    /// (with modal damping, the modal sum); null beyond the closed forms' size.
+    pub(crate) exact: Option<String>,
+    /// The same with the parameter values substituted exactly; null without values.
+    pub(crate) exact_value: Option<String>,
+    /// By the direct route, in the order of `frequencies` (null where Z is singular);
+    /// null when not asked for or without values.
+    pub(crate) direct: Option<Vec<Option<PointJson>>>,
+    /// By the modal route; null when not asked for or without values.
+    pub(crate) modal: Option<Vec<Option<PointJson>>>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct ModalJson {
+    /// m_r = phi_r^T M phi_r, with the modes of `mode_shapes.modes`.
+    pub(crate) mass: Vec<f64>,
+    pub(crate) stiffness: Vec<f64>,
+    /// c_r = phi_r^T C phi_r (or 2 zeta_r omega_r m_r for modal damping).
+    pub(crate) damping: Vec<f64>,
+    /// zeta_r = c_r / (2 m_r omega_r); null for a rigid-body mode.
+    pub(crate) damping_ratio: Vec<Option<f64>>,
+    /// The same exactly, with the exact modes; null unless every mode is exact.
+    pub(crate) mass_exact: Option<Vec<String>>,
+    pub(crate) stiffness_exact: Option<Vec<String>>,
+    pub(crate) damping_exact: Option<Vec<String>>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct PeakJson {
+    pub(crate) output: String,
+    pub(crate) input: String,
+    pub(crate) rad_per_s: f64,
+    pub(crate) hz: f64,
+    pub(crate) magnitude: f64,
+    /// The half-power points (|H| = |H|max/sqrt 2); null where the curve does not fall so far.
+    pub(crate) lower_rad_per_s: Option<f64>,
+    pub(crate) upper_rad_per_s: Option<f64>,
+    pub(crate) bandwidth_rad_per_s: Option<f64>,
+    /// (upper - lower) / (2 omega_peak).
+    pub(crate) damping_ratio_estimate: Option<f64>,
+    /// The nearest mode (1-based) and its damping ratio.
+    pub(crate) mode: Option<usize>,
+    pub(crate) mode_damping_ratio: Option<f64>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct AntiResonanceJson {
+    pub(crate) coordinate: String,
+    /// omega^2 exactly (a root of the cofactor of Z, undamped); null otherwise.
+    pub(crate) omega_squared_exact: Option<String>,
+    pub(crate) rad_per_s: Option<f64>,
+    pub(crate) hz: Option<f64>,
+    /// |H| there (0 undamped).
+    pub(crate) magnitude: Option<f64>,
+    /// Inside the frequencies of the response.
+    pub(crate) in_range: bool,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct AmplitudeJson {
+    pub(crate) output: String,
+    /// X = H F exactly in `omega`; null beyond the closed forms' size.
+    pub(crate) exact: Option<String>,
+    pub(crate) exact_value: Option<String>,
+    /// At each frequency; null without values.
+    pub(crate) values: Option<Vec<Option<PointJson>>>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct TimeResponseJson {
+    pub(crate) output: String,
+    /// x(t) in the problem-file syntax (t the time); null without a closed form.
+    pub(crate) exact: Option<String>,
+    /// x(t) = amplitude sin(w t + phase) for forces written with sin and cos (`sin`), or
+    /// amplitude cos(w t + phase) for the F e^{j w t} of `[response] force` (`cos`).
+    pub(crate) form: &'static str,
+    pub(crate) amplitude: Option<f64>,
+    pub(crate) phase_deg: Option<f64>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct ParticipationJson {
+    pub(crate) input: String,
+    /// iota = K^-1 b0: the static motion for a unit base displacement.
+    pub(crate) influence: Option<Vec<f64>>,
+    pub(crate) influence_exact: Option<Vec<String>>,
+    /// Gamma_r = phi_r^T M iota / m_r, with the modes of `mode_shapes.modes`.
+    pub(crate) participation_factors: Option<Vec<f64>>,
+    pub(crate) participation_factors_exact: Option<Vec<String>>,
+    /// (phi_r^T M iota)^2 / m_r.
+    pub(crate) effective_masses: Option<Vec<f64>>,
+    /// iota^T M iota, which the effective masses sum to.
+    pub(crate) total_mass: Option<f64>,
+}
+
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct ResponseJson {
+    /// `section` (a `[response]` section) or `forces` (harmonic forces in `[forces]`).
+    pub(crate) origin: &'static str,
+    /// `direct`, `modal` or `both`.
+    pub(crate) method: &'static str,
+    /// `none`, `proportional`, `modal` or `general`.
+    pub(crate) damping: &'static str,
+    pub(crate) inputs: Vec<InputJson>,
+    pub(crate) outputs: Vec<String>,
+    pub(crate) frequencies: FrequenciesJson,
+    /// The forcing frequency of harmonic forces, exactly; null for a `[response]` section.
+    pub(crate) forcing_frequency_exact: Option<String>,
+    /// One per output and input, outputs first.
+    pub(crate) frf: Vec<FrfJson>,
+    /// The modal masses, stiffnesses and damping; null without numeric modes.
+    pub(crate) modal: Option<ModalJson>,
+    pub(crate) peaks: Vec<PeakJson>,
+    pub(crate) antiresonances: Vec<AntiResonanceJson>,
+    /// X = H F for the given amplitudes (`[response] force`, or the harmonic forces).
+    pub(crate) amplitudes: Vec<AmplitudeJson>,
+    /// The steady state in time at a single forcing frequency; empty otherwise.
+    pub(crate) time_response: Vec<TimeResponseJson>,
+    /// Per base-motion input.
+    pub(crate) base_excitation: Vec<ParticipationJson>,
+    /// max |H_direct - H_modal| / |H| over every receptance and frequency; null unless both.
+    pub(crate) agreement: Option<f64>,
+    /// max |H_exact - H_numeric| / |H| at sampled frequencies; null without both.
+    pub(crate) exact_check: Option<f64>,
+    /// The modal sum equals the direct closed form exactly; null unless both are formed.
+    pub(crate) modal_closed_form_verified: Option<bool>,
+}
+
+pub(crate) fn point(h: &Option<c64>) -> Option<PointJson> {
+    let h = (*h)?;
+    if !(h.re.is_finite() && h.im.is_finite()) {
+        return None;
+    }
+    let mut phase = h.im.atan2(h.re).to_degrees();
+    if phase <= -180.0 {
+        phase += 360.0;
+    }
+    Some(PointJson {
+        re: h.re,
+        im: h.im,
+        magnitude: h.norm(),
+        phase_deg: phase,
+    })
+}
+
+fn points(v: &Option<Vec<Option<c64>>>) -> Option<Vec<Option<PointJson>>> {
+    v.as_ref().map(|v| v.iter().map(point).collect())
+}
+
+fn strings(v: &[RatFunc]) -> Vec<String> {
+    v.iter().map(mdof_algebra::print::text).collect()
+}
+
+/// The forced response in the JSON.
+#[derive(Serialize, JsonSchema, Default)]
+pub(crate) struct Fragment {
+    /// The forced response (`[response]`, or harmonic forces in `[forces]`); null otherwise.
+    pub(crate) response: Option<ResponseJson>,
+}
+
+pub(crate) fn json(a: &Lumped) -> Fragment {
+    response_json(&a.problem, a.response.as_ref())
+}
+
+/// The forced response's part of the JSON for any model.
+pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment {
+    let Some(r) = r else {
+        return Fragment::default();
+    };
+    let req = &r.request;
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let inputs = &req.inputs;
+    let frf = r
+        .frf
+        .iter()
+        .map(|f| FrfJson {
+            output: name(problem, f.output),
+            input: inputs[f.input].name.clone(),
+            kind: if inputs[f.input].is_base() {
+                "transmissibility"
+            } else {
+                "receptance"
+            },
+            exact: f.exact.as_ref().map(ClosedForm::text),
+            exact_value: f.exact_value.as_ref().map(ClosedForm::text),
+            direct: points(&f.direct),
+            modal: points(&f.modal),
+        })
+        .collect();
+    let modal = r.real_modes.as_ref().map(|rm| {
+        let md = r
+            .modal
+            .as_ref()
+            .filter(|_| r.modal_shapes.as_ref().is_some_and(|s| !s.1));
+        ModalJson {
+            mass: rm.mass.clone(),
+            stiffness: rm.stiffness.clone(),
+            damping: rm.damping.clone(),
+            damping_ratio: r.ratios.clone(),
+            mass_exact: md.map(|m| strings(&m.mass)),
+            stiffness_exact: md.map(|m| strings(&m.stiffness)),
+            damping_exact: md.map(|m| strings(&m.damping)),
+        }
+    });
+    let peaks = r
+        .peaks
+        .iter()
+        .map(|p| PeakJson {
+            output: name(problem, p.output),
+            input: inputs[p.input].name.clone(),
+            rad_per_s: p.peak.omega,
+            hz: p.peak.omega / two_pi,
+            magnitude: p.peak.magnitude,
+            lower_rad_per_s: p.peak.lower,
+            upper_rad_per_s: p.peak.upper,
+            bandwidth_rad_per_s: p.peak.bandwidth(),
+            damping_ratio_estimate: p.peak.damping_ratio(),
+            mode: p.mode,
+            mode_damping_ratio: p.mode_ratio,
+        })
+        .collect();
+    let antiresonances = r
+        .antiresonances
+        .iter()
+        .map(|x| AntiResonanceJson {
+            coordinate: name(problem, x.coordinate),
+            omega_squared_exact: x.exact.as_ref().map(mdof_algebra::print::text),
+            rad_per_s: x.omega,
+            hz: x.omega.map(|w| w / two_pi),
+            magnitude: x.magnitude,
+            in_range: x.in_range,
+        })
+        .collect();
+    let amplitudes = r
+        .amplitudes
+        .iter()
+        .map(|x| AmplitudeJson {
+            output: name(problem, x.output),
+            exact: x.exact.as_ref().map(ClosedForm::text),
+            exact_value: x.exact_value.as_ref().map(ClosedForm::text),
+            values: points(&x.values),
+        })
+        .collect();
+    let sine = req.origin == Origin::Forces;
+    let time_response = r
+        .time
+        .iter()
+        .map(|x| TimeResponseJson {
+            output: name(problem, x.output),
+            exact: x.exact.as_ref().map(mdof_algebra::print::text),
+            form: if sine { "sin" } else { "cos" },
+            amplitude: x.amplitude,
+            phase_deg: x.phase.map(f64::to_degrees),
+        })
+        .collect();
+    let base_excitation = r
+        .participation
+        .iter()
+        .map(|p| ParticipationJson {
+            input: inputs[p.input].name.clone(),
+            influence: p.influence.clone(),
+            influence_exact: p.influence_exact.as_ref().map(|v| strings(v)),
+            participation_factors: p.factors.clone(),
+            participation_factors_exact: p.factors_exact.as_ref().map(|v| strings(v)),
+            effective_masses: p.effective_masses.clone(),
+            total_mass: p.total,
+        })
+        .collect();
+    let response = Some(ResponseJson {
+        origin: match req.origin {
+            Origin::Section => "section",
+            Origin::Forces => "forces",
+        },
+        method: req.method.name(),
+        damping: r.damping.name(),
+        inputs: inputs
+            .iter()
+            .map(|i| InputJson {
+                name: i.name.clone(),
+                kind: if i.is_base() { "base_motion" } else { "force" },
+            })
+            .collect(),
+        outputs: req.outputs.iter().map(|&o| name(problem, o)).collect(),
+        frequencies: FrequenciesJson {
+            rad_per_s: r.omegas.clone(),
+            hz: r.omegas.iter().map(|w| w / two_pi).collect(),
+            spacing: r.spacing.map_or("list", |s| s.name()),
+            exact: r.omegas_exact.as_ref().map(|v| strings(v)),
+        },
+        forcing_frequency_exact: req.forcing.as_ref().map(mdof_algebra::print::text),
+        frf,
+        modal,
+        peaks,
+        antiresonances,
+        amplitudes,
+        time_response,
+        base_excitation,
+        agreement: r.agreement,
+        exact_check: r.exact_check,
+        modal_closed_form_verified: r.modal_verified,
+    });
+    Fragment { response }
+}
