@@ -321,16 +321,16 @@ fn every_element_problem_has_its_sketch() {
         let f = sketch.unwrap_or_else(|| panic!("{name}: no sketch in the question"));
         // blocks, springs (zigzags: polylines), labels, coordinates
         assert!(
-            f.svg.contains("<polyline") || f.svg.contains("<line"),
+            f.svg().contains("<polyline") || f.svg().contains("<line"),
             "{name}"
         );
         for c in &a.problem.coordinates {
             let (stem, _, _) = mdof_report::figures::scene::split_symbol(&c.name);
             let shown = mdof_report::figures::scene::greek(stem)
                 .map_or(stem.to_string(), |g| g.to_string());
-            assert!(f.svg.contains(&shown), "{name}: {} not labelled", c.name);
+            assert!(f.svg().contains(&shown), "{name}: {} not labelled", c.name);
         }
-        assert!(f.tikz.starts_with("\\begin{tikzpicture}"), "{name}");
+        assert!(f.tikz().starts_with("\\begin{tikzpicture}"), "{name}");
         // the question shows the sketch and the elements, not the energies
         if !matches!(a.problem.system, mdof_input::schema::System::Beam(_)) {
             let q = mdof_report::render::text::Text { digits: 4 }.render(&doc.question);

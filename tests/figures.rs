@@ -751,7 +751,7 @@ fn library_figures() -> Vec<(String, String, String)> {
     }
     for (name, b) in blocks {
         if let Block::Figure(f) = b {
-            out.push((format!("{name}/{}", f.name), f.svg, f.tikz));
+            out.push((format!("{name}/{}", f.name), f.svg(), f.tikz()));
         }
     }
     assert!(out.len() >= 20, "the library has figures: {}", out.len());

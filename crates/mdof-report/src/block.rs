@@ -2,6 +2,7 @@
 //! displayed formulas, tables, lists, figures and notes — holding format-neutral
 //! formulas. Every renderer reads the same blocks.
 
+use super::figures::scene::Scene;
 use super::math::{Math, Op};
 use super::note::{Note, NoteCode, Remark};
 
@@ -64,17 +65,28 @@ pub struct Table {
     pub rows: Vec<Vec<Vec<Inline>>>,
 }
 
-/// A figure, drawn for both back ends.
+/// A figure: its scene, drawn as SVG or TikZ only by a format that shows it (the Markdown
+/// key writes SVG files, the LaTeX embeds TikZ, the HTML inlines SVG; the text has none).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figure {
     /// File stem, unique within a document.
     pub name: String,
     /// The caption, plain text.
     pub(crate) caption: String,
-    /// The drawing as an SVG document (for Markdown).
-    pub svg: String,
+    /// What is drawn.
+    pub(crate) scene: Scene,
+}
+
+impl Figure {
+    /// The drawing as an SVG document (for Markdown and HTML).
+    pub fn svg(&self) -> String {
+        crate::figures::svg::render(&self.scene)
+    }
+
     /// The same as a TikZ picture (for LaTeX).
-    pub tikz: String,
+    pub fn tikz(&self) -> String {
+        crate::figures::tikz::render(&self.scene)
+    }
 }
 
 /// One block of a worked solution.

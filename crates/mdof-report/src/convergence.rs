@@ -88,8 +88,7 @@ pub fn blocks(studies: &[Study]) -> Vec<Block> {
         out.push(Block::Figure(Figure {
             name: format!("convergence-{name}"),
             caption: format!("The first frequency coefficient C1 of the lumped {} beam against N; the dashed line is the exact value.", s.support.name()),
-            svg: chart.svg(),
-            tikz: chart.tikz(),
+            scene: chart.scene(),
         }));
     }
     out

@@ -3,9 +3,9 @@
 //! frequencies marked) and the Nyquist plot of a receptance (Im against Re).
 
 use super::axis::{spread, Axis};
+use super::frame::{series_stroke, Frame};
 use super::scene::{
-    label_width, Anchor, Colour, Dash, Label, Rect, Scene, Size, Stroke, Text, Weight, ASCENT,
-    DESCENT,
+    label_width, Anchor, Colour, Dash, Label, Scene, Size, Stroke, Text, Weight, ASCENT, DESCENT,
 };
 use super::{MARGIN, WIDTH};
 use crate::number::short;
@@ -29,7 +29,6 @@ pub(crate) struct Bode<'a> {
     pub(crate) magnitude_label: &'a str,
 }
 
-const TICK: f64 = 4.0;
 const MAG_H: f64 = 170.0;
 const PHASE_H: f64 = 110.0;
 const GAP: f64 = 18.0;
@@ -37,46 +36,6 @@ const GAP: f64 = 18.0;
 const MAX_POINTS: usize = 600;
 /// The magnitude axis spans at most this many decibels below the largest value.
 const MAX_DB_SPAN: f64 = 160.0;
-
-/// The stroke of the i-th curve.
-pub(crate) fn series_stroke(i: usize) -> Stroke {
-    match i % 4 {
-        0 => Stroke::solid(Colour::Blue, 1.8),
-        1 => Stroke::dashed(Colour::Red, 1.8, Dash::DASHED),
-        2 => Stroke::dashed(Colour::Ink, 1.8, Dash::DOTTED),
-        _ => Stroke::dashed(Colour::Grey, 1.8, Dash::Pattern(9.0, 3.0)),
-    }
-}
-
-/// Draws a legend, a sample of each series' stroke and its label, in rows from `top`
-/// between `left` and `right`; returns where the content below it starts.
-pub(super) fn legend(
-    scene: &mut Scene,
-    labels: &[&Label],
-    (left, right): (f64, f64),
-    top: f64,
-) -> f64 {
-    let size = Size::Normal.units();
-    let sample = 26.0;
-    let line_h = ASCENT * size + DESCENT * size;
-    let (mut x, mut y) = (left, top);
-    for (i, label) in labels.iter().enumerate() {
-        let w = sample + 5.0 + label_width(label, size, Weight::Normal);
-        if x + w > right && x > left {
-            x = left;
-            y += line_h + 4.0;
-        }
-        let mid = y + ASCENT * size * 0.6;
-        scene.line((x, mid), (x + sample, mid), series_stroke(i));
-        scene.text(Text::new(
-            (x + sample + 5.0, y + ASCENT * size),
-            (*label).clone(),
-            Anchor::Start,
-        ));
-        x += w + 14.0;
-    }
-    y + line_h + 6.0
-}
 
 /// Ticks of a logarithmic axis from `lo` to `hi` (> 0): decades, or 1-2-5 in each decade
 /// when the range holds fewer than two decades.
@@ -138,18 +97,9 @@ fn thinned(n: usize) -> Vec<usize> {
 }
 
 impl Bode<'_> {
-    pub(crate) fn scene(&self) -> Scene {
-        let mut scene = Scene::new(WIDTH);
-        let (size, small) = (Size::Normal.units(), Size::Small.units());
-        let series: Vec<BodeSeries> = self
-            .series
-            .iter()
-            .map(|s| BodeSeries {
-                label: s.label.clone(),
-                points: unwrap_degrees(&s.points),
-            })
-            .collect();
-        // the ranges
+    /// The frequencies' range, and whether the axis is logarithmic (never for a range
+    /// that reaches zero).
+    fn x_range(&self) -> (f64, f64, bool) {
         let finite = |x: &f64| x.is_finite();
         let xs: Vec<f64> = self.x.iter().copied().filter(finite).collect();
         let (x0, x1) = xs
@@ -162,65 +112,12 @@ impl Bode<'_> {
         } else {
             (x0 * 0.9, x0 * 1.1 + 1.0)
         };
-        let log_x = self.log_x && x0 > 0.0;
-        let db: Vec<f64> = series
-            .iter()
-            .flat_map(|s| s.points.iter().flatten().map(|p| decibels(p.0)))
-            .filter(finite)
-            .collect();
-        let top_db = db.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let low_db = db
-            .iter()
-            .copied()
-            .fold(f64::INFINITY, f64::min)
-            .max(top_db - MAX_DB_SPAN);
-        let (top_db, low_db) = if top_db.is_finite() {
-            (top_db, low_db)
-        } else {
-            (1.0, 0.0)
-        };
-        let ay = Axis::loose(low_db, top_db, 4, false);
-        let ph: Vec<f64> = series
-            .iter()
-            .flat_map(|s| s.points.iter().flatten().map(|p| p.1))
-            .collect();
-        let (p0, p1) = ph
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
-            });
-        let (p0, p1) = if p0.is_finite() {
-            (p0, p1)
-        } else {
-            (-180.0, 0.0)
-        };
-        let pstep = if p1 - p0 > 360.0 {
-            180.0
-        } else if p1 - p0 > 180.0 {
-            90.0
-        } else {
-            45.0
-        };
-        let pa = Axis {
-            lo: (p0 / pstep - 1e-9).floor() * pstep,
-            hi: ((p1 / pstep + 1e-9).ceil() * pstep)
-                .max((p0 / pstep - 1e-9).floor() * pstep + pstep),
-            step: pstep,
-            decimals: 0,
-        };
+        (x0, x1, self.log_x && x0 > 0.0)
+    }
 
-        // the legend
-        let tick_width = |l: &str| label_width(&Label::number(l), small, Weight::Normal);
-        let y_labels: Vec<String> = ay.ticks().iter().map(|t| ay.label(*t)).collect();
-        let p_labels: Vec<String> = pa.ticks().iter().map(|t| pa.label(*t)).collect();
-        let widest = y_labels
-            .iter()
-            .chain(&p_labels)
-            .map(|l| tick_width(l))
-            .fold(0.0, f64::max);
-        let y_title_x = MARGIN + ASCENT * size;
-        let left = y_title_x + DESCENT * size + 8.0 + widest + 3.0 + TICK;
-        let x_ticks: Vec<f64> = if log_x {
+    /// The frequency ticks inside the range.
+    fn x_ticks(x0: f64, x1: f64, log_x: bool) -> Vec<f64> {
+        if log_x {
             log_ticks(x0, x1)
         } else {
             Axis::loose(x0, x1, 5, false)
@@ -228,14 +125,34 @@ impl Bode<'_> {
                 .into_iter()
                 .filter(|t| *t >= x0 - 1e-9 * x1.abs() && *t <= x1 + 1e-9 * x1.abs())
                 .collect()
-        };
-        let x_tick_labels: Vec<String> = x_ticks.iter().map(|t| short(*t, 4)).collect();
-        let last_half = x_tick_labels.last().map_or(0.0, |l| tick_width(l) / 2.0);
-        let right = WIDTH - MARGIN - last_half.max(8.0);
-        let labels: Vec<&Label> = series.iter().map(|s| &s.label).collect();
-        let y = legend(&mut scene, &labels, (left, right), MARGIN);
+        }
+    }
 
-        // the natural frequencies' labels, above the magnitude panel
+    pub(crate) fn scene(&self) -> Scene {
+        let mut scene = Scene::new(WIDTH);
+        let small = Size::Small.units();
+        let series: Vec<BodeSeries> = self
+            .series
+            .iter()
+            .map(|s| BodeSeries {
+                label: s.label.clone(),
+                points: unwrap_degrees(&s.points),
+            })
+            .collect();
+        let (x0, x1, log_x) = self.x_range();
+        let (ay, pa) = (magnitude_axis(&series), phase_axis(&series));
+        let y_labels: Vec<String> = ay.ticks().iter().map(|t| ay.label(*t)).collect();
+        let p_labels: Vec<String> = pa.ticks().iter().map(|t| pa.label(*t)).collect();
+        let x_ticks = Self::x_ticks(x0, x1, log_x);
+        let x_tick_labels: Vec<String> = x_ticks.iter().map(|t| short(*t, 4)).collect();
+        let frame = Frame::new(
+            y_labels.iter().chain(&p_labels),
+            x_tick_labels.last().map(String::as_str),
+        );
+        let (left, right) = (frame.left, frame.right);
+        let labels: Vec<&Label> = series.iter().map(|s| &s.label).collect();
+        let y = frame.legend(&mut scene, &labels, MARGIN);
+
         let xmap = |v: f64| {
             let t = if log_x {
                 (v.ln() - x0.ln()) / (x1.ln() - x0.ln())
@@ -249,57 +166,63 @@ impl Bode<'_> {
             .iter()
             .filter(|(f, _)| f.is_finite() && *f >= x0 && *f <= x1)
             .collect();
-        let widths: Vec<f64> = marks
-            .iter()
-            .map(|(_, l)| label_width(l, small, Weight::Normal))
-            .collect();
-        let want: Vec<f64> = marks.iter().map(|(f, _)| xmap(*f)).collect();
-        let placed = spread(&want, &widths, 6.0, MARGIN, WIDTH - MARGIN);
         let mark_baseline = y + ASCENT * small;
-        if let Some(centres) = &placed {
-            for ((_, l), c) in marks.iter().zip(centres) {
-                scene.text(
-                    Text::new((*c, mark_baseline), l.clone(), Anchor::Middle)
-                        .size(Size::Small)
-                        .colour(Colour::Muted),
-                );
-            }
-        }
+        mark_labels(&mut scene, &marks, &xmap, mark_baseline);
         let mag_top = if marks.is_empty() {
             y
         } else {
             mark_baseline + DESCENT * small + 4.0
         };
-        let mag_bottom = mag_top + MAG_H;
-        let ph_top = mag_bottom + GAP;
-        let ph_bottom = ph_top + PHASE_H;
-        let ymap = |v: f64| mag_bottom - MAG_H * ay.at(v.clamp(ay.lo, ay.hi));
-        let pmap = |v: f64| ph_bottom - PHASE_H * pa.at(v.clamp(pa.lo, pa.hi));
+        let mag = (mag_top, mag_top + MAG_H);
+        let phase = (mag.1 + GAP, mag.1 + GAP + PHASE_H);
+        let ymap = |v: f64| mag.1 - MAG_H * ay.at(v.clamp(ay.lo, ay.hi));
+        let pmap = |v: f64| phase.1 - PHASE_H * pa.at(v.clamp(pa.lo, pa.hi));
 
-        let faint = Stroke::solid(Colour::Faint, 1.0);
-        for t in ay.ticks() {
-            let yy = ymap(t);
-            scene.line((left, yy), (right, yy), faint);
-        }
-        for t in pa.ticks() {
-            let yy = pmap(t);
-            scene.line((left, yy), (right, yy), faint);
-        }
-        for &t in &x_ticks {
-            let xx = xmap(t);
-            scene.line((xx, mag_top), (xx, mag_bottom), faint);
-            scene.line((xx, ph_top), (xx, ph_bottom), faint);
-        }
+        frame.rows(&mut scene, ay.ticks().into_iter().map(ymap));
+        frame.rows(&mut scene, pa.ticks().into_iter().map(pmap));
+        frame.columns(&mut scene, x_ticks.iter().map(|t| xmap(*t)), &[mag, phase]);
         for (f, _) in &marks {
             let xx = xmap(*f);
             let st = Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED);
-            scene.line((xx, mag_top), (xx, mag_bottom), st);
-            scene.line((xx, ph_top), (xx, ph_bottom), st);
+            scene.line((xx, mag.0), (xx, mag.1), st);
+            scene.line((xx, phase.0), (xx, phase.1), st);
         }
-        // the curves, broken where a value is missing
+        self.curves(&mut scene, &series, &xmap, [&ymap, &pmap]);
+        frame.boxed(&mut scene, mag.0, mag.1);
+        frame.boxed(&mut scene, phase.0, phase.1);
+        frame.y_ticks(&mut scene, ticks_at(&ay, &y_labels, &ymap));
+        frame.y_ticks(&mut scene, ticks_at(&pa, &p_labels, &pmap));
+        let x_ticks = x_ticks.iter().zip(&x_tick_labels);
+        let baseline = frame.x_ticks(
+            &mut scene,
+            phase.1,
+            Some(mag.1),
+            x_ticks.map(|(t, l)| (xmap(*t), l.as_str())),
+        );
+        frame.titles(
+            &mut scene,
+            baseline,
+            Label::markup(self.x_label),
+            vec![
+                (Label::markup(self.magnitude_label), mag),
+                (Label::text("phase (deg)"), phase),
+            ],
+        );
+        scene
+    }
+
+    /// The curves in both panels (the magnitude in dB, the phase), broken where a value is
+    /// missing.
+    fn curves(
+        &self,
+        scene: &mut Scene,
+        series: &[BodeSeries],
+        xmap: &dyn Fn(f64) -> f64,
+        panels: [&dyn Fn(f64) -> f64; 2],
+    ) {
         let keep = thinned(self.x.len());
         for (i, s) in series.iter().enumerate() {
-            for (panel, f) in [(0, &ymap as &dyn Fn(f64) -> f64), (1, &pmap)] {
+            for (panel, f) in panels.into_iter().enumerate() {
                 let mut run: Vec<(f64, f64)> = Vec::new();
                 let flush = |run: &mut Vec<(f64, f64)>, scene: &mut Scene| {
                     if run.len() > 1 {
@@ -309,90 +232,109 @@ impl Bode<'_> {
                 };
                 for &k in &keep {
                     let Some(p) = s.points.get(k).copied().flatten() else {
-                        flush(&mut run, &mut scene);
+                        flush(&mut run, scene);
                         continue;
                     };
                     let v = if panel == 0 { decibels(p.0) } else { p.1 };
                     if !v.is_finite() || !self.x[k].is_finite() {
-                        flush(&mut run, &mut scene);
+                        flush(&mut run, scene);
                         continue;
                     }
                     run.push((xmap(self.x[k]), f(v)));
                 }
-                flush(&mut run, &mut scene);
+                flush(&mut run, scene);
             }
         }
-        let ink = Stroke::solid(Colour::Ink, 1.0);
-        scene.rect(
-            Rect::new((left, mag_top), (right, mag_bottom)),
-            None,
-            Some(ink),
-        );
-        scene.rect(
-            Rect::new((left, ph_top), (right, ph_bottom)),
-            None,
-            Some(ink),
-        );
-        for (ticks, labels, map) in [
-            (ay.ticks(), &y_labels, &ymap as &dyn Fn(f64) -> f64),
-            (pa.ticks(), &p_labels, &pmap),
-        ] {
-            for (t, l) in ticks.iter().zip(labels.iter()) {
-                let yy = map(*t);
-                scene.line((left - TICK, yy), (left, yy), ink);
-                scene.text(
-                    Text::new(
-                        (left - TICK - 3.0, yy + 0.35 * small),
-                        Label::number(l),
-                        Anchor::End,
-                    )
-                    .size(Size::Small),
-                );
-            }
-        }
-        let tick_baseline = ph_bottom + TICK + 3.0 + ASCENT * small;
-        for (t, l) in x_ticks.iter().zip(&x_tick_labels) {
-            let xx = xmap(*t);
-            scene.line((xx, mag_bottom), (xx, mag_bottom - TICK), ink);
-            scene.line((xx, ph_bottom), (xx, ph_bottom + TICK), ink);
+    }
+}
+
+/// An axis's ticks where `map` puts them, with their labels.
+fn ticks_at<'a>(
+    axis: &Axis,
+    labels: &'a [String],
+    map: &dyn Fn(f64) -> f64,
+) -> Vec<(f64, &'a str)> {
+    axis.ticks()
+        .into_iter()
+        .zip(labels)
+        .map(|(t, l)| (map(t), l.as_str()))
+        .collect()
+}
+
+/// The magnitude axis in decibels: at most `MAX_DB_SPAN` below the largest value.
+fn magnitude_axis(series: &[BodeSeries]) -> Axis {
+    let db: Vec<f64> = series
+        .iter()
+        .flat_map(|s| s.points.iter().flatten().map(|p| decibels(p.0)))
+        .filter(|x| x.is_finite())
+        .collect();
+    let top_db = db.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let low_db = db
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min)
+        .max(top_db - MAX_DB_SPAN);
+    let (top_db, low_db) = if top_db.is_finite() {
+        (top_db, low_db)
+    } else {
+        (1.0, 0.0)
+    };
+    Axis::loose(low_db, top_db, 4, false)
+}
+
+/// The phase axis in degrees: ticks every 45, 90 or 180 degrees.
+fn phase_axis(series: &[BodeSeries]) -> Axis {
+    let ph: Vec<f64> = series
+        .iter()
+        .flat_map(|s| s.points.iter().flatten().map(|p| p.1))
+        .collect();
+    let (p0, p1) = ph
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    let (p0, p1) = if p0.is_finite() {
+        (p0, p1)
+    } else {
+        (-180.0, 0.0)
+    };
+    let pstep = if p1 - p0 > 360.0 {
+        180.0
+    } else if p1 - p0 > 180.0 {
+        90.0
+    } else {
+        45.0
+    };
+    Axis {
+        lo: (p0 / pstep - 1e-9).floor() * pstep,
+        hi: ((p1 / pstep + 1e-9).ceil() * pstep).max((p0 / pstep - 1e-9).floor() * pstep + pstep),
+        step: pstep,
+        decimals: 0,
+    }
+}
+
+/// The natural frequencies' labels above the magnitude panel, moved apart where they
+/// would touch (none when they do not fit).
+fn mark_labels(
+    scene: &mut Scene,
+    marks: &[&(f64, Label)],
+    xmap: &dyn Fn(f64) -> f64,
+    baseline: f64,
+) {
+    let small = Size::Small.units();
+    let widths: Vec<f64> = marks
+        .iter()
+        .map(|(_, l)| label_width(l, small, Weight::Normal))
+        .collect();
+    let want: Vec<f64> = marks.iter().map(|(f, _)| xmap(*f)).collect();
+    if let Some(centres) = spread(&want, &widths, 6.0, MARGIN, WIDTH - MARGIN) {
+        for ((_, l), c) in marks.iter().zip(centres) {
             scene.text(
-                Text::new((xx, tick_baseline), Label::number(l), Anchor::Middle).size(Size::Small),
+                Text::new((c, baseline), l.clone(), Anchor::Middle)
+                    .size(Size::Small)
+                    .colour(Colour::Muted),
             );
         }
-        let title = tick_baseline + DESCENT * small + 5.0 + ASCENT * size;
-        scene.text(Text::new(
-            ((left + right) / 2.0, title),
-            Label::markup(self.x_label),
-            Anchor::Middle,
-        ));
-        scene.text(
-            Text::new(
-                (y_title_x, (mag_top + mag_bottom) / 2.0),
-                Label::markup(self.magnitude_label),
-                Anchor::Middle,
-            )
-            .vertical(),
-        );
-        scene.text(
-            Text::new(
-                (y_title_x, (ph_top + ph_bottom) / 2.0),
-                Label::text("phase (deg)"),
-                Anchor::Middle,
-            )
-            .vertical(),
-        );
-        scene.height = title + DESCENT * size + MARGIN;
-        scene
-    }
-
-    /// The figure as an SVG document.
-    pub(crate) fn svg(&self) -> String {
-        super::svg::render(&self.scene())
-    }
-
-    /// The figure as a TikZ picture.
-    pub(crate) fn tikz(&self) -> String {
-        super::tikz::render(&self.scene())
     }
 }
 
@@ -408,7 +350,7 @@ const NYQUIST_H: f64 = 260.0;
 impl Nyquist<'_> {
     pub(crate) fn scene(&self) -> Scene {
         let mut scene = Scene::new(WIDTH);
-        let (size, small) = (Size::Normal.units(), Size::Small.units());
+        let size = Size::Normal.units();
         let raw: Vec<(f64, f64)> = self
             .points
             .iter()
@@ -448,35 +390,32 @@ impl Nyquist<'_> {
         let (i0, i1) = range(&|p| p.1);
         let ax = Axis::loose(r0, r1, 4, false);
         let ay = Axis::loose(i0, i1, 4, false);
-        let tick_width = |l: &str| label_width(&Label::number(l), small, Weight::Normal);
         let y_labels: Vec<String> = ay.ticks().iter().map(|t| ay.label(*t)).collect();
         let x_labels: Vec<String> = ax.ticks().iter().map(|t| ax.label(*t)).collect();
-        let widest = y_labels.iter().map(|l| tick_width(l)).fold(0.0, f64::max);
-        let y_title_x = MARGIN + ASCENT * size;
-        let left = y_title_x + DESCENT * size + 8.0 + widest + 3.0 + TICK;
-        let last_half = x_labels.last().map_or(0.0, |l| tick_width(l) / 2.0);
-        let room_w = WIDTH - MARGIN - last_half.max(8.0) - left;
+        let mut frame = Frame::new(&y_labels, x_labels.last().map(String::as_str));
+        let room_w = frame.right - frame.left;
         // equal scales: the smaller of the two fits
         let scale = (room_w / (ax.hi - ax.lo)).min(NYQUIST_H / (ay.hi - ay.lo));
         let (w, h) = ((ax.hi - ax.lo) * scale, (ay.hi - ay.lo) * scale);
         let top = MARGIN + ASCENT * size + DESCENT * size + 6.0;
-        let right = left + w;
-        let bottom = top + h;
+        let left = frame.left;
+        frame.right = left + w;
+        let (right, bottom) = (frame.right, top + h);
         let map = |(x, y): (f64, f64)| (left + (x - ax.lo) * scale, bottom - (y - ay.lo) * scale);
         scene.text(Text::new(
             (left, MARGIN + ASCENT * size),
             self.label.clone(),
             Anchor::Start,
         ));
-        let faint = Stroke::solid(Colour::Faint, 1.0);
-        for t in ax.ticks() {
-            let x = map((t, ay.lo)).0;
-            scene.line((x, top), (x, bottom), faint);
-        }
-        for t in ay.ticks() {
-            let y = map((ax.lo, t)).1;
-            scene.line((left, y), (right, y), faint);
-        }
+        frame.columns(
+            &mut scene,
+            ax.ticks().into_iter().map(|t| map((t, ay.lo)).0),
+            &[(top, bottom)],
+        );
+        frame.rows(
+            &mut scene,
+            ay.ticks().into_iter().map(|t| map((ax.lo, t)).1),
+        );
         let grey = Stroke::solid(Colour::Grey, 1.0);
         let (ox, oy) = map((0.0, 0.0));
         scene.line((ox, top), (ox, bottom), grey);
@@ -486,54 +425,26 @@ impl Nyquist<'_> {
         if line.len() > 1 {
             scene.polyline(line, series_stroke(0));
         }
-        let ink = Stroke::solid(Colour::Ink, 1.0);
-        scene.rect(Rect::new((left, top), (right, bottom)), None, Some(ink));
-        for (t, l) in ay.ticks().iter().zip(&y_labels) {
-            let y = map((ax.lo, *t)).1;
-            scene.line((left - TICK, y), (left, y), ink);
-            scene.text(
-                Text::new(
-                    (left - TICK - 3.0, y + 0.35 * small),
-                    Label::number(l),
-                    Anchor::End,
-                )
-                .size(Size::Small),
-            );
-        }
-        let tick_baseline = bottom + TICK + 3.0 + ASCENT * small;
-        for (t, l) in ax.ticks().iter().zip(&x_labels) {
-            let x = map((*t, ay.lo)).0;
-            scene.line((x, bottom), (x, bottom + TICK), ink);
-            scene.text(
-                Text::new((x, tick_baseline), Label::number(l), Anchor::Middle).size(Size::Small),
-            );
-        }
-        let title = tick_baseline + DESCENT * small + 5.0 + ASCENT * size;
-        scene.text(Text::new(
-            ((left + right) / 2.0, title),
-            titled("Re H"),
-            Anchor::Middle,
-        ));
-        scene.text(
-            Text::new(
-                (y_title_x, (top + bottom) / 2.0),
-                titled("Im H"),
-                Anchor::Middle,
-            )
-            .vertical(),
+        frame.boxed(&mut scene, top, bottom);
+        let y_ticks = ay.ticks().into_iter().zip(&y_labels);
+        frame.y_ticks(
+            &mut scene,
+            y_ticks.map(|(t, l)| (map((ax.lo, t)).1, l.as_str())),
         );
-        scene.height = title + DESCENT * size + MARGIN;
+        let x_ticks = ax.ticks().into_iter().zip(&x_labels);
+        let baseline = frame.x_ticks(
+            &mut scene,
+            bottom,
+            None,
+            x_ticks.map(|(t, l)| (map((t, ay.lo)).0, l.as_str())),
+        );
+        frame.titles(
+            &mut scene,
+            baseline,
+            titled("Re H"),
+            vec![(titled("Im H"), (top, bottom))],
+        );
         scene
-    }
-
-    /// The figure as an SVG document.
-    pub(crate) fn svg(&self) -> String {
-        super::svg::render(&self.scene())
-    }
-
-    /// The figure as a TikZ picture.
-    pub(crate) fn tikz(&self) -> String {
-        super::tikz::render(&self.scene())
     }
 }
 

@@ -2,6 +2,7 @@
 //! resonance band.
 
 use super::axis::{spread, Axis};
+use super::frame::Frame;
 use super::scene::{
     label_width, Anchor, Colour, Dash, Label, Rect, Scene, Size, Stroke, Text, Weight, ASCENT,
     DESCENT,
@@ -36,7 +37,6 @@ const X_B: f64 = WIDTH - 36.0;
 /// The height of the frequency lines, and the room above them for leaders.
 const LINES: f64 = 46.0;
 const LEADERS: f64 = 14.0;
-const TICK: f64 = 4.0;
 
 /// One label over the axis: at a frequency, in a colour; the longest that fits of
 /// `f₁ = 14.68 Hz`, `f₁ = 14.68` and `f₁` is shown.
@@ -100,7 +100,6 @@ impl Frequencies<'_> {
         let axis = self.axis();
         let x = |f: f64| X_A + (X_B - X_A) * axis.at(f);
         let size = Size::Normal.units();
-        let small = Size::Small.units();
 
         let baseline = MARGIN + ASCENT * size;
         let label_bottom = baseline + DESCENT * size;
@@ -180,27 +179,28 @@ impl Frequencies<'_> {
             }
         }
 
-        let ink = Stroke::solid(Colour::Ink, 1.0);
-        scene.line((X_A, axis_y), (X_B, axis_y), ink);
-        let tick_baseline = axis_y + TICK + 3.0 + ASCENT * small;
-        for t in axis.ticks() {
-            scene.line((x(t), axis_y), (x(t), axis_y + TICK), ink);
-            scene.text(
-                Text::new(
-                    (x(t), tick_baseline),
-                    Label::number(axis.label(t)),
-                    Anchor::Middle,
-                )
-                .size(Size::Small),
-            );
-        }
-        let title = tick_baseline + DESCENT * small + 5.0 + ASCENT * size;
-        scene.text(Text::new(
-            ((X_A + X_B) / 2.0, title),
+        let frame = Frame {
+            left: X_A,
+            right: X_B,
+        };
+        frame.axis(&mut scene, axis_y);
+        let ticks: Vec<(f64, String)> = axis
+            .ticks()
+            .into_iter()
+            .map(|t| (x(t), axis.label(t)))
+            .collect();
+        let baseline = frame.x_ticks(
+            &mut scene,
+            axis_y,
+            None,
+            ticks.iter().map(|(x, l)| (*x, l.as_str())),
+        );
+        frame.titles(
+            &mut scene,
+            baseline,
             Label::text("frequency (Hz)"),
-            Anchor::Middle,
-        ));
-        scene.height = title + DESCENT * size + MARGIN;
+            Vec::new(),
+        );
         scene
     }
 

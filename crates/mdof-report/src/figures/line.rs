@@ -3,11 +3,8 @@
 //! a legend).
 
 use super::axis::Axis;
-use super::bode::{legend, series_stroke};
-use super::scene::{
-    label_width, Anchor, Colour, Dash, Label, Rect, Scene, Size, Stroke, Text, Weight, ASCENT,
-    DESCENT,
-};
+use super::frame::{series_stroke, Frame};
+use super::scene::{Colour, Dash, Label, Scene, Stroke};
 use super::{MARGIN, WIDTH};
 
 /// A line chart of series of (x, y) points and an optional reference level (dashed). In
@@ -49,7 +46,6 @@ impl<'a> Series<'a> {
 
 const TOP: f64 = 12.0;
 const PLOT_H: f64 = 190.0;
-const TICK: f64 = 4.0;
 const DOT: f64 = 3.5;
 
 impl LineChart<'_> {
@@ -84,21 +80,15 @@ impl LineChart<'_> {
     pub(crate) fn scene(&self) -> Scene {
         let mut scene = Scene::new(WIDTH);
         let (ax, ay) = self.axes();
-        let (size, small) = (Size::Normal.units(), Size::Small.units());
-        let tick_width = |l: &str| label_width(&Label::number(l), small, Weight::Normal);
-
         let y_ticks: Vec<(f64, String)> =
             ay.ticks().into_iter().map(|t| (t, ay.label(t))).collect();
-        let widest = y_ticks
-            .iter()
-            .map(|(_, l)| tick_width(l))
-            .fold(0.0, f64::max);
-        let y_title_x = MARGIN + ASCENT * size;
-        let left = y_title_x + DESCENT * size + 8.0 + widest + 3.0 + TICK;
         let x_ticks: Vec<(f64, String)> =
             ax.ticks().into_iter().map(|t| (t, ax.label(t))).collect();
-        let last_half = x_ticks.last().map_or(0.0, |(_, l)| tick_width(l) / 2.0);
-        let right = WIDTH - MARGIN - last_half.max(8.0);
+        let frame = Frame::new(
+            y_ticks.iter().map(|(_, l)| l),
+            x_ticks.last().map(|(_, l)| l.as_str()),
+        );
+        let (left, right) = (frame.left, frame.right);
         let labels: Vec<&Label> = self
             .series
             .iter()
@@ -107,17 +97,14 @@ impl LineChart<'_> {
         let top = if labels.is_empty() {
             TOP
         } else {
-            legend(&mut scene, &labels, (left, right), MARGIN)
+            frame.legend(&mut scene, &labels, MARGIN)
         };
         let bottom = top + PLOT_H;
         let map =
             |(x, y): (f64, f64)| (left + (right - left) * ax.at(x), bottom - PLOT_H * ay.at(y));
 
-        let ink = Stroke::solid(Colour::Ink, 1.0);
-        for (t, _) in y_ticks.iter().skip(1).take(y_ticks.len().saturating_sub(2)) {
-            let y = map((ax.lo, *t)).1;
-            scene.line((left, y), (right, y), Stroke::solid(Colour::Faint, 1.0));
-        }
+        let inner = y_ticks.iter().skip(1).take(y_ticks.len().saturating_sub(2));
+        frame.rows(&mut scene, inner.map(|(t, _)| map((ax.lo, *t)).1));
         if let Some(r) = self.reference.filter(|r| r.is_finite()) {
             let y = map((ax.lo, r)).1;
             scene.line(
@@ -144,43 +131,27 @@ impl LineChart<'_> {
                 scene.polyline(pts, series_stroke(i));
             }
         }
-        scene.rect(Rect::new((left, top), (right, bottom)), None, Some(ink));
-
-        for (t, l) in &y_ticks {
-            let y = map((ax.lo, *t)).1;
-            scene.line((left - TICK, y), (left, y), ink);
-            scene.text(
-                Text::new(
-                    (left - TICK - 3.0, y + 0.35 * small),
-                    Label::number(l),
-                    Anchor::End,
-                )
-                .size(Size::Small),
-            );
-        }
-        let tick_baseline = bottom + TICK + 3.0 + ASCENT * small;
-        for (t, l) in &x_ticks {
-            let x = map((*t, ay.lo)).0;
-            scene.line((x, bottom), (x, bottom + TICK), ink);
-            scene.text(
-                Text::new((x, tick_baseline), Label::number(l), Anchor::Middle).size(Size::Small),
-            );
-        }
-        let title = tick_baseline + DESCENT * small + 5.0 + ASCENT * size;
-        scene.text(Text::new(
-            ((left + right) / 2.0, title),
-            Label::markup(self.x_label),
-            Anchor::Middle,
-        ));
-        scene.text(
-            Text::new(
-                (y_title_x, (top + bottom) / 2.0),
-                Label::markup(self.y_label),
-                Anchor::Middle,
-            )
-            .vertical(),
+        frame.boxed(&mut scene, top, bottom);
+        frame.y_ticks(
+            &mut scene,
+            y_ticks
+                .iter()
+                .map(|(t, l)| (map((ax.lo, *t)).1, l.as_str())),
         );
-        scene.height = title + DESCENT * size + MARGIN;
+        let baseline = frame.x_ticks(
+            &mut scene,
+            bottom,
+            None,
+            x_ticks
+                .iter()
+                .map(|(t, l)| (map((*t, ay.lo)).0, l.as_str())),
+        );
+        frame.titles(
+            &mut scene,
+            baseline,
+            Label::markup(self.x_label),
+            vec![(Label::markup(self.y_label), (top, bottom))],
+        );
         scene
     }
 

@@ -1,8 +1,10 @@
 //! Figures of a solution. Each chart — the mode shapes of the lumped masses, the natural
 //! frequencies against the operating speed, a line chart of a convergence, the Bode and
-//! Nyquist plots of a forced response — computes its
-//! geometry once into a scene (`scene::Scene`) of primitives; the SVG (for Markdown) and TikZ (for
-//! LaTeX) back ends serialise any scene, so the two formats cannot disagree.
+//! Nyquist plots of a forced response, the sketch of a system — computes its geometry once
+//! into a scene (`scene::Scene`) of primitives, which a figure block holds; the SVG (for
+//! Markdown and HTML) and TikZ (for LaTeX) back ends serialise any scene when a format
+//! shows it, so the two formats cannot disagree. The charts with axes are drawn in one plot
+//! frame (`frame`: edges, grid, box, ticks, titles, legend) on round ticks (`axis`).
 //!
 //! Names are typeset the way the LaTeX does (`theta1` is θ₁ in SVG, `$\theta_{1}$` in
 //! TikZ); numbers carry the tables' significant figures; axes tick at round values.
@@ -11,6 +13,7 @@
 
 mod axis;
 mod bode;
+mod frame;
 mod frequencies;
 mod line;
 mod modes;

@@ -142,7 +142,7 @@ impl Html {
 
     fn figure(&self, f: &Figure) -> String {
         let caption = escape(&f.caption);
-        let svg = inline_svg(&f.svg, &format!("fig-{}", escape(&f.name)));
+        let svg = inline_svg(&f.svg(), &format!("fig-{}", escape(&f.name)));
         let svg = svg.replacen(
             "<svg ",
             &format!(r#"<svg role="img" aria-label="{caption}" "#),

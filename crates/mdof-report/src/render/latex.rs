@@ -381,7 +381,7 @@ impl Latex {
                 Block::Figure(f) => {
                     out.push_str(&format!(
                         "\\begin{{center}}\n{}\\par\\smallskip {{\\small {}}}\n\\end{{center}}\n\n",
-                        f.tikz,
+                        f.tikz(),
                         escape(&f.caption)
                     ));
                 }

@@ -209,7 +209,7 @@ impl Markdown {
                         };
                         let caption = escape(&f.caption);
                         text.push_str(&format!("![{caption}]({path})\n\n*{caption}*\n\n"));
-                        figures.push((f.name.clone(), f.svg.clone()));
+                        figures.push((f.name.clone(), f.svg()));
                     }
                 }
                 Block::Note(n) => {

@@ -630,7 +630,6 @@ fn figure(f: &FreeResponse, names: &[String], cx: &Context) -> Block {
     Block::Figure(Figure {
         name: format!("{}-free-response", cx.figure_prefix),
         caption: "The free response: each coordinate against time, over three periods of the slowest mode.".into(),
-        svg: chart.svg(),
-        tikz: chart.tikz(),
+        scene: chart.scene(),
     })
 }

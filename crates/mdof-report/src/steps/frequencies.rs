@@ -364,8 +364,7 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     Some(Block::Figure(Figure {
         name: format!("{}-frequencies", cx.figure_prefix),
         caption: caption.into(),
-        svg: chart.svg(),
-        tikz: chart.tikz(),
+        scene: chart.scene(),
     }))
 }
 

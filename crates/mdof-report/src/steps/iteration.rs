@@ -343,8 +343,7 @@ fn run_blocks(
             out.push(Block::Figure(Figure {
                 name: format!("{}-iteration-{}", cx.figure_prefix, run.mode),
                 caption: format!("Matrix iteration, mode {}: the estimate of omega per iteration (the dashed line is the determinant method).", run.mode),
-                svg: chart.svg(),
-                tikz: chart.tikz(),
+                scene: chart.scene(),
             }));
         }
         None => {

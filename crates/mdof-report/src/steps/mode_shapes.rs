@@ -473,8 +473,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             name: format!("{}-modes", cx.figure_prefix),
             caption: "Mode shapes: the displacement of each coordinate, scaled to the largest."
                 .into(),
-            svg: chart.svg(),
-            tikz: chart.tikz(),
+            scene: chart.scene(),
         }));
     }
     out

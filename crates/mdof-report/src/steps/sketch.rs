@@ -254,8 +254,7 @@ fn beam_figure(a: &Lumped, spec: &mdof_input::schema::BeamSpec, cx: &Context) ->
     Some(Block::Figure(Figure {
         name: format!("{}-sketch", cx.figure_prefix),
         caption: "The beam: its supports, the lumped masses at their stations, the coordinates as arrows.".into(),
-        svg: sketch.svg(),
-        tikz: sketch.tikz(),
+        scene: sketch,
     }))
 }
 
@@ -271,8 +270,7 @@ fn figure(a: &Lumped, el: &Elements, cx: &Context) -> Option<Block> {
                 "masses, springs and dampers"
             }
         ),
-        svg: sketch.svg(),
-        tikz: sketch.tikz(),
+        scene: sketch,
     }))
 }
 

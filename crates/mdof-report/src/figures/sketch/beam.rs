@@ -1,8 +1,8 @@
 //! A beam with its supports and lumped masses at scale, their deflections as arrows.
 
+use super::ink;
 use super::labels::{label_of, Placer};
 use super::symbols::{arrow, fit, ground, value};
-use super::{ink, Sketch};
 use crate::figures::scene::{Anchor, Colour, Label, Rect, Scene, Stroke};
 use crate::figures::{MARGIN, WIDTH};
 use mdof_algebra::Var;
@@ -14,7 +14,7 @@ pub(crate) fn beam(
     spec: &BeamSpec,
     stations: &[(f64, String)],
     v: &dyn Fn(Var) -> Option<f64>,
-) -> Option<Sketch> {
+) -> Option<Scene> {
     let n = problem.coordinates.len();
     if n > 16 || stations.len() != n {
         return None;
@@ -99,5 +99,5 @@ pub(crate) fn beam(
         lab,
         &[(((x0 + x1) / 2.0, y + 64.0), Anchor::Middle)],
     );
-    fit(scene, &placer).map(|scene| Sketch { scene })
+    fit(scene, &placer)
 }

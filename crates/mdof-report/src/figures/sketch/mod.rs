@@ -22,27 +22,9 @@ mod torsional;
 pub(crate) use beam::beam;
 
 use crate::figures::scene::{Colour, Scene, Stroke};
-use crate::figures::{svg, tikz};
 use mdof_algebra::Var;
 use mdof_input::elements::{Connector, ConnectorKind, Elements, End};
 use mdof_input::schema::Problem;
-
-/// A drawn sketch.
-#[derive(Clone, Debug)]
-pub(crate) struct Sketch {
-    pub(crate) scene: Scene,
-}
-
-impl Sketch {
-    /// The figure as an SVG document.
-    pub(crate) fn svg(&self) -> String {
-        svg::render(&self.scene)
-    }
-    /// The figure as a TikZ picture.
-    pub(crate) fn tikz(&self) -> String {
-        tikz::render(&self.scene)
-    }
-}
 
 /// The most masses a chain or a torsional sketch draws; larger systems get none.
 pub(crate) const MOST: usize = 8;
@@ -86,7 +68,7 @@ pub(crate) fn of(
     problem: &Problem,
     el: &Elements,
     v: &dyn Fn(Var) -> Option<f64>,
-) -> Option<Sketch> {
+) -> Option<Scene> {
     let n = problem.coordinates.len();
     if n == 0 {
         return None;
@@ -103,5 +85,5 @@ pub(crate) fn of(
     } else {
         chain::draw(problem, el)?
     };
-    Some(Sketch { scene })
+    Some(scene)
 }

@@ -199,8 +199,7 @@ fn bode(
             if base { "the base motion" } else { "a unit force at" },
             input.name
         ),
-        svg: chart.svg(),
-        tikz: chart.tikz(),
+        scene: chart.scene(),
     }))
 }
 
@@ -226,7 +225,6 @@ fn nyquist(r: &Response, cx: &Context, i: usize) -> Option<Block> {
             "Nyquist plot of the driving-point receptance at {}: Im H against Re H over the sweep.",
             input.name
         ),
-        svg: chart.svg(),
-        tikz: chart.tikz(),
+        scene: chart.scene(),
     }))
 }
