@@ -1,6 +1,8 @@
 //! The JSON solution document (schema `mdof.solution/2`): every key always present, null
 //! where a value is not available for the problem, with a note in `notes` for each null a
-//! reader would expect filled. Exact values are strings in the problem-file syntax.
+//! reader would expect filled. Exact values are strings in the problem-file syntax. The
+//! document is assembled here from every step's fragment (`steps::Fragments`), in the
+//! schema's order of the keys, and its JSON Schema generated from the same types.
 
 use super::document::Document;
 use super::note::{Note, NoteCode};

@@ -9,7 +9,7 @@ use crate::math::{
     Math, Op,
 };
 use crate::note::NoteCode;
-use mdof_analysis::Lumped;
+use mdof_analysis::{Damping, Lumped};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -68,6 +68,31 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         return Vec::new();
     };
     let mut out = vec![Block::Heading(cx.sub(), "Damping".into())];
+    out.extend(modal_matrix(d));
+    out.push(proportionality(d));
+    let proportional = d.proportional == Some(true);
+    if proportional && d.modal.is_some() {
+        out.extend(proportional_modes(a, d));
+    }
+    if !d.modes.is_empty() && !proportional {
+        out.extend(state_space(d));
+    }
+    if let Some(r) = d.residual {
+        out.push(residual_check(r));
+    }
+    if d.modes.iter().any(|md| md.overdamped) {
+        out.push(note(
+            NoteCode::Overdamped,
+            "damping.modes",
+            "Some modes are over-damped: their roots are real, so they decay without oscillating and have no damped frequency.",
+        ));
+    }
+    out
+}
+
+/// Phi^T C Phi: exactly where it is short, else in numbers.
+fn modal_matrix(d: &Damping) -> Vec<Block> {
+    let mut out = Vec::new();
     out.push(prose("The modal matrix transforms the damping matrix to"));
     let brief = d
         .modal_exact
@@ -87,6 +112,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         )])),
         (None, None) => {}
     }
+    out
+}
+
+/// The test for proportional damping, C M^-1 K = K M^-1 C, and what it means.
+fn proportionality(d: &Damping) -> Block {
     let test = row(vec![
         named_matrix("C"),
         crate::math::sup(named_matrix("M"), Math::Int(-1)),
@@ -97,7 +127,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         named_matrix("C"),
     ]);
     match d.proportional {
-        Some(true) => out.push(para(vec![
+        Some(true) => para(vec![
             t("The test for proportional damping, "),
             m(test),
             t(if d.proportional_exact {
@@ -107,7 +137,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             }),
             m(phi_t("C")),
             t(" is diagonal and the real modes uncouple the damped equations."),
-        ])),
+        ]),
         Some(false) => {
             let mut items = vec![
                 t("The test for proportional damping, "),
@@ -121,211 +151,213 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
                 items.push(t(" of the geometric mean of its diagonal), "));
             }
             items.push(t("so the real modes do not uncouple the equations: the damped modes come from the state-space form below."));
-            out.push(para(items));
+            para(items)
         }
-        None => out.push(note(
+        None => note(
             NoteCode::NoValues,
             "damping.proportional",
             "Whether the damping is proportional depends on the parameter values.",
-        )),
+        ),
     }
-    let proportional = d.proportional == Some(true);
-    if proportional && d.modal.is_some() {
-        out.push(para(vec![
-            t("Each mode then has its damping ratio "),
-            m(row(vec![
-                sub(sym("zeta"), sym("r")),
-                op(Op::Eq),
-                frac(
-                    sub(sym("c"), sym("r")),
-                    row(vec![
-                        Math::Int(2),
-                        sub(sym("m"), sym("r")),
-                        sub(sym("omega"), sym("r")),
-                    ]),
-                ),
-            ])),
-            t(" and damped natural frequency "),
-            m(row(vec![
-                sub(sym("omega"), sym("d")),
-                op(Op::Eq),
-                sub(sym("omega"), sym("r")),
-                Math::Root(Box::new(row(vec![
-                    Math::Int(1),
-                    op(Op::Minus),
-                    crate::math::sup(sub(sym("zeta"), sym("r")), Math::Int(2)),
-                ]))),
-            ])),
-            t(":"),
-        ]));
-        let header = vec![
-            vec![t("Mode")],
-            vec![m(sub(sym("omega"), sym("r"))), t(" (rad/s)")],
-            vec![m(sub(sym("zeta"), sym("r")))],
-            vec![m(sub(sym("omega"), sym("d"))), t(" (rad/s)")],
-        ];
-        let rows = a
-            .modes
-            .iter()
-            .zip(&d.ratios)
-            .enumerate()
-            .filter_map(|(r, (mode, z))| {
-                let w = mode.omega()?;
-                let z = (*z)?;
-                let damped: Vec<Inline> = if z < 1.0 {
-                    vec![m(number(w * (1.0 - z * z).sqrt()))]
-                } else {
-                    vec![t("over-damped")]
-                };
-                Some(vec![
-                    vec![t((r + 1).to_string())],
-                    vec![m(number(w))],
-                    vec![m(number(z))],
-                    damped,
-                ])
-            })
-            .collect();
-        out.extend(table(header, super::abridged_rows(rows)));
-    }
-    if !d.modes.is_empty() && !proportional {
-        out.push(para(vec![
-            t("With "),
-            m(row(vec![
-                named_vector("y"),
-                op(Op::Eq),
-                Math::List(Fence::Paren, vec![named_vector("x"), named_vector("x'")]),
-            ])),
-            t(", the equations become "),
-            m(row(vec![
-                named_vector("y'"),
-                op(Op::Eq),
-                named_matrix("A"),
-                named_vector("y"),
-            ])),
-            t(" with "),
-            m(row(vec![
-                named_matrix("A"),
-                op(Op::Eq),
-                Math::Matrix(
-                    Fence::Bracket,
-                    vec![
-                        vec![Math::Int(0), sym("I")],
-                        vec![
-                            row(vec![
-                                op(Op::Minus),
-                                crate::math::sup(sym("M"), Math::Int(-1)),
-                                sym("K"),
-                            ]),
-                            row(vec![
-                                op(Op::Minus),
-                                crate::math::sup(sym("M"), Math::Int(-1)),
-                                sym("C"),
-                            ]),
-                        ],
-                    ],
-                ),
-            ])),
-            t("; its eigenvalues "),
-            m(row(vec![
-                sym("s"),
-                op(Op::Eq),
+}
+
+/// Proportional damping: each mode's damping ratio and damped natural frequency.
+fn proportional_modes(a: &Lumped, d: &Damping) -> Vec<Block> {
+    let mut out = Vec::new();
+    out.push(para(vec![
+        t("Each mode then has its damping ratio "),
+        m(row(vec![
+            sub(sym("zeta"), sym("r")),
+            op(Op::Eq),
+            frac(
+                sub(sym("c"), sym("r")),
+                row(vec![
+                    Math::Int(2),
+                    sub(sym("m"), sym("r")),
+                    sub(sym("omega"), sym("r")),
+                ]),
+            ),
+        ])),
+        t(" and damped natural frequency "),
+        m(row(vec![
+            sub(sym("omega"), sym("d")),
+            op(Op::Eq),
+            sub(sym("omega"), sym("r")),
+            Math::Root(Box::new(row(vec![
+                Math::Int(1),
                 op(Op::Minus),
-                sym("zeta"),
+                crate::math::sup(sub(sym("zeta"), sym("r")), Math::Int(2)),
+            ]))),
+        ])),
+        t(":"),
+    ]));
+    let header = vec![
+        vec![t("Mode")],
+        vec![m(sub(sym("omega"), sym("r"))), t(" (rad/s)")],
+        vec![m(sub(sym("zeta"), sym("r")))],
+        vec![m(sub(sym("omega"), sym("d"))), t(" (rad/s)")],
+    ];
+    let rows = a
+        .modes
+        .iter()
+        .zip(&d.ratios)
+        .enumerate()
+        .filter_map(|(r, (mode, z))| {
+            let w = mode.omega()?;
+            let z = (*z)?;
+            let damped: Vec<Inline> = if z < 1.0 {
+                vec![m(number(w * (1.0 - z * z).sqrt()))]
+            } else {
+                vec![t("over-damped")]
+            };
+            Some(vec![
+                vec![t((r + 1).to_string())],
+                vec![m(number(w))],
+                vec![m(number(z))],
+                damped,
+            ])
+        })
+        .collect();
+    out.extend(table(header, super::abridged_rows(rows)));
+    out
+}
+
+/// Non-proportional damping: the state-space form, its eigenvalues and the complex mode
+/// shapes.
+fn state_space(d: &Damping) -> Vec<Block> {
+    let mut out = Vec::new();
+    out.push(para(vec![
+        t("With "),
+        m(row(vec![
+            named_vector("y"),
+            op(Op::Eq),
+            Math::List(Fence::Paren, vec![named_vector("x"), named_vector("x'")]),
+        ])),
+        t(", the equations become "),
+        m(row(vec![
+            named_vector("y'"),
+            op(Op::Eq),
+            named_matrix("A"),
+            named_vector("y"),
+        ])),
+        t(" with "),
+        m(row(vec![
+            named_matrix("A"),
+            op(Op::Eq),
+            Math::Matrix(
+                Fence::Bracket,
+                vec![
+                    vec![Math::Int(0), sym("I")],
+                    vec![
+                        row(vec![
+                            op(Op::Minus),
+                            crate::math::sup(sym("M"), Math::Int(-1)),
+                            sym("K"),
+                        ]),
+                        row(vec![
+                            op(Op::Minus),
+                            crate::math::sup(sym("M"), Math::Int(-1)),
+                            sym("C"),
+                        ]),
+                    ],
+                ],
+            ),
+        ])),
+        t("; its eigenvalues "),
+        m(row(vec![
+            sym("s"),
+            op(Op::Eq),
+            op(Op::Minus),
+            sym("zeta"),
+            sym("omega"),
+            op(Op::PlusMinus),
+            sym("j"),
+            sub(sym("omega"), sym("d")),
+        ])),
+        t(" give the damped modes:"),
+    ]));
+    let header = vec![
+        vec![t("Mode")],
+        vec![m(sym("s"))],
+        vec![
+            m(row(vec![
                 sym("omega"),
-                op(Op::PlusMinus),
-                sym("j"),
-                sub(sym("omega"), sym("d")),
+                op(Op::Eq),
+                Math::Fenced(Fence::Bar, Box::new(sym("s"))),
             ])),
-            t(" give the damped modes:"),
-        ]));
-        let header = vec![
-            vec![t("Mode")],
-            vec![m(sym("s"))],
+            t(" (rad/s)"),
+        ],
+        vec![m(sym("zeta"))],
+        vec![m(sub(sym("omega"), sym("d"))), t(" (rad/s)")],
+    ];
+    let rows = d
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(i, md)| {
+            let (w, z, wd): (Vec<Inline>, Vec<Inline>, Vec<Inline>) = if md.overdamped {
+                (vec![t("—")], vec![t("over-damped")], vec![t("—")])
+            } else {
+                (
+                    vec![m(number(md.undamped))],
+                    vec![m(number(md.ratio))],
+                    vec![m(number(md.damped))],
+                )
+            };
             vec![
-                m(row(vec![
-                    sym("omega"),
-                    op(Op::Eq),
-                    Math::Fenced(Fence::Bar, Box::new(sym("s"))),
-                ])),
-                t(" (rad/s)"),
-            ],
-            vec![m(sym("zeta"))],
-            vec![m(sub(sym("omega"), sym("d"))), t(" (rad/s)")],
-        ];
-        let rows = d
-            .modes
+                vec![t((i + 1).to_string())],
+                vec![m(complex(md.re, md.im))],
+                w,
+                z,
+                wd,
+            ]
+        })
+        .collect();
+    out.extend(table(header, super::abridged_rows(rows)));
+    out.push(prose("The complex mode shapes (displacements, largest component 1; each conjugate pair has conjugate shapes):"));
+    out.push(Block::Display(
+        d.modes
             .iter()
             .enumerate()
             .map(|(i, md)| {
-                let (w, z, wd): (Vec<Inline>, Vec<Inline>, Vec<Inline>) = if md.overdamped {
-                    (vec![t("—")], vec![t("over-damped")], vec![t("—")])
-                } else {
-                    (
-                        vec![m(number(md.undamped))],
-                        vec![m(number(md.ratio))],
-                        vec![m(number(md.damped))],
-                    )
-                };
-                vec![
-                    vec![t((i + 1).to_string())],
-                    vec![m(complex(md.re, md.im))],
-                    w,
-                    z,
-                    wd,
-                ]
+                Line::eq(
+                    indexed("X", i + 1),
+                    Math::List(
+                        Fence::Paren,
+                        md.shape.iter().map(|(re, im)| complex(*re, *im)).collect(),
+                    ),
+                )
             })
-            .collect();
-        out.extend(table(header, super::abridged_rows(rows)));
-        out.push(prose("The complex mode shapes (displacements, largest component 1; each conjugate pair has conjugate shapes):"));
-        out.push(Block::Display(
-            d.modes
-                .iter()
-                .enumerate()
-                .map(|(i, md)| {
-                    Line::eq(
-                        indexed("X", i + 1),
-                        Math::List(
-                            Fence::Paren,
-                            md.shape.iter().map(|(re, im)| complex(*re, *im)).collect(),
-                        ),
-                    )
-                })
-                .collect(),
-        ));
-    }
-    if let Some(r) = d.residual {
-        out.push(para(vec![
-            t("Check: each damped mode satisfies "),
-            m(row(vec![
-                Math::Fenced(
-                    Fence::Paren,
-                    Box::new(row(vec![
-                        named_matrix("K"),
-                        op(Op::Plus),
-                        sym("s"),
-                        named_matrix("C"),
-                        op(Op::Plus),
-                        crate::math::sup(sym("s"), Math::Int(2)),
-                        named_matrix("M"),
-                    ])),
-                ),
-                named_vector("X"),
-                op(Op::Eq),
-                Math::Int(0),
-            ])),
-            t(" to a relative residual "),
-            m(bound(r)),
-            t("."),
-        ]));
-    }
-    if d.modes.iter().any(|md| md.overdamped) {
-        out.push(note(
-            NoteCode::Overdamped,
-            "damping.modes",
-            "Some modes are over-damped: their roots are real, so they decay without oscillating and have no damped frequency.",
-        ));
-    }
+            .collect(),
+    ));
     out
+}
+
+/// The check of the damped modes: their residual.
+fn residual_check(r: f64) -> Block {
+    para(vec![
+        t("Check: each damped mode satisfies "),
+        m(row(vec![
+            Math::Fenced(
+                Fence::Paren,
+                Box::new(row(vec![
+                    named_matrix("K"),
+                    op(Op::Plus),
+                    sym("s"),
+                    named_matrix("C"),
+                    op(Op::Plus),
+                    crate::math::sup(sym("s"), Math::Int(2)),
+                    named_matrix("M"),
+                ])),
+            ),
+            named_vector("X"),
+            op(Op::Eq),
+            Math::Int(0),
+        ])),
+        t(" to a relative residual "),
+        m(bound(r)),
+        t("."),
+    ])
 }
 
 /// Damped free vibration in the JSON.

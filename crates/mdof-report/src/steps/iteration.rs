@@ -143,6 +143,60 @@ fn run_blocks(
         ])),
         t(":"),
     ])];
+    out.extend(sweeping(it, run));
+    let count = run
+        .numeric
+        .len()
+        .max(run.exact.as_ref().map_or(0, Vec::len));
+    let mut lines = Vec::new();
+    for k in shown(count) {
+        let exact_step = run.exact.as_ref().and_then(|e| e.get(k));
+        let numeric_step = run.numeric.get(k);
+        match (exact_step, numeric_step) {
+            (Some(e), n) => lines.extend(exact_iterate(k, e, n)),
+            (None, Some(n)) => lines.push(
+                Line::eq(
+                    sub(sym("u"), Math::Int(k as i64 + 1)),
+                    number_tuple(&n.vector),
+                )
+                .then(
+                    Op::Sep,
+                    row(vec![
+                        sup(sym("omega"), Math::Int(2)),
+                        op(Op::Approx),
+                        number(n.estimate),
+                    ]),
+                ),
+            ),
+            (None, None) => {}
+        }
+    }
+    if !lines.is_empty() {
+        out.push(Block::Display(lines));
+    }
+    if count > SHOWN {
+        out.push(note(
+            NoteCode::Abridged,
+            "matrix_iteration.runs.iterations",
+            format!(
+                "Iterations 6 to {} are left out here; the JSON output has every iterate.",
+                count - 5
+            ),
+        ));
+    }
+    out.push(para(vec![t("with "), m(estimate.clone()), t(".")]));
+    out.extend(history(run));
+    match run.numeric.last() {
+        Some(last) => out.extend(converged(run, last, cx)),
+        None => out.extend(exact_only(run, count)),
+    }
+    out
+}
+
+/// The sweeping matrix of a run past the first (or past the rigid-body modes), and the
+/// swept trial vector.
+fn sweeping(it: &IterationResult, run: &IterationRun) -> Vec<Block> {
+    let mut out = Vec::new();
     let sweep = match (&run.sweep, &run.sweep_numeric) {
         (Some(exact_sweep), _) if run.exact.is_some() => Some(matrix(exact_sweep)),
         (_, Some(d)) => Some(crate::math::number_grid(Fence::Bracket, d)),
@@ -185,95 +239,68 @@ fn run_blocks(
             ]));
         }
     }
-    let count = run
-        .numeric
-        .len()
-        .max(run.exact.as_ref().map_or(0, Vec::len));
+    out
+}
+
+/// An exact iterate: D u_k, its factor and vector, the estimate, and the same in numbers.
+fn exact_iterate(
+    k: usize,
+    e: &mdof_model::methods::iteration::ExactStep,
+    n: Option<&mdof_model::methods::iteration::NumericStep>,
+) -> Vec<Line> {
     let mut lines = Vec::new();
-    for k in shown(count) {
-        let exact_step = run.exact.as_ref().and_then(|e| e.get(k));
-        let numeric_step = run.numeric.get(k);
-        match (exact_step, numeric_step) {
-            (Some(e), n) => {
-                let (f, rest) = mdof_algebra::matrix::Matrix::from_rows(vec![e.product.clone()])
-                    .common_factor();
-                let product = match f {
-                    Some(f) => Math::product(vec![
-                        if f.num().len() > 1 {
-                            paren(exact(&f))
-                        } else {
-                            exact(&f)
-                        },
-                        tuple(&rest.to_rows()[0]),
-                    ]),
-                    None => tuple(&e.product),
-                };
-                let factor = if e.factor.num().len() > 1 {
-                    paren(exact(&e.factor))
-                } else {
-                    exact(&e.factor)
-                };
-                let first = Line::eq(
-                    row(vec![named_matrix("D"), sub(sym("u"), Math::Int(k as i64))]),
-                    product,
-                )
-                .then(Op::Eq, Math::product(vec![factor, tuple(&e.vector)]));
-                let estimate = row(vec![
-                    sup(sym("omega"), Math::Int(2)),
-                    op(Op::Approx),
-                    exact(&e.estimate),
-                ]);
-                match n {
-                    Some(n) => {
-                        lines.push(first);
-                        lines.push(Line {
-                            lhs: Math::Text(String::new()),
-                            chain: vec![(
-                                Op::Eq,
-                                row(vec![
-                                    Math::product(vec![number(n.factor), number_tuple(&n.vector)]),
-                                    op(Op::Sep),
-                                    estimate,
-                                    op(Op::Eq),
-                                    number(n.estimate),
-                                ]),
-                            )],
-                        });
-                    }
-                    None => lines.push(first.then(Op::Sep, estimate)),
-                }
-            }
-            (None, Some(n)) => lines.push(
-                Line::eq(
-                    sub(sym("u"), Math::Int(k as i64 + 1)),
-                    number_tuple(&n.vector),
-                )
-                .then(
-                    Op::Sep,
+    let (f, rest) =
+        mdof_algebra::matrix::Matrix::from_rows(vec![e.product.clone()]).common_factor();
+    let product = match f {
+        Some(f) => Math::product(vec![
+            if f.num().len() > 1 {
+                paren(exact(&f))
+            } else {
+                exact(&f)
+            },
+            tuple(&rest.to_rows()[0]),
+        ]),
+        None => tuple(&e.product),
+    };
+    let factor = if e.factor.num().len() > 1 {
+        paren(exact(&e.factor))
+    } else {
+        exact(&e.factor)
+    };
+    let first = Line::eq(
+        row(vec![named_matrix("D"), sub(sym("u"), Math::Int(k as i64))]),
+        product,
+    )
+    .then(Op::Eq, Math::product(vec![factor, tuple(&e.vector)]));
+    let estimate = row(vec![
+        sup(sym("omega"), Math::Int(2)),
+        op(Op::Approx),
+        exact(&e.estimate),
+    ]);
+    match n {
+        Some(n) => {
+            lines.push(first);
+            lines.push(Line {
+                lhs: Math::Text(String::new()),
+                chain: vec![(
+                    Op::Eq,
                     row(vec![
-                        sup(sym("omega"), Math::Int(2)),
-                        op(Op::Approx),
+                        Math::product(vec![number(n.factor), number_tuple(&n.vector)]),
+                        op(Op::Sep),
+                        estimate,
+                        op(Op::Eq),
                         number(n.estimate),
                     ]),
-                ),
-            ),
-            (None, None) => {}
+                )],
+            });
         }
+        None => lines.push(first.then(Op::Sep, estimate)),
     }
-    if !lines.is_empty() {
-        out.push(Block::Display(lines));
-    }
-    if count > SHOWN {
-        out.push(note(
-            NoteCode::Abridged,
-            "matrix_iteration.runs.iterations",
-            format!(
-                "Iterations 6 to {} are left out here; the JSON output has every iterate.",
-                count - 5
-            ),
-        ));
-    }
-    out.push(para(vec![t("with "), m(estimate.clone()), t(".")]));
+    lines
+}
+
+/// The estimates per iteration, as a table.
+fn history(run: &IterationRun) -> Option<Block> {
     let header = vec![
         vec![t("Iteration")],
         vec![m(sup(sym("omega"), Math::Int(2)))],
@@ -293,78 +320,88 @@ fn run_blocks(
             ]
         })
         .collect();
-    out.extend(table(header, rows));
-    match run.numeric.last() {
-        Some(last) => {
-            let w = last.estimate.max(0.0).sqrt();
-            let mut items = vec![
-                t(format!("After {} iterations ", run.numeric.len())),
-                m(row(vec![
-                    indexed("omega", run.mode),
-                    op(Op::Approx),
-                    quantity(number(w), "rad/s"),
-                ])),
-                t(", "),
-                m(row(vec![
-                    indexed("f", run.mode),
-                    op(Op::Approx),
-                    quantity(number(w / (2.0 * std::f64::consts::PI)), "Hz"),
-                ])),
-            ];
-            if let (Some(r), Some(e)) = (run.reference, signed_error(run)) {
-                items.push(t("; the determinant method gives "));
-                items.push(m(quantity(number(r.sqrt()), "rad/s")));
-                items.push(t(format!(" (relative error {e:+.1e})")));
-            }
-            if let Some(c) = run.cosine {
-                items.push(t(format!("; the iterate's M-cosine to the mode is {c:.8}")));
-            }
-            items.push(t("."));
-            out.push(para(items));
-            if let Some(shape) = scaled_shape(last) {
-                out.push(para(vec![
-                    t("The last iterate scaled to its largest component is the mode shape "),
-                    m(number_tuple(&shape)),
-                    t("."),
-                ]));
-            }
-            let points: Vec<(f64, f64)> = run
-                .numeric
-                .iter()
-                .enumerate()
-                .map(|(k, s)| ((k + 1) as f64, s.estimate.max(0.0).sqrt()))
-                .collect();
-            let chart = figures::LineChart {
-                series: vec![figures::Series::dotted(&points)],
-                reference: run.reference.map(f64::sqrt),
-                x_label: "iteration",
-                y_label: "$omega$ estimate (rad/s)",
-            };
-            out.push(Block::Figure(Figure {
-                name: format!("{}-iteration-{}", cx.figure_prefix, run.mode),
-                caption: format!("Matrix iteration, mode {}: the estimate of omega per iteration (the dashed line is the determinant method).", run.mode),
-                scene: chart.scene(),
-            }));
-        }
-        None => {
-            if let Some(last) = run.exact.as_ref().and_then(|e| e.last()) {
-                out.push(para(vec![
-                    t(format!("After {count} iterations ")),
-                    m(row(vec![
-                        sup(indexed("omega", run.mode), Math::Int(2)),
-                        op(Op::Approx),
-                        exact(&last.estimate),
-                    ])),
-                    t("."),
-                ]));
-            }
-            out.push(note(
-                NoteCode::NoValues,
-                "matrix_iteration.runs.omega_squared",
-                "Some parameters have no value, so the iteration is not given in numbers.",
-            ));
-        }
+    table(header, rows)
+}
+
+/// The converged estimate, against the determinant method, the mode shape and the plot of
+/// the estimates.
+fn converged(
+    run: &IterationRun,
+    last: &mdof_model::methods::iteration::NumericStep,
+    cx: &Context,
+) -> Vec<Block> {
+    let mut out = Vec::new();
+    let w = last.estimate.max(0.0).sqrt();
+    let mut items = vec![
+        t(format!("After {} iterations ", run.numeric.len())),
+        m(row(vec![
+            indexed("omega", run.mode),
+            op(Op::Approx),
+            quantity(number(w), "rad/s"),
+        ])),
+        t(", "),
+        m(row(vec![
+            indexed("f", run.mode),
+            op(Op::Approx),
+            quantity(number(w / (2.0 * std::f64::consts::PI)), "Hz"),
+        ])),
+    ];
+    if let (Some(r), Some(e)) = (run.reference, signed_error(run)) {
+        items.push(t("; the determinant method gives "));
+        items.push(m(quantity(number(r.sqrt()), "rad/s")));
+        items.push(t(format!(" (relative error {e:+.1e})")));
     }
+    if let Some(c) = run.cosine {
+        items.push(t(format!("; the iterate's M-cosine to the mode is {c:.8}")));
+    }
+    items.push(t("."));
+    out.push(para(items));
+    if let Some(shape) = scaled_shape(last) {
+        out.push(para(vec![
+            t("The last iterate scaled to its largest component is the mode shape "),
+            m(number_tuple(&shape)),
+            t("."),
+        ]));
+    }
+    let points: Vec<(f64, f64)> = run
+        .numeric
+        .iter()
+        .enumerate()
+        .map(|(k, s)| ((k + 1) as f64, s.estimate.max(0.0).sqrt()))
+        .collect();
+    let chart = figures::LineChart {
+        series: vec![figures::Series::dotted(&points)],
+        reference: run.reference.map(f64::sqrt),
+        x_label: "iteration",
+        y_label: "$omega$ estimate (rad/s)",
+    };
+    out.push(Block::Figure(Figure {
+        name: format!("{}-iteration-{}", cx.figure_prefix, run.mode),
+        caption: format!("Matrix iteration, mode {}: the estimate of omega per iteration (the dashed line is the determinant method).", run.mode),
+        scene: chart.scene(),
+    }));
+    out
+}
+
+/// Without values: the last exact estimate, and why there are no numbers.
+fn exact_only(run: &IterationRun, count: usize) -> Vec<Block> {
+    let mut out = Vec::new();
+    if let Some(last) = run.exact.as_ref().and_then(|e| e.last()) {
+        out.push(para(vec![
+            t(format!("After {count} iterations ")),
+            m(row(vec![
+                sup(indexed("omega", run.mode), Math::Int(2)),
+                op(Op::Approx),
+                exact(&last.estimate),
+            ])),
+            t("."),
+        ]));
+    }
+    out.push(note(
+        NoteCode::NoValues,
+        "matrix_iteration.runs.omega_squared",
+        "Some parameters have no value, so the iteration is not given in numbers.",
+    ));
     out
 }
 

@@ -5,6 +5,11 @@
 //! and `Fragments`, every step's fragment, which `json::Solution` places in the document;
 //! `large` gives every step of a model given by files. A step listed once is in every
 //! format, and the compiler names any place that leaves one out.
+//!
+//! To add a step: write `steps/<step>.rs` with `blocks`, `Fragment` and `json`; declare it
+//! below and list it once in `register!` where its blocks go; place its fragment in
+//! `json::Solution` where its keys go; say in `large` what a model given by files shows for
+//! it. The compiler asks for the last two.
 
 pub(crate) mod beam;
 pub(crate) mod checks;

@@ -332,7 +332,6 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     if super::one_degree::applies(a) {
         return Vec::new();
     }
-    let lin = &a.system.linear;
     let mut out = vec![Block::Heading(cx.sub(), "Mode shapes".into())];
     out.push(para(vec![
         t("Each eigenvalue is substituted back into "),
@@ -354,41 +353,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         t(normalisation_rule(a.normalisation())),
         t(", with its first non-zero component positive."),
     ]));
-    let valued = valued_matrices(a);
-    let worked = worked(a);
-    if worked < a.modes.len() {
-        out.push(super::abridged_note(&[
-            "mode_shapes.modes",
-            "mode_shapes.exact",
-        ]));
-        out.push(prose(format!(
-            "The first {worked} modes are worked below; the others are found the same way and are in the modal matrix."
-        )));
-    }
-    for (r, mode) in a.modes.iter().enumerate().take(worked) {
-        let repeat = (0..r)
-            .filter(|&s| same_eigenvalue(&a.modes[s], mode))
-            .count();
-        out.extend(mode_blocks(
-            r,
-            mode,
-            (&lin.mass, &lin.stiffness),
-            valued.as_ref(),
-            repeat,
-        ));
-        if mode.multiplicity > 1 && repeat + 1 == mode.multiplicity {
-            let first = r + 1 - mode.multiplicity;
-            out.push(para(vec![
-                t(format!(
-                    "The eigenvalue of modes {} to {} is a root of multiplicity {}: its modes span a {}-dimensional space, and any combination of them is also a mode; the ones above are one M-orthogonal choice.",
-                    first + 1,
-                    r + 1,
-                    mode.multiplicity,
-                    mode.multiplicity
-                )),
-            ]));
-        }
-    }
+    out.extend(worked_modes(a));
     let depends = a.solution.is_none()
         && a.normalisation() == Normalisation::Max
         && a.modes.iter().any(|m| {
@@ -462,21 +427,67 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         out.push(para(vec![t("The modal matrix (columns are the modes) is")]));
         out.push(Block::Display(vec![Line::eq(named_matrix("Phi"), phi)]));
     }
-    if let Some(traces) = traces(a) {
-        let names = super::coordinates(&a.problem);
-        let chart = ModeShapes {
-            coordinates: &names,
-            modes: &traces,
-            ..Default::default()
-        };
-        out.push(Block::Figure(Figure {
-            name: format!("{}-modes", cx.figure_prefix),
-            caption: "Mode shapes: the displacement of each coordinate, scaled to the largest."
-                .into(),
-            scene: chart.scene(),
-        }));
+    out.extend(figure(a, cx));
+    out
+}
+
+/// Each mode worked (all, or the first few of a large problem), with what a repeated
+/// eigenvalue means.
+fn worked_modes(a: &Lumped) -> Vec<Block> {
+    let lin = &a.system.linear;
+    let mut out = Vec::new();
+    let valued = valued_matrices(a);
+    let worked = worked(a);
+    if worked < a.modes.len() {
+        out.push(super::abridged_note(&[
+            "mode_shapes.modes",
+            "mode_shapes.exact",
+        ]));
+        out.push(prose(format!(
+            "The first {worked} modes are worked below; the others are found the same way and are in the modal matrix."
+        )));
+    }
+    for (r, mode) in a.modes.iter().enumerate().take(worked) {
+        let repeat = (0..r)
+            .filter(|&s| same_eigenvalue(&a.modes[s], mode))
+            .count();
+        out.extend(mode_blocks(
+            r,
+            mode,
+            (&lin.mass, &lin.stiffness),
+            valued.as_ref(),
+            repeat,
+        ));
+        if mode.multiplicity > 1 && repeat + 1 == mode.multiplicity {
+            let first = r + 1 - mode.multiplicity;
+            out.push(para(vec![
+                t(format!(
+                    "The eigenvalue of modes {} to {} is a root of multiplicity {}: its modes span a {}-dimensional space, and any combination of them is also a mode; the ones above are one M-orthogonal choice.",
+                    first + 1,
+                    r + 1,
+                    mode.multiplicity,
+                    mode.multiplicity
+                )),
+            ]));
+        }
     }
     out
+}
+
+/// The figure of the modes.
+fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
+    let traces = traces(a)?;
+    let names = super::coordinates(&a.problem);
+    let chart = ModeShapes {
+        coordinates: &names,
+        modes: &traces,
+        ..Default::default()
+    };
+    Some(Block::Figure(Figure {
+        name: format!("{}-modes", cx.figure_prefix),
+        caption: "Mode shapes: the displacement of each coordinate, scaled to the largest.".into(),
+        scene: chart.scene(),
+    }))
 }
 
 /// The mode shapes in the JSON.
