@@ -68,11 +68,10 @@ fn the_receptances_are_scipys_by_both_routes() {
     assert_eq!(r.frf.len(), 2);
     for (k, f) in r.frf.iter().enumerate() {
         for (w, (hm, hd)) in f
-            .modal
-            .as_ref()
+            .modal()
             .unwrap()
             .iter()
-            .zip(f.direct.as_ref().unwrap())
+            .zip(f.direct().unwrap())
             .enumerate()
         {
             let (hm, hd) = (hm.unwrap(), hd.unwrap());

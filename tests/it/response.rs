@@ -112,11 +112,11 @@ fn tutorial_system_closed_forms_by_both_routes() {
     let h11 = frf(r, &a, "x1", "x1");
     let h21 = frf(r, &a, "x2", "x1");
     assert_eq!(
-        value(h11.exact.as_ref().unwrap()),
+        value(h11.h.symbolic.as_ref().unwrap()),
         complex("(2*k - m*omega^2 + 2*j*c*omega)/((k - m*omega^2 + j*c*omega)*(3*k - m*omega^2 + 3*j*c*omega))")
     );
     assert_eq!(
-        value(h21.exact.as_ref().unwrap()),
+        value(h21.h.symbolic.as_ref().unwrap()),
         complex("(k + j*c*omega)/((k - m*omega^2 + j*c*omega)*(3*k - m*omega^2 + 3*j*c*omega))")
     );
     // the modal route: Phi = [[1, 1], [1, -1]], modal masses 2m, damping 2c and 6c
@@ -145,7 +145,7 @@ fn tutorial_system_closed_forms_by_both_routes() {
         let o = f["output"].as_str().unwrap();
         assert_eq!(
             back,
-            value(frf(r, &a, o, "x1").exact.as_ref().unwrap()),
+            value(frf(r, &a, o, "x1").h.symbolic.as_ref().unwrap()),
             "{s}"
         );
         assert!(
@@ -356,8 +356,8 @@ fn rayleigh_chain_routes_agree_and_bandwidths_give_the_damping() {
         for (o, (re, im)) in row.iter().enumerate() {
             let f = &r.frf[o];
             for h in [
-                f.direct.as_ref().unwrap()[k].unwrap(),
-                f.modal.as_ref().unwrap()[k].unwrap(),
+                f.direct().unwrap()[k].unwrap(),
+                f.modal().unwrap()[k].unwrap(),
             ] {
                 let scale = f64::hypot(*re, *im);
                 assert!(
@@ -404,8 +404,8 @@ fn car_with_non_proportional_damping_by_complex_modes() {
         ];
         for (f, (re, im)) in pairs.iter().zip(row) {
             for h in [
-                f.direct.as_ref().unwrap()[k].unwrap(),
-                f.modal.as_ref().unwrap()[k].unwrap(),
+                f.direct().unwrap()[k].unwrap(),
+                f.modal().unwrap()[k].unwrap(),
             ] {
                 let scale = f64::hypot(*re, *im);
                 assert!(
@@ -418,7 +418,7 @@ fn car_with_non_proportional_damping_by_complex_modes() {
     assert!(r.agreement.unwrap() < 1e-9);
     // reciprocity: H_y,theta = H_theta,y
     let (a1, a2) = (frf(r, &a, "y", "theta"), frf(r, &a, "theta", "y"));
-    assert_eq!(a1.exact_value, a2.exact_value);
+    assert_eq!(a1.h.at_values, a2.h.at_values);
     // the heave peak on the library sweep: 1.006372 Hz, |H| = 3.396541e-5, half-power 4.75284 and 7.65200 rad/s
     let b = library("car-bounce-pitch-forced");
     let rb = response(&b);
@@ -478,11 +478,11 @@ fn aircraft_on_a_rough_runway_is_excited_through_its_gear() {
     // participation: iota = (b/(a+b), -1/(a+b)) for the nose wheel, m_eff 4800 and 160 kg
     let p = &r.participation;
     assert_eq!(
-        p[0].influence_exact,
+        p[0].influence.symbolic,
         Some(vec![ex("b/(a + b)"), ex("-1/(a + b)")])
     );
     assert_eq!(
-        p[1].influence_exact,
+        p[1].influence.symbolic,
         Some(vec![ex("a/(a + b)"), ex("1/(a + b)")])
     );
     let me: Vec<f64> = p[0].effective_masses.clone().unwrap();
@@ -521,7 +521,7 @@ fn aircraft_on_a_rough_runway_is_excited_through_its_gear() {
             (frf(r, &b, "theta", "h1"), th1),
             (frf(r, &b, "y", "h2"), yh2),
         ] {
-            let h = f.direct.as_ref().unwrap()[k].unwrap();
+            let h = f.direct().unwrap()[k].unwrap();
             assert!(
                 (h.re - re).abs() < 1e-11 && (h.im - im).abs() < 1e-11,
                 "{h} against {re} {im}"
@@ -540,8 +540,8 @@ fn shear_building_participation_and_modal_damping() {
     assert_eq!(r.damping, DampingModel::Modal);
     let p = &r.participation[0];
     // iota = 1 for a shear building: every floor moves with the ground
-    assert_eq!(p.influence_exact, Some(vec![ex("1"); 4]));
-    let g = p.factors.as_ref().unwrap();
+    assert_eq!(p.influence.symbolic, Some(vec![ex("1"); 4]));
+    let g = p.factors.numeric.as_ref().unwrap();
     let me = p.effective_masses.as_ref().unwrap();
     for (k, (gamma, m_eff)) in [
         (1.3336563327314528, 6461.211209934171),
@@ -561,8 +561,8 @@ fn shear_building_participation_and_modal_damping() {
     let r = response(&b);
     let f = frf(r, &b, "x4", "h");
     for h in [
-        f.direct.as_ref().unwrap()[0].unwrap(),
-        f.modal.as_ref().unwrap()[0].unwrap(),
+        f.direct().unwrap()[0].unwrap(),
+        f.modal().unwrap()[0].unwrap(),
     ] {
         assert!(
             (h.re - 1.861240288440885).abs() < 1e-10 && (h.im + 0.22791803514595887).abs() < 1e-10,

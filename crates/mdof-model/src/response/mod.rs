@@ -26,6 +26,7 @@ pub mod sweep;
 
 use crate::mechanics::lagrange::Linear;
 use crate::modal::eigen::{Dense, ModalError, ModalSolution};
+use crate::Forms;
 use closed::{ClosedForm, Direct, Modal};
 use faer::c64;
 use frame::frequencies;
@@ -189,21 +190,42 @@ pub struct Frf {
     pub output: usize,
     /// An index into the request's inputs.
     pub input: usize,
-    /// The closed form of the damping model used, in the parameters.
-    pub exact: Option<ClosedForm>,
-    /// The same at the parameter values.
-    pub exact_value: Option<ClosedForm>,
-    /// H at each frequency of the sweep by the direct route (Z^-1), None where Z is
-    /// singular.
+    /// H: in closed form for the damping model used (in the parameters and at the
+    /// values), and in numbers at each frequency of the sweep by the two routes.
+    pub h: Forms<ClosedForm, ByRoute>,
+}
+
+/// A receptance at each frequency of the sweep, by each route computed.
+#[derive(Clone, Debug, Default)]
+pub struct ByRoute {
+    /// By the direct route (Z^-1), None where Z is singular.
     pub direct: Option<Vec<Option<c64>>>,
-    /// The same by the modal route (a sum over the modes).
+    /// By the modal route (a sum over the modes).
     pub modal: Option<Vec<Option<c64>>>,
+}
+
+impl ByRoute {
+    /// The sweep as the numeric form of a receptance: None when neither route ran.
+    pub fn of(
+        direct: Option<Vec<Option<c64>>>,
+        modal: Option<Vec<Option<c64>>>,
+    ) -> Option<ByRoute> {
+        (direct.is_some() || modal.is_some()).then_some(ByRoute { direct, modal })
+    }
 }
 
 impl Frf {
     /// The numbers to read: direct where computed, else modal.
     pub fn values(&self) -> Option<&Vec<Option<c64>>> {
-        self.direct.as_ref().or(self.modal.as_ref())
+        self.direct().or(self.modal())
+    }
+    /// H by the direct route at each frequency, where it was computed.
+    pub fn direct(&self) -> Option<&Vec<Option<c64>>> {
+        self.h.numeric.as_ref().and_then(|s| s.direct.as_ref())
+    }
+    /// H by the modal route at each frequency, where it was computed.
+    pub fn modal(&self) -> Option<&Vec<Option<c64>>> {
+        self.h.numeric.as_ref().and_then(|s| s.modal.as_ref())
     }
 }
 
@@ -273,14 +295,10 @@ pub struct TimeResponse {
 pub struct Participation {
     /// An index into the request's inputs (a base motion).
     pub input: usize,
-    /// iota exactly, one entry per coordinate.
-    pub influence_exact: Option<Vec<RatFunc>>,
-    /// iota in numbers.
-    pub influence: Option<Vec<f64>>,
-    /// Gamma_r of each mode.
-    pub factors: Option<Vec<f64>>,
-    /// Gamma_r of each mode exactly, where the modes have closed forms.
-    pub factors_exact: Option<Vec<RatFunc>>,
+    /// iota, one entry per coordinate: exactly, and in numbers.
+    pub influence: Forms<Vec<RatFunc>, Vec<f64>>,
+    /// Gamma_r of each mode: exactly where the modes have closed forms, and in numbers.
+    pub factors: Forms<Vec<RatFunc>, Vec<f64>>,
     /// m_eff of each mode, in the unit of mass.
     pub effective_masses: Option<Vec<f64>>,
     /// iota^T M iota: the sum of the effective masses.

@@ -6,6 +6,7 @@ use super::closed::EXACT_RESPONSE_DOF;
 use super::routes::NumericSystem;
 use super::{Participation, Request, Setup};
 use crate::modal::eigen::{self, Dense};
+use crate::Forms;
 use mdof_algebra::RatFunc;
 
 /// The participation of the modes in each base motion that moves the system statically.
@@ -92,10 +93,16 @@ fn participate(
     }
     Participation {
         input,
-        influence_exact,
-        influence,
-        factors,
-        factors_exact,
+        influence: Forms {
+            symbolic: influence_exact,
+            at_values: None,
+            numeric: influence,
+        },
+        factors: Forms {
+            symbolic: factors_exact,
+            at_values: None,
+            numeric: factors,
+        },
         effective_masses: effective,
         total,
     }

@@ -7,7 +7,9 @@ use super::closed::ClosedForm;
 use super::forms::ClosedForms;
 use super::routes::Routes;
 use super::sweep::Sweep;
+use super::ByRoute;
 use super::{DampingModel, Frf, Request};
+use crate::Forms;
 use faer::c64;
 use mdof_algebra::{RatFunc, Var};
 use std::collections::HashMap;
@@ -38,10 +40,14 @@ pub(super) fn receptances(
             frf.push(Frf {
                 output: o,
                 input: i,
-                exact,
-                exact_value,
-                direct: routes.direct.as_ref().map(|s| pairs_of(s, i, oi)),
-                modal: routes.modal.as_ref().map(|s| pairs_of(s, i, oi)),
+                h: Forms {
+                    symbolic: exact,
+                    at_values: exact_value,
+                    numeric: ByRoute::of(
+                        routes.direct.as_ref().map(|s| pairs_of(s, i, oi)),
+                        routes.modal.as_ref().map(|s| pairs_of(s, i, oi)),
+                    ),
+                },
             });
         }
     }
@@ -83,7 +89,8 @@ fn exact_check(frf: &[Frf], omegas: &[f64], value: &dyn Fn(Var) -> Option<f64>) 
     let mut worst: Option<f64> = None;
     let step = (omegas.len() / 25).max(1);
     for f in frf {
-        let (Some(e), Some(v)) = (f.exact_value.as_ref().or(f.exact.as_ref()), f.values()) else {
+        let (Some(e), Some(v)) = (f.h.at_values.as_ref().or(f.h.symbolic.as_ref()), f.values())
+        else {
             continue;
         };
         for (idx, w) in omegas.iter().enumerate().step_by(step) {

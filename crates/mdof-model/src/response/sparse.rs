@@ -444,10 +444,10 @@ fn receptances(
             frf.push(Frf {
                 output: o,
                 input: l,
-                exact: None,
-                exact_value: None,
-                direct,
-                modal,
+                h: crate::Forms {
+                    numeric: super::ByRoute::of(direct, modal),
+                    ..crate::Forms::default()
+                },
             });
         }
     }
@@ -457,10 +457,10 @@ fn receptances(
 /// max |H_modal - H_direct| / |H_direct| over every receptance and frequency.
 fn agreement(frf: &[Frf]) -> Option<f64> {
     relative_difference(frf.iter().flat_map(|f| {
-        f.modal
-            .iter()
+        f.modal()
+            .into_iter()
             .flatten()
-            .zip(f.direct.iter().flatten())
+            .zip(f.direct().into_iter().flatten())
             .filter_map(|(a, b)| Some(((*a)?, (*b)?)))
     }))
 }

@@ -33,10 +33,10 @@ pub(super) fn blocks(problem: &Problem, r: &Response) -> Vec<Block> {
     let mut too_long = false;
     for f in &r.frf {
         let Some(e) = shown(f) else {
-            too_long |= f.exact.is_some();
+            too_long |= f.h.symbolic.is_some();
             continue;
         };
-        let at_values = f.exact.as_ref() != Some(e);
+        let at_values = f.h.symbolic.as_ref() != Some(e);
         let mut line = Line::eq(frf_name(problem, r, f.output, f.input), typed(&e.text()));
         if at_values {
             line = line.then(Op::Gap, text("(at the values)"));

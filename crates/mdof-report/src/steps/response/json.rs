@@ -189,8 +189,8 @@ pub(crate) fn point(h: &Option<c64>) -> Option<PointJson> {
     })
 }
 
-fn points(v: &Option<Vec<Option<c64>>>) -> Option<Vec<Option<PointJson>>> {
-    v.as_ref().map(|v| v.iter().map(point).collect())
+fn points(v: Option<&Vec<Option<c64>>>) -> Option<Vec<Option<PointJson>>> {
+    v.map(|v| v.iter().map(point).collect())
 }
 
 fn strings(v: &[RatFunc]) -> Vec<String> {
@@ -227,10 +227,10 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
             } else {
                 "receptance"
             },
-            exact: f.exact.as_ref().map(ClosedForm::text),
-            exact_value: f.exact_value.as_ref().map(ClosedForm::text),
-            direct: points(&f.direct),
-            modal: points(&f.modal),
+            exact: f.h.symbolic.as_ref().map(ClosedForm::text),
+            exact_value: f.h.at_values.as_ref().map(ClosedForm::text),
+            direct: points(f.direct()),
+            modal: points(f.modal()),
         })
         .collect();
     let modal = r.real_modes.as_ref().map(|rm| {
@@ -284,7 +284,7 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
             output: name(problem, x.output),
             exact: x.exact.as_ref().map(ClosedForm::text),
             exact_value: x.exact_value.as_ref().map(ClosedForm::text),
-            values: points(&x.values),
+            values: points(x.values.as_ref()),
         })
         .collect();
     let sine = req.origin == Origin::Forces;
@@ -304,10 +304,10 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
         .iter()
         .map(|p| ParticipationJson {
             input: inputs[p.input].name.clone(),
-            influence: p.influence.clone(),
-            influence_exact: p.influence_exact.as_ref().map(|v| strings(v)),
-            participation_factors: p.factors.clone(),
-            participation_factors_exact: p.factors_exact.as_ref().map(|v| strings(v)),
+            influence: p.influence.numeric.clone(),
+            influence_exact: p.influence.symbolic.as_ref().map(|v| strings(v)),
+            participation_factors: p.factors.numeric.clone(),
+            participation_factors_exact: p.factors.symbolic.as_ref().map(|v| strings(v)),
             effective_masses: p.effective_masses.clone(),
             total_mass: p.total,
         })

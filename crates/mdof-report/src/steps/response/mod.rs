@@ -145,7 +145,7 @@ fn names_row(items: Vec<Math>) -> Math {
 
 /// The closed forms shown: in the parameters when short enough, else at the values.
 fn shown(f: &Frf) -> Option<&ClosedForm> {
-    [f.exact.as_ref(), f.exact_value.as_ref()]
+    [f.h.symbolic.as_ref(), f.h.at_values.as_ref()]
         .into_iter()
         .flatten()
         .find(|e| e.chars() <= PRESENTABLE_CHARS)

@@ -285,7 +285,7 @@ fn numeric_terms(r: &Response) -> Vec<Block> {
         Some(ExactGap::TooLarge) => {}
         Some(ExactGap::NoModes) => out.push(note(
             NoteCode::NoClosedForm,
-            if r.frf.iter().any(|f| f.exact.is_none()) {
+            if r.frf.iter().any(|f| f.h.symbolic.is_none()) {
                 "response.frf.exact"
             } else {
                 "response.modal.mass_exact"

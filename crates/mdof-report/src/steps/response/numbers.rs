@@ -44,8 +44,8 @@ pub(crate) fn blocks(problem: &Problem, r: &Response, cx: &Context) -> Vec<Block
         (_, None) => items.push(t("In numbers")),
     }
     let routes = match (
-        r.frf.iter().any(|f| f.direct.is_some()),
-        r.frf.iter().any(|f| f.modal.is_some()),
+        r.frf.iter().any(|f| f.direct().is_some()),
+        r.frf.iter().any(|f| f.modal().is_some()),
     ) {
         (true, true) => ", by both routes",
         (true, false) => ", by the direct route",

@@ -62,7 +62,8 @@ pub(super) fn blocks(r: &Response) -> Vec<Block> {
             t(":"),
         ]));
         if let Some(iota) = p
-            .influence_exact
+            .influence
+            .symbolic
             .as_ref()
             .filter(|v| v.iter().all(presentable))
         {
@@ -70,13 +71,13 @@ pub(super) fn blocks(r: &Response) -> Vec<Block> {
                 sym("iota"),
                 crate::math::tuple(iota),
             )]));
-        } else if let Some(iota) = &p.influence {
+        } else if let Some(iota) = &p.influence.numeric {
             out.push(Block::Display(vec![Line::eq(
                 sym("iota"),
                 crate::math::number_tuple(iota),
             )]));
         }
-        if let (Some(g), Some(me)) = (&p.factors, &p.effective_masses) {
+        if let (Some(g), Some(me)) = (&p.factors.numeric, &p.effective_masses) {
             let header = vec![
                 vec![t("Mode")],
                 vec![m(sub(sym("Gamma"), sym("r")))],
