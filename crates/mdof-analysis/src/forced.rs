@@ -6,7 +6,7 @@ use crate::lumped::Values;
 use crate::modes::Mode;
 use crate::{fail, mass_loc, Error, Kind};
 use mdof_algebra::{RatFunc, Var};
-use mdof_input::schema::{Loc, Problem};
+use mdof_input::schema::{Loc, Problem, System};
 use mdof_model::mechanics::system::LinearSystem;
 use mdof_model::modal::eigen::ModalSolution;
 
@@ -25,15 +25,7 @@ pub(crate) fn response_stage(
         Some(spec) => Request::from_spec(spec),
         None => {
             let names: Vec<String> = problem.coordinates.iter().map(|c| c.name.clone()).collect();
-            let locs: Vec<Loc> = problem
-                .forces()
-                .iter()
-                .zip(&problem.coordinates)
-                .map(|(f, c)| f.as_ref().map_or_else(|| c.loc.clone(), |f| f.loc.clone()))
-                .collect();
-            if locs.len() != names.len() {
-                return Ok(None);
-            }
+            let locs = force_locs(problem);
             match Request::from_forces(&lin.forces, &names, &locs) {
                 Some(r) => r,
                 None => return Ok(None),
@@ -64,4 +56,26 @@ pub(crate) fn response_stage(
     response::solve(&setup, request)
         .map(Some)
         .map_err(|error| fail(problem, Kind::Numeric { error, at }))
+}
+
+/// Where each coordinate's force is written: its `[forces]` entry, the first element force
+/// acting on it, else the coordinate (a beam has no forces).
+fn force_locs(problem: &Problem) -> Vec<Loc> {
+    let given = problem.forces();
+    problem
+        .coordinates
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let written = match &problem.system {
+                System::Elements(el) => el
+                    .forces
+                    .iter()
+                    .find(|l| l.at.coefficients.get(i).is_some_and(|a| !a.is_zero()))
+                    .map(|l| l.force.loc.clone()),
+                _ => given.get(i).and_then(|f| f.as_ref()).map(|f| f.loc.clone()),
+            };
+            written.unwrap_or_else(|| c.loc.clone())
+        })
+        .collect()
 }

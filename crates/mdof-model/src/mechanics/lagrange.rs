@@ -297,9 +297,12 @@ impl<'a> Point<'a> {
                 .map_or(forms.kinetic_loc, |f| &f.loc);
             let mut f = self.value(&x.force, "generalised force", loc)?;
             for v in moving.iter().flat_map(|m| [m.0, m.1, m.2]) {
+                // the base motion's linear terms: on the left (an energy in h) move to the
+                // right; in Q (an element network's ground, k h + c h') stay there
                 let rate =
                     self.value(&partial(&x.lhs, v), "equation of motion", forms.kinetic_loc)?;
-                f = f.sub(&rate.mul(&RatFunc::var(v)));
+                let given = self.value(&partial(&x.force, v), "generalised force", loc)?;
+                f = f.add(&given.sub(&rate).mul(&RatFunc::var(v)));
             }
             forces.push(f);
         }
