@@ -31,6 +31,16 @@ pub(crate) enum Kind {
         what: &'static str,
         at: Loc,
     },
+    /// A parameter's value makes a denominator of the system zero (EI = 0, L = 0).
+    DegenerateValue {
+        /// The parameter.
+        name: String,
+        /// Its value.
+        value: String,
+        /// The matrix entry it makes undefined (`K_11 = k/L`).
+        entry: String,
+        at: Loc,
+    },
     /// The sparse solution of a model given by files failed.
     Sparse {
         error: ModalError,
@@ -76,6 +86,7 @@ impl fmt::Display for Kind {
             Kind::Sparse { error, .. } => write!(f, "the sparse eigen-solution failed: {error}"),
             Kind::NegativeDamping { .. } => write!(f, "the damping is negative: the dissipation function (or damping matrix) is not positive semi-definite, so some motion would gain energy"),
             Kind::TooLarge { what, .. } => write!(f, "{what} exceeds the exact layer's work budget"),
+            Kind::DegenerateValue { name, value, entry, .. } => write!(f, "the value {name} = {value} makes a denominator zero: {entry} is undefined there"),
         }
     }
 }
@@ -89,6 +100,7 @@ impl Cause for Kind {
             Kind::MassNotPositiveDefinite { .. } => "kinetic energy must be positive for every motion: check the signs and values of the masses and inertias".into(),
             Kind::Numeric { .. } => "check that every parameter value is a finite number of a sensible size".into(),
             Kind::NegativeDamping { .. } => "check the signs of the dampers; for a self-excited system with negative damping on purpose, write allow_negative_damping = true under [solve]".into(),
+            Kind::DegenerateValue { name, .. } => format!("a stiffness, mass or length of zero has no meaning where it divides: give {name} a value other than zero, or leave its value out to work in the symbols"),
             Kind::TooLarge { .. } => "the expressions are too large to work exactly in seconds: give parameter values, fewer distinct symbols, lower powers, or the matrices in numbers".into(),
             Kind::Sparse { error, .. } => match error {
                 ModalError::SingularShift => "move [solve] shift away from the natural frequency (or leave it out for the lowest modes)".into(),
@@ -109,7 +121,8 @@ impl Cause for Kind {
             | Kind::Numeric { at, .. }
             | Kind::Sparse { at, .. }
             | Kind::NegativeDamping { at }
-            | Kind::TooLarge { at, .. } => Some(at),
+            | Kind::TooLarge { at, .. }
+            | Kind::DegenerateValue { at, .. } => Some(at),
         }
     }
 }

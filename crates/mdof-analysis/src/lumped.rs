@@ -267,7 +267,59 @@ fn derive(problem: &Problem) -> Result<LinearSystem, Error> {
             },
         ));
     }
+    defined_at_values(problem, &system)?;
     Ok(system)
+}
+
+/// Every entry of M, C, K, f and the flexibility is defined at the parameter values: a
+/// value that makes a denominator zero (EI = 0 under L^3/(48*EI)) is refused at its key.
+fn defined_at_values(problem: &Problem, system: &LinearSystem) -> Result<(), Error> {
+    let values = problem.exact_values();
+    if values.is_empty() {
+        return Ok(());
+    }
+    let lin = &system.linear;
+    let matrices = [
+        ("M", Some(&lin.mass)),
+        ("C", Some(&lin.damping)),
+        ("K", Some(&lin.stiffness)),
+        ("a", system.flexibility.as_ref()),
+    ];
+    let entries = matrices.into_iter().filter_map(|(n, m)| m.map(|m| (n, m))).flat_map(|(n, m)| {
+        (0..m.rows()).flat_map(move |i| {
+            (0..m.cols()).map(move |j| (format!("{n}_{}{}", i + 1, j + 1), m.get(i, j)))
+        })
+    });
+    let forces = lin.forces.iter().enumerate().map(|(i, f)| (format!("f_{}", i + 1), f));
+    for (name, entry) in entries.chain(forces) {
+        if entry.den().is_one() || mdof_algebra::calculus::try_substitute(entry, &values).is_some() {
+            continue;
+        }
+        let culprit = problem.parameters.iter().find(|p| {
+            entry.den().contains_var(p.var) && values.get(&p.var).is_some_and(|v| v.is_zero())
+        });
+        let (pname, value, at) = match culprit {
+            Some(p) => (
+                p.name.clone(),
+                "0".to_string(),
+                p.value.as_ref().map_or_else(|| mass_loc(problem), |v| v.loc.clone()),
+            ),
+            None => ("the parameters".into(), "as given".into(), mass_loc(problem)),
+        };
+        return Err(fail(
+            problem,
+            Kind::DegenerateValue {
+                name: pname,
+                value,
+                entry: match mdof_algebra::print::text(entry) {
+                    t if t.len() <= 120 => format!("{name} = {t}"),
+                    _ => name,
+                },
+                at,
+            },
+        ));
+    }
+    Ok(())
 }
 
 /// Stage: damped free vibration, when C is not zero; negative damping refused unless the

@@ -57,6 +57,10 @@ pub(crate) enum NoteCode {
     ModesAtOutputs,
     /// The modal route sums only the computed modes of a large model (truncation).
     Truncated,
+    /// A method the problem asks for does not apply to this system (Dunkerley's on an
+    /// unstable one, the whirling speed of a free shaft): the reason is given, the rest of
+    /// the solution is written.
+    NotApplicable,
     /// A parameter given as a number without a unit is used as a dimensioned quantity, so it
     /// is read in SI units (a warning of the input, not shown in the worked solution).
     NoUnit,

@@ -6,7 +6,7 @@
 use super::error::Error;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
-use mdof_input::schema::Problem;
+use mdof_input::schema::{Loc, Problem};
 use mdof_input::schema::{BeamSpec, Support};
 use std::collections::HashMap;
 
@@ -147,6 +147,24 @@ fn position(f: &RatFunc, values: &HashMap<Var, f64>) -> f64 {
         .unwrap_or(f64::NAN)
 }
 
+/// An error when a value is zero or negative at the parameter values (where it has one).
+fn positive(problem: &Problem, what: &'static str, f: &RatFunc, at: &Loc) -> Result<(), Error> {
+    let values = problem.exact_values();
+    let Some(v) = mdof_algebra::calculus::try_substitute(f, &values) else {
+        return Ok(());
+    };
+    let negative =
+        v.den().is_one() && v.num().is_monomial() && v.num().leading_coeff().is_negative();
+    if v.is_zero() || negative || v.eval_f64(&|_| None).is_some_and(|x| x <= 0.0) {
+        return Err(Error::BeamValueNotPositive {
+            what,
+            value: mdof_algebra::print::text(&v),
+            at: at.clone(),
+        });
+    }
+    Ok(())
+}
+
 /// The lumped model of a `[beam]`; an error for a length or EI that is not positive, or a
 /// mass that coincides with another, falls off the beam or on a support.
 pub(crate) fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Error> {
@@ -162,6 +180,13 @@ pub(crate) fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Err
         return Err(Error::BeamStiffnessZero {
             at: spec.ei.loc.clone(),
         });
+    }
+    positive(problem, "the bending stiffness EI", &ei, &spec.ei.loc)?;
+    if let Some(d) = &spec.distributed {
+        positive(problem, "the beam's distributed mass", &d.mass.value, &d.mass.loc)?;
+    }
+    for pm in &spec.masses {
+        positive(problem, "a point mass", &pm.mass.value, &pm.mass.loc)?;
     }
     let (mut stations, dropped, segments) = match &spec.distributed {
         Some(d) => load_sharing(spec.support, &l, &d.mass.value, d.stations),

@@ -18,6 +18,15 @@ pub enum Error {
         /// Where it is written.
         at: Loc,
     },
+    /// A beam's EI or mass that is zero or negative at the parameter values.
+    BeamValueNotPositive {
+        /// What it is (`the bending stiffness EI`, `a point mass`).
+        what: &'static str,
+        /// Its value at the parameter values.
+        value: String,
+        /// Where it is written.
+        at: Loc,
+    },
     /// A point mass on a support.
     MassOnSupport {
         /// Its position, as typed.
@@ -122,6 +131,7 @@ impl fmt::Display for Error {
         match self {
             Error::BeamLengthNotPositive { .. } => write!(f, "the beam's length must be positive"),
             Error::BeamStiffnessZero { .. } => write!(f, "the bending stiffness EI is zero"),
+            Error::BeamValueNotPositive { what, value, .. } => write!(f, "{what} is {value} at the parameter values; it must be positive"),
             Error::MassOnSupport { x, .. } => {
                 write!(f, "this mass sits on a support (x = {x}), where it cannot move")
             }
@@ -180,6 +190,7 @@ impl Cause for Error {
         match self {
             Error::BeamLengthNotPositive { .. } => "give the length as a parameter or a positive number".into(),
             Error::BeamStiffnessZero { .. } => "give EI as a parameter or a positive number".into(),
+            Error::BeamValueNotPositive { .. } => "a beam's EI and its masses are positive: check the value and the parameters it uses (a mass that is not there is left out)".into(),
             Error::MassOnSupport { .. } => "a mass at a support adds nothing to the dynamics; remove it or move it onto the span".into(),
             Error::MassOutsideBeam { .. } => "give `at` as a distance from x = 0 between 0 and the length".into(),
             Error::MassBetweenStations { stations, .. } => {
@@ -203,6 +214,7 @@ impl Cause for Error {
         match self {
             Error::BeamLengthNotPositive { at }
             | Error::BeamStiffnessZero { at }
+            | Error::BeamValueNotPositive { at, .. }
             | Error::MassOnSupport { at, .. }
             | Error::MassOutsideBeam { at, .. }
             | Error::MassBetweenStations { at, .. }

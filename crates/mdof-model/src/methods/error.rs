@@ -1,21 +1,9 @@
 //! Why a method the problem asks for cannot run: a singular shift, a trial vector that
-//! misses its mode, iterates that vanish, outgrow exact arithmetic or do not converge, or
-//! a flexibility matrix that does not exist.
+//! misses its mode, iterates that vanish, outgrow exact arithmetic or do not converge.
 
 use mdof_input::diagnostic::Cause;
 use mdof_input::schema::Loc;
 use std::fmt;
-
-/// The methods that need the flexibility matrix.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub enum NeedsFlexibility {
-    /// Dunkerley's estimate.
-    Dunkerley,
-    /// Rayleigh's quotient with the static deflection.
-    StaticDeflection,
-    /// The whirling speed of a shaft.
-    Whirling,
-}
 
 /// What stops matrix iteration or an estimate, with where it is asked for.
 #[derive(Clone, Debug)]
@@ -64,13 +52,6 @@ pub enum Error {
         /// Where it is written.
         at: Loc,
     },
-    /// A method needs the flexibility matrix and K is singular.
-    SingularStiffness {
-        /// Which method.
-        needs: NeedsFlexibility,
-        /// Where it is written.
-        at: Loc,
-    },
 }
 
 impl fmt::Display for Error {
@@ -82,11 +63,6 @@ impl fmt::Display for Error {
             Error::Vanished { mode, .. } => write!(f, "for mode {mode}, D u vanished: the trial vector lies in the modes already swept out"),
             Error::TooLarge { done, .. } => write!(f, "the exact iterates in the parameters grow too large after {done} iterations"),
             Error::NotConverged { mode, cap, last, change, .. } => write!(f, "matrix iteration for mode {mode} did not converge in {cap} iterations: the last estimate is omega^2 = {last:.6e}, still changing by {change:.1e}"),
-            Error::SingularStiffness { needs, .. } => f.write_str(match needs {
-                NeedsFlexibility::Dunkerley => "Dunkerley's method needs the flexibility matrix, and K is singular (a rigid-body mode)",
-                NeedsFlexibility::StaticDeflection => "the static deflection needs K to be invertible, and it is singular (a rigid-body mode)",
-                NeedsFlexibility::Whirling => "the whirling speed needs the shaft's flexibility, and K is singular",
-            }),
         }
     }
 }
@@ -100,11 +76,6 @@ impl Cause for Error {
             Error::Vanished { .. } => "use another trial vector",
             Error::TooLarge { .. } => "give the parameters values (the iteration is then exact in numbers), or fewer iterations",
             Error::NotConverged { .. } => "two modes with (nearly) equal frequencies converge slowly; loosen the tolerance or give a fixed number of iterations",
-            Error::SingularStiffness { needs, .. } => match needs {
-                NeedsFlexibility::Dunkerley => "Dunkerley's estimate applies to systems fixed against rigid-body motion",
-                NeedsFlexibility::StaticDeflection => "give a trial vector instead, e.g. trial = [1, 2, 3]",
-                NeedsFlexibility::Whirling => "give the shaft's supports (a beam) or its flexibility matrix",
-            },
         }
         .to_string()
     }
@@ -116,8 +87,7 @@ impl Cause for Error {
             | Error::OrthogonalStart { at, .. }
             | Error::Vanished { at, .. }
             | Error::TooLarge { at, .. }
-            | Error::NotConverged { at, .. }
-            | Error::SingularStiffness { at, .. } => Some(at),
+            | Error::NotConverged { at, .. } => Some(at),
         }
     }
 }

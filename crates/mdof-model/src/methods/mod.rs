@@ -14,7 +14,7 @@ mod matrix_iteration;
 
 use crate::mechanics::system::LinearSystem;
 use crate::modal::eigen::{Dense, ModalSolution};
-use error::{Error, NeedsFlexibility};
+use error::Error;
 use estimates::{Dunkerley, Rayleigh, Whirling};
 use iteration::{ExactStep, NumericStep, Operator};
 use mdof_algebra::matrix::Matrix;
@@ -74,6 +74,16 @@ pub struct IterationResult {
     pub runs: Vec<IterationRun>,
 }
 
+/// A method asked for that does not apply to this system (a note, `not_applicable`, in
+/// the solution; the rest of the solution is written).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NotApplicable {
+    /// The method's key in the JSON: `dunkerley`, `rayleigh`, `whirling`.
+    pub method: &'static str,
+    /// Why it does not apply.
+    pub reason: String,
+}
+
 /// The results of the methods a problem asks for; each None when not asked.
 #[derive(Clone, Debug, Default)]
 pub struct MethodResults {
@@ -87,6 +97,8 @@ pub struct MethodResults {
     pub whirling: Option<Whirling>,
     /// omega_1^2 by the determinant method, for the comparisons.
     pub exact_omega_squared: Option<f64>,
+    /// The methods asked for that do not apply, with the reason.
+    pub not_applicable: Vec<NotApplicable>,
 }
 
 /// F, with D = F M: the flexibility matrix where the problem has one, else K^-1.
@@ -97,8 +109,58 @@ fn flexibility(system: &LinearSystem) -> Option<Matrix> {
         .or_else(|| system.linear.stiffness.inverse())
 }
 
+/// The dynamic matrix D = F M of the estimates: the flexibility where the problem has
+/// one, else K^-1 M; for a free system (K singular), that of the system with its rigid-body
+/// modes swept out, D = (K + sum M u u^T M/(u^T M u))^-1 M S with the sweeping matrix
+/// S = I - sum u u^T M/(u^T M u), so that D u = 0 for a rigid-body mode u and D X = X/lambda
+/// for an elastic mode X.
+#[derive(Clone, Debug)]
+pub struct Swept {
+    /// D, exactly.
+    pub dynamic: Matrix,
+    /// The rigid-body modes swept out (the null space of K, M-orthogonal); empty when K is
+    /// invertible.
+    pub rigid: Vec<Vec<RatFunc>>,
+}
+
+fn dynamic_matrix(system: &LinearSystem) -> Option<Swept> {
+    let lin = &system.linear;
+    if let Some(f) = flexibility(system) {
+        return Some(Swept {
+            dynamic: f.mul(&lin.mass),
+            rigid: Vec::new(),
+        });
+    }
+    let rigid = lin.mass.orthogonalise(lin.stiffness.null_space());
+    if rigid.is_empty() {
+        return None;
+    }
+    let n = lin.mass.rows();
+    let (mut shifted, mut sweep) = (lin.stiffness.clone(), Matrix::identity(n));
+    for u in &rigid {
+        let mu = lin.mass.mul_vec(u);
+        let norm = lin.mass.inner(u, u);
+        let over = |x: RatFunc| x.div(&norm);
+        let outer = Matrix::from_fn(n, n, |i, j| over(mu[i].mul(&mu[j])).unwrap_or_default());
+        let projector = Matrix::from_fn(n, n, |i, j| over(u[i].mul(&mu[j])).unwrap_or_default());
+        shifted = shifted.add(&outer);
+        sweep = sweep.sub(&projector);
+    }
+    Some(Swept {
+        dynamic: shifted.inverse()?.mul(&lin.mass).mul(&sweep),
+        rigid,
+    })
+}
+
+/// An unstable mode (a negative eigenvalue), which no bound of Dunkerley's holds for.
+fn unstable(solution: Option<&ModalSolution>) -> Option<f64> {
+    solution.and_then(|s| s.eigenvalues.iter().copied().find(|&l| l < 0.0))
+}
+
 /// Runs every method the problem asks for on its linear system; `solution`, the numeric
-/// modes, gives the determinant method's values they are compared with.
+/// modes, gives the determinant method's values they are compared with. A method that does
+/// not apply (Dunkerley's on an unstable system, the whirling speed of a free shaft) is
+/// listed in `not_applicable`.
 pub fn run(
     problem: &Problem,
     system: &LinearSystem,
@@ -117,53 +179,64 @@ pub fn run(
             problem, system, solution, value, spec,
         )?);
     }
-    let needs_flexibility = methods.dunkerley.is_some()
-        || methods.whirling.is_some()
+    let needs_dynamic = methods.dunkerley.is_some()
         || matches!(
             methods.rayleigh.as_ref().map(|r| &r.trial),
             Some(Trial::Static)
         );
-    let flex = if needs_flexibility {
-        flexibility(system)
+    let swept = if needs_dynamic {
+        dynamic_matrix(system)
     } else {
         None
     };
-    if let Some(loc) = &methods.dunkerley {
-        let Some(f) = &flex else {
-            return Err(Error::SingularStiffness {
-                needs: NeedsFlexibility::Dunkerley,
-                at: loc.clone(),
-            });
-        };
-        out.dunkerley = estimates::dunkerley(&f.mul(&lin.mass));
+    let mut not_applicable = |method: &'static str, reason: String| {
+        out.not_applicable.push(NotApplicable { method, reason });
+    };
+    if methods.dunkerley.is_some() {
+        match (&swept, unstable(solution)) {
+            (_, Some(l)) => not_applicable(
+                "dunkerley",
+                format!("Dunkerley's lower bound needs every eigenvalue positive, and the equilibrium is unstable (lambda = {} s^-2)", (l * 1e6).round() / 1e6),
+            ),
+            (None, None) => not_applicable(
+                "dunkerley",
+                "Dunkerley's method needs the flexibility matrix, and K is singular without a rigid-body mode to sweep out".into(),
+            ),
+            (Some(d), None) => out.dunkerley = estimates::dunkerley(d, solution),
+        }
     }
     if let Some(spec) = &methods.rayleigh {
-        let (trial, is_static) = match &spec.trial {
-            Trial::Vector(v) => (iteration::q_vector(v), false),
-            Trial::Static => match &flex {
-                Some(f) => (estimates::static_shape(f, &lin.mass), true),
-                None => {
-                    return Err(Error::SingularStiffness {
-                        needs: NeedsFlexibility::StaticDeflection,
-                        at: spec.loc.clone(),
-                    })
-                }
-            },
+        let trial = match &spec.trial {
+            Trial::Vector(v) => Some((iteration::q_vector(v), None)),
+            Trial::Static => swept.as_ref().map(|d| {
+                let (u, ramp) = estimates::static_shape(&d.dynamic);
+                (u, Some((d.rigid.len(), ramp)))
+            }),
         };
-        out.rayleigh = estimates::rayleigh(&lin.mass, &lin.stiffness, trial, is_static);
+        match trial {
+            Some((trial, swept)) => {
+                out.rayleigh = estimates::rayleigh(lin, trial, swept, solution, value);
+            }
+            None => not_applicable(
+                "rayleigh",
+                "the static deflection needs K to be invertible or a rigid-body mode to sweep out, and neither holds".into(),
+            ),
+        }
     }
-    if let Some(loc) = &methods.whirling {
-        let Some(f) = &flex else {
-            return Err(Error::SingularStiffness {
-                needs: NeedsFlexibility::Whirling,
-                at: loc.clone(),
-            });
-        };
-        let g = match problem.parameter("g") {
-            Some(p) => RatFunc::var(p.var),
-            None => RatFunc::symbol("g"),
-        };
-        out.whirling = estimates::whirling(f, &lin.mass, &g);
+    if methods.whirling.is_some() {
+        match flexibility(system) {
+            Some(f) => {
+                let g = match problem.parameter("g") {
+                    Some(p) => RatFunc::var(p.var),
+                    None => RatFunc::symbol("g"),
+                };
+                out.whirling = estimates::whirling(&f, &lin.mass, &g);
+            }
+            None => not_applicable(
+                "whirling",
+                "the whirling speed needs the shaft's flexibility, and K is singular: a free shaft has a rigid-body mode and no static deflection under its weights".into(),
+            ),
+        }
     }
     Ok(out)
 }

@@ -3,7 +3,7 @@
 
 use super::{compared_blocks, sum, Compared};
 use crate::block::{m, para, t, Block, Line};
-use crate::math::{exact, frac, indexed, named_matrix, op, row, sup, text, Math, Op};
+use crate::math::{exact, frac, named_matrix, op, row, text, Math, Op};
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
@@ -11,6 +11,10 @@ use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct DunkerleyJson {
+    /// The mode (1-based) whose omega^2 it bounds: the first elastic one.
+    pub(crate) mode: usize,
+    /// The rigid-body modes swept out of D first (a free system).
+    pub(crate) rigid_swept: usize,
     /// D_ii = a_ii m_ii: the inverse squared frequency of each mass alone.
     pub(crate) terms: Vec<String>,
     /// trace(D) = sum of the terms, the estimate of 1/omega_1^2.
@@ -30,6 +34,8 @@ pub(crate) struct DunkerleyJson {
 /// Dunkerley's estimate and its comparison (for the whirling speed too).
 pub(crate) fn part(d: &mdof_model::methods::estimates::Dunkerley, c: &Compared) -> DunkerleyJson {
     DunkerleyJson {
+        mode: c.mode + 1,
+        rigid_swept: d.rigid_swept,
         terms: list(&d.terms),
         trace: s(&d.trace),
         omega_squared: s(&d.omega_squared),
@@ -43,23 +49,36 @@ pub(crate) fn part(d: &mdof_model::methods::estimates::Dunkerley, c: &Compared) 
 
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(d) = &a.methods.dunkerley else {
-        return Vec::new();
+        return super::not_applicable(a, cx, "dunkerley", "Dunkerley's estimate");
     };
-    let mut out = vec![
-        Block::Heading(cx.sub(), "Dunkerley's estimate".into()),
+    let c = Compared::bounding(a, &d.omega_squared, &d.bounds);
+    let mut out = vec![Block::Heading(cx.sub(), "Dunkerley's estimate".into())];
+    if d.rigid_swept > 0 {
+        out.push(para(vec![t(format!(
+            "The system is free ({} rigid-body mode{}, K singular), so D is formed with the rigid-body modes swept out, as matrix iteration does: D = (K + sum M u_r u_r^T M/(u_r^T M u_r))^-1 M S with the sweeping matrix S = I - sum u_r u_r^T M/(u_r^T M u_r). Then D u_r = 0 and D X = X/omega^2 for each elastic mode, and the trace bounds the first elastic mode, omega_{}.",
+            d.rigid_swept,
+            if d.rigid_swept == 1 { "" } else { "s" },
+            d.rigid_swept + 1
+        ))]));
+    }
+    out.extend([
         para(vec![
             t("The trace of the dynamic matrix "),
-            m(row(vec![
-                named_matrix("D"),
-                op(Op::Eq),
-                named_matrix("a"),
-                named_matrix("M"),
-            ])),
+            m(if d.rigid_swept > 0 {
+                named_matrix("D")
+            } else {
+                row(vec![
+                    named_matrix("D"),
+                    op(Op::Eq),
+                    named_matrix("a"),
+                    named_matrix("M"),
+                ])
+            }),
             t(" sums the inverse squared frequencies of each mass alone, so"),
         ]),
         Block::Display(vec![
             Line {
-                lhs: frac(Math::Int(1), sup(indexed("omega", 1), Math::Int(2))),
+                lhs: frac(Math::Int(1), c.label()),
                 chain: vec![
                     (Op::Approx, row(vec![text("tr"), named_matrix("D")])),
                     (Op::Eq, sum(&d.terms)),
@@ -70,13 +89,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
                 chain: vec![(Op::Eq, exact(&d.trace))],
             },
         ]),
-    ];
-    out.extend(compared_blocks(
-        sup(indexed("omega", 1), Math::Int(2)),
-        &d.omega_squared,
-        &Compared::new(a, &d.omega_squared),
-        true,
-    ));
+    ]);
+    out.extend(compared_blocks(c.label(), &d.omega_squared, &c, true));
     out
 }
 
@@ -92,6 +106,6 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
             .methods
             .dunkerley
             .as_ref()
-            .map(|d| part(d, &Compared::new(a, &d.omega_squared))),
+            .map(|d| part(d, &Compared::bounding(a, &d.omega_squared, &d.bounds))),
     }
 }

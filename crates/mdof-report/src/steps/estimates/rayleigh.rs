@@ -4,16 +4,24 @@
 use super::{compared_blocks, Compared};
 use crate::block::{para, t, Block, Line};
 use crate::math::{
-    exact, frac, indexed, named_matrix, named_vector, row, sup, transpose, Math, Op,
+    exact, frac, named_matrix, named_vector, row, transpose, Op,
 };
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
+use mdof_model::methods::estimates::Rayleigh;
 use schemars::JsonSchema;
 use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct RayleighJson {
     pub(crate) trial: Vec<String>,
+    /// The mode (1-based) whose omega^2 the quotient bounds: the lowest the trial is not
+    /// M-orthogonal to.
+    pub(crate) mode: usize,
+    /// The rigid-body modes swept out of the static deflection (a free system).
+    pub(crate) rigid_swept: usize,
+    /// The weights move the free system rigidly only: the trial is D (1, 2, ..., n).
+    pub(crate) from_ramp: bool,
     /// The trial is the static deflection under the weights m_i g.
     pub(crate) static_deflection: bool,
     /// u^T K u.
@@ -22,6 +30,7 @@ pub(crate) struct RayleighJson {
     pub(crate) mass_form: String,
     pub(crate) omega_squared: String,
     pub(crate) value: Option<f64>,
+    /// omega^2 of the mode it bounds, by the determinant method.
     pub(crate) determinant_method: Option<f64>,
     pub(crate) relative_error: Option<f64>,
     /// Always `upper`.
@@ -29,22 +38,34 @@ pub(crate) struct RayleighJson {
     pub(crate) bound_holds: Option<bool>,
 }
 
+/// Where the trial comes from.
+fn trial_text(r: &Rayleigh) -> String {
+    let k = r.rigid_swept;
+    let swept = format!(
+        "The system is free ({k} rigid-body mode{}), so the static deflection is taken with the rigid-body modes swept out, as matrix iteration does: D = (K + sum M u_r u_r^T M/(u_r^T M u_r))^-1 M S with the sweeping matrix S = I - sum u_r u_r^T M/(u_r^T M u_r)",
+        if k == 1 { "" } else { "s" }
+    );
+    match (r.static_shape, k, r.ramp) {
+        (false, _, _) => "With the trial vector".into(),
+        (true, 0, _) => "With the static deflection under the weights as the trial shape,".into(),
+        (true, _, false) => format!("{swept}, u = D 1. With this trial shape,"),
+        (true, _, true) => format!("{swept}. The weights move this system rigidly only (D 1 = 0), so the trial is D applied to the ramp (1, 2, ..., n), one step of matrix iteration from its start for a free system: u = D (1, 2, ..., n). With this trial shape,"),
+    }
+}
+
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(r) = &a.methods.rayleigh else {
-        return Vec::new();
+        return super::not_applicable(a, cx, "rayleigh", "Rayleigh's estimate");
     };
+    let c = Compared::bounding(a, &r.omega_squared, &r.bounds);
     let u = named_vector("u");
     let mut out = vec![
         Block::Heading(cx.sub(), "Rayleigh's estimate".into()),
-        para(vec![t(if r.static_shape {
-            "With the static deflection under the weights as the trial shape,"
-        } else {
-            "With the trial vector"
-        })]),
+        para(vec![t(trial_text(r))]),
         Block::Display(vec![Line::eq(u.clone(), crate::math::tuple(&r.trial))]),
         para(vec![t("Rayleigh's quotient gives")]),
         Block::Display(vec![Line {
-            lhs: sup(indexed("omega", 1), Math::Int(2)),
+            lhs: c.label(),
             chain: vec![
                 (
                     Op::Approx,
@@ -57,12 +78,15 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             ],
         }]),
     ];
-    out.extend(compared_blocks(
-        sup(indexed("omega", 1), Math::Int(2)),
-        &r.omega_squared,
-        &Compared::new(a, &r.omega_squared),
-        false,
-    ));
+    if r.bounds.mode > 0 {
+        out.insert(3, para(vec![t(format!(
+            "The trial is M-orthogonal to the mode{} below mode {}, so the quotient bounds omega_{}^2 from above.",
+            if r.bounds.mode == 1 { "" } else { "s" },
+            r.bounds.mode + 1,
+            r.bounds.mode + 1
+        ))]));
+    }
+    out.extend(compared_blocks(c.label(), &r.omega_squared, &c, false));
     out
 }
 
@@ -74,8 +98,11 @@ pub(crate) struct Fragment {
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
     let rayleigh = a.methods.rayleigh.as_ref().map(|r| {
-        let c = Compared::new(a, &r.omega_squared);
+        let c = Compared::bounding(a, &r.omega_squared, &r.bounds);
         RayleighJson {
+            mode: r.bounds.mode + 1,
+            rigid_swept: r.rigid_swept,
+            from_ramp: r.ramp,
             trial: list(&r.trial),
             static_deflection: r.static_shape,
             stiffness_form: s(&r.stiffness_form),

@@ -33,7 +33,7 @@ pub(crate) struct WhirlingJson {
 
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(w) = &a.methods.whirling else {
-        return Vec::new();
+        return super::not_applicable(a, cx, "whirling", "Whirling speed of the shaft");
     };
     let omega2 = sup(sym("omega"), Math::Int(2));
     let mut out = vec![
