@@ -194,7 +194,8 @@ impl Problem {
         match &self.system {
             System::Energies(e) => &e.forces,
             System::Matrices(m) => &m.forces,
-            System::Beam(_) | System::Elements(_) | System::MatrixFiles(_) => &[],
+            System::Beam(b) => &b.forces,
+            System::Elements(_) | System::MatrixFiles(_) => &[],
         }
     }
 }
@@ -218,6 +219,18 @@ impl Reader<'_> {
         };
         let mut parameters = self.parameters(get("parameters"), &mut symbols)?;
         symbols.moving = super::response::moving_names(doc, &symbols);
+        if let (Some(f), Some(_)) = (
+            get("forces"),
+            matrices.filter(|m| super::matrix_market::names_files(m)),
+        ) {
+            return Err(self
+                .err(
+                    "[forces] needs named coordinates, and a model given by Matrix Market files has none in the problem",
+                    f.span(),
+                    "forces",
+                )
+                .help("give the forced response in [response]: inputs = [\"x1\"] with the amplitudes under force = { x1 = \"10 N\" }"));
+        }
         let forces = self.forces(get("forces"), &coordinates, &mut symbols)?;
         let system = self.system(doc, forces, &coordinates, &parameters, &mut symbols)?;
         let coordinates = implied_coordinates(&system, coordinates);
@@ -349,7 +362,9 @@ impl Reader<'_> {
                 .collect();
             System::Elements(Box::new(self.elements(e, coordinates, symbols, &values)?))
         } else if let Some(b) = get("beam") {
-            System::Beam(Box::new(self.beam(b, coordinates, symbols)?))
+            let mut beam = self.beam(b, coordinates, symbols)?;
+            beam.forces = forces;
+            System::Beam(Box::new(beam))
         } else if let Some(m) = matrices.filter(|m| super::matrix_market::names_files(m)) {
             self.numeric_only(doc, get("coordinates"))?;
             System::MatrixFiles(Box::new(self.matrix_files(m)?))

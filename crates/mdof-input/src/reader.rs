@@ -497,13 +497,14 @@ fn resolve_symbol(
         let full = format!("{name}{}", "'".repeat(primes as usize));
         return Ok(Var::symbol(&full));
     }
-    let moving_rate = primes == 1 && matches!(ctx, Context::Kinetic | Context::Dissipation);
+    let moving_rate =
+        primes == 1 && matches!(ctx, Context::Kinetic | Context::Dissipation | Context::Force);
     if moving_rate && symbols.moving.iter().any(|m| m == name) {
         return Ok(Var::symbol(&format!("{name}'")));
     }
     if primes > 0 {
         let help = if symbols.declared.iter().any(|d| d == name) && primes == 1 {
-            format!("a base motion's velocity {name}' may appear in the kinetic energy and the dissipation function when `{name}` is listed under [response] inputs; the coordinates are {}", symbols.coordinates.join(", "))
+            format!("a base motion's velocity {name}' may appear in the kinetic energy, the dissipation function and [forces] when `{name}` is listed under [response] inputs; the coordinates are {}", symbols.coordinates.join(", "))
         } else {
             format!("the coordinates are {}", symbols.coordinates.join(", "))
         };

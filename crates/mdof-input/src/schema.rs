@@ -321,6 +321,8 @@ pub struct BeamSpec {
     pub masses: Vec<PointMass>,
     /// Its own mass, if it is not negligible.
     pub distributed: Option<Distributed>,
+    /// The forces of `[forces]` on its coordinates (None where there is none).
+    pub forces: Vec<Option<Expression>>,
     /// Where `[beam]` is.
     pub loc: Loc,
 }

@@ -127,6 +127,7 @@ impl Reader<'_> {
             ei,
             masses,
             distributed,
+            forces: Vec::new(),
             loc: self.loc("beam", item),
         };
         if !coordinates.is_empty() && coordinates.len() != spec.station_count() {

@@ -213,11 +213,15 @@ impl Reader<'_> {
                         } else {
                             format!("`{name}` is not a parameter")
                         };
-                        let mut help = format!(
-                            "[variants] varies parameters of [parameters] ({}) and has the options {}",
-                            declared.join(", "),
-                            OPTION_KEYS.join(" and ")
-                        );
+                        let mut help = if declared.is_empty() {
+                            "this problem has no parameters to vary (a model given by Matrix Market files is numbers only); declare them under [parameters] and use them in the system".to_string()
+                        } else {
+                            format!(
+                                "[variants] varies parameters of [parameters] ({}) and has the options {}",
+                                declared.join(", "),
+                                OPTION_KEYS.join(" and ")
+                            )
+                        };
                         let known = declared.iter().copied().chain(OPTION_KEYS.iter().copied());
                         if let Some(c) = closest(name, known) {
                             help = format!("did you mean `{c}`? ({help})");

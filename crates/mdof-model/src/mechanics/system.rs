@@ -98,7 +98,14 @@ pub fn linear_system(problem: &Problem) -> Result<LinearSystem, Error> {
                     mass: model.mass.clone(),
                     damping: Matrix::zeros(n, n),
                     stiffness,
-                    forces: vec![RatFunc::zero(); n],
+                    forces: (0..n)
+                        .map(|i| {
+                            spec.forces
+                                .get(i)
+                                .and_then(|f| f.as_ref())
+                                .map_or_else(RatFunc::zero, |e| e.value.clone())
+                        })
+                        .collect(),
                 },
                 derivation: None,
                 flexibility: Some(model.flexibility.clone()),

@@ -1,0 +1,605 @@
+//! The composition matrix (issue 23): every input kind against every analysis, one
+//! generated test per cell. A cell either works, and its part of the JSON (or the variants'
+//! table, or the marks) agrees with the same system written another way to 1e-9 — an
+//! element network against its energies, energies against matrices, a flexibility matrix
+//! against its stiffness, a beam against its flexibility matrix, Matrix Market files
+//! against the matrices in numbers — or it is refused at its key with a message, exit
+//! status 2. Never an internal error, never a silent drop. The README's table "What
+//! composes" is this matrix.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum In {
+    Energies,
+    Matrices,
+    Flexibility,
+    Beam,
+    Elements,
+    MatrixMarket,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum An {
+    ResponseForce,
+    ResponseBase,
+    Harmonic,
+    Initial,
+    Iteration,
+    Dunkerley,
+    Rayleigh,
+    Whirling,
+    OperatingSpeed,
+    Variants,
+    Marking,
+}
+
+/// What a cell does: works (compared with the same system as `reference`), or is refused
+/// with an error naming `key` and saying `why`.
+enum Expect {
+    Works { reference: In },
+    Refused { key: &'static str, why: &'static str },
+}
+
+/// The table: what composes (the README's "What composes" says the same).
+fn expect(input: In, an: An) -> Expect {
+    use An::*;
+    use In::*;
+    let works = |reference| Expect::Works { reference };
+    let reference = match input {
+        Energies => Matrices,
+        Matrices | Elements => Energies,
+        Flexibility => Matrices,
+        Beam => Flexibility,
+        MatrixMarket => Matrices,
+    };
+    match (input, an) {
+        (Beam, ResponseBase) => Expect::Refused {
+            key: "response.inputs",
+            why: "does not appear in the energies or forces",
+        },
+        (MatrixMarket, ResponseBase) => Expect::Refused {
+            key: "response.inputs",
+            why: "does not appear in the energies or forces",
+        },
+        (MatrixMarket, Harmonic) => Expect::Refused {
+            key: "forces",
+            why: "Matrix Market files has none",
+        },
+        (MatrixMarket, Iteration) => Expect::Refused {
+            key: "matrix_iteration",
+            why: "files",
+        },
+        (MatrixMarket, Dunkerley) => Expect::Refused {
+            key: "dunkerley",
+            why: "files",
+        },
+        (MatrixMarket, Rayleigh) => Expect::Refused {
+            key: "rayleigh",
+            why: "files",
+        },
+        (MatrixMarket, Whirling) => Expect::Refused {
+            key: "whirling",
+            why: "files",
+        },
+        (MatrixMarket, OperatingSpeed) => Expect::Refused {
+            key: "solve.operating_speed",
+            why: "files",
+        },
+        (MatrixMarket, Initial) => Expect::Refused {
+            key: "initial",
+            why: "files",
+        },
+        (MatrixMarket, Marking) => Expect::Refused {
+            key: "",
+            why: "is a model given by Matrix Market files: it has numbers only",
+        },
+        (MatrixMarket, Variants) => Expect::Refused {
+            key: "variants.k2",
+            why: "no parameters to vary",
+        },
+        _ => works(reference),
+    }
+}
+
+const CHAIN_PARAMETERS: &str = r#"m1 = { value = "2 kg" }
+m2 = { value = "1 kg" }
+k1 = { value = "300 N/m" }
+k2 = { value = "200 N/m" }
+k3 = { value = "100 N/m" }
+c1 = { value = "3 N s/m" }
+c2 = { value = "2 N s/m" }
+c3 = { value = "1 N s/m" }
+"#;
+
+/// The numbers of the chain, for the Matrix Market files.
+const MASS: [[f64; 2]; 2] = [[2.0, 0.0], [0.0, 1.0]];
+const STIFFNESS: [[f64; 2]; 2] = [[500.0, -200.0], [-200.0, 300.0]];
+const DAMPING: [[f64; 2]; 2] = [[5.0, -2.0], [-2.0, 3.0]];
+
+/// The system in the input kind: the chain (masses m1, m2; springs k1 from the ground,
+/// k2 between, k3 to the ground; dampers c1 from the ground, c2 between, c3 to the ground,
+/// C = K/100, so that every modal route is exact), or for a beam a
+/// cantilever with m1 at L/2 and m2 at L (its flexibility L^3/(48 EI) [[2, 5], [5, 16]]).
+fn system(input: In, an: An) -> String {
+    let base = an == An::ResponseBase;
+    let harmonic = an == An::Harmonic;
+    let damped = an != An::Initial;
+    let beam_like = input == In::Beam;
+    let mut s = String::from("coordinates = [\"x1\", \"x2\"]\n[parameters]\n");
+    if beam_like {
+        s.push_str("m1 = { value = \"2 kg\" }\nm2 = { value = \"1 kg\" }\nL = { value = \"1 m\" }\nEI = { value = \"100 N m^2\" }\n");
+    } else {
+        s.push_str(CHAIN_PARAMETERS);
+    }
+    if base {
+        s.push_str("h = { unit = \"m\", description = \"ground motion under k1 and c1\" }\n");
+    }
+    if harmonic {
+        s.push_str("F0 = { value = \"10 N\" }\nOmega = { value = \"5 rad/s\" }\n");
+    }
+    if matches!(an, An::Whirling) {
+        s.push_str("g = { value = \"9.81 m/s^2\" }\n");
+    }
+    let ground = if base { "h" } else { "ground" };
+    let (h, hd) = if base { (" - h", " - h'") } else { ("", "") };
+    let c = |x: &str| if damped { x.to_string() } else { String::new() };
+    match input {
+        In::Energies => {
+            s.push_str("[energies]\nkinetic = \"1/2*m1*x1'^2 + 1/2*m2*x2'^2\"\n");
+            s.push_str(&format!(
+                "potential = \"1/2*k1*(x1{h})^2 + 1/2*k2*(x2 - x1)^2 + 1/2*k3*x2^2\"\n"
+            ));
+            s.push_str(&c(&format!(
+                "dissipation = \"1/2*c1*(x1'{hd})^2 + 1/2*c2*(x2' - x1')^2 + 1/2*c3*x2'^2\"\n"
+            )));
+            if harmonic {
+                s.push_str("[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
+            }
+        }
+        In::Matrices => {
+            s.push_str("[matrices]\nmass = [[\"m1\", 0], [0, \"m2\"]]\n");
+            s.push_str("stiffness = [[\"k1 + k2\", \"-k2\"], [\"-k2\", \"k2 + k3\"]]\n");
+            s.push_str(&c("damping = [[\"c1 + c2\", \"-c2\"], [\"-c2\", \"c2 + c3\"]]\n"));
+            if harmonic {
+                s.push_str("[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
+            }
+            if base {
+                s.push_str("[forces]\nx1 = \"k1*h + c1*h'\"\n");
+            }
+        }
+        In::Flexibility => {
+            s.push_str("[matrices]\nmass = [[\"m1\", 0], [0, \"m2\"]]\n");
+            s.push_str("flexibility = { factor = \"1/(k1*k2 + k1*k3 + k2*k3)\", entries = [[\"k2 + k3\", \"k2\"], [\"k2\", \"k1 + k2\"]] }\n");
+            s.push_str(&c("damping = [[\"c1 + c2\", \"-c2\"], [\"-c2\", \"c2 + c3\"]]\n"));
+            if harmonic {
+                s.push_str("[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
+            }
+            if base {
+                s.push_str("[forces]\nx1 = \"k1*h + c1*h'\"\n");
+            }
+        }
+        In::Beam => {
+            s.push_str("[beam]\nsupport = \"cantilever\"\nlength = \"L\"\nEI = \"EI\"\n");
+            s.push_str("masses = [{ at = \"L/2\", mass = \"m1\" }, { at = \"L\", mass = \"m2\" }]\n");
+            if harmonic {
+                s.push_str("[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
+            }
+        }
+        In::Elements => {
+            s.push_str("[elements]\nmasses = [{ at = \"x1\", mass = \"m1\" }, { at = \"x2\", mass = \"m2\" }]\n");
+            s.push_str(&format!("springs = [{{ from = \"{ground}\", to = \"x1\", k = \"k1\" }}, {{ from = \"x1\", to = \"x2\", k = \"k2\" }}, {{ from = \"x2\", to = \"ground\", k = \"k3\" }}]\n"));
+            s.push_str(&c(&format!("dampers = [{{ from = \"{ground}\", to = \"x1\", c = \"c1\" }}, {{ from = \"x1\", to = \"x2\", c = \"c2\" }}, {{ from = \"x2\", to = \"ground\", c = \"c3\" }}]\n")));
+            if harmonic {
+                s.push_str("forces = [{ at = \"x1\", force = \"F0*sin(Omega*t)\" }]\n");
+            }
+        }
+        In::MatrixMarket => {
+            s = String::from("[matrices]\nmass = { file = \"M.mtx\" }\nstiffness = { file = \"K.mtx\" }\n");
+            s.push_str(&c("damping = { file = \"C.mtx\" }\n"));
+            if base {
+                s.push_str("[parameters]\nh = { unit = \"m\" }\n");
+            }
+            if harmonic {
+                s.push_str("[forces]\nx1 = \"10*sin(5*t)\"\n");
+            }
+        }
+    }
+    s
+}
+
+/// The beam's flexibility written as a matrix: the beam's reference.
+fn beam_as_flexibility(an: An) -> String {
+    let mut s = String::from("coordinates = [\"x1\", \"x2\"]\n[parameters]\nm1 = { value = \"2 kg\" }\nm2 = { value = \"1 kg\" }\nL = { value = \"1 m\" }\nEI = { value = \"100 N m^2\" }\n");
+    if an == An::Harmonic {
+        s.push_str("F0 = { value = \"10 N\" }\nOmega = { value = \"5 rad/s\" }\n");
+    }
+    if matches!(an, An::Whirling) {
+        s.push_str("g = { value = \"9.81 m/s^2\" }\n");
+    }
+    s.push_str("[matrices]\nmass = [[\"m1\", 0], [0, \"m2\"]]\nflexibility = { factor = \"L^3/(48*EI)\", entries = [[2, 5], [5, 16]] }\n");
+    if an == An::Harmonic {
+        s.push_str("[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
+    }
+    s
+}
+
+/// The analysis's sections.
+fn analysis(an: An, input: In) -> String {
+    let files = input == In::MatrixMarket;
+    let outputs = if files {
+        "outputs = [\"x1\", \"x2\"]\n"
+    } else {
+        ""
+    };
+    match an {
+        An::ResponseForce => format!("[response]\ninputs = [\"x1\"]\n{outputs}frequencies = [\"3 rad/s\", \"11 rad/s\", \"40 rad/s\"]\nmethod = \"both\"\n"),
+        An::ResponseBase => format!("[response]\ninputs = [\"h\"]\n{outputs}frequencies = [\"3 rad/s\", \"11 rad/s\", \"40 rad/s\"]\nmethod = \"both\"\n"),
+        An::Harmonic => String::new(),
+        An::Initial => "[initial]\ndisplacements = { x1 = \"10 mm\" }\nvelocities = { x2 = \"0.1 m/s\" }\n".into(),
+        An::Iteration => "[matrix_iteration]\niterations = 4\nmodes = 2\n".into(),
+        An::Dunkerley => "[dunkerley]\n".into(),
+        An::Rayleigh => "[rayleigh]\ntrial = \"static\"\n".into(),
+        An::Whirling => "[whirling]\n".into(),
+        An::OperatingSpeed => "[solve]\noperating_speed = \"100 rpm\"\n".into(),
+        An::Variants => match input {
+            In::Beam => "[variants]\nEI = [\"100 N m^2\", \"200 N m^2\", \"300 N m^2\"]\nm2 = [\"1 kg\", \"2 kg\"]\nanswers = [\"natural_frequencies\", \"mode_shapes\"]\n".into(),
+            _ => "[variants]\nk2 = [\"100 N/m\", \"200 N/m\", \"300 N/m\"]\nm2 = [\"1 kg\", \"2 kg\"]\nanswers = [\"natural_frequencies\", \"mode_shapes\"]\n".into(),
+        },
+        An::Marking => "[marking]\ntolerance = \"0.5 %\"\n[marking.parts]\nnatural_frequencies = 2\nmode_shapes = 2\n".into(),
+    }
+}
+
+fn problem_text(input: In, an: An) -> String {
+    let body = system(input, an);
+    format!(
+        "title = \"{input:?} with {an:?}\"\n{body}{}",
+        analysis(an, input)
+    )
+}
+
+/// The reference: the same system written another way.
+fn reference_text(reference: In, input: In, an: An) -> String {
+    if input == In::Beam {
+        return format!(
+            "title = \"beam as flexibility\"\n{}{}",
+            beam_as_flexibility(an),
+            analysis(an, In::Beam)
+        );
+    }
+    problem_text(reference, an)
+}
+
+fn folder(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("mdof-compose-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write_matrix_market(dir: &Path) {
+    for (name, m) in [("M", MASS), ("K", STIFFNESS), ("C", DAMPING)] {
+        let mut s = String::from("%%MatrixMarket matrix coordinate real symmetric\n2 2 3\n");
+        for (i, j) in [(0, 0), (1, 0), (1, 1)] {
+            s.push_str(&format!("{} {} {}\n", i + 1, j + 1, m[i][j]));
+        }
+        std::fs::write(dir.join(format!("{name}.mtx")), s).unwrap();
+    }
+}
+
+struct Run {
+    status: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn mdof(args: &[&str]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_mdof"))
+        .args(args)
+        .output()
+        .unwrap();
+    Run {
+        status: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into(),
+        stderr: String::from_utf8_lossy(&out.stderr).into(),
+    }
+}
+
+/// The JSON key an analysis writes its part under.
+fn key(an: An) -> &'static str {
+    match an {
+        An::ResponseForce | An::ResponseBase | An::Harmonic => "response",
+        An::Initial => "free_response",
+        An::Iteration => "matrix_iteration",
+        An::Dunkerley => "dunkerley",
+        An::Rayleigh => "rayleigh",
+        An::Whirling => "whirling",
+        An::OperatingSpeed => "operating_speed",
+        An::Variants | An::Marking => "natural_frequencies",
+    }
+}
+
+/// Every number under a JSON value, with its path; keys that name how a value was found
+/// (not what it is) are skipped, as are self-check residuals.
+fn numbers(v: &Value, path: &str, out: &mut Vec<(String, f64)>) {
+    const SKIP: &[&str] = &["residual", "difference", "closed_agreement", "agreement", "orthogonality", "solves", "factor_entries", "restarts", "basis_size", "block_size"];
+    match v {
+        Value::Number(n) => out.push((path.to_string(), n.as_f64().unwrap())),
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                numbers(x, &format!("{path}[{i}]"), out);
+            }
+        }
+        Value::Object(o) => {
+            for (k, x) in o {
+                if SKIP.iter().any(|s| k.contains(s)) {
+                    continue;
+                }
+                numbers(x, &format!("{path}.{k}"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-12)
+}
+
+/// Numbers of `got` agree with those of `want` at the same paths; at least `least` of them.
+fn agree(got: &Value, want: &Value, what: &str, least: usize) {
+    let (mut g, mut w) = (Vec::new(), Vec::new());
+    numbers(got, "", &mut g);
+    numbers(want, "", &mut w);
+    let want: std::collections::HashMap<_, _> = w.into_iter().collect();
+    let mut compared = 0;
+    for (p, x) in &g {
+        if let Some(y) = want.get(p) {
+            assert!(close(*x, *y), "{what}: {p} = {x} against {y}");
+            compared += 1;
+        }
+    }
+    assert!(compared >= least, "{what}: only {compared} numbers compared");
+}
+
+fn solve_json(dir: &Path, name: &str, text: &str) -> Value {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    let run = mdof(&["solve", path.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(run.status, 0, "{text}\n{}", run.stderr);
+    serde_json::from_str(&run.stdout).unwrap()
+}
+
+/// The variants table of a problem, from `mdof variants`, without its id column.
+fn variants_table(dir: &Path, name: &str, text: &str) -> Vec<Vec<String>> {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join(format!("{name}-variants"));
+    let run = mdof(&[
+        "variants",
+        path.to_str().unwrap(),
+        "--count",
+        "3",
+        "--seed",
+        "4",
+        "-o",
+        out.to_str().unwrap(),
+        "--no-pdf",
+    ]);
+    assert_eq!(run.status, 0, "{text}\n{}", run.stderr);
+    let csv = std::fs::read_to_string(out.join("variants.csv")).unwrap();
+    csv.lines()
+        .skip(1)
+        .map(|l| l.split(',').skip(1).map(str::to_string).collect())
+        .collect()
+}
+
+fn table_agrees(got: &[Vec<String>], want: &[Vec<String>], what: &str) {
+    assert_eq!(got.len(), want.len(), "{what}");
+    assert!(!got.is_empty(), "{what}: no variants");
+    for (g, w) in got.iter().zip(want) {
+        for (a, b) in g.iter().zip(w) {
+            match (a.trim().parse::<f64>(), b.trim().parse::<f64>()) {
+                (Ok(x), Ok(y)) => assert!(close(x, y), "{what}: {a} against {b}"),
+                _ => assert_eq!(a, b, "{what}"),
+            }
+        }
+    }
+}
+
+/// The marks of an answer file giving the reference's frequencies and modes.
+fn marks(dir: &Path, name: &str, text: &str, reference: &Value) -> (f64, f64) {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    let hz: Vec<String> = reference["natural_frequencies"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| format!("\"{:.8} rad/s\"", f["rad_per_s"].as_f64().unwrap()))
+        .collect();
+    let modes: Vec<String> = reference["mode_shapes"]["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| {
+            let v: Vec<String> = m.as_array().unwrap().iter().map(|x| format!("{:.10}", x.as_f64().unwrap())).collect();
+            format!("[{}]", v.join(", "))
+        })
+        .collect();
+    let answers = dir.join(format!("{name}-answers.toml"));
+    std::fs::write(
+        &answers,
+        format!(
+            "student = \"s1\"\n[answers]\nnatural_frequencies = [{}]\nmode_shapes = [{}]\n",
+            hz.join(", "),
+            modes.join(", ")
+        ),
+    )
+    .unwrap();
+    let run = mdof(&[
+        "check",
+        "--problem",
+        path.to_str().unwrap(),
+        answers.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(run.status == 0 || run.status == 1, "{}", run.stderr);
+    let v: Value = serde_json::from_str(&run.stdout).unwrap();
+    (
+        v["marks"].as_f64().unwrap(),
+        v["max"].as_f64().unwrap(),
+    )
+}
+
+fn cell(input: In, an: An) {
+    let name = format!("{input:?}-{an:?}");
+    let dir = folder(&name);
+    if input == In::MatrixMarket {
+        write_matrix_market(&dir);
+    }
+    let text = problem_text(input, an);
+    match expect(input, an) {
+        Expect::Refused { key, why } => {
+            let path = dir.join("p.toml");
+            std::fs::write(&path, &text).unwrap();
+            let run = match an {
+                An::Variants => {
+                    let out = dir.join("v");
+                    mdof(&["variants", path.to_str().unwrap(), "--count", "2", "-o", out.to_str().unwrap(), "--no-pdf"])
+                }
+                An::Marking => {
+                    let answers = dir.join("answers.toml");
+                    std::fs::write(&answers, "[answers]\nnatural_frequencies = [\"1 rad/s\"]\n").unwrap();
+                    mdof(&["check", "--problem", path.to_str().unwrap(), answers.to_str().unwrap()])
+                }
+                _ => mdof(&["solve", path.to_str().unwrap()]),
+            };
+            assert_eq!(run.status, 2, "{name}: not refused\n{text}\n{}{}", run.stdout, run.stderr);
+            assert!(
+                key.is_empty() || run.stderr.contains(&format!("key `{key}")),
+                "{name}: refused, but not at `{key}`:\n{}",
+                run.stderr
+            );
+            assert!(run.stderr.contains(why), "{name}: {}", run.stderr);
+            assert!(!run.stderr.contains("internal error"), "{}", run.stderr);
+        }
+        Expect::Works { reference } => {
+            if reference == In::MatrixMarket || input == In::MatrixMarket {
+                write_matrix_market(&dir);
+            }
+            let other = reference_text(reference, input, an);
+            match an {
+                An::Variants => {
+                    let got = variants_table(&dir, "p.toml", &text);
+                    let want = variants_table(&dir, "r.toml", &other);
+                    table_agrees(&got, &want, &name);
+                }
+                An::Marking => {
+                    let want = solve_json(&dir, "r.toml", &other);
+                    let got = marks(&dir, "p.toml", &text, &want);
+                    assert_eq!(got.0, got.1, "{name}: the reference's answers lose marks");
+                    assert!(got.1 > 0.0, "{name}: nothing marked");
+                }
+                _ => {
+                    let got = solve_json(&dir, "p.toml", &text);
+                    let want = solve_json(&dir, "r.toml", &other);
+                    let k = key(an);
+                    assert!(!got[k].is_null(), "{name}: `{k}` is null (dropped?)\n{}", got["notes"]);
+                    assert!(!want[k].is_null(), "{name}: reference `{k}` is null");
+                    agree(&got[k], &want[k], &name, 2);
+                    if input != In::MatrixMarket {
+                        // the same M, C, K and f, exactly
+                        for m in ["mass_matrix", "stiffness_matrix", "damping_matrix", "forces"] {
+                            assert_eq!(got[m], want[m], "{name}: {m}");
+                        }
+                    }
+                    agree(&got["natural_frequencies"], &want["natural_frequencies"], &name, 2);
+                }
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+macro_rules! cells {
+    ($($name:ident: $input:ident, $an:ident;)*) => {
+        $(
+            #[test]
+            fn $name() {
+                cell(In::$input, An::$an);
+            }
+        )*
+    };
+}
+
+cells! {
+    energies_response_force: Energies, ResponseForce;
+    energies_response_base: Energies, ResponseBase;
+    energies_harmonic_forces: Energies, Harmonic;
+    energies_initial: Energies, Initial;
+    energies_matrix_iteration: Energies, Iteration;
+    energies_dunkerley: Energies, Dunkerley;
+    energies_rayleigh: Energies, Rayleigh;
+    energies_whirling: Energies, Whirling;
+    energies_operating_speed: Energies, OperatingSpeed;
+    energies_variants: Energies, Variants;
+    energies_marking: Energies, Marking;
+    matrices_response_force: Matrices, ResponseForce;
+    matrices_response_base: Matrices, ResponseBase;
+    matrices_harmonic_forces: Matrices, Harmonic;
+    matrices_initial: Matrices, Initial;
+    matrices_matrix_iteration: Matrices, Iteration;
+    matrices_dunkerley: Matrices, Dunkerley;
+    matrices_rayleigh: Matrices, Rayleigh;
+    matrices_whirling: Matrices, Whirling;
+    matrices_operating_speed: Matrices, OperatingSpeed;
+    matrices_variants: Matrices, Variants;
+    matrices_marking: Matrices, Marking;
+    flexibility_response_force: Flexibility, ResponseForce;
+    flexibility_response_base: Flexibility, ResponseBase;
+    flexibility_harmonic_forces: Flexibility, Harmonic;
+    flexibility_initial: Flexibility, Initial;
+    flexibility_matrix_iteration: Flexibility, Iteration;
+    flexibility_dunkerley: Flexibility, Dunkerley;
+    flexibility_rayleigh: Flexibility, Rayleigh;
+    flexibility_whirling: Flexibility, Whirling;
+    flexibility_operating_speed: Flexibility, OperatingSpeed;
+    flexibility_variants: Flexibility, Variants;
+    flexibility_marking: Flexibility, Marking;
+    beam_response_force: Beam, ResponseForce;
+    beam_response_base: Beam, ResponseBase;
+    beam_harmonic_forces: Beam, Harmonic;
+    beam_initial: Beam, Initial;
+    beam_matrix_iteration: Beam, Iteration;
+    beam_dunkerley: Beam, Dunkerley;
+    beam_rayleigh: Beam, Rayleigh;
+    beam_whirling: Beam, Whirling;
+    beam_operating_speed: Beam, OperatingSpeed;
+    beam_variants: Beam, Variants;
+    beam_marking: Beam, Marking;
+    elements_response_force: Elements, ResponseForce;
+    elements_response_base: Elements, ResponseBase;
+    elements_harmonic_forces: Elements, Harmonic;
+    elements_initial: Elements, Initial;
+    elements_matrix_iteration: Elements, Iteration;
+    elements_dunkerley: Elements, Dunkerley;
+    elements_rayleigh: Elements, Rayleigh;
+    elements_whirling: Elements, Whirling;
+    elements_operating_speed: Elements, OperatingSpeed;
+    elements_variants: Elements, Variants;
+    elements_marking: Elements, Marking;
+    matrix_market_response_force: MatrixMarket, ResponseForce;
+    matrix_market_response_base: MatrixMarket, ResponseBase;
+    matrix_market_harmonic_forces: MatrixMarket, Harmonic;
+    matrix_market_initial: MatrixMarket, Initial;
+    matrix_market_matrix_iteration: MatrixMarket, Iteration;
+    matrix_market_dunkerley: MatrixMarket, Dunkerley;
+    matrix_market_rayleigh: MatrixMarket, Rayleigh;
+    matrix_market_whirling: MatrixMarket, Whirling;
+    matrix_market_operating_speed: MatrixMarket, OperatingSpeed;
+    matrix_market_variants: MatrixMarket, Variants;
+    matrix_market_marking: MatrixMarket, Marking;
+}
