@@ -39,8 +39,13 @@ enum An {
 /// What a cell does: works (compared with the same system as `reference`), or is refused
 /// with an error naming `key` and saying `why`.
 enum Expect {
-    Works { reference: In },
-    Refused { key: &'static str, why: &'static str },
+    Works {
+        reference: In,
+    },
+    Refused {
+        key: &'static str,
+        why: &'static str,
+    },
 }
 
 /// The table: what composes (the README's "What composes" says the same).
@@ -162,7 +167,9 @@ fn system(input: In, an: An) -> String {
         In::Matrices => {
             s.push_str("[matrices]\nmass = [[\"m1\", 0], [0, \"m2\"]]\n");
             s.push_str("stiffness = [[\"k1 + k2\", \"-k2\"], [\"-k2\", \"k2 + k3\"]]\n");
-            s.push_str(&c("damping = [[\"c1 + c2\", \"-c2\"], [\"-c2\", \"c2 + c3\"]]\n"));
+            s.push_str(&c(
+                "damping = [[\"c1 + c2\", \"-c2\"], [\"-c2\", \"c2 + c3\"]]\n",
+            ));
             if harmonic {
                 s.push_str("[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
             }
@@ -173,7 +180,9 @@ fn system(input: In, an: An) -> String {
         In::Flexibility => {
             s.push_str("[matrices]\nmass = [[\"m1\", 0], [0, \"m2\"]]\n");
             s.push_str("flexibility = { factor = \"1/(k1*k2 + k1*k3 + k2*k3)\", entries = [[\"k2 + k3\", \"k2\"], [\"k2\", \"k1 + k2\"]] }\n");
-            s.push_str(&c("damping = [[\"c1 + c2\", \"-c2\"], [\"-c2\", \"c2 + c3\"]]\n"));
+            s.push_str(&c(
+                "damping = [[\"c1 + c2\", \"-c2\"], [\"-c2\", \"c2 + c3\"]]\n",
+            ));
             if harmonic {
                 s.push_str("[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
             }
@@ -183,7 +192,9 @@ fn system(input: In, an: An) -> String {
         }
         In::Beam => {
             s.push_str("[beam]\nsupport = \"cantilever\"\nlength = \"L\"\nEI = \"EI\"\n");
-            s.push_str("masses = [{ at = \"L/2\", mass = \"m1\" }, { at = \"L\", mass = \"m2\" }]\n");
+            s.push_str(
+                "masses = [{ at = \"L/2\", mass = \"m1\" }, { at = \"L\", mass = \"m2\" }]\n",
+            );
             if harmonic {
                 s.push_str("[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
             }
@@ -197,7 +208,9 @@ fn system(input: In, an: An) -> String {
             }
         }
         In::MatrixMarket => {
-            s = String::from("[matrices]\nmass = { file = \"M.mtx\" }\nstiffness = { file = \"K.mtx\" }\n");
+            s = String::from(
+                "[matrices]\nmass = { file = \"M.mtx\" }\nstiffness = { file = \"K.mtx\" }\n",
+            );
             s.push_str(&c("damping = { file = \"C.mtx\" }\n"));
             if base {
                 s.push_str("[parameters]\nh = { unit = \"m\" }\n");
@@ -324,7 +337,18 @@ fn key(an: An) -> &'static str {
 /// Every number under a JSON value, with its path; keys that name how a value was found
 /// (not what it is) are skipped, as are self-check residuals.
 fn numbers(v: &Value, path: &str, out: &mut Vec<(String, f64)>) {
-    const SKIP: &[&str] = &["residual", "difference", "closed_agreement", "agreement", "orthogonality", "solves", "factor_entries", "restarts", "basis_size", "block_size"];
+    const SKIP: &[&str] = &[
+        "residual",
+        "difference",
+        "closed_agreement",
+        "agreement",
+        "orthogonality",
+        "solves",
+        "factor_entries",
+        "restarts",
+        "basis_size",
+        "block_size",
+    ];
     match v {
         Value::Number(n) => out.push((path.to_string(), n.as_f64().unwrap())),
         Value::Array(a) => {
@@ -361,7 +385,10 @@ fn agree(got: &Value, want: &Value, what: &str, least: usize) {
             compared += 1;
         }
     }
-    assert!(compared >= least, "{what}: only {compared} numbers compared");
+    assert!(
+        compared >= least,
+        "{what}: only {compared} numbers compared"
+    );
 }
 
 fn solve_json(dir: &Path, name: &str, text: &str) -> Value {
@@ -424,7 +451,12 @@ fn marks(dir: &Path, name: &str, text: &str, reference: &Value) -> (f64, f64) {
         .unwrap()
         .iter()
         .map(|m| {
-            let v: Vec<String> = m.as_array().unwrap().iter().map(|x| format!("{:.10}", x.as_f64().unwrap())).collect();
+            let v: Vec<String> = m
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| format!("{:.10}", x.as_f64().unwrap()))
+                .collect();
             format!("[{}]", v.join(", "))
         })
         .collect();
@@ -448,10 +480,7 @@ fn marks(dir: &Path, name: &str, text: &str, reference: &Value) -> (f64, f64) {
     ]);
     assert!(run.status == 0 || run.status == 1, "{}", run.stderr);
     let v: Value = serde_json::from_str(&run.stdout).unwrap();
-    (
-        v["marks"].as_f64().unwrap(),
-        v["max"].as_f64().unwrap(),
-    )
+    (v["marks"].as_f64().unwrap(), v["max"].as_f64().unwrap())
 }
 
 fn cell(input: In, an: An) {
@@ -468,16 +497,34 @@ fn cell(input: In, an: An) {
             let run = match an {
                 An::Variants => {
                     let out = dir.join("v");
-                    mdof(&["variants", path.to_str().unwrap(), "--count", "2", "-o", out.to_str().unwrap(), "--no-pdf"])
+                    mdof(&[
+                        "variants",
+                        path.to_str().unwrap(),
+                        "--count",
+                        "2",
+                        "-o",
+                        out.to_str().unwrap(),
+                        "--no-pdf",
+                    ])
                 }
                 An::Marking => {
                     let answers = dir.join("answers.toml");
-                    std::fs::write(&answers, "[answers]\nnatural_frequencies = [\"1 rad/s\"]\n").unwrap();
-                    mdof(&["check", "--problem", path.to_str().unwrap(), answers.to_str().unwrap()])
+                    std::fs::write(&answers, "[answers]\nnatural_frequencies = [\"1 rad/s\"]\n")
+                        .unwrap();
+                    mdof(&[
+                        "check",
+                        "--problem",
+                        path.to_str().unwrap(),
+                        answers.to_str().unwrap(),
+                    ])
                 }
                 _ => mdof(&["solve", path.to_str().unwrap()]),
             };
-            assert_eq!(run.status, 2, "{name}: not refused\n{text}\n{}{}", run.stdout, run.stderr);
+            assert_eq!(
+                run.status, 2,
+                "{name}: not refused\n{text}\n{}{}",
+                run.stdout, run.stderr
+            );
             assert!(
                 key.is_empty() || run.stderr.contains(&format!("key `{key}")),
                 "{name}: refused, but not at `{key}`:\n{}",
@@ -507,16 +554,30 @@ fn cell(input: In, an: An) {
                     let got = solve_json(&dir, "p.toml", &text);
                     let want = solve_json(&dir, "r.toml", &other);
                     let k = key(an);
-                    assert!(!got[k].is_null(), "{name}: `{k}` is null (dropped?)\n{}", got["notes"]);
+                    assert!(
+                        !got[k].is_null(),
+                        "{name}: `{k}` is null (dropped?)\n{}",
+                        got["notes"]
+                    );
                     assert!(!want[k].is_null(), "{name}: reference `{k}` is null");
                     agree(&got[k], &want[k], &name, 2);
                     if input != In::MatrixMarket {
                         // the same M, C, K and f, exactly
-                        for m in ["mass_matrix", "stiffness_matrix", "damping_matrix", "forces"] {
+                        for m in [
+                            "mass_matrix",
+                            "stiffness_matrix",
+                            "damping_matrix",
+                            "forces",
+                        ] {
                             assert_eq!(got[m], want[m], "{name}: {m}");
                         }
                     }
-                    agree(&got["natural_frequencies"], &want["natural_frequencies"], &name, 2);
+                    agree(
+                        &got["natural_frequencies"],
+                        &want["natural_frequencies"],
+                        &name,
+                        2,
+                    );
                 }
             }
         }
@@ -602,4 +663,59 @@ cells! {
     matrix_market_operating_speed: MatrixMarket, OperatingSpeed;
     matrix_market_variants: MatrixMarket, Variants;
     matrix_market_marking: MatrixMarket, Marking;
+}
+
+/// The seams, as a lecturer met them: the shipped quarter car plus three lines of
+/// `[response]` gives its transmissibilities (it stopped with "the three routes disagree");
+/// the road force k_t h drives x_u, and at low frequency both masses follow the road.
+#[test]
+fn the_quarter_car_with_a_response_gives_its_transmissibilities() {
+    let dir = folder("quarter-car");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/problems/quarter-car.toml"
+    ))
+    .unwrap()
+        + "\n[response]\ninputs = [\"h\"]\nfrequencies = [\"0.001 rad/s\", \"10 rad/s\"]\n";
+    let v = solve_json(&dir, "qc.toml", &text);
+    let frf = v["response"]["frf"].as_array().expect("the response");
+    assert_eq!(frf.len(), 2);
+    for t in frf {
+        assert_eq!(t["kind"], "transmissibility", "{t}");
+        let low = &t["direct"][0];
+        assert!(
+            (low["magnitude"].as_f64().unwrap() - 1.0).abs() < 1e-4,
+            "{t}"
+        );
+    }
+    assert_eq!(
+        v["response"]["inputs"][0]["kind"], "base_motion",
+        "{}",
+        v["response"]["inputs"]
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A harmonic force of an element network is a forced response (it was silently dropped):
+/// X = (0.084848, 0.048485) m, as for the same system written with energies.
+#[test]
+fn a_harmonic_element_force_is_a_forced_response() {
+    let dir = folder("element-force");
+    let head = "coordinates = [\"x1\", \"x2\"]\n[parameters]\nm = { value = \"1 kg\" }\nk = { value = \"100 N/m\" }\nF0 = { value = \"10 N\" }\nOmega = { value = \"5 rad/s\" }\n";
+    let elements = format!("title = \"e\"\n{head}[elements]\nmasses = [{{ at = \"x1\", mass = \"m\" }}, {{ at = \"x2\", mass = \"m\" }}]\nsprings = [{{ from = \"ground\", to = \"x1\", k = \"k\" }}, {{ from = \"x1\", to = \"x2\", k = \"k\" }}, {{ from = \"x2\", to = \"ground\", k = \"k\" }}]\nforces = [{{ at = \"x1\", force = \"F0*sin(Omega*t)\" }}]\n");
+    let energies = format!("title = \"e\"\n{head}[energies]\nkinetic = \"1/2*m*x1'^2 + 1/2*m*x2'^2\"\npotential = \"1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2\"\n[forces]\nx1 = \"F0*sin(Omega*t)\"\n");
+    let got = solve_json(&dir, "e.toml", &elements);
+    let want = solve_json(&dir, "l.toml", &energies);
+    let x: Vec<f64> = got["response"]["amplitudes"]
+        .as_array()
+        .expect("amplitudes")
+        .iter()
+        .map(|a| a["values"][0]["re"].as_f64().unwrap())
+        .collect();
+    assert!(
+        (x[0] - 0.0848485).abs() < 1e-6 && (x[1] - 0.0484848).abs() < 1e-6,
+        "{x:?}"
+    );
+    agree(&got["response"], &want["response"], "element force", 6);
+    let _ = std::fs::remove_dir_all(&dir);
 }

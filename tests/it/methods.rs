@@ -394,3 +394,65 @@ fn lumping_converges_to_euler_bernoulli() {
     let s = study(Support::SimplySupported, &[16]);
     assert!(s.rows[0].errors[0].abs() < 1e-5 && s.rows[0].errors[2].abs() < 1e-3);
 }
+
+/// A free system: Dunkerley's and the static Rayleigh estimate work with the rigid-body
+/// mode swept out and bound omega_2 (issue 23); the whirling speed of a free shaft is a
+/// `not_applicable` note and the rest of the solution is written.
+#[test]
+fn estimates_on_a_free_system_sweep_the_rigid_body_mode() {
+    let text = format!("{SLEDGES}[dunkerley]\n[rayleigh]\ntrial = \"static\"\n[whirling]\n");
+    let a = parse(&text).unwrap();
+    let d = a.methods.dunkerley.as_ref().unwrap();
+    assert_eq!((d.rigid_swept, d.bounds.mode), (1, 1));
+    // trace of the swept D = 1/lambda_2 + 1/lambda_3 = 2M/k + 2M/(5k)
+    assert_eq!(d.trace, ex("12*M/(5*k)"));
+    assert!((d.bounds.omega_squared.unwrap() - 0.5).abs() < 1e-12);
+    let r = a.methods.rayleigh.as_ref().unwrap();
+    // the weights (2, 1, 2) M g move the sledges rigidly only: D (1, 2, 3) instead
+    assert!(r.static_shape && r.ramp && r.rigid_swept == 1, "{r:?}");
+    assert_eq!(r.bounds.mode, 1);
+    let q = a.eval(&r.omega_squared).unwrap();
+    assert!((0.5..2.5).contains(&q), "{q}");
+    assert!(a.methods.whirling.is_none());
+    assert_eq!(a.methods.not_applicable.len(), 1);
+    assert_eq!(a.methods.not_applicable[0].method, "whirling");
+    let whole = common::whole(&a);
+    let json: serde_json::Value = serde_json::from_str(&mdof::render::json(&whole)).unwrap();
+    assert!(json["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|n| n["code"] == "not_applicable" && n["path"] == "whirling"));
+    assert_eq!(json["dunkerley"]["mode"], 2);
+    assert_eq!(json["rayleigh"]["bound_holds"], true);
+    let text = mdof::render::text(&whole, 6);
+    assert!(text.contains("omega_2^2 ~ 5*k/(12*M)"), "{text}");
+    assert!(text.contains("rigid-body modes swept out") && !text.contains("FAILS"));
+}
+
+/// Rayleigh's quotient is compared with the eigenvalue it bounds: a trial M-orthogonal to
+/// the rigid-body mode bounds omega_2 (here it is mode 2 itself); on an unstable system the
+/// quotient is negative, said in words, never NaN; Dunkerley's bound does not apply there.
+#[test]
+fn rayleigh_names_the_eigenvalue_it_bounds() {
+    let a = parse(&format!("{SLEDGES}[rayleigh]\ntrial = [1, 0, -1]\n")).unwrap();
+    let r = a.methods.rayleigh.as_ref().unwrap();
+    assert_eq!(r.bounds.mode, 1);
+    assert_eq!(r.omega_squared, ex("k/(2*M)"));
+    let unstable = "title = \"u\"\ncoordinates = [\"x1\", \"x2\"]\n[matrices]\nmass = [[1, 0], [0, 1]]\nstiffness = [[-300, 0], [0, 200]]\n[rayleigh]\ntrial = [1, 1]\n[dunkerley]\n";
+    let a = parse(unstable).unwrap();
+    assert_eq!(
+        a.methods.rayleigh.as_ref().unwrap().bounds.omega_squared,
+        Some(-300.0)
+    );
+    assert!(a.methods.dunkerley.is_none());
+    assert_eq!(a.methods.not_applicable[0].method, "dunkerley");
+    let whole = common::whole(&a);
+    let text = mdof::render::text(&whole, 6);
+    assert!(
+        text.contains("no real frequency") && !text.contains("NaN"),
+        "{text}"
+    );
+    let json = mdof::render::json(&whole);
+    assert!(!json.contains("NaN"));
+}

@@ -285,14 +285,22 @@ fn defined_at_values(problem: &Problem, system: &LinearSystem) -> Result<(), Err
         ("K", Some(&lin.stiffness)),
         ("a", system.flexibility.as_ref()),
     ];
-    let entries = matrices.into_iter().filter_map(|(n, m)| m.map(|m| (n, m))).flat_map(|(n, m)| {
-        (0..m.rows()).flat_map(move |i| {
-            (0..m.cols()).map(move |j| (format!("{n}_{}{}", i + 1, j + 1), m.get(i, j)))
-        })
-    });
-    let forces = lin.forces.iter().enumerate().map(|(i, f)| (format!("f_{}", i + 1), f));
+    let entries = matrices
+        .into_iter()
+        .filter_map(|(n, m)| m.map(|m| (n, m)))
+        .flat_map(|(n, m)| {
+            (0..m.rows()).flat_map(move |i| {
+                (0..m.cols()).map(move |j| (format!("{n}_{}{}", i + 1, j + 1), m.get(i, j)))
+            })
+        });
+    let forces = lin
+        .forces
+        .iter()
+        .enumerate()
+        .map(|(i, f)| (format!("f_{}", i + 1), f));
     for (name, entry) in entries.chain(forces) {
-        if entry.den().is_one() || mdof_algebra::calculus::try_substitute(entry, &values).is_some() {
+        if entry.den().is_one() || mdof_algebra::calculus::try_substitute(entry, &values).is_some()
+        {
             continue;
         }
         let culprit = problem.parameters.iter().find(|p| {
@@ -302,9 +310,15 @@ fn defined_at_values(problem: &Problem, system: &LinearSystem) -> Result<(), Err
             Some(p) => (
                 p.name.clone(),
                 "0".to_string(),
-                p.value.as_ref().map_or_else(|| mass_loc(problem), |v| v.loc.clone()),
+                p.value
+                    .as_ref()
+                    .map_or_else(|| mass_loc(problem), |v| v.loc.clone()),
             ),
-            None => ("the parameters".into(), "as given".into(), mass_loc(problem)),
+            None => (
+                "the parameters".into(),
+                "as given".into(),
+                mass_loc(problem),
+            ),
         };
         return Err(fail(
             problem,

@@ -497,8 +497,11 @@ fn resolve_symbol(
         let full = format!("{name}{}", "'".repeat(primes as usize));
         return Ok(Var::symbol(&full));
     }
-    let moving_rate =
-        primes == 1 && matches!(ctx, Context::Kinetic | Context::Dissipation | Context::Force);
+    let moving_rate = primes == 1
+        && matches!(
+            ctx,
+            Context::Kinetic | Context::Dissipation | Context::Force
+        );
     if moving_rate && symbols.moving.iter().any(|m| m == name) {
         return Ok(Var::symbol(&format!("{name}'")));
     }

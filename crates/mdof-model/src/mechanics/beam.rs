@@ -6,8 +6,8 @@
 use super::error::Error;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
-use mdof_input::schema::{Loc, Problem};
 use mdof_input::schema::{BeamSpec, Support};
+use mdof_input::schema::{Loc, Problem};
 use std::collections::HashMap;
 
 /// One influence coefficient and the formula it came from.
@@ -183,7 +183,12 @@ pub(crate) fn build(problem: &Problem, spec: &BeamSpec) -> Result<BeamModel, Err
     }
     positive(problem, "the bending stiffness EI", &ei, &spec.ei.loc)?;
     if let Some(d) = &spec.distributed {
-        positive(problem, "the beam's distributed mass", &d.mass.value, &d.mass.loc)?;
+        positive(
+            problem,
+            "the beam's distributed mass",
+            &d.mass.value,
+            &d.mass.loc,
+        )?;
     }
     for pm in &spec.masses {
         positive(problem, "a point mass", &pm.mass.value, &pm.mass.loc)?;

@@ -53,7 +53,11 @@ impl Compared {
     pub(crate) fn bound_holds(&self, lower: bool) -> Option<bool> {
         let (e, x) = (self.estimate?, self.exact?);
         let slack = 1e-12 * x.abs().max(e.abs());
-        Some(if lower { e <= x + slack } else { e >= x - slack })
+        Some(if lower {
+            e <= x + slack
+        } else {
+            e >= x - slack
+        })
     }
 
     /// (estimate - exact) / exact for omega (not omega^2); None when either omega is not

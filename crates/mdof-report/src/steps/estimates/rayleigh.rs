@@ -3,9 +3,7 @@
 
 use super::{compared_blocks, Compared};
 use crate::block::{para, t, Block, Line};
-use crate::math::{
-    exact, frac, named_matrix, named_vector, row, transpose, Op,
-};
+use crate::math::{exact, frac, named_matrix, named_vector, row, transpose, Op};
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use mdof_model::methods::estimates::Rayleigh;
