@@ -752,3 +752,148 @@ fn variants_never_overwrite_or_remove_their_input_or_each_other() {
         "nothing written"
     );
 }
+
+/// A bounce-pitch model whose variants include the uncoupled case k_f a = k_r b.
+const BOUNCE_PITCH: &str = r#"title = "Bounce and pitch"
+description = """
+A car body of mass m and pitch inertia J rests on a front spring k_f = {{k_f}} at a = {{a}}
+ahead of the centre of mass and a rear spring k_r = {{k_r}} at b = {{b}} behind it
+(with $\\frac{k_f a}{k_r b}$ untouched)."""
+coordinates = ["y", "theta"]
+[parameters]
+m = { value = "1000 kg" }
+J = { value = "1000 kg m^2" }
+k_f = { value = "30 kN/m" }
+k_r = { value = "20 kN/m" }
+a = { value = "1 m" }
+b = { value = "1.5 m" }
+[energies]
+kinetic = "1/2*m*y'^2 + 1/2*J*theta'^2"
+potential = "1/2*k_f*(y - a*theta)^2 + 1/2*k_r*(y + b*theta)^2"
+[variants]
+k_f = ["20 kN/m", "30 kN/m"]
+a = ["1 m", "1.5 m"]
+answers = ["natural_frequencies", "mode_shapes"]
+"#;
+
+fn rows_of(text: &str, name: &str, count: usize) -> (Vec<String>, Vec<Vec<String>>, Run) {
+    let dir = scratch(name);
+    let file = dir.join("p.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.join("out");
+    let run = variants(&file, count, 3, &out);
+    let (head, rows) = csv(&out);
+    (head, rows, run)
+}
+
+/// `{{name}}` placeholders are filled with each variant's values as written (TeX's braces
+/// untouched), so a variant's question states the values its answers use (issue 23).
+#[test]
+fn placeholders_fill_each_variants_description() {
+    let dir = scratch("placeholders");
+    let file = dir.join("p.toml");
+    std::fs::write(&file, BOUNCE_PITCH).unwrap();
+    let out = dir.join("out");
+    variants(&file, 4, 3, &out);
+    let (head, rows) = csv(&out);
+    let col = |n: &str| head.iter().position(|h| h.starts_with(n)).unwrap();
+    for row in rows {
+        let id = &row[0];
+        let md = std::fs::read_to_string(out.join(format!("variant-{id}-questions.md"))).unwrap();
+        let k_f = format!(
+            "k_f = {} kN/m",
+            row[col("k_f")].parse::<f64>().unwrap() / 1000.0
+        );
+        let a = format!("a = {} m", row[col("a ")]);
+        assert!(md.contains(&k_f) && md.contains(&a), "{k_f}, {a}: {md}");
+        assert!(
+            md.contains("k_r = 20 kN/m") && md.contains("frac{k_f a}{k_r b}"),
+            "{md}"
+        );
+        assert!(!md.contains("{{"), "{md}");
+    }
+}
+
+/// A description that writes a varied parameter's value literally is refused: its
+/// variants would contradict their own question.
+#[test]
+fn a_literal_varied_value_in_the_description_is_refused() {
+    let text = BOUNCE_PITCH.replace("k_f = {{k_f}}", "k_f = 30 kN/m");
+    let dir = scratch("literal");
+    let file = dir.join("p.toml");
+    std::fs::write(&file, text).unwrap();
+    let r = mdof(&["solve", file.to_str().unwrap()]);
+    assert_eq!(r.status, 2);
+    assert!(
+        r.stderr
+            .contains("writes `30 kN/m`, the value of `k_f`, literally")
+            && r.stderr.contains("key `description`")
+            && r.stderr.contains("write {{k_f}} instead"),
+        "{}",
+        r.stderr
+    );
+}
+
+/// `exclude` and `coupled = true` skip the uncoupled variants (k_f a = k_r b: K diagonal);
+/// without them one of the four is uncoupled.
+#[test]
+fn exclude_and_coupled_skip_degenerate_variants() {
+    // k_f a = k_r b = 30 kN at (30 kN/m, 1 m) and at (20 kN/m, 1.5 m)
+    let uncoupled = |rows: &[Vec<String>], head: &[String]| {
+        let col = |n: &str| head.iter().position(|h| h.starts_with(n)).unwrap();
+        rows.iter()
+            .filter(|r| {
+                let (k, a): (f64, f64) = (
+                    r[col("k_f")].parse().unwrap(),
+                    r[col("a ")].parse().unwrap(),
+                );
+                k * a == 30000.0
+            })
+            .count()
+    };
+    let (head, rows, _) = rows_of(BOUNCE_PITCH, "all", 4);
+    assert_eq!((rows.len(), uncoupled(&rows, &head)), (4, 2));
+    for (name, option) in [
+        ("exclude", "exclude = [\"k_f*a == k_r*b\"]\n"),
+        ("coupled", "coupled = true\n"),
+    ] {
+        let text = BOUNCE_PITCH.replace("[variants]\n", &format!("[variants]\n{option}"));
+        let dir = scratch(name);
+        let file = dir.join("p.toml");
+        std::fs::write(&file, &text).unwrap();
+        let out = dir.join("out");
+        let r = mdof(&[
+            "variants",
+            file.to_str().unwrap(),
+            "--count",
+            "4",
+            "-o",
+            out.to_str().unwrap(),
+            "--no-pdf",
+        ]);
+        let (head, rows) = csv(&out);
+        assert_eq!((rows.len(), uncoupled(&rows, &head)), (2, 0), "{name}");
+        let said = format!("{}{}", r.stdout, r.stderr);
+        assert!(
+            said.contains("chose 2 of 4")
+                && said.contains("(2 excluded by `exclude` or `coupled`)"),
+            "{said}"
+        );
+    }
+}
+
+/// The quiz states the normalisation its mode-shape answers follow: the component of
+/// largest magnitude is 1 or -1, the first non-zero component positive.
+#[test]
+fn the_quiz_states_its_normalisation() {
+    let dir = scratch("quiz-normalisation");
+    let file = dir.join("p.toml");
+    std::fs::write(&file, BOUNCE_PITCH).unwrap();
+    let out = dir.join("out");
+    variants(&file, 2, 3, &out);
+    let xml = std::fs::read_to_string(out.join("quiz.xml")).unwrap();
+    assert!(
+        xml.contains("largest magnitude is 1 or -1 and its first non-zero component is positive"),
+        "{xml}"
+    );
+}

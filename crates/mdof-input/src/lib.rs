@@ -13,6 +13,7 @@ pub mod elements;
 pub mod initial;
 pub mod marking;
 pub mod matrix_market;
+pub(crate) mod placeholders;
 pub(crate) mod problem;
 pub mod reader;
 pub mod response;

@@ -218,6 +218,8 @@ impl Reader<'_> {
             moving: Vec::new(),
         };
         let mut parameters = self.parameters(get("parameters"), &mut symbols)?;
+        let written = description.clone();
+        let description = self.filled(get("description"), description, &parameters)?;
         symbols.moving = super::response::moving_names(doc, &symbols);
         if let (Some(f), Some(_)) = (
             get("forces"),
@@ -281,10 +283,90 @@ impl Reader<'_> {
             let coordinates: Vec<String> =
                 problem.coordinates.iter().map(|c| c.name.clone()).collect();
             let spec = self.variants(v, get("title"), &problem.parameters, &coordinates)?;
+            self.no_literal_values(get("description"), written.as_deref(), &spec)?;
             problem.marking.mark_only_asked(&spec.answers);
             problem.variants = Some(spec);
         }
         Ok(problem)
+    }
+
+    /// A parameter's value as written in `[parameters]` (`2 kg`), without its quotes.
+    fn written_value(&self, p: &Parameter) -> Option<String> {
+        let v = p.value.as_ref()?;
+        let raw = self.source.text.get(v.loc.span.clone())?.trim();
+        Some(
+            raw.trim_matches(|c| c == '"' || c == '\'')
+                .trim()
+                .to_string(),
+        )
+    }
+
+    /// The description with its `{{name}}` placeholders filled with the parameters' values
+    /// as written; a placeholder naming no parameter with a value is refused.
+    fn filled(
+        &self,
+        item: Option<&DeItem>,
+        description: Option<String>,
+        parameters: &[Parameter],
+    ) -> Result<Option<String>, Diagnostic> {
+        let (Some(item), Some(text)) = (item, description) else {
+            return Ok(None);
+        };
+        let value = |name: &str| {
+            parameters
+                .iter()
+                .find(|p| p.name == name)
+                .and_then(|p| self.written_value(p))
+        };
+        super::placeholders::fill(&text, value).map(Some).map_err(|name| {
+            let names: Vec<&str> = parameters
+                .iter()
+                .filter(|p| p.value.is_some())
+                .map(|p| p.name.as_str())
+                .collect();
+            self.err(
+                format!("`{{{{{name}}}}}` in the description names no parameter with a value"),
+                item.span(),
+                "description",
+            )
+            .help(format!(
+                "a placeholder {{{{name}}}} is filled with a parameter's value as written in [parameters] ({}); outside $...$ only",
+                names.join(", ")
+            ))
+        })
+    }
+
+    /// A description does not write a varied parameter's value literally: each variant
+    /// changes it, so the question would contradict its own data.
+    fn no_literal_values(
+        &self,
+        item: Option<&DeItem>,
+        written: Option<&str>,
+        spec: &super::variants::VariantsSpec,
+    ) -> Result<(), Diagnostic> {
+        let (Some(item), Some(text)) = (item, written) else {
+            return Ok(());
+        };
+        for v in &spec.parameters {
+            let Some(value) = self
+                .source
+                .text
+                .get(v.value_span.clone())
+                .map(|r| r.trim().trim_matches('"').trim().to_string())
+            else {
+                continue;
+            };
+            if super::placeholders::writes_literally(text, &value) {
+                return Err(self
+                    .err(
+                        format!("the description writes `{value}`, the value of `{}`, literally, and [variants] changes it", v.name),
+                        item.span(),
+                        "description",
+                    )
+                    .help(format!("write {{{{{}}}}} instead: each variant's description then states its own value", v.name)));
+            }
+        }
+        Ok(())
     }
 
     /// Every top-level key is one a problem file has.

@@ -15,7 +15,7 @@ use std::ops::Range;
 use toml::de::DeValue;
 
 /// The keys of `[variants]` that are not parameters.
-pub(crate) const OPTION_KEYS: &[&str] = &["nice", "answers"];
+pub(crate) const OPTION_KEYS: &[&str] = &["nice", "answers", "exclude", "coupled"];
 
 /// The most combinations of values a `[variants]` section may describe.
 pub(crate) const MAX_COMBINATIONS: u64 = 100_000;
@@ -98,6 +98,66 @@ pub struct Varied {
     pub loc: Loc,
 }
 
+/// How an `exclude` condition compares its sides.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Relation {
+    /// `==`, exactly.
+    Equal,
+    /// `!=`, exactly.
+    NotEqual,
+    /// `<`, at the values.
+    Less,
+    /// `<=`.
+    LessOrEqual,
+    /// `>`.
+    Greater,
+    /// `>=`.
+    GreaterOrEqual,
+}
+
+impl Relation {
+    const ALL: [(&'static str, Relation); 6] = [
+        ("==", Relation::Equal),
+        ("!=", Relation::NotEqual),
+        ("<=", Relation::LessOrEqual),
+        (">=", Relation::GreaterOrEqual),
+        ("<", Relation::Less),
+        (">", Relation::Greater),
+    ];
+}
+
+/// A condition of `exclude`: a variant for which it holds is skipped (`k_f*a == k_r*b`,
+/// the uncoupled bounce-pitch model).
+#[derive(Clone, Debug)]
+pub struct Exclusion {
+    /// As written.
+    pub text: String,
+    /// Its left side, in the parameters.
+    pub lhs: RatFunc,
+    /// How the sides compare.
+    pub relation: Relation,
+    /// Its right side.
+    pub rhs: RatFunc,
+}
+
+impl Exclusion {
+    /// Whether it holds at exact parameter values (the difference of the sides a number);
+    /// None when it cannot be decided there.
+    pub fn holds(&self, values: &std::collections::HashMap<Var, RatFunc>) -> Option<bool> {
+        let d = mdof_algebra::calculus::try_substitute(&self.lhs.sub(&self.rhs), values)?;
+        let exact = d.as_constant();
+        let x = d.eval_f64(&|_| None)?;
+        Some(match self.relation {
+            Relation::Equal => exact.map_or(x == 0.0, |q| q.is_zero()),
+            Relation::NotEqual => !exact.map_or(x == 0.0, |q| q.is_zero()),
+            Relation::Less => x < 0.0,
+            Relation::LessOrEqual => x <= 0.0,
+            Relation::Greater => x > 0.0,
+            Relation::GreaterOrEqual => x >= 0.0,
+        })
+    }
+}
+
 /// The variants of a problem (`[variants]`).
 #[derive(Clone, Debug)]
 pub struct VariantsSpec {
@@ -107,6 +167,11 @@ pub struct VariantsSpec {
     pub nice: Option<Nice>,
     /// What the quiz asks, in the order written (default: the natural frequencies).
     pub answers: Vec<Asked>,
+    /// Conditions that skip a variant when they hold (`exclude = ["k_f*a == k_r*b"]`).
+    pub exclude: Vec<Exclusion>,
+    /// Keep only variants whose equations of motion are coupled (M or K not diagonal at
+    /// the values): `coupled = true`.
+    pub coupled: bool,
     /// Where the `title` value is written, if it is.
     pub title_span: Option<Range<usize>>,
     /// Where `[variants]` is.
@@ -192,6 +257,8 @@ impl Reader<'_> {
             parameters: Vec::new(),
             nice: None,
             answers: vec![Asked::NaturalFrequencies],
+            exclude: Vec::new(),
+            coupled: false,
             title_span: title.map(|t| t.span()),
             loc: self.loc("variants", item),
         };
@@ -206,6 +273,15 @@ impl Reader<'_> {
             match name {
                 "nice" => spec.nice = Some(self.nice(v, &key)?),
                 "answers" => spec.answers = self.answers(v, &key)?,
+                "exclude" => spec.exclude = self.exclusions(v, &key, parameters)?,
+                "coupled" => match v.get_ref() {
+                    DeValue::Boolean(b) => spec.coupled = *b,
+                    _ => {
+                        return Err(self
+                            .err("`coupled` must be true or false", v.span(), &key)
+                            .help("write coupled = true to skip variants whose M and K are both diagonal (uncoupled equations)"))
+                    }
+                },
                 _ => {
                     let Some(p) = parameters.iter().find(|p| p.name == name && !p.implicit) else {
                         let what = if coordinates.iter().any(|c| c == name) {
@@ -296,6 +372,70 @@ impl Reader<'_> {
                 .err("`nice` must be a string", item.span(), key)
                 .help(help)),
         }
+    }
+
+    /// The conditions of `exclude`: `"LHS == RHS"` (or `!=`, `<`, `<=`, `>`, `>=`) in the
+    /// problem's parameters.
+    fn exclusions(
+        &self,
+        item: &DeItem,
+        key: &str,
+        parameters: &[Parameter],
+    ) -> Result<Vec<Exclusion>, Diagnostic> {
+        let help = "write exclude = [\"k_f*a == k_r*b\"]: a variant for which a condition holds is skipped (==, !=, <, <=, >, >= between expressions in the parameters)";
+        let DeValue::Array(items) = item.get_ref() else {
+            return Err(self
+                .err("`exclude` must be a list of conditions", item.span(), key)
+                .help(help));
+        };
+        let mut out = Vec::new();
+        for (i, v) in items.iter().enumerate() {
+            let at = format!("{key}[{i}]");
+            let DeValue::String(text) = v.get_ref() else {
+                return Err(self
+                    .err("a condition of `exclude` must be a string", v.span(), &at)
+                    .help(help));
+            };
+            let Some((op, relation, split)) = Relation::ALL
+                .iter()
+                .find_map(|(op, r)| text.find(op).map(|i| (*op, *r, i)))
+            else {
+                return Err(self
+                    .err(format!("`{text}` compares nothing"), v.span(), &at)
+                    .help(help));
+            };
+            let side = |s: &str| -> Result<RatFunc, Diagnostic> {
+                let tree = mdof_algebra::parse::parse(s.trim()).map_err(|e| {
+                    self.err(
+                        format!("`{}` does not parse: {}", s.trim(), e.message),
+                        v.span(),
+                        &at,
+                    )
+                    .help(help)
+                })?;
+                mdof_algebra::canon::canonical(&tree, &mut |name, primes, span| match parameters
+                    .iter()
+                    .find(|p| p.name == name && primes == 0)
+                {
+                    Some(p) => Ok(p.var),
+                    None => Err(mdof_algebra::parse::ExprError::new(
+                        span,
+                        format!("`{name}` is not a parameter"),
+                    )),
+                })
+                .map_err(|e| {
+                    self.err(format!("in `{text}`: {}", e.message), v.span(), &at)
+                        .help(help)
+                })
+            };
+            out.push(Exclusion {
+                text: text.to_string(),
+                lhs: side(&text[..split])?,
+                relation,
+                rhs: side(&text[split + op.len()..])?,
+            });
+        }
+        Ok(out)
     }
 
     fn answers(&self, item: &DeItem, key: &str) -> Result<Vec<Asked>, Diagnostic> {

@@ -65,6 +65,8 @@ pub struct Search {
     pub tried: usize,
     /// Of those, how many failed the `nice` criterion.
     pub not_nice: usize,
+    /// Of those, how many an `exclude` condition or `coupled = true` skipped.
+    pub excluded: usize,
     /// Of those, how many could not be solved (the first reason kept).
     pub failed: usize,
     /// Why the first of those could not be solved.
@@ -88,14 +90,33 @@ impl Search {
             self.space,
             self.tried
         );
+        if self.excluded > 0 {
+            out.push_str(&format!(
+                " ({} excluded by `exclude` or `coupled`",
+                self.excluded
+            ));
+            out.push_str(if self.not_nice > 0 || self.failed > 0 {
+                ", "
+            } else {
+                ")"
+            });
+        }
         if self.not_nice > 0 {
-            out.push_str(&format!(" ({} not nice", self.not_nice));
+            out.push_str(&format!(
+                "{}{} not nice",
+                if self.excluded > 0 { "" } else { " (" },
+                self.not_nice
+            ));
             out.push_str(if self.failed > 0 { ", " } else { ")" });
         }
         if self.failed > 0 {
             out.push_str(&format!(
                 "{}{} not solvable: {})",
-                if self.not_nice > 0 { "" } else { " (" },
+                if self.not_nice > 0 || self.excluded > 0 {
+                    ""
+                } else {
+                    " ("
+                },
                 self.failed,
                 self.first_failure.as_deref().unwrap_or("")
             ));
@@ -148,6 +169,30 @@ pub(crate) fn variant_text(
         out.replace_range(span, &new);
     }
     out
+}
+
+/// Whether a variant is skipped: an `exclude` condition holds at its values, or
+/// `coupled = true` and its M and K are both diagonal (the equations uncoupled).
+fn excluded(a: &Lumped, spec: &VariantsSpec) -> bool {
+    if spec
+        .exclude
+        .iter()
+        .any(|c| c.holds(&a.values.exact).unwrap_or(false))
+    {
+        return true;
+    }
+    let diagonal = |m: &mdof_algebra::matrix::Matrix| {
+        (0..m.rows()).all(|i| {
+            (0..m.cols()).all(|j| {
+                i == j || {
+                    let x = mdof_algebra::calculus::try_substitute(m.get(i, j), &a.values.exact);
+                    x.is_some_and(|x| x.is_zero())
+                }
+            })
+        })
+    };
+    let lin = &a.system.linear;
+    spec.coupled && diagonal(&lin.mass) && diagonal(&lin.stiffness)
 }
 
 /// Whether a solved variant is as clean as `nice` asks, decided exactly.
@@ -247,6 +292,7 @@ pub fn choose(problem: &Problem, count: usize, seed: u64) -> Result<Search, Diag
         variants: Vec::new(),
         tried: 0,
         not_nice: 0,
+        excluded: 0,
         failed: 0,
         first_failure: None,
         space,
@@ -290,6 +336,10 @@ pub fn choose(problem: &Problem, count: usize, seed: u64) -> Result<Search, Diag
             });
             continue;
         };
+        if excluded(lumped, spec) {
+            search.excluded += 1;
+            continue;
+        }
         if spec.nice.is_some_and(|n| !is_nice(lumped, n)) {
             search.not_nice += 1;
             continue;

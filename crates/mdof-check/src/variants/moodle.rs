@@ -96,9 +96,9 @@ fn answers_html(v: &Variant, tolerance: f64) -> String {
     );
     if v.answers.iter().any(|a| a.column.starts_with("mode")) {
         let how = match v.analysis.normalisation() {
-            Normalisation::Max => "its largest component is 1",
-            Normalisation::First => "its first component is 1",
-            Normalisation::Mass => "X^T M X = 1",
+            Normalisation::Max => "its component of largest magnitude is 1 or -1 and its first non-zero component is positive (so the largest may be -1)",
+            Normalisation::First => "its first non-zero component is 1",
+            Normalisation::Mass => "X^T M X = 1, with its first non-zero component positive",
         };
         out.push_str(&format!(
             "<p>Each mode shape X is normalised so that {how}.</p>\n"
