@@ -719,3 +719,27 @@ fn a_harmonic_element_force_is_a_forced_response() {
     agree(&got["response"], &want["response"], "element force", 6);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// True notes: an unstable mode against an operating speed is named as such (not "rigid-body
+/// mode"), and the verdict says the equilibrium is unstable whatever the speed.
+#[test]
+fn the_speed_verdict_names_unstable_modes() {
+    let dir = folder("unstable-speed");
+    let path = dir.join("u.toml");
+    std::fs::write(&path, "title = \"u\"\ncoordinates = [\"x1\", \"x2\"]\n[matrices]\nmass = [[1, 0], [0, 1]]\nstiffness = [[-100, 0], [0, 400]]\n[solve]\noperating_speed = \"10 rad/s\"\n").unwrap();
+    let run = mdof(&["solve", path.to_str().unwrap()]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert!(
+        run.stdout.contains("unstable mode (no frequency)")
+            && !run.stdout.contains("rigid-body mode"),
+        "{}",
+        run.stdout
+    );
+    assert!(
+        run.stdout
+            .contains("The equilibrium is unstable, though: mode 1 diverges at any speed."),
+        "{}",
+        run.stdout
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

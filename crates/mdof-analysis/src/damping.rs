@@ -64,6 +64,9 @@ pub struct Stability {
     pub growing_damped_modes: Vec<usize>,
     /// How it was decided.
     pub basis: StabilityBasis,
+    /// K is proven positive definite for every positive value of the parameters (not only
+    /// semi-definite): no rigid-body mode either.
+    pub definite: bool,
 }
 
 fn numeric(m: &Matrix, values: &Values) -> Option<Dense> {
@@ -269,9 +272,11 @@ pub(super) fn stability(lin: &Linear, modes: &[Mode], damping: Option<&Damping>)
             unstable_modes: unstable,
             growing_damped_modes: growing,
             basis: StabilityBasis::Numbers,
+            definite: false,
         };
     }
-    let (stable, basis) = match classify(&lin.stiffness) {
+    let class = classify(&lin.stiffness);
+    let (stable, basis) = match class {
         Definiteness::Definite | Definiteness::Semidefinite => (Some(true), StabilityBasis::Proven),
         Definiteness::Indefinite => (Some(false), StabilityBasis::ProvenUnstable),
         Definiteness::Unknown if !unstable.is_empty() => {
@@ -284,5 +289,6 @@ pub(super) fn stability(lin: &Linear, modes: &[Mode], damping: Option<&Damping>)
         unstable_modes: unstable,
         growing_damped_modes: growing,
         basis,
+        definite: class == Definiteness::Definite,
     }
 }

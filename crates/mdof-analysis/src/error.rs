@@ -41,6 +41,11 @@ pub(crate) enum Kind {
         entry: String,
         at: Loc,
     },
+    /// An operating speed in symbols without values.
+    SpeedWithoutValue {
+        text: String,
+        at: Loc,
+    },
     /// The sparse solution of a model given by files failed.
     Sparse {
         error: ModalError,
@@ -86,6 +91,7 @@ impl fmt::Display for Kind {
             Kind::Sparse { error, .. } => write!(f, "the sparse eigen-solution failed: {error}"),
             Kind::NegativeDamping { .. } => write!(f, "the damping is negative: the dissipation function (or damping matrix) is not positive semi-definite, so some motion would gain energy"),
             Kind::TooLarge { what, .. } => write!(f, "{what} exceeds the exact layer's work budget"),
+            Kind::SpeedWithoutValue { text, .. } => write!(f, "the operating speed `{text}` has no value, so it cannot be compared with the natural frequencies"),
             Kind::DegenerateValue { name, value, entry, .. } => write!(f, "the value {name} = {value} makes a denominator zero: {entry} is undefined there"),
         }
     }
@@ -100,6 +106,7 @@ impl Cause for Kind {
             Kind::MassNotPositiveDefinite { .. } => "kinetic energy must be positive for every motion: check the signs and values of the masses and inertias".into(),
             Kind::Numeric { .. } => "check that every parameter value is a finite number of a sensible size".into(),
             Kind::NegativeDamping { .. } => "check the signs of the dampers; for a self-excited system with negative damping on purpose, write allow_negative_damping = true under [solve]".into(),
+            Kind::SpeedWithoutValue { .. } => "give the parameters it uses values under [parameters], or write the speed as a number with its unit (operating_speed = \"1800 rpm\")".into(),
             Kind::DegenerateValue { name, .. } => format!("a stiffness, mass or length of zero has no meaning where it divides: give {name} a value other than zero, or leave its value out to work in the symbols"),
             Kind::TooLarge { .. } => "the expressions are too large to work exactly in seconds: give parameter values, fewer distinct symbols, lower powers, or the matrices in numbers".into(),
             Kind::Sparse { error, .. } => match error {
@@ -122,7 +129,8 @@ impl Cause for Kind {
             | Kind::Sparse { at, .. }
             | Kind::NegativeDamping { at }
             | Kind::TooLarge { at, .. }
-            | Kind::DegenerateValue { at, .. } => Some(at),
+            | Kind::DegenerateValue { at, .. }
+            | Kind::SpeedWithoutValue { at, .. } => Some(at),
         }
     }
 }

@@ -268,6 +268,18 @@ fn derive(problem: &Problem) -> Result<LinearSystem, Error> {
         ));
     }
     defined_at_values(problem, &system)?;
+    if let Some(s) = &problem.options.operating_speed {
+        let values = Values::of(problem);
+        if s.rad_per_s.eval_f64(&|v| values.get(v)).is_none() {
+            return Err(fail(
+                problem,
+                Kind::SpeedWithoutValue {
+                    text: s.text.clone(),
+                    at: s.loc.clone(),
+                },
+            ));
+        }
+    }
     Ok(system)
 }
 

@@ -193,6 +193,7 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
             unstable_modes: unstable,
             growing_damped_modes: Vec::new(),
             basis: StabilityBasis::Numbers,
+            definite: false,
         },
         response,
         n,

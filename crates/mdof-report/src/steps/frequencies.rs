@@ -333,9 +333,11 @@ fn stability_blocks(a: &Lumped) -> Vec<Block> {
             ));
             out
         }
-        (StabilityBasis::Proven, _) => vec![prose(
-            "K is positive semi-definite for every positive value of the parameters, so the equilibrium is stable.",
-        )],
+        (StabilityBasis::Proven, _) => vec![prose(if s.definite {
+            "K is positive definite for every positive value of the parameters, so the equilibrium is stable and there is no rigid-body mode."
+        } else {
+            "K is positive semi-definite for every positive value of the parameters, so the equilibrium is stable."
+        })],
         (StabilityBasis::Undecided, _) => vec![note(
             NoteCode::NoValues,
             "stability.stable",

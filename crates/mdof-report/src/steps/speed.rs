@@ -73,7 +73,16 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         .map(|(i, r)| {
             vec![
                 vec![t((i + 1).to_string())],
-                vec![m(r.map_or_else(|| text("rigid-body mode"), number))],
+                vec![m(r.map_or_else(
+                    || {
+                        text(if a.modes.get(i).is_some_and(|m| m.unstable()) {
+                            "unstable mode (no frequency)"
+                        } else {
+                            "rigid-body mode"
+                        })
+                    },
+                    number,
+                ))],
             ]
         })
         .collect();
@@ -83,6 +92,24 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         format!("Safe: the nearest natural frequency (mode {}) is {:.0}% away from the operating speed, outside the ±{band}% resonance band.", v.nearest + 1, v.margin * 100.0)
     } else {
         format!("Not safe: the operating speed is within {:.0}% of natural frequency {} (inside the ±{band}% resonance band).", v.margin * 100.0, v.nearest + 1)
+    };
+    let unstable: Vec<String> = a
+        .modes
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.unstable())
+        .map(|(i, _)| (i + 1).to_string())
+        .collect();
+    let verdict = match unstable.len() {
+        0 => verdict,
+        1 => format!(
+            "{verdict} The equilibrium is unstable, though: mode {} diverges at any speed.",
+            unstable[0]
+        ),
+        _ => format!(
+            "{verdict} The equilibrium is unstable, though: modes {} diverge at any speed.",
+            unstable.join(", ")
+        ),
     };
     out.push(para(vec![b("Verdict."), t(format!(" {verdict}"))]));
     out
