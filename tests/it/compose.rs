@@ -743,3 +743,69 @@ fn the_speed_verdict_names_unstable_modes() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Long forms everywhere (issue 23): with three distinct masses and springs the exact
+/// iterates of matrix iteration, the sweeping matrix and Rayleigh's working outgrow 240
+/// characters; every line of those steps stays within it (numbers at the values take their
+/// place, note `long_form`), and the JSON keeps them exactly.
+#[test]
+fn iterates_and_estimates_keep_the_240_character_rule() {
+    let dir = folder("long-forms");
+    let text = r#"title = "Three masses, three springs"
+coordinates = ["x1", "x2", "x3"]
+[parameters]
+m1 = { value = "1 kg" }
+m2 = { value = "2 kg" }
+m3 = { value = "3 kg" }
+k1 = { value = "7 N/m" }
+k2 = { value = "5 N/m" }
+k3 = { value = "3 N/m" }
+[energies]
+kinetic = "1/2*m1*x1'^2 + 1/2*m2*x2'^2 + 1/2*m3*x3'^2"
+potential = "1/2*k1*x1^2 + 1/2*k2*(x2 - x1)^2 + 1/2*k3*(x3 - x2)^2"
+[matrix_iteration]
+iterations = 3
+modes = 2
+[dunkerley]
+[rayleigh]
+trial = "static"
+"#;
+    let path = dir.join("p.toml");
+    std::fs::write(&path, text).unwrap();
+    let run = mdof(&["solve", path.to_str().unwrap()]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    let from = run.stdout.find("Matrix iteration").expect("the iteration");
+    let to = run.stdout.find("Self-check.").unwrap();
+    let steps = &run.stdout[from..to];
+    for line in steps.lines() {
+        assert!(
+            line.chars().count() <= 240,
+            "{} characters: {line}",
+            line.chars().count()
+        );
+    }
+    assert!(
+        steps.contains("[D] u_2 = 0.284906*(1, 1.69694, -0.768879), omega^2 ~ 3.50993"),
+        "{steps}"
+    );
+    assert!(steps.contains("omega_1^2 ~ 322/787"), "{steps}");
+    let v = solve_json(&dir, "p.toml", text);
+    let notes = v["notes"].as_array().unwrap();
+    for path in ["matrix_iteration.runs.iterations", "rayleigh.mass_form"] {
+        assert!(
+            notes
+                .iter()
+                .any(|n| n["code"] == "long_form" && n["path"] == path),
+            "{path}: {notes:?}"
+        );
+    }
+    // the JSON keeps the exact forms
+    assert!(v["rayleigh"]["mass_form"].as_str().unwrap().len() > 240);
+    assert!(
+        v["matrix_iteration"]["runs"][1]["iterations"][2]["product"][0]
+            .as_str()
+            .unwrap()
+            .contains('/')
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

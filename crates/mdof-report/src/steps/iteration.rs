@@ -2,7 +2,7 @@
 //! beside), the sweeping matrices, the convergence history as a table and a plot, and the
 //! comparison with the determinant method.
 
-use super::{list, matrix, s, strings, Context};
+use super::{list, matrix, presentable, s, strings, Context, PRESENTABLE_CHARS};
 use crate::block::{b, m, note, para, prose, t, table, Block, Figure, Line};
 use crate::figures;
 use crate::math::{
@@ -128,6 +128,7 @@ fn shown(count: usize) -> Vec<usize> {
 }
 
 fn run_blocks(
+    a: &Lumped,
     it: &IterationResult,
     run: &IterationRun,
     cx: &Context,
@@ -143,17 +144,22 @@ fn run_blocks(
         ])),
         t(":"),
     ])];
-    out.extend(sweeping(it, run));
+    out.extend(sweeping(a, it, run));
     let count = run
         .numeric
         .len()
         .max(run.exact.as_ref().map_or(0, Vec::len));
     let mut lines = Vec::new();
+    let mut long = false;
     for k in shown(count) {
         let exact_step = run.exact.as_ref().and_then(|e| e.get(k));
         let numeric_step = run.numeric.get(k);
         match (exact_step, numeric_step) {
-            (Some(e), n) => lines.extend(exact_iterate(k, e, n)),
+            (Some(e), n) => {
+                let (l, too_long) = exact_iterate(k, e, n);
+                lines.extend(l);
+                long |= too_long;
+            }
             (None, Some(n)) => lines.push(
                 Line::eq(
                     sub(sym("u"), Math::Int(k as i64 + 1)),
@@ -173,6 +179,13 @@ fn run_blocks(
     }
     if !lines.is_empty() {
         out.push(Block::Display(lines));
+    }
+    if long {
+        out.push(note(
+            NoteCode::LongForm,
+            "matrix_iteration.runs.iterations",
+            "An exact iterate longer than 240 characters is given in numbers here (or by its estimate alone without values); the JSON output has every iterate exactly.",
+        ));
     }
     if count > SHOWN {
         out.push(note(
@@ -195,12 +208,18 @@ fn run_blocks(
 
 /// The sweeping matrix of a run past the first (or past the rigid-body modes), and the
 /// swept trial vector.
-fn sweeping(it: &IterationResult, run: &IterationRun) -> Vec<Block> {
+fn sweeping(a: &Lumped, it: &IterationResult, run: &IterationRun) -> Vec<Block> {
     let mut out = Vec::new();
+    let mut long = false;
+    let mut exact_or_numbers = |m: &mdof_algebra::matrix::Matrix| {
+        let (shown, too_long) = fitted_matrix(a, m);
+        long |= too_long;
+        shown
+    };
     let sweep = match (&run.sweep, &run.sweep_numeric) {
-        (Some(exact_sweep), _) if run.exact.is_some() => Some(matrix(exact_sweep)),
+        (Some(exact_sweep), _) if run.exact.is_some() => Some(exact_or_numbers(exact_sweep)),
         (_, Some(d)) => Some(crate::math::number_grid(Fence::Bracket, d)),
-        (Some(exact_sweep), None) => Some(matrix(exact_sweep)),
+        (Some(exact_sweep), None) => Some(exact_or_numbers(exact_sweep)),
         (None, None) => None,
     };
     if let Some(sw) = sweep {
@@ -226,7 +245,16 @@ fn sweeping(it: &IterationResult, run: &IterationRun) -> Vec<Block> {
             t(":"),
         ]));
         out.push(Block::Display(vec![Line::eq(named_matrix("S"), sw)]));
-        if run.start != it.start {
+        if long {
+            out.push(note(
+                NoteCode::LongForm,
+                "matrix_iteration.runs.sweeping_matrix",
+                "The exact sweeping matrix has rows longer than 240 characters, so it is given in numbers at the parameter values here; the JSON output has it exactly.",
+            ));
+        }
+        if run.start != it.start
+            && run.start.iter().map(|x| s(x).len() + 2).sum::<usize>() <= PRESENTABLE_CHARS
+        {
             out.push(para(vec![
                 t("Swept and scaled, the trial vector is "),
                 m(row(vec![
@@ -242,12 +270,66 @@ fn sweeping(it: &IterationResult, run: &IterationRun) -> Vec<Block> {
     out
 }
 
+/// A matrix as shown: exactly when each row is within 240 characters, else in numbers at
+/// the values (and true), else exactly all the same (and true: the JSON has it).
+fn fitted_matrix(a: &Lumped, m: &mdof_algebra::matrix::Matrix) -> (Math, bool) {
+    let short = (0..m.rows())
+        .all(|i| m.row(i).iter().map(|x| s(x).len() + 2).sum::<usize>() <= PRESENTABLE_CHARS);
+    if short {
+        return (matrix(m), false);
+    }
+    let numbers: Option<Vec<Vec<f64>>> = (0..m.rows())
+        .map(|i| m.row(i).iter().map(|x| a.eval(x)).collect())
+        .collect();
+    match numbers {
+        Some(d) => (crate::math::number_grid(Fence::Bracket, &d), true),
+        None => (matrix(m), true),
+    }
+}
+
 /// An exact iterate: D u_k, its factor and vector, the estimate, and the same in numbers.
 fn exact_iterate(
     k: usize,
     e: &mdof_model::methods::iteration::ExactStep,
     n: Option<&mdof_model::methods::iteration::NumericStep>,
-) -> Vec<Line> {
+) -> (Vec<Line>, bool) {
+    let chars = |v: &[mdof_algebra::RatFunc]| v.iter().map(|x| s(x).len() + 2).sum::<usize>();
+    // the line as printed: its label, the two forms, the factor and the estimate
+    let long =
+        24 + chars(&e.product) + chars(&e.vector) + s(&e.factor).len() + s(&e.estimate).len()
+            > PRESENTABLE_CHARS;
+    let lhs = row(vec![named_matrix("D"), sub(sym("u"), Math::Int(k as i64))]);
+    if long {
+        // longer than the rule allows in the parameters or in exact numbers: in numbers
+        // where there are values, else the estimate alone (the JSON has every iterate)
+        let line = match n {
+            Some(n) => Line::eq(
+                lhs,
+                Math::product(vec![number(n.factor), number_tuple(&n.vector)]),
+            )
+            .then(
+                Op::Sep,
+                row(vec![
+                    sup(sym("omega"), Math::Int(2)),
+                    op(Op::Approx),
+                    number(n.estimate),
+                ]),
+            ),
+            None => Line::eq(lhs, text("(in the JSON output)")).then(
+                Op::Sep,
+                row(vec![
+                    sup(sym("omega"), Math::Int(2)),
+                    op(Op::Approx),
+                    if presentable(&e.estimate) {
+                        exact(&e.estimate)
+                    } else {
+                        text("(in the JSON output)")
+                    },
+                ]),
+            ),
+        };
+        return (vec![line], true);
+    }
     let mut lines = Vec::new();
     let (f, rest) =
         mdof_algebra::matrix::Matrix::from_rows(vec![e.product.clone()]).common_factor();
@@ -267,11 +349,7 @@ fn exact_iterate(
     } else {
         exact(&e.factor)
     };
-    let first = Line::eq(
-        row(vec![named_matrix("D"), sub(sym("u"), Math::Int(k as i64))]),
-        product,
-    )
-    .then(Op::Eq, Math::product(vec![factor, tuple(&e.vector)]));
+    let first = Line::eq(lhs, product).then(Op::Eq, Math::product(vec![factor, tuple(&e.vector)]));
     let estimate = row(vec![
         sup(sym("omega"), Math::Int(2)),
         op(Op::Approx),
@@ -296,7 +374,7 @@ fn exact_iterate(
         }
         None => lines.push(first.then(Op::Sep, estimate)),
     }
-    lines
+    (lines, false)
 }
 
 /// The estimates per iteration, as a table.
@@ -493,17 +571,22 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         ),
     };
     out.push(para(intro));
-    out.push(Block::Display(vec![Line::eq(
-        named_matrix("D"),
-        matrix(&it.dynamic),
-    )]));
+    let (dynamic, long) = fitted_matrix(a, &it.dynamic);
+    out.push(Block::Display(vec![Line::eq(named_matrix("D"), dynamic)]));
+    if long {
+        out.push(note(
+            NoteCode::LongForm,
+            "matrix_iteration.dynamic_matrix",
+            "The exact matrix has rows longer than 240 characters, so it is given in numbers at the parameter values here; the JSON output has it exactly.",
+        ));
+    }
     if it.at_values {
         out.push(prose(
             "The entries are exact, with the parameter values substituted.",
         ));
     }
     for run in &it.runs {
-        out.extend(run_blocks(it, run, cx, &estimate));
+        out.extend(run_blocks(a, it, run, cx, &estimate));
     }
     out
 }

@@ -1,9 +1,9 @@
 //! Dunkerley's estimate of the fundamental frequency: the trace of the dynamic matrix
 //! a M, a lower bound, checked against the determinant method.
 
-use super::{compared_blocks, sum, Compared};
+use super::{compared_blocks, sum_shown, Compared, Shown};
 use crate::block::{m, para, t, Block, Line};
-use crate::math::{exact, frac, named_matrix, op, row, text, Math, Op};
+use crate::math::{frac, named_matrix, op, row, sup, text, Math, Op};
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
@@ -52,6 +52,9 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         return super::not_applicable(a, cx, "dunkerley", "Dunkerley's estimate");
     };
     let c = Compared::bounding(a, &d.omega_squared, &d.bounds);
+    let mut parts: Vec<&mdof_algebra::RatFunc> = d.terms.iter().collect();
+    parts.extend([&d.trace, &d.omega_squared]);
+    let shown = Shown::of(a, &parts);
     let mut out = vec![Block::Heading(cx.sub(), "Dunkerley's estimate".into())];
     if d.rigid_swept > 0 {
         out.push(para(vec![t(format!(
@@ -64,15 +67,20 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out.extend([
         para(vec![
             t("The trace of the dynamic matrix "),
-            m(if d.rigid_swept > 0 {
-                named_matrix("D")
-            } else {
-                row(vec![
+            m(match (d.rigid_swept > 0, a.system.flexibility.is_some()) {
+                (true, _) => named_matrix("D"),
+                (false, true) => row(vec![
                     named_matrix("D"),
                     op(Op::Eq),
                     named_matrix("a"),
                     named_matrix("M"),
-                ])
+                ]),
+                (false, false) => row(vec![
+                    named_matrix("D"),
+                    op(Op::Eq),
+                    sup(named_matrix("K"), Math::Int(-1)),
+                    named_matrix("M"),
+                ]),
             }),
             t(" sums the inverse squared frequencies of each mass alone, so"),
         ]),
@@ -81,16 +89,29 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
                 lhs: frac(Math::Int(1), c.label()),
                 chain: vec![
                     (Op::Approx, row(vec![text("tr"), named_matrix("D")])),
-                    (Op::Eq, sum(&d.terms)),
+                    (Op::Eq, sum_shown(a, shown, &d.terms)),
                 ],
             },
             Line {
                 lhs: Math::Text(String::new()),
-                chain: vec![(Op::Eq, exact(&d.trace))],
+                chain: vec![(Op::Eq, shown.math(a, &d.trace))],
             },
         ]),
     ]);
-    out.extend(compared_blocks(c.label(), &d.omega_squared, &c, true));
+    out.extend(shown.note(
+        &[
+            "dunkerley.terms",
+            "dunkerley.trace",
+            "dunkerley.omega_squared",
+        ],
+        "Dunkerley's estimate",
+    ));
+    out.extend(compared_blocks(
+        c.label(),
+        shown.math(a, &d.omega_squared),
+        &c,
+        true,
+    ));
     out
 }
 

@@ -107,10 +107,10 @@ fn verdict(c: &Compared, lower: bool) -> String {
     }
 }
 
-pub(crate) fn compared_blocks(label: Math, f: &RatFunc, c: &Compared, lower: bool) -> Vec<Block> {
+pub(crate) fn compared_blocks(label: Math, f: Math, c: &Compared, lower: bool) -> Vec<Block> {
     let mut out = vec![Block::Display(vec![Line {
         lhs: label.clone(),
-        chain: vec![(Op::Approx, exact(f))],
+        chain: vec![(Op::Approx, f)],
     }])];
     if let Some(e) = c.estimate {
         let mut items = vec![
@@ -145,6 +145,78 @@ pub(crate) fn compared_blocks(label: Math, f: &RatFunc, c: &Compared, lower: boo
     out
 }
 
+/// How the exact working of an estimate is shown: in the parameters when every part is
+/// short enough (240 characters), else exactly at the values, else in numbers (each part
+/// then given in full in the JSON, note `long_form`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Shown {
+    /// In the parameters.
+    Exact,
+    /// Exactly at the parameter values.
+    AtValues,
+    /// In numbers at the values.
+    Numbers,
+    /// Without values and too long: given in the JSON only.
+    JsonOnly,
+}
+
+impl Shown {
+    /// How a group of expressions is shown together.
+    pub(crate) fn of(a: &Lumped, parts: &[&RatFunc]) -> Shown {
+        if parts.iter().all(|f| crate::steps::presentable(f)) {
+            return Shown::Exact;
+        }
+        let at = |f: &RatFunc| mdof_algebra::calculus::try_substitute(f, &a.values.exact);
+        if parts
+            .iter()
+            .all(|f| at(f).is_some_and(|v| crate::steps::presentable(&v)))
+        {
+            return Shown::AtValues;
+        }
+        if parts.iter().all(|f| a.eval(f).is_some()) {
+            return Shown::Numbers;
+        }
+        Shown::JsonOnly
+    }
+
+    /// One expression as shown.
+    pub(crate) fn math(self, a: &Lumped, f: &RatFunc) -> Math {
+        let at = || mdof_algebra::calculus::try_substitute(f, &a.values.exact);
+        match self {
+            Shown::Exact => exact(f),
+            Shown::AtValues => at().map_or_else(|| exact(f), |v| exact(&v)),
+            Shown::Numbers => a.eval(f).map_or_else(|| exact(f), number),
+            Shown::JsonOnly => Math::Text("(in the JSON output)".into()),
+        }
+    }
+
+    /// A vector as shown.
+    pub(crate) fn tuple(self, a: &Lumped, v: &[RatFunc]) -> Math {
+        match self {
+            Shown::Exact => crate::math::tuple(v),
+            _ => Math::List(
+                crate::math::Fence::Paren,
+                v.iter().map(|x| self.math(a, x)).collect(),
+            ),
+        }
+    }
+
+    /// The note for a working not shown in the parameters, explaining `paths`.
+    pub(crate) fn note(self, paths: &[&str], what: &str) -> Option<Block> {
+        let how = match self {
+            Shown::Exact => return None,
+            Shown::AtValues => "so it is worked exactly at the parameter values",
+            Shown::Numbers => "so it is worked in numbers at the parameter values",
+            Shown::JsonOnly => "and the parameters have no values",
+        };
+        Some(crate::block::remark(
+            NoteCode::LongForm,
+            paths,
+            format!("The working of {what} in the parameters is longer than 240 characters, {how}; the JSON output has it in full."),
+        ))
+    }
+}
+
 pub(crate) fn sum(terms: &[RatFunc]) -> Math {
     let mut items = Vec::new();
     for (i, x) in terms.iter().enumerate() {
@@ -152,6 +224,21 @@ pub(crate) fn sum(terms: &[RatFunc]) -> Math {
             items.push(op(Op::Plus));
         }
         items.push(exact(x));
+    }
+    row(items)
+}
+
+/// The sum of terms as shown.
+pub(crate) fn sum_shown(a: &Lumped, shown: Shown, terms: &[RatFunc]) -> Math {
+    if shown == Shown::Exact {
+        return sum(terms);
+    }
+    let mut items = Vec::new();
+    for (i, x) in terms.iter().enumerate() {
+        if i > 0 {
+            items.push(op(Op::Plus));
+        }
+        items.push(shown.math(a, x));
     }
     row(items)
 }

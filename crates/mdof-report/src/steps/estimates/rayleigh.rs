@@ -1,9 +1,9 @@
 //! Rayleigh's estimate of the fundamental frequency: the quotient of a trial vector, an
 //! upper bound, checked against the determinant method.
 
-use super::{compared_blocks, Compared};
+use super::{compared_blocks, Compared, Shown};
 use crate::block::{para, t, Block, Line};
-use crate::math::{exact, frac, named_matrix, named_vector, row, transpose, Op};
+use crate::math::{frac, named_matrix, named_vector, row, transpose, Op};
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use mdof_model::methods::estimates::Rayleigh;
@@ -56,11 +56,14 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         return super::not_applicable(a, cx, "rayleigh", "Rayleigh's estimate");
     };
     let c = Compared::bounding(a, &r.omega_squared, &r.bounds);
+    let mut parts: Vec<&mdof_algebra::RatFunc> = r.trial.iter().collect();
+    parts.extend([&r.stiffness_form, &r.mass_form, &r.omega_squared]);
+    let shown = Shown::of(a, &parts);
     let u = named_vector("u");
     let mut out = vec![
         Block::Heading(cx.sub(), "Rayleigh's estimate".into()),
         para(vec![t(trial_text(r))]),
-        Block::Display(vec![Line::eq(u.clone(), crate::math::tuple(&r.trial))]),
+        Block::Display(vec![Line::eq(u.clone(), shown.tuple(a, &r.trial))]),
         para(vec![t("Rayleigh's quotient gives")]),
         Block::Display(vec![Line {
             lhs: c.label(),
@@ -72,7 +75,13 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
                         row(vec![transpose(u.clone()), named_matrix("M"), u]),
                     ),
                 ),
-                (Op::Eq, frac(exact(&r.stiffness_form), exact(&r.mass_form))),
+                (
+                    Op::Eq,
+                    frac(
+                        shown.math(a, &r.stiffness_form),
+                        shown.math(a, &r.mass_form),
+                    ),
+                ),
             ],
         }]),
     ];
@@ -84,7 +93,21 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             r.bounds.mode + 1
         ))]));
     }
-    out.extend(compared_blocks(c.label(), &r.omega_squared, &c, false));
+    out.extend(shown.note(
+        &[
+            "rayleigh.trial",
+            "rayleigh.stiffness_form",
+            "rayleigh.mass_form",
+            "rayleigh.omega_squared",
+        ],
+        "Rayleigh's quotient",
+    ));
+    out.extend(compared_blocks(
+        c.label(),
+        shown.math(a, &r.omega_squared),
+        &c,
+        false,
+    ));
     out
 }
 

@@ -2,11 +2,9 @@
 //! method (an upper bound) and Dunkerley's method for the same shaft (a lower bound).
 
 use super::dunkerley::{self, DunkerleyJson};
-use super::{compared_blocks, sum, Compared};
+use super::{compared_blocks, sum_shown, Compared, Shown};
 use crate::block::{m, para, t, Block, Line};
-use crate::math::{
-    exact, frac, named_matrix, named_vector, op, row, sub, sup, sym, text, Math, Op,
-};
+use crate::math::{frac, named_matrix, named_vector, op, row, sub, sup, sym, text, Math, Op};
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
@@ -36,6 +34,14 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         return super::not_applicable(a, cx, "whirling", "Whirling speed of the shaft");
     };
     let omega2 = sup(sym("omega"), Math::Int(2));
+    let mut parts: Vec<&mdof_algebra::RatFunc> = w.deflections.iter().collect();
+    parts.extend(w.dunkerley.terms.iter());
+    parts.extend([
+        &w.energy_omega_squared,
+        &w.dunkerley.trace,
+        &w.dunkerley.omega_squared,
+    ]);
+    let shown = Shown::of(a, &parts);
     let mut out = vec![
         Block::Heading(cx.sub(), "Whirling speed of the shaft".into()),
         para(vec![
@@ -47,7 +53,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             lhs: named_vector("y"),
             chain: vec![
                 (Op::Eq, row(vec![named_matrix("a"), named_vector("m g")])),
-                (Op::Eq, crate::math::tuple(&w.deflections)),
+                (Op::Eq, shown.tuple(a, &w.deflections)),
             ],
         }]),
         para(vec![
@@ -78,13 +84,21 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
                         ]),
                     ),
                 ),
-                (Op::Eq, exact(&w.energy_omega_squared)),
+                (Op::Eq, shown.math(a, &w.energy_omega_squared)),
             ],
         }]),
     ];
+    out.extend(shown.note(
+        &[
+            "whirling.deflections",
+            "whirling.omega_squared",
+            "whirling.dunkerley",
+        ],
+        "the whirling speed",
+    ));
     out.extend(compared_blocks(
         omega2.clone(),
-        &w.energy_omega_squared,
+        shown.math(a, &w.energy_omega_squared),
         &Compared::new(a, &w.energy_omega_squared),
         false,
     ));
@@ -114,13 +128,13 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out.push(Block::Display(vec![Line {
         lhs: frac(Math::Int(1), omega2.clone()),
         chain: vec![
-            (Op::Approx, sum(&w.dunkerley.terms)),
-            (Op::Eq, exact(&w.dunkerley.trace)),
+            (Op::Approx, sum_shown(a, shown, &w.dunkerley.terms)),
+            (Op::Eq, shown.math(a, &w.dunkerley.trace)),
         ],
     }]));
     out.extend(compared_blocks(
         omega2,
-        &w.dunkerley.omega_squared,
+        shown.math(a, &w.dunkerley.omega_squared),
         &Compared::new(a, &w.dunkerley.omega_squared),
         true,
     ));
