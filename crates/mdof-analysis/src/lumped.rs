@@ -198,7 +198,12 @@ pub(crate) fn analyse(problem: Problem) -> Result<Lumped, Error> {
     let found = modes::solve(&problem, lin, &values, &mut cuts)?;
     let damping = damping_stage(&problem, &system, &values, &found)?;
     let stability = damping::stability(lin, &found.modes, damping.as_ref());
-    let unproven_order = order::unproven(&found.modes, found.solution.is_some());
+    let unproven_order = order::unproven(
+        &found.modes,
+        found.solution.is_some(),
+        found.frequency_equation.symbolic.as_ref(),
+        found.lambda,
+    );
     let speed = speed::check(&problem, &found.modes, &values);
     let methods = methods_stage(&problem, &system, &found, &values, &mut cuts)?;
     let response = forced::response_stage(

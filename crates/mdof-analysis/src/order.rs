@@ -2,15 +2,36 @@
 //! parameter values of 1, and a pair of neighbours is proven in order for every positive
 //! value when the difference of their eigenvalues has terms of one sign.
 
+use crate::lumped::Polynomial;
 use crate::modes::Mode;
 use mdof_algebra::{RatFunc, Var};
 
 /// Pairs of neighbouring modes (1-based) whose order is not proven for every positive value
-/// of the parameters; none when the modes have numbers.
-pub(crate) fn unproven(modes: &[Mode], numbers: bool) -> Vec<(usize, usize)> {
+/// of the parameters; none when the modes have numbers. Two modes without closed forms
+/// that are roots of one polynomial (the frequency equation has at most one factor without
+/// closed-form roots) are numbered by size, which M positive definite and K symmetric make
+/// a proof: the roots are real, so their order is their size for every value.
+pub(crate) fn unproven(
+    modes: &[Mode],
+    numbers: bool,
+    equation: Option<&Polynomial>,
+    lambda: Var,
+) -> Vec<(usize, usize)> {
     if numbers {
         return Vec::new();
     }
+    let one_open_factor = match equation.and_then(|p| p.factored.as_ref()) {
+        Some(f) => {
+            f.factors
+                .iter()
+                .filter(|x| x.poly.degree(lambda) >= 3)
+                .map(|x| x.multiplicity)
+                .sum::<u32>()
+                <= 1
+        }
+        // not factored: every root is a root of the one expanded polynomial
+        None => equation.is_some(),
+    };
     (1..modes.len())
         .filter(|&r| {
             match (
@@ -18,6 +39,7 @@ pub(crate) fn unproven(modes: &[Mode], numbers: bool) -> Vec<(usize, usize)> {
                 &modes[r].eigenvalue.symbolic,
             ) {
                 (Some(a), Some(b)) => !provably_ordered(a, b),
+                (None, None) => !one_open_factor,
                 _ => true,
             }
         })
