@@ -819,8 +819,19 @@ fn modes_numbered_by_size_of_one_polynomial_are_in_proven_order() {
     let dir = folder("order");
     let text = "title = \"o\"\ncoordinates = [\"x1\", \"x2\", \"x3\"]\n[parameters]\nm1 = {}\nm2 = {}\nm3 = {}\nk1 = {}\nk2 = {}\nk3 = {}\n[energies]\nkinetic = \"1/2*m1*x1'^2 + 1/2*m2*x2'^2 + 1/2*m3*x3'^2\"\npotential = \"1/2*k1*x1^2 + 1/2*k2*(x2 - x1)^2 + 1/2*k3*(x3 - x2)^2\"\n";
     let v = solve_json(&dir, "o.toml", text);
-    assert!(v["eigenvalues"].as_array().unwrap().iter().all(|e| e["exact"].is_null()), "{}", v["eigenvalues"]);
+    assert!(
+        v["eigenvalues"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|e| e["exact"].is_null()),
+        "{}",
+        v["eigenvalues"]
+    );
     let notes = v["notes"].as_array().unwrap();
-    assert!(!notes.iter().any(|n| n["code"] == "order_depends_on_values"), "{notes:?}");
+    assert!(
+        !notes.iter().any(|n| n["code"] == "order_depends_on_values"),
+        "{notes:?}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -94,10 +94,12 @@ pub(crate) fn writes_literally(text: &str, value: &str) -> bool {
         s.match_indices(value).any(|(i, _)| {
             let before = s[..i].chars().next_back();
             let after = s[i + value.len()..].chars().next();
-            !before.is_some_and(|c| c.is_ascii_digit() || c == '.' || c == '-')
-                && !after.is_some_and(|c| c.is_alphanumeric() || c == '^' || c == '_')
-                && !(value.chars().all(|c| c.is_ascii_digit() || c == '.')
-                    && after.is_some_and(|c| c == '.' || c.is_ascii_digit()))
+            let number = value.chars().all(|c| c.is_ascii_digit() || c == '.');
+            let joined_before = before.is_some_and(|c| c.is_ascii_digit() || c == '.' || c == '-');
+            let joined_after = after.is_some_and(|c| {
+                c.is_alphanumeric() || c == '^' || c == '_' || (number && c == '.')
+            });
+            !(joined_before || joined_after)
         })
     })
 }

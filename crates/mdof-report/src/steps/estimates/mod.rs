@@ -99,7 +99,7 @@ fn verdict(c: &Compared, lower: bool) -> String {
             " by the determinant method: an error of {:+.2}%. As {bound} it {holds}.",
             err * 100.0
         ),
-        (Some(x), None) if x == 0.0 => format!(
+        (Some(0.0), None) => format!(
             " (a rigid-body mode) by the determinant method. As {bound} it {holds}, and says nothing of the elastic modes: a trial M-orthogonal to the rigid-body modes bounds the first elastic one."
         ),
         (Some(_), None) => format!(" by the determinant method (an unstable mode). As {bound} it {holds}."),
