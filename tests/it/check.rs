@@ -38,8 +38,18 @@ fn mark(a: &Analysis, text: &str) -> Report {
     check(a, &answers(&format!("[answers]\n{text}")), None)
 }
 
+/// The part given under the key `name`, else the part of that name.
 fn part<'a>(r: &'a Report, name: &str) -> &'a mdof_check::PartReport {
-    r.parts.iter().find(|p| p.part == name).unwrap()
+    r.parts
+        .iter()
+        .find(|p| p.key.name() == name && p.verdict != Verdict::Missing)
+        .or_else(|| r.parts.iter().find(|p| p.part.name() == name))
+        .unwrap_or_else(|| panic!("no part {name}: {}", render::text(r)))
+}
+
+/// Diagnosis codes as the JSON writes them.
+fn codes(d: &[mdof_check::Diagnosis]) -> Vec<&'static str> {
+    d.iter().map(|x| x.code()).collect()
 }
 
 fn verdict(a: &Analysis, name: &str, text: &str) -> Verdict {
@@ -47,7 +57,7 @@ fn verdict(a: &Analysis, name: &str, text: &str) -> Verdict {
 }
 
 fn diagnosis(a: &Analysis, name: &str, text: &str) -> Vec<&'static str> {
-    part(&mark(a, text), name).diagnosis.clone()
+    codes(&part(&mark(a, text), name).diagnosis)
 }
 
 #[test]
@@ -125,8 +135,8 @@ fn modal_masses_follow_the_students_own_scaling() {
     );
     let p = part(&r, "modal_mass");
     assert_eq!(p.verdict, Verdict::Incorrect);
-    assert_eq!(p.diagnosis, ["scale"]);
-    assert_eq!(p.entries[0].expected, "20*M");
+    assert_eq!(codes(&p.diagnosis), ["scale"]);
+    assert_eq!(p.entries[0].expected.as_deref().unwrap(), "20*M");
 }
 
 #[test]
@@ -142,10 +152,10 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     assert_eq!(p.marks, 1.0);
     let e = &p.entries[0];
     assert_eq!(
-        (e.place.clone(), e.expected.as_str(), e.given.as_str()),
+        (e.place.clone(), e.expected.as_deref().unwrap(), e.given.as_str()),
         (mdof_check::Place::Entry { row: 1, col: 1 }, "2*M", "M")
     );
-    assert_eq!(e.diagnosis, ["factor"]);
+    assert_eq!(codes(&e.diagnosis), ["factor"]);
     assert!(
         p.feedback[0].contains("M11 = ∂²T/∂x1'² = `2*M`"),
         "{:?}",
@@ -157,7 +167,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
         r#"stiffness_matrix = [["k", "k", 0], ["k", "2*k", "-k"], [0, "-k", "k"]]"#,
     );
     let p = part(&r, "stiffness_matrix");
-    assert_eq!(p.diagnosis, ["sign"]);
+    assert_eq!(codes(&p.diagnosis), ["sign"]);
     assert_eq!(p.marks, 1.0);
     assert!(p.feedback[0].contains("is negative"));
     // missing term: a spring left out of a diagonal entry
@@ -173,7 +183,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
         r#"stiffness_matrix = [["k1", "-k2"], ["-k2", "k2 + k3"]]"#,
     );
     let p = part(&r, "stiffness_matrix");
-    assert_eq!(p.diagnosis, ["missing_term"]);
+    assert_eq!(codes(&p.diagnosis), ["missing_term"]);
     assert!(
         p.feedback[0].contains("you left out `k2`"),
         "{:?}",
@@ -236,13 +246,13 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     // a mode with one sign wrong, located
     let r = mark(a, "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, 4, 1]]");
     let p = part(&r, "mode_shapes");
-    assert_eq!(p.diagnosis, ["sign"]);
-    assert_eq!(p.entries[0].place, mdof_check::Place::Mode(3));
-    assert_eq!(p.entries[0].expected, "(1, -4, 1)");
+    assert_eq!(codes(&p.diagnosis), ["sign"]);
+    assert_eq!(p.entries[0].place, mdof_check::Place::mode(3, Some(3)));
+    assert_eq!(p.entries[0].expected.as_deref().unwrap(), "(1, -4, 1)");
     // modes in another order than the frequencies: accepted, named
     let r = mark(a, "mode_shapes = [[1, -4, 1], [1, 1, 1], [1, 0, -1]]");
     assert_eq!(part(&r, "mode_shapes").verdict, Verdict::Correct);
-    assert_eq!(part(&r, "mode_shapes").diagnosis, ["order"]);
+    assert_eq!(codes(&part(&r, "mode_shapes").diagnosis), ["order"]);
     // an equation with a sign wrong, located as the student numbered it
     let r = mark(
         a,
@@ -251,7 +261,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     let p = part(&r, "equations_of_motion");
     assert_eq!(p.verdict, Verdict::Incorrect);
     assert_eq!(p.entries[0].place, mdof_check::Place::Equation(2));
-    assert_eq!(p.entries[0].diagnosis, ["sign"]);
+    assert_eq!(codes(&p.entries[0].diagnosis), ["sign"]);
     assert!(
         p.feedback[0].contains("the coefficient of x1 is `k`, expected `-k`"),
         "{:?}",
@@ -290,7 +300,7 @@ fn a_wrong_matrix_carries_forward() {
     // two right (0 and sqrt(k/I) are the system's too), one carried at half marks:
     // (2 + 0.5) / 3 of 3 marks, rounded half up
     assert_eq!(part(&r, "natural_frequencies").marks, 3.0);
-    assert_eq!(part(&r, "mode_shapes").entries[0].expected, "(1, -1, 1)");
+    assert_eq!(part(&r, "mode_shapes").entries[0].expected.as_deref().unwrap(), "(1, -1, 1)");
     // the same values with the right M are wrong, not carried forward
     let r = mark(
         &a,
@@ -326,7 +336,7 @@ fn the_example_feedback_sheet_is_reproduced() {
     );
     assert!(md.contains("missing_rigid_body_mode"), "{md}");
     assert_eq!((r.marks, r.max), (7.0, 10.0));
-    assert!(r.parts.iter().filter(|p| p.marked).map(|p| p.part).eq([
+    assert!(r.parts.iter().filter(|p| p.counted).map(|p| p.part.name()).eq([
         "mass_matrix",
         "stiffness_matrix",
         "natural_frequencies",
@@ -436,8 +446,8 @@ fn every_part_is_listed_and_missing_ones_do_not_fail() {
     assert!(r
         .parts
         .iter()
-        .any(|p| p.part == "mode_shapes" && p.verdict == Verdict::Missing));
-    assert!(r.parts.iter().all(|p| p.part != "damping_matrix"));
+        .any(|p| p.part.name() == "mode_shapes" && p.verdict == Verdict::Missing));
+    assert!(r.parts.iter().all(|p| p.part.name() != "damping_matrix"));
 }
 
 #[test]
@@ -477,7 +487,7 @@ fn the_json_follows_its_schema() {
             .map(|e| format!("{e} at {}", e.instance_path()))
             .collect();
         assert!(errors.is_empty(), "{file}: {}", errors.join("\n"));
-        assert_eq!(v["schema"], "mdof.check/1");
+        assert_eq!(v["schema"], "mdof.check/2");
     }
     let mut broken: serde_json::Value =
         serde_json::from_str(&render::json(&mark(sledges(), "eigenvalues = [0]"))).unwrap();
@@ -605,7 +615,7 @@ proptest! {
         let r = mark(a, &format!("mode_shapes = [[1, 1, 1], [1, 0, -1], [{}, {}, {}]]", mode[0], mode[1], mode[2]));
         let p = part(&r, "mode_shapes");
         prop_assert_eq!(p.verdict, Verdict::Incorrect);
-        prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::Mode(3));
+        prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::mode(3, Some(3)));
         let located = format!("component {} (x{})", i + 1, i + 1);
         prop_assert!(p.feedback[0].contains(&located), "{:?}", p.feedback);
     }
@@ -640,7 +650,7 @@ proptest! {
         prop_assert_eq!(p.entries.len(), 1);
         prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::Entry { row: i + 1, col: j + 1 });
         if i != j {
-            prop_assert!(p.diagnosis.contains(&"not_symmetric"));
+            prop_assert!(codes(&p.diagnosis).contains(&"not_symmetric"));
         }
     }
 }
@@ -651,8 +661,8 @@ fn the_marking_section_is_read_and_its_errors_located() {
     let p: Problem = format!("{base}[marking]\ntolerance = \"1 %\"\ncarried_forward = 0.25\n[marking.parts]\nnatural_frequencies = 4\n").parse().unwrap();
     assert_eq!(p.marking.tolerance, 0.01);
     assert_eq!(p.marking.carried_forward, 0.25);
-    assert_eq!(p.marking.marks("natural_frequencies"), Some(4.0));
-    assert_eq!(p.marking.marks("mass_matrix"), None);
+    assert_eq!(p.marking.marks(mdof_check::Part::NaturalFrequencies), Some(4.0));
+    assert_eq!(p.marking.marks(mdof_check::Part::MassMatrix), None);
     for (section, says) in [
         (
             "[marking]\ncarried_forward = 2\n",
@@ -870,16 +880,14 @@ fn every_library_problem_names_a_sign_a_factor_and_a_unit_slip() {
         }
         let r = mark(&a, &text_);
         let mut problems = Vec::new();
-        if !part(&r, "mass_matrix").diagnosis.contains(&"factor") {
+        if !codes(&part(&r, "mass_matrix").diagnosis).contains(&"factor") {
             problems.push("factor");
         }
-        if coupled && !part(&r, "stiffness_matrix").diagnosis.contains(&"sign") {
+        if coupled && !codes(&part(&r, "stiffness_matrix").diagnosis).contains(&"sign") {
             problems.push("sign");
         }
         if top.is_some()
-            && !part(&r, "natural_frequencies")
-                .diagnosis
-                .contains(&"hz_for_rad")
+            && !codes(&part(&r, "natural_frequencies").diagnosis).contains(&"hz_for_rad")
         {
             problems.push("hz_for_rad");
         }
@@ -913,7 +921,7 @@ fn lagrange_steps_of_a_double_pendulum() {
     let r = mark(&a, &wrong);
     let p = part(&r, "lagrange");
     assert_eq!(p.verdict, Verdict::Incorrect);
-    assert_eq!(p.diagnosis, ["missing_term"]);
+    assert_eq!(codes(&p.diagnosis), ["missing_term"]);
     assert!(p.feedback[0].contains("chain rule"), "{:?}", p.feedback);
     assert!(
         matches!(&p.entries[0].place, mdof_check::Place::Step { equation: 1, step, .. } if step == "d_dt_dT_dqdot")
@@ -1196,7 +1204,7 @@ fn numeric_answers_get_numeric_feedback() {
 natural_frequencies = ["20 rad/s", "3.93 Hz"]"#,
     );
     let k = part(&r, "stiffness_matrix");
-    assert_eq!(k.diagnosis, vec!["missing_term"]);
+    assert_eq!(codes(&k.diagnosis), vec!["missing_term"]);
     assert!(
         k.feedback[0].starts_with(
             "Entry (1, 1): you wrote `500`, expected `k1 + k2` = 1500 (diagnosis `missing_term`)"
@@ -1218,5 +1226,5 @@ natural_frequencies = ["20 rad/s", "3.93 Hz"]"#,
     );
     // a slip by a plain factor is still named: K22 given as half its value
     let half = mark(&a, "stiffness_matrix = [[1500, -500], [-500, 750]]");
-    assert_eq!(part(&half, "stiffness_matrix").diagnosis, vec!["factor"]);
+    assert_eq!(codes(&part(&half, "stiffness_matrix").diagnosis), vec!["factor"]);
 }

@@ -4,7 +4,7 @@
 //! wrong shape is kept as `Given::Malformed` and graded `invalid`.
 
 use mdof_input::diagnostic::{printable, Diagnostic, FileKind, Source};
-use mdof_input::marking::PARTS;
+use mdof_input::marking::Part;
 use std::ops::Range;
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
@@ -52,6 +52,9 @@ pub(crate) enum Given {
     Rows(Vec<Vec<Item>>),
     /// Lagrange's equation term by term: per coordinate, each step.
     Steps(Vec<CoordinateSteps>),
+    /// A table of named answers (`{ x1 = "...", x2 = "..." }`, `{ estimate = "...",
+    /// vector = [...] }`): each name, the span of its key and its answer.
+    Table(Vec<(String, Range<usize>, Given)>),
     /// Not of the shape the part needs: what is wrong, and where.
     Malformed(String, Range<usize>),
 }
@@ -68,9 +71,9 @@ pub struct AnswerFile {
     pub variant: Option<(String, Range<usize>)>,
     /// The student's name or id (`student = "..."`), if given.
     pub(crate) student: Option<String>,
-    /// The answers in the order of the parts an answer file may hold (`input::marking::PARTS`),
-    /// each with the span of its key.
-    pub(crate) answers: Vec<(&'static str, Range<usize>, Given)>,
+    /// The answers in the order of the parts (`input::marking::Part::ALL`), each with the
+    /// span of its key.
+    pub(crate) answers: Vec<(Part, Range<usize>, Given)>,
 }
 
 impl AnswerFile {
@@ -80,7 +83,7 @@ impl AnswerFile {
     }
 
     /// The answer to a part, by its key, if given.
-    pub(crate) fn get(&self, part: &str) -> Option<&Given> {
+    pub(crate) fn get(&self, part: Part) -> Option<&Given> {
         self.answers
             .iter()
             .find(|(p, _, _)| *p == part)
@@ -171,8 +174,7 @@ impl AnswerFile {
                 }
             }
         }
-        file.answers
-            .sort_by_key(|(p, _, _)| PARTS.iter().position(|(q, _)| q == p));
+        file.answers.sort_by_key(|(p, _, _)| *p);
         Ok(file)
     }
 
@@ -189,8 +191,7 @@ impl AnswerFile {
             answers: Vec::new(),
         };
         answers(&source, doc.get_ref(), &mut file)?;
-        file.answers
-            .sort_by_key(|(p, _, _)| PARTS.iter().position(|(q, _)| q == p));
+        file.answers.sort_by_key(|(p, _, _)| *p);
         Ok(file)
     }
 }
@@ -211,8 +212,8 @@ fn document<'t>(source: &Source, text: &'t str) -> Result<Spanned<DeTable<'t>>, 
 fn answers(source: &Source, t: &DeTable, file: &mut AnswerFile) -> Result<(), Diagnostic> {
     for (k, v) in sorted(t) {
         let key = k.get_ref().as_ref();
-        let Some(&(part, _)) = PARTS.iter().find(|(p, _)| *p == key) else {
-            let known: Vec<&str> = PARTS.iter().map(|(p, _)| *p).collect();
+        let Some(part) = Part::from_name(key) else {
+            let known = Part::names();
             let help = match suggestion(key, &known) {
                 Some(s) => format!("did you mean `{s}`? The answers are {}", known.join(", ")),
                 None => format!("the answers are {}", known.join(", ")),
@@ -224,7 +225,7 @@ fn answers(source: &Source, t: &DeTable, file: &mut AnswerFile) -> Result<(), Di
                     .help(help),
             );
         };
-        let given = if part == "lagrange" {
+        let given = if part == Part::Lagrange {
             steps(source, v)?
         } else {
             shape(source, v)
@@ -305,6 +306,12 @@ fn shape(source: &Source, v: &DeItem) -> Given {
             Ok(l) => Given::List(l),
             Err((m, s)) => Given::Malformed(m, s),
         },
+        DeValue::Table(t) => Given::Table(
+            sorted(t)
+                .into_iter()
+                .map(|(k, v)| (k.get_ref().to_string(), k.span(), shape(source, v)))
+                .collect(),
+        ),
         _ => match item(source, v) {
             Ok(i) => Given::One(i),
             Err(m) => Given::Malformed(m, v.span()),

@@ -5,11 +5,10 @@
 //! (what `mdof check FOLDER` does); `problem_of` finds the problem one answer file answers.
 
 use super::answers::AnswerFile;
-use super::{check, part_title, render, Report, Verdict};
+use super::{check, render, Part, Report, Verdict};
 use mdof_analysis::analyse;
 use mdof_analysis::Lumped;
 use mdof_input::diagnostic::{describe_io, printable, Diagnostic, Source};
-use mdof_input::marking::Marking;
 use mdof_input::Problem;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -111,16 +110,14 @@ impl Problems {
         }
     }
 
-    /// The marking scheme (every variant has its problem's).
-    fn marking(&self) -> Option<Marking> {
+    /// The parts asked (every variant asks its problem's): `mdof_input::marking::asked`.
+    fn asked(&self) -> Option<Vec<Part>> {
+        let of = |a: &Lumped| mdof_input::marking::asked(&a.problem).into_iter().map(|(p, _)| p).collect();
         if let Some(a) = &self.base {
-            return Some(a.problem.marking.clone());
+            return Some(of(a));
         }
         let solved = self.variants.lock().ok()?;
-        solved
-            .values()
-            .find_map(|r| r.as_ref().ok())
-            .map(|a| a.problem.marking.clone())
+        solved.values().find_map(|r| r.as_ref().ok()).map(|a| of(a))
     }
 
     fn variant(&self, id: &str) -> Result<Arc<Lumped>, String> {
@@ -265,25 +262,27 @@ pub fn mark(
         .collect()
 }
 
-/// The parts the gradebook has a column for: those the scheme marks, so that the marks
-/// of a row add up to its total (without a scheme, as when no variant could be analysed,
-/// those any student answered).
-fn columns(rows: &[Row], problems: &Problems) -> Vec<&'static str> {
-    let m = problems.marking();
-    mdof_input::marking::PARTS
-        .iter()
-        .map(|(p, _)| *p)
-        .filter(|p| match &m {
-            Some(m) => m.marks(p).is_some(),
-            None => rows.iter().any(|r| {
-                r.outcome.as_ref().is_ok_and(|rep| {
-                    rep.parts
-                        .iter()
-                        .any(|x| x.part == *p && x.verdict != Verdict::Missing)
+/// The parts the gradebook has a column for: those asked, so that the marks of a row add
+/// up to its total (when no problem could be analysed, the parts any student answered).
+fn columns(rows: &[Row], problems: &Problems) -> Vec<Part> {
+    match problems.asked() {
+        Some(asked) => asked,
+        None => Part::ALL
+            .into_iter()
+            .filter(|p| {
+                rows.iter().any(|r| {
+                    r.outcome.as_ref().is_ok_and(|rep| {
+                        rep.parts.iter().any(|x| x.part == *p && x.counted && x.verdict != Verdict::Missing)
+                    })
                 })
-            }),
-        })
-        .collect()
+            })
+            .collect(),
+    }
+}
+
+/// The part of a report that counts for a column.
+fn counted(rep: &Report, col: Part) -> Option<&super::PartReport> {
+    rep.parts.iter().find(|p| p.part == col && p.counted)
 }
 
 fn csv_field(s: &str) -> String {
@@ -312,7 +311,7 @@ pub fn gradebook(rows: &[Row], problems: &Problems) -> String {
     }
     for c in &cols {
         out.push(',');
-        out.push_str(c);
+        out.push_str(c.name());
     }
     out.push_str(",total,max\n");
     for r in rows {
@@ -324,11 +323,7 @@ pub fn gradebook(rows: &[Row], problems: &Problems) -> String {
         match &r.outcome {
             Ok(rep) => {
                 for c in &cols {
-                    let m = rep
-                        .parts
-                        .iter()
-                        .find(|p| p.part == *c)
-                        .map_or(0.0, |p| p.marks);
+                    let m = counted(rep, *c).map_or(0.0, |p| p.marks);
                     out.push_str(&format!(",{}", render::marks(m)));
                 }
                 out.push_str(&format!(
@@ -394,19 +389,11 @@ pub fn summary(rows: &[Row], problems: &Problems) -> String {
     for col in columns(rows, problems) {
         let answered = marked
             .iter()
-            .filter(|r| {
-                r.parts
-                    .iter()
-                    .any(|p| p.part == col && p.verdict != Verdict::Missing)
-            })
+            .filter(|r| counted(r, col).is_some_and(|p| p.verdict != Verdict::Missing))
             .count();
         let right = marked
             .iter()
-            .filter(|r| {
-                r.parts
-                    .iter()
-                    .any(|p| p.part == col && p.verdict == Verdict::Correct)
-            })
+            .filter(|r| counted(r, col).is_some_and(|p| p.verdict == Verdict::Correct))
             .count();
         let of_answering = if answered == 0 {
             "-".to_string()
@@ -415,7 +402,7 @@ pub fn summary(rows: &[Row], problems: &Problems) -> String {
         };
         out.push_str(&format!(
             "{:<28} {:>19.0} %  {answered:>8}  {of_answering:>26}\n",
-            part_title(col),
+            col.title(),
             100.0 * right as f64 / marked.len() as f64
         ));
     }
@@ -423,7 +410,7 @@ pub fn summary(rows: &[Row], problems: &Problems) -> String {
     for r in &marked {
         for p in &r.parts {
             for d in &p.diagnosis {
-                *codes.entry(d).or_default() += 1;
+                *codes.entry(d.code()).or_default() += 1;
             }
         }
     }

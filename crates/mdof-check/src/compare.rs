@@ -1,11 +1,11 @@
 //! Comparing a student's value with the expected one: exactly in the parameters (after the
 //! derived parameters such as `k = G*J/L` are written out), or at the parameter values
-//! within the relative tolerance for a numeric answer; and, when they differ, what the
-//! difference is (`sign`, `factor`, `missing_term`, `extra_term`).
+//! within the relative tolerance for a numeric answer; numbers printed; the real roots of
+//! a polynomial in numbers.
 
 use mdof_algebra::calculus::try_substitute;
 use mdof_algebra::elementary::{cos, sin};
-use mdof_algebra::poly::{Poly, Q};
+use mdof_algebra::poly::Poly;
 use mdof_algebra::var::Func;
 use mdof_algebra::{print, RatFunc, Var};
 use mdof_analysis::Lumped;
@@ -22,7 +22,7 @@ pub(crate) enum Match {
 /// The parameter values of a problem and the tolerance of numeric answers.
 pub(crate) struct Scale {
     /// Derived parameters (`k = G*J/L`) written in the parameters they are defined by.
-    derived: HashMap<Var, RatFunc>,
+    pub(crate) derived: HashMap<Var, RatFunc>,
     pub(crate) numeric: HashMap<Var, f64>,
     pub(crate) tolerance: f64,
 }
@@ -177,132 +177,6 @@ pub(crate) fn number(x: f64) -> String {
     } else {
         s
     }
-}
-
-/// What is wrong with a value, as a diagnosis code and a phrase.
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) enum Difference {
-    /// given = -expected.
-    Sign,
-    /// given = c * expected, c a constant other than 1 and -1.
-    Factor(String),
-    /// expected = given + the terms left out.
-    MissingTerm(Vec<String>),
-    /// given = expected + terms that do not belong.
-    ExtraTerm(Vec<String>),
-}
-
-impl Difference {
-    pub(crate) fn code(&self) -> &'static str {
-        match self {
-            Difference::Sign => "sign",
-            Difference::Factor(_) => "factor",
-            Difference::MissingTerm(_) => "missing_term",
-            Difference::ExtraTerm(_) => "extra_term",
-        }
-    }
-}
-
-/// The terms of a polynomial over a common denominator, each as a RatFunc.
-fn terms(f: &RatFunc) -> Vec<RatFunc> {
-    let den = RatFunc::from(f.den().clone());
-    f.num()
-        .terms()
-        .iter()
-        .filter_map(|(m, c)| RatFunc::from(Poly::term(m.clone(), c.clone())).div(&den))
-        .collect()
-}
-
-/// A ratio a slip gives (2, 1/2, 4, -3, 1/4 ...: a whole number up to 12 or its inverse,
-/// or a half of one) recognised in a number; any ratio of two numbers is a fraction, so
-/// only these say something about a numeric answer.
-fn simple_ratio(r: f64) -> Option<Q> {
-    if !r.is_finite() || r == 0.0 {
-        return None;
-    }
-    let near = |x: f64| (x - x.round()).abs() <= 1e-3 * x.abs().max(1.0);
-    let whole = |x: f64| near(x) && (1.0..=12.0).contains(&x.round().abs());
-    if whole(r) {
-        return Some(Q::int(r.round() as i64));
-    }
-    if whole(1.0 / r) {
-        return Some(Q::new(
-            1.into(),
-            (1.0 / r).round().to_string().parse::<i64>().ok()?.into(),
-        ));
-    }
-    if whole(2.0 * r) {
-        return Some(Q::new(((2.0 * r).round() as i64).into(), 2.into()));
-    }
-    None
-}
-
-/// The terms of `expected` whose absence, or whose sign flipped, makes its value the
-/// number `given`: a numeric answer with a term left out.
-fn numeric_terms(scale: &Scale, gv: f64, expected: &RatFunc) -> Option<Difference> {
-    let e = scale.expand(expected);
-    let parts = terms(&e);
-    if parts.len() < 2 {
-        return None;
-    }
-    let ev = scale.value(&e)?;
-    for t in &parts {
-        let tv = scale.value(t)?;
-        if scale.close(gv, ev - tv, ev.abs()) {
-            return Some(Difference::MissingTerm(vec![text(t)]));
-        }
-        if scale.close(gv, ev - 2.0 * tv, ev.abs()) {
-            return Some(Difference::Sign);
-        }
-    }
-    None
-}
-
-/// The difference between a wrong value and the expected one, where it has a name.
-pub(crate) fn difference(scale: &Scale, given: &RatFunc, expected: &RatFunc) -> Option<Difference> {
-    let (g, e) = (scale.expand(given), scale.expand(expected));
-    if e.is_zero() {
-        return (!g.is_zero()).then(|| Difference::ExtraTerm(vec![text(given)]));
-    }
-    if g.is_zero() {
-        return Some(Difference::MissingTerm(vec![text(expected)]));
-    }
-    if is_number(given) && !is_number(expected) {
-        let (gv, ev) = (scale.value(given)?, scale.value(expected)?);
-        if scale.close(gv, -ev, ev.abs()) {
-            return Some(Difference::Sign);
-        }
-        if let Some(d) = numeric_terms(scale, gv, expected) {
-            return Some(d);
-        }
-        let r = simple_ratio(gv / ev)?;
-        return Some(Difference::Factor(text(&RatFunc::constant(r))));
-    }
-    if let Some(r) = g.div(&e).and_then(|r| r.as_constant()) {
-        if r == Q::int(-1) {
-            return Some(Difference::Sign);
-        }
-        return Some(Difference::Factor(text(&RatFunc::constant(r))));
-    }
-    // terms: the same denominator, one side a part of the other
-    if g.den() == e.den() {
-        let (gt, et) = (terms(&g), terms(&e));
-        let missing: Vec<&RatFunc> = et.iter().filter(|t| !gt.contains(t)).collect();
-        let extra: Vec<&RatFunc> = gt.iter().filter(|t| !et.contains(t)).collect();
-        if extra.is_empty() && !missing.is_empty() {
-            return Some(Difference::MissingTerm(
-                missing.into_iter().map(text).collect(),
-            ));
-        }
-        if missing.is_empty() && !extra.is_empty() {
-            return Some(Difference::ExtraTerm(extra.into_iter().map(text).collect()));
-        }
-        // a term with its sign flipped
-        if missing.len() == 1 && extra.len() == 1 && missing[0].neg() == *extra[0] {
-            return Some(Difference::Sign);
-        }
-    }
-    None
 }
 
 /// The ratio given/expected when it is free of `vars` and not zero (a rescaling).

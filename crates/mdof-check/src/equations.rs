@@ -1,21 +1,47 @@
-//! The equations of motion, each up to a non-zero factor and rearrangement and in any order,
-//! with a wrong one compared term by term with the equation it was meant to be; and the
-//! steps of Lagrange's equation per coordinate.
+//! The equations of motion, each up to a non-zero factor and rearrangement, matched to the
+//! coordinates as a global assignment (in any order); a wrong one compared coefficient by
+//! coefficient with the equation it stands for, each coefficient diagnosed from the
+//! contributions of its entry of M, C or K; the expected equations in the lecturer's order.
 
-use super::answers::{Given, STEPS};
-use super::compare::{difference, ratio_free_of, text, Difference};
+use super::answers::{Given, Item};
+use super::assign::{assign, Fit};
+use super::checker::{Checker, Symbols};
+use super::compare::{ratio_free_of, text};
+use super::diagnoses::{diagnose, Case, Diagnosis};
+use super::display;
+use super::message::{expected, hide, math};
+use super::outcome::Outcome;
+use super::report::{Place, Verdict};
 use super::solution::Solution;
-use super::{wrong_shape, Checker, Outcome, Place, Symbols, Verdict};
+use super::wrong_shape;
 use mdof_algebra::calculus::partial;
 use mdof_algebra::{RatFunc, Var};
+use mdof_model::mechanics::contributions::Energy;
 
-/// The variables of the equations: per coordinate its acceleration, velocity and displacement.
-fn motion_vars(c: &Checker) -> Vec<(Var, String)> {
+/// A variable of the equations: its symbol, as written, the coordinate and what it is.
+struct MotionVar {
+    var: Var,
+    name: String,
+    coordinate: usize,
+    energy: Energy,
+}
+
+/// Per coordinate its acceleration, velocity and displacement.
+fn motion_vars(c: &Checker) -> Vec<MotionVar> {
     let mut out = Vec::new();
-    for q in &c.analysis.problem.coordinates {
-        out.push((q.acceleration, format!("{}''", q.name)));
-        out.push((q.velocity, format!("{}'", q.name)));
-        out.push((q.var, q.name.clone()));
+    for (j, q) in c.analysis.problem.coordinates.iter().enumerate() {
+        for (var, name, energy) in [
+            (q.acceleration, format!("{}''", q.name), Energy::Kinetic),
+            (q.velocity, format!("{}'", q.name), Energy::Dissipation),
+            (q.var, q.name.clone(), Energy::Potential),
+        ] {
+            out.push(MotionVar {
+                var,
+                name,
+                coordinate: j,
+                energy,
+            });
+        }
     }
     out
 }
@@ -29,377 +55,260 @@ fn expected_equation(s: &Solution, c: &Checker, i: usize) -> RatFunc {
             .add(&s.damping.get(i, j).mul(&RatFunc::var(q.velocity)))
             .add(&s.stiffness.get(i, j).mul(&RatFunc::var(q.var)));
     }
-    e
+    c.scale.expand(&e)
 }
 
 /// The coefficients of an equation in the motion variables, and what is left (the force);
 /// None when it is not linear in them.
-fn coefficients(f: &RatFunc, vars: &[(Var, String)]) -> Option<(Vec<RatFunc>, RatFunc)> {
-    let coeffs: Vec<RatFunc> = vars.iter().map(|(v, _)| partial(f, *v)).collect();
-    if coeffs
-        .iter()
-        .any(|k| vars.iter().any(|(v, _)| k.depends_on(*v)))
-    {
+fn coefficients(f: &RatFunc, vars: &[MotionVar]) -> Option<(Vec<RatFunc>, RatFunc)> {
+    let coeffs: Vec<RatFunc> = vars.iter().map(|v| partial(f, v.var)).collect();
+    if coeffs.iter().any(|k| vars.iter().any(|v| k.depends_on(v.var))) {
         return None;
     }
     let mut rest = f.clone();
-    for (k, (v, _)) in coeffs.iter().zip(vars) {
-        rest = rest.sub(&k.mul(&RatFunc::var(*v)));
+    for (k, v) in coeffs.iter().zip(vars) {
+        rest = rest.sub(&k.mul(&RatFunc::var(v.var)));
     }
     Some((coeffs, rest))
 }
 
+/// Whether a student's equation is `e` up to a factor free of the motion variables (at
+/// the values for an equation in numbers).
+fn same_equation(c: &Checker, g: &RatFunc, e: &RatFunc, vars: &[Var]) -> bool {
+    ratio_free_of(g, e, vars).is_some()
+        || (!c.reference.names_a_value(g)
+            && c.reference
+                .valued(e)
+                .is_some_and(|v| ratio_free_of(g, &v, vars).is_some()))
+}
+
+/// How far apart two equations are: the share of their non-zero coefficients that differ
+/// once scaled alike.
+fn distance(g: &[RatFunc], e: &[RatFunc]) -> f64 {
+    let f = scale_of(g, e);
+    let union = g.iter().zip(e).filter(|(a, b)| !a.is_zero() || !b.is_zero()).count();
+    let agree = g
+        .iter()
+        .zip(e)
+        .filter(|(a, b)| !b.is_zero() && a.div(&f).is_some_and(|x| x == **b))
+        .count();
+    1.0 - agree as f64 / union.max(1) as f64
+}
+
+/// The factor a student's equation is scaled by: the ratio of a shared coefficient that
+/// makes the most coefficients agree (the first on a tie).
+fn scale_of(g: &[RatFunc], e: &[RatFunc]) -> RatFunc {
+    let candidates: Vec<RatFunc> = e
+        .iter()
+        .zip(g)
+        .filter(|(a, b)| !a.is_zero() && !b.is_zero())
+        .filter_map(|(a, b)| b.div(a))
+        .collect();
+    let agreeing = |f: &RatFunc| {
+        e.iter()
+            .zip(g)
+            .filter(|(a, b)| !a.is_zero() && b.div(f).is_some_and(|x| x == **a))
+            .count()
+    };
+    candidates
+        .iter()
+        .enumerate()
+        .max_by_key(|(i, f)| (agreeing(f), std::cmp::Reverse(*i)))
+        .map(|(_, f)| f.clone())
+        .unwrap_or_else(RatFunc::one)
+}
+
+/// Check the equations of motion.
 pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
     let items = match given {
-        Given::List(l) => l,
+        Given::List(l) => l.as_slice(),
         Given::One(i) => std::slice::from_ref(i),
         _ => {
             return wrong_shape(
                 c,
                 given,
-                "a list of equations, e.g. [\"m*x1'' + k*x1 = 0\", ...]",
+                "a list of equations, e.g. [\"m*x1'' + k*x1 = 0\", ...] (x1' a velocity, x1'' an acceleration)",
             )
         }
     };
     let n = c.reference.size();
     let vars = motion_vars(c);
-    let var_list: Vec<Var> = vars.iter().map(|(v, _)| *v).collect();
-    let expected: Vec<RatFunc> = (0..n)
-        .map(|i| expected_equation(&c.reference, c, i))
-        .collect();
-    let own: Option<Vec<RatFunc>> = c
-        .own
-        .as_ref()
-        .map(|s| (0..n).map(|i| expected_equation(s, c, i)).collect());
-    let mut o = Outcome {
-        items: n,
-        ..Outcome::default()
-    };
-    let mut used = vec![false; n];
-    let mut own_used = vec![false; n];
-    let mut unmatched = Vec::new();
+    let var_list: Vec<Var> = vars.iter().map(|v| v.var).collect();
+    let expected_eq: Vec<RatFunc> = (0..n).map(|i| expected_equation(&c.reference, c, i)).collect();
+    let own: Option<Vec<RatFunc>> = c.own.as_ref().map(|s| (0..n).map(|i| expected_equation(s, c, i)).collect());
+    let mut o = Outcome::of(n);
+    let mut parsed: Vec<Option<(RatFunc, Option<(Vec<RatFunc>, RatFunc)>)>> = Vec::new();
     for (k, item) in items.iter().enumerate() {
-        let place = Place::Equation(k + 1);
-        let g = match c.equation(item, Symbols::Motion) {
-            Ok(g) => c.scale.expand(&g),
+        match c.equation(item, Symbols::Motion) {
+            Ok(g) => {
+                let g = c.scale.expand(&g);
+                let coeffs = coefficients(&g, &vars);
+                parsed.push(Some((g, coeffs)));
+            }
             Err(e) => {
-                o.unread(
-                    place,
-                    &item.text,
-                    format!(
-                        "Equation {} does not read as an equation: {}.",
-                        k + 1,
-                        e.text()
-                    ),
-                );
-                continue;
-            }
-        };
-        // in the parameters, or (for an equation in numbers) at the values
-        let at_values = !c.reference.names_a_value(&g);
-        let matches = |e: &RatFunc| {
-            ratio_free_of(&g, &c.scale.expand(e), &var_list).is_some()
-                || (at_values
-                    && c.reference
-                        .valued(e)
-                        .is_some_and(|v| ratio_free_of(&g, &v, &var_list).is_some()))
-        };
-        if let Some(i) = (0..n).find(|&i| !used[i] && matches(&expected[i])) {
-            used[i] = true;
-            o.right += 1;
-            continue;
-        }
-        if let Some(own) = &own {
-            if let Some(i) = (0..n).find(|&i| !own_used[i] && matches(&own[i])) {
-                own_used[i] = true;
-                o.carry(&c.own_label);
-                o.entry(
-                    place,
-                    Verdict::CarriedForward,
-                    text(&expected[i]),
-                    item.text.clone(),
-                    vec![],
-                );
-                o.feedback.push(format!(
-                    "Equation {} follows from your {} (carried forward); with the correct matrices it is `{} = 0`.",
-                    k + 1,
-                    c.own_label,
-                    text(&expected[i])
-                ));
-                continue;
+                o.unreadable(Place::Equation(k + 1), String::new(), &item.text, format!("Equation {} does not read as an equation: {}.", k + 1, e.text()));
+                parsed.push(None);
             }
         }
-        unmatched.push((k, item, g));
     }
-    for (k, item, g) in unmatched {
+    let expected_coeffs: Vec<(Vec<RatFunc>, RatFunc)> = expected_eq
+        .iter()
+        .map(|e| coefficients(e, &vars).expect("M x'' + C x' + K x - f is linear"))
+        .collect();
+    let fits: Vec<Vec<Fit>> = parsed
+        .iter()
+        .map(|p| {
+            (0..n)
+                .map(|i| match p {
+                    None | Some((_, None)) => Fit::No,
+                    Some((g, Some((gc, _)))) => {
+                        if same_equation(c, g, &expected_eq[i], &var_list) {
+                            Fit::Right
+                        } else if own.as_ref().is_some_and(|own| same_equation(c, g, &own[i], &var_list)) {
+                            Fit::Carried(0.0)
+                        } else {
+                            Fit::Wrong(distance(gc, &expected_coeffs[i].0))
+                        }
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let matched = assign(&fits);
+    let mut used = vec![false; n];
+    for (k, item) in items.iter().enumerate() {
+        let Some((_, coeffs)) = &parsed[k] else { continue };
         let place = Place::Equation(k + 1);
-        let Some((gc, grest)) = coefficients(&g, &vars) else {
-            o.entry(
-                place,
-                Verdict::Incorrect,
-                String::new(),
-                item.text.clone(),
-                vec!["not_linear"],
-            );
-            o.feedback.push(format!(
-                "Equation {}: `{}` is not linear in the coordinates and their derivatives; the equations of small oscillations are (linearise about the equilibrium).",
-                k + 1,
-                item.text
-            ));
+        let Some((gc, grest)) = coeffs else {
+            o.entry(place, Verdict::Incorrect, "a linear equation".into(), &item.text, vec![Diagnosis::NotLinear]);
+            o.say(format!("Equation {}: `{}` is not linear in the coordinates and their derivatives {}; the equations of small oscillations are (linearise about the equilibrium).", k + 1, item.text, Diagnosis::NotLinear.tag()));
             continue;
         };
-        // the equation meant: the unused one sharing most non-zero coefficients
-        let target = (0..n).filter(|&i| !used[i]).max_by_key(|&i| {
-            coefficients(&c.scale.expand(&expected[i]), &vars).map_or(0, |(ec, _)| {
-                ec.iter()
-                    .zip(&gc)
-                    .filter(|(a, b)| !a.is_zero() && !b.is_zero())
-                    .count()
-            })
-        });
-        let Some(i) = target else {
-            o.entry(
-                place,
-                Verdict::Incorrect,
-                String::new(),
-                item.text.clone(),
-                vec!["extra_equation"],
-            );
-            o.feedback.push(format!(
-                "Equation {}: there are only {n} equations, one per coordinate.",
-                k + 1
-            ));
+        let Some(i) = matched[k] else {
+            o.entry(place, Verdict::Incorrect, format!("{n} equations"), &item.text, vec![Diagnosis::ExtraEquation]);
+            o.say(format!("Equation {}: there are only {n} equations, one per coordinate {}.", k + 1, Diagnosis::ExtraEquation.tag()));
             continue;
         };
         used[i] = true;
-        let e = c.scale.expand(&expected[i]);
-        let (ec, erest) = coefficients(&e, &vars).expect("M x'' + C x' + K x - f is linear");
-        // the factor the student's equation is scaled by: from the first shared term
-        // the scale that makes most coefficients agree (the first on a tie)
-        let candidates: Vec<RatFunc> = ec
-            .iter()
-            .zip(&gc)
-            .filter(|(a, b)| !a.is_zero() && !b.is_zero())
-            .filter_map(|(a, b)| b.div(a))
-            .collect();
-        let agreeing = |f: &RatFunc| {
-            ec.iter()
-                .zip(&gc)
-                .filter(|(a, b)| !a.is_zero() && b.div(f).is_some_and(|x| x == **a))
-                .count()
-        };
-        let factor = candidates
-            .iter()
-            .enumerate()
-            .max_by_key(|(i, f)| (agreeing(f), std::cmp::Reverse(*i)))
-            .map(|(_, f)| f.clone())
-            .unwrap_or_else(RatFunc::one);
-        let mut codes: Vec<&'static str> = Vec::new();
-        let mut notes = Vec::new();
-        let terms = ec
-            .iter()
-            .zip(&gc)
-            .zip(&vars)
-            .map(|((a, b), (_, name))| (a.clone(), b.clone(), name.clone()));
-        let rest = std::iter::once((erest, grest, "the force".to_string()));
-        for (ea, gb, name) in terms.chain(rest) {
-            let scaled = match gb.div(&factor) {
-                Some(s) => s,
-                None => continue,
-            };
-            if scaled == ea {
-                continue;
+        let shown = display::equation(&c.reference, &c.analysis.problem.coordinates, i);
+        match fits[k][i] {
+            Fit::Right => o.right += 1,
+            Fit::Carried(_) => {
+                o.carried_entry(place, shown.clone(), &item.text, &c.own_label);
+                o.say(format!("Equation {} follows from your {} (carried forward){}.", k + 1, c.own_label, hide(format!("; with the correct matrices it is {}", math(&shown)))));
             }
-            let d = difference(&c.scale, &scaled, &ea);
-            let what = if name == "the force" {
-                "the force term (the right-hand side)".to_string()
-            } else {
-                format!("the coefficient of {name}")
-            };
-            let note = match &d {
-                Some(Difference::MissingTerm(_)) if scaled.is_zero() => {
-                    format!("{what} is missing (expected `{}`)", text(&ea))
-                }
-                Some(Difference::ExtraTerm(_)) if ea.is_zero() => {
-                    format!("{what} should not be there (you have `{}`)", text(&scaled))
-                }
-                Some(d) => format!(
-                    "{what} is `{}`, expected `{}` ({})",
-                    text(&scaled),
-                    text(&ea),
-                    d.code()
-                ),
-                None => format!("{what} is `{}`, expected `{}`", text(&scaled), text(&ea)),
-            };
-            let code = match &d {
-                Some(d) => d.code(),
-                None => "wrong_value",
-            };
-            if !codes.contains(&code) {
-                codes.push(code);
-            }
-            notes.push(note);
+            _ => wrong_equation(c, &mut o, k, item, i, (gc, grest), &expected_coeffs[i], &vars, shown),
         }
-        let q = &c.analysis.problem.coordinates[i].name;
-        let scaled_by = if factor.is_one() {
-            String::new()
-        } else {
-            format!(" (your equation divided by `{}`)", text(&factor))
-        };
-        o.feedback.push(format!(
-            "Equation {} is the equation of {q}{scaled_by}, but {}. Expected `{} = 0`: Lagrange's equation for {q} collects the inertia, damping and spring forces acting on {q} itself and through its couplings.",
-            k + 1,
-            notes.join("; "),
-            text(&expected[i])
-        ));
-        o.entry(
-            place,
-            Verdict::Incorrect,
-            format!("{} = 0", text(&expected[i])),
-            item.text.clone(),
-            codes,
-        );
     }
-    let missing = n.saturating_sub(items.len());
-    if missing > 0 {
-        o.diagnose("missing_equation");
-        o.feedback.push(format!(
-            "There is one equation per coordinate ({}); {missing} of them {} missing.",
-            c.coordinates().join(", "),
-            if missing == 1 { "is" } else { "are" }
-        ));
+    for i in (0..n).filter(|&i| !used[i]) {
+        let shown = display::equation(&c.reference, &c.analysis.problem.coordinates, i);
+        o.entry(Place::Equation(i + 1), Verdict::Missing, shown.clone(), "", vec![Diagnosis::MissingEquation]);
+        o.say(format!("The equation of {} is missing {}{}.", c.coordinates()[i], Diagnosis::MissingEquation.tag(), hide(format!(": {}", math(&shown)))));
     }
     o
 }
 
-/// Lagrange's equation step by step, for each coordinate the answer gives.
-pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
-    let Given::Steps(coordinates) = given else {
-        return wrong_shape(
-            c,
-            given,
-            "one table per coordinate: [answers.lagrange.x1] with dT_dqdot = \"...\"",
-        );
+/// A wrong equation against the one it stands for, coefficient by coefficient.
+#[allow(clippy::too_many_arguments)]
+fn wrong_equation(
+    c: &Checker,
+    o: &mut Outcome,
+    k: usize,
+    item: &Item,
+    i: usize,
+    (gc, grest): (&[RatFunc], &RatFunc),
+    (ec, erest): &(Vec<RatFunc>, RatFunc),
+    vars: &[MotionVar],
+    shown: String,
+) {
+    let factor = scale_of(gc, ec);
+    let mut codes: Vec<Diagnosis> = Vec::new();
+    let mut notes = Vec::new();
+    let letter = |e: Energy| match e {
+        Energy::Kinetic => "M",
+        Energy::Dissipation => "C",
+        Energy::Potential => "K",
     };
-    let Some(derivation) = &c.analysis.system.derivation else {
-        let mut o = Outcome {
-            items: 1,
-            unmarkable: true,
-            ..Outcome::default()
-        };
-        o.feedback.push("This problem gives its matrices, not energies: there is no Lagrange derivation to check.".into());
-        return o;
-    };
-    let problem = &c.analysis.problem;
-    let main_steps = 4;
-    let mut o = Outcome {
-        items: coordinates.len() * main_steps,
-        ..Outcome::default()
-    };
-    for (name, span, steps) in coordinates {
-        let Some(i) = problem.coordinates.iter().position(|q| &q.name == name) else {
-            let (line, col) = c.file.line_col(span.start);
-            o.invalid = true;
-            o.feedback.push(format!(
-                "line {line}, column {col}: `{name}` is not a coordinate of the problem (they are {}).",
-                c.coordinates().join(", ")
-            ));
+    for (v, (e, g)) in vars.iter().zip(ec.iter().zip(gc)) {
+        let Some(scaled) = g.div(&factor) else { continue };
+        if scaled == *e {
             continue;
+        }
+        let what = format!("the coefficient of {} ({}{}{})", v.name, letter(v.energy), i + 1, v.coordinate + 1);
+        let case = Case {
+            scale: &c.scale,
+            given: scaled.clone(),
+            expected: e.clone(),
+            what: what.clone(),
+            shares: c.shares(v.energy, i, v.coordinate),
+            others: c.others(v.energy, i, v.coordinate),
+            modal: false,
         };
-        let terms = &derivation.terms[i];
-        for (step, item) in steps {
-            let expected = match step.as_str() {
-                "dT_dqdot" => &terms.momentum,
-                "d_dt_dT_dqdot" => &terms.momentum_rate,
-                "dT_dq" => &terms.kinetic_gradient,
-                "dU_dq" => &terms.potential_gradient,
-                "dD_dqdot" => &terms.dissipation_gradient,
-                _ => &terms.force,
-            };
-            if !matches!(
-                step.as_str(),
-                "dT_dqdot" | "d_dt_dT_dqdot" | "dT_dq" | "dU_dq"
-            ) {
-                o.items += 1;
+        let finding = diagnose(&case);
+        notes.push(note(&what, &scaled, e, finding.as_ref().map(|f| (f.code, f.why.as_str()))));
+        if let Some(f) = finding {
+            if !codes.contains(&f.code) {
+                codes.push(f.code);
             }
-            let reads = STEPS
-                .iter()
-                .find(|(s, _)| s == step)
-                .map_or("", |(_, r)| r)
-                .replace('q', name);
-            let place = Place::Step {
-                equation: i + 1,
-                coordinate: name.clone(),
-                step: step.clone(),
+        }
+    }
+    if let Some(scaled) = grest.div(&factor) {
+        if scaled != *erest {
+            // the force is on the right: - f
+            let (g, e) = (scaled.neg(), erest.neg());
+            let what = "the force (the right-hand side)".to_string();
+            let case = Case {
+                scale: &c.scale,
+                given: g.clone(),
+                expected: e.clone(),
+                what: what.clone(),
+                shares: Vec::new(),
+                others: Vec::new(),
+                modal: false,
             };
-            match c.parse(item, Symbols::Motion) {
-                Err(e) => o.unreadable(
-                    place,
-                    text(expected),
-                    item.text.clone(),
-                    format!("{reads} does not read as an expression: {}.", e.text()),
-                ),
-                Ok(g) if c.scale.expand(&g) == c.scale.expand(expected) => o.right += 1,
-                Ok(g) => {
-                    let d = difference(&c.scale, &g, expected);
-                    let why = match (&d, step.as_str()) {
-                        (Some(Difference::Factor(r)), "dT_dqdot" | "dU_dq" | "dD_dqdot") if r == "2" || r == "1/2" => {
-                            " The derivative of 1/2*m*v^2 by v is m*v: the 1/2 cancels against the exponent 2.".to_string()
-                        }
-                        (_, "d_dt_dT_dqdot") => format!(
-                            " Differentiate dT/d{name}' in time, every coordinate and velocity in it by the chain rule."
-                        ),
-                        (_, "dT_dq") => " dT/dq is zero unless the kinetic energy depends on the coordinate itself (an angle in a velocity, a moving length).".to_string(),
-                        _ => String::new(),
-                    };
-                    let code = d.as_ref().map(Difference::code);
-                    o.feedback.push(format!(
-                        "{reads} for {name}: you wrote `{}`, expected `{}`{}.{why}",
-                        item.text,
-                        text(expected),
-                        code.map(|c| format!(" (diagnosis `{c}`)"))
-                            .unwrap_or_default()
-                    ));
-                    o.entry(
-                        place,
-                        Verdict::Incorrect,
-                        text(expected),
-                        item.text.clone(),
-                        code.into_iter().collect(),
-                    );
+            let finding = diagnose(&case);
+            notes.push(note(&what, &g, &e, finding.as_ref().map(|f| (f.code, f.why.as_str()))));
+            if let Some(f) = finding {
+                if !codes.contains(&f.code) {
+                    codes.push(f.code);
                 }
             }
         }
     }
-    let given_main: usize = coordinates
-        .iter()
-        .map(|(_, _, s)| {
-            s.iter()
-                .filter(|(n, _)| {
-                    matches!(n.as_str(), "dT_dqdot" | "d_dt_dT_dqdot" | "dT_dq" | "dU_dq")
-                })
-                .count()
-        })
-        .sum();
-    if given_main < coordinates.len() * main_steps {
-        o.feedback.push(format!(
-            "Steps missing: each coordinate needs dT/dq', d/dt(dT/dq'), dT/dq and dU/dq ({} of {} given).",
-            given_main,
-            coordinates.len() * main_steps
-        ));
-        o.diagnose("missing_step");
+    let q = &c.analysis.problem.coordinates[i].name;
+    let scaled_by = if factor.is_one() {
+        String::new()
+    } else {
+        format!(" (your equation divided by `{}`)", text(&factor))
+    };
+    o.say(format!(
+        "Equation {} is the equation of {q}{scaled_by}, but {}.{} Lagrange's equation for {q} collects the inertia, damping and spring forces acting on {q} itself and through its couplings.",
+        k + 1,
+        super::diagnoses::and_list(&notes),
+        hide(format!(" Expected {}.", math(&shown)))
+    ));
+    o.entry(Place::Equation(k + 1), Verdict::Incorrect, shown, &item.text, codes);
+}
+
+/// One coefficient that differs: what it is, what it should be, and why.
+fn note(what: &str, given: &RatFunc, expected_value: &RatFunc, finding: Option<(Diagnosis, &str)>) -> String {
+    let body = if given.is_zero() {
+        format!("{what} is missing{}", hide(format!(" (it is {})", math(text(expected_value)))))
+    } else if expected_value.is_zero() {
+        format!("{what} should not be there (you have `{}`)", text(given))
+    } else {
+        format!("{what} is `{}`{}", text(given), expected(text(expected_value)))
+    };
+    match finding {
+        Some((code, why)) => format!("{body} {}: {}", code.tag(), lower(why.trim_end_matches('.'))),
+        None => body,
     }
-    let absent: Vec<&str> = problem
-        .coordinates
-        .iter()
-        .filter(|q| coordinates.iter().all(|(n, _, _)| n != &q.name))
-        .map(|q| q.name.as_str())
-        .collect();
-    if !absent.is_empty() && !coordinates.is_empty() {
-        o.feedback.push(format!(
-            "Not checked: the steps for {} (not given).",
-            absent.join(", ")
-        ));
+}
+
+fn lower(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) if !s.starts_with("K") && !s.starts_with("M") && !s.starts_with("C") => f.to_lowercase().chain(c).collect(),
+        _ => s.to_string(),
     }
-    o
 }

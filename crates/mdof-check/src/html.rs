@@ -3,13 +3,15 @@
 //! entry, the expressions in MathML (through `report::render::html`), everything from the
 //! answer file escaped.
 
-use super::render::{marks, place, score};
-use super::{part_title, Entry, Report};
+use super::message::{pieces, Piece};
+use super::render::{marks, score};
+use super::report::{Entry, Report, Reveal};
 use mdof_report::block::{Block, Inline, Table};
 use mdof_report::math::{self, op, Math, Op};
 use mdof_report::render::html::{escape, Html};
 
-/// The feedback as an HTML fragment, numbers to `digits` significant figures.
+/// The feedback as an HTML fragment, numbers to `digits` significant figures, under the
+/// report's reveal policy.
 pub fn html(r: &Report, digits: usize) -> String {
     let h = Html { digits };
     let mut out = String::from("<section id=\"feedback\">\n<h2>Feedback</h2>\n");
@@ -22,19 +24,17 @@ pub fn html(r: &Report, digits: usize) -> String {
         let score = score(p);
         out.push_str(&format!(
             "<section class=\"part {verdict}\" data-part=\"{part}\" data-verdict=\"{verdict}\">\n<h3>{title}: <span class=\"verdict\">{shown}</span> <span class=\"marks\">{score}</span></h3>\n",
-            part = escape(p.part),
+            part = escape(p.part.name()),
             verdict = p.verdict.name(),
-            title = escape(&capitalised(part_title(p.part))),
+            title = escape(&capitalised(p.part.title())),
             shown = p.verdict.name().replace('_', " "),
         ));
         let mut blocks = Vec::new();
-        if !p.feedback.is_empty() {
-            blocks.push(Block::Bullets(
-                p.feedback.iter().map(|f| message(f)).collect(),
-            ));
+        if !p.raw.is_empty() {
+            blocks.push(Block::Bullets(p.raw.iter().map(|f| message(f)).collect()));
         }
         if !p.entries.is_empty() {
-            blocks.push(Block::Table(entries(&p.entries)));
+            blocks.push(Block::Table(entries(&p.entries, r.reveal)));
         }
         out.push_str(&h.blocks(&blocks));
         out.push_str("</section>\n");
@@ -50,25 +50,18 @@ fn capitalised(s: &str) -> String {
         .unwrap_or_default()
 }
 
-/// A feedback message: its `code spans` as formulas where they are expressions (a
-/// diagnosis code stays code).
-fn message(text: &str) -> Vec<Inline> {
-    let mut out = Vec::new();
-    for (i, s) in text.split('`').enumerate() {
-        if s.is_empty() {
-            continue;
-        }
-        let after_diagnosis =
-            matches!(out.last(), Some(Inline::Text(t)) if t.ends_with("diagnosis "));
-        out.push(if i % 2 == 0 {
-            Inline::Text(s.to_string())
-        } else if after_diagnosis {
-            Inline::Code(s.to_string())
-        } else {
-            formula(s).map_or_else(|| Inline::Code(s.to_string()), Inline::Math)
-        });
-    }
-    out
+/// A feedback message: its formulas (expected values) in MathML where they read as
+/// expressions, what is typed (the student's entries, codes, the text to type) as code.
+fn message(raw: &str) -> Vec<Inline> {
+    pieces(raw)
+        .into_iter()
+        .filter(|p| !matches!(p, Piece::Text(t) if t.is_empty()))
+        .map(|p| match p {
+            Piece::Text(t) => Inline::Text(t.to_string()),
+            Piece::Typed(t) => Inline::Code(t.to_string()),
+            Piece::Math(t) => formula(t).map_or_else(|| Inline::Code(t.to_string()), Inline::Math),
+        })
+        .collect()
 }
 
 /// An entry as a formula: an expression, an equation (`a = b`), or a number with a unit
@@ -108,36 +101,53 @@ fn expression(text: &str) -> Option<Math> {
     })
 }
 
-/// The flagged entries: where, verdict, what the student wrote, what was expected, why.
-fn entries(list: &[Entry]) -> Table {
-    let cell = |s: &str| -> Vec<Inline> {
-        if s.is_empty() {
-            return vec![Inline::Text("—".into())];
-        }
-        vec![formula(s).map_or_else(|| Inline::Code(s.to_string()), Inline::Math)]
-    };
+/// The flagged entries: where, verdict, what the student wrote (as typed), what was
+/// expected (as a formula; left out when the reveal policy hides it), why.
+fn entries(list: &[Entry], reveal: Reveal) -> Table {
     let text = |s: String| vec![Inline::Text(s)];
+    let typed = |s: &str| -> Vec<Inline> {
+        if s.is_empty() {
+            text("—".into())
+        } else {
+            vec![Inline::Code(s.to_string())]
+        }
+    };
+    let formula_cell = |s: Option<&str>| -> Vec<Inline> {
+        match s {
+            None | Some("") => text("—".into()),
+            Some(s) => vec![formula(s).map_or_else(|| Inline::Code(s.to_string()), Inline::Math)],
+        }
+    };
+    let shows_expected = reveal == Reveal::Answers;
+    let shows_diagnosis = reveal != Reveal::Verdicts;
+    let mut header = vec!["entry", "verdict", "you wrote"];
+    if shows_expected {
+        header.push("expected");
+    }
+    if shows_diagnosis {
+        header.push("diagnosis");
+    }
     Table {
-        header: ["entry", "verdict", "you wrote", "expected", "diagnosis"]
-            .map(|h| text(h.to_string()))
-            .to_vec(),
+        header: header.into_iter().map(|h| text(h.to_string())).collect(),
         rows: list
             .iter()
             .map(|e| {
-                vec![
-                    text(place(&e.place)),
+                let mut row = vec![
+                    text(e.place.words()),
                     text(e.verdict.name().replace('_', " ")),
-                    cell(&e.given),
-                    cell(&e.expected),
-                    if e.diagnosis.is_empty() {
+                    typed(&e.given),
+                ];
+                if shows_expected {
+                    row.push(formula_cell(e.expected.as_deref()));
+                }
+                if shows_diagnosis {
+                    row.push(if e.diagnosis.is_empty() {
                         text("—".into())
                     } else {
-                        e.diagnosis
-                            .iter()
-                            .map(|d| Inline::Code(d.to_string()))
-                            .collect()
-                    },
-                ]
+                        e.diagnosis.iter().map(|d| Inline::Code(d.code().to_string())).collect()
+                    });
+                }
+                row
             })
             .collect(),
     }
@@ -154,10 +164,12 @@ mod tests {
         assert!(matches!(formula("1.581 Hz"), Some(Math::Row(_))));
         assert!(formula("M*").is_none());
         assert!(formula("a = b = c").is_none());
-        let m = message("you wrote `M`, expected `2*M` (diagnosis `factor`)");
+        let m = message(&format!("you wrote `M`{} (diagnosis `factor`)", super::super::message::expected("2*M")));
         assert_eq!(m.len(), 7, "{m:?}");
-        assert!(matches!(m[1], Inline::Math(_)));
-        assert!(matches!(m[3], Inline::Math(_)));
+        assert!(matches!(&m[1], Inline::Code(c) if c == "M"), "the student's entry as typed");
+        assert!(matches!(m[3], Inline::Math(_)), "the expected value a formula");
         assert!(matches!(&m[5], Inline::Code(c) if c == "factor"));
+        let hint = message("write `2*M`, not `2M`");
+        assert!(matches!(&hint[1], Inline::Code(c) if c == "2*M"), "the text to type as typed");
     }
 }

@@ -1,182 +1,159 @@
 //! The mass, stiffness and damping matrices, entry by entry: each wrong entry named with
-//! what was expected, why (the second derivative of the energy it comes from), and
+//! what was expected and what it is made of — the springs, masses, dampers and gravity terms
+//! that contribute to it (`the spring k between x2 and x3 is missing from K22`) — and
 //! whether the student's matrix is symmetric.
 
-use super::compare::{difference, is_number, number, text, Difference};
-use super::{wrong_shape, Checker, Outcome, Place, Symbols, Verdict};
-use crate::answers::Given;
+use super::answers::Given;
+use super::checker::{Checker, Symbols};
+use super::compare::text;
+use super::diagnoses::{diagnose, Case, Diagnosis};
+use super::display;
+use super::message::{expected, hide, math};
+use super::outcome::Outcome;
+use super::report::{Place, Verdict};
+use super::wrong_shape;
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
+use mdof_input::marking::Part;
 use mdof_input::schema::System;
+use mdof_model::mechanics::contributions::Energy;
 
-struct Kind {
-    /// "M", "K", "C".
-    letter: &'static str,
-    /// "T", "U", "D".
-    energy: &'static str,
-    /// Whether the derivatives are by velocities.
-    by_velocity: bool,
-}
-
-fn kind(part: &str) -> Kind {
+/// The letter, the energy and whether by velocities, of a matrix part.
+fn kind(part: Part) -> (&'static str, Energy, bool) {
     match part {
-        "mass_matrix" => Kind {
-            letter: "M",
-            energy: "T",
-            by_velocity: true,
-        },
-        "damping_matrix" => Kind {
-            letter: "C",
-            energy: "D",
-            by_velocity: true,
-        },
-        _ => Kind {
-            letter: "K",
-            energy: "U",
-            by_velocity: false,
-        },
+        Part::MassMatrix => ("M", Energy::Kinetic, true),
+        Part::DampingMatrix => ("C", Energy::Dissipation, true),
+        _ => ("K", Energy::Potential, false),
     }
 }
 
 /// Check a matrix answer; the student's matrix when every entry parses and the size is right.
-pub(super) fn check(c: &Checker, part: &str, given: &Given) -> (Outcome, Option<Matrix>) {
+pub(super) fn check(c: &Checker, part: Part, given: &Given) -> (Outcome, Option<Matrix>) {
     let reference = &c.reference;
-    let expected = match part {
-        "mass_matrix" => &reference.mass,
-        "damping_matrix" => &reference.damping,
+    let expected_matrix = match part {
+        Part::MassMatrix => &reference.mass,
+        Part::DampingMatrix => &reference.damping,
         _ => &reference.stiffness,
     };
-    let n = expected.rows();
+    let n = expected_matrix.rows();
+    let (letter, _, _) = kind(part);
     let rows = match given {
         Given::Rows(r) => r,
         _ => {
-            return (
-                wrong_shape(
-                    c,
-                    given,
-                    &format!("a matrix: {n} rows of {n} entries, e.g. [[\"a\", 0], [0, \"b\"]]"),
-                ),
-                None,
-            )
+            let needs = format!("a matrix: {n} rows of {n} entries, e.g. [[\"a\", 0], [0, \"b\"]]");
+            return (wrong_shape(c, given, &needs), None);
         }
     };
-    let k = kind(part);
-    let mut o = Outcome {
-        items: n * n,
-        ..Outcome::default()
-    };
+    let mut o = Outcome::of(n * n);
+    o.per_entry = true;
     if rows.len() != n || rows.iter().any(|r| r.len() != n) {
         let shape: Vec<String> = rows.iter().map(|r| r.len().to_string()).collect();
         o.unmarkable = true;
-        o.feedback.push(format!(
-            "The system has {n} coordinates ({}), so [{}] is {n} × {n}; your matrix has {} rows of {} entries.",
+        o.say(format!(
+            "The system has {n} coordinates ({}), so [{letter}] is {n} × {n}; your matrix has {} rows of {} entries.",
             c.coordinates().join(", "),
-            k.letter,
             rows.len(),
             shape.join(", ")
         ));
-        o.diagnose("size");
+        let given_shape = format!("{} rows", rows.len());
+        o.entry(Place::Item("matrix".into()), Verdict::Incorrect, format!("{n} × {n}"), &given_shape, vec![Diagnosis::Size]);
         return (o, None);
     }
-    let size = (0..n)
-        .flat_map(|i| (0..n).map(move |j| (i, j)))
-        .filter_map(|(i, j)| c.scale.value(expected.get(i, j)))
-        .fold(0.0f64, |a, x| a.max(x.abs()));
     let mut cells: Vec<Vec<Option<RatFunc>>> = vec![vec![None; n]; n];
-    let mut wrong: Vec<(usize, usize, Option<Difference>)> = Vec::new();
+    let mut wrong: Vec<(usize, usize)> = Vec::new();
     for (i, row) in rows.iter().enumerate() {
         for (j, item) in row.iter().enumerate() {
-            let place = Place::Entry {
-                row: i + 1,
-                col: j + 1,
-            };
+            let place = Place::Entry { row: i + 1, col: j + 1 };
+            let e = expected_matrix.get(i, j);
             match c.parse(item, Symbols::Values) {
-                Err(e) => {
+                Err(err) => {
                     o.wrong += 1;
-                    o.unreadable(
-                        place,
-                        text(expected.get(i, j)),
-                        item.text.clone(),
-                        format!(
-                            "Entry ({}, {}) does not read as an expression: {}.",
-                            i + 1,
-                            j + 1,
-                            e.text()
-                        ),
-                    );
+                    let shown = display::value(&c.scale, e, &item.text, false, &entry_name(letter, i, j));
+                    o.unreadable(place, shown, &item.text, format!("Entry ({}, {}) does not read as an expression: {}.", i + 1, j + 1, err.text()));
                 }
                 Ok(g) => {
-                    let e = expected.get(i, j);
-                    if c.scale.equal(&g, e, size).is_some() {
+                    if same(c, &g, e, expected_matrix) {
                         o.right += 1;
                     } else {
-                        let d = difference(&c.scale, &g, e);
-                        let codes = d.iter().map(Difference::code).collect();
-                        o.entry(place, Verdict::Incorrect, text(e), item.text.clone(), codes);
-                        wrong.push((i, j, d));
+                        wrong.push((i, j));
                     }
                     cells[i][j] = Some(g);
                 }
             }
         }
     }
-    // a symmetric pair wrong in the same way is one mistake
-    for &(i, j, _) in &wrong {
-        let pair_counted = i > j && wrong.iter().any(|&(a, b, _)| a == j && b == i);
-        if !pair_counted {
+    for &(i, j) in &wrong {
+        let g = cells[i][j].clone().unwrap_or_else(RatFunc::zero);
+        let pair = i > j && wrong.contains(&(j, i)) && cells[j][i].as_ref().map(|x| c.scale.expand(x)) == Some(c.scale.expand(&g));
+        if !pair {
             o.wrong += 1;
         }
-    }
-    for (i, j, d) in &wrong {
-        if i > j && wrong.iter().any(|(a, b, _)| a == j && b == i) {
-            continue;
+        let item = &rows[i][j];
+        let (codes, message) = explain(c, part, i, j, &item.text, &g);
+        if !pair {
+            o.say(message);
         }
-        let g = &rows[*i][*j].text;
-        o.feedback
-            .push(explain(c, &k, *i, *j, g, expected.get(*i, *j), d.as_ref()));
+        let shown = display::value(&c.scale, expected_matrix.get(i, j), &item.text, display::numeric(Some(&g)), &entry_name(letter, i, j));
+        o.entry(Place::Entry { row: i + 1, col: j + 1 }, Verdict::Incorrect, shown, &item.text, codes);
     }
-    let complete: Option<Vec<Vec<RatFunc>>> =
-        cells.into_iter().map(|r| r.into_iter().collect()).collect();
+    let complete: Option<Vec<Vec<RatFunc>>> = cells.into_iter().map(|r| r.into_iter().collect()).collect();
     let matrix = complete.map(Matrix::from_rows);
     if let Some(m) = &matrix {
-        let asymmetric: Vec<(usize, usize)> = (0..n)
-            .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
-            .filter(|&(i, j)| c.scale.expand(m.get(i, j)) != c.scale.expand(m.get(j, i)))
-            .collect();
-        if let Some(&(i, j)) = asymmetric.first() {
-            o.diagnose("not_symmetric");
-            for e in o.entries.iter_mut() {
-                if matches!(e.place, Place::Entry { row, col } if (row, col) == (i + 1, j + 1) || (row, col) == (j + 1, i + 1))
-                {
-                    e.diagnosis.push("not_symmetric");
-                }
-            }
-            let (qi, qj) = (coordinate(c, i, false), coordinate(c, j, false));
-            o.feedback.push(format!(
-                "Your [{l}] is not symmetric: entry ({a}, {b}) is `{x}` but ({b}, {a}) is `{y}`. [{l}] is the matrix of second derivatives of {en}, and ∂²{en}/∂{qi}∂{qj} = ∂²{en}/∂{qj}∂{qi}, so {l}{a}{b} = {l}{b}{a} always (Maxwell's reciprocity for the stiffness).",
-                l = k.letter,
-                en = k.energy,
-                a = i + 1,
-                b = j + 1,
-                x = rows[i][j].text,
-                y = rows[j][i].text,
-            ));
-        }
+        symmetry(c, part, m, rows, &mut o);
     }
     if !wrong.is_empty() && o.right > 0 {
-        o.feedback.push("The other entries are right.".into());
+        o.say("The other entries are right.");
     }
     (o, matrix)
 }
 
+/// Whether an entry is right: exactly, or at the values for a number.
+fn same(c: &Checker, g: &RatFunc, e: &RatFunc, m: &Matrix) -> bool {
+    let size = (0..m.rows())
+        .flat_map(|i| (0..m.cols()).map(move |j| (i, j)))
+        .filter_map(|(i, j)| c.scale.value(m.get(i, j)))
+        .fold(0.0f64, |a, x| a.max(x.abs()));
+    c.scale.equal(g, e, size).is_some()
+}
+
+/// `K12`.
+pub(crate) fn entry_name(letter: &str, i: usize, j: usize) -> String {
+    format!("{letter}{}{}", i + 1, j + 1)
+}
+
+/// The symmetry of the student's matrix: an entry (i, j) different from (j, i) named.
+fn symmetry(c: &Checker, part: Part, m: &Matrix, rows: &[Vec<super::answers::Item>], o: &mut Outcome) {
+    let (letter, energy, by_velocity) = kind(part);
+    let n = m.rows();
+    let asymmetric = (0..n)
+        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+        .find(|&(i, j)| c.scale.expand(m.get(i, j)) != c.scale.expand(m.get(j, i)));
+    let Some((i, j)) = asymmetric else { return };
+    for e in o.entries.iter_mut() {
+        if matches!(e.place, Place::Entry { row, col } if (row, col) == (i + 1, j + 1) || (row, col) == (j + 1, i + 1)) {
+            e.diagnosis.push(Diagnosis::NotSymmetric);
+        }
+    }
+    if !o.names(Diagnosis::NotSymmetric) {
+        // both entries right? then one of them was not flagged: flag the pair
+        let (x, y) = (&rows[i][j].text, &rows[j][i].text);
+        o.entry(Place::Entry { row: i + 1, col: j + 1 }, Verdict::Incorrect, y.clone(), x, vec![Diagnosis::NotSymmetric]);
+    }
+    let (qi, qj) = (coordinate(c, i, by_velocity), coordinate(c, j, by_velocity));
+    o.say(format!(
+        "Your [{letter}] is not symmetric {}: entry ({a}, {b}) is `{x}` but ({b}, {a}) is `{y}`. [{letter}] is the matrix of second derivatives of {en}, and ∂²{en}/∂{qi}∂{qj} = ∂²{en}/∂{qj}∂{qi}, so {letter}{a}{b} = {letter}{b}{a} always (Maxwell's reciprocity for the stiffness).",
+        Diagnosis::NotSymmetric.tag(),
+        en = energy.letter(),
+        a = i + 1,
+        b = j + 1,
+        x = rows[i][j].text,
+        y = rows[j][i].text,
+    ));
+}
+
 /// The coordinate (or its velocity) of index i, as written.
 fn coordinate(c: &Checker, i: usize, velocity: bool) -> String {
-    let name = c
-        .analysis
-        .problem
-        .coordinates
-        .get(i)
-        .map_or("q", |q| q.name.as_str());
+    let name = c.analysis.problem.coordinates.get(i).map_or("q", |q| q.name.as_str());
     if velocity {
         format!("{name}'")
     } else {
@@ -184,81 +161,52 @@ fn coordinate(c: &Checker, i: usize, velocity: bool) -> String {
     }
 }
 
-/// Why an entry is what it is, and what the mistake was.
-fn explain(
-    c: &Checker,
-    k: &Kind,
-    i: usize,
-    j: usize,
-    given: &str,
-    expected: &RatFunc,
-    d: Option<&Difference>,
-) -> String {
-    let e = text(expected);
-    let (qi, qj) = (
-        coordinate(c, i, k.by_velocity),
-        coordinate(c, j, k.by_velocity),
-    );
-    let entry = format!("{}{}{}", k.letter, i + 1, j + 1);
-    let definition = if i == j {
-        format!("{entry} = ∂²{}/∂{qi}² = `{e}`", k.energy)
+/// A wrong entry's diagnosis and message: what it is made of, what was left out or changed.
+fn explain(c: &Checker, part: Part, i: usize, j: usize, given_text: &str, g: &RatFunc) -> (Vec<Diagnosis>, String) {
+    let (letter, energy, by_velocity) = kind(part);
+    let e = match part {
+        Part::MassMatrix => c.reference.mass.get(i, j),
+        Part::DampingMatrix => c.reference.damping.get(i, j),
+        _ => c.reference.stiffness.get(i, j),
+    };
+    let name = entry_name(letter, i, j);
+    let case = Case {
+        scale: &c.scale,
+        given: c.scale.expand(g),
+        expected: c.scale.expand(e),
+        what: name.clone(),
+        shares: c.shares(energy, i, j),
+        others: c.others(energy, i, j),
+        modal: false,
+    };
+    let finding = diagnose(&case);
+    let (qi, qj) = (coordinate(c, i, by_velocity), coordinate(c, j, by_velocity));
+    let en = energy.letter();
+    let definition = if matches!(c.analysis.problem.system, System::Matrices(_)) {
+        format!("the problem gives [{letter}]")
+    } else if i == j {
+        format!("{name} = ∂²{en}/∂{qi}²")
     } else {
-        format!("{entry} = ∂²{}/∂{qi}∂{qj} = `{e}`", k.energy)
+        format!("{name} = ∂²{en}/∂{qi}∂{qj}")
     };
-    let from_energy = !matches!(c.analysis.problem.system, System::Matrices(_));
-    let at_values = if is_number(expected) {
-        None
-    } else {
-        c.scale.value(expected)
-    };
-    let head = format!(
-        "Entry ({}, {}): you wrote `{given}`, expected `{e}`{}",
-        i + 1,
-        j + 1,
-        at_values.map_or_else(String::new, |v| format!(" = {}", number(v)))
-    );
-    let positive = c.scale.at_point(expected).is_some_and(|x| x > 0.0);
-    let why = match d {
-        Some(Difference::Sign) if i != j && k.letter == "K" && !positive => format!(
-            "a coupling term with the wrong sign. The spring between {qi} and {qj} is stretched by their difference, so displacing {qj} alone pulls {qi} the same way and the force needed to hold {qi} still is opposite to it: {definition} is negative."
-        ),
-        Some(Difference::Sign) if i != j && k.letter == "C" && !positive => format!(
-            "a coupling term with the wrong sign. A damper between {qi} and {qj} resists their relative velocity, so a velocity of {qj} alone drags {qi} along and the force holding {qi} is opposite: {definition} is negative."
-        ),
-        Some(Difference::Sign) if i == j => format!(
-            "the sign. A diagonal entry is what {qi} itself feels and is positive: {definition}."
-        ),
-        Some(Difference::Sign) => format!("the sign of this coupling term: {definition}."),
-        Some(Difference::Factor(r)) if i == j && from_energy => {
-            let hint = if r == "2" || r == "1/2" {
-                " A factor of 2 usually comes from the 1/2 of the energy, which the second derivative cancels: it must be neither kept nor doubled."
-            } else {
-                ""
-            };
-            format!("a factor of {r}. {} holds the term `1/2*({e})*{qi}^2`, so {definition}.{hint}", k.energy)
-        }
-        Some(Difference::Factor(r)) if (r == "2" || r == "1/2") && from_energy => format!(
-            "a factor of {r}. {definition}: the 1/2 of the energy ({} = 1/2 ...) is cancelled by the second derivative, so it must be neither kept nor doubled.",
-            k.energy
-        ),
-        Some(Difference::Factor(r)) => format!("a factor of {r}: {definition}."),
-        Some(Difference::MissingTerm(t)) if i == j && k.letter == "K" => format!(
-            "a missing term. {entry} collects every spring that {qi} stretches, so it is `{e}`; you left out `{}`.",
-            t.join("`, `")
-        ),
-        Some(Difference::MissingTerm(t)) if i == j && k.letter == "M" => format!(
-            "a missing term. {entry} collects all the inertia that moves with {qi}, so it is `{e}`; you left out `{}`.",
-            t.join("`, `")
-        ),
-        Some(Difference::MissingTerm(t)) => format!("a missing term: {definition}; you left out `{}`.", t.join("`, `")),
-        Some(Difference::ExtraTerm(t)) => format!(
-            "`{}` does not belong here: {definition}.",
-            t.join("`, `")
-        ),
-        None => format!("{definition}."),
-    };
-    let code = d
-        .map(|d| format!(" (diagnosis `{}`)", d.code()))
+    let shown = display::value(&c.scale, e, given_text, display::numeric(Some(g)), &name);
+    let value = c
+        .scale
+        .value(e)
+        .filter(|_| !super::compare::is_number(e) && !display::numeric(Some(g)))
+        .map(|v| hide(format!(" = {}", display::number_at(v, 4))))
         .unwrap_or_default();
-    format!("{head}{code} — {why}")
+    let head = format!("Entry ({}, {}): you wrote `{given_text}`{}{value}", i + 1, j + 1, expected(&shown));
+    match finding {
+        Some(f) => {
+            let positive = i == j && f.code == Diagnosis::Sign && case.shares.len() <= 1;
+            let extra = if positive {
+                format!(" A diagonal entry is what {qi} itself feels, and it is positive: {definition}.")
+            } else {
+                String::new()
+            };
+            (vec![f.code], format!("{head} {} — {}.{extra}", f.code.tag(), f.clause()))
+        }
+        None => (Vec::new(), format!("{head} — {definition}{}.", hide(format!(" = {}", math(text(e)))))),
+    }
 }

@@ -1,6 +1,8 @@
 //! The solutions an answer is checked against: the problem's own (from its analysis), and
 //! for error carried forward the eigen-solution of the student's own matrices (analysed as a
-//! problem built from them) or the roots of the student's own frequency equation.
+//! problem built from them) or the roots of the student's own frequency equation. Each mode
+//! also in numbers at a point (the values, 1 for a parameter without one), so that a value
+//! verified exactly is told apart from the other modes.
 
 use super::compare::{real_roots, Scale};
 use mdof_algebra::calculus::try_substitute;
@@ -9,6 +11,7 @@ use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{print, RatFunc, Var};
 use mdof_analysis::{analyse, Lumped};
 use mdof_input::schema::Problem;
+use mdof_model::modal::eigen::{self, Dense, Scaling};
 use std::collections::HashMap;
 
 /// One mode of a solution.
@@ -18,11 +21,25 @@ pub(crate) struct ModeRef {
     pub(crate) lambda: Option<RatFunc>,
     /// At the parameter values, exactly.
     pub(crate) lambda_value: Option<RatFunc>,
+    /// In numbers at the values.
     pub(crate) lambda_number: Option<f64>,
+    /// In numbers at the point (the values, 1 for a parameter without one).
+    pub(crate) point: Option<f64>,
     /// The mode shape in the parameters (or at the values), and as numbers.
     pub(crate) shape: Option<Vec<RatFunc>>,
+    /// In numbers at the values.
     pub(crate) shape_number: Option<Vec<f64>>,
+    /// In numbers at the point, largest component 1.
+    pub(crate) shape_point: Option<Vec<f64>>,
+    /// lambda = 0.
     pub(crate) rigid: bool,
+}
+
+impl ModeRef {
+    /// The exact eigenvalue: in the parameters, else at the values.
+    pub(crate) fn exact(&self) -> Option<&RatFunc> {
+        self.lambda.as_ref().or(self.lambda_value.as_ref())
+    }
 }
 
 /// M, C, K and f, and the modes, of one solution.
@@ -32,7 +49,9 @@ pub(crate) struct Solution {
     pub(crate) stiffness: Matrix,
     pub(crate) damping: Matrix,
     pub(crate) forces: Vec<RatFunc>,
+    /// det(K - lambda M) in the parameters, expanded.
     pub(crate) characteristic: Option<RatFunc>,
+    /// The same at the values.
     pub(crate) valued_characteristic: Option<RatFunc>,
     pub(crate) modes: Vec<ModeRef>,
     /// The exact parameter values (for M and K at the values).
@@ -42,7 +61,7 @@ pub(crate) struct Solution {
 impl Solution {
     pub(crate) fn of(a: &Lumped) -> Solution {
         let lin = &a.system.linear;
-        let modes = a
+        let mut modes: Vec<ModeRef> = a
             .modes
             .iter()
             .map(|m| ModeRef {
@@ -55,6 +74,7 @@ impl Solution {
                         .cloned()
                 }),
                 lambda_number: m.eigenvalue.numeric,
+                point: None,
                 shape: m
                     .shape
                     .symbolic
@@ -62,9 +82,14 @@ impl Solution {
                     .or_else(|| m.unit_shape.clone())
                     .or_else(|| m.shape.at_values.clone()),
                 shape_number: m.shape.numeric.clone(),
+                shape_point: None,
                 rigid: m.rigid,
             })
             .collect();
+        let numeric = &a.values.numeric;
+        at_point(&mut modes, &lin.mass, &lin.stiffness, &|v| {
+            Some(numeric.get(&v).copied().unwrap_or(1.0))
+        });
         Solution {
             mass: lin.mass.clone(),
             stiffness: lin.stiffness.clone(),
@@ -112,11 +137,12 @@ impl Solution {
         f.symbols().iter().any(|v| self.values.contains_key(v))
     }
 
-    /// The largest eigenvalue's magnitude, for comparing a zero eigenvalue.
+    /// The largest eigenvalue's magnitude (at the values, else at the point), for
+    /// comparing a zero eigenvalue.
     pub(crate) fn lambda_size(&self) -> f64 {
         self.modes
             .iter()
-            .filter_map(|m| m.lambda_number)
+            .filter_map(|m| m.lambda_number.or(m.point))
             .fold(0.0, |a: f64, l| a.max(l.abs()))
     }
 
@@ -161,17 +187,23 @@ impl Solution {
     pub(crate) fn roots_of(&self, polynomial: &RatFunc, lambda: Var, scale: &Scale) -> Solution {
         let mut modes = Vec::new();
         let f = factor(polynomial, lambda);
+        let mode = |lambda: Option<RatFunc>, number: Option<f64>, point: Option<f64>| ModeRef {
+            rigid: lambda.as_ref().is_some_and(RatFunc::is_zero) || number == Some(0.0),
+            lambda,
+            lambda_value: None,
+            lambda_number: number,
+            point,
+            shape: None,
+            shape_number: None,
+            shape_point: None,
+        };
         for (root, multiplicity) in f.exact_roots() {
             for _ in 0..multiplicity {
-                let number = scale.value(&root);
-                modes.push(ModeRef {
-                    lambda: Some(root.clone()),
-                    lambda_value: None,
-                    lambda_number: number,
-                    shape: None,
-                    shape_number: None,
-                    rigid: root.is_zero(),
-                });
+                modes.push(mode(
+                    Some(root.clone()),
+                    scale.value(&root),
+                    scale.at_point(&root),
+                ));
             }
         }
         let degree = polynomial.num().degree(lambda) as usize;
@@ -190,20 +222,41 @@ impl Solution {
                     if found.iter().any(|x| (x - r).abs() <= 1e-9 * size) {
                         continue;
                     }
-                    modes.push(ModeRef {
-                        lambda: None,
-                        lambda_value: None,
-                        lambda_number: Some(r),
-                        shape: None,
-                        shape_number: None,
-                        rigid: r == 0.0,
-                    });
+                    modes.push(mode(None, Some(r), Some(r)));
                 }
             }
         }
         Solution {
             modes,
+            characteristic: Some(polynomial.clone()),
+            valued_characteristic: None,
             ..self.clone()
         }
+    }
+}
+
+/// Each mode's eigenvalue and shape in numbers at a point, from the matrices there (the
+/// modes are in the order of their eigenvalues at the point, as the analysis orders them).
+fn at_point(
+    modes: &mut [ModeRef],
+    mass: &Matrix,
+    stiffness: &Matrix,
+    value: &dyn Fn(Var) -> Option<f64>,
+) {
+    let dense = |m: &Matrix| -> Option<Dense> {
+        (0..m.rows())
+            .map(|i| (0..m.cols()).map(|j| m.get(i, j).eval_f64(value)).collect())
+            .collect()
+    };
+    let solved = match (dense(mass), dense(stiffness)) {
+        (Some(m), Some(k)) => eigen::solve(&m, &k, Scaling::LargestComponent).ok(),
+        _ => None,
+    };
+    let Some(s) = solved.filter(|s| s.eigenvalues.len() == modes.len()) else {
+        return;
+    };
+    for (m, (l, u)) in modes.iter_mut().zip(s.eigenvalues.iter().zip(&s.modes)) {
+        m.point = Some(*l);
+        m.shape_point = Some(u.clone());
     }
 }

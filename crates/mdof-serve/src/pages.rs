@@ -9,7 +9,6 @@ use super::problems::Library;
 use super::reply::{seconds, Failure};
 use mdof_analysis::Analysis;
 use mdof_check::html as feedback;
-use mdof_input::marking::PARTS;
 use mdof_report::block::{Block, Inline, Table};
 use mdof_report::document;
 use mdof_report::render::html::{escape, Html, STYLE};
@@ -87,41 +86,24 @@ pub(crate) fn index(library: &Library) -> Result<String, Failure> {
     Ok(page("Problems", &body))
 }
 
-/// The parts a student is asked for: those the marking scheme marks, or the usual ones.
+/// The parts a student is asked for (`mdof_input::marking::asked`, the list `mdof check`
+/// marks out of): what to find, the key to write it under, an example and the marks.
 fn asked(a: &Analysis) -> Block {
-    let m = &a.problem().marking;
-    let damped = a
-        .lumped()
-        .is_some_and(|l| !l.system.linear.damping.is_zero());
-    let parts: Vec<(&str, f64)> = PARTS
-        .iter()
-        .filter_map(|(p, _)| {
-            let marks = m.marks(p)?;
-            let usual = match *p {
-                "damping_matrix" => damped,
-                "mass_matrix"
-                | "stiffness_matrix"
-                | "equations_of_motion"
-                | "characteristic_polynomial"
-                | "natural_frequencies"
-                | "mode_shapes" => true,
-                _ => false,
-            };
-            (m.chosen || usual).then_some((*p, marks))
-        })
-        .collect();
+    let parts = mdof_input::marking::asked(a.problem());
     Block::Table(Table {
         header: vec![
             vec![Inline::Text("find".into())],
             vec![Inline::Text("write it as".into())],
+            vec![Inline::Text("for example".into())],
             vec![Inline::Text("marks".into())],
         ],
         rows: parts
             .iter()
             .map(|(p, marks)| {
                 vec![
-                    vec![Inline::Text(mdof_check::part_title(p).into())],
-                    vec![Inline::Code((*p).into())],
+                    vec![Inline::Text(p.title().into())],
+                    vec![Inline::Code(p.name().into())],
+                    vec![Inline::Code(p.example().into())],
                     vec![Inline::Text(mdof_check::render::marks(*marks))],
                 ]
             })
