@@ -397,7 +397,7 @@ pub(crate) fn terms(f: &RatFunc) -> Vec<RatFunc> {
         .collect()
 }
 
-/// `wrong_term`: one of several contributions changed by a constant factor, or another
+/// `wrong_term`: one of several contributions counted twice or by half, or another
 /// element's in its place.
 pub(crate) fn wrong_term(case: &Case) -> Option<Finding> {
     if case.shares.len() < 2 {
@@ -407,7 +407,9 @@ pub(crate) fn wrong_term(case: &Case) -> Option<Finding> {
     for s in &case.shares {
         let rest = case.expected.sub(&s.value);
         if let Some(r) = g.sub(&rest).div(&s.value).and_then(|r| r.as_constant()) {
-            if !r.is_zero() && r != Q::int(1) && r != Q::int(-1) {
+            // counted twice or by half: any other multiple of one contribution is no
+            // explanation (every multiple of k is one of k's when all shares are in k)
+            if r == Q::int(2) || r == Q::new(1.into(), 2.into()) {
                 return Some(Finding::new(
                     Diagnosis::WrongTerm,
                     format!(
@@ -853,7 +855,7 @@ mod tests {
         s.parse().expect("an expression")
     }
 
-    fn scale() -> Scale {
+    fn units() -> Scale {
         Scale {
             derived: HashMap::new(),
             numeric: HashMap::new(),
@@ -905,7 +907,7 @@ mod tests {
 
     #[test]
     fn a_spring_left_out_is_named() {
-        let s = scale();
+        let s = units();
         let f = missing_term(&case(&s, "2*k", "3*k", wall_and_coupling())).unwrap();
         assert_eq!(f.code, Diagnosis::MissingTerm);
         assert!(f.why.starts_with("The spring k between the ground and x1 is missing from K11"), "{}", f.why);
@@ -923,7 +925,7 @@ mod tests {
 
     #[test]
     fn a_contribution_changed_is_a_wrong_term() {
-        let s = scale();
+        let s = units();
         // the coupling 2k taken as 4k
         let f = wrong_term(&case(&s, "5*k", "3*k", wall_and_coupling())).unwrap();
         assert_eq!(f.code, Diagnosis::WrongTerm);
@@ -936,7 +938,7 @@ mod tests {
 
     #[test]
     fn a_sign_is_explained_by_the_real_terms() {
-        let s = scale();
+        let s = units();
         let arms = vec![
             share("the spring k1 (stretched by y - a*theta)", "-a*k1"),
             share("the spring k2 (stretched by y + b*theta)", "b*k2"),
@@ -952,7 +954,7 @@ mod tests {
 
     #[test]
     fn an_element_that_acts_elsewhere_is_an_extra_term() {
-        let s = scale();
+        let s = units();
         let f = extra_term(&case(&s, "3*k + k3", "3*k", wall_and_coupling())).unwrap();
         assert_eq!(f.code, Diagnosis::ExtraTerm);
         assert!(f.why.starts_with("The spring k3 between x2 and the ground does not act on K11"), "{}", f.why);
@@ -961,7 +963,7 @@ mod tests {
 
     #[test]
     fn factor_only_when_no_contribution_explains_it() {
-        let s = scale();
+        let s = units();
         // a factor 2 on both springs: no single contribution explains it
         let c = case(&s, "6*k", "3*k", wall_and_coupling());
         assert!(missing_term(&c).is_none() && wrong_term(&c).is_none() && sign(&c).is_none());
@@ -976,7 +978,7 @@ mod tests {
 
     #[test]
     fn a_modal_mass_at_another_scale() {
-        let s = scale();
+        let s = units();
         let mut c = case(&s, "20*M", "5*M", vec![]);
         c.modal = true;
         assert_eq!(scale(&c).map(|f| f.code), Some(Diagnosis::Scale));
@@ -1000,7 +1002,7 @@ mod tests {
 
     #[test]
     fn values_read_in_another_unit() {
-        let s = scale();
+        let s = units();
         let targets = [Target { exact: None, number: Some(100.0) }];
         let two_pi = RatFunc::var(mdof_algebra::Var::symbol("pi")).scale(&Q::int(2));
         // 10 rad/s labelled Hz; 1.592 Hz given as rad/s
@@ -1017,7 +1019,7 @@ mod tests {
 
     #[test]
     fn slips_read_against_their_own_targets() {
-        let s = scale();
+        let s = units();
         let targets = [Target { exact: None, number: Some(100.0) }];
         let slips = [
             (Diagnosis::UndampedFrequency, vec![Target { exact: None, number: Some(121.0) }]),

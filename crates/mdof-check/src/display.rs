@@ -156,7 +156,8 @@ mod tests {
         assert_eq!(digits("x1"), 4);
         assert_eq!(number_at(1.78077640640, 4), "1.781");
         assert_eq!(number_at(0.112539539, 4), "0.1125");
-        assert_eq!(number_at(-0.000625, 3), "-6.25e-4");
+        assert_eq!(number_at(-0.000625, 3), "-0.000625");
+        assert_eq!(number_at(0.0000625, 3), "6.25e-5");
         assert_eq!(number_at(1500.0, 4), "1500");
     }
 
