@@ -95,7 +95,7 @@ fn equivalent_forms_are_accepted() {
         ("eigenvalues", r#"eigenvalues = ["lambda1 = 0", "lambda2 = k/(2*M)", "lambda3 = 5*k/(2*M)"]"#),
         ("mode_shapes", r#"mode_shapes = [[-1, 4, -1], [3, 3, 3], [0.5, 0, -0.5]]"#),
         ("modal_matrix", r#"modal_matrix = [[1, 1, 0.25], [1, 0, -1], [1, -1, 0.25]]"#),
-        ("lagrange", "[answers.lagrange.x2]\ndT_dqdot = \"M*x2'\"\nd_dt_dT_dqdot = \"M*x2''\"\ndT_dq = 0\ndU_dq = \"k*(2*x2 - x1 - x3)\""),
+        ("lagrange", "[answers.lagrange.x2]\ndT_dqdot = \"M*x2'\"\nd_dt_dT_dqdot = \"M*x2''\"\ndT_dq = 0\ndU_dq = \"k*(2*x2 - x1 - x3)\"\n[answers.lagrange.x1]\ndT_dqdot = \"2*M*x1'\"\nd_dt_dT_dqdot = \"2*x1''*M\"\ndU_dq = \"k*(x1 - x2)\"\n[answers.lagrange.x3]\ndT_dqdot = \"2*M*x3'\"\nd_dt_dT_dqdot = \"2*M*x3''\"\ndU_dq = \"-k*x2 + k*x3\""),
     ];
     for (name, text) in cases {
         let r = mark(a, text);
@@ -157,7 +157,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     );
     assert_eq!(codes(&e.diagnosis), ["factor"]);
     assert!(
-        p.feedback[0].contains("M11 = ∂²T/∂x1'² = `2*M`"),
+        p.feedback[0].contains("M11 = `2*M`: `2*M` from the mass 2*M moving with x1"),
         "{:?}",
         p.feedback
     );
@@ -298,8 +298,8 @@ fn a_wrong_matrix_carries_forward() {
         );
     }
     // two right (0 and sqrt(k/I) are the system's too), one carried at half marks:
-    // (2 + 0.5) / 3 of 3 marks, rounded half up
-    assert_eq!(part(&r, "natural_frequencies").marks, 3.0);
+    // (2 + 0.5) / 3 of 3 marks, in halves and never rounded up
+    assert_eq!(part(&r, "natural_frequencies").marks, 2.5);
     assert_eq!(part(&r, "mode_shapes").entries[0].expected.as_deref().unwrap(), "(1, -1, 1)");
     // the same values with the right M are wrong, not carried forward
     let r = mark(
@@ -335,7 +335,9 @@ fn the_example_feedback_sheet_is_reproduced() {
         "{md}"
     );
     assert!(md.contains("missing_rigid_body_mode"), "{md}");
-    assert_eq!((r.marks, r.max), (7.0, 10.0));
+    // the hand-written sheet's total: 1 + 2 + 1.5 + 1.5 (its 1 and 2 for the frequencies
+    // and modes, one right and one carried of three each, are 1.5 in halves)
+    assert_eq!((r.marks, r.max), (6.0, 10.0));
     assert!(r.parts.iter().filter(|p| p.counted).map(|p| p.part.name()).eq([
         "mass_matrix",
         "stiffness_matrix",
@@ -577,7 +579,8 @@ fn batch_marking_isolates_bad_files() {
         lines[0],
         "student,mass_matrix,stiffness_matrix,natural_frequencies,mode_shapes,total,max"
     );
-    assert_eq!(lines[1], "s017,1,2,2,2,7,10");
+    // (1 right + 1 carried at half) of 3 items of 3 marks: 1.5, never rounded up
+    assert_eq!(lines[1], "s017,1,2,1.5,1.5,6,10");
     assert_eq!(lines[2], "s018,2,0,0,0,2,10");
     assert_eq!(lines.len(), 6);
     assert!(out.join("s017.md").is_file() && out.join("c.md").is_file());
@@ -685,12 +688,68 @@ fn the_marking_section_is_read_and_its_errors_located() {
     }
 }
 
+/// The library's problems (problems/*.toml) of up to six coordinates, analysed.
+fn library() -> Vec<(PathBuf, Analysis)> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("problems"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .map(|path| {
+            let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
+            (path, a)
+        })
+        .filter(|(_, a)| a.problem.coordinates.len() <= 6)
+        .collect()
+}
+
+/// A TOML string.
+fn quoted(s: String) -> String {
+    format!("\"{}\"", s.replace('"', "\\\""))
+}
+
+/// The problem's modes as an answer writes them, each scaled by `by` (exact shapes as
+/// expressions, else numbers to 10 digits), with their modal masses u^T M u; None when a
+/// mode has neither form.
+fn written_modes(a: &Analysis, by: &str) -> Option<Vec<(String, String)>> {
+    use mdof_algebra::print::text;
+    let lin = &a.system.linear;
+    let factor: mdof_algebra::RatFunc = by.parse().unwrap();
+    let k = factor.eval_f64(&|_| None).unwrap();
+    let values = &a.values.numeric;
+    a.modes
+        .iter()
+        .map(|m| {
+            if let Some(s) = &m.shape.symbolic {
+                let u: Vec<mdof_algebra::RatFunc> = s.iter().map(|x| x.mul(&factor)).collect();
+                let shape: Vec<String> = u.iter().map(|x| quoted(text(x))).collect();
+                let mass = lin.mass.inner(&u, &u);
+                return Some((format!("[{}]", shape.join(", ")), quoted(text(&mass))));
+            }
+            let u: Vec<f64> = m.shape.numeric.as_ref()?.iter().map(|x| k * x).collect();
+            let n = u.len();
+            let mut mass = 0.0;
+            for i in 0..n {
+                for j in 0..n {
+                    mass += u[i] * u[j] * lin.mass.get(i, j).eval_f64(&|v| values.get(&v).copied())?;
+                }
+            }
+            let shape: Vec<String> = u.iter().map(|x| format!("{x:.10e}")).collect();
+            Some((format!("[{}]", shape.join(", ")), format!("{mass:.10e}")))
+        })
+        .collect()
+}
+
 /// An answer file written from a problem's own solution, in other forms than the worked
-/// solution's: equations scaled and in reverse order, the frequency equation scaled,
-/// eigenvalues reversed, frequencies in Hz, modes rescaled by -2 and reversed.
+/// solution's: equations scaled by -2 and in reverse order, the frequency equation times
+/// -3, eigenvalues reversed, frequencies in Hz, modes reversed and scaled by -5/2, and
+/// the modal masses of those.
 fn equivalent_answer(a: &Analysis) -> String {
     use mdof_algebra::print::text;
-    let q = |s: String| format!("\"{}\"", s.replace('"', "\\\""));
+    let q = quoted;
     let matrix = |m: &mdof_algebra::matrix::Matrix| {
         let rows: Vec<String> = (0..m.rows())
             .map(|i| {
@@ -752,7 +811,7 @@ fn equivalent_answer(a: &Analysis) -> String {
     if let Some(p) = a.frequency_equation.symbolic.as_ref().map(|p| &p.expanded) {
         out.push_str(&format!(
             "characteristic_polynomial = {}\n",
-            q(format!("3*({}) = 0", text(p)))
+            q(format!("-3*({}) = 0", text(p)))
         ));
     }
     let stable = a.modes.iter().all(|m| !m.unstable());
@@ -783,51 +842,99 @@ fn equivalent_answer(a: &Analysis) -> String {
             out.push_str(&format!("natural_frequencies = [{}]\n", f.join(", ")));
         }
     }
-    let modes: Option<Vec<String>> = a
-        .modes
-        .iter()
-        .rev()
-        .map(|m| {
-            let exact = m.shape.symbolic.as_ref().map(|s| {
-                s.iter()
-                    .map(|x| q(text(&x.mul(&mdof_algebra::RatFunc::int(-2)))))
-                    .collect::<Vec<_>>()
-            });
-            let numeric = m.shape.numeric.as_ref().map(|s| {
-                s.iter()
-                    .map(|x| format!("{:.10e}", -2.0 * x))
-                    .collect::<Vec<_>>()
-            });
-            exact.or(numeric).map(|v| format!("[{}]", v.join(", ")))
-        })
-        .collect();
-    if let Some(m) = modes {
-        out.push_str(&format!("mode_shapes = [{}]\n", m.join(", ")));
+    if let Some(mut modes) = written_modes(a, "-5/2") {
+        modes.reverse();
+        let (shapes, masses): (Vec<String>, Vec<String>) = modes.into_iter().unzip();
+        out.push_str(&format!("mode_shapes = [{}]\n", shapes.join(", ")));
+        out.push_str(&format!("modal_mass = [{}]\n", masses.join(", ")));
     }
     out
 }
 
 #[test]
 fn every_library_problem_accepts_its_own_solution_in_other_forms() {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("problems"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    files.sort();
     let mut failures = Vec::new();
-    for path in files {
-        let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
-        if a.problem.coordinates.len() > 6 {
-            continue;
-        }
+    for (path, a) in library() {
         let text = equivalent_answer(&a);
         let r = check(&a, &answers(&text), None);
-        if !r.all_correct() {
+        let short = r
+            .parts
+            .iter()
+            .any(|p| p.verdict != Verdict::Missing && p.marks != p.max);
+        if !r.all_correct() || short {
             failures.push(format!("{}:\n{text}\n{}", path.display(), render::text(&r)));
+        }
+        // a script answering every part asked right earns every mark
+        let asked: Vec<&str> = r.parts.iter().filter(|p| p.counted).map(|p| p.part.name()).collect();
+        if asked.iter().all(|p| text.contains(&format!("\n{p} = "))) && r.marks != r.max {
+            failures.push(format!("{}: {} / {}", path.display(), r.marks, r.max));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+}
+
+/// A mode close to `u` but not a mode: one nonzero component times 11/10 (exact
+/// components) or 1.1 (numbers).
+fn near_miss(shape: &str) -> String {
+    let inner = shape.trim_start_matches('[').trim_end_matches(']');
+    let items: Vec<&str> = inner.split(", ").collect();
+    let k = items
+        .iter()
+        .position(|x| x.trim_matches('"') != "0" && x.trim_matches('"').parse::<f64>().map_or(true, |v| v.abs() > 1e-6))
+        .unwrap_or(0);
+    let changed: Vec<String> = items
+        .iter()
+        .enumerate()
+        .map(|(i, x)| {
+            if i != k {
+                return x.to_string();
+            }
+            match x.parse::<f64>() {
+                Ok(v) => format!("{:.10e}", 1.1 * v),
+                Err(_) => quoted(format!("11/10*({})", x.trim_matches('"'))),
+            }
+        })
+        .collect();
+    format!("[{}]", changed.join(", "))
+}
+
+#[test]
+fn every_library_problem_flags_only_a_wrong_mode_listed_first() {
+    let mut failures = Vec::new();
+    let mut tried = 0;
+    for (path, a) in library() {
+        let n = a.modes.len();
+        // a mode of a simple eigenvalue to miss, and another to leave out
+        let Some(near) = (0..n).find(|&r| a.modes[r].multiplicity == 1) else {
+            continue;
+        };
+        let Some(left_out) = (0..n).rev().find(|&s| s != near) else {
+            continue;
+        };
+        let Some(modes) = written_modes(&a, "-5/2") else {
+            continue;
+        };
+        tried += 1;
+        let mut shapes = vec![near_miss(&modes[near].0)];
+        shapes.extend((0..n).filter(|&s| s != left_out).map(|s| modes[s].0.clone()));
+        let text = format!("mode_shapes = [{}]", shapes.join(", "));
+        let r = mark(&a, &text);
+        let p = part(&r, "mode_shapes");
+        let wrong: Vec<&mdof_check::Entry> = p
+            .entries
+            .iter()
+            .filter(|e| e.verdict != Verdict::Correct)
+            .collect();
+        let only_the_first = wrong.len() == 1
+            && wrong[0].verdict == Verdict::Incorrect
+            && wrong[0].place == mdof_check::Place::mode(1, Some(left_out + 1));
+        let share = p.max * (n - 1) as f64 / n as f64;
+        if !only_the_first || p.marks != (2.0 * share).floor() / 2.0 {
+            failures.push(format!("{}:\n{text}\n{}", path.display(), render::text(&r)));
+        }
+    }
+    assert!(tried >= 30, "only {tried} problems tried");
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n\n"));
 }
 
 #[test]
@@ -906,6 +1013,16 @@ fn every_library_problem_names_a_sign_a_factor_and_a_unit_slip() {
 fn lagrange_steps_of_a_double_pendulum() {
     let a = analysis("double-pendulum");
     let right = "[answers.lagrange.theta1]\ndT_dqdot = \"m*L^2*(2*theta1' + theta2'*cos(theta2 - theta1))\"\nd_dt_dT_dqdot = \"m*L^2*(2*theta1'' + theta2''*cos(theta1 - theta2) - theta2'*(theta1' - theta2')*sin(theta1 - theta2))\"\ndT_dq = \"-m*L^2*theta1'*theta2'*sin(theta1 - theta2)\"\ndU_dq = \"2*m*g*L*sin(theta1)\"";
+    // one coordinate of two: the steps given right, those of theta2 `missing_step`, half
+    // the marks (4 of the 8 steps the system has)
+    let r = mark(&a, right);
+    let p = part(&r, "lagrange");
+    assert_eq!((p.verdict, p.marks), (Verdict::Incorrect, 1.5), "{}", render::text(&r));
+    assert_eq!(codes(&p.diagnosis), ["missing_step"]);
+    assert!(p.entries.iter().all(|e| e.verdict == Verdict::Missing));
+    assert_eq!(p.entries.len(), 4);
+    let right = format!("{right}\n[answers.lagrange.theta2]\ndT_dqdot = \"m*L^2*(theta2' + theta1'*cos(theta1 - theta2))\"\nd_dt_dT_dqdot = \"m*L^2*(theta2'' + theta1''*cos(theta1 - theta2) - theta1'*(theta1' - theta2')*sin(theta1 - theta2))\"\ndT_dq = \"m*L^2*theta1'*theta2'*sin(theta1 - theta2)\"\ndU_dq = \"m*g*L*sin(theta2)\"");
+    let right = right.as_str();
     let r = mark(&a, right);
     assert_eq!(
         part(&r, "lagrange").verdict,
@@ -1157,7 +1274,7 @@ fn an_answer_names_its_variant_and_is_marked_against_its_numbers() {
             "student,variant,natural_frequencies,mode_shapes,total,max",
             "s01,02,3,3,6,6",
             // variant 01's second mode is (1, -1) too: one mode of two right
-            "s02,01,0,2,2,6",
+            "s02,01,0,1.5,1.5,6",
             "s03,02,3,3,6,6",
         ]
     );
@@ -1181,7 +1298,7 @@ mode_shapes = [[1, 1, 1], [1, 0, -1], [1, -4, 1], [1, 2, 3], [0, 1, 0]]"#,
     assert_eq!((e.marks, e.max), (1.0, 3.0));
     assert!(
         e.feedback.iter().any(|f| f
-            == "Eigenvalue 7: `k` is not an eigenvalue of the system. There are only 3 modes."),
+            == "Eigenvalue 7: `k` is not an eigenvalue of the system, which has only 3 modes (diagnosis `extra_mode`)."),
         "{:?}",
         e.feedback
     );
@@ -1207,13 +1324,13 @@ natural_frequencies = ["20 rad/s", "3.93 Hz"]"#,
     assert_eq!(codes(&k.diagnosis), vec!["missing_term"]);
     assert!(
         k.feedback[0].starts_with(
-            "Entry (1, 1): you wrote `500`, expected `k1 + k2` = 1500 (diagnosis `missing_term`)"
+            "Entry (1, 1): you wrote `500`, expected `1500` (diagnosis `missing_term`)"
         ),
         "{:?}",
         k.feedback
     );
     assert!(
-        k.feedback[0].contains("you left out `k1`"),
+        k.feedback[0].contains("the spring k1 between x1 and the ground is missing from K11"),
         "{:?}",
         k.feedback
     );

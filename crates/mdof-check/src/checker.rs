@@ -292,7 +292,9 @@ impl Checker<'_> {
 
     /// The system modes whose eigenvalue `v` is: exactly (a root of det(K - lambda M) in
     /// the parameters, or at the values), or in numbers within the tolerance.
-    pub(crate) fn eigen_fit(&self, s: &Solution, v: &RatFunc) -> Vec<usize> {
+    /// For a frequency (`omega`), the tolerance applies to omega = sqrt(lambda) as the
+    /// student wrote it, not to its square.
+    pub(crate) fn eigen_fit_as(&self, s: &Solution, v: &RatFunc, omega: bool) -> Vec<usize> {
         let sc = &self.scale;
         let size = s.lambda_size();
         let v_expanded = sc.expand(v);
@@ -316,7 +318,7 @@ impl Checker<'_> {
                 .filter(|&r| {
                     s.modes[r]
                         .lambda_number
-                        .is_some_and(|l| sc.close(g, l, size))
+                        .is_some_and(|l| if omega { sc.close(g.max(0.0).sqrt(), l.max(0.0).sqrt(), size.sqrt()) } else { sc.close(g, l, size) })
                 })
                 .collect();
             if !by_number.is_empty() {

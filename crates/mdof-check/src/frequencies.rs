@@ -26,7 +26,7 @@ pub(crate) struct Read {
     pub(crate) raw: RatFunc,
     /// Its unit.
     pub(crate) unit: Unit,
-    /// As an eigenvalue lambda = omega^2 (None for a negative frequency).
+    /// As an eigenvalue lambda = omega^2 (None for a negative or imaginary frequency).
     pub(crate) lambda: Option<RatFunc>,
 }
 
@@ -37,8 +37,12 @@ pub(crate) fn read(c: &Checker, item: &Item, quantity: Quantity) -> Result<Read,
     let si = raw.mul(&s.unit.factor);
     let lambda = match quantity {
         Quantity::Frequency if !s.unit.squared => {
+            // a negative frequency, or an imaginary one (its square negative, sqrt(-k/m)),
+            // is no natural frequency: never right, never carried forward
             let negative = c.scale.at_point(&si).is_some_and(|x| x < 0.0);
-            (!negative).then(|| si.mul(&si))
+            let square = si.mul(&si);
+            let imaginary = c.scale.at_point(&square).is_some_and(|x| x < 0.0);
+            (!negative && !imaginary).then_some(square)
         }
         Quantity::Eigenvalue if !s.unit.text.is_empty() && !s.unit.squared => None,
         _ => Some(si),
@@ -87,10 +91,10 @@ pub(super) fn values(c: &Checker, frequencies: bool, given: &Given, own_polynomi
     let by_polynomial = own_polynomial.map(|p| reference.roots_of(p, c.lambda, &c.scale));
     let mut carried: Vec<(String, Box<dyn Fn(&RatFunc) -> bool + '_>)> = Vec::new();
     if let Some(own) = &c.own {
-        carried.push((format!("your {}", c.own_label), Box::new(move |l: &RatFunc| !c.eigen_fit(own, l).is_empty())));
+        carried.push((format!("your {}", c.own_label), Box::new(move |l: &RatFunc| !c.eigen_fit_as(own, l, frequencies).is_empty())));
     }
     if let Some(roots) = by_polynomial {
-        carried.push(("your frequency equation".into(), Box::new(move |l: &RatFunc| !c.eigen_fit(&roots, l).is_empty())));
+        carried.push(("your frequency equation".into(), Box::new(move |l: &RatFunc| !c.eigen_fit_as(&roots, l, frequencies).is_empty())));
     }
     let spec = Spec {
         noun: if frequencies { "natural frequency" } else { "eigenvalue" },
@@ -98,7 +102,7 @@ pub(super) fn values(c: &Checker, frequencies: bool, given: &Given, own_polynomi
         targets: targets(reference),
         exact: reference.modes.iter().map(|m| m.exact().cloned()).collect(),
         rigid: reference.modes.iter().map(|m| m.rigid).collect(),
-        right: Box::new(|l: &RatFunc| c.eigen_fit(reference, l)),
+        right: Box::new(move |l: &RatFunc| c.eigen_fit_as(reference, l, frequencies)),
         carried,
         slips: Vec::new(),
     };

@@ -82,6 +82,7 @@ pub(super) fn modal(c: &Checker, part: Part, given: &super::answers::Given, stud
                 .collect()
         })
         .collect();
+    let fits = of_wrong_modes(fits, student.filter(|_| own_modes));
     let matched = assign(&fits);
     let mut used = vec![false; count];
     for (k, item) in items.iter().enumerate() {
@@ -105,6 +106,10 @@ pub(super) fn modal(c: &Checker, part: Part, given: &super::answers::Given, stud
                 o.say(format!("Value {} is the {what} of your mode {} {}: list them in the order of your modes — accepted.", k + 1, t + 1, Diagnosis::Order.tag()));
             }
             Fit::Right => o.right += 1,
+            Fit::Carried(_) if student.is_some_and(|m| own_modes && !m.right.get(t).copied().unwrap_or(true)) => {
+                o.carried_entry(place, shown.clone(), &item.text, "mode shapes");
+                o.say(format!("Value {} is u^T [{letter}] u for your mode {mode}, which is not a mode of the system (carried forward from your mode shapes).", k + 1));
+            }
             Fit::Carried(_) => {
                 o.carried_entry(place, shown.clone(), &item.text, &c.own_label);
                 o.say(format!("Value {} follows from your {} (carried forward){}.", k + 1, c.own_label, hide(format!("; with the correct [{letter}] it is {}", math(&shown)))));
@@ -130,4 +135,23 @@ pub(super) fn modal(c: &Checker, part: Part, given: &super::answers::Given, stud
         o.say(format!("The system has {count} modes; {left} {} missing {}.", if left == 1 { "value is" } else { "values are" }, Diagnosis::MissingMode.tag()));
     }
     o
+}
+
+/// The modal masses of the student's own modes: right only for a mode of the system; for a
+/// wrong mode, carried forward from it; for a zero vector (no mode at all), wrong.
+fn of_wrong_modes(fits: Vec<Vec<Fit>>, student: Option<&Modes>) -> Vec<Vec<Fit>> {
+    let Some(m) = student else { return fits };
+    let modes: Vec<&Vec<RatFunc>> = m.vectors.iter().flatten().collect();
+    fits.into_iter()
+        .map(|row| {
+            row.into_iter()
+                .enumerate()
+                .map(|(t, f)| match f {
+                    Fit::Right | Fit::Carried(_) if modes.get(t).is_some_and(|u| u.iter().all(RatFunc::is_zero)) => Fit::Wrong(1.0),
+                    Fit::Right if !m.right.get(t).copied().unwrap_or(true) => Fit::Carried(0.0),
+                    f => f,
+                })
+                .collect()
+        })
+        .collect()
 }

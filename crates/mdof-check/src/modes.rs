@@ -22,6 +22,9 @@ use mdof_input::marking::Part;
 /// system's mode (None for one left over), for the modal masses.
 pub(crate) struct Modes {
     pub(crate) vectors: Vec<Option<Vec<RatFunc>>>,
+    /// Per vector, whether it is one of the system's modes (else its modal mass follows
+    /// from a wrong mode: carried forward at most).
+    pub(crate) right: Vec<bool>,
 }
 
 /// The modes of the answer, as vectors of entries (rows of mode_shapes, or columns of the
@@ -134,7 +137,8 @@ pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option
         o.say(format!("Every mode is right, listed in another order than the natural frequencies rise {}, which is accepted: yours are the system's modes {} in turn.", Diagnosis::Order.tag(), listed.join(", ")));
     }
     missing(c, &mut o, &used, carried_rigid);
-    (o, Some(Modes { vectors: parsed }))
+    let right = (0..parsed.len()).map(|k| matched[k].is_some_and(|t| fits[k][t] == Fit::Right)).collect();
+    (o, Some(Modes { vectors: parsed, right }))
 }
 
 /// `(1, 0, -1)` as typed.

@@ -4,6 +4,7 @@
 
 use super::diagnoses::Diagnosis;
 use super::report::{Entry, PartReport, Place, Report, Reveal, Verdict};
+use mdof_input::marking::Part;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -186,20 +187,14 @@ struct ReportJson<'a> {
     max: f64,
 }
 
-fn part_names(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
-    schemars::json_schema!({ "enum": mdof_input::marking::Part::names() })
-}
-
 /// A part as marked.
 #[derive(Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 struct PartJson<'a> {
     /// The part of the marking scheme it answers.
-    #[schemars(schema_with = "part_names")]
-    part: &'static str,
+    part: Part,
     /// The answer-file key it was given under (`modal_matrix` answers `mode_shapes`).
-    #[schemars(schema_with = "part_names")]
-    key: &'static str,
+    key: Part,
     /// Its title as a lecturer writes it.
     title: &'static str,
     /// Its grade.
@@ -258,7 +253,7 @@ struct EntryJson<'a> {
     verdict: Verdict,
     /// The expected value as the student would write it (numbers at the digits of the
     /// answer where the student wrote numbers); null only when the reveal policy hides it.
-    #[schemars(required)]
+    #[schemars(required, schema_with = "string_or_null")]
     expected: Option<&'a str>,
     /// The entry as the student typed it; empty for one left out.
     given: &'a str,
@@ -267,6 +262,11 @@ struct EntryJson<'a> {
     /// For an entry carried forward: what it follows from.
     #[serde(skip_serializing_if = "Option::is_none")]
     carried_from: Option<&'a str>,
+}
+
+/// A string, or null where a reveal policy hides it.
+fn string_or_null(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    schemars::json_schema!({ "type": ["string", "null"] })
 }
 
 fn entry_json(e: &Entry) -> EntryJson<'_> {
@@ -310,8 +310,8 @@ pub fn json(r: &Report) -> String {
             .parts
             .iter()
             .map(|p| PartJson {
-                part: p.part.name(),
-                key: p.key.name(),
+                part: p.part,
+                key: p.key,
                 title: p.part.title(),
                 verdict: p.verdict,
                 marks: p.marks,

@@ -13,8 +13,22 @@ use crate::diagnostic::Diagnostic;
 use mdof_algebra::Var;
 use toml::de::DeValue;
 
-/// A part of an answer: one step a question can ask for, as an answer file names it.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// A part of an answer: one step a question can ask for, as an answer file names it (its
+/// key in snake case, `mass_matrix`, in the answer file, `[marking.parts]` and the JSON).
+#[derive(
+    Copy,
+    Clone,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    serde::Serialize,
+    serde::Deserialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
 pub enum Part {
     /// The mass matrix M.
     MassMatrix,
