@@ -169,14 +169,19 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     let p = part(&r, "stiffness_matrix");
     assert_eq!(codes(&p.diagnosis), ["sign"]);
     assert_eq!(p.marks, 1.0);
-    assert!(p.feedback[0].contains("is negative"));
+    assert!(
+        p.feedback[0].contains("the sign of K12 is wrong: it comes from the spring k between x1 and x2 alone"),
+        "{:?}",
+        p.feedback
+    );
     // missing term: a spring left out of a diagonal entry
     let d = diagnosis(
         a,
         "stiffness_matrix",
         r#"stiffness_matrix = [["k", "-k", 0], ["-k", "k", "-k"], [0, "-k", "k"]]"#,
     );
-    assert_eq!(d, ["factor"]); // 2k -> k is a factor for equal springs
+    // 2k -> k: one of the two equal springs left out, not a factor of 1/2 (issue 21)
+    assert_eq!(d, ["missing_term"]);
     let two = analysis("two-masses-three-springs");
     let r = mark(
         &two,
@@ -185,7 +190,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     let p = part(&r, "stiffness_matrix");
     assert_eq!(codes(&p.diagnosis), ["missing_term"]);
     assert!(
-        p.feedback[0].contains("you left out `k2`"),
+        p.feedback[0].contains("k2") && p.feedback[0].contains("is missing from K11"),
         "{:?}",
         p.feedback
     );
@@ -1303,7 +1308,8 @@ mode_shapes = [[1, 1, 1], [1, 0, -1], [1, -4, 1], [1, 2, 3], [0, 1, 0]]"#,
         e.feedback
     );
     let m = part(&padded, "mode_shapes");
-    assert_eq!((m.verdict, m.marks, m.max), (Verdict::Incorrect, 2.0, 3.0));
+    // three right of five given: 3 x 3/5 = 1.8, in halves 1.5
+    assert_eq!((m.verdict, m.marks, m.max), (Verdict::Incorrect, 1.5, 3.0));
     // the same values without the padding keep every mark
     let right = mark(a, r#"eigenvalues = ["0", "k/(2*M)", "5*k/(2*M)"]"#);
     assert_eq!(part(&right, "eigenvalues").marks, 3.0);
@@ -1337,11 +1343,55 @@ natural_frequencies = ["20 rad/s", "3.93 Hz"]"#,
     let f = part(&r, "natural_frequencies");
     // 3.93 Hz is mode 1 (24.69 rad/s); 20 rad/s is nearest the other, 40.50 rad/s
     assert!(
-        f.feedback[0].ends_with("The nearest expected value is 40.5 rad/s."),
+        f.feedback[0].ends_with("The nearest expected value is `40.5 rad/s`."),
         "{:?}",
         f.feedback
     );
     // a slip by a plain factor is still named: K22 given as half its value
     let half = mark(&a, "stiffness_matrix = [[1500, -500], [-500, 750]]");
     assert_eq!(codes(&part(&half, "stiffness_matrix").diagnosis), vec!["factor"]);
+}
+
+/// The checker never credits a zero vector, an imaginary frequency or an incorrect part
+/// (issue 22): zero mode shapes and their zero modal masses are wrong; the modal mass of a
+/// wrong mode, computed right, is carried forward at most; two of three modal masses right
+/// is not full marks; the imaginary frequencies of a negative-definite [M] are not carried
+/// forward.
+#[test]
+fn never_credits_a_zero_vector_an_imaginary_frequency_or_an_incorrect_part() {
+    let a = sledges();
+    let r = mark(
+        a,
+        "mode_shapes = [[0, 0, 0], [0, 0, 0], [0, 0, 0]]\nmodal_mass = [0, 0, 0]",
+    );
+    let m = part(&r, "mode_shapes");
+    assert_eq!((m.verdict, m.marks), (Verdict::Incorrect, 0.0), "{}", render::text(&r));
+    let mm = part(&r, "modal_mass");
+    assert_eq!((mm.verdict, mm.marks), (Verdict::Incorrect, 0.0), "{}", render::text(&r));
+    // (1, 4, 1) is not a mode; 20*M is its u^T M u: carried forward, never full marks
+    let r = mark(
+        a,
+        "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, 4, 1]]\nmodal_mass = [\"5*M\", \"4*M\", \"20*M\"]",
+    );
+    let mm = part(&r, "modal_mass");
+    assert_eq!(mm.verdict, Verdict::CarriedForward, "{}", render::text(&r));
+    assert!(mm.marks < mm.max);
+    assert_eq!(mm.entries[0].carried_from.as_deref(), Some("mode shapes"));
+    // two of three right: an incorrect part earns its share, never 1 / 1
+    let r = mark(
+        a,
+        "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, -4, 1]]\nmodal_mass = [\"5*M\", \"4*M\", \"2*M\"]",
+    );
+    let mm = part(&r, "modal_mass");
+    assert_eq!((mm.verdict, mm.marks, mm.max), (Verdict::Incorrect, 0.5, 1.0));
+    // a negative-definite [M]: det(K - lambda M) has negative roots, and their square
+    // roots are imaginary; no natural frequency, so nothing to carry forward
+    let r = mark(
+        a,
+        "mass_matrix = [[\"-2*M\", 0, 0], [0, \"-M\", 0], [0, 0, \"-2*M\"]]\nnatural_frequencies = [\"0\", \"sqrt(-k/(2*M))\", \"sqrt(-5*k/(2*M))\"]",
+    );
+    let f = part(&r, "natural_frequencies");
+    assert_eq!(f.verdict, Verdict::Incorrect, "{}", render::text(&r));
+    assert!(f.entries.iter().all(|e| e.verdict != Verdict::CarriedForward), "{}", render::text(&r));
+    assert!(f.marks <= 1.0, "{}", render::text(&r));
 }

@@ -341,7 +341,10 @@ pub(crate) fn missing_term(case: &Case) -> Option<Finding> {
     if case.expected.is_zero() {
         return None;
     }
-    if case.shares.is_empty() {
+    let found = left_out(case);
+    if found.is_empty() {
+        // no contribution left out whole: terms of the expected value left out (the chain
+        // rule's terms of a contribution's derivative)
         let left: Vec<RatFunc> = terms_left_out(&case.scale.expand(&case.given), &case.scale.expand(&case.expected))?;
         let shown: Vec<String> = left.iter().map(|t| format!("`{}`", text(t))).collect();
         return Some(Finding::new(
@@ -353,7 +356,6 @@ pub(crate) fn missing_term(case: &Case) -> Option<Finding> {
             ),
         ));
     }
-    let found = left_out(case);
     let first = found.first()?;
     let named: Vec<String> = first.iter().map(|s| s.about.clone()).collect();
     let why = if found.len() > 1 && first.len() == 1 {
