@@ -162,7 +162,7 @@ enum Command {
 enum SchemaDocument {
     /// `mdof solve --format json` (mdof.solution/2).
     Solution,
-    /// `mdof check --format json` (mdof.check/1).
+    /// `mdof check --format json` (mdof.check/2).
     Check,
 }
 

@@ -17,7 +17,7 @@ pub enum CheckFormat {
     Text,
     /// Markdown.
     Md,
-    /// The JSON document `mdof.check/1`.
+    /// The JSON document `mdof.check/2`.
     Json,
 }
 

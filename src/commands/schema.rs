@@ -7,7 +7,7 @@ use crate::Outcome;
 pub enum SchemaDocument {
     /// `mdof solve --format json` (`mdof.solution/2`).
     Solution,
-    /// `mdof check --format json` (`mdof.check/1`).
+    /// `mdof check --format json` (`mdof.check/2`).
     Check,
 }
 

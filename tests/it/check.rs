@@ -152,7 +152,11 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     assert_eq!(p.marks, 1.0);
     let e = &p.entries[0];
     assert_eq!(
-        (e.place.clone(), e.expected.as_deref().unwrap(), e.given.as_str()),
+        (
+            e.place.clone(),
+            e.expected.as_deref().unwrap(),
+            e.given.as_str()
+        ),
         (mdof_check::Place::Entry { row: 1, col: 1 }, "2*M", "M")
     );
     assert_eq!(codes(&e.diagnosis), ["factor"]);
@@ -170,7 +174,9 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     assert_eq!(codes(&p.diagnosis), ["sign"]);
     assert_eq!(p.marks, 1.0);
     assert!(
-        p.feedback[0].contains("the sign of K12 is wrong: it comes from the spring k between x1 and x2 alone"),
+        p.feedback[0].contains(
+            "the sign of K12 is wrong: it comes from the spring k between x1 and x2 alone"
+        ),
         "{:?}",
         p.feedback
     );
@@ -305,7 +311,13 @@ fn a_wrong_matrix_carries_forward() {
     // two right (0 and sqrt(k/I) are the system's too), one carried at half marks:
     // (2 + 0.5) / 3 of 3 marks, in halves and never rounded up
     assert_eq!(part(&r, "natural_frequencies").marks, 2.5);
-    assert_eq!(part(&r, "mode_shapes").entries[0].expected.as_deref().unwrap(), "(1, -1, 1)");
+    assert_eq!(
+        part(&r, "mode_shapes").entries[0]
+            .expected
+            .as_deref()
+            .unwrap(),
+        "(1, -1, 1)"
+    );
     // the same values with the right M are wrong, not carried forward
     let r = mark(
         &a,
@@ -343,12 +355,17 @@ fn the_example_feedback_sheet_is_reproduced() {
     // the hand-written sheet's total: 1 + 2 + 1.5 + 1.5 (its 1 and 2 for the frequencies
     // and modes, one right and one carried of three each, are 1.5 in halves)
     assert_eq!((r.marks, r.max), (6.0, 10.0));
-    assert!(r.parts.iter().filter(|p| p.counted).map(|p| p.part.name()).eq([
-        "mass_matrix",
-        "stiffness_matrix",
-        "natural_frequencies",
-        "mode_shapes"
-    ]));
+    assert!(r
+        .parts
+        .iter()
+        .filter(|p| p.counted)
+        .map(|p| p.part.name())
+        .eq([
+            "mass_matrix",
+            "stiffness_matrix",
+            "natural_frequencies",
+            "mode_shapes"
+        ]));
 }
 
 #[test]
@@ -669,7 +686,10 @@ fn the_marking_section_is_read_and_its_errors_located() {
     let p: Problem = format!("{base}[marking]\ntolerance = \"1 %\"\ncarried_forward = 0.25\n[marking.parts]\nnatural_frequencies = 4\n").parse().unwrap();
     assert_eq!(p.marking.tolerance, 0.01);
     assert_eq!(p.marking.carried_forward, 0.25);
-    assert_eq!(p.marking.marks(mdof_check::Part::NaturalFrequencies), Some(4.0));
+    assert_eq!(
+        p.marking.marks(mdof_check::Part::NaturalFrequencies),
+        Some(4.0)
+    );
     assert_eq!(p.marking.marks(mdof_check::Part::MassMatrix), None);
     for (section, says) in [
         (
@@ -739,7 +759,8 @@ fn written_modes(a: &Analysis, by: &str) -> Option<Vec<(String, String)>> {
             let mut mass = 0.0;
             for i in 0..n {
                 for j in 0..n {
-                    mass += u[i] * u[j] * lin.mass.get(i, j).eval_f64(&|v| values.get(&v).copied())?;
+                    mass +=
+                        u[i] * u[j] * lin.mass.get(i, j).eval_f64(&|v| values.get(&v).copied())?;
                 }
             }
             let shape: Vec<String> = u.iter().map(|x| format!("{x:.10e}")).collect();
@@ -870,7 +891,12 @@ fn every_library_problem_accepts_its_own_solution_in_other_forms() {
             failures.push(format!("{}:\n{text}\n{}", path.display(), render::text(&r)));
         }
         // a script answering every part asked right earns every mark
-        let asked: Vec<&str> = r.parts.iter().filter(|p| p.counted).map(|p| p.part.name()).collect();
+        let asked: Vec<&str> = r
+            .parts
+            .iter()
+            .filter(|p| p.counted)
+            .map(|p| p.part.name())
+            .collect();
         if asked.iter().all(|p| text.contains(&format!("\n{p} = "))) && r.marks != r.max {
             failures.push(format!("{}: {} / {}", path.display(), r.marks, r.max));
         }
@@ -885,7 +911,12 @@ fn near_miss(shape: &str) -> String {
     let items: Vec<&str> = inner.split(", ").collect();
     let k = items
         .iter()
-        .position(|x| x.trim_matches('"') != "0" && x.trim_matches('"').parse::<f64>().map_or(true, |v| v.abs() > 1e-6))
+        .position(|x| {
+            x.trim_matches('"') != "0"
+                && x.trim_matches('"')
+                    .parse::<f64>()
+                    .map_or(true, |v| v.abs() > 1e-6)
+        })
         .unwrap_or(0);
     let changed: Vec<String> = items
         .iter()
@@ -921,7 +952,11 @@ fn every_library_problem_flags_only_a_wrong_mode_listed_first() {
         };
         tried += 1;
         let mut shapes = vec![near_miss(&modes[near].0)];
-        shapes.extend((0..n).filter(|&s| s != left_out).map(|s| modes[s].0.clone()));
+        shapes.extend(
+            (0..n)
+                .filter(|&s| s != left_out)
+                .map(|s| modes[s].0.clone()),
+        );
         let text = format!("mode_shapes = [{}]", shapes.join(", "));
         let r = mark(&a, &text);
         let p = part(&r, "mode_shapes");
@@ -939,7 +974,12 @@ fn every_library_problem_flags_only_a_wrong_mode_listed_first() {
         }
     }
     assert!(tried >= 30, "only {tried} problems tried");
-    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n\n"));
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n\n")
+    );
 }
 
 #[test]
@@ -1022,7 +1062,12 @@ fn lagrange_steps_of_a_double_pendulum() {
     // the marks (4 of the 8 steps the system has)
     let r = mark(&a, right);
     let p = part(&r, "lagrange");
-    assert_eq!((p.verdict, p.marks), (Verdict::Incorrect, 1.5), "{}", render::text(&r));
+    assert_eq!(
+        (p.verdict, p.marks),
+        (Verdict::Incorrect, 1.5),
+        "{}",
+        render::text(&r)
+    );
     assert_eq!(codes(&p.diagnosis), ["missing_step"]);
     assert!(p.entries.iter().all(|e| e.verdict == Verdict::Missing));
     assert_eq!(p.entries.len(), 4);
@@ -1349,7 +1394,10 @@ natural_frequencies = ["20 rad/s", "3.93 Hz"]"#,
     );
     // a slip by a plain factor is still named: K22 given as half its value
     let half = mark(&a, "stiffness_matrix = [[1500, -500], [-500, 750]]");
-    assert_eq!(codes(&part(&half, "stiffness_matrix").diagnosis), vec!["factor"]);
+    assert_eq!(
+        codes(&part(&half, "stiffness_matrix").diagnosis),
+        vec!["factor"]
+    );
 }
 
 /// The checker never credits a zero vector, an imaginary frequency or an incorrect part
@@ -1365,9 +1413,19 @@ fn never_credits_a_zero_vector_an_imaginary_frequency_or_an_incorrect_part() {
         "mode_shapes = [[0, 0, 0], [0, 0, 0], [0, 0, 0]]\nmodal_mass = [0, 0, 0]",
     );
     let m = part(&r, "mode_shapes");
-    assert_eq!((m.verdict, m.marks), (Verdict::Incorrect, 0.0), "{}", render::text(&r));
+    assert_eq!(
+        (m.verdict, m.marks),
+        (Verdict::Incorrect, 0.0),
+        "{}",
+        render::text(&r)
+    );
     let mm = part(&r, "modal_mass");
-    assert_eq!((mm.verdict, mm.marks), (Verdict::Incorrect, 0.0), "{}", render::text(&r));
+    assert_eq!(
+        (mm.verdict, mm.marks),
+        (Verdict::Incorrect, 0.0),
+        "{}",
+        render::text(&r)
+    );
     // (1, 4, 1) is not a mode; 20*M is its u^T M u: carried forward, never full marks
     let r = mark(
         a,
@@ -1383,7 +1441,10 @@ fn never_credits_a_zero_vector_an_imaginary_frequency_or_an_incorrect_part() {
         "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, -4, 1]]\nmodal_mass = [\"5*M\", \"4*M\", \"2*M\"]",
     );
     let mm = part(&r, "modal_mass");
-    assert_eq!((mm.verdict, mm.marks, mm.max), (Verdict::Incorrect, 0.5, 1.0));
+    assert_eq!(
+        (mm.verdict, mm.marks, mm.max),
+        (Verdict::Incorrect, 0.5, 1.0)
+    );
     // a negative-definite [M]: det(K - lambda M) has negative roots, and their square
     // roots are imaginary; no natural frequency, so nothing to carry forward
     let r = mark(
@@ -1392,6 +1453,12 @@ fn never_credits_a_zero_vector_an_imaginary_frequency_or_an_incorrect_part() {
     );
     let f = part(&r, "natural_frequencies");
     assert_eq!(f.verdict, Verdict::Incorrect, "{}", render::text(&r));
-    assert!(f.entries.iter().all(|e| e.verdict != Verdict::CarriedForward), "{}", render::text(&r));
+    assert!(
+        f.entries
+            .iter()
+            .all(|e| e.verdict != Verdict::CarriedForward),
+        "{}",
+        render::text(&r)
+    );
     assert!(f.marks <= 1.0, "{}", render::text(&r));
 }

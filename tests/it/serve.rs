@@ -309,7 +309,7 @@ fn the_api_answers_as_the_command_line_does() {
         assert_eq!(reply.header("x-content-type-options"), Some("nosniff"));
         let expected = cli(&["check", &path.to_string_lossy(), "--format", "json"]);
         assert_eq!(reply.body, expected, "{}", path.display());
-        assert_eq!(reply.json()["schema"], "mdof.check/1");
+        assert_eq!(reply.json()["schema"], "mdof.check/2");
     }
     // an invalid entry is graded, not refused
     let invalid = server.post(

@@ -124,7 +124,12 @@ impl Problems {
 
     /// The parts asked (every variant asks its problem's): `mdof_input::marking::asked`.
     fn asked(&self) -> Option<Vec<Part>> {
-        let of = |a: &Lumped| mdof_input::marking::asked(&a.problem).into_iter().map(|(p, _)| p).collect();
+        let of = |a: &Lumped| {
+            mdof_input::marking::asked(&a.problem)
+                .into_iter()
+                .map(|(p, _)| p)
+                .collect()
+        };
         if let Some(a) = &self.base {
             return Some(of(a));
         }
@@ -284,7 +289,9 @@ fn columns(rows: &[Row], problems: &Problems) -> Vec<Part> {
             .filter(|p| {
                 rows.iter().any(|r| {
                     r.outcome.as_ref().is_ok_and(|rep| {
-                        rep.parts.iter().any(|x| x.part == *p && x.counted && x.verdict != Verdict::Missing)
+                        rep.parts
+                            .iter()
+                            .any(|x| x.part == *p && x.counted && x.verdict != Verdict::Missing)
                     })
                 })
             })

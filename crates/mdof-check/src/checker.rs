@@ -95,11 +95,18 @@ impl Checker<'_> {
     /// written without `*` (`2M`) is named as such, with the text to type.
     fn invalid(&self, item: &Item, text: &str, offset: usize, e: ExprError) -> Invalid {
         let (span, message, help) = match implicit_product(text) {
-            Some((at, fix)) if e.message.contains("never closed") || e.message.contains("expected") || e.message.contains("multiplication") || e.help.as_deref().is_some_and(|h| h.contains('*')) => (
-                at.clone(),
-                format!("`{}` is a product written without `*`", &text[at]),
-                Some(format!("write `{fix}`")),
-            ),
+            Some((at, fix))
+                if e.message.contains("never closed")
+                    || e.message.contains("expected")
+                    || e.message.contains("multiplication")
+                    || e.help.as_deref().is_some_and(|h| h.contains('*')) =>
+            {
+                (
+                    at.clone(),
+                    format!("`{}` is a product written without `*`", &text[at]),
+                    Some(format!("write `{fix}`")),
+                )
+            }
             _ => (e.span.clone(), e.message, e.help),
         };
         let shifted = span.start + offset..span.end + offset;
@@ -125,9 +132,10 @@ impl Checker<'_> {
             self.resolve(name, primes, span, symbols)
         };
         canonical(&tree, &mut resolve).map_err(|e| {
-            let (line, col) = self
-                .file
-                .line_col(item.inner(&(e.span.start + offset..e.span.end + offset)).start);
+            let (line, col) = self.file.line_col(
+                item.inner(&(e.span.start + offset..e.span.end + offset))
+                    .start,
+            );
             Invalid {
                 message: e.message,
                 line,
@@ -316,9 +324,13 @@ impl Checker<'_> {
             };
             let by_number: Vec<usize> = (0..s.modes.len())
                 .filter(|&r| {
-                    s.modes[r]
-                        .lambda_number
-                        .is_some_and(|l| if omega { sc.close(g.max(0.0).sqrt(), l.max(0.0).sqrt(), size.sqrt()) } else { sc.close(g, l, size) })
+                    s.modes[r].lambda_number.is_some_and(|l| {
+                        if omega {
+                            sc.close(g.max(0.0).sqrt(), l.max(0.0).sqrt(), size.sqrt())
+                        } else {
+                            sc.close(g, l, size)
+                        }
+                    })
                 })
                 .collect();
             if !by_number.is_empty() {
@@ -355,7 +367,11 @@ impl Checker<'_> {
             let (mass, stiffness) = (mass.map(|x| sc.expand(x)), stiffness.map(|x| sc.expand(x)));
             let lambda = stiffness.inner(&u, &u).div(&mass.inner(&u, &u))?;
             let pencil = stiffness.sub(&mass.scale(&lambda));
-            pencil.mul_vec(&u).iter().all(RatFunc::is_zero).then_some(lambda)
+            pencil
+                .mul_vec(&u)
+                .iter()
+                .all(RatFunc::is_zero)
+                .then_some(lambda)
         };
         let lambda = exact(&s.mass, &s.stiffness).or_else(|| {
             if !numbers {
@@ -378,9 +394,7 @@ impl Checker<'_> {
         (0..s.modes.len())
             .filter(|&r| {
                 let m = &s.modes[r];
-                m.shape_number
-                    .as_ref()
-                    .is_some_and(|e| parallel(sc, &g, e))
+                m.shape_number.as_ref().is_some_and(|e| parallel(sc, &g, e))
             })
             .collect()
     }
@@ -450,10 +464,18 @@ pub(crate) fn about(t: &Term) -> String {
         None => format!("the {kind} {value}"),
     };
     match &t.element {
-        Some(Element::Spring { value, name, ends: e }) => {
+        Some(Element::Spring {
+            value,
+            name,
+            ends: e,
+        }) => {
             format!("{}{}", named("spring", value, name), ends(e))
         }
-        Some(Element::Damper { value, name, ends: e }) => {
+        Some(Element::Damper {
+            value,
+            name,
+            ends: e,
+        }) => {
             format!("{}{}", named("damper", value, name), ends(e))
         }
         Some(Element::Inertia {
@@ -463,7 +485,11 @@ pub(crate) fn about(t: &Term) -> String {
             rotation,
         }) => {
             let kind = if *rotation { "inertia" } else { "mass" };
-            format!("{} moving with {}", named(kind, value, name), at.trim_end_matches('\''))
+            format!(
+                "{} moving with {}",
+                named(kind, value, name),
+                at.trim_end_matches('\'')
+            )
         }
         Some(Element::Gravity) => format!("the gravity term `{}` of U", t.text),
         None => format!("the term `{}` of {}", t.text, t.energy.letter()),
@@ -487,8 +513,15 @@ pub(crate) fn implicit_product(text: &str) -> Option<(std::ops::Range<usize>, St
             b[k].is_ascii_alphabetic() || b[k] == b'_'
         };
         if p.is_ascii_digit() && c.is_ascii_alphabetic() && !exponent && !in_name {
-            let start = (0..i).rev().take_while(|&k| b[k].is_ascii_digit() || b[k] == b'.').last().unwrap_or(i - 1);
-            let end = (i..b.len()).take_while(|&k| b[k].is_ascii_alphanumeric() || b[k] == b'_').last().map_or(i + 1, |k| k + 1);
+            let start = (0..i)
+                .rev()
+                .take_while(|&k| b[k].is_ascii_digit() || b[k] == b'.')
+                .last()
+                .unwrap_or(i - 1);
+            let end = (i..b.len())
+                .take_while(|&k| b[k].is_ascii_alphanumeric() || b[k] == b'_')
+                .last()
+                .map_or(i + 1, |k| k + 1);
             return Some((start..end, format!("{}*{}", &text[start..i], &text[i..end])));
         }
     }
@@ -497,7 +530,9 @@ pub(crate) fn implicit_product(text: &str) -> Option<(std::ops::Range<usize>, St
 
 /// A name that looks like a rate written another way (`x1dot`, `ddx1`, `x1_dd`).
 fn looks_like_a_rate(name: &str, coords: &[String]) -> bool {
-    coords.iter().any(|c| name != c && name.contains(c.as_str()))
+    coords
+        .iter()
+        .any(|c| name != c && name.contains(c.as_str()))
 }
 
 #[cfg(test)]
@@ -506,7 +541,10 @@ mod tests {
 
     #[test]
     fn a_product_without_a_star_is_found() {
-        assert_eq!(implicit_product("sqrt(k/2M)").map(|x| x.1), Some("2*M".into()));
+        assert_eq!(
+            implicit_product("sqrt(k/2M)").map(|x| x.1),
+            Some("2*M".into())
+        );
         assert_eq!(implicit_product("2x + 1").map(|x| x.1), Some("2*x".into()));
         assert_eq!(implicit_product("7e7*x"), None);
         assert_eq!(implicit_product("k1 + k2"), None);

@@ -148,7 +148,10 @@ pub(crate) const REGISTRY: &[(Diagnosis, Detector)] = &[
         Diagnosis::UndampedFrequency,
         Detector::Reading(undamped_frequency),
     ),
-    (Diagnosis::IterationCount, Detector::Reading(iteration_count)),
+    (
+        Diagnosis::IterationCount,
+        Detector::Reading(iteration_count),
+    ),
     (Diagnosis::NotSymmetric, Detector::Part),
     (Diagnosis::Size, Detector::Part),
     (Diagnosis::MissingRigidBodyMode, Detector::Part),
@@ -261,16 +264,19 @@ pub(crate) fn read_again(reading: &Reading) -> Option<Finding> {
 }
 
 fn sum(shares: &[&Share]) -> RatFunc {
-    shares
-        .iter()
-        .fold(RatFunc::zero(), |s, x| s.add(&x.value))
+    shares.iter().fold(RatFunc::zero(), |s, x| s.add(&x.value))
 }
 
 /// The first letter in lower case, for a finding inside a sentence (`K11 ...` kept).
 pub(crate) fn inside(s: &str) -> String {
     let mut c = s.chars();
     match c.next() {
-        Some(f) if f.is_uppercase() && c.clone().next().is_some_and(|n| n.is_lowercase() || n == ' ') => {
+        Some(f)
+            if f.is_uppercase()
+                && c.clone()
+                    .next()
+                    .is_some_and(|n| n.is_lowercase() || n == ' ') =>
+        {
             f.to_lowercase().chain(c).collect()
         }
         _ => s.to_string(),
@@ -345,7 +351,10 @@ pub(crate) fn missing_term(case: &Case) -> Option<Finding> {
     if found.is_empty() {
         // no contribution left out whole: terms of the expected value left out (the chain
         // rule's terms of a contribution's derivative)
-        let left: Vec<RatFunc> = terms_left_out(&case.scale.expand(&case.given), &case.scale.expand(&case.expected))?;
+        let left: Vec<RatFunc> = terms_left_out(
+            &case.scale.expand(&case.given),
+            &case.scale.expand(&case.expected),
+        )?;
         let shown: Vec<String> = left.iter().map(|t| format!("`{}`", text(t))).collect();
         return Some(Finding::new(
             Diagnosis::MissingTerm,
@@ -478,7 +487,10 @@ pub(crate) fn sign(case: &Case) -> Option<Finding> {
         }
     }
     if case.shares.is_empty() {
-        let (g, e) = (case.scale.expand(&case.given), case.scale.expand(&case.expected));
+        let (g, e) = (
+            case.scale.expand(&case.given),
+            case.scale.expand(&case.expected),
+        );
         if g.den() == e.den() {
             let (gt, et) = (terms(&g), terms(&e));
             let missing: Vec<&RatFunc> = et.iter().filter(|t| !gt.contains(t)).collect();
@@ -490,7 +502,11 @@ pub(crate) fn sign(case: &Case) -> Option<Finding> {
                         format!(
                             "a term of {} has the wrong sign{}",
                             case.what,
-                            hide(format!(": {} where {} belongs", math(text(x)), math(text(m))))
+                            hide(format!(
+                                ": {} where {} belongs",
+                                math(text(x)),
+                                math(text(m))
+                            ))
                         ),
                     ));
                 }
@@ -573,7 +589,10 @@ pub(crate) fn scale(case: &Case) -> Option<Finding> {
 
 /// The ratio given / expected: exactly when it is a constant, else at the values.
 fn ratio(case: &Case) -> Option<f64> {
-    let (g, e) = (case.scale.expand(&case.given), case.scale.expand(&case.expected));
+    let (g, e) = (
+        case.scale.expand(&case.given),
+        case.scale.expand(&case.expected),
+    );
     if let Some(r) = g.div(&e).and_then(|r| r.as_constant()) {
         return RatFunc::constant(r).eval_f64(&|_| None);
     }
@@ -590,7 +609,10 @@ pub(crate) fn factor(case: &Case) -> Option<Finding> {
     if case.expected.is_zero() || case.given.is_zero() {
         return None;
     }
-    let (g, e) = (case.scale.expand(&case.given), case.scale.expand(&case.expected));
+    let (g, e) = (
+        case.scale.expand(&case.given),
+        case.scale.expand(&case.expected),
+    );
     let r = match g.div(&e).and_then(|r| r.as_constant()) {
         Some(r) => r,
         None if is_number(&g) => simple_ratio(case.scale.value(&g)? / case.scale.value(&e)?)?,
@@ -747,7 +769,10 @@ pub(crate) fn hz_for_rad(r: &Reading) -> Option<Finding> {
     };
     let k = r.fits(&r.raw.mul(&other), Quantity::Frequency, r.targets)?;
     let why = if labelled_hz {
-        format!("`{}` is the value in rad/s labelled Hz: f = omega/(2*pi)", r.text)
+        format!(
+            "`{}` is the value in rad/s labelled Hz: f = omega/(2*pi)",
+            r.text
+        )
     } else {
         format!(
             "`{}` is the value in Hz given as rad/s: omega = 2*pi*f, and a value without a unit is read as rad/s (write `{} Hz`)",
@@ -800,10 +825,7 @@ pub(crate) fn unit(r: &Reading) -> Option<Finding> {
         (100, "a factor 100 (a percentage without %)"),
         (1_000_000, "a factor 10^6"),
     ] {
-        for scaled in [
-            v.scale(&Q::new(1.into(), k.into())),
-            v.scale(&Q::int(k)),
-        ] {
+        for scaled in [v.scale(&Q::new(1.into(), k.into())), v.scale(&Q::int(k))] {
             if let Some(t) = r.fits(&scaled, Quantity::Plain, r.targets) {
                 let written = if r.unit_text.is_empty() {
                     "in SI units (no unit written)".to_string()
@@ -912,7 +934,12 @@ mod tests {
         let s = units();
         let f = missing_term(&case(&s, "2*k", "3*k", wall_and_coupling())).unwrap();
         assert_eq!(f.code, Diagnosis::MissingTerm);
-        assert!(f.why.starts_with("The spring k between the ground and x1 is missing from K11"), "{}", f.why);
+        assert!(
+            f.why
+                .starts_with("The spring k between the ground and x1 is missing from K11"),
+            "{}",
+            f.why
+        );
         // two equal springs: either may be the one left out
         let equal = vec![
             share("the spring k between x1 and x2", "k"),
@@ -931,10 +958,20 @@ mod tests {
         // the coupling 2k taken as 4k
         let f = wrong_term(&case(&s, "5*k", "3*k", wall_and_coupling())).unwrap();
         assert_eq!(f.code, Diagnosis::WrongTerm);
-        assert!(f.why.starts_with("The spring 2*k between x1 and x2 enters K11 multiplied by 2"), "{}", f.why);
+        assert!(
+            f.why
+                .starts_with("The spring 2*k between x1 and x2 enters K11 multiplied by 2"),
+            "{}",
+            f.why
+        );
         // another element in its place
         let f = wrong_term(&case(&s, "k3 + 2*k", "3*k", wall_and_coupling())).unwrap();
-        assert!(f.why.contains("stands where the spring k between the ground and x1 belongs"), "{}", f.why);
+        assert!(
+            f.why
+                .contains("stands where the spring k between the ground and x1 belongs"),
+            "{}",
+            f.why
+        );
         assert!(wrong_term(&case(&s, "2*k", "2*k", vec![share("a", "2*k")])).is_none());
     }
 
@@ -948,9 +985,19 @@ mod tests {
         let f = sign(&case(&s, "a*k1 - b*k2", "b*k2 - a*k1", arms.clone())).unwrap();
         assert_eq!(f.code, Diagnosis::Sign);
         assert!(f.why.contains("every contribution"), "{}", f.why);
-        assert!(f.why.contains("the spring k1 (stretched by y - a*theta)"), "{}", f.why);
+        assert!(
+            f.why.contains("the spring k1 (stretched by y - a*theta)"),
+            "{}",
+            f.why
+        );
         let f = sign(&case(&s, "a*k1 + b*k2", "b*k2 - a*k1", arms)).unwrap();
-        assert!(f.why.starts_with("The spring k1 (stretched by y - a*theta) enters K11 with the wrong sign"), "{}", f.why);
+        assert!(
+            f.why.starts_with(
+                "The spring k1 (stretched by y - a*theta) enters K11 with the wrong sign"
+            ),
+            "{}",
+            f.why
+        );
         assert!(sign(&case(&s, "-k", "k", vec![])).is_some());
     }
 
@@ -959,7 +1006,12 @@ mod tests {
         let s = units();
         let f = extra_term(&case(&s, "3*k + k3", "3*k", wall_and_coupling())).unwrap();
         assert_eq!(f.code, Diagnosis::ExtraTerm);
-        assert!(f.why.starts_with("The spring k3 between x2 and the ground does not act on K11"), "{}", f.why);
+        assert!(
+            f.why
+                .starts_with("The spring k3 between x2 and the ground does not act on K11"),
+            "{}",
+            f.why
+        );
         assert!(extra_term(&case(&s, "k", "0", vec![])).is_some());
     }
 
@@ -973,7 +1025,12 @@ mod tests {
         assert_eq!(f.code, Diagnosis::Factor);
         assert!(f.why.contains("1/2 of the energy"), "{}", f.why);
         // the wall spring left out is not a factor of 2/3
-        assert_eq!(diagnose(&case(&s, "2*k", "3*k", wall_and_coupling())).unwrap().code, Diagnosis::MissingTerm);
+        assert_eq!(
+            diagnose(&case(&s, "2*k", "3*k", wall_and_coupling()))
+                .unwrap()
+                .code,
+            Diagnosis::MissingTerm
+        );
         assert_eq!(simple_ratio(0.5), Some(Q::new(1.into(), 2.into())));
         assert_eq!(simple_ratio(0.6666), None);
     }
@@ -988,7 +1045,13 @@ mod tests {
         assert!(scale(&c).is_none());
     }
 
-    fn reading<'a>(s: &'a Scale, raw: &str, unit: RatFunc, quantity: Quantity, targets: &'a [Target]) -> Reading<'a> {
+    fn reading<'a>(
+        s: &'a Scale,
+        raw: &str,
+        unit: RatFunc,
+        quantity: Quantity,
+        targets: &'a [Target],
+    ) -> Reading<'a> {
         Reading {
             scale: s,
             text: "x",
@@ -1005,33 +1068,81 @@ mod tests {
     #[test]
     fn values_read_in_another_unit() {
         let s = units();
-        let targets = [Target { exact: None, number: Some(100.0) }];
+        let targets = [Target {
+            exact: None,
+            number: Some(100.0),
+        }];
         let two_pi = RatFunc::var(mdof_algebra::Var::symbol("pi")).scale(&Q::int(2));
         // 10 rad/s labelled Hz; 1.592 Hz given as rad/s
         let f = hz_for_rad(&reading(&s, "10", two_pi, Quantity::Frequency, &targets)).unwrap();
         assert_eq!((f.code, f.target), (Diagnosis::HzForRad, Some(0)));
-        assert!(hz_for_rad(&reading(&s, "1.5915", RatFunc::one(), Quantity::Frequency, &targets)).is_some());
+        assert!(hz_for_rad(&reading(
+            &s,
+            "1.5915",
+            RatFunc::one(),
+            Quantity::Frequency,
+            &targets
+        ))
+        .is_some());
         // 100 (omega^2) given as a frequency; 10 (omega) as an eigenvalue
-        assert!(omega_squared_for_omega(&reading(&s, "100", RatFunc::one(), Quantity::Frequency, &targets)).is_some());
-        assert!(omega_squared_for_omega(&reading(&s, "10", RatFunc::one(), Quantity::Eigenvalue, &targets)).is_some());
+        assert!(omega_squared_for_omega(&reading(
+            &s,
+            "100",
+            RatFunc::one(),
+            Quantity::Frequency,
+            &targets
+        ))
+        .is_some());
+        assert!(omega_squared_for_omega(&reading(
+            &s,
+            "10",
+            RatFunc::one(),
+            Quantity::Eigenvalue,
+            &targets
+        ))
+        .is_some());
         // 0.1 m given as 100 (mm without its unit)
-        let plain = [Target { exact: Some(rf("1/10")), number: Some(0.1) }];
+        let plain = [Target {
+            exact: Some(rf("1/10")),
+            number: Some(0.1),
+        }];
         assert!(unit(&reading(&s, "100", RatFunc::one(), Quantity::Plain, &plain)).is_some());
     }
 
     #[test]
     fn slips_read_against_their_own_targets() {
         let s = units();
-        let targets = [Target { exact: None, number: Some(100.0) }];
+        let targets = [Target {
+            exact: None,
+            number: Some(100.0),
+        }];
         let slips = [
-            (Diagnosis::UndampedFrequency, vec![Target { exact: None, number: Some(121.0) }]),
-            (Diagnosis::IterationCount, vec![Target { exact: None, number: Some(144.0) }]),
+            (
+                Diagnosis::UndampedFrequency,
+                vec![Target {
+                    exact: None,
+                    number: Some(121.0),
+                }],
+            ),
+            (
+                Diagnosis::IterationCount,
+                vec![Target {
+                    exact: None,
+                    number: Some(144.0),
+                }],
+            ),
         ];
         let mut r = reading(&s, "11", RatFunc::one(), Quantity::Frequency, &targets);
         r.slips = &slips;
-        assert_eq!(undamped_frequency(&r).map(|f| f.code), Some(Diagnosis::UndampedFrequency));
+        assert_eq!(
+            undamped_frequency(&r).map(|f| f.code),
+            Some(Diagnosis::UndampedFrequency)
+        );
         assert!(iteration_count(&r).is_none());
         r.raw = rf("12");
-        assert_eq!(read_again(&r).map(|f| f.code), Some(Diagnosis::IterationCount));
+        assert_eq!(
+            read_again(&r).map(|f| f.code),
+            Some(Diagnosis::IterationCount)
+        );
     }
 }

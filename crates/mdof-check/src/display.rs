@@ -87,7 +87,13 @@ pub(crate) fn bounded(s: String) -> String {
 /// An exact value as the student compares it with theirs: in numbers at the digits of
 /// `given_text` when the student wrote a number and the value has one; its exact form when
 /// that is short; else its value (4 figures); else `name`.
-pub(crate) fn value(scale: &Scale, e: &RatFunc, given_text: &str, numeric_given: bool, name: &str) -> String {
+pub(crate) fn value(
+    scale: &Scale,
+    e: &RatFunc,
+    given_text: &str,
+    numeric_given: bool,
+    name: &str,
+) -> String {
     let at = scale.value(e);
     if let (true, Some(v)) = (numeric_given || is_number(e), at) {
         if numeric_given || text(e).len() > SHORT {
@@ -109,11 +115,25 @@ pub(crate) fn value(scale: &Scale, e: &RatFunc, given_text: &str, numeric_given:
 pub(crate) fn tuple(e: &[f64], like: &[f64], digits: usize) -> String {
     // the first of the largest magnitude
     let big = |v: &[f64]| {
-        (0..v.len()).fold(0, |best, k| if v[k].abs() > v[best].abs() * (1.0 + 1e-12) { k } else { best })
+        (0..v.len()).fold(0, |best, k| {
+            if v[k].abs() > v[best].abs() * (1.0 + 1e-12) {
+                k
+            } else {
+                best
+            }
+        })
     };
     let k = big(e);
-    let mut f = e.get(k).copied().filter(|x| *x != 0.0).map_or(1.0, |x| 1.0 / x);
-    if like.get(big(like)).zip(e.get(big(like))).is_some_and(|(g, x)| g * x * f < 0.0) {
+    let mut f = e
+        .get(k)
+        .copied()
+        .filter(|x| *x != 0.0)
+        .map_or(1.0, |x| 1.0 / x);
+    if like
+        .get(big(like))
+        .zip(e.get(big(like)))
+        .is_some_and(|(g, x)| g * x * f < 0.0)
+    {
         f = -f;
     }
     let parts: Vec<String> = e.iter().map(|x| number_at(x * f, digits)).collect();
@@ -164,7 +184,10 @@ mod tests {
     #[test]
     fn a_mode_is_shown_max_normalised_with_the_students_sign() {
         assert_eq!(tuple(&[0.5615, 1.0], &[1.0, 1.8], 4), "(0.5615, 1)");
-        assert_eq!(tuple(&[-0.7808, -1.0, -0.7808], &[0.7808, 1.0, 0.7808], 4), "(0.7808, 1, 0.7808)");
+        assert_eq!(
+            tuple(&[-0.7808, -1.0, -0.7808], &[0.7808, 1.0, 0.7808], 4),
+            "(0.7808, 1, 0.7808)"
+        );
         assert_eq!(tuple(&[2.0, 0.0, -2.0], &[-1.0, 0.1, 1.0], 3), "(-1, 0, 1)");
     }
 
@@ -172,6 +195,9 @@ mod tests {
     fn a_long_form_is_bounded() {
         let s = "x".repeat(400);
         let b = bounded(s);
-        assert!(b.chars().count() <= LONGEST && b.ends_with("(400 characters)"), "{b}");
+        assert!(
+            b.chars().count() <= LONGEST && b.ends_with("(400 characters)"),
+            "{b}"
+        );
     }
 }

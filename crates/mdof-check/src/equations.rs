@@ -62,7 +62,10 @@ fn expected_equation(s: &Solution, c: &Checker, i: usize) -> RatFunc {
 /// None when it is not linear in them.
 fn coefficients(f: &RatFunc, vars: &[MotionVar]) -> Option<(Vec<RatFunc>, RatFunc)> {
     let coeffs: Vec<RatFunc> = vars.iter().map(|v| partial(f, v.var)).collect();
-    if coeffs.iter().any(|k| vars.iter().any(|v| k.depends_on(v.var))) {
+    if coeffs
+        .iter()
+        .any(|k| vars.iter().any(|v| k.depends_on(v.var)))
+    {
         return None;
     }
     let mut rest = f.clone();
@@ -86,7 +89,11 @@ fn same_equation(c: &Checker, g: &RatFunc, e: &RatFunc, vars: &[Var]) -> bool {
 /// once scaled alike.
 fn distance(g: &[RatFunc], e: &[RatFunc]) -> f64 {
     let f = scale_of(g, e);
-    let union = g.iter().zip(e).filter(|(a, b)| !a.is_zero() || !b.is_zero()).count();
+    let union = g
+        .iter()
+        .zip(e)
+        .filter(|(a, b)| !a.is_zero() || !b.is_zero())
+        .count();
     let agree = g
         .iter()
         .zip(e)
@@ -134,8 +141,13 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
     let n = c.reference.size();
     let vars = motion_vars(c);
     let var_list: Vec<Var> = vars.iter().map(|v| v.var).collect();
-    let expected_eq: Vec<RatFunc> = (0..n).map(|i| expected_equation(&c.reference, c, i)).collect();
-    let own: Option<Vec<RatFunc>> = c.own.as_ref().map(|s| (0..n).map(|i| expected_equation(s, c, i)).collect());
+    let expected_eq: Vec<RatFunc> = (0..n)
+        .map(|i| expected_equation(&c.reference, c, i))
+        .collect();
+    let own: Option<Vec<RatFunc>> = c
+        .own
+        .as_ref()
+        .map(|s| (0..n).map(|i| expected_equation(s, c, i)).collect());
     let mut o = Outcome::of(n);
     let mut parsed: Vec<Option<(RatFunc, Option<(Vec<RatFunc>, RatFunc)>)>> = Vec::new();
     for (k, item) in items.iter().enumerate() {
@@ -146,7 +158,16 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
                 parsed.push(Some((g, coeffs)));
             }
             Err(e) => {
-                o.unreadable(Place::Equation(k + 1), String::new(), &item.text, format!("Equation {} does not read as an equation: {}.", k + 1, e.text()));
+                o.unreadable(
+                    Place::Equation(k + 1),
+                    String::new(),
+                    &item.text,
+                    format!(
+                        "Equation {} does not read as an equation: {}.",
+                        k + 1,
+                        e.text()
+                    ),
+                );
                 parsed.push(None);
             }
         }
@@ -164,7 +185,10 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
                     Some((g, Some((gc, _)))) => {
                         if same_equation(c, g, &expected_eq[i], &var_list) {
                             Fit::Right
-                        } else if own.as_ref().is_some_and(|own| same_equation(c, g, &own[i], &var_list)) {
+                        } else if own
+                            .as_ref()
+                            .is_some_and(|own| same_equation(c, g, &own[i], &var_list))
+                        {
                             Fit::Carried(0.0)
                         } else {
                             Fit::Wrong(distance(gc, &expected_coeffs[i].0))
@@ -177,16 +201,34 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
     let matched = assign(&fits);
     let mut used = vec![false; n];
     for (k, item) in items.iter().enumerate() {
-        let Some((_, coeffs)) = &parsed[k] else { continue };
+        let Some((_, coeffs)) = &parsed[k] else {
+            continue;
+        };
         let place = Place::Equation(k + 1);
         let Some((gc, grest)) = coeffs else {
-            o.entry(place, Verdict::Incorrect, "a linear equation".into(), &item.text, vec![Diagnosis::NotLinear]);
+            o.entry(
+                place,
+                Verdict::Incorrect,
+                "a linear equation".into(),
+                &item.text,
+                vec![Diagnosis::NotLinear],
+            );
             o.say(format!("Equation {}: `{}` is not linear in the coordinates and their derivatives {}; the equations of small oscillations are (linearise about the equilibrium).", k + 1, item.text, Diagnosis::NotLinear.tag()));
             continue;
         };
         let Some(i) = matched[k] else {
-            o.entry(place, Verdict::Incorrect, format!("{n} equations"), &item.text, vec![Diagnosis::ExtraEquation]);
-            o.say(format!("Equation {}: there are only {n} equations, one per coordinate {}.", k + 1, Diagnosis::ExtraEquation.tag()));
+            o.entry(
+                place,
+                Verdict::Incorrect,
+                format!("{n} equations"),
+                &item.text,
+                vec![Diagnosis::ExtraEquation],
+            );
+            o.say(format!(
+                "Equation {}: there are only {n} equations, one per coordinate {}.",
+                k + 1,
+                Diagnosis::ExtraEquation.tag()
+            ));
             continue;
         };
         used[i] = true;
@@ -195,15 +237,44 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
             Fit::Right => o.right += 1,
             Fit::Carried(_) => {
                 o.carried_entry(place, shown.clone(), &item.text, &c.own_label);
-                o.say(format!("Equation {} follows from your {} (carried forward){}.", k + 1, c.own_label, hide(format!("; with the correct matrices it is {}", math(&shown)))));
+                o.say(format!(
+                    "Equation {} follows from your {} (carried forward){}.",
+                    k + 1,
+                    c.own_label,
+                    hide(format!(
+                        "; with the correct matrices it is {}",
+                        math(&shown)
+                    ))
+                ));
             }
-            _ => wrong_equation(c, &mut o, k, item, i, (gc, grest), &expected_coeffs[i], &vars, shown),
+            _ => wrong_equation(
+                c,
+                &mut o,
+                k,
+                item,
+                i,
+                (gc, grest),
+                &expected_coeffs[i],
+                &vars,
+                shown,
+            ),
         }
     }
     for i in (0..n).filter(|&i| !used[i]) {
         let shown = display::equation(&c.reference, &c.analysis.problem.coordinates, i);
-        o.entry(Place::Equation(i + 1), Verdict::Missing, shown.clone(), "", vec![Diagnosis::MissingEquation]);
-        o.say(format!("The equation of {} is missing {}{}.", c.coordinates()[i], Diagnosis::MissingEquation.tag(), hide(format!(": {}", math(&shown)))));
+        o.entry(
+            Place::Equation(i + 1),
+            Verdict::Missing,
+            shown.clone(),
+            "",
+            vec![Diagnosis::MissingEquation],
+        );
+        o.say(format!(
+            "The equation of {} is missing {}{}.",
+            c.coordinates()[i],
+            Diagnosis::MissingEquation.tag(),
+            hide(format!(": {}", math(&shown)))
+        ));
     }
     o
 }
@@ -230,11 +301,19 @@ fn wrong_equation(
         Energy::Potential => "K",
     };
     for (v, (e, g)) in vars.iter().zip(ec.iter().zip(gc)) {
-        let Some(scaled) = g.div(&factor) else { continue };
+        let Some(scaled) = g.div(&factor) else {
+            continue;
+        };
         if scaled == *e {
             continue;
         }
-        let what = format!("the coefficient of {} ({}{}{})", v.name, letter(v.energy), i + 1, v.coordinate + 1);
+        let what = format!(
+            "the coefficient of {} ({}{}{})",
+            v.name,
+            letter(v.energy),
+            i + 1,
+            v.coordinate + 1
+        );
         let case = Case {
             scale: &c.scale,
             given: scaled.clone(),
@@ -245,7 +324,12 @@ fn wrong_equation(
             modal: false,
         };
         let finding = diagnose(&case);
-        notes.push(note(&what, &scaled, e, finding.as_ref().map(|f| (f.code, f.why.as_str()))));
+        notes.push(note(
+            &what,
+            &scaled,
+            e,
+            finding.as_ref().map(|f| (f.code, f.why.as_str())),
+        ));
         if let Some(f) = finding {
             if !codes.contains(&f.code) {
                 codes.push(f.code);
@@ -267,7 +351,12 @@ fn wrong_equation(
                 modal: false,
             };
             let finding = diagnose(&case);
-            notes.push(note(&what, &g, &e, finding.as_ref().map(|f| (f.code, f.why.as_str()))));
+            notes.push(note(
+                &what,
+                &g,
+                &e,
+                finding.as_ref().map(|f| (f.code, f.why.as_str())),
+            ));
             if let Some(f) = finding {
                 if !codes.contains(&f.code) {
                     codes.push(f.code);
@@ -287,20 +376,42 @@ fn wrong_equation(
         super::diagnoses::and_list(&notes),
         hide(format!(" Expected {}.", math(&shown)))
     ));
-    o.entry(Place::Equation(k + 1), Verdict::Incorrect, shown, &item.text, codes);
+    o.entry(
+        Place::Equation(k + 1),
+        Verdict::Incorrect,
+        shown,
+        &item.text,
+        codes,
+    );
 }
 
 /// One coefficient that differs: what it is, what it should be, and why.
-fn note(what: &str, given: &RatFunc, expected_value: &RatFunc, finding: Option<(Diagnosis, &str)>) -> String {
+fn note(
+    what: &str,
+    given: &RatFunc,
+    expected_value: &RatFunc,
+    finding: Option<(Diagnosis, &str)>,
+) -> String {
     let body = if given.is_zero() {
-        format!("{what} is missing{}", hide(format!(" (it is {})", math(text(expected_value)))))
+        format!(
+            "{what} is missing{}",
+            hide(format!(" (it is {})", math(text(expected_value))))
+        )
     } else if expected_value.is_zero() {
         format!("{what} should not be there (you have `{}`)", text(given))
     } else {
-        format!("{what} is `{}`{}", text(given), expected(text(expected_value)))
+        format!(
+            "{what} is `{}`{}",
+            text(given),
+            expected(text(expected_value))
+        )
     };
     match finding {
-        Some((code, why)) => format!("{body} {}: {}", code.tag(), lower(why.trim_end_matches('.'))),
+        Some((code, why)) => format!(
+            "{body} {}: {}",
+            code.tag(),
+            lower(why.trim_end_matches('.'))
+        ),
         None => body,
     }
 }
@@ -308,7 +419,9 @@ fn note(what: &str, given: &RatFunc, expected_value: &RatFunc, finding: Option<(
 fn lower(s: &str) -> String {
     let mut c = s.chars();
     match c.next() {
-        Some(f) if !s.starts_with("K") && !s.starts_with("M") && !s.starts_with("C") => f.to_lowercase().chain(c).collect(),
+        Some(f) if !s.starts_with("K") && !s.starts_with("M") && !s.starts_with("C") => {
+            f.to_lowercase().chain(c).collect()
+        }
         _ => s.to_string(),
     }
 }

@@ -86,19 +86,38 @@ pub(crate) fn targets(s: &Solution) -> Vec<Target> {
 }
 
 /// The eigenvalues or natural frequencies, as a set.
-pub(super) fn values(c: &Checker, frequencies: bool, given: &Given, own_polynomial: Option<&RatFunc>) -> Outcome {
+pub(super) fn values(
+    c: &Checker,
+    frequencies: bool,
+    given: &Given,
+    own_polynomial: Option<&RatFunc>,
+) -> Outcome {
     let reference = &c.reference;
     let by_polynomial = own_polynomial.map(|p| reference.roots_of(p, c.lambda, &c.scale));
     let mut carried: Vec<(String, Box<dyn Fn(&RatFunc) -> bool + '_>)> = Vec::new();
     if let Some(own) = &c.own {
-        carried.push((format!("your {}", c.own_label), Box::new(move |l: &RatFunc| !c.eigen_fit_as(own, l, frequencies).is_empty())));
+        carried.push((
+            format!("your {}", c.own_label),
+            Box::new(move |l: &RatFunc| !c.eigen_fit_as(own, l, frequencies).is_empty()),
+        ));
     }
     if let Some(roots) = by_polynomial {
-        carried.push(("your frequency equation".into(), Box::new(move |l: &RatFunc| !c.eigen_fit_as(&roots, l, frequencies).is_empty())));
+        carried.push((
+            "your frequency equation".into(),
+            Box::new(move |l: &RatFunc| !c.eigen_fit_as(&roots, l, frequencies).is_empty()),
+        ));
     }
     let spec = Spec {
-        noun: if frequencies { "natural frequency" } else { "eigenvalue" },
-        quantity: if frequencies { Quantity::Frequency } else { Quantity::Eigenvalue },
+        noun: if frequencies {
+            "natural frequency"
+        } else {
+            "eigenvalue"
+        },
+        quantity: if frequencies {
+            Quantity::Frequency
+        } else {
+            Quantity::Eigenvalue
+        },
         targets: targets(reference),
         exact: reference.modes.iter().map(|m| m.exact().cloned()).collect(),
         rigid: reference.modes.iter().map(|m| m.rigid).collect(),
@@ -114,7 +133,11 @@ pub(crate) fn items_of<'g>(c: &Checker, given: &'g Given) -> Result<Vec<&'g Item
     match given {
         Given::List(l) => Ok(l.iter().collect()),
         Given::One(i) => Ok(vec![i]),
-        _ => Err(Box::new(wrong_shape(c, given, "a list of values, e.g. [\"0\", \"sqrt(k/m)\", \"18.70 Hz\"]"))),
+        _ => Err(Box::new(wrong_shape(
+            c,
+            given,
+            "a list of values, e.g. [\"0\", \"sqrt(k/m)\", \"18.70 Hz\"]",
+        ))),
     }
 }
 
@@ -125,14 +148,30 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
         Err(o) => return *o,
     };
     let n = spec.targets.len();
-    let size = spec.targets.iter().filter_map(|t| t.number.or_else(|| t.exact.as_ref().and_then(|e| c.scale.at_point(e)))).fold(0.0f64, |a, x| a.max(x.abs()));
+    let size = spec
+        .targets
+        .iter()
+        .filter_map(|t| {
+            t.number
+                .or_else(|| t.exact.as_ref().and_then(|e| c.scale.at_point(e)))
+        })
+        .fold(0.0f64, |a, x| a.max(x.abs()));
     let mut o = Outcome::of(n);
     let mut reads: Vec<Option<Read>> = Vec::new();
     for (k, item) in items.iter().enumerate() {
         match read(c, item, spec.quantity) {
             Ok(r) => reads.push(Some(r)),
             Err(e) => {
-                o.unreadable(Place::mode(k + 1, None), format!("a {}", spec.noun), &item.text, format!("Value {} does not read as an expression: {}.", k + 1, e.text()));
+                o.unreadable(
+                    Place::mode(k + 1, None),
+                    format!("a {}", spec.noun),
+                    &item.text,
+                    format!(
+                        "Value {} does not read as an expression: {}.",
+                        k + 1,
+                        e.text()
+                    ),
+                );
                 reads.push(None);
             }
         }
@@ -149,8 +188,17 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
                 carried_from.push(None);
                 return vec![Fit::No; n];
             };
-            let right: Vec<usize> = r.lambda.as_ref().map(|l| (spec.right)(l)).unwrap_or_default();
-            let own = r.lambda.as_ref().and_then(|l| spec.carried.iter().find(|(_, f)| f(l)).map(|(s, _)| s.clone()));
+            let right: Vec<usize> = r
+                .lambda
+                .as_ref()
+                .map(|l| (spec.right)(l))
+                .unwrap_or_default();
+            let own = r.lambda.as_ref().and_then(|l| {
+                spec.carried
+                    .iter()
+                    .find(|(_, f)| f(l))
+                    .map(|(s, _)| s.clone())
+            });
             let reading = Reading {
                 scale: &c.scale,
                 text: &item.text,
@@ -162,7 +210,11 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
                 slips: &spec.slips,
                 size,
             };
-            let finding = if right.is_empty() { read_again(&reading) } else { None };
+            let finding = if right.is_empty() {
+                read_again(&reading)
+            } else {
+                None
+            };
             let explained = finding.as_ref().and_then(|f| f.target);
             findings.push(finding);
             carried_from.push(own.clone());
@@ -187,8 +239,21 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
     for (k, item) in items.iter().enumerate() {
         let Some(r) = &reads[k] else { continue };
         let Some(t) = matched[k] else {
-            o.entry(Place::mode(k + 1, None), Verdict::Incorrect, format!("{n} values"), &item.text, vec![Diagnosis::ExtraMode]);
-            o.say(format!("{} {}: `{}` is not {} of the system, which has only {n} modes {}.", capital(spec.noun), k + 1, item.text, article(spec.noun), Diagnosis::ExtraMode.tag()));
+            o.entry(
+                Place::mode(k + 1, None),
+                Verdict::Incorrect,
+                format!("{n} values"),
+                &item.text,
+                vec![Diagnosis::ExtraMode],
+            );
+            o.say(format!(
+                "{} {}: `{}` is not {} of the system, which has only {n} modes {}.",
+                capital(spec.noun),
+                k + 1,
+                item.text,
+                article(spec.noun),
+                Diagnosis::ExtraMode.tag()
+            ));
             continue;
         };
         used[t] = true;
@@ -205,7 +270,14 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
             }
             Fit::Explained => {
                 let f = findings[k].clone().expect("explained by a finding");
-                o.say(format!("{} {}: {} {}{}.", capital(spec.noun), k + 1, f.why, f.code.tag(), hide(format!("; it is {}", math(&shown)))));
+                o.say(format!(
+                    "{} {}: {} {}{}.",
+                    capital(spec.noun),
+                    k + 1,
+                    f.why,
+                    f.code.tag(),
+                    hide(format!("; it is {}", math(&shown)))
+                ));
                 o.entry(place, Verdict::Incorrect, shown, &item.text, vec![f.code]);
             }
             _ => wrong_value(c, spec, &mut o, (k, item, r), t, shown),
@@ -216,7 +288,16 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
         o.say(format!(
             "Your values that are not the system's follow correctly from {} (carried forward).{}",
             from.join(" and "),
-            hide(format!(" With the correct {} the {}s are {}.", if from.iter().any(|s| s.contains("equation")) { "frequency equation" } else { "matrices" }, spec.noun, all.iter().map(math).collect::<Vec<_>>().join(", ")))
+            hide(format!(
+                " With the correct {} the {}s are {}.",
+                if from.iter().any(|s| s.contains("equation")) {
+                    "frequency equation"
+                } else {
+                    "matrices"
+                },
+                spec.noun,
+                all.iter().map(math).collect::<Vec<_>>().join(", ")
+            ))
         ));
     }
     missing(c, spec, &mut o, &used, &reads);
@@ -226,7 +307,9 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
 /// How far a value is from a target at the point: 0 (near) to 1 (far).
 fn distance(c: &Checker, r: &Read, t: &Target) -> f64 {
     let g = r.lambda.as_ref().and_then(|l| c.scale.at_point(l));
-    let e = t.number.or_else(|| t.exact.as_ref().and_then(|e| c.scale.at_point(e)));
+    let e = t
+        .number
+        .or_else(|| t.exact.as_ref().and_then(|e| c.scale.at_point(e)));
     match (g, e) {
         (Some(g), Some(e)) => {
             let (g, e) = (g.max(0.0).sqrt(), e.max(0.0).sqrt());
@@ -237,7 +320,14 @@ fn distance(c: &Checker, r: &Read, t: &Target) -> f64 {
 }
 
 /// A wrong value, with how it differs from the target it was matched to.
-fn wrong_value(c: &Checker, spec: &Spec, o: &mut Outcome, (k, item, r): (usize, &Item, &Read), t: usize, shown: String) {
+fn wrong_value(
+    c: &Checker,
+    spec: &Spec,
+    o: &mut Outcome,
+    (k, item, r): (usize, &Item, &Read),
+    t: usize,
+    shown: String,
+) {
     let frequency = spec.quantity == Quantity::Frequency;
     let finding = spec.exact[t].as_ref().and_then(|l| {
         let (given, expected) = if frequency {
@@ -256,7 +346,9 @@ fn wrong_value(c: &Checker, spec: &Spec, o: &mut Outcome, (k, item, r): (usize, 
         })
     });
     let codes: Vec<Diagnosis> = finding.iter().map(|f| f.code).collect();
-    let why = finding.map(|f| format!(" {}: {}", f.code.tag(), f.clause())).unwrap_or_default();
+    let why = finding
+        .map(|f| format!(" {}: {}", f.code.tag(), f.clause()))
+        .unwrap_or_default();
     o.say(format!(
         "{} {}: `{}` is not {} of the system{why}.{}",
         capital(spec.noun),
@@ -265,19 +357,38 @@ fn wrong_value(c: &Checker, spec: &Spec, o: &mut Outcome, (k, item, r): (usize, 
         article(spec.noun),
         hide(format!(" The nearest expected value is {}.", math(&shown)))
     ));
-    o.entry(Place::mode(k + 1, Some(t + 1)), Verdict::Incorrect, shown, &item.text, codes);
+    o.entry(
+        Place::mode(k + 1, Some(t + 1)),
+        Verdict::Incorrect,
+        shown,
+        &item.text,
+        codes,
+    );
 }
 
 /// The targets no value was matched to: `missing` entries with their system mode; the
 /// rigid-body mode named.
 fn missing(c: &Checker, spec: &Spec, o: &mut Outcome, used: &[bool], reads: &[Option<Read>]) {
-    let zero_given = reads.iter().flatten().any(|r| r.lambda.as_ref().is_some_and(|l| l.is_zero() || c.scale.value(l).is_some_and(|x| x.abs() <= 1e-12)));
+    let zero_given = reads.iter().flatten().any(|r| {
+        r.lambda
+            .as_ref()
+            .is_some_and(|l| l.is_zero() || c.scale.value(l).is_some_and(|x| x.abs() <= 1e-12))
+    });
     let mut left = 0;
     for t in (0..spec.targets.len()).filter(|&t| !used[t]) {
         let shown = shown(c, spec, t, None);
-        let place = Place::Mode { given: None, system: Some(t + 1) };
+        let place = Place::Mode {
+            given: None,
+            system: Some(t + 1),
+        };
         if spec.rigid[t] && !zero_given {
-            o.entry(place, Verdict::Missing, shown, "", vec![Diagnosis::MissingRigidBodyMode]);
+            o.entry(
+                place,
+                Verdict::Missing,
+                shown,
+                "",
+                vec![Diagnosis::MissingRigidBodyMode],
+            );
             o.say(format!(
                 "The rigid-body mode is missing {}: nothing ties the system to the ground, so it can move as a rigid body without straining any spring; K is singular, lambda = 0 is a root and omega = 0 belongs to the answer{}.",
                 Diagnosis::MissingRigidBodyMode.tag(),
@@ -285,7 +396,13 @@ fn missing(c: &Checker, spec: &Spec, o: &mut Outcome, used: &[bool], reads: &[Op
             ));
         } else {
             left += 1;
-            o.entry(place, Verdict::Missing, shown, "", vec![Diagnosis::MissingMode]);
+            o.entry(
+                place,
+                Verdict::Missing,
+                shown,
+                "",
+                vec![Diagnosis::MissingMode],
+            );
         }
     }
     if left > 0 {
@@ -305,7 +422,9 @@ pub(crate) fn shown(c: &Checker, spec: &Spec, t: usize, given: Option<(&Item, &R
     let numeric = given.is_some_and(|(_, r)| is_number(&r.raw));
     let digits = given.map_or(4, |(i, _)| display::digits(&i.text));
     let unit = given.map(|(_, r)| r.unit.clone());
-    let number = target.number.or_else(|| target.exact.as_ref().and_then(|e| c.scale.value(e)));
+    let number = target
+        .number
+        .or_else(|| target.exact.as_ref().and_then(|e| c.scale.value(e)));
     if spec.quantity == Quantity::Eigenvalue || unit.as_ref().is_some_and(|u| u.squared) {
         return match (&target.exact, number) {
             (Some(e), _) if !numeric && text(e).len() <= display::SHORT => text(e),
@@ -314,7 +433,10 @@ pub(crate) fn shown(c: &Checker, spec: &Spec, t: usize, given: Option<(&Item, &R
             _ => format!("lambda_{}", t + 1),
         };
     }
-    let omega_exact = spec.exact[t].as_ref().or(target.exact.as_ref()).map(omega_text);
+    let omega_exact = spec.exact[t]
+        .as_ref()
+        .or(target.exact.as_ref())
+        .map(omega_text);
     match (omega_exact, number) {
         (Some(w), _) if !numeric && w.len() <= display::SHORT => w,
         (_, Some(l)) => {
@@ -361,21 +483,44 @@ pub(crate) fn capital(s: &str) -> String {
 
 /// One value against the one target of a spec (an estimate of omega_1): right, right read
 /// another way (a diagnosis names the slip), or wrong with how it differs. Whether right.
-pub(crate) fn single(c: &Checker, spec: &Spec, item: &Item, place: Place, o: &mut Outcome, label: &str) -> bool {
+pub(crate) fn single(
+    c: &Checker,
+    spec: &Spec,
+    item: &Item,
+    place: Place,
+    o: &mut Outcome,
+    label: &str,
+) -> bool {
     let r = match read(c, item, spec.quantity) {
         Ok(r) => r,
         Err(e) => {
             let shown = shown(c, spec, 0, None);
-            o.unreadable(place, shown, &item.text, format!("{label} does not read as an expression: {}.", e.text()));
+            o.unreadable(
+                place,
+                shown,
+                &item.text,
+                format!("{label} does not read as an expression: {}.", e.text()),
+            );
             return false;
         }
     };
-    if r.lambda.as_ref().is_some_and(|l| !(spec.right)(l).is_empty()) {
+    if r.lambda
+        .as_ref()
+        .is_some_and(|l| !(spec.right)(l).is_empty())
+    {
         o.right += 1;
         return true;
     }
     let shown = shown(c, spec, 0, Some((item, &r)));
-    let size = spec.targets[0].number.or_else(|| spec.targets[0].exact.as_ref().and_then(|e| c.scale.at_point(e))).map_or(1.0, f64::abs);
+    let size = spec.targets[0]
+        .number
+        .or_else(|| {
+            spec.targets[0]
+                .exact
+                .as_ref()
+                .and_then(|e| c.scale.at_point(e))
+        })
+        .map_or(1.0, f64::abs);
     let reading = Reading {
         scale: &c.scale,
         text: &item.text,
@@ -394,24 +539,47 @@ pub(crate) fn single(c: &Checker, spec: &Spec, item: &Item, place: Place, o: &mu
         } else {
             (r.raw.mul(&r.unit.factor), l.clone())
         };
-        diagnose(&Case { scale: &c.scale, given, expected, what: label.to_string(), shares: Vec::new(), others: Vec::new(), modal: false })
+        diagnose(&Case {
+            scale: &c.scale,
+            given,
+            expected,
+            what: label.to_string(),
+            shares: Vec::new(),
+            others: Vec::new(),
+            modal: false,
+        })
     });
     let codes: Vec<Diagnosis> = finding.iter().map(|f| f.code).collect();
-    let why = finding.map(|f| format!(" {}: {}", f.code.tag(), f.clause())).unwrap_or_default();
-    o.say(format!("{label}: `{}` is not {}{why}.{}", item.text, spec.noun, hide(format!(" It is {}.", math(&shown)))));
+    let why = finding
+        .map(|f| format!(" {}: {}", f.code.tag(), f.clause()))
+        .unwrap_or_default();
+    o.say(format!(
+        "{label}: `{}` is not {}{why}.{}",
+        item.text,
+        spec.noun,
+        hide(format!(" It is {}.", math(&shown)))
+    ));
     o.entry(place, Verdict::Incorrect, shown, &item.text, codes);
     false
 }
 
 /// The targets a lambda is, among values known exactly or in numbers.
 pub(crate) fn target_fit(c: &Checker, l: &RatFunc, targets: &[Target]) -> Vec<usize> {
-    let size = targets.iter().filter_map(|t| t.number).fold(0.0f64, |a, x| a.max(x.abs()));
+    let size = targets
+        .iter()
+        .filter_map(|t| t.number)
+        .fold(0.0f64, |a, x| a.max(x.abs()));
     (0..targets.len())
         .filter(|&k| {
             let t = &targets[k];
-            t.exact.as_ref().is_some_and(|e| c.scale.expand(e) == c.scale.expand(l))
+            t.exact
+                .as_ref()
+                .is_some_and(|e| c.scale.expand(e) == c.scale.expand(l))
                 || (is_number(l) && t.number.is_some_and(|x| c.scale.equal_number(l, x, size)))
-                || (t.number.is_none() && t.exact.as_ref().is_some_and(|e| c.scale.equal(l, e, size).is_some()))
+                || (t.number.is_none()
+                    && t.exact
+                        .as_ref()
+                        .is_some_and(|e| c.scale.equal(l, e, size).is_some()))
         })
         .collect()
 }

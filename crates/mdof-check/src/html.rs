@@ -144,7 +144,10 @@ fn entries(list: &[Entry], reveal: Reveal) -> Table {
                     row.push(if e.diagnosis.is_empty() {
                         text("—".into())
                     } else {
-                        e.diagnosis.iter().map(|d| Inline::Code(d.code().to_string())).collect()
+                        e.diagnosis
+                            .iter()
+                            .map(|d| Inline::Code(d.code().to_string()))
+                            .collect()
                     });
                 }
                 row
@@ -164,12 +167,24 @@ mod tests {
         assert!(matches!(formula("1.581 Hz"), Some(Math::Row(_))));
         assert!(formula("M*").is_none());
         assert!(formula("a = b = c").is_none());
-        let m = message(&format!("you wrote `M`{} (diagnosis `factor`)", super::super::message::expected("2*M")));
+        let m = message(&format!(
+            "you wrote `M`{} (diagnosis `factor`)",
+            super::super::message::expected("2*M")
+        ));
         assert_eq!(m.len(), 7, "{m:?}");
-        assert!(matches!(&m[1], Inline::Code(c) if c == "M"), "the student's entry as typed");
-        assert!(matches!(m[3], Inline::Math(_)), "the expected value a formula");
+        assert!(
+            matches!(&m[1], Inline::Code(c) if c == "M"),
+            "the student's entry as typed"
+        );
+        assert!(
+            matches!(m[3], Inline::Math(_)),
+            "the expected value a formula"
+        );
         assert!(matches!(&m[5], Inline::Code(c) if c == "factor"));
         let hint = message("write `2*M`, not `2M`");
-        assert!(matches!(&hint[1], Inline::Code(c) if c == "2*M"), "the text to type as typed");
+        assert!(
+            matches!(&hint[1], Inline::Code(c) if c == "2*M"),
+            "the text to type as typed"
+        );
     }
 }

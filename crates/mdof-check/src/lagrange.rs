@@ -58,7 +58,11 @@ fn has(terms: &LagrangeTerms, step: &str) -> bool {
 /// Lagrange's equation step by step.
 pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
     let Given::Steps(coordinates) = given else {
-        return wrong_shape(c, given, "one table per coordinate: [answers.lagrange.x1] with dT_dqdot = \"...\"");
+        return wrong_shape(
+            c,
+            given,
+            "one table per coordinate: [answers.lagrange.x1] with dT_dqdot = \"...\"",
+        );
     };
     let Some(derivation) = &c.analysis.system.derivation else {
         let mut o = Outcome::of(1);
@@ -68,7 +72,10 @@ pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
     };
     let problem = &c.analysis.problem;
     let all = &derivation.terms;
-    let items: usize = all.iter().map(|t| STEPS.iter().filter(|(s, _)| has(t, s)).count()).sum();
+    let items: usize = all
+        .iter()
+        .map(|t| STEPS.iter().filter(|(s, _)| has(t, s)).count())
+        .sum();
     let mut o = Outcome::of(items);
     let mut given_steps: Vec<(usize, String)> = Vec::new();
     for (name, span, steps) in coordinates {
@@ -86,10 +93,19 @@ pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
             let terms = &all[i];
             let e = c.scale.expand(value(terms, step));
             let reads = reads(step, name);
-            let place = Place::Step { equation: i + 1, coordinate: name.clone(), step: step.clone() };
+            let place = Place::Step {
+                equation: i + 1,
+                coordinate: name.clone(),
+                step: step.clone(),
+            };
             let shown = display::bounded(text(value(terms, step)));
             match c.parse(item, Symbols::Motion) {
-                Err(err) => o.unreadable(place, shown, &item.text, format!("{reads} does not read as an expression: {}.", err.text())),
+                Err(err) => o.unreadable(
+                    place,
+                    shown,
+                    &item.text,
+                    format!("{reads} does not read as an expression: {}.", err.text()),
+                ),
                 Ok(g) if c.scale.expand(&g) == e => {
                     if has(terms, step) {
                         o.right += 1;
@@ -107,9 +123,22 @@ pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
                     };
                     let finding = diagnose(&case);
                     let why = advice(step, name, finding.as_ref().map(|f| f.code));
-                    let code = finding.as_ref().map(|f| format!(" {} — {}", f.code.tag(), f.clause())).unwrap_or_default();
-                    o.say(format!("{reads}: you wrote `{}`{}{code}.{why}", item.text, expected(&shown)));
-                    o.entry(place, Verdict::Incorrect, shown, &item.text, finding.map(|f| f.code).into_iter().collect());
+                    let code = finding
+                        .as_ref()
+                        .map(|f| format!(" {} — {}", f.code.tag(), f.clause()))
+                        .unwrap_or_default();
+                    o.say(format!(
+                        "{reads}: you wrote `{}`{}{code}.{why}",
+                        item.text,
+                        expected(&shown)
+                    ));
+                    o.entry(
+                        place,
+                        Verdict::Incorrect,
+                        shown,
+                        &item.text,
+                        finding.map(|f| f.code).into_iter().collect(),
+                    );
                 }
             }
         }
@@ -120,7 +149,10 @@ pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
 
 /// `dU/dx1`.
 fn reads(step: &str, name: &str) -> String {
-    let r = STEPS.iter().find(|(s, _)| *s == step).map_or("", |(_, r)| r);
+    let r = STEPS
+        .iter()
+        .find(|(s, _)| *s == step)
+        .map_or("", |(_, r)| r);
     r.replace('q', name)
 }
 
@@ -156,8 +188,16 @@ fn step_shares(c: &Checker, i: usize, step: &str, e: &RatFunc) -> Vec<Share> {
         .filter(|t| t.energy == energy)
         .filter_map(|t| {
             let d = partial(&t.value, by);
-            let d = if step == "d_dt_dT_dqdot" { time_derivative(&d, &moving) } else { d };
-            (!d.is_zero()).then(|| Share { about: c.about(t), value: c.scale.expand(&d), half: t.text.contains("1/2") })
+            let d = if step == "d_dt_dT_dqdot" {
+                time_derivative(&d, &moving)
+            } else {
+                d
+            };
+            (!d.is_zero()).then(|| Share {
+                about: c.about(t),
+                value: c.scale.expand(&d),
+                half: t.text.contains("1/2"),
+            })
         })
         .collect();
     let sum = shares.iter().fold(RatFunc::zero(), |s, x| s.add(&x.value));
@@ -170,7 +210,9 @@ fn step_shares(c: &Checker, i: usize, step: &str, e: &RatFunc) -> Vec<Share> {
 
 /// Every step the system has that the answer leaves out: a `missing_step` entry each.
 fn missing_steps(c: &Checker, o: &mut Outcome, given: &[(usize, String)]) {
-    let Some(derivation) = &c.analysis.system.derivation else { return };
+    let Some(derivation) = &c.analysis.system.derivation else {
+        return;
+    };
     let mut left: Vec<String> = Vec::new();
     for (i, terms) in derivation.terms.iter().enumerate() {
         let name = &c.analysis.problem.coordinates[i].name;
@@ -179,14 +221,28 @@ fn missing_steps(c: &Checker, o: &mut Outcome, given: &[(usize, String)]) {
                 continue;
             }
             let shown = display::bounded(text(value(terms, step)));
-            let place = Place::Step { equation: i + 1, coordinate: name.clone(), step: step.to_string() };
-            o.entry(place, Verdict::Missing, shown, "", vec![Diagnosis::MissingStep]);
+            let place = Place::Step {
+                equation: i + 1,
+                coordinate: name.clone(),
+                step: step.to_string(),
+            };
+            o.entry(
+                place,
+                Verdict::Missing,
+                shown,
+                "",
+                vec![Diagnosis::MissingStep],
+            );
             left.push(reads(step, name));
         }
     }
     if !left.is_empty() {
         let shown: Vec<String> = left.iter().take(8).cloned().collect();
-        let more = if left.len() > 8 { format!(" and {} more", left.len() - 8) } else { String::new() };
+        let more = if left.len() > 8 {
+            format!(" and {} more", left.len() - 8)
+        } else {
+            String::new()
+        };
         o.say(format!(
             "Steps missing {}: {}{more} ({} of the {} steps the system has given). Each coordinate needs dT/dq', d/dt(dT/dq') and dU/dq, and dT/dq, dD/dq' and Q where they are not zero.",
             Diagnosis::MissingStep.tag(),

@@ -88,13 +88,24 @@ pub fn check(analysis: &Lumped, file: &AnswerFile, tolerance: Option<f64>) -> Re
         own_label: String::new(),
         lambda: Var::symbol("lambda"),
         omega: Var::symbol("omega"),
-        contributions: mdof_model::mechanics::contributions::contributions(problem, &analysis.system),
+        contributions: mdof_model::mechanics::contributions::contributions(
+            problem,
+            &analysis.system,
+        ),
     };
     let mut outcomes: Vec<(Part, Outcome)> = Vec::new();
     // the matrices first: a wrong one is the source of work carried forward
-    let mut own = [c.reference.mass.clone(), c.reference.stiffness.clone(), c.reference.damping.clone()];
+    let mut own = [
+        c.reference.mass.clone(),
+        c.reference.stiffness.clone(),
+        c.reference.damping.clone(),
+    ];
     let mut wrong = Vec::new();
-    let matrices = [(Part::MassMatrix, "[M]"), (Part::StiffnessMatrix, "[K]"), (Part::DampingMatrix, "[C]")];
+    let matrices = [
+        (Part::MassMatrix, "[M]"),
+        (Part::StiffnessMatrix, "[K]"),
+        (Part::DampingMatrix, "[C]"),
+    ];
     for (k, (part, label)) in matrices.into_iter().enumerate() {
         let Some(g) = file.get(part) else { continue };
         let (o, m) = matrices::check(&c, part, g);
@@ -110,7 +121,10 @@ pub fn check(analysis: &Lumped, file: &AnswerFile, tolerance: Option<f64>) -> Re
     }
     let mut later = Later::default();
     for part in Part::ALL {
-        if matches!(part, Part::MassMatrix | Part::StiffnessMatrix | Part::DampingMatrix) {
+        if matches!(
+            part,
+            Part::MassMatrix | Part::StiffnessMatrix | Part::DampingMatrix
+        ) {
             continue;
         }
         if let Some(g) = file.get(part) {
@@ -130,9 +144,12 @@ fn check_part(c: &Checker, part: Part, g: &Given, later: &mut Later) -> Outcome 
             later.polynomial = p;
             o
         }
-        Part::Eigenvalues | Part::NaturalFrequencies => {
-            frequencies::values(c, part == Part::NaturalFrequencies, g, later.polynomial.as_ref())
-        }
+        Part::Eigenvalues | Part::NaturalFrequencies => frequencies::values(
+            c,
+            part == Part::NaturalFrequencies,
+            g,
+            later.polynomial.as_ref(),
+        ),
         Part::ModeShapes | Part::ModalMatrix => {
             let (o, m) = modes::shapes(c, part, g);
             if later.modes.is_none() {
@@ -163,7 +180,11 @@ fn assemble(analysis: &Lumped, file: &AnswerFile, mut outcomes: Vec<(Part, Outco
     for &(part, max) in &asked {
         let key = [part]
             .into_iter()
-            .chain(Part::ALL.into_iter().filter(|p| *p != part && p.same_question(part)))
+            .chain(
+                Part::ALL
+                    .into_iter()
+                    .filter(|p| *p != part && p.same_question(part)),
+            )
             .find(|k| outcomes.iter().any(|(p, _)| p == k));
         let report = match key.and_then(|k| take(&mut outcomes, k).map(|o| (k, o))) {
             Some((k, o)) => part_report(part, k, o, max, true, marking),
@@ -207,7 +228,14 @@ fn take(outcomes: &mut Vec<(Part, Outcome)>, part: Part) -> Option<Outcome> {
     Some(outcomes.remove(i).1)
 }
 
-fn part_report(part: Part, key: Part, o: Outcome, max: f64, counted: bool, marking: &mdof_input::marking::Marking) -> PartReport {
+fn part_report(
+    part: Part,
+    key: Part,
+    o: Outcome,
+    max: f64,
+    counted: bool,
+    marking: &mdof_input::marking::Marking,
+) -> PartReport {
     let marks = o.marks(max, marking.per_entry, marking.carried_forward);
     PartReport {
         part,
@@ -230,15 +258,40 @@ pub(crate) fn wrong_shape(c: &Checker, given: &Given, needs: &str) -> Outcome {
     let (message, span) = match given {
         Given::Malformed(m, s) => (m.clone(), s.clone()),
         Given::One(i) => (format!("this answer must be {needs}"), i.span.clone()),
-        Given::List(l) => (format!("this answer must be {needs}"), l.first().map_or(0..0, |i| i.span.clone())),
-        Given::Rows(r) => (format!("this answer must be {needs}"), r.first().and_then(|r| r.first()).map_or(0..0, |i| i.span.clone())),
-        Given::Steps(s) => (format!("this answer must be {needs}"), s.first().map_or(0..0, |s| s.1.clone())),
-        Given::Table(t) => (format!("this answer must be {needs}"), t.first().map_or(0..0, |t| t.1.clone())),
+        Given::List(l) => (
+            format!("this answer must be {needs}"),
+            l.first().map_or(0..0, |i| i.span.clone()),
+        ),
+        Given::Rows(r) => (
+            format!("this answer must be {needs}"),
+            r.first()
+                .and_then(|r| r.first())
+                .map_or(0..0, |i| i.span.clone()),
+        ),
+        Given::Steps(s) => (
+            format!("this answer must be {needs}"),
+            s.first().map_or(0..0, |s| s.1.clone()),
+        ),
+        Given::Table(t) => (
+            format!("this answer must be {needs}"),
+            t.first().map_or(0..0, |t| t.1.clone()),
+        ),
     };
     let (line, col) = c.file.line_col(span.start);
     let mut o = Outcome::of(1);
     o.unmarkable = true;
-    let typed = c.file.source.text.get(span.clone()).unwrap_or_default().to_string();
-    o.unreadable(Place::Item("answer".into()), needs.to_string(), &typed, format!("line {line}, column {col}: {message}."));
+    let typed = c
+        .file
+        .source
+        .text
+        .get(span.clone())
+        .unwrap_or_default()
+        .to_string();
+    o.unreadable(
+        Place::Item("answer".into()),
+        needs.to_string(),
+        &typed,
+        format!("line {line}, column {col}: {message}."),
+    );
     o
 }

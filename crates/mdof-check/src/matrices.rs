@@ -56,20 +56,40 @@ pub(super) fn check(c: &Checker, part: Part, given: &Given) -> (Outcome, Option<
             shape.join(", ")
         ));
         let given_shape = format!("{} rows", rows.len());
-        o.entry(Place::Item("matrix".into()), Verdict::Incorrect, format!("{n} × {n}"), &given_shape, vec![Diagnosis::Size]);
+        o.entry(
+            Place::Item("matrix".into()),
+            Verdict::Incorrect,
+            format!("{n} × {n}"),
+            &given_shape,
+            vec![Diagnosis::Size],
+        );
         return (o, None);
     }
     let mut cells: Vec<Vec<Option<RatFunc>>> = vec![vec![None; n]; n];
     let mut wrong: Vec<(usize, usize)> = Vec::new();
     for (i, row) in rows.iter().enumerate() {
         for (j, item) in row.iter().enumerate() {
-            let place = Place::Entry { row: i + 1, col: j + 1 };
+            let place = Place::Entry {
+                row: i + 1,
+                col: j + 1,
+            };
             let e = expected_matrix.get(i, j);
             match c.parse(item, Symbols::Values) {
                 Err(err) => {
                     o.wrong += 1;
-                    let shown = display::value(&c.scale, e, &item.text, false, &entry_name(letter, i, j));
-                    o.unreadable(place, shown, &item.text, format!("Entry ({}, {}) does not read as an expression: {}.", i + 1, j + 1, err.text()));
+                    let shown =
+                        display::value(&c.scale, e, &item.text, false, &entry_name(letter, i, j));
+                    o.unreadable(
+                        place,
+                        shown,
+                        &item.text,
+                        format!(
+                            "Entry ({}, {}) does not read as an expression: {}.",
+                            i + 1,
+                            j + 1,
+                            err.text()
+                        ),
+                    );
                 }
                 Ok(g) => {
                     if same(c, &g, e, expected_matrix) {
@@ -84,7 +104,9 @@ pub(super) fn check(c: &Checker, part: Part, given: &Given) -> (Outcome, Option<
     }
     for &(i, j) in &wrong {
         let g = cells[i][j].clone().unwrap_or_else(RatFunc::zero);
-        let pair = i > j && wrong.contains(&(j, i)) && cells[j][i].as_ref().map(|x| c.scale.expand(x)) == Some(c.scale.expand(&g));
+        let pair = i > j
+            && wrong.contains(&(j, i))
+            && cells[j][i].as_ref().map(|x| c.scale.expand(x)) == Some(c.scale.expand(&g));
         if !pair {
             o.wrong += 1;
         }
@@ -93,10 +115,26 @@ pub(super) fn check(c: &Checker, part: Part, given: &Given) -> (Outcome, Option<
         if !pair {
             o.say(message);
         }
-        let shown = display::value(&c.scale, expected_matrix.get(i, j), &item.text, display::numeric(Some(&g)), &entry_name(letter, i, j));
-        o.entry(Place::Entry { row: i + 1, col: j + 1 }, Verdict::Incorrect, shown, &item.text, codes);
+        let shown = display::value(
+            &c.scale,
+            expected_matrix.get(i, j),
+            &item.text,
+            display::numeric(Some(&g)),
+            &entry_name(letter, i, j),
+        );
+        o.entry(
+            Place::Entry {
+                row: i + 1,
+                col: j + 1,
+            },
+            Verdict::Incorrect,
+            shown,
+            &item.text,
+            codes,
+        );
     }
-    let complete: Option<Vec<Vec<RatFunc>>> = cells.into_iter().map(|r| r.into_iter().collect()).collect();
+    let complete: Option<Vec<Vec<RatFunc>>> =
+        cells.into_iter().map(|r| r.into_iter().collect()).collect();
     let matrix = complete.map(Matrix::from_rows);
     if let Some(m) = &matrix {
         symmetry(c, part, m, rows, &mut o);
@@ -122,7 +160,13 @@ pub(crate) fn entry_name(letter: &str, i: usize, j: usize) -> String {
 }
 
 /// The symmetry of the student's matrix: an entry (i, j) different from (j, i) named.
-fn symmetry(c: &Checker, part: Part, m: &Matrix, rows: &[Vec<super::answers::Item>], o: &mut Outcome) {
+fn symmetry(
+    c: &Checker,
+    part: Part,
+    m: &Matrix,
+    rows: &[Vec<super::answers::Item>],
+    o: &mut Outcome,
+) {
     let (letter, energy, by_velocity) = kind(part);
     let n = m.rows();
     let asymmetric = (0..n)
@@ -130,14 +174,24 @@ fn symmetry(c: &Checker, part: Part, m: &Matrix, rows: &[Vec<super::answers::Ite
         .find(|&(i, j)| c.scale.expand(m.get(i, j)) != c.scale.expand(m.get(j, i)));
     let Some((i, j)) = asymmetric else { return };
     for e in o.entries.iter_mut() {
-        if matches!(e.place, Place::Entry { row, col } if (row, col) == (i + 1, j + 1) || (row, col) == (j + 1, i + 1)) {
+        if matches!(e.place, Place::Entry { row, col } if (row, col) == (i + 1, j + 1) || (row, col) == (j + 1, i + 1))
+        {
             e.diagnosis.push(Diagnosis::NotSymmetric);
         }
     }
     if !o.names(Diagnosis::NotSymmetric) {
         // both entries right? then one of them was not flagged: flag the pair
         let (x, y) = (&rows[i][j].text, &rows[j][i].text);
-        o.entry(Place::Entry { row: i + 1, col: j + 1 }, Verdict::Incorrect, y.clone(), x, vec![Diagnosis::NotSymmetric]);
+        o.entry(
+            Place::Entry {
+                row: i + 1,
+                col: j + 1,
+            },
+            Verdict::Incorrect,
+            y.clone(),
+            x,
+            vec![Diagnosis::NotSymmetric],
+        );
     }
     let (qi, qj) = (coordinate(c, i, by_velocity), coordinate(c, j, by_velocity));
     o.say(format!(
@@ -153,7 +207,12 @@ fn symmetry(c: &Checker, part: Part, m: &Matrix, rows: &[Vec<super::answers::Ite
 
 /// The coordinate (or its velocity) of index i, as written.
 fn coordinate(c: &Checker, i: usize, velocity: bool) -> String {
-    let name = c.analysis.problem.coordinates.get(i).map_or("q", |q| q.name.as_str());
+    let name = c
+        .analysis
+        .problem
+        .coordinates
+        .get(i)
+        .map_or("q", |q| q.name.as_str());
     if velocity {
         format!("{name}'")
     } else {
@@ -162,7 +221,14 @@ fn coordinate(c: &Checker, i: usize, velocity: bool) -> String {
 }
 
 /// A wrong entry's diagnosis and message: what it is made of, what was left out or changed.
-fn explain(c: &Checker, part: Part, i: usize, j: usize, given_text: &str, g: &RatFunc) -> (Vec<Diagnosis>, String) {
+fn explain(
+    c: &Checker,
+    part: Part,
+    i: usize,
+    j: usize,
+    given_text: &str,
+    g: &RatFunc,
+) -> (Vec<Diagnosis>, String) {
     let (letter, energy, by_velocity) = kind(part);
     let e = match part {
         Part::MassMatrix => c.reference.mass.get(i, j),
@@ -196,7 +262,12 @@ fn explain(c: &Checker, part: Part, i: usize, j: usize, given_text: &str, g: &Ra
         .filter(|_| !super::compare::is_number(e) && !display::numeric(Some(g)))
         .map(|v| hide(format!(" = {}", display::number_at(v, 4))))
         .unwrap_or_default();
-    let head = format!("Entry ({}, {}): you wrote `{given_text}`{}{value}", i + 1, j + 1, expected(&shown));
+    let head = format!(
+        "Entry ({}, {}): you wrote `{given_text}`{}{value}",
+        i + 1,
+        j + 1,
+        expected(&shown)
+    );
     match finding {
         Some(f) => {
             let positive = i == j && f.code == Diagnosis::Sign && case.shares.len() <= 1;
@@ -205,8 +276,17 @@ fn explain(c: &Checker, part: Part, i: usize, j: usize, given_text: &str, g: &Ra
             } else {
                 String::new()
             };
-            (vec![f.code], format!("{head} {} — {}.{extra}", f.code.tag(), f.clause()))
+            (
+                vec![f.code],
+                format!("{head} {} — {}.{extra}", f.code.tag(), f.clause()),
+            )
         }
-        None => (Vec::new(), format!("{head} — {definition}{}.", hide(format!(" = {}", math(text(e)))))),
+        None => (
+            Vec::new(),
+            format!(
+                "{head} — {definition}{}.",
+                hide(format!(" = {}", math(text(e))))
+            ),
+        ),
     }
 }

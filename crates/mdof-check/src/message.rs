@@ -163,7 +163,10 @@ mod tests {
             Some("line 2, column 5: unknown symbol `Q`.".into())
         );
         // a message that is all answer is left out
-        assert_eq!(under(&hide("The modes are (1, 1)."), Reveal::Diagnosis), None);
+        assert_eq!(
+            under(&hide("The modes are (1, 1)."), Reveal::Diagnosis),
+            None
+        );
     }
 
     #[test]

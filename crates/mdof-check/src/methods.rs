@@ -25,7 +25,12 @@ fn target(c: &Checker, l: &RatFunc) -> Target {
 }
 
 /// A spec of one estimate of omega_1^2.
-fn estimate_spec<'a>(c: &'a Checker, noun: &'static str, t: Target, slips: Vec<(Diagnosis, Vec<Target>)>) -> Spec<'a> {
+fn estimate_spec<'a>(
+    c: &'a Checker,
+    noun: &'static str,
+    t: Target,
+    slips: Vec<(Diagnosis, Vec<Target>)>,
+) -> Spec<'a> {
     let exact = t.exact.clone();
     let targets = vec![t];
     let for_right = targets.clone();
@@ -45,13 +50,21 @@ fn estimate_spec<'a>(c: &'a Checker, noun: &'static str, t: Target, slips: Vec<(
 pub(super) fn estimate(c: &Checker, part: Part, given: &Given) -> Outcome {
     let methods = &c.analysis.methods;
     let (l, noun) = match part {
-        Part::Dunkerley => (methods.dunkerley.as_ref().map(|d| d.omega_squared.clone()), "Dunkerley's estimate of omega_1"),
-        _ => (methods.rayleigh.as_ref().map(|r| r.omega_squared.clone()), "Rayleigh's estimate of omega_1"),
+        Part::Dunkerley => (
+            methods.dunkerley.as_ref().map(|d| d.omega_squared.clone()),
+            "Dunkerley's estimate of omega_1",
+        ),
+        _ => (
+            methods.rayleigh.as_ref().map(|r| r.omega_squared.clone()),
+            "Rayleigh's estimate of omega_1",
+        ),
     };
     let Some(l) = l else {
         let mut o = Outcome::of(1);
         o.unmarkable = true;
-        o.say(format!("The problem does not ask for {noun}: there is nothing to mark it against."));
+        o.say(format!(
+            "The problem does not ask for {noun}: there is nothing to mark it against."
+        ));
         return o;
     };
     let Given::One(item) = given else {
@@ -60,13 +73,35 @@ pub(super) fn estimate(c: &Checker, part: Part, given: &Given) -> Outcome {
     let spec = estimate_spec(c, noun, target(c, &l), Vec::new());
     let mut o = Outcome::of(1);
     let label = super::frequencies::capital(noun);
-    if !single(c, &spec, item, Place::Item("estimate".into()), &mut o, &label) {
-        let first = c.reference.modes.iter().find(|m| !m.rigid).map(|m| Target { exact: m.exact().cloned(), number: m.lambda_number });
-        if let (Some(w1), Ok(r)) = (first, super::frequencies::read(c, item, Quantity::Frequency)) {
-            let is_w1 = r.lambda.as_ref().is_some_and(|x| !target_fit(c, x, &[w1.clone()]).is_empty());
+    if !single(
+        c,
+        &spec,
+        item,
+        Place::Item("estimate".into()),
+        &mut o,
+        &label,
+    ) {
+        let first = c.reference.modes.iter().find(|m| !m.rigid).map(|m| Target {
+            exact: m.exact().cloned(),
+            number: m.lambda_number,
+        });
+        if let (Some(w1), Ok(r)) = (
+            first,
+            super::frequencies::read(c, item, Quantity::Frequency),
+        ) {
+            let is_w1 = r
+                .lambda
+                .as_ref()
+                .is_some_and(|x| !target_fit(c, x, &[w1.clone()]).is_empty());
             if is_w1 {
-                let bound = if part == Part::Dunkerley { "a lower bound on omega_1, below it" } else { "an upper bound on omega_1, above it" };
-                o.say(format!("That is omega_1 by the determinant method; the estimate is {bound}."));
+                let bound = if part == Part::Dunkerley {
+                    "a lower bound on omega_1, below it"
+                } else {
+                    "an upper bound on omega_1, above it"
+                };
+                o.say(format!(
+                    "That is omega_1 by the determinant method; the estimate is {bound}."
+                ));
             }
         }
     }
@@ -78,11 +113,17 @@ pub(super) fn iteration(c: &Checker, given: &Given) -> Outcome {
     let Some(it) = &c.analysis.methods.iteration else {
         let mut o = Outcome::of(2);
         o.unmarkable = true;
-        o.say("The problem does not ask for matrix iteration: there is nothing to mark it against.");
+        o.say(
+            "The problem does not ask for matrix iteration: there is nothing to mark it against.",
+        );
         return o;
     };
     let Given::Table(entries) = given else {
-        return wrong_shape(c, given, "a table, e.g. { estimate = \"92.25 rad/s\", vector = [1, 1.6, 1.8] }");
+        return wrong_shape(
+            c,
+            given,
+            "a table, e.g. { estimate = \"92.25 rad/s\", vector = [1, 1.6, 1.8] }",
+        );
     };
     let Some(run) = it.runs.first() else {
         let mut o = Outcome::of(2);
@@ -94,28 +135,73 @@ pub(super) fn iteration(c: &Checker, given: &Given) -> Outcome {
         Some(exact) => exact
             .iter()
             .zip(&run.numeric)
-            .map(|(e, n)| (Some(e.estimate.clone()), n.estimate, n.vector.clone(), Some(e.vector.clone())))
+            .map(|(e, n)| {
+                (
+                    Some(e.estimate.clone()),
+                    n.estimate,
+                    n.vector.clone(),
+                    Some(e.vector.clone()),
+                )
+            })
             .collect(),
-        None => run.numeric.iter().map(|n| (None, n.estimate, n.vector.clone(), None)).collect(),
+        None => run
+            .numeric
+            .iter()
+            .map(|n| (None, n.estimate, n.vector.clone(), None))
+            .collect(),
     };
     let Some(last) = steps.len().checked_sub(1) else {
         let mut o = Outcome::of(2);
         o.unmarkable = true;
         return o;
     };
-    let step_target = |k: usize| Target { exact: steps[k].0.clone(), number: Some(steps[k].1) };
-    let others: Vec<Target> = [last.wrapping_sub(1), last + 1].into_iter().filter(|&k| k < steps.len() && k != last).map(step_target).collect();
+    let step_target = |k: usize| Target {
+        exact: steps[k].0.clone(),
+        number: Some(steps[k].1),
+    };
+    let others: Vec<Target> = [last.wrapping_sub(1), last + 1]
+        .into_iter()
+        .filter(|&k| k < steps.len() && k != last)
+        .map(step_target)
+        .collect();
     let mut o = Outcome::of(2);
-    let count = it.fixed.map_or_else(|| format!("{} iterations (to the tolerance)", steps.len()), |n| format!("{n} iterations"));
+    let count = it.fixed.map_or_else(
+        || format!("{} iterations (to the tolerance)", steps.len()),
+        |n| format!("{n} iterations"),
+    );
     for (name, span, g) in entries {
         match (name.as_str(), g) {
             ("estimate", Given::One(item)) => {
-                let spec = estimate_spec(c, "the estimate of omega_1", step_target(last), vec![(Diagnosis::IterationCount, others.clone())]);
-                single(c, &spec, item, Place::Item("estimate".into()), &mut o, &format!("The estimate after {count}"));
+                let spec = estimate_spec(
+                    c,
+                    "the estimate of omega_1",
+                    step_target(last),
+                    vec![(Diagnosis::IterationCount, others.clone())],
+                );
+                single(
+                    c,
+                    &spec,
+                    item,
+                    Place::Item("estimate".into()),
+                    &mut o,
+                    &format!("The estimate after {count}"),
+                );
             }
             ("vector", Given::List(items)) => vector(c, &mut o, items, &steps, last, &count),
             ("estimate" | "vector", _) => {
-                o.unreadable(Place::Item(name.clone()), "a value".into(), "", format!("`iteration.{name}` must be {}.", if name == "estimate" { "one value" } else { "a list of numbers" }));
+                o.unreadable(
+                    Place::Item(name.clone()),
+                    "a value".into(),
+                    "",
+                    format!(
+                        "`iteration.{name}` must be {}.",
+                        if name == "estimate" {
+                            "one value"
+                        } else {
+                            "a list of numbers"
+                        }
+                    ),
+                );
             }
             _ => {
                 let (line, col) = c.file.line_col(span.start);
@@ -126,45 +212,110 @@ pub(super) fn iteration(c: &Checker, given: &Given) -> Outcome {
     }
     for name in ["estimate", "vector"] {
         if !entries.iter().any(|(n, _, _)| n == name) {
-            let shown = if name == "estimate" { format!("{} rad/s", display::number_at(steps[last].1.max(0.0).sqrt(), 4)) } else { display::tuple(&steps[last].2, &steps[last].2, 4) };
-            o.entry(Place::Item(name.into()), Verdict::Missing, shown, "", vec![Diagnosis::MissingStep]);
+            let shown = if name == "estimate" {
+                format!(
+                    "{} rad/s",
+                    display::number_at(steps[last].1.max(0.0).sqrt(), 4)
+                )
+            } else {
+                display::tuple(&steps[last].2, &steps[last].2, 4)
+            };
+            o.entry(
+                Place::Item(name.into()),
+                Verdict::Missing,
+                shown,
+                "",
+                vec![Diagnosis::MissingStep],
+            );
         }
     }
     o
 }
 
 /// The vector after the iterations asked, at any scale.
-fn vector(c: &Checker, o: &mut Outcome, items: &[Item], steps: &[(Option<RatFunc>, f64, Vec<f64>, Option<Vec<RatFunc>>)], last: usize, count: &str) {
+fn vector(
+    c: &Checker,
+    o: &mut Outcome,
+    items: &[Item],
+    steps: &[(Option<RatFunc>, f64, Vec<f64>, Option<Vec<RatFunc>>)],
+    last: usize,
+    count: &str,
+) {
     let place = Place::Item("vector".into());
-    let typed = format!("({})", items.iter().map(|i| i.text.as_str()).collect::<Vec<_>>().join(", "));
-    let parsed: Result<Vec<RatFunc>, _> = items.iter().map(|i| c.parse(i, Symbols::Values)).collect();
+    let typed = format!(
+        "({})",
+        items
+            .iter()
+            .map(|i| i.text.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let parsed: Result<Vec<RatFunc>, _> =
+        items.iter().map(|i| c.parse(i, Symbols::Values)).collect();
     let expected = &steps[last].2;
-    let digits = items.iter().map(|i| display::digits(&i.text)).max().unwrap_or(4);
+    let digits = items
+        .iter()
+        .map(|i| display::digits(&i.text))
+        .max()
+        .unwrap_or(4);
     let u = match parsed {
         Ok(u) => u,
         Err(e) => {
-            o.unreadable(place, display::tuple(expected, expected, 4), &typed, format!("The vector does not read as numbers: {}.", e.text()));
+            o.unreadable(
+                place,
+                display::tuple(expected, expected, 4),
+                &typed,
+                format!("The vector does not read as numbers: {}.", e.text()),
+            );
             return;
         }
     };
-    let g: Option<Vec<f64>> = u.iter().map(|x| c.scale.value(x).or_else(|| c.scale.at_point(x))).collect();
+    let g: Option<Vec<f64>> = u
+        .iter()
+        .map(|x| c.scale.value(x).or_else(|| c.scale.at_point(x)))
+        .collect();
     let shown = display::tuple(expected, g.as_deref().unwrap_or(expected), digits);
     let fits = |k: usize| -> bool {
         let exact = steps[k].3.as_ref().is_some_and(|e| {
             e.len() == u.len() && {
-                let f = (0..e.len()).find(|&i| !e[i].is_zero()).and_then(|i| u[i].div(&e[i]));
-                f.is_some_and(|f| !f.is_zero() && e.iter().zip(&u).all(|(a, b)| c.scale.expand(&a.mul(&f)) == c.scale.expand(b)))
+                let f = (0..e.len())
+                    .find(|&i| !e[i].is_zero())
+                    .and_then(|i| u[i].div(&e[i]));
+                f.is_some_and(|f| {
+                    !f.is_zero()
+                        && e.iter()
+                            .zip(&u)
+                            .all(|(a, b)| c.scale.expand(&a.mul(&f)) == c.scale.expand(b))
+                })
             }
         });
-        exact || (u.iter().all(is_number) && g.as_ref().is_some_and(|g| parallel(c, g, &steps[k].2)))
+        exact
+            || (u.iter().all(is_number) && g.as_ref().is_some_and(|g| parallel(c, g, &steps[k].2)))
     };
     if u.len() != expected.len() {
-        o.entry(place, Verdict::Incorrect, shown, &typed, vec![Diagnosis::Size]);
-        o.say(format!("The vector has {} components; it has one per coordinate ({}) {}.", u.len(), c.coordinates().join(", "), Diagnosis::Size.tag()));
+        o.entry(
+            place,
+            Verdict::Incorrect,
+            shown,
+            &typed,
+            vec![Diagnosis::Size],
+        );
+        o.say(format!(
+            "The vector has {} components; it has one per coordinate ({}) {}.",
+            u.len(),
+            c.coordinates().join(", "),
+            Diagnosis::Size.tag()
+        ));
     } else if fits(last) {
         o.right += 1;
     } else if let Some(k) = (0..steps.len()).find(|&k| k != last && fits(k)) {
-        o.entry(place, Verdict::Incorrect, shown.clone(), &typed, vec![Diagnosis::IterationCount]);
+        o.entry(
+            place,
+            Verdict::Incorrect,
+            shown.clone(),
+            &typed,
+            vec![Diagnosis::IterationCount],
+        );
         o.say(format!("The vector {typed} is the vector after {} iterations {}; the question asks for {count}{}.", k + 1, Diagnosis::IterationCount.tag(), hide(format!(": {}", math(&shown)))));
     } else {
         o.entry(place, Verdict::Incorrect, shown.clone(), &typed, Vec::new());

@@ -19,30 +19,67 @@ use mdof_algebra::RatFunc;
 use mdof_input::marking::Part;
 
 /// Modal masses or stiffnesses.
-pub(super) fn modal(c: &Checker, part: Part, given: &super::answers::Given, student: Option<&Modes>) -> Outcome {
+pub(super) fn modal(
+    c: &Checker,
+    part: Part,
+    given: &super::answers::Given,
+    student: Option<&Modes>,
+) -> Outcome {
     let items = match items_of(c, given) {
         Ok(i) => i,
         Err(o) => return *o,
     };
     let stiffness = part == Part::ModalStiffness;
-    let (letter, what) = if stiffness { ("K", "modal stiffness") } else { ("M", "modal mass") };
-    let matrix = |s: &Solution| -> Matrix { if stiffness { s.stiffness.clone() } else { s.mass.clone() } };
+    let (letter, what) = if stiffness {
+        ("K", "modal stiffness")
+    } else {
+        ("M", "modal mass")
+    };
+    let matrix = |s: &Solution| -> Matrix {
+        if stiffness {
+            s.stiffness.clone()
+        } else {
+            s.mass.clone()
+        }
+    };
     let reference = &c.reference;
     let n = reference.size();
     // the modes the values are of: the student's, or the system's in its normalisation
     let own_modes = student.is_some_and(|m| m.vectors.iter().all(Option::is_some));
     let modes: Vec<Vec<RatFunc>> = match student.filter(|_| own_modes) {
         Some(m) => m.vectors.iter().flatten().cloned().collect(),
-        None => reference.modes.iter().filter_map(|m| m.shape.clone()).collect(),
+        None => reference
+            .modes
+            .iter()
+            .filter_map(|m| m.shape.clone())
+            .collect(),
     };
     let numbers: Vec<Option<f64>> = match (&c.analysis.solution, own_modes) {
-        (Some(s), false) if modes.len() != n => (if stiffness { &s.modal_stiffness } else { &s.modal_mass }).iter().map(|x| Some(*x)).collect(),
+        (Some(s), false) if modes.len() != n => (if stiffness {
+            &s.modal_stiffness
+        } else {
+            &s.modal_mass
+        })
+        .iter()
+        .map(|x| Some(*x))
+        .collect(),
         _ => Vec::new(),
     };
-    let expected: Vec<Option<RatFunc>> = modes.iter().map(|u| Some(c.scale.expand(&matrix(reference).inner(u, u)))).collect();
+    let expected: Vec<Option<RatFunc>> = modes
+        .iter()
+        .map(|u| Some(c.scale.expand(&matrix(reference).inner(u, u))))
+        .collect();
     let count = expected.len().max(numbers.len());
-    let own: Option<Vec<RatFunc>> = c.own.as_ref().map(|s| modes.iter().map(|u| matrix(s).inner(u, u)).collect());
-    let size = expected.iter().flatten().filter_map(|e| c.scale.value(e)).chain(numbers.iter().flatten().copied()).fold(0.0f64, |a, x| a.max(x.abs()));
+    let own: Option<Vec<RatFunc>> = c
+        .own
+        .as_ref()
+        .map(|s| modes.iter().map(|u| matrix(s).inner(u, u)).collect());
+    let size = expected
+        .iter()
+        .flatten()
+        .filter_map(|e| c.scale.value(e))
+        .chain(numbers.iter().flatten().copied())
+        .fold(0.0f64, |a, x| a.max(x.abs()));
     let mut o = Outcome::of(if own_modes { modes.len() } else { n });
     let parsed: Vec<Option<RatFunc>> = items
         .iter()
@@ -50,7 +87,16 @@ pub(super) fn modal(c: &Checker, part: Part, given: &super::answers::Given, stud
         .map(|(k, item)| match c.parse(item, Symbols::Values) {
             Ok(g) => Some(g),
             Err(e) => {
-                o.unreadable(Place::mode(k + 1, None), format!("a {what}"), &item.text, format!("Value {} does not read as an expression: {}.", k + 1, e.text()));
+                o.unreadable(
+                    Place::mode(k + 1, None),
+                    format!("a {what}"),
+                    &item.text,
+                    format!(
+                        "Value {} does not read as an expression: {}.",
+                        k + 1,
+                        e.text()
+                    ),
+                );
                 None
             }
         })
@@ -58,23 +104,42 @@ pub(super) fn modal(c: &Checker, part: Part, given: &super::answers::Given, stud
     let same = |g: &RatFunc, t: usize| -> bool {
         match expected.get(t).cloned().flatten() {
             Some(e) => c.scale.equal(g, &e, size).is_some(),
-            None => numbers.get(t).copied().flatten().is_some_and(|x| c.scale.equal_number(g, x, size)),
+            None => numbers
+                .get(t)
+                .copied()
+                .flatten()
+                .is_some_and(|x| c.scale.equal_number(g, x, size)),
         }
     };
     let fits: Vec<Vec<Fit>> = parsed
         .iter()
         .map(|g| {
-            let Some(g) = g else { return vec![Fit::No; count] };
+            let Some(g) = g else {
+                return vec![Fit::No; count];
+            };
             (0..count)
                 .map(|t| {
                     if same(g, t) {
                         Fit::Right
-                    } else if own.as_ref().is_some_and(|own| own.get(t).is_some_and(|e| c.scale.equal(g, e, size).is_some())) {
+                    } else if own.as_ref().is_some_and(|own| {
+                        own.get(t)
+                            .is_some_and(|e| c.scale.equal(g, e, size).is_some())
+                    }) {
                         Fit::Carried(0.0)
                     } else {
-                        let (gv, ev) = (c.scale.at_point(g), expected.get(t).cloned().flatten().and_then(|e| c.scale.at_point(&e)).or(numbers.get(t).copied().flatten()));
+                        let (gv, ev) = (
+                            c.scale.at_point(g),
+                            expected
+                                .get(t)
+                                .cloned()
+                                .flatten()
+                                .and_then(|e| c.scale.at_point(&e))
+                                .or(numbers.get(t).copied().flatten()),
+                        );
                         Fit::Wrong(match (gv, ev) {
-                            (Some(a), Some(b)) => ((a - b).abs() / (a.abs() + b.abs()).max(f64::MIN_POSITIVE)).min(1.0),
+                            (Some(a), Some(b)) => ((a - b).abs()
+                                / (a.abs() + b.abs()).max(f64::MIN_POSITIVE))
+                            .min(1.0),
                             _ => 1.0,
                         })
                     }
@@ -88,51 +153,126 @@ pub(super) fn modal(c: &Checker, part: Part, given: &super::answers::Given, stud
     for (k, item) in items.iter().enumerate() {
         let Some(g) = &parsed[k] else { continue };
         let Some(t) = matched[k] else {
-            o.entry(Place::mode(k + 1, None), Verdict::Incorrect, format!("{count} values"), &item.text, vec![Diagnosis::ExtraMode]);
-            o.say(format!("Value {}: the system has only {count} modes {}.", k + 1, Diagnosis::ExtraMode.tag()));
+            o.entry(
+                Place::mode(k + 1, None),
+                Verdict::Incorrect,
+                format!("{count} values"),
+                &item.text,
+                vec![Diagnosis::ExtraMode],
+            );
+            o.say(format!(
+                "Value {}: the system has only {count} modes {}.",
+                k + 1,
+                Diagnosis::ExtraMode.tag()
+            ));
             continue;
         };
         used[t] = true;
         let place = Place::mode(k + 1, Some(t + 1));
         let shown = match expected.get(t).cloned().flatten() {
             Some(e) => display::value(&c.scale, &e, &item.text, display::numeric(Some(g)), what),
-            None => numbers.get(t).copied().flatten().map_or_else(|| what.to_string(), |x| display::number_at(x, display::digits(&item.text))),
+            None => numbers.get(t).copied().flatten().map_or_else(
+                || what.to_string(),
+                |x| display::number_at(x, display::digits(&item.text)),
+            ),
         };
-        let mode = modes.get(t).map(|u| format!("({})", u.iter().map(text).collect::<Vec<_>>().join(", "))).unwrap_or_default();
+        let mode = modes
+            .get(t)
+            .map(|u| format!("({})", u.iter().map(text).collect::<Vec<_>>().join(", ")))
+            .unwrap_or_default();
         match fits[k][t] {
             Fit::Right if own_modes && k != t => {
                 o.right += 1;
-                o.entry(place, Verdict::Correct, shown, &item.text, vec![Diagnosis::Order]);
+                o.entry(
+                    place,
+                    Verdict::Correct,
+                    shown,
+                    &item.text,
+                    vec![Diagnosis::Order],
+                );
                 o.say(format!("Value {} is the {what} of your mode {} {}: list them in the order of your modes — accepted.", k + 1, t + 1, Diagnosis::Order.tag()));
             }
             Fit::Right => o.right += 1,
-            Fit::Carried(_) if student.is_some_and(|m| own_modes && !m.right.get(t).copied().unwrap_or(true)) => {
+            Fit::Carried(_)
+                if student
+                    .is_some_and(|m| own_modes && !m.right.get(t).copied().unwrap_or(true)) =>
+            {
                 o.carried_entry(place, shown.clone(), &item.text, "mode shapes");
                 o.say(format!("Value {} is u^T [{letter}] u for your mode {mode}, which is not a mode of the system (carried forward from your mode shapes).", k + 1));
             }
             Fit::Carried(_) => {
                 o.carried_entry(place, shown.clone(), &item.text, &c.own_label);
-                o.say(format!("Value {} follows from your {} (carried forward){}.", k + 1, c.own_label, hide(format!("; with the correct [{letter}] it is {}", math(&shown)))));
+                o.say(format!(
+                    "Value {} follows from your {} (carried forward){}.",
+                    k + 1,
+                    c.own_label,
+                    hide(format!(
+                        "; with the correct [{letter}] it is {}",
+                        math(&shown)
+                    ))
+                ));
             }
             _ => {
                 let finding = expected.get(t).cloned().flatten().and_then(|e| {
-                    diagnose(&Case { scale: &c.scale, given: c.scale.expand(g), expected: e, what: format!("the {what}"), shares: Vec::new(), others: Vec::new(), modal: true })
+                    diagnose(&Case {
+                        scale: &c.scale,
+                        given: c.scale.expand(g),
+                        expected: e,
+                        what: format!("the {what}"),
+                        shares: Vec::new(),
+                        others: Vec::new(),
+                        modal: true,
+                    })
                 });
                 let whose = if own_modes { "your mode" } else { "the mode" };
-                let why = finding.as_ref().map(|f| format!(" {}: {}", f.code.tag(), f.clause())).unwrap_or_default();
+                let why = finding
+                    .as_ref()
+                    .map(|f| format!(" {}: {}", f.code.tag(), f.clause()))
+                    .unwrap_or_default();
                 o.say(format!("Value {}: you wrote `{}`, but it is not u^T [{letter}] u for {whose} {}{why}.{}", k + 1, item.text, if mode.is_empty() { format!("{}", t + 1) } else { mode.clone() }, hide(format!(" It is {}.", math(&shown)))));
-                o.entry(place, Verdict::Incorrect, shown, &item.text, finding.map(|f| f.code).into_iter().collect());
+                o.entry(
+                    place,
+                    Verdict::Incorrect,
+                    shown,
+                    &item.text,
+                    finding.map(|f| f.code).into_iter().collect(),
+                );
             }
         }
     }
     let mut left = 0;
     for t in (0..count).filter(|&t| !used[t]) {
         left += 1;
-        let shown = expected.get(t).cloned().flatten().map(|e| display::value(&c.scale, &e, "", false, what)).or_else(|| numbers.get(t).copied().flatten().map(|x| display::number_at(x, 4))).unwrap_or_else(|| what.to_string());
-        o.entry(Place::Mode { given: None, system: Some(t + 1) }, Verdict::Missing, shown, "", vec![Diagnosis::MissingMode]);
+        let shown = expected
+            .get(t)
+            .cloned()
+            .flatten()
+            .map(|e| display::value(&c.scale, &e, "", false, what))
+            .or_else(|| {
+                numbers
+                    .get(t)
+                    .copied()
+                    .flatten()
+                    .map(|x| display::number_at(x, 4))
+            })
+            .unwrap_or_else(|| what.to_string());
+        o.entry(
+            Place::Mode {
+                given: None,
+                system: Some(t + 1),
+            },
+            Verdict::Missing,
+            shown,
+            "",
+            vec![Diagnosis::MissingMode],
+        );
     }
     if left > 0 {
-        o.say(format!("The system has {count} modes; {left} {} missing {}.", if left == 1 { "value is" } else { "values are" }, Diagnosis::MissingMode.tag()));
+        o.say(format!(
+            "The system has {count} modes; {left} {} missing {}.",
+            if left == 1 { "value is" } else { "values are" },
+            Diagnosis::MissingMode.tag()
+        ));
     }
     o
 }
@@ -147,7 +287,11 @@ fn of_wrong_modes(fits: Vec<Vec<Fit>>, student: Option<&Modes>) -> Vec<Vec<Fit>>
             row.into_iter()
                 .enumerate()
                 .map(|(t, f)| match f {
-                    Fit::Right | Fit::Carried(_) if modes.get(t).is_some_and(|u| u.iter().all(RatFunc::is_zero)) => Fit::Wrong(1.0),
+                    Fit::Right | Fit::Carried(_)
+                        if modes.get(t).is_some_and(|u| u.iter().all(RatFunc::is_zero)) =>
+                    {
+                        Fit::Wrong(1.0)
+                    }
                     Fit::Right if !m.right.get(t).copied().unwrap_or(true) => Fit::Carried(0.0),
                     f => f,
                 })

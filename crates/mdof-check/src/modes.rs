@@ -29,20 +29,39 @@ pub(crate) struct Modes {
 
 /// The modes of the answer, as vectors of entries (rows of mode_shapes, or columns of the
 /// modal matrix).
-fn vectors<'a>(c: &Checker, part: Part, given: &'a Given) -> Result<Vec<Vec<&'a Item>>, Box<Outcome>> {
+fn vectors<'a>(
+    c: &Checker,
+    part: Part,
+    given: &'a Given,
+) -> Result<Vec<Vec<&'a Item>>, Box<Outcome>> {
     let n = c.reference.size();
     let Given::Rows(rows) = given else {
-        return Err(Box::new(wrong_shape(c, given, "a list of modes, each a list of one number per coordinate")));
+        return Err(Box::new(wrong_shape(
+            c,
+            given,
+            "a list of modes, each a list of one number per coordinate",
+        )));
     };
     if part == Part::ModalMatrix {
         if rows.len() != n || rows.iter().any(|r| r.len() != n) {
             let mut o = Outcome::of(n);
             o.unmarkable = true;
-            o.entry(Place::Item("matrix".into()), Verdict::Incorrect, format!("{n} × {n}"), &format!("{} rows", rows.len()), vec![Diagnosis::Size]);
-            o.say(format!("The modal matrix is {n} × {n}: one row per coordinate, one column per mode {}.", Diagnosis::Size.tag()));
+            o.entry(
+                Place::Item("matrix".into()),
+                Verdict::Incorrect,
+                format!("{n} × {n}"),
+                &format!("{} rows", rows.len()),
+                vec![Diagnosis::Size],
+            );
+            o.say(format!(
+                "The modal matrix is {n} × {n}: one row per coordinate, one column per mode {}.",
+                Diagnosis::Size.tag()
+            ));
             return Err(Box::new(o));
         }
-        return Ok((0..n).map(|j| rows.iter().map(|r| &r[j]).collect()).collect());
+        return Ok((0..n)
+            .map(|j| rows.iter().map(|r| &r[j]).collect())
+            .collect());
     }
     Ok(rows.iter().map(|r| r.iter().collect()).collect())
 }
@@ -56,27 +75,58 @@ pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option
     let reference = &c.reference;
     let n = reference.size();
     let mut o = Outcome::of(n);
-    let noun = if part == Part::ModalMatrix { "Column" } else { "Mode" };
+    let noun = if part == Part::ModalMatrix {
+        "Column"
+    } else {
+        "Mode"
+    };
     let mut parsed: Vec<Option<Vec<RatFunc>>> = Vec::new();
     for (k, items) in modes.iter().enumerate() {
         let given_text = tuple_text(items);
         if items.len() != n {
-            o.entry(Place::mode(k + 1, None), Verdict::Incorrect, format!("{n} components"), &given_text, vec![Diagnosis::Size]);
-            o.say(format!("{noun} {} has {} components; a mode shape has one per coordinate ({}) {}.", k + 1, items.len(), c.coordinates().join(", "), Diagnosis::Size.tag()));
+            o.entry(
+                Place::mode(k + 1, None),
+                Verdict::Incorrect,
+                format!("{n} components"),
+                &given_text,
+                vec![Diagnosis::Size],
+            );
+            o.say(format!(
+                "{noun} {} has {} components; a mode shape has one per coordinate ({}) {}.",
+                k + 1,
+                items.len(),
+                c.coordinates().join(", "),
+                Diagnosis::Size.tag()
+            ));
             parsed.push(None);
             continue;
         }
-        match items.iter().map(|i| c.parse(i, Symbols::Values)).collect::<Result<Vec<_>, _>>() {
+        match items
+            .iter()
+            .map(|i| c.parse(i, Symbols::Values))
+            .collect::<Result<Vec<_>, _>>()
+        {
             Ok(u) => parsed.push(Some(u)),
             Err(e) => {
-                o.unreadable(Place::mode(k + 1, None), "a mode shape".into(), &given_text, format!("{noun} {} does not read as numbers: {}.", k + 1, e.text()));
+                o.unreadable(
+                    Place::mode(k + 1, None),
+                    "a mode shape".into(),
+                    &given_text,
+                    format!("{noun} {} does not read as numbers: {}.", k + 1, e.text()),
+                );
                 parsed.push(None);
             }
         }
     }
     let own_fits: Vec<bool> = parsed
         .iter()
-        .map(|u| u.as_ref().is_some_and(|u| c.own.as_ref().is_some_and(|own| !c.shape_fit(own, u).is_empty())))
+        .map(|u| {
+            u.as_ref().is_some_and(|u| {
+                c.own
+                    .as_ref()
+                    .is_some_and(|own| !c.shape_fit(own, u).is_empty())
+            })
+        })
         .collect();
     let fits: Vec<Vec<Fit>> = parsed
         .iter()
@@ -107,9 +157,23 @@ pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option
         let Some(u) = &parsed[k] else { continue };
         let given_text = tuple_text(items);
         let Some(t) = matched[k] else {
-            if !o.entries.iter().any(|e| e.place == Place::mode(k + 1, None)) {
-                o.entry(Place::mode(k + 1, None), Verdict::Incorrect, format!("{n} modes"), &given_text, vec![Diagnosis::ExtraMode]);
-                o.say(format!("{noun} {} {given_text}: the system has only {n} modes {}.", k + 1, Diagnosis::ExtraMode.tag()));
+            if !o
+                .entries
+                .iter()
+                .any(|e| e.place == Place::mode(k + 1, None))
+            {
+                o.entry(
+                    Place::mode(k + 1, None),
+                    Verdict::Incorrect,
+                    format!("{n} modes"),
+                    &given_text,
+                    vec![Diagnosis::ExtraMode],
+                );
+                o.say(format!(
+                    "{noun} {} {given_text}: the system has only {n} modes {}.",
+                    k + 1,
+                    Diagnosis::ExtraMode.tag()
+                ));
             }
             continue;
         };
@@ -122,34 +186,88 @@ pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option
                 order.push((k, t));
             }
             Fit::Carried(_) => {
-                carried_rigid |= c.own.as_ref().is_some_and(|own| c.shape_fit(own, u).iter().any(|&r| own.modes[r].rigid));
+                carried_rigid |= c
+                    .own
+                    .as_ref()
+                    .is_some_and(|own| c.shape_fit(own, u).iter().any(|&r| own.modes[r].rigid));
                 o.carried_entry(place, shown.clone(), &given_text, &c.own_label);
-                o.say(format!("{noun} {} {given_text} is a mode of your {} (carried forward){}.", k + 1, c.own_label, hide(format!("; with the correct matrices the nearest mode is {}", math(&shown)))));
+                o.say(format!(
+                    "{noun} {} {given_text} is a mode of your {} (carried forward){}.",
+                    k + 1,
+                    c.own_label,
+                    hide(format!(
+                        "; with the correct matrices the nearest mode is {}",
+                        math(&shown)
+                    ))
+                ));
             }
-            _ => wrong_mode(c, &mut o, (k, noun, &given_text), u, &reference.modes[t], t, shown),
+            _ => wrong_mode(
+                c,
+                &mut o,
+                (k, noun, &given_text),
+                u,
+                &reference.modes[t],
+                t,
+                shown,
+            ),
         }
     }
     if o.right == n && order.iter().any(|(k, t)| k != t) {
         let listed: Vec<String> = order.iter().map(|(_, t)| (t + 1).to_string()).collect();
         for &(k, t) in order.iter().filter(|(k, t)| k != t) {
-            o.entry(Place::mode(k + 1, Some(t + 1)), Verdict::Correct, shown(c, &reference.modes[t], parsed[k].as_deref().unwrap_or_default(), &modes[k]), &tuple_text(&modes[k]), vec![Diagnosis::Order]);
+            o.entry(
+                Place::mode(k + 1, Some(t + 1)),
+                Verdict::Correct,
+                shown(
+                    c,
+                    &reference.modes[t],
+                    parsed[k].as_deref().unwrap_or_default(),
+                    &modes[k],
+                ),
+                &tuple_text(&modes[k]),
+                vec![Diagnosis::Order],
+            );
         }
         o.say(format!("Every mode is right, listed in another order than the natural frequencies rise {}, which is accepted: yours are the system's modes {} in turn.", Diagnosis::Order.tag(), listed.join(", ")));
     }
     missing(c, &mut o, &used, carried_rigid);
-    let right = (0..parsed.len()).map(|k| matched[k].is_some_and(|t| fits[k][t] == Fit::Right)).collect();
-    (o, Some(Modes { vectors: parsed, right }))
+    let right = (0..parsed.len())
+        .map(|k| matched[k].is_some_and(|t| fits[k][t] == Fit::Right))
+        .collect();
+    (
+        o,
+        Some(Modes {
+            vectors: parsed,
+            right,
+        }),
+    )
 }
 
 /// `(1, 0, -1)` as typed.
 fn tuple_text(items: &[&Item]) -> String {
-    format!("({})", items.iter().map(|i| i.text.as_str()).collect::<Vec<_>>().join(", "))
+    format!(
+        "({})",
+        items
+            .iter()
+            .map(|i| i.text.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
 }
 
 /// Two vectors matched to the modes of one repeated eigenvalue must be independent: a
 /// second one parallel to the first is the same mode again.
-fn repeated(c: &Checker, parsed: &[Option<Vec<RatFunc>>], fits: &[Vec<Fit>], matched: &mut [Option<usize>], o: &mut Outcome, noun: &str, modes: &[Vec<&Item>]) {
-    let at = |u: &[RatFunc]| -> Option<Vec<f64>> { u.iter().map(|x| c.scale.at_point(x)).collect() };
+fn repeated(
+    c: &Checker,
+    parsed: &[Option<Vec<RatFunc>>],
+    fits: &[Vec<Fit>],
+    matched: &mut [Option<usize>],
+    o: &mut Outcome,
+    noun: &str,
+    modes: &[Vec<&Item>],
+) {
+    let at =
+        |u: &[RatFunc]| -> Option<Vec<f64>> { u.iter().map(|x| c.scale.at_point(x)).collect() };
     for k in 0..matched.len() {
         let Some(t) = matched[k] else { continue };
         if fits[k][t] != Fit::Right {
@@ -160,11 +278,22 @@ fn repeated(c: &Checker, parsed: &[Option<Vec<RatFunc>>], fits: &[Vec<Fit>], mat
             if fits[j][s] != Fit::Right || !fits[k].get(s).is_some_and(|f| *f == Fit::Right) {
                 continue;
             }
-            let (Some(a), Some(b)) = (parsed[k].as_deref().and_then(at), parsed[j].as_deref().and_then(at)) else { continue };
+            let (Some(a), Some(b)) = (
+                parsed[k].as_deref().and_then(at),
+                parsed[j].as_deref().and_then(at),
+            ) else {
+                continue;
+            };
             if (1.0 - cosine(&a, &b).abs()) < 1e-9 {
                 matched[k] = None;
                 let given_text = tuple_text(&modes[k]);
-                o.entry(Place::mode(k + 1, None), Verdict::Incorrect, "another mode of the repeated frequency".into(), &given_text, vec![Diagnosis::RepeatedMode]);
+                o.entry(
+                    Place::mode(k + 1, None),
+                    Verdict::Incorrect,
+                    "another mode of the repeated frequency".into(),
+                    &given_text,
+                    vec![Diagnosis::RepeatedMode],
+                );
                 o.say(format!("{noun} {} {given_text} is the same mode as your {} {} {}: the frequency is repeated, and its second mode is another vector of the same eigenspace, independent of the first.", k + 1, noun.to_lowercase(), j + 1, Diagnosis::RepeatedMode.tag()));
                 break;
             }
@@ -175,8 +304,15 @@ fn repeated(c: &Checker, parsed: &[Option<Vec<RatFunc>>], fits: &[Vec<Fit>], mat
 /// A system mode as the student compares it with theirs: in numbers max-normalised at their
 /// digits where they wrote numbers; else exactly, scaled like theirs, where short.
 fn shown(c: &Checker, m: &ModeRef, u: &[RatFunc], items: &[&Item]) -> String {
-    let digits = items.iter().map(|i| display::digits(&i.text)).max().unwrap_or(4);
-    let like: Vec<f64> = u.iter().map(|x| c.scale.at_point(x).unwrap_or(0.0)).collect();
+    let digits = items
+        .iter()
+        .map(|i| display::digits(&i.text))
+        .max()
+        .unwrap_or(4);
+    let like: Vec<f64> = u
+        .iter()
+        .map(|x| c.scale.at_point(x).unwrap_or(0.0))
+        .collect();
     let numeric = !u.is_empty() && u.iter().all(is_number);
     if let (true, Some(e)) = (numeric, &m.shape_number) {
         return display::tuple(e, &like, digits);
@@ -189,7 +325,15 @@ fn shown(c: &Checker, m: &ModeRef, u: &[RatFunc], items: &[&Item]) -> String {
     }
     match &m.shape_number {
         Some(e) => display::tuple(e, &like, digits),
-        None => m.shape.as_ref().map_or_else(|| "a mode of the system".into(), |s| display::bounded(format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", ")))),
+        None => m.shape.as_ref().map_or_else(
+            || "a mode of the system".into(),
+            |s| {
+                display::bounded(format!(
+                    "({})",
+                    s.iter().map(text).collect::<Vec<_>>().join(", ")
+                ))
+            },
+        ),
     }
 }
 
@@ -197,14 +341,23 @@ fn shown(c: &Checker, m: &ModeRef, u: &[RatFunc], items: &[&Item]) -> String {
 /// leaves the fewest components different (the largest on a tie).
 fn scaled_like(c: &Checker, m: &ModeRef, u: &[RatFunc]) -> Option<Vec<RatFunc>> {
     let e = m.shape.as_ref()?;
-    let g: Vec<f64> = u.iter().map(|x| c.scale.at_point(x).unwrap_or(0.0)).collect();
-    let mut anchors: Vec<usize> = (0..g.len()).filter(|&k| g[k] != 0.0 && !e[k].is_zero()).collect();
+    let g: Vec<f64> = u
+        .iter()
+        .map(|x| c.scale.at_point(x).unwrap_or(0.0))
+        .collect();
+    let mut anchors: Vec<usize> = (0..g.len())
+        .filter(|&k| g[k] != 0.0 && !e[k].is_zero())
+        .collect();
     anchors.sort_by(|&a, &b| g[b].abs().total_cmp(&g[a].abs()));
     let mut best: Option<(usize, Vec<RatFunc>)> = None;
     for k in anchors {
         let Some(f) = u[k].div(&e[k]) else { continue };
         let scaled: Vec<RatFunc> = e.iter().map(|x| x.mul(&f)).collect();
-        let differ = scaled.iter().zip(u).filter(|(a, b)| c.scale.expand(a) != c.scale.expand(b)).count();
+        let differ = scaled
+            .iter()
+            .zip(u)
+            .filter(|(a, b)| c.scale.expand(a) != c.scale.expand(b))
+            .count();
         if best.as_ref().is_none_or(|(d, _)| differ < *d) {
             best = Some((differ, scaled));
         }
@@ -213,17 +366,46 @@ fn scaled_like(c: &Checker, m: &ModeRef, u: &[RatFunc]) -> Option<Vec<RatFunc>> 
 }
 
 /// A wrong mode against the system mode it was matched to, component by component.
-fn wrong_mode(c: &Checker, o: &mut Outcome, (k, noun, given_text): (usize, &str, &str), u: &[RatFunc], m: &ModeRef, t: usize, shown: String) {
+fn wrong_mode(
+    c: &Checker,
+    o: &mut Outcome,
+    (k, noun, given_text): (usize, &str, &str),
+    u: &[RatFunc],
+    m: &ModeRef,
+    t: usize,
+    shown: String,
+) {
     let names = c.coordinates();
     let (differs, sign) = differing(c, m, u);
-    let which: Vec<String> = differs.iter().map(|(i, _, _)| format!("{} ({})", i + 1, names[*i])).collect();
+    let which: Vec<String> = differs
+        .iter()
+        .map(|(i, _, _)| format!("{} ({})", i + 1, names[*i]))
+        .collect();
     let yours: Vec<String> = differs.iter().map(|(_, g, _)| format!("`{g}`")).collect();
     let theirs: Vec<String> = differs.iter().map(|(_, _, e)| math(e)).collect();
-    let codes = if sign { vec![Diagnosis::Sign] } else { Vec::new() };
+    let codes = if sign {
+        vec![Diagnosis::Sign]
+    } else {
+        Vec::new()
+    };
     let located = match which.len() {
         0 => String::new(),
-        1 => format!(" Against the system's mode {}, component {} differs{}.", t + 1, which[0], hide(format!(": yours is {}, its {}", yours[0], theirs[0]))),
-        _ => format!(" Against the system's mode {}, components {} differ{}.", t + 1, super::diagnoses::and_list(&which), hide(format!(": yours are {}, its {}", yours.join(", "), theirs.join(", ")))),
+        1 => format!(
+            " Against the system's mode {}, component {} differs{}.",
+            t + 1,
+            which[0],
+            hide(format!(": yours is {}, its {}", yours[0], theirs[0]))
+        ),
+        _ => format!(
+            " Against the system's mode {}, components {} differ{}.",
+            t + 1,
+            super::diagnoses::and_list(&which),
+            hide(format!(
+                ": yours are {}, its {}",
+                yours.join(", "),
+                theirs.join(", ")
+            ))
+        ),
     };
     o.say(format!(
         "{noun} {} {given_text} is not a mode shape: (K - omega^2 M) u is not zero for any natural frequency{}.{}{located}",
@@ -231,7 +413,13 @@ fn wrong_mode(c: &Checker, o: &mut Outcome, (k, noun, given_text): (usize, &str,
         codes.first().map(|d| format!(" {}", d.tag())).unwrap_or_default(),
         hide(format!(" Scaled like yours, the nearest is {}.", math(&shown)))
     ));
-    o.entry(Place::mode(k + 1, Some(t + 1)), Verdict::Incorrect, shown, given_text, codes);
+    o.entry(
+        Place::mode(k + 1, Some(t + 1)),
+        Verdict::Incorrect,
+        shown,
+        given_text,
+        codes,
+    );
 }
 
 /// The components that differ from the mode at the student's scale (exactly, or in
@@ -244,11 +432,17 @@ fn differing(c: &Checker, m: &ModeRef, u: &[RatFunc]) -> (Vec<(usize, String, St
                 .filter(|&i| c.scale.expand(&e[i]) != c.scale.expand(&u[i]))
                 .map(|i| (i, text(&u[i]), text(&e[i])))
                 .collect();
-            let sign = d.len() == 1 && c.scale.expand(&e[d[0].0]).neg() == c.scale.expand(&u[d[0].0]);
+            let sign =
+                d.len() == 1 && c.scale.expand(&e[d[0].0]).neg() == c.scale.expand(&u[d[0].0]);
             return (d, sign);
         }
     }
-    let (Some(e), Some(g)) = (m.shape_number.as_ref().or(m.shape_point.as_ref()), u.iter().map(|x| c.scale.value(x).or_else(|| c.scale.at_point(x))).collect::<Option<Vec<f64>>>()) else {
+    let (Some(e), Some(g)) = (
+        m.shape_number.as_ref().or(m.shape_point.as_ref()),
+        u.iter()
+            .map(|x| c.scale.value(x).or_else(|| c.scale.at_point(x)))
+            .collect::<Option<Vec<f64>>>(),
+    ) else {
         return (Vec::new(), false);
     };
     // the best scale keeping one of the student's components
@@ -256,16 +450,26 @@ fn differing(c: &Checker, m: &ModeRef, u: &[RatFunc]) -> (Vec<(usize, String, St
     let mut best: Option<(usize, f64)> = None;
     for k in (0..g.len()).filter(|&k| g[k] != 0.0 && e[k] != 0.0) {
         let f = g[k] / e[k];
-        let differ = (0..g.len()).filter(|&i| !c.scale.close(g[i], f * e[i], size)).count();
+        let differ = (0..g.len())
+            .filter(|&i| !c.scale.close(g[i], f * e[i], size))
+            .count();
         if best.is_none_or(|(d, _)| differ < d) {
             best = Some((differ, f));
         }
     }
-    let Some((_, f)) = best else { return (Vec::new(), false) };
+    let Some((_, f)) = best else {
+        return (Vec::new(), false);
+    };
     let digits = 4;
     let d: Vec<(usize, String, String)> = (0..g.len())
         .filter(|&i| !c.scale.close(g[i], f * e[i], size))
-        .map(|i| (i, display::number_at(g[i], digits), display::number_at(f * e[i], digits)))
+        .map(|i| {
+            (
+                i,
+                display::number_at(g[i], digits),
+                display::number_at(f * e[i], digits),
+            )
+        })
         .collect();
     let sign = d.len() == 1 && c.scale.close(-g[d[0].0], f * e[d[0].0], size);
     (d, sign)
@@ -278,18 +482,43 @@ fn missing(c: &Checker, o: &mut Outcome, used: &[bool], carried_rigid: bool) {
         if used[t] {
             continue;
         }
-        let shape = m.shape.as_ref().map(|s| format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", "))).or_else(|| m.shape_number.as_ref().map(|e| display::tuple(e, e, 4))).unwrap_or_else(|| format!("mode {}", t + 1));
+        let shape = m
+            .shape
+            .as_ref()
+            .map(|s| format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", ")))
+            .or_else(|| m.shape_number.as_ref().map(|e| display::tuple(e, e, 4)))
+            .unwrap_or_else(|| format!("mode {}", t + 1));
         let shape = display::bounded(shape);
-        let place = Place::Mode { given: None, system: Some(t + 1) };
+        let place = Place::Mode {
+            given: None,
+            system: Some(t + 1),
+        };
         if m.rigid && !carried_rigid {
-            o.entry(place, Verdict::Missing, shape.clone(), "", vec![Diagnosis::MissingRigidBodyMode]);
+            o.entry(
+                place,
+                Verdict::Missing,
+                shape.clone(),
+                "",
+                vec![Diagnosis::MissingRigidBodyMode],
+            );
             o.say(format!("The rigid-body mode{} is missing {}: every coordinate moves alike, no spring is strained, and omega = 0.", hide(format!(" {}", math(&shape))), Diagnosis::MissingRigidBodyMode.tag()));
         } else {
             left += 1;
-            o.entry(place, Verdict::Missing, shape, "", vec![Diagnosis::MissingMode]);
+            o.entry(
+                place,
+                Verdict::Missing,
+                shape,
+                "",
+                vec![Diagnosis::MissingMode],
+            );
         }
     }
     if left > 0 {
-        o.say(format!("The system has {} modes; {left} {} missing {}.", c.reference.size(), if left == 1 { "is" } else { "are" }, Diagnosis::MissingMode.tag()));
+        o.say(format!(
+            "The system has {} modes; {left} {} missing {}.",
+            c.reference.size(),
+            if left == 1 { "is" } else { "are" },
+            Diagnosis::MissingMode.tag()
+        ));
     }
 }

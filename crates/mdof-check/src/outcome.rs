@@ -75,7 +75,13 @@ impl Outcome {
     }
 
     /// An entry carried forward from `from` (counted as such).
-    pub(crate) fn carried_entry(&mut self, place: Place, expected: String, given: &str, from: &str) {
+    pub(crate) fn carried_entry(
+        &mut self,
+        place: Place,
+        expected: String,
+        given: &str,
+        from: &str,
+    ) {
         self.carry(from);
         self.entries.push(Entry {
             place,
@@ -91,7 +97,13 @@ impl Outcome {
     pub(crate) fn unreadable(&mut self, place: Place, expected: String, given: &str, why: String) {
         self.invalid = true;
         self.feedback.push(message::syntax(why));
-        self.entry(place, Verdict::Invalid, expected, given, vec![Diagnosis::Invalid]);
+        self.entry(
+            place,
+            Verdict::Invalid,
+            expected,
+            given,
+            vec![Diagnosis::Invalid],
+        );
     }
 
     /// Whether a diagnosis is named by some entry.
@@ -187,8 +199,17 @@ mod tests {
         assert_eq!(list(1, 0, 1).marks(1.0, 1.0, 1.0), 0.5);
         // two of three modal masses right, one wrong: half of one mark
         let mut o = list(3, 2, 0);
-        o.entry(Place::mode(3, Some(3)), Verdict::Incorrect, "m".into(), "2*m", vec![]);
-        assert_eq!((o.verdict(), o.marks(1.0, 1.0, 0.5)), (Verdict::Incorrect, 0.5));
+        o.entry(
+            Place::mode(3, Some(3)),
+            Verdict::Incorrect,
+            "m".into(),
+            "2*m",
+            vec![],
+        );
+        assert_eq!(
+            (o.verdict(), o.marks(1.0, 1.0, 0.5)),
+            (Verdict::Incorrect, 0.5)
+        );
         // two right and one carried of three, three marks: 2.5
         assert_eq!(list(3, 2, 1).marks(3.0, 1.0, 0.5), 2.5);
         // all right: full marks
@@ -196,7 +217,13 @@ mod tests {
         // one of five right on one mark: its share is never nothing
         let mut o = list(5, 1, 0);
         for k in 0..4 {
-            o.entry(Place::mode(k + 2, Some(k + 2)), Verdict::Incorrect, "1".into(), "2", vec![]);
+            o.entry(
+                Place::mode(k + 2, Some(k + 2)),
+                Verdict::Incorrect,
+                "1".into(),
+                "2",
+                vec![],
+            );
         }
         assert_eq!(o.marks(1.0, 1.0, 0.5), 0.5);
     }
@@ -207,7 +234,13 @@ mod tests {
         o.per_entry = true;
         o.right = 3;
         o.wrong = 1;
-        o.entry(Place::Entry { row: 1, col: 1 }, Verdict::Incorrect, "2*m".into(), "m", vec![]);
+        o.entry(
+            Place::Entry { row: 1, col: 1 },
+            Verdict::Incorrect,
+            "2*m".into(),
+            "m",
+            vec![],
+        );
         assert_eq!(o.marks(2.0, 1.0, 0.5), 1.0);
         assert_eq!(o.marks(2.0, 0.25, 0.5), 1.5, "never full unless right");
     }

@@ -25,7 +25,11 @@ fn in_lambda(p: &RatFunc, omega: Var, lambda: Var) -> Option<RatFunc> {
         return None;
     }
     let coeffs = p.num().coefficients_in(omega);
-    if coeffs.iter().enumerate().any(|(k, c)| k % 2 == 1 && !c.is_zero()) {
+    if coeffs
+        .iter()
+        .enumerate()
+        .any(|(k, c)| k % 2 == 1 && !c.is_zero())
+    {
         return None;
     }
     let even: Vec<Poly> = coeffs.iter().step_by(2).cloned().collect();
@@ -73,12 +77,19 @@ fn same_polynomial(c: &Checker, p: &RatFunc, s: &Solution) -> bool {
     roots.sort_by(f64::total_cmp);
     expected.sort_by(f64::total_cmp);
     let size = s.lambda_size();
-    roots.iter().zip(&expected).all(|(r, e)| c.scale.close(*r, *e, size * 1e-6))
+    roots
+        .iter()
+        .zip(&expected)
+        .all(|(r, e)| c.scale.close(*r, *e, size * 1e-6))
 }
 
 /// The expected equation as shown: factored when it factors, bounded.
 fn expected_text(c: &Checker) -> String {
-    let e = c.reference.characteristic.as_ref().or(c.reference.valued_characteristic.as_ref());
+    let e = c
+        .reference
+        .characteristic
+        .as_ref()
+        .or(c.reference.valued_characteristic.as_ref());
     match e {
         Some(e) => display::bounded(format!("{} = 0", factored(e, c.lambda))),
         None => "det(K - lambda*M) = 0".into(),
@@ -89,7 +100,10 @@ fn expected_text(c: &Checker) -> String {
 /// roots carry forward to the eigenvalues and frequencies).
 pub(super) fn polynomial(c: &Checker, given: &Given) -> (Outcome, Option<RatFunc>) {
     let Given::One(item) = given else {
-        return (wrong_shape(c, given, "one equation, e.g. \"lambda*(m*lambda - k) = 0\""), None);
+        return (
+            wrong_shape(c, given, "one equation, e.g. \"lambda*(m*lambda - k) = 0\""),
+            None,
+        );
     };
     let place = || Place::Item("equation".into());
     let mut o = Outcome::of(1);
@@ -97,7 +111,15 @@ pub(super) fn polynomial(c: &Checker, given: &Given) -> (Outcome, Option<RatFunc
     let p = match c.equation(item, Symbols::Polynomial) {
         Ok(p) => p,
         Err(e) => {
-            o.unreadable(place(), shown, &item.text, format!("The frequency equation does not read as an equation: {}.", e.text()));
+            o.unreadable(
+                place(),
+                shown,
+                &item.text,
+                format!(
+                    "The frequency equation does not read as an equation: {}.",
+                    e.text()
+                ),
+            );
             return (o, None);
         }
     };
@@ -105,7 +127,10 @@ pub(super) fn polynomial(c: &Checker, given: &Given) -> (Outcome, Option<RatFunc
     let (has_l, has_w) = (p.depends_on(c.lambda), p.depends_on(c.omega));
     if has_l == has_w {
         let (code, why) = if has_l {
-            (Diagnosis::MixedVariables, "Write the frequency equation in one variable: lambda = omega^2, or omega")
+            (
+                Diagnosis::MixedVariables,
+                "Write the frequency equation in one variable: lambda = omega^2, or omega",
+            )
         } else {
             (Diagnosis::NoVariable, "The frequency equation is a polynomial in lambda = omega^2 (det(K - lambda M) = 0); yours contains neither lambda nor omega")
         };
@@ -113,22 +138,44 @@ pub(super) fn polynomial(c: &Checker, given: &Given) -> (Outcome, Option<RatFunc
         o.entry(place(), Verdict::Incorrect, shown, &item.text, vec![code]);
         return (o, None);
     }
-    let in_l = if has_w { in_lambda(&p, c.omega, c.lambda) } else { Some(p.clone()) };
+    let in_l = if has_w {
+        in_lambda(&p, c.omega, c.lambda)
+    } else {
+        Some(p.clone())
+    };
     if let Some(pl) = &in_l {
         if same_polynomial(c, pl, &c.reference) {
             o.right = 1;
             return (o, None);
         }
-        if c.own.as_ref().is_some_and(|own| same_polynomial(c, pl, own)) {
+        if c.own
+            .as_ref()
+            .is_some_and(|own| same_polynomial(c, pl, own))
+        {
             o.carried_entry(place(), shown.clone(), &item.text, &c.own_label);
-            o.say(format!("Your frequency equation is det(K - lambda M) = 0 of your {} (carried forward).{}", c.own_label, hide(format!(" With the correct matrices it is {}.", math(&shown)))));
+            o.say(format!(
+                "Your frequency equation is det(K - lambda M) = 0 of your {} (carried forward).{}",
+                c.own_label,
+                hide(format!(
+                    " With the correct matrices it is {}.",
+                    math(&shown)
+                ))
+            ));
             return (o, None);
         }
     }
     // omega written where omega^2 belongs
     if has_w {
-        if let Some(pl) = renamed(&p, c.omega, c.lambda).filter(|pl| same_polynomial(c, pl, &c.reference)) {
-            o.entry(place(), Verdict::Incorrect, shown, &item.text, vec![Diagnosis::OmegaSquaredForOmega]);
+        if let Some(pl) =
+            renamed(&p, c.omega, c.lambda).filter(|pl| same_polynomial(c, pl, &c.reference))
+        {
+            o.entry(
+                place(),
+                Verdict::Incorrect,
+                shown,
+                &item.text,
+                vec![Diagnosis::OmegaSquaredForOmega],
+            );
             o.say(format!("Your equation is det(K - omega M) = 0 {}: the harmonic solution x = X sin(omega t) gives x'' = -omega^2 x, so the frequency equation is det(K - omega^2 M) = 0.{expected_clause}", Diagnosis::OmegaSquaredForOmega.tag()));
             return (o, Some(pl));
         }
@@ -151,7 +198,10 @@ pub(super) fn polynomial(c: &Checker, given: &Given) -> (Outcome, Option<RatFunc
     wrong_polynomial(c, &pl, &mut codes, &mut notes);
     o.say(format!(
         "Your frequency equation is not det(K - lambda M) = 0{}: {}.{expected_clause}",
-        codes.first().map(|d| format!(" {}", d.tag())).unwrap_or_default(),
+        codes
+            .first()
+            .map(|d| format!(" {}", d.tag()))
+            .unwrap_or_default(),
         notes.join("; ")
     ));
     o.entry(place(), Verdict::Incorrect, shown, &item.text, codes);
@@ -159,7 +209,12 @@ pub(super) fn polynomial(c: &Checker, given: &Given) -> (Outcome, Option<RatFunc
 }
 
 /// What is wrong with a polynomial in lambda that is not the frequency equation.
-fn wrong_polynomial(c: &Checker, pl: &RatFunc, codes: &mut Vec<Diagnosis>, notes: &mut Vec<String>) {
+fn wrong_polynomial(
+    c: &Checker,
+    pl: &RatFunc,
+    codes: &mut Vec<Diagnosis>,
+    notes: &mut Vec<String>,
+) {
     let n = c.reference.size();
     let rigid = c.reference.modes.iter().any(|m| m.rigid);
     let zero: HashMap<Var, RatFunc> = [(c.lambda, RatFunc::zero())].into_iter().collect();
@@ -180,7 +235,13 @@ fn wrong_polynomial(c: &Checker, pl: &RatFunc, codes: &mut Vec<Diagnosis>, notes
     let shown: Vec<String> = roots
         .modes
         .iter()
-        .map(|m| m.lambda.as_ref().map(text).or(m.lambda_number.map(number)).unwrap_or_default())
+        .map(|m| {
+            m.lambda
+                .as_ref()
+                .map(text)
+                .or(m.lambda_number.map(number))
+                .unwrap_or_default()
+        })
         .collect();
     if !shown.is_empty() && shown.iter().all(|s| s.len() <= 40) {
         notes.push(format!("its roots are lambda = {}", shown.join(", ")));
@@ -200,16 +261,24 @@ fn determinant_slip(c: &Checker, pl: &RatFunc) -> Option<(Diagnosis, String)> {
         return None;
     }
     let lambda = RatFunc::var(c.lambda);
-    let pencil = s.stiffness.sub(&s.mass.scale(&lambda)).map(|x| c.scale.expand(x));
+    let pencil = s
+        .stiffness
+        .sub(&s.mass.scale(&lambda))
+        .map(|x| c.scale.expand(x));
     let e = c.scale.expand(s.characteristic.as_ref()?);
     let g = c.scale.expand(pl);
-    let (gc, ec) = (g.num().coefficients_in(c.lambda), e.num().coefficients_in(c.lambda));
+    let (gc, ec) = (
+        g.num().coefficients_in(c.lambda),
+        e.num().coefficients_in(c.lambda),
+    );
     let mut ratios: Vec<RatFunc> = Vec::new();
     for (a, b) in gc.iter().zip(&ec) {
         if a.is_zero() || b.is_zero() {
             continue;
         }
-        let r = RatFunc::from(a.clone()).mul(&RatFunc::from(e.den().clone())).div(&RatFunc::from(b.clone()).mul(&RatFunc::from(g.den().clone())))?;
+        let r = RatFunc::from(a.clone())
+            .mul(&RatFunc::from(e.den().clone()))
+            .div(&RatFunc::from(b.clone()).mul(&RatFunc::from(g.den().clone())))?;
         if !ratios.contains(&r) {
             ratios.push(r);
         }
@@ -259,7 +328,10 @@ fn product_slip(c: &Checker, pencil: &Matrix, d: &RatFunc) -> Option<(Diagnosis,
             .join("*")
     };
     for (p, sign) in permutations(n) {
-        let product = p.iter().enumerate().fold(RatFunc::one(), |acc, (i, &j)| acc.mul(pencil.get(i, j)));
+        let product = p
+            .iter()
+            .enumerate()
+            .fold(RatFunc::one(), |acc, (i, &j)| acc.mul(pencil.get(i, j)));
         if product.is_zero() {
             continue;
         }
@@ -273,7 +345,13 @@ fn product_slip(c: &Checker, pencil: &Matrix, d: &RatFunc) -> Option<(Diagnosis,
             )));
         }
         if *d == signed.neg() {
-            return Some((Diagnosis::MissingTerm, format!("the product {} of det(K - lambda M) is left out", letters(&p))));
+            return Some((
+                Diagnosis::MissingTerm,
+                format!(
+                    "the product {} of det(K - lambda M) is left out",
+                    letters(&p)
+                ),
+            ));
         }
     }
     let _ = c;
@@ -288,7 +366,10 @@ fn entry_slip(c: &Checker, pencil: &Matrix, d: &RatFunc) -> Option<(Diagnosis, S
         let keep: Vec<usize> = (0..n).filter(|&k| k != i).collect();
         let minor = Matrix::from_fn(n - 1, n - 1, |a, b| pencil.get(keep[a], keep[b]).clone());
         let cofactor = if n == 1 { RatFunc::one() } else { minor.det() };
-        for (letter, by) in [("K", cofactor.clone()), ("M", cofactor.mul(&RatFunc::var(c.lambda)).neg())] {
+        for (letter, by) in [
+            ("K", cofactor.clone()),
+            ("M", cofactor.mul(&RatFunc::var(c.lambda)).neg()),
+        ] {
             let Some(delta) = d.div(&by) else { continue };
             if delta.is_zero() || delta.depends_on(c.lambda) {
                 continue;

@@ -132,7 +132,10 @@ mod tests {
         assert!(s.unit.squared);
         assert_eq!(s.body.trim(), "3701");
         let s = split("-0.625 mm", Kind::Displacement);
-        assert_eq!((s.body.trim(), s.unit.factor.to_string()), ("-0.625", "1/1000".into()));
+        assert_eq!(
+            (s.body.trim(), s.unit.factor.to_string()),
+            ("-0.625", "1/1000".into())
+        );
         let s = split("2 mrad", Kind::Displacement);
         assert_eq!(s.unit.text, "mrad");
         let s = split("5 %", Kind::Ratio);

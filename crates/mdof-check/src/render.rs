@@ -39,7 +39,11 @@ fn verdict_phrase(p: &PartReport) -> String {
         .filter(|e| !matches!(e.place, Place::Item(_)))
         .map(|e| e.place.words())
         .collect();
-    let missing = p.entries.iter().filter(|e| e.verdict == Verdict::Missing).count();
+    let missing = p
+        .entries
+        .iter()
+        .filter(|e| e.verdict == Verdict::Missing)
+        .count();
     let mut out = p.verdict.name().replace('_', " ");
     if !wrong.is_empty() && wrong.len() <= 4 {
         out.push_str(&format!(" — {}", wrong.join(", ")));
@@ -58,7 +62,9 @@ fn verdict_phrase(p: &PartReport) -> String {
 
 /// The parts a sheet lists: those asked and those given.
 fn listed(r: &Report) -> impl Iterator<Item = &PartReport> {
-    r.parts.iter().filter(|p| p.counted || p.verdict != Verdict::Missing)
+    r.parts
+        .iter()
+        .filter(|p| p.counted || p.verdict != Verdict::Missing)
 }
 
 /// The marked script, as plain text.
@@ -70,9 +76,19 @@ pub fn text(r: &Report) -> String {
     out.push('\n');
     out.push_str(&"=".repeat(out.chars().count() - 1));
     out.push_str("\n\n");
-    let width = r.parts.iter().map(|p| p.part.title().len()).max().unwrap_or(10);
+    let width = r
+        .parts
+        .iter()
+        .map(|p| p.part.title().len())
+        .max()
+        .unwrap_or(10);
     for p in listed(r) {
-        out.push_str(&format!("{:width$}  {:<16} {}\n", p.part.title(), p.verdict.name(), score(p)));
+        out.push_str(&format!(
+            "{:width$}  {:<16} {}\n",
+            p.part.title(),
+            p.verdict.name(),
+            score(p)
+        ));
         for f in &p.feedback {
             out.push_str(&wrap(f, "    - ", "      "));
         }
@@ -111,9 +127,18 @@ pub fn markdown(r: &Report) -> String {
     }
     out.push_str("| part | verdict | marks |\n|---|---|---|\n");
     for p in listed(r) {
-        out.push_str(&format!("| {} | {} | {} |\n", p.part.title(), escape(&verdict_phrase(p)), score(p)));
+        out.push_str(&format!(
+            "| {} | {} | {} |\n",
+            p.part.title(),
+            escape(&verdict_phrase(p)),
+            score(p)
+        ));
     }
-    out.push_str(&format!("| **total** | | **{} / {}** |\n\n", marks(r.marks), marks(r.max)));
+    out.push_str(&format!(
+        "| **total** | | **{} / {}** |\n\n",
+        marks(r.marks),
+        marks(r.max)
+    ));
     for p in &r.parts {
         if p.feedback.is_empty() {
             continue;
@@ -130,7 +155,11 @@ pub fn markdown(r: &Report) -> String {
             out.push('\n');
         }
     }
-    if r.parts.iter().all(|p| p.feedback.is_empty() || p.verdict == Verdict::Correct) && r.all_correct() {
+    if r.parts
+        .iter()
+        .all(|p| p.feedback.is_empty() || p.verdict == Verdict::Correct)
+        && r.all_correct()
+    {
         out.push_str("Every part you gave is right.\n");
     }
     out
@@ -290,8 +319,16 @@ fn entry_json(e: &Entry) -> EntryJson<'_> {
         Place::Entry { row, col } => (j.row, j.col) = (Some(*row), Some(*col)),
         Place::Equation(i) => j.equation = Some(*i),
         Place::Mode { given, system } => (j.mode, j.system_mode) = (Some(*given), Some(*system)),
-        Place::Step { equation, coordinate, step } => {
-            (j.equation, j.coordinate, j.step) = (Some(*equation), Some(coordinate.as_str()), Some(step.as_str()));
+        Place::Step {
+            equation,
+            coordinate,
+            step,
+        } => {
+            (j.equation, j.coordinate, j.step) = (
+                Some(*equation),
+                Some(coordinate.as_str()),
+                Some(step.as_str()),
+            );
         }
         Place::Output(o) => j.output = Some(o),
         Place::Item(i) => j.item = Some(i),
@@ -341,7 +378,10 @@ pub fn json_under(r: &Report, reveal: Reveal) -> String {
 pub fn schema() -> String {
     let mut v = serde_json::to_value(schemars::schema_for!(ReportJson)).unwrap_or_default();
     if let Some(map) = v.as_object_mut() {
-        map.insert("$id".into(), "https://mdof.example/schema/check-2.json".into());
+        map.insert(
+            "$id".into(),
+            "https://mdof.example/schema/check-2.json".into(),
+        );
         map.insert("title".into(), SCHEMA.into());
         map.insert(
             "description".into(),

@@ -121,9 +121,7 @@ impl Place {
         match self {
             Place::Entry { row, col } => format!("entry ({row}, {col})"),
             Place::Equation(i) => format!("equation {i}"),
-            Place::Mode {
-                given: Some(i), ..
-            } => format!("mode {i}"),
+            Place::Mode { given: Some(i), .. } => format!("mode {i}"),
             Place::Mode {
                 given: None,
                 system: Some(r),

@@ -372,5 +372,9 @@ fn harmonic_loads(problem: &Problem) -> bool {
         System::Elements(el) => el.forces.iter().any(|l| in_time(&l.force)),
         _ => problem.forces().iter().flatten().any(in_time),
     };
-    forces || problem.response.as_ref().is_some_and(|r| !r.force.is_empty())
+    forces
+        || problem
+            .response
+            .as_ref()
+            .is_some_and(|r| !r.force.is_empty())
 }

@@ -337,7 +337,10 @@ fn resolver(
                 return Ok(p.var);
             }
         }
-        Ok(Var::symbol(&format!("{name}{}", "'".repeat(primes as usize))))
+        Ok(Var::symbol(&format!(
+            "{name}{}",
+            "'".repeat(primes as usize)
+        )))
     }
 }
 
@@ -404,7 +407,11 @@ fn rank_one(f: &RatFunc, names: &[(Var, String)]) -> Option<(RatFunc, Vec<(RatFu
             vars.iter().map(|&b| partial(&da, b)).collect()
         })
         .collect();
-    if hessian.iter().flatten().any(|h| vars.iter().any(|&v| h.depends_on(v))) {
+    if hessian
+        .iter()
+        .flatten()
+        .any(|h| vars.iter().any(|&v| h.depends_on(v)))
+    {
         return None;
     }
     // f must be the quadratic form of its Hessian, nothing else
@@ -546,7 +553,12 @@ fn connector_term(c: &Connector, names: &[String], coordinates: &[(Var, Var)]) -
     let combo: Vec<(RatFunc, String)> = names
         .iter()
         .enumerate()
-        .map(|(i, n)| (c.coefficient(i), if spring { n.clone() } else { format!("{n}'") }))
+        .map(|(i, n)| {
+            (
+                c.coefficient(i),
+                if spring { n.clone() } else { format!("{n}'") },
+            )
+        })
         .filter(|(a, _)| !a.is_zero())
         .collect();
     Term {
@@ -572,7 +584,12 @@ mod tests {
         contributions(&p, &s).expect("contributions")
     }
 
-    fn shares(c: &Contributions, m: &[Vec<Vec<Contribution>>], i: usize, j: usize) -> Vec<(String, String)> {
+    fn shares(
+        c: &Contributions,
+        m: &[Vec<Vec<Contribution>>],
+        i: usize,
+        j: usize,
+    ) -> Vec<(String, String)> {
         m[i][j]
             .iter()
             .map(|x| (c.terms[x.term].text.clone(), print::text(&x.value)))
@@ -609,7 +626,10 @@ potential = "1/2*k1*(y - a*theta)^2 + 1/2*k2*(y + b*theta)^2"
                 ends: Ends::Stretched("y - a*theta".into())
             })
         );
-        assert_eq!(shares(&c, &c.mass, 1, 1), [("1/2*I*theta'^2".to_string(), "I".to_string())]);
+        assert_eq!(
+            shares(&c, &c.mass, 1, 1),
+            [("1/2*I*theta'^2".to_string(), "I".to_string())]
+        );
     }
 
     #[test]
@@ -645,7 +665,10 @@ potential = "-m*g*L*cos(theta1) - m*g*(L*cos(theta1) + L*cos(theta2))"
             shares(&p, &p.stiffness, 0, 0),
             [
                 ("-m*g*L*cos(theta1)".to_string(), "L*g*m".to_string()),
-                ("-m*g*(L*cos(theta1) + L*cos(theta2))".to_string(), "L*g*m".to_string())
+                (
+                    "-m*g*(L*cos(theta1) + L*cos(theta2))".to_string(),
+                    "L*g*m".to_string()
+                )
             ]
         );
         assert_eq!(p.terms[2].element, Some(Element::Gravity));
