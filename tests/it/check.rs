@@ -748,7 +748,14 @@ fn written_modes(a: &Analysis, by: &str) -> Option<Vec<(String, String)>> {
     a.modes
         .iter()
         .map(|m| {
-            if let Some(s) = &m.shape.symbolic {
+            let short =
+                |s: &[mdof_algebra::RatFunc]| s.iter().map(|x| text(x).len()).sum::<usize>() <= 400;
+            if let Some(s) = m
+                .shape
+                .symbolic
+                .as_ref()
+                .filter(|s| short(s) || m.shape.numeric.is_none())
+            {
                 let u: Vec<mdof_algebra::RatFunc> = s.iter().map(|x| x.mul(&factor)).collect();
                 let shape: Vec<String> = u.iter().map(|x| quoted(text(x))).collect();
                 let mass = lin.mass.inner(&u, &u);

@@ -363,6 +363,29 @@ impl Checker<'_> {
             return Vec::new();
         }
         let numbers = u.iter().all(is_number);
+        // a long closed form (a root of a cubic in ten parameters) is verified at the
+        // values, or at a point, never by expanding the pencil (its cost has no bound)
+        let long = u
+            .iter()
+            .map(|x| super::compare::text(x).len())
+            .sum::<usize>()
+            > LONG_FORM;
+        if long {
+            let g: Option<Vec<f64>> = u
+                .iter()
+                .map(|x| sc.value(x).or_else(|| sc.at_point(x)))
+                .collect();
+            let Some(g) = g else { return Vec::new() };
+            return (0..s.modes.len())
+                .filter(|&r| {
+                    let m = &s.modes[r];
+                    m.shape_number
+                        .as_ref()
+                        .or(m.shape_point.as_ref())
+                        .is_some_and(|e| parallel(sc, &g, e))
+                })
+                .collect();
+        }
         let exact = |mass: &Matrix, stiffness: &Matrix| -> Option<RatFunc> {
             let (mass, stiffness) = (mass.map(|x| sc.expand(x)), stiffness.map(|x| sc.expand(x)));
             let lambda = stiffness.inner(&u, &u).div(&mass.inner(&u, &u))?;
@@ -410,6 +433,9 @@ impl Checker<'_> {
         }
     }
 }
+
+/// The length (in characters) of a mode's components above which it is verified in numbers.
+const LONG_FORM: usize = 400;
 
 /// The modes whose eigenvalue at the point is `x` (all of a repeated one).
 fn nearest_modes(s: &Solution, x: Option<f64>) -> Vec<usize> {

@@ -159,9 +159,9 @@ pub(super) fn iteration(c: &Checker, given: &Given) -> Outcome {
         exact: steps[k].0.clone(),
         number: Some(steps[k].1),
     };
-    let others: Vec<Target> = [last.wrapping_sub(1), last + 1]
-        .into_iter()
-        .filter(|&k| k < steps.len() && k != last)
+    // the estimate after any other number of iterations of the run
+    let others: Vec<Target> = (0..steps.len())
+        .filter(|&k| k != last)
         .map(step_target)
         .collect();
     let mut o = Outcome::of(2);

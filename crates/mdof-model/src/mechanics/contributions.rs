@@ -430,9 +430,9 @@ fn rank_one(f: &RatFunc, names: &[(Var, String)]) -> Option<(RatFunc, Vec<(RatFu
     for (k, name) in names.iter().enumerate() {
         let a = hessian[p][k].div(&c)?;
         // rank one: H_kl = c a_k a_l
-        for l in 0..vars.len() {
-            let al = hessian[p][l].div(&c)?;
-            if hessian[k][l] != c.mul(&a).mul(&al) {
+        for (hpl, hkl) in hessian[p].iter().zip(&hessian[k]).take(vars.len()) {
+            let al = hpl.div(&c)?;
+            if *hkl != c.mul(&a).mul(&al) {
                 return None;
             }
         }
