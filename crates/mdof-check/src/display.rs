@@ -22,8 +22,9 @@ pub(crate) fn digits(text: &str) -> usize {
     let mut i = 0;
     while i < bytes.len() {
         let starts = bytes[i].is_ascii_digit()
-            && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_'));
-        if !starts && !(bytes[i] == b'.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)) {
+            && (i == 0 || (!bytes[i - 1].is_ascii_alphanumeric() && bytes[i - 1] != b'_'));
+        let decimal = bytes[i] == b'.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit);
+        if !(starts || decimal) {
             i += 1;
             continue;
         }

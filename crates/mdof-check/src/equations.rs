@@ -18,6 +18,9 @@ use mdof_algebra::calculus::partial;
 use mdof_algebra::{RatFunc, Var};
 use mdof_model::mechanics::contributions::Energy;
 
+/// An equation as read: lhs - rhs, and its coefficients of the coordinates and the rest.
+type Parsed = (RatFunc, Option<(Vec<RatFunc>, RatFunc)>);
+
 /// A variable of the equations: its symbol, as written, the coordinate and what it is.
 struct MotionVar {
     var: Var,
@@ -149,7 +152,7 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
         .as_ref()
         .map(|s| (0..n).map(|i| expected_equation(s, c, i)).collect());
     let mut o = Outcome::of(n);
-    let mut parsed: Vec<Option<(RatFunc, Option<(Vec<RatFunc>, RatFunc)>)>> = Vec::new();
+    let mut parsed: Vec<Option<Parsed>> = Vec::new();
     for (k, item) in items.iter().enumerate() {
         match c.equation(item, Symbols::Motion) {
             Ok(g) => {

@@ -20,6 +20,11 @@ use super::wrong_shape;
 use mdof_algebra::elementary::sqrt;
 use mdof_algebra::RatFunc;
 
+/// The targets a value (as lambda) is.
+pub(crate) type Matcher<'a> = Box<dyn Fn(&RatFunc) -> Vec<usize> + 'a>;
+/// Whether a value (as lambda) follows from a source of work carried forward.
+pub(crate) type Source<'a> = Box<dyn Fn(&RatFunc) -> bool + 'a>;
+
 /// A student's value, read.
 pub(crate) struct Read {
     /// As written, without its unit.
@@ -67,9 +72,9 @@ pub(crate) struct Spec<'a> {
     /// Per target, a rigid-body mode.
     pub(crate) rigid: Vec<bool>,
     /// The targets a value (as lambda) is.
-    pub(crate) right: Box<dyn Fn(&RatFunc) -> Vec<usize> + 'a>,
+    pub(crate) right: Matcher<'a>,
     /// The sources of work carried forward: their label and whether a lambda is theirs.
-    pub(crate) carried: Vec<(String, Box<dyn Fn(&RatFunc) -> bool + 'a>)>,
+    pub(crate) carried: Vec<(String, Source<'a>)>,
     /// Slips a value may be (undamped for damped).
     pub(crate) slips: Vec<(Diagnosis, Vec<Target>)>,
 }
@@ -94,7 +99,7 @@ pub(super) fn values(
 ) -> Outcome {
     let reference = &c.reference;
     let by_polynomial = own_polynomial.map(|p| reference.roots_of(p, c.lambda, &c.scale));
-    let mut carried: Vec<(String, Box<dyn Fn(&RatFunc) -> bool + '_>)> = Vec::new();
+    let mut carried: Vec<(String, Source<'_>)> = Vec::new();
     if let Some(own) = &c.own {
         carried.push((
             format!("your {}", c.own_label),

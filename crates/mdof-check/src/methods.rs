@@ -16,6 +16,10 @@ use super::wrong_shape;
 use mdof_algebra::RatFunc;
 use mdof_input::marking::Part;
 
+/// An iteration: its estimate of omega_1^2 exactly and in numbers, its vector in numbers
+/// and exactly.
+type Step = (Option<RatFunc>, f64, Vec<f64>, Option<Vec<RatFunc>>);
+
 /// A target lambda exactly and in numbers.
 fn target(c: &Checker, l: &RatFunc) -> Target {
     Target {
@@ -92,7 +96,7 @@ pub(super) fn estimate(c: &Checker, part: Part, given: &Given) -> Outcome {
             let is_w1 = r
                 .lambda
                 .as_ref()
-                .is_some_and(|x| !target_fit(c, x, &[w1.clone()]).is_empty());
+                .is_some_and(|x| !target_fit(c, x, std::slice::from_ref(&w1)).is_empty());
             if is_w1 {
                 let bound = if part == Part::Dunkerley {
                     "a lower bound on omega_1, below it"
@@ -131,7 +135,7 @@ pub(super) fn iteration(c: &Checker, given: &Given) -> Outcome {
         return o;
     };
     // the steps: exact where a fixed number of iterations is asked, else in numbers
-    let steps: Vec<(Option<RatFunc>, f64, Vec<f64>, Option<Vec<RatFunc>>)> = match &run.exact {
+    let steps: Vec<Step> = match &run.exact {
         Some(exact) => exact
             .iter()
             .zip(&run.numeric)
@@ -233,14 +237,7 @@ pub(super) fn iteration(c: &Checker, given: &Given) -> Outcome {
 }
 
 /// The vector after the iterations asked, at any scale.
-fn vector(
-    c: &Checker,
-    o: &mut Outcome,
-    items: &[Item],
-    steps: &[(Option<RatFunc>, f64, Vec<f64>, Option<Vec<RatFunc>>)],
-    last: usize,
-    count: &str,
-) {
+fn vector(c: &Checker, o: &mut Outcome, items: &[Item], steps: &[Step], last: usize, count: &str) {
     let place = Place::Item("vector".into());
     let typed = format!(
         "({})",
