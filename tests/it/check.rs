@@ -274,7 +274,7 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     assert_eq!(p.entries[0].place, mdof_check::Place::Equation(2));
     assert_eq!(codes(&p.entries[0].diagnosis), ["sign"]);
     assert!(
-        p.feedback[0].contains("the coefficient of x1 is `k`, expected `-k`"),
+        p.feedback[0].contains("the coefficient of x1 (K21) is `k`, expected `-k`"),
         "{:?}",
         p.feedback
     );
@@ -912,23 +912,34 @@ fn every_library_problem_accepts_its_own_solution_in_other_forms() {
 }
 
 /// A mode close to `u` but not a mode: one nonzero component times 11/10 (exact
-/// components) or 1.1 (numbers).
+/// components) or 1.1 (numbers); a mode with a single nonzero component gains a tenth of
+/// it in a zero one instead (scaling its only component leaves it a mode).
 fn near_miss(shape: &str) -> String {
     let inner = shape.trim_start_matches('[').trim_end_matches(']');
     let items: Vec<&str> = inner.split(", ").collect();
-    let k = items
-        .iter()
-        .position(|x| {
-            x.trim_matches('"') != "0"
-                && x.trim_matches('"')
-                    .parse::<f64>()
-                    .map_or(true, |v| v.abs() > 1e-6)
-        })
-        .unwrap_or(0);
+    let zero = |x: &str| {
+        let x = x.trim_matches('"');
+        x == "0" || x.parse::<f64>().is_ok_and(|v| v.abs() <= 1e-6)
+    };
+    let nonzero: Vec<usize> = (0..items.len()).filter(|&i| !zero(items[i])).collect();
+    let k = nonzero[0];
+    let tenth = |x: &str| match x.parse::<f64>() {
+        Ok(v) => format!("{:.10e}", 0.1 * v),
+        Err(_) => quoted(format!("1/10*({})", x.trim_matches('"'))),
+    };
     let changed: Vec<String> = items
         .iter()
         .enumerate()
         .map(|(i, x)| {
+            if nonzero.len() == 1 {
+                // the first zero component gets a tenth of the nonzero one
+                let first_zero = (0..items.len()).find(|&j| zero(items[j]));
+                return if Some(i) == first_zero {
+                    tenth(items[k])
+                } else {
+                    x.to_string()
+                };
+            }
             if i != k {
                 return x.to_string();
             }
@@ -972,9 +983,15 @@ fn every_library_problem_flags_only_a_wrong_mode_listed_first() {
             .iter()
             .filter(|e| e.verdict != Verdict::Correct)
             .collect();
+        // the mode left out, or one of the same (repeated) frequency
+        let lambda = |r: usize| a.modes[r].eigenvalue.numeric.unwrap_or(f64::NAN);
+        let same = |r: usize| {
+            r == left_out
+                || (lambda(r) - lambda(left_out)).abs() <= 1e-9 * lambda(left_out).abs().max(1.0)
+        };
         let only_the_first = wrong.len() == 1
             && wrong[0].verdict == Verdict::Incorrect
-            && wrong[0].place == mdof_check::Place::mode(1, Some(left_out + 1));
+            && matches!(wrong[0].place, mdof_check::Place::Mode { given: Some(1), system: Some(r) } if same(r - 1));
         let share = p.max * (n - 1) as f64 / n as f64;
         if !only_the_first || p.marks != (2.0 * share).floor() / 2.0 {
             failures.push(format!("{}:\n{text}\n{}", path.display(), render::text(&r)));

@@ -520,7 +520,11 @@ pub(crate) fn sign(case: &Case) -> Option<Finding> {
 pub(crate) fn extra_term(case: &Case) -> Option<Finding> {
     let g = case.scale.expand(&case.given);
     for o in &case.others {
-        if case.shares.iter().any(|s| s.about == o.about) {
+        // an element equal to the whole value (a mass m elsewhere, where M11 = m) does not
+        // explain a doubled value: that is the factor 2 of the energy's 1/2
+        if case.shares.iter().any(|s| s.about == o.about)
+            || case.scale.expand(&o.value) == case.scale.expand(&case.expected)
+        {
             continue;
         }
         if case.is(&case.expected.add(&o.value)) {

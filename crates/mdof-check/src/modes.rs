@@ -301,8 +301,9 @@ fn repeated(
     }
 }
 
-/// A system mode as the student compares it with theirs: in numbers max-normalised at their
-/// digits where they wrote numbers; else exactly, scaled like theirs, where short.
+/// A system mode as the student compares it with theirs: scaled like theirs where its
+/// components are plain fractions; else in numbers max-normalised at their digits where
+/// they wrote numbers; else exactly, scaled like theirs, where short.
 fn shown(c: &Checker, m: &ModeRef, u: &[RatFunc], items: &[&Item]) -> String {
     let digits = items
         .iter()
@@ -314,6 +315,14 @@ fn shown(c: &Checker, m: &ModeRef, u: &[RatFunc], items: &[&Item]) -> String {
         .map(|x| c.scale.at_point(x).unwrap_or(0.0))
         .collect();
     let numeric = !u.is_empty() && u.iter().all(is_number);
+    // plain rational components scaled like the student's read best: (1, -4, 1)
+    if let Some(s) = scaled_like(c, m, u) {
+        let rational = s.iter().all(|x| x.as_constant().is_some());
+        let t = format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", "));
+        if rational && t.len() <= display::SHORT {
+            return t;
+        }
+    }
     if let (true, Some(e)) = (numeric, &m.shape_number) {
         return display::tuple(e, &like, digits);
     }
@@ -411,7 +420,7 @@ fn wrong_mode(
         "{noun} {} {given_text} is not a mode shape: (K - omega^2 M) u is not zero for any natural frequency{}.{}{located}",
         k + 1,
         codes.first().map(|d| format!(" {}", d.tag())).unwrap_or_default(),
-        hide(format!(" Scaled like yours, the nearest is {}.", math(&shown)))
+        hide(format!(" The nearest mode of the system is {}.", math(&shown)))
     ));
     o.entry(
         Place::mode(k + 1, Some(t + 1)),
