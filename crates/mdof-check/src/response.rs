@@ -343,7 +343,7 @@ fn magnitude_targets(c: &Checker, out: &Output) -> Vec<Target> {
 }
 
 /// An output as shown: in numbers at the student's digits where they wrote numbers (in
-/// their unit), else exactly where short.
+/// their unit), else exactly where short, else named (never over 240 characters).
 fn shown(c: &Checker, out: &Output, given: &str, numeric: bool) -> String {
     let s = quantity::split(given, Kind::Displacement);
     let per = c.scale.value(&s.unit.factor).unwrap_or(1.0);
@@ -373,7 +373,13 @@ fn shown(c: &Checker, out: &Output, given: &str, numeric: bool) -> String {
                 )
             }
         }
-        (Some(t), None) => display::bounded(t),
+        (Some(t), None) if t.chars().count() <= display::LONGEST => t,
+        // too long to read: named, never cut
+        (Some(t), None) => format!(
+            "{} of the worked solution ({} characters written out)",
+            out.keys[0],
+            t.chars().count()
+        ),
         _ => out.keys[0].clone(),
     }
 }
