@@ -16,7 +16,8 @@ const LAYERS: &[(&str, &[&str], &[&str])] = &[
     (
         "mdof-input",
         &["mdof-algebra"],
-        &["num-bigint", "num-traits", "toml"],
+        // serde and schemars for the typed vocabulary of the parts (`marking::Part`)
+        &["num-bigint", "num-traits", "toml", "serde", "schemars"],
     ),
     ("mdof-model", &["mdof-algebra", "mdof-input"], &["faer"]),
     (

@@ -1486,3 +1486,89 @@ fn never_credits_a_zero_vector_an_imaginary_frequency_or_an_incorrect_part() {
     );
     assert!(f.marks <= 1.0, "{}", render::text(&r));
 }
+
+/// Issue 21's examples, as a student and a lecturer tried them: a wrong mode never steals a
+/// right one's place, a right eigenvalue the factoriser missed is right, a spring left out
+/// is named, a sign is explained by the real springs, the feedback echoes what was typed
+/// and shows numbers and equations as a lecturer writes them.
+#[test]
+fn the_issue_examples_are_marked_as_a_lecturer_would() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(&tm, "mode_shapes = [[1, 0.1, -1], [1, 0, -1], [0.7808, 1, 0.7808]]");
+    let p = part(&r, "mode_shapes");
+    assert_eq!((p.verdict, p.marks), (Verdict::Incorrect, 2.0), "{}", render::text(&r));
+    let wrong: Vec<_> = p.entries.iter().filter(|e| e.verdict == Verdict::Incorrect).collect();
+    assert_eq!(wrong.len(), 1);
+    assert!(matches!(wrong[0].place, mdof_check::Place::Mode { given: Some(1), .. }));
+    // the same modes in another order earn the same marks
+    let a = sledges();
+    let one = part(&mark(a, "mode_shapes = [[1, 1, 1], [1, 0, 1], [1, -4, 1]]"), "mode_shapes").marks;
+    let other = part(&mark(a, "mode_shapes = [[1, 0, 1], [1, -4, 1], [1, 1, 1]]"), "mode_shapes").marks;
+    assert_eq!((one, other), (2.0, 2.0));
+    // the wall spring left out of K11: named, not a factor of 2/3
+    let r = mark(
+        &tm,
+        r#"stiffness_matrix = [["2*k", "-2*k", 0], ["-2*k", "4*k", "-2*k"], [0, "-2*k", "3*k"]]"#,
+    );
+    let k = part(&r, "stiffness_matrix");
+    assert_eq!(codes(&k.diagnosis), ["missing_term"]);
+    assert!(k.feedback[0].contains("the spring k between the ground and x1 is missing from K11"), "{:?}", k.feedback);
+    // a wrong sign of the undercarriage's coupling, explained by its two springs
+    let air = analysis("aircraft-undercarriage");
+    let r = mark(
+        &air,
+        r#"stiffness_matrix = [["k1 + k2", "a*k1 - b*k2"], ["a*k1 - b*k2", "a^2*k1 + b^2*k2"]]"#,
+    );
+    let k = part(&r, "stiffness_matrix");
+    assert_eq!(codes(&k.diagnosis), ["sign"]);
+    let f = &k.feedback[0];
+    assert!(f.contains("the spring k1") && f.contains("the spring k2") && !f.contains("difference"), "{f}");
+    // a sign slip in the frequency equation: `sign`, the product of the determinant named
+    let r = mark(
+        &air,
+        r#"characteristic_polynomial = "(k1 + k2 - m*lambda)*(a^2*k1 + b^2*k2 - I*lambda) + (b*k2 - a*k1)^2 = 0""#,
+    );
+    let p = part(&r, "characteristic_polynomial");
+    assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
+    assert!(p.feedback[0].contains("(K12 - lambda*M12)*(K21 - lambda*M21)"), "{:?}", p.feedback);
+    // the student's entries echoed as typed; numbers at the student's digits
+    let r = mark(&tm, r#"natural_frequencies = ["0.7071 Hz", "-0.5"]"#);
+    let p = part(&r, "natural_frequencies");
+    let given: Vec<&str> = p.entries.iter().map(|e| e.given.as_str()).collect();
+    assert!(given.contains(&"0.7071 Hz") && given.contains(&"-0.5"), "{given:?}");
+    assert!(p.feedback.iter().all(|f| !f.contains("7071/10000") && !f.contains("-(0.5)")), "{:?}", p.feedback);
+    // an equation expected in the lecturer's order: inertia, then stiffness, collected
+    let two = analysis("two-masses-three-springs");
+    let r = mark(&two, r#"equations_of_motion = ["m1*x1'' + k1*x1 = f1", "m2*x2'' - k2*x1 + (k2 + k3)*x2 = 0"]"#);
+    let p = part(&r, "equations_of_motion");
+    assert_eq!(p.entries[0].expected.as_deref(), Some("m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1"), "{}", render::text(&r));
+    // a product without `*`: the hint shows the text to type
+    let r = mark(&tm, r#"natural_frequencies = ["sqrt(k/2m)"]"#);
+    let p = part(&r, "natural_frequencies");
+    assert!(p.feedback[0].contains("write `2*m`"), "{:?}", p.feedback);
+}
+
+/// A right eigenvalue is right when det(K - lambda M) vanishes at it, whether or not the
+/// factoriser found its closed form; and (1, 0, -1) is a mode, not `extra_mode`.
+#[test]
+fn a_root_the_factoriser_missed_is_right() {
+    let text = r#"title = "Three masses on a beam"
+coordinates = ["x1", "x2", "x3"]
+[parameters]
+M = {}
+mB = {}
+k = {}
+[matrices]
+mass = [["M + mB/4", 0, 0], [0, "2*M + mB/4", 0], [0, 0, "M + mB/4"]]
+stiffness = { factor = "k", entries = [[2, -1, 0], [-1, 2, -1], [0, -1, 2]] }
+"#;
+    let p = Problem::parse(Source::new("beam.toml", text)).unwrap();
+    let a = analyse(p).unwrap();
+    let r = mark(&a, "eigenvalues = [\"8*k/(4*M + mB)\"]\nmode_shapes = [[1, 0, -1]]");
+    let e = part(&r, "eigenvalues");
+    assert!(e.entries.iter().all(|x| x.verdict != Verdict::Incorrect), "{}", render::text(&r));
+    assert_eq!(e.marks, 1.0);
+    let m = part(&r, "mode_shapes");
+    assert!(m.entries.iter().all(|x| x.verdict == Verdict::Missing), "{}", render::text(&r));
+    assert!(!codes(&m.diagnosis).contains(&"extra_mode"));
+}
