@@ -1572,3 +1572,61 @@ stiffness = { factor = "k", entries = [[2, -1, 0], [-1, 2, -1], [0, -1, 2]] }
     assert!(m.entries.iter().all(|x| x.verdict == Verdict::Missing), "{}", render::text(&r));
     assert!(!codes(&m.diagnosis).contains(&"extra_mode"));
 }
+
+/// Every step a question can ask is a part: the methods, the damping, the forced and the
+/// free response, each right in the forms a student writes, and each typical slip named.
+#[test]
+fn the_methods_damping_and_response_parts_are_marked() {
+    let verdict_and_codes = |a: &Analysis, name: &str, text: &str| {
+        let r = mark(a, text);
+        let p = part(&r, name);
+        (p.verdict, codes(&p.diagnosis), render::text(&r))
+    };
+    let right = |a: &Analysis, name: &str, text: &str| {
+        let (v, _, t) = verdict_and_codes(a, name, text);
+        assert_eq!(v, Verdict::Correct, "{text}\n{t}");
+    };
+    let slip = |a: &Analysis, name: &str, text: &str, code: &str| {
+        let (v, d, t) = verdict_and_codes(a, name, text);
+        assert_eq!(v, Verdict::Incorrect, "{text}\n{t}");
+        assert!(d.contains(&code), "{text}: {d:?}\n{t}");
+    };
+    // Dunkerley: omega_1^2 = 14050.45, omega_1 = 118.53 rad/s = 18.865 Hz
+    let shaft = analysis("shaft-three-loads");
+    assert!(mdof_input::marking::asked(&shaft.problem).iter().any(|(p, _)| p.name() == "dunkerley"));
+    right(&shaft, "dunkerley", r#"dunkerley = "118.5 rad/s""#);
+    right(&shaft, "dunkerley", r#"dunkerley = "18.87 Hz""#);
+    slip(&shaft, "dunkerley", r#"dunkerley = "118.5 Hz""#, "hz_for_rad");
+    slip(&shaft, "dunkerley", r#"dunkerley = "14050 rad/s""#, "omega_squared_for_omega");
+    // Rayleigh: omega_1^2 = 3823.67, omega_1 = 61.84 rad/s
+    let acc = analysis("cantilever-accelerometer");
+    right(&acc, "rayleigh", r#"rayleigh = "61.84 rad/s""#);
+    slip(&acc, "rayleigh", r#"rayleigh = "61.84 Hz""#, "hz_for_rad");
+    // matrix iteration: 92.2525 rad/s after the five iterations asked, the vector at any
+    // scale; the first iteration's 102.17 rad/s is `iteration_count`
+    let floor = analysis("floor-beam-iteration");
+    right(&floor, "iteration", r#"iteration = { estimate = "92.25 rad/s", vector = [1.404, 2, 1.404] }"#);
+    slip(&floor, "iteration", r#"iteration = { estimate = "102.17 rad/s", vector = [0.702, 1, 0.702] }"#, "iteration_count");
+    // damping ratios and damped frequencies of C = (c/k) K
+    let two = analysis("forced-two-masses-dampers");
+    right(&two, "damping_ratios", r#"damping_ratios = ["c/(2*sqrt(k*m))", "sqrt(3)*c/(2*sqrt(k*m))"]"#);
+    right(&two, "damped_frequencies", r#"damped_frequencies = ["sqrt(k/m - c^2/(4*m^2))", "sqrt(3*k/m - 9*c^2/(4*m^2))"]"#);
+    slip(&two, "damped_frequencies", r#"damped_frequencies = ["sqrt(k/m)", "sqrt(3*k/m)"]"#, "undamped_frequency");
+    // receptances, compared exactly in omega; H21 with the sign of Z21 kept is `sign`
+    let det = "((2*k - m*omega^2 + 2*j*omega*c)^2 - (k + j*omega*c)^2)";
+    right(&two, "receptances", &format!("receptances = {{ H11 = \"(2*k - m*omega^2 + 2*j*omega*c)/{det}\", H21 = \"(k + j*omega*c)/{det}\" }}"));
+    let r = mark(&two, &format!("receptances = {{ H21 = \"-(k + j*omega*c)/{det}\" }}"));
+    let p = part(&r, "receptances");
+    assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
+    assert!(p.entries.iter().any(|e| matches!(&e.place, mdof_check::Place::Output(o) if o == "H21")));
+    assert!(p.entries.iter().all(|e| e.expected.as_ref().is_some_and(|x| !x.is_empty() && x.chars().count() <= 240)));
+    // steady-state amplitudes, with units; a value in mm written without its unit
+    let absorber = analysis("vibration-absorber");
+    right(&absorber, "amplitudes", r#"amplitudes = { x1 = "-0.625 mm", x2 = "-6.25 mm" }"#);
+    slip(&absorber, "amplitudes", r#"amplitudes = { x1 = "-0.625", x2 = "-6.25 mm" }"#, "unit");
+    // the free response from x1(0) = 10 mm
+    let released = analysis("released-two-masses");
+    right(&released, "free_response", r#"free_response = { x1 = "cos(10*sqrt(3)*t)/200 + cos(10*t)/200", x2 = "cos(10*t)/200 - cos(17.3205*t)/200" }"#);
+    let (v, _, t) = verdict_and_codes(&released, "free_response", r#"free_response = { x1 = "cos(10*t)/100", x2 = "0" }"#);
+    assert_eq!(v, Verdict::Incorrect, "{t}");
+}
