@@ -1494,16 +1494,39 @@ fn never_credits_a_zero_vector_an_imaginary_frequency_or_an_incorrect_part() {
 #[test]
 fn the_issue_examples_are_marked_as_a_lecturer_would() {
     let tm = analysis("three-masses-four-springs");
-    let r = mark(&tm, "mode_shapes = [[1, 0.1, -1], [1, 0, -1], [0.7808, 1, 0.7808]]");
+    let r = mark(
+        &tm,
+        "mode_shapes = [[1, 0.1, -1], [1, 0, -1], [0.7808, 1, 0.7808]]",
+    );
     let p = part(&r, "mode_shapes");
-    assert_eq!((p.verdict, p.marks), (Verdict::Incorrect, 2.0), "{}", render::text(&r));
-    let wrong: Vec<_> = p.entries.iter().filter(|e| e.verdict == Verdict::Incorrect).collect();
+    assert_eq!(
+        (p.verdict, p.marks),
+        (Verdict::Incorrect, 2.0),
+        "{}",
+        render::text(&r)
+    );
+    let wrong: Vec<_> = p
+        .entries
+        .iter()
+        .filter(|e| e.verdict == Verdict::Incorrect)
+        .collect();
     assert_eq!(wrong.len(), 1);
-    assert!(matches!(wrong[0].place, mdof_check::Place::Mode { given: Some(1), .. }));
+    assert!(matches!(
+        wrong[0].place,
+        mdof_check::Place::Mode { given: Some(1), .. }
+    ));
     // the same modes in another order earn the same marks
     let a = sledges();
-    let one = part(&mark(a, "mode_shapes = [[1, 1, 1], [1, 0, 1], [1, -4, 1]]"), "mode_shapes").marks;
-    let other = part(&mark(a, "mode_shapes = [[1, 0, 1], [1, -4, 1], [1, 1, 1]]"), "mode_shapes").marks;
+    let one = part(
+        &mark(a, "mode_shapes = [[1, 1, 1], [1, 0, 1], [1, -4, 1]]"),
+        "mode_shapes",
+    )
+    .marks;
+    let other = part(
+        &mark(a, "mode_shapes = [[1, 0, 1], [1, -4, 1], [1, 1, 1]]"),
+        "mode_shapes",
+    )
+    .marks;
     assert_eq!((one, other), (2.0, 2.0));
     // the wall spring left out of K11: named, not a factor of 2/3
     let r = mark(
@@ -1512,7 +1535,11 @@ fn the_issue_examples_are_marked_as_a_lecturer_would() {
     );
     let k = part(&r, "stiffness_matrix");
     assert_eq!(codes(&k.diagnosis), ["missing_term"]);
-    assert!(k.feedback[0].contains("the spring k between the ground and x1 is missing from K11"), "{:?}", k.feedback);
+    assert!(
+        k.feedback[0].contains("the spring k between the ground and x1 is missing from K11"),
+        "{:?}",
+        k.feedback
+    );
     // a wrong sign of the undercarriage's coupling, explained by its two springs
     let air = analysis("aircraft-undercarriage");
     let r = mark(
@@ -1522,7 +1549,10 @@ fn the_issue_examples_are_marked_as_a_lecturer_would() {
     let k = part(&r, "stiffness_matrix");
     assert_eq!(codes(&k.diagnosis), ["sign"]);
     let f = &k.feedback[0];
-    assert!(f.contains("the spring k1") && f.contains("the spring k2") && !f.contains("difference"), "{f}");
+    assert!(
+        f.contains("the spring k1") && f.contains("the spring k2") && !f.contains("difference"),
+        "{f}"
+    );
     // a sign slip in the frequency equation: `sign`, the product of the determinant named
     let r = mark(
         &air,
@@ -1530,18 +1560,39 @@ fn the_issue_examples_are_marked_as_a_lecturer_would() {
     );
     let p = part(&r, "characteristic_polynomial");
     assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
-    assert!(p.feedback[0].contains("(K12 - lambda*M12)*(K21 - lambda*M21)"), "{:?}", p.feedback);
+    assert!(
+        p.feedback[0].contains("(K12 - lambda*M12)*(K21 - lambda*M21)"),
+        "{:?}",
+        p.feedback
+    );
     // the student's entries echoed as typed; numbers at the student's digits
     let r = mark(&tm, r#"natural_frequencies = ["0.7071 Hz", "-0.5"]"#);
     let p = part(&r, "natural_frequencies");
     let given: Vec<&str> = p.entries.iter().map(|e| e.given.as_str()).collect();
-    assert!(given.contains(&"0.7071 Hz") && given.contains(&"-0.5"), "{given:?}");
-    assert!(p.feedback.iter().all(|f| !f.contains("7071/10000") && !f.contains("-(0.5)")), "{:?}", p.feedback);
+    assert!(
+        given.contains(&"0.7071 Hz") && given.contains(&"-0.5"),
+        "{given:?}"
+    );
+    assert!(
+        p.feedback
+            .iter()
+            .all(|f| !f.contains("7071/10000") && !f.contains("-(0.5)")),
+        "{:?}",
+        p.feedback
+    );
     // an equation expected in the lecturer's order: inertia, then stiffness, collected
     let two = analysis("two-masses-three-springs");
-    let r = mark(&two, r#"equations_of_motion = ["m1*x1'' + k1*x1 = f1", "m2*x2'' - k2*x1 + (k2 + k3)*x2 = 0"]"#);
+    let r = mark(
+        &two,
+        r#"equations_of_motion = ["m1*x1'' + k1*x1 = f1", "m2*x2'' - k2*x1 + (k2 + k3)*x2 = 0"]"#,
+    );
     let p = part(&r, "equations_of_motion");
-    assert_eq!(p.entries[0].expected.as_deref(), Some("m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1"), "{}", render::text(&r));
+    assert_eq!(
+        p.entries[0].expected.as_deref(),
+        Some("m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1"),
+        "{}",
+        render::text(&r)
+    );
     // a product without `*`: the hint shows the text to type
     let r = mark(&tm, r#"natural_frequencies = ["sqrt(k/2m)"]"#);
     let p = part(&r, "natural_frequencies");
@@ -1564,12 +1615,23 @@ stiffness = { factor = "k", entries = [[2, -1, 0], [-1, 2, -1], [0, -1, 2]] }
 "#;
     let p = Problem::parse(Source::new("beam.toml", text)).unwrap();
     let a = analyse(p).unwrap();
-    let r = mark(&a, "eigenvalues = [\"8*k/(4*M + mB)\"]\nmode_shapes = [[1, 0, -1]]");
+    let r = mark(
+        &a,
+        "eigenvalues = [\"8*k/(4*M + mB)\"]\nmode_shapes = [[1, 0, -1]]",
+    );
     let e = part(&r, "eigenvalues");
-    assert!(e.entries.iter().all(|x| x.verdict != Verdict::Incorrect), "{}", render::text(&r));
+    assert!(
+        e.entries.iter().all(|x| x.verdict != Verdict::Incorrect),
+        "{}",
+        render::text(&r)
+    );
     assert_eq!(e.marks, 1.0);
     let m = part(&r, "mode_shapes");
-    assert!(m.entries.iter().all(|x| x.verdict == Verdict::Missing), "{}", render::text(&r));
+    assert!(
+        m.entries.iter().all(|x| x.verdict == Verdict::Missing),
+        "{}",
+        render::text(&r)
+    );
     assert!(!codes(&m.diagnosis).contains(&"extra_mode"));
 }
 
@@ -1593,11 +1655,23 @@ fn the_methods_damping_and_response_parts_are_marked() {
     };
     // Dunkerley: omega_1^2 = 14050.45, omega_1 = 118.53 rad/s = 18.865 Hz
     let shaft = analysis("shaft-three-loads");
-    assert!(mdof_input::marking::asked(&shaft.problem).iter().any(|(p, _)| p.name() == "dunkerley"));
+    assert!(mdof_input::marking::asked(&shaft.problem)
+        .iter()
+        .any(|(p, _)| p.name() == "dunkerley"));
     right(&shaft, "dunkerley", r#"dunkerley = "118.5 rad/s""#);
     right(&shaft, "dunkerley", r#"dunkerley = "18.87 Hz""#);
-    slip(&shaft, "dunkerley", r#"dunkerley = "118.5 Hz""#, "hz_for_rad");
-    slip(&shaft, "dunkerley", r#"dunkerley = "14050 rad/s""#, "omega_squared_for_omega");
+    slip(
+        &shaft,
+        "dunkerley",
+        r#"dunkerley = "118.5 Hz""#,
+        "hz_for_rad",
+    );
+    slip(
+        &shaft,
+        "dunkerley",
+        r#"dunkerley = "14050 rad/s""#,
+        "omega_squared_for_omega",
+    );
     // Rayleigh: omega_1^2 = 3823.67, omega_1 = 61.84 rad/s
     let acc = analysis("cantilever-accelerometer");
     right(&acc, "rayleigh", r#"rayleigh = "61.84 rad/s""#);
@@ -1605,28 +1679,76 @@ fn the_methods_damping_and_response_parts_are_marked() {
     // matrix iteration: 92.2525 rad/s after the five iterations asked, the vector at any
     // scale; the first iteration's 102.17 rad/s is `iteration_count`
     let floor = analysis("floor-beam-iteration");
-    right(&floor, "iteration", r#"iteration = { estimate = "92.25 rad/s", vector = [1.404, 2, 1.404] }"#);
-    slip(&floor, "iteration", r#"iteration = { estimate = "102.17 rad/s", vector = [0.702, 1, 0.702] }"#, "iteration_count");
+    right(
+        &floor,
+        "iteration",
+        r#"iteration = { estimate = "92.25 rad/s", vector = [1.404, 2, 1.404] }"#,
+    );
+    slip(
+        &floor,
+        "iteration",
+        r#"iteration = { estimate = "102.17 rad/s", vector = [0.702, 1, 0.702] }"#,
+        "iteration_count",
+    );
     // damping ratios and damped frequencies of C = (c/k) K
     let two = analysis("forced-two-masses-dampers");
-    right(&two, "damping_ratios", r#"damping_ratios = ["c/(2*sqrt(k*m))", "sqrt(3)*c/(2*sqrt(k*m))"]"#);
-    right(&two, "damped_frequencies", r#"damped_frequencies = ["sqrt(k/m - c^2/(4*m^2))", "sqrt(3*k/m - 9*c^2/(4*m^2))"]"#);
-    slip(&two, "damped_frequencies", r#"damped_frequencies = ["sqrt(k/m)", "sqrt(3*k/m)"]"#, "undamped_frequency");
+    right(
+        &two,
+        "damping_ratios",
+        r#"damping_ratios = ["c/(2*sqrt(k*m))", "sqrt(3)*c/(2*sqrt(k*m))"]"#,
+    );
+    right(
+        &two,
+        "damped_frequencies",
+        r#"damped_frequencies = ["sqrt(k/m - c^2/(4*m^2))", "sqrt(3*k/m - 9*c^2/(4*m^2))"]"#,
+    );
+    slip(
+        &two,
+        "damped_frequencies",
+        r#"damped_frequencies = ["sqrt(k/m)", "sqrt(3*k/m)"]"#,
+        "undamped_frequency",
+    );
     // receptances, compared exactly in omega; H21 with the sign of Z21 kept is `sign`
     let det = "((2*k - m*omega^2 + 2*j*omega*c)^2 - (k + j*omega*c)^2)";
     right(&two, "receptances", &format!("receptances = {{ H11 = \"(2*k - m*omega^2 + 2*j*omega*c)/{det}\", H21 = \"(k + j*omega*c)/{det}\" }}"));
-    let r = mark(&two, &format!("receptances = {{ H21 = \"-(k + j*omega*c)/{det}\" }}"));
+    let r = mark(
+        &two,
+        &format!("receptances = {{ H21 = \"-(k + j*omega*c)/{det}\" }}"),
+    );
     let p = part(&r, "receptances");
     assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
-    assert!(p.entries.iter().any(|e| matches!(&e.place, mdof_check::Place::Output(o) if o == "H21")));
-    assert!(p.entries.iter().all(|e| e.expected.as_ref().is_some_and(|x| !x.is_empty() && x.chars().count() <= 240)));
+    assert!(p
+        .entries
+        .iter()
+        .any(|e| matches!(&e.place, mdof_check::Place::Output(o) if o == "H21")));
+    assert!(p.entries.iter().all(|e| e
+        .expected
+        .as_ref()
+        .is_some_and(|x| !x.is_empty() && x.chars().count() <= 240)));
     // steady-state amplitudes, with units; a value in mm written without its unit
     let absorber = analysis("vibration-absorber");
-    right(&absorber, "amplitudes", r#"amplitudes = { x1 = "-0.625 mm", x2 = "-6.25 mm" }"#);
-    slip(&absorber, "amplitudes", r#"amplitudes = { x1 = "-0.625", x2 = "-6.25 mm" }"#, "unit");
+    right(
+        &absorber,
+        "amplitudes",
+        r#"amplitudes = { x1 = "-0.625 mm", x2 = "-6.25 mm" }"#,
+    );
+    slip(
+        &absorber,
+        "amplitudes",
+        r#"amplitudes = { x1 = "-0.625", x2 = "-6.25 mm" }"#,
+        "unit",
+    );
     // the free response from x1(0) = 10 mm
     let released = analysis("released-two-masses");
-    right(&released, "free_response", r#"free_response = { x1 = "cos(10*sqrt(3)*t)/200 + cos(10*t)/200", x2 = "cos(10*t)/200 - cos(17.3205*t)/200" }"#);
-    let (v, _, t) = verdict_and_codes(&released, "free_response", r#"free_response = { x1 = "cos(10*t)/100", x2 = "0" }"#);
+    right(
+        &released,
+        "free_response",
+        r#"free_response = { x1 = "cos(10*sqrt(3)*t)/200 + cos(10*t)/200", x2 = "cos(10*t)/200 - cos(17.3205*t)/200" }"#,
+    );
+    let (v, _, t) = verdict_and_codes(
+        &released,
+        "free_response",
+        r#"free_response = { x1 = "cos(10*t)/100", x2 = "0" }"#,
+    );
     assert_eq!(v, Verdict::Incorrect, "{t}");
 }

@@ -35,51 +35,17 @@ pub(super) fn modal(
     } else {
         ("M", "modal mass")
     };
-    let matrix = |s: &Solution| -> Matrix {
-        if stiffness {
-            s.stiffness.clone()
-        } else {
-            s.mass.clone()
-        }
-    };
     let reference = &c.reference;
     let n = reference.size();
-    // the modes the values are of: the student's, or the system's in its normalisation
     let own_modes = student.is_some_and(|m| m.vectors.iter().all(Option::is_some));
-    let modes: Vec<Vec<RatFunc>> = match student.filter(|_| own_modes) {
-        Some(m) => m.vectors.iter().flatten().cloned().collect(),
-        None => reference
-            .modes
-            .iter()
-            .filter_map(|m| m.shape.clone())
-            .collect(),
-    };
-    let numbers: Vec<Option<f64>> = match (&c.analysis.solution, own_modes) {
-        (Some(s), false) if modes.len() != n => (if stiffness {
-            &s.modal_stiffness
-        } else {
-            &s.modal_mass
-        })
-        .iter()
-        .map(|x| Some(*x))
-        .collect(),
-        _ => Vec::new(),
-    };
-    let expected: Vec<Option<RatFunc>> = modes
-        .iter()
-        .map(|u| Some(c.scale.expand(&matrix(reference).inner(u, u))))
-        .collect();
+    let Values {
+        modes,
+        numbers,
+        expected,
+        own,
+        size,
+    } = values(c, stiffness, student, own_modes);
     let count = expected.len().max(numbers.len());
-    let own: Option<Vec<RatFunc>> = c
-        .own
-        .as_ref()
-        .map(|s| modes.iter().map(|u| matrix(s).inner(u, u)).collect());
-    let size = expected
-        .iter()
-        .flatten()
-        .filter_map(|e| c.scale.value(e))
-        .chain(numbers.iter().flatten().copied())
-        .fold(0.0f64, |a, x| a.max(x.abs()));
     let mut o = Outcome::of(if own_modes { modes.len() } else { n });
     let parsed: Vec<Option<RatFunc>> = items
         .iter()
@@ -101,52 +67,7 @@ pub(super) fn modal(
             }
         })
         .collect();
-    let same = |g: &RatFunc, t: usize| -> bool {
-        match expected.get(t).cloned().flatten() {
-            Some(e) => c.scale.equal(g, &e, size).is_some(),
-            None => numbers
-                .get(t)
-                .copied()
-                .flatten()
-                .is_some_and(|x| c.scale.equal_number(g, x, size)),
-        }
-    };
-    let fits: Vec<Vec<Fit>> = parsed
-        .iter()
-        .map(|g| {
-            let Some(g) = g else {
-                return vec![Fit::No; count];
-            };
-            (0..count)
-                .map(|t| {
-                    if same(g, t) {
-                        Fit::Right
-                    } else if own.as_ref().is_some_and(|own| {
-                        own.get(t)
-                            .is_some_and(|e| c.scale.equal(g, e, size).is_some())
-                    }) {
-                        Fit::Carried(0.0)
-                    } else {
-                        let (gv, ev) = (
-                            c.scale.at_point(g),
-                            expected
-                                .get(t)
-                                .cloned()
-                                .flatten()
-                                .and_then(|e| c.scale.at_point(&e))
-                                .or(numbers.get(t).copied().flatten()),
-                        );
-                        Fit::Wrong(match (gv, ev) {
-                            (Some(a), Some(b)) => ((a - b).abs()
-                                / (a.abs() + b.abs()).max(f64::MIN_POSITIVE))
-                            .min(1.0),
-                            _ => 1.0,
-                        })
-                    }
-                })
-                .collect()
-        })
-        .collect();
+    let fits = fits_of(c, &parsed, &expected, &numbers, own.as_deref(), size, count);
     let fits = of_wrong_modes(fits, student.filter(|_| own_modes));
     let matched = assign(&fits);
     let mut used = vec![false; count];
@@ -213,33 +134,122 @@ pub(super) fn modal(
                 ));
             }
             _ => {
-                let finding = expected.get(t).cloned().flatten().and_then(|e| {
-                    diagnose(&Case {
-                        scale: &c.scale,
-                        given: c.scale.expand(g),
-                        expected: e,
-                        what: format!("the {what}"),
-                        shares: Vec::new(),
-                        others: Vec::new(),
-                        modal: true,
-                    })
-                });
                 let whose = if own_modes { "your mode" } else { "the mode" };
-                let why = finding
-                    .as_ref()
-                    .map(|f| format!(" {}: {}", f.code.tag(), f.clause()))
-                    .unwrap_or_default();
-                o.say(format!("Value {}: you wrote `{}`, but it is not u^T [{letter}] u for {whose} {}{why}.{}", k + 1, item.text, if mode.is_empty() { format!("{}", t + 1) } else { mode.clone() }, hide(format!(" It is {}.", math(&shown)))));
-                o.entry(
-                    place,
-                    Verdict::Incorrect,
+                let mode = if mode.is_empty() {
+                    format!("{}", t + 1)
+                } else {
+                    mode
+                };
+                let e = expected.get(t).cloned().flatten();
+                wrong_value(
+                    c,
+                    &mut o,
+                    (k, t, place),
+                    (g, &item.text),
+                    e,
                     shown,
-                    &item.text,
-                    finding.map(|f| f.code).into_iter().collect(),
+                    (letter, what, whose, &mode),
                 );
             }
         }
     }
+    missing_values(c, &mut o, &used, &expected, &numbers, what);
+    o
+}
+
+/// The modal masses of the student's own modes: right only for a mode of the system; for a
+/// wrong mode, carried forward from it; for a zero vector (no mode at all), wrong.
+fn of_wrong_modes(fits: Vec<Vec<Fit>>, student: Option<&Modes>) -> Vec<Vec<Fit>> {
+    let Some(m) = student else { return fits };
+    let modes: Vec<&Vec<RatFunc>> = m.vectors.iter().flatten().collect();
+    fits.into_iter()
+        .map(|row| {
+            row.into_iter()
+                .enumerate()
+                .map(|(t, f)| match f {
+                    Fit::Right | Fit::Carried(_)
+                        if modes.get(t).is_some_and(|u| u.iter().all(RatFunc::is_zero)) =>
+                    {
+                        Fit::Wrong(1.0)
+                    }
+                    Fit::Right if !m.right.get(t).copied().unwrap_or(true) => Fit::Carried(0.0),
+                    f => f,
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// How each value fits each target: right, carried forward from the student's own matrices,
+/// or wrong at a distance.
+fn fits_of(
+    c: &Checker,
+    parsed: &[Option<RatFunc>],
+    expected: &[Option<RatFunc>],
+    numbers: &[Option<f64>],
+    own: Option<&[RatFunc]>,
+    size: f64,
+    count: usize,
+) -> Vec<Vec<Fit>> {
+    let same = |g: &RatFunc, t: usize| -> bool {
+        match expected.get(t).cloned().flatten() {
+            Some(e) => c.scale.equal(g, &e, size).is_some(),
+            None => numbers
+                .get(t)
+                .copied()
+                .flatten()
+                .is_some_and(|x| c.scale.equal_number(g, x, size)),
+        }
+    };
+    let fits: Vec<Vec<Fit>> = parsed
+        .iter()
+        .map(|g| {
+            let Some(g) = g else {
+                return vec![Fit::No; count];
+            };
+            (0..count)
+                .map(|t| {
+                    if same(g, t) {
+                        Fit::Right
+                    } else if own.is_some_and(|own| {
+                        own.get(t)
+                            .is_some_and(|e| c.scale.equal(g, e, size).is_some())
+                    }) {
+                        Fit::Carried(0.0)
+                    } else {
+                        let (gv, ev) = (
+                            c.scale.at_point(g),
+                            expected
+                                .get(t)
+                                .cloned()
+                                .flatten()
+                                .and_then(|e| c.scale.at_point(&e))
+                                .or(numbers.get(t).copied().flatten()),
+                        );
+                        Fit::Wrong(match (gv, ev) {
+                            (Some(a), Some(b)) => ((a - b).abs()
+                                / (a.abs() + b.abs()).max(f64::MIN_POSITIVE))
+                            .min(1.0),
+                            _ => 1.0,
+                        })
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    fits
+}
+
+/// The values of the modes no value was matched to: `missing` entries.
+fn missing_values(
+    c: &Checker,
+    o: &mut Outcome,
+    used: &[bool],
+    expected: &[Option<RatFunc>],
+    numbers: &[Option<f64>],
+    what: &str,
+) {
+    let count = used.len();
     let mut left = 0;
     for t in (0..count).filter(|&t| !used[t]) {
         left += 1;
@@ -274,28 +284,109 @@ pub(super) fn modal(
             Diagnosis::MissingMode.tag()
         ));
     }
-    o
 }
 
-/// The modal masses of the student's own modes: right only for a mode of the system; for a
-/// wrong mode, carried forward from it; for a zero vector (no mode at all), wrong.
-fn of_wrong_modes(fits: Vec<Vec<Fit>>, student: Option<&Modes>) -> Vec<Vec<Fit>> {
-    let Some(m) = student else { return fits };
-    let modes: Vec<&Vec<RatFunc>> = m.vectors.iter().flatten().collect();
-    fits.into_iter()
-        .map(|row| {
-            row.into_iter()
-                .enumerate()
-                .map(|(t, f)| match f {
-                    Fit::Right | Fit::Carried(_)
-                        if modes.get(t).is_some_and(|u| u.iter().all(RatFunc::is_zero)) =>
-                    {
-                        Fit::Wrong(1.0)
-                    }
-                    Fit::Right if !m.right.get(t).copied().unwrap_or(true) => Fit::Carried(0.0),
-                    f => f,
-                })
-                .collect()
+/// A value that is neither right nor carried forward: diagnosed against the expected one.
+fn wrong_value(
+    c: &Checker,
+    o: &mut Outcome,
+    (k, place): (usize, Place),
+    (g, typed): (&RatFunc, &str),
+    expected: Option<RatFunc>,
+    shown: String,
+    (letter, what, whose, mode): (&str, &str, &str, &str),
+) {
+    let finding = expected.and_then(|e| {
+        diagnose(&Case {
+            scale: &c.scale,
+            given: c.scale.expand(g),
+            expected: e,
+            what: format!("the {what}"),
+            shares: Vec::new(),
+            others: Vec::new(),
+            modal: true,
         })
-        .collect()
+    });
+    let why = finding
+        .as_ref()
+        .map(|f| format!(" {}: {}", f.code.tag(), f.clause()))
+        .unwrap_or_default();
+    o.say(format!(
+        "Value {}: you wrote `{typed}`, but it is not u^T [{letter}] u for {whose} {mode}{why}.{}",
+        k + 1,
+        hide(format!(" It is {}.", math(&shown)))
+    ));
+    o.entry(
+        place,
+        Verdict::Incorrect,
+        shown,
+        typed,
+        finding.map(|f| f.code).into_iter().collect(),
+    );
+}
+
+/// What the values are compared with.
+struct Values {
+    /// The modes the values are of: the student's, or the system's in its normalisation.
+    modes: Vec<Vec<RatFunc>>,
+    /// The values in numbers, where the modes are the system's numeric ones.
+    numbers: Vec<Option<f64>>,
+    /// u^T M u (or K) exactly, per mode.
+    expected: Vec<Option<RatFunc>>,
+    /// The same with the student's own matrices, for work carried forward.
+    own: Option<Vec<RatFunc>>,
+    /// The size of the values, for comparing a zero.
+    size: f64,
+}
+
+fn values(c: &Checker, stiffness: bool, student: Option<&Modes>, own_modes: bool) -> Values {
+    let matrix = |s: &Solution| -> Matrix {
+        if stiffness {
+            s.stiffness.clone()
+        } else {
+            s.mass.clone()
+        }
+    };
+    let reference = &c.reference;
+    let n = reference.size();
+    let modes: Vec<Vec<RatFunc>> = match student.filter(|_| own_modes) {
+        Some(m) => m.vectors.iter().flatten().cloned().collect(),
+        None => reference
+            .modes
+            .iter()
+            .filter_map(|m| m.shape.clone())
+            .collect(),
+    };
+    let numbers: Vec<Option<f64>> = match (&c.analysis.solution, own_modes) {
+        (Some(s), false) if modes.len() != n => (if stiffness {
+            &s.modal_stiffness
+        } else {
+            &s.modal_mass
+        })
+        .iter()
+        .map(|x| Some(*x))
+        .collect(),
+        _ => Vec::new(),
+    };
+    let expected: Vec<Option<RatFunc>> = modes
+        .iter()
+        .map(|u| Some(c.scale.expand(&matrix(reference).inner(u, u))))
+        .collect();
+    let own: Option<Vec<RatFunc>> = c
+        .own
+        .as_ref()
+        .map(|s| modes.iter().map(|u| matrix(s).inner(u, u)).collect());
+    let size = expected
+        .iter()
+        .flatten()
+        .filter_map(|e| c.scale.value(e))
+        .chain(numbers.iter().flatten().copied())
+        .fold(0.0f64, |a, x| a.max(x.abs()));
+    Values {
+        modes,
+        numbers,
+        expected,
+        own,
+        size,
+    }
 }
