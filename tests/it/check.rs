@@ -38,8 +38,18 @@ fn mark(a: &Analysis, text: &str) -> Report {
     check(a, &answers(&format!("[answers]\n{text}")), None)
 }
 
+/// The part given under the key `name`, else the part of that name.
 fn part<'a>(r: &'a Report, name: &str) -> &'a mdof_check::PartReport {
-    r.parts.iter().find(|p| p.part == name).unwrap()
+    r.parts
+        .iter()
+        .find(|p| p.key.name() == name && p.verdict != Verdict::Missing)
+        .or_else(|| r.parts.iter().find(|p| p.part.name() == name))
+        .unwrap_or_else(|| panic!("no part {name}: {}", render::text(r)))
+}
+
+/// Diagnosis codes as the JSON writes them.
+fn codes(d: &[mdof_check::Diagnosis]) -> Vec<&'static str> {
+    d.iter().map(|x| x.code()).collect()
 }
 
 fn verdict(a: &Analysis, name: &str, text: &str) -> Verdict {
@@ -47,7 +57,7 @@ fn verdict(a: &Analysis, name: &str, text: &str) -> Verdict {
 }
 
 fn diagnosis(a: &Analysis, name: &str, text: &str) -> Vec<&'static str> {
-    part(&mark(a, text), name).diagnosis.clone()
+    codes(&part(&mark(a, text), name).diagnosis)
 }
 
 #[test]
@@ -85,7 +95,7 @@ fn equivalent_forms_are_accepted() {
         ("eigenvalues", r#"eigenvalues = ["lambda1 = 0", "lambda2 = k/(2*M)", "lambda3 = 5*k/(2*M)"]"#),
         ("mode_shapes", r#"mode_shapes = [[-1, 4, -1], [3, 3, 3], [0.5, 0, -0.5]]"#),
         ("modal_matrix", r#"modal_matrix = [[1, 1, 0.25], [1, 0, -1], [1, -1, 0.25]]"#),
-        ("lagrange", "[answers.lagrange.x2]\ndT_dqdot = \"M*x2'\"\nd_dt_dT_dqdot = \"M*x2''\"\ndT_dq = 0\ndU_dq = \"k*(2*x2 - x1 - x3)\""),
+        ("lagrange", "[answers.lagrange.x2]\ndT_dqdot = \"M*x2'\"\nd_dt_dT_dqdot = \"M*x2''\"\ndT_dq = 0\ndU_dq = \"k*(2*x2 - x1 - x3)\"\n[answers.lagrange.x1]\ndT_dqdot = \"2*M*x1'\"\nd_dt_dT_dqdot = \"2*x1''*M\"\ndU_dq = \"k*(x1 - x2)\"\n[answers.lagrange.x3]\ndT_dqdot = \"2*M*x3'\"\nd_dt_dT_dqdot = \"2*M*x3''\"\ndU_dq = \"-k*x2 + k*x3\""),
     ];
     for (name, text) in cases {
         let r = mark(a, text);
@@ -125,8 +135,8 @@ fn modal_masses_follow_the_students_own_scaling() {
     );
     let p = part(&r, "modal_mass");
     assert_eq!(p.verdict, Verdict::Incorrect);
-    assert_eq!(p.diagnosis, ["scale"]);
-    assert_eq!(p.entries[0].expected, "20*M");
+    assert_eq!(codes(&p.diagnosis), ["scale"]);
+    assert_eq!(p.entries[0].expected.as_deref().unwrap(), "20*M");
 }
 
 #[test]
@@ -142,12 +152,16 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     assert_eq!(p.marks, 1.0);
     let e = &p.entries[0];
     assert_eq!(
-        (e.place.clone(), e.expected.as_str(), e.given.as_str()),
+        (
+            e.place.clone(),
+            e.expected.as_deref().unwrap(),
+            e.given.as_str()
+        ),
         (mdof_check::Place::Entry { row: 1, col: 1 }, "2*M", "M")
     );
-    assert_eq!(e.diagnosis, ["factor"]);
+    assert_eq!(codes(&e.diagnosis), ["factor"]);
     assert!(
-        p.feedback[0].contains("M11 = ∂²T/∂x1'² = `2*M`"),
+        p.feedback[0].contains("M11 = `2*M`: `2*M` from the mass 2*M moving with x1"),
         "{:?}",
         p.feedback
     );
@@ -157,25 +171,32 @@ fn each_diagnosed_mistake_is_caught_and_named() {
         r#"stiffness_matrix = [["k", "k", 0], ["k", "2*k", "-k"], [0, "-k", "k"]]"#,
     );
     let p = part(&r, "stiffness_matrix");
-    assert_eq!(p.diagnosis, ["sign"]);
+    assert_eq!(codes(&p.diagnosis), ["sign"]);
     assert_eq!(p.marks, 1.0);
-    assert!(p.feedback[0].contains("is negative"));
+    assert!(
+        p.feedback[0].contains(
+            "the sign of K12 is wrong: it comes from the spring k between x1 and x2 alone"
+        ),
+        "{:?}",
+        p.feedback
+    );
     // missing term: a spring left out of a diagonal entry
     let d = diagnosis(
         a,
         "stiffness_matrix",
         r#"stiffness_matrix = [["k", "-k", 0], ["-k", "k", "-k"], [0, "-k", "k"]]"#,
     );
-    assert_eq!(d, ["factor"]); // 2k -> k is a factor for equal springs
+    // 2k -> k: one of the two equal springs left out, not a factor of 1/2 (issue 21)
+    assert_eq!(d, ["missing_term"]);
     let two = analysis("two-masses-three-springs");
     let r = mark(
         &two,
         r#"stiffness_matrix = [["k1", "-k2"], ["-k2", "k2 + k3"]]"#,
     );
     let p = part(&r, "stiffness_matrix");
-    assert_eq!(p.diagnosis, ["missing_term"]);
+    assert_eq!(codes(&p.diagnosis), ["missing_term"]);
     assert!(
-        p.feedback[0].contains("you left out `k2`"),
+        p.feedback[0].contains("k2") && p.feedback[0].contains("is missing from K11"),
         "{:?}",
         p.feedback
     );
@@ -236,13 +257,13 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     // a mode with one sign wrong, located
     let r = mark(a, "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, 4, 1]]");
     let p = part(&r, "mode_shapes");
-    assert_eq!(p.diagnosis, ["sign"]);
-    assert_eq!(p.entries[0].place, mdof_check::Place::Mode(3));
-    assert_eq!(p.entries[0].expected, "(1, -4, 1)");
+    assert_eq!(codes(&p.diagnosis), ["sign"]);
+    assert_eq!(p.entries[0].place, mdof_check::Place::mode(3, Some(3)));
+    assert_eq!(p.entries[0].expected.as_deref().unwrap(), "(1, -4, 1)");
     // modes in another order than the frequencies: accepted, named
     let r = mark(a, "mode_shapes = [[1, -4, 1], [1, 1, 1], [1, 0, -1]]");
     assert_eq!(part(&r, "mode_shapes").verdict, Verdict::Correct);
-    assert_eq!(part(&r, "mode_shapes").diagnosis, ["order"]);
+    assert_eq!(codes(&part(&r, "mode_shapes").diagnosis), ["order"]);
     // an equation with a sign wrong, located as the student numbered it
     let r = mark(
         a,
@@ -251,9 +272,9 @@ fn each_diagnosed_mistake_is_caught_and_named() {
     let p = part(&r, "equations_of_motion");
     assert_eq!(p.verdict, Verdict::Incorrect);
     assert_eq!(p.entries[0].place, mdof_check::Place::Equation(2));
-    assert_eq!(p.entries[0].diagnosis, ["sign"]);
+    assert_eq!(codes(&p.entries[0].diagnosis), ["sign"]);
     assert!(
-        p.feedback[0].contains("the coefficient of x1 is `k`, expected `-k`"),
+        p.feedback[0].contains("the coefficient of x1 (K21) is `k`, expected `-k`"),
         "{:?}",
         p.feedback
     );
@@ -288,9 +309,15 @@ fn a_wrong_matrix_carries_forward() {
         );
     }
     // two right (0 and sqrt(k/I) are the system's too), one carried at half marks:
-    // (2 + 0.5) / 3 of 3 marks, rounded half up
-    assert_eq!(part(&r, "natural_frequencies").marks, 3.0);
-    assert_eq!(part(&r, "mode_shapes").entries[0].expected, "(1, -1, 1)");
+    // (2 + 0.5) / 3 of 3 marks, in halves and never rounded up
+    assert_eq!(part(&r, "natural_frequencies").marks, 2.5);
+    assert_eq!(
+        part(&r, "mode_shapes").entries[0]
+            .expected
+            .as_deref()
+            .unwrap(),
+        "(1, -1, 1)"
+    );
     // the same values with the right M are wrong, not carried forward
     let r = mark(
         &a,
@@ -325,13 +352,20 @@ fn the_example_feedback_sheet_is_reproduced() {
         "{md}"
     );
     assert!(md.contains("missing_rigid_body_mode"), "{md}");
-    assert_eq!((r.marks, r.max), (7.0, 10.0));
-    assert!(r.parts.iter().filter(|p| p.marked).map(|p| p.part).eq([
-        "mass_matrix",
-        "stiffness_matrix",
-        "natural_frequencies",
-        "mode_shapes"
-    ]));
+    // the hand-written sheet's total: 1 + 2 + 1.5 + 1.5 (its 1 and 2 for the frequencies
+    // and modes, one right and one carried of three each, are 1.5 in halves)
+    assert_eq!((r.marks, r.max), (6.0, 10.0));
+    assert!(r
+        .parts
+        .iter()
+        .filter(|p| p.counted)
+        .map(|p| p.part.name())
+        .eq([
+            "mass_matrix",
+            "stiffness_matrix",
+            "natural_frequencies",
+            "mode_shapes"
+        ]));
 }
 
 #[test]
@@ -436,8 +470,8 @@ fn every_part_is_listed_and_missing_ones_do_not_fail() {
     assert!(r
         .parts
         .iter()
-        .any(|p| p.part == "mode_shapes" && p.verdict == Verdict::Missing));
-    assert!(r.parts.iter().all(|p| p.part != "damping_matrix"));
+        .any(|p| p.part.name() == "mode_shapes" && p.verdict == Verdict::Missing));
+    assert!(r.parts.iter().all(|p| p.part.name() != "damping_matrix"));
 }
 
 #[test]
@@ -477,7 +511,7 @@ fn the_json_follows_its_schema() {
             .map(|e| format!("{e} at {}", e.instance_path()))
             .collect();
         assert!(errors.is_empty(), "{file}: {}", errors.join("\n"));
-        assert_eq!(v["schema"], "mdof.check/1");
+        assert_eq!(v["schema"], "mdof.check/2");
     }
     let mut broken: serde_json::Value =
         serde_json::from_str(&render::json(&mark(sledges(), "eigenvalues = [0]"))).unwrap();
@@ -567,7 +601,8 @@ fn batch_marking_isolates_bad_files() {
         lines[0],
         "student,mass_matrix,stiffness_matrix,natural_frequencies,mode_shapes,total,max"
     );
-    assert_eq!(lines[1], "s017,1,2,2,2,7,10");
+    // (1 right + 1 carried at half) of 3 items of 3 marks: 1.5, never rounded up
+    assert_eq!(lines[1], "s017,1,2,1.5,1.5,6,10");
     assert_eq!(lines[2], "s018,2,0,0,0,2,10");
     assert_eq!(lines.len(), 6);
     assert!(out.join("s017.md").is_file() && out.join("c.md").is_file());
@@ -605,7 +640,7 @@ proptest! {
         let r = mark(a, &format!("mode_shapes = [[1, 1, 1], [1, 0, -1], [{}, {}, {}]]", mode[0], mode[1], mode[2]));
         let p = part(&r, "mode_shapes");
         prop_assert_eq!(p.verdict, Verdict::Incorrect);
-        prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::Mode(3));
+        prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::mode(3, Some(3)));
         let located = format!("component {} (x{})", i + 1, i + 1);
         prop_assert!(p.feedback[0].contains(&located), "{:?}", p.feedback);
     }
@@ -640,7 +675,7 @@ proptest! {
         prop_assert_eq!(p.entries.len(), 1);
         prop_assert_eq!(&p.entries[0].place, &mdof_check::Place::Entry { row: i + 1, col: j + 1 });
         if i != j {
-            prop_assert!(p.diagnosis.contains(&"not_symmetric"));
+            prop_assert!(codes(&p.diagnosis).contains(&"not_symmetric"));
         }
     }
 }
@@ -651,8 +686,11 @@ fn the_marking_section_is_read_and_its_errors_located() {
     let p: Problem = format!("{base}[marking]\ntolerance = \"1 %\"\ncarried_forward = 0.25\n[marking.parts]\nnatural_frequencies = 4\n").parse().unwrap();
     assert_eq!(p.marking.tolerance, 0.01);
     assert_eq!(p.marking.carried_forward, 0.25);
-    assert_eq!(p.marking.marks("natural_frequencies"), Some(4.0));
-    assert_eq!(p.marking.marks("mass_matrix"), None);
+    assert_eq!(
+        p.marking.marks(mdof_check::Part::NaturalFrequencies),
+        Some(4.0)
+    );
+    assert_eq!(p.marking.marks(mdof_check::Part::MassMatrix), None);
     for (section, says) in [
         (
             "[marking]\ncarried_forward = 2\n",
@@ -675,12 +713,76 @@ fn the_marking_section_is_read_and_its_errors_located() {
     }
 }
 
+/// The library's problems (problems/*.toml) of up to six coordinates, analysed.
+fn library() -> Vec<(PathBuf, Analysis)> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("problems"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .map(|path| {
+            let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
+            (path, a)
+        })
+        .filter(|(_, a)| a.problem.coordinates.len() <= 6)
+        .collect()
+}
+
+/// A TOML string.
+fn quoted(s: String) -> String {
+    format!("\"{}\"", s.replace('"', "\\\""))
+}
+
+/// The problem's modes as an answer writes them, each scaled by `by` (exact shapes as
+/// expressions, else numbers to 10 digits), with their modal masses u^T M u; None when a
+/// mode has neither form.
+fn written_modes(a: &Analysis, by: &str) -> Option<Vec<(String, String)>> {
+    use mdof_algebra::print::text;
+    let lin = &a.system.linear;
+    let factor: mdof_algebra::RatFunc = by.parse().unwrap();
+    let k = factor.eval_f64(&|_| None).unwrap();
+    let values = &a.values.numeric;
+    a.modes
+        .iter()
+        .map(|m| {
+            let short =
+                |s: &[mdof_algebra::RatFunc]| s.iter().map(|x| text(x).len()).sum::<usize>() <= 400;
+            if let Some(s) = m
+                .shape
+                .symbolic
+                .as_ref()
+                .filter(|s| short(s) || m.shape.numeric.is_none())
+            {
+                let u: Vec<mdof_algebra::RatFunc> = s.iter().map(|x| x.mul(&factor)).collect();
+                let shape: Vec<String> = u.iter().map(|x| quoted(text(x))).collect();
+                let mass = lin.mass.inner(&u, &u);
+                return Some((format!("[{}]", shape.join(", ")), quoted(text(&mass))));
+            }
+            let u: Vec<f64> = m.shape.numeric.as_ref()?.iter().map(|x| k * x).collect();
+            let n = u.len();
+            let mut mass = 0.0;
+            for i in 0..n {
+                for j in 0..n {
+                    mass +=
+                        u[i] * u[j] * lin.mass.get(i, j).eval_f64(&|v| values.get(&v).copied())?;
+                }
+            }
+            let shape: Vec<String> = u.iter().map(|x| format!("{x:.10e}")).collect();
+            Some((format!("[{}]", shape.join(", ")), format!("{mass:.10e}")))
+        })
+        .collect()
+}
+
 /// An answer file written from a problem's own solution, in other forms than the worked
-/// solution's: equations scaled and in reverse order, the frequency equation scaled,
-/// eigenvalues reversed, frequencies in Hz, modes rescaled by -2 and reversed.
+/// solution's: equations scaled by -2 and in reverse order, the frequency equation times
+/// -3, eigenvalues reversed, frequencies in Hz, modes reversed and scaled by -5/2, and
+/// the modal masses of those.
 fn equivalent_answer(a: &Analysis) -> String {
     use mdof_algebra::print::text;
-    let q = |s: String| format!("\"{}\"", s.replace('"', "\\\""));
+    let q = quoted;
     let matrix = |m: &mdof_algebra::matrix::Matrix| {
         let rows: Vec<String> = (0..m.rows())
             .map(|i| {
@@ -742,7 +844,7 @@ fn equivalent_answer(a: &Analysis) -> String {
     if let Some(p) = a.frequency_equation.symbolic.as_ref().map(|p| &p.expanded) {
         out.push_str(&format!(
             "characteristic_polynomial = {}\n",
-            q(format!("3*({}) = 0", text(p)))
+            q(format!("-3*({}) = 0", text(p)))
         ));
     }
     let stable = a.modes.iter().all(|m| !m.unstable());
@@ -773,51 +875,135 @@ fn equivalent_answer(a: &Analysis) -> String {
             out.push_str(&format!("natural_frequencies = [{}]\n", f.join(", ")));
         }
     }
-    let modes: Option<Vec<String>> = a
-        .modes
-        .iter()
-        .rev()
-        .map(|m| {
-            let exact = m.shape.symbolic.as_ref().map(|s| {
-                s.iter()
-                    .map(|x| q(text(&x.mul(&mdof_algebra::RatFunc::int(-2)))))
-                    .collect::<Vec<_>>()
-            });
-            let numeric = m.shape.numeric.as_ref().map(|s| {
-                s.iter()
-                    .map(|x| format!("{:.10e}", -2.0 * x))
-                    .collect::<Vec<_>>()
-            });
-            exact.or(numeric).map(|v| format!("[{}]", v.join(", ")))
-        })
-        .collect();
-    if let Some(m) = modes {
-        out.push_str(&format!("mode_shapes = [{}]\n", m.join(", ")));
+    if let Some(mut modes) = written_modes(a, "-5/2") {
+        modes.reverse();
+        let (shapes, masses): (Vec<String>, Vec<String>) = modes.into_iter().unzip();
+        out.push_str(&format!("mode_shapes = [{}]\n", shapes.join(", ")));
+        out.push_str(&format!("modal_mass = [{}]\n", masses.join(", ")));
     }
     out
 }
 
 #[test]
 fn every_library_problem_accepts_its_own_solution_in_other_forms() {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("problems"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    files.sort();
     let mut failures = Vec::new();
-    for path in files {
-        let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
-        if a.problem.coordinates.len() > 6 {
-            continue;
-        }
+    for (path, a) in library() {
         let text = equivalent_answer(&a);
         let r = check(&a, &answers(&text), None);
-        if !r.all_correct() {
+        let short = r
+            .parts
+            .iter()
+            .any(|p| p.verdict != Verdict::Missing && p.marks != p.max);
+        if !r.all_correct() || short {
             failures.push(format!("{}:\n{text}\n{}", path.display(), render::text(&r)));
+        }
+        // a script answering every part asked right earns every mark
+        let asked: Vec<&str> = r
+            .parts
+            .iter()
+            .filter(|p| p.counted)
+            .map(|p| p.part.name())
+            .collect();
+        if asked.iter().all(|p| text.contains(&format!("\n{p} = "))) && r.marks != r.max {
+            failures.push(format!("{}: {} / {}", path.display(), r.marks, r.max));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+}
+
+/// A mode close to `u` but not a mode: one nonzero component times 11/10 (exact
+/// components) or 1.1 (numbers); a mode with a single nonzero component gains a tenth of
+/// it in a zero one instead (scaling its only component leaves it a mode).
+fn near_miss(shape: &str) -> String {
+    let inner = shape.trim_start_matches('[').trim_end_matches(']');
+    let items: Vec<&str> = inner.split(", ").collect();
+    let zero = |x: &str| {
+        let x = x.trim_matches('"');
+        x == "0" || x.parse::<f64>().is_ok_and(|v| v.abs() <= 1e-6)
+    };
+    let nonzero: Vec<usize> = (0..items.len()).filter(|&i| !zero(items[i])).collect();
+    let k = nonzero[0];
+    let tenth = |x: &str| match x.parse::<f64>() {
+        Ok(v) => format!("{:.10e}", 0.1 * v),
+        Err(_) => quoted(format!("1/10*({})", x.trim_matches('"'))),
+    };
+    let changed: Vec<String> = items
+        .iter()
+        .enumerate()
+        .map(|(i, x)| {
+            if nonzero.len() == 1 {
+                // the first zero component gets a tenth of the nonzero one
+                let first_zero = (0..items.len()).find(|&j| zero(items[j]));
+                return if Some(i) == first_zero {
+                    tenth(items[k])
+                } else {
+                    x.to_string()
+                };
+            }
+            if i != k {
+                return x.to_string();
+            }
+            match x.parse::<f64>() {
+                Ok(v) => format!("{:.10e}", 1.1 * v),
+                Err(_) => quoted(format!("11/10*({})", x.trim_matches('"'))),
+            }
+        })
+        .collect();
+    format!("[{}]", changed.join(", "))
+}
+
+#[test]
+fn every_library_problem_flags_only_a_wrong_mode_listed_first() {
+    let mut failures = Vec::new();
+    let mut tried = 0;
+    for (path, a) in library() {
+        let n = a.modes.len();
+        // a mode of a simple eigenvalue to miss, and another to leave out
+        let Some(near) = (0..n).find(|&r| a.modes[r].multiplicity == 1) else {
+            continue;
+        };
+        let Some(left_out) = (0..n).rev().find(|&s| s != near) else {
+            continue;
+        };
+        let Some(modes) = written_modes(&a, "-5/2") else {
+            continue;
+        };
+        tried += 1;
+        let mut shapes = vec![near_miss(&modes[near].0)];
+        shapes.extend(
+            (0..n)
+                .filter(|&s| s != left_out)
+                .map(|s| modes[s].0.clone()),
+        );
+        let text = format!("mode_shapes = [{}]", shapes.join(", "));
+        let r = mark(&a, &text);
+        let p = part(&r, "mode_shapes");
+        let wrong: Vec<&mdof_check::Entry> = p
+            .entries
+            .iter()
+            .filter(|e| e.verdict != Verdict::Correct)
+            .collect();
+        // the mode left out, or one of the same (repeated) frequency
+        let lambda = |r: usize| a.modes[r].eigenvalue.numeric.unwrap_or(f64::NAN);
+        let same = |r: usize| {
+            r == left_out
+                || (lambda(r) - lambda(left_out)).abs() <= 1e-9 * lambda(left_out).abs().max(1.0)
+        };
+        let only_the_first = wrong.len() == 1
+            && wrong[0].verdict == Verdict::Incorrect
+            && matches!(wrong[0].place, mdof_check::Place::Mode { given: Some(1), system: Some(r) } if same(r - 1));
+        let share = p.max * (n - 1) as f64 / n as f64;
+        if !only_the_first || p.marks != (2.0 * share).floor() / 2.0 {
+            failures.push(format!("{}:\n{text}\n{}", path.display(), render::text(&r)));
+        }
+    }
+    assert!(tried >= 30, "only {tried} problems tried");
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n\n")
+    );
 }
 
 #[test]
@@ -870,16 +1056,14 @@ fn every_library_problem_names_a_sign_a_factor_and_a_unit_slip() {
         }
         let r = mark(&a, &text_);
         let mut problems = Vec::new();
-        if !part(&r, "mass_matrix").diagnosis.contains(&"factor") {
+        if !codes(&part(&r, "mass_matrix").diagnosis).contains(&"factor") {
             problems.push("factor");
         }
-        if coupled && !part(&r, "stiffness_matrix").diagnosis.contains(&"sign") {
+        if coupled && !codes(&part(&r, "stiffness_matrix").diagnosis).contains(&"sign") {
             problems.push("sign");
         }
         if top.is_some()
-            && !part(&r, "natural_frequencies")
-                .diagnosis
-                .contains(&"hz_for_rad")
+            && !codes(&part(&r, "natural_frequencies").diagnosis).contains(&"hz_for_rad")
         {
             problems.push("hz_for_rad");
         }
@@ -898,6 +1082,21 @@ fn every_library_problem_names_a_sign_a_factor_and_a_unit_slip() {
 fn lagrange_steps_of_a_double_pendulum() {
     let a = analysis("double-pendulum");
     let right = "[answers.lagrange.theta1]\ndT_dqdot = \"m*L^2*(2*theta1' + theta2'*cos(theta2 - theta1))\"\nd_dt_dT_dqdot = \"m*L^2*(2*theta1'' + theta2''*cos(theta1 - theta2) - theta2'*(theta1' - theta2')*sin(theta1 - theta2))\"\ndT_dq = \"-m*L^2*theta1'*theta2'*sin(theta1 - theta2)\"\ndU_dq = \"2*m*g*L*sin(theta1)\"";
+    // one coordinate of two: the steps given right, those of theta2 `missing_step`, half
+    // the marks (4 of the 8 steps the system has)
+    let r = mark(&a, right);
+    let p = part(&r, "lagrange");
+    assert_eq!(
+        (p.verdict, p.marks),
+        (Verdict::Incorrect, 1.5),
+        "{}",
+        render::text(&r)
+    );
+    assert_eq!(codes(&p.diagnosis), ["missing_step"]);
+    assert!(p.entries.iter().all(|e| e.verdict == Verdict::Missing));
+    assert_eq!(p.entries.len(), 4);
+    let right = format!("{right}\n[answers.lagrange.theta2]\ndT_dqdot = \"m*L^2*(theta2' + theta1'*cos(theta1 - theta2))\"\nd_dt_dT_dqdot = \"m*L^2*(theta2'' + theta1''*cos(theta1 - theta2) - theta1'*(theta1' - theta2')*sin(theta1 - theta2))\"\ndT_dq = \"m*L^2*theta1'*theta2'*sin(theta1 - theta2)\"\ndU_dq = \"m*g*L*sin(theta2)\"");
+    let right = right.as_str();
     let r = mark(&a, right);
     assert_eq!(
         part(&r, "lagrange").verdict,
@@ -913,7 +1112,7 @@ fn lagrange_steps_of_a_double_pendulum() {
     let r = mark(&a, &wrong);
     let p = part(&r, "lagrange");
     assert_eq!(p.verdict, Verdict::Incorrect);
-    assert_eq!(p.diagnosis, ["missing_term"]);
+    assert_eq!(codes(&p.diagnosis), ["missing_term"]);
     assert!(p.feedback[0].contains("chain rule"), "{:?}", p.feedback);
     assert!(
         matches!(&p.entries[0].place, mdof_check::Place::Step { equation: 1, step, .. } if step == "d_dt_dT_dqdot")
@@ -1149,7 +1348,7 @@ fn an_answer_names_its_variant_and_is_marked_against_its_numbers() {
             "student,variant,natural_frequencies,mode_shapes,total,max",
             "s01,02,3,3,6,6",
             // variant 01's second mode is (1, -1) too: one mode of two right
-            "s02,01,0,2,2,6",
+            "s02,01,0,1.5,1.5,6",
             "s03,02,3,3,6,6",
         ]
     );
@@ -1173,12 +1372,13 @@ mode_shapes = [[1, 1, 1], [1, 0, -1], [1, -4, 1], [1, 2, 3], [0, 1, 0]]"#,
     assert_eq!((e.marks, e.max), (1.0, 3.0));
     assert!(
         e.feedback.iter().any(|f| f
-            == "Eigenvalue 7: `k` is not an eigenvalue of the system. There are only 3 modes."),
+            == "Eigenvalue 7: `k` is not an eigenvalue of the system, which has only 3 modes (diagnosis `extra_mode`)."),
         "{:?}",
         e.feedback
     );
     let m = part(&padded, "mode_shapes");
-    assert_eq!((m.verdict, m.marks, m.max), (Verdict::Incorrect, 2.0, 3.0));
+    // three right of five given: 3 x 3/5 = 1.8, in halves 1.5
+    assert_eq!((m.verdict, m.marks, m.max), (Verdict::Incorrect, 1.5, 3.0));
     // the same values without the padding keep every mark
     let right = mark(a, r#"eigenvalues = ["0", "k/(2*M)", "5*k/(2*M)"]"#);
     assert_eq!(part(&right, "eigenvalues").marks, 3.0);
@@ -1196,27 +1396,359 @@ fn numeric_answers_get_numeric_feedback() {
 natural_frequencies = ["20 rad/s", "3.93 Hz"]"#,
     );
     let k = part(&r, "stiffness_matrix");
-    assert_eq!(k.diagnosis, vec!["missing_term"]);
+    assert_eq!(codes(&k.diagnosis), vec!["missing_term"]);
     assert!(
         k.feedback[0].starts_with(
-            "Entry (1, 1): you wrote `500`, expected `k1 + k2` = 1500 (diagnosis `missing_term`)"
+            "Entry (1, 1): you wrote `500`, expected `1500` (diagnosis `missing_term`)"
         ),
         "{:?}",
         k.feedback
     );
     assert!(
-        k.feedback[0].contains("you left out `k1`"),
+        k.feedback[0].contains("the spring k1 between x1 and the ground is missing from K11"),
         "{:?}",
         k.feedback
     );
     let f = part(&r, "natural_frequencies");
     // 3.93 Hz is mode 1 (24.69 rad/s); 20 rad/s is nearest the other, 40.50 rad/s
     assert!(
-        f.feedback[0].ends_with("The nearest expected value is 40.5 rad/s."),
+        f.feedback[0].ends_with("The nearest expected value is `40.5 rad/s`."),
         "{:?}",
         f.feedback
     );
     // a slip by a plain factor is still named: K22 given as half its value
     let half = mark(&a, "stiffness_matrix = [[1500, -500], [-500, 750]]");
-    assert_eq!(part(&half, "stiffness_matrix").diagnosis, vec!["factor"]);
+    assert_eq!(
+        codes(&part(&half, "stiffness_matrix").diagnosis),
+        vec!["factor"]
+    );
+}
+
+/// The checker never credits a zero vector, an imaginary frequency or an incorrect part
+/// (issue 22): zero mode shapes and their zero modal masses are wrong; the modal mass of a
+/// wrong mode, computed right, is carried forward at most; two of three modal masses right
+/// is not full marks; the imaginary frequencies of a negative-definite [M] are not carried
+/// forward.
+#[test]
+fn never_credits_a_zero_vector_an_imaginary_frequency_or_an_incorrect_part() {
+    let a = sledges();
+    let r = mark(
+        a,
+        "mode_shapes = [[0, 0, 0], [0, 0, 0], [0, 0, 0]]\nmodal_mass = [0, 0, 0]",
+    );
+    let m = part(&r, "mode_shapes");
+    assert_eq!(
+        (m.verdict, m.marks),
+        (Verdict::Incorrect, 0.0),
+        "{}",
+        render::text(&r)
+    );
+    let mm = part(&r, "modal_mass");
+    assert_eq!(
+        (mm.verdict, mm.marks),
+        (Verdict::Incorrect, 0.0),
+        "{}",
+        render::text(&r)
+    );
+    // (1, 4, 1) is not a mode; 20*M is its u^T M u: carried forward, never full marks
+    let r = mark(
+        a,
+        "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, 4, 1]]\nmodal_mass = [\"5*M\", \"4*M\", \"20*M\"]",
+    );
+    let mm = part(&r, "modal_mass");
+    assert_eq!(mm.verdict, Verdict::CarriedForward, "{}", render::text(&r));
+    assert!(mm.marks < mm.max);
+    assert_eq!(mm.entries[0].carried_from.as_deref(), Some("mode shapes"));
+    // two of three right: an incorrect part earns its share, never 1 / 1
+    let r = mark(
+        a,
+        "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, -4, 1]]\nmodal_mass = [\"5*M\", \"4*M\", \"2*M\"]",
+    );
+    let mm = part(&r, "modal_mass");
+    assert_eq!(
+        (mm.verdict, mm.marks, mm.max),
+        (Verdict::Incorrect, 0.5, 1.0)
+    );
+    // a negative-definite [M]: det(K - lambda M) has negative roots, and their square
+    // roots are imaginary; no natural frequency, so nothing to carry forward
+    let r = mark(
+        a,
+        "mass_matrix = [[\"-2*M\", 0, 0], [0, \"-M\", 0], [0, 0, \"-2*M\"]]\nnatural_frequencies = [\"0\", \"sqrt(-k/(2*M))\", \"sqrt(-5*k/(2*M))\"]",
+    );
+    let f = part(&r, "natural_frequencies");
+    assert_eq!(f.verdict, Verdict::Incorrect, "{}", render::text(&r));
+    assert!(
+        f.entries
+            .iter()
+            .all(|e| e.verdict != Verdict::CarriedForward),
+        "{}",
+        render::text(&r)
+    );
+    assert!(f.marks <= 1.0, "{}", render::text(&r));
+}
+
+/// Issue 21's examples, as a student and a lecturer tried them: a wrong mode never steals a
+/// right one's place, a right eigenvalue the factoriser missed is right, a spring left out
+/// is named, a sign is explained by the real springs, the feedback echoes what was typed
+/// and shows numbers and equations as a lecturer writes them.
+#[test]
+fn the_issue_examples_are_marked_as_a_lecturer_would() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(
+        &tm,
+        "mode_shapes = [[1, 0.1, -1], [1, 0, -1], [0.7808, 1, 0.7808]]",
+    );
+    let p = part(&r, "mode_shapes");
+    assert_eq!(
+        (p.verdict, p.marks),
+        (Verdict::Incorrect, 2.0),
+        "{}",
+        render::text(&r)
+    );
+    let wrong: Vec<_> = p
+        .entries
+        .iter()
+        .filter(|e| e.verdict == Verdict::Incorrect)
+        .collect();
+    assert_eq!(wrong.len(), 1);
+    assert!(matches!(
+        wrong[0].place,
+        mdof_check::Place::Mode { given: Some(1), .. }
+    ));
+    // the same modes in another order earn the same marks
+    let a = sledges();
+    let one = part(
+        &mark(a, "mode_shapes = [[1, 1, 1], [1, 0, 1], [1, -4, 1]]"),
+        "mode_shapes",
+    )
+    .marks;
+    let other = part(
+        &mark(a, "mode_shapes = [[1, 0, 1], [1, -4, 1], [1, 1, 1]]"),
+        "mode_shapes",
+    )
+    .marks;
+    assert_eq!((one, other), (2.0, 2.0));
+    // the wall spring left out of K11: named, not a factor of 2/3
+    let r = mark(
+        &tm,
+        r#"stiffness_matrix = [["2*k", "-2*k", 0], ["-2*k", "4*k", "-2*k"], [0, "-2*k", "3*k"]]"#,
+    );
+    let k = part(&r, "stiffness_matrix");
+    assert_eq!(codes(&k.diagnosis), ["missing_term"]);
+    assert!(
+        k.feedback[0].contains("the spring k between the ground and x1 is missing from K11"),
+        "{:?}",
+        k.feedback
+    );
+    // a wrong sign of the undercarriage's coupling, explained by its two springs
+    let air = analysis("aircraft-undercarriage");
+    let r = mark(
+        &air,
+        r#"stiffness_matrix = [["k1 + k2", "a*k1 - b*k2"], ["a*k1 - b*k2", "a^2*k1 + b^2*k2"]]"#,
+    );
+    let k = part(&r, "stiffness_matrix");
+    assert_eq!(codes(&k.diagnosis), ["sign"]);
+    let f = &k.feedback[0];
+    assert!(
+        f.contains("the spring k1") && f.contains("the spring k2") && !f.contains("difference"),
+        "{f}"
+    );
+    // a sign slip in the frequency equation: `sign`, the product of the determinant named
+    let r = mark(
+        &air,
+        r#"characteristic_polynomial = "(k1 + k2 - m*lambda)*(a^2*k1 + b^2*k2 - I*lambda) + (b*k2 - a*k1)^2 = 0""#,
+    );
+    let p = part(&r, "characteristic_polynomial");
+    assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
+    assert!(
+        p.feedback[0].contains("(K12 - lambda*M12)*(K21 - lambda*M21)"),
+        "{:?}",
+        p.feedback
+    );
+    // the student's entries echoed as typed; numbers at the student's digits
+    let r = mark(&tm, r#"natural_frequencies = ["0.7071 Hz", "-0.5"]"#);
+    let p = part(&r, "natural_frequencies");
+    let given: Vec<&str> = p.entries.iter().map(|e| e.given.as_str()).collect();
+    assert!(
+        given.contains(&"0.7071 Hz") && given.contains(&"-0.5"),
+        "{given:?}"
+    );
+    assert!(
+        p.feedback
+            .iter()
+            .all(|f| !f.contains("7071/10000") && !f.contains("-(0.5)")),
+        "{:?}",
+        p.feedback
+    );
+    // an equation expected in the lecturer's order: inertia, then stiffness, collected
+    let two = analysis("two-masses-three-springs");
+    let r = mark(
+        &two,
+        r#"equations_of_motion = ["m1*x1'' + k1*x1 = f1", "m2*x2'' - k2*x1 + (k2 + k3)*x2 = 0"]"#,
+    );
+    let p = part(&r, "equations_of_motion");
+    assert_eq!(
+        p.entries[0].expected.as_deref(),
+        Some("m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1"),
+        "{}",
+        render::text(&r)
+    );
+    // a product without `*`: the hint shows the text to type
+    let r = mark(&tm, r#"natural_frequencies = ["sqrt(k/2m)"]"#);
+    let p = part(&r, "natural_frequencies");
+    assert!(p.feedback[0].contains("write `2*m`"), "{:?}", p.feedback);
+}
+
+/// A right eigenvalue is right when det(K - lambda M) vanishes at it, whether or not the
+/// factoriser found its closed form; and (1, 0, -1) is a mode, not `extra_mode`.
+#[test]
+fn a_root_the_factoriser_missed_is_right() {
+    let text = r#"title = "Three masses on a beam"
+coordinates = ["x1", "x2", "x3"]
+[parameters]
+M = {}
+mB = {}
+k = {}
+[matrices]
+mass = [["M + mB/4", 0, 0], [0, "2*M + mB/4", 0], [0, 0, "M + mB/4"]]
+stiffness = { factor = "k", entries = [[2, -1, 0], [-1, 2, -1], [0, -1, 2]] }
+"#;
+    let p = Problem::parse(Source::new("beam.toml", text)).unwrap();
+    let a = analyse(p).unwrap();
+    let r = mark(
+        &a,
+        "eigenvalues = [\"8*k/(4*M + mB)\"]\nmode_shapes = [[1, 0, -1]]",
+    );
+    let e = part(&r, "eigenvalues");
+    assert!(
+        e.entries.iter().all(|x| x.verdict != Verdict::Incorrect),
+        "{}",
+        render::text(&r)
+    );
+    assert_eq!(e.marks, 1.0);
+    let m = part(&r, "mode_shapes");
+    assert!(
+        m.entries.iter().all(|x| x.verdict == Verdict::Missing),
+        "{}",
+        render::text(&r)
+    );
+    assert!(!codes(&m.diagnosis).contains(&"extra_mode"));
+}
+
+/// Every step a question can ask is a part: the methods, the damping, the forced and the
+/// free response, each right in the forms a student writes, and each typical slip named.
+#[test]
+fn the_methods_damping_and_response_parts_are_marked() {
+    let verdict_and_codes = |a: &Analysis, name: &str, text: &str| {
+        let r = mark(a, text);
+        let p = part(&r, name);
+        (p.verdict, codes(&p.diagnosis), render::text(&r))
+    };
+    let right = |a: &Analysis, name: &str, text: &str| {
+        let (v, _, t) = verdict_and_codes(a, name, text);
+        assert_eq!(v, Verdict::Correct, "{text}\n{t}");
+    };
+    let slip = |a: &Analysis, name: &str, text: &str, code: &str| {
+        let (v, d, t) = verdict_and_codes(a, name, text);
+        assert_eq!(v, Verdict::Incorrect, "{text}\n{t}");
+        assert!(d.contains(&code), "{text}: {d:?}\n{t}");
+    };
+    // Dunkerley: omega_1^2 = 14050.45, omega_1 = 118.53 rad/s = 18.865 Hz
+    let shaft = analysis("shaft-three-loads");
+    assert!(mdof_input::marking::asked(&shaft.problem)
+        .iter()
+        .any(|(p, _)| p.name() == "dunkerley"));
+    right(&shaft, "dunkerley", r#"dunkerley = "118.5 rad/s""#);
+    right(&shaft, "dunkerley", r#"dunkerley = "18.87 Hz""#);
+    slip(
+        &shaft,
+        "dunkerley",
+        r#"dunkerley = "118.5 Hz""#,
+        "hz_for_rad",
+    );
+    slip(
+        &shaft,
+        "dunkerley",
+        r#"dunkerley = "14050 rad/s""#,
+        "omega_squared_for_omega",
+    );
+    // Rayleigh: omega_1^2 = 3823.67, omega_1 = 61.84 rad/s
+    let acc = analysis("cantilever-accelerometer");
+    right(&acc, "rayleigh", r#"rayleigh = "61.84 rad/s""#);
+    slip(&acc, "rayleigh", r#"rayleigh = "61.84 Hz""#, "hz_for_rad");
+    // matrix iteration: 92.2525 rad/s after the five iterations asked, the vector at any
+    // scale; the first iteration's 102.17 rad/s is `iteration_count`
+    let floor = analysis("floor-beam-iteration");
+    right(
+        &floor,
+        "iteration",
+        r#"iteration = { estimate = "92.25 rad/s", vector = [1.404, 2, 1.404] }"#,
+    );
+    slip(
+        &floor,
+        "iteration",
+        r#"iteration = { estimate = "102.17 rad/s", vector = [0.702, 1, 0.702] }"#,
+        "iteration_count",
+    );
+    // damping ratios and damped frequencies of C = (c/k) K
+    let two = analysis("forced-two-masses-dampers");
+    right(
+        &two,
+        "damping_ratios",
+        r#"damping_ratios = ["c/(2*sqrt(k*m))", "sqrt(3)*c/(2*sqrt(k*m))"]"#,
+    );
+    right(
+        &two,
+        "damped_frequencies",
+        r#"damped_frequencies = ["sqrt(k/m - c^2/(4*m^2))", "sqrt(3*k/m - 9*c^2/(4*m^2))"]"#,
+    );
+    slip(
+        &two,
+        "damped_frequencies",
+        r#"damped_frequencies = ["sqrt(k/m)", "sqrt(3*k/m)"]"#,
+        "undamped_frequency",
+    );
+    // receptances, compared exactly in omega; H21 with the sign of Z21 kept is `sign`
+    let det = "((2*k - m*omega^2 + 2*j*omega*c)^2 - (k + j*omega*c)^2)";
+    right(&two, "receptances", &format!("receptances = {{ H11 = \"(2*k - m*omega^2 + 2*j*omega*c)/{det}\", H21 = \"(k + j*omega*c)/{det}\" }}"));
+    let r = mark(
+        &two,
+        &format!("receptances = {{ H21 = \"-(k + j*omega*c)/{det}\" }}"),
+    );
+    let p = part(&r, "receptances");
+    assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
+    assert!(p
+        .entries
+        .iter()
+        .any(|e| matches!(&e.place, mdof_check::Place::Output(o) if o == "H21")));
+    assert!(p.entries.iter().all(|e| e
+        .expected
+        .as_ref()
+        .is_some_and(|x| !x.is_empty() && x.chars().count() <= 240)));
+    // steady-state amplitudes, with units; a value in mm written without its unit
+    let absorber = analysis("vibration-absorber");
+    right(
+        &absorber,
+        "amplitudes",
+        r#"amplitudes = { x1 = "-0.625 mm", x2 = "-6.25 mm" }"#,
+    );
+    slip(
+        &absorber,
+        "amplitudes",
+        r#"amplitudes = { x1 = "-0.625", x2 = "-6.25 mm" }"#,
+        "unit",
+    );
+    // the free response from x1(0) = 10 mm
+    let released = analysis("released-two-masses");
+    right(
+        &released,
+        "free_response",
+        r#"free_response = { x1 = "cos(10*sqrt(3)*t)/200 + cos(10*t)/200", x2 = "cos(10*t)/200 - cos(17.3205*t)/200" }"#,
+    );
+    let (v, _, t) = verdict_and_codes(
+        &released,
+        "free_response",
+        r#"free_response = { x1 = "cos(10*t)/100", x2 = "0" }"#,
+    );
+    assert_eq!(v, Verdict::Incorrect, "{t}");
 }
