@@ -8,7 +8,12 @@ number of requests and stops by itself:
 2. POST /api/check of library answers with 1, 8 and 32 concurrent clients (each client
    on its own keep-alive connection), with /healthz probed every 50 ms throughout;
 3. a mixed phase at 32 clients: checks, solves of library problems (POST /api/solve) and a
-   problem whose exact work exceeds the budget.
+   problem whose exact work exceeds the budget;
+4. a hostile phase: 64 hostile clients at once (symbolic 400x400 tridiagonal problems and
+   the over-budget problem posted to /api/solve, request heads that never end, 100 KiB
+   heads, bodies sent a byte a second, form posts with bad percent-encoding), each sending
+   one such request, while 4 well-behaved clients check answers until the last hostile
+   request is over; the checks' p50/p99 and every answer's status are reported.
 
 Prints requests per second, p50/p99 latency, failed requests, /healthz latency during
 load and the server's peak resident memory (VmHWM), as Markdown, with the machine.
@@ -23,6 +28,7 @@ import pathlib
 import platform
 import re
 import signal
+import socket
 import statistics
 import subprocess
 import sys
@@ -47,6 +53,24 @@ def heavy_problem():
     params = "".join(f"{c} = {{}}\n" for c in names)
     return (f'title = "Eight masses"\ncoordinates = [{coords}]\n[parameters]\n{params}'
             f'[energies]\nkinetic = "{kinetic}"\npotential = "{" + ".join(potential)}"\n')
+
+
+def tridiagonal(n):
+    """A symbolic tridiagonal [matrices] of n coordinates, a symbol per mass and spring:
+    the exact work is far over any budget, and its matrices are large."""
+    coords = ", ".join(f'"x{i}"' for i in range(n))
+    params = "".join(f'm{i} = {{ description = "x" }}\n' for i in range(n))
+    params += "".join(f'k{i} = {{ description = "x" }}\n' for i in range(n + 1))
+    mass = ", ".join("[" + ", ".join(f'"m{i}"' if i == j else "0" for j in range(n)) + "]"
+                     for i in range(n))
+
+    def k(i, j):
+        if i == j:
+            return f'"k{i}+k{i + 1}"'
+        return f'"-k{max(i, j)}"' if abs(i - j) == 1 else "0"
+    stiffness = ", ".join("[" + ", ".join(k(i, j) for j in range(n)) + "]" for i in range(n))
+    return (f'title = "Tridiagonal chain of {n}"\ncoordinates = [{coords}]\n\n[parameters]\n'
+            f'{params}\n[matrices]\nmass = [{mass}]\nstiffness = [{stiffness}]\n')
 
 
 def library(problems):
@@ -91,6 +115,13 @@ class Server:
         with open(f"/proc/{self.proc.pid}/status") as f:
             for line in f:
                 if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024
+        return float("nan")
+
+    def rss_mib(self):
+        with open(f"/proc/{self.proc.pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
                     return int(line.split()[1]) / 1024
         return float("nan")
 
@@ -179,6 +210,90 @@ class Prober:
         self.thread.join()
 
 
+def hostile(server, kind, body):
+    """One hostile request of `kind`: its status (or what became of the connection)."""
+    host, port = server.host, server.port
+    try:
+        if kind in ("symbolic", "over budget"):
+            conn = http.client.HTTPConnection(host, port, timeout=120)
+            status, _ = post(conn, "/api/solve", body)
+            conn.close()
+            return status
+        s = socket.create_connection((host, port), timeout=60)
+        if kind == "endless head":
+            s.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n")
+            for _ in range(30):
+                time.sleep(1)
+                s.sendall(b"X-Slow: 1\r\n")
+        elif kind == "100 KiB head":
+            s.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: " + b"a" * (100 << 10)
+                      + b"\r\n\r\n")
+        elif kind == "trickled body":
+            s.sendall(b"POST /api/check HTTP/1.1\r\nHost: x\r\nContent-Length: 1000\r\n\r\n")
+            for _ in range(40):
+                time.sleep(1)
+                s.sendall(b"#")
+        elif kind == "bad percent-encoding":
+            form = b"answers=natural_frequencies+%3D+%5B%22%zz"
+            s.sendall(b"POST /problems/three-sledges HTTP/1.1\r\nHost: x\r\n"
+                      b"Content-Type: application/x-www-form-urlencoded\r\n"
+                      b"Content-Length: %d\r\n\r\n" % len(form) + form)
+        data = s.recv(200)
+        s.close()
+        m = re.match(rb"HTTP/1.1 (\d+)", data)
+        return int(m.group(1)) if m else "closed"
+    except (OSError, http.client.HTTPException) as e:
+        return "closed" if isinstance(e, (ConnectionError, BrokenPipeError)) else type(e).__name__
+
+
+def hostile_phase(server, checks):
+    """64 hostile requests at once while 4 clients check; the checks' latencies and the
+    hostile requests' statuses by kind."""
+    symbolic, heavy = tridiagonal(400).encode(), heavy_problem().encode()
+    kinds = (["symbolic"] * 24 + ["over budget"] * 8 + ["endless head"] * 8
+             + ["100 KiB head"] * 8 + ["trickled body"] * 8 + ["bad percent-encoding"] * 8)
+    outcomes, lock = {}, threading.Lock()
+
+    def attack(kind):
+        status = hostile(server, kind, symbolic if kind == "symbolic" else heavy)
+        with lock:
+            by = outcomes.setdefault(kind, {})
+            by[status] = by.get(status, 0) + 1
+
+    attackers = [threading.Thread(target=attack, args=(k,)) for k in kinds]
+    start = time.perf_counter()
+    for t in attackers:
+        t.start()
+    ms, failed, statuses = [], 0, {}
+
+    def checker():
+        nonlocal failed
+        conn = http.client.HTTPConnection(server.host, server.port, timeout=60)
+        i = 0
+        while any(t.is_alive() for t in attackers):
+            t0 = time.perf_counter()
+            try:
+                status, _ = post(conn, "/api/check", checks[i % len(checks)])
+            except (OSError, http.client.HTTPException) as e:
+                status = type(e).__name__
+                conn.close()
+                conn = http.client.HTTPConnection(server.host, server.port, timeout=60)
+            with lock:
+                ms.append((time.perf_counter() - t0) * 1000)
+                statuses[status] = statuses.get(status, 0) + 1
+                failed += status != 200
+            i += 1
+            time.sleep(0.02)
+        conn.close()
+
+    checkers = [threading.Thread(target=checker) for _ in range(4)]
+    for t in checkers:
+        t.start()
+    for t in attackers + checkers:
+        t.join()
+    return {"ms": ms, "failed": failed, "statuses": statuses}, outcomes, time.perf_counter() - start
+
+
 def pct(values, p):
     if not values:
         return float("nan")
@@ -207,6 +322,7 @@ def main():
                     help="checks per concurrency level (default 600)")
     ap.add_argument("--mixed", type=int, default=300, help="requests of the mixed phase")
     ap.add_argument("--workers", type=int, default=0, help="--workers of the server")
+    ap.add_argument("--no-hostile", action="store_true", help="leave out the hostile phase")
     a = ap.parse_args()
     problems = pathlib.Path(a.problems)
     names, checks, solves = library(problems)
@@ -236,6 +352,10 @@ def main():
         for label in ("check", "solve", "over budget"):
             if label in res:
                 rows.append((f"mixed: {label}", 32, res[label], secs))
+        if not a.no_hostile:
+            hostile_checks, outcomes, hostile_secs = hostile_phase(server, checks)
+            rows.append(("hostile: check", 4, hostile_checks, hostile_secs))
+        idle = server.rss_mib()
     finally:
         prober.stop()
         peak = server.peak_rss_mib()
@@ -247,7 +367,7 @@ def main():
     for label, clients, r, secs in rows:
         n = len(r["ms"])
         statuses = ", ".join(f"{k}: {v}" for k, v in sorted(r["statuses"].items(), key=str))
-        rate = n / secs if not label.startswith("mixed") else float("nan")
+        rate = n / secs if not label.startswith(("mixed", "hostile")) else float("nan")
         rate_s = f"{rate:.0f}" if rate == rate else "—"
         print(f"| {label} | {clients} | {n} | {rate_s} | {pct(r['ms'], 50):.1f} | "
               f"{pct(r['ms'], 99):.1f} | {r['failed']} | {statuses} |")
@@ -259,6 +379,12 @@ def main():
     print(f"\n/healthz during the load: {len(prober.ms)} probes, p50 {pct(prober.ms, 50):.1f} ms, "
           f"p99 {pct(prober.ms, 99):.1f} ms, max {max(prober.ms):.1f} ms, "
           f"{prober.failed} failed.")
+    if not a.no_hostile:
+        print(f"\nHostile phase: {hostile_secs:.1f} s; the 64 hostile requests were answered:")
+        for kind, by in outcomes.items():
+            shown = ", ".join(f"{k}: {v}" for k, v in sorted(by.items(), key=str))
+            print(f"- {kind}: {shown}")
+    print(f"\nResident memory of the idle server after the load (VmRSS): {idle:.0f} MiB.")
     print(f"Peak memory of the server (VmHWM): {peak:.0f} MiB. "
           f"Log lines: {server.lines}. Exit status after SIGTERM: {code}.")
     failed = sum(r[2]["failed"] for r in rows) + prober.failed

@@ -6,7 +6,8 @@
 //!
 //! `commands` owns the commands (one module each), `outcome` what a command did,
 //! `error` what stopped it (with its exit status and the text shown), `console` where a
-//! long command reports as it goes (the terminal, or buffers).
+//! long command reports as it goes (the terminal, or buffers), `limits` the address space
+//! every command runs within.
 //!
 //! ```no_run
 //! use mdof_cli::commands::solve::{solve, SolveFormat, SolveOptions};
@@ -25,6 +26,7 @@
 pub mod commands;
 pub mod console;
 pub mod error;
+pub mod limits;
 pub mod outcome;
 
 pub use console::{Buffers, Console, Terminal};

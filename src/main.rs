@@ -139,6 +139,9 @@ enum Command {
         /// The wall-clock budget of a request's work, in seconds.
         #[arg(long, default_value_t = mdof_serve::DEFAULT_BUDGET_SECONDS, value_parser = budget_seconds)]
         budget_s: f64,
+        /// The memory a request's work may hold, in MiB.
+        #[arg(long, default_value_t = mdof_serve::DEFAULT_MEMORY_MB, value_parser = clap::value_parser!(u64).range(16..=65536))]
+        memory_mb: u64,
     },
     /// Print the JSON Schema (draft 2020-12) of a JSON document mdof writes.
     Schema {
@@ -181,7 +184,7 @@ fn tolerance(s: &str) -> Result<f64, String> {
     };
     match value {
         Ok(v) if v.is_finite() && v > 0.0 && v <= 0.5 => Ok(v),
-        _ => Err("a relative tolerance from 0 to 0.5, e.g. 0.005 or 0.5%".into()),
+        _ => Err("a relative tolerance above 0 and at most 0.5, e.g. 0.005 or 0.5%".into()),
     }
 }
 
@@ -255,7 +258,12 @@ impl From<SchemaDocument> for schema::SchemaDocument {
 /// where the default 8 MiB overflows and aborts.
 const STACK_BYTES: usize = 256 << 20;
 
+/// The system's allocator, counting what each thread holds for the memory budgets.
+#[global_allocator]
+static ALLOCATOR: mdof_algebra::budget::Counting = mdof_algebra::budget::Counting;
+
 fn main() -> ExitCode {
+    mdof_cli::limits::limit_address_space();
     quiet_panics();
     match std::thread::Builder::new()
         .name("mdof".into())
@@ -369,6 +377,7 @@ fn call(command: Command, console: &mut dyn Console) -> Result<Outcome, CommandE
             workers,
             queue,
             budget_s,
+            memory_mb,
         } => commands::serve::serve(&ServeOptions {
             problems: problems.into(),
             addr,
@@ -377,6 +386,7 @@ fn call(command: Command, console: &mut dyn Console) -> Result<Outcome, CommandE
             workers: workers.map(usize::from),
             queue: usize::from(queue),
             budget: std::time::Duration::from_secs_f64(budget_s),
+            memory_mb,
         }),
         Command::Schema { document } => Ok(commands::schema::schema(document.into())),
         Command::BeamConvergence {

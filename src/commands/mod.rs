@@ -74,7 +74,7 @@ mod tests {
             pdf: false,
         };
         assert!(usage(variants(&tolerance, &mut console))
-            .starts_with("error: the tolerance 0 % is not between 0 and 100\n"));
+            .starts_with("error: the tolerance is 0 %: a tolerance must be more than 0 %\n"));
         let gradebook = CheckOptions {
             answers: "no-such-answers.toml".into(),
             problem: None,

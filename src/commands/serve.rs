@@ -23,6 +23,8 @@ pub struct ServeOptions {
     pub queue: usize,
     /// The wall-clock budget of a request's work.
     pub budget: Duration,
+    /// The memory a request's work may hold, in MiB.
+    pub memory_mb: u64,
 }
 
 /// Serve until SIGTERM or Ctrl-C.
@@ -35,6 +37,8 @@ pub fn serve(options: &ServeOptions) -> Result<Outcome, CommandError> {
         workers: options.workers.unwrap_or_else(mdof_serve::default_workers),
         queue: options.queue,
         budget: options.budget,
+        memory: options.memory_mb << 20,
+        address_space: crate::limits::address_space(),
     };
     mdof_serve::run(options).map_err(CommandError::Serve)?;
     Ok(Outcome::default())

@@ -38,8 +38,15 @@ pub fn variants(
 ) -> Result<Outcome, CommandError> {
     let tolerance = options.tolerance_percent;
     if !(tolerance > 0.0 && tolerance < 100.0) {
+        let why = if tolerance.is_nan() {
+            "is not a number".to_string()
+        } else if tolerance <= 0.0 {
+            format!("is {tolerance} %: a tolerance must be more than 0 %")
+        } else {
+            format!("is {tolerance} %: a tolerance must be less than 100 %")
+        };
         return Err(CommandError::Usage {
-            message: format!("the tolerance {tolerance} % is not between 0 and 100"),
+            message: format!("the tolerance {why}"),
             help: "e.g. --tolerance 1 accepts answers within 1 % of the exact value".into(),
         });
     }

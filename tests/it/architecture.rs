@@ -70,6 +70,7 @@ const LAYERS: &[(&str, &[&str], &[&str])] = &[
             "hyper",
             "hyper-util",
             "http-body-util",
+            "libc",
         ],
     ),
     (
@@ -84,7 +85,7 @@ const LAYERS: &[(&str, &[&str], &[&str])] = &[
             "mdof",
             "mdof-serve",
         ],
-        &["clap"],
+        &["clap", "libc"],
     ),
 ];
 

@@ -24,6 +24,7 @@ mod escaping;
 mod figures;
 mod formats;
 mod free_response;
+mod fuzz;
 mod golden;
 mod html;
 mod large;

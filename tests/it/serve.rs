@@ -295,7 +295,9 @@ fn library_answers() -> Vec<(PathBuf, String)> {
 
 #[test]
 fn the_api_answers_as_the_command_line_does() {
-    let server = Server::start(&["--playground"]);
+    // a budget of time far over the work budgets: the cuts are the work budgets' alone,
+    // as on the command line, however busy the machine
+    let server = Server::start(&["--playground", "--budget-s", "120"]);
     let health = server.get("/healthz");
     assert_eq!((health.status, health.body.as_str()), (200, "ok\n"));
     let csp = health.header("content-security-policy").unwrap();
@@ -585,7 +587,15 @@ fn nothing_outside_the_folder_is_served() {
 
 #[test]
 fn a_full_queue_is_refused_and_healthz_answers_while_busy() {
-    let server = Server::start(&["--playground", "--workers", "1", "--queue", "1"]);
+    let server = Server::start(&[
+        "--playground",
+        "--workers",
+        "1",
+        "--queue",
+        "1",
+        "--budget-s",
+        "120",
+    ]);
     let addr = server.addr;
     let heavy = heavy();
     let clients: Vec<_> = (0..4)
@@ -638,7 +648,7 @@ fn work_past_the_time_budget_is_refused() {
 
 #[test]
 fn sigterm_finishes_the_request_in_progress_and_stops() {
-    let mut server = Server::start(&["--playground", "--workers", "1"]);
+    let mut server = Server::start(&["--playground", "--workers", "1", "--budget-s", "120"]);
     let addr = server.addr;
     let body = heavy();
     let client =

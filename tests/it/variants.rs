@@ -489,7 +489,8 @@ fn a_tolerance_option_sets_the_quiz_tolerance() {
     ]);
     assert_eq!(bad.status, 2);
     assert!(
-        bad.stderr.contains("is not between 0 and 100"),
+        bad.stderr
+            .contains("the tolerance is 0 %: a tolerance must be more than 0 %"),
         "{}",
         bad.stderr
     );

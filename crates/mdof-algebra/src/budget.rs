@@ -10,6 +10,11 @@
 //! never has more than what remains of the outer one, and its work is charged to it.
 //! Outside any `run` nothing is counted.
 //!
+//! Memory is budgeted too, where asked ([`Budget::memory`]): the bytes the computation's
+//! thread holds are counted by [`Counting`] (the binary's global allocator), checked at every
+//! charge, and a computation about to make a large allocation first asks [`reserve`]
+//! whether it fits. Without `Counting` installed only the estimates given to `reserve` count.
+//!
 //! Stopping is by unwinding with a private payload (`std::panic::resume_unwind`, which
 //! runs no panic hook) caught by `run`: the algebra keeps its plain signatures, and no
 //! lock is held where work is charged.
@@ -24,7 +29,8 @@
 //! assert_eq!(large.unwrap().unwrap().num().len(), 15);
 //! ```
 
-use std::cell::RefCell;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::{Cell, RefCell};
 use std::fmt;
 use std::panic::{self, AssertUnwindSafe};
 use std::time::{Duration, Instant};
@@ -36,6 +42,8 @@ pub enum Limit {
     Work,
     /// The deadline (a backstop for work the count does not see).
     Time,
+    /// The memory the computation may hold.
+    Memory,
 }
 
 /// A computation stopped by its budget.
@@ -50,6 +58,7 @@ impl fmt::Display for Exceeded {
         match self.limit {
             Limit::Work => write!(f, "the exact computation exceeded its work budget"),
             Limit::Time => write!(f, "the exact computation exceeded its time budget"),
+            Limit::Memory => write!(f, "the computation exceeded its memory budget"),
         }
     }
 }
@@ -63,12 +72,19 @@ pub struct Budget {
     pub work: u64,
     /// Wall-clock time, when limited.
     pub time: Option<Duration>,
+    /// Bytes the computation may hold at once (beyond what its thread held when it
+    /// started), when limited.
+    pub memory: Option<u64>,
 }
 
 impl Budget {
     /// A budget of work alone.
     pub fn work(work: u64) -> Budget {
-        Budget { work, time: None }
+        Budget {
+            work,
+            time: None,
+            memory: None,
+        }
     }
     /// The same budget with a deadline as well.
     pub fn within(self, time: Duration) -> Budget {
@@ -77,20 +93,76 @@ impl Budget {
             ..self
         }
     }
+    /// The same budget holding at most `bytes` of memory as well.
+    pub fn memory(self, bytes: u64) -> Budget {
+        Budget {
+            memory: Some(bytes),
+            ..self
+        }
+    }
 }
 
-/// How many work units pass between two looks at the clock.
-const CLOCK_EVERY: u64 = 1 << 16;
+/// How many work units pass between two looks at the clock (a few milliseconds of work).
+const CLOCK_EVERY: u64 = 1 << 12;
 
 struct Frame {
     remaining: u64,
     used: u64,
     deadline: Option<Instant>,
     until_clock: u64,
+    /// The most bytes the thread may hold ([`held`]) inside this frame.
+    ceiling: Option<i64>,
 }
 
 thread_local! {
     static FRAMES: RefCell<Vec<Frame>> = const { RefCell::new(Vec::new()) };
+    /// Bytes allocated by this thread and not freed, less what it freed of other threads'.
+    static HELD: Cell<i64> = const { Cell::new(0) };
+}
+
+/// A global allocator: the system's, counting the bytes each thread holds, so that
+/// [`Budget::memory`] sees what a computation allocates. Install it in a binary with
+/// `#[global_allocator] static A: mdof_algebra::budget::Counting = Counting;`.
+pub struct Counting;
+
+fn count(delta: i64) {
+    // a thread being torn down has no count to keep
+    let _ = HELD.try_with(|h| h.set(h.get().wrapping_add(delta)));
+}
+
+// SAFETY: every call is passed on to the system allocator unchanged; only a thread-local
+// counter (no allocation, no destructor) is updated.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let p = System.alloc(layout);
+        if !p.is_null() {
+            count(layout.size() as i64);
+        }
+        p
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        let p = System.alloc_zeroed(layout);
+        if !p.is_null() {
+            count(layout.size() as i64);
+        }
+        p
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        System.dealloc(ptr, layout);
+        count(-(layout.size() as i64));
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let p = System.realloc(ptr, layout, new_size);
+        if !p.is_null() {
+            count(new_size as i64 - layout.size() as i64);
+        }
+        p
+    }
+}
+
+/// The bytes the current thread holds, as [`Counting`] counts them (0 without it).
+pub fn held() -> i64 {
+    HELD.try_with(Cell::get).unwrap_or(0)
 }
 
 /// Runs `f` under `budget` (and under what remains of any enclosing budget): its value,
@@ -106,11 +178,19 @@ pub fn run<T>(budget: Budget, f: impl FnOnce() -> T) -> Result<T, Exceeded> {
             (a, b) => a.or(b),
         };
         let remaining = parent.map_or(budget.work, |p| p.remaining.min(budget.work));
+        let own_ceiling = budget
+            .memory
+            .map(|m| held().saturating_add(i64::try_from(m).unwrap_or(i64::MAX)));
+        let ceiling = match (parent.and_then(|p| p.ceiling), own_ceiling) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
         frames.push(Frame {
             remaining,
             used: 0,
             deadline,
             until_clock: CLOCK_EVERY,
+            ceiling,
         });
     });
     let outcome = panic::catch_unwind(AssertUnwindSafe(f));
@@ -144,6 +224,9 @@ pub fn charge(units: u64) {
         }
         frame.remaining -= units;
         frame.used = frame.used.saturating_add(units);
+        if frame.ceiling.is_some_and(|c| held() > c) {
+            return Some(Limit::Memory);
+        }
         if frame.until_clock > units {
             frame.until_clock -= units;
             return None;
@@ -156,6 +239,69 @@ pub fn charge(units: u64) {
     });
     if let Some(limit) = stop {
         panic::resume_unwind(Box::new(Exceeded { limit }));
+    }
+}
+
+/// Stops the computation, as a spent budget does, when `bytes` more would not fit in the
+/// memory of the innermost budget (or its deadline has passed): called before an allocation
+/// that could be large, with an estimate of its size. Free outside any budget.
+pub fn reserve(bytes: u64) {
+    let over = FRAMES.with(|frames| {
+        let frames = frames.borrow();
+        let wanted = held().saturating_add(i64::try_from(bytes).unwrap_or(i64::MAX));
+        frames
+            .last()
+            .is_some_and(|f| f.ceiling.is_some_and(|c| wanted > c))
+    });
+    if over {
+        panic::resume_unwind(Box::new(Exceeded {
+            limit: Limit::Memory,
+        }));
+    }
+    checkpoint();
+}
+
+/// Stops the computation when the deadline of its budget has passed or its memory is over
+/// the limit, charging no work (so the same input is still cut at the same place): for
+/// loops of floating-point work, called once per pass of a few microseconds or more. Free
+/// outside any budget.
+pub fn checkpoint() {
+    let stop = FRAMES.with(|frames| {
+        let frames = frames.borrow();
+        let frame = frames.last()?;
+        if frame.ceiling.is_some_and(|c| held() > c) {
+            return Some(Limit::Memory);
+        }
+        match frame.deadline {
+            Some(d) if Instant::now() >= d => Some(Limit::Time),
+            _ => None,
+        }
+    });
+    if let Some(limit) = stop {
+        panic::resume_unwind(Box::new(Exceeded { limit }));
+    }
+}
+
+/// Whether a computation under a budget would be stopped by it now (its deadline passed or
+/// its memory over the limit), without stopping it: for work that must end cleanly at its
+/// own pace. False outside any budget.
+pub fn spent() -> bool {
+    FRAMES.with(|frames| {
+        let frames = frames.borrow();
+        frames.last().is_some_and(|f| {
+            f.remaining == 0
+                || f.ceiling.is_some_and(|c| held() > c)
+                || f.deadline.is_some_and(|d| Instant::now() >= d)
+        })
+    })
+}
+
+/// Passes a limit reached by an inner budget on to the enclosing one, for work that absorbs
+/// its own work limit but not the deadline or the memory of the whole: stops the enclosing
+/// computation with `e`. Outside any budget nothing happens.
+pub fn pass_on(e: Exceeded) {
+    if FRAMES.with(|frames| !frames.borrow().is_empty()) {
+        panic::resume_unwind(Box::new(e));
     }
 }
 
@@ -213,6 +359,30 @@ mod tests {
             charge(1);
         });
         assert_eq!(r, Err(Exceeded { limit: Limit::Time }));
+    }
+
+    #[test]
+    fn memory_is_budgeted_by_estimates() {
+        let r = run(Budget::work(u64::MAX).memory(1 << 20), || reserve(1 << 30));
+        assert_eq!(
+            r,
+            Err(Exceeded {
+                limit: Limit::Memory
+            })
+        );
+        let r = run(Budget::work(u64::MAX).memory(1 << 30), || reserve(1 << 20));
+        assert_eq!(r, Ok(()));
+        // the inner budget has no more than the outer one
+        let r = run(Budget::work(u64::MAX).memory(1 << 20), || {
+            run(Budget::work(10).memory(1 << 40), || reserve(1 << 30))
+        });
+        assert_eq!(
+            r,
+            Ok(Err(Exceeded {
+                limit: Limit::Memory
+            }))
+        );
+        reserve(u64::MAX);
     }
 
     #[test]

@@ -117,6 +117,23 @@ fn too_large(e: &Expr) -> ExprError {
     .with_help("introduce a parameter for a repeated sub-expression, or lower the powers")
 }
 
+/// An upper bound on the terms of the numerator or denominator of `base^n`: a polynomial of
+/// t terms to the n-th power has at most t^n terms and at most C(n + t - 1, t - 1), the
+/// number of ways to share the power among the terms ((a + 1)^20 has 21).
+fn power_terms(base: &RatFunc, n: u64) -> f64 {
+    let t = base.num().len().max(base.den().len()).max(1) as f64;
+    let naive = t.powi(n.min(64) as i32);
+    // C(n + t - 1, t - 1) = prod_{i=1}^{t-1} (n + i) / i, in floating point
+    let mut shared = 1.0f64;
+    for i in 1..(t as u64) {
+        shared *= (n + i) as f64 / i as f64;
+        if shared > naive {
+            break;
+        }
+    }
+    naive.min(shared)
+}
+
 fn guard_product(x: &RatFunc, y: &RatFunc, e: &Expr) -> Result<(), ExprError> {
     let size = |f: &RatFunc| f.num().len().max(f.den().len()) as f64;
     if size(x) * size(y) > MAX_TERMS as f64 * 4.0 {
@@ -152,8 +169,7 @@ fn power(base: &RatFunc, exponent: &RatFunc, e: &Expr, b: &Expr) -> Result<RatFu
                 format!("the exponent is larger than {MAX_EXPONENT}"),
             )
         })?;
-    let size = base.num().len().max(base.den().len()) as f64;
-    if size.powi(n.unsigned_abs().min(64) as i32) > MAX_TERMS as f64 * 4.0 {
+    if power_terms(base, n.unsigned_abs()) > MAX_TERMS as f64 * 4.0 {
         return Err(too_large(e));
     }
     let root = if half {

@@ -2,8 +2,11 @@
 //! positive value of its parameters, proven exactly: over a common monomial denominator the
 //! matrix is a sum of monomials times rational matrices, and it is semi-definite when each
 //! of those is (decided by symmetric elimination in the rationals). Symbols are positive, as
-//! the physical parameters they stand for.
+//! the physical parameters they stand for. The parts are kept sparse and each decided on the
+//! coordinates it touches; the work is charged to a budget of its own, past which the
+//! answer is `Unknown`.
 
+use mdof_algebra::budget::{self, Budget, Limit};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::poly::{Monomial, Poly, Q};
 use std::collections::BTreeMap;
@@ -21,13 +24,18 @@ pub enum Definiteness {
     Unknown,
 }
 
+/// The work of deciding one matrix, in the units of `mdof_algebra::budget`: past it the
+/// definiteness is not decided ([`Definiteness::Unknown`]), never an error.
+const WORK: u64 = 2_000_000;
+
 /// (semi-definite, definite) of a symmetric rational matrix, by elimination with the
-/// largest positive diagonal pivot.
+/// largest positive diagonal pivot; each update charges the budget.
 fn rational_definiteness(mut a: Vec<Vec<Q>>) -> (bool, bool) {
     let n = a.len();
     let mut remaining: Vec<usize> = (0..n).collect();
     let mut pivots = 0;
     while !remaining.is_empty() {
+        budget::charge(remaining.len() as u64);
         let pivot = remaining
             .iter()
             .copied()
@@ -48,6 +56,10 @@ fn rational_definiteness(mut a: Vec<Vec<Q>>) -> (bool, bool) {
             }
             let f = &a[i][p] * &d.recip();
             for &j in &remaining {
+                if a[p][j].is_zero() {
+                    continue;
+                }
+                budget::charge(1);
                 let delta = &f * &a[p][j];
                 a[i][j] = &a[i][j] - &delta;
             }
@@ -57,33 +69,78 @@ fn rational_definiteness(mut a: Vec<Vec<Q>>) -> (bool, bool) {
     (true, pivots == n)
 }
 
+/// One monomial's part of a matrix: its entries, sparse (a chain's spring touches two
+/// coordinates of many).
+type Part = BTreeMap<(usize, usize), Q>;
+
+/// The principal sub-matrix of a part on the coordinates it touches, dense: the part is
+/// semi-definite exactly when this is (its other rows and columns are zero).
+fn touched(part: &Part) -> Vec<Vec<Q>> {
+    let mut index: Vec<usize> = part.keys().flat_map(|&(i, j)| [i, j]).collect();
+    index.sort_unstable();
+    index.dedup();
+    reserve_dense(index.len());
+    let at = |i: usize| index.binary_search(&i).unwrap_or(0);
+    let mut a = vec![vec![Q::zero(); index.len()]; index.len()];
+    for (&(i, j), c) in part {
+        a[at(i)][at(j)] = c.clone();
+    }
+    a
+}
+
+/// Ask the budget for the memory of a dense n x n rational matrix (before it is made).
+fn reserve_dense(n: usize) {
+    let bytes = (n as u64)
+        .saturating_mul(n as u64)
+        .saturating_mul(std::mem::size_of::<Q>() as u64 + 16);
+    budget::reserve(bytes);
+}
+
+/// Whether a symmetric matrix of the parameters is positive (semi-)definite for every
+/// positive value of them, within its own work budget (`Unknown` past it; the deadline and
+/// the memory of the whole analysis stop it as any exact stage).
 pub(crate) fn classify(m: &Matrix) -> Definiteness {
-    let n = m.rows();
+    match budget::run(Budget::work(WORK), || decide(m)) {
+        Ok(d) => d,
+        Err(e) => {
+            if e.limit != Limit::Work {
+                budget::pass_on(e);
+            }
+            Definiteness::Unknown
+        }
+    }
+}
+
+/// The matrix split by monomial of a common monomial denominator; None when that does not
+/// exist or a term is not a product of positive symbols.
+fn parts(m: &Matrix) -> Option<BTreeMap<Vec<(String, u32)>, Part>> {
     let entries = m.to_rows();
     // a common denominator that is a positive monomial, to multiply through
     let mut scale = Poly::term(Monomial::one(), Q::one());
     for e in entries.iter().flatten() {
         let d = e.den();
         if !d.is_monomial() || d.terms()[0].1.is_negative() {
-            return Definiteness::Unknown;
+            return None;
         }
         if scale.exact_div(d).is_none() {
             scale = scale.mul(d);
         }
     }
-    let mut parts: BTreeMap<Vec<(String, u32)>, Vec<Vec<Q>>> = BTreeMap::new();
+    let mut parts: BTreeMap<Vec<(String, u32)>, Part> = BTreeMap::new();
     for (i, row) in entries.iter().enumerate() {
         for (j, e) in row.iter().enumerate() {
-            let Some(top) = e.num().mul(&scale).exact_div(e.den()) else {
-                return Definiteness::Unknown;
-            };
+            if e.is_zero() {
+                continue;
+            }
+            let top = e.num().mul(&scale).exact_div(e.den())?;
             for (mono, c) in top.terms() {
+                budget::charge(1);
                 if mono
                     .pairs()
                     .iter()
                     .any(|(v, _)| v.is_kernel() || v.is_numeric())
                 {
-                    return Definiteness::Unknown;
+                    return None;
                 }
                 let key: Vec<(String, u32)> = mono
                     .pairs()
@@ -95,23 +152,29 @@ pub(crate) fn classify(m: &Matrix) -> Definiteness {
                         )
                     })
                     .collect();
-                let part = parts
-                    .entry(key)
-                    .or_insert_with(|| vec![vec![Q::zero(); n]; n]);
-                part[i][j] = c.clone();
+                parts.entry(key).or_default().insert((i, j), c.clone());
             }
         }
     }
+    Some(parts)
+}
+
+fn decide(m: &Matrix) -> Definiteness {
+    let n = m.rows();
+    let Some(parts) = parts(m) else {
+        return Definiteness::Unknown;
+    };
     if parts.is_empty() {
         return Definiteness::Semidefinite;
     }
     let single = parts.len() == 1;
+    reserve_dense(n);
     let mut sum = vec![vec![Q::zero(); n]; n];
-    for (_, a) in parts {
-        for (s, x) in sum.iter_mut().flatten().zip(a.iter().flatten()) {
-            *s = &*s + x;
+    for (_, part) in parts {
+        for (&(i, j), x) in &part {
+            sum[i][j] = &sum[i][j] + x;
         }
-        if !rational_definiteness(a).0 {
+        if !rational_definiteness(touched(&part)).0 {
             return if single {
                 Definiteness::Indefinite
             } else {

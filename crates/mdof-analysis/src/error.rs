@@ -2,6 +2,7 @@
 //! matrix that is singular or not positive definite, or a numeric failure. Converted to a
 //! `Diagnostic` (file, line, column, key, help) for the user.
 
+use mdof_algebra::budget::Limit;
 use mdof_input::diagnostic::{Cause, Diagnostic, Source};
 use mdof_input::schema::Loc;
 use mdof_model::modal::eigen::ModalError;
@@ -30,6 +31,8 @@ pub(crate) enum Kind {
     TooLarge {
         what: &'static str,
         at: Loc,
+        /// Which limit it reached.
+        limit: Limit,
     },
     /// The sparse solution of a model given by files failed.
     Sparse {
@@ -75,7 +78,25 @@ impl fmt::Display for Kind {
             Kind::Numeric { error, .. } => write!(f, "the numeric eigen-solution failed: {error}"),
             Kind::Sparse { error, .. } => write!(f, "the sparse eigen-solution failed: {error}"),
             Kind::NegativeDamping { .. } => write!(f, "the damping is negative: the dissipation function (or damping matrix) is not positive semi-definite, so some motion would gain energy"),
-            Kind::TooLarge { what, .. } => write!(f, "{what} exceeds the exact layer's work budget"),
+            Kind::TooLarge {
+                what,
+                limit: Limit::Work,
+                ..
+            } => write!(f, "{what} exceeds the exact layer's work budget"),
+            Kind::TooLarge {
+                what,
+                limit: Limit::Time,
+                ..
+            } => write!(f, "{what} takes longer than its time budget"),
+            Kind::TooLarge {
+                what,
+                limit: Limit::Memory,
+                ..
+            } => write!(
+                f,
+                "{what} needs more memory than an analysis may hold ({} MiB)",
+                crate::budgets::MEMORY_BYTES >> 20
+            ),
         }
     }
 }
@@ -89,6 +110,7 @@ impl Cause for Kind {
             Kind::MassNotPositiveDefinite { .. } => "kinetic energy must be positive for every motion: check the signs and values of the masses and inertias".into(),
             Kind::Numeric { .. } => "check that every parameter value is a finite number of a sensible size".into(),
             Kind::NegativeDamping { .. } => "check the signs of the dampers; for a self-excited system with negative damping on purpose, write allow_negative_damping = true under [solve]".into(),
+            Kind::TooLarge { limit: Limit::Memory, .. } => "the model is too large to hold in memory as exact matrices: give parameter values, fewer coordinates, or give a large model's matrices as Matrix Market files ({ file = \"K.mtx\" })".into(),
             Kind::TooLarge { .. } => "the expressions are too large to work exactly in seconds: give parameter values, fewer distinct symbols, lower powers, or the matrices in numbers".into(),
             Kind::Sparse { error, .. } => match error {
                 ModalError::SingularShift => "move [solve] shift away from the natural frequency (or leave it out for the lowest modes)".into(),

@@ -115,17 +115,19 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Error> {
         return sparse::analyse(problem).map(|s| Analysis::Sparse(Box::new(s)));
     }
     let total = Budget::work(budgets::TOTAL)
-        .within(std::time::Duration::from_secs(budgets::DEADLINE_SECONDS));
+        .within(std::time::Duration::from_secs(budgets::DEADLINE_SECONDS))
+        .memory(budgets::MEMORY_BYTES);
     let at = mass_loc(&problem);
     let source = problem.source.clone();
     budget::run(total, move || {
         lumped::analyse(problem).map(|l| Analysis::Lumped(Box::new(l)))
     })
-    .unwrap_or_else(|_| {
+    .unwrap_or_else(|e| {
         Err(Error::new(
             Kind::TooLarge {
                 what: "the exact work of this analysis",
                 at,
+                limit: e.limit,
             },
             source,
         ))

@@ -119,6 +119,9 @@ pub mod budgets {
     pub(crate) const TOTAL: u64 = 10_000_000;
     /// The backstop deadline of the whole analysis, in seconds.
     pub(crate) const DEADLINE_SECONDS: u64 = 20;
+    /// The memory the whole analysis may hold: 2 GiB, under the address space of a command
+    /// (3 GiB) with room for the program, the problem and the report.
+    pub(crate) const MEMORY_BYTES: u64 = 2 << 30;
 }
 
 /// A polynomial in lambda, expanded, and its factors where it was factored.
@@ -249,12 +252,13 @@ pub(crate) fn analyse(problem: Problem) -> Result<Lumped, Error> {
 fn derive(problem: &Problem) -> Result<LinearSystem, Error> {
     let system = match budget::run(Budget::work(budgets::DERIVATION), || linear_system(problem)) {
         Ok(s) => s.map_err(|e| fail(problem, Kind::Mechanics(e)))?,
-        Err(_) => {
+        Err(e) => {
             return Err(fail(
                 problem,
                 Kind::TooLarge {
                     what: "deriving the equations of motion exactly",
                     at: mass_loc(problem),
+                    limit: e.limit,
                 },
             ))
         }

@@ -150,8 +150,15 @@ pub(crate) fn check_input_file(path: &Path, kind: FileKind) -> Result<(), (Strin
         return Err((format!("`{shown}` is a folder, not {}", kind.what), help));
     }
     if !meta.is_file() {
+        let link = std::fs::read_link(path)
+            .map(|to| format!(" (a link to `{}`)", printable(&to.display().to_string())))
+            .unwrap_or_default();
         return Err((
-            format!("`{shown}` is {}, not {}", file_type_name(&meta), kind.what),
+            format!(
+                "`{shown}`{link} is {}, not {}",
+                file_type_name(&meta),
+                kind.what
+            ),
             format!(
                 "mdof reads {} from a regular file (.toml); save the text to a file first",
                 kind.what
@@ -269,31 +276,68 @@ fn char_floor(text: &str, offset: usize) -> usize {
 }
 
 /// A character as a diagnostic shows it: control characters as their Control Pictures
-/// (`␀`, `␛`), tabs as spaces, C1 controls and the bidirectional overrides as `�`, so
-/// nothing from a file can move the cursor, colour the terminal or reorder the line.
-/// One character for one, so carets stay aligned.
-fn printable_char(c: char) -> char {
+/// (`␀`, `␛`), tabs as spaces, and the characters that show nothing or change how a line
+/// shows (C1 controls, zero-width spaces and joiners, the bidirectional overrides and
+/// isolates, the byte-order mark, variation selectors, tags) escaped as `\u{200b}`, so
+/// nothing from a file can move the cursor, colour the terminal, reorder the line or hide
+/// in it.
+fn push_printable(out: &mut String, c: char) {
     match c {
-        '\t' => ' ',
-        '\u{0}'..='\u{1f}' => char::from_u32(0x2400 + c as u32).unwrap_or('\u{FFFD}'),
-        '\u{7f}' => '\u{2421}',
-        '\u{80}'..='\u{9f}'
-        | '\u{200e}'
-        | '\u{200f}'
-        | '\u{202a}'..='\u{202e}'
-        | '\u{2066}'..='\u{2069}' => '\u{FFFD}',
-        c => c,
+        '\t' => out.push(' '),
+        '\u{0}'..='\u{1f}' => out.push(char::from_u32(0x2400 + c as u32).unwrap_or('\u{FFFD}')),
+        '\u{7f}' => out.push('\u{2421}'),
+        c if invisible(c) => out.push_str(&format!("\\u{{{:x}}}", c as u32)),
+        c => out.push(c),
     }
 }
 
-/// Text from a file or the command line as a diagnostic may print it (see `printable_char`).
+/// How many columns a character takes once printable (an escape is wider than one).
+fn printable_width(c: char) -> usize {
+    if invisible(c) {
+        format!("\\u{{{:x}}}", c as u32).chars().count()
+    } else {
+        1
+    }
+}
+
+/// Characters that show nothing, or change how the rest of a line shows.
+fn invisible(c: char) -> bool {
+    matches!(c,
+        '\u{80}'..='\u{9f}'
+        | '\u{ad}'
+        | '\u{34f}'
+        | '\u{61c}'
+        | '\u{115f}'..='\u{1160}'
+        | '\u{17b4}'..='\u{17b5}'
+        | '\u{180b}'..='\u{180f}'
+        | '\u{200b}'..='\u{200f}'
+        | '\u{2028}'..='\u{202e}'
+        | '\u{2060}'..='\u{206f}'
+        | '\u{3164}'
+        | '\u{fe00}'..='\u{fe0f}'
+        | '\u{feff}'
+        | '\u{ffa0}'
+        | '\u{fff9}'..='\u{fffb}'
+        | '\u{1d173}'..='\u{1d17a}'
+        | '\u{e0000}'..='\u{e0fff}'
+    )
+}
+
+/// Text from a file or the command line as a diagnostic may print it (see `push_printable`).
 pub fn printable(s: &str) -> String {
-    s.chars().map(printable_char).collect()
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        push_printable(&mut out, c);
+    }
+    out
 }
 
 /// At most `max` characters of `s`, printable, with `…` when cut.
 fn shortened(s: &str, max: usize) -> String {
-    let mut out: String = s.chars().take(max).map(printable_char).collect();
+    let mut out = String::new();
+    for c in s.chars().take(max) {
+        push_printable(&mut out, c);
+    }
     if s.chars().nth(max).is_some() {
         out.push('…');
     }
@@ -403,7 +447,11 @@ impl fmt::Display for Diagnostic {
                     .chars()
                     .collect();
                 let col0 = (col - 1).min(chars.len());
-                let width = text[start..end].chars().count().max(1);
+                let width: usize = text[start..end]
+                    .chars()
+                    .map(printable_width)
+                    .sum::<usize>()
+                    .max(1);
                 // a window of the line around the column, so a long line stays on screen
                 let from = if col0 > SNIPPET_WIDTH / 2 {
                     col0 - SNIPPET_WIDTH / 4
@@ -411,9 +459,12 @@ impl fmt::Display for Diagnostic {
                     0
                 };
                 let to = (from + SNIPPET_WIDTH).min(chars.len());
-                let mut shown: String =
-                    chars[from..to].iter().map(|&c| printable_char(c)).collect();
-                let mut caret_at = col0 - from;
+                let mut shown = String::new();
+                for &c in &chars[from..to] {
+                    push_printable(&mut shown, c);
+                }
+                let mut caret_at: usize =
+                    chars[from..col0].iter().map(|&c| printable_width(c)).sum();
                 if from > 0 {
                     shown.insert(0, '…');
                     caret_at += 1;
@@ -421,7 +472,8 @@ impl fmt::Display for Diagnostic {
                 if to < chars.len() {
                     shown.push('…');
                 }
-                let width = width.min(to.saturating_sub(col0).max(1));
+                let rest: usize = chars[col0..to].iter().map(|&c| printable_width(c)).sum();
+                let width = width.min(rest.max(1));
                 let gutter = line.to_string().len();
                 writeln!(f, "{:gutter$} |", "")?;
                 writeln!(f, "{line} | {shown}")?;

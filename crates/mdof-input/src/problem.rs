@@ -114,8 +114,9 @@ impl Problem {
     /// chain changed since that no longer resolves keeps the parameters it names.
     pub fn exact_values(&self) -> HashMap<Var, RatFunc> {
         let mut out = HashMap::new();
+        let index = self.definitions();
         for p in &self.parameters {
-            if p.value.is_some() && self.resolve_value(p.var, &mut out).is_err() {
+            if p.value.is_some() && self.resolve_value(p.var, &index, &mut out).is_err() {
                 out.insert(p.var, RatFunc::var(p.var));
             }
         }
@@ -127,12 +128,13 @@ impl Problem {
     /// large, with what went wrong.
     pub(crate) fn resolve_values(&self) -> Result<HashMap<Var, RatFunc>, (&Parameter, ChainError)> {
         let mut out = HashMap::new();
+        let index = self.definitions();
         for p in &self.parameters {
             if p.value.is_none() {
                 continue;
             }
             match mdof_algebra::budget::run(super::expression_budget(), || {
-                self.resolve_value(p.var, &mut out)
+                self.resolve_value(p.var, &index, &mut out)
             }) {
                 Ok(Ok(_)) => {}
                 Ok(Err(culprit)) => {
@@ -149,30 +151,31 @@ impl Problem {
         Ok(out)
     }
 
+    /// The parameters by their symbol, so that a chain is followed in linear time.
+    fn definitions(&self) -> HashMap<Var, &Parameter> {
+        self.parameters.iter().map(|p| (p.var, p)).collect()
+    }
+
     /// v's value with its chain resolved (memoised in `out`); the parameter whose
     /// definition a substitution makes divide by zero.
-    fn resolve_value(&self, v: Var, out: &mut HashMap<Var, RatFunc>) -> Result<RatFunc, Var> {
+    fn resolve_value(
+        &self,
+        v: Var,
+        index: &HashMap<Var, &Parameter>,
+        out: &mut HashMap<Var, RatFunc>,
+    ) -> Result<RatFunc, Var> {
         if let Some(x) = out.get(&v) {
             return Ok(x.clone());
         }
-        let Some(def) = self
-            .parameters
-            .iter()
-            .find(|p| p.var == v)
-            .and_then(|p| p.value.as_ref())
-        else {
+        let Some(def) = index.get(&v).and_then(|p| p.value.as_ref()) else {
             return Ok(RatFunc::var(v));
         };
         // a chain that comes back to v (refused when the file is read) stays symbolic
         out.insert(v, RatFunc::var(v));
         let mut subs = HashMap::new();
         for s in def.value.symbols() {
-            if self
-                .parameters
-                .iter()
-                .any(|p| p.var == s && p.value.is_some())
-            {
-                subs.insert(s, self.resolve_value(s, out)?);
+            if index.get(&s).is_some_and(|p| p.value.is_some()) {
+                subs.insert(s, self.resolve_value(s, index, out)?);
             }
         }
         let value = calculus::try_substitute(&def.value, &subs).ok_or(v)?;
@@ -210,12 +213,7 @@ impl Reader<'_> {
         self.one_system(doc)?;
         let matrices = get("matrices").or(get("beam"));
         let coordinates = self.coordinates(get("coordinates"), matrices)?;
-        let mut symbols = Symbols {
-            coordinates: coordinates.iter().map(|c| c.name.clone()).collect(),
-            declared: Vec::new(),
-            implicit: Vec::new(),
-            moving: Vec::new(),
-        };
+        let mut symbols = Symbols::new(coordinates.iter().map(|c| c.name.clone()).collect());
         let mut parameters = self.parameters(get("parameters"), &mut symbols)?;
         symbols.moving = super::response::moving_names(doc, &symbols);
         let forces = self.forces(get("forces"), &coordinates, &mut symbols)?;
@@ -627,7 +625,7 @@ impl Reader<'_> {
                     )
                     .help("rename the parameter or remove it from [parameters]"));
             }
-            symbols.declared.push(name.to_string());
+            symbols.declare(name);
         }
         let mut out = Vec::new();
         for (k, v) in entries {
@@ -1153,6 +1151,17 @@ impl Reader<'_> {
                                 )
                                 .help("write it in rev/min, rpm, Hz or rad/s, e.g. \"1800 rpm\""));
                         }
+                    }
+                    // a number is checked here; a speed in the parameters at the analysis
+                    let value = e.value.eval_f64(&|_| None);
+                    if let Some(problem) = value.and_then(units::frequency_out_of_range) {
+                        return Err(self
+                            .err(
+                                format!("the operating speed `{}` {problem}", e.text),
+                                v.span(),
+                                &key,
+                            )
+                            .help(units::FREQUENCY_RANGE_HELP));
                     }
                     options.operating_speed = Some(Speed {
                         text: e.text.clone(),

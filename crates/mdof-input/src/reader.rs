@@ -105,6 +105,28 @@ pub(super) struct Symbols {
     /// Base-motion parameters (`[response] inputs`): their velocities may appear in the
     /// kinetic energy and the dissipation function.
     pub(super) moving: Vec<String>,
+    /// The names of `declared` and `implicit`, so that a name is looked up in constant time
+    /// (a file may declare tens of thousands).
+    pub(super) names: std::collections::HashSet<String>,
+}
+
+impl Symbols {
+    /// The symbols of the given coordinates, nothing declared yet.
+    pub(super) fn new(coordinates: Vec<String>) -> Symbols {
+        Symbols {
+            coordinates,
+            declared: Vec::new(),
+            implicit: Vec::new(),
+            moving: Vec::new(),
+            names: std::collections::HashSet::new(),
+        }
+    }
+
+    /// A parameter declared under `[parameters]`.
+    pub(super) fn declare(&mut self, name: &str) {
+        self.declared.push(name.to_string());
+        self.names.insert(name.to_string());
+    }
 }
 
 impl Reader<'_> {
@@ -529,7 +551,7 @@ fn resolve_symbol(
                 .with_help("time enters through generalised forces in [forces]"),
         );
     }
-    if symbols.declared.iter().any(|d| d == name) || symbols.implicit.iter().any(|d| d == name) {
+    if symbols.names.contains(name) {
         return Ok(Var::symbol(name));
     }
     let known = symbols
@@ -547,6 +569,7 @@ fn resolve_symbol(
             );
         }
         symbols.implicit.push(name.to_string());
+        symbols.names.insert(name.to_string());
         return Ok(Var::symbol(name));
     }
     let suggestion = closest(name, known)

@@ -503,14 +503,14 @@ impl Reader<'_> {
                 .help(help));
         }
         let value = e.value.eval_f64(&|_| None).unwrap_or(f64::NAN);
-        if !(value.is_finite() && value >= 0.0) {
+        if let Some(problem) = units::frequency_out_of_range(value) {
             return Err(self
                 .err(
-                    format!("the frequency `{}` is negative", e.text),
+                    format!("the frequency `{}` {problem}", e.text),
                     e.loc.span.clone(),
                     key,
                 )
-                .help("frequencies are positive (or 0 for the static response)"));
+                .help(units::FREQUENCY_RANGE_HELP));
         }
         let hz = unit.as_deref().is_some_and(|u| u.trim().ends_with("Hz"));
         Ok((e.value, hz))

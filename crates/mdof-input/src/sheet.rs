@@ -368,6 +368,8 @@ fn check_problem_path(path: &Path, sheet: Option<&Path>) -> Result<(), (String, 
         p.extension()
             .is_some_and(|x| x.eq_ignore_ascii_case("toml"))
     };
+    // what the path is comes first: a link to a device is not a file at all
+    check_input_file(path, PROBLEM_FILE)?;
     let real = std::fs::canonicalize(path).ok();
     if !is_toml(path) || real.as_deref().is_some_and(|r| !is_toml(r)) {
         return Err((

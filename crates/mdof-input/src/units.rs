@@ -243,6 +243,42 @@ pub(crate) const KNOWN_UNITS: &str =
     "kg, g, t, m, mm, cm, s, N, kN, N m, N/m, kN/m, N s/m, N m/rad, Pa, MPa, GPa, \
      kg m^2, rad, deg, rev, Hz, rad/s, 1/s, rpm, rev/min";
 
+/// The highest frequency or speed mdof takes, in rad/s (about 160 MHz): far above any
+/// mechanical vibration, and low enough that the powers of omega in a frequency equation
+/// and a response stay within floating point.
+pub const MAX_RAD_PER_S: f64 = 1e9;
+/// The lowest frequency or speed above 0 mdof takes, in rad/s.
+pub const MIN_RAD_PER_S: f64 = 1e-9;
+
+/// What to do about a frequency out of range.
+pub const FREQUENCY_RANGE_HELP: &str = "frequencies and speeds are 0 or between 1e-9 and 1e9 rad/s (about 1.6e-10 Hz to 160 MHz): check the number and its unit";
+
+/// Why a frequency or speed in rad/s is outside what mdof takes (`is negative`, ...), None
+/// when it is 0 or in [`MIN_RAD_PER_S`, `MAX_RAD_PER_S`].
+pub fn frequency_out_of_range(rad_per_s: f64) -> Option<String> {
+    let w = rad_per_s;
+    if w.is_nan() {
+        Some("is not a number".into())
+    } else if w < 0.0 {
+        Some("is negative".into())
+    } else if w.is_infinite() {
+        Some(
+            "is beyond floating point, far above the highest frequency mdof takes (1e9 rad/s)"
+                .into(),
+        )
+    } else if w > MAX_RAD_PER_S {
+        Some(format!(
+            "is {w:.3e} rad/s, above the highest frequency mdof takes (1e9 rad/s)"
+        ))
+    } else if w > 0.0 && w < MIN_RAD_PER_S {
+        Some(format!(
+            "is {w:.3e} rad/s, below the lowest frequency above 0 mdof takes (1e-9 rad/s)"
+        ))
+    } else {
+        None
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -384,6 +384,9 @@ impl Reader<'_> {
                         .help(example));
                 }
                 let mut out: Vec<Choice> = Vec::new();
+                // each value's place in `out`, so that a repeat is found in constant time
+                let mut seen: std::collections::HashMap<RatFunc, usize> =
+                    std::collections::HashMap::new();
                 for (i, v) in items.iter().enumerate() {
                     let read = self.read_value(v, &format!("{key}[{i}]"), p)?;
                     self.allowed(&read, p)?;
@@ -392,7 +395,7 @@ impl Reader<'_> {
                         DeValue::String(s) => s.to_string(),
                         _ => text,
                     };
-                    if let Some(j) = out.iter().position(|c| c.value == read.value) {
+                    if let Some(&j) = seen.get(&read.value) {
                         return Err(self
                             .err(
                                 format!("`{text}` is the value `{}` again", out[j].text),
@@ -401,6 +404,7 @@ impl Reader<'_> {
                             )
                             .help("list each value once: variants differ in their values"));
                     }
+                    seen.insert(read.value.clone(), out.len());
                     out.push(Choice {
                         text,
                         value: read.value,
@@ -421,12 +425,7 @@ impl Reader<'_> {
     /// One quantity of a range or a list: a number (with a unit when the parameter has one)
     /// whose unit has the parameter's dimension.
     fn read_value(&self, item: &DeItem, key: &str, p: &Parameter) -> Result<Read, Diagnostic> {
-        let mut symbols = Symbols {
-            coordinates: Vec::new(),
-            declared: Vec::new(),
-            implicit: Vec::new(),
-            moving: Vec::new(),
-        };
+        let mut symbols = Symbols::new(Vec::new());
         let unit_help = match &p.unit {
             Some(u) => format!(
                 "write it as a number and a unit like `{}`'s, e.g. \"2 {u}\"",

@@ -1,10 +1,13 @@
 //! The work behind the endpoints, run on a worker: marking an answer file against a served
 //! problem (`mdof check`), and solving a posted problem file (`mdof solve`), each under the
-//! wall-clock budget as well as the exact layer's work budgets.
+//! wall-clock budget and the memory share of a request as well as the exact layer's work
+//! budgets: parsing, analysing and writing the solution all stop when the budget is spent,
+//! so the worker is free again within a moment of the deadline.
 
 use super::problems::{analyse_within, matrix_files, plausible, Library, NameError};
 use super::reply::Failure;
-use mdof_algebra::budget::{self, Budget};
+use super::Options;
+use mdof_algebra::budget::{self, Budget, Limit};
 use mdof_analysis::Analysis;
 use mdof_check::answers::{AnswerFile, ANSWER_FILE};
 use mdof_check::{check, Report};
@@ -12,7 +15,7 @@ use mdof_input::diagnostic::{printable, Diagnostic, Source, PROBLEM_FILE};
 use mdof_input::Problem;
 use mdof_report::document;
 use mdof_report::steps::Context;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// The name a posted answer file gives a posted problem, for messages.
 const ANSWERS_NAME: &str = "answers.toml";
@@ -32,7 +35,7 @@ pub(crate) fn mark(
     library: &Library,
     text: Vec<u8>,
     against: Against,
-    wall: Duration,
+    options: &Options,
 ) -> Result<Report, Failure> {
     let started = Instant::now();
     let source =
@@ -60,22 +63,43 @@ pub(crate) fn mark(
         Against::Named => problem_name(&file)?,
     };
     let loaded = library.load(&name)?;
-    let analysis = loaded.analysis(wall)?;
+    let analysis = loaded.analysis(options)?;
     let Some(lumped) = analysis.lumped() else {
         return Err(Failure::input(&Diagnostic::new(format!(
             "`{name}` is a model given by Matrix Market files: it has numbers only, no exact answers to mark"
         ))));
     };
-    let left = wall.saturating_sub(started.elapsed());
-    budget::run(Budget::work(u64::MAX).within(left), || {
+    within(options, started, "marking this answer file", || {
         check(lumped, &file, None)
     })
-    .map_err(|_| {
-        Failure::over_budget(
-            &Diagnostic::new("marking this answer file exceeded the time budget"),
-            wall,
-        )
-    })
+}
+
+/// `f` run under what is left of a request's budget (its deadline `options.budget` after
+/// `started`, and its memory share); a 422 saying that `what` exceeded it when it stops.
+pub(crate) fn within<T>(
+    options: &Options,
+    started: Instant,
+    what: &str,
+    f: impl FnOnce() -> T,
+) -> Result<T, Failure> {
+    let left = options.budget.saturating_sub(started.elapsed());
+    let share = Budget::work(u64::MAX).within(left).memory(options.memory);
+    budget::run(share, f).map_err(|e| over(options, what, e.limit))
+}
+
+/// The 422 of work over the budget of a request.
+pub(crate) fn over(options: &Options, what: &str, limit: Limit) -> Failure {
+    let message = match limit {
+        Limit::Memory => format!(
+            "{what} needs more than the {} MiB of memory a request may use",
+            options.memory >> 20
+        ),
+        Limit::Time | Limit::Work => format!(
+            "{what} exceeded the time budget of {} s",
+            super::reply::seconds(options.budget)
+        ),
+    };
+    Failure::over_budget(&Diagnostic::new(message), options.budget)
 }
 
 /// The served problem an answer file names: its `problem`, a name of the folder (with or
@@ -101,8 +125,23 @@ fn problem_name(file: &AnswerFile) -> Result<String, Failure> {
     Ok(name.to_string())
 }
 
-/// A posted problem file's text solved within `wall`.
-pub(crate) fn solve(text: Vec<u8>, wall: Duration) -> Result<Analysis, Failure> {
+/// A posted problem file's text read and solved within the budget of a request (from
+/// `started`), and what `then` makes of the analysis within what is left of it.
+pub(crate) fn solve<T>(
+    text: Vec<u8>,
+    options: &Options,
+    then: impl FnOnce(&Analysis) -> T,
+) -> Result<T, Failure> {
+    let started = Instant::now();
+    let problem = within(options, started, "reading this problem file", || {
+        parse(text)
+    })??;
+    let analysis = analyse_within(problem, options, started)?;
+    within(options, started, "writing the solution", || then(&analysis))
+}
+
+/// A posted problem file's text read (no file it names is read).
+fn parse(text: Vec<u8>) -> Result<Problem, Failure> {
     let source =
         Source::from_bytes(PROBLEM_NAME, text, PROBLEM_FILE).map_err(|d| Failure::input(&d))?;
     // a posted problem may not make the server read a file
@@ -114,8 +153,7 @@ pub(crate) fn solve(text: Vec<u8>, wall: Duration) -> Result<Analysis, Failure> 
                 .help("give the matrices in the file (mass = [[...]]), or solve a model given by files with `mdof solve`"),
         ));
     }
-    let problem = Problem::parse(source).map_err(|d| Failure::input(&d))?;
-    analyse_within(problem, wall)
+    Problem::parse(source).map_err(|d| Failure::input(&d))
 }
 
 /// The `mdof.solution/2` JSON of an analysis, as `mdof solve --format json` writes it.

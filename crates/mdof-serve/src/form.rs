@@ -1,6 +1,8 @@
 //! Percent-decoding of request paths and of the `application/x-www-form-urlencoded`
 //! bodies of the pages' forms.
 
+use super::reply::Failure;
+
 /// The text of a percent-encoded string (`+` a space when `plus` is set); None when an
 /// escape is malformed or the bytes are not UTF-8.
 pub(crate) fn decode(s: &str, plus: bool) -> Option<String> {
@@ -41,15 +43,44 @@ pub(crate) fn encode(s: &str) -> String {
     out
 }
 
-/// The value of the field `name` of a form body; None when it is absent or not text.
-pub(crate) fn field(body: &[u8], name: &str) -> Option<String> {
-    let body = std::str::from_utf8(body).ok()?;
-    body.split('&').find_map(|pair| {
+/// A form body that is not `application/x-www-form-urlencoded` text: a malformed escape,
+/// or bytes that are not UTF-8.
+#[derive(Debug, PartialEq, Eq)]
+pub(crate) struct BadForm {
+    /// The byte offset in the body of the field that does not decode.
+    pub(crate) at: usize,
+}
+
+impl BadForm {
+    /// The 400 reply: the form's text cannot be read, so nothing of it is marked or solved.
+    pub(crate) fn failure(&self, field: &str) -> Failure {
+        Failure::new(
+            400,
+            format!(
+                "the form's `{field}` field cannot be read: a malformed %-escape or text that is not UTF-8 at byte {} of the request body",
+                self.at
+            ),
+        )
+        .help("send the form as application/x-www-form-urlencoded UTF-8 text (a browser does); in a script, percent-encode the text")
+    }
+}
+
+/// The value of the field `name` of a form body; None when it is absent; [`BadForm`] when
+/// the body, or a field before it, does not decode.
+pub(crate) fn field(body: &[u8], name: &str) -> Result<Option<String>, BadForm> {
+    let text = std::str::from_utf8(body).map_err(|e| BadForm {
+        at: e.valid_up_to(),
+    })?;
+    let mut at = 0;
+    for pair in text.split('&') {
         let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
-        (decode(k, true)? == name)
-            .then(|| decode(v, true))
-            .flatten()
-    })
+        let key = decode(k, true).ok_or(BadForm { at })?;
+        if key == name {
+            return decode(v, true).map(Some).ok_or(BadForm { at });
+        }
+        at += pair.len() + 1;
+    }
+    Ok(None)
 }
 
 #[cfg(test)]
@@ -74,10 +105,24 @@ mod tests {
     fn a_form_field_is_found_by_name() {
         let body = b"other=1&answers=mass_matrix+%3D+%5B%5B%22m%22%5D%5D%0D%0A&x";
         assert_eq!(
-            field(body, "answers").as_deref(),
+            field(body, "answers").unwrap().as_deref(),
             Some("mass_matrix = [[\"m\"]]\r\n")
         );
-        assert_eq!(field(body, "x").as_deref(), Some(""));
-        assert_eq!(field(body, "missing"), None);
+        assert_eq!(field(body, "x").unwrap().as_deref(), Some(""));
+        assert_eq!(field(body, "missing"), Ok(None));
+    }
+
+    #[test]
+    fn a_field_that_does_not_decode_is_an_error_not_an_empty_text() {
+        assert_eq!(field(b"answers=x%zz", "answers"), Err(BadForm { at: 0 }));
+        assert_eq!(field(b"a=1&answers=%C3", "answers"), Err(BadForm { at: 4 }));
+        assert_eq!(
+            field(b"a=1&answers=\xff", "answers"),
+            Err(BadForm { at: 12 })
+        );
+        assert_eq!(
+            field(b"a%zz=1&answers=x", "answers"),
+            Err(BadForm { at: 0 })
+        );
     }
 }

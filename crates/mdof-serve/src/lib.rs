@@ -4,10 +4,14 @@
 //! single-threaded tokio runtime: connections, limits, the log line, shutdown), `routes`
 //! the endpoints, `pool` the bounded pool of blocking workers that does the exact work,
 //! `problems` the folder (names resolved by listing it), `api` the marking and solving,
-//! `reply` the JSON errors and headers, `pages` the HTML pages, `form` percent-coding.
+//! `reply` the JSON errors and headers, `pages` the HTML pages, `form` percent-coding,
+//! `memory` each request's share and the memory given back, `guard` the limits on heads and
+//! on connections waiting for their clients.
 
 mod api;
 mod form;
+mod guard;
+mod memory;
 mod pages;
 mod pool;
 mod problems;
@@ -23,6 +27,7 @@ use std::time::Duration;
 pub(crate) const MAX_BODY_BYTES: usize = mdof_input::diagnostic::MAX_FILE_BYTES as usize;
 /// The default wall-clock budget of a request.
 pub const DEFAULT_BUDGET_SECONDS: f64 = 10.0;
+pub use memory::DEFAULT_MEMORY_MB;
 /// The default number of requests that may wait for a worker.
 pub const DEFAULT_QUEUE: usize = 64;
 
@@ -43,6 +48,11 @@ pub struct Options {
     pub queue: usize,
     /// The wall-clock budget of a request's work.
     pub budget: Duration,
+    /// The bytes a request's work may hold.
+    pub memory: u64,
+    /// The address space the process may use, in bytes (None: unlimited): the workers'
+    /// memory and stacks must fit in it.
+    pub address_space: Option<u64>,
 }
 
 /// The number of workers by default: one per core.

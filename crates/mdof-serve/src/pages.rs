@@ -7,6 +7,7 @@ use super::api::{self, Against};
 use super::form;
 use super::problems::Library;
 use super::reply::{seconds, Failure};
+use super::Options;
 use mdof_analysis::Analysis;
 use mdof_check::html as feedback;
 use mdof_input::marking::PARTS;
@@ -137,19 +138,20 @@ pub(crate) fn question(
     library: &Library,
     name: &str,
     posted: Option<Vec<u8>>,
-    wall: Duration,
+    options: &Options,
 ) -> Result<(u16, String), Failure> {
     let loaded = library.load(name)?;
-    let analysis = loaded.analysis(wall)?;
+    let analysis = loaded.analysis(options)?;
     let cx = Context::default();
     let doc = document::build(&analysis, &cx);
     let mut body = html().blocks(&doc.blocks(false, &cx));
     body.push_str("<h2>Your answers</h2>\n");
     body.push_str(&html().blocks(&[asked(&analysis)]));
-    let text = posted
-        .as_deref()
-        .map(|b| form::field(b, "answers").unwrap_or_default())
-        .unwrap_or_default();
+    let text = match posted.as_deref().map(|b| form::field(b, "answers")) {
+        Some(Err(bad)) => return Err(bad.failure("answers")),
+        Some(Ok(text)) => text.unwrap_or_default(),
+        None => String::new(),
+    };
     body.push_str(&format!(
         "<form id=\"answer\" method=\"post\" action=\"{}\">\n<label for=\"answers\">Answers</label>\n<textarea id=\"answers\" name=\"answers\" rows=\"14\" spellcheck=\"false\" autocapitalize=\"off\">{}</textarea>\n<p class=\"hint\">{}</p>\n<button type=\"submit\">Check</button>\n</form>\n",
         escape(&address(name)),
@@ -163,7 +165,7 @@ pub(crate) fn question(
                 "<p class=\"error\">Write your answers in the box, then check them.</p>\n",
             );
         } else {
-            match api::mark(library, text.into_bytes(), Against::Page(name), wall) {
+            match api::mark(library, text.into_bytes(), Against::Page(name), options) {
                 Ok(report) => body.push_str(&feedback::html(&report, DIGITS)),
                 Err(f) => {
                     status = f.status;
@@ -192,9 +194,12 @@ fn problem_with(f: &Failure, what: &str) -> String {
 }
 
 /// `GET /problems/NAME/key`: the answer key, as `mdof solve --format html` writes it.
-pub(crate) fn key(library: &Library, name: &str, wall: Duration) -> Result<String, Failure> {
-    let analysis = library.load(name)?.analysis(wall)?;
-    Ok(mdof_report::formats::html(&analysis, DIGITS))
+pub(crate) fn key(library: &Library, name: &str, options: &Options) -> Result<String, Failure> {
+    let started = std::time::Instant::now();
+    let analysis = library.load(name)?.analysis(options)?;
+    api::within(options, started, "writing the answer key", || {
+        mdof_report::formats::html(&analysis, DIGITS)
+    })
 }
 
 /// The problem the playground starts with.
@@ -212,9 +217,13 @@ potential = "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2"
 
 /// `GET` and `POST /playground`: a problem file in a form and, once posted, its worked
 /// solution under it (or what is wrong with it). The status.
-pub(crate) fn playground(posted: Option<Vec<u8>>, wall: Duration) -> (u16, String) {
-    let text = match &posted {
-        Some(b) => form::field(b, "problem").unwrap_or_default(),
+pub(crate) fn playground(
+    posted: Option<Vec<u8>>,
+    options: &Options,
+) -> Result<(u16, String), Failure> {
+    let text = match posted.as_deref().map(|b| form::field(b, "problem")) {
+        Some(Err(bad)) => return Err(bad.failure("problem")),
+        Some(Ok(text)) => text.unwrap_or_default(),
         None => EXAMPLE.to_string(),
     };
     let mut body = String::from("<h1>Playground</h1>\n<p>Write a problem file (README.md, Problem files) and solve it: the worked solution appears under the form.</p>\n");
@@ -224,12 +233,15 @@ pub(crate) fn playground(posted: Option<Vec<u8>>, wall: Duration) -> (u16, Strin
     ));
     let mut status = 200;
     if posted.is_some() {
-        match api::solve(text.into_bytes(), wall) {
-            Ok(a) => {
-                let cx = Context::default();
-                let doc = document::build(&a, &cx);
+        let solution = |a: &Analysis| {
+            let cx = Context::default();
+            let doc = document::build(a, &cx);
+            html().blocks(&doc.blocks(true, &cx))
+        };
+        match api::solve(text.into_bytes(), options, solution) {
+            Ok(blocks) => {
                 body.push_str("<section id=\"solution\">\n");
-                body.push_str(&html().blocks(&doc.blocks(true, &cx)));
+                body.push_str(&blocks);
                 body.push_str("</section>\n");
             }
             Err(f) => {
@@ -238,7 +250,7 @@ pub(crate) fn playground(posted: Option<Vec<u8>>, wall: Duration) -> (u16, Strin
             }
         }
     }
-    (status, page("Playground", &body))
+    Ok((status, page("Playground", &body)))
 }
 
 /// The page of a refused request.

@@ -1,25 +1,61 @@
 //! The bounded pool of blocking workers that does the exact work of `mdof serve`: a fixed
-//! number of threads (with the large stack the exact layer's recursion needs) fed by a
-//! bounded queue. A job that does not fit in the queue is refused at once, so a busy server
-//! answers 503 instead of piling up work; a job whose requester has gone is skipped.
+//! number of threads (with the large stack the exact layer's recursion needs) fed by two
+//! bounded queues, one per [`Lane`]. Work on the folder's problems (marking, pages, keys:
+//! quick, their analyses kept) is taken first; work on a posted problem (the playground,
+//! `/api/solve`: anything a stranger sends) never holds more than all workers but one, so
+//! a flood of hostile posts cannot keep a student's check waiting. A job that does not fit
+//! in its queue is refused at once, so a busy server answers 503 instead of piling up work;
+//! a job whose requester has gone is skipped; after each job the memory it freed is given
+//! back to the system.
 
+use std::collections::VecDeque;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::mpsc::{sync_channel, Receiver, SyncSender, TrySendError};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use tokio::sync::oneshot;
 
 /// The stack of a worker: expressions are walked recursively (see `main.rs`).
-const STACK_BYTES: usize = 256 << 20;
+pub(crate) const STACK_BYTES: usize = 256 << 20;
 
 type Job = Box<dyn FnOnce() + Send>;
 
-/// The workers and their queue. Dropping the pool lets the workers finish the jobs queued
+/// Which queue a job waits in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Lane {
+    /// Work on the folder's problems.
+    Quick,
+    /// Work on a problem posted by a client.
+    Posted,
+}
+
+/// The queues and how many posted jobs are running.
+#[derive(Default)]
+struct Queues {
+    quick: VecDeque<Job>,
+    posted: VecDeque<Job>,
+    posted_running: usize,
+    closed: bool,
+}
+
+struct Shared {
+    queues: Mutex<Queues>,
+    ready: Condvar,
+    /// The most posted jobs running at once.
+    posted_limit: usize,
+}
+
+impl Shared {
+    fn lock(&self) -> MutexGuard<'_, Queues> {
+        self.queues.lock().unwrap_or_else(|p| p.into_inner())
+    }
+}
+
+/// The workers and their queues. Dropping the pool lets the workers finish the jobs queued
 /// and stop.
 pub(crate) struct Pool {
-    queue: SyncSender<Job>,
+    shared: Arc<Shared>,
     /// The number of workers.
     pub(crate) workers: usize,
-    /// The number of jobs that may wait for a worker.
+    /// The number of jobs that may wait for a worker, in each lane.
     pub(crate) capacity: usize,
 }
 
@@ -38,27 +74,31 @@ pub(crate) struct Ticket<T> {
 pub(crate) struct Panicked;
 
 impl Pool {
-    /// Start `workers` threads with a queue of `capacity` jobs.
+    /// Start `workers` threads with queues of `capacity` jobs each.
     pub(crate) fn new(workers: usize, capacity: usize) -> std::io::Result<Pool> {
-        let (queue, jobs) = sync_channel::<Job>(capacity);
-        let jobs = Arc::new(Mutex::new(jobs));
+        let shared = Arc::new(Shared {
+            queues: Mutex::new(Queues::default()),
+            ready: Condvar::new(),
+            posted_limit: workers.saturating_sub(1).max(1),
+        });
         for i in 0..workers {
-            let jobs = Arc::clone(&jobs);
+            let shared = Arc::clone(&shared);
             std::thread::Builder::new()
                 .name(format!("mdof-worker-{i}"))
                 .stack_size(STACK_BYTES)
-                .spawn(move || work(&jobs))?;
+                .spawn(move || work(&shared))?;
         }
         Ok(Pool {
-            queue,
+            shared,
             workers,
             capacity,
         })
     }
 
-    /// Queue `f`. [`Full`] when the queue has no room.
+    /// Queue `f` in `lane`. [`Full`] when its queue has no room.
     pub(crate) fn submit<T: Send + 'static>(
         &self,
+        lane: Lane,
         f: impl FnOnce() -> T + Send + 'static,
     ) -> Result<Ticket<T>, Full> {
         let (started_tx, started) = oneshot::channel();
@@ -72,23 +112,58 @@ impl Pool {
             let value = catch_unwind(AssertUnwindSafe(f)).map_err(|_| Panicked);
             let _ = tx.send(value);
         });
-        match self.queue.try_send(job) {
-            Ok(()) => Ok(Ticket { started, done }),
-            Err(TrySendError::Full(_) | TrySendError::Disconnected(_)) => Err(Full),
+        let mut queues = self.shared.lock();
+        let queue = match lane {
+            Lane::Quick => &mut queues.quick,
+            Lane::Posted => &mut queues.posted,
+        };
+        if queue.len() >= self.capacity {
+            return Err(Full);
         }
+        queue.push_back(job);
+        drop(queues);
+        self.shared.ready.notify_one();
+        Ok(Ticket { started, done })
     }
 }
 
-fn work(jobs: &Mutex<Receiver<Job>>) {
+impl Drop for Pool {
+    fn drop(&mut self) {
+        self.shared.lock().closed = true;
+        self.shared.ready.notify_all();
+    }
+}
+
+/// The next job a worker may take: a quick one first, a posted one while fewer than the
+/// limit run; None once the pool is dropped and its queues are empty.
+fn next(shared: &Shared) -> Option<(Job, Lane)> {
+    let mut queues = shared.lock();
     loop {
-        // the lock is held only while waiting for the next job, never while working
-        let next = match jobs.lock() {
-            Ok(queue) => queue.recv(),
-            Err(_) => return,
-        };
-        match next {
-            Ok(job) => job(),
-            Err(_) => return,
+        if let Some(job) = queues.quick.pop_front() {
+            return Some((job, Lane::Quick));
+        }
+        if queues.posted_running < shared.posted_limit {
+            if let Some(job) = queues.posted.pop_front() {
+                queues.posted_running += 1;
+                return Some((job, Lane::Posted));
+            }
+        }
+        if queues.closed && queues.quick.is_empty() && queues.posted.is_empty() {
+            return None;
+        }
+        queues = shared.ready.wait(queues).unwrap_or_else(|p| p.into_inner());
+    }
+}
+
+fn work(shared: &Shared) {
+    // the lock is held only while waiting for the next job, never while working
+    while let Some((job, lane)) = next(shared) {
+        job();
+        crate::memory::give_back();
+        if lane == Lane::Posted {
+            shared.lock().posted_running -= 1;
+            // a posted job may be waiting for this slot
+            shared.ready.notify_all();
         }
     }
 }
@@ -103,7 +178,7 @@ mod tests {
         let pool = Pool::new(1, 1).unwrap();
         let (release, wait) = std::sync::mpsc::channel::<()>();
         let first = pool
-            .submit(move || {
+            .submit(Lane::Quick, move || {
                 wait.recv_timeout(Duration::from_secs(10)).ok();
                 1
             })
@@ -111,14 +186,17 @@ mod tests {
         // the worker has the first job once the queue has room again
         let mut second = None;
         for _ in 0..1000 {
-            if let Ok(rx) = pool.submit(|| 2) {
+            if let Ok(rx) = pool.submit(Lane::Quick, || 2) {
                 second = Some(rx);
                 break;
             }
             std::thread::sleep(Duration::from_millis(1));
         }
         let second = second.expect("the queue takes a job while the worker is busy");
-        assert!(pool.submit(|| 3).is_err(), "a third job does not fit");
+        assert!(
+            pool.submit(Lane::Quick, || 3).is_err(),
+            "a third job does not fit"
+        );
         release.send(()).unwrap();
         assert_eq!(first.done.blocking_recv().unwrap().unwrap(), 1);
         assert_eq!(second.done.blocking_recv().unwrap().unwrap(), 2);
@@ -127,9 +205,37 @@ mod tests {
     #[test]
     fn a_panicking_job_is_reported_and_the_worker_goes_on() {
         let pool = Pool::new(1, 4).unwrap();
-        let bad = pool.submit(|| -> u8 { std::panic::resume_unwind(Box::new(0u8)) });
+        let bad = pool.submit(Lane::Quick, || -> u8 {
+            std::panic::resume_unwind(Box::new(0u8))
+        });
         assert!(bad.unwrap().done.blocking_recv().unwrap().is_err());
-        let good = pool.submit(|| 7u8).unwrap();
+        let good = pool.submit(Lane::Posted, || 7u8).unwrap();
         assert_eq!(good.done.blocking_recv().unwrap().unwrap(), 7);
+    }
+
+    #[test]
+    fn posted_work_leaves_a_worker_for_quick_work() {
+        let pool = Pool::new(2, 8).unwrap();
+        let (release, wait) = std::sync::mpsc::channel::<()>();
+        let wait = Arc::new(Mutex::new(wait));
+        let mut posted = Vec::new();
+        for _ in 0..3 {
+            let wait = Arc::clone(&wait);
+            posted.push(
+                pool.submit(Lane::Posted, move || {
+                    let _ = wait.lock().unwrap().recv_timeout(Duration::from_secs(10));
+                })
+                .unwrap(),
+            );
+        }
+        // one posted job runs, the others wait; a quick one runs beside it
+        let quick = pool.submit(Lane::Quick, || 5).unwrap();
+        assert_eq!(quick.done.blocking_recv().unwrap().unwrap(), 5);
+        for _ in 0..3 {
+            release.send(()).unwrap();
+        }
+        for p in posted {
+            p.done.blocking_recv().unwrap().unwrap();
+        }
     }
 }

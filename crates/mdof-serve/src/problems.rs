@@ -4,14 +4,15 @@
 //! kept; a problem that names Matrix Market files may name only files inside the folder.
 
 use super::reply::Failure;
-use mdof_algebra::budget::{self, Budget};
+use super::Options;
+use mdof_algebra::budget::{self, Budget, Limit};
 use mdof_analysis::{analyse, Analysis};
 use mdof_input::diagnostic::{printable, Diagnostic, Source, PROBLEM_FILE};
 use mdof_input::Problem;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 use toml::de::{DeTable, DeValue};
 
 /// The folder of problem files and what has been read from it.
@@ -188,7 +189,8 @@ impl Loaded {
     /// within the budget was not cut by it and is kept (the work budgets cut the same
     /// work every time); one that took longer is not kept, so a busy moment does not
     /// leave a degraded key behind.
-    pub(crate) fn analysis(&self, wall: Duration) -> Result<Arc<Analysis>, Failure> {
+    pub(crate) fn analysis(&self, options: &Options) -> Result<Arc<Analysis>, Failure> {
+        let wall = options.budget;
         if let Some(a) = self
             .analysis
             .lock()
@@ -199,7 +201,7 @@ impl Loaded {
         }
         let problem = self.problem()?.clone();
         let started = Instant::now();
-        let analysis = Arc::new(analyse_within(problem, wall).map_err(|e| {
+        let analysis = Arc::new(analyse_within(problem, options, started).map_err(|e| {
             if e.status == 400 {
                 // the lecturer's file: not the client's fault
                 Failure::internal(format!(
@@ -218,12 +220,23 @@ impl Loaded {
     }
 }
 
-/// Analyse under a wall-clock budget: the exact stages still running at the deadline are
-/// cut as their work budgets would cut them (the solution says so); work that cannot be
-/// left out is refused (422).
-pub(crate) fn analyse_within(problem: Problem, wall: Duration) -> Result<Analysis, Failure> {
-    match budget::run(Budget::work(u64::MAX).within(wall), || analyse(problem)) {
+/// Analyse under what is left of a request's budget (from `started`) and its memory share:
+/// the exact stages still running at the deadline are cut as their work budgets would cut
+/// them (the solution says so); work that cannot be left out is refused (422).
+pub(crate) fn analyse_within(
+    problem: Problem,
+    options: &Options,
+    started: Instant,
+) -> Result<Analysis, Failure> {
+    let wall = options.budget;
+    let left = wall.saturating_sub(started.elapsed());
+    let share = Budget::work(u64::MAX).within(left).memory(options.memory);
+    match budget::run(share, || analyse(problem)) {
         Ok(Ok(a)) => Ok(a),
+        // the request's deadline, not the analysis's own budget, stopped it
+        Ok(Err(e)) if e.over_budget() && started.elapsed() >= wall => {
+            Err(super::api::over(options, "the analysis", Limit::Time))
+        }
         Ok(Err(e)) => {
             let too_large = e.over_budget();
             let d = Diagnostic::from(e);
@@ -233,10 +246,7 @@ pub(crate) fn analyse_within(problem: Problem, wall: Duration) -> Result<Analysi
                 Failure::input(&d)
             })
         }
-        Err(_) => Err(Failure::over_budget(
-            &Diagnostic::new("the analysis exceeded its time budget"),
-            wall,
-        )),
+        Err(e) => Err(super::api::over(options, "the analysis", e.limit)),
     }
 }
 

@@ -3,7 +3,9 @@
 
 use super::api::{self, Against};
 use super::form;
+use super::guard::{Tracked, BODY_DEADLINE};
 use super::pages;
+use super::pool::Lane;
 use super::problems::{plausible, NameError};
 use super::reply::{respond, Body, Failure, HTML, JSON, TEXT};
 use super::server::State;
@@ -18,8 +20,6 @@ use tokio::time::timeout;
 
 /// How long a request may wait for a worker before it is turned away (503).
 const QUEUE_WAIT: Duration = Duration::from_secs(30);
-/// How long a client may take to send a request body.
-const BODY_TIMEOUT: Duration = Duration::from_secs(30);
 
 /// The reply to a request: JSON under `/api/` and for `/healthz`, HTML pages elsewhere.
 pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Response<Body> {
@@ -39,7 +39,7 @@ pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Respons
             Err(f) => Err(f),
         },
         [""] => match only(&method, &Method::GET) {
-            Ok(()) => work(state, |st| pages::index(&st.library))
+            Ok(()) => work(state, Lane::Quick, |st| pages::index(&st.library))
                 .await
                 .map(|page| respond(200, HTML, page)),
             Err(f) => Err(f),
@@ -50,8 +50,8 @@ pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Respons
                 let posted = if post { Some(body(req).await) } else { None };
                 match posted.transpose() {
                     Err(f) => Err(f),
-                    Ok(posted) => work(state, move |st| {
-                        pages::question(&st.library, &name, posted, st.options.budget)
+                    Ok(posted) => work(state, Lane::Quick, move |st| {
+                        pages::question(&st.library, &name, posted, &st.options)
                     })
                     .await
                     .map(|(status, page)| respond(status, HTML, page)),
@@ -60,8 +60,8 @@ pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Respons
         },
         ["problems", raw, "key"] if o.show_keys => match (only(&method, &Method::GET), name(raw)) {
             (Err(f), _) | (_, Err(f)) => Err(f),
-            (Ok(()), Ok(name)) => work(state, move |st| {
-                pages::key(&st.library, &name, st.options.budget)
+            (Ok(()), Ok(name)) => work(state, Lane::Quick, move |st| {
+                pages::key(&st.library, &name, &st.options)
             })
             .await
             .map(|page| respond(200, HTML, page)),
@@ -72,8 +72,8 @@ pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Respons
                 let posted = if post { Some(body(req).await) } else { None };
                 match posted.transpose() {
                     Err(f) => Err(f),
-                    Ok(posted) => work(state, move |st| {
-                        Ok(pages::playground(posted, st.options.budget))
+                    Ok(posted) => work(state, Lane::Posted, move |st| {
+                        pages::playground(posted, &st.options)
                     })
                     .await
                     .map(|(status, page)| respond(status, HTML, page)),
@@ -154,6 +154,7 @@ async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
         )
         .help("a problem or answer file is a short TOML text: check that this is the right file")
     };
+    let tracked = req.extensions().get::<Arc<Tracked>>().cloned();
     let declared = req
         .headers()
         .get(CONTENT_LENGTH)
@@ -162,12 +163,16 @@ async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
     if declared.is_some_and(|n| n > MAX_BODY_BYTES as u64) {
         return Err(too_large());
     }
-    match timeout(
-        BODY_TIMEOUT,
+    let collected = timeout(
+        BODY_DEADLINE,
         Limited::new(req.into_body(), MAX_BODY_BYTES).collect(),
     )
-    .await
-    {
+    .await;
+    // the client owes nothing more: its request is worked on
+    if let Some(t) = tracked {
+        t.busy();
+    }
+    match collected {
         Err(_) => Err(Failure::new(
             408,
             "the request body took too long to arrive",
@@ -178,10 +183,11 @@ async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
     }
 }
 
-/// Run `f` on a worker: 503 when the queue is full or the wait too long, 422 when the work
-/// outlasts the budget (twice the wall-clock budget, for work the budgets do not see).
+/// Run `f` on a worker in `lane`: 503 when the queue is full or the wait too long, 422 when
+/// the work outlasts the budget (twice the wall-clock budget, for work the budgets do not see).
 async fn work<T: Send + 'static>(
     state: &Arc<State>,
+    lane: Lane,
     f: impl FnOnce(&State) -> Result<T, Failure> + Send + 'static,
 ) -> Result<T, Failure> {
     let st = Arc::clone(state);
@@ -198,7 +204,10 @@ async fn work<T: Send + 'static>(
             super::reply::RETRY_AFTER_SECONDS
         ))
     };
-    let ticket = state.pool.submit(move || f(&st)).map_err(|_| busy())?;
+    let ticket = state
+        .pool
+        .submit(lane, move || f(&st))
+        .map_err(|_| busy())?;
     match timeout(QUEUE_WAIT, ticket.started).await {
         Ok(Ok(())) => {}
         Err(_) => return Err(busy()),
@@ -225,8 +234,8 @@ async fn work<T: Send + 'static>(
 
 async fn api_check(state: &Arc<State>, req: Request<Incoming>) -> Result<Response<Body>, Failure> {
     let text = body(req).await?;
-    let json = work(state, move |st| {
-        let report = api::mark(&st.library, text, Against::Named, st.options.budget)?;
+    let json = work(state, Lane::Quick, move |st| {
+        let report = api::mark(&st.library, text, Against::Named, &st.options)?;
         Ok(mdof_check::render::json(&report))
     })
     .await?;
@@ -235,8 +244,8 @@ async fn api_check(state: &Arc<State>, req: Request<Incoming>) -> Result<Respons
 
 async fn api_solve(state: &Arc<State>, req: Request<Incoming>) -> Result<Response<Body>, Failure> {
     let text = body(req).await?;
-    let json = work(state, move |st| {
-        api::solve(text, st.options.budget).map(|a| api::solution_json(&a))
+    let json = work(state, Lane::Posted, move |st| {
+        api::solve(text, &st.options, api::solution_json)
     })
     .await?;
     Ok(respond(200, JSON, json))

@@ -1,8 +1,10 @@
 //! The HTTP stack: hyper's HTTP/1.1 server on a single-threaded tokio runtime (the exact
 //! work is on the worker pool, so this thread only moves bytes and answers `/healthz` at
-//! once), with a cap on open connections, a header timeout, one log line per request on
-//! standard error and a graceful shutdown on SIGTERM or Ctrl-C.
+//! once), with a cap on open connections, the connections waiting for their clients
+//! bounded and given deadlines (`guard`), request heads limited to 64 KiB, one log line per
+//! request on standard error and a graceful shutdown on SIGTERM or Ctrl-C.
 
+use super::guard::{Guarded, Tracked, Waiting, HEAD_DEADLINE, MAX_HEAD_BYTES};
 use super::pool::Pool;
 use super::problems::Library;
 use super::{reply, routes, Options};
@@ -28,15 +30,14 @@ pub(crate) struct State {
 
 /// The most connections open at once; more wait in the listen backlog.
 const MAX_CONNECTIONS: usize = 1024;
-/// How long a client may take to send a request's headers.
-const HEADER_TIMEOUT: Duration = Duration::from_secs(10);
-/// The largest request head (request line and headers), in bytes.
-const MAX_HEAD_BYTES: usize = 64 << 10;
 /// How long the requests in progress may take to finish after a shutdown signal, beyond
 /// the budget of a request.
 const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 
 pub(crate) fn run(options: Options) -> Result<(), String> {
+    if let Some(limit) = options.address_space {
+        super::memory::fits(options.workers, options.memory, limit)?;
+    }
     let library = Library::open(&options.problems)?;
     let pool = Pool::new(options.workers, options.queue)
         .map_err(|e| format!("cannot start the workers: {}", describe_io(&e)))?;
@@ -75,6 +76,17 @@ async fn serve(state: Arc<State>) -> Result<(), String> {
     }
     let graceful = GracefulShutdown::new();
     let connections = Arc::new(Semaphore::new(MAX_CONNECTIONS));
+    let waiting = Arc::new(Waiting::default());
+    let sweeper = {
+        let waiting = Arc::clone(&waiting);
+        tokio::spawn(async move {
+            let mut every = tokio::time::interval(Duration::from_millis(500));
+            loop {
+                every.tick().await;
+                waiting.sweep();
+            }
+        })
+    };
     loop {
         let permit = tokio::select! {
             p = Arc::clone(&connections).acquire_owned() => match p {
@@ -96,22 +108,33 @@ async fn serve(state: Arc<State>) -> Result<(), String> {
             () = &mut stop => break,
         };
         let _ = stream.set_nodelay(true);
+        let tracked = waiting.accept();
         let st = Arc::clone(&state);
+        let on_request = Arc::clone(&tracked);
         let service = service_fn(move |req| {
             let st = Arc::clone(&st);
-            async move { Ok::<_, Infallible>(handle(st, req).await) }
+            let tracked = Arc::clone(&on_request);
+            async move { Ok::<_, Infallible>(handle(st, tracked, req).await) }
         });
         let conn = http1::Builder::new()
             .timer(TokioTimer::new())
-            .header_read_timeout(HEADER_TIMEOUT)
+            .header_read_timeout(HEAD_DEADLINE)
             .max_buf_size(MAX_HEAD_BYTES)
-            .serve_connection(TokioIo::new(stream), service);
+            .serve_connection(
+                TokioIo::new(Guarded::new(stream, Arc::clone(&tracked))),
+                service,
+            );
         let conn = graceful.watch(conn);
         tokio::spawn(async move {
-            let _ = conn.await;
+            tokio::select! {
+                _ = conn => {}
+                () = tracked.closed() => {}
+            }
+            drop(tracked);
             drop(permit);
         });
     }
+    sweeper.abort();
     drop(listener);
     log("mdof serve: stopping: no new connections; finishing the requests in progress");
     let grace = state.options.budget * 2 + SHUTDOWN_GRACE;
@@ -139,8 +162,20 @@ fn shutdown_signal() -> Result<impl std::future::Future<Output = ()>, String> {
     })
 }
 
-/// One request: routed, given the common headers, logged.
-async fn handle(state: Arc<State>, req: Request<Incoming>) -> Response<reply::Body> {
+/// One request: routed, given the common headers, logged. Its connection waits for the body
+/// (if it has one) under the body's deadline, is busy while the request is worked on, and
+/// idle under the head's deadline once it is answered.
+async fn handle(
+    state: Arc<State>,
+    tracked: Arc<Tracked>,
+    mut req: Request<Incoming>,
+) -> Response<reply::Body> {
+    if hyper::body::Body::is_end_stream(req.body()) {
+        tracked.busy();
+    } else {
+        tracked.wait_for_body();
+    }
+    req.extensions_mut().insert(Arc::clone(&tracked));
     let mut line = LogLine {
         method: req.method().to_string(),
         path: printable(req.uri().path()),
@@ -150,6 +185,7 @@ async fn handle(state: Arc<State>, req: Request<Incoming>) -> Response<reply::Bo
     let mut response = routes::route(&state, req).await;
     reply::secure(&mut response);
     line.status = Some(response.status().as_u16());
+    tracked.idle();
     response
 }
 
@@ -176,7 +212,7 @@ impl Drop for LogLine {
 }
 
 /// A line on standard error; if even that fails there is no one to tell.
-fn log(line: &str) {
+pub(crate) fn log(line: &str) {
     use std::io::Write;
     let mut err = std::io::stderr().lock();
     let _ = writeln!(err, "{line}");

@@ -271,3 +271,13 @@ fn mathml_has_the_structure_of_the_latex() {
         "<msub><mi>x</mi><mrow><mi>a</mi><mi>&lt;</mi><mi>b</mi></mrow></msub>"
     );
 }
+
+#[test]
+fn a_power_is_refused_only_when_its_terms_would_be_too_many() {
+    // (a + 1)^20 has 21 terms: far under the limit, though 2^20 is over it
+    assert_eq!(ex("(a + 1)^20").num().len(), 21);
+    assert_eq!(ex("(a + b + c)^12").num().len(), 91);
+    let too_many = mdof_algebra::parse::parse("(a + b + c + d + e + f + g + h)^40").unwrap();
+    let r = mdof_algebra::canon::canonical(&too_many, &mut |n, _, _| Ok(Var::symbol(n)));
+    assert!(r.is_err());
+}

@@ -10,7 +10,7 @@ use super::{IterationResult, IterationRun, ITERATION_CAP};
 use crate::mechanics::lagrange::Linear;
 use crate::mechanics::system::LinearSystem;
 use crate::modal::eigen::{Dense, ModalSolution};
-use mdof_algebra::calculus::substitute;
+use mdof_algebra::calculus::{substitute, try_substitute};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
 use mdof_input::schema::{IterationSpec, Problem};
@@ -161,6 +161,21 @@ fn form_operator(
     if singular || spec.shift.is_some() {
         let s = shift(lin, spec, working.at_values, values);
         let shifted = lin.stiffness.add(&lin.mass.scale(&s));
+        // singular at the values though not in the parameters: its iterates would be
+        // infinite there
+        let at_values = (!values.is_empty())
+            .then(|| {
+                let rows: Option<Vec<Vec<RatFunc>>> = shifted
+                    .to_rows()
+                    .iter()
+                    .map(|r| r.iter().map(|x| try_substitute(x, values)).collect())
+                    .collect();
+                rows.map(Matrix::from_rows)
+            })
+            .flatten();
+        if at_values.is_some_and(|m| m.det().is_zero()) {
+            return Err(singular_shift());
+        }
         let inv = shifted.inverse().ok_or_else(singular_shift)?;
         return Ok(formed(
             Operator::Shifted(s),

@@ -32,6 +32,7 @@ pub fn smallest_relative_eigenvalue(a: &Dense) -> Result<f64, ModalError> {
     if a.iter().flatten().any(|x| !x.is_finite()) {
         return Err(ModalError::NotFinite);
     }
+    super::charge_dense(n, 4, 8);
     let m = Mat::from_fn(n, n, |i, j| 0.5 * (a[i][j] + a[j][i]));
     let s = m
         .self_adjoint_eigenvalues(faer::Side::Lower)
@@ -49,6 +50,7 @@ fn solve_mass(l: &Dense, b: &Dense) -> Dense {
     let cols = b.first().map_or(0, Vec::len);
     let mut x = vec![vec![0.0; cols]; n];
     for c in 0..cols {
+        mdof_algebra::budget::checkpoint();
         // L y = b
         let mut y = vec![0.0; n];
         for i in 0..n {
@@ -85,6 +87,8 @@ pub fn damped_modes(
     {
         return Err(ModalError::NotFinite);
     }
+    // the state-space matrix is 2n x 2n, its eigenvectors complex
+    super::charge_dense(2 * n, 8, 16);
     let l = cholesky(mass)?;
     let mk = solve_mass(&l, stiffness);
     let mc = solve_mass(&l, damping);

@@ -116,6 +116,7 @@ fn forward_solve(l: &Dense, b: &Dense) -> Dense {
     let n = l.len();
     let mut x = vec![vec![0.0; b[0].len()]; n];
     for c in 0..b[0].len() {
+        mdof_algebra::budget::checkpoint();
         for i in 0..n {
             let mut s = b[i][c];
             for k in 0..i {
@@ -143,11 +144,17 @@ pub fn solve(
     if stiffness.iter().flatten().any(|x| !x.is_finite()) {
         return Err(ModalError::NotFinite);
     }
+    // L, Y, A and its copies, U, the modes, Phi^T M Phi and Phi^T K Phi
+    super::charge_dense(n, 12, 8);
     let l = cholesky(mass)?;
     // A = L^-1 K L^-T
     let y = forward_solve(&l, stiffness);
     let a = transpose(&forward_solve(&l, &transpose(&y)));
     let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[i][j] + a[j][i]));
+    // M's scale so far from K's that L^-1 K L^-T overflows: no eigenvalue is a number
+    if (0..n).any(|i| (0..n).any(|j| !a[(i, j)].is_finite())) {
+        return Err(ModalError::NotFinite);
+    }
     let evd = a
         .self_adjoint_eigen(Side::Lower)
         .map_err(|_| ModalError::NoConvergence)?;
@@ -159,6 +166,7 @@ pub fn solve(
         .max(f64::MIN_POSITIVE);
     let mut pairs: Vec<(f64, Vec<f64>)> = (0..n)
         .map(|r| {
+            mdof_algebra::budget::checkpoint();
             let z: Vec<f64> = (0..n).map(|i| u[(i, r)]).collect();
             // x = L^-T z
             let mut x = vec![0.0; n];
@@ -176,6 +184,12 @@ pub fn solve(
             (lambda, x)
         })
         .collect();
+    if pairs
+        .iter()
+        .any(|(l, x)| !l.is_finite() || x.iter().any(|v| !v.is_finite()))
+    {
+        return Err(ModalError::NotFinite);
+    }
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let eigenvalues: Vec<f64> = pairs.iter().map(|p| p.0).collect();
     let modes: Vec<Vec<f64>> = pairs
@@ -185,7 +199,24 @@ pub fn solve(
             x
         })
         .collect();
-    Ok(checks(mass, stiffness, eigenvalues, modes))
+    let solution = checks(mass, stiffness, eigenvalues, modes);
+    // a self-check that is not a number has checked nothing
+    if ![
+        solution.orthogonality_mass,
+        solution.orthogonality_stiffness,
+        solution.eigen_residual,
+    ]
+    .iter()
+    .all(|x| x.is_finite())
+        || solution
+            .modal_mass
+            .iter()
+            .chain(&solution.modal_stiffness)
+            .any(|x| !x.is_finite())
+    {
+        return Err(ModalError::NotFinite);
+    }
+    Ok(solution)
 }
 
 /// Modal masses and stiffnesses and the residuals of a set of modes.
@@ -196,16 +227,20 @@ pub fn checks(
     modes: Vec<Vec<f64>>,
 ) -> ModalSolution {
     let n = modes.len();
-    let m_phi: Vec<Vec<f64>> = modes.iter().map(|b| mat_vec(mass, b)).collect();
-    let k_phi: Vec<Vec<f64>> = modes.iter().map(|b| mat_vec(stiffness, b)).collect();
-    let mm: Dense = modes
-        .iter()
-        .map(|a| m_phi.iter().map(|mb| dot(a, mb)).collect())
-        .collect();
-    let kk: Dense = modes
-        .iter()
-        .map(|a| k_phi.iter().map(|kb| dot(a, kb)).collect())
-        .collect();
+    // one pass of O(n^2) work per mode: the deadline is looked at before each
+    let each = |f: &dyn Fn(&Vec<f64>) -> Vec<f64>| -> Vec<Vec<f64>> {
+        modes
+            .iter()
+            .map(|b| {
+                mdof_algebra::budget::checkpoint();
+                f(b)
+            })
+            .collect()
+    };
+    let m_phi = each(&|b| mat_vec(mass, b));
+    let k_phi = each(&|b| mat_vec(stiffness, b));
+    let mm: Dense = each(&|a| m_phi.iter().map(|mb| dot(a, mb)).collect());
+    let kk: Dense = each(&|a| k_phi.iter().map(|kb| dot(a, kb)).collect());
     let modal_mass: Vec<f64> = (0..n).map(|i| mm[i][i]).collect();
     let mut modal_stiffness: Vec<f64> = (0..n).map(|i| kk[i][i]).collect();
     let biggest = modal_stiffness.iter().fold(0.0f64, |m, x| m.max(x.abs()));

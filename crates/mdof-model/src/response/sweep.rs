@@ -87,6 +87,7 @@ pub(crate) fn solve_at(
     w: f64,
 ) -> Option<Vec<Vec<c64>>> {
     let n = m.len();
+    crate::modal::charge_dense(n, 3, 16);
     let z = Mat::from_fn(n, n, |a, b| {
         c64::new(k[a][b] - w * w * m[a][b], w * c[a][b])
     });
@@ -238,6 +239,7 @@ pub(crate) fn complex_modes(
         .collect();
     let e: Vec<usize> = (0..real.len()).filter(|r| !rigid_idx.contains(r)).collect();
     let ne = e.len();
+    crate::modal::charge_dense(2 * ne, 8, 16);
     // A = [[0, I], [-M^-1 K, -M^-1 C]] in the elastic modal coordinates (M, K diagonal)
     let a = Mat::from_fn(2 * ne, 2 * ne, |i, j| match (i < ne, j < ne) {
         (true, true) => 0.0,
