@@ -216,7 +216,10 @@ fn a_sheet_reads_only_toml_problem_files_and_echoes_nothing_it_refuses() {
             "\"/proc/self/environ\"",
             "`/proc/self/environ` is not a problem file",
         ),
-        ("\"/dev/zero\"", "`/dev/zero` is not a problem file"),
+        (
+            "\"/dev/zero\"",
+            "`/dev/zero` is a device, not a problem file",
+        ),
         ("\"sheet.toml\"", "the sheet lists itself"),
         ("\"./sheet.toml\"", "the sheet lists itself"),
         ("\"nowhere.toml\"", "no problem file at"),

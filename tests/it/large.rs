@@ -293,14 +293,40 @@ fn bad_files_are_refused_at_their_line() {
             "K.mtx",
         ),
         (
-            &format!("{head}3 3 1\n1 1 1\n2 2 1\n"),
-            "more entries than the 1",
-            "K.mtx:4:",
+            &format!("{head}3 3 2\n1 1 1\n2 2 1\n3 3 1\n"),
+            "more entries than the 2",
+            "K.mtx:5:",
         ),
         (
-            &format!("{head}3 3 1\n1 1 1 1\n"),
+            &format!("{head}3 3 2\n1 1 1 1\n"),
             "entry 1 has 4 fields",
             "K.mtx:3:",
+        ),
+        // issue 22: the size line bounded before anything is allocated
+        (
+            &format!("{head}18446744073709551615 18446744073709551615 1\n1 1 1\n"),
+            "declares 18446744073709551615 x 18446744073709551615, but the mass matrix is 3 x 3",
+            "K.mtx",
+        ),
+        (
+            &format!("{head}1000000000 1000000000 1000000000\n1 1 1\n"),
+            "declares 1000000000 entries, but a file of 87 bytes holds at most 14",
+            "K.mtx",
+        ),
+        (
+            &format!("{head}3 3 3\n1 1 1\n2 2 1\n2 1 -1\n"),
+            "row 3 of `K.mtx` is empty: degree of freedom x3 has no entry",
+            "K.mtx",
+        ),
+        (
+            &format!("{head}3 3 1\n1 1 1\n"),
+            "declares 3 x 3 with 1 entries: they cannot fill every row",
+            "K.mtx",
+        ),
+        (
+            &format!("{head}3 3 3\n1 1 1{}\n2 2 1\n3 3 1\n", " ".repeat(5000)),
+            "line 3 of `K.mtx` is longer than 1024 bytes",
+            "K.mtx",
         ),
         (
             "%%MatrixMarket matrix coordinate real general\n3 3 3\n1 1 2\n2 1 -1\n1 2 -1.5\n",
@@ -436,4 +462,214 @@ fn every_mode_is_written_to_a_matrix_market_array_on_request() {
     assert!(String::from_utf8_lossy(&run.stderr)
         .contains("--modes-out is for models given by Matrix Market files"));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A model by files written to `target/large-tests/NAME/`: M and K as (row, column, value)
+/// lists of the lower triangle, and the rest of the problem file; the analysis or its error.
+fn by_files(
+    name: &str,
+    n: usize,
+    mass: &[(usize, usize, f64)],
+    stiffness: &[(usize, usize, f64)],
+    rest: &str,
+) -> Result<mdof::Analysis, String> {
+    let dir = root().join("target/large-tests").join(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mtx = |entries: &[(usize, usize, f64)]| {
+        let mut out = format!(
+            "%%MatrixMarket matrix coordinate real symmetric\n{n} {n} {}\n",
+            entries.len()
+        );
+        for (i, j, v) in entries {
+            out.push_str(&format!("{i} {j} {v:e}\n"));
+        }
+        out
+    };
+    std::fs::write(dir.join("M.mtx"), mtx(mass)).unwrap();
+    std::fs::write(dir.join("K.mtx"), mtx(stiffness)).unwrap();
+    let path = dir.join("problem.toml");
+    std::fs::write(
+        &path,
+        format!("title = \"{name}\"\n[matrices]\nmass = {{ file = \"M.mtx\" }}\nstiffness = {{ file = \"K.mtx\" }}\n{rest}"),
+    )
+    .unwrap();
+    let problem = Problem::from_path(&path).map_err(|d| d.to_string())?;
+    analyse(problem).map_err(|e| mdof_input::diagnostic::Diagnostic::from(e).to_string())
+}
+
+fn diagonal(values: &[f64]) -> Vec<(usize, usize, f64)> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| (i + 1, i + 1, v))
+        .collect()
+}
+
+/// A fixed-free chain of n unit masses on unit springs, one diagonal entry of K lowered by
+/// `dip`: (the lower triangle of K).
+fn chain_with_dip(n: usize, at: usize, dip: f64) -> Vec<(usize, usize, f64)> {
+    let mut k = Vec::new();
+    for j in 1..=n {
+        k.push((j, j, if j == at { 2.0 - dip } else { 2.0 }));
+        if j < n {
+            k.push((j + 1, j, -1.0));
+        }
+    }
+    k
+}
+
+#[test]
+fn an_indefinite_stiffness_gives_its_negative_eigenvalues_not_the_nearest_to_zero() {
+    // issue 22: diag(-5, 1, 1, 1), modes = 2 listed 1 and 1 as "the lowest"
+    let a = by_files(
+        "indefinite-4",
+        4,
+        &diagonal(&[1.0; 4]),
+        &diagonal(&[-5.0, 1.0, 1.0, 1.0]),
+        "[solve]\nmodes = 2\n",
+    )
+    .unwrap();
+    let s = a.sparse().unwrap();
+    assert_eq!(s.eigenvalues.len(), 2);
+    assert!(
+        (s.eigenvalues[0] + 5.0).abs() < 1e-12,
+        "{:?}",
+        s.eigenvalues
+    );
+    assert!(
+        (s.eigenvalues[1] - 1.0).abs() < 1e-12,
+        "{:?}",
+        s.eigenvalues
+    );
+    assert_eq!(s.below_zero, 1);
+    assert_eq!(s.stability.stable, Some(false));
+    let text = render::text(&a, 6);
+    assert!(text.contains("K is not positive semi-definite"), "{text}");
+    assert!(text.contains("1 eigenvalue omega^2 is negative"), "{text}");
+    // 2,000 degrees of freedom (Lanczos): the "5 lowest" started at 4.9e-6, the lowest
+    // being about -52.04 (numpy.linalg.eigvalsh: -52.0370243, 9.85024438e-06, ...)
+    let n = 2000;
+    let a = by_files(
+        "indefinite-2000",
+        n,
+        &diagonal(&vec![1.0; n]),
+        &chain_with_dip(n, 1001, 54.0),
+        "[solve]\nmodes = 5\n",
+    )
+    .unwrap();
+    let s = a.sparse().unwrap();
+    assert!(!s.effort.dense);
+    let want = [
+        -52.037_024_3,
+        9.850_244_38e-6,
+        9.869_968_60e-6,
+        3.940_088_05e-5,
+        3.947_977_70e-5,
+    ];
+    for (got, want) in s.eigenvalues.iter().zip(want) {
+        assert!(
+            (got - want).abs() <= 1e-8 * want.abs(),
+            "{got} against {want}"
+        );
+    }
+    assert_eq!(s.below_zero, 1);
+    assert_eq!(s.stability.unstable_modes, vec![1]);
+    assert!(s.residuals.iter().all(|r| *r < 1e-6), "{:?}", s.residuals);
+}
+
+#[test]
+fn more_negative_eigenvalues_than_modes_asked_are_all_counted() {
+    // three dips: three unstable modes, two asked
+    let n = 300;
+    let mut k = chain_with_dip(n, 50, 10.0);
+    for e in &mut k {
+        if e.0 == e.1 && (e.0 == 150 || e.0 == 250) {
+            e.2 -= 20.0 + e.0 as f64 / 50.0;
+        }
+    }
+    let a = by_files(
+        "three-unstable",
+        n,
+        &diagonal(&vec![1.0; n]),
+        &k,
+        "[solve]\nmodes = 2\n",
+    )
+    .unwrap();
+    let s = a.sparse().unwrap();
+    assert_eq!(s.below_zero, 3);
+    assert!(
+        s.eigenvalues.iter().all(|l| *l < -5.0),
+        "{:?}",
+        s.eigenvalues
+    );
+    let text = render::text(&a, 6);
+    assert!(
+        text.contains("3 eigenvalues omega^2 are negative"),
+        "{text}"
+    );
+    assert!(text.contains("2 of them are found here"), "{text}");
+}
+
+#[test]
+fn a_mass_matrix_that_is_not_positive_definite_is_refused() {
+    // the trace is positive, one mass negative: found by the inertia of M's LDL^T
+    let n = 300;
+    let mut m = vec![1.0; n];
+    m[120] = -0.5;
+    let e = by_files(
+        "negative-mass",
+        n,
+        &diagonal(&m),
+        &chain_with_dip(n, 1, 0.0),
+        "[solve]\nmodes = 3\n",
+    )
+    .unwrap_err();
+    assert!(
+        e.contains("the mass matrix is not positive definite"),
+        "{e}"
+    );
+    assert!(e.contains("M.mtx"), "{e}");
+}
+
+#[test]
+fn a_mass_file_cannot_make_the_reader_allocate_what_it_does_not_hold() {
+    let dir = root().join("target/large-tests/mass-sizes");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("K.mtx"),
+        "%%MatrixMarket matrix coordinate real symmetric\n1 1 1\n1 1 1\n",
+    )
+    .unwrap();
+    let head = "%%MatrixMarket matrix coordinate real symmetric\n";
+    for (text, message) in [
+        // status 101 (index out of bounds) before
+        (
+            format!("{head}18446744073709551615 18446744073709551615 1\n1 1 1\n"),
+            "cannot fill every row",
+        ),
+        // a 78-byte file declaring 1e9 rows aborted allocating 8 GB
+        (
+            format!("{head}1000000000 1000000000 1000000000\n1 1 1\n"),
+            "holds at most",
+        ),
+        // 3e7 rows with one entry took 15.5 s and 5.4 GB
+        (
+            format!("{head}30000000 30000000 1\n1 1 1\n"),
+            "cannot fill every row",
+        ),
+    ] {
+        std::fs::write(dir.join("M.mtx"), &text).unwrap();
+        std::fs::write(
+            dir.join("p.toml"),
+            "[matrices]\nmass = { file = \"M.mtx\" }\nstiffness = { file = \"K.mtx\" }\n",
+        )
+        .unwrap();
+        let started = std::time::Instant::now();
+        let d = Problem::from_path(&dir.join("p.toml"))
+            .expect_err("refused")
+            .to_string();
+        assert!(d.contains(message), "{d}\nwants: {message}");
+        assert!(d.contains("key `matrices.mass.file`"), "{d}");
+        assert!(started.elapsed() < std::time::Duration::from_secs(2));
+    }
 }

@@ -41,6 +41,12 @@ pub struct Sparse {
     pub shift: f64,
     /// Whether `[solve] shift` gave the shift.
     pub shift_given: bool,
+    /// How many eigenvalues lie below zero, found or not (K is not positive semi-definite:
+    /// that many unstable modes); without a shift asked, the modes found start with them.
+    pub below_zero: usize,
+    /// The shift below every eigenvalue the modes below zero were found from, when there
+    /// are some and no shift was asked.
+    pub under_shift: Option<f64>,
     /// The eigenvalues omega^2 found, in (rad/s)^2, lowest first.
     pub eigenvalues: Vec<f64>,
     /// The modal masses u_r^T M u_r.
@@ -189,7 +195,8 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
     Ok(Sparse {
         modes,
         stability: Stability {
-            stable: Some(unstable.is_empty()),
+            // an eigenvalue below zero among those not found makes it unstable too
+            stable: Some(unstable.is_empty() && found.below_zero == 0),
             unstable_modes: unstable,
             growing_damped_modes: Vec::new(),
             basis: StabilityBasis::Numbers,
@@ -205,6 +212,8 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
         requested_given: options.modes.is_some(),
         shift: found.shift,
         shift_given: shift.is_some(),
+        below_zero: found.below_zero,
+        under_shift: found.under_shift,
         eigenvalues: found.eigenvalues,
         modal_mass: found.modal_mass,
         modal_stiffness: found.modal_stiffness,

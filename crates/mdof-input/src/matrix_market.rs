@@ -211,9 +211,35 @@ fn fields(line: &str) -> Vec<(usize, &str)> {
     out
 }
 
-/// Read a Matrix Market coordinate file line by line: memory in proportion to its entries.
-pub(crate) fn read(path: &Path) -> Result<(SparseSymmetric, Symmetry), Diagnostic> {
-    read_faults(path).map_err(|f| diagnostic(path, f))
+/// The longest line of a Matrix Market file, in bytes: an entry line is two indices and a
+/// number, a comment a line of text.
+pub const MAX_LINE_BYTES: usize = 1024;
+/// The most bytes the entries of one matrix file may take once read (about 40 bytes an
+/// entry while it is read and sorted): the model's matrices and their factor must fit in
+/// the address space of a command (3 GiB).
+pub const MAX_MATRIX_BYTES: u64 = 1 << 30;
+/// The fewest bytes of an entry line (`1 1 1` and its line ending).
+const MIN_ENTRY_BYTES: u64 = 6;
+/// Bytes per entry while read (the triplet, then its place in the sorted columns).
+const ENTRY_BYTES: u64 = 40;
+/// Bytes per row (the column pointers, and the rows seen).
+const ROW_BYTES: u64 = 16;
+
+/// What a matrix file must be, beyond a symmetric coordinate file.
+#[derive(Copy, Clone, Debug)]
+pub(crate) struct Expect {
+    /// Every row has an entry (M and K: a degree of freedom with no mass, or no stiffness
+    /// and no coupling, is a mistake); C may have empty rows.
+    pub(crate) full_rows: bool,
+    /// The order the other matrices of the model have (the mass matrix's, read first).
+    pub(crate) order: Option<usize>,
+}
+
+/// Read a Matrix Market coordinate file line by line: memory in proportion to its entries,
+/// its size line bounded by the file's length and the memory a matrix may take before
+/// anything is allocated, lines of at most [`MAX_LINE_BYTES`].
+pub(crate) fn read(path: &Path, expect: Expect) -> Result<(SparseSymmetric, Symmetry), Diagnostic> {
+    read_faults(path, expect).map_err(|f| diagnostic(path, f))
 }
 
 fn diagnostic(path: &Path, f: Fault) -> Diagnostic {
@@ -237,12 +263,16 @@ fn diagnostic(path: &Path, f: Fault) -> Diagnostic {
 
 /// The stages of reading a file: open it, its header, its size line, its entries, and the
 /// check that a `general` file is symmetric.
-fn read_faults(path: &Path) -> Result<(SparseSymmetric, Symmetry), Fault> {
+fn read_faults(path: &Path, expect: Expect) -> Result<(SparseSymmetric, Symmetry), Fault> {
     let shown = printable(&path.display().to_string());
     let mut lines = Lines::open(path, &shown)?;
     let symmetry = header(&mut lines)?;
     let size = size_line(&mut lines)?;
+    bounded(&lines, &size, expect)?;
     let triangles = entries(&mut lines, &size, symmetry)?;
+    if expect.full_rows {
+        full_rows(&lines, &size, &triangles)?;
+    }
     let lower = SparseSymmetric::from_lower_triplets(size.n, triangles.lower);
     if symmetry == Symmetry::General {
         let transposed = SparseSymmetric::from_lower_triplets(size.n, triangles.upper);
@@ -256,6 +286,8 @@ struct Lines<'a> {
     reader: std::io::BufReader<std::fs::File>,
     /// The path as shown in a message.
     shown: &'a str,
+    /// The file's length in bytes.
+    length: u64,
     /// The line read last.
     text: String,
     /// Its 1-based number (one past the last line at the end).
@@ -289,17 +321,28 @@ impl<'a> Lines<'a> {
         Ok(Lines {
             reader: std::io::BufReader::with_capacity(1 << 16, file),
             shown,
+            length: meta.len(),
             text: String::new(),
             number: 0,
         })
     }
 
-    /// Reads the next line into `text`; false at the end of the file.
+    /// Reads the next line into `text`; false at the end of the file. A line longer than
+    /// [`MAX_LINE_BYTES`] is refused after reading no more of it than that.
     fn next(&mut self) -> Result<bool, Fault> {
+        use std::io::Read;
         self.text.clear();
         self.number += 1;
-        match self.reader.read_line(&mut self.text) {
+        let limit = MAX_LINE_BYTES as u64 + 2;
+        match self.reader.by_ref().take(limit).read_line(&mut self.text) {
             Ok(0) => Ok(false),
+            Ok(n) if n as u64 == limit && !self.text.ends_with('\n') => Err(Fault::whole(
+                format!(
+                    "line {} of `{}` is longer than {MAX_LINE_BYTES} bytes",
+                    self.number, self.shown
+                ),
+                "a Matrix Market line is one entry `ROW COLUMN VALUE` (or a comment): this may not be a Matrix Market file, or its line endings were lost",
+            )),
             Ok(_) => {
                 let trimmed = self.text.trim_end_matches(['\n', '\r']).len();
                 self.text.truncate(trimmed);
@@ -466,6 +509,81 @@ fn size_line(lines: &mut Lines) -> Result<Size, Fault> {
         count,
         line: size,
     })
+}
+
+/// The size line within what the file can hold and a matrix may take, before anything is
+/// allocated for it: its entries fit in the file's length, fill every row when every row
+/// must have one, and fit in [`MAX_MATRIX_BYTES`]; the order is the other matrices'.
+fn bounded(lines: &Lines, size: &Size, expect: Expect) -> Result<(), Fault> {
+    let (n, count) = (size.n as u64, size.count as u64);
+    let whole = |message: String, help: &str| Fault::whole(message, help.to_string());
+    let at_most = lines.length.saturating_add(1) / MIN_ENTRY_BYTES;
+    if count > at_most {
+        return Err(whole(
+            format!(
+                "the size line (line {}) of `{}` declares {count} entries, but a file of {} bytes holds at most {at_most}",
+                size.line, lines.shown, lines.length
+            ),
+            "correct the count on the size line (ROWS COLUMNS ENTRIES), or write the file again: it may be cut short",
+        ));
+    }
+    if let Some(order) = expect.order {
+        if size.n > order {
+            return Err(whole(
+                format!(
+                    "the size line (line {}) of `{}` declares {n} x {n}, but the mass matrix is {order} x {order}",
+                    size.line, lines.shown
+                ),
+                "all matrices have one row and column per degree of freedom",
+            ));
+        }
+    }
+    if expect.full_rows && count.saturating_mul(2) < n {
+        return Err(whole(
+            format!(
+                "the size line (line {}) of `{}` declares {n} x {n} with {count} entries: they cannot fill every row, so some degree of freedom would have no entry at all",
+                size.line, lines.shown
+            ),
+            "every row of M and K has an entry (each degree of freedom has a mass, and a spring or coupling): correct the size line",
+        ));
+    }
+    let bytes = count
+        .saturating_mul(ENTRY_BYTES)
+        .saturating_add(n.saturating_mul(ROW_BYTES));
+    if bytes > MAX_MATRIX_BYTES {
+        return Err(whole(
+            format!(
+                "`{}` declares a {n} x {n} matrix of {count} entries: reading it would take about {} MiB, more than the {} MiB a matrix file may take",
+                lines.shown,
+                bytes >> 20,
+                MAX_MATRIX_BYTES >> 20
+            ),
+            "a model this large does not fit in the memory mdof may use: reduce the model (fewer degrees of freedom)",
+        ));
+    }
+    Ok(())
+}
+
+/// Every row (and so every column) of the symmetric matrix holds an entry: else the
+/// first that does not.
+fn full_rows(lines: &Lines, size: &Size, triangles: &Triangles) -> Result<(), Fault> {
+    let mut seen = vec![false; size.n];
+    for &(i, j, _) in triangles.lower.iter().chain(&triangles.upper) {
+        seen[i] = true;
+        seen[j] = true;
+    }
+    match seen.iter().position(|s| !s) {
+        None => Ok(()),
+        Some(row) => Err(Fault::whole(
+            format!(
+                "row {} of `{}` is empty: degree of freedom x{} has no entry in this matrix",
+                row + 1,
+                lines.shown,
+                row + 1
+            ),
+            "every row of M and K has an entry (each degree of freedom has a mass, and a spring or coupling): add the entry, or remove the degree of freedom",
+        )),
+    }
 }
 
 /// The entries read, 0-based: the lower triangle (with the diagonal), and the upper
@@ -696,7 +814,7 @@ impl Reader<'_> {
             .map_err(|d| {
                 d.help("[matrices] given by files has mass, stiffness and (optionally) damping, each as { file = \"NAME.mtx\" }")
             })?;
-        let file = |name: &str| -> Result<Option<MatrixFile>, Diagnostic> {
+        let file = |name: &str, order: Option<usize>| -> Result<Option<MatrixFile>, Diagnostic> {
             let key = format!("matrices.{name}");
             let Some(v) = table.get(name) else {
                 return Ok(None);
@@ -718,7 +836,12 @@ impl Reader<'_> {
                 .parent()
                 .unwrap_or(Path::new(""));
             let resolved = base.join(written);
-            let (matrix, symmetry) = read(&resolved).map_err(|d| d.key(format!("{key}.file")))?;
+            let expect = Expect {
+                full_rows: name != "damping",
+                order,
+            };
+            let (matrix, symmetry) =
+                read(&resolved, expect).map_err(|d| d.key(format!("{key}.file")))?;
             Ok(Some(MatrixFile {
                 path: written.to_string(),
                 resolved,
@@ -727,15 +850,16 @@ impl Reader<'_> {
                 loc: self.loc(&format!("{key}.file"), f),
             }))
         };
-        let mass = file("mass")?.ok_or_else(|| {
+        let mass = file("mass", None)?.ok_or_else(|| {
             self.err("[matrices] has no `mass`", item.span(), "matrices")
                 .help("add mass = { file = \"M.mtx\" }")
         })?;
-        let stiffness = file("stiffness")?.ok_or_else(|| {
+        let order = Some(mass.matrix.n);
+        let stiffness = file("stiffness", order)?.ok_or_else(|| {
             self.err("[matrices] has no `stiffness`", item.span(), "matrices")
                 .help("add stiffness = { file = \"K.mtx\" } (a flexibility matrix cannot be given by a file)")
         })?;
-        let damping = file("damping")?;
+        let damping = file("damping", order)?;
         let n = mass.matrix.n;
         for other in std::iter::once(&stiffness).chain(&damping) {
             if other.matrix.n != n {

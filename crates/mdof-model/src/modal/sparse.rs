@@ -2,13 +2,17 @@
 //! any size: K - sigma M factorised once (sparse LDL^T after an approximate-minimum-degree
 //! ordering), then shift-invert block Lanczos on (K - sigma M)^-1 M in the M inner product
 //! with full reorthogonalisation and thick restarts; each mode's residual
-//! ||K phi - lambda M phi|| / ||K phi|| and the modal masses as the self-checks.
+//! ||K phi - lambda M phi|| / ||K phi|| and the modal masses as the self-checks. What the
+//! method assumes is checked by the inertia of LDL^T factors (Sylvester's law): M positive
+//! definite, and the number of eigenvalues below zero (K not semi-definite: unstable
+//! modes), which moves the shift below them so that the lowest modes found include them.
 
 use super::eigen::{ModalError, Scaling};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::matmul::matmul;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, LdltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky, simplicial, supernodal, LdltRef, SymbolicCholesky,
+    SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Accum, Conj, Mat, MatMut, MatRef, Par, Side};
@@ -116,13 +120,24 @@ pub struct Factor {
 impl Factor {
     /// Factorise the symmetric matrix given by its lower triangle.
     pub(crate) fn new(a: Lower<'_>) -> Result<Factor, ModalError> {
+        Factor::with(a, Default::default())
+    }
+
+    /// Factorise with the given choice of simplicial or supernodal factor.
+    fn with(
+        a: Lower<'_>,
+        supernodal: faer::sparse::linalg::SupernodalThreshold,
+    ) -> Result<Factor, ModalError> {
         let pattern = SymbolicSparseColMatRef::new_checked(a.n, a.n, a.col_ptr, None, a.row_idx);
         let matrix = SparseColMatRef::new(pattern, a.values);
         let symbolic = factorize_symbolic_cholesky(
             pattern,
             Side::Lower,
             SymmetricOrdering::Amd,
-            Default::default(),
+            faer::sparse::linalg::cholesky::CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: supernodal,
+                ..Default::default()
+            },
         )
         .map_err(|_| ModalError::OutOfMemory)?;
         let mut values = Vec::new();
@@ -156,6 +171,46 @@ impl Factor {
         })
     }
 
+    /// The inertia of A = L D L^T: how many pivots of D are negative and how many zero.
+    /// By Sylvester's law of inertia, A has that many negative and zero eigenvalues (the
+    /// pencil (K, M) that many below and at sigma, when A is K - sigma M and M is positive
+    /// definite).
+    pub(crate) fn inertia(&self) -> Inertia {
+        let mut inertia = Inertia::default();
+        let mut count = |d: f64| {
+            if d < 0.0 {
+                inertia.negative += 1;
+            } else if d == 0.0 || d.is_nan() {
+                inertia.zero += 1;
+            }
+        };
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => {
+                let l = simplicial::SimplicialLdltRef::new(s, &self.values);
+                // each column of L starts with its diagonal, which holds D
+                let (col_ptr, values) = (s.col_ptr(), l.values());
+                for j in 0..s.nrows() {
+                    count(if col_ptr[j] < col_ptr[j + 1] {
+                        values[col_ptr[j]]
+                    } else {
+                        0.0
+                    });
+                }
+            }
+            SymbolicCholeskyRaw::Supernodal(s) => {
+                let l = supernodal::SupernodalLdltRef::new(s, &self.values);
+                for k in 0..s.n_supernodes() {
+                    // the diagonal of the supernode's diagonal block holds D
+                    let v = l.supernode(k).val();
+                    for i in 0..v.ncols() {
+                        count(v[(i, i)]);
+                    }
+                }
+            }
+        }
+        inertia
+    }
+
     /// X = A^-1 X in place, for every column of X.
     pub(crate) fn solve(&self, x: MatMut<'_, f64>) {
         let mut scratch = MemBuffer::new(
@@ -169,6 +224,147 @@ impl Factor {
             MemStack::new(&mut scratch),
         );
     }
+}
+
+/// How many pivots of an LDL^T factorisation are negative, and how many zero.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Inertia {
+    pub(crate) negative: usize,
+    pub(crate) zero: usize,
+}
+
+/// M is positive definite: every pivot of its LDL^T positive.
+fn check_mass(mass: Lower<'_>) -> Result<(), ModalError> {
+    match Factor::new(mass) {
+        Ok(f) if f.inertia() == Inertia::default() => Ok(()),
+        Err(ModalError::OutOfMemory) => Err(ModalError::OutOfMemory),
+        _ => Err(ModalError::MassNotPositiveDefinite),
+    }
+}
+
+/// K - sigma M factorised; SingularShift when a pivot is zero.
+fn factor_at(mass: Lower<'_>, stiffness: Lower<'_>, sigma: f64) -> Result<Factor, ModalError> {
+    let (cp, ri, va) = combine(stiffness, mass, 1.0, -sigma);
+    let factor = Factor::new(Lower {
+        n: mass.n,
+        col_ptr: &cp,
+        row_idx: &ri,
+        values: &va,
+    })?;
+    if factor.inertia().zero > 0 {
+        return Err(ModalError::SingularShift);
+    }
+    Ok(factor)
+}
+
+/// The shifts of a solution and their factors.
+struct Shifts {
+    /// The shift asked, or just below zero, and the factor of K - sigma M.
+    sigma: f64,
+    factor: Factor,
+    /// How many eigenvalues lie below zero (by the inertia of K - sigma M just below it).
+    below_zero: usize,
+    /// Without a shift asked and with eigenvalues below zero: a shift below every
+    /// eigenvalue (within a factor of about 1.3 of the lowest) and its factor, to find them.
+    under: Option<(f64, Factor)>,
+}
+
+/// The shift and its factor, and how many eigenvalues lie below zero. Without a shift
+/// asked, sigma is just below zero; when eigenvalues lie below it (K is not
+/// semi-definite), a second shift below every eigenvalue is found too: ten times lower and
+/// again until no pivot of K - sigma M is negative, then closer by bisection (in the
+/// logarithm) of the last step.
+fn shifts(
+    mass: Lower<'_>,
+    stiffness: Lower<'_>,
+    asked: Option<f64>,
+    scale: f64,
+) -> Result<Shifts, ModalError> {
+    let mut just_below = -1e-6 * scale;
+    let at_zero = match factor_at(mass, stiffness, just_below) {
+        Ok(f) => f,
+        // K - sigma M singular just below zero: a little lower
+        Err(ModalError::SingularShift) => {
+            just_below *= 2.0;
+            factor_at(mass, stiffness, just_below)?
+        }
+        Err(e) => return Err(e),
+    };
+    let below_zero = at_zero.inertia().negative;
+    if let Some(sigma) = asked {
+        let factor = factor_at(mass, stiffness, sigma)?;
+        return Ok(Shifts {
+            sigma,
+            factor,
+            below_zero,
+            under: None,
+        });
+    }
+    let under = (below_zero > 0)
+        .then(|| under_every_eigenvalue(mass, stiffness, just_below))
+        .transpose()?;
+    Ok(Shifts {
+        sigma: just_below,
+        factor: at_zero,
+        below_zero,
+        under,
+    })
+}
+
+/// A shift below every eigenvalue, from one with some below it, and its factor.
+fn under_every_eigenvalue(
+    mass: Lower<'_>,
+    stiffness: Lower<'_>,
+    above: f64,
+) -> Result<(f64, Factor), ModalError> {
+    // Ok(Some) below every eigenvalue, Ok(None) not
+    let below_all = |sigma: f64| match factor_at(mass, stiffness, sigma) {
+        Ok(f) if f.inertia().negative == 0 => Ok(Some(f)),
+        Ok(_) | Err(ModalError::SingularShift) => Ok(None),
+        Err(e) => Err(e),
+    };
+    let mut high = above;
+    let mut low = 10.0 * above;
+    let mut found = loop {
+        mdof_algebra::budget::checkpoint();
+        if !low.is_finite() {
+            return Err(ModalError::NotFinite);
+        }
+        if let Some(f) = below_all(low)? {
+            break f;
+        }
+        (high, low) = (low, 10.0 * low);
+    };
+    for _ in 0..3 {
+        let mid = -((high * low).sqrt());
+        match below_all(mid)? {
+            Some(f) => (low, found) = (mid, f),
+            None => high = mid,
+        }
+    }
+    Ok((low, found))
+}
+
+/// The `count` modes nearest sigma (K - sigma M factorised): each one's lambda and its
+/// vector (a column), in no order.
+fn nearest(
+    pencil: (Lower<'_>, Lower<'_>),
+    (sigma, factor): (f64, &Factor),
+    count: usize,
+    effort: &mut Effort,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(Vec<f64>, Mat<f64>), ModalError> {
+    let (mass, stiffness) = pencil;
+    let (block, basis) = sizes(count);
+    (effort.block, effort.basis) = (block, basis);
+    let (thetas, vectors) = if basis >= mass.n {
+        effort.dense = true;
+        dense(mass, stiffness, sigma, count)?
+    } else {
+        lanczos(mass, factor, count, block, basis, effort, progress)?
+    };
+    // lambda = sigma + 1/theta
+    Ok((thetas.iter().map(|t| sigma + 1.0 / t).collect(), vectors))
 }
 
 /// What the solver is asked.
@@ -219,6 +415,12 @@ pub struct SparseModes {
     pub orthogonality: f64,
     /// How the solution went.
     pub effort: Effort,
+    /// How many eigenvalues lie below zero (K is not positive semi-definite: unstable
+    /// modes), found or not.
+    pub below_zero: usize,
+    /// The shift below every eigenvalue the modes below zero were found from, when there
+    /// are some and no shift was asked.
+    pub under_shift: Option<f64>,
 }
 
 /// A reproducible pseudo-random block (the output does not depend on the run).
@@ -445,38 +647,57 @@ pub fn solve(
             1.0
         }
     };
-    let shift = request.shift.unwrap_or(-1e-6 * scale);
-    let (cp, ri, va) = combine(stiffness, mass, 1.0, -shift);
-    let shifted = Lower {
-        n,
-        col_ptr: &cp,
-        row_idx: &ri,
-        values: &va,
-    };
-    let factor = Factor::new(shifted)?;
-    let (block, basis) = sizes(count);
+    check_mass(mass)?;
+    let Shifts {
+        sigma: shift,
+        factor,
+        below_zero,
+        under,
+    } = shifts(mass, stiffness, request.shift, scale)?;
     let mut effort = Effort {
-        block,
-        basis,
         factor_entries: factor.factor_entries,
         ..Effort::default()
     };
-    let (thetas, vectors) = if basis >= n {
-        effort.dense = true;
-        dense(mass, stiffness, shift, count)?
-    } else {
-        lanczos(mass, &factor, count, block, basis, &mut effort, progress)?
-    };
-    // lambda = sigma + 1/theta, ascending
-    let mut pairs: Vec<(f64, usize)> = thetas
-        .iter()
-        .enumerate()
-        .map(|(r, &t)| (shift + 1.0 / t, r))
-        .collect();
+    // (lambda, which set, column)
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    let mut sets = Vec::new();
+    if let Some((sigma, f)) = &under {
+        // the modes below zero, from below them all
+        let wanted = count.min(below_zero);
+        let (l, v) = nearest(
+            (mass, stiffness),
+            (*sigma, f),
+            wanted,
+            &mut effort,
+            progress,
+        )?;
+        pairs.extend(l.into_iter().enumerate().map(|(c, l)| (l, 0, c)));
+        sets.push(v);
+    }
+    if count > below_zero || under.is_none() {
+        let (l, v) = nearest(
+            (mass, stiffness),
+            (shift, &factor),
+            count,
+            &mut effort,
+            progress,
+        )?;
+        let set = sets.len();
+        // with the modes below zero found already, the others
+        pairs.extend(
+            l.into_iter()
+                .enumerate()
+                .filter(|(_, l)| under.is_none() || *l > shift)
+                .map(|(c, l)| (l, set, c)),
+        );
+        sets.push(v);
+    }
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    pairs.truncate(count);
+    let count = pairs.len();
     let mut modes = Mat::<f64>::zeros(n, count);
-    for (c, &(_, r)) in pairs.iter().enumerate() {
-        modes.col_mut(c).copy_from(vectors.col(r));
+    for (c, &(_, set, r)) in pairs.iter().enumerate() {
+        modes.col_mut(c).copy_from(sets[set].col(r));
     }
     let mut eigenvalues: Vec<f64> = pairs.iter().map(|p| p.0).collect();
     let mut km = Mat::<f64>::zeros(n, count);
@@ -541,6 +762,8 @@ pub fn solve(
             residuals,
             orthogonality,
             effort,
+            below_zero,
+            under_shift: under.as_ref().map(|u| u.0),
         },
         factor,
     ))
@@ -644,6 +867,7 @@ fn lanczos(
     let mut current = 0usize;
     let mut mw = Mat::<f64>::zeros(n, b);
     for restart in 0..=MAX_RESTARTS {
+        mdof_algebra::budget::checkpoint();
         effort.restarts = restart;
         // expand the basis block by block
         let (end, r_last, next) = loop {
@@ -907,5 +1131,118 @@ mod tests {
         for (a, b) in s.eigenvalues.iter().zip(&nearest) {
             assert!((a - b).abs() < 1e-9 * b, "{a} vs {b}");
         }
+    }
+
+    fn lower<'a>(n: usize, m: &'a Csc) -> Lower<'a> {
+        Lower {
+            n,
+            col_ptr: &m.0,
+            row_idx: &m.1,
+            values: &m.2,
+        }
+    }
+
+    #[test]
+    fn the_inertia_counts_the_eigenvalues_below_the_shift() {
+        use faer::sparse::linalg::SupernodalThreshold;
+        let n = 300;
+        let (k, m) = chain(n, true);
+        let dense = super::super::eigen::solve(
+            &dense_of(n, &m.0, &m.1, &m.2),
+            &dense_of(n, &k.0, &k.1, &k.2),
+            Scaling::UnitModalMass,
+        )
+        .unwrap();
+        for threshold in [
+            SupernodalThreshold::FORCE_SIMPLICIAL,
+            SupernodalThreshold::FORCE_SUPERNODAL,
+        ] {
+            for r in [0, 7, 40, n / 2, n - 2] {
+                let sigma = 0.5 * (dense.eigenvalues[r] + dense.eigenvalues[r + 1]);
+                let (cp, ri, va) = combine(lower(n, &k), lower(n, &m), 1.0, -sigma);
+                let f = Factor::with(lower(n, &(cp, ri, va)), threshold).unwrap();
+                let supernodal = matches!(f.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_));
+                assert_eq!(
+                    supernodal,
+                    threshold == SupernodalThreshold::FORCE_SUPERNODAL
+                );
+                let want = Inertia {
+                    negative: r + 1,
+                    zero: 0,
+                };
+                assert_eq!(
+                    f.inertia(),
+                    want,
+                    "sigma = {sigma}, supernodal {supernodal}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn an_indefinite_stiffness_gives_its_negative_eigenvalues_first() {
+        let n = 300;
+        let ((kc, kr, mut kv), (mc, mr, mv)) = chain(n, true);
+        // K - c M with c between the third and fourth eigenvalue: three below zero
+        let m_dense = dense_of(n, &mc, &mr, &mv);
+        let before = super::super::eigen::solve(
+            &m_dense,
+            &dense_of(n, &kc, &kr, &kv),
+            Scaling::UnitModalMass,
+        )
+        .unwrap();
+        let c = 0.5 * (before.eigenvalues[2] + before.eigenvalues[3]);
+        for j in 0..n {
+            kv[kc[j]] -= c * mv[j];
+        }
+        let k = Lower {
+            n,
+            col_ptr: &kc,
+            row_idx: &kr,
+            values: &kv,
+        };
+        let request = Request {
+            count: 5,
+            shift: None,
+            scaling: Scaling::UnitModalMass,
+        };
+        let (s, _) = solve(
+            lower(n, &(mc.clone(), mr.clone(), mv.clone())),
+            k,
+            request,
+            &mut |_, _| {},
+        )
+        .unwrap();
+        assert_eq!(s.below_zero, 3);
+        assert!(!s.effort.dense);
+        for r in 0..5 {
+            let want = before.eigenvalues[r] - c;
+            let got = s.eigenvalues[r];
+            assert!(
+                (got - want).abs() < 1e-9 * before.eigenvalues[5],
+                "{r}: {got} vs {want}"
+            );
+            assert!(s.residuals[r] < 1e-6, "{r}: {}", s.residuals[r]);
+        }
+        assert!(s.eigenvalues[..3].iter().all(|l| *l < 0.0));
+    }
+
+    #[test]
+    fn a_mass_matrix_with_a_negative_pivot_is_refused() {
+        let n = 300;
+        let ((kc, kr, kv), (mc, mr, mut mv)) = chain(n, true);
+        // the trace stays positive
+        mv[100] = -1.0;
+        let r = solve(
+            lower(n, &(mc, mr, mv)),
+            lower(n, &(kc, kr, kv)),
+            Request {
+                count: 4,
+                shift: None,
+                scaling: Scaling::UnitModalMass,
+            },
+            &mut |_, _| {},
+        );
+        assert!(matches!(r, Err(ModalError::MassNotPositiveDefinite)));
     }
 }

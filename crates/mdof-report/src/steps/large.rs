@@ -178,8 +178,8 @@ fn frequencies(l: &Sparse, cx: &Context) -> Vec<Block> {
         "The model is small, so every mode is found densely (Cholesky reduction and the symmetric eigensolver) and the nearest kept.".to_string()
     } else {
         format!(
-            "K - sigma M is factorised once (sparse LDL^T after an approximate-minimum-degree ordering, {} entries in the factor), then shift-invert block Lanczos on (K - sigma M)^-1 M in the M inner product (blocks of {}, a basis of {} vectors, full reorthogonalisation, thick restarts) converged after {} solves and {} restart{}.",
-            e.factor_entries, e.block, e.basis, e.solves, e.restarts, if e.restarts == 1 { "" } else { "s" }
+            "K - sigma M is factorised {} (sparse LDL^T after an approximate-minimum-degree ordering, {} entries in the factor), then shift-invert block Lanczos on (K - sigma M)^-1 M in the M inner product (blocks of {}, a basis of {} vectors, full reorthogonalisation, thick restarts) converged after {} solves and {} restart{}.",
+            if l.under_shift.is_some() { "at each shift" } else { "once" }, e.factor_entries, e.block, e.basis, e.solves, e.restarts, if e.restarts == 1 { "" } else { "s" }
         )
     };
     let shift = if l.shift_given {
@@ -187,10 +187,18 @@ fn frequencies(l: &Sparse, cx: &Context) -> Vec<Block> {
             "The shift is sigma = {} (rad/s)^2.",
             crate::number::sig(l.shift, 6)
         )
+    } else if let Some(under) = l.under_shift {
+        format!(
+            "The modes below zero are found with the shift sigma = {} (rad/s)^2, below every eigenvalue, and the others with sigma just below zero, so the modes found are the lowest, the unstable ones first.",
+            crate::number::sig(under, 6)
+        )
     } else {
         "The shift sigma is just below zero, so the modes found are the lowest, rigid-body modes included.".to_string()
     };
     out.push(prose(format!("{method} {shift} Each mode is checked by its residual ||K phi - lambda M phi|| / ||K phi||.")));
+    if l.below_zero > 0 {
+        out.push(note(NoteCode::Unstable, "stability", below_zero(l)));
+    }
     let header = vec![
         vec![t("Mode")],
         vec![m(sub(sym("omega"), sym("r"))), t(" (rad/s)")],
@@ -218,6 +226,27 @@ fn frequencies(l: &Sparse, cx: &Context) -> Vec<Block> {
         out.push(super::abridged_note(&["natural_frequencies"]));
     }
     out
+}
+
+/// What the inertia of K - sigma M just below zero says: how many eigenvalues are
+/// negative, and whether the modes found hold them all.
+fn below_zero(l: &Sparse) -> String {
+    let n = l.below_zero;
+    let (are, modes) = if n == 1 {
+        ("is", "mode")
+    } else {
+        ("are", "modes")
+    };
+    let found = l.eigenvalues.iter().filter(|e| **e < 0.0).count();
+    let which = if found == n {
+        format!("{} found here", if n == 1 { "it is" } else { "all are" })
+    } else {
+        format!("{found} of them {} found here (ask for more with [solve] modes, or leave out [solve] shift)", if found == 1 { "is" } else { "are" })
+    };
+    format!(
+        "K is not positive semi-definite: by the inertia of the LDL^T factors of K - sigma M just below zero, {n} eigenvalue{} omega^2 {are} negative, so the equilibrium is unstable ({n} unstable {modes}, without a natural frequency); {which}.",
+        if n == 1 { "" } else { "s" }
+    )
 }
 
 fn mode_shapes(l: &Sparse, cx: &Context) -> Vec<Block> {
