@@ -245,7 +245,7 @@ fn markdown_keys_carry_no_raw_html_nor_script_links() {
         "xss.toml",
         &sledges(
             "\"<script>alert(1)</script> [x](javascript:alert(1))\"",
-            "\"\"\"<img src=x onerror=alert(1)> [click](JavaScript:alert(1)) [ok](https://example.org) [d](data:text/html,x) [f]( vbscript:x)\n\n[ref]: javascript:alert(2)\n\"\"\"",
+            "\"\"\"<img src=x onerror=alert(1)> [click](JavaScript:alert(1)) [ok](https://example.org) [d](data:text/html,x) [f]( vbscript:x)\n\n[ref]: javascript:alert(2)\n\nA formula $x</math><script>alert(9)</script>$ and $a <b> c$.\n\"\"\"",
             "\"<b onmouseover=alert(1)>bold</b> | pipe\\n\\nnext [l](javascript:x)\"",
         ),
     );
@@ -296,6 +296,12 @@ fn markdown_keys_carry_no_raw_html_nor_script_links() {
         }
         assert!(text.contains("[ok](https://example.org)"), "{name}");
         assert!(text.contains("&lt;script&gt;"), "{name}");
+        // issue 22: formulas too, read as TeX by a math renderer
+        assert!(
+            text.contains("$x\\lt /math>\\lt script>alert(9)\\lt /script>$"),
+            "{name}:\n{text}"
+        );
+        assert!(text.contains("$a \\lt b> c$"), "{name}");
         // the parameter's description stays in its table row
         let row = text.lines().find(|l| l.contains("bold")).unwrap();
         assert!(

@@ -156,9 +156,9 @@ fn answer_files_are_read_or_refused_never_a_panic() {
         .unwrap();
 }
 
-/// A Matrix Market header and size line. The sizes stay moderate: the reader that bounds a
-/// size by the file's length is being rewritten (issue 22), and until then a huge declared
-/// size is not fuzzed here.
+/// A Matrix Market header and size line, with sizes small and huge (the reader bounds a
+/// size by the file's length and the memory a matrix may take before allocating), then
+/// entries.
 fn mtx_header() -> impl Strategy<Value = String> {
     let banner = prop::sample::select(vec![
         "%%MatrixMarket matrix coordinate real symmetric",
@@ -172,7 +172,19 @@ fn mtx_header() -> impl Strategy<Value = String> {
         "%MatrixMarket matrix coordinate real symmetric",
         "",
     ]);
-    let size = (0u64..6, 0u64..6, 0u64..12);
+    let dimension = || {
+        prop_oneof![
+            4 => 0u64..6,
+            1 => prop::sample::select(vec![
+                2u64,
+                30_000_000,
+                1_000_000_000,
+                u64::MAX / 2,
+                u64::MAX,
+            ]),
+        ]
+    };
+    let size = (dimension(), dimension(), dimension());
     let entry = (
         1u64..7,
         1u64..7,
@@ -207,8 +219,14 @@ fn matrix_market_headers_are_read_or_refused_never_a_panic() {
         .run(&mtx_header(), |mtx| {
             std::fs::write(dir.join("M.mtx"), &mtx).unwrap();
             let shown = path.to_string_lossy().into_owned();
-            if let Err(d) = Problem::parse(Source::new(shown, problem)) {
-                readable(&d, &mtx);
+            match Problem::parse(Source::new(shown, problem)) {
+                Err(d) => readable(&d, &mtx),
+                // read: the sparse analysis gives its modes or says why not
+                Ok(p) => {
+                    if let Err(e) = mdof::analyse(p) {
+                        readable(&Diagnostic::from(e), &mtx);
+                    }
+                }
             }
             Ok(())
         })

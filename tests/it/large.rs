@@ -329,7 +329,7 @@ fn bad_files_are_refused_at_their_line() {
             "K.mtx",
         ),
         (
-            "%%MatrixMarket matrix coordinate real general\n3 3 3\n1 1 2\n2 1 -1\n1 2 -1.5\n",
+            "%%MatrixMarket matrix coordinate real general\n3 3 4\n1 1 2\n2 1 -1\n1 2 -1.5\n3 3 1\n",
             "not symmetric: entry (1, 2) is -1.5 but entry (2, 1) is -1",
             "K.mtx:5:",
         ),

@@ -1,5 +1,7 @@
 //! Markdown (GitHub-flavoured): math in `$...$` and `$$...$$`, read by GitHub's MathJax and
-//! by KaTeX; figures as relative links to SVG files with their captions.
+//! by KaTeX; figures as relative links to SVG files with their captions. Nothing from a
+//! problem file is raw HTML here: text has `<`, `>` and `&` escaped, formulas a `<` that
+//! could open a tag as `\lt` (a renderer without math reads the formula as text).
 
 use super::tex::Tex;
 use crate::block::{Block, Inline};
@@ -123,6 +125,66 @@ pub fn escape(s: &str) -> String {
     out
 }
 
+/// A formula's TeX without raw HTML: a `<` that could open a tag, a comment or an autolink
+/// (before a letter, `/`, `!` or `?`) is `\lt` (inside `\text{...}` the text is closed
+/// around it), so that no tag from a problem file reaches a Markdown renderer that does
+/// not know math, and every math renderer still shows `<`.
+fn html_free(tex: &str) -> String {
+    let opens_tag = |rest: &str| {
+        rest.chars()
+            .next()
+            .is_some_and(|c| c.is_ascii_alphabetic() || matches!(c, '/' | '!' | '?'))
+    };
+    if !tex
+        .match_indices('<')
+        .any(|(i, _)| opens_tag(&tex[i + 1..]))
+    {
+        return tex.to_string();
+    }
+    let mut out = String::with_capacity(tex.len() + 16);
+    // the brace depth at which each open \text group started
+    let mut texts: Vec<usize> = Vec::new();
+    let mut depth = 0usize;
+    let mut chars = tex.char_indices();
+    while let Some((i, c)) = chars.next() {
+        match c {
+            '\\' if tex[i..].starts_with("\\text{") => {
+                out.push_str("\\text{");
+                chars.nth(4);
+                depth += 1;
+                texts.push(depth);
+            }
+            '\\' => {
+                out.push(c);
+                // an escaped character is not a brace of the structure
+                if let Some((_, n)) = chars.next() {
+                    out.push(n);
+                }
+            }
+            '{' => {
+                depth += 1;
+                out.push(c);
+            }
+            '}' => {
+                if texts.last() == Some(&depth) {
+                    texts.pop();
+                }
+                depth = depth.saturating_sub(1);
+                out.push(c);
+            }
+            '<' if opens_tag(&tex[i + 1..]) => {
+                if texts.is_empty() {
+                    out.push_str("\\lt ");
+                } else {
+                    out.push_str("}\\lt \\text{");
+                }
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 /// The Markdown renderer (GitHub's dialect, formulas as `$...$` TeX).
 pub(crate) struct Markdown {
     /// How formulas are written.
@@ -137,12 +199,12 @@ impl Markdown {
             .iter()
             .map(|i| match i {
                 Inline::Text(s) => escape(s),
-                Inline::Math(x) => format!("${}$", self.tex.math(x).trim()),
+                Inline::Math(x) => format!("${}$", html_free(self.tex.math(x).trim())),
                 Inline::Bold(s) => format!("**{}**", escape(s)),
                 Inline::Emph(s) => format!("*{}*", escape(s)),
                 Inline::Code(s) => format!("`{}`", s.replace('`', "'")),
                 Inline::Tex(s) => match crate::markup::engine_tex(s) {
-                    Some(tex) => format!("${tex}$"),
+                    Some(tex) => format!("${}$", html_free(&tex)),
                     None => escape(&format!("${s}$")),
                 },
             })
@@ -167,7 +229,10 @@ impl Markdown {
                     text.push_str("\n\n");
                 }
                 Block::Display(lines) => {
-                    text.push_str(&format!("$$\n{}\n$$\n\n", self.tex.display(lines)));
+                    text.push_str(&format!(
+                        "$$\n{}\n$$\n\n",
+                        html_free(&self.tex.display(lines))
+                    ));
                 }
                 Block::Table(t) => {
                     let cells = |r: &Vec<Vec<Inline>>| -> String {
@@ -218,5 +283,27 @@ impl Markdown {
             }
         }
         Rendered { text, figures }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::html_free;
+
+    #[test]
+    fn a_formula_holds_no_tag() {
+        // issue 22: a description formula closed the math and opened a script
+        assert_eq!(
+            html_free("x</math><script>alert(9)</script>"),
+            "x\\lt /math>\\lt script>alert(9)\\lt /script>"
+        );
+        assert_eq!(html_free("a < b, <!-- c"), "a < b, \\lt !-- c");
+        assert_eq!(
+            html_free("\\text{a<b} + {c}<d"),
+            "\\text{a}\\lt \\text{b} + {c}\\lt d"
+        );
+        // an escaped brace does not end the text
+        assert_eq!(html_free("\\text{\\}<i}"), "\\text{\\}}\\lt \\text{i}");
+        assert_eq!(html_free("\\frac{1}{2} < 3"), "\\frac{1}{2} < 3");
     }
 }
