@@ -673,3 +673,23 @@ fn a_mass_file_cannot_make_the_reader_allocate_what_it_does_not_hold() {
         assert!(started.elapsed() < std::time::Duration::from_secs(2));
     }
 }
+
+#[test]
+fn a_sparse_solution_too_large_for_memory_is_refused_before_it_is_allocated() {
+    // 60,000 degrees of freedom and 1000 modes: a Lanczos basis of about 3.4 GB, past the
+    // 2 GiB an analysis may hold (and the 3 GiB address space of a command, where it
+    // aborted)
+    let n = 60_000;
+    let started = std::time::Instant::now();
+    let e = by_files(
+        "too-many-modes",
+        n,
+        &diagonal(&vec![1.0; n]),
+        &chain_with_dip(n, 1, 0.0),
+        "[solve]\nmodes = 1000\n",
+    )
+    .unwrap_err();
+    assert!(e.contains("needs more memory than an analysis may hold"), "{e}");
+    assert!(e.contains("ask for fewer modes"), "{e}");
+    assert!(started.elapsed() < std::time::Duration::from_secs(60));
+}

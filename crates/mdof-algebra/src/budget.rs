@@ -165,9 +165,38 @@ pub fn held() -> i64 {
     HELD.try_with(Cell::get).unwrap_or(0)
 }
 
+/// The deadline or the memory of the innermost budget, when it has passed or is over.
+fn over_time_or_memory() -> Option<Limit> {
+    FRAMES.with(|frames| {
+        let frames = frames.borrow();
+        let frame = frames.last()?;
+        if frame.ceiling.is_some_and(|c| held() > c) {
+            return Some(Limit::Memory);
+        }
+        frame
+            .deadline
+            .is_some_and(|d| Instant::now() >= d)
+            .then_some(Limit::Time)
+    })
+}
+
+/// Stops the innermost computation when its deadline has passed or its memory is over.
+fn stop_if_over() {
+    if let Some(limit) = over_time_or_memory() {
+        panic::resume_unwind(Box::new(Exceeded { limit }));
+    }
+}
+
 /// Runs `f` under `budget` (and under what remains of any enclosing budget): its value,
 /// or `Exceeded` when it does more work than allowed. A panic in `f` is not caught.
+///
+/// The deadline and the memory of an enclosing budget stop the enclosing computation, not
+/// only this one: `run` starts nothing once they are spent, and when they stop `f` they
+/// stop its caller too (as if it had looked at them itself), so that work which absorbs
+/// its own budget's limits (a stage left out, an expression refused) never outlasts the
+/// deadline of the whole. Its own work limit and deadline are returned as `Exceeded`.
 pub fn run<T>(budget: Budget, f: impl FnOnce() -> T) -> Result<T, Exceeded> {
+    stop_if_over();
     FRAMES.with(|frames| {
         let mut frames = frames.borrow_mut();
         let parent = frames.last();
@@ -205,7 +234,13 @@ pub fn run<T>(budget: Budget, f: impl FnOnce() -> T) -> Result<T, Exceeded> {
     match outcome {
         Ok(value) => Ok(value),
         Err(payload) => match payload.downcast::<Exceeded>() {
-            Ok(exceeded) => Err(*exceeded),
+            Ok(exceeded) => {
+                if exceeded.limit != Limit::Work {
+                    // the enclosing budget's deadline or memory: the caller stops too
+                    stop_if_over();
+                }
+                Err(*exceeded)
+            }
             Err(other) => panic::resume_unwind(other),
         },
     }
@@ -266,20 +301,7 @@ pub fn reserve(bytes: u64) {
 /// loops of floating-point work, called once per pass of a few microseconds or more. Free
 /// outside any budget.
 pub fn checkpoint() {
-    let stop = FRAMES.with(|frames| {
-        let frames = frames.borrow();
-        let frame = frames.last()?;
-        if frame.ceiling.is_some_and(|c| held() > c) {
-            return Some(Limit::Memory);
-        }
-        match frame.deadline {
-            Some(d) if Instant::now() >= d => Some(Limit::Time),
-            _ => None,
-        }
-    });
-    if let Some(limit) = stop {
-        panic::resume_unwind(Box::new(Exceeded { limit }));
-    }
+    stop_if_over();
 }
 
 /// Whether a computation under a budget would be stopped by it now (its deadline passed or
@@ -383,6 +405,46 @@ mod tests {
             }))
         );
         reserve(u64::MAX);
+    }
+
+    #[test]
+    fn the_deadline_of_the_whole_stops_the_work_that_absorbs_its_own_limits() {
+        // the inner run's deadline is the outer one's: its caller, which would go on after
+        // its own limit, is stopped too
+        let mut after = false;
+        let r = run(Budget::work(u64::MAX).within(Duration::from_millis(5)), || {
+            let inner = run(Budget::work(u64::MAX), || loop {
+                charge(1);
+            });
+            after = true;
+            inner
+        });
+        assert_eq!(r, Err(Exceeded { limit: Limit::Time }));
+        assert!(!after);
+        // an inner run's own limits are its own
+        let r = run(Budget::work(u64::MAX).within(Duration::from_secs(60)), || {
+            let work = run(Budget::work(10), || loop {
+                charge(1);
+            });
+            let time = run(Budget::work(u64::MAX).within(Duration::from_millis(2)), || loop {
+                charge(1);
+            });
+            (work, time)
+        });
+        assert_eq!(
+            r,
+            Ok((
+                Err(Exceeded { limit: Limit::Work }),
+                Err(Exceeded { limit: Limit::Time })
+            ))
+        );
+        // nothing starts once the deadline has passed
+        let mut started = false;
+        let r = run(Budget::work(u64::MAX).within(Duration::ZERO), || {
+            let _ = run(Budget::work(10), || started = true);
+        });
+        assert_eq!(r, Err(Exceeded { limit: Limit::Time }));
+        assert!(!started);
     }
 
     #[test]

@@ -108,15 +108,17 @@ impl Cause for Kind {
             Kind::Methods(e) => e.help(),
             Kind::SingularMass { .. } => "every coordinate needs its own inertia; check that the kinetic energy (or mass matrix) involves each coordinate independently".into(),
             Kind::MassNotPositiveDefinite { .. } => "kinetic energy must be positive for every motion: check the signs and values of the masses and inertias".into(),
+            Kind::Numeric { error: ModalError::Overflow, .. } => "give the masses and stiffnesses in units that keep them within some orders of magnitude of each other (kg and N/m, or t and kN/m)".into(),
             Kind::Numeric { .. } => "check that every parameter value is a finite number of a sensible size".into(),
             Kind::NegativeDamping { .. } => "check the signs of the dampers; for a self-excited system with negative damping on purpose, write allow_negative_damping = true under [solve]".into(),
             Kind::TooLarge { limit: Limit::Memory, .. } => "the model is too large to hold in memory as exact matrices: give parameter values, fewer coordinates, or give a large model's matrices as Matrix Market files ({ file = \"K.mtx\" })".into(),
             Kind::TooLarge { .. } => "the expressions are too large to work exactly in seconds: give parameter values, fewer distinct symbols, lower powers, or the matrices in numbers".into(),
             Kind::Sparse { error, .. } => match error {
                 ModalError::SingularShift => "move [solve] shift away from the natural frequency (or leave it out for the lowest modes)".into(),
-                ModalError::OutOfMemory => "the model is too large for this machine's memory".into(),
+                ModalError::OutOfMemory => "ask for fewer modes ([solve] modes = N), or give a smaller model".into(),
                 ModalError::MassNotPositiveDefinite => "every degree of freedom needs a positive mass on the diagonal of M".into(),
                 ModalError::NotFinite => "check the matrices' entries".into(),
+                ModalError::Overflow => "give the matrices in units that keep their entries within a few orders of magnitude of each other".into(),
                 ModalError::NoConvergence => "ask for fewer modes, or give a shift near the modes wanted".into(),
             },
         }

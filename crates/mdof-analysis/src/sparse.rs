@@ -7,6 +7,7 @@ use crate::damping::{Stability, StabilityBasis};
 use crate::modes::Mode;
 use crate::progress::Progress;
 use crate::{fail, scaling, Error, Kind};
+use mdof_algebra::budget::{self, Budget};
 use mdof_input::matrix_market::{MatrixFile, DEFAULT_MODES};
 use mdof_input::schema::{Problem, System};
 use mdof_model::modal::sparse::{self, Effort, Lower};
@@ -101,16 +102,21 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
     };
     let at_modes = at(options.modes.as_ref().map(|m| &m.1));
     let mut progress = Progress::default();
-    let found = sparse::solve(
-        mass,
-        stiffness,
-        sparse::Request {
-            count: requested,
-            shift,
-            scaling: scaling(options.normalise),
-        },
-        &mut |done, total| progress.update("mdof: modes converged", done, total),
-    )
+    // within the memory an analysis may hold: past it, out of memory (not an abort)
+    let budget = Budget::work(u64::MAX).memory(crate::budgets::MEMORY_BYTES);
+    let found = budget::run(budget, || {
+        sparse::solve(
+            mass,
+            stiffness,
+            sparse::Request {
+                count: requested,
+                shift,
+                scaling: scaling(options.normalise),
+            },
+            &mut |done, total| progress.update("mdof: modes converged", done, total),
+        )
+    })
+    .unwrap_or(Err(mdof_model::modal::eigen::ModalError::OutOfMemory))
     .map_err(|error| {
         let at = match (&error, &options.shift) {
             (mdof_model::modal::eigen::ModalError::SingularShift, Some(s)) => s.loc.clone(),

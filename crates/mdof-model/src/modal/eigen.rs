@@ -22,6 +22,9 @@ pub enum ModalError {
     MassNotPositiveDefinite,
     /// A matrix entry is not finite.
     NotFinite,
+    /// The entries are finite, but the solution overflows floating point: their sizes
+    /// span too many orders of magnitude.
+    Overflow,
     /// The eigensolver did not converge.
     NoConvergence,
     /// K - sigma M has a zero pivot: the shift is an eigenvalue.
@@ -37,12 +40,15 @@ impl std::fmt::Display for ModalError {
             ModalError::NotFinite => {
                 "a matrix entry is not a finite number (too large or too small for floating point)"
             }
+            ModalError::Overflow => {
+                "the numbers overflow floating point: the entries of M and K span too many orders of magnitude (their ratios pass 1e308)"
+            }
             ModalError::NoConvergence => "the numeric eigensolver did not converge",
             ModalError::SingularShift => {
                 "K - sigma M is singular: the shift is (very nearly) a natural frequency"
             }
             ModalError::OutOfMemory => {
-                "the sparse factorisation of K - sigma M does not fit in memory"
+                "the sparse solution (the factor of K - sigma M and the Lanczos basis) needs more memory than an analysis may hold (2 GiB)"
             }
         })
     }
@@ -153,7 +159,7 @@ pub fn solve(
     let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[i][j] + a[j][i]));
     // M's scale so far from K's that L^-1 K L^-T overflows: no eigenvalue is a number
     if (0..n).any(|i| (0..n).any(|j| !a[(i, j)].is_finite())) {
-        return Err(ModalError::NotFinite);
+        return Err(ModalError::Overflow);
     }
     let evd = a
         .self_adjoint_eigen(Side::Lower)
@@ -188,7 +194,7 @@ pub fn solve(
         .iter()
         .any(|(l, x)| !l.is_finite() || x.iter().any(|v| !v.is_finite()))
     {
-        return Err(ModalError::NotFinite);
+        return Err(ModalError::Overflow);
     }
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let eigenvalues: Vec<f64> = pairs.iter().map(|p| p.0).collect();
@@ -214,7 +220,7 @@ pub fn solve(
             .chain(&solution.modal_stiffness)
             .any(|x| !x.is_finite())
     {
-        return Err(ModalError::NotFinite);
+        return Err(ModalError::Overflow);
     }
     Ok(solution)
 }

@@ -140,6 +140,7 @@ impl Factor {
             },
         )
         .map_err(|_| ModalError::OutOfMemory)?;
+        mdof_algebra::budget::reserve((symbolic.len_val() as u64).saturating_mul(8));
         let mut values = Vec::new();
         values
             .try_reserve_exact(symbolic.len_val())
@@ -357,6 +358,15 @@ fn nearest(
     let (mass, stiffness) = pencil;
     let (block, basis) = sizes(count);
     (effort.block, effort.basis) = (block, basis);
+    // the basis twice over (its restarts), the modes and a few blocks, asked of the budget
+    // before any is allocated (dense: M, K, their reduction and the modes, n x n each)
+    let n = mass.n as u64;
+    let columns = if basis >= mass.n {
+        6 * n
+    } else {
+        (2 * basis + count + 8 * block) as u64
+    };
+    mdof_algebra::budget::reserve(n.saturating_mul(columns).saturating_mul(8));
     let (thetas, vectors) = if basis >= mass.n {
         effort.dense = true;
         dense(mass, stiffness, sigma, count)?

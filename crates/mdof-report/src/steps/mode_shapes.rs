@@ -521,11 +521,11 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
             .iter()
             .map(|x| x.unit_shape.as_deref().map(list))
             .collect(),
-        nodes: a
-            .modes
-            .iter()
-            .map(|x| nodes::nodes(nodes::layout(a), x))
-            .collect(),
+        nodes: {
+            // the layout once (it reads all of K), not once per mode
+            let layout = nodes::layout(a);
+            a.modes.iter().map(|x| nodes::nodes(layout, x)).collect()
+        },
         at_outputs: None,
     });
     Fragment { mode_shapes }
