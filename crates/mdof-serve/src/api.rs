@@ -160,3 +160,124 @@ fn parse(text: Vec<u8>) -> Result<Problem, Failure> {
 pub(crate) fn solution_json(a: &Analysis) -> String {
     mdof_report::json::render(a, &document::build(a, &Context::default()))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::Duration;
+
+    /// A symbolic tridiagonal `[matrices]` of n coordinates, a symbol per mass and spring
+    /// (as `scripts/load_serve.py` posts): its exact work is far over any budget.
+    pub(crate) fn tridiagonal(n: usize) -> String {
+        let mut out = format!("title = \"Tridiagonal chain of {n}\"\n[parameters]\n");
+        for i in 0..n {
+            out.push_str(&format!("m{i} = {{ description = \"x\" }}\n"));
+        }
+        for i in 0..=n {
+            out.push_str(&format!("k{i} = {{ description = \"x\" }}\n"));
+        }
+        let row = |i: usize, entry: &dyn Fn(usize) -> String| -> String {
+            let cells: Vec<String> = (0..n).map(entry).collect();
+            let _ = i;
+            format!("[{}]", cells.join(", "))
+        };
+        let mass: Vec<String> = (0..n)
+            .map(|i| row(i, &|j| if i == j { format!("\"m{i}\"") } else { "0".into() }))
+            .collect();
+        let stiffness: Vec<String> = (0..n)
+            .map(|i| {
+                row(i, &|j| match i.abs_diff(j) {
+                    0 => format!("\"k{i}+k{}\"", i + 1),
+                    1 => format!("\"-k{}\"", i.max(j)),
+                    _ => "0".into(),
+                })
+            })
+            .collect();
+        out.push_str(&format!(
+            "[matrices]\nmass = [{}]\nstiffness = [{}]\n",
+            mass.join(", "),
+            stiffness.join(", ")
+        ));
+        out
+    }
+
+    fn options(budget: Duration) -> Options {
+        Options {
+            problems: ".".into(),
+            addr: "127.0.0.1:0".parse().unwrap(),
+            show_keys: false,
+            playground: true,
+            workers: 1,
+            queue: 1,
+            budget,
+            memory: crate::DEFAULT_MEMORY_MB << 20,
+            address_space: None,
+        }
+    }
+
+    /// The CPU time a thread has used, by its clock.
+    fn cpu(clock: libc::clockid_t) -> Duration {
+        let mut t = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: clock_gettime writes one timespec owned here.
+        unsafe { libc::clock_gettime(clock, &mut t) };
+        Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+    }
+
+    /// What `f` does past `deadline`: the CPU time of this thread from the deadline (read
+    /// by another thread then) to its end, which does not depend on how loaded the machine
+    /// is, and whether it was still running at the deadline.
+    fn cpu_past<T>(deadline: Instant, f: impl FnOnce() -> T) -> (T, Option<Duration>) {
+        let mut clock: libc::clockid_t = 0;
+        // SAFETY: the clock of this thread, written into `clock`.
+        unsafe { libc::pthread_getcpuclockid(libc::pthread_self(), &mut clock) };
+        let (done_tx, done) = std::sync::mpsc::channel::<()>();
+        let sampler = std::thread::spawn(move || {
+            // None when f ended before the deadline
+            match done.recv_timeout(deadline.saturating_duration_since(Instant::now())) {
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Some(cpu(clock)),
+                _ => None,
+            }
+        });
+        let value = f();
+        let end = cpu(clock);
+        let _ = done_tx.send(());
+        let at_deadline = sampler.join().unwrap();
+        (value, at_deadline.map(|d| end.saturating_sub(d)))
+    }
+
+    #[test]
+    fn a_posted_problem_stops_soon_after_its_deadline() {
+        // issue 22: after its 422 the work went on for seconds, and the worker with it.
+        // Deadlines falling in each stage (reading, the exact stages, the numeric modes,
+        // writing the solution) of a problem that takes seconds: the work ends within
+        // 100 ms of CPU time of the deadline in a release build (a debug build is about
+        // ten times slower between two looks at the clock)
+        let n = if cfg!(debug_assertions) { 100 } else { 250 };
+        let text = tridiagonal(n);
+        let limit = Duration::from_millis(if cfg!(debug_assertions) { 1000 } else { 100 });
+        let mut seen = Vec::new();
+        for ms in [20, 100, 300, 700, 1500, 2500, 4000] {
+            let budget = Duration::from_millis(ms);
+            let deadline = Instant::now() + budget;
+            let (r, past) = cpu_past(deadline, || {
+                solve(text.clone().into_bytes(), &options(budget), solution_json)
+            });
+            if let Err(f) = &r {
+                assert_eq!(f.status, 422, "{}", f.error);
+                assert!(f.error.contains("time budget"), "{}", f.error);
+            }
+            seen.push((ms, r.is_ok(), past));
+            if let Some(past) = past {
+                assert!(past < limit, "{ms} ms: {past:?} of CPU time past the deadline");
+            }
+        }
+        println!("deadline (ms), answered, CPU time past the deadline: {seen:?}");
+        assert!(
+            seen.iter().filter(|o| o.2.is_some()).count() >= 3,
+            "most deadlines fall inside the work: {seen:?}"
+        );
+    }
+}
