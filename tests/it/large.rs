@@ -689,7 +689,10 @@ fn a_sparse_solution_too_large_for_memory_is_refused_before_it_is_allocated() {
         "[solve]\nmodes = 1000\n",
     )
     .unwrap_err();
-    assert!(e.contains("needs more memory than an analysis may hold"), "{e}");
+    assert!(
+        e.contains("needs more memory than an analysis may hold"),
+        "{e}"
+    );
     assert!(e.contains("ask for fewer modes"), "{e}");
     assert!(started.elapsed() < std::time::Duration::from_secs(60));
 }

@@ -353,3 +353,43 @@ fn mutated_library_problems_never_hang_abort_or_panic() {
         })
         .unwrap();
 }
+
+/// issue 22: reading was quadratic in places (43.5 s for a chain of 50,000 parameters,
+/// 13.8 s for 60,000 values of a variant); both are linear now (about 2 s and 1 s in a
+/// release build), and a quadratic reading would be far over these bounds. A debug build
+/// reads a chain of 5,000 (the 4 s deadline of one expression would cut 50,000 there).
+#[test]
+fn long_parameter_chains_and_variant_lists_are_read_in_linear_time() {
+    let n = if cfg!(debug_assertions) { 5_000 } else { 50_000 };
+    let mut chain = String::from("title = \"links\"\ncoordinates = [\"x1\"]\n\n[parameters]\nm = \"1 kg\"\nk = \"100 N/m\"\nq = \"1/(p0 - 1)\"\n");
+    for i in 0..n - 1 {
+        chain.push_str(&format!("p{i} = \"p{}\"\n", i + 1));
+    }
+    chain.push_str(&format!(
+        "p{} = \"1\"\n\n[energies]\nkinetic = \"1/2*m*x1'^2\"\npotential = \"1/2*k*x1^2\"\n",
+        n - 1
+    ));
+    let values: Vec<String> = (1..=60_000).map(|v| format!("\"{v} kg\"")).collect();
+    let variants = format!(
+        "title = \"t\"\ncoordinates = [\"x1\"]\n[parameters]\nm = \"2 kg\"\nk = \"100 N/m\"\n[energies]\nkinetic = \"1/2*m*x1'^2\"\npotential = \"1/2*k*x1^2\"\n[variants]\nm = [{}, \"7 kg\"]\n",
+        values.join(", ")
+    );
+    for (name, text, message, release_seconds) in [
+        ("chain.toml", chain, "the value of `q` divides by zero", 8),
+        (
+            "values.toml",
+            variants,
+            "`7 kg` is the value `7 kg` again",
+            5,
+        ),
+    ] {
+        let path = scratch(name);
+        std::fs::write(&path, text).unwrap();
+        let limit = seconds(release_seconds);
+        let (status, _, err, took) = solve_bounded(&path, "text", limit)
+            .unwrap_or_else(|| panic!("{name} was not read in {limit:?}"));
+        assert_eq!(status, 2, "{err}");
+        assert!(err.contains(message), "{err}");
+        println!("{name}: {took:?}");
+    }
+}

@@ -412,25 +412,34 @@ mod tests {
         // the inner run's deadline is the outer one's: its caller, which would go on after
         // its own limit, is stopped too
         let mut after = false;
-        let r = run(Budget::work(u64::MAX).within(Duration::from_millis(5)), || {
-            let inner = run(Budget::work(u64::MAX), || loop {
-                charge(1);
-            });
-            after = true;
-            inner
-        });
+        let r = run(
+            Budget::work(u64::MAX).within(Duration::from_millis(5)),
+            || {
+                let inner = run(Budget::work(u64::MAX), || loop {
+                    charge(1);
+                });
+                after = true;
+                inner
+            },
+        );
         assert_eq!(r, Err(Exceeded { limit: Limit::Time }));
         assert!(!after);
         // an inner run's own limits are its own
-        let r = run(Budget::work(u64::MAX).within(Duration::from_secs(60)), || {
-            let work = run(Budget::work(10), || loop {
-                charge(1);
-            });
-            let time = run(Budget::work(u64::MAX).within(Duration::from_millis(2)), || loop {
-                charge(1);
-            });
-            (work, time)
-        });
+        let r = run(
+            Budget::work(u64::MAX).within(Duration::from_secs(60)),
+            || {
+                let work = run(Budget::work(10), || loop {
+                    charge(1);
+                });
+                let time = run(
+                    Budget::work(u64::MAX).within(Duration::from_millis(2)),
+                    || loop {
+                        charge(1);
+                    },
+                );
+                (work, time)
+            },
+        );
         assert_eq!(
             r,
             Ok((

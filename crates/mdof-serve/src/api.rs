@@ -182,7 +182,15 @@ mod tests {
             format!("[{}]", cells.join(", "))
         };
         let mass: Vec<String> = (0..n)
-            .map(|i| row(i, &|j| if i == j { format!("\"m{i}\"") } else { "0".into() }))
+            .map(|i| {
+                row(i, &|j| {
+                    if i == j {
+                        format!("\"m{i}\"")
+                    } else {
+                        "0".into()
+                    }
+                })
+            })
             .collect();
         let stiffness: Vec<String> = (0..n)
             .map(|i| {
@@ -271,7 +279,10 @@ mod tests {
             }
             seen.push((ms, r.is_ok(), past));
             if let Some(past) = past {
-                assert!(past < limit, "{ms} ms: {past:?} of CPU time past the deadline");
+                assert!(
+                    past < limit,
+                    "{ms} ms: {past:?} of CPU time past the deadline"
+                );
             }
         }
         println!("deadline (ms), answered, CPU time past the deadline: {seen:?}");
