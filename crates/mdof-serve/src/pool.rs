@@ -6,7 +6,9 @@
 //! a flood of hostile posts cannot keep a student's check waiting. A job that does not fit
 //! in its queue is refused at once, so a busy server answers 503 instead of piling up work;
 //! a job whose requester has gone is skipped; after each job the memory it freed is given
-//! back to the system.
+//! back to the system. With more than one worker, the first takes quick work only and the
+//! others, which take posted work too, run at a lower priority (nice 10), so that on a
+//! busy machine a student's check is scheduled before a stranger's exact work.
 
 use std::collections::VecDeque;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -83,10 +85,17 @@ impl Pool {
         });
         for i in 0..workers {
             let shared = Arc::clone(&shared);
+            // with one worker it takes everything, at the usual priority
+            let posts = workers == 1 || i > 0;
             std::thread::Builder::new()
                 .name(format!("mdof-worker-{i}"))
                 .stack_size(STACK_BYTES)
-                .spawn(move || work(&shared))?;
+                .spawn(move || {
+                    if posts && workers > 1 {
+                        lower_priority();
+                    }
+                    work(&shared, posts)
+                })?;
         }
         Ok(Pool {
             shared,
@@ -134,30 +143,42 @@ impl Drop for Pool {
     }
 }
 
-/// The next job a worker may take: a quick one first, a posted one while fewer than the
-/// limit run; None once the pool is dropped and its queues are empty.
-fn next(shared: &Shared) -> Option<(Job, Lane)> {
+/// This thread's scheduling priority lowered to nice 10 (Linux: per thread), where the
+/// system allows it; nothing otherwise.
+fn lower_priority() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: gettid and setpriority act on this thread only and take plain integers.
+    unsafe {
+        let tid = libc::syscall(libc::SYS_gettid) as libc::id_t;
+        libc::setpriority(libc::PRIO_PROCESS, tid, 10);
+    }
+}
+
+/// The next job a worker may take: a quick one first, a posted one (for a worker that
+/// `posts`) while fewer than the limit run; None once the pool is dropped and its queues
+/// are empty.
+fn next(shared: &Shared, posts: bool) -> Option<(Job, Lane)> {
     let mut queues = shared.lock();
     loop {
         if let Some(job) = queues.quick.pop_front() {
             return Some((job, Lane::Quick));
         }
-        if queues.posted_running < shared.posted_limit {
+        if posts && queues.posted_running < shared.posted_limit {
             if let Some(job) = queues.posted.pop_front() {
                 queues.posted_running += 1;
                 return Some((job, Lane::Posted));
             }
         }
-        if queues.closed && queues.quick.is_empty() && queues.posted.is_empty() {
+        if queues.closed && queues.quick.is_empty() && (!posts || queues.posted.is_empty()) {
             return None;
         }
         queues = shared.ready.wait(queues).unwrap_or_else(|p| p.into_inner());
     }
 }
 
-fn work(shared: &Shared) {
+fn work(shared: &Shared, posts: bool) {
     // the lock is held only while waiting for the next job, never while working
-    while let Some((job, lane)) = next(shared) {
+    while let Some((job, lane)) = next(shared, posts) {
         job();
         crate::memory::give_back();
         if lane == Lane::Posted {
