@@ -665,7 +665,7 @@ fn a_mass_file_cannot_make_the_reader_allocate_what_it_does_not_hold() {
         )
         .unwrap();
         let started = std::time::Instant::now();
-        let d = Problem::from_path(&dir.join("p.toml"))
+        let d = Problem::from_path(dir.join("p.toml"))
             .expect_err("refused")
             .to_string();
         assert!(d.contains(message), "{d}\nwants: {message}");

@@ -360,7 +360,11 @@ fn mutated_library_problems_never_hang_abort_or_panic() {
 /// reads a chain of 5,000 (the 4 s deadline of one expression would cut 50,000 there).
 #[test]
 fn long_parameter_chains_and_variant_lists_are_read_in_linear_time() {
-    let n = if cfg!(debug_assertions) { 5_000 } else { 50_000 };
+    let n = if cfg!(debug_assertions) {
+        5_000
+    } else {
+        50_000
+    };
     let mut chain = String::from("title = \"links\"\ncoordinates = [\"x1\"]\n\n[parameters]\nm = \"1 kg\"\nk = \"100 N/m\"\nq = \"1/(p0 - 1)\"\n");
     for i in 0..n - 1 {
         chain.push_str(&format!("p{i} = \"p{}\"\n", i + 1));

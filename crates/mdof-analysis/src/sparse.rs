@@ -83,6 +83,44 @@ fn lower(f: &MatrixFile) -> Lower<'_> {
     }
 }
 
+/// The modes nearest the shift (or the lowest), within the memory an analysis may hold:
+/// past it, out of memory (an error, not an abort); a failure located at its key.
+fn modes(
+    problem: &Problem,
+    files: &mdof_input::matrix_market::MatrixFiles,
+    requested: usize,
+    shift: Option<f64>,
+    progress: &mut Progress,
+) -> Result<(sparse::SparseModes, sparse::Factor), Error> {
+    use mdof_model::modal::eigen::ModalError;
+    let options = &problem.options;
+    let budget = Budget::work(u64::MAX).memory(crate::budgets::MEMORY_BYTES);
+    budget::run(budget, || {
+        sparse::solve(
+            lower(&files.mass),
+            lower(&files.stiffness),
+            sparse::Request {
+                count: requested,
+                shift,
+                scaling: scaling(options.normalise),
+            },
+            &mut |done, total| progress.update("mdof: modes converged", done, total),
+        )
+    })
+    .unwrap_or(Err(ModalError::OutOfMemory))
+    .map_err(|error| {
+        let at = match (&error, &options.shift) {
+            (ModalError::SingularShift, Some(s)) => s.loc.clone(),
+            (ModalError::MassNotPositiveDefinite, _) => files.mass.loc.clone(),
+            _ => options
+                .modes
+                .as_ref()
+                .map_or_else(|| files.stiffness.loc.clone(), |m| m.1.clone()),
+        };
+        fail(problem, Kind::Sparse { error, at })
+    })
+}
+
 /// The numeric-only analysis of a model given by Matrix Market files: its lowest modes by shift-invert Lanczos, then the forced response it asks for.
 pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
     let System::MatrixFiles(files) = &problem.system else {
@@ -97,36 +135,8 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
         let w = s.rad_per_s.eval_f64(&|_| None).unwrap_or(0.0);
         w * w
     });
-    let at = |loc: Option<&mdof_input::schema::Loc>| {
-        loc.cloned().unwrap_or_else(|| files.stiffness.loc.clone())
-    };
-    let at_modes = at(options.modes.as_ref().map(|m| &m.1));
     let mut progress = Progress::default();
-    // within the memory an analysis may hold: past it, out of memory (not an abort)
-    let budget = Budget::work(u64::MAX).memory(crate::budgets::MEMORY_BYTES);
-    let found = budget::run(budget, || {
-        sparse::solve(
-            mass,
-            stiffness,
-            sparse::Request {
-                count: requested,
-                shift,
-                scaling: scaling(options.normalise),
-            },
-            &mut |done, total| progress.update("mdof: modes converged", done, total),
-        )
-    })
-    .unwrap_or(Err(mdof_model::modal::eigen::ModalError::OutOfMemory))
-    .map_err(|error| {
-        let at = match (&error, &options.shift) {
-            (mdof_model::modal::eigen::ModalError::SingularShift, Some(s)) => s.loc.clone(),
-            (mdof_model::modal::eigen::ModalError::MassNotPositiveDefinite, _) => {
-                files.mass.loc.clone()
-            }
-            _ => at_modes.clone(),
-        };
-        fail(&problem, Kind::Sparse { error, at })
-    })?;
+    let found = modes(&problem, files, requested, shift, &mut progress)?;
     let (found, factor) = found;
     let outputs: Vec<usize> = problem
         .response
