@@ -816,3 +816,50 @@ fn the_pages_ask_check_and_show_keys_without_script() {
     assert_eq!(plain.get("/problems/three-sledges/key").status, 404);
     assert_eq!(plain.get("/playground").status, 404);
 }
+
+#[test]
+fn slow_idle_and_oversized_clients_cost_only_themselves() {
+    // issue 22: 1,100 partial request heads let 21 checks through in 40 s; 100 KiB heads
+    // were accepted though the limit is 64 KiB; a form with bad percent-encoding was 200
+    let server = Server::start(&[]);
+    let check = b"problem = \"three-sledges\"\n[answers]\nnatural_frequencies = [\"1 rad/s\"]\n";
+    // 300 connections with a head that never ends: more than the 256 that may wait
+    let partial: Vec<TcpStream> = (0..300)
+        .map(|_| {
+            let mut s = TcpStream::connect(server.addr).unwrap();
+            s.write_all(b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: 1\r\n")
+                .unwrap();
+            s
+        })
+        .collect();
+    let started = Instant::now();
+    let r = server.post("/api/check", check);
+    assert_eq!(r.status, 200, "{}", r.body);
+    assert!(
+        started.elapsed() < Duration::from_secs(5),
+        "{:?}",
+        started.elapsed()
+    );
+    // the one that waited longest was closed to make room (read returns 0: closed)
+    let mut first = partial.into_iter().next().unwrap();
+    first
+        .set_read_timeout(Some(Duration::from_secs(30)))
+        .unwrap();
+    let mut buf = [0u8; 64];
+    assert_eq!(first.read(&mut buf).unwrap_or(0), 0);
+    // a head over 64 KiB: 431, whatever hyper's buffers would take
+    let big = "a".repeat(100 << 10);
+    let r = request(server.addr, "GET", "/healthz", &[("X-Big", &big)], b"");
+    assert_eq!(r.status, 431, "{}", r.body);
+    assert!(r.body.contains("64 KiB"), "{}", r.body);
+    // a form whose text does not decode is refused, not marked as an empty answer
+    let r = post_form(
+        &server,
+        "/problems/three-sledges",
+        b"answers=natural_frequencies+%3D+%5B%22%zz",
+    );
+    assert_eq!(r.status, 400, "{}", r.body);
+    assert!(r.body.contains("malformed %-escape"), "{}", r.body);
+    let r = server.post("/api/check", check);
+    assert_eq!(r.status, 200);
+}
