@@ -71,6 +71,7 @@ const LAYERS: &[(&str, &[&str], &[&str])] = &[
             "hyper",
             "hyper-util",
             "http-body-util",
+            "libc",
         ],
     ),
     (
@@ -85,7 +86,7 @@ const LAYERS: &[(&str, &[&str], &[&str])] = &[
             "mdof",
             "mdof-serve",
         ],
-        &["clap"],
+        &["clap", "libc"],
     ),
 ];
 

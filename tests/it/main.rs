@@ -25,6 +25,7 @@ mod escaping;
 mod figures;
 mod formats;
 mod free_response;
+mod fuzz;
 mod golden;
 mod html;
 mod large;

@@ -7,6 +7,7 @@ use crate::damping::{Stability, StabilityBasis};
 use crate::modes::Mode;
 use crate::progress::Progress;
 use crate::{fail, scaling, Error, Kind};
+use mdof_algebra::budget::{self, Budget};
 use mdof_input::matrix_market::{MatrixFile, DEFAULT_MODES};
 use mdof_input::schema::{Problem, System};
 use mdof_model::modal::sparse::{self, Effort, Lower};
@@ -41,6 +42,12 @@ pub struct Sparse {
     pub shift: f64,
     /// Whether `[solve] shift` gave the shift.
     pub shift_given: bool,
+    /// How many eigenvalues lie below zero, found or not (K is not positive semi-definite:
+    /// that many unstable modes); without a shift asked, the modes found start with them.
+    pub below_zero: usize,
+    /// The shift below every eigenvalue the modes below zero were found from, when there
+    /// are some and no shift was asked.
+    pub under_shift: Option<f64>,
     /// The eigenvalues omega^2 found, in (rad/s)^2, lowest first.
     pub eigenvalues: Vec<f64>,
     /// The modal masses u_r^T M u_r.
@@ -76,6 +83,44 @@ fn lower(f: &MatrixFile) -> Lower<'_> {
     }
 }
 
+/// The modes nearest the shift (or the lowest), within the memory an analysis may hold:
+/// past it, out of memory (an error, not an abort); a failure located at its key.
+fn modes(
+    problem: &Problem,
+    files: &mdof_input::matrix_market::MatrixFiles,
+    requested: usize,
+    shift: Option<f64>,
+    progress: &mut Progress,
+) -> Result<(sparse::SparseModes, sparse::Factor), Error> {
+    use mdof_model::modal::eigen::ModalError;
+    let options = &problem.options;
+    let budget = Budget::work(u64::MAX).memory(crate::budgets::MEMORY_BYTES);
+    budget::run(budget, || {
+        sparse::solve(
+            lower(&files.mass),
+            lower(&files.stiffness),
+            sparse::Request {
+                count: requested,
+                shift,
+                scaling: scaling(options.normalise),
+            },
+            &mut |done, total| progress.update("mdof: modes converged", done, total),
+        )
+    })
+    .unwrap_or(Err(ModalError::OutOfMemory))
+    .map_err(|error| {
+        let at = match (&error, &options.shift) {
+            (ModalError::SingularShift, Some(s)) => s.loc.clone(),
+            (ModalError::MassNotPositiveDefinite, _) => files.mass.loc.clone(),
+            _ => options
+                .modes
+                .as_ref()
+                .map_or_else(|| files.stiffness.loc.clone(), |m| m.1.clone()),
+        };
+        fail(problem, Kind::Sparse { error, at })
+    })
+}
+
 /// The numeric-only analysis of a model given by Matrix Market files: its lowest modes by shift-invert Lanczos, then the forced response it asks for.
 pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
     let System::MatrixFiles(files) = &problem.system else {
@@ -90,31 +135,8 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
         let w = s.rad_per_s.eval_f64(&|_| None).unwrap_or(0.0);
         w * w
     });
-    let at = |loc: Option<&mdof_input::schema::Loc>| {
-        loc.cloned().unwrap_or_else(|| files.stiffness.loc.clone())
-    };
-    let at_modes = at(options.modes.as_ref().map(|m| &m.1));
     let mut progress = Progress::default();
-    let found = sparse::solve(
-        mass,
-        stiffness,
-        sparse::Request {
-            count: requested,
-            shift,
-            scaling: scaling(options.normalise),
-        },
-        &mut |done, total| progress.update("mdof: modes converged", done, total),
-    )
-    .map_err(|error| {
-        let at = match (&error, &options.shift) {
-            (mdof_model::modal::eigen::ModalError::SingularShift, Some(s)) => s.loc.clone(),
-            (mdof_model::modal::eigen::ModalError::MassNotPositiveDefinite, _) => {
-                files.mass.loc.clone()
-            }
-            _ => at_modes.clone(),
-        };
-        fail(&problem, Kind::Sparse { error, at })
-    })?;
+    let found = modes(&problem, files, requested, shift, &mut progress)?;
     let (found, factor) = found;
     let outputs: Vec<usize> = problem
         .response
@@ -189,7 +211,8 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
     Ok(Sparse {
         modes,
         stability: Stability {
-            stable: Some(unstable.is_empty()),
+            // an eigenvalue below zero among those not found makes it unstable too
+            stable: Some(unstable.is_empty() && found.below_zero == 0),
             unstable_modes: unstable,
             growing_damped_modes: Vec::new(),
             basis: StabilityBasis::Numbers,
@@ -206,6 +229,8 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
         requested_given: options.modes.is_some(),
         shift: found.shift,
         shift_given: shift.is_some(),
+        below_zero: found.below_zero,
+        under_shift: found.under_shift,
         eigenvalues: found.eigenvalues,
         modal_mass: found.modal_mass,
         modal_stiffness: found.modal_stiffness,

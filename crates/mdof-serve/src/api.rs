@@ -1,10 +1,13 @@
 //! The work behind the endpoints, run on a worker: marking an answer file against a served
 //! problem (`mdof check`), and solving a posted problem file (`mdof solve`), each under the
-//! wall-clock budget as well as the exact layer's work budgets.
+//! wall-clock budget and the memory share of a request as well as the exact layer's work
+//! budgets: parsing, analysing and writing the solution all stop when the budget is spent,
+//! so the worker is free again within a moment of the deadline.
 
 use super::problems::{analyse_within, matrix_files, plausible, Library, NameError};
 use super::reply::Failure;
-use mdof_algebra::budget::{self, Budget};
+use super::Options;
+use mdof_algebra::budget::{self, Budget, Limit};
 use mdof_analysis::Analysis;
 use mdof_check::answers::{AnswerFile, ANSWER_FILE};
 use mdof_check::{check, Report};
@@ -12,7 +15,7 @@ use mdof_input::diagnostic::{printable, Diagnostic, Source, PROBLEM_FILE};
 use mdof_input::Problem;
 use mdof_report::document;
 use mdof_report::steps::Context;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// The name a posted answer file gives a posted problem, for messages.
 const ANSWERS_NAME: &str = "answers.toml";
@@ -32,7 +35,7 @@ pub(crate) fn mark(
     library: &Library,
     text: Vec<u8>,
     against: Against,
-    wall: Duration,
+    options: &Options,
 ) -> Result<Report, Failure> {
     let started = Instant::now();
     let source =
@@ -60,22 +63,43 @@ pub(crate) fn mark(
         Against::Named => problem_name(&file)?,
     };
     let loaded = library.load(&name)?;
-    let analysis = loaded.analysis(wall)?;
+    let analysis = loaded.analysis(options)?;
     let Some(lumped) = analysis.lumped() else {
         return Err(Failure::input(&Diagnostic::new(format!(
             "`{name}` is a model given by Matrix Market files: it has numbers only, no exact answers to mark"
         ))));
     };
-    let left = wall.saturating_sub(started.elapsed());
-    budget::run(Budget::work(u64::MAX).within(left), || {
+    within(options, started, "marking this answer file", || {
         check(lumped, &file, None)
     })
-    .map_err(|_| {
-        Failure::over_budget(
-            &Diagnostic::new("marking this answer file exceeded the time budget"),
-            wall,
-        )
-    })
+}
+
+/// `f` run under what is left of a request's budget (its deadline `options.budget` after
+/// `started`, and its memory share); a 422 saying that `what` exceeded it when it stops.
+pub(crate) fn within<T>(
+    options: &Options,
+    started: Instant,
+    what: &str,
+    f: impl FnOnce() -> T,
+) -> Result<T, Failure> {
+    let left = options.budget.saturating_sub(started.elapsed());
+    let share = Budget::work(u64::MAX).within(left).memory(options.memory);
+    budget::run(share, f).map_err(|e| over(options, what, e.limit))
+}
+
+/// The 422 of work over the budget of a request.
+pub(crate) fn over(options: &Options, what: &str, limit: Limit) -> Failure {
+    let message = match limit {
+        Limit::Memory => format!(
+            "{what} needs more than the {} MiB of memory a request may use",
+            options.memory >> 20
+        ),
+        Limit::Time | Limit::Work => format!(
+            "{what} exceeded the time budget of {} s",
+            super::reply::seconds(options.budget)
+        ),
+    };
+    Failure::over_budget(&Diagnostic::new(message), options.budget)
 }
 
 /// The served problem an answer file names: its `problem`, a name of the folder (with or
@@ -101,8 +125,23 @@ fn problem_name(file: &AnswerFile) -> Result<String, Failure> {
     Ok(name.to_string())
 }
 
-/// A posted problem file's text solved within `wall`.
-pub(crate) fn solve(text: Vec<u8>, wall: Duration) -> Result<Analysis, Failure> {
+/// A posted problem file's text read and solved within the budget of a request (from
+/// `started`), and what `then` makes of the analysis within what is left of it.
+pub(crate) fn solve<T>(
+    text: Vec<u8>,
+    options: &Options,
+    then: impl FnOnce(&Analysis) -> T,
+) -> Result<T, Failure> {
+    let started = Instant::now();
+    let problem = within(options, started, "reading this problem file", || {
+        parse(text)
+    })??;
+    let analysis = analyse_within(problem, options, started)?;
+    within(options, started, "writing the solution", || then(&analysis))
+}
+
+/// A posted problem file's text read (no file it names is read).
+fn parse(text: Vec<u8>) -> Result<Problem, Failure> {
     let source =
         Source::from_bytes(PROBLEM_NAME, text, PROBLEM_FILE).map_err(|d| Failure::input(&d))?;
     // a posted problem may not make the server read a file
@@ -114,11 +153,142 @@ pub(crate) fn solve(text: Vec<u8>, wall: Duration) -> Result<Analysis, Failure> 
                 .help("give the matrices in the file (mass = [[...]]), or solve a model given by files with `mdof solve`"),
         ));
     }
-    let problem = Problem::parse(source).map_err(|d| Failure::input(&d))?;
-    analyse_within(problem, wall)
+    Problem::parse(source).map_err(|d| Failure::input(&d))
 }
 
 /// The `mdof.solution/2` JSON of an analysis, as `mdof solve --format json` writes it.
 pub(crate) fn solution_json(a: &Analysis) -> String {
     mdof_report::json::render(a, &document::build(a, &Context::default()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::Duration;
+
+    /// A symbolic tridiagonal `[matrices]` of n coordinates, a symbol per mass and spring
+    /// (as `scripts/load_serve.py` posts): its exact work is far over any budget.
+    pub(crate) fn tridiagonal(n: usize) -> String {
+        let mut out = format!("title = \"Tridiagonal chain of {n}\"\n[parameters]\n");
+        for i in 0..n {
+            out.push_str(&format!("m{i} = {{ description = \"x\" }}\n"));
+        }
+        for i in 0..=n {
+            out.push_str(&format!("k{i} = {{ description = \"x\" }}\n"));
+        }
+        let row = |i: usize, entry: &dyn Fn(usize) -> String| -> String {
+            let cells: Vec<String> = (0..n).map(entry).collect();
+            let _ = i;
+            format!("[{}]", cells.join(", "))
+        };
+        let mass: Vec<String> = (0..n)
+            .map(|i| {
+                row(i, &|j| {
+                    if i == j {
+                        format!("\"m{i}\"")
+                    } else {
+                        "0".into()
+                    }
+                })
+            })
+            .collect();
+        let stiffness: Vec<String> = (0..n)
+            .map(|i| {
+                row(i, &|j| match i.abs_diff(j) {
+                    0 => format!("\"k{i}+k{}\"", i + 1),
+                    1 => format!("\"-k{}\"", i.max(j)),
+                    _ => "0".into(),
+                })
+            })
+            .collect();
+        out.push_str(&format!(
+            "[matrices]\nmass = [{}]\nstiffness = [{}]\n",
+            mass.join(", "),
+            stiffness.join(", ")
+        ));
+        out
+    }
+
+    fn options(budget: Duration) -> Options {
+        Options {
+            problems: ".".into(),
+            addr: "127.0.0.1:0".parse().unwrap(),
+            show_keys: false,
+            playground: true,
+            workers: 1,
+            queue: 1,
+            budget,
+            memory: crate::DEFAULT_MEMORY_MB << 20,
+            address_space: None,
+        }
+    }
+
+    /// The CPU time a thread has used, by its clock.
+    fn cpu(clock: libc::clockid_t) -> Duration {
+        let mut t = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: clock_gettime writes one timespec owned here.
+        unsafe { libc::clock_gettime(clock, &mut t) };
+        Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+    }
+
+    /// What `f` does past `deadline`: the CPU time of this thread from the deadline (read
+    /// by another thread then) to its end, which does not depend on how loaded the machine
+    /// is, and whether it was still running at the deadline.
+    fn cpu_past<T>(deadline: Instant, f: impl FnOnce() -> T) -> (T, Option<Duration>) {
+        let mut clock: libc::clockid_t = 0;
+        // SAFETY: the clock of this thread, written into `clock`.
+        unsafe { libc::pthread_getcpuclockid(libc::pthread_self(), &mut clock) };
+        let (done_tx, done) = std::sync::mpsc::channel::<()>();
+        let sampler = std::thread::spawn(move || {
+            // None when f ended before the deadline
+            match done.recv_timeout(deadline.saturating_duration_since(Instant::now())) {
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Some(cpu(clock)),
+                _ => None,
+            }
+        });
+        let value = f();
+        let end = cpu(clock);
+        let _ = done_tx.send(());
+        let at_deadline = sampler.join().unwrap();
+        (value, at_deadline.map(|d| end.saturating_sub(d)))
+    }
+
+    #[test]
+    fn a_posted_problem_stops_soon_after_its_deadline() {
+        // issue 22: after its 422 the work went on for seconds, and the worker with it.
+        // Deadlines falling in each stage (reading, the exact stages, the numeric modes,
+        // writing the solution) of a problem that takes seconds: the work ends within
+        // 100 ms of CPU time of the deadline in a release build (a debug build is about
+        // ten times slower between two looks at the clock)
+        let n = if cfg!(debug_assertions) { 100 } else { 250 };
+        let text = tridiagonal(n);
+        let limit = Duration::from_millis(if cfg!(debug_assertions) { 1000 } else { 100 });
+        let mut seen = Vec::new();
+        for ms in [20, 100, 300, 700, 1500, 2500, 4000] {
+            let budget = Duration::from_millis(ms);
+            let deadline = Instant::now() + budget;
+            let (r, past) = cpu_past(deadline, || {
+                solve(text.clone().into_bytes(), &options(budget), solution_json)
+            });
+            if let Err(f) = &r {
+                assert_eq!(f.status, 422, "{}", f.error);
+                assert!(f.error.contains("time budget"), "{}", f.error);
+            }
+            seen.push((ms, r.is_ok(), past));
+            if let Some(past) = past {
+                assert!(
+                    past < limit,
+                    "{ms} ms: {past:?} of CPU time past the deadline"
+                );
+            }
+        }
+        println!("deadline (ms), answered, CPU time past the deadline: {seen:?}");
+        assert!(
+            seen.iter().filter(|o| o.2.is_some()).count() >= 3,
+            "most deadlines fall inside the work: {seen:?}"
+        );
+    }
 }
