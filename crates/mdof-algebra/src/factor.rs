@@ -6,6 +6,7 @@
 //! otherwise it searches linear factors with parameters (`rational_roots`). Every
 //! factor is confirmed by exact division. Closed-form roots for factors of degree <= 2.
 
+use crate::budget::{self, Budget};
 use crate::elementary;
 use crate::galois::{GoodPrimes, Reduction};
 use crate::gcd::{content_in, gcd_all};
@@ -15,6 +16,7 @@ use crate::ratfunc::RatFunc;
 use crate::rational::NonZeroQ;
 use crate::rational_roots::{self, parametric_linear_factors};
 use crate::rootisolation::{convergents, real_roots};
+use crate::search;
 use crate::sqfree::square_free;
 use crate::var::Var;
 use num_bigint::BigInt;
@@ -42,6 +44,9 @@ pub struct Factorisation {
     pub content: RatFunc,
     /// The factors that involve the variable.
     pub factors: Vec<Factor>,
+    /// The search for factors of degree 1 and 2 in a larger factor was stopped by its work
+    /// budget ([`SEARCH_WORK`]): such a factor may have been missed.
+    pub search_cut: bool,
 }
 
 impl Factorisation {
@@ -94,6 +99,12 @@ impl Factorisation {
 
 /// Factor f (a rational function whose denominator is free of x) in the variable x.
 pub fn factor(f: &RatFunc, x: Var) -> Factorisation {
+    factor_with_search(f, x, SEARCH_WORK)
+}
+
+/// [`factor`], with this work budget (instead of [`SEARCH_WORK`]) for the search for
+/// factors of degree 1 and 2 in each larger factor.
+pub fn factor_with_search(f: &RatFunc, x: Var, search_work: u64) -> Factorisation {
     let num = f.num();
     let den = RatFunc::from(f.den().clone());
     if num.is_zero() || !num.contains_var(x) {
@@ -101,6 +112,7 @@ pub fn factor(f: &RatFunc, x: Var) -> Factorisation {
             var: x,
             content: f.clone(),
             factors: Vec::new(),
+            search_cut: false,
         };
     }
     let coeffs = num.coefficients_in(x);
@@ -138,6 +150,8 @@ pub fn factor(f: &RatFunc, x: Var) -> Factorisation {
             });
         }
     }
+    let mut search_cut = false;
+    let factors = complete_small_factors(factors, x, search_work, &mut scalar, &mut search_cut);
     let factors = split_rational_quadratics(factors, x, &mut scalar);
     let content = RatFunc::from(g.scale(&scalar))
         .div(&den)
@@ -146,7 +160,79 @@ pub fn factor(f: &RatFunc, x: Var) -> Factorisation {
         var: x,
         content,
         factors,
+        search_cut,
     }
+}
+
+/// The work budget of the search for factors of degree 1 and 2 in one factor of degree 3
+/// or more that the rules above left unsplit (within what the caller's budget allows).
+pub const SEARCH_WORK: u64 = 400_000;
+
+/// Each factor of degree >= 3 not proven irreducible, searched for factors of degree 1
+/// and 2 (`search`): replaced by those found and what is left. A search stopped by its
+/// budget leaves its factor as it was and sets `cut`.
+fn complete_small_factors(
+    factors: Vec<Factor>,
+    x: Var,
+    work: u64,
+    scalar: &mut Q,
+    cut: &mut bool,
+) -> Vec<Factor> {
+    let mut out = Vec::new();
+    for f in factors {
+        if f.irreducible || f.poly.degree(x) < 3 {
+            out.push(f);
+            continue;
+        }
+        let found = match budget::run(Budget::work(work), || search::small_factors(&f.poly, x)) {
+            Ok(found) if !found.factors.is_empty() => found,
+            Ok(_) => {
+                out.push(f);
+                continue;
+            }
+            Err(_) => {
+                *cut = true;
+                out.push(f);
+                continue;
+            }
+        };
+        let mut parts: Vec<Factor> = found
+            .factors
+            .into_iter()
+            .map(|(poly, mult, irreducible)| Factor {
+                irreducible: irreducible || poly.degree(x) == 1,
+                poly,
+                multiplicity: mult,
+            })
+            .collect();
+        for (poly, mult) in found.rest {
+            parts.push(Factor {
+                poly,
+                multiplicity: mult,
+                irreducible: false,
+            });
+        }
+        let mut product = Poly::one();
+        for p in &parts {
+            product = product.mul(&p.poly.pow(p.multiplicity));
+        }
+        let ratio = f
+            .poly
+            .leading_coeff()
+            .checked_div(&product.leading_coeff())
+            .expect("a product of factors is not zero");
+        if product.scale(&ratio) != f.poly {
+            // cannot happen: every factor divided exactly
+            out.push(f);
+            continue;
+        }
+        *scalar *= num_traits::pow(ratio, f.multiplicity as usize);
+        out.extend(parts.into_iter().map(|p| Factor {
+            multiplicity: p.multiplicity * f.multiplicity,
+            ..p
+        }));
+    }
+    out
 }
 
 /// A quadratic factor whose discriminant is a perfect square splits into two linear ones.
@@ -164,6 +250,7 @@ fn split_rational_quadratics(factors: Vec<Factor>, x: Var, scalar: &mut Q) -> Ve
                 multiplicity: 1,
                 ..f.clone()
             }],
+            search_cut: false,
         };
         let roots = single.exact_roots();
         let rational = roots.iter().all(|(r, _)| {

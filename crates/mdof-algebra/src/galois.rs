@@ -259,6 +259,45 @@ impl Field {
             }
         }
     }
+
+    /// The monic irreducible quadratic factors of a monic polynomial that is a product of
+    /// distinct irreducible quadratics (Cantor–Zassenhaus: the gcd with
+    /// (x + a)^((p^2 - 1)/2) - 1 for a = 0, 1, ... splits it).
+    pub fn split_quadratics(self, g: &[u64]) -> Vec<GfPoly> {
+        match g.len() {
+            0..=2 => Vec::new(),
+            3 => vec![g.to_vec()],
+            _ => {
+                let e = (self.p * self.p - 1) / 2;
+                for a in 0..self.p {
+                    let h = self.powmod(&[a, 1], e, g);
+                    let d = self.gcd(&self.sub_poly(&h, &[1]), g);
+                    if d.len() > 1 && d.len() < g.len() {
+                        let (other, _) = self.divrem(g, &d);
+                        let mut out = self.split_quadratics(&d);
+                        out.extend(self.split_quadratics(&self.monic(&other)));
+                        return out;
+                    }
+                }
+                unreachable!("some shift splits a product of distinct quadratics")
+            }
+        }
+    }
+
+    /// A monic square-free polynomial's product of linear factors and product of
+    /// irreducible quadratic factors (distinct-degree factorisation up to degree 2).
+    pub fn small_parts(self, f: &[u64]) -> (GfPoly, GfPoly) {
+        let xp = self.powmod(&[0, 1], self.p, f);
+        let linear = self.gcd(&self.sub_poly(&xp, &[0, 1]), f);
+        let (rest, _) = self.divrem(f, &linear);
+        let rest = self.monic(&rest);
+        if rest.len() < 3 {
+            return (linear, vec![1]);
+        }
+        let xp = self.rem(&xp, &rest);
+        let xp2 = self.powmod(&xp, self.p, &rest);
+        (linear, self.gcd(&self.sub_poly(&xp2, &[0, 1]), &rest))
+    }
 }
 
 /// What one good prime says about a polynomial over Z: square-free there, with these

@@ -8,7 +8,9 @@
 //! - numbers and variables: [`rational`] (Q), [`var`] (interned symbols and kernels);
 //! - polynomials: [`poly`] (sparse multivariate, dense univariate), `galois` (dense
 //!   over GF(p)), [`gcd`], `sqfree` (Yun), `rootisolation` (Sturm sequences),
-//!   `rational_roots` (p-adic and parametric), [`factor`] (the driver);
+//!   `rational_roots` (p-adic and parametric), `search` (every factor of degree 1 or 2
+//!   with parameters: homogeneity, Kronecker substitution, p-adic lifting), [`factor`]
+//!   (the driver);
 //! - expressions: [`ratfunc`] (canonical rational functions), [`elementary`]
 //!   (sin, cos, exp, sqrt), [`parse`], [`canon`] (trees to canonical forms),
 //!   [`complex`] (exact `re + j im`),
@@ -58,6 +60,7 @@ pub mod ratfunc;
 pub mod rational;
 mod rational_roots;
 mod rootisolation;
+mod search;
 mod sqfree;
 pub mod trig;
 pub mod var;

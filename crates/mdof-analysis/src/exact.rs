@@ -22,8 +22,13 @@ pub enum Depth {
 
 /// Up to this many coordinates the solution is exact in full.
 pub(crate) const EXACT_DOF: usize = 12;
-/// Up to this many coordinates, with numeric matrices, the frequency equation is expanded.
+/// Up to this many coordinates, with banded matrices in numbers or in at most
+/// [`EXPAND_SYMBOLS`] symbols, the frequency equation is expanded (within its budget).
 pub(crate) const EXPAND_DOF: usize = 64;
+/// The most symbols a banded pencil beyond [`EXACT_DOF`] may have for its frequency
+/// equation to be expanded: with few, the three-term recurrence stays small (a uniform
+/// chain in `m` and `k` has n + 1 terms), with many it grows about 2.6 times a mass.
+pub(crate) const EXPAND_SYMBOLS: usize = 4;
 
 pub(crate) struct ExactModes {
     pub(crate) characteristic: Option<RatFunc>,

@@ -356,22 +356,26 @@ fn valued_stage(
 }
 
 /// How far the exact solution goes: in full for small systems, the frequency equation only
-/// for larger ones with numbers (a chain of 30 masses keeps it), none beyond.
+/// for larger banded ones in numbers or a few symbols (a chain of 30 masses keeps it, with
+/// `m` and `k` as parameters too), none beyond.
 fn depth(lin: &Linear) -> Depth {
     let n = lin.mass.rows();
-    let numbers = |m: &Matrix| {
-        m.to_rows_ref()
-            .iter()
-            .all(|x| x.vars().iter().all(|v| v.is_numeric()))
-    };
-    // the determinant of a banded pencil is a cheap recurrence; a dense one is not
+    let mut symbols: Vec<Var> = [&lin.mass, &lin.stiffness]
+        .iter()
+        .flat_map(|m| m.to_rows_ref())
+        .flat_map(|x| x.vars())
+        .filter(|v| !v.is_numeric())
+        .collect();
+    symbols.sort_unstable();
+    symbols.dedup();
+    // the determinant of a banded pencil is a cheap three-term recurrence (`det_poly`),
+    // its size set by the symbols; a dense one is not
     let banded =
         |m: &Matrix| (0..n).all(|i| (0..n).all(|j| i.abs_diff(j) <= 1 || m.get(i, j).is_zero()));
     if n <= crate::exact::EXACT_DOF {
         Depth::Full
     } else if n <= crate::exact::EXPAND_DOF
-        && numbers(&lin.mass)
-        && numbers(&lin.stiffness)
+        && symbols.len() <= crate::exact::EXPAND_SYMBOLS
         && banded(&lin.mass)
         && banded(&lin.stiffness)
     {

@@ -8,6 +8,7 @@
 mod common;
 
 mod algebra;
+mod factor_search;
 mod history;
 mod many_symbols;
 mod props;
