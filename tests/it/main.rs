@@ -14,6 +14,7 @@ mod common;
 mod architecture;
 mod check;
 mod cli;
+mod closed_forms;
 mod diff;
 mod dimensions;
 mod documents;

@@ -165,7 +165,8 @@ pub fn factor_with_search(f: &RatFunc, x: Var, search_work: u64) -> Factorisatio
 }
 
 /// The work budget of the search for factors of degree 1 and 2 in one factor of degree 3
-/// or more that the rules above left unsplit (within what the caller's budget allows).
+/// or more that the rules above left unsplit (at most half of what the caller's budget has
+/// left).
 pub const SEARCH_WORK: u64 = 400_000;
 
 /// Each factor of degree >= 3 not proven irreducible, searched for factors of degree 1
@@ -184,6 +185,9 @@ fn complete_small_factors(
             out.push(f);
             continue;
         }
+        // at most half of what the caller has left, so that a search cut leaves enough
+        // for the rest of the caller's stage
+        let work = budget::remaining().map_or(work, |left| work.min(left / 2));
         let found = match budget::run(Budget::work(work), || search::small_factors(&f.poly, x)) {
             Ok(found) if !found.factors.is_empty() => found,
             Ok(_) => {
