@@ -6,8 +6,8 @@
 use crate::common::ex;
 use mdof_algebra::calculus::substitute;
 use mdof_algebra::{Poly, RatFunc, Var};
-use std::collections::HashMap;
 use serde_json::Value;
+use std::collections::HashMap;
 use std::process::Command;
 
 fn solve(path: &str) -> Value {
@@ -77,7 +77,10 @@ fn the_shared_floor_of_a_matrices_problem_has_its_linear_factor_and_every_closed
         .exact_div(&found[0])
         .expect("the linear factor divides");
     assert_eq!(quotient.degree(lambda()), 2);
-    assert!(same_up_to_sign(&quotient.primitive(), &found[1].primitive()));
+    assert!(same_up_to_sign(
+        &quotient.primitive(),
+        &found[1].primitive()
+    ));
     // all three roots in closed form, each a root of det
     let roots = closed_forms(&v);
     assert_eq!(roots.len(), 3);
@@ -163,7 +166,12 @@ fn a_twelve_mass_chain_in_four_symbols_keeps_its_exact_polynomial() {
     let mass = |i: usize| if i % 2 == 0 { "m1" } else { "m2" };
     let (mut before, mut d) = (RatFunc::one(), RatFunc::one());
     for i in 0..12 {
-        let diagonal = ex(&format!("{} + {} - lambda*{}", spring(i), spring(i + 1), mass(i)));
+        let diagonal = ex(&format!(
+            "{} + {} - lambda*{}",
+            spring(i),
+            spring(i + 1),
+            mass(i)
+        ));
         let coupling = if i == 0 {
             RatFunc::zero()
         } else {
@@ -175,4 +183,66 @@ fn a_twelve_mass_chain_in_four_symbols_keeps_its_exact_polynomial() {
     }
     assert_eq!(expanded, d);
     assert_eq!(expanded.num().degree(lambda()), 12);
+}
+
+/// The notes of a problem's JSON, as (code, path, message).
+fn notes_of(a: &mdof::Analysis) -> Vec<(String, String, String)> {
+    let v: Value = serde_json::from_str(&mdof::render::json(a)).unwrap();
+    v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| {
+            let s = |k: &str| n[k].as_str().unwrap().to_string();
+            (s("code"), s("path"), s("message"))
+        })
+        .collect()
+}
+
+#[test]
+fn a_factor_search_cut_by_its_budget_says_so() {
+    let path = format!(
+        "{}/tests/problems/symbolic-chain.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let a = mdof::analyse(mdof::Problem::from_path(&path).unwrap()).unwrap();
+    let cut_note = |notes: &[(String, String, String)]| {
+        notes.iter().any(|(code, path, message)| {
+            code == "budget_exceeded"
+                && path == "characteristic_polynomial.factored"
+                && message.contains("stopped by its work budget")
+        })
+    };
+    // three distinct masses: an irreducible cubic, searched in full
+    let whole = notes_of(&a);
+    assert!(!cut_note(&whole), "{whole:?}");
+    // the same factorisation as a search stopped by its budget would leave it
+    let mdof::Analysis::Lumped(mut lumped) = a else {
+        panic!("a lumped model")
+    };
+    let equation = lumped.frequency_equation.symbolic.as_mut().unwrap();
+    let factored = equation.factored.as_mut().expect("factored");
+    assert!(!factored.search_cut);
+    factored.search_cut = true;
+    let cut = notes_of(&mdof::Analysis::Lumped(lumped));
+    assert!(cut_note(&cut), "{cut:?}");
+}
+
+#[test]
+fn without_values_roots_without_a_closed_form_are_not_said_to_be_found() {
+    let path = format!(
+        "{}/tests/problems/symbolic-chain.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let a = mdof::analyse(mdof::Problem::from_path(&path).unwrap()).unwrap();
+    let notes = notes_of(&a);
+    let closed = notes
+        .iter()
+        .find(|n| n.0 == "no_closed_form")
+        .expect("a cubic without closed forms");
+    assert!(
+        closed.2.contains("once every parameter has a value"),
+        "{closed:?}"
+    );
+    assert!(notes.iter().any(|n| n.0 == "no_values"));
 }

@@ -222,11 +222,13 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         .iter()
         .any(|x| x.eigenvalue.symbolic.is_none() && x.eigenvalue.at_values.is_none())
     {
-        out.push(note(
-            NoteCode::NoClosedForm,
-            "eigenvalues",
-            "Some roots of the frequency equation have no closed form: they are found numerically.",
-        ));
+        // without a value for every parameter nothing is found numerically either
+        let message = if modes.iter().all(|x| x.eigenvalue.numeric.is_some()) {
+            "Some roots of the frequency equation have no closed form: they are found numerically."
+        } else {
+            "Some roots of the frequency equation have no closed form: they can be found only numerically, once every parameter has a value."
+        };
+        out.push(note(NoteCode::NoClosedForm, "eigenvalues", message));
     }
     if !a.unproven_order.is_empty() {
         let pairs: Vec<String> = a
