@@ -3,7 +3,9 @@
 //! the parameter content and the powers of the variable; when a monomial substitution
 //! `x = mu*w` makes the polynomial numeric, it factors the numeric polynomial
 //! (square-free parts, every rational root, quadratic factors with real roots),
-//! otherwise it searches linear factors with parameters (`rational_roots`). Every
+//! otherwise it searches linear factors with parameters (`rational_roots`). Each factor
+//! of degree 3 or more left then is searched for every factor of degree 1 or 2 with
+//! parameters (`search`, under its own work budget; a cut is `search_cut`). Every
 //! factor is confirmed by exact division. Closed-form roots for factors of degree <= 2.
 
 use crate::budget::{self, Budget};
@@ -30,8 +32,9 @@ pub struct Factor {
     pub poly: Poly,
     /// Its power in the product.
     pub multiplicity: u32,
-    /// Proven irreducible over Q(parameters) (degree 1, or a numeric polynomial of
-    /// degree 2 or 3 without rational roots).
+    /// Proven irreducible over Q(parameters): degree 1, a numeric polynomial of degree 2
+    /// or 3 without rational roots, or a quadratic whose discriminant is proven not a
+    /// square (by its value modulo a prime at a point).
     pub irreducible: bool,
 }
 
