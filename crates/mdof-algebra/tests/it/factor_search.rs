@@ -204,3 +204,34 @@ fn irreducible_and_over_budget_factors_are_left_as_they_are() {
     let degrees: Vec<u32> = whole.factors.iter().map(|f| f.poly.degree(x)).collect();
     assert_eq!(degrees, vec![1, 2, 3]);
 }
+
+#[test]
+fn inside_a_callers_budget_a_cut_search_leaves_the_factorisation_to_finish() {
+    use mdof_algebra::budget::{self, Budget};
+    let x = lambda();
+    let product = ex(
+        "((a + b)*lambda - c)*((a + c)*lambda^2 - b*lambda + a*b*c + 1)*(lambda^3 + a*lambda + b + c^2)",
+    );
+    // the search takes at most half of what the caller has left: for some budgets the
+    // search is cut and says so while the factorisation is still returned whole
+    let mut cut_but_returned = 0;
+    let mut complete = 0;
+    for shift in 8..24 {
+        let work = 1u64 << shift;
+        match budget::run(Budget::work(work), || factor::factor(&product, x)) {
+            Err(_) => {}
+            Ok(f) => {
+                assert_eq!(f.expand(), product, "{work}");
+                if f.search_cut {
+                    assert_eq!(f.factors.len(), 1, "{work}");
+                    cut_but_returned += 1;
+                } else {
+                    assert_eq!(f.factors.len(), 3, "{work}");
+                    complete += 1;
+                }
+            }
+        }
+    }
+    assert!(cut_but_returned > 0);
+    assert!(complete > 0);
+}
