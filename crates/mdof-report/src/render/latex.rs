@@ -6,6 +6,9 @@ use crate::block::{Block, Inline, Line};
 
 /// Wider display lines are scaled to the text width.
 const MAX_DISPLAY_WIDTH: usize = 66;
+/// The most rows of one `align*`: it cannot break across pages, so a longer display (the
+/// frequency equation of a long chain in symbols) is set as several, each within a page.
+const ALIGN_ROWS: usize = 30;
 
 const PREAMBLE: &str = r"\documentclass[11pt,a4paper]{article}
 \usepackage[margin=2.2cm]{geometry}
@@ -300,10 +303,15 @@ impl Latex {
         if rows.len() == 1 {
             format!("\\[ {} \\]\n", strip_alignment(&rows[0]))
         } else {
-            format!(
-                "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
-                rows.join(" \\\\\n")
-            )
+            // an align* does not break across pages: a longer display is set in parts
+            rows.chunks(ALIGN_ROWS)
+                .map(|part| {
+                    format!(
+                        "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
+                        part.join(" \\\\\n")
+                    )
+                })
+                .collect()
         }
     }
 
