@@ -60,6 +60,12 @@ pub(crate) enum NoteCode {
     /// A parameter given as a number without a unit is used as a dimensioned quantity, so it
     /// is read in SI units (a warning of the input, not shown in the worked solution).
     NoUnit,
+    /// The quantity is not defined for this problem (anti-resonances without a driving
+    /// point, peaks of a single frequency, modal forces that depend on time).
+    NotApplicable,
+    /// A route or a form the problem did not ask for (the modal route of `method =
+    /// "direct"`, the exact iterates of an iteration to a tolerance).
+    NotRequested,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, JsonSchema)]

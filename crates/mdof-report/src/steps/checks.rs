@@ -2,7 +2,7 @@
 //! orthogonality, written as bounds, the agreement of exact and numeric eigenvalues, and
 //! the exact verification of the exact mode shapes.
 
-use crate::block::{b, m, note, para, t, Block, Inline};
+use crate::block::{b, m, para, remark, t, Block, Inline};
 use crate::math::{bound, eigen_equation, phi_t};
 use crate::note::NoteCode;
 use mdof_analysis::{Cut, Lumped};
@@ -94,13 +94,20 @@ fn cut_notes(a: &Lumped) -> Vec<Block> {
     a.cuts
         .iter()
         .filter_map(|cut| {
-            let (path, message) = match cut {
-                Cut::AtValues => ("characteristic_polynomial", "Solving again exactly with the parameter values substituted exceeds the exact layer's work budget: the results at the values are numeric."),
-                Cut::ModalMatrices => ("modal_mass_exact", "Forming Phi^T M Phi and Phi^T K Phi exactly exceeds the exact layer's work budget: the modal matrices are numeric."),
-                Cut::Methods => ("matrix_iteration", "The exact working of matrix iteration and the approximate methods exceeds the exact layer's work budget, so they are not worked here: the natural frequencies above are the determinant method's."),
+            let (paths, message) = match cut {
+                Cut::AtValues => (
+                    vec!["characteristic_polynomial.at_values", "eigenvalues.exact_value", "mode_shapes.exact_value"],
+                    "Solving again exactly with the parameter values substituted exceeds the exact layer's work budget: the results at the values are numeric.",
+                ),
+                Cut::ModalMatrices => {
+                    let mut paths = vec!["modal_mass_exact"];
+                    paths.extend(super::gaps::from_exact_shapes(a));
+                    (paths, "Forming Phi^T M Phi and Phi^T K Phi exactly exceeds the exact layer's work budget: the modal matrices are numeric.")
+                }
+                Cut::Methods => (vec!["matrix_iteration", "dunkerley", "rayleigh", "whirling"], "The exact working of matrix iteration and the approximate methods exceeds the exact layer's work budget, so they are not worked here: the natural frequencies above are the determinant method's."),
                 Cut::Factorisation | Cut::Expansion => return None,
             };
-            Some(note(NoteCode::BudgetExceeded, path, message))
+            Some(remark(NoteCode::BudgetExceeded, &paths, message))
         })
         .collect()
 }

@@ -218,16 +218,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             "some eigenvalues and natural frequencies",
         ));
     }
-    if modes
-        .iter()
-        .any(|x| x.eigenvalue.symbolic.is_none() && x.eigenvalue.at_values.is_none())
-    {
-        out.push(note(
-            NoteCode::NoClosedForm,
-            "eigenvalues",
-            "Some roots of the frequency equation have no closed form: they are found numerically.",
-        ));
-    }
+    out.extend(no_closed_form(a));
     if !a.unproven_order.is_empty() {
         let pairs: Vec<String> = a
             .unproven_order
@@ -277,13 +268,31 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         out.extend(table(header, super::abridged_rows(rows)));
         out.extend(figure(a, cx));
     } else {
-        out.push(note(
-            NoteCode::NoValues,
-            "natural_frequencies",
-            "Some parameters have no value, so the frequencies are not given in numbers.",
-        ));
+        out.extend(super::gaps::no_values(a));
     }
     out
+}
+
+/// The note for roots without a closed form in the parameters, when the frequency equation
+/// was factored (else its own note says why there are none): what they leave null.
+fn no_closed_form(a: &Lumped) -> Option<Block> {
+    let modes = &a.modes;
+    let factored = a
+        .frequency_equation
+        .symbolic
+        .as_ref()
+        .is_some_and(|e| e.factored.is_some());
+    if !factored || modes.iter().all(|x| x.eigenvalue.symbolic.is_some()) {
+        return None;
+    }
+    let message = if modes.iter().all(|x| x.eigenvalue.at_values.is_some()) {
+        "Some roots of the frequency equation have no closed form in the parameters: they, their modes and what is built from them are given exactly only at the parameter values."
+    } else {
+        "Some roots of the frequency equation have no closed form: they are found numerically."
+    };
+    let mut paths = vec!["eigenvalues"];
+    paths.extend(super::gaps::from_closed_forms(a));
+    Some(crate::block::remark(NoteCode::NoClosedForm, &paths, message))
 }
 
 /// Whether the equilibrium is stable, and why.
@@ -326,9 +335,9 @@ fn stability_blocks(a: &Lumped) -> Vec<Block> {
             if !s.growing_damped_modes.is_empty() {
                 out.push(prose("The damping is negative: some damped modes grow (see the damping)."));
             }
-            out.push(note(
+            out.push(crate::block::remark(
                 NoteCode::Unstable,
-                "stability",
+                &["stability", "natural_frequencies"],
                 "The equilibrium is unstable: a disturbance grows instead of oscillating, so the unstable modes have no natural frequency.",
             ));
             out

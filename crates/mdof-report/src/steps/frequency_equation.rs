@@ -87,6 +87,7 @@ fn expansion(
     factored: Option<&Factorisation>,
     lambda: Var,
     cut: bool,
+    unsolved: &[&str],
 ) {
     // = 0 allows multiplying through by the denominator and the coefficients' denominators
     let num = expanded.num();
@@ -117,11 +118,13 @@ fn expansion(
         } else {
             "A frequency equation of this degree is not factored exactly: its roots are found numerically."
         };
-        out.push(note(
-            NoteCode::BudgetExceeded,
+        let mut paths = vec![
             "characteristic_polynomial.factored",
-            message,
-        ));
+            "characteristic_polynomial.content",
+            "characteristic_polynomial.factors",
+        ];
+        paths.extend(unsolved);
+        out.push(crate::block::remark(NoteCode::BudgetExceeded, &paths, message));
         return;
     };
     if splits(factored) {
@@ -261,11 +264,9 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         } else {
             "A system this large has its frequency equation neither expanded nor factored exactly: the natural frequencies come from the numeric eigen-solution."
         };
-        out.push(note(
-            NoteCode::BudgetExceeded,
-            "characteristic_polynomial",
-            message,
-        ));
+        let mut paths = vec!["characteristic_polynomial"];
+        paths.extend(super::gaps::from_closed_forms(a));
+        out.push(crate::block::remark(NoteCode::BudgetExceeded, &paths, message));
         return out;
     };
     let cut = a.cuts.contains(&Cut::Factorisation);
@@ -275,6 +276,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         equation.factored.as_ref(),
         l,
         cut,
+        &super::gaps::from_closed_forms(a),
     );
     if let Some((valued, factored)) = has_values_form(a) {
         // a constant factor does not change the roots: integer coefficients read best

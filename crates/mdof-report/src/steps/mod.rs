@@ -21,6 +21,7 @@ pub(crate) mod estimates;
 pub(crate) mod free_response;
 pub(crate) mod frequencies;
 pub(crate) mod frequency_equation;
+pub(crate) mod gaps;
 pub(crate) mod given;
 pub(crate) mod influence;
 pub(crate) mod iteration;

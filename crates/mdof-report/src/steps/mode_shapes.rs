@@ -398,9 +398,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         ));
     }
     if a.checks.symbolic_shapes_degenerate {
-        out.push(note(
+        let mut paths = vec!["mode_shapes.exact"];
+        paths.extend(super::gaps::from_exact_shapes(a));
+        out.push(crate::block::remark(
             NoteCode::DegenerateAtValues,
-            "mode_shapes.exact",
+            &paths,
             "A mode shape in the parameters does not hold at the given values (a denominator vanishes there); that mode is given at the values instead.",
         ));
     }
