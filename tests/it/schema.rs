@@ -92,3 +92,98 @@ fn the_schema_rejects_what_breaks_the_contract() {
     wrong["schema"] = Value::from("mdof.solution/1");
     assert!(!validator.is_valid(&wrong), "another version is caught");
 }
+
+/// The nulls and empty lists of one document that no note explains, walked here
+/// independently of the library: a note explains a path when its `path` is the path, a
+/// parent of it, or empty (the whole document); the keys that are not quantities are the
+/// library's `json::NOT_A_GAP`, each with its reason.
+pub(crate) fn unexplained(v: &Value) -> Vec<String> {
+    let notes: Vec<&str> = v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n["path"].as_str().unwrap())
+        .collect();
+    let explained = |p: &str| {
+        notes
+            .iter()
+            .any(|n| n.is_empty() || *n == p || (p.starts_with(n) && p[n.len()..].starts_with('.')))
+    };
+    let mut out = Vec::new();
+    gaps(v, &mut Vec::new(), &mut out);
+    out.retain(|p| !mdof_report::json::not_a_gap(p) && !explained(p));
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// Every null and empty list of the document with its bare dotted path (list indices
+/// dropped), outside `notes`.
+fn gaps(v: &Value, path: &mut Vec<String>, out: &mut Vec<String>) {
+    match v {
+        Value::Null => out.push(path.join(".")),
+        Value::Array(items) => {
+            if items.is_empty() {
+                out.push(path.join("."));
+            }
+            items.iter().for_each(|x| gaps(x, path, out));
+        }
+        Value::Object(map) => {
+            for (k, x) in map {
+                if path.is_empty() && k == "notes" {
+                    continue;
+                }
+                path.push(k.clone());
+                gaps(x, path, out);
+                path.pop();
+            }
+        }
+        _ => {}
+    }
+}
+
+/// The problems the contract is checked on: the library's, the regression problems, the
+/// contract's own (the situations that broke it) and the small model given by files.
+fn contract_problems() -> Vec<PathBuf> {
+    let mut out = problems();
+    for e in std::fs::read_dir(root().join("tests/problems/contract")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "toml") {
+            out.push(p);
+        }
+    }
+    out.push(root().join("tests/problems/large/free.toml"));
+    out.sort();
+    out
+}
+
+#[test]
+fn every_null_and_empty_list_has_a_note_at_its_path() {
+    let mut failures = Vec::new();
+    for path in contract_problems() {
+        let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
+        let v: Value = serde_json::from_str(&render::json(&a)).unwrap();
+        let missing = unexplained(&v);
+        if !missing.is_empty() {
+            failures.push(format!("{}: {}", path.display(), missing.join(", ")));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "nulls without a note:\n{}",
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn a_null_without_a_note_is_caught() {
+    let a =
+        analyse(Problem::from_path(root().join("problems/three-sledges.toml")).unwrap()).unwrap();
+    let mut v: Value = serde_json::from_str(&render::json(&a)).unwrap();
+    assert!(unexplained(&v).is_empty());
+    v["modal_mass_exact"] = Value::Null;
+    v["response"] = Value::Null;
+    assert_eq!(unexplained(&v), ["modal_mass_exact"]);
+    v["notes"] = serde_json::json!([{"code": "no_values", "path": "", "message": "."}]);
+    assert!(unexplained(&v).is_empty());
+}

@@ -324,7 +324,10 @@ impl Runner<'_> {
             Some(m) if sweeping && self.spec.iterations.is_none() => Some(
                 iteration::sweeping_numeric(&swept.numeric, m, Orthogonality::Mass),
             ),
-            _ => None,
+            // an exact sweep (a fixed number of iterations) at the values, when they are given
+            _ => sweep
+                .as_ref()
+                .and_then(|s| at_values(s, self.numbers.value)),
         };
         let run_start = swept_start(sweep.as_ref(), start);
         let exact = self.exact_steps(r, sweep.as_ref(), &run_start)?;
@@ -474,6 +477,13 @@ fn swept_start(sweep: Option<&Matrix>, start: &[RatFunc]) -> Vec<RatFunc> {
 }
 
 /// The exact iterates in numbers, those with every value.
+/// An exact matrix in numbers, when every parameter it names has a value.
+fn at_values(m: &Matrix, value: &dyn Fn(Var) -> Option<f64>) -> Option<Dense> {
+    (0..m.rows())
+        .map(|i| m.row(i).iter().map(|x| x.eval_f64(value)).collect())
+        .collect()
+}
+
 fn numeric_of_exact(steps: &[ExactStep], value: &dyn Fn(Var) -> Option<f64>) -> Vec<NumericStep> {
     let vector = |v: &[RatFunc]| v.iter().map(|x| x.eval_f64(value)).collect::<Option<_>>();
     steps

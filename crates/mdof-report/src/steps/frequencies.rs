@@ -292,7 +292,11 @@ fn no_closed_form(a: &Lumped) -> Option<Block> {
     };
     let mut paths = vec!["eigenvalues"];
     paths.extend(super::gaps::from_closed_forms(a));
-    Some(crate::block::remark(NoteCode::NoClosedForm, &paths, message))
+    Some(crate::block::remark(
+        NoteCode::NoClosedForm,
+        &paths,
+        message,
+    ))
 }
 
 /// Whether the equilibrium is stable, and why.

@@ -2,7 +2,7 @@
 //! the rationals, and the same at the parameter values.
 
 use super::Context;
-use crate::block::{m, note, para, prose, t, Block, Line};
+use crate::block::{m, para, prose, t, Block, Line};
 use crate::math::{exact, exact_in, named_matrix, named_vector, op, row, sym, Fence, Math, Op};
 use crate::note::NoteCode;
 use mdof_algebra::factor::Factorisation;
@@ -124,7 +124,11 @@ fn expansion(
             "characteristic_polynomial.factors",
         ];
         paths.extend(unsolved);
-        out.push(crate::block::remark(NoteCode::BudgetExceeded, &paths, message));
+        out.push(crate::block::remark(
+            NoteCode::BudgetExceeded,
+            &paths,
+            message,
+        ));
         return;
     };
     if splits(factored) {
@@ -266,7 +270,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         };
         let mut paths = vec!["characteristic_polynomial"];
         paths.extend(super::gaps::from_closed_forms(a));
-        out.push(crate::block::remark(NoteCode::BudgetExceeded, &paths, message));
+        out.push(crate::block::remark(
+            NoteCode::BudgetExceeded,
+            &paths,
+            message,
+        ));
         return out;
     };
     let cut = a.cuts.contains(&Cut::Factorisation);

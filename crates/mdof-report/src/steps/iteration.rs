@@ -36,9 +36,11 @@ pub(crate) struct IterateJson {
 pub(crate) struct RunJson {
     /// The mode it converges to, counted from the lowest (1-based).
     pub(crate) mode: usize,
-    /// The sweeping matrix used, exactly; null for the first mode or a numeric sweep.
+    /// The sweeping matrix S used, exactly; null for the first mode (nothing to sweep) or an
+    /// iteration to a tolerance (swept in numbers).
     pub(crate) sweeping_matrix: Option<Vec<Vec<String>>>,
-    /// The sweeping matrix used, in numbers; null for the first mode.
+    /// The sweeping matrix S used, in numbers (at the parameter values); null for the first
+    /// mode or without values.
     pub(crate) sweeping_matrix_values: Option<Vec<Vec<f64>>>,
     pub(crate) iterations: Vec<IterateJson>,
     /// The last estimate of omega^2, exactly (fixed count) or null.
@@ -198,9 +200,8 @@ fn run_blocks(
 fn sweeping(it: &IterationResult, run: &IterationRun) -> Vec<Block> {
     let mut out = Vec::new();
     let sweep = match (&run.sweep, &run.sweep_numeric) {
-        (Some(exact_sweep), _) if run.exact.is_some() => Some(matrix(exact_sweep)),
-        (_, Some(d)) => Some(crate::math::number_grid(Fence::Bracket, d)),
-        (Some(exact_sweep), None) => Some(matrix(exact_sweep)),
+        (Some(exact_sweep), _) => Some(matrix(exact_sweep)),
+        (None, Some(d)) => Some(crate::math::number_grid(Fence::Bracket, d)),
         (None, None) => None,
     };
     if let Some(sw) = sweep {
@@ -542,7 +543,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
                 let last = r.numeric.last();
                 RunJson {
                     mode: r.mode,
-                    sweeping_matrix: r.sweep.as_ref().filter(|_| r.exact.is_some()).map(strings),
+                    sweeping_matrix: r.sweep.as_ref().map(strings),
                     sweeping_matrix_values: r.sweep_numeric.clone(),
                     iterations: (0..count)
                         .map(|k| {

@@ -6,7 +6,7 @@
 
 use super::{abridged_rows, checks, frequencies, modal, mode_shapes, response, statement};
 use super::{Context, Fragments, Step};
-use crate::block::{b, m, note, para, prose, t, table, Block, Inline};
+use crate::block::{b, m, note, para, prose, remark, t, table, Block, Inline};
 use crate::math::{bound, number, sub, sym, text};
 use crate::note::NoteCode;
 use crate::steps::frequencies::{EigenvalueJson, FrequencyJson};
@@ -166,12 +166,38 @@ fn given(l: &Sparse) -> Vec<Block> {
     out
 }
 
+/// The keys a numeric-only model leaves null or empty: every exact form.
+const NUMERIC_ONLY: &[&str] = &[
+    "characteristic_polynomial",
+    "mass_matrix",
+    "stiffness_matrix",
+    "damping_matrix",
+    "forces",
+    "equations_of_motion",
+    "lagrange",
+    "eigenvalues.exact",
+    "eigenvalues.exact_value",
+    "natural_frequencies.exact",
+    "mode_shapes.exact",
+    "mode_shapes.exact_value",
+    "mode_shapes.unit",
+    "modal_mass_exact",
+    "modal_stiffness_exact",
+    "modal_forces",
+    "modal_equations",
+    "orthogonality_residual",
+    "self_check.orthogonality_stiffness",
+    "self_check.exact_vs_numeric",
+    "self_check.exact_modes_verified",
+    "self_check.exact_orthogonal",
+];
+
 fn frequencies(l: &Sparse, cx: &Context) -> Vec<Block> {
     let mut out = vec![Block::Heading(cx.sub(), "Natural frequencies".into())];
-    out.push(note(
+    out.push(remark(
         NoteCode::NumericOnly,
-        "characteristic_polynomial",
-        "A model given by Matrix Market files is numeric only: there are no exact matrices, no frequency equation and no closed forms; the modes are found in floating point.",
+        NUMERIC_ONLY,
+        "A model given by Matrix Market files is numeric only: there are no exact matrices, no frequency equation and no closed forms; the modes are found in floating point, and checked by their residuals and M-orthogonality.",
     ));
     let e = &l.effort;
     let method = if e.dense {

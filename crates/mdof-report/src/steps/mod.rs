@@ -22,6 +22,7 @@ pub(crate) mod free_response;
 pub(crate) mod frequencies;
 pub(crate) mod frequency_equation;
 pub(crate) mod gaps;
+pub(crate) mod gaps_response;
 pub(crate) mod given;
 pub(crate) mod influence;
 pub(crate) mod iteration;

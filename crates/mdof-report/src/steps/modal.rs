@@ -8,7 +8,7 @@ use crate::math::{
 };
 use crate::note::NoteCode;
 use crate::render::text::Text;
-use mdof_algebra::RatFunc;
+use mdof_algebra::{Poly, RatFunc, Q};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -17,9 +17,82 @@ use serde::Serialize;
 pub(crate) struct ModalForcesJson {
     /// Phi^T f with the exact modes, in the parameters; null unless every mode is exact.
     pub(crate) exact: Option<Vec<String>>,
-    /// Phi^T f with Phi the numeric modes (`mode_shapes.modes`), coefficients to 6
-    /// significant figures; null without numeric modes.
-    pub(crate) values: Option<Vec<String>>,
+    /// Phi^T f with Phi the numeric modes (`mode_shapes.modes`), at the parameter values: a
+    /// number in N (or the unit of the coordinate's force) where every parameter of f has a
+    /// value, else an expression with full-precision coefficients in what has none (a force
+    /// amplitude left symbolic, a base motion `h`, the time `t`); null without numeric modes.
+    pub(crate) values: Option<Vec<ValueJson>>,
+}
+
+/// A value: a number in SI, or, where it must stay an expression (in the time `t`, or in an
+/// input without a value), that expression with every parameter value substituted.
+#[derive(Serialize, JsonSchema, Clone, Debug, PartialEq)]
+#[serde(untagged)]
+pub(crate) enum ValueJson {
+    /// In SI units.
+    Number(f64),
+    /// In the problem-file syntax, naming no parameter that has a value.
+    Expression(String),
+}
+
+/// Phi_r^T f at the values, with the numeric mode `shape`: a number, or an expression in
+/// what has no value, its coefficients at full precision (`0.6139990234*h1 - 2.5*h2`).
+fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson {
+    let valued: Vec<RatFunc> = forces
+        .iter()
+        .map(|f| mdof_algebra::calculus::substitute(f, &a.values.exact))
+        .collect();
+    let numbers: Option<Vec<f64>> = valued.iter().map(|f| f.eval_f64(&|_| None)).collect();
+    if let Some(n) = numbers {
+        return ValueJson::Number(shape.iter().zip(&n).map(|(u, f)| u * f).sum());
+    }
+    if valued.iter().any(|f| f.den().as_constant().is_none()) {
+        // a force with a denominator in what has no value: each coordinate's force scaled
+        let parts: Vec<String> = shape
+            .iter()
+            .zip(&valued)
+            .filter(|(u, f)| **u != 0.0 && !f.is_zero())
+            .map(|(u, f)| format!("({u})*({})", mdof_algebra::print::text(f)))
+            .collect();
+        return ValueJson::Expression(parts.join(" + "));
+    }
+    // sum the coefficient of each monomial over the coordinates, in numbers
+    let mut terms: Vec<(String, f64)> = Vec::new();
+    for (u, f) in shape.iter().zip(&valued) {
+        let den = f.den().as_constant().and_then(|d| d.to_f64());
+        for (mono, q) in f.num().terms() {
+            let (Some(d), Some(q)) = (den, q.to_f64()) else {
+                continue;
+            };
+            let name = mdof_algebra::print::text(&RatFunc::new(
+                Poly::term(mono.clone(), Q::one()),
+                Poly::one(),
+            ));
+            match terms.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, c)) => *c += u * q / d,
+                None => terms.push((name, u * q / d)),
+            }
+        }
+    }
+    let mut out = String::new();
+    for (name, c) in terms.iter().filter(|(_, c)| *c != 0.0) {
+        let body = match (name.as_str(), c.abs()) {
+            ("1", m) => m.to_string(),
+            (n, m) if m == 1.0 => n.to_string(),
+            (n, m) => format!("{m}*{n}"),
+        };
+        match (out.is_empty(), *c < 0.0) {
+            (true, true) => out.push('-'),
+            (true, false) => {}
+            (false, true) => out.push_str(" - "),
+            (false, false) => out.push_str(" + "),
+        }
+        out.push_str(&body);
+    }
+    if out.is_empty() {
+        return ValueJson::Number(0.0);
+    }
+    ValueJson::Expression(out)
 }
 
 #[derive(Serialize, JsonSchema)]
@@ -45,6 +118,19 @@ impl Coefficient {
             Coefficient::Exact(f) => exact(f),
             Coefficient::Number(x) => short(*x),
             Coefficient::Named(letter, r) => sub(sym(*letter), Math::Int(*r as i64 + 1)),
+        }
+    }
+    /// Whether it is written with a minus sign (a negative number, or a monomial with a
+    /// negative coefficient), and its magnitude.
+    fn signed(&self) -> (bool, Coefficient) {
+        match self {
+            Coefficient::Exact(f)
+                if f.num().is_monomial() && f.num().leading_coeff().is_negative() =>
+            {
+                (true, Coefficient::Exact(f.neg()))
+            }
+            Coefficient::Number(x) if *x < 0.0 => (true, Coefficient::Number(-x)),
+            c => (false, c.clone()),
         }
     }
     fn is_zero(&self) -> bool {
@@ -159,13 +245,14 @@ fn equation(
         Coefficient::Number(_) | Coefficient::Named(..) => Math::product(vec![c.math(), x]),
     };
     let mut lhs = vec![term(mass, p("''"))];
-    if let Some(c) = damping.filter(|c| !c.is_zero()) {
-        lhs.push(op(Op::Plus));
-        lhs.push(term(c, p("'")));
-    }
-    if !stiffness.is_zero() {
-        lhs.push(op(Op::Plus));
-        lhs.push(term(stiffness, p("")));
+    for (c, x) in [(damping, p("'")), (Some(stiffness), p(""))] {
+        let Some(c) = c.filter(|c| !c.is_zero()) else {
+            continue;
+        };
+        // a negative coefficient (an unstable mode's stiffness) is written `- k*p1`
+        let (minus, c) = c.signed();
+        lhs.push(op(if minus { Op::Minus } else { Op::Plus }));
+        lhs.push(term(&c, x));
     }
     Line::eq(row(lhs), force.clone())
 }
@@ -331,14 +418,14 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
             })
             .collect()
     });
-    let numeric_forces: Option<Vec<String>> = a
+    let numeric_forces: Option<Vec<ValueJson>> = a
         .modes
         .iter()
         .map(|x| {
             x.shape
                 .numeric
                 .as_deref()
-                .map(|sh| text.math(&numeric_force(sh, forces_vec)))
+                .map(|sh| modal_force_value(a, sh, forces_vec))
         })
         .collect();
     let modal_forces =

@@ -17,7 +17,9 @@ pub(crate) struct ParameterJson {
     pub(crate) value: Option<String>,
     /// The unit as typed (`"kN/m"`), null when none was written.
     pub(crate) unit: Option<String>,
-    /// The SI unit of `numeric` and `exact` (`"N/m"`), null when unknown.
+    /// The SI unit of `numeric` and `exact` (`"N/m"`): from the unit typed, else from the
+    /// dimensional analysis (`k = G*J/L` is `N m/rad`); null when no parameter has a unit
+    /// or the problem does not fix this one's dimension (with a note).
     pub(crate) si_unit: Option<String>,
     /// The exact SI value, a number (`"1000"`, `"pi/12500"`), null without a value.
     pub(crate) exact: Option<String>,
@@ -198,7 +200,11 @@ pub(crate) fn problem_json(p: &Problem) -> Fragment {
                 name: par.name.clone(),
                 value: par.value.as_ref().map(|v| v.text.clone()),
                 unit: par.unit.clone(),
-                si_unit: dims.map(si_unit),
+                // from the unit typed, else from the dimensional analysis (a derived
+                // parameter, or a symbol whose use fixes its dimension)
+                si_unit: dims
+                    .map(si_unit)
+                    .or_else(|| par.dimension.as_ref().map(|d| d.si())),
                 exact: resolved.filter(|_| is_number).map(s),
                 expression: par
                     .value
