@@ -187,7 +187,8 @@ fn every_format_carries_the_same_content() {
             );
         }
         let notes = f.json["notes"].as_array().expect("notes");
-        for n in notes {
+        // the notes of the JSON alone (`shown` false) explain keys the keys have no place for
+        for n in notes.iter().filter(|n| n["shown"] == true) {
             let message = n["message"].as_str().unwrap();
             assert!(
                 f.text.contains(message),
@@ -345,7 +346,8 @@ fn symbolic_problems_say_what_needs_values() {
         .map(|n| n["path"].as_str().unwrap())
         .collect();
     assert!(paths.contains(&"operating_speed.safe"), "{paths:?}");
-    assert!(paths.contains(&"natural_frequencies"), "{paths:?}");
+    // no value for the whole document: the note's path is empty
+    assert!(paths.contains(&""), "{paths:?}");
     assert!(f.json["self_check"]["exact_modes_verified"].is_null());
     assert!(!f.text.contains("exact mode shapes satisfy"));
 }

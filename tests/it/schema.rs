@@ -187,3 +187,66 @@ fn a_null_without_a_note_is_caught() {
     v["notes"] = serde_json::json!([{"code": "no_values", "path": "", "message": "."}]);
     assert!(unexplained(&v).is_empty());
 }
+
+/// Every property of every object of the schema, with its dotted place
+/// (`$defs.PeakJson.rad_per_s`), and whether it has a description.
+fn properties(v: &Value, place: &str, out: &mut Vec<(String, bool)>) {
+    match v {
+        Value::Object(map) => {
+            if let Some(Value::Object(props)) = map.get("properties") {
+                for (k, p) in props {
+                    out.push((format!("{place}.{k}"), p.get("description").is_some()));
+                }
+            }
+            for (k, x) in map {
+                properties(x, &format!("{place}.{k}"), out);
+            }
+        }
+        Value::Array(items) => items.iter().for_each(|x| properties(x, place, out)),
+        _ => {}
+    }
+}
+
+#[test]
+fn every_schema_property_is_described() {
+    let schema: Value = serde_json::from_str(&mdof_report::json::schema()).unwrap();
+    let mut all = Vec::new();
+    properties(&schema, "", &mut all);
+    assert!(all.len() > 300, "{} properties", all.len());
+    let bare: Vec<&String> = all.iter().filter(|(_, d)| !d).map(|(p, _)| p).collect();
+    assert!(bare.is_empty(), "properties without a description: {bare:?}");
+}
+
+#[test]
+fn the_readme_key_tables_name_every_key_of_the_schema() {
+    let schema: Value = serde_json::from_str(&mdof_report::json::schema()).unwrap();
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let start = readme.find("## JSON for auto-graders").expect("the JSON section");
+    let end = readme.find("## Checking students' answers").expect("the next section");
+    let section = &readme[start..end];
+    let word = |k: &str| {
+        section.match_indices(k).any(|(i, _)| {
+            let before = section[..i].chars().next_back();
+            let after = section[i + k.len()..].chars().next();
+            let part = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
+            !part(before) && !part(after)
+        })
+    };
+    let mut all = Vec::new();
+    properties(&schema, "", &mut all);
+    let mut missing: Vec<String> = all
+        .iter()
+        .filter_map(|(p, _)| p.rsplit('.').next())
+        .filter(|k| !word(k))
+        .map(str::to_string)
+        .collect();
+    missing.sort();
+    missing.dedup();
+    assert!(missing.is_empty(), "README's JSON section does not name {missing:?}");
+    for top in schema["properties"].as_object().unwrap().keys() {
+        assert!(
+            section.contains(&format!("| `{top}`")) || section.contains(&format!(", `{top}`")),
+            "README's key table has no row for `{top}`"
+        );
+    }
+}

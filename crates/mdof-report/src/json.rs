@@ -123,7 +123,7 @@ pub(crate) fn solution(a: &Analysis, doc: &Document) -> Solution {
         let code = match w.kind {
             WarningKind::NoUnit => NoteCode::NoUnit,
         };
-        Note::new(code, "parameters", w.message.clone())
+        Note::json_only(code, "parameters", w.message.clone())
     }));
     let mut solution = Solution {
         schema: SCHEMA,
@@ -344,7 +344,7 @@ fn gap_notes(l: &mdof_analysis::Lumped, solution: &Solution) -> Vec<Note> {
         }
         if let Some((code, path, message)) = steps::gaps::explain(l, &p) {
             paths.push(path.clone());
-            out.push(Note::new(code, path, message));
+            out.push(Note::json_only(code, path, message));
         }
     }
     out
@@ -398,7 +398,10 @@ pub fn schema() -> String {
         );
     }
     if let Some(schema) = v.pointer_mut("/properties/schema") {
-        *schema = serde_json::json!({ "const": SCHEMA });
+        *schema = serde_json::json!({
+            "const": SCHEMA,
+            "description": "The schema's name and version: `mdof.solution/2`."
+        });
     }
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
     s.push('\n');

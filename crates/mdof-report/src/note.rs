@@ -70,10 +70,18 @@ pub(crate) enum NoteCode {
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, JsonSchema)]
 pub(crate) struct Note {
+    /// Why (the codes of the README, "Notes").
     pub(crate) code: NoteCode,
-    /// The JSON key it explains, dotted (`natural_frequencies`, `mode_shapes.exact`).
+    /// The JSON key it explains, dotted, list indices dropped (`natural_frequencies`,
+    /// `mode_shapes.exact`); a note explains that key and every key under it, and the empty
+    /// path the whole document.
     pub(crate) path: String,
+    /// The same in words, as the worked solution says it.
     pub(crate) message: String,
+    /// The worked solution (text, Markdown, LaTeX, HTML) says it too; false for a note of
+    /// the JSON alone (why a key of the JSON is null that the worked solution has no place
+    /// for, such as a route the problem did not ask for, and the input's warnings).
+    pub(crate) shown: bool,
 }
 
 impl Note {
@@ -82,6 +90,19 @@ impl Note {
             code,
             path: path.into(),
             message: message.into(),
+            shown: true,
+        }
+    }
+
+    /// A note of the JSON alone, not in the worked solution.
+    pub(crate) fn json_only(
+        code: NoteCode,
+        path: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Note {
+        Note {
+            shown: false,
+            ..Note::new(code, path, message)
         }
     }
 }

@@ -16,18 +16,23 @@ pub(crate) struct StationJson {
     pub(crate) at: String,
     /// The lumped mass: the point mass plus the beam's share.
     pub(crate) mass: String,
+    /// The point mass at the station, exactly (0 without one).
     pub(crate) point_mass: String,
+    /// The beam's own mass lumped there, exactly.
     pub(crate) beam_share: String,
 }
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct CoefficientJson {
+    /// The row i of a_ij (1-based): the station where the deflection is read.
     pub(crate) row: usize,
+    /// The column j (1-based): the station where the unit load acts.
     pub(crate) col: usize,
     /// The deflection at x under a unit load at a, in the problem-file syntax.
     pub(crate) formula: String,
     /// Definitions the formula uses (`"b = L - a"`).
     pub(crate) definitions: Vec<String>,
+    /// a_ij exactly, in m/N (or the unit of the parameters).
     pub(crate) value: String,
 }
 
@@ -35,13 +40,18 @@ pub(crate) struct CoefficientJson {
 pub(crate) struct BeamJson {
     /// As in the problem file: `cantilever`, `simply-supported`, `clamped-clamped`.
     pub(crate) support: String,
+    /// The span L, as in the problem file.
     pub(crate) length: String,
+    /// The flexural rigidity EI, as in the problem file.
     pub(crate) ei: String,
     /// The number of load-sharing segments; null without a distributed mass.
     pub(crate) segments: Option<usize>,
+    /// The stations where the mass is lumped, in order along the beam.
     pub(crate) stations: Vec<StationJson>,
     /// Mass shares dropped at the supports: `[position, mass]`.
     pub(crate) dropped_at_supports: Vec<[String; 2]>,
+    /// The influence coefficients a_ij of the flexibility matrix, each from its beam
+    /// formula.
     pub(crate) coefficients: Vec<CoefficientJson>,
 }
 

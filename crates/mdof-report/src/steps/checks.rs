@@ -15,6 +15,8 @@ pub(crate) struct SelfCheckJson {
     pub(crate) eigen_residual: Option<f64>,
     /// The largest off-diagonal of Phi^T M Phi relative to its diagonal.
     pub(crate) orthogonality_mass: Option<f64>,
+    /// The largest off-diagonal of Phi^T K Phi relative to its diagonal; null without
+    /// numbers.
     pub(crate) orthogonality_stiffness: Option<f64>,
     /// The largest relative difference of an exact eigenvalue's value and the numeric one.
     pub(crate) exact_vs_numeric: Option<f64>,
@@ -115,6 +117,8 @@ fn cut_notes(a: &Lumped) -> Vec<Block> {
 /// The self-checks in the JSON.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// The checks of the solution: residuals of the numeric modes, and the exact
+    /// verification of the exact ones.
     pub(crate) self_check: Option<SelfCheckJson>,
 }
 

@@ -15,7 +15,9 @@ use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct ComplexJson {
+    /// The real part (1/s for an eigenvalue s).
     pub(crate) re: f64,
+    /// The imaginary part (rad/s for an eigenvalue s).
     pub(crate) im: f64,
 }
 

@@ -10,6 +10,7 @@ use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct EquilibriumJson {
+    /// The coordinate.
     pub(crate) coordinate: String,
     /// The exact position in the parameters.
     pub(crate) value: String,
@@ -23,7 +24,9 @@ pub(crate) struct EquilibriumJson {
 pub(crate) struct QuadraticJson {
     /// T, U and D to second order about the equilibrium (their Hessians are M, K, C).
     pub(crate) kinetic: String,
+    /// U to second order about the equilibrium, exactly.
     pub(crate) potential: String,
+    /// D to second order, exactly; null without a dissipation function.
     pub(crate) dissipation: String,
 }
 

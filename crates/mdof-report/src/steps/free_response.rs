@@ -64,9 +64,14 @@ pub(crate) struct FreeModeJson {
     pub(crate) rate: Option<f64>,
     /// The damped frequency omega_d (rad/s) of a damped mode; null otherwise.
     pub(crate) damped_rad_per_s: Option<f64>,
+    /// a_r at the values, in the unit of the modal coordinate (the coefficient of the cos,
+    /// cosh or constant term).
     pub(crate) a: f64,
+    /// b_r at the values (the coefficient of the sin, sinh or t term).
     pub(crate) b: f64,
+    /// a_r exactly; null where the mode has no closed form.
     pub(crate) a_exact: Option<String>,
+    /// b_r exactly; null where the mode has no closed form.
     pub(crate) b_exact: Option<String>,
 }
 

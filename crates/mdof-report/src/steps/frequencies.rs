@@ -21,6 +21,7 @@ pub(crate) struct EigenvalueJson {
     pub(crate) exact_value: Option<String>,
     /// omega^2 in 1/s^2; null when a parameter has no value.
     pub(crate) value: Option<f64>,
+    /// lambda = 0: a rigid-body mode (no restoring stiffness).
     pub(crate) rigid_body: bool,
     /// How many times the eigenvalue is a root (1 for a simple root; a double root appears
     /// twice in the list, each with multiplicity 2).
@@ -34,13 +35,17 @@ pub(crate) struct FrequencyJson {
     pub(crate) exact: Option<String>,
     /// Null without values, and for an unstable mode (omega^2 < 0), which does not vibrate.
     pub(crate) rad_per_s: Option<f64>,
+    /// omega_r / 2 pi, in Hz; null for an unstable mode.
     pub(crate) hz: Option<f64>,
+    /// The same in rev/min; null for an unstable mode.
     pub(crate) rpm: Option<f64>,
     /// sqrt(-omega^2) in 1/s for an unstable mode (it grows as e^(rate t)); null otherwise.
     pub(crate) growth_rate: Option<f64>,
     /// When omega^2 is a number times a ratio of monomials: that ratio (`E*I/(L^3*m)`),
     /// so that omega = group_coefficient * sqrt(group); null otherwise.
     pub(crate) group: Option<String>,
+    /// The coefficient c of a repeated eigenvalue lambda = c * (the group's closed form);
+    /// null otherwise.
     pub(crate) group_coefficient: Option<f64>,
 }
 
@@ -386,6 +391,7 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
 pub(crate) struct Fragment {
     /// One per mode, in ascending order.
     pub(crate) eigenvalues: Vec<EigenvalueJson>,
+    /// omega_r of each mode, ascending: exactly and in rad/s, Hz and rpm.
     pub(crate) natural_frequencies: Vec<FrequencyJson>,
     /// Whether the equilibrium is stable, and which modes are not.
     pub(crate) stability: Option<StabilityJson>,

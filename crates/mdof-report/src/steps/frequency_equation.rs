@@ -14,7 +14,9 @@ use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct FactorJson {
+    /// A factor of the frequency equation, a polynomial in lambda.
     pub(crate) factor: String,
+    /// How often it divides the polynomial.
     pub(crate) multiplicity: u32,
     /// `proven`: no further factor over the rationals exists; `not_proven`: none was found.
     pub(crate) irreducible: &'static str,
@@ -28,6 +30,7 @@ pub(crate) struct PolynomialJson {
     pub(crate) factored: Option<String>,
     /// The factor free of lambda (sign, number and parameters).
     pub(crate) content: Option<String>,
+    /// The irreducible factors in lambda with their multiplicities; null when not factored.
     pub(crate) factors: Option<Vec<FactorJson>>,
 }
 
@@ -35,10 +38,14 @@ pub(crate) struct PolynomialJson {
 pub(crate) struct CharacteristicJson {
     /// Always `lambda` (= omega^2).
     pub(crate) variable: &'static str,
+    /// det(K - lambda M) expanded, a polynomial in lambda = omega^2, in the problem-file
+    /// syntax.
     pub(crate) expanded: String,
     /// Null when the polynomial is too large to factor (more than 12 coordinates).
     pub(crate) factored: Option<String>,
+    /// The constant factor taken out before factoring; null when not factored.
     pub(crate) content: Option<String>,
+    /// The irreducible factors in lambda with their multiplicities; null when not factored.
     pub(crate) factors: Option<Vec<FactorJson>>,
     /// The same with every parameter value substituted exactly; null when a parameter
     /// has no value or the polynomial has no parameters.
@@ -310,6 +317,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 /// The frequency equation in the JSON.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// det(K - lambda M) = 0, lambda = omega^2: expanded, factored, and at the parameter
+    /// values; null for one coordinate or a model given by files.
     pub(crate) characteristic_polynomial: Option<CharacteristicJson>,
 }
 

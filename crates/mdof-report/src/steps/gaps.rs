@@ -50,7 +50,9 @@ pub(crate) fn no_values(a: &Lumped) -> Option<Block> {
         lin.mass
             .to_rows_ref()
             .into_iter()
-            .chain(lin.stiffness.to_rows_ref()),
+            .chain(lin.stiffness.to_rows_ref())
+            .chain(lin.damping.to_rows_ref())
+            .chain(lin.forces.iter()),
     );
     let which = if missing.is_empty() {
         "Some parameters have no value".to_string()

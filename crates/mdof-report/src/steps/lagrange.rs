@@ -13,17 +13,24 @@ use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct LagrangeJson {
+    /// The coordinate q_i whose equation this is.
     pub(crate) coordinate: String,
+    /// dT/dq_i', exactly.
     #[serde(rename = "dT_dqdot")]
     pub(crate) momentum: String,
+    /// d/dt (dT/dq_i'), exactly.
     #[serde(rename = "d_dt_dT_dqdot")]
     pub(crate) momentum_rate: String,
+    /// dT/dq_i, exactly.
     #[serde(rename = "dT_dq")]
     pub(crate) kinetic_gradient: String,
+    /// dU/dq_i, exactly.
     #[serde(rename = "dU_dq")]
     pub(crate) potential_gradient: String,
+    /// dD/dq_i' of the dissipation function, exactly (0 without one).
     #[serde(rename = "dD_dqdot")]
     pub(crate) dissipation_gradient: String,
+    /// The generalised force Q_i, exactly.
     #[serde(rename = "Q")]
     pub(crate) force: String,
     /// `lhs = Q`.

@@ -22,11 +22,15 @@ pub(crate) struct SparseJson {
     pub(crate) dof: usize,
     /// The files as written in the problem file.
     pub(crate) mass_file: String,
+    /// The stiffness file as written.
     pub(crate) stiffness_file: String,
+    /// The damping file as written; null without one.
     pub(crate) damping_file: Option<String>,
     /// Stored entries (the lower triangle) of M, K and C.
     pub(crate) mass_entries: usize,
+    /// Stored entries of K.
     pub(crate) stiffness_entries: usize,
+    /// Stored entries of C; null without C.
     pub(crate) damping_entries: Option<usize>,
     /// `shift-invert block Lanczos` or `dense` (a model too small for Lanczos).
     pub(crate) method: &'static str,
@@ -34,6 +38,7 @@ pub(crate) struct SparseJson {
     pub(crate) shift: f64,
     /// Whether `[solve] shift` gave it (else just below zero: the lowest modes).
     pub(crate) shift_given: bool,
+    /// The number of modes asked for (`[solve] modes`).
     pub(crate) modes_requested: usize,
     /// ||K phi - lambda M phi|| / ||K phi|| per mode.
     pub(crate) residuals: Vec<f64>,
@@ -41,8 +46,11 @@ pub(crate) struct SparseJson {
     pub(crate) factor_entries: usize,
     /// Applications of (K - sigma M)^-1 M.
     pub(crate) solves: usize,
+    /// Lanczos restarts.
     pub(crate) restarts: usize,
+    /// The Lanczos block size.
     pub(crate) block_size: usize,
+    /// The largest Krylov basis kept.
     pub(crate) basis_size: usize,
     /// The response's modal route: how many modes it sums, and its check.
     pub(crate) response: Option<SparseResponseJson>,
@@ -50,6 +58,7 @@ pub(crate) struct SparseJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct SparseResponseJson {
+    /// The number of computed modes the modal route sums.
     pub(crate) modes_summed: usize,
     /// Whether the residual flexibility of the modes left out is added.
     pub(crate) residual_flexibility: bool,
@@ -67,10 +76,14 @@ pub(crate) struct SparseResponseJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct CheckJson {
+    /// The check frequency in rad/s.
     pub(crate) rad_per_s: f64,
+    /// The same in Hz.
     pub(crate) hz: f64,
     /// Per receptance, in the order of `response.frf`.
     pub(crate) modal: Vec<Option<response::PointJson>>,
+    /// By the direct route, per receptance in the order of `response.frf` (null where Z is
+    /// singular).
     pub(crate) direct: Vec<Option<response::PointJson>>,
     /// With the residual flexibility: the modal sum without it; null otherwise.
     pub(crate) modal_modes_only: Option<Vec<Option<response::PointJson>>>,

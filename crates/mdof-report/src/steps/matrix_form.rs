@@ -110,11 +110,16 @@ fn valued(a: &Lumped) -> Vec<Block> {
 /// The matrices and the equations of motion in the JSON.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// M, exactly (entries in the problem-file syntax), rows in the order of `coordinates`.
     pub(crate) mass_matrix: Vec<Vec<String>>,
+    /// K, exactly, rows in the order of `coordinates`.
     pub(crate) stiffness_matrix: Vec<Vec<String>>,
+    /// C, exactly (zeros without damping), rows in the order of `coordinates`.
     pub(crate) damping_matrix: Vec<Vec<String>>,
     /// The flexibility matrix, where the problem gives one or is a beam; null otherwise.
     pub(crate) flexibility_matrix: Option<Vec<Vec<String>>>,
+    /// f, the generalised forces, exactly, one per coordinate (in t where they depend on
+    /// it).
     pub(crate) forces: Vec<String>,
     /// `lhs = rhs` per coordinate, in the problem-file syntax.
     pub(crate) equations_of_motion: Vec<String>,

@@ -391,13 +391,19 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 pub(crate) struct Fragment {
     /// The diagonal of Phi^T M Phi with the numeric modes; null without numbers.
     pub(crate) modal_mass: Option<Vec<f64>>,
+    /// The diagonal of Phi^T K Phi with the numeric modes (k_r, in the unit of stiffness of
+    /// the coordinates); null without numbers.
     pub(crate) modal_stiffness: Option<Vec<f64>>,
     /// The diagonal of Phi^T M Phi with the exact modes; null unless every mode is exact.
     pub(crate) modal_mass_exact: Option<Vec<String>>,
+    /// The diagonal of Phi^T K Phi with the exact modes; null unless every mode is exact.
     pub(crate) modal_stiffness_exact: Option<Vec<String>>,
+    /// Phi^T f, the modal forces: exactly and at the values; null without modes.
     pub(crate) modal_forces: Option<ModalForcesJson>,
     /// `M_r*p_r'' + K_r*p_r = F_r` per mode; null without exact or numeric modes.
     pub(crate) modal_equations: Option<Vec<String>>,
+    /// The largest off-diagonals of Phi^T M Phi and Phi^T K Phi with the numeric modes;
+    /// null without numbers.
     pub(crate) orthogonality_residual: Option<ResidualJson>,
 }
 

@@ -41,6 +41,7 @@ pub(crate) struct ModeShapesJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct ModeRowJson {
+    /// The output coordinate.
     pub(crate) coordinate: String,
     /// The component of each mode at the coordinate, in the order of the modes.
     pub(crate) values: Vec<f64>,
@@ -495,6 +496,8 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
 /// The mode shapes in the JSON.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// The mode shapes: in numbers, exactly in the parameters and at the values, and their
+    /// nodes.
     pub(crate) mode_shapes: Option<ModeShapesJson>,
 }
 

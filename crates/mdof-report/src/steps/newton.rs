@@ -24,7 +24,9 @@ pub(crate) struct NewtonForceJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct NewtonJson {
+    /// The coordinate whose equation this is.
     pub(crate) coordinate: String,
+    /// The forces of each element on this coordinate, signed.
     pub(crate) forces: Vec<NewtonForceJson>,
     /// Newton's second law, `m1*x1'' = -k1*x1 + k2*(x2 - x1) + f1`; rearranged, it is the
     /// coordinate's entry of `equations_of_motion`.

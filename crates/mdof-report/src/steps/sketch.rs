@@ -20,9 +20,11 @@ pub(crate) struct MassJson {
     pub(crate) kind: String,
     /// The coordinate it moves with, and the place as typed (`theta2`, `n*theta2`).
     pub(crate) coordinate: String,
+    /// The place as typed (`theta2`, `n*theta2`).
     pub(crate) at: String,
     /// As typed.
     pub(crate) value: String,
+    /// The mass's description, as given; null without one.
     pub(crate) name: Option<String>,
 }
 
@@ -40,7 +42,9 @@ pub(crate) struct FormulaJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct FormulaInputJson {
+    /// An input of the stiffness formula (`E`, `A`, `L`).
     pub(crate) name: String,
+    /// Its value as typed.
     pub(crate) value: String,
 }
 
@@ -50,27 +54,37 @@ pub(crate) struct ConnectorJson {
     pub(crate) element: String,
     /// `ground`, a coordinate, a point (`y - l1*theta`) or a moving ground (`h`), as typed.
     pub(crate) from: String,
+    /// The other end, as `from`.
     pub(crate) to: String,
     /// The stiffness or damping coefficient, exactly (a formula's result).
     pub(crate) value: String,
     /// The stiffness formula, for a spring given by one; null otherwise.
     pub(crate) formula: Option<FormulaJson>,
+    /// The element's description, as given; null without one.
     pub(crate) name: Option<String>,
 }
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct ForceJson {
+    /// The element's label, as in `newton[].forces[].element`.
     pub(crate) element: String,
+    /// Where it acts: a coordinate or a point, as typed.
     pub(crate) at: String,
+    /// The force as typed (in t where it depends on it).
     pub(crate) force: String,
+    /// The force's description, as given; null without one.
     pub(crate) name: Option<String>,
 }
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct ElementsJson {
+    /// The masses and inertias, as given.
     pub(crate) masses: Vec<MassJson>,
+    /// The springs, as given, with their stiffness (from a formula where given).
     pub(crate) springs: Vec<ConnectorJson>,
+    /// The dampers, as given.
     pub(crate) dampers: Vec<ConnectorJson>,
+    /// The applied forces, as given.
     pub(crate) forces: Vec<ForceJson>,
     /// The moving grounds (base-motion parameters), in order of use.
     pub(crate) base_motions: Vec<String>,

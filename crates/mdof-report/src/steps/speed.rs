@@ -13,9 +13,11 @@ use serde::Serialize;
 pub(crate) struct SpeedJson {
     /// As typed (`"1800 rpm"`).
     pub(crate) text: String,
+    /// The speed in rad/s.
     pub(crate) rad_per_s: f64,
     /// rad/s exactly (`"60*pi"`).
     pub(crate) rad_per_s_exact: String,
+    /// The speed in Hz (rev/s).
     pub(crate) hz: f64,
     /// Revolutions per second exactly (`"30"`).
     pub(crate) hz_exact: String,
@@ -91,6 +93,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 /// The operating speed in the JSON.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// The operating speed of `[solve] operating_speed` against the natural frequencies;
+    /// null without one.
     pub(crate) operating_speed: Option<SpeedJson>,
 }
 

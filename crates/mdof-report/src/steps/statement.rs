@@ -12,6 +12,7 @@ use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct ParameterJson {
+    /// The name, as in the expressions.
     pub(crate) name: String,
     /// As typed (`"2 kg"`, `"G*J/L"`), null when the parameter is symbolic.
     pub(crate) value: Option<String>,
@@ -25,7 +26,9 @@ pub(crate) struct ParameterJson {
     pub(crate) exact: Option<String>,
     /// For a parameter defined by an expression of others: that expression (`"G*J/L"`).
     pub(crate) expression: Option<String>,
+    /// The SI value as a float; null without a value.
     pub(crate) numeric: Option<f64>,
+    /// What it stands for, as given; null without one.
     pub(crate) description: Option<String>,
     /// False for a symbol used in a value or force without being declared.
     pub(crate) declared: bool,
@@ -168,9 +171,13 @@ pub(crate) fn problem_blocks(p: &Problem, cx: &Context) -> Vec<Block> {
 /// The question's part of the JSON: the title, description, coordinates and parameters.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// The title, as given.
     pub(crate) title: String,
+    /// The description, as given (Markdown); null without one.
     pub(crate) description: Option<String>,
+    /// The generalised coordinates, in order: every vector and matrix row follows it.
     pub(crate) coordinates: Vec<String>,
+    /// Every parameter: declared, derived, or used without being declared.
     pub(crate) parameters: Vec<ParameterJson>,
 }
 

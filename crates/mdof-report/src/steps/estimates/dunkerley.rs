@@ -17,6 +17,8 @@ pub(crate) struct DunkerleyJson {
     pub(crate) trace: String,
     /// The estimate of omega_1^2, exactly (a lower bound).
     pub(crate) omega_squared: String,
+    /// The estimate of omega_1^2 in (rad/s)^2 (a square, unlike `relative_error`, which is
+    /// on omega); null without values.
     pub(crate) value: Option<f64>,
     /// omega_1^2 by the determinant method.
     pub(crate) determinant_method: Option<f64>,
@@ -24,6 +26,8 @@ pub(crate) struct DunkerleyJson {
     pub(crate) relative_error: Option<f64>,
     /// Always `lower`.
     pub(crate) bound: &'static str,
+    /// The estimate is below the determinant method's omega_1, as a lower bound must be;
+    /// null without values.
     pub(crate) bound_holds: Option<bool>,
 }
 
@@ -83,6 +87,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 /// Dunkerley's estimate in the JSON.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// Dunkerley's lower bound on omega_1 (`[solve] methods`); null unless asked for.
     pub(crate) dunkerley: Option<DunkerleyJson>,
 }
 

@@ -13,6 +13,7 @@ use serde::Serialize;
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct RayleighJson {
+    /// The trial vector u, exactly, one entry per coordinate.
     pub(crate) trial: Vec<String>,
     /// The trial is the static deflection under the weights m_i g.
     pub(crate) static_deflection: bool,
@@ -20,12 +21,20 @@ pub(crate) struct RayleighJson {
     pub(crate) stiffness_form: String,
     /// u^T M u.
     pub(crate) mass_form: String,
+    /// u^T K u / u^T M u: the estimate of omega_1^2, exactly (an upper bound).
     pub(crate) omega_squared: String,
+    /// The estimate of omega_1^2 in (rad/s)^2 (a square, unlike `relative_error`, which is
+    /// on omega); null without values.
     pub(crate) value: Option<f64>,
+    /// omega_1^2 by the determinant method, in (rad/s)^2; null without values.
     pub(crate) determinant_method: Option<f64>,
+    /// (omega_estimate - omega_1) / omega_1, signed, on omega (not omega^2); null without
+    /// values.
     pub(crate) relative_error: Option<f64>,
     /// Always `upper`.
     pub(crate) bound: &'static str,
+    /// The estimate is above the determinant method's omega_1, as an upper bound must be;
+    /// null without values.
     pub(crate) bound_holds: Option<bool>,
 }
 
@@ -69,6 +78,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 /// Rayleigh's estimate in the JSON.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// Rayleigh's quotient, an upper bound on omega_1 (`[solve] methods`); null unless
+    /// asked for.
     pub(crate) rayleigh: Option<RayleighJson>,
 }
 

@@ -18,14 +18,22 @@ pub(crate) struct WhirlingJson {
     pub(crate) deflections: Vec<String>,
     /// sum m_i y_i and sum m_i y_i^2.
     pub(crate) sum_my: String,
+    /// sum m_i y_i^2, exactly.
     pub(crate) sum_my2: String,
     /// The energy method's omega^2 = g sum m y / sum m y^2 (an upper bound).
     pub(crate) omega_squared: String,
+    /// The estimate of omega_1^2 in (rad/s)^2 (a square, unlike `relative_error`, which is
+    /// on omega); null without values.
     pub(crate) value: Option<f64>,
+    /// omega_1^2 by the determinant method, in (rad/s)^2; null without values.
     pub(crate) determinant_method: Option<f64>,
+    /// (omega_estimate - omega_1) / omega_1, signed, on omega (not omega^2); null without
+    /// values.
     pub(crate) relative_error: Option<f64>,
     /// Always `upper` (the energy method).
     pub(crate) bound: &'static str,
+    /// The estimate is above the determinant method's omega_1, as an upper bound must be;
+    /// null without values.
     pub(crate) bound_holds: Option<bool>,
     /// Dunkerley's estimate for the same shaft.
     pub(crate) dunkerley: DunkerleyJson,
@@ -130,6 +138,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 /// The whirling speed in the JSON.
 #[derive(Serialize, JsonSchema, Default)]
 pub(crate) struct Fragment {
+    /// The whirling speed of a shaft with point loads by the energy method (and Dunkerley);
+    /// null unless asked for.
     pub(crate) whirling: Option<WhirlingJson>,
 }
 

@@ -14,8 +14,11 @@ use serde::Serialize;
 
 #[derive(Serialize, JsonSchema, Clone)]
 pub(crate) struct PointJson {
+    /// Re H (m/N for a receptance, 1 for a transmissibility).
     pub(crate) re: f64,
+    /// Im H.
     pub(crate) im: f64,
+    /// |H|.
     pub(crate) magnitude: f64,
     /// The phase in degrees, in (-180, 180].
     pub(crate) phase_deg: f64,
@@ -23,6 +26,7 @@ pub(crate) struct PointJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct InputJson {
+    /// The coordinate a unit force acts on, or the base-motion parameter.
     pub(crate) name: String,
     /// `force` (a unit harmonic force on a coordinate) or `base_motion`.
     pub(crate) kind: &'static str,
@@ -30,7 +34,9 @@ pub(crate) struct InputJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct FrequenciesJson {
+    /// The frequencies of the response, in rad/s; empty without values.
     pub(crate) rad_per_s: Vec<f64>,
+    /// The same in Hz.
     pub(crate) hz: Vec<f64>,
     /// `log`, `linear` or `list`.
     pub(crate) spacing: &'static str,
@@ -40,7 +46,9 @@ pub(crate) struct FrequenciesJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct FrfJson {
+    /// The output coordinate (the row of H).
     pub(crate) output: String,
+    /// The input: a force's coordinate or a base motion's parameter (the column of H).
     pub(crate) input: String,
     /// `receptance` (output over a force) or `transmissibility` (over a base motion).
     pub(crate) kind: &'static str,
@@ -60,6 +68,7 @@ pub(crate) struct FrfJson {
 pub(crate) struct ModalJson {
     /// m_r = phi_r^T M phi_r, with the modes of `mode_shapes.modes`.
     pub(crate) mass: Vec<f64>,
+    /// k_r = phi_r^T K phi_r, with the modes of `mode_shapes.modes`.
     pub(crate) stiffness: Vec<f64>,
     /// c_r = phi_r^T C phi_r (or 2 zeta_r omega_r m_r for modal damping).
     pub(crate) damping: Vec<f64>,
@@ -67,34 +76,47 @@ pub(crate) struct ModalJson {
     pub(crate) damping_ratio: Vec<Option<f64>>,
     /// The same exactly, with the exact modes; null unless every mode is exact.
     pub(crate) mass_exact: Option<Vec<String>>,
+    /// k_r exactly, with the exact modes; null unless every mode is exact.
     pub(crate) stiffness_exact: Option<Vec<String>>,
+    /// c_r exactly, with the exact modes; null unless every mode is exact.
     pub(crate) damping_exact: Option<Vec<String>>,
 }
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct PeakJson {
+    /// The output coordinate of the receptance.
     pub(crate) output: String,
+    /// Its input.
     pub(crate) input: String,
+    /// The frequency of the peak, in rad/s.
     pub(crate) rad_per_s: f64,
+    /// The same in Hz.
     pub(crate) hz: f64,
+    /// |H| at the peak (m/N for a receptance, 1 for a transmissibility).
     pub(crate) magnitude: f64,
     /// The half-power points (|H| = |H|max/sqrt 2); null where the curve does not fall so far.
     pub(crate) lower_rad_per_s: Option<f64>,
+    /// The upper half-power point in rad/s; null where the curve does not fall so far.
     pub(crate) upper_rad_per_s: Option<f64>,
+    /// upper - lower, in rad/s; null without both.
     pub(crate) bandwidth_rad_per_s: Option<f64>,
     /// (upper - lower) / (2 omega_peak).
     pub(crate) damping_ratio_estimate: Option<f64>,
     /// The nearest mode (1-based) and its damping ratio.
     pub(crate) mode: Option<usize>,
+    /// The nearest mode's damping ratio zeta_r; null for an undamped or rigid-body mode.
     pub(crate) mode_damping_ratio: Option<f64>,
 }
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct AntiResonanceJson {
+    /// The driving-point coordinate (the force acts there and the response is read there).
     pub(crate) coordinate: String,
     /// omega^2 exactly (a root of the cofactor of Z, undamped); null otherwise.
     pub(crate) omega_squared_exact: Option<String>,
+    /// The anti-resonance frequency in rad/s; null without values.
     pub(crate) rad_per_s: Option<f64>,
+    /// The same in Hz.
     pub(crate) hz: Option<f64>,
     /// |H| there (0 undamped).
     pub(crate) magnitude: Option<f64>,
@@ -104,9 +126,12 @@ pub(crate) struct AntiResonanceJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct AmplitudeJson {
+    /// The output coordinate.
     pub(crate) output: String,
     /// X = H F exactly in `omega`; null beyond the closed forms' size.
     pub(crate) exact: Option<String>,
+    /// X at the parameter values, exactly in `omega` (with `j`); null without values or
+    /// beyond the closed forms.
     pub(crate) exact_value: Option<String>,
     /// At each frequency; null without values.
     pub(crate) values: Option<Vec<Option<PointJson>>>,
@@ -114,24 +139,30 @@ pub(crate) struct AmplitudeJson {
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct TimeResponseJson {
+    /// The output coordinate.
     pub(crate) output: String,
     /// x(t) in the problem-file syntax (t the time); null without a closed form.
     pub(crate) exact: Option<String>,
     /// x(t) = amplitude sin(w t + phase) for forces written with sin and cos (`sin`), or
     /// amplitude cos(w t + phase) for the F e^{j w t} of `[response] force` (`cos`).
     pub(crate) form: &'static str,
+    /// |X|, in the unit of the coordinate; null without values.
     pub(crate) amplitude: Option<f64>,
+    /// The phase of `form`, in degrees; null without values.
     pub(crate) phase_deg: Option<f64>,
 }
 
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct ParticipationJson {
+    /// The base-motion parameter.
     pub(crate) input: String,
     /// iota = K^-1 b0: the static motion for a unit base displacement.
     pub(crate) influence: Option<Vec<f64>>,
+    /// iota exactly; null beyond the closed forms.
     pub(crate) influence_exact: Option<Vec<String>>,
     /// Gamma_r = phi_r^T M iota / m_r, with the modes of `mode_shapes.modes`.
     pub(crate) participation_factors: Option<Vec<f64>>,
+    /// Gamma_r exactly, with the exact modes; null unless every mode is exact.
     pub(crate) participation_factors_exact: Option<Vec<String>>,
     /// (phi_r^T M iota)^2 / m_r.
     pub(crate) effective_masses: Option<Vec<f64>>,
@@ -147,8 +178,11 @@ pub(crate) struct ResponseJson {
     pub(crate) method: &'static str,
     /// `none`, `proportional`, `modal` or `general`.
     pub(crate) damping: &'static str,
+    /// The inputs, one column of H each.
     pub(crate) inputs: Vec<InputJson>,
+    /// The output coordinates, one row of H each.
     pub(crate) outputs: Vec<String>,
+    /// The frequencies the receptances are evaluated at.
     pub(crate) frequencies: FrequenciesJson,
     /// The forcing frequency of harmonic forces, exactly; null for a `[response]` section.
     pub(crate) forcing_frequency_exact: Option<String>,
@@ -156,7 +190,9 @@ pub(crate) struct ResponseJson {
     pub(crate) frf: Vec<FrfJson>,
     /// The modal masses, stiffnesses and damping; null without numeric modes.
     pub(crate) modal: Option<ModalJson>,
+    /// The resonance peaks of every swept receptance.
     pub(crate) peaks: Vec<PeakJson>,
+    /// The anti-resonances of the driving-point receptances.
     pub(crate) antiresonances: Vec<AntiResonanceJson>,
     /// X = H F for the given amplitudes (`[response] force`, or the harmonic forces).
     pub(crate) amplitudes: Vec<AmplitudeJson>,
