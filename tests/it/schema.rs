@@ -214,15 +214,22 @@ fn every_schema_property_is_described() {
     properties(&schema, "", &mut all);
     assert!(all.len() > 300, "{} properties", all.len());
     let bare: Vec<&String> = all.iter().filter(|(_, d)| !d).map(|(p, _)| p).collect();
-    assert!(bare.is_empty(), "properties without a description: {bare:?}");
+    assert!(
+        bare.is_empty(),
+        "properties without a description: {bare:?}"
+    );
 }
 
 #[test]
 fn the_readme_key_tables_name_every_key_of_the_schema() {
     let schema: Value = serde_json::from_str(&mdof_report::json::schema()).unwrap();
     let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
-    let start = readme.find("## JSON for auto-graders").expect("the JSON section");
-    let end = readme.find("## Checking students' answers").expect("the next section");
+    let start = readme
+        .find("## JSON for auto-graders")
+        .expect("the JSON section");
+    let end = readme
+        .find("## Checking students' answers")
+        .expect("the next section");
     let section = &readme[start..end];
     let word = |k: &str| {
         section.match_indices(k).any(|(i, _)| {
@@ -242,7 +249,10 @@ fn the_readme_key_tables_name_every_key_of_the_schema() {
         .collect();
     missing.sort();
     missing.dedup();
-    assert!(missing.is_empty(), "README's JSON section does not name {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "README's JSON section does not name {missing:?}"
+    );
     for top in schema["properties"].as_object().unwrap().keys() {
         assert!(
             section.contains(&format!("| `{top}`")) || section.contains(&format!(", `{top}`")),
