@@ -29,7 +29,7 @@ pub(crate) fn explain(a: &Lumped, path: &str) -> Why {
             NoteCode::NotRequested,
             "The agreement of the two routes needs both (`method = \"both\"`).",
         ),
-        "frf.exact" | "frf.exact_value" | "exact_check" | "modal.mass_exact"
+        "impedance" | "frf.exact" | "frf.exact_value" | "exact_check" | "modal.mass_exact"
         | "modal.stiffness_exact" | "modal.damping_exact" | "modal_closed_form_verified"
         | "base_excitation.participation_factors_exact" => closed_forms(a, r, path),
         "antiresonances.omega_squared_exact" => at(

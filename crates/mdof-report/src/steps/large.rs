@@ -200,6 +200,8 @@ const NUMERIC_ONLY: &[&str] = &[
     "modal_equations",
     "orthogonality_residual",
     "self_check.orthogonality_stiffness",
+    "response.impedance",
+    "response.excitations",
     "self_check.exact_vs_numeric",
     "self_check.exact_modes_verified",
     "self_check.exact_orthogonal",

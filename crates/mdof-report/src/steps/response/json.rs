@@ -4,7 +4,11 @@
 
 use super::name;
 use faer::c64;
-use mdof_algebra::RatFunc;
+use mdof_algebra::calculus::substitute;
+use mdof_algebra::complex::Complex;
+use mdof_algebra::{RatFunc, Var};
+use mdof_model::response::closed;
+use std::collections::HashMap;
 use mdof_analysis::Lumped;
 use mdof_input::schema::Problem;
 use mdof_model::response::closed::ClosedForm;
@@ -170,6 +174,41 @@ pub(crate) struct ParticipationJson {
     pub(crate) total_mass: Option<f64>,
 }
 
+/// The direct route's closed forms, in `omega` with `j` the imaginary unit.
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct ImpedanceJson {
+    /// Z(omega) = K - omega^2 M + j omega C, exactly in the parameters, rows in the order of
+    /// `coordinates`.
+    pub(crate) exact: Vec<Vec<String>>,
+    /// Z(omega) with every parameter value substituted exactly; null when a parameter has no
+    /// value.
+    pub(crate) exact_value: Option<Vec<Vec<String>>>,
+    /// det Z, exactly in the parameters (the denominator of every receptance).
+    pub(crate) determinant: String,
+    /// det Z at the parameter values, exactly; null when a parameter has no value.
+    pub(crate) determinant_value: Option<String>,
+}
+
+/// One input's excitation vector b(omega): the generalised forces of a unit input.
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct ExcitationJson {
+    /// The input (a force's coordinate or a base motion).
+    pub(crate) input: String,
+    /// b(omega) exactly in `omega` with `j`, one entry per coordinate: a unit vector for a
+    /// force, `df/dh + j omega df/dh' - omega^2 df/dh''` for a base motion h.
+    pub(crate) exact: Vec<String>,
+    /// The same at the parameter values, exactly; null when a parameter has no value.
+    pub(crate) exact_value: Option<Vec<String>>,
+}
+
+/// A complex exact form at the values: None when a parameter it names has no value.
+fn complex_at(c: &Complex, values: &HashMap<Var, RatFunc>, valued: &dyn Fn(Var) -> bool) -> Option<String> {
+    let re = substitute(&c.re, values);
+    let im = substitute(&c.im, values);
+    let open = re.symbols().into_iter().chain(im.symbols()).any(|v| !valued(v));
+    (!open).then(|| closed::complex_text(&Complex::new(re, im)))
+}
+
 #[derive(Serialize, JsonSchema)]
 pub(crate) struct ResponseJson {
     /// `section` (a `[response]` section) or `forces` (harmonic forces in `[forces]`).
@@ -186,6 +225,11 @@ pub(crate) struct ResponseJson {
     pub(crate) frequencies: FrequenciesJson,
     /// The forcing frequency of harmonic forces, exactly; null for a `[response]` section.
     pub(crate) forcing_frequency_exact: Option<String>,
+    /// Z(omega) and det Z, exactly and at the values; null beyond the closed forms' size.
+    pub(crate) impedance: Option<ImpedanceJson>,
+    /// Each input's excitation vector b(omega), in the order of `inputs`; empty for a
+    /// model given by files.
+    pub(crate) excitations: Vec<ExcitationJson>,
     /// One per output and input, outputs first.
     pub(crate) frf: Vec<FrfJson>,
     /// The modal masses, stiffnesses and damping; null without numeric modes.
@@ -323,6 +367,36 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
             values: points(x.values.as_ref()),
         })
         .collect();
+    let values = problem.exact_values();
+    // the symbols a form may keep at the values: omega, j, t and the base motions' names
+    let named: Vec<Var> = problem
+        .parameters
+        .iter()
+        .filter(|p| !values.contains_key(&p.var))
+        .map(|p| p.var)
+        .collect();
+    let valued = |v: Var| !named.contains(&v);
+    let impedance = r.direct.as_ref().map(|d| {
+        let rows = |f: &dyn Fn(&Complex) -> Option<String>| -> Option<Vec<Vec<String>>> {
+            d.impedance.iter().map(|row| row.iter().map(f).collect()).collect()
+        };
+        ImpedanceJson {
+            exact: rows(&|c| Some(closed::complex_text(c))).unwrap_or_default(),
+            exact_value: rows(&|c| complex_at(c, &values, &valued)),
+            determinant: closed::complex_text(&d.det),
+            determinant_value: complex_at(&d.det, &values, &valued),
+        }
+    });
+    let excitations = r
+        .excitations
+        .iter()
+        .zip(inputs)
+        .map(|(b, i)| ExcitationJson {
+            input: i.name.clone(),
+            exact: b.iter().map(closed::complex_text).collect(),
+            exact_value: b.iter().map(|c| complex_at(c, &values, &valued)).collect(),
+        })
+        .collect();
     let sine = req.origin == Origin::Forces;
     let time_response = r
         .time
@@ -370,6 +444,8 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
             exact: r.omegas_exact.as_ref().map(|v| strings(v)),
         },
         forcing_frequency_exact: req.forcing.as_ref().map(mdof_algebra::print::text),
+        impedance,
+        excitations,
         frf,
         modal,
         peaks,
