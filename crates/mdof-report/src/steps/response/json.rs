@@ -7,14 +7,14 @@ use faer::c64;
 use mdof_algebra::calculus::substitute;
 use mdof_algebra::complex::Complex;
 use mdof_algebra::{RatFunc, Var};
-use mdof_model::response::closed;
-use std::collections::HashMap;
 use mdof_analysis::Lumped;
 use mdof_input::schema::Problem;
+use mdof_model::response::closed;
 use mdof_model::response::closed::ClosedForm;
 use mdof_model::response::{Origin, Response};
 use schemars::JsonSchema;
 use serde::Serialize;
+use std::collections::HashMap;
 
 #[derive(Serialize, JsonSchema, Clone)]
 pub(crate) struct PointJson {
@@ -202,10 +202,18 @@ pub(crate) struct ExcitationJson {
 }
 
 /// A complex exact form at the values: None when a parameter it names has no value.
-fn complex_at(c: &Complex, values: &HashMap<Var, RatFunc>, valued: &dyn Fn(Var) -> bool) -> Option<String> {
+fn complex_at(
+    c: &Complex,
+    values: &HashMap<Var, RatFunc>,
+    valued: &dyn Fn(Var) -> bool,
+) -> Option<String> {
     let re = substitute(&c.re, values);
     let im = substitute(&c.im, values);
-    let open = re.symbols().into_iter().chain(im.symbols()).any(|v| !valued(v));
+    let open = re
+        .symbols()
+        .into_iter()
+        .chain(im.symbols())
+        .any(|v| !valued(v));
     (!open).then(|| closed::complex_text(&Complex::new(re, im)))
 }
 
@@ -378,7 +386,10 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
     let valued = |v: Var| !named.contains(&v);
     let impedance = r.direct.as_ref().map(|d| {
         let rows = |f: &dyn Fn(&Complex) -> Option<String>| -> Option<Vec<Vec<String>>> {
-            d.impedance.iter().map(|row| row.iter().map(f).collect()).collect()
+            d.impedance
+                .iter()
+                .map(|row| row.iter().map(f).collect())
+                .collect()
         };
         ImpedanceJson {
             exact: rows(&|c| Some(closed::complex_text(c))).unwrap_or_default(),
