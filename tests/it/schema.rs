@@ -176,6 +176,24 @@ fn every_null_and_empty_list_has_a_note_at_its_path() {
 }
 
 #[test]
+fn every_solution_reads_back_typed() {
+    for path in contract_problems() {
+        let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
+        let text = render::json(&a);
+        let typed: mdof::json::Solution =
+            serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let again = serde_json::to_string_pretty(&typed).unwrap() + "\n";
+        assert!(
+            again == text,
+            "{}: not the same after reading back",
+            path.display()
+        );
+        let direct = serde_json::to_string_pretty(&render::solution(&a)).unwrap() + "\n";
+        assert_eq!(direct, text, "{}", path.display());
+    }
+}
+
+#[test]
 fn a_null_without_a_note_is_caught() {
     let a =
         analyse(Problem::from_path(root().join("problems/three-sledges.toml")).unwrap()).unwrap();

@@ -5,7 +5,6 @@
 //! schema's order of the keys, and its JSON Schema generated from the same types.
 
 use super::document::Document;
-use super::note::{Note, NoteCode};
 use super::steps::{self, large, Fragments};
 use super::steps::{beam, checks, damping, element_energies, energies, equilibrium};
 use super::steps::{dunkerley, rayleigh, whirling};
@@ -15,7 +14,99 @@ use super::steps::{routes, sketch, speed, statement};
 use mdof_analysis::Analysis;
 use mdof_input::dimensions::WarningKind;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+
+// The document's types, public and `Deserialize`, so that a Rust program reads
+// `mdof.solution/2` typed: `serde_json::from_str::<mdof_report::json::Solution>(text)`.
+pub use super::note::{Note, NoteCode};
+pub use super::steps::beam::BeamJson;
+pub use super::steps::beam::CoefficientJson;
+pub use super::steps::beam::StationJson;
+pub use super::steps::checks::SelfCheckJson;
+pub use super::steps::damping::ComplexJson;
+pub use super::steps::damping::DampedModeJson;
+pub use super::steps::damping::DampingJson;
+pub use super::steps::energies::EnergiesJson;
+pub use super::steps::equilibrium::EquilibriumJson;
+pub use super::steps::equilibrium::QuadraticJson;
+pub use super::steps::estimates::dunkerley::DunkerleyJson;
+pub use super::steps::estimates::rayleigh::RayleighJson;
+pub use super::steps::estimates::whirling::WhirlingJson;
+pub use super::steps::free_response::FreeModalExactJson;
+pub use super::steps::free_response::FreeModeJson;
+pub use super::steps::free_response::FreeResponseJson;
+pub use super::steps::frequencies::EigenvalueJson;
+pub use super::steps::frequencies::FrequencyJson;
+pub use super::steps::frequencies::StabilityJson;
+pub use super::steps::frequency_equation::CharacteristicJson;
+pub use super::steps::frequency_equation::FactorJson;
+pub use super::steps::frequency_equation::PolynomialJson;
+pub use super::steps::influence::InfluenceJson;
+pub use super::steps::iteration::IterateJson;
+pub use super::steps::iteration::IterationJson;
+pub use super::steps::iteration::RunJson;
+pub use super::steps::lagrange::LagrangeJson;
+pub use super::steps::large::CheckJson;
+pub use super::steps::large::SparseJson;
+pub use super::steps::large::SparseResponseJson;
+pub use super::steps::modal::ModalForcesJson;
+pub use super::steps::modal::ResidualJson;
+pub use super::steps::modal::ValueJson;
+pub use super::steps::mode_shapes::ModeRowJson;
+pub use super::steps::mode_shapes::ModeShapesJson;
+pub use super::steps::newton::NewtonForceJson;
+pub use super::steps::newton::NewtonJson;
+pub use super::steps::nodes::NodeJson;
+pub use super::steps::response::json::AmplitudeJson;
+pub use super::steps::response::json::AntiResonanceJson;
+pub use super::steps::response::json::ExcitationJson;
+pub use super::steps::response::json::FrequenciesJson;
+pub use super::steps::response::json::FrfJson;
+pub use super::steps::response::json::ImpedanceJson;
+pub use super::steps::response::json::InputJson;
+pub use super::steps::response::json::ModalJson;
+pub use super::steps::response::json::ParticipationJson;
+pub use super::steps::response::json::PeakJson;
+pub use super::steps::response::json::PointJson;
+pub use super::steps::response::json::ResponseJson;
+pub use super::steps::response::json::TimeResponseJson;
+pub use super::steps::sketch::ConnectorJson;
+pub use super::steps::sketch::ElementsJson;
+pub use super::steps::sketch::ForceJson;
+pub use super::steps::sketch::FormulaInputJson;
+pub use super::steps::sketch::FormulaJson;
+pub use super::steps::sketch::MassJson;
+pub use super::steps::speed::SpeedJson;
+pub use super::steps::statement::ParameterJson;
+/// Each step's part of the document (flattened into [`Solution`]): its keys, as fields.
+pub mod fragments {
+    pub use crate::steps::beam::Fragment as Beam;
+    pub use crate::steps::checks::Fragment as Checks;
+    pub use crate::steps::damping::Fragment as Damping;
+    pub use crate::steps::element_energies::Fragment as ElementEnergies;
+    pub use crate::steps::energies::Fragment as Energies;
+    pub use crate::steps::equilibrium::Fragment as Equilibrium;
+    pub use crate::steps::estimates::dunkerley::Fragment as Dunkerley;
+    pub use crate::steps::estimates::rayleigh::Fragment as Rayleigh;
+    pub use crate::steps::estimates::whirling::Fragment as Whirling;
+    pub use crate::steps::free_response::Fragment as FreeResponse;
+    pub use crate::steps::frequencies::Fragment as Frequencies;
+    pub use crate::steps::frequency_equation::Fragment as FrequencyEquation;
+    pub use crate::steps::given::Fragment as Given;
+    pub use crate::steps::influence::Fragment as Influence;
+    pub use crate::steps::iteration::Fragment as Iteration;
+    pub use crate::steps::lagrange::Fragment as Lagrange;
+    pub use crate::steps::matrix_form::Fragment as MatrixForm;
+    pub use crate::steps::modal::Fragment as Modal;
+    pub use crate::steps::mode_shapes::Fragment as ModeShapes;
+    pub use crate::steps::newton::Fragment as Newton;
+    pub use crate::steps::one_degree::Fragment as OneDegree;
+    pub use crate::steps::response::json::Fragment as Json;
+    pub use crate::steps::routes::Fragment as Routes;
+    pub use crate::steps::sketch::Fragment as Sketch;
+    pub use crate::steps::speed::Fragment as Speed;
+    pub use crate::steps::statement::Fragment as Statement;
+}
 
 pub(crate) const SCHEMA: &str = "mdof.solution/2";
 
@@ -23,66 +114,92 @@ pub(crate) const SCHEMA: &str = "mdof.solution/2";
 /// which is the schema's; steps without keys of their own are placed where theirs would
 /// be. The energies come before the elements, and the beam after the equilibrium, unlike
 /// the order of the blocks.
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct Solution {
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct Solution {
     /// `mdof.solution/2`.
-    schema: &'static str,
+    pub schema: String,
+    /// The keys of the `statement` step, flattened into the document.
     #[serde(flatten)]
-    statement: statement::Fragment,
+    pub statement: statement::Fragment,
+    /// The keys of the `energies` step, flattened into the document.
     #[serde(flatten)]
-    energies: energies::Fragment,
+    pub energies: energies::Fragment,
+    /// The keys of the `element_energies` step, flattened into the document.
     #[serde(flatten)]
-    element_energies: element_energies::Fragment,
+    pub element_energies: element_energies::Fragment,
+    /// The keys of the `sketch` step, flattened into the document.
     #[serde(flatten)]
-    sketch: sketch::Fragment,
+    pub sketch: sketch::Fragment,
+    /// The keys of the `given` step, flattened into the document.
     #[serde(flatten)]
-    given: given::Fragment,
+    pub given: given::Fragment,
+    /// The keys of the `newton` step, flattened into the document.
     #[serde(flatten)]
-    newton: newton::Fragment,
+    pub newton: newton::Fragment,
+    /// The keys of the `influence` step, flattened into the document.
     #[serde(flatten)]
-    influence: influence::Fragment,
+    pub influence: influence::Fragment,
+    /// The keys of the `routes` step, flattened into the document.
     #[serde(flatten)]
-    routes: routes::Fragment,
+    pub routes: routes::Fragment,
+    /// The keys of the `lagrange` step, flattened into the document.
     #[serde(flatten)]
-    lagrange: lagrange::Fragment,
+    pub lagrange: lagrange::Fragment,
+    /// The keys of the `equilibrium` step, flattened into the document.
     #[serde(flatten)]
-    equilibrium: equilibrium::Fragment,
+    pub equilibrium: equilibrium::Fragment,
+    /// The keys of the `beam` step, flattened into the document.
     #[serde(flatten)]
-    beam: beam::Fragment,
+    pub beam: beam::Fragment,
+    /// The keys of the `matrix_form` step, flattened into the document.
     #[serde(flatten)]
-    matrix_form: matrix_form::Fragment,
+    pub matrix_form: matrix_form::Fragment,
+    /// The keys of the `one_degree` step, flattened into the document.
     #[serde(flatten)]
-    one_degree: one_degree::Fragment,
+    pub one_degree: one_degree::Fragment,
+    /// The keys of the `frequency_equation` step, flattened into the document.
     #[serde(flatten)]
-    frequency_equation: frequency_equation::Fragment,
+    pub frequency_equation: frequency_equation::Fragment,
+    /// The keys of the `frequencies` step, flattened into the document.
     #[serde(flatten)]
-    frequencies: frequencies::Fragment,
+    pub frequencies: frequencies::Fragment,
+    /// The keys of the `mode_shapes` step, flattened into the document.
     #[serde(flatten)]
-    mode_shapes: mode_shapes::Fragment,
+    pub mode_shapes: mode_shapes::Fragment,
+    /// The keys of the `modal` step, flattened into the document.
     #[serde(flatten)]
-    modal: modal::Fragment,
+    pub modal: modal::Fragment,
+    /// The keys of the `damping` step, flattened into the document.
     #[serde(flatten)]
-    damping: damping::Fragment,
+    pub damping: damping::Fragment,
+    /// The keys of the `free_response` step, flattened into the document.
     #[serde(flatten)]
-    free_response: free_response::Fragment,
+    pub free_response: free_response::Fragment,
+    /// The keys of the `response` step, flattened into the document.
     #[serde(flatten)]
-    response: response::Fragment,
+    pub response: response::Fragment,
+    /// The keys of the `speed` step, flattened into the document.
     #[serde(flatten)]
-    speed: speed::Fragment,
+    pub speed: speed::Fragment,
+    /// The keys of the `iteration` step, flattened into the document.
     #[serde(flatten)]
-    iteration: iteration::Fragment,
+    pub iteration: iteration::Fragment,
+    /// The keys of the `dunkerley` step, flattened into the document.
     #[serde(flatten)]
-    dunkerley: dunkerley::Fragment,
+    pub dunkerley: dunkerley::Fragment,
+    /// The keys of the `rayleigh` step, flattened into the document.
     #[serde(flatten)]
-    rayleigh: rayleigh::Fragment,
+    pub rayleigh: rayleigh::Fragment,
+    /// The keys of the `whirling` step, flattened into the document.
     #[serde(flatten)]
-    whirling: whirling::Fragment,
+    pub whirling: whirling::Fragment,
+    /// The keys of the `checks` step, flattened into the document.
     #[serde(flatten)]
-    checks: checks::Fragment,
+    pub checks: checks::Fragment,
     /// The sparse solution of a model given by Matrix Market files; null otherwise.
-    sparse: Option<large::SparseJson>,
+    pub sparse: Option<large::SparseJson>,
     /// Why values a reader would expect are null or qualified.
-    notes: Vec<Note>,
+    pub notes: Vec<Note>,
 }
 
 /// The solution as a JSON value with every step's part and the document's notes.
@@ -126,7 +243,7 @@ pub(crate) fn solution(a: &Analysis, doc: &Document) -> Solution {
         Note::json_only(code, "parameters", w.message.clone())
     }));
     let mut solution = Solution {
-        schema: SCHEMA,
+        schema: SCHEMA.to_string(),
         statement,
         energies,
         element_energies,

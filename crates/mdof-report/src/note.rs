@@ -3,12 +3,12 @@
 //! JSON's `notes` naming the key it explains).
 
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The documented reasons (README, "Notes").
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Serialize, JsonSchema)]
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
-pub(crate) enum NoteCode {
+pub enum NoteCode {
     /// A parameter has no value, so there are no numbers.
     NoValues,
     /// A root of the frequency equation has no closed form.
@@ -68,20 +68,21 @@ pub(crate) enum NoteCode {
     NotRequested,
 }
 
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, JsonSchema)]
-pub(crate) struct Note {
+/// An entry of `notes`: why a key is null, empty or qualified.
+#[derive(Clone, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+pub struct Note {
     /// Why (the codes of the README, "Notes").
-    pub(crate) code: NoteCode,
+    pub code: NoteCode,
     /// The JSON key it explains, dotted, list indices dropped (`natural_frequencies`,
     /// `mode_shapes.exact`); a note explains that key and every key under it, and the empty
     /// path the whole document.
-    pub(crate) path: String,
+    pub path: String,
     /// The same in words, as the worked solution says it.
-    pub(crate) message: String,
+    pub message: String,
     /// The worked solution (text, Markdown, LaTeX, HTML) says it too; false for a note of
     /// the JSON alone (why a key of the JSON is null that the worked solution has no place
     /// for, such as a route the problem did not ask for, and the input's warnings).
-    pub(crate) shown: bool,
+    pub shown: bool,
 }
 
 impl Note {

@@ -56,10 +56,50 @@
 //! students' answers, variants). ARCHITECTURE.md says what each owns and may import.
 
 pub use mdof_algebra as algebra;
-pub use mdof_analysis::{analyse, Analysis, Mode};
+pub use mdof_analysis::{analyse, Analysis, Lumped, Mode, Sparse};
+pub use mdof_analysis::{Damping, FreeResponse, SpeedCheck, Stability, StabilityBasis, Verdict};
+pub use mdof_input::builder::ProblemBuilder;
 pub use mdof_input::diagnostic::Diagnostic;
+pub use mdof_input::marking::Marking;
 pub use mdof_input::Problem;
+pub use mdof_model::methods::estimates::{Dunkerley, Rayleigh, Whirling};
+pub use mdof_model::methods::{IterationResult, MethodResults};
+pub use mdof_model::response::Response;
 pub use mdof_report::document::Document;
+
+/// Marking students' answers (`mdof-check`): an answer file, the problem it answers, and
+/// its marked report (see `examples/mark_folder.rs`).
+pub mod check {
+    pub use mdof_check::answers::AnswerFile;
+    pub use mdof_check::batch::{answer_files, problem_of};
+    pub use mdof_check::{check, markable, PartReport, Report, Verdict};
+}
+
+/// The JSON document `mdof.solution/2`, typed: every key a field, `Serialize` and
+/// `Deserialize`, so that a Rust auto-grader reads `mdof solve --format json` output back.
+///
+/// ```
+/// let problem: mdof::Problem = r#"
+/// title = "Two masses"
+/// coordinates = ["x1", "x2"]
+/// [parameters]
+/// m = "1 kg"
+/// k = "100 N/m"
+/// [energies]
+/// kinetic = "1/2*m*x1'^2 + 1/2*m*x2'^2"
+/// potential = "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2"
+/// "#.parse()?;
+/// let text = mdof::render::json(&mdof::analyse(problem)?);
+/// let solution: mdof::json::Solution = serde_json::from_str(&text).unwrap();
+/// let f = &solution.frequencies.natural_frequencies;
+/// assert_eq!(f[0].exact.as_deref(), Some("sqrt(k/m)"));
+/// assert!((f[1].rad_per_s.unwrap() - 300f64.sqrt()).abs() < 1e-9);
+/// assert!(solution.notes.iter().all(|n| !n.message.is_empty()));
+/// # Ok::<(), mdof::Diagnostic>(())
+/// ```
+pub mod json {
+    pub use mdof_report::json::*;
+}
 
 /// Every format of a worked solution, from one analysis.
 ///
@@ -82,5 +122,5 @@ pub use mdof_report::document::Document;
 /// # Ok::<(), mdof::Diagnostic>(())
 /// ```
 pub mod render {
-    pub use mdof_report::formats::{document, html, json, latex, markdown, text};
+    pub use mdof_report::formats::{document, html, json, latex, markdown, solution, text};
 }

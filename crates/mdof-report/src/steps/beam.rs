@@ -8,51 +8,54 @@ use mdof_algebra::parse;
 use mdof_analysis::Lumped;
 use mdof_model::mechanics::beam::BeamModel;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct StationJson {
+/// An entry of `beam.stations`: a station where mass is lumped.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct StationJson {
     /// Distance from x = 0 (the clamp of a cantilever, the left support otherwise).
-    pub(crate) at: String,
+    pub at: String,
     /// The lumped mass: the point mass plus the beam's share.
-    pub(crate) mass: String,
+    pub mass: String,
     /// The point mass at the station, exactly (0 without one).
-    pub(crate) point_mass: String,
+    pub point_mass: String,
     /// The beam's own mass lumped there, exactly.
-    pub(crate) beam_share: String,
+    pub beam_share: String,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct CoefficientJson {
+/// An entry of `beam.coefficients`: one influence coefficient a_ij and its formula.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct CoefficientJson {
     /// The row i of a_ij (1-based): the station where the deflection is read.
-    pub(crate) row: usize,
+    pub row: usize,
     /// The column j (1-based): the station where the unit load acts.
-    pub(crate) col: usize,
+    pub col: usize,
     /// The deflection at x under a unit load at a, in the problem-file syntax.
-    pub(crate) formula: String,
+    pub formula: String,
     /// Definitions the formula uses (`"b = L - a"`).
-    pub(crate) definitions: Vec<String>,
+    pub definitions: Vec<String>,
     /// a_ij exactly, in m/N (or the unit of the parameters).
-    pub(crate) value: String,
+    pub value: String,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct BeamJson {
+/// `beam`: the beam model of `[beam]` input.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct BeamJson {
     /// As in the problem file: `cantilever`, `simply-supported`, `clamped-clamped`.
-    pub(crate) support: String,
+    pub support: String,
     /// The span L, as in the problem file.
-    pub(crate) length: String,
+    pub length: String,
     /// The flexural rigidity EI, as in the problem file.
-    pub(crate) ei: String,
+    pub ei: String,
     /// The number of load-sharing segments; null without a distributed mass.
-    pub(crate) segments: Option<usize>,
+    pub segments: Option<usize>,
     /// The stations where the mass is lumped, in order along the beam.
-    pub(crate) stations: Vec<StationJson>,
+    pub stations: Vec<StationJson>,
     /// Mass shares dropped at the supports: `[position, mass]`.
-    pub(crate) dropped_at_supports: Vec<[String; 2]>,
+    pub dropped_at_supports: Vec<[String; 2]>,
     /// The influence coefficients a_ij of the flexibility matrix, each from its beam
     /// formula.
-    pub(crate) coefficients: Vec<CoefficientJson>,
+    pub coefficients: Vec<CoefficientJson>,
 }
 
 fn model(a: &Lumped) -> Option<&BeamModel> {
@@ -232,10 +235,10 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// The beam model in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The beam model, for `[beam]` input; null otherwise.
-    pub(crate) beam: Option<BeamJson>,
+    pub beam: Option<BeamJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -7,24 +7,25 @@ use crate::math::{bound, eigen_equation, phi_t};
 use crate::note::NoteCode;
 use mdof_analysis::{Cut, Lumped};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct SelfCheckJson {
+/// `self_check`: the checks of the numeric and the exact solution.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct SelfCheckJson {
     /// max |K u - lambda M u| relative, over the numeric modes; null without numbers.
-    pub(crate) eigen_residual: Option<f64>,
+    pub eigen_residual: Option<f64>,
     /// The largest off-diagonal of Phi^T M Phi relative to its diagonal.
-    pub(crate) orthogonality_mass: Option<f64>,
+    pub orthogonality_mass: Option<f64>,
     /// The largest off-diagonal of Phi^T K Phi relative to its diagonal; null without
     /// numbers.
-    pub(crate) orthogonality_stiffness: Option<f64>,
+    pub orthogonality_stiffness: Option<f64>,
     /// The largest relative difference of an exact eigenvalue's value and the numeric one.
-    pub(crate) exact_vs_numeric: Option<f64>,
+    pub exact_vs_numeric: Option<f64>,
     /// Every exact mode shape satisfies (K - lambda M) X = 0 exactly; null without exact modes.
-    pub(crate) exact_modes_verified: Option<bool>,
+    pub exact_modes_verified: Option<bool>,
     /// Phi^T M Phi and Phi^T K Phi of the exact modes are exactly diagonal; null unless
     /// every mode is exact.
-    pub(crate) exact_orthogonal: Option<bool>,
+    pub exact_orthogonal: Option<bool>,
 }
 
 fn any_exact_mode(a: &Lumped) -> bool {
@@ -115,11 +116,11 @@ fn cut_notes(a: &Lumped) -> Vec<Block> {
 }
 
 /// The self-checks in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The checks of the solution: residuals of the numeric modes, and the exact
     /// verification of the exact ones.
-    pub(crate) self_check: Option<SelfCheckJson>,
+    pub self_check: Option<SelfCheckJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -11,50 +11,53 @@ use crate::math::{
 use crate::note::NoteCode;
 use mdof_analysis::{Damping, Lumped};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ComplexJson {
+/// A complex number `{re, im}`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ComplexJson {
     /// The real part (1/s for an eigenvalue s).
-    pub(crate) re: f64,
+    pub re: f64,
     /// The imaginary part (rad/s for an eigenvalue s).
-    pub(crate) im: f64,
+    pub im: f64,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct DampedModeJson {
+/// An entry of `damping.modes`: a damped mode of the state-space form.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct DampedModeJson {
     /// zeta = -Re(s)/|s|; null for an over-damped (real) root.
-    pub(crate) damping_ratio: Option<f64>,
+    pub damping_ratio: Option<f64>,
     /// omega_d = Im(s); null for an over-damped root.
-    pub(crate) damped_rad_per_s: Option<f64>,
+    pub damped_rad_per_s: Option<f64>,
     /// |s|; null for an over-damped root.
-    pub(crate) undamped_rad_per_s: Option<f64>,
+    pub undamped_rad_per_s: Option<f64>,
     /// s with Im(s) >= 0 (its conjugate is the other root of the pair).
-    pub(crate) eigenvalue: ComplexJson,
+    pub eigenvalue: ComplexJson,
     /// A real root: the motion does not oscillate.
-    pub(crate) overdamped: bool,
+    pub overdamped: bool,
     /// The displacement part of the complex mode, largest component 1.
-    pub(crate) shape: Vec<ComplexJson>,
+    pub shape: Vec<ComplexJson>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct DampingJson {
+/// `damping`: damped free vibration.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct DampingJson {
     /// C M^-1 K = K M^-1 C; null when it cannot be decided without values.
-    pub(crate) proportional: Option<bool>,
+    pub proportional: Option<bool>,
     /// The test was exact (in the parameters, or with the values substituted exactly).
-    pub(crate) proportional_exact: bool,
+    pub proportional_exact: bool,
     /// Phi^T C Phi with the exact modes; null unless every mode is exact.
-    pub(crate) modal_damping_matrix_exact: Option<Vec<Vec<String>>>,
+    pub modal_damping_matrix_exact: Option<Vec<Vec<String>>>,
     /// Phi^T C Phi with the numeric modes (`mode_shapes.modes`); null without values.
-    pub(crate) modal_damping_matrix: Option<Vec<Vec<f64>>>,
+    pub modal_damping_matrix: Option<Vec<Vec<f64>>>,
     /// The largest |(Phi^T C Phi)_ij| / sqrt(c_ii c_jj) off the diagonal.
-    pub(crate) coupling: Option<f64>,
+    pub coupling: Option<f64>,
     /// c_r / (2 m_r omega_r) for each undamped mode (null for rigid-body modes).
-    pub(crate) modal_damping_ratios: Vec<Option<f64>>,
+    pub modal_damping_ratios: Vec<Option<f64>>,
     /// The damped modes of the state-space form, ascending in |s|, one per conjugate pair.
-    pub(crate) modes: Vec<DampedModeJson>,
+    pub modes: Vec<DampedModeJson>,
     /// max |(K + s C + s^2 M) x| relative, over the damped modes.
-    pub(crate) residual: Option<f64>,
+    pub residual: Option<f64>,
 }
 
 fn complex(re: f64, im: f64) -> Math {
@@ -363,10 +366,10 @@ fn residual_check(r: f64) -> Block {
 }
 
 /// Damped free vibration in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// Damped free vibration, when the damping is not zero; null otherwise.
-    pub(crate) damping: Option<DampingJson>,
+    pub damping: Option<DampingJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

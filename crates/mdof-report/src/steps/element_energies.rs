@@ -10,7 +10,7 @@ use mdof_analysis::Lumped;
 use mdof_input::schema::System;
 use mdof_model::mechanics::elements::EnergyTerm;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A formula mdof writes, as typed.
 fn formula(text: &str) -> Math {
@@ -97,8 +97,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 
 /// The energies the elements imply are the JSON's `energies`, which the energies step
 /// writes for both kinds of input: no keys of its own.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {}
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {}
 
 pub(crate) fn json(_: &Lumped) -> Fragment {
     Fragment {}

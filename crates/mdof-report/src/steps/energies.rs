@@ -5,18 +5,19 @@ use crate::math::{sym, Math};
 use mdof_analysis::Lumped;
 use mdof_input::schema::{Expression, System};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct EnergiesJson {
+/// `energies`: T, U, D and the forces as typed.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct EnergiesJson {
     /// T as typed.
-    pub(crate) kinetic: String,
+    pub kinetic: String,
     /// U as typed.
-    pub(crate) potential: String,
+    pub potential: String,
     /// D as typed, null when there is none.
-    pub(crate) dissipation: Option<String>,
+    pub dissipation: Option<String>,
     /// The generalised forces as typed, one per coordinate (null where none is given).
-    pub(crate) forces: Vec<Option<String>>,
+    pub forces: Vec<Option<String>>,
 }
 
 fn typed(e: &Expression) -> Math {
@@ -65,11 +66,11 @@ pub(crate) fn blocks(a: &Lumped, _cx: &super::Context) -> Vec<Block> {
 
 /// The energies in the JSON, for energies as typed and for an element network (whose
 /// energies the element energies step shows) alike.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The energies and forces as typed (for `[elements]`: as the elements imply them, as
     /// Lagrange's equation takes them); null for matrix and beam input.
-    pub(crate) energies: Option<EnergiesJson>,
+    pub energies: Option<EnergiesJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -6,28 +6,30 @@ use crate::math::{du_dq, exact, frac, number, op, row, sub, sup, sym, Math, Op};
 use mdof_analysis::Lumped;
 use mdof_model::mechanics::lagrange::EquilibriumSource;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct EquilibriumJson {
+/// An entry of `equilibrium`: a coordinate's value at the static equilibrium.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct EquilibriumJson {
     /// The coordinate.
-    pub(crate) coordinate: String,
+    pub coordinate: String,
     /// The exact position in the parameters.
-    pub(crate) value: String,
+    pub value: String,
     /// The position at the parameter values, null when some have none.
-    pub(crate) numeric: Option<f64>,
+    pub numeric: Option<f64>,
     /// `origin` (q = 0 makes every dU/dq vanish), `solved` (from dU/dq = 0) or `given`.
-    pub(crate) method: &'static str,
+    pub method: String,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct QuadraticJson {
+/// `second_order_energies`: T, U and D to second order about the equilibrium.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct QuadraticJson {
     /// T, U and D to second order about the equilibrium (their Hessians are M, K, C).
-    pub(crate) kinetic: String,
+    pub kinetic: String,
     /// U to second order about the equilibrium, exactly.
-    pub(crate) potential: String,
+    pub potential: String,
     /// D to second order, exactly; null without a dissipation function.
-    pub(crate) dissipation: String,
+    pub dissipation: String,
 }
 
 fn method(source: &EquilibriumSource) -> &'static str {
@@ -133,12 +135,12 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// The equilibrium in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The static equilibrium, in coordinate order; null for matrix and beam input.
-    pub(crate) equilibrium: Option<Vec<EquilibriumJson>>,
+    pub equilibrium: Option<Vec<EquilibriumJson>>,
     /// For energies that are not quadratic: their second-order forms; null otherwise.
-    pub(crate) second_order_energies: Option<QuadraticJson>,
+    pub second_order_energies: Option<QuadraticJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -154,7 +156,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
                 coordinate: c.name.clone(),
                 value: s(v),
                 numeric: a.eval(v),
-                method: method(&d.equilibrium_source),
+                method: method(&d.equilibrium_source).to_string(),
             })
             .collect(),
     );

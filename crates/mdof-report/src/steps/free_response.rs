@@ -16,63 +16,65 @@ use mdof_algebra::RatFunc;
 use mdof_analysis::Lumped;
 use mdof_analysis::{FreeResponse, ModalStart, Motion, Unavailable};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FreeResponseJson {
+/// `free_response`: the motion from the initial conditions of `[initial]`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FreeResponseJson {
     /// x(0) per coordinate, exactly in SI units.
-    pub(crate) displacements: Vec<String>,
+    pub displacements: Vec<String>,
     /// x'(0) per coordinate, exactly in SI units.
-    pub(crate) velocities: Vec<String>,
+    pub velocities: Vec<String>,
     /// One per mode, in the order of `mode_shapes.modes`; empty without numbers.
-    pub(crate) modes: Vec<FreeModeJson>,
+    pub modes: Vec<FreeModeJson>,
     /// a_r = q_r(0) and b_r exactly, one per mode in the order of `mode_shapes.exact`, where
     /// every mode is exact (with or without values); null otherwise.
-    pub(crate) modal_exact: Option<Vec<FreeModalExactJson>>,
+    pub modal_exact: Option<Vec<FreeModalExactJson>>,
     /// x_i(t) per coordinate, exactly (in `t`); null unless every mode is exact and
     /// undamped.
-    pub(crate) expression: Option<Vec<String>>,
+    pub expression: Option<Vec<String>>,
     /// The exact forms are at the parameter values (false: in the parameters).
-    pub(crate) exact_at_values: bool,
+    pub exact_at_values: bool,
     /// The modal sum at t = 0 against x(0) and x'(0): the largest difference relative to
     /// the largest initial value; null without numbers.
-    pub(crate) residual: Option<f64>,
+    pub residual: Option<f64>,
 }
 
 /// A mode's free-response coefficients, exactly.
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FreeModalExactJson {
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FreeModalExactJson {
     /// 1-based.
-    pub(crate) mode: usize,
+    pub mode: usize,
     /// a_r = q_r(0).
-    pub(crate) a: String,
+    pub a: String,
     /// b_r (q'_r(0)/omega_r, or q'_r(0) for a rigid-body mode); null where the mode is
     /// damped or diverges.
-    pub(crate) b: Option<String>,
+    pub b: Option<String>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FreeModeJson {
+/// An entry of `free_response.modes`: one mode's motion in numbers.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FreeModeJson {
     /// 1-based.
-    pub(crate) mode: usize,
+    pub mode: usize,
     /// `oscillating` (a cos(omega t) + b sin(omega t)), `rigid` (a + b t), `diverging`
     /// (a cosh(s t) + b sinh(s t)) or `damped` (e^(-zeta omega t) (a cos(omega_d t) +
     /// b sin(omega_d t))).
-    pub(crate) motion: &'static str,
+    pub motion: String,
     /// omega (rad/s) for an oscillating or damped mode, the growth rate s (1/s) for a
     /// diverging one, null for a rigid-body mode.
-    pub(crate) rate: Option<f64>,
+    pub rate: Option<f64>,
     /// The damped frequency omega_d (rad/s) of a damped mode; null otherwise.
-    pub(crate) damped_rad_per_s: Option<f64>,
+    pub damped_rad_per_s: Option<f64>,
     /// a_r at the values, in the unit of the modal coordinate (the coefficient of the cos,
     /// cosh or constant term).
-    pub(crate) a: f64,
+    pub a: f64,
     /// b_r at the values (the coefficient of the sin, sinh or t term).
-    pub(crate) b: f64,
+    pub b: f64,
     /// a_r exactly; null where the mode has no closed form.
-    pub(crate) a_exact: Option<String>,
+    pub a_exact: Option<String>,
     /// b_r exactly; null where the mode has no closed form.
-    pub(crate) b_exact: Option<String>,
+    pub b_exact: Option<String>,
 }
 
 fn motion_name(m: &Motion) -> &'static str {
@@ -85,10 +87,10 @@ fn motion_name(m: &Motion) -> &'static str {
 }
 
 /// The free response in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The free response from the initial conditions of `[initial]`; null otherwise.
-    pub(crate) free_response: Option<FreeResponseJson>,
+    pub free_response: Option<FreeResponseJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -101,7 +103,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
             .enumerate()
             .map(|(r, m)| FreeModeJson {
                 mode: r + 1,
-                motion: motion_name(&m.motion),
+                motion: motion_name(&m.motion).to_string(),
                 rate: match m.motion {
                     Motion::Oscillating { omega } | Motion::Damped { omega, .. } => Some(omega),
                     Motion::Diverging { rate } => Some(rate),

@@ -11,55 +11,58 @@ use crate::note::NoteCode;
 use mdof_algebra::RatFunc;
 use mdof_analysis::{Lumped, Mode, StabilityBasis};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct EigenvalueJson {
+/// An entry of `eigenvalues`: lambda = omega^2 of a mode.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct EigenvalueJson {
     /// omega^2 in the parameters; null when the root has no closed form.
-    pub(crate) exact: Option<String>,
+    pub exact: Option<String>,
     /// omega^2 with the parameter values substituted exactly; null without values or closed form.
-    pub(crate) exact_value: Option<String>,
+    pub exact_value: Option<String>,
     /// omega^2 in 1/s^2; null when a parameter has no value.
-    pub(crate) value: Option<f64>,
+    pub value: Option<f64>,
     /// lambda = 0: a rigid-body mode (no restoring stiffness).
-    pub(crate) rigid_body: bool,
+    pub rigid_body: bool,
     /// How many times the eigenvalue is a root (1 for a simple root; a double root appears
     /// twice in the list, each with multiplicity 2).
-    pub(crate) multiplicity: usize,
+    pub multiplicity: usize,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FrequencyJson {
+/// An entry of `natural_frequencies`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FrequencyJson {
     /// omega in the parameters (`sqrt(k/I)`); null when the root has no closed form or the
     /// mode is unstable.
-    pub(crate) exact: Option<String>,
+    pub exact: Option<String>,
     /// Null without values, and for an unstable mode (omega^2 < 0), which does not vibrate.
-    pub(crate) rad_per_s: Option<f64>,
+    pub rad_per_s: Option<f64>,
     /// omega_r / 2 pi, in Hz; null for an unstable mode.
-    pub(crate) hz: Option<f64>,
+    pub hz: Option<f64>,
     /// The same in rev/min; null for an unstable mode.
-    pub(crate) rpm: Option<f64>,
+    pub rpm: Option<f64>,
     /// sqrt(-omega^2) in 1/s for an unstable mode (it grows as e^(rate t)); null otherwise.
-    pub(crate) growth_rate: Option<f64>,
+    pub growth_rate: Option<f64>,
     /// When omega^2 is a number times a ratio of monomials: that ratio (`E*I/(L^3*m)`),
     /// so that omega = group_coefficient * sqrt(group); null otherwise.
-    pub(crate) group: Option<String>,
+    pub group: Option<String>,
     /// The coefficient c of a repeated eigenvalue lambda = c * (the group's closed form);
     /// null otherwise.
-    pub(crate) group_coefficient: Option<f64>,
+    pub group_coefficient: Option<f64>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct StabilityJson {
+/// `stability`: whether the equilibrium is stable.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct StabilityJson {
     /// Whether the equilibrium is stable; null when it depends on the parameter values.
-    pub(crate) stable: Option<bool>,
+    pub stable: Option<bool>,
     /// 1-based modes with omega^2 < 0 (they diverge).
-    pub(crate) unstable_modes: Vec<usize>,
+    pub unstable_modes: Vec<usize>,
     /// 1-based entries of `damping.modes` that grow (negative damping).
-    pub(crate) growing_damped_modes: Vec<usize>,
+    pub growing_damped_modes: Vec<usize>,
     /// `numbers` (decided at the values), `proven` (K is positive semi-definite for every
     /// positive value of the parameters), `proven_unstable`, or `undecided`.
-    pub(crate) basis: &'static str,
+    pub basis: String,
 }
 
 /// omega = sqrt(lambda) exactly, as the closed form a lecturer writes.
@@ -387,14 +390,14 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
 }
 
 /// The eigenvalues and natural frequencies in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// One per mode, in ascending order.
-    pub(crate) eigenvalues: Vec<EigenvalueJson>,
+    pub eigenvalues: Vec<EigenvalueJson>,
     /// omega_r of each mode, ascending: exactly and in rad/s, Hz and rpm.
-    pub(crate) natural_frequencies: Vec<FrequencyJson>,
+    pub natural_frequencies: Vec<FrequencyJson>,
     /// Whether the equilibrium is stable, and which modes are not.
-    pub(crate) stability: Option<StabilityJson>,
+    pub stability: Option<StabilityJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -456,6 +459,7 @@ pub(super) fn stability_json(s: &mdof_analysis::Stability) -> Option<StabilityJs
             StabilityBasis::Proven => "proven",
             StabilityBasis::ProvenUnstable => "proven_unstable",
             StabilityBasis::Undecided => "undecided",
-        },
+        }
+        .to_string(),
     })
 }

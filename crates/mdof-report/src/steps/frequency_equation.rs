@@ -10,46 +10,49 @@ use mdof_algebra::print::{Printer, Style};
 use mdof_algebra::{RatFunc, Var};
 use mdof_analysis::{Cut, Lumped};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FactorJson {
+/// An irreducible factor of the frequency equation.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FactorJson {
     /// A factor of the frequency equation, a polynomial in lambda.
-    pub(crate) factor: String,
+    pub factor: String,
     /// How often it divides the polynomial.
-    pub(crate) multiplicity: u32,
+    pub multiplicity: u32,
     /// `proven`: no further factor over the rationals exists; `not_proven`: none was found.
-    pub(crate) irreducible: &'static str,
+    pub irreducible: String,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct PolynomialJson {
+/// The frequency equation at the parameter values (`characteristic_polynomial.at_values`).
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct PolynomialJson {
     /// det(K - lambda M) expanded, in `lambda`.
-    pub(crate) expanded: String,
+    pub expanded: String,
     /// Null when the polynomial is too large to factor (more than 12 coordinates).
-    pub(crate) factored: Option<String>,
+    pub factored: Option<String>,
     /// The factor free of lambda (sign, number and parameters).
-    pub(crate) content: Option<String>,
+    pub content: Option<String>,
     /// The irreducible factors in lambda with their multiplicities; null when not factored.
-    pub(crate) factors: Option<Vec<FactorJson>>,
+    pub factors: Option<Vec<FactorJson>>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct CharacteristicJson {
+/// `characteristic_polynomial`: det(K - lambda M).
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct CharacteristicJson {
     /// Always `lambda` (= omega^2).
-    pub(crate) variable: &'static str,
+    pub variable: String,
     /// det(K - lambda M) expanded, a polynomial in lambda = omega^2, in the problem-file
     /// syntax.
-    pub(crate) expanded: String,
+    pub expanded: String,
     /// Null when the polynomial is too large to factor (more than 12 coordinates).
-    pub(crate) factored: Option<String>,
+    pub factored: Option<String>,
     /// The constant factor taken out before factoring; null when not factored.
-    pub(crate) content: Option<String>,
+    pub content: Option<String>,
     /// The irreducible factors in lambda with their multiplicities; null when not factored.
-    pub(crate) factors: Option<Vec<FactorJson>>,
+    pub factors: Option<Vec<FactorJson>>,
     /// The same with every parameter value substituted exactly; null when a parameter
     /// has no value or the polynomial has no parameters.
-    pub(crate) at_values: Option<PolynomialJson>,
+    pub at_values: Option<PolynomialJson>,
 }
 
 fn polynomial(expanded: &RatFunc, factored: Option<&Factorisation>, lambda: Var) -> PolynomialJson {
@@ -76,9 +79,9 @@ fn polynomial(expanded: &RatFunc, factored: Option<&Factorisation>, lambda: Var)
                     },
                     multiplicity: x.multiplicity,
                     irreducible: if x.irreducible {
-                        "proven"
+                        "proven".to_string()
                     } else {
-                        "not_proven"
+                        "not_proven".to_string()
                     },
                 })
                 .collect()
@@ -315,11 +318,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// The frequency equation in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// det(K - lambda M) = 0, lambda = omega^2: expanded, factored, and at the parameter
     /// values; null for one coordinate or a model given by files.
-    pub(crate) characteristic_polynomial: Option<CharacteristicJson>,
+    pub characteristic_polynomial: Option<CharacteristicJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -328,7 +331,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
     };
     let p = polynomial(&equation.expanded, equation.factored.as_ref(), a.lambda);
     let characteristic_polynomial = Some(CharacteristicJson {
-        variable: "lambda",
+        variable: "lambda".to_string(),
         expanded: p.expanded,
         factored: p.factored,
         content: p.content,

@@ -6,7 +6,7 @@ use crate::math::named_matrix;
 use mdof_analysis::Lumped;
 use mdof_input::schema::{StiffnessKind, System};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 pub(crate) fn blocks(a: &Lumped, _cx: &Context) -> Vec<Block> {
     let System::Matrices(given) = &a.problem.system else {
@@ -29,8 +29,8 @@ pub(crate) fn blocks(a: &Lumped, _cx: &Context) -> Vec<Block> {
 /// The given matrices are in the JSON as `mass_matrix`, `stiffness_matrix`,
 /// The given matrices are in the JSON as `mass_matrix`, `stiffness_matrix`,
 /// `damping_matrix` and `flexibility_matrix` (the equations step): no keys of its own.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {}
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {}
 
 pub(crate) fn json(_: &Lumped) -> Fragment {
     Fragment {}

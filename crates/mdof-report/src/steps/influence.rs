@@ -13,14 +13,15 @@ use mdof_input::schema::System;
 use mdof_model::mechanics::elements::is_rotational;
 use mdof_model::mechanics::influence::{self, Column};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct InfluenceJson {
+/// An entry of `stiffness_influence` or `damping_influence`: one column of K or C.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct InfluenceJson {
     /// The coordinate given the unit displacement (velocity): column j.
-    pub(crate) coordinate: String,
+    pub coordinate: String,
     /// The forces needed at each coordinate, in order: k_1j ... k_nj.
-    pub(crate) forces: Vec<String>,
+    pub forces: Vec<String>,
 }
 
 fn coefficient_name(letter: &str, i: usize, j: usize, n: usize) -> Math {
@@ -184,14 +185,14 @@ fn json_columns(a: &Lumped, columns: &[Column]) -> Vec<InfluenceJson> {
 }
 
 /// The influence coefficients in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The stiffness influence coefficients, one entry per column of K, for `[elements]`
     /// input; null otherwise.
-    pub(crate) stiffness_influence: Option<Vec<InfluenceJson>>,
+    pub stiffness_influence: Option<Vec<InfluenceJson>>,
     /// The damping influence coefficients, one entry per column of C, for `[elements]`
     /// input with dampers; null otherwise.
-    pub(crate) damping_influence: Option<Vec<InfluenceJson>>,
+    pub damping_influence: Option<Vec<InfluenceJson>>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -14,79 +14,82 @@ use mdof_analysis::Lumped;
 use mdof_model::methods::iteration::{NumericStep, Operator};
 use mdof_model::methods::{IterationResult, IterationRun};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Iterates shown in the keys before the list is abridged (the JSON has them all).
 const SHOWN: usize = 12;
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct IterateJson {
+/// An entry of `matrix_iteration.runs[].iterations`: one iterate.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct IterateJson {
     /// D u exactly; null for a numeric iteration.
-    pub(crate) product: Option<Vec<String>>,
+    pub product: Option<Vec<String>>,
     /// The scaling factor taken out of the product (its largest component), exactly.
-    pub(crate) factor: Option<String>,
+    pub factor: Option<String>,
     /// The normalised iterate, exactly (the product divided by the factor).
-    pub(crate) vector: Option<Vec<String>>,
+    pub vector: Option<Vec<String>>,
     /// omega^2 from this iterate, exactly.
-    pub(crate) estimate: Option<String>,
+    pub estimate: Option<String>,
     /// The normalised iterate in numbers; null when a parameter has no value.
-    pub(crate) vector_value: Option<Vec<f64>>,
+    pub vector_value: Option<Vec<f64>>,
     /// The estimate of omega^2 from this iterate, in (rad/s)^2; null without values.
-    pub(crate) estimate_value: Option<f64>,
+    pub estimate_value: Option<f64>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct RunJson {
+/// An entry of `matrix_iteration.runs`: the iteration to one mode.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct RunJson {
     /// The mode it converges to, counted from the lowest (1-based).
-    pub(crate) mode: usize,
+    pub mode: usize,
     /// The sweeping matrix S used, exactly; null for the first mode (nothing to sweep) or an
     /// iteration to a tolerance (swept in numbers).
-    pub(crate) sweeping_matrix: Option<Vec<Vec<String>>>,
+    pub sweeping_matrix: Option<Vec<Vec<String>>>,
     /// The sweeping matrix S used, in numbers (at the parameter values); null for the first
     /// mode or without values.
-    pub(crate) sweeping_matrix_values: Option<Vec<Vec<f64>>>,
+    pub sweeping_matrix_values: Option<Vec<Vec<f64>>>,
     /// Each iterate, exactly and in numbers.
-    pub(crate) iterations: Vec<IterateJson>,
+    pub iterations: Vec<IterateJson>,
     /// The last estimate of omega^2, exactly (fixed count) or null.
-    pub(crate) omega_squared_exact: Option<String>,
+    pub omega_squared_exact: Option<String>,
     /// The last estimate of omega^2, in (rad/s)^2; null without values.
-    pub(crate) omega_squared: Option<f64>,
+    pub omega_squared: Option<f64>,
     /// sqrt of the last estimate, in rad/s; null without values.
-    pub(crate) rad_per_s: Option<f64>,
+    pub rad_per_s: Option<f64>,
     /// The same in Hz.
-    pub(crate) hz: Option<f64>,
+    pub hz: Option<f64>,
     /// The last iterate scaled to its largest component.
-    pub(crate) mode_shape: Option<Vec<f64>>,
+    pub mode_shape: Option<Vec<f64>>,
     /// The determinant method's omega^2 for the same mode, in (rad/s)^2; null without
     /// values.
-    pub(crate) determinant_method_omega_squared: Option<f64>,
+    pub determinant_method_omega_squared: Option<f64>,
     /// (omega_iteration - omega_determinant) / omega_determinant, signed.
-    pub(crate) relative_error: Option<f64>,
+    pub relative_error: Option<f64>,
     /// The M-cosine between the last iterate and the mode (1: the mode itself).
-    pub(crate) mode_cosine: Option<f64>,
+    pub mode_cosine: Option<f64>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct IterationJson {
+/// `matrix_iteration`: matrix iteration and its runs.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct IterationJson {
     /// The operator iterated, as used: `D = a M`, `D = K^-1 M`, `D^-1 = M^-1 K`,
     /// `D = (K + s M)^-1 M`.
-    pub(crate) operator: String,
+    pub operator: String,
     /// The shift s of the shifted form, in (rad/s)^2; null without a shift.
-    pub(crate) shift: Option<String>,
+    pub shift: Option<String>,
     /// K is singular (rigid-body modes): the flexibility form is not used.
-    pub(crate) singular_stiffness: bool,
+    pub singular_stiffness: bool,
     /// D has the parameter values substituted (exact numbers).
-    pub(crate) with_values: bool,
+    pub with_values: bool,
     /// The operator iterated (see `operator`), exactly, rows in coordinate order.
-    pub(crate) dynamic_matrix: Vec<Vec<String>>,
+    pub dynamic_matrix: Vec<Vec<String>>,
     /// The start vector, exactly.
-    pub(crate) start: Vec<String>,
+    pub start: Vec<String>,
     /// The fixed number of iterations; null when iterating to a tolerance.
-    pub(crate) fixed_iterations: Option<usize>,
+    pub fixed_iterations: Option<usize>,
     /// The tolerance iterated to; null for a fixed number of iterations.
-    pub(crate) tolerance: Option<f64>,
+    pub tolerance: Option<f64>,
     /// One run per mode found, lowest first (past the rigid-body modes).
-    pub(crate) runs: Vec<RunJson>,
+    pub runs: Vec<RunJson>,
 }
 
 fn operator_text(it: &IterationResult) -> String {
@@ -524,11 +527,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// The matrix iteration in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// Matrix iteration (`[matrix_iteration]`), its runs and their iterates; null unless
     /// asked for.
-    pub(crate) matrix_iteration: Option<IterationJson>,
+    pub matrix_iteration: Option<IterationJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

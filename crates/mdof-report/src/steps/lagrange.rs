@@ -9,32 +9,33 @@ use mdof_analysis::Lumped;
 use mdof_input::schema::System;
 use mdof_model::mechanics::lagrange::LagrangeTerms;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct LagrangeJson {
+/// An entry of `lagrange`: Lagrange's equation of one coordinate, term by term.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct LagrangeJson {
     /// The coordinate q_i whose equation this is.
-    pub(crate) coordinate: String,
+    pub coordinate: String,
     /// dT/dq_i', exactly.
     #[serde(rename = "dT_dqdot")]
-    pub(crate) momentum: String,
+    pub momentum: String,
     /// d/dt (dT/dq_i'), exactly.
     #[serde(rename = "d_dt_dT_dqdot")]
-    pub(crate) momentum_rate: String,
+    pub momentum_rate: String,
     /// dT/dq_i, exactly.
     #[serde(rename = "dT_dq")]
-    pub(crate) kinetic_gradient: String,
+    pub kinetic_gradient: String,
     /// dU/dq_i, exactly.
     #[serde(rename = "dU_dq")]
-    pub(crate) potential_gradient: String,
+    pub potential_gradient: String,
     /// dD/dq_i' of the dissipation function, exactly (0 without one).
     #[serde(rename = "dD_dqdot")]
-    pub(crate) dissipation_gradient: String,
+    pub dissipation_gradient: String,
     /// The generalised force Q_i, exactly.
     #[serde(rename = "Q")]
-    pub(crate) force: String,
+    pub force: String,
     /// `lhs = Q`.
-    pub(crate) equation: String,
+    pub equation: String,
 }
 
 /// Lagrange's equation in general.
@@ -137,10 +138,10 @@ fn shown(f: &mdof_algebra::RatFunc) -> Math {
 }
 
 /// Lagrange's equation in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// Lagrange's equation term by term, per coordinate; null for matrix and beam input.
-    pub(crate) lagrange: Option<Vec<LagrangeJson>>,
+    pub lagrange: Option<Vec<LagrangeJson>>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -13,82 +13,84 @@ use crate::steps::frequencies::{EigenvalueJson, FrequencyJson};
 use crate::steps::mode_shapes::{ModeRowJson, ModeShapesJson};
 use mdof_analysis::Sparse;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// What the JSON adds for a model given by files (`sparse`).
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct SparseJson {
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct SparseJson {
     /// Degrees of freedom.
-    pub(crate) dof: usize,
+    pub dof: usize,
     /// The files as written in the problem file.
-    pub(crate) mass_file: String,
+    pub mass_file: String,
     /// The stiffness file as written.
-    pub(crate) stiffness_file: String,
+    pub stiffness_file: String,
     /// The damping file as written; null without one.
-    pub(crate) damping_file: Option<String>,
+    pub damping_file: Option<String>,
     /// Stored entries (the lower triangle) of M, K and C.
-    pub(crate) mass_entries: usize,
+    pub mass_entries: usize,
     /// Stored entries of K.
-    pub(crate) stiffness_entries: usize,
+    pub stiffness_entries: usize,
     /// Stored entries of C; null without C.
-    pub(crate) damping_entries: Option<usize>,
+    pub damping_entries: Option<usize>,
     /// `shift-invert block Lanczos` or `dense` (a model too small for Lanczos).
-    pub(crate) method: &'static str,
+    pub method: String,
     /// sigma in (rad/s)^2: the modes found are those nearest it.
-    pub(crate) shift: f64,
+    pub shift: f64,
     /// Whether `[solve] shift` gave it (else just below zero: the lowest modes).
-    pub(crate) shift_given: bool,
+    pub shift_given: bool,
     /// The number of modes asked for (`[solve] modes`).
-    pub(crate) modes_requested: usize,
+    pub modes_requested: usize,
     /// ||K phi - lambda M phi|| / ||K phi|| per mode.
-    pub(crate) residuals: Vec<f64>,
+    pub residuals: Vec<f64>,
     /// Entries of the LDL^T factor of K - sigma M.
-    pub(crate) factor_entries: usize,
+    pub factor_entries: usize,
     /// Applications of (K - sigma M)^-1 M.
-    pub(crate) solves: usize,
+    pub solves: usize,
     /// Lanczos restarts.
-    pub(crate) restarts: usize,
+    pub restarts: usize,
     /// The Lanczos block size.
-    pub(crate) block_size: usize,
+    pub block_size: usize,
     /// The largest Krylov basis kept.
-    pub(crate) basis_size: usize,
+    pub basis_size: usize,
     /// The response's modal route: how many modes it sums, and its check.
-    pub(crate) response: Option<SparseResponseJson>,
+    pub response: Option<SparseResponseJson>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct SparseResponseJson {
+/// `sparse.response`: the modal route of a model given by files.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct SparseResponseJson {
     /// The number of computed modes the modal route sums.
-    pub(crate) modes_summed: usize,
+    pub modes_summed: usize,
     /// Whether the residual flexibility of the modes left out is added.
-    pub(crate) residual_flexibility: bool,
+    pub residual_flexibility: bool,
     /// The static correction per receptance (in the order of `response.frf`); null
     /// unless asked.
-    pub(crate) residual: Option<Vec<f64>>,
+    pub residual: Option<Vec<f64>>,
     /// The largest off-diagonal of Phi^T C Phi relative to its diagonal, which the modal
     /// route leaves out; null without a damping matrix.
-    pub(crate) damping_coupling: Option<f64>,
+    pub damping_coupling: Option<f64>,
     /// The modal route against the direct route at check frequencies.
-    pub(crate) checks: Vec<CheckJson>,
+    pub checks: Vec<CheckJson>,
     /// Modal damping without a damping matrix: the direct route is not computed.
-    pub(crate) direct_unavailable: bool,
+    pub direct_unavailable: bool,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct CheckJson {
+/// An entry of `sparse.response.checks`: the two routes at one frequency.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct CheckJson {
     /// The check frequency in rad/s.
-    pub(crate) rad_per_s: f64,
+    pub rad_per_s: f64,
     /// The same in Hz.
-    pub(crate) hz: f64,
+    pub hz: f64,
     /// Per receptance, in the order of `response.frf`.
-    pub(crate) modal: Vec<Option<response::PointJson>>,
+    pub modal: Vec<Option<response::PointJson>>,
     /// By the direct route, per receptance in the order of `response.frf` (null where Z is
     /// singular).
-    pub(crate) direct: Vec<Option<response::PointJson>>,
+    pub direct: Vec<Option<response::PointJson>>,
     /// With the residual flexibility: the modal sum without it; null otherwise.
-    pub(crate) modal_modes_only: Option<Vec<Option<response::PointJson>>>,
+    pub modal_modes_only: Option<Vec<Option<response::PointJson>>>,
     /// max |H_modal - H_direct| / |H_direct| at this frequency.
-    pub(crate) difference: Option<f64>,
+    pub difference: Option<f64>,
 }
 
 fn name(l: &Sparse, c: usize) -> String {
@@ -456,7 +458,7 @@ pub(crate) fn json(l: &Sparse) -> Fragments {
         },
         mode_shapes: mode_shapes::Fragment {
             mode_shapes: Some(ModeShapesJson {
-                normalisation: l.problem.options.normalise.name(),
+                normalisation: l.problem.options.normalise.name().to_string(),
                 modes: l.shapes.clone(),
                 exact: vec![None; count],
                 exact_value: vec![None; count],
@@ -527,9 +529,9 @@ pub(crate) fn sparse_json(l: &Sparse) -> SparseJson {
         stiffness_entries: l.entries[1].unwrap_or(0),
         damping_entries: l.entries[2],
         method: if l.effort.dense {
-            "dense"
+            "dense".to_string()
         } else {
-            "shift-invert block Lanczos"
+            "shift-invert block Lanczos".to_string()
         },
         shift: l.shift,
         shift_given: l.shift_given,

@@ -6,7 +6,7 @@ use crate::math::{column, exact, named_matrix, named_vector, op, row, sym, Math,
 use mdof_analysis::Lumped;
 use mdof_model::mechanics::equations::equations_of_motion;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let lin = &a.system.linear;
@@ -108,21 +108,21 @@ fn valued(a: &Lumped) -> Vec<Block> {
 }
 
 /// The matrices and the equations of motion in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// M, exactly (entries in the problem-file syntax), rows in the order of `coordinates`.
-    pub(crate) mass_matrix: Vec<Vec<String>>,
+    pub mass_matrix: Vec<Vec<String>>,
     /// K, exactly, rows in the order of `coordinates`.
-    pub(crate) stiffness_matrix: Vec<Vec<String>>,
+    pub stiffness_matrix: Vec<Vec<String>>,
     /// C, exactly (zeros without damping), rows in the order of `coordinates`.
-    pub(crate) damping_matrix: Vec<Vec<String>>,
+    pub damping_matrix: Vec<Vec<String>>,
     /// The flexibility matrix, where the problem gives one or is a beam; null otherwise.
-    pub(crate) flexibility_matrix: Option<Vec<Vec<String>>>,
+    pub flexibility_matrix: Option<Vec<Vec<String>>>,
     /// f, the generalised forces, exactly, one per coordinate (in t where they depend on
     /// it).
-    pub(crate) forces: Vec<String>,
+    pub forces: Vec<String>,
     /// `lhs = rhs` per coordinate, in the problem-file syntax.
-    pub(crate) equations_of_motion: Vec<String>,
+    pub equations_of_motion: Vec<String>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -11,24 +11,25 @@ use crate::render::text::Text;
 use mdof_algebra::{Poly, RatFunc, Q};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ModalForcesJson {
+/// `modal_forces`: Phi^T f.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ModalForcesJson {
     /// Phi^T f with the exact modes, in the parameters; null unless every mode is exact.
-    pub(crate) exact: Option<Vec<String>>,
+    pub exact: Option<Vec<String>>,
     /// Phi^T f with Phi the numeric modes (`mode_shapes.modes`), at the parameter values: a
     /// number in N (or the unit of the coordinate's force) where every parameter of f has a
     /// value, else an expression with full-precision coefficients in what has none (a force
     /// amplitude left symbolic, a base motion `h`, the time `t`); null without numeric modes.
-    pub(crate) values: Option<Vec<ValueJson>>,
+    pub values: Option<Vec<ValueJson>>,
 }
 
 /// A value: a number in SI, or, where it must stay an expression (in the time `t`, or in an
 /// input without a value), that expression with every parameter value substituted.
-#[derive(Serialize, JsonSchema, Clone, Debug, PartialEq)]
+#[derive(Deserialize, Serialize, JsonSchema, Clone, Debug, PartialEq)]
 #[serde(untagged)]
-pub(crate) enum ValueJson {
+pub enum ValueJson {
     /// In SI units.
     Number(f64),
     /// In the problem-file syntax, naming no parameter that has a value.
@@ -95,12 +96,13 @@ fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson
     ValueJson::Expression(out)
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ResidualJson {
+/// `orthogonality_residual`: the largest off-diagonals of Phi^T M Phi and Phi^T K Phi.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ResidualJson {
     /// The largest off-diagonal of Phi^T M Phi, relative to its diagonal.
-    pub(crate) mass: f64,
+    pub mass: f64,
     /// The same for Phi^T K Phi.
-    pub(crate) stiffness: f64,
+    pub stiffness: f64,
 }
 
 /// A modal coefficient: exact where the modes are, else a number.
@@ -387,24 +389,24 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// Orthogonality and the modal coordinates in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The diagonal of Phi^T M Phi with the numeric modes; null without numbers.
-    pub(crate) modal_mass: Option<Vec<f64>>,
+    pub modal_mass: Option<Vec<f64>>,
     /// The diagonal of Phi^T K Phi with the numeric modes (k_r, in the unit of stiffness of
     /// the coordinates); null without numbers.
-    pub(crate) modal_stiffness: Option<Vec<f64>>,
+    pub modal_stiffness: Option<Vec<f64>>,
     /// The diagonal of Phi^T M Phi with the exact modes; null unless every mode is exact.
-    pub(crate) modal_mass_exact: Option<Vec<String>>,
+    pub modal_mass_exact: Option<Vec<String>>,
     /// The diagonal of Phi^T K Phi with the exact modes; null unless every mode is exact.
-    pub(crate) modal_stiffness_exact: Option<Vec<String>>,
+    pub modal_stiffness_exact: Option<Vec<String>>,
     /// Phi^T f, the modal forces: exactly and at the values; null without modes.
-    pub(crate) modal_forces: Option<ModalForcesJson>,
+    pub modal_forces: Option<ModalForcesJson>,
     /// `M_r*p_r'' + K_r*p_r = F_r` per mode; null without exact or numeric modes.
-    pub(crate) modal_equations: Option<Vec<String>>,
+    pub modal_equations: Option<Vec<String>>,
     /// The largest off-diagonals of Phi^T M Phi and Phi^T K Phi with the numeric modes;
     /// null without numbers.
-    pub(crate) orthogonality_residual: Option<ResidualJson>,
+    pub orthogonality_residual: Option<ResidualJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

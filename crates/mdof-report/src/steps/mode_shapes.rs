@@ -16,35 +16,37 @@ use mdof_algebra::RatFunc;
 use mdof_analysis::{Lumped, Mode};
 use mdof_input::schema::Normalisation;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ModeShapesJson {
+/// `mode_shapes`: the mode shapes, numeric and exact.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ModeShapesJson {
     /// `max` (largest component 1), `first` (first non-zero component 1) or `mass` (u^T M u = 1).
-    pub(crate) normalisation: &'static str,
+    pub normalisation: String,
     /// The numeric modes, one list per mode; null when a parameter has no value.
-    pub(crate) modes: Option<Vec<Vec<f64>>>,
+    pub modes: Option<Vec<Vec<f64>>>,
     /// Each mode exactly in the parameters, normalised; null where it has no closed form.
-    pub(crate) exact: Vec<Option<Vec<String>>>,
+    pub exact: Vec<Option<Vec<String>>>,
     /// Each mode exactly at the parameter values; null without values or closed form.
-    pub(crate) exact_value: Vec<Option<Vec<String>>>,
+    pub exact_value: Vec<Option<Vec<String>>>,
     /// The exact solution of (K - lambda M) X = 0 with its first non-zero component 1,
     /// before normalisation; null where there is none.
-    pub(crate) unit: Vec<Option<Vec<String>>>,
+    pub unit: Vec<Option<Vec<String>>>,
     /// The nodes of each numeric mode (a chain, or a bar in bounce and pitch); null where
     /// nodes are not defined simply or there are no numbers.
-    pub(crate) nodes: Vec<Option<Vec<nodes::NodeJson>>>,
+    pub nodes: Vec<Option<Vec<nodes::NodeJson>>>,
     /// For a model given by files: each output coordinate's row of the modal matrix (one
     /// value per mode); null otherwise.
-    pub(crate) at_outputs: Option<Vec<ModeRowJson>>,
+    pub at_outputs: Option<Vec<ModeRowJson>>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ModeRowJson {
+/// An entry of `mode_shapes.at_outputs`: one output coordinate across the modes.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ModeRowJson {
     /// The output coordinate.
-    pub(crate) coordinate: String,
+    pub coordinate: String,
     /// The component of each mode at the coordinate, in the order of the modes.
-    pub(crate) values: Vec<f64>,
+    pub values: Vec<f64>,
 }
 
 pub(super) fn normalisation_rule(n: Normalisation) -> &'static str {
@@ -494,17 +496,17 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
 }
 
 /// The mode shapes in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The mode shapes: in numbers, exactly in the parameters and at the values, and their
     /// nodes.
-    pub(crate) mode_shapes: Option<ModeShapesJson>,
+    pub mode_shapes: Option<ModeShapesJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
     let all_numeric = !a.modes.is_empty() && a.modes.iter().all(|x| x.shape.numeric.is_some());
     let mode_shapes = Some(ModeShapesJson {
-        normalisation: a.normalisation().name(),
+        normalisation: a.normalisation().name().to_string(),
         modes: all_numeric.then(|| {
             a.modes
                 .iter()

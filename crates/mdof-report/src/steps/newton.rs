@@ -12,25 +12,27 @@ use mdof_input::schema::System;
 use mdof_model::mechanics::elements::{is_rotational, Combo};
 use mdof_model::mechanics::newton::{ForceTerm, NewtonEquation, Source};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct NewtonForceJson {
+/// An entry of `newton[].forces`: one element's force on the coordinate.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct NewtonForceJson {
     /// The element: its symbol (`k2`) or its kind and number (`spring 3`).
-    pub(crate) element: String,
+    pub element: String,
     /// Its force (or moment) on the coordinate, signed: `k2*(x2 - x1)`, `-k1*x1`.
-    pub(crate) force: String,
+    pub force: String,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct NewtonJson {
+/// An entry of `newton`: Newton's second law for one coordinate.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct NewtonJson {
     /// The coordinate whose equation this is.
-    pub(crate) coordinate: String,
+    pub coordinate: String,
     /// The forces of each element on this coordinate, signed.
-    pub(crate) forces: Vec<NewtonForceJson>,
+    pub forces: Vec<NewtonForceJson>,
     /// Newton's second law, `m1*x1'' = -k1*x1 + k2*(x2 - x1) + f1`; rearranged, it is the
     /// coordinate's entry of `equations_of_motion`.
-    pub(crate) equation: String,
+    pub equation: String,
 }
 
 /// A combination of names as a formula.
@@ -253,11 +255,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// Newton's second law in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// Newton's second law per coordinate, in the order of `coordinates`, for `[elements]`
     /// input; null otherwise.
-    pub(crate) newton: Option<Vec<NewtonJson>>,
+    pub newton: Option<Vec<NewtonJson>>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -6,7 +6,7 @@
 use mdof_analysis::{Lumped, Mode};
 use mdof_input::schema::System;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Angles, by the names the library uses for them.
 fn is_angle(name: &str) -> bool {
@@ -20,15 +20,16 @@ fn is_angle(name: &str) -> bool {
     )
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
-pub(crate) struct NodeJson {
+/// A node of a mode (an entry of `mode_shapes.nodes[]`).
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize, JsonSchema)]
+pub struct NodeJson {
     /// Along a chain: the node lies between this coordinate (1-based) and the next.
-    pub(crate) after: Option<usize>,
+    pub after: Option<usize>,
     /// How far from `after` towards the next, 0 to 1 (0: the coordinate itself is still).
-    pub(crate) fraction: Option<f64>,
+    pub fraction: Option<f64>,
     /// For a bar in bounce and pitch: the node's distance x from the reference point, where
     /// the displacement y + x theta vanishes; null for a pure translation.
-    pub(crate) position: Option<f64>,
+    pub position: Option<f64>,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]

@@ -9,7 +9,7 @@ use crate::math::{exact, frac, op, row, sub, sup, sym, text, Math, Op};
 use crate::note::NoteCode;
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Whether the problem has one coordinate.
 pub(crate) fn applies(a: &Lumped) -> bool {
@@ -107,8 +107,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 
 /// The JSON keeps `mode_shapes` (`[[1]]`) and the modal mass (m_eq) for programs: no keys
 /// of its own.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {}
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {}
 
 pub(crate) fn json(_: &Lumped) -> Fragment {
     Fragment {}

@@ -7,7 +7,7 @@ use crate::block::{b, m, para, t, Block};
 use crate::math::{named_matrix, named_vector};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 pub(crate) fn blocks(a: &Lumped, _cx: &Context) -> Vec<Block> {
     let Some(net) = &a.system.network else {
@@ -37,11 +37,11 @@ pub(crate) fn blocks(a: &Lumped, _cx: &Context) -> Vec<Block> {
 }
 
 /// The routes' agreement in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// Newton's law and the influence coefficients agree with Lagrange's equation (checked
     /// exactly), for `[elements]` input; null otherwise.
-    pub(crate) routes_agree: Option<bool>,
+    pub routes_agree: Option<bool>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

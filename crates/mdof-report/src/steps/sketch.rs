@@ -12,82 +12,88 @@ use mdof_input::elements::{Connector, ConnectorKind, Elements, Formula, InertiaK
 use mdof_input::schema::{Expression, System};
 use mdof_model::mechanics::elements::is_rotational;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct MassJson {
+/// An entry of `elements.masses`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct MassJson {
     /// `mass` or `inertia`.
-    pub(crate) kind: String,
+    pub kind: String,
     /// The coordinate it moves with, and the place as typed (`theta2`, `n*theta2`).
-    pub(crate) coordinate: String,
+    pub coordinate: String,
     /// The place as typed (`theta2`, `n*theta2`).
-    pub(crate) at: String,
+    pub at: String,
     /// As typed.
-    pub(crate) value: String,
+    pub value: String,
     /// The mass's description, as given; null without one.
-    pub(crate) name: Option<String>,
+    pub name: Option<String>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FormulaJson {
+/// A spring's stiffness formula (`elements.springs[].formula`).
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FormulaJson {
     /// `axial`, `torsion` or `bending`.
-    pub(crate) kind: String,
+    pub kind: String,
     /// For bending: `cantilever`, `fixed-guided`, `simply-supported`, `clamped-clamped`.
-    pub(crate) support: Option<String>,
+    pub support: Option<String>,
     /// `E*A/L`, `G*J/L`, `3*EI/L^3`.
-    pub(crate) formula: String,
+    pub formula: String,
     /// The inputs as typed, by name.
-    pub(crate) inputs: Vec<FormulaInputJson>,
+    pub inputs: Vec<FormulaInputJson>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FormulaInputJson {
+/// An input of a stiffness formula.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FormulaInputJson {
     /// An input of the stiffness formula (`E`, `A`, `L`).
-    pub(crate) name: String,
+    pub name: String,
     /// Its value as typed.
-    pub(crate) value: String,
+    pub value: String,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ConnectorJson {
+/// An entry of `elements.springs` or `elements.dampers`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ConnectorJson {
     /// The element's label, as in `newton[].forces[].element`.
-    pub(crate) element: String,
+    pub element: String,
     /// `ground`, a coordinate, a point (`y - l1*theta`) or a moving ground (`h`), as typed.
-    pub(crate) from: String,
+    pub from: String,
     /// The other end, as `from`.
-    pub(crate) to: String,
+    pub to: String,
     /// The stiffness or damping coefficient, exactly (a formula's result).
-    pub(crate) value: String,
+    pub value: String,
     /// The stiffness formula, for a spring given by one; null otherwise.
-    pub(crate) formula: Option<FormulaJson>,
+    pub formula: Option<FormulaJson>,
     /// The element's description, as given; null without one.
-    pub(crate) name: Option<String>,
+    pub name: Option<String>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ForceJson {
+/// An entry of `elements.forces`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ForceJson {
     /// The element's label, as in `newton[].forces[].element`.
-    pub(crate) element: String,
+    pub element: String,
     /// Where it acts: a coordinate or a point, as typed.
-    pub(crate) at: String,
+    pub at: String,
     /// The force as typed (in t where it depends on it).
-    pub(crate) force: String,
+    pub force: String,
     /// The force's description, as given; null without one.
-    pub(crate) name: Option<String>,
+    pub name: Option<String>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ElementsJson {
+/// `elements`: the element network as given.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ElementsJson {
     /// The masses and inertias, as given.
-    pub(crate) masses: Vec<MassJson>,
+    pub masses: Vec<MassJson>,
     /// The springs, as given, with their stiffness (from a formula where given).
-    pub(crate) springs: Vec<ConnectorJson>,
+    pub springs: Vec<ConnectorJson>,
     /// The dampers, as given.
-    pub(crate) dampers: Vec<ConnectorJson>,
+    pub dampers: Vec<ConnectorJson>,
     /// The applied forces, as given.
-    pub(crate) forces: Vec<ForceJson>,
+    pub forces: Vec<ForceJson>,
     /// The moving grounds (base-motion parameters), in order of use.
-    pub(crate) base_motions: Vec<String>,
+    pub base_motions: Vec<String>,
 }
 
 fn typed(e: &Expression) -> Math {
@@ -289,10 +295,10 @@ fn figure(a: &Lumped, el: &Elements, cx: &Context) -> Option<Block> {
 }
 
 /// The element network in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The element network as given, for `[elements]` input; null otherwise.
-    pub(crate) elements: Option<ElementsJson>,
+    pub elements: Option<ElementsJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -7,29 +7,30 @@ use crate::note::NoteCode;
 use mdof_algebra::RatFunc;
 use mdof_analysis::{Lumped, RESONANCE_BAND};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct SpeedJson {
+/// `operating_speed`: the operating speed against the natural frequencies.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct SpeedJson {
     /// As typed (`"1800 rpm"`).
-    pub(crate) text: String,
+    pub text: String,
     /// The speed in rad/s.
-    pub(crate) rad_per_s: f64,
+    pub rad_per_s: f64,
     /// rad/s exactly (`"60*pi"`).
-    pub(crate) rad_per_s_exact: String,
+    pub rad_per_s_exact: String,
     /// The speed in Hz (rev/s).
-    pub(crate) hz: f64,
+    pub hz: f64,
     /// Revolutions per second exactly (`"30"`).
-    pub(crate) hz_exact: String,
+    pub hz_exact: String,
     /// Operating speed / natural frequency, per mode (null for a rigid-body mode);
     /// null when the frequencies have no numbers.
-    pub(crate) ratios: Option<Vec<Option<f64>>>,
+    pub ratios: Option<Vec<Option<f64>>>,
     /// 1-based; null without numbers.
-    pub(crate) nearest_mode: Option<usize>,
+    pub nearest_mode: Option<usize>,
     /// |speed - omega| / omega for the nearest mode.
-    pub(crate) margin: Option<f64>,
+    pub margin: Option<f64>,
     /// Outside the resonance band of every mode (±20 %).
-    pub(crate) safe: Option<bool>,
+    pub safe: Option<bool>,
 }
 
 fn hz_exact(rad_per_s: &RatFunc) -> RatFunc {
@@ -91,11 +92,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// The operating speed in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The operating speed of `[solve] operating_speed` against the natural frequencies;
     /// null without one.
-    pub(crate) operating_speed: Option<SpeedJson>,
+    pub operating_speed: Option<SpeedJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -8,30 +8,31 @@ use mdof_analysis::Lumped;
 use mdof_input::schema::Problem;
 use mdof_input::units;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ParameterJson {
+/// An entry of `parameters`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ParameterJson {
     /// The name, as in the expressions.
-    pub(crate) name: String,
+    pub name: String,
     /// As typed (`"2 kg"`, `"G*J/L"`), null when the parameter is symbolic.
-    pub(crate) value: Option<String>,
+    pub value: Option<String>,
     /// The unit as typed (`"kN/m"`), null when none was written.
-    pub(crate) unit: Option<String>,
+    pub unit: Option<String>,
     /// The SI unit of `numeric` and `exact` (`"N/m"`): from the unit typed, else from the
     /// dimensional analysis (`k = G*J/L` is `N m/rad`); null when no parameter has a unit
     /// or the problem does not fix this one's dimension (with a note).
-    pub(crate) si_unit: Option<String>,
+    pub si_unit: Option<String>,
     /// The exact SI value, a number (`"1000"`, `"pi/12500"`), null without a value.
-    pub(crate) exact: Option<String>,
+    pub exact: Option<String>,
     /// For a parameter defined by an expression of others: that expression (`"G*J/L"`).
-    pub(crate) expression: Option<String>,
+    pub expression: Option<String>,
     /// The SI value as a float; null without a value.
-    pub(crate) numeric: Option<f64>,
+    pub numeric: Option<f64>,
     /// What it stands for, as given; null without one.
-    pub(crate) description: Option<String>,
+    pub description: Option<String>,
     /// False for a symbol used in a value or force without being declared.
-    pub(crate) declared: bool,
+    pub declared: bool,
 }
 
 /// An SI unit for exponents of kg, m, s and rad, the way an engineer writes it.
@@ -169,16 +170,16 @@ pub(crate) fn problem_blocks(p: &Problem, cx: &Context) -> Vec<Block> {
 }
 
 /// The question's part of the JSON: the title, description, coordinates and parameters.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The title, as given.
-    pub(crate) title: String,
+    pub title: String,
     /// The description, as given (Markdown); null without one.
-    pub(crate) description: Option<String>,
+    pub description: Option<String>,
     /// The generalised coordinates, in order: every vector and matrix row follows it.
-    pub(crate) coordinates: Vec<String>,
+    pub coordinates: Vec<String>,
     /// Every parameter: declared, derived, or used without being declared.
-    pub(crate) parameters: Vec<ParameterJson>,
+    pub parameters: Vec<ParameterJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -7,28 +7,29 @@ use crate::math::{exact, frac, indexed, named_matrix, op, row, sup, text, Math, 
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct DunkerleyJson {
+/// `dunkerley`: Dunkerley's lower bound on omega_1.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct DunkerleyJson {
     /// D_ii = a_ii m_ii: the inverse squared frequency of each mass alone.
-    pub(crate) terms: Vec<String>,
+    pub terms: Vec<String>,
     /// trace(D) = sum of the terms, the estimate of 1/omega_1^2.
-    pub(crate) trace: String,
+    pub trace: String,
     /// The estimate of omega_1^2, exactly (a lower bound).
-    pub(crate) omega_squared: String,
+    pub omega_squared: String,
     /// The estimate of omega_1^2 in (rad/s)^2 (a square, unlike `relative_error`, which is
     /// on omega); null without values.
-    pub(crate) value: Option<f64>,
+    pub value: Option<f64>,
     /// omega_1^2 by the determinant method.
-    pub(crate) determinant_method: Option<f64>,
+    pub determinant_method: Option<f64>,
     /// (omega_estimate - omega_1) / omega_1, signed.
-    pub(crate) relative_error: Option<f64>,
+    pub relative_error: Option<f64>,
     /// Always `lower`.
-    pub(crate) bound: &'static str,
+    pub bound: String,
     /// The estimate is below the determinant method's omega_1, as a lower bound must be;
     /// null without values.
-    pub(crate) bound_holds: Option<bool>,
+    pub bound_holds: Option<bool>,
 }
 
 /// Dunkerley's estimate and its comparison (for the whirling speed too).
@@ -40,7 +41,7 @@ pub(crate) fn part(d: &mdof_model::methods::estimates::Dunkerley, c: &Compared) 
         value: c.estimate,
         determinant_method: c.exact,
         relative_error: c.error(),
-        bound: "lower",
+        bound: "lower".to_string(),
         bound_holds: c.bound_holds(true),
     }
 }
@@ -85,10 +86,10 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// Dunkerley's estimate in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// Dunkerley's lower bound on omega_1 (`[solve] methods`); null unless asked for.
-    pub(crate) dunkerley: Option<DunkerleyJson>,
+    pub dunkerley: Option<DunkerleyJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

@@ -9,33 +9,34 @@ use crate::math::{
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct RayleighJson {
+/// `rayleigh`: Rayleigh's quotient, an upper bound on omega_1.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct RayleighJson {
     /// The trial vector u, exactly, one entry per coordinate.
-    pub(crate) trial: Vec<String>,
+    pub trial: Vec<String>,
     /// The trial is the static deflection under the weights m_i g.
-    pub(crate) static_deflection: bool,
+    pub static_deflection: bool,
     /// u^T K u.
-    pub(crate) stiffness_form: String,
+    pub stiffness_form: String,
     /// u^T M u.
-    pub(crate) mass_form: String,
+    pub mass_form: String,
     /// u^T K u / u^T M u: the estimate of omega_1^2, exactly (an upper bound).
-    pub(crate) omega_squared: String,
+    pub omega_squared: String,
     /// The estimate of omega_1^2 in (rad/s)^2 (a square, unlike `relative_error`, which is
     /// on omega); null without values.
-    pub(crate) value: Option<f64>,
+    pub value: Option<f64>,
     /// omega_1^2 by the determinant method, in (rad/s)^2; null without values.
-    pub(crate) determinant_method: Option<f64>,
+    pub determinant_method: Option<f64>,
     /// (omega_estimate - omega_1) / omega_1, signed, on omega (not omega^2); null without
     /// values.
-    pub(crate) relative_error: Option<f64>,
+    pub relative_error: Option<f64>,
     /// Always `upper`.
-    pub(crate) bound: &'static str,
+    pub bound: String,
     /// The estimate is above the determinant method's omega_1, as an upper bound must be;
     /// null without values.
-    pub(crate) bound_holds: Option<bool>,
+    pub bound_holds: Option<bool>,
 }
 
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
@@ -76,11 +77,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// Rayleigh's estimate in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// Rayleigh's quotient, an upper bound on omega_1 (`[solve] methods`); null unless
     /// asked for.
-    pub(crate) rayleigh: Option<RayleighJson>,
+    pub rayleigh: Option<RayleighJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -95,7 +96,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
             value: c.estimate,
             determinant_method: c.exact,
             relative_error: c.error(),
-            bound: "upper",
+            bound: "upper".to_string(),
             bound_holds: c.bound_holds(false),
         }
     });

@@ -10,33 +10,34 @@ use crate::math::{
 use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct WhirlingJson {
+/// `whirling`: the whirling speed of a shaft with point loads.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct WhirlingJson {
     /// The static deflections `y = [a]{m g}`.
-    pub(crate) deflections: Vec<String>,
+    pub deflections: Vec<String>,
     /// sum m_i y_i and sum m_i y_i^2.
-    pub(crate) sum_my: String,
+    pub sum_my: String,
     /// sum m_i y_i^2, exactly.
-    pub(crate) sum_my2: String,
+    pub sum_my2: String,
     /// The energy method's omega^2 = g sum m y / sum m y^2 (an upper bound).
-    pub(crate) omega_squared: String,
+    pub omega_squared: String,
     /// The estimate of omega_1^2 in (rad/s)^2 (a square, unlike `relative_error`, which is
     /// on omega); null without values.
-    pub(crate) value: Option<f64>,
+    pub value: Option<f64>,
     /// omega_1^2 by the determinant method, in (rad/s)^2; null without values.
-    pub(crate) determinant_method: Option<f64>,
+    pub determinant_method: Option<f64>,
     /// (omega_estimate - omega_1) / omega_1, signed, on omega (not omega^2); null without
     /// values.
-    pub(crate) relative_error: Option<f64>,
+    pub relative_error: Option<f64>,
     /// Always `upper` (the energy method).
-    pub(crate) bound: &'static str,
+    pub bound: String,
     /// The estimate is above the determinant method's omega_1, as an upper bound must be;
     /// null without values.
-    pub(crate) bound_holds: Option<bool>,
+    pub bound_holds: Option<bool>,
     /// Dunkerley's estimate for the same shaft.
-    pub(crate) dunkerley: DunkerleyJson,
+    pub dunkerley: DunkerleyJson,
 }
 
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
@@ -136,11 +137,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// The whirling speed in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The whirling speed of a shaft with point loads by the energy method (and Dunkerley);
     /// null unless asked for.
-    pub(crate) whirling: Option<WhirlingJson>,
+    pub whirling: Option<WhirlingJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -154,7 +155,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
             value: c.estimate,
             determinant_method: c.exact,
             relative_error: c.error(),
-            bound: "upper",
+            bound: "upper".to_string(),
             bound_holds: c.bound_holds(false),
             dunkerley: dunkerley::part(&w.dunkerley, &Compared::new(a, &w.dunkerley.omega_squared)),
         }

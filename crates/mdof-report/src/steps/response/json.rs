@@ -13,192 +13,202 @@ use mdof_model::response::closed;
 use mdof_model::response::closed::ClosedForm;
 use mdof_model::response::{Origin, Response};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
-#[derive(Serialize, JsonSchema, Clone)]
-pub(crate) struct PointJson {
+/// A receptance at one frequency.
+#[derive(Deserialize, Serialize, JsonSchema, Clone)]
+pub struct PointJson {
     /// Re H (m/N for a receptance, 1 for a transmissibility).
-    pub(crate) re: f64,
+    pub re: f64,
     /// Im H.
-    pub(crate) im: f64,
+    pub im: f64,
     /// |H|.
-    pub(crate) magnitude: f64,
+    pub magnitude: f64,
     /// The phase in degrees, in (-180, 180].
-    pub(crate) phase_deg: f64,
+    pub phase_deg: f64,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct InputJson {
+/// An entry of `response.inputs`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct InputJson {
     /// The coordinate a unit force acts on, or the base-motion parameter.
-    pub(crate) name: String,
+    pub name: String,
     /// `force` (a unit harmonic force on a coordinate) or `base_motion`.
-    pub(crate) kind: &'static str,
+    pub kind: String,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FrequenciesJson {
+/// `response.frequencies`: where the receptances are evaluated.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FrequenciesJson {
     /// The frequencies of the response, in rad/s; empty without values.
-    pub(crate) rad_per_s: Vec<f64>,
+    pub rad_per_s: Vec<f64>,
     /// The same in Hz.
-    pub(crate) hz: Vec<f64>,
+    pub hz: Vec<f64>,
     /// `log`, `linear` or `list`.
-    pub(crate) spacing: &'static str,
+    pub spacing: String,
     /// The frequencies exactly in rad/s, for a list; null for a sweep.
-    pub(crate) exact: Option<Vec<String>>,
+    pub exact: Option<Vec<String>>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FrfJson {
+/// An entry of `response.frf`: one receptance H_kl (or transmissibility).
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FrfJson {
     /// The output coordinate (the row of H).
-    pub(crate) output: String,
+    pub output: String,
     /// The input: a force's coordinate or a base motion's parameter (the column of H).
-    pub(crate) input: String,
+    pub input: String,
     /// `receptance` (output over a force) or `transmissibility` (over a base motion).
-    pub(crate) kind: &'static str,
+    pub kind: String,
     /// The closed form in `omega` with `j` the imaginary unit, of the damping model used
     /// (with modal damping, the modal sum); null beyond the closed forms' size.
-    pub(crate) exact: Option<String>,
+    pub exact: Option<String>,
     /// The same with the parameter values substituted exactly; null without values.
-    pub(crate) exact_value: Option<String>,
+    pub exact_value: Option<String>,
     /// By the direct route, in the order of `frequencies` (null where Z is singular);
     /// null when not asked for or without values.
-    pub(crate) direct: Option<Vec<Option<PointJson>>>,
+    pub direct: Option<Vec<Option<PointJson>>>,
     /// By the modal route; null when not asked for or without values.
-    pub(crate) modal: Option<Vec<Option<PointJson>>>,
+    pub modal: Option<Vec<Option<PointJson>>>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ModalJson {
+/// `response.modal`: the modal masses, stiffnesses and damping the modal route uses.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ModalJson {
     /// m_r = phi_r^T M phi_r, with the modes of `mode_shapes.modes`.
-    pub(crate) mass: Vec<f64>,
+    pub mass: Vec<f64>,
     /// k_r = phi_r^T K phi_r, with the modes of `mode_shapes.modes`.
-    pub(crate) stiffness: Vec<f64>,
+    pub stiffness: Vec<f64>,
     /// c_r = phi_r^T C phi_r (or 2 zeta_r omega_r m_r for modal damping).
-    pub(crate) damping: Vec<f64>,
+    pub damping: Vec<f64>,
     /// zeta_r = c_r / (2 m_r omega_r); null for a rigid-body mode.
-    pub(crate) damping_ratio: Vec<Option<f64>>,
+    pub damping_ratio: Vec<Option<f64>>,
     /// The same exactly, with the exact modes; null unless every mode is exact.
-    pub(crate) mass_exact: Option<Vec<String>>,
+    pub mass_exact: Option<Vec<String>>,
     /// k_r exactly, with the exact modes; null unless every mode is exact.
-    pub(crate) stiffness_exact: Option<Vec<String>>,
+    pub stiffness_exact: Option<Vec<String>>,
     /// c_r exactly, with the exact modes; null unless every mode is exact.
-    pub(crate) damping_exact: Option<Vec<String>>,
+    pub damping_exact: Option<Vec<String>>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct PeakJson {
+/// An entry of `response.peaks`: a resonance peak and its half-power bandwidth.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct PeakJson {
     /// The output coordinate of the receptance.
-    pub(crate) output: String,
+    pub output: String,
     /// Its input.
-    pub(crate) input: String,
+    pub input: String,
     /// The frequency of the peak, in rad/s.
-    pub(crate) rad_per_s: f64,
+    pub rad_per_s: f64,
     /// The same in Hz.
-    pub(crate) hz: f64,
+    pub hz: f64,
     /// |H| at the peak (m/N for a receptance, 1 for a transmissibility).
-    pub(crate) magnitude: f64,
+    pub magnitude: f64,
     /// The half-power points (|H| = |H|max/sqrt 2); null where the curve does not fall so far.
-    pub(crate) lower_rad_per_s: Option<f64>,
+    pub lower_rad_per_s: Option<f64>,
     /// The upper half-power point in rad/s; null where the curve does not fall so far.
-    pub(crate) upper_rad_per_s: Option<f64>,
+    pub upper_rad_per_s: Option<f64>,
     /// upper - lower, in rad/s; null without both.
-    pub(crate) bandwidth_rad_per_s: Option<f64>,
+    pub bandwidth_rad_per_s: Option<f64>,
     /// (upper - lower) / (2 omega_peak).
-    pub(crate) damping_ratio_estimate: Option<f64>,
+    pub damping_ratio_estimate: Option<f64>,
     /// The nearest mode (1-based) and its damping ratio.
-    pub(crate) mode: Option<usize>,
+    pub mode: Option<usize>,
     /// The nearest mode's damping ratio zeta_r; null for an undamped or rigid-body mode.
-    pub(crate) mode_damping_ratio: Option<f64>,
+    pub mode_damping_ratio: Option<f64>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct AntiResonanceJson {
+/// An entry of `response.antiresonances`.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct AntiResonanceJson {
     /// The driving-point coordinate (the force acts there and the response is read there).
-    pub(crate) coordinate: String,
+    pub coordinate: String,
     /// omega^2 exactly (a root of the cofactor of Z, undamped); null otherwise.
-    pub(crate) omega_squared_exact: Option<String>,
+    pub omega_squared_exact: Option<String>,
     /// The anti-resonance frequency in rad/s; null without values.
-    pub(crate) rad_per_s: Option<f64>,
+    pub rad_per_s: Option<f64>,
     /// The same in Hz.
-    pub(crate) hz: Option<f64>,
+    pub hz: Option<f64>,
     /// |H| there (0 undamped).
-    pub(crate) magnitude: Option<f64>,
+    pub magnitude: Option<f64>,
     /// Inside the frequencies of the response.
-    pub(crate) in_range: bool,
+    pub in_range: bool,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct AmplitudeJson {
+/// An entry of `response.amplitudes`: X = H F of one output.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct AmplitudeJson {
     /// The output coordinate.
-    pub(crate) output: String,
+    pub output: String,
     /// X = H F exactly in `omega`; null beyond the closed forms' size.
-    pub(crate) exact: Option<String>,
+    pub exact: Option<String>,
     /// X at the parameter values, exactly in `omega` (with `j`); null without values or
     /// beyond the closed forms.
-    pub(crate) exact_value: Option<String>,
+    pub exact_value: Option<String>,
     /// At each frequency; null without values.
-    pub(crate) values: Option<Vec<Option<PointJson>>>,
+    pub values: Option<Vec<Option<PointJson>>>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct TimeResponseJson {
+/// An entry of `response.time_response`: the steady state of one output in time.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct TimeResponseJson {
     /// The output coordinate.
-    pub(crate) output: String,
+    pub output: String,
     /// x(t) in the problem-file syntax (t the time); null without a closed form.
-    pub(crate) exact: Option<String>,
+    pub exact: Option<String>,
     /// x(t) = amplitude sin(w t + phase) for forces written with sin and cos (`sin`), or
     /// amplitude cos(w t + phase) for the F e^{j w t} of `[response] force` (`cos`).
-    pub(crate) form: &'static str,
+    pub form: String,
     /// |X|, in the unit of the coordinate; null without values.
-    pub(crate) amplitude: Option<f64>,
+    pub amplitude: Option<f64>,
     /// The phase of `form`, in degrees; null without values.
-    pub(crate) phase_deg: Option<f64>,
+    pub phase_deg: Option<f64>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ParticipationJson {
+/// An entry of `response.base_excitation`: the modes' participation in one base motion.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ParticipationJson {
     /// The base-motion parameter.
-    pub(crate) input: String,
+    pub input: String,
     /// iota = K^-1 b0: the static motion for a unit base displacement.
-    pub(crate) influence: Option<Vec<f64>>,
+    pub influence: Option<Vec<f64>>,
     /// iota exactly; null beyond the closed forms.
-    pub(crate) influence_exact: Option<Vec<String>>,
+    pub influence_exact: Option<Vec<String>>,
     /// Gamma_r = phi_r^T M iota / m_r, with the modes of `mode_shapes.modes`.
-    pub(crate) participation_factors: Option<Vec<f64>>,
+    pub participation_factors: Option<Vec<f64>>,
     /// Gamma_r exactly, with the exact modes; null unless every mode is exact.
-    pub(crate) participation_factors_exact: Option<Vec<String>>,
+    pub participation_factors_exact: Option<Vec<String>>,
     /// (phi_r^T M iota)^2 / m_r.
-    pub(crate) effective_masses: Option<Vec<f64>>,
+    pub effective_masses: Option<Vec<f64>>,
     /// iota^T M iota, which the effective masses sum to.
-    pub(crate) total_mass: Option<f64>,
+    pub total_mass: Option<f64>,
 }
 
 /// The direct route's closed forms, in `omega` with `j` the imaginary unit.
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ImpedanceJson {
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ImpedanceJson {
     /// Z(omega) = K - omega^2 M + j omega C, exactly in the parameters, rows in the order of
     /// `coordinates`.
-    pub(crate) exact: Vec<Vec<String>>,
+    pub exact: Vec<Vec<String>>,
     /// Z(omega) with every parameter value substituted exactly; null when a parameter has no
     /// value.
-    pub(crate) exact_value: Option<Vec<Vec<String>>>,
+    pub exact_value: Option<Vec<Vec<String>>>,
     /// det Z, exactly in the parameters (the denominator of every receptance).
-    pub(crate) determinant: String,
+    pub determinant: String,
     /// det Z at the parameter values, exactly; null when a parameter has no value.
-    pub(crate) determinant_value: Option<String>,
+    pub determinant_value: Option<String>,
 }
 
 /// One input's excitation vector b(omega): the generalised forces of a unit input.
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ExcitationJson {
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ExcitationJson {
     /// The input (a force's coordinate or a base motion).
-    pub(crate) input: String,
+    pub input: String,
     /// b(omega) exactly in `omega` with `j`, one entry per coordinate: a unit vector for a
     /// force, `df/dh + j omega df/dh' - omega^2 df/dh''` for a base motion h.
-    pub(crate) exact: Vec<String>,
+    pub exact: Vec<String>,
     /// The same at the parameter values, exactly; null when a parameter has no value.
-    pub(crate) exact_value: Option<Vec<String>>,
+    pub exact_value: Option<Vec<String>>,
 }
 
 /// A complex exact form at the values: None when a parameter it names has no value.
@@ -217,47 +227,48 @@ fn complex_at(
     (!open).then(|| closed::complex_text(&Complex::new(re, im)))
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct ResponseJson {
+/// `response`: the forced response.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ResponseJson {
     /// `section` (a `[response]` section) or `forces` (harmonic forces in `[forces]`).
-    pub(crate) origin: &'static str,
+    pub origin: String,
     /// `direct`, `modal` or `both`.
-    pub(crate) method: &'static str,
+    pub method: String,
     /// `none`, `proportional`, `modal` or `general`.
-    pub(crate) damping: &'static str,
+    pub damping: String,
     /// The inputs, one column of H each.
-    pub(crate) inputs: Vec<InputJson>,
+    pub inputs: Vec<InputJson>,
     /// The output coordinates, one row of H each.
-    pub(crate) outputs: Vec<String>,
+    pub outputs: Vec<String>,
     /// The frequencies the receptances are evaluated at.
-    pub(crate) frequencies: FrequenciesJson,
+    pub frequencies: FrequenciesJson,
     /// The forcing frequency of harmonic forces, exactly; null for a `[response]` section.
-    pub(crate) forcing_frequency_exact: Option<String>,
+    pub forcing_frequency_exact: Option<String>,
     /// Z(omega) and det Z, exactly and at the values; null beyond the closed forms' size.
-    pub(crate) impedance: Option<ImpedanceJson>,
+    pub impedance: Option<ImpedanceJson>,
     /// Each input's excitation vector b(omega), in the order of `inputs`; empty for a
     /// model given by files.
-    pub(crate) excitations: Vec<ExcitationJson>,
+    pub excitations: Vec<ExcitationJson>,
     /// One per output and input, outputs first.
-    pub(crate) frf: Vec<FrfJson>,
+    pub frf: Vec<FrfJson>,
     /// The modal masses, stiffnesses and damping; null without numeric modes.
-    pub(crate) modal: Option<ModalJson>,
+    pub modal: Option<ModalJson>,
     /// The resonance peaks of every swept receptance.
-    pub(crate) peaks: Vec<PeakJson>,
+    pub peaks: Vec<PeakJson>,
     /// The anti-resonances of the driving-point receptances.
-    pub(crate) antiresonances: Vec<AntiResonanceJson>,
+    pub antiresonances: Vec<AntiResonanceJson>,
     /// X = H F for the given amplitudes (`[response] force`, or the harmonic forces).
-    pub(crate) amplitudes: Vec<AmplitudeJson>,
+    pub amplitudes: Vec<AmplitudeJson>,
     /// The steady state in time at a single forcing frequency; empty otherwise.
-    pub(crate) time_response: Vec<TimeResponseJson>,
+    pub time_response: Vec<TimeResponseJson>,
     /// Per base-motion input.
-    pub(crate) base_excitation: Vec<ParticipationJson>,
+    pub base_excitation: Vec<ParticipationJson>,
     /// max |H_direct - H_modal| / |H| over every receptance and frequency; null unless both.
-    pub(crate) agreement: Option<f64>,
+    pub agreement: Option<f64>,
     /// max |H_exact - H_numeric| / |H| at sampled frequencies; null without both.
-    pub(crate) exact_check: Option<f64>,
+    pub exact_check: Option<f64>,
     /// The modal sum equals the direct closed form exactly; null unless both are formed.
-    pub(crate) modal_closed_form_verified: Option<bool>,
+    pub modal_closed_form_verified: Option<bool>,
 }
 
 pub(crate) fn point(h: &Option<c64>) -> Option<PointJson> {
@@ -286,10 +297,10 @@ fn strings(v: &[RatFunc]) -> Vec<String> {
 }
 
 /// The forced response in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
     /// The forced response (`[response]`, or harmonic forces in `[forces]`); null otherwise.
-    pub(crate) response: Option<ResponseJson>,
+    pub response: Option<ResponseJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -311,9 +322,9 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
             output: name(problem, f.output),
             input: inputs[f.input].name.clone(),
             kind: if inputs[f.input].is_base() {
-                "transmissibility"
+                "transmissibility".to_string()
             } else {
-                "receptance"
+                "receptance".to_string()
             },
             exact: f.h.symbolic.as_ref().map(ClosedForm::text),
             exact_value: f.h.at_values.as_ref().map(ClosedForm::text),
@@ -415,7 +426,11 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
         .map(|x| TimeResponseJson {
             output: name(problem, x.output),
             exact: x.exact.as_ref().map(mdof_algebra::print::text),
-            form: if sine { "sin" } else { "cos" },
+            form: if sine {
+                "sin".to_string()
+            } else {
+                "cos".to_string()
+            },
             amplitude: x.amplitude,
             phase_deg: x.phase.map(f64::to_degrees),
         })
@@ -437,21 +452,26 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
         origin: match req.origin {
             Origin::Section => "section",
             Origin::Forces => "forces",
-        },
-        method: req.method.name(),
-        damping: r.damping.name(),
+        }
+        .to_string(),
+        method: req.method.name().to_string(),
+        damping: r.damping.name().to_string(),
         inputs: inputs
             .iter()
             .map(|i| InputJson {
                 name: i.name.clone(),
-                kind: if i.is_base() { "base_motion" } else { "force" },
+                kind: if i.is_base() {
+                    "base_motion".to_string()
+                } else {
+                    "force".to_string()
+                },
             })
             .collect(),
         outputs: req.outputs.iter().map(|&o| name(problem, o)).collect(),
         frequencies: FrequenciesJson {
             rad_per_s: r.omegas.clone(),
             hz: r.omegas.iter().map(|w| w / two_pi).collect(),
-            spacing: r.spacing.map_or("list", |s| s.name()),
+            spacing: r.spacing.map_or("list", |s| s.name()).to_string(),
             exact: r.omegas_exact.as_ref().map(|v| strings(v)),
         },
         forcing_frequency_exact: req.forcing.as_ref().map(mdof_algebra::print::text),

@@ -15,7 +15,7 @@ mod amplitudes;
 mod antiresonances;
 mod direct;
 mod excitation;
-mod json;
+pub(crate) mod json;
 mod modal;
 pub(crate) mod numbers;
 mod participation;
