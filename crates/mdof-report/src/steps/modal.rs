@@ -79,7 +79,7 @@ fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson
     for (name, c) in terms.iter().filter(|(_, c)| *c != 0.0) {
         let body = match (name.as_str(), c.abs()) {
             ("1", m) => m.to_string(),
-            (n, m) if m == 1.0 => n.to_string(),
+            (n, 1.0) => n.to_string(),
             (n, m) => format!("{m}*{n}"),
         };
         match (out.is_empty(), *c < 0.0) {

@@ -307,6 +307,45 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
     response_json(&a.problem, a.response.as_ref())
 }
 
+/// Z(omega), det Z and the excitation vectors, exactly and at the values.
+fn direct_forms(problem: &Problem, r: &Response) -> (Option<ImpedanceJson>, Vec<ExcitationJson>) {
+    let inputs = &r.request.inputs;
+    let values = problem.exact_values();
+    // the symbols a form may keep at the values: omega, j, t and the base motions' names
+    let named: Vec<Var> = problem
+        .parameters
+        .iter()
+        .filter(|p| !values.contains_key(&p.var))
+        .map(|p| p.var)
+        .collect();
+    let valued = |v: Var| !named.contains(&v);
+    let impedance = r.direct.as_ref().map(|d| {
+        let rows = |f: &dyn Fn(&Complex) -> Option<String>| -> Option<Vec<Vec<String>>> {
+            d.impedance
+                .iter()
+                .map(|row| row.iter().map(f).collect())
+                .collect()
+        };
+        ImpedanceJson {
+            exact: rows(&|c| Some(closed::complex_text(c))).unwrap_or_default(),
+            exact_value: rows(&|c| complex_at(c, &values, &valued)),
+            determinant: closed::complex_text(&d.det),
+            determinant_value: complex_at(&d.det, &values, &valued),
+        }
+    });
+    let excitations = r
+        .excitations
+        .iter()
+        .zip(inputs)
+        .map(|(b, i)| ExcitationJson {
+            input: i.name.clone(),
+            exact: b.iter().map(closed::complex_text).collect(),
+            exact_value: b.iter().map(|c| complex_at(c, &values, &valued)).collect(),
+        })
+        .collect();
+    (impedance, excitations)
+}
+
 /// The forced response's part of the JSON for any model.
 pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment {
     let Some(r) = r else {
@@ -386,39 +425,7 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
             values: points(x.values.as_ref()),
         })
         .collect();
-    let values = problem.exact_values();
-    // the symbols a form may keep at the values: omega, j, t and the base motions' names
-    let named: Vec<Var> = problem
-        .parameters
-        .iter()
-        .filter(|p| !values.contains_key(&p.var))
-        .map(|p| p.var)
-        .collect();
-    let valued = |v: Var| !named.contains(&v);
-    let impedance = r.direct.as_ref().map(|d| {
-        let rows = |f: &dyn Fn(&Complex) -> Option<String>| -> Option<Vec<Vec<String>>> {
-            d.impedance
-                .iter()
-                .map(|row| row.iter().map(f).collect())
-                .collect()
-        };
-        ImpedanceJson {
-            exact: rows(&|c| Some(closed::complex_text(c))).unwrap_or_default(),
-            exact_value: rows(&|c| complex_at(c, &values, &valued)),
-            determinant: closed::complex_text(&d.det),
-            determinant_value: complex_at(&d.det, &values, &valued),
-        }
-    });
-    let excitations = r
-        .excitations
-        .iter()
-        .zip(inputs)
-        .map(|(b, i)| ExcitationJson {
-            input: i.name.clone(),
-            exact: b.iter().map(closed::complex_text).collect(),
-            exact_value: b.iter().map(|c| complex_at(c, &values, &valued)).collect(),
-        })
-        .collect();
+    let (impedance, excitations) = direct_forms(problem, r);
     let sine = req.origin == Origin::Forces;
     let time_response = r
         .time
