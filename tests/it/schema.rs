@@ -278,3 +278,133 @@ fn the_readme_key_tables_name_every_key_of_the_schema() {
         );
     }
 }
+
+/// Every string under a key of the document whose name satisfies `pick`, with its path.
+fn strings_under(
+    v: &Value,
+    pick: &dyn Fn(&str) -> bool,
+    path: &str,
+    out: &mut Vec<(String, Value)>,
+) {
+    match v {
+        Value::Object(map) => {
+            for (k, x) in map {
+                let p = format!("{path}.{k}");
+                if pick(k) {
+                    leaves(x, &p, out);
+                } else {
+                    strings_under(x, pick, &p, out);
+                }
+            }
+        }
+        Value::Array(items) => items.iter().for_each(|x| strings_under(x, pick, path, out)),
+        _ => {}
+    }
+}
+
+/// The leaves (numbers, strings, objects of numbers) under a value, lists flattened.
+fn leaves(v: &Value, path: &str, out: &mut Vec<(String, Value)>) {
+    match v {
+        Value::Array(items) => items.iter().for_each(|x| leaves(x, path, out)),
+        Value::Null => {}
+        x => out.push((path.to_string(), x.clone())),
+    }
+}
+
+#[test]
+fn exact_fields_are_the_printers_syntax_and_parse_back() {
+    let exact = |k: &str| k == "exact" || k.ends_with("_exact") || k.ends_with("exact_value");
+    let decimal = regex_free_decimal;
+    for path in contract_problems() {
+        let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
+        let v: Value = serde_json::from_str(&render::json(&a)).unwrap();
+        let mut found = Vec::new();
+        strings_under(&v, &exact, "", &mut found);
+        for (at, x) in found {
+            // an exact field holds strings (or, for the free response's modal amplitudes,
+            // objects of strings)
+            let texts: Vec<String> = match &x {
+                Value::String(s) => vec![s.clone()],
+                Value::Object(m) => m
+                    .values()
+                    .filter_map(|y| y.as_str().map(str::to_string))
+                    .collect(),
+                // `proportional_exact`: whether a test was exact
+                Value::Bool(_) => Vec::new(),
+                other => panic!("{}: {at} holds {other}", path.display()),
+            };
+            for s in texts {
+                let shown: String = s.chars().take(200).collect();
+                assert!(!s.contains("+ -"), "{}: {at} = {shown}", path.display());
+                assert!(
+                    !decimal(&s),
+                    "{}: {at} = {shown} has a decimal",
+                    path.display()
+                );
+                // the parser refuses input longer than MAX_LENGTH bytes (a limit of problem
+                // files); the longest closed forms of the library are longer
+                if s.len() <= mdof::algebra::parse::MAX_LENGTH {
+                    assert!(
+                        mdof::algebra::parse::parse(&s).is_ok(),
+                        "{}: {at} = {shown} does not parse",
+                        path.display()
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// A decimal point between digits (`0.5`), which an exact field never holds.
+fn regex_free_decimal(s: &str) -> bool {
+    let b = s.as_bytes();
+    (1..b.len().saturating_sub(1))
+        .any(|i| b[i] == b'.' && b[i - 1].is_ascii_digit() && b[i + 1].is_ascii_digit())
+}
+
+#[test]
+fn values_are_numbers_or_name_no_valued_parameter() {
+    // `at_values` is the frequency equation exactly at the values; `exact_at_values` and
+    // `with_values` say whether a form is at the values
+    let values = |k: &str| {
+        k == "values"
+            || (k.ends_with("_values")
+                && !["at_values", "exact_at_values", "with_values"].contains(&k))
+    };
+    for path in contract_problems() {
+        let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
+        let v: Value = serde_json::from_str(&render::json(&a)).unwrap();
+        let valued: Vec<&str> = v["parameters"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|p| p["numeric"].is_number())
+            .map(|p| p["name"].as_str().unwrap())
+            .collect();
+        let mut found = Vec::new();
+        strings_under(&v, &values, "", &mut found);
+        for (at, x) in found {
+            match &x {
+                Value::Number(_) => {}
+                Value::Object(m) => assert!(
+                    m.values().all(Value::is_number),
+                    "{}: {at} = {x}",
+                    path.display()
+                ),
+                Value::String(s) => {
+                    let names: Vec<&str> = s
+                        .split(|c: char| !(c.is_alphanumeric() || c == '_'))
+                        .filter(|w| w.chars().next().is_some_and(char::is_alphabetic))
+                        .collect();
+                    let named: Vec<&&str> = names.iter().filter(|n| valued.contains(n)).collect();
+                    assert!(
+                        named.is_empty(),
+                        "{}: {at} = {s} names {named:?}",
+                        path.display()
+                    );
+                }
+                other => panic!("{}: {at} holds {other}", path.display()),
+            }
+        }
+    }
+}
