@@ -122,7 +122,7 @@ impl Ratio {
     }
 
     /// In the problem-file syntax, `j` the imaginary unit.
-    pub(crate) fn text(&self) -> String {
+    pub fn text(&self) -> String {
         let n = complex_text(&self.num);
         if self.den == Complex::one() {
             return n;

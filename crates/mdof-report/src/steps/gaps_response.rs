@@ -17,7 +17,8 @@ pub(crate) fn explain(a: &Lumped, path: &str) -> Why {
     let at = |code, message: &str| Some((code, path.to_string(), message.to_string()));
     let key = path.strip_prefix("response.")?;
     match key {
-        "frf.modal" | "modal_closed_form_verified" if r.request.method == Method::Direct => at(
+        "frf.modal" | "frf.modal_terms" | "modal_closed_form_verified"
+            if r.request.method == Method::Direct => at(
             NoteCode::NotRequested,
             "The problem asks for the direct route only (`method = \"direct\"`, the route harmonic forces take): the modal route is not worked.",
         ),
@@ -29,7 +30,7 @@ pub(crate) fn explain(a: &Lumped, path: &str) -> Why {
             NoteCode::NotRequested,
             "The agreement of the two routes needs both (`method = \"both\"`).",
         ),
-        "impedance" | "frf.exact" | "frf.exact_value" | "exact_check" | "modal.mass_exact"
+        "impedance" | "frf.exact" | "frf.exact_value" | "frf.modal_terms" | "exact_check" | "modal.mass_exact"
         | "modal.stiffness_exact" | "modal.damping_exact" | "modal_closed_form_verified"
         | "base_excitation.participation_factors_exact" => closed_forms(a, r, path),
         "antiresonances.omega_squared_exact" => at(

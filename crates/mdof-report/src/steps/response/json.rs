@@ -70,25 +70,82 @@ pub struct FrfJson {
     pub direct: Option<Vec<Option<PointJson>>>,
     /// By the modal route; null when not asked for or without values.
     pub modal: Option<Vec<Option<PointJson>>>,
+    /// The modal sum term by term, one per mode the pair sees; null when the modal closed
+    /// forms are not formed (with a note).
+    pub modal_terms: Option<Vec<ModalTermJson>>,
 }
 
 /// `response.modal`: the modal masses, stiffnesses and damping the modal route uses.
 #[derive(Deserialize, Serialize, JsonSchema)]
 pub struct ModalJson {
-    /// m_r = phi_r^T M phi_r, with the modes of `mode_shapes.modes`.
-    pub mass: Vec<f64>,
-    /// k_r = phi_r^T K phi_r, with the modes of `mode_shapes.modes`.
-    pub stiffness: Vec<f64>,
-    /// c_r = phi_r^T C phi_r (or 2 zeta_r omega_r m_r for modal damping).
-    pub damping: Vec<f64>,
-    /// zeta_r = c_r / (2 m_r omega_r); null for a rigid-body mode.
-    pub damping_ratio: Vec<Option<f64>>,
-    /// The same exactly, with the exact modes; null unless every mode is exact.
+    /// m_r = phi_r^T M phi_r (kg, or the unit of mass of the coordinates), with the modes of
+    /// `mode_shapes.modes`; null without values.
+    pub mass: Option<Vec<f64>>,
+    /// k_r = phi_r^T K phi_r, with the modes of `mode_shapes.modes`; null without values.
+    pub stiffness: Option<Vec<f64>>,
+    /// c_r = phi_r^T C phi_r (or 2 zeta_r omega_r m_r for modal damping); null without
+    /// values.
+    pub damping: Option<Vec<f64>>,
+    /// zeta_r = c_r / (2 m_r omega_r), an entry null for a rigid-body mode; null without
+    /// values.
+    pub damping_ratio: Option<Vec<Option<f64>>>,
+    /// m_r exactly, with the exact modes (in the parameters, or at the values when
+    /// `exact_at_values`); null unless every mode is exact.
     pub mass_exact: Option<Vec<String>>,
-    /// k_r exactly, with the exact modes; null unless every mode is exact.
+    /// k_r exactly, likewise.
     pub stiffness_exact: Option<Vec<String>>,
-    /// c_r exactly, with the exact modes; null unless every mode is exact.
+    /// c_r exactly, likewise.
     pub damping_exact: Option<Vec<String>>,
+    /// The exact modal quantities (and `frf[].modal_terms`) are at the parameter values:
+    /// the modes have closed forms only there.
+    pub exact_at_values: bool,
+}
+
+/// A term of a receptance's modal sum: the part of one mode.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct ModalTermJson {
+    /// The mode (1-based, in the order of `mode_shapes.modes`).
+    pub mode: usize,
+    /// The term in `omega` with `j`, exactly (at the values when
+    /// `response.modal.exact_at_values`).
+    pub exact: String,
+}
+
+/// The modal quantities: in numbers where there are values, exactly where the modes are.
+fn modal_json(r: &Response) -> Option<ModalJson> {
+    let md = r.modal.as_ref();
+    if r.real_modes.is_none() && md.is_none() {
+        return None;
+    }
+    let rm = r.real_modes.as_ref();
+    Some(ModalJson {
+        mass: rm.map(|m| m.mass.clone()),
+        stiffness: rm.map(|m| m.stiffness.clone()),
+        damping: rm.map(|m| m.damping.clone()),
+        damping_ratio: rm.map(|_| r.ratios.clone()),
+        mass_exact: md.map(|m| strings(&m.mass)),
+        stiffness_exact: md.map(|m| strings(&m.stiffness)),
+        damping_exact: md.map(|m| strings(&m.damping)),
+        exact_at_values: r.modal_shapes.as_ref().is_some_and(|s| s.1),
+    })
+}
+
+/// The terms of the modal sum of the receptance of output `o` (index into the outputs)
+/// and input `i`, when the modal closed forms are formed.
+fn modal_terms(r: &Response, o: usize, i: usize) -> Option<Vec<ModalTermJson>> {
+    let md = r.modal.as_ref()?;
+    let form = md.frf.get(o)?.get(i)?;
+    let modes = md.term_modes.get(o)?.get(i)?;
+    Some(
+        form.terms
+            .iter()
+            .zip(modes)
+            .map(|(t, m)| ModalTermJson {
+                mode: m + 1,
+                exact: t.text(),
+            })
+            .collect(),
+    )
 }
 
 /// An entry of `response.peaks`: a resonance peak and its half-power bandwidth.
@@ -357,7 +414,8 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
     let frf = r
         .frf
         .iter()
-        .map(|f| FrfJson {
+        .enumerate()
+        .map(|(k, f)| FrfJson {
             output: name(problem, f.output),
             input: inputs[f.input].name.clone(),
             kind: if inputs[f.input].is_base() {
@@ -369,23 +427,11 @@ pub(crate) fn response_json(problem: &Problem, r: Option<&Response>) -> Fragment
             exact_value: f.h.at_values.as_ref().map(ClosedForm::text),
             direct: points(f.direct()),
             modal: points(f.modal()),
+            // the receptances are every output against every input, outputs first
+            modal_terms: modal_terms(r, k / inputs.len(), k % inputs.len()),
         })
         .collect();
-    let modal = r.real_modes.as_ref().map(|rm| {
-        let md = r
-            .modal
-            .as_ref()
-            .filter(|_| r.modal_shapes.as_ref().is_some_and(|s| !s.1));
-        ModalJson {
-            mass: rm.mass.clone(),
-            stiffness: rm.stiffness.clone(),
-            damping: rm.damping.clone(),
-            damping_ratio: r.ratios.clone(),
-            mass_exact: md.map(|m| strings(&m.mass)),
-            stiffness_exact: md.map(|m| strings(&m.stiffness)),
-            damping_exact: md.map(|m| strings(&m.damping)),
-        }
-    });
+    let modal = modal_json(r);
     let peaks = r
         .peaks
         .iter()
