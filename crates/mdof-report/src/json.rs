@@ -358,6 +358,10 @@ pub const NOT_A_GAP: &[(&str, &str)] = &[
         "matrix_iteration.fixed_iterations",
         "null for an iteration to a tolerance",
     ),
+    (
+        "matrix_iteration.rigid_modes",
+        "the answer: empty when K is not singular",
+    ),
     ("dunkerley", "only when asked for"),
     ("rayleigh", "only when asked for"),
     ("whirling", "only when asked for"),

@@ -47,6 +47,10 @@ pub struct RunJson {
     /// The sweeping matrix S used, in numbers (at the parameter values); null for the first
     /// mode or without values.
     pub sweeping_matrix_values: Option<Vec<Vec<f64>>>,
+    /// The trial vector this run starts from, exactly: S u0, the start with the modes found
+    /// so far swept out, scaled so that its first non-zero component is 1 (the start itself
+    /// for the first run).
+    pub start: Vec<String>,
     /// Each iterate, exactly and in numbers.
     pub iterations: Vec<IterateJson>,
     /// The last estimate of omega^2, exactly (fixed count) or null.
@@ -84,6 +88,9 @@ pub struct IterationJson {
     pub dynamic_matrix: Vec<Vec<String>>,
     /// The start vector, exactly.
     pub start: Vec<String>,
+    /// The rigid-body modes of a free system, swept out before the first run, exactly;
+    /// empty when K is not singular.
+    pub rigid_modes: Vec<Vec<String>>,
     /// The fixed number of iterations; null when iterating to a tolerance.
     pub fixed_iterations: Option<usize>,
     /// The tolerance iterated to; null for a fixed number of iterations.
@@ -548,6 +555,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
         with_values: it.at_values,
         dynamic_matrix: strings(&it.dynamic),
         start: list(&it.start),
+        rigid_modes: it.rigid.iter().map(|u| list(u)).collect(),
         fixed_iterations: it.fixed,
         tolerance: if it.fixed.is_some() {
             None
@@ -564,6 +572,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
                     mode: r.mode,
                     sweeping_matrix: r.sweep.as_ref().map(strings),
                     sweeping_matrix_values: r.sweep_numeric.clone(),
+                    start: list(&r.start),
                     iterations: (0..count)
                         .map(|k| {
                             let e = r.exact.as_ref().and_then(|e| e.get(k));
