@@ -345,8 +345,11 @@ pub(crate) fn point(h: &Option<c64>) -> Option<PointJson> {
     })
 }
 
+/// The points of a receptance or an amplitude in the order of the frequencies; null (never
+/// an empty list) when there are none: one situation, one shape.
 fn points(v: Option<&Vec<Option<c64>>>) -> Option<Vec<Option<PointJson>>> {
-    v.map(|v| v.iter().map(point).collect())
+    v.filter(|v| !v.is_empty())
+        .map(|v| v.iter().map(point).collect())
 }
 
 fn strings(v: &[RatFunc]) -> Vec<String> {
