@@ -3,12 +3,12 @@
 //! JSON's `notes` naming the key it explains).
 
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The documented reasons (README, "Notes").
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Serialize, JsonSchema)]
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
-pub(crate) enum NoteCode {
+pub enum NoteCode {
     /// A parameter has no value, so there are no numbers.
     NoValues,
     /// A root of the frequency equation has no closed form.
@@ -64,14 +64,29 @@ pub(crate) enum NoteCode {
     /// A parameter given as a number without a unit is used as a dimensioned quantity, so it
     /// is read in SI units (a warning of the input, not shown in the worked solution).
     NoUnit,
+    /// The quantity is not defined for this problem (anti-resonances without a driving
+    /// point, peaks of a single frequency, modal forces that depend on time).
+    NotApplicable,
+    /// A route or a form the problem did not ask for (the modal route of `method =
+    /// "direct"`, the exact iterates of an iteration to a tolerance).
+    NotRequested,
 }
 
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, JsonSchema)]
-pub(crate) struct Note {
-    pub(crate) code: NoteCode,
-    /// The JSON key it explains, dotted (`natural_frequencies`, `mode_shapes.exact`).
-    pub(crate) path: String,
-    pub(crate) message: String,
+/// An entry of `notes`: why a key is null, empty or qualified.
+#[derive(Clone, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+pub struct Note {
+    /// Why (the codes of the README, "Notes").
+    pub code: NoteCode,
+    /// The JSON key it explains, dotted, list indices dropped (`natural_frequencies`,
+    /// `mode_shapes.exact`); a note explains that key and every key under it, and the empty
+    /// path the whole document.
+    pub path: String,
+    /// The same in words, as the worked solution says it.
+    pub message: String,
+    /// The worked solution (text, Markdown, LaTeX, HTML) says it too; false for a note of
+    /// the JSON alone (why a key of the JSON is null that the worked solution has no place
+    /// for, such as a route the problem did not ask for, and the input's warnings).
+    pub shown: bool,
 }
 
 impl Note {
@@ -80,6 +95,19 @@ impl Note {
             code,
             path: path.into(),
             message: message.into(),
+            shown: true,
+        }
+    }
+
+    /// A note of the JSON alone, not in the worked solution.
+    pub(crate) fn json_only(
+        code: NoteCode,
+        path: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Note {
+        Note {
+            shown: false,
+            ..Note::new(code, path, message)
         }
     }
 }

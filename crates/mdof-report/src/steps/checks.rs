@@ -2,27 +2,30 @@
 //! orthogonality, written as bounds, the agreement of exact and numeric eigenvalues, and
 //! the exact verification of the exact mode shapes.
 
-use crate::block::{b, m, note, para, t, Block, Inline};
+use crate::block::{b, m, para, remark, t, Block, Inline};
 use crate::math::{bound, eigen_equation, phi_t};
 use crate::note::NoteCode;
 use mdof_analysis::{Cut, Lumped};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct SelfCheckJson {
+/// `self_check`: the checks of the numeric and the exact solution.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct SelfCheckJson {
     /// max |K u - lambda M u| relative, over the numeric modes; null without numbers.
-    pub(crate) eigen_residual: Option<f64>,
+    pub eigen_residual: Option<f64>,
     /// The largest off-diagonal of Phi^T M Phi relative to its diagonal.
-    pub(crate) orthogonality_mass: Option<f64>,
-    pub(crate) orthogonality_stiffness: Option<f64>,
+    pub orthogonality_mass: Option<f64>,
+    /// The largest off-diagonal of Phi^T K Phi relative to its diagonal; null without
+    /// numbers.
+    pub orthogonality_stiffness: Option<f64>,
     /// The largest relative difference of an exact eigenvalue's value and the numeric one.
-    pub(crate) exact_vs_numeric: Option<f64>,
+    pub exact_vs_numeric: Option<f64>,
     /// Every exact mode shape satisfies (K - lambda M) X = 0 exactly; null without exact modes.
-    pub(crate) exact_modes_verified: Option<bool>,
+    pub exact_modes_verified: Option<bool>,
     /// Phi^T M Phi and Phi^T K Phi of the exact modes are exactly diagonal; null unless
     /// every mode is exact.
-    pub(crate) exact_orthogonal: Option<bool>,
+    pub exact_orthogonal: Option<bool>,
 }
 
 fn any_exact_mode(a: &Lumped) -> bool {
@@ -94,21 +97,30 @@ fn cut_notes(a: &Lumped) -> Vec<Block> {
     a.cuts
         .iter()
         .filter_map(|cut| {
-            let (path, message) = match cut {
-                Cut::AtValues => ("characteristic_polynomial", "Solving again exactly with the parameter values substituted exceeds the exact layer's work budget: the results at the values are numeric."),
-                Cut::ModalMatrices => ("modal_mass_exact", "Forming Phi^T M Phi and Phi^T K Phi exactly exceeds the exact layer's work budget: the modal matrices are numeric."),
-                Cut::Methods => ("matrix_iteration", "The exact working of matrix iteration and the approximate methods exceeds the exact layer's work budget, so they are not worked here: the natural frequencies above are the determinant method's."),
+            let (paths, message) = match cut {
+                Cut::AtValues => (
+                    vec!["characteristic_polynomial.at_values", "eigenvalues.exact_value", "mode_shapes.exact_value"],
+                    "Solving again exactly with the parameter values substituted exceeds the exact layer's work budget: the results at the values are numeric.",
+                ),
+                Cut::ModalMatrices => {
+                    let mut paths = vec!["modal_mass_exact"];
+                    paths.extend(super::gaps::from_exact_shapes(a));
+                    (paths, "Forming Phi^T M Phi and Phi^T K Phi exactly exceeds the exact layer's work budget: the modal matrices are numeric.")
+                }
+                Cut::Methods => (vec!["matrix_iteration", "dunkerley", "rayleigh", "whirling"], "The exact working of matrix iteration and the approximate methods exceeds the exact layer's work budget, so they are not worked here: the natural frequencies above are the determinant method's."),
                 Cut::Factorisation | Cut::Expansion => return None,
             };
-            Some(note(NoteCode::BudgetExceeded, path, message))
+            Some(remark(NoteCode::BudgetExceeded, &paths, message))
         })
         .collect()
 }
 
 /// The self-checks in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
-    pub(crate) self_check: Option<SelfCheckJson>,
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
+    /// The checks of the solution: residuals of the numeric modes, and the exact
+    /// verification of the exact ones.
+    pub self_check: Option<SelfCheckJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {

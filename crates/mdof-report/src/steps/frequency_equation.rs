@@ -2,7 +2,7 @@
 //! the rationals, and the same at the parameter values.
 
 use super::Context;
-use crate::block::{m, note, para, prose, t, Block, Line};
+use crate::block::{m, para, prose, t, Block, Line};
 use crate::math::{exact, exact_in, named_matrix, named_vector, op, row, sym, Fence, Math, Op};
 use crate::note::NoteCode;
 use mdof_algebra::factor::Factorisation;
@@ -10,39 +10,49 @@ use mdof_algebra::print::{Printer, Style};
 use mdof_algebra::{RatFunc, Var};
 use mdof_analysis::{Cut, Lumped};
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct FactorJson {
-    pub(crate) factor: String,
-    pub(crate) multiplicity: u32,
+/// An irreducible factor of the frequency equation.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct FactorJson {
+    /// A factor of the frequency equation, a polynomial in lambda.
+    pub factor: String,
+    /// How often it divides the polynomial.
+    pub multiplicity: u32,
     /// `proven`: no further factor over the rationals exists; `not_proven`: none was found.
-    pub(crate) irreducible: &'static str,
+    pub irreducible: String,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct PolynomialJson {
+/// The frequency equation at the parameter values (`characteristic_polynomial.at_values`).
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct PolynomialJson {
     /// det(K - lambda M) expanded, in `lambda`.
-    pub(crate) expanded: String,
+    pub expanded: String,
     /// Null when the polynomial is too large to factor (more than 12 coordinates).
-    pub(crate) factored: Option<String>,
+    pub factored: Option<String>,
     /// The factor free of lambda (sign, number and parameters).
-    pub(crate) content: Option<String>,
-    pub(crate) factors: Option<Vec<FactorJson>>,
+    pub content: Option<String>,
+    /// The irreducible factors in lambda with their multiplicities; null when not factored.
+    pub factors: Option<Vec<FactorJson>>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct CharacteristicJson {
+/// `characteristic_polynomial`: det(K - lambda M).
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct CharacteristicJson {
     /// Always `lambda` (= omega^2).
-    pub(crate) variable: &'static str,
-    pub(crate) expanded: String,
+    pub variable: String,
+    /// det(K - lambda M) expanded, a polynomial in lambda = omega^2, in the problem-file
+    /// syntax.
+    pub expanded: String,
     /// Null when the polynomial is too large to factor (more than 12 coordinates).
-    pub(crate) factored: Option<String>,
-    pub(crate) content: Option<String>,
-    pub(crate) factors: Option<Vec<FactorJson>>,
+    pub factored: Option<String>,
+    /// The constant factor taken out before factoring; null when not factored.
+    pub content: Option<String>,
+    /// The irreducible factors in lambda with their multiplicities; null when not factored.
+    pub factors: Option<Vec<FactorJson>>,
     /// The same with every parameter value substituted exactly; null when a parameter
     /// has no value or the polynomial has no parameters.
-    pub(crate) at_values: Option<PolynomialJson>,
+    pub at_values: Option<PolynomialJson>,
 }
 
 fn polynomial(expanded: &RatFunc, factored: Option<&Factorisation>, lambda: Var) -> PolynomialJson {
@@ -69,9 +79,9 @@ fn polynomial(expanded: &RatFunc, factored: Option<&Factorisation>, lambda: Var)
                     },
                     multiplicity: x.multiplicity,
                     irreducible: if x.irreducible {
-                        "proven"
+                        "proven".to_string()
                     } else {
-                        "not_proven"
+                        "not_proven".to_string()
                     },
                 })
                 .collect()
@@ -87,6 +97,7 @@ fn expansion(
     factored: Option<&Factorisation>,
     lambda: Var,
     cut: bool,
+    unsolved: &[&str],
 ) {
     // = 0 allows multiplying through by the denominator and the coefficients' denominators
     let num = expanded.num();
@@ -117,9 +128,15 @@ fn expansion(
         } else {
             "A frequency equation of this degree is not factored exactly: its roots are found numerically."
         };
-        out.push(note(
-            NoteCode::BudgetExceeded,
+        let mut paths = vec![
             "characteristic_polynomial.factored",
+            "characteristic_polynomial.content",
+            "characteristic_polynomial.factors",
+        ];
+        paths.extend(unsolved);
+        out.push(crate::block::remark(
+            NoteCode::BudgetExceeded,
+            &paths,
             message,
         ));
         return;
@@ -268,9 +285,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         } else {
             "A system this large has its frequency equation neither expanded nor factored exactly: the natural frequencies come from the numeric eigen-solution."
         };
-        out.push(note(
+        let mut paths = vec!["characteristic_polynomial"];
+        paths.extend(super::gaps::from_closed_forms(a));
+        out.push(crate::block::remark(
             NoteCode::BudgetExceeded,
-            "characteristic_polynomial",
+            &paths,
             message,
         ));
         return out;
@@ -282,6 +301,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         equation.factored.as_ref(),
         l,
         cut,
+        &super::gaps::from_closed_forms(a),
     );
     if let Some((valued, factored)) = has_values_form(a) {
         // a constant factor does not change the roots: integer coefficients read best
@@ -305,9 +325,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// The frequency equation in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
-    pub(crate) characteristic_polynomial: Option<CharacteristicJson>,
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
+    /// det(K - lambda M) = 0, lambda = omega^2: expanded, factored, and at the parameter
+    /// values; null for one coordinate or a model given by files.
+    pub characteristic_polynomial: Option<CharacteristicJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -316,7 +338,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
     };
     let p = polynomial(&equation.expanded, equation.factored.as_ref(), a.lambda);
     let characteristic_polynomial = Some(CharacteristicJson {
-        variable: "lambda",
+        variable: "lambda".to_string(),
         expanded: p.expanded,
         factored: p.factored,
         content: p.content,

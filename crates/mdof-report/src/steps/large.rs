@@ -6,76 +6,91 @@
 
 use super::{abridged_rows, checks, frequencies, modal, mode_shapes, response, statement};
 use super::{Context, Fragments, Step};
-use crate::block::{b, m, note, para, prose, t, table, Block, Inline};
+use crate::block::{b, m, note, para, prose, remark, t, table, Block, Inline};
 use crate::math::{bound, number, sub, sym, text};
 use crate::note::NoteCode;
 use crate::steps::frequencies::{EigenvalueJson, FrequencyJson};
 use crate::steps::mode_shapes::{ModeRowJson, ModeShapesJson};
 use mdof_analysis::Sparse;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// What the JSON adds for a model given by files (`sparse`).
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct SparseJson {
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct SparseJson {
     /// Degrees of freedom.
-    pub(crate) dof: usize,
+    pub dof: usize,
     /// The files as written in the problem file.
-    pub(crate) mass_file: String,
-    pub(crate) stiffness_file: String,
-    pub(crate) damping_file: Option<String>,
+    pub mass_file: String,
+    /// The stiffness file as written.
+    pub stiffness_file: String,
+    /// The damping file as written; null without one.
+    pub damping_file: Option<String>,
     /// Stored entries (the lower triangle) of M, K and C.
-    pub(crate) mass_entries: usize,
-    pub(crate) stiffness_entries: usize,
-    pub(crate) damping_entries: Option<usize>,
+    pub mass_entries: usize,
+    /// Stored entries of K.
+    pub stiffness_entries: usize,
+    /// Stored entries of C; null without C.
+    pub damping_entries: Option<usize>,
     /// `shift-invert block Lanczos` or `dense` (a model too small for Lanczos).
-    pub(crate) method: &'static str,
+    pub method: String,
     /// sigma in (rad/s)^2: the modes found are those nearest it.
-    pub(crate) shift: f64,
+    pub shift: f64,
     /// Whether `[solve] shift` gave it (else just below zero: the lowest modes).
-    pub(crate) shift_given: bool,
-    pub(crate) modes_requested: usize,
+    pub shift_given: bool,
+    /// The number of modes asked for (`[solve] modes`).
+    pub modes_requested: usize,
     /// ||K phi - lambda M phi|| / ||K phi|| per mode.
-    pub(crate) residuals: Vec<f64>,
+    pub residuals: Vec<f64>,
     /// Entries of the LDL^T factor of K - sigma M.
-    pub(crate) factor_entries: usize,
+    pub factor_entries: usize,
     /// Applications of (K - sigma M)^-1 M.
-    pub(crate) solves: usize,
-    pub(crate) restarts: usize,
-    pub(crate) block_size: usize,
-    pub(crate) basis_size: usize,
+    pub solves: usize,
+    /// Lanczos restarts.
+    pub restarts: usize,
+    /// The Lanczos block size.
+    pub block_size: usize,
+    /// The largest Krylov basis kept.
+    pub basis_size: usize,
     /// The response's modal route: how many modes it sums, and its check.
-    pub(crate) response: Option<SparseResponseJson>,
+    pub response: Option<SparseResponseJson>,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct SparseResponseJson {
-    pub(crate) modes_summed: usize,
+/// `sparse.response`: the modal route of a model given by files.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct SparseResponseJson {
+    /// The number of computed modes the modal route sums.
+    pub modes_summed: usize,
     /// Whether the residual flexibility of the modes left out is added.
-    pub(crate) residual_flexibility: bool,
+    pub residual_flexibility: bool,
     /// The static correction per receptance (in the order of `response.frf`); null
     /// unless asked.
-    pub(crate) residual: Option<Vec<f64>>,
+    pub residual: Option<Vec<f64>>,
     /// The largest off-diagonal of Phi^T C Phi relative to its diagonal, which the modal
     /// route leaves out; null without a damping matrix.
-    pub(crate) damping_coupling: Option<f64>,
+    pub damping_coupling: Option<f64>,
     /// The modal route against the direct route at check frequencies.
-    pub(crate) checks: Vec<CheckJson>,
+    pub checks: Vec<CheckJson>,
     /// Modal damping without a damping matrix: the direct route is not computed.
-    pub(crate) direct_unavailable: bool,
+    pub direct_unavailable: bool,
 }
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct CheckJson {
-    pub(crate) rad_per_s: f64,
-    pub(crate) hz: f64,
+/// An entry of `sparse.response.checks`: the two routes at one frequency.
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct CheckJson {
+    /// The check frequency in rad/s.
+    pub rad_per_s: f64,
+    /// The same in Hz.
+    pub hz: f64,
     /// Per receptance, in the order of `response.frf`.
-    pub(crate) modal: Vec<Option<response::PointJson>>,
-    pub(crate) direct: Vec<Option<response::PointJson>>,
+    pub modal: Vec<Option<response::PointJson>>,
+    /// By the direct route, per receptance in the order of `response.frf` (null where Z is
+    /// singular).
+    pub direct: Vec<Option<response::PointJson>>,
     /// With the residual flexibility: the modal sum without it; null otherwise.
-    pub(crate) modal_modes_only: Option<Vec<Option<response::PointJson>>>,
+    pub modal_modes_only: Option<Vec<Option<response::PointJson>>>,
     /// max |H_modal - H_direct| / |H_direct| at this frequency.
-    pub(crate) difference: Option<f64>,
+    pub difference: Option<f64>,
 }
 
 fn name(l: &Sparse, c: usize) -> String {
@@ -166,12 +181,40 @@ fn given(l: &Sparse) -> Vec<Block> {
     out
 }
 
+/// The keys a numeric-only model leaves null or empty: every exact form.
+const NUMERIC_ONLY: &[&str] = &[
+    "characteristic_polynomial",
+    "mass_matrix",
+    "stiffness_matrix",
+    "damping_matrix",
+    "forces",
+    "equations_of_motion",
+    "lagrange",
+    "eigenvalues.exact",
+    "eigenvalues.exact_value",
+    "natural_frequencies.exact",
+    "mode_shapes.exact",
+    "mode_shapes.exact_value",
+    "mode_shapes.unit",
+    "modal_mass_exact",
+    "modal_stiffness_exact",
+    "modal_forces",
+    "modal_equations",
+    "orthogonality_residual",
+    "self_check.orthogonality_stiffness",
+    "response.impedance",
+    "response.excitations",
+    "self_check.exact_vs_numeric",
+    "self_check.exact_modes_verified",
+    "self_check.exact_orthogonal",
+];
+
 fn frequencies(l: &Sparse, cx: &Context) -> Vec<Block> {
     let mut out = vec![Block::Heading(cx.sub(), "Natural frequencies".into())];
-    out.push(note(
+    out.push(remark(
         NoteCode::NumericOnly,
-        "characteristic_polynomial",
-        "A model given by Matrix Market files is numeric only: there are no exact matrices, no frequency equation and no closed forms; the modes are found in floating point.",
+        NUMERIC_ONLY,
+        "A model given by Matrix Market files is numeric only: there are no exact matrices, no frequency equation and no closed forms; the modes are found in floating point, and checked by their residuals and M-orthogonality.",
     ));
     let e = &l.effort;
     let method = if e.dense {
@@ -444,7 +487,7 @@ pub(crate) fn json(l: &Sparse) -> Fragments {
         },
         mode_shapes: mode_shapes::Fragment {
             mode_shapes: Some(ModeShapesJson {
-                normalisation: l.problem.options.normalise.name(),
+                normalisation: l.problem.options.normalise.name().to_string(),
                 modes: l.shapes.clone(),
                 exact: vec![None; count],
                 exact_value: vec![None; count],
@@ -515,9 +558,9 @@ pub(crate) fn sparse_json(l: &Sparse) -> SparseJson {
         stiffness_entries: l.entries[1].unwrap_or(0),
         damping_entries: l.entries[2],
         method: if l.effort.dense {
-            "dense"
+            "dense".to_string()
         } else {
-            "shift-invert block Lanczos"
+            "shift-invert block Lanczos".to_string()
         },
         shift: l.shift,
         shift_given: l.shift_given,

@@ -8,32 +8,43 @@ use crate::steps::{list, s, Context};
 use mdof_analysis::Lumped;
 use mdof_model::methods::estimates::Rayleigh;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Serialize, JsonSchema)]
-pub(crate) struct RayleighJson {
-    pub(crate) trial: Vec<String>,
+/// `rayleigh`: Rayleigh's quotient, an upper bound on omega_k^2 (k = `mode`: 1, or the first
+/// elastic mode of a free system).
+#[derive(Deserialize, Serialize, JsonSchema)]
+pub struct RayleighJson {
+    /// The trial vector u, exactly, one entry per coordinate.
+    pub trial: Vec<String>,
     /// The mode (1-based) whose omega^2 the quotient bounds: the lowest the trial is not
     /// M-orthogonal to.
-    pub(crate) mode: usize,
+    pub mode: usize,
     /// The rigid-body modes swept out of the static deflection (a free system).
-    pub(crate) rigid_swept: usize,
+    pub rigid_swept: usize,
     /// The weights move the free system rigidly only: the trial is D (1, 2, ..., n).
-    pub(crate) from_ramp: bool,
+    pub from_ramp: bool,
     /// The trial is the static deflection under the weights m_i g.
-    pub(crate) static_deflection: bool,
+    pub static_deflection: bool,
     /// u^T K u.
-    pub(crate) stiffness_form: String,
+    pub stiffness_form: String,
     /// u^T M u.
-    pub(crate) mass_form: String,
-    pub(crate) omega_squared: String,
-    pub(crate) value: Option<f64>,
-    /// omega^2 of the mode it bounds, by the determinant method.
-    pub(crate) determinant_method: Option<f64>,
-    pub(crate) relative_error: Option<f64>,
+    pub mass_form: String,
+    /// u^T K u / u^T M u: the estimate of omega_k^2 (k = `mode`), exactly (an upper bound).
+    pub omega_squared: String,
+    /// The estimate in (rad/s)^2 (a square, unlike `relative_error`, which is on omega);
+    /// null without values.
+    pub value: Option<f64>,
+    /// omega^2 of the mode it bounds, by the determinant method, in (rad/s)^2; null without
+    /// values.
+    pub determinant_method: Option<f64>,
+    /// (omega_estimate - omega_k) / omega_k, signed, on omega (not omega^2); null without
+    /// values.
+    pub relative_error: Option<f64>,
     /// Always `upper`.
-    pub(crate) bound: &'static str,
-    pub(crate) bound_holds: Option<bool>,
+    pub bound: String,
+    /// The estimate is above the determinant method's omega_1, as an upper bound must be;
+    /// null without values.
+    pub bound_holds: Option<bool>,
 }
 
 /// Where the trial comes from.
@@ -112,9 +123,11 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// Rayleigh's estimate in the JSON.
-#[derive(Serialize, JsonSchema, Default)]
-pub(crate) struct Fragment {
-    pub(crate) rayleigh: Option<RayleighJson>,
+#[derive(Deserialize, Serialize, JsonSchema, Default)]
+pub struct Fragment {
+    /// Rayleigh's quotient, an upper bound on omega_1 (`[solve] methods`); null unless
+    /// asked for.
+    pub rayleigh: Option<RayleighJson>,
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
@@ -132,7 +145,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
             value: c.estimate,
             determinant_method: c.exact,
             relative_error: c.error(),
-            bound: "upper",
+            bound: "upper".to_string(),
             bound_holds: c.bound_holds(false),
         }
     });
