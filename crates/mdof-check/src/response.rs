@@ -106,7 +106,7 @@ pub(super) fn receptances(c: &Checker, given: &Given) -> Outcome {
             };
             Output {
                 keys: vec![format!("H{}{}", h.output + 1, column), format!("H_{}_{}", names[h.output], input.name)],
-                exact: h.exact.as_ref().and_then(|x| Complex::from_ratfunc(&x.ratfunc(), j())),
+                exact: h.h.symbolic.as_ref().and_then(|x| Complex::from_ratfunc(&x.ratfunc(), j())),
                 number: None,
             }
         })
