@@ -116,11 +116,29 @@ enum Command {
         #[arg(long, default_value_t = mdof_check::batch::DEFAULT_SECONDS, value_parser = clap::value_parser!(u64).range(1..=3600))]
         time_limit: u64,
     },
-    /// Serve the problems of a folder as course pages that check a student's answers, and a JSON API (README.md, `mdof serve`).
+    /// Serve the problems of a folder, or a course's sheets, as course pages that check a student's answers, and a JSON API (README.md, `mdof serve`, Running a course).
+    #[command(args_conflicts_with_subcommands = true)]
     Serve {
+        #[command(subcommand)]
+        action: Option<ServeAction>,
         /// The folder of problem files.
         #[arg(long, default_value = "problems")]
         problems: String,
+        /// Serve a course instead: its sheets, dates and reveal policies (README.md, Running a course).
+        #[arg(long, value_name = "FILE")]
+        course: Option<String>,
+        /// The course's students (CSV: id, name, email): attempts are then stored and each student signs in by a personal link.
+        #[arg(long, value_name = "FILE", requires = "course")]
+        roster: Option<String>,
+        /// The folder of the course's records (SQLite).
+        #[arg(long, default_value = mdof_serve::DEFAULT_DATA)]
+        data: String,
+        /// Fix the clock at this time (RFC 3339), for tests: 2030-01-03T00:00:00Z.
+        #[arg(long, value_name = "TIME")]
+        now: Option<String>,
+        /// A file holding the lecturer's token (else one is made and its link printed).
+        #[arg(long, value_name = "FILE")]
+        admin_token_file: Option<String>,
         /// The address to listen on (port 0: any free port).
         #[arg(long, default_value = "127.0.0.1:8080")]
         addr: std::net::SocketAddr,
@@ -156,6 +174,56 @@ enum Command {
         #[arg(short, long)]
         output: Option<String>,
     },
+}
+
+#[derive(Subcommand)]
+enum ServeAction {
+    /// Print each student's personal link (ID, a tab, BASE/s/TOKEN); the old links stop working.
+    Links {
+        /// The course file.
+        #[arg(long)]
+        course: String,
+        /// The roster (CSV: id, name, email).
+        #[arg(long)]
+        roster: String,
+        /// The address students open, e.g. https://vibrations.example.org.
+        #[arg(long)]
+        base_url: String,
+        /// The server's data folder.
+        #[arg(long, default_value = mdof_serve::DEFAULT_DATA)]
+        data: String,
+    },
+    /// Write the gradebook of the stored attempts: one row per student.
+    Export {
+        /// The server's data folder.
+        #[arg(long, default_value = mdof_serve::DEFAULT_DATA)]
+        data: String,
+        /// The course file.
+        #[arg(long)]
+        course: String,
+        /// The gradebook to write (CSV).
+        #[arg(long)]
+        gradebook: String,
+        /// Which attempt counts.
+        #[arg(long, value_enum, default_value_t = GradePolicy::Best)]
+        policy: GradePolicy,
+    },
+    /// Write a consistent copy of the course's database, while the server runs.
+    Backup {
+        /// The server's data folder.
+        #[arg(long, default_value = mdof_serve::DEFAULT_DATA)]
+        data: String,
+        /// The copy to write (a new file).
+        file: String,
+    },
+}
+
+#[derive(Copy, Clone, ValueEnum)]
+enum GradePolicy {
+    /// The attempt with the most marks.
+    Best,
+    /// The latest attempt.
+    Last,
 }
 
 #[derive(Copy, Clone, ValueEnum)]
@@ -362,7 +430,17 @@ fn call(command: Command, console: &mut dyn Console) -> Result<Outcome, CommandE
             time_limit,
         }),
         Command::Serve {
+            action: Some(action),
+            ..
+        } => serve_action(action),
+        Command::Serve {
+            action: None,
             problems,
+            course,
+            roster,
+            data,
+            now,
+            admin_token_file,
             addr,
             show_keys,
             playground,
@@ -377,6 +455,11 @@ fn call(command: Command, console: &mut dyn Console) -> Result<Outcome, CommandE
             workers: workers.map(usize::from),
             queue: usize::from(queue),
             budget: std::time::Duration::from_secs_f64(budget_s),
+            course: course.map(PathBuf::from),
+            roster: roster.map(PathBuf::from),
+            data: data.into(),
+            now,
+            admin_token_file: admin_token_file.map(PathBuf::from),
         }),
         Command::Schema { document } => Ok(commands::schema::schema(document.into())),
         Command::BeamConvergence {
@@ -388,6 +471,41 @@ fn call(command: Command, console: &mut dyn Console) -> Result<Outcome, CommandE
             format: format.into(),
             output: output.map(PathBuf::from),
         }),
+    }
+}
+
+/// `mdof serve links | export | backup`.
+fn serve_action(action: ServeAction) -> Result<Outcome, CommandError> {
+    use std::path::Path;
+    match action {
+        ServeAction::Links {
+            course,
+            roster,
+            base_url,
+            data,
+        } => commands::serve::links(
+            Path::new(&course),
+            Path::new(&roster),
+            &base_url,
+            Path::new(&data),
+        ),
+        ServeAction::Export {
+            data,
+            course,
+            gradebook,
+            policy,
+        } => commands::serve::export(
+            Path::new(&data),
+            Path::new(&course),
+            Path::new(&gradebook),
+            match policy {
+                GradePolicy::Best => mdof_serve::records::Policy::Best,
+                GradePolicy::Last => mdof_serve::records::Policy::Last,
+            },
+        ),
+        ServeAction::Backup { data, file } => {
+            commands::serve::backup(Path::new(&data), Path::new(&file))
+        }
     }
 }
 

@@ -70,6 +70,8 @@ const LAYERS: &[(&str, &[&str], &[&str])] = &[
             "hyper",
             "hyper-util",
             "http-body-util",
+            "rusqlite",
+            "getrandom",
         ],
     ),
     (

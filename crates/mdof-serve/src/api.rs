@@ -35,6 +35,7 @@ pub(crate) fn mark(
     wall: Duration,
 ) -> Result<Report, Failure> {
     let started = Instant::now();
+    let text = super::forgiving::normalise_bytes(text);
     let source =
         Source::from_bytes(ANSWERS_NAME, text, ANSWER_FILE).map_err(|d| Failure::input(&d))?;
     let whole = source.text.lines().any(|l| l.trim() == "[answers]");

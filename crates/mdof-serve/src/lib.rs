@@ -5,15 +5,33 @@
 //! the endpoints, `pool` the bounded pool of blocking workers that does the exact work,
 //! `problems` the folder (names resolved by listing it), `api` the marking and solving,
 //! `reply` the JSON errors and headers, `pages` the HTML pages, `form` percent-coding.
+//!
+//! A course (`--course`): `course` reads the course file, `clock` its dates, `students`
+//! the roster and the links' tokens, `storage` the SQLite records, `classroom` the course
+//! while it is served (who is asking), `course_routes` its endpoints, `course_pages` its
+//! pages, `attempts` marking, storing and showing an attempt, `admin` the lecturer's pages,
+//! `records` the commands beside the server (`links`, `export`, `backup`), `forgiving`
+//! the typing of phones (curly quotes, the minus sign, non-breaking spaces).
 
+mod admin;
 mod api;
+mod attempts;
+mod classroom;
+pub mod clock;
+pub mod course;
+mod course_pages;
+mod course_routes;
+mod forgiving;
 mod form;
 mod pages;
 mod pool;
 mod problems;
+pub mod records;
 mod reply;
 mod routes;
 mod server;
+pub mod storage;
+pub mod students;
 
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -43,7 +61,32 @@ pub struct Options {
     pub queue: usize,
     /// The wall-clock budget of a request's work.
     pub budget: Duration,
+    /// The course served instead of the folder (`--course`), if any.
+    pub course: Option<CourseOptions>,
+    /// The number of workers for the playground's solves (apart from the checks').
+    pub solve_workers: usize,
 }
+
+/// A course served (`--course`): the course, the roster, where the records are kept, the
+/// clock and the lecturer's token.
+#[derive(Clone, Debug)]
+pub struct CourseOptions {
+    /// The course file as read.
+    pub course: course::Course,
+    /// The course file's folder (the problems' paths are resolved against it).
+    pub folder: PathBuf,
+    /// The students, when there is a roster (then attempts are stored).
+    pub roster: Option<Vec<storage::Student>>,
+    /// The data folder (`--data`).
+    pub data: PathBuf,
+    /// The clock (`--now` fixes it).
+    pub clock: clock::Clock,
+    /// The lecturer's token (`--admin-token-file`); None: one is made and printed.
+    pub admin_token: Option<String>,
+}
+
+/// The default data folder.
+pub const DEFAULT_DATA: &str = "mdof-data";
 
 /// The number of workers by default: one per core.
 pub fn default_workers() -> usize {

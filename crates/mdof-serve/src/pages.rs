@@ -16,10 +16,10 @@ use mdof_report::steps::Context;
 use std::time::Duration;
 
 /// Significant figures of the numbers on the pages, as in the keys.
-const DIGITS: usize = 4;
+pub(crate) const DIGITS: usize = 4;
 
 /// The pages' own style, after the keys'.
-const PAGE_STYLE: &str = r#"nav { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.92em; margin-bottom: 1em; }
+pub(crate) const PAGE_STYLE: &str = r#"nav { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.92em; margin-bottom: 1em; }
 ul.problems { list-style: none; padding: 0; }
 ul.problems > li { margin: 0 0 1.2em; }
 ul.problems > li > a { font-weight: 600; }
@@ -44,12 +44,12 @@ fn page(title: &str, body: &str) -> String {
     )
 }
 
-fn html() -> Html {
+pub(crate) fn html() -> Html {
     Html { digits: DIGITS }
 }
 
 /// A problem's address: `/problems/NAME`, the name percent-encoded.
-fn address(name: &str) -> String {
+pub(crate) fn address(name: &str) -> String {
     format!("/problems/{}", form::encode(name))
 }
 
@@ -88,7 +88,7 @@ pub(crate) fn index(library: &Library) -> Result<String, Failure> {
 
 /// The parts a student is asked for (`mdof_input::marking::asked`, the list `mdof check`
 /// marks out of): what to find, the key to write it under, an example and the marks.
-fn asked(a: &Analysis) -> Block {
+pub(crate) fn asked(a: &Analysis) -> Block {
     let parts = mdof_input::marking::asked(a.problem());
     Block::Table(Table {
         header: vec![
@@ -111,7 +111,7 @@ fn asked(a: &Analysis) -> Block {
     })
 }
 
-const ANSWERS_HINT: &str = "One line per answer, as in the [answers] table of an answer file (the header line may be left out): expressions in quotes, matrices by rows, e.g. mass_matrix = [[\"2*m\", 0], [0, \"m\"]] or natural_frequencies = [\"sqrt(k/m)\", \"1.2 Hz\"].";
+pub(crate) const ANSWERS_HINT: &str = "One line per answer, as in the [answers] table of an answer file (the header line may be left out): expressions in quotes, matrices by rows, e.g. mass_matrix = [[\"2*m\", 0], [0, \"m\"]] or natural_frequencies = [\"sqrt(k/m)\", \"1.2 Hz\"].";
 
 /// `GET` and `POST /problems/NAME`: the question, the form, and after a submission the
 /// feedback (or what is wrong with the text), the text kept in the form. The status.
@@ -130,10 +130,10 @@ pub(crate) fn question(
     body.push_str(&html().blocks(&[asked(&analysis)]));
     let text = posted
         .as_deref()
-        .map(|b| form::field(b, "answers").unwrap_or_default())
+        .map(|b| super::forgiving::normalise(&form::field(b, "answers").unwrap_or_default()))
         .unwrap_or_default();
     body.push_str(&format!(
-        "<form id=\"answer\" method=\"post\" action=\"{}\">\n<label for=\"answers\">Answers</label>\n<textarea id=\"answers\" name=\"answers\" rows=\"14\" spellcheck=\"false\" autocapitalize=\"off\">{}</textarea>\n<p class=\"hint\">{}</p>\n<button type=\"submit\">Check</button>\n</form>\n",
+        "<form id=\"answer\" method=\"post\" action=\"{}\">\n<label for=\"answers\">Answers</label>\n<textarea id=\"answers\" name=\"answers\" rows=\"14\" spellcheck=\"false\" autocapitalize=\"off\" autocorrect=\"off\" autocomplete=\"off\">{}</textarea>\n<p class=\"hint\">{}</p>\n<button type=\"submit\">Check</button>\n</form>\n",
         escape(&address(name)),
         escape(&text),
         escape(ANSWERS_HINT)
@@ -158,7 +158,7 @@ pub(crate) fn question(
 }
 
 /// What is wrong with a posted text, at its line and column.
-fn problem_with(f: &Failure, what: &str) -> String {
+pub(crate) fn problem_with(f: &Failure, what: &str) -> String {
     let at = match (f.line, f.column) {
         (Some(l), Some(c)) => format!(" (line {l}, column {c})"),
         _ => String::new(),

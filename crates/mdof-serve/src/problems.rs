@@ -19,6 +19,8 @@ pub(crate) struct Library {
     dir: PathBuf,
     /// The folder itself, resolved, to tell whether a file it names is inside it.
     real: PathBuf,
+    /// A course's problems, by name (the file stem), instead of the folder's listing.
+    fixed: Option<Vec<(String, PathBuf)>>,
     kept: Mutex<HashMap<String, Arc<Loaded>>>,
 }
 
@@ -71,8 +73,17 @@ impl Library {
         Ok(Library {
             dir: dir.to_path_buf(),
             real,
+            fixed: None,
             kept: Mutex::new(HashMap::new()),
         })
+    }
+
+    /// The library of a course's problems (`dir` the course file's folder): the names
+    /// are the course's, each problem's Matrix Market files must be in its own folder.
+    pub(crate) fn of(dir: &Path, problems: Vec<(String, PathBuf)>) -> Result<Library, String> {
+        let mut library = Library::open(dir)?;
+        library.fixed = Some(problems);
+        Ok(library)
     }
 
     /// The folder as given.
@@ -83,6 +94,9 @@ impl Library {
     /// The names of the problems (the stems of the folder's regular `.toml` files; links
     /// are not followed), sorted, with their paths as the listing gave them.
     pub(crate) fn list(&self) -> std::io::Result<Vec<(String, PathBuf)>> {
+        if let Some(fixed) = &self.fixed {
+            return Ok(fixed.clone());
+        }
         let mut out = Vec::new();
         for entry in std::fs::read_dir(&self.dir)? {
             let Ok(entry) = entry else { continue };
@@ -137,7 +151,7 @@ impl Library {
         drop(kept);
         let text = source.text.clone();
         let problem = self
-            .files_inside(&source)
+            .files_inside(&source, &path)
             .and_then(|()| Problem::parse(source));
         let loaded = Arc::new(Loaded {
             name: name.to_string(),
@@ -152,10 +166,17 @@ impl Library {
 
     /// Refuse a problem whose `[matrices]` names a file outside the folder (before the
     /// problem is parsed, which reads them).
-    fn files_inside(&self, source: &Source) -> Result<(), Diagnostic> {
+    fn files_inside(&self, source: &Source, path: &Path) -> Result<(), Diagnostic> {
+        let folder = match &self.fixed {
+            Some(_) => path
+                .parent()
+                .and_then(|p| std::fs::canonicalize(p).ok())
+                .unwrap_or_else(|| self.real.clone()),
+            None => self.real.clone(),
+        };
         for (file, span) in matrix_files(source) {
-            let inside = std::fs::canonicalize(self.real.join(&file))
-                .is_ok_and(|real| real.starts_with(&self.real));
+            let inside = std::fs::canonicalize(folder.join(&file))
+                .is_ok_and(|real| real.starts_with(&folder));
             if !inside {
                 return Err(Diagnostic::new(format!(
                     "the matrix file `{}` is not in the problems folder",

@@ -23,6 +23,13 @@ const BODY_TIMEOUT: Duration = Duration::from_secs(30);
 
 /// The reply to a request: JSON under `/api/` and for `/healthz`, HTML pages elsewhere.
 pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Response<Body> {
+    let req = match &state.course {
+        Some(room) => match super::course_routes::route(state, room, req).await {
+            Ok(response) => return response,
+            Err(req) => req,
+        },
+        None => req,
+    };
     let path = req.uri().path().to_string();
     let segments: Vec<&str> = path.split('/').skip(1).collect();
     let o = &state.options;
@@ -72,7 +79,7 @@ pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Respons
                 let posted = if post { Some(body(req).await) } else { None };
                 match posted.transpose() {
                     Err(f) => Err(f),
-                    Ok(posted) => work(state, move |st| {
+                    Ok(posted) => work_on(state, true, move |st| {
                         Ok(pages::playground(posted, st.options.budget))
                     })
                     .await
@@ -146,7 +153,7 @@ fn not_found(segments: &[&str]) -> Failure {
 }
 
 /// The request body, at most [`MAX_BODY_BYTES`] (413 beyond).
-async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
+pub(crate) async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
     let too_large = || {
         Failure::new(
             413,
@@ -180,17 +187,27 @@ async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
 
 /// Run `f` on a worker: 503 when the queue is full or the wait too long, 422 when the work
 /// outlasts the budget (twice the wall-clock budget, for work the budgets do not see).
-async fn work<T: Send + 'static>(
+pub(crate) async fn work<T: Send + 'static>(
     state: &Arc<State>,
     f: impl FnOnce(&State) -> Result<T, Failure> + Send + 'static,
 ) -> Result<T, Failure> {
+    work_on(state, false, f).await
+}
+
+/// Run `f` on the solves' workers (`solve`) or the checks'.
+pub(crate) async fn work_on<T: Send + 'static>(
+    state: &Arc<State>,
+    solve: bool,
+    f: impl FnOnce(&State) -> Result<T, Failure> + Send + 'static,
+) -> Result<T, Failure> {
+    let pool = if solve { &state.solves } else { &state.pool };
     let st = Arc::clone(state);
     let busy = || {
         Failure::new(
             503,
             format!(
                 "the server is busy: its {} workers are at work and {} requests wait",
-                state.pool.workers, state.pool.capacity
+                pool.workers, pool.capacity
             ),
         )
         .help(format!(
@@ -198,7 +215,7 @@ async fn work<T: Send + 'static>(
             super::reply::RETRY_AFTER_SECONDS
         ))
     };
-    let ticket = state.pool.submit(move || f(&st)).map_err(|_| busy())?;
+    let ticket = pool.submit(move || f(&st)).map_err(|_| busy())?;
     match timeout(QUEUE_WAIT, ticket.started).await {
         Ok(Ok(())) => {}
         Err(_) => return Err(busy()),
@@ -235,7 +252,7 @@ async fn api_check(state: &Arc<State>, req: Request<Incoming>) -> Result<Respons
 
 async fn api_solve(state: &Arc<State>, req: Request<Incoming>) -> Result<Response<Body>, Failure> {
     let text = body(req).await?;
-    let json = work(state, move |st| {
+    let json = work_on(state, true, move |st| {
         api::solve(text, st.options.budget).map(|a| api::solution_json(&a))
     })
     .await?;

@@ -24,6 +24,11 @@ pub(crate) struct State {
     pub(crate) options: Options,
     pub(crate) library: Library,
     pub(crate) pool: Pool,
+    /// The playground's solves, apart from the checks (`pool`), so that a check never
+    /// waits behind a solve.
+    pub(crate) solves: Pool,
+    /// The course served, if any (`--course`).
+    pub(crate) course: Option<Arc<super::classroom::Classroom>>,
 }
 
 /// The most connections open at once; more wait in the listen backlog.
@@ -37,8 +42,10 @@ const MAX_HEAD_BYTES: usize = 64 << 10;
 const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 
 pub(crate) fn run(options: Options) -> Result<(), String> {
-    let library = Library::open(&options.problems)?;
+    let (library, course, admin) = super::course_routes::open(&options)?;
     let pool = Pool::new(options.workers, options.queue)
+        .map_err(|e| format!("cannot start the workers: {}", describe_io(&e)))?;
+    let solves = Pool::new(options.solve_workers.max(1), options.queue)
         .map_err(|e| format!("cannot start the workers: {}", describe_io(&e)))?;
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -48,11 +55,13 @@ pub(crate) fn run(options: Options) -> Result<(), String> {
         options,
         library,
         pool,
+        solves,
+        course,
     });
-    runtime.block_on(serve(state))
+    runtime.block_on(serve(state, admin))
 }
 
-async fn serve(state: Arc<State>) -> Result<(), String> {
+async fn serve(state: Arc<State>, admin: Option<String>) -> Result<(), String> {
     let addr = state.options.addr;
     // the signals first: a SIGTERM right after the address is printed must stop the server
     let mut stop = std::pin::pin!(shutdown_signal()?);
@@ -70,6 +79,7 @@ async fn serve(state: Arc<State>) -> Result<(), String> {
         state.pool.workers,
         if state.pool.workers == 1 { "" } else { "s" },
     ));
+    super::course_routes::announce(&state, local, admin.as_deref(), log);
     if !local.ip().is_loopback() {
         log(&format!("mdof serve: warning: {} is reachable from other machines and the server has no TLS: put a reverse proxy with TLS in front of it (README.md)", local.ip()));
     }
