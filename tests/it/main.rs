@@ -34,6 +34,7 @@ mod never_panic;
 mod response;
 mod schema;
 mod serve;
+mod serve_course;
 mod variants;
 
 /// Every Rust file under `tests/` is part of this binary: `tests/it/NAME.rs` (or
