@@ -45,9 +45,26 @@ table { display: block; max-width: 100%; overflow-x: auto; }
   #feedback thead { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); }
   #feedback tr { border: 1px solid var(--rule); border-radius: 6px; margin: 0 0 0.6em; padding: 0.3em 0.6em; }
   #feedback td { border: none; padding: 0.15em 0; }
-  svg text { font-size: 13px; }
 }
 "#;
+
+/// At phone width a figure keeps its drawn width (its text 12 px) and scrolls in its box.
+const FIGURE_STYLE: &str =
+    "@media (max-width: 600px) { figure svg { max-width: none; width: 560px; height: auto; } }\n";
+
+/// The boxes that may scroll sideways (displays, tables, figures) made reachable by the
+/// keyboard, as a scrolling region must be.
+fn scrollable(html: String) -> String {
+    html.replace(
+        "<div class=\"display\">",
+        "<div class=\"display\" tabindex=\"0\">",
+    )
+    .replace(
+        "<div class=\"table\">",
+        "<div class=\"table\" tabindex=\"0\">",
+    )
+    .replace("<figure>", "<figure tabindex=\"0\">")
+}
 
 /// A course page: the head, the trail back (the course, then `trail`), the body.
 pub(crate) fn shell(
@@ -65,7 +82,7 @@ pub(crate) fn shell(
         ));
     }
     format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n<title>{} — {}</title>\n<style>\n{STYLE}{PAGE_STYLE}{COURSE_STYLE}</style>\n</head>\n<body>\n<main>\n<nav class=\"trail\" aria-label=\"Back to\">{nav}</nav>\n{body}</main>\n</body>\n</html>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n<title>{} — {}</title>\n<style>\n{STYLE}{PAGE_STYLE}{COURSE_STYLE}{FIGURE_STYLE}</style>\n</head>\n<body>\n<main>\n<nav class=\"trail\" aria-label=\"Back to\">{nav}</nav>\n{body}</main>\n</body>\n</html>\n",
         escape(title),
         escape(&room.course.title)
     )
@@ -357,7 +374,12 @@ pub(crate) fn attempt(
 /// The key page of a course: the worked solution with a way back.
 pub(crate) fn key(room: &Classroom, key: String) -> String {
     let back = format!("<body>\n<nav aria-label=\"Back to\" style=\"font-family: system-ui, sans-serif; margin: 1em\"><a href=\"/\">{}</a></nav>\n", escape(&room.course.title));
-    key.replacen("<body>\n", &back, 1)
+    let key = key.replacen("<body>\n", &back, 1).replacen(
+        "</style>",
+        &format!("{FIGURE_STYLE}</style>"),
+        1,
+    );
+    scrollable(key)
 }
 
 /// The page of a request without a valid link to a course with a roster (403).

@@ -1,7 +1,8 @@
 //! Formulas as presentation MathML (MathML Core, drawn by browsers without a script): one
 //! function per construct of `report::math`, the structure `tex` gives them in LaTeX;
 //! displays set the rows `Tex::layout` breaks them into. Every `<math>` carries the LaTeX
-//! of `tex` in an `<annotation encoding="application/x-tex">`, for copying.
+//! of `tex` in an `<annotation encoding="application/x-tex">`, for copying, and its spoken
+//! form (`speech`) in `alttext`.
 
 use super::tex::{bound_exponent, term_sign, Cell, Row, Tex};
 use crate::block::Line;
@@ -346,11 +347,13 @@ impl MathMl {
         (lhs, format!("<mrow>{}</mrow>", right.concat()))
     }
 
-    /// A `<math>` element around `body`, with the LaTeX for copying.
+    /// A `<math>` element around `body`, with its spoken form (`alttext`, for screen
+    /// readers) and the LaTeX for copying.
     fn wrap(body: &str, tex: &str, block: bool) -> String {
         let display = if block { r#" display="block""# } else { "" };
         format!(
-            r#"<math{display}><semantics>{body}<annotation encoding="application/x-tex">{}</annotation></semantics></math>"#,
+            r#"<math{display} alttext="{}"><semantics>{body}<annotation encoding="application/x-tex">{}</annotation></semantics></math>"#,
+            escape(&super::speech::spoken(tex)),
             escape(tex.trim())
         )
     }

@@ -5,5 +5,6 @@ pub mod html;
 pub mod latex;
 pub mod markdown;
 pub mod mathml;
+pub mod speech;
 pub mod tex;
 pub mod text;
