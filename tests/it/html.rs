@@ -219,7 +219,12 @@ fn annotations(page: &str) -> Vec<(bool, String)> {
     let mut rest = page;
     while let Some(k) = rest.find("<math") {
         rest = &rest[k..];
-        let block = rest.starts_with("<math display=\"block\">");
+        let block = rest.starts_with("<math display=\"block\"");
+        let head = &rest[..rest.find('>').unwrap()];
+        assert!(
+            head.contains(" alttext=\""),
+            "every <math> has its spoken form: {head}"
+        );
         let open = "<annotation encoding=\"application/x-tex\">";
         let a = rest.find(open).expect("every <math> has an annotation") + open.len();
         let end = rest[a..].find("</annotation>").unwrap() + a;
@@ -542,7 +547,7 @@ fn a_display_of_several_lines_is_an_aligned_table_with_its_latex() {
     let out = MathMl { digits: 4 }.display(&lines);
     assert_eq!(
         out,
-        "<math display=\"block\"><semantics><mtable class=\"align\" columnalign=\"right left\">\
+        "<math display=\"block\" alttext=\"a equals 1; b equals one half\"><semantics><mtable class=\"align\" columnalign=\"right left\">\
          <mtr><mtd><mi>a</mi></mtd><mtd><mrow><mo>=</mo><mn>1</mn></mrow></mtd></mtr>\
          <mtr><mtd><mi>b</mi></mtd><mtd><mrow><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac></mrow></mtd></mtr></mtable>\
          <annotation encoding=\"application/x-tex\">\\begin{aligned}\na &amp;= 1 \\\\\nb &amp;= \\frac{1}{2}\n\\end{aligned}</annotation></semantics></math>"

@@ -8,7 +8,11 @@
 /// A formula's LaTeX in words.
 pub fn spoken(tex: &str) -> String {
     let tokens = tokenize(tex);
-    let mut p = Parser { tokens, at: 0 };
+    let mut p = Parser {
+        tokens,
+        at: 0,
+        matrix: 0,
+    };
     let words = p.sequence(None);
     tidy(&words.join(" "))
 }
@@ -113,6 +117,19 @@ enum Kind {
 struct Parser {
     tokens: Vec<Token>,
     at: usize,
+    /// How many matrices the parser is in (there `&` is said as a comma).
+    matrix: usize,
+}
+
+/// A group's words in parentheses when it is a sum (so that a product of sums is heard as
+/// one), as they are otherwise.
+fn grouped(inner: &[String]) -> String {
+    let words = inner.join(" ");
+    if inner.iter().any(|w| w == "plus" || w == "minus") && inner.len() > 2 {
+        format!("({words})")
+    } else {
+        words
+    }
 }
 
 fn ordinal(d: u32, plural: bool) -> Option<String> {
@@ -280,10 +297,14 @@ impl Parser {
                 Token::Char(c) => out.push(c),
                 Token::Number(n) => out.push_str(&n),
                 Token::Command(c) => out.push_str(&c),
+                Token::Sup => out.push('^'),
                 _ => out.push(' '),
             }
         }
-        out.replace('/', " per ")
+        out.replace("^2", " squared")
+            .replace("^3", " cubed")
+            .replace('^', " to the power ")
+            .replace('/', " per ")
     }
 
     /// One atom with its subscript, accents and superscript, said in that order.
@@ -301,7 +322,7 @@ impl Parser {
                 None => match c {
                     '(' | '[' => {
                         let inner = self.until(None, Some(if c == '(' { ')' } else { ']' }));
-                        (inner.join(" "), String::new(), Kind::Group)
+                        (grouped(&inner), String::new(), Kind::Group)
                     }
                     ')' | ']' | '|' | '{' | '}' => return (String::new(), Kind::Operator),
                     '\'' => ("prime".into(), String::new(), Kind::Plain),
@@ -316,7 +337,8 @@ impl Parser {
                 (inner.join(" "), String::new(), Kind::Plain)
             }
             Token::Close | Token::Sup | Token::Sub => return (String::new(), Kind::Operator),
-            Token::Amp => return (",".into(), Kind::Operator),
+            Token::Amp if self.matrix > 0 => return (",".into(), Kind::Operator),
+            Token::Amp => return (String::new(), Kind::Operator),
             Token::Newline => return (";".into(), Kind::Operator),
             Token::Command(c) => match self.command(&c) {
                 Some(r) => r,
@@ -403,13 +425,16 @@ impl Parser {
                         "the absolute value of {} end absolute value",
                         inner.join(" ")
                     ),
-                    _ => inner.join(" "),
+                    _ => grouped(&inner),
                 };
                 Some((said, String::new(), Kind::Group))
             }
             "begin" => {
                 let env = self.text_argument();
+                let matrix = env.ends_with("matrix");
+                self.matrix += usize::from(matrix);
                 let inner = self.sequence(Some("end"));
+                self.matrix -= usize::from(matrix);
                 if matches!(self.peek(), Some(Token::Command(e)) if e == "end") {
                     self.at += 1;
                     self.text_argument();
