@@ -789,3 +789,54 @@ fn concurrent_submissions_are_each_stored_once_and_the_gradebook_equals_mdof_che
         .log()
         .contains("attempts stored in data/course.sqlite3"));
 }
+
+#[test]
+fn phone_punctuation_is_read_and_a_number_in_the_pages_unit_gets_a_hint() {
+    let dir = course_dir("typing", "title = \"Typing\"\n[[sheets]]\ntitle = \"Sheet 1\"\nproblems = [\"PROBLEMS/three-sledges.toml\", \"PROBLEMS/quarter-car.toml\"]\n");
+    let server = Server::start(&dir, &[]);
+    // smart quotes, the minus sign and a non-breaking space, as a phone keyboard types them
+    let typed = "mass_matrix = [[\u{201C}2*M\u{201D}, 0, 0], [0, \u{201C}M\u{201D}, 0], [0, 0, \u{201C}2*M\u{201D}]]\nstiffness_matrix = [[\u{201C}k\u{201D}, \u{201C}\u{2212}k\u{201D}, 0], [\u{201C}\u{2212}k\u{201D}, \u{201C}2*k\u{201D}, \u{201C}\u{2212}k\u{201D}],\u{00A0}[0, \u{201C}\u{2212}k\u{201D}, \u{201C}k\u{201D}]]\n";
+    let page = server.post_form("/problems/three-sledges", &[], typed);
+    assert_eq!(page.status, 200, "{}", page.body);
+    assert!(
+        page.body
+            .contains("data-part=\"mass_matrix\" data-verdict=\"correct\""),
+        "{}",
+        page.body
+    );
+    assert!(page
+        .body
+        .contains("data-part=\"stiffness_matrix\" data-verdict=\"correct\""));
+    let api = request(
+        server.addr,
+        "POST",
+        "/api/check",
+        &[],
+        format!("problem = \u{201C}three-sledges\u{201D}\n[answers]\n{typed}").as_bytes(),
+    );
+    assert_eq!(api.status, 200, "{}", api.body);
+    assert_eq!(api.json()["parts"][0]["verdict"], "correct");
+    // 176 for 176 kN/m: the hint names the unit, not the expected value
+    let kn = server.post_form(
+        "/problems/quarter-car",
+        &[],
+        "stiffness_matrix = [[176, -16], [-16, 16]]",
+    );
+    assert_eq!(kn.status, 200);
+    let hint = kn
+        .body
+        .split("id=\"units-hint\">")
+        .nth(1)
+        .expect("a units hint")
+        .split("</p>")
+        .next()
+        .unwrap();
+    assert!(hint.contains("`176`") && hint.contains("kN/m"), "{hint}");
+    assert!(!hint.contains("176000"), "{hint}");
+    let si = server.post_form(
+        "/problems/quarter-car",
+        &[],
+        "stiffness_matrix = [[176000, -16000], [-16000, 16000]]",
+    );
+    assert!(!si.body.contains("units-hint"), "no hint for SI values");
+}

@@ -167,7 +167,8 @@ pub(crate) fn post_page(
         Some((s, _)) => store(room, &s.id, name, &text, report, sheet, late).map(Posted::Stored),
         None => {
             let reveal = reveal_for(room, viewer, sheet);
-            let above = course_pages::feedback(&report, reveal, "Feedback");
+            let text = library.load(name)?.text.clone();
+            let above = course_pages::feedback(&report, reveal, "Feedback", &text);
             Ok(Posted::Page(
                 200,
                 course_pages::question(room, library, &q, &above, wall)?,
@@ -273,14 +274,20 @@ pub(crate) fn attempt_page(
         .iter()
         .filter(|b| b.problem == a.problem && b.id <= a.id)
         .count();
-    let title = library
-        .load(&a.problem)?
+    let loaded = library.load(&a.problem)?;
+    let title = loaded
         .problem
         .as_ref()
         .map_or_else(|_| a.problem.clone(), |p| p.title.clone());
     let lecturer = *viewer == Viewer::Lecturer;
     Ok(course_pages::attempt(
-        room, &a, &title, &report, number, lecturer,
+        room,
+        &a,
+        &title,
+        &report,
+        number,
+        lecturer,
+        &loaded.text,
     ))
 }
 

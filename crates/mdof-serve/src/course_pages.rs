@@ -300,7 +300,12 @@ pub(crate) fn question(
 
 /// The feedback of a report under a policy, its heading focused on load, a `role=status`
 /// summary of the total and every part's verdict first.
-pub(crate) fn feedback(report: &Report, reveal: Reveal, heading: &str) -> String {
+pub(crate) fn feedback(
+    report: &Report,
+    reveal: Reveal,
+    heading: &str,
+    problem_text: &str,
+) -> String {
     let shown = report.under(reveal);
     let right = shown
         .parts
@@ -323,8 +328,15 @@ pub(crate) fn feedback(report: &Report, reveal: Reveal, heading: &str) -> String
             marks(p.max)
         ));
     }
+    summary.push_str("</ul>\n");
+    if let Some(hint) = super::hints::units(report, problem_text) {
+        summary.push_str(&format!(
+            "<p class=\"units\" id=\"units-hint\">{}</p>\n",
+            escape(&hint)
+        ));
+    }
     summary.push_str(&format!(
-        "</ul>\n<p class=\"hint\">The feedback shows {} (policy <code>{}</code>).</p>\n",
+        "<p class=\"hint\">The feedback shows {} (policy <code>{}</code>).</p>\n",
         reveal_words(shown.reveal),
         shown.reveal.name()
     ));
@@ -341,6 +353,7 @@ pub(crate) fn attempt(
     report: &Report,
     number: usize,
     lecturer: bool,
+    problem_text: &str,
 ) -> String {
     let now = room.now();
     let (reveal, sheet) = match room.course.sheet_of(&a.problem) {
@@ -349,7 +362,12 @@ pub(crate) fn attempt(
     };
     let reveal = if lecturer { Reveal::Answers } else { reveal };
     let when = super::clock::Time(a.time).shown();
-    let mut body = feedback(report, reveal, &format!("Feedback on attempt {number}"));
+    let mut body = feedback(
+        report,
+        reveal,
+        &format!("Feedback on attempt {number}"),
+        problem_text,
+    );
     body.insert_str(
         0,
         &format!(

@@ -23,6 +23,7 @@ mod course_pages;
 mod course_routes;
 mod forgiving;
 mod form;
+mod hints;
 mod pages;
 mod pool;
 mod problems;
