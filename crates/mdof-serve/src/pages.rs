@@ -54,11 +54,14 @@ pub(crate) fn address(name: &str) -> String {
 }
 
 /// `GET /`: every problem of the folder, with its title and description, linked.
-pub(crate) fn index(library: &Library) -> Result<String, Failure> {
+pub(crate) fn index(library: &Library, show_keys: bool, playground: bool) -> Result<String, Failure> {
     let listed = library
         .list()
         .map_err(|_| Failure::internal("the problems folder cannot be read"))?;
     let mut body = String::from("<h1>Problems</h1>\n");
+    if playground {
+        body.push_str("<p><a href=\"/playground\">The playground</a>: solve any problem file.</p>\n");
+    }
     if listed.is_empty() {
         body.push_str("<p>There are no problems in this folder.</p>\n");
     }
@@ -77,6 +80,12 @@ pub(crate) fn index(library: &Library) -> Result<String, Failure> {
             escape(&address(name)),
             escape(&title)
         ));
+        if show_keys {
+            body.push_str(&format!(
+                "<span class=\"hint\"> · <a href=\"{}/key\">answer key</a></span>\n",
+                escape(&address(name))
+            ));
+        }
         if let Some(d) = description {
             body.push_str(&html().blocks(&mdof_report::markup::blocks(&d)));
         }
@@ -166,11 +175,22 @@ pub(crate) fn problem_with(f: &Failure, what: &str) -> String {
     let help = f
         .help
         .as_deref()
-        .map_or(String::new(), |h| format!("<br/>{}", escape(h)));
+        .map(in_page_terms)
+        .map_or(String::new(), |h| format!("<br/>{}", escape(&h)));
     format!(
         "<p class=\"error\" id=\"error\"><strong>There is a problem with {what}{at}:</strong> {}{help}</p>\n",
         escape(&f.error)
     )
+}
+
+/// A help line as a student on the page needs it: the syntax itself instead of a pointer
+/// to the README, which a student does not have.
+fn in_page_terms(help: &str) -> String {
+    if help.contains("README.md") {
+        "write one answer a line: its key (from the table of parts above), =, then the value; expressions in double quotes, matrices by rows, e.g. mass_matrix = [[\"2*m\", 0], [0, \"m\"]]".into()
+    } else {
+        help.to_string()
+    }
 }
 
 /// `GET /problems/NAME/key`: the answer key, as `mdof solve --format html` writes it.
