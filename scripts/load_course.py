@@ -103,6 +103,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--binary", default=str(ROOT / "target/release/mdof"))
     args = ap.parse_args()
+    args.binary = str(pathlib.Path(args.binary).resolve())
     folder = pathlib.Path(tempfile.mkdtemp(prefix="mdof-load-course-"))
     problems = ROOT / "problems"
     (folder / "course.toml").write_text(
@@ -145,6 +146,7 @@ def main():
                 time.sleep(0.05)  # refused by the restart, or busy: again
 
     solve_times = []
+    solve_statuses = {}
 
     def solver():
         box = [None, None]
@@ -155,6 +157,7 @@ def main():
             pause.wait()
             status, secs = post(box, server, "/api/solve", heavy[n % len(heavy)])
             n += 1
+            solve_statuses[status] = solve_statuses.get(status, 0) + 1
             if status == 200:
                 solve_times.append(secs)
 
@@ -199,6 +202,8 @@ def main():
     print(f"| students | attempts | clients | answered | rows | retried | elapsed s | check p50 ms | check p99 ms | solves during |")
     print(f"|---|---|---|---|---|---|---|---|---|---|")
     print(f"| {STUDENTS} | {ATTEMPTS} | {CLIENTS} | {answered[0]} | {rows} | {refused[0]} | {elapsed:.1f} | {p50:.1f} | {p99:.1f} | {len(solve_times)} |")
+    print(f"Solves during the checks: {solve_statuses}"
+          + (f", p50 {statistics.median(solve_times) * 1000:.0f} ms" if solve_times else ""))
     ok = rows == answered[0] == STUDENTS * ATTEMPTS and p99 < 100
     shutil.rmtree(folder, ignore_errors=True)
     if not ok:

@@ -218,18 +218,17 @@ async fn api_check(
     Ok(reply)
 }
 
+/// What a server serves: the library, the course (if any) and the admin token when one
+/// was made here (to be printed).
+pub(crate) type Served = (
+    super::problems::Library,
+    Option<Arc<Classroom>>,
+    Option<String>,
+);
+
 /// The library served and the course, if any: a course's problems by name, else the
 /// folder's; with the admin token when one was made (to be printed).
-pub(crate) fn open(
-    o: &super::Options,
-) -> Result<
-    (
-        super::problems::Library,
-        Option<Arc<Classroom>>,
-        Option<String>,
-    ),
-    String,
-> {
+pub(crate) fn open(o: &super::Options) -> Result<Served, String> {
     use super::problems::Library;
     match &o.course {
         None => Ok((Library::open(&o.problems)?, None, None)),

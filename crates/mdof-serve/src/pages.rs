@@ -54,13 +54,19 @@ pub(crate) fn address(name: &str) -> String {
 }
 
 /// `GET /`: every problem of the folder, with its title and description, linked.
-pub(crate) fn index(library: &Library, show_keys: bool, playground: bool) -> Result<String, Failure> {
+pub(crate) fn index(
+    library: &Library,
+    show_keys: bool,
+    playground: bool,
+) -> Result<String, Failure> {
     let listed = library
         .list()
         .map_err(|_| Failure::internal("the problems folder cannot be read"))?;
     let mut body = String::from("<h1>Problems</h1>\n");
     if playground {
-        body.push_str("<p><a href=\"/playground\">The playground</a>: solve any problem file.</p>\n");
+        body.push_str(
+            "<p><a href=\"/playground\">The playground</a>: solve any problem file.</p>\n",
+        );
     }
     if listed.is_empty() {
         body.push_str("<p>There are no problems in this folder.</p>\n");

@@ -46,9 +46,11 @@ pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Respons
             Err(f) => Err(f),
         },
         [""] => match only(&method, &Method::GET) {
-            Ok(()) => work(state, |st| pages::index(&st.library, st.options.show_keys, st.options.playground))
-                .await
-                .map(|page| respond(200, HTML, page)),
+            Ok(()) => work(state, |st| {
+                pages::index(&st.library, st.options.show_keys, st.options.playground)
+            })
+            .await
+            .map(|page| respond(200, HTML, page)),
             Err(f) => Err(f),
         },
         ["problems", raw] => match (get_or_post(&method), name(raw)) {
