@@ -41,16 +41,75 @@ main { overflow-wrap: anywhere; }
 table { display: block; max-width: 100%; overflow-x: auto; }
 @media (max-width: 600px) {
   main { padding: 0.8em; }
-  #feedback table, #feedback thead, #feedback tbody, #feedback tr, #feedback th, #feedback td { display: block; width: 100%; }
-  #feedback thead { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); }
-  #feedback tr { border: 1px solid var(--rule); border-radius: 6px; margin: 0 0 0.6em; padding: 0.3em 0.6em; }
-  #feedback td { border: none; padding: 0.15em 0; }
+  table.stack, table.stack thead, table.stack tbody, table.stack tr, table.stack th, table.stack td { display: block; width: 100%; }
+  table.stack thead { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); }
+  table.stack tr { border: 1px solid var(--rule); border-radius: 6px; margin: 0 0 0.6em; padding: 0.3em 0.6em; }
+  table.stack td { border: none; padding: 0.15em 0; text-align: left; }
+  table.stack td[data-label]::before { content: attr(data-label) ": "; font-weight: 600; color: var(--muted); }
 }
 "#;
 
 /// At phone width a figure keeps its drawn width (its text 12 px) and scrolls in its box.
 const FIGURE_STYLE: &str =
     "@media (max-width: 600px) { figure svg { max-width: none; width: 560px; height: auto; } }\n";
+
+/// Every table made one that stacks into cards on a phone: each cell labelled with its
+/// column's heading (`data-label`, shown before it when the header row is hidden).
+fn stacking(html: &str) -> String {
+    const OPEN: &str = "<div class=\"table\"><table>\n<thead><tr>";
+    let mut out = String::with_capacity(html.len() + html.len() / 8);
+    let mut rest = html;
+    while let Some(at) = rest.find(OPEN) {
+        out.push_str(&rest[..at]);
+        rest = &rest[at + OPEN.len()..];
+        let (Some(head_end), Some(body_end)) = (rest.find("</tr></thead>"), rest.find("</tbody>"))
+        else {
+            out.push_str(OPEN);
+            continue;
+        };
+        let labels: Vec<String> = rest[..head_end]
+            .split("<th>")
+            .skip(1)
+            .map(|th| plain_text(th.split("</th>").next().unwrap_or("")))
+            .collect();
+        out.push_str("<div class=\"table\"><table class=\"stack\">\n<thead><tr>");
+        out.push_str(&rest[..head_end]);
+        let mut body = String::new();
+        for (k, row) in rest[head_end..body_end].split("<tr>").enumerate() {
+            if k > 0 {
+                body.push_str("<tr>");
+            }
+            let mut cells = row.split("<td>");
+            body.push_str(cells.next().unwrap_or(""));
+            for (i, cell) in cells.enumerate() {
+                let label = labels.get(i).map_or(String::new(), |l| escape(l));
+                body.push_str(&format!("<td data-label=\"{label}\">{cell}"));
+            }
+        }
+        out.push_str(&body);
+        rest = &rest[body_end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The text of an HTML fragment, its tags left out.
+fn plain_text(html: &str) -> String {
+    let mut out = String::new();
+    let mut in_tag = false;
+    for c in html.chars() {
+        match c {
+            '<' => in_tag = true,
+            '>' => in_tag = false,
+            c if !in_tag => out.push(c),
+            _ => {}
+        }
+    }
+    out.replace("&amp;", "&")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+}
 
 /// The boxes that may scroll sideways (displays, tables, figures) made reachable by the
 /// keyboard, as a scrolling region must be.
@@ -73,6 +132,10 @@ pub(crate) fn shell(
     trail: &[(String, String)],
     body: &str,
 ) -> String {
+    scrollable(frame(room, title, trail, &stacking(body)))
+}
+
+fn frame(room: &Classroom, title: &str, trail: &[(String, String)], body: &str) -> String {
     let mut nav = format!("<a href=\"/\">{}</a>", escape(&room.course.title));
     for (href, label) in trail {
         nav.push_str(&format!(
@@ -466,4 +529,20 @@ pub(crate) fn error(room: &Classroom, f: &Failure) -> String {
 /// What is wrong with a posted text, for the page.
 pub(crate) fn trouble(f: &Failure) -> String {
     problem_with(f, "your answers")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_table_stacks_with_each_cell_labelled() {
+        let html = "<p>x</p>\n<div class=\"table\"><table>\n<thead><tr><th>entry</th><th>you <code>wrote</code></th></tr></thead>\n<tbody>\n<tr><td>entry (1, 1)</td><td><code>M</code></td></tr>\n<tr><td>entry (2, 2)</td><td>—</td></tr>\n</tbody>\n</table></div>\n";
+        let out = stacking(html);
+        assert!(out.contains("<table class=\"stack\">"), "{out}");
+        assert!(out.contains("<tr><td data-label=\"entry\">entry (1, 1)</td><td data-label=\"you wrote\"><code>M</code></td></tr>"), "{out}");
+        assert!(out.contains("<td data-label=\"you wrote\">—</td>"), "{out}");
+        assert_eq!(out.matches("data-label").count(), 4);
+        assert_eq!(stacking("<p>no table</p>"), "<p>no table</p>");
+    }
 }
