@@ -480,6 +480,8 @@ fn attempts_are_stored_redirected_limited_and_kept_across_sigkill() {
     let session = cookie.split(';').next().unwrap().to_string();
     let me = [("Cookie", session.as_str())];
     assert!(server.get("/", &me).body.contains("Ada Lovelace"));
+    assert!(!server.log().contains(ada.as_str()), "no token in the log: {}", server.log());
+    assert!(server.log().contains("GET /s/(token) 303"));
     // Post/Redirect/Get
     let answer = "mass_matrix = [[\"M\", 0, 0], [0, \"M\", 0], [0, 0, \"2*M\"]]\n";
     let posted = server.post_form("/problems/three-sledges", &me, answer);

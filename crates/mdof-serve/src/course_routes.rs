@@ -268,3 +268,12 @@ pub(crate) fn announce(
         ));
     }
 }
+
+/// A request's path as the log shows it: a personal link's token left out (the log is
+/// no place for a key to a student's record).
+pub(crate) fn logged_path(path: &str) -> String {
+    match path.strip_prefix("/s/") {
+        Some(_) => "/s/(token)".into(),
+        None => mdof_input::diagnostic::printable(path),
+    }
+}

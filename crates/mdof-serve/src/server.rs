@@ -153,7 +153,7 @@ fn shutdown_signal() -> Result<impl std::future::Future<Output = ()>, String> {
 async fn handle(state: Arc<State>, req: Request<Incoming>) -> Response<reply::Body> {
     let mut line = LogLine {
         method: req.method().to_string(),
-        path: printable(req.uri().path()),
+        path: super::course_routes::logged_path(req.uri().path()),
         started: Instant::now(),
         status: None,
     };
