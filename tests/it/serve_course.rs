@@ -62,6 +62,19 @@ impl Server {
         self.log.lock().unwrap().clone()
     }
 
+    /// The log once it holds `line` (it comes through a pipe and a thread, which may lag on
+    /// a busy machine), or as it is after 30 s.
+    fn log_with(&self, line: &str) -> String {
+        let started = std::time::Instant::now();
+        loop {
+            let log = self.log();
+            if log.contains(line) || started.elapsed() > Duration::from_secs(30) {
+                return log;
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
+
     fn get(&self, path: &str, auth: &[(&str, &str)]) -> Reply {
         request(self.addr, "GET", path, auth, b"")
     }
@@ -480,8 +493,9 @@ fn attempts_are_stored_redirected_limited_and_kept_across_sigkill() {
     let session = cookie.split(';').next().unwrap().to_string();
     let me = [("Cookie", session.as_str())];
     assert!(server.get("/", &me).body.contains("Ada Lovelace"));
-    assert!(!server.log().contains(ada.as_str()), "no token in the log: {}", server.log());
-    assert!(server.log().contains("GET /s/(token) 303"));
+    let log = server.log_with("GET /s/(token) 303");
+    assert!(log.contains("GET /s/(token) 303"), "{log}");
+    assert!(!log.contains(ada.as_str()), "no token in the log: {log}");
     // Post/Redirect/Get
     let answer = "mass_matrix = [[\"M\", 0, 0], [0, \"M\", 0], [0, 0, \"2*M\"]]\n";
     let posted = server.post_form("/problems/three-sledges", &me, answer);
