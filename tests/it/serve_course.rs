@@ -633,6 +633,26 @@ fn late_attempts_are_refused_or_stored_as_late() {
         page.body.contains("(policy <code>answers</code>)"),
         "after the due date: the answers"
     );
+    // a student taken off the roster has no access any more, whatever the link
+    drop(server);
+    std::fs::write(dir.join("roster2.csv"), "id,name\ns01,Ada Lovelace\n").unwrap();
+    let fewer = Server::start(
+        &dir,
+        &[
+            "--roster",
+            "roster2.csv",
+            "--data",
+            "data",
+            "--now",
+            AFTER_DUE,
+        ],
+    );
+    assert_eq!(fewer.get("/", &me).status, 403);
+    let ada = bearer(&tokens[0].1);
+    assert_eq!(
+        fewer.get("/", &[("Authorization", ada.as_str())]).status,
+        200
+    );
 }
 
 #[test]

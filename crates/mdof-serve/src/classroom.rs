@@ -33,6 +33,8 @@ pub(crate) struct Classroom {
     /// The records, when there is a roster.
     pub(crate) store: Option<Store>,
     admin: [u8; 32],
+    /// The ids of the roster served: a student taken off it has no access any more.
+    enrolled: std::collections::HashSet<String>,
     reports: Mutex<BTreeMap<i64, Arc<Report>>>,
 }
 
@@ -61,6 +63,7 @@ impl Classroom {
                 clock: o.clock,
                 store,
                 admin: sha256(admin.as_bytes()),
+                enrolled: o.roster.iter().flatten().map(|s| s.id.clone()).collect(),
                 reports: Mutex::new(BTreeMap::new()),
             },
             made,
@@ -86,6 +89,7 @@ impl Classroom {
         match &self.store {
             Some(store) if plausible_token(token) => Ok(store
                 .student_of(&hash)?
+                .filter(|s| self.enrolled.contains(&s.id))
                 .map_or(Viewer::Nobody, Viewer::Student)),
             _ => Ok(Viewer::Nobody),
         }
