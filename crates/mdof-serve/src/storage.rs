@@ -111,12 +111,30 @@ pub enum Refused {
 
 /// The course's database.
 pub struct Store {
+    /// The connection that writes (one writer at a time, as SQLite has it).
     conn: Mutex<Connection>,
+    /// The connection that reads: in WAL mode a read never waits for a write.
+    reader: Mutex<Connection>,
     path: PathBuf,
 }
 
 fn failed(what: &str, e: &rusqlite::Error) -> String {
     format!("the course database {what}: {e}")
+}
+
+/// A connection in WAL mode with foreign keys on, waiting up to 10 s for a lock.
+fn connect(path: &Path) -> Result<Connection, String> {
+    let conn = Connection::open(path)
+        .map_err(|e| failed(&format!("`{}` cannot be opened", path.display()), &e))?;
+    let setup = || -> rusqlite::Result<()> {
+        conn.busy_timeout(Duration::from_secs(10))?;
+        conn.pragma_update(None, "journal_mode", "WAL")?;
+        conn.pragma_update(None, "synchronous", "NORMAL")?;
+        conn.pragma_update(None, "foreign_keys", "ON")?;
+        Ok(())
+    };
+    setup().map_err(|e| failed("cannot be set up", &e))?;
+    Ok(conn)
 }
 
 impl Store {
@@ -130,18 +148,9 @@ impl Store {
             )
         })?;
         let path = dir.join(DATABASE);
-        let conn = Connection::open(&path)
-            .map_err(|e| failed(&format!("`{}` cannot be opened", path.display()), &e))?;
-        let setup = || -> rusqlite::Result<()> {
-            conn.busy_timeout(Duration::from_secs(10))?;
-            conn.pragma_update(None, "journal_mode", "WAL")?;
-            conn.pragma_update(None, "synchronous", "NORMAL")?;
-            conn.pragma_update(None, "foreign_keys", "ON")?;
-            Ok(())
-        };
-        setup().map_err(|e| failed("cannot be set up", &e))?;
         let mut store = Store {
-            conn: Mutex::new(conn),
+            conn: Mutex::new(connect(&path)?),
+            reader: Mutex::new(connect(&path)?),
             path,
         };
         store.migrate()?;
@@ -155,6 +164,10 @@ impl Store {
 
     fn lock(&self) -> std::sync::MutexGuard<'_, Connection> {
         self.conn.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    fn read(&self) -> std::sync::MutexGuard<'_, Connection> {
+        self.reader.lock().unwrap_or_else(|p| p.into_inner())
     }
 
     /// Bring the schema up to [`SCHEMA_VERSION`]; a newer database is refused.
@@ -183,7 +196,7 @@ impl Store {
 
     /// The schema version of the database.
     pub fn version(&self) -> i64 {
-        self.lock()
+        self.read()
             .pragma_query_value(None, "user_version", |r| r.get(0))
             .unwrap_or(0)
     }
@@ -227,7 +240,7 @@ impl Store {
 
     /// The student whose token has this hash.
     pub fn student_of(&self, hash: &[u8; 32]) -> Result<Option<Student>, String> {
-        self.lock()
+        self.read()
             .query_row(
                 "SELECT s.id, s.name, s.email FROM tokens t JOIN students s ON s.id = t.student WHERE t.hash = ?1",
                 params![&hash[..]],
@@ -245,7 +258,7 @@ impl Store {
 
     /// Every student, by id.
     pub fn students(&self) -> Result<Vec<Student>, String> {
-        let conn = self.lock();
+        let conn = self.read();
         let mut st = conn
             .prepare("SELECT id, name, email FROM students ORDER BY id")
             .map_err(|e| failed("cannot be read", &e))?;
@@ -294,7 +307,7 @@ impl Store {
 
     /// The number of attempts a student has made at a problem.
     pub fn used(&self, student: &str, problem: &str) -> Result<u32, String> {
-        self.lock()
+        self.read()
             .query_row(
                 "SELECT count(*) FROM attempts WHERE student = ?1 AND problem = ?2",
                 params![student, problem],
@@ -305,7 +318,7 @@ impl Store {
     }
 
     fn select(&self, filter: &str, p: impl rusqlite::Params) -> Result<Vec<Attempt>, String> {
-        let conn = self.lock();
+        let conn = self.read();
         let sql = format!(
             "SELECT id, student, problem, time, answer, report, marks, max, late FROM attempts {filter} ORDER BY id"
         );
@@ -347,7 +360,7 @@ impl Store {
 
     /// The number of attempts stored.
     pub fn count(&self) -> Result<i64, String> {
-        self.lock()
+        self.read()
             .query_row("SELECT count(*) FROM attempts", [], |r| r.get(0))
             .map_err(|e| failed("cannot be read", &e))
     }
@@ -361,9 +374,26 @@ impl Store {
                 mdof_input::diagnostic::printable(&to.display().to_string())
             ));
         }
-        self.lock()
-            .backup(rusqlite::MAIN_DB, to, None)
-            .map_err(|e| failed(&format!("cannot be copied to `{}`", to.display()), &e))
+        let fail =
+            |e: rusqlite::Error| failed(&format!("cannot be copied to `{}`", to.display()), &e);
+        let mut copy = Connection::open(to).map_err(fail)?;
+        let source = self.read();
+        // every page in one step: a consistent snapshot, never restarted by a write
+        let backup = rusqlite::backup::Backup::new(&source, &mut copy).map_err(fail)?;
+        let started = std::time::Instant::now();
+        loop {
+            match backup.step(-1).map_err(fail)? {
+                rusqlite::backup::StepResult::Done => return Ok(()),
+                _ if started.elapsed() > Duration::from_secs(60) => {
+                    return Err(format!(
+                        "the course database stayed locked for a minute: `{}` is not written",
+                        to.display()
+                    ))
+                }
+                // busy or locked by a writer: again in a moment
+                _ => std::thread::sleep(Duration::from_millis(20)),
+            }
+        }
     }
 }
 
