@@ -374,6 +374,15 @@ impl Store {
                 mdof_input::diagnostic::printable(&to.display().to_string())
             ));
         }
+        let copied = self.copy_to(to);
+        if copied.is_err() {
+            // no half-written copy left behind
+            let _ = std::fs::remove_file(to);
+        }
+        copied
+    }
+
+    fn copy_to(&self, to: &Path) -> Result<(), String> {
         let fail =
             |e: rusqlite::Error| failed(&format!("cannot be copied to `{}`", to.display()), &e);
         let mut copy = Connection::open(to).map_err(fail)?;
