@@ -155,11 +155,13 @@ def main():
         n = 0
         while not done.is_set():
             pause.wait()
-            status, secs = post(box, server, "/api/solve", heavy[n % len(heavy)])
+            status, secs = post(box, server, "/api/solve", heavy[n % len(heavy)], tokens[n % STUDENTS])
             n += 1
             solve_statuses[status] = solve_statuses.get(status, 0) + 1
             if status == 200:
                 solve_times.append(secs)
+            else:
+                time.sleep(0.05)
 
     threads = [threading.Thread(target=client) for _ in range(CLIENTS)]
     solvers = [threading.Thread(target=solver, daemon=True) for _ in range(SOLVERS)]
