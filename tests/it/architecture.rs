@@ -72,6 +72,8 @@ const LAYERS: &[(&str, &[&str], &[&str])] = &[
             "hyper-util",
             "http-body-util",
             "libc",
+            "rusqlite",
+            "getrandom",
         ],
     ),
     (

@@ -38,6 +38,7 @@ pub(crate) fn mark(
     options: &Options,
 ) -> Result<Report, Failure> {
     let started = Instant::now();
+    let text = super::forgiving::normalise_bytes(text);
     let source =
         Source::from_bytes(ANSWERS_NAME, text, ANSWER_FILE).map_err(|d| Failure::input(&d))?;
     let whole = source.text.lines().any(|l| l.trim() == "[answers]");

@@ -17,10 +17,10 @@ use mdof_report::steps::Context;
 use std::time::Duration;
 
 /// Significant figures of the numbers on the pages, as in the keys.
-const DIGITS: usize = 4;
+pub(crate) const DIGITS: usize = 4;
 
 /// The pages' own style, after the keys'.
-const PAGE_STYLE: &str = r#"nav { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.92em; margin-bottom: 1em; }
+pub(crate) const PAGE_STYLE: &str = r#"nav { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.92em; margin-bottom: 1em; }
 ul.problems { list-style: none; padding: 0; }
 ul.problems > li { margin: 0 0 1.2em; }
 ul.problems > li > a { font-weight: 600; }
@@ -45,21 +45,30 @@ fn page(title: &str, body: &str) -> String {
     )
 }
 
-fn html() -> Html {
+pub(crate) fn html() -> Html {
     Html { digits: DIGITS }
 }
 
 /// A problem's address: `/problems/NAME`, the name percent-encoded.
-fn address(name: &str) -> String {
+pub(crate) fn address(name: &str) -> String {
     format!("/problems/{}", form::encode(name))
 }
 
 /// `GET /`: every problem of the folder, with its title and description, linked.
-pub(crate) fn index(library: &Library) -> Result<String, Failure> {
+pub(crate) fn index(
+    library: &Library,
+    show_keys: bool,
+    playground: bool,
+) -> Result<String, Failure> {
     let listed = library
         .list()
         .map_err(|_| Failure::internal("the problems folder cannot be read"))?;
     let mut body = String::from("<h1>Problems</h1>\n");
+    if playground {
+        body.push_str(
+            "<p><a href=\"/playground\">The playground</a>: solve any problem file.</p>\n",
+        );
+    }
     if listed.is_empty() {
         body.push_str("<p>There are no problems in this folder.</p>\n");
     }
@@ -78,6 +87,12 @@ pub(crate) fn index(library: &Library) -> Result<String, Failure> {
             escape(&address(name)),
             escape(&title)
         ));
+        if show_keys {
+            body.push_str(&format!(
+                "<span class=\"hint\"> · <a href=\"{}/key\">answer key</a></span>\n",
+                escape(&address(name))
+            ));
+        }
         if let Some(d) = description {
             body.push_str(&html().blocks(&mdof_report::markup::blocks(&d)));
         }
@@ -89,7 +104,7 @@ pub(crate) fn index(library: &Library) -> Result<String, Failure> {
 
 /// The parts a student is asked for (`mdof_input::marking::asked`, the list `mdof check`
 /// marks out of): what to find, the key to write it under, an example and the marks.
-fn asked(a: &Analysis) -> Block {
+pub(crate) fn asked(a: &Analysis) -> Block {
     let parts = mdof_input::marking::asked(a.problem());
     Block::Table(Table {
         header: vec![
@@ -112,7 +127,7 @@ fn asked(a: &Analysis) -> Block {
     })
 }
 
-const ANSWERS_HINT: &str = "One line per answer, as in the [answers] table of an answer file (the header line may be left out): expressions in quotes, matrices by rows, e.g. mass_matrix = [[\"2*m\", 0], [0, \"m\"]] or natural_frequencies = [\"sqrt(k/m)\", \"1.2 Hz\"].";
+pub(crate) const ANSWERS_HINT: &str = "One line per answer, as in the [answers] table of an answer file (the header line may be left out): expressions in quotes, matrices by rows, e.g. mass_matrix = [[\"2*m\", 0], [0, \"m\"]] or natural_frequencies = [\"sqrt(k/m)\", \"1.2 Hz\"].";
 
 /// `GET` and `POST /problems/NAME`: the question, the form, and after a submission the
 /// feedback (or what is wrong with the text), the text kept in the form. The status.
@@ -131,11 +146,11 @@ pub(crate) fn question(
     body.push_str(&html().blocks(&[asked(&analysis)]));
     let text = match posted.as_deref().map(|b| form::field(b, "answers")) {
         Some(Err(bad)) => return Err(bad.failure("answers")),
-        Some(Ok(text)) => text.unwrap_or_default(),
+        Some(Ok(text)) => super::forgiving::normalise(&text.unwrap_or_default()),
         None => String::new(),
     };
     body.push_str(&format!(
-        "<form id=\"answer\" method=\"post\" action=\"{}\">\n<label for=\"answers\">Answers</label>\n<textarea id=\"answers\" name=\"answers\" rows=\"14\" spellcheck=\"false\" autocapitalize=\"off\">{}</textarea>\n<p class=\"hint\">{}</p>\n<button type=\"submit\">Check</button>\n</form>\n",
+        "<form id=\"answer\" method=\"post\" action=\"{}\">\n<label for=\"answers\">Answers</label>\n<textarea id=\"answers\" name=\"answers\" rows=\"14\" spellcheck=\"false\" autocapitalize=\"off\" autocorrect=\"off\" autocomplete=\"off\">{}</textarea>\n<p class=\"hint\">{}</p>\n<button type=\"submit\">Check</button>\n</form>\n",
         escape(&address(name)),
         escape(&text),
         escape(ANSWERS_HINT)
@@ -160,7 +175,7 @@ pub(crate) fn question(
 }
 
 /// What is wrong with a posted text, at its line and column.
-fn problem_with(f: &Failure, what: &str) -> String {
+pub(crate) fn problem_with(f: &Failure, what: &str) -> String {
     let at = match (f.line, f.column) {
         (Some(l), Some(c)) => format!(" (line {l}, column {c})"),
         _ => String::new(),
@@ -168,11 +183,22 @@ fn problem_with(f: &Failure, what: &str) -> String {
     let help = f
         .help
         .as_deref()
-        .map_or(String::new(), |h| format!("<br/>{}", escape(h)));
+        .map(in_page_terms)
+        .map_or(String::new(), |h| format!("<br/>{}", escape(&h)));
     format!(
         "<p class=\"error\" id=\"error\"><strong>There is a problem with {what}{at}:</strong> {}{help}</p>\n",
         escape(&f.error)
     )
+}
+
+/// A help line as a student on the page needs it: the syntax itself instead of a pointer
+/// to the README, which a student does not have.
+fn in_page_terms(help: &str) -> String {
+    if help.contains("README.md") {
+        "write one answer a line: its key (from the table of parts above), =, then the value; expressions in double quotes, matrices by rows, e.g. mass_matrix = [[\"2*m\", 0], [0, \"m\"]]".into()
+    } else {
+        help.to_string()
+    }
 }
 
 /// `GET /problems/NAME/key`: the answer key, as `mdof solve --format html` writes it.

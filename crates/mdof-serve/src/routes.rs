@@ -23,6 +23,13 @@ const QUEUE_WAIT: Duration = Duration::from_secs(30);
 
 /// The reply to a request: JSON under `/api/` and for `/healthz`, HTML pages elsewhere.
 pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Response<Body> {
+    let req = match &state.course {
+        Some(room) => match super::course_routes::route(state, room, req).await {
+            Ok(response) => return response,
+            Err(req) => req,
+        },
+        None => req,
+    };
     let path = req.uri().path().to_string();
     let segments: Vec<&str> = path.split('/').skip(1).collect();
     let o = &state.options;
@@ -39,9 +46,11 @@ pub(crate) async fn route(state: &Arc<State>, req: Request<Incoming>) -> Respons
             Err(f) => Err(f),
         },
         [""] => match only(&method, &Method::GET) {
-            Ok(()) => work(state, Lane::Quick, |st| pages::index(&st.library))
-                .await
-                .map(|page| respond(200, HTML, page)),
+            Ok(()) => work(state, Lane::Quick, |st| {
+                pages::index(&st.library, st.options.show_keys, st.options.playground)
+            })
+            .await
+            .map(|page| respond(200, HTML, page)),
             Err(f) => Err(f),
         },
         ["problems", raw] => match (get_or_post(&method), name(raw)) {
@@ -146,7 +155,7 @@ fn not_found(segments: &[&str]) -> Failure {
 }
 
 /// The request body, at most [`MAX_BODY_BYTES`] (413 beyond).
-async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
+pub(crate) async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
     let too_large = || {
         Failure::new(
             413,
@@ -185,7 +194,7 @@ async fn body(req: Request<Incoming>) -> Result<Vec<u8>, Failure> {
 
 /// Run `f` on a worker in `lane`: 503 when the queue is full or the wait too long, 422 when
 /// the work outlasts the budget (twice the wall-clock budget, for work the budgets do not see).
-async fn work<T: Send + 'static>(
+pub(crate) async fn work<T: Send + 'static>(
     state: &Arc<State>,
     lane: Lane,
     f: impl FnOnce(&State) -> Result<T, Failure> + Send + 'static,

@@ -26,6 +26,8 @@ pub(crate) struct State {
     pub(crate) options: Options,
     pub(crate) library: Library,
     pub(crate) pool: Pool,
+    /// The course served, if any (`--course`).
+    pub(crate) course: Option<Arc<super::classroom::Classroom>>,
 }
 
 /// The most connections open at once; more wait in the listen backlog.
@@ -38,7 +40,7 @@ pub(crate) fn run(options: Options) -> Result<(), String> {
     if let Some(limit) = options.address_space {
         super::memory::fits(options.workers, options.memory, limit)?;
     }
-    let library = Library::open(&options.problems)?;
+    let (library, course, admin) = super::course_routes::open(&options)?;
     let pool = Pool::new(options.workers, options.queue)
         .map_err(|e| format!("cannot start the workers: {}", describe_io(&e)))?;
     let runtime = tokio::runtime::Builder::new_current_thread()
@@ -49,11 +51,12 @@ pub(crate) fn run(options: Options) -> Result<(), String> {
         options,
         library,
         pool,
+        course,
     });
-    runtime.block_on(serve(state))
+    runtime.block_on(serve(state, admin))
 }
 
-async fn serve(state: Arc<State>) -> Result<(), String> {
+async fn serve(state: Arc<State>, admin: Option<String>) -> Result<(), String> {
     let addr = state.options.addr;
     // the signals first: a SIGTERM right after the address is printed must stop the server
     let mut stop = std::pin::pin!(shutdown_signal()?);
@@ -71,6 +74,7 @@ async fn serve(state: Arc<State>) -> Result<(), String> {
         state.pool.workers,
         if state.pool.workers == 1 { "" } else { "s" },
     ));
+    super::course_routes::announce(&state, local, admin.as_deref(), log);
     if !local.ip().is_loopback() {
         log(&format!("mdof serve: warning: {} is reachable from other machines and the server has no TLS: put a reverse proxy with TLS in front of it (README.md)", local.ip()));
     }
@@ -178,7 +182,7 @@ async fn handle(
     req.extensions_mut().insert(Arc::clone(&tracked));
     let mut line = LogLine {
         method: req.method().to_string(),
-        path: printable(req.uri().path()),
+        path: super::course_routes::logged_path(req.uri().path()),
         started: Instant::now(),
         status: None,
     };
