@@ -5,53 +5,17 @@
 use mdof::Diagnostic;
 use pyo3::prelude::*;
 
-/// Where a diagnostic points, as its rendered screen shows it.
-#[derive(Debug, PartialEq, Eq)]
-pub(crate) struct Place {
-    /// The file's path as shown, if the diagnostic concerns a file.
-    pub(crate) file: Option<String>,
-    /// 1-based line and column, if it points into the file.
-    pub(crate) location: Option<(usize, usize)>,
-}
-
-/// The file of a diagnostic, read back from its `  --> PATH[:LINE:COL][ (key `K`)]` line:
-/// `Diagnostic` keeps its source private and shows its path only there.
-pub(crate) fn place(d: &Diagnostic, screen: &str) -> Place {
-    let location = d.location();
-    let Some(arrow) = screen.lines().find_map(|l| l.strip_prefix("  --> ")) else {
-        return Place {
-            file: None,
-            location,
-        };
-    };
-    let file = match location {
-        Some((line, col)) => {
-            let tail = format!(":{line}:{col}");
-            arrow.rfind(&tail).map(|i| &arrow[..i])
-        }
-        None => match d.key {
-            Some(_) => arrow.rfind(" (key `").map(|i| &arrow[..i]),
-            None => Some(arrow),
-        },
-    };
-    Place {
-        file: file.map(str::to_string),
-        location,
-    }
-}
-
 /// The Python exception `mdof.Error` for a diagnostic.
 pub(crate) fn error(py: Python<'_>, d: &Diagnostic) -> PyErr {
     let screen = d.to_string();
-    let at = place(d, &screen);
-    let (line, column) = at.location.unzip();
+    let (line, column) = d.location().unzip();
     let made = py
         .import("mdof._errors")
         .and_then(|m| m.getattr("Error"))
         .and_then(|class| {
             class.call1((
                 d.message.clone(),
-                at.file,
+                d.path().map(str::to_string),
                 line,
                 column,
                 d.key.clone(),

@@ -10,12 +10,15 @@
 //! - `solution`: `solve_*`, the analysed problem (`Analysed`: its JSON, every format, M, K
 //!   and C at the values);
 //! - `marking`: `check`, an answer file marked (`Marked`: JSON, text, Markdown, HTML);
-//! - `latex`: an expression of the problem-file syntax as LaTeX, as written.
+//! - `latex`: an expression of the problem-file syntax as LaTeX, as written;
+//! - `schema`: the JSON Schemas of the documents (`mdof schema`), from which the Python
+//!   package makes its typed classes, so that they follow the JSON this module writes.
 
 mod errors;
 mod latex;
 mod marking;
 mod problem;
+mod schema;
 mod solution;
 
 use pyo3::prelude::*;
@@ -35,5 +38,6 @@ fn _mdof(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solution::solve_problem, m)?)?;
     m.add_function(wrap_pyfunction!(marking::check, m)?)?;
     m.add_function(wrap_pyfunction!(latex::tex, m)?)?;
+    m.add_function(wrap_pyfunction!(schema::schema, m)?)?;
     Ok(())
 }

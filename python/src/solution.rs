@@ -120,6 +120,18 @@ impl Analysed {
         )
     }
 
+    /// Every computed mode of a model given by Matrix Market files at every coordinate,
+    /// row by row (n x N, column r the r-th mode); None for a lumped model, whose modes are
+    /// in the JSON (`mode_shapes.modes`).
+    fn sparse_modes(&self) -> Option<Vec<Vec<f64>>> {
+        let m = &self.analysis.sparse()?.all_modes;
+        Some(
+            (0..m.nrows())
+                .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+                .collect(),
+        )
+    }
+
     /// The problem analysed.
     fn problem(&self) -> ParsedProblem {
         ParsedProblem {

@@ -372,6 +372,12 @@ impl Diagnostic {
         }
     }
 
+    /// The path of the file it concerns, as its screen shows it (`problem.toml` for a
+    /// problem given as text), if it concerns a file.
+    pub fn path(&self) -> Option<&str> {
+        self.source.as_ref().map(|s| s.path.as_str())
+    }
+
     /// 1-based line and column, when the diagnostic points into a file.
     pub fn location(&self) -> Option<(usize, usize)> {
         Some(self.source.as_ref()?.line_col(self.span.as_ref()?.start))

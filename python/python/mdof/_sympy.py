@@ -19,7 +19,7 @@ _TOKEN = re.compile(
     r"|(?P<op>\*\*|[-+*/^(),=]))"
 )
 
-_FUNCTIONS = ("sqrt", "sin", "cos", "exp")
+_FUNCTIONS = ("sqrt", "sin", "cos", "tan", "exp")
 
 
 def _sympy():
