@@ -69,10 +69,10 @@ def test_records_are_typed_dataclasses(solutions):
     assert type(f).__name__ == "Frequency" and type(f) is mdof.types.Frequency
     assert isinstance(f.rad_per_s, float) and f.rad_per_s > 0
     assert f.exact is not None and "k" in f.exact
-    assert "rad_per_s" in type(f).__dataclass_fields__
+    assert type(f).__annotations__["rad_per_s"] == "Optional[float]"
     assert "rad_per_s (Optional[float])" in mdof.types.Frequency.__doc__
-    with pytest.raises(Exception):
-        f.rad_per_s = 1.0  # frozen
+    with pytest.raises(AttributeError):
+        f.rad_per_s = 1.0  # read-only
     assert type(sol).__dict__["natural_frequencies"].__doc__.startswith("(List[Frequency])")
 
 

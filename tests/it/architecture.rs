@@ -86,10 +86,22 @@ const LAYERS: &[(&str, &[&str], &[&str])] = &[
         ],
         &["clap"],
     ),
+    (
+        "mdof-python",
+        &["mdof-input", "mdof-report", "mdof-check", "mdof"],
+        &["pyo3"],
+    ),
 ];
 
 /// Crates the library front must not pull in, directly or through any dependency.
-const NOT_IN_THE_LIBRARY: &[&str] = &["clap", "tokio", "hyper", "hyper-util", "http-body-util"];
+const NOT_IN_THE_LIBRARY: &[&str] = &[
+    "clap",
+    "tokio",
+    "hyper",
+    "hyper-util",
+    "http-body-util",
+    "pyo3",
+];
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -99,6 +111,8 @@ fn root() -> &'static Path {
 fn manifest(package: &str) -> toml::Table {
     let path = if package == "mdof-cli" {
         root().join("Cargo.toml")
+    } else if package == "mdof-python" {
+        root().join("python").join("Cargo.toml")
     } else {
         root().join("crates").join(package).join("Cargo.toml")
     };
@@ -156,18 +170,45 @@ fn every_crate_of_the_workspace_is_in_the_layering() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|m| {
-            m.as_str()
-                .unwrap()
-                .trim_start_matches("crates/")
-                .to_string()
-        })
+        .map(|m| package_name(m.as_str().unwrap()))
         .collect();
     let layered: BTreeSet<&str> = LAYERS.iter().map(|l| l.0).collect();
     for m in &members {
         assert!(layered.contains(m.as_str()), "{m} is not in the layering");
     }
     assert_eq!(members.len() + 1, LAYERS.len(), "members {members:?}");
+}
+
+/// The package name in the manifest of a workspace member (`python` is `mdof-python`).
+fn package_name(member: &str) -> String {
+    let path = root().join(member).join("Cargo.toml");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    let manifest: toml::Table = text.parse().unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    manifest["package"]["name"].as_str().unwrap().to_string()
+}
+
+/// The Python package's extension module (pyo3 with `extension-module`) is a member of the
+/// workspace but not a default one: `cargo test` and `cargo build` never link it, maturin
+/// builds it (`maturin build -m python/Cargo.toml`).
+#[test]
+fn the_python_package_is_not_a_default_member() {
+    let workspace = &manifest("mdof-cli")["workspace"];
+    let names = |key: &str| -> Vec<String> {
+        workspace[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| package_name(m.as_str().unwrap()))
+            .collect()
+    };
+    let members = names("members");
+    let defaults = names("default-members");
+    assert!(members.contains(&"mdof-python".to_string()), "{members:?}");
+    assert!(!defaults.contains(&"mdof-python".to_string()), "{defaults:?}");
+    for m in members.iter().filter(|m| *m != "mdof-python") {
+        assert!(defaults.contains(m), "{m} is not a default member");
+    }
+    assert!(defaults.contains(&"mdof-cli".to_string()));
 }
 
 /// Every package Cargo.lock says `package` depends on, directly or not.

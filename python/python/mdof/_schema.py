@@ -1,8 +1,8 @@
 """Typed Python classes made from the JSON Schemas of mdof's documents.
 
 The extension module carries the schemas it writes by (``mdof schema solution``, ``mdof
-schema check``); at import, every object of a schema becomes a frozen dataclass (a
-``Record``) whose fields are its keys (``from`` is ``from_``), annotated with the schema's
+schema check``); at import, every object of a schema becomes a class of read-only records
+(a ``Record``) whose fields are its keys (``from`` is ``from_``), annotated with the schema's
 types and documented by its descriptions, and every top-level key of a document becomes a
 property of ``Solution`` or ``Marking``. Nothing is listed by hand, so a key added to the
 JSON is an attribute as soon as the extension that writes it is built.
@@ -15,7 +15,6 @@ the variants of a ``oneOf`` after the keys that set them apart (``EntryMode``).
 from __future__ import annotations
 
 import copy
-import dataclasses
 import json
 import keyword
 from typing import Any, Callable, Dict, List, Optional, Tuple
@@ -53,10 +52,41 @@ def _plain(value: Any) -> Any:
 
 
 class Record:
-    """An object of an mdof JSON document: its keys as typed attributes, ``to_dict()`` the
-    JSON object back, ``record["key"]`` a key by its JSON name."""
+    """An object of an mdof JSON document: its keys as typed, read-only attributes (its class
+    lists them in ``__annotations__`` and documents them), ``to_dict()`` the JSON object
+    back, ``record["key"]`` a key by its JSON name. Equal when of one class with equal
+    values."""
 
     _keys: Tuple[Tuple[str, str], ...] = ()
+
+    def __init__(self, **values: Any) -> None:
+        for attr, _ in self._keys:
+            object.__setattr__(self, attr, values.pop(attr, None))
+        if values:
+            raise TypeError(f"{type(self).__name__} has no attribute {sorted(values)[0]!r}")
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(f"{type(self).__name__} is read-only (a record of the JSON)")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"{type(self).__name__} is read-only (a record of the JSON)")
+
+    def _values(self) -> Tuple[Any, ...]:
+        return tuple(getattr(self, a) for a, _ in self._keys)
+
+    def __eq__(self, other: Any) -> bool:
+        if type(other) is not type(self):
+            return NotImplemented
+        return self._values() == other._values() and getattr(self, "_extra", None) == getattr(other, "_extra", None)
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        inner = ", ".join(f"{a}={getattr(self, a)!r}" for a, k in self._keys if k not in getattr(self, "_absent", ()))
+        return f"{type(self).__name__}({inner})"
+
+    def __reduce__(self):
+        return (_rebuild, (type(self), self.to_dict()))
 
     def to_dict(self) -> Dict[str, Any]:
         """The JSON object, equal to what the command line writes."""
@@ -78,6 +108,10 @@ class Record:
         """The JSON keys of this object, in the schema's order."""
         absent = getattr(self, "_absent", ())
         return [k for _, k in self._keys if k not in absent] + list(getattr(self, "_extra", {}))
+
+
+def _rebuild(cls: type, data: Dict[str, Any]) -> Any:
+    return cls._from_json(data)
 
 
 def _doc(description: Optional[str], fallback: str) -> str:
@@ -205,7 +239,7 @@ class Types:
     # -- classes -------------------------------------------------------------------------
 
     def record(self, node: Dict[str, Any], name: str) -> type:
-        """The dataclass of an object of the schema (made once per node)."""
+        """The record class of an object of the schema (made once per node)."""
         made = self._by_node.get(id(node))
         if made is not None:
             return made
@@ -216,13 +250,8 @@ class Types:
         required = set(node.get("required", props))
         keys = tuple((attribute(k), k) for k in props)
         # made before its fields are converted, so that a recursive schema terminates
-        cls = dataclasses.make_dataclass(
-            name,
-            [(attr, "Any", dataclasses.field(default=None)) for attr, _ in keys],
-            bases=(Record,),
-            frozen=True,
-            namespace={"_keys": keys, "__module__": "mdof.types"},
-        )
+        cls = type(name, (Record,), {"_keys": keys, "__module__": "mdof.types", "__annotations__": {}})
+        cls.__qualname__ = name
         self.classes[name] = cls
         self._by_node[id(node)] = cls
         converters: Dict[str, Optional[Convert]] = {}
@@ -231,7 +260,6 @@ class Types:
             hint, conv = self.converter(props[key], key)
             converters[key] = conv
             cls.__annotations__[attr] = hint
-            cls.__dataclass_fields__[attr].type = hint
             text = _doc(props[key].get("description"), "")
             lines.append(f"    {attr} ({hint}){': ' + text if text else ''}")
         doc = _doc(node.get("description"), f"An object of {self.document}'s JSON.")

@@ -17,8 +17,8 @@ class Solution(Document):
     """A worked solution, what ``mdof solve`` computes.
 
     Every top-level key of the JSON ``mdof solve --format json`` writes is an attribute of
-    the same name, typed as the schema (``mdof schema solution``) says: records are frozen
-    dataclasses of ``mdof.types``, exact values strings in the problem-file syntax, numbers
+    the same name, typed as the schema (``mdof schema solution``) says: objects are
+    read-only records of ``mdof.types``, exact values strings in the problem-file syntax, numbers
     floats, null None. ``to_dict()`` is the JSON itself, ``to_json()`` its text byte for byte.
 
     At the values of the parameters: ``M``, ``K``, ``C`` (NumPy arrays), ``frequencies``
