@@ -60,7 +60,9 @@ impl From<Diagnostic> for Failure {
 /// The answer file marked against the problem.
 fn mark(file: &AnswerFile, against: Against, tolerance: Option<f64>) -> Result<Report, Failure> {
     let analysis = match against {
-        Against::Named => mdof::analyse(batch::problem_of(file, None)?).map_err(Diagnostic::from)?,
+        Against::Named => {
+            mdof::analyse(batch::problem_of(file, None)?).map_err(Diagnostic::from)?
+        }
         Against::Path(p) => {
             mdof::analyse(batch::problem_of(file, Some(&p))?).map_err(Diagnostic::from)?
         }

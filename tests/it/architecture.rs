@@ -204,7 +204,10 @@ fn the_python_package_is_not_a_default_member() {
     let members = names("members");
     let defaults = names("default-members");
     assert!(members.contains(&"mdof-python".to_string()), "{members:?}");
-    assert!(!defaults.contains(&"mdof-python".to_string()), "{defaults:?}");
+    assert!(
+        !defaults.contains(&"mdof-python".to_string()),
+        "{defaults:?}"
+    );
     for m in members.iter().filter(|m| *m != "mdof-python") {
         assert!(defaults.contains(m), "{m} is not a default member");
     }
