@@ -35,7 +35,8 @@ def test_the_notebook_runs_and_shows_the_keys():
     assert "Three sledges" in html or "sledge" in html.lower()
     assert key["text/markdown"].startswith("# ")
     assert key["text/latex"].startswith("$$\\det(")
-    latex = _bundles(code[3])[0]
+    assert "text/latex" in _bundles(code[3])[0]  # SymPy's own LaTeX
+    latex = _bundles(code[4])[0]
     assert latex["text/latex"].startswith("$$")
     feedback = _bundles(code[6])[0]["text/html"]
     assert 'id="feedback"' in feedback and 'data-verdict="incorrect"' in feedback

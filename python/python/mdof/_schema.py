@@ -203,7 +203,8 @@ class Types:
         objects = [(n, r) for n, r in resolved if "properties" in n]
         if not objects:
             hints = sorted({self.converter(o, name_hint)[0] for o in rest})
-            return self.optional(f"Union[{', '.join(hints)}]", None, nullable)
+            hint = hints[0] if len(hints) == 1 else f"Union[{', '.join(hints)}]"
+            return self.optional(hint, None, nullable)
         common = set.intersection(*(set(n["properties"]) for n, _ in objects))
         variants = []
         for node, ref_name in objects:
