@@ -5,6 +5,7 @@ the feedback shown in a notebook."""
 from __future__ import annotations
 
 import json
+import re
 
 import pytest
 
@@ -47,9 +48,11 @@ def test_marking_is_the_command_lines(path):
             assert type(entry).__name__.startswith("Entr")
             assert entry.to_dict() in [e for p in data["parts"] for e in p["entries"]]
     # the same marked against the problem given, and against the problem solved
-    problem = ROOT / "problems" / json.loads(out.stdout)["problem"].split("/")[-1]
-    if problem.exists() and "variant" not in path.read_text(encoding="utf-8"):
-        assert mdof.check(rel, problem=str(problem.relative_to(ROOT))).to_dict()["parts"] == data["parts"]
+    named = re.search(r'^problem = "(.*)"', path.read_text(encoding="utf-8"), re.M)
+    if named and not re.search(r"^variant =", path.read_text(encoding="utf-8"), re.M):
+        problem = (path.parent / named.group(1)).resolve()
+        given = run("check", rel, "--problem", str(problem.relative_to(ROOT)), "--format", "json")
+        assert mdof.check(rel, problem=str(problem.relative_to(ROOT))).to_dict() == json.loads(given.stdout)
         assert mdof.check(rel, problem=mdof.solve(problem)).to_dict()["parts"] == data["parts"]
 
 

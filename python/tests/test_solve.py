@@ -63,7 +63,7 @@ def test_every_key_is_a_typed_attribute_giving_the_json_back(path, solutions):
         assert sol[key] == data[key]
 
 
-def test_records_are_typed_dataclasses(solutions):
+def test_records_are_typed_and_read_only(solutions):
     sol = solutions(ROOT / "problems" / "three-sledges.toml")
     f = sol.natural_frequencies[-1]
     assert type(f).__name__ == "Frequency" and type(f) is mdof.types.Frequency

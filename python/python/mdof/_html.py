@@ -5,6 +5,7 @@ formulas are MathML, the figures inline SVG, and there is no script."""
 
 from __future__ import annotations
 
+import itertools
 import re
 from typing import List
 
@@ -64,17 +65,29 @@ def scope_rule(rule: str) -> str:
     return f"{selectors} {{{body}"
 
 
+_FIGURE_IDS = re.compile(r'(\bid="|url\(#|href="#)fig-')
+_shown = itertools.count(1)
+
+
 def fragment(page: str) -> str:
-    """The fragment of a whole mdof page (``mdof solve --format html``)."""
+    """The fragment of a whole mdof page (``mdof solve --format html``). The ids of its
+    figures' parts (``fig-modes-c``) get a prefix of their own (``k3-fig-modes-c``), so
+    that two keys in one notebook do not draw each other's clip paths."""
     style = _STYLE.search(page)
     main = _MAIN.search(page)
     if style is None or main is None:
         raise ValueError("not an mdof HTML page: no <style> or no <main>")
+    body = _unique_ids(main.group(1))
     return (
         f'<div class="mdof">\n<style>\n{scope(style.group(1))}'
-        f"{SCOPE} {{ max-width: 52rem; margin: 0; padding: 0.5rem 0; }}\n</style>\n"
-        f"{main.group(1)}</div>\n"
+        f"{SCOPE} {{ max-width: 52rem; margin: 0; padding: 0.5rem 1rem; }}\n</style>\n"
+        f"{body}</div>\n"
     )
+
+
+def _unique_ids(body: str) -> str:
+    prefix = f"k{next(_shown)}-fig-"
+    return _FIGURE_IDS.sub(lambda m: m.group(1) + prefix, body)
 
 
 FEEDBACK_STYLE = """.mdof-feedback .part { border-left: 4px solid #d0d7de; padding: 0.1em 0.9em; margin: 0.8em 0; }
