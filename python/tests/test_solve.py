@@ -90,17 +90,25 @@ def _values(sol):
 def test_matrices_at_the_values_are_the_exact_ones_evaluated(path, solutions):
     sympy = pytest.importorskip("sympy")
     sol = solutions(path)
-    values = _values(sol)
-    if values is None:
-        assert sol.M is None or np.all(np.isfinite(sol.M))
-        return
+    values = {
+        sympy.Symbol(p.name): sympy.nsimplify(p.numeric, rational=True)
+        for p in sol.parameters
+        if p.numeric is not None
+    }
     for attr, key in (("M", "mass_matrix"), ("K", "stiffness_matrix"), ("C", "damping_matrix")):
-        exact = sol.exact(key)
-        at = exact.subs({sympy.Symbol(n): sympy.nsimplify(v, rational=True) for n, v in values.items()})
-        expected = np.array(at.evalf(30).tolist(), dtype=float)
+        at = sol.exact(key).subs(values)
         got = getattr(sol, attr)
+        if at.free_symbols:
+            assert got is None, key  # an entry in a parameter without a value
+            continue
+        expected = np.array(at.evalf(30).tolist(), dtype=float)
         assert got.shape == (len(sol.coordinates), len(sol.coordinates))
         assert np.allclose(got, expected, rtol=1e-12, atol=1e-300), key
+
+
+def test_most_library_problems_have_matrices_in_numbers(solutions):
+    with_numbers = [p for p in PROBLEMS if solutions(p).K is not None]
+    assert len(with_numbers) >= 30
 
 
 @pytest.mark.parametrize("path", PROBLEMS, ids=IDS)
@@ -108,7 +116,7 @@ def test_modes_solve_the_eigenproblem(path, solutions):
     sol = solutions(path)
     K, M, modes = sol.K, sol.M, sol.modes
     if modes is None:
-        assert _values(sol) is None
+        assert _values(sol) is None and K is None
         return
     n = len(sol.coordinates)
     assert modes.shape[0] == n
