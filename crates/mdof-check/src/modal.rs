@@ -144,7 +144,7 @@ pub(super) fn modal(
                 wrong_value(
                     c,
                     &mut o,
-                    (k, t, place),
+                    (k, place),
                     (g, &item.text),
                     e,
                     shown,

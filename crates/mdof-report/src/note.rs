@@ -57,15 +57,14 @@ pub enum NoteCode {
     ModesAtOutputs,
     /// The modal route sums only the computed modes of a large model (truncation).
     Truncated,
-    /// A method the problem asks for does not apply to this system (Dunkerley's on an
-    /// unstable one, the whirling speed of a free shaft): the reason is given, the rest of
-    /// the solution is written.
-    NotApplicable,
     /// A parameter given as a number without a unit is used as a dimensioned quantity, so it
     /// is read in SI units (a warning of the input, not shown in the worked solution).
     NoUnit,
     /// The quantity is not defined for this problem (anti-resonances without a driving
-    /// point, peaks of a single frequency, modal forces that depend on time).
+    /// point, peaks of a single frequency, modal forces that depend on time), or a method
+    /// the problem asks for does not apply to this system (Dunkerley's on an unstable one,
+    /// the whirling speed of a free shaft): the reason is given, the rest of the solution is
+    /// written.
     NotApplicable,
     /// A route or a form the problem did not ask for (the modal route of `method =
     /// "direct"`, the exact iterates of an iteration to a tolerance).

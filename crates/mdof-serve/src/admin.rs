@@ -9,6 +9,7 @@ use super::course_pages::shell;
 use super::form;
 use super::records::{self, counting, Policy};
 use super::reply::{respond, Body, Failure, HTML};
+use super::pool::Lane;
 use super::routes::work;
 use super::server::State;
 use super::storage::{Attempt, Store};

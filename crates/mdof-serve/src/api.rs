@@ -221,6 +221,7 @@ mod tests {
             budget,
             memory: crate::DEFAULT_MEMORY_MB << 20,
             address_space: None,
+            course: None,
         }
     }
 

@@ -4,6 +4,7 @@
 //! the lecturer) the feedback comes back on the question page. The page of a stored attempt
 //! shows the feedback under the sheet's reveal policy at the time it is viewed.
 
+use crate::Options;
 use super::api::{self, Against};
 use super::classroom::{Classroom, Viewer};
 use super::course::{CourseSheet, Late};
@@ -18,7 +19,6 @@ use mdof_check::answers::{AnswerFile, ANSWER_FILE};
 use mdof_check::{Report, Reveal};
 use mdof_input::diagnostic::{printable, Source};
 use std::sync::Arc;
-use std::time::Duration;
 
 /// What a post leads to.
 pub(crate) enum Posted {
@@ -112,7 +112,7 @@ pub(crate) fn post_page(
     name: &str,
     viewer: &Viewer,
     body: &[u8],
-    wall: Duration,
+    options: &Options,
 ) -> Result<Posted, Failure> {
     let (index, sheet) = open_sheet(room, name)?;
     let text = match form::field(body, "answers") {
@@ -140,7 +140,7 @@ pub(crate) fn post_page(
         let above = "<p class=\"error\" id=\"feedback\" role=\"alert\">Write your answers in the box, then check them.</p>\n";
         return Ok(Posted::Page(
             200,
-            course_pages::question(room, library, &q, above, wall)?,
+            course_pages::question(room, library, &q, above, options)?,
         ));
     }
     let late = match &student {
@@ -151,7 +151,7 @@ pub(crate) fn post_page(
         library,
         text.clone().into_bytes(),
         Against::Page(name),
-        wall,
+        options,
     ) {
         Ok(r) => r,
         Err(f) if f.status == 400 => {
@@ -161,7 +161,7 @@ pub(crate) fn post_page(
             );
             return Ok(Posted::Page(
                 400,
-                course_pages::question(room, library, &q, &above, wall)?,
+                course_pages::question(room, library, &q, &above, options)?,
             ));
         }
         Err(f) => return Err(f),
@@ -174,7 +174,7 @@ pub(crate) fn post_page(
             let above = course_pages::feedback(&report, reveal, "Feedback", &text);
             Ok(Posted::Page(
                 200,
-                course_pages::question(room, library, &q, &above, wall)?,
+                course_pages::question(room, library, &q, &above, options)?,
             ))
         }
     }
@@ -194,7 +194,7 @@ pub(crate) fn get_page(
     library: &Library,
     name: &str,
     viewer: &Viewer,
-    wall: Duration,
+    options: &Options,
 ) -> Result<String, Failure> {
     let (index, sheet) = open_sheet(room, name)?;
     let used = match (viewer, &room.store) {
@@ -214,7 +214,7 @@ pub(crate) fn get_page(
             None => format!("{}#feedback", address(name)),
         },
     };
-    course_pages::question(room, library, &q, "", wall)
+    course_pages::question(room, library, &q, "", options)
 }
 
 /// A stored attempt's report: the one kept since it was marked, or the answer marked again.
@@ -222,7 +222,7 @@ pub(crate) fn report_of(
     room: &Classroom,
     library: &Library,
     a: &Attempt,
-    wall: Duration,
+    options: &Options,
 ) -> Result<Arc<Report>, Failure> {
     if let Some(r) = room.kept(a.id) {
         return Ok(r);
@@ -231,7 +231,7 @@ pub(crate) fn report_of(
         library,
         a.answer.clone().into_bytes(),
         Against::Page(&a.problem),
-        wall,
+        options,
     )?);
     room.keep(a.id, Arc::clone(&r));
     Ok(r)
@@ -263,10 +263,10 @@ pub(crate) fn attempt_page(
     library: &Library,
     id: &str,
     viewer: &Viewer,
-    wall: Duration,
+    options: &Options,
 ) -> Result<String, Failure> {
     let a = visible(room, id, viewer)?;
-    let report = report_of(room, library, &a, wall)?;
+    let report = report_of(room, library, &a, options)?;
     let store = room
         .store
         .as_ref()
@@ -323,7 +323,7 @@ pub(crate) fn api_check(
     library: &Library,
     viewer: &Viewer,
     text: Vec<u8>,
-    wall: Duration,
+    options: &Options,
 ) -> Result<(String, Option<i64>), Failure> {
     let name = named(&text)?;
     let (_, sheet) = open_sheet(room, &name)?;
@@ -338,7 +338,7 @@ pub(crate) fn api_check(
         None => false,
     };
     let typed = normalise(&String::from_utf8_lossy(&text));
-    let report = api::mark(library, text, Against::Named, wall)?;
+    let report = api::mark(library, text, Against::Named, options)?;
     let reveal = reveal_for(room, viewer, sheet);
     let json = mdof_check::render::json_under(&report, reveal);
     let id = match student {

@@ -4,6 +4,7 @@
 //! summary), the released keys, the page that says how to get a link (403) and error pages
 //! that say what to do — each with a way back.
 
+use crate::Options;
 use super::classroom::{Classroom, Viewer};
 use super::course::{CourseSheet, Late};
 use super::pages::{self, address, asked, html, problem_with, DIGITS, PAGE_STYLE};
@@ -336,9 +337,9 @@ pub(crate) fn question(
     library: &Library,
     q: &Question,
     above: &str,
-    wall: Duration,
+    options: &Options,
 ) -> Result<String, Failure> {
-    let analysis = library.load(q.name)?.analysis(wall)?;
+    let analysis = library.load(q.name)?.analysis(options)?;
     let cx = Context::default();
     let doc = document::build(&analysis, &cx);
     let mut body = html().blocks(&doc.blocks(false, &cx));

@@ -12,6 +12,7 @@ use super::course_pages;
 use super::form;
 use super::problems::{plausible, NameError};
 use super::reply::{respond, Body, Failure, HTML, JSON};
+use super::pool::Lane;
 use super::routes::{body, work};
 use super::server::State;
 use super::students::session_cookie;
@@ -53,7 +54,7 @@ pub(crate) async fn route(
             let id = id.to_string();
             let r = Arc::clone(room);
             work(state, Lane::Quick, move |st| {
-                attempts::attempt_page(&r, &st.library, &id, &viewer, st.options.budget)
+                attempts::attempt_page(&r, &st.library, &id, &viewer, &st.options)
             })
             .await
             .map(|p| respond(200, HTML, p))
@@ -144,14 +145,14 @@ async fn problem(
     let r = Arc::clone(room);
     if req.method() != Method::POST {
         return work(state, Lane::Quick, move |st| {
-            attempts::get_page(&r, &st.library, &name, &viewer, st.options.budget)
+            attempts::get_page(&r, &st.library, &name, &viewer, &st.options)
         })
         .await
         .map(|p| respond(200, HTML, p));
     }
     let posted = body(req).await?;
     match work(state, Lane::Quick, move |st| {
-        attempts::post_page(&r, &st.library, &name, &viewer, &posted, st.options.budget)
+        attempts::post_page(&r, &st.library, &name, &viewer, &posted, &st.options)
     })
     .await?
     {
@@ -191,7 +192,7 @@ async fn key(
     }
     let r = Arc::clone(room);
     work(state, Lane::Quick, move |st| {
-        super::pages::key(&st.library, &name, st.options.budget).map(|k| course_pages::key(&r, k))
+        super::pages::key(&st.library, &name, &st.options).map(|k| course_pages::key(&r, k))
     })
     .await
     .map(|p| respond(200, HTML, p))
@@ -206,7 +207,7 @@ async fn api_check(
     let text = body(req).await?;
     let r = Arc::clone(room);
     let (json, id) = work(state, Lane::Quick, move |st| {
-        attempts::api_check(&r, &st.library, &viewer, text, st.options.budget)
+        attempts::api_check(&r, &st.library, &viewer, text, &st.options)
     })
     .await?;
     let mut reply = respond(200, JSON, json);

@@ -32,10 +32,10 @@ fn main() -> ExitCode {
             Ok(report) => {
                 let name = path.file_name().unwrap_or_default().to_string_lossy();
                 println!("{name}: {} / {}", report.marks, report.max);
-                for part in report.parts.iter().filter(|p| p.marked) {
+                for part in report.parts.iter().filter(|p| p.counted) {
                     println!(
                         "  {:<28} {:?} {}/{}",
-                        part.part, part.verdict, part.marks, part.max
+                        part.part.name(), part.verdict, part.marks, part.max
                     );
                 }
             }

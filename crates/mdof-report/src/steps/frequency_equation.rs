@@ -150,7 +150,7 @@ fn expansion(
     }
     out.extend(factor_remark(factored, lambda).map(prose));
     if factored.search_cut {
-        out.push(note(
+        out.push(crate::block::note(
             NoteCode::BudgetExceeded,
             "characteristic_polynomial.factored",
             "The search for factors of degree 1 and 2 in lambda in a factor of higher degree was stopped by its work budget: such a factor may have been missed, so the roots of that factor have no closed form here and are found numerically where every parameter has a value.",
