@@ -284,3 +284,145 @@ fn the_check_sees_an_upward_dependency() {
     );
     assert!(violations("mdof-cli", &deps(&["mdof", "clap"])).is_empty());
 }
+
+/// The longest a function may be, from its `fn` line to its closing brace (issue 20: a long
+/// table belongs in a `const` or a data file, a long computation in named stages).
+const FUNCTION_LINES: usize = 150;
+
+/// A line without its string and character literals and its `//` comment, so that braces
+/// inside them are not counted.
+fn code_of(line: &str) -> String {
+    let mut out = String::new();
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' => {
+                while let Some(d) = chars.next() {
+                    match d {
+                        '\\' => {
+                            chars.next();
+                        }
+                        '"' => break,
+                        _ => {}
+                    }
+                }
+                out.push_str("\"\"");
+            }
+            // a character literal ('{', '\''), not a lifetime ('a)
+            '\'' if matches!(chars.clone().nth(1), Some('\'')) || chars.peek() == Some(&'\\') => {
+                if chars.next() == Some('\\') {
+                    chars.next();
+                }
+                while chars.next().is_some_and(|d| d != '\'') {}
+            }
+            '/' if chars.peek() == Some(&'/') => break,
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// Whether a line starts a function (`fn`, `pub fn`, `pub(crate) async fn`, ...).
+fn starts_function(line: &str) -> bool {
+    let mut words = line.split_whitespace().peekable();
+    while let Some(w) = words.peek() {
+        if w.starts_with("pub") || ["const", "async", "unsafe", "extern"].contains(w) {
+            words.next();
+        } else {
+            break;
+        }
+    }
+    words.next() == Some("fn")
+}
+
+/// The functions of `text` longer than `limit` lines, as (first line, lines, name).
+fn long_functions(text: &str, limit: usize) -> Vec<(usize, usize, String)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = Vec::new();
+    for (i, line) in lines.iter().enumerate() {
+        if !starts_function(line) {
+            continue;
+        }
+        let name: String = line
+            .split("fn ")
+            .nth(1)
+            .unwrap_or("")
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        let mut depth = 0i64;
+        let mut opened = false;
+        for (j, later) in lines.iter().enumerate().skip(i) {
+            let code = code_of(later);
+            if !opened && code.contains(';') && !code.contains('{') {
+                break; // a declaration without a body
+            }
+            for c in code.chars() {
+                match c {
+                    '{' => {
+                        depth += 1;
+                        opened = true;
+                    }
+                    '}' => depth -= 1,
+                    _ => {}
+                }
+            }
+            if opened && depth <= 0 {
+                let length = j - i + 1;
+                if length > limit {
+                    out.push((i + 1, length, name.clone()));
+                }
+                break;
+            }
+        }
+    }
+    out
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let path = entry.path();
+        if path.is_dir() && path.file_name().is_some_and(|n| n != "target") {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn no_function_is_longer_than_the_limit() {
+    let mut files = Vec::new();
+    for dir in ["crates", "src", "python/src", "benches", "examples"] {
+        rust_files(&root().join(dir), &mut files);
+    }
+    files.sort();
+    assert!(files.len() > 100, "only {} files found", files.len());
+    let mut long = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).expect("a source file");
+        for (line, length, name) in long_functions(&text, FUNCTION_LINES) {
+            let shown = file.strip_prefix(root()).unwrap_or(file).display();
+            long.push(format!("{shown}:{line}: `{name}` is {length} lines"));
+        }
+    }
+    assert!(
+        long.is_empty(),
+        "functions over {FUNCTION_LINES} lines (split them into named stages):\n{}",
+        long.join("\n")
+    );
+}
+
+#[test]
+fn the_function_length_guard_sees_a_long_function() {
+    let body = "    let x = '{';\n    let s = \"}}}\"; // }\n".repeat(80);
+    let text = format!("pub(crate) fn long<'a>(a: &'a str) -> usize {{\n{body}    0\n}}\n\nfn short() {{}}\nfn declared();\n");
+    assert_eq!(
+        long_functions(&text, FUNCTION_LINES),
+        vec![(1, 163, "long".to_string())]
+    );
+    assert!(long_functions(&text, 200).is_empty());
+}

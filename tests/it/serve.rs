@@ -786,7 +786,7 @@ fn the_pages_ask_check_and_show_keys_without_script() {
     let solved = post_form(&server, "/playground", &form("problem", &problem));
     assert_eq!(solved.status, 200, "{}", solved.body);
     assert!(
-        solved.body.contains("id=\"solution\"") && solved.body.contains("<math display=\"block\">")
+        solved.body.contains("id=\"solution\"") && solved.body.contains("<math display=\"block\"")
     );
     let broken = post_form(
         &server,

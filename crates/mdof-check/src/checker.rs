@@ -131,7 +131,7 @@ impl Checker<'_> {
         let mut resolve = |name: &str, primes: u32, span: std::ops::Range<usize>| {
             self.resolve(name, primes, span, symbols)
         };
-        canonical(&tree, &mut resolve).map_err(|e| {
+        let f = canonical(&tree, &mut resolve).map_err(|e| {
             let (line, col) = self.file.line_col(
                 item.inner(&(e.span.start + offset..e.span.end + offset))
                     .start,
@@ -142,7 +142,25 @@ impl Checker<'_> {
                 col,
                 help: e.help,
             }
+        })?;
+        Ok(if symbols == Symbols::Values {
+            self.at_values(text, f)
+        } else {
+            f
         })
+    }
+
+    /// A value written with decimals in parameters that all have values
+    /// (`0.6622*sqrt(k/m)`, `3.217*m`) is a number: taken at the values, so that it is
+    /// judged to the tolerance as a plain number is, not exactly.
+    fn at_values(&self, text: &str, f: RatFunc) -> RatFunc {
+        if is_number(&f) || !has_decimals(text) {
+            return f;
+        }
+        match try_substitute(&f, &self.analysis.values.exact) {
+            Some(v) if is_number(&v) && self.scale.value(&v).is_some() => v,
+            _ => f,
+        }
     }
 
     /// A name of an answer: a parameter, a coordinate and its rates where the answer may
@@ -520,6 +538,15 @@ pub(crate) fn about(t: &Term) -> String {
         Some(Element::Gravity) => format!("the gravity term `{}` of U", t.text),
         None => format!("the term `{}` of {}", t.text, t.energy.letter()),
     }
+}
+
+/// Whether a value is written with a decimal point (`0.6622`, `3.`, `.5`).
+fn has_decimals(text: &str) -> bool {
+    let b = text.as_bytes();
+    (0..b.len()).any(|i| {
+        b[i] == b'.'
+            && (i > 0 && b[i - 1].is_ascii_digit() || b.get(i + 1).is_some_and(u8::is_ascii_digit))
+    })
 }
 
 /// A product written without `*` (`2M`, `2 x`, `k(x1`): where, and the text to type.

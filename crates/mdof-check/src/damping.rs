@@ -3,7 +3,7 @@
 //! percentages; and the damped natural frequencies omega_d = omega sqrt(1 - zeta^2), an
 //! undamped frequency given for a damped one named (`undamped_frequency`).
 
-use super::answers::Given;
+use super::answers::{Given, Item};
 use super::assign::{assign, Fit};
 use super::checker::{Checker, Symbols};
 use super::diagnoses::{diagnose, read_again, Case, Diagnosis, Quantity, Reading, Target};
@@ -50,129 +50,161 @@ fn ratio_targets(c: &Checker) -> Vec<Option<(Option<RatFunc>, Option<f64>)>> {
         .collect()
 }
 
-/// The modal damping ratios, one per mode.
-pub(super) fn ratios(c: &Checker, given: &Given) -> Outcome {
-    let items = match items_of(c, given) {
-        Ok(i) => i,
-        Err(o) => return *o,
-    };
-    let all = ratio_targets(c);
-    let modes: Vec<usize> = (0..all.len()).filter(|&r| all[r].is_some()).collect();
-    let mut o = Outcome::of(modes.len());
-    if modes.is_empty() {
-        o.unmarkable = true;
-        o.say(
-            "The system has no damping ratio to mark: it is undamped, or its modes are not known.",
-        );
-        return o;
-    }
-    let squares: Vec<Target> = modes
-        .iter()
-        .map(|&r| {
-            let (e, n) = all[r].clone().unwrap_or_default();
-            Target {
-                exact: e,
-                number: n.map(|x| x * x),
-            }
-        })
-        .collect();
-    let plain: Vec<Target> = modes
-        .iter()
-        .map(|&r| Target {
-            exact: None,
-            number: all[r].clone().and_then(|t| t.1),
-        })
-        .collect();
-    let mut values: Vec<Option<(RatFunc, RatFunc, String)>> = Vec::new();
-    for (k, item) in items.iter().enumerate() {
-        let s = quantity::split(&item.text, Kind::Ratio);
-        match c.parse_text(item, s.body, s.offset, Symbols::Values) {
-            Ok(raw) => values.push(Some((
-                raw.mul(&s.unit.factor),
-                s.unit.factor.clone(),
-                s.unit.text.clone(),
-            ))),
-            Err(e) => {
-                o.unreadable(
-                    Place::mode(k + 1, None),
-                    "a damping ratio".into(),
-                    &item.text,
-                    format!(
-                        "Value {} does not read as an expression: {}.",
-                        k + 1,
-                        e.text()
-                    ),
-                );
-                values.push(None);
-            }
+/// A damping ratio as read: zeta in SI, its unit's factor and the unit as typed.
+struct RatioValue {
+    zeta: RatFunc,
+    factor: RatFunc,
+    unit_text: String,
+}
+
+/// The damping ratios to mark: per damped mode (its system index in `modes`) zeta^2
+/// exactly and in numbers (`squares`), and zeta in numbers (`plain`).
+struct RatioTargets<'a> {
+    c: &'a Checker<'a>,
+    modes: Vec<usize>,
+    squares: Vec<Target>,
+    plain: Vec<Target>,
+}
+
+impl<'a> RatioTargets<'a> {
+    /// The targets of the modes with a damping ratio known.
+    fn new(c: &'a Checker<'a>) -> Self {
+        let all = ratio_targets(c);
+        let modes: Vec<usize> = (0..all.len()).filter(|&r| all[r].is_some()).collect();
+        let squares: Vec<Target> = modes
+            .iter()
+            .map(|&r| {
+                let (e, n) = all[r].clone().unwrap_or_default();
+                Target {
+                    exact: e,
+                    number: n.map(|x| x * x),
+                }
+            })
+            .collect();
+        let plain: Vec<Target> = modes
+            .iter()
+            .map(|&r| Target {
+                exact: None,
+                number: all[r].clone().and_then(|t| t.1),
+            })
+            .collect();
+        RatioTargets {
+            c,
+            modes,
+            squares,
+            plain,
         }
     }
-    let fits: Vec<Vec<Fit>> = values
-        .iter()
-        .map(|v| {
-            let Some((z, _, _)) = v else {
-                return vec![Fit::No; modes.len()];
-            };
-            let nonneg = c.scale.at_point(z).is_none_or(|x| x >= 0.0);
-            let right = if nonneg {
-                target_fit(c, &z.mul(z), &squares)
-            } else {
-                Vec::new()
-            };
-            (0..modes.len())
-                .map(|t| {
-                    if right.contains(&t) {
-                        Fit::Right
-                    } else {
-                        let (g, e) = (c.scale.at_point(z), plain[t].number);
-                        Fit::Wrong(match (g, e) {
-                            (Some(a), Some(b)) => ((a - b).abs()
-                                / (a.abs() + b.abs()).max(f64::MIN_POSITIVE))
-                            .min(1.0),
-                            _ => 1.0,
-                        })
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    let matched = assign(&fits);
-    let mut used = vec![false; modes.len()];
-    let shown = |t: usize, text: &str, numeric: bool| -> String {
-        match (&squares[t].exact, plain[t].number) {
-            (_, Some(x)) if numeric || squares[t].exact.is_none() => {
+
+    /// The student's values read (None for one that does not read, noted unreadable).
+    fn read(&self, items: &[&Item], o: &mut Outcome) -> Vec<Option<RatioValue>> {
+        let mut values: Vec<Option<RatioValue>> = Vec::new();
+        for (k, item) in items.iter().enumerate() {
+            let s = quantity::split(&item.text, Kind::Ratio);
+            match self.c.parse_text(item, s.body, s.offset, Symbols::Values) {
+                Ok(raw) => values.push(Some(RatioValue {
+                    zeta: raw.mul(&s.unit.factor),
+                    factor: s.unit.factor.clone(),
+                    unit_text: s.unit.text.clone(),
+                })),
+                Err(e) => {
+                    o.unreadable(
+                        Place::mode(k + 1, None),
+                        "a damping ratio".into(),
+                        &item.text,
+                        format!(
+                            "Value {} does not read as an expression: {}.",
+                            k + 1,
+                            e.text()
+                        ),
+                    );
+                    values.push(None);
+                }
+            }
+        }
+        values
+    }
+
+    /// How each value fits each mode's ratio: the matrix to assign.
+    fn fits(&self, values: &[Option<RatioValue>]) -> Vec<Vec<Fit>> {
+        let c = self.c;
+        let count = self.modes.len();
+        values
+            .iter()
+            .map(|v| {
+                let Some(RatioValue { zeta: z, .. }) = v else {
+                    return vec![Fit::No; count];
+                };
+                let nonneg = c.scale.at_point(z).is_none_or(|x| x >= 0.0);
+                let right = if nonneg {
+                    target_fit(c, &z.mul(z), &self.squares)
+                } else {
+                    Vec::new()
+                };
+                (0..count)
+                    .map(|t| {
+                        if right.contains(&t) {
+                            Fit::Right
+                        } else {
+                            let (g, e) = (c.scale.at_point(z), self.plain[t].number);
+                            Fit::Wrong(match (g, e) {
+                                (Some(a), Some(b)) => ((a - b).abs()
+                                    / (a.abs() + b.abs()).max(f64::MIN_POSITIVE))
+                                .min(1.0),
+                                _ => 1.0,
+                            })
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The ratio of target t as the student compares it with theirs (`text`).
+    fn shown(&self, t: usize, text: &str, numeric: bool) -> String {
+        match (&self.squares[t].exact, self.plain[t].number) {
+            (_, Some(x)) if numeric || self.squares[t].exact.is_none() => {
                 display::number_at(x, display::digits(text))
             }
-            (Some(e), _) => format!("sqrt({})", display::value(&c.scale, e, text, false, "zeta")),
+            (Some(e), _) => format!(
+                "sqrt({})",
+                display::value(&self.c.scale, e, text, false, "zeta")
+            ),
             (None, Some(x)) => display::number_at(x, 4),
-            _ => format!("zeta_{}", modes[t] + 1),
+            _ => format!("zeta_{}", self.modes[t] + 1),
         }
-    };
-    for (k, item) in items.iter().enumerate() {
-        let Some((z, factor, unit_text)) = &values[k] else {
-            continue;
-        };
-        let Some(t) = matched[k] else {
+    }
+
+    /// The verdict on value k (its fits and the target it was matched to): the target it
+    /// stands for, if any.
+    fn verdict(
+        &self,
+        o: &mut Outcome,
+        (k, item): (usize, &Item),
+        value: &RatioValue,
+        fits: &[Fit],
+        matched: Option<usize>,
+    ) -> Option<usize> {
+        let Some(t) = matched else {
             o.entry(
                 Place::mode(k + 1, None),
                 Verdict::Incorrect,
-                format!("{} values", modes.len()),
+                format!("{} values", self.modes.len()),
                 &item.text,
                 vec![Diagnosis::ExtraMode],
             );
             o.say(format!(
                 "Value {}: the system has {} damped modes {}.",
                 k + 1,
-                modes.len(),
+                self.modes.len(),
                 Diagnosis::ExtraMode.tag()
             ));
-            continue;
+            return None;
         };
-        used[t] = true;
-        let place = Place::mode(k + 1, Some(modes[t] + 1));
-        let numeric = super::compare::is_number(z);
-        let expected = shown(t, &item.text, numeric);
-        if fits[k][t] == Fit::Right {
+        let place = Place::mode(k + 1, Some(self.modes[t] + 1));
+        let numeric = super::compare::is_number(&value.zeta);
+        let expected = self.shown(t, &item.text, numeric);
+        if fits[t] == Fit::Right {
             o.right += 1;
             if k != t {
                 o.entry(
@@ -182,10 +214,30 @@ pub(super) fn ratios(c: &Checker, given: &Given) -> Outcome {
                     &item.text,
                     vec![Diagnosis::Order],
                 );
-                o.say(format!("Value {} is the damping ratio of mode {} {}: list them in the order of the natural frequencies — accepted.", k + 1, modes[t] + 1, Diagnosis::Order.tag()));
+                o.say(format!("Value {} is the damping ratio of mode {} {}: list them in the order of the natural frequencies — accepted.", k + 1, self.modes[t] + 1, Diagnosis::Order.tag()));
             }
-            continue;
+        } else {
+            self.wrong(o, (k, item), value, t, place, expected);
         }
+        Some(t)
+    }
+
+    /// A wrong value against the ratio of target t, with a diagnosis where one is found.
+    fn wrong(
+        &self,
+        o: &mut Outcome,
+        (k, item): (usize, &Item),
+        value: &RatioValue,
+        t: usize,
+        place: Place,
+        expected: String,
+    ) {
+        let c = self.c;
+        let RatioValue {
+            zeta: z,
+            factor,
+            unit_text,
+        } = value;
         let raw = z.div(factor).unwrap_or_else(|| z.clone());
         let reading = Reading {
             scale: &c.scale,
@@ -194,19 +246,19 @@ pub(super) fn ratios(c: &Checker, given: &Given) -> Outcome {
             unit: factor.clone(),
             unit_text,
             quantity: Quantity::Plain,
-            targets: &plain,
+            targets: &self.plain,
             slips: &[],
             size: 1.0,
         };
         let finding = read_again(&reading)
             .filter(|f| f.target == Some(t))
             .or_else(|| {
-                let number = plain[t].number?;
+                let number = self.plain[t].number?;
                 diagnose(&Case {
                     scale: &c.scale,
                     given: z.clone(),
                     expected: approximately(number),
-                    what: format!("zeta_{}", modes[t] + 1),
+                    what: format!("zeta_{}", self.modes[t] + 1),
                     shares: Vec::new(),
                     others: Vec::new(),
                     modal: false,
@@ -216,7 +268,7 @@ pub(super) fn ratios(c: &Checker, given: &Given) -> Outcome {
             .as_ref()
             .map(|f| format!(" {}: {}", f.code.tag(), f.clause()))
             .unwrap_or_default();
-        o.say(format!("Damping ratio {}: `{}` is not zeta of mode {}{why}.{} zeta_r = c_r/(2 m_r omega_r), with c_r = u^T C u and m_r = u^T M u of the mode.", k + 1, item.text, modes[t] + 1, hide(format!(" It is {}", math(&expected)))));
+        o.say(format!("Damping ratio {}: `{}` is not zeta of mode {}{why}.{} zeta_r = c_r/(2 m_r omega_r), with c_r = u^T C u and m_r = u^T M u of the mode.", k + 1, item.text, self.modes[t] + 1, hide(format!(" It is {}", math(&expected)))));
         o.entry(
             place,
             Verdict::Incorrect,
@@ -225,24 +277,57 @@ pub(super) fn ratios(c: &Checker, given: &Given) -> Outcome {
             finding.map(|f| f.code).into_iter().collect(),
         );
     }
-    for t in (0..modes.len()).filter(|&t| !used[t]) {
-        o.entry(
-            Place::Mode {
-                given: None,
-                system: Some(modes[t] + 1),
-            },
-            Verdict::Missing,
-            shown(t, "", true),
-            "",
-            vec![Diagnosis::MissingMode],
+
+    /// The modes no value was matched to: `missing` entries.
+    fn missing(&self, o: &mut Outcome, used: &[bool]) {
+        for t in (0..self.modes.len()).filter(|&t| !used[t]) {
+            o.entry(
+                Place::Mode {
+                    given: None,
+                    system: Some(self.modes[t] + 1),
+                },
+                Verdict::Missing,
+                self.shown(t, "", true),
+                "",
+                vec![Diagnosis::MissingMode],
+            );
+        }
+        if used.iter().any(|u| !u) {
+            o.say(format!(
+                "Each mode has a damping ratio; some are missing {}.",
+                Diagnosis::MissingMode.tag()
+            ));
+        }
+    }
+}
+
+/// The modal damping ratios, one per mode: read, fitted to the modes', assigned, each
+/// given its verdict; the modes left out missing.
+pub(super) fn ratios(c: &Checker, given: &Given) -> Outcome {
+    let items = match items_of(c, given) {
+        Ok(i) => i,
+        Err(o) => return *o,
+    };
+    let targets = RatioTargets::new(c);
+    let mut o = Outcome::of(targets.modes.len());
+    if targets.modes.is_empty() {
+        o.unmarkable = true;
+        o.say(
+            "The system has no damping ratio to mark: it is undamped, or its modes are not known.",
         );
+        return o;
     }
-    if used.iter().any(|u| !u) {
-        o.say(format!(
-            "Each mode has a damping ratio; some are missing {}.",
-            Diagnosis::MissingMode.tag()
-        ));
+    let values = targets.read(&items, &mut o);
+    let fits = targets.fits(&values);
+    let matched = assign(&fits);
+    let mut used = vec![false; targets.modes.len()];
+    for (k, item) in items.iter().enumerate() {
+        let Some(value) = &values[k] else { continue };
+        if let Some(t) = targets.verdict(&mut o, (k, item), value, &fits[k], matched[k]) {
+            used[t] = true;
+        }
     }
+    targets.missing(&mut o, &used);
     o
 }
 

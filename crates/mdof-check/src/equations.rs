@@ -128,85 +128,127 @@ fn scale_of(g: &[RatFunc], e: &[RatFunc]) -> RatFunc {
         .unwrap_or_else(RatFunc::one)
 }
 
-/// Check the equations of motion.
-pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
-    let items = match given {
-        Given::List(l) => l.as_slice(),
-        Given::One(i) => std::slice::from_ref(i),
-        _ => {
-            return wrong_shape(
-                c,
-                given,
-                "a list of equations, e.g. [\"m*x1'' + k*x1 = 0\", ...] (x1' a velocity, x1'' an acceleration)",
-            )
-        }
-    };
-    let n = c.reference.size();
-    let vars = motion_vars(c);
-    let var_list: Vec<Var> = vars.iter().map(|v| v.var).collect();
-    let expected_eq: Vec<RatFunc> = (0..n)
-        .map(|i| expected_equation(&c.reference, c, i))
-        .collect();
-    let own: Option<Vec<RatFunc>> = c
-        .own
-        .as_ref()
-        .map(|s| (0..n).map(|i| expected_equation(s, c, i)).collect());
-    let mut o = Outcome::of(n);
-    let mut parsed: Vec<Option<Parsed>> = Vec::new();
-    for (k, item) in items.iter().enumerate() {
-        match c.equation(item, Symbols::Motion) {
-            Ok(g) => {
-                let g = c.scale.expand(&g);
-                let coeffs = coefficients(&g, &vars);
-                parsed.push(Some((g, coeffs)));
-            }
-            Err(e) => {
-                o.unreadable(
-                    Place::Equation(k + 1),
-                    String::new(),
-                    &item.text,
-                    format!(
-                        "Equation {} does not read as an equation: {}.",
-                        k + 1,
-                        e.text()
-                    ),
-                );
-                parsed.push(None);
-            }
+/// The equations of a list answer (one equation on its own, or a list).
+fn equation_items<'g>(c: &Checker, given: &'g Given) -> Result<&'g [Item], Box<Outcome>> {
+    match given {
+        Given::List(l) => Ok(l.as_slice()),
+        Given::One(i) => Ok(std::slice::from_ref(i)),
+        _ => Err(Box::new(wrong_shape(
+            c,
+            given,
+            "a list of equations, e.g. [\"m*x1'' + k*x1 = 0\", ...] (x1' a velocity, x1'' an acceleration)",
+        ))),
+    }
+}
+
+/// What the student's equations are marked against: the motion variables, the system's
+/// equations (whole and as coefficients) and those of the student's own matrices.
+struct Targets<'a> {
+    c: &'a Checker<'a>,
+    vars: Vec<MotionVar>,
+    var_list: Vec<Var>,
+    equations: Vec<RatFunc>,
+    coefficients: Vec<(Vec<RatFunc>, RatFunc)>,
+    own: Option<Vec<RatFunc>>,
+}
+
+impl<'a> Targets<'a> {
+    /// The system's equations of motion, and those of the student's own matrices.
+    fn new(c: &'a Checker<'a>) -> Self {
+        let n = c.reference.size();
+        let vars = motion_vars(c);
+        let var_list: Vec<Var> = vars.iter().map(|v| v.var).collect();
+        let equations: Vec<RatFunc> = (0..n)
+            .map(|i| expected_equation(&c.reference, c, i))
+            .collect();
+        let own: Option<Vec<RatFunc>> = c
+            .own
+            .as_ref()
+            .map(|s| (0..n).map(|i| expected_equation(s, c, i)).collect());
+        let coefficients = equations
+            .iter()
+            .map(|e| coefficients(e, &vars).expect("M x'' + C x' + K x - f is linear"))
+            .collect();
+        Targets {
+            c,
+            vars,
+            var_list,
+            equations,
+            coefficients,
+            own,
         }
     }
-    let expected_coeffs: Vec<(Vec<RatFunc>, RatFunc)> = expected_eq
-        .iter()
-        .map(|e| coefficients(e, &vars).expect("M x'' + C x' + K x - f is linear"))
-        .collect();
-    let fits: Vec<Vec<Fit>> = parsed
-        .iter()
-        .map(|p| {
-            (0..n)
-                .map(|i| match p {
-                    None | Some((_, None)) => Fit::No,
-                    Some((g, Some((gc, _)))) => {
-                        if same_equation(c, g, &expected_eq[i], &var_list) {
-                            Fit::Right
-                        } else if own
-                            .as_ref()
-                            .is_some_and(|own| same_equation(c, g, &own[i], &var_list))
-                        {
-                            Fit::Carried(0.0)
-                        } else {
-                            Fit::Wrong(distance(gc, &expected_coeffs[i].0))
+
+    /// The student's equations read (None for one that does not read, noted unreadable).
+    fn read(&self, items: &[Item], o: &mut Outcome) -> Vec<Option<Parsed>> {
+        let c = self.c;
+        let mut parsed: Vec<Option<Parsed>> = Vec::new();
+        for (k, item) in items.iter().enumerate() {
+            match c.equation(item, Symbols::Motion) {
+                Ok(g) => {
+                    let g = c.scale.expand(&g);
+                    let coeffs = coefficients(&g, &self.vars);
+                    parsed.push(Some((g, coeffs)));
+                }
+                Err(e) => {
+                    o.unreadable(
+                        Place::Equation(k + 1),
+                        String::new(),
+                        &item.text,
+                        format!(
+                            "Equation {} does not read as an equation: {}.",
+                            k + 1,
+                            e.text()
+                        ),
+                    );
+                    parsed.push(None);
+                }
+            }
+        }
+        parsed
+    }
+
+    /// How each equation read fits each of the system's: the matrix to assign.
+    fn fits(&self, parsed: &[Option<Parsed>]) -> Vec<Vec<Fit>> {
+        let c = self.c;
+        parsed
+            .iter()
+            .map(|p| {
+                (0..self.equations.len())
+                    .map(|i| match p {
+                        None | Some((_, None)) => Fit::No,
+                        Some((g, Some((gc, _)))) => {
+                            if same_equation(c, g, &self.equations[i], &self.var_list) {
+                                Fit::Right
+                            } else if self
+                                .own
+                                .as_ref()
+                                .is_some_and(|own| same_equation(c, g, &own[i], &self.var_list))
+                            {
+                                Fit::Carried(0.0)
+                            } else {
+                                Fit::Wrong(distance(gc, &self.coefficients[i].0))
+                            }
                         }
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    let matched = assign(&fits);
-    let mut used = vec![false; n];
-    for (k, item) in items.iter().enumerate() {
-        let Some((_, coeffs)) = &parsed[k] else {
-            continue;
-        };
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The verdict on equation k (its fits and the equation it was matched to): the
+    /// system's equation it stands for, if any.
+    fn verdict(
+        &self,
+        o: &mut Outcome,
+        (k, item): (usize, &Item),
+        parsed: &Option<Parsed>,
+        fits: &[Fit],
+        matched: Option<usize>,
+    ) -> Option<usize> {
+        let c = self.c;
+        let n = self.equations.len();
+        let (_, coeffs) = parsed.as_ref()?;
         let place = Place::Equation(k + 1);
         let Some((gc, grest)) = coeffs else {
             o.entry(
@@ -217,9 +259,9 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
                 vec![Diagnosis::NotLinear],
             );
             o.say(format!("Equation {}: `{}` is not linear in the coordinates and their derivatives {}; the equations of small oscillations are (linearise about the equilibrium).", k + 1, item.text, Diagnosis::NotLinear.tag()));
-            continue;
+            return None;
         };
-        let Some(i) = matched[k] else {
+        let Some(i) = matched else {
             o.entry(
                 place,
                 Verdict::Incorrect,
@@ -232,11 +274,10 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
                 k + 1,
                 Diagnosis::ExtraEquation.tag()
             ));
-            continue;
+            return None;
         };
-        used[i] = true;
         let shown = display::equation(&c.reference, &c.analysis.problem.coordinates, i);
-        match fits[k][i] {
+        match fits[i] {
             Fit::Right => o.right += 1,
             Fit::Carried(_) => {
                 o.carried_entry(place, shown.clone(), &item.text, &c.own_label);
@@ -252,33 +293,61 @@ pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
             }
             _ => wrong_equation(
                 c,
-                &mut o,
+                o,
                 k,
                 item,
                 i,
                 (gc, grest),
-                &expected_coeffs[i],
-                &vars,
+                &self.coefficients[i],
+                &self.vars,
                 shown,
             ),
         }
+        Some(i)
     }
-    for i in (0..n).filter(|&i| !used[i]) {
-        let shown = display::equation(&c.reference, &c.analysis.problem.coordinates, i);
-        o.entry(
-            Place::Equation(i + 1),
-            Verdict::Missing,
-            shown.clone(),
-            "",
-            vec![Diagnosis::MissingEquation],
-        );
-        o.say(format!(
-            "The equation of {} is missing {}{}.",
-            c.coordinates()[i],
-            Diagnosis::MissingEquation.tag(),
-            hide(format!(": {}", math(&shown)))
-        ));
+
+    /// The system's equations no equation was matched to: `missing` entries.
+    fn missing(&self, o: &mut Outcome, used: &[bool]) {
+        let c = self.c;
+        for i in (0..self.equations.len()).filter(|&i| !used[i]) {
+            let shown = display::equation(&c.reference, &c.analysis.problem.coordinates, i);
+            o.entry(
+                Place::Equation(i + 1),
+                Verdict::Missing,
+                shown.clone(),
+                "",
+                vec![Diagnosis::MissingEquation],
+            );
+            o.say(format!(
+                "The equation of {} is missing {}{}.",
+                c.coordinates()[i],
+                Diagnosis::MissingEquation.tag(),
+                hide(format!(": {}", math(&shown)))
+            ));
+        }
     }
+}
+
+/// Check the equations of motion: read, fitted to the system's, assigned, each given its
+/// verdict; the equations left out missing.
+pub(super) fn motion(c: &Checker, given: &Given) -> Outcome {
+    let items = match equation_items(c, given) {
+        Ok(i) => i,
+        Err(o) => return *o,
+    };
+    let n = c.reference.size();
+    let targets = Targets::new(c);
+    let mut o = Outcome::of(n);
+    let parsed = targets.read(items, &mut o);
+    let fits = targets.fits(&parsed);
+    let matched = assign(&fits);
+    let mut used = vec![false; n];
+    for (k, item) in items.iter().enumerate() {
+        if let Some(i) = targets.verdict(&mut o, (k, item), &parsed[k], &fits[k], matched[k]) {
+            used[i] = true;
+        }
+    }
+    targets.missing(&mut o, &used);
     o
 }
 

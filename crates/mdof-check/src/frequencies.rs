@@ -146,22 +146,19 @@ pub(crate) fn items_of<'g>(c: &Checker, given: &'g Given) -> Result<Vec<&'g Item
     }
 }
 
-/// A list of values against a spec: each matched to a target as a global assignment.
-pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
-    let items = match items_of(c, given) {
-        Ok(i) => i,
-        Err(o) => return *o,
-    };
-    let n = spec.targets.len();
-    let size = spec
-        .targets
+/// The scale of a spec's targets: the largest of them (as lambda) at the values.
+fn size_of(c: &Checker, spec: &Spec) -> f64 {
+    spec.targets
         .iter()
         .filter_map(|t| {
             t.number
                 .or_else(|| t.exact.as_ref().and_then(|e| c.scale.at_point(e)))
         })
-        .fold(0.0f64, |a, x| a.max(x.abs()));
-    let mut o = Outcome::of(n);
+        .fold(0.0f64, |a, x| a.max(x.abs()))
+}
+
+/// The student's values read (None for one that does not read, noted unreadable).
+fn read_all(c: &Checker, spec: &Spec, items: &[&Item], o: &mut Outcome) -> Vec<Option<Read>> {
     let mut reads: Vec<Option<Read>> = Vec::new();
     for (k, item) in items.iter().enumerate() {
         match read(c, item, spec.quantity) {
@@ -181,12 +178,26 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
             }
         }
     }
-    // how each value fits each target
+    reads
+}
+
+/// How the values fit the targets: per value a row of the matrix to assign, the finding
+/// that explains it read another way, and the source it is carried forward from.
+struct Fitted {
+    fits: Vec<Vec<Fit>>,
+    findings: Vec<Option<super::diagnoses::Finding>>,
+    carried_from: Vec<Option<String>>,
+}
+
+/// How each value read fits each target of the spec.
+fn fit_all(c: &Checker, spec: &Spec, items: &[&Item], reads: &[Option<Read>]) -> Fitted {
+    let n = spec.targets.len();
+    let size = size_of(c, spec);
     let mut findings: Vec<Option<super::diagnoses::Finding>> = Vec::new();
     let mut carried_from: Vec<Option<String>> = Vec::new();
     let fits: Vec<Vec<Fit>> = reads
         .iter()
-        .zip(&items)
+        .zip(items)
         .map(|(r, item)| {
             let Some(r) = r else {
                 findings.push(None);
@@ -238,74 +249,132 @@ pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
                 .collect()
         })
         .collect();
-    let matched = assign(&fits);
-    let mut used = vec![false; n];
-    let mut from: Vec<String> = Vec::new();
-    for (k, item) in items.iter().enumerate() {
-        let Some(r) = &reads[k] else { continue };
-        let Some(t) = matched[k] else {
-            o.entry(
-                Place::mode(k + 1, None),
-                Verdict::Incorrect,
-                format!("{n} values"),
-                &item.text,
-                vec![Diagnosis::ExtraMode],
-            );
+    Fitted {
+        fits,
+        findings,
+        carried_from,
+    }
+}
+
+/// What the verdicts leave: the targets matched, and the sources values were carried
+/// forward from (in the order first met).
+struct Tally {
+    used: Vec<bool>,
+    from: Vec<String>,
+}
+
+/// The verdict on value k against the target it was matched to (an extra value when
+/// none).
+fn verdict(
+    c: &Checker,
+    spec: &Spec,
+    o: &mut Outcome,
+    (k, item, r): (usize, &Item, &Read),
+    fitted: &Fitted,
+    matched: Option<usize>,
+    tally: &mut Tally,
+) {
+    let Some(t) = matched else {
+        let n = spec.targets.len();
+        o.entry(
+            Place::mode(k + 1, None),
+            Verdict::Incorrect,
+            format!("{n} values"),
+            &item.text,
+            vec![Diagnosis::ExtraMode],
+        );
+        o.say(format!(
+            "{} {}: `{}` is not {} of the system, which has only {n} modes {}.",
+            capital(spec.noun),
+            k + 1,
+            item.text,
+            article(spec.noun),
+            Diagnosis::ExtraMode.tag()
+        ));
+        return;
+    };
+    tally.used[t] = true;
+    let place = Place::mode(k + 1, Some(t + 1));
+    let shown = shown(c, spec, t, Some((item, r)));
+    match fitted.fits[k][t] {
+        Fit::Right => o.right += 1,
+        Fit::Carried(_) => {
+            let label = fitted.carried_from[k].clone().unwrap_or_default();
+            if !tally.from.contains(&label) {
+                tally.from.push(label.clone());
+            }
+            o.carried_entry(place, shown, &item.text, &label);
+        }
+        Fit::Explained => {
+            let f = fitted.findings[k].clone().expect("explained by a finding");
             o.say(format!(
-                "{} {}: `{}` is not {} of the system, which has only {n} modes {}.",
+                "{} {}: {} {}{}.",
                 capital(spec.noun),
                 k + 1,
-                item.text,
-                article(spec.noun),
-                Diagnosis::ExtraMode.tag()
+                f.why,
+                f.code.tag(),
+                hide(format!("; it is {}", math(&shown)))
             ));
-            continue;
-        };
-        used[t] = true;
-        let place = Place::mode(k + 1, Some(t + 1));
-        let shown = shown(c, spec, t, Some((item, r)));
-        match fits[k][t] {
-            Fit::Right => o.right += 1,
-            Fit::Carried(_) => {
-                let label = carried_from[k].clone().unwrap_or_default();
-                if !from.contains(&label) {
-                    from.push(label.clone());
-                }
-                o.carried_entry(place, shown, &item.text, &label);
-            }
-            Fit::Explained => {
-                let f = findings[k].clone().expect("explained by a finding");
-                o.say(format!(
-                    "{} {}: {} {}{}.",
-                    capital(spec.noun),
-                    k + 1,
-                    f.why,
-                    f.code.tag(),
-                    hide(format!("; it is {}", math(&shown)))
-                ));
-                o.entry(place, Verdict::Incorrect, shown, &item.text, vec![f.code]);
-            }
-            _ => wrong_value(c, spec, &mut o, (k, item, r), t, shown),
+            o.entry(place, Verdict::Incorrect, shown, &item.text, vec![f.code]);
         }
+        _ => wrong_value(c, spec, o, (k, item, r), t, shown),
     }
-    if !from.is_empty() {
-        let all: Vec<String> = (0..n).map(|t| shown(c, spec, t, None)).collect();
-        o.say(format!(
-            "Your values that are not the system's follow correctly from {} (carried forward).{}",
-            from.join(" and "),
-            hide(format!(
-                " With the correct {} the {}s are {}.",
-                if from.iter().any(|s| s.contains("equation")) {
-                    "frequency equation"
-                } else {
-                    "matrices"
-                },
-                spec.noun,
-                all.iter().map(math).collect::<Vec<_>>().join(", ")
-            ))
-        ));
+}
+
+/// The note on values carried forward: where from, and (hidden) the system's values.
+fn carried_note(c: &Checker, spec: &Spec, o: &mut Outcome, from: &[String]) {
+    if from.is_empty() {
+        return;
     }
-    missing(c, spec, &mut o, &used, &reads);
+    let all: Vec<String> = (0..spec.targets.len())
+        .map(|t| shown(c, spec, t, None))
+        .collect();
+    o.say(format!(
+        "Your values that are not the system's follow correctly from {} (carried forward).{}",
+        from.join(" and "),
+        hide(format!(
+            " With the correct {} the {}s are {}.",
+            if from.iter().any(|s| s.contains("equation")) {
+                "frequency equation"
+            } else {
+                "matrices"
+            },
+            spec.noun,
+            all.iter().map(math).collect::<Vec<_>>().join(", ")
+        ))
+    ));
+}
+
+/// A list of values against a spec: read, fitted to the targets, matched as a global
+/// assignment, each given its verdict; the targets left out missing.
+pub(crate) fn list(c: &Checker, spec: &Spec, given: &Given) -> Outcome {
+    let items = match items_of(c, given) {
+        Ok(i) => i,
+        Err(o) => return *o,
+    };
+    let n = spec.targets.len();
+    let mut o = Outcome::of(n);
+    let reads = read_all(c, spec, &items, &mut o);
+    let fitted = fit_all(c, spec, &items, &reads);
+    let matched = assign(&fitted.fits);
+    let mut tally = Tally {
+        used: vec![false; n],
+        from: Vec::new(),
+    };
+    for (k, item) in items.iter().enumerate() {
+        let Some(r) = &reads[k] else { continue };
+        verdict(
+            c,
+            spec,
+            &mut o,
+            (k, item, r),
+            &fitted,
+            matched[k],
+            &mut tally,
+        );
+    }
+    carried_note(c, spec, &mut o, &tally.from);
+    missing(c, spec, &mut o, &tally.used, &reads);
     o
 }
 

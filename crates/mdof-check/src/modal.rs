@@ -4,7 +4,8 @@
 //! at another scale named (`scale`).
 
 use super::assign::{assign, Fit};
-use super::checker::{Checker, Symbols};
+use super::answers::Item;
+use super::checker::{Checker, Invalid, Symbols};
 use super::compare::text;
 use super::diagnoses::{diagnose, Case, Diagnosis};
 use super::display;
@@ -12,6 +13,7 @@ use super::frequencies::items_of;
 use super::message::{hide, math};
 use super::modes::Modes;
 use super::outcome::Outcome;
+use super::quantity::{self, Kind};
 use super::report::{Place, Verdict};
 use super::solution::Solution;
 use mdof_algebra::matrix::Matrix;
@@ -50,7 +52,7 @@ pub(super) fn modal(
     let parsed: Vec<Option<RatFunc>> = items
         .iter()
         .enumerate()
-        .map(|(k, item)| match c.parse(item, Symbols::Values) {
+        .map(|(k, item)| match read(c, item, stiffness) {
             Ok(g) => Some(g),
             Err(e) => {
                 o.unreadable(
@@ -155,6 +157,15 @@ pub(super) fn modal(
     }
     missing_values(c, &mut o, &used, &expected, &numbers, what);
     o
+}
+
+/// A modal mass or stiffness as written, a unit after it (`32.2 kg`, `141 kN/m`) read as
+/// for frequencies.
+fn read(c: &Checker, item: &Item, stiffness: bool) -> Result<RatFunc, Invalid> {
+    let kind = if stiffness { Kind::Stiffness } else { Kind::Mass };
+    let s = quantity::split(&item.text, kind);
+    let g = c.parse_text(item, s.body, s.offset, Symbols::Values)?;
+    Ok(g.mul(&s.unit.factor))
 }
 
 /// The modal masses of the student's own modes: right only for a mode of the system; for a

@@ -66,58 +66,197 @@ fn vectors<'a>(
     Ok(rows.iter().map(|r| r.iter().collect()).collect())
 }
 
-/// Check the mode shapes; the student's modes for the modal masses.
-pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option<Modes>) {
-    let modes = match vectors(c, part, given) {
-        Ok(m) => m,
-        Err(o) => return (*o, None),
-    };
-    let reference = &c.reference;
-    let n = reference.size();
-    let mut o = Outcome::of(n);
-    let noun = if part == Part::ModalMatrix {
-        "Column"
-    } else {
-        "Mode"
-    };
-    let mut parsed: Vec<Option<Vec<RatFunc>>> = Vec::new();
-    for (k, items) in modes.iter().enumerate() {
-        let given_text = tuple_text(items);
-        if items.len() != n {
+/// The student's vectors as the stages see them: as typed, and what one is called
+/// (`Mode`, or `Column` of a modal matrix).
+struct Answer<'a> {
+    c: &'a Checker<'a>,
+    noun: &'static str,
+    modes: Vec<Vec<&'a Item>>,
+}
+
+/// What the verdicts leave: the system modes matched, the right modes in the student's
+/// order (their index, the system's), and whether a rigid-body mode was carried forward.
+struct Tally {
+    used: Vec<bool>,
+    order: Vec<(usize, usize)>,
+    carried_rigid: bool,
+}
+
+impl Answer<'_> {
+    /// The vectors read (None for one of the wrong size or that does not read, noted).
+    fn read(&self, o: &mut Outcome) -> Vec<Option<Vec<RatFunc>>> {
+        let (c, noun) = (self.c, self.noun);
+        let n = c.reference.size();
+        let mut parsed: Vec<Option<Vec<RatFunc>>> = Vec::new();
+        for (k, items) in self.modes.iter().enumerate() {
+            let given_text = tuple_text(items);
+            if items.len() != n {
+                o.entry(
+                    Place::mode(k + 1, None),
+                    Verdict::Incorrect,
+                    format!("{n} components"),
+                    &given_text,
+                    vec![Diagnosis::Size],
+                );
+                o.say(format!(
+                    "{noun} {} has {} components; a mode shape has one per coordinate ({}) {}.",
+                    k + 1,
+                    items.len(),
+                    c.coordinates().join(", "),
+                    Diagnosis::Size.tag()
+                ));
+                parsed.push(None);
+                continue;
+            }
+            match items
+                .iter()
+                .map(|i| c.parse(i, Symbols::Values))
+                .collect::<Result<Vec<_>, _>>()
+            {
+                Ok(u) => parsed.push(Some(u)),
+                Err(e) => {
+                    o.unreadable(
+                        Place::mode(k + 1, None),
+                        "a mode shape".into(),
+                        &given_text,
+                        format!("{noun} {} does not read as numbers: {}.", k + 1, e.text()),
+                    );
+                    parsed.push(None);
+                }
+            }
+        }
+        parsed
+    }
+
+    /// The verdict on each vector matched (a vector left over an extra mode, unless it
+    /// has an entry already).
+    fn verdicts(
+        &self,
+        o: &mut Outcome,
+        parsed: &[Option<Vec<RatFunc>>],
+        fits: &[Vec<Fit>],
+        matched: &[Option<usize>],
+    ) -> Tally {
+        let n = self.c.reference.size();
+        let mut tally = Tally {
+            used: vec![false; n],
+            order: Vec::new(),
+            carried_rigid: false,
+        };
+        for (k, items) in self.modes.iter().enumerate() {
+            let Some(u) = &parsed[k] else { continue };
+            let given_text = tuple_text(items);
+            let Some(t) = matched[k] else {
+                self.extra(o, k, &given_text);
+                continue;
+            };
+            tally.used[t] = true;
+            match fits[k][t] {
+                Fit::Right => {
+                    o.right += 1;
+                    tally.order.push((k, t));
+                }
+                Fit::Carried(_) => {
+                    tally.carried_rigid |= self.carried(o, (k, items, &given_text), u, t);
+                }
+                _ => {
+                    let m = &self.c.reference.modes[t];
+                    let shown = shown(self.c, m, u, items);
+                    wrong_mode(self.c, o, (k, self.noun, &given_text), u, m, t, shown);
+                }
+            }
+        }
+        tally
+    }
+
+    /// Vector k matched to no system mode: an extra mode, unless it has an entry already.
+    fn extra(&self, o: &mut Outcome, k: usize, given_text: &str) {
+        let n = self.c.reference.size();
+        if !o
+            .entries
+            .iter()
+            .any(|e| e.place == Place::mode(k + 1, None))
+        {
             o.entry(
                 Place::mode(k + 1, None),
                 Verdict::Incorrect,
-                format!("{n} components"),
-                &given_text,
-                vec![Diagnosis::Size],
+                format!("{n} modes"),
+                given_text,
+                vec![Diagnosis::ExtraMode],
             );
             o.say(format!(
-                "{noun} {} has {} components; a mode shape has one per coordinate ({}) {}.",
+                "{} {} {given_text}: the system has only {n} modes {}.",
+                self.noun,
                 k + 1,
-                items.len(),
-                c.coordinates().join(", "),
-                Diagnosis::Size.tag()
+                Diagnosis::ExtraMode.tag()
             ));
-            parsed.push(None);
-            continue;
-        }
-        match items
-            .iter()
-            .map(|i| c.parse(i, Symbols::Values))
-            .collect::<Result<Vec<_>, _>>()
-        {
-            Ok(u) => parsed.push(Some(u)),
-            Err(e) => {
-                o.unreadable(
-                    Place::mode(k + 1, None),
-                    "a mode shape".into(),
-                    &given_text,
-                    format!("{noun} {} does not read as numbers: {}.", k + 1, e.text()),
-                );
-                parsed.push(None);
-            }
         }
     }
+
+    /// Vector k a mode of the student's own matrices, matched to system mode t (carried
+    /// forward): whether it is their rigid-body mode.
+    fn carried(
+        &self,
+        o: &mut Outcome,
+        (k, items, given_text): (usize, &[&Item], &str),
+        u: &[RatFunc],
+        t: usize,
+    ) -> bool {
+        let c = self.c;
+        let shown = shown(c, &c.reference.modes[t], u, items);
+        let rigid = c
+            .own
+            .as_ref()
+            .is_some_and(|own| c.shape_fit(own, u).iter().any(|&r| own.modes[r].rigid));
+        o.carried_entry(
+            Place::mode(k + 1, Some(t + 1)),
+            shown.clone(),
+            given_text,
+            &c.own_label,
+        );
+        o.say(format!(
+            "{} {} {given_text} is a mode of your {} (carried forward){}.",
+            self.noun,
+            k + 1,
+            c.own_label,
+            hide(format!(
+                "; with the correct matrices the nearest mode is {}",
+                math(&shown)
+            ))
+        ));
+        rigid
+    }
+
+    /// Every mode right but listed in another order: the modes out of place noted
+    /// (accepted).
+    fn order(&self, o: &mut Outcome, parsed: &[Option<Vec<RatFunc>>], order: &[(usize, usize)]) {
+        let c = self.c;
+        if o.right == c.reference.size() && order.iter().any(|(k, t)| k != t) {
+            let listed: Vec<String> = order.iter().map(|(_, t)| (t + 1).to_string()).collect();
+            for &(k, t) in order.iter().filter(|(k, t)| k != t) {
+                o.entry(
+                    Place::mode(k + 1, Some(t + 1)),
+                    Verdict::Correct,
+                    shown(
+                        c,
+                        &c.reference.modes[t],
+                        parsed[k].as_deref().unwrap_or_default(),
+                        &self.modes[k],
+                    ),
+                    &tuple_text(&self.modes[k]),
+                    vec![Diagnosis::Order],
+                );
+            }
+            o.say(format!("Every mode is right, listed in another order than the natural frequencies rise {}, which is accepted: yours are the system's modes {} in turn.", Diagnosis::Order.tag(), listed.join(", ")));
+        }
+    }
+}
+
+/// How each vector read fits each system mode (carried forward where it is a mode of the
+/// student's own matrices and none of the system's): the matrix to assign.
+fn mode_fits(c: &Checker, parsed: &[Option<Vec<RatFunc>>]) -> Vec<Vec<Fit>> {
+    let reference = &c.reference;
+    let n = reference.size();
     let own_fits: Vec<bool> = parsed
         .iter()
         .map(|u| {
@@ -128,7 +267,7 @@ pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option
             })
         })
         .collect();
-    let fits: Vec<Vec<Fit>> = parsed
+    parsed
         .iter()
         .zip(&own_fits)
         .map(|(u, own)| {
@@ -147,90 +286,31 @@ pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option
                 })
                 .collect()
         })
-        .collect();
+        .collect()
+}
+
+/// Check the mode shapes: read, fitted to the system's modes, assigned (a repeated mode
+/// given twice taken back), each given its verdict; the modes left out missing. The
+/// student's modes for the modal masses.
+pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option<Modes>) {
+    let modes = match vectors(c, part, given) {
+        Ok(m) => m,
+        Err(o) => return (*o, None),
+    };
+    let mut o = Outcome::of(c.reference.size());
+    let noun = if part == Part::ModalMatrix {
+        "Column"
+    } else {
+        "Mode"
+    };
+    let answer = Answer { c, noun, modes };
+    let parsed = answer.read(&mut o);
+    let fits = mode_fits(c, &parsed);
     let mut matched = assign(&fits);
-    repeated(c, &parsed, &fits, &mut matched, &mut o, noun, &modes);
-    let mut used = vec![false; n];
-    let mut order = Vec::new();
-    let mut carried_rigid = false;
-    for (k, items) in modes.iter().enumerate() {
-        let Some(u) = &parsed[k] else { continue };
-        let given_text = tuple_text(items);
-        let Some(t) = matched[k] else {
-            if !o
-                .entries
-                .iter()
-                .any(|e| e.place == Place::mode(k + 1, None))
-            {
-                o.entry(
-                    Place::mode(k + 1, None),
-                    Verdict::Incorrect,
-                    format!("{n} modes"),
-                    &given_text,
-                    vec![Diagnosis::ExtraMode],
-                );
-                o.say(format!(
-                    "{noun} {} {given_text}: the system has only {n} modes {}.",
-                    k + 1,
-                    Diagnosis::ExtraMode.tag()
-                ));
-            }
-            continue;
-        };
-        used[t] = true;
-        let place = Place::mode(k + 1, Some(t + 1));
-        let shown = shown(c, &reference.modes[t], u, items);
-        match fits[k][t] {
-            Fit::Right => {
-                o.right += 1;
-                order.push((k, t));
-            }
-            Fit::Carried(_) => {
-                carried_rigid |= c
-                    .own
-                    .as_ref()
-                    .is_some_and(|own| c.shape_fit(own, u).iter().any(|&r| own.modes[r].rigid));
-                o.carried_entry(place, shown.clone(), &given_text, &c.own_label);
-                o.say(format!(
-                    "{noun} {} {given_text} is a mode of your {} (carried forward){}.",
-                    k + 1,
-                    c.own_label,
-                    hide(format!(
-                        "; with the correct matrices the nearest mode is {}",
-                        math(&shown)
-                    ))
-                ));
-            }
-            _ => wrong_mode(
-                c,
-                &mut o,
-                (k, noun, &given_text),
-                u,
-                &reference.modes[t],
-                t,
-                shown,
-            ),
-        }
-    }
-    if o.right == n && order.iter().any(|(k, t)| k != t) {
-        let listed: Vec<String> = order.iter().map(|(_, t)| (t + 1).to_string()).collect();
-        for &(k, t) in order.iter().filter(|(k, t)| k != t) {
-            o.entry(
-                Place::mode(k + 1, Some(t + 1)),
-                Verdict::Correct,
-                shown(
-                    c,
-                    &reference.modes[t],
-                    parsed[k].as_deref().unwrap_or_default(),
-                    &modes[k],
-                ),
-                &tuple_text(&modes[k]),
-                vec![Diagnosis::Order],
-            );
-        }
-        o.say(format!("Every mode is right, listed in another order than the natural frequencies rise {}, which is accepted: yours are the system's modes {} in turn.", Diagnosis::Order.tag(), listed.join(", ")));
-    }
-    missing(c, &mut o, &used, carried_rigid);
+    repeated(c, &parsed, &fits, &mut matched, &mut o, noun, &answer.modes);
+    let tally = answer.verdicts(&mut o, &parsed, &fits, &matched);
+    answer.order(&mut o, &parsed, &tally.order);
+    missing(c, &mut o, &tally.used, tally.carried_rigid);
     let right = (0..parsed.len())
         .map(|k| matched[k].is_some_and(|t| fits[k][t] == Fit::Right))
         .collect();

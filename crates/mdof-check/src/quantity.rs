@@ -15,6 +15,10 @@ pub(crate) enum Kind {
     Displacement,
     /// A ratio: a plain number, or a percentage.
     Ratio,
+    /// A (modal) mass: kg, or kg*m^2 for a rotation.
+    Mass,
+    /// A (modal) stiffness: N/m, kN/m, MN/m, N/mm, or N*m/rad for a rotation.
+    Stiffness,
     /// A value without units.
     Plain,
 }
@@ -74,6 +78,21 @@ fn units(kind: Kind) -> Vec<(&'static str, RatFunc, bool)> {
             ("m", RatFunc::one(), false),
         ],
         Kind::Ratio => vec![("%", q(1, 100), false)],
+        Kind::Mass => vec![
+            ("kg*m^2", RatFunc::one(), false),
+            ("kg m^2", RatFunc::one(), false),
+            ("kgm^2", RatFunc::one(), false),
+            ("kg", RatFunc::one(), false),
+        ],
+        Kind::Stiffness => vec![
+            ("kN*m/rad", q(1000, 1), false),
+            ("N*m/rad", RatFunc::one(), false),
+            ("Nm/rad", RatFunc::one(), false),
+            ("kN/m", q(1000, 1), false),
+            ("MN/m", q(1_000_000, 1), false),
+            ("N/mm", q(1000, 1), false),
+            ("N/m", RatFunc::one(), false),
+        ],
         Kind::Plain => Vec::new(),
     }
 }
@@ -144,5 +163,10 @@ mod tests {
         let s = split("sqrt(k/m)", Kind::Displacement);
         assert_eq!(s.body, "sqrt(k/m)");
         assert_eq!(split("3*km", Kind::Displacement).unit.text, "");
+        let s = split("32.2 kg", Kind::Mass);
+        assert_eq!((s.body.trim(), s.unit.text.as_str()), ("32.2", "kg"));
+        let s = split("1.41e5 kN/m", Kind::Stiffness);
+        assert_eq!(s.unit.factor.to_string(), "1000");
+        assert_eq!(split("3*m", Kind::Mass).unit.text, "");
     }
 }

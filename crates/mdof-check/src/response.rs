@@ -203,7 +203,8 @@ fn check_outputs(
                 Verdict::Missing,
                 shown(c, out, "", false),
                 "",
-                vec![Diagnosis::MissingMode],
+                // an output left out is missing, not a mode of the system
+                Vec::new(),
             );
             continue;
         };
@@ -426,7 +427,7 @@ pub(super) fn free(c: &Checker, given: &Given) -> Outcome {
                 Verdict::Missing,
                 shown,
                 "",
-                vec![Diagnosis::MissingMode],
+                Vec::new(),
             );
             continue;
         };

@@ -542,7 +542,11 @@ impl Reader<'_> {
                     if let Some(&j) = seen.get(&read.value) {
                         return Err(self
                             .err(
-                                format!("`{text}` is the value `{}` again", out[j].text),
+                                if text == out[j].text {
+                                    format!("`{text}` is listed twice: `{key}[{j}]` and `{key}[{i}]`")
+                                } else {
+                                    format!("`{text}` is the value `{}` again", out[j].text)
+                                },
                                 v.span(),
                                 &format!("{key}[{i}]"),
                             )

@@ -131,7 +131,8 @@ impl Pool {
         }
         queue.push_back(job);
         drop(queues);
-        self.shared.ready.notify_one();
+        // every worker: the one woken must be one that may take this lane
+        self.shared.ready.notify_all();
         Ok(Ticket { started, done })
     }
 }

@@ -117,7 +117,7 @@ pub mod json {
 /// let page = mdof::render::html(&mdof::analyse(problem)?, 4);
 /// assert!(page.starts_with("<!DOCTYPE html>"));
 /// assert!(page.contains("<title>Two masses</title>"));
-/// assert!(page.contains(r#"<math display="block">"#));
+/// assert!(page.contains(r#"<math display="block""#));
 /// assert!(!page.contains("<script"));
 /// # Ok::<(), mdof::Diagnostic>(())
 /// ```

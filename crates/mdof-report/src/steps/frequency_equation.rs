@@ -201,6 +201,13 @@ fn pencil_entry(k: &RatFunc, m: &RatFunc) -> Math {
     }
 }
 
+/// The keys of the factored frequency equation at the values.
+const VALUED_FACTORS: [&str; 3] = [
+    "characteristic_polynomial.at_values.factored",
+    "characteristic_polynomial.at_values.content",
+    "characteristic_polynomial.at_values.factors",
+];
+
 /// The frequency equation at the values, when the symbolic one has parameters.
 fn has_values_form(a: &Lumped) -> Option<(&RatFunc, Option<&Factorisation>)> {
     let symbolic = a
@@ -295,14 +302,27 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         return out;
     };
     let cut = a.cuts.contains(&Cut::Factorisation);
+    let mut unsolved = super::gaps::from_closed_forms(a);
+    // the equation at the values is not factored either
+    let valued_unfactored = has_values_form(a).is_some_and(|(_, f)| f.is_none());
+    if valued_unfactored {
+        unsolved.extend(VALUED_FACTORS);
+    }
     expansion(
         &mut out,
         &equation.expanded,
         equation.factored.as_ref(),
         l,
         cut,
-        &super::gaps::from_closed_forms(a),
+        &unsolved,
     );
+    if valued_unfactored && equation.factored.is_some() {
+        out.push(crate::block::remark(
+            NoteCode::BudgetExceeded,
+            &VALUED_FACTORS,
+            "The frequency equation at the parameter values is not factored exactly: its roots are found numerically.",
+        ));
+    }
     if let Some((valued, factored)) = has_values_form(a) {
         // a constant factor does not change the roots: integer coefficients read best
         let primitive = RatFunc::from(valued.num().primitive());
