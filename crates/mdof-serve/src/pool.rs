@@ -6,9 +6,10 @@
 //! a flood of hostile posts cannot keep a student's check waiting. A job that does not fit
 //! in its queue is refused at once, so a busy server answers 503 instead of piling up work;
 //! a job whose requester has gone is skipped; after each job the memory it freed is given
-//! back to the system. With more than one worker, the first takes quick work only and the
-//! others, which take posted work too, run at a lower priority (nice 10), so that on a
-//! busy machine a student's check is scheduled before a stranger's exact work.
+//! back to the system. The first thread takes quick work only and the others, which take
+//! posted work too, run at a lower priority (nice 10), so that on a busy machine a
+//! student's check is scheduled before a stranger's exact work; there are always at least
+//! two threads, so that with `--workers 1` a check never waits behind a posted solve.
 
 use std::collections::VecDeque;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -76,22 +77,24 @@ pub(crate) struct Ticket<T> {
 pub(crate) struct Panicked;
 
 impl Pool {
-    /// Start `workers` threads with queues of `capacity` jobs each.
+    /// Start the threads of `workers` workers (see [`threads`]) with queues of `capacity`
+    /// jobs each.
     pub(crate) fn new(workers: usize, capacity: usize) -> std::io::Result<Pool> {
+        let threads = threads(workers);
         let shared = Arc::new(Shared {
             queues: Mutex::new(Queues::default()),
             ready: Condvar::new(),
-            posted_limit: workers.saturating_sub(1).max(1),
+            posted_limit: threads - 1,
         });
-        for i in 0..workers {
+        for i in 0..threads {
             let shared = Arc::clone(&shared);
-            // with one worker it takes everything, at the usual priority
-            let posts = workers == 1 || i > 0;
+            // the first takes quick work only; the others posted work too, at a lower priority
+            let posts = i > 0;
             std::thread::Builder::new()
                 .name(format!("mdof-worker-{i}"))
                 .stack_size(STACK_BYTES)
                 .spawn(move || {
-                    if posts && workers > 1 {
+                    if posts {
                         lower_priority();
                     }
                     work(&shared, posts)
@@ -142,6 +145,13 @@ impl Drop for Pool {
         self.shared.lock().closed = true;
         self.shared.ready.notify_all();
     }
+}
+
+/// The threads of a pool of `workers` workers: as many, but at least two, so that posted
+/// work always has a thread and a quick job never waits behind it (`--workers 1` is one
+/// worker for the folder's problems and one for posted ones).
+pub(crate) fn threads(workers: usize) -> usize {
+    workers.max(2)
 }
 
 /// This thread's scheduling priority lowered to nice 10 (Linux: per thread), where the
@@ -197,31 +207,45 @@ mod tests {
 
     #[test]
     fn a_full_queue_refuses_and_the_jobs_taken_finish() {
+        // one worker is two threads (see `threads`), each held by a job
         let pool = Pool::new(1, 1).unwrap();
+        assert_eq!(threads(1), 2);
         let (release, wait) = std::sync::mpsc::channel::<()>();
-        let first = pool
-            .submit(Lane::Quick, move || {
-                wait.recv_timeout(Duration::from_secs(10)).ok();
-                1
-            })
-            .unwrap();
-        // the worker has the first job once the queue has room again
-        let mut second = None;
-        for _ in 0..1000 {
-            if let Ok(rx) = pool.submit(Lane::Quick, || 2) {
-                second = Some(rx);
+        let wait = Arc::new(Mutex::new(wait));
+        let held = |n: u8| {
+            let wait = Arc::clone(&wait);
+            move || {
+                let _ = wait.lock().unwrap().recv_timeout(Duration::from_secs(10));
+                n
+            }
+        };
+        let first = pool.submit(Lane::Quick, held(1)).unwrap();
+        // the threads have taken the first two once the queue has room again
+        let mut taken = Vec::new();
+        for _ in 0..2000 {
+            if taken.len() == 2 {
                 break;
+            }
+            if let Ok(rx) = pool.submit(Lane::Quick, held(2 + taken.len() as u8)) {
+                taken.push(rx);
             }
             std::thread::sleep(Duration::from_millis(1));
         }
-        let second = second.expect("the queue takes a job while the worker is busy");
+        assert_eq!(taken.len(), 2, "the queue takes a job while both threads are busy");
         assert!(
-            pool.submit(Lane::Quick, || 3).is_err(),
-            "a third job does not fit"
+            pool.submit(Lane::Quick, || 9).is_err(),
+            "a fourth job does not fit"
         );
-        release.send(()).unwrap();
+        for _ in 0..3 {
+            release.send(()).unwrap();
+        }
         assert_eq!(first.done.blocking_recv().unwrap().unwrap(), 1);
-        assert_eq!(second.done.blocking_recv().unwrap().unwrap(), 2);
+        let mut rest: Vec<u8> = taken
+            .into_iter()
+            .map(|t| t.done.blocking_recv().unwrap().unwrap())
+            .collect();
+        rest.sort();
+        assert_eq!(rest, [2, 3]);
     }
 
     #[test]

@@ -38,7 +38,7 @@ const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 
 pub(crate) fn run(options: Options) -> Result<(), String> {
     if let Some(limit) = options.address_space {
-        super::memory::fits(options.workers, options.memory, limit)?;
+        super::memory::fits(super::pool::threads(options.workers), options.memory, limit)?;
     }
     let (library, course, admin) = super::course_routes::open(&options)?;
     let pool = Pool::new(options.workers, options.queue)
