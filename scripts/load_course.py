@@ -9,7 +9,7 @@ threads takes students in turn and posts their 5 attempts to POST /api/check wit
 server is restarted (SIGTERM, which finishes the requests in progress, then started again on
 the same data) and the clients retry what the restart refused. Meanwhile 4 more clients post
 playground solves (POST /api/solve) of the heavy library problems, so the checks share the
-machine with solves (they have their own workers and queue).
+machine with solves (these wait in a lane of their own and never hold every worker).
 
 At the end `mdof serve export` must have exactly the attempts answered 200 (each stored once,
 none lost across the restart), and the check latencies (p50, p99) are printed, with the
