@@ -383,7 +383,7 @@ fn long_parameter_chains_and_variant_lists_are_read_in_linear_time() {
         (
             "values.toml",
             variants,
-            "`7 kg` is the value `7 kg` again",
+            "`7 kg` is listed twice",
             5,
         ),
     ] {
