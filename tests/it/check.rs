@@ -1752,3 +1752,109 @@ fn the_methods_damping_and_response_parts_are_marked() {
     );
     assert_eq!(v, Verdict::Incorrect, "{t}");
 }
+
+/// With every parameter valued, a value written with decimals and symbols (the form
+/// `mdof solve` prints, `~ 0.662153*sqrt(k/m)`) is judged at the values to the tolerance,
+/// as a plain number is, not exactly; a wrong one stays wrong.
+#[test]
+fn decimals_with_symbols_are_judged_at_the_values() {
+    let tm = analysis("three-masses-four-springs");
+    let right = |key: &str, text: &str| {
+        let r = mark(&tm, text);
+        let p = part(&r, key);
+        assert_eq!(p.verdict, Verdict::Correct, "{text}: {}", render::text(&r));
+    };
+    right(
+        "eigenvalues",
+        r#"eigenvalues = ["0.4384*k/m", "3*k/m", "4.562*k/m"]"#,
+    );
+    right(
+        "natural_frequencies",
+        r#"natural_frequencies = ["0.6622*sqrt(k/m)", "1.732*sqrt(k/m)", "2.136*sqrt(k/m)"]"#,
+    );
+    right(
+        "modal_mass",
+        "mode_shapes = [[0.78, 1, 0.78], [1, 0, -1], [1, -0.78, 1]]\n\
+         modal_mass = [\"3.217*m\", \"2*m\", \"3.217*m\"]",
+    );
+    let r = mark(&tm, r#"eigenvalues = ["0.5*k/m", "3*k/m", "4.562*k/m"]"#);
+    let p = part(&r, "eigenvalues");
+    assert_eq!(p.verdict, Verdict::Incorrect, "{}", render::text(&r));
+    assert_eq!(p.entries.len(), 1, "{}", render::text(&r));
+    assert_eq!(p.entries[0].given, "0.5*k/m");
+    // a wrong one is shown its expected value in the same form, at its digits
+    let r = mark(
+        &tm,
+        "mode_shapes = [[0.78, 1, 0.78], [1, 0, -1], [1, -0.78, 1]]\n\
+         modal_mass = [\"3.217*m\", \"2*m\", \"5.2*m\"]",
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(p.verdict, Verdict::Incorrect, "{}", render::text(&r));
+    assert_eq!(p.entries.len(), 1, "{}", render::text(&r));
+    assert_eq!(p.entries[0].expected.as_deref(), Some("3.22*m"));
+}
+
+/// A modal mass or stiffness written with its unit is read as a frequency's is.
+#[test]
+fn modal_values_may_carry_their_unit() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(
+        &tm,
+        "mode_shapes = [[0.78, 1, 0.78], [1, 0, -1], [1, -0.78, 1]]\n\
+         modal_mass = [\"32.17 kg\", \"20 kg\", \"32.17 kg\"]\n\
+         modal_stiffness = [\"141 kN/m\", \"600 kN/m\", \"1467 kN/m\"]",
+    );
+    for key in ["modal_mass", "modal_stiffness"] {
+        let p = part(&r, key);
+        assert_eq!(p.verdict, Verdict::Correct, "{key}: {}", render::text(&r));
+    }
+    // a unit does not make a wrong value right
+    let r = mark(
+        &tm,
+        "mode_shapes = [[0.78, 1, 0.78], [1, 0, -1], [1, -0.78, 1]]\n\
+         modal_mass = [\"40 kg\", \"20 kg\", \"32.17 kg\"]",
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(p.verdict, Verdict::Incorrect, "{}", render::text(&r));
+    assert_eq!(p.entries.len(), 1, "{}", render::text(&r));
+}
+
+/// The modal mass of the student's own mode names the system's mode that mode was matched
+/// to, and echoes the mode as the student typed it.
+#[test]
+fn a_modal_mass_names_the_system_mode_and_the_mode_as_typed() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(
+        &tm,
+        "mode_shapes = [[1, 0, -1], [1, -0.78, 1], [0.78, 1, 0.78]]\n\
+         modal_mass = [\"2*m\", \"3.217*m\", \"5*m\"]",
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(p.verdict, Verdict::Incorrect, "{}", render::text(&r));
+    assert_eq!(p.entries.len(), 1, "{}", render::text(&r));
+    // the student's mode 3, (0.78, 1, 0.78), is the system's mode 1
+    assert!(
+        matches!(
+            p.entries[0].place,
+            mdof_check::Place::Mode {
+                given: Some(3),
+                system: Some(1)
+            }
+        ),
+        "{:?}",
+        p.entries[0].place
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("your mode (0.78, 1, 0.78)") && !f.contains("39/50"),
+        "{f}"
+    );
+    // a coefficient of an equation written with decimals is echoed in decimals
+    let r = mark(
+        &tm,
+        r#"equations_of_motion = ["m*x1'' + 3*k*x1 - 2.5*k*x2 = 0"]"#,
+    );
+    let p = part(&r, "equations_of_motion");
+    let f = p.feedback.join(" ");
+    assert!(f.contains("is `-2.5*k`") && !f.contains("5*k/2"), "{f}");
+}

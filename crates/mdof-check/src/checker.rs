@@ -6,7 +6,7 @@
 //! never against one printed form.
 
 use super::answers::{AnswerFile, Item};
-use super::compare::{is_number, Scale};
+use super::compare::{has_decimals, is_number, Scale};
 use super::diagnoses::Share;
 use super::solution::{ModeRef, Solution};
 use mdof_algebra::calculus::try_substitute;
@@ -538,15 +538,6 @@ pub(crate) fn about(t: &Term) -> String {
         Some(Element::Gravity) => format!("the gravity term `{}` of U", t.text),
         None => format!("the term `{}` of {}", t.text, t.energy.letter()),
     }
-}
-
-/// Whether a value is written with a decimal point (`0.6622`, `3.`, `.5`).
-fn has_decimals(text: &str) -> bool {
-    let b = text.as_bytes();
-    (0..b.len()).any(|i| {
-        b[i] == b'.'
-            && (i > 0 && b[i - 1].is_ascii_digit() || b.get(i + 1).is_some_and(u8::is_ascii_digit))
-    })
 }
 
 /// A product written without `*` (`2M`, `2 x`, `k(x1`): where, and the text to type.

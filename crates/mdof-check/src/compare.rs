@@ -5,7 +5,7 @@
 
 use mdof_algebra::calculus::try_substitute;
 use mdof_algebra::elementary::{cos, sin};
-use mdof_algebra::poly::Poly;
+use mdof_algebra::poly::{Poly, Q};
 use mdof_algebra::var::Func;
 use mdof_algebra::{print, RatFunc, Var};
 use mdof_analysis::Lumped;
@@ -158,6 +158,57 @@ pub(crate) fn is_number(f: &RatFunc) -> bool {
 /// A value as the problem file would write it (angles contracted: `cos(theta1 - theta2)`).
 pub(crate) fn text(f: &RatFunc) -> String {
     print::text(&mdof_algebra::trig::contract(f))
+}
+
+/// Whether a value is written with a decimal point (`0.6622`, `3.`, `.5`).
+pub(crate) fn has_decimals(text: &str) -> bool {
+    let b = text.as_bytes();
+    (0..b.len()).any(|i| {
+        b[i] == b'.'
+            && (i > 0 && b[i - 1].is_ascii_digit() || b.get(i + 1).is_some_and(u8::is_ascii_digit))
+    })
+}
+
+/// A value from a student's entry written as they wrote theirs: with its number in
+/// decimals when they used decimals (`-2.5*k`, not `-5*k/2`), else as [`text`].
+pub(crate) fn as_typed(f: &RatFunc, typed: &str) -> String {
+    let exact = text(f);
+    if !has_decimals(typed) || f.is_zero() {
+        return exact;
+    }
+    let c = f.num().content();
+    let Some(d) = decimal(&c).filter(|_| !c.is_integer()) else {
+        return exact;
+    };
+    let rest = f.scale(&c.recip());
+    if rest.num().len() > 1 {
+        return exact;
+    }
+    let r = text(&rest);
+    let (sign, r) = match r.strip_prefix('-') {
+        Some(r) => ("-", r),
+        None => ("", r.as_str()),
+    };
+    if r == "1" {
+        format!("{sign}{d}")
+    } else if let Some(den) = r.strip_prefix("1/") {
+        format!("{sign}{d}/{den}")
+    } else {
+        format!("{sign}{d}*{r}")
+    }
+}
+
+/// A rational as a finite decimal of at most 12 places (`2.5`, `1.2808`), if it is one.
+fn decimal(c: &Q) -> Option<String> {
+    let ten = Q::int(10);
+    let mut x = c.clone();
+    for places in 0..=12usize {
+        if x.is_integer() {
+            return Some(format!("{:.*}", places, c.to_f64()?));
+        }
+        x = &x * &ten;
+    }
+    None
 }
 
 /// A number to four significant figures, without trailing zeros.

@@ -111,6 +111,36 @@ pub(crate) fn value(
     }
 }
 
+/// An expected value shown against the student's `given` (read from `given_text`): as
+/// [`value`], but for a value written as a decimal times symbols (`3.217*m`, read at the
+/// values) in the same form, its decimal at the student's digits (`3.217*m`, not `32.17`).
+pub(crate) fn value_like(
+    scale: &Scale,
+    e: &RatFunc,
+    (given, given_text): (&RatFunc, &str),
+    name: &str,
+) -> String {
+    let numeric = numeric(Some(given));
+    let like = numeric.then(|| decimal_times(given_text)).flatten();
+    if let (Some((lead, rest)), Some(g), Some(x)) = (like, scale.value(given), scale.value(e)) {
+        if g != 0.0 {
+            return format!("{}*{rest}", number_at(lead * x / g, digits(given_text)));
+        }
+    }
+    value(scale, e, given_text, numeric, name)
+}
+
+/// A text `decimal*rest` with no other number with decimals: the decimal and the rest.
+fn decimal_times(text: &str) -> Option<(f64, &str)> {
+    let (lead, rest) = text.trim().split_once('*')?;
+    let lead: f64 = lead.trim().parse().ok()?;
+    let rest = rest.trim();
+    let plain = !rest.is_empty()
+        && !rest.contains('.')
+        && rest.starts_with(|c: char| c.is_alphabetic() || c == '(');
+    plain.then_some((lead, rest))
+}
+
 /// A vector of numbers, largest magnitude 1 with the sign of the student's largest
 /// component, at `digits`: `(1.781, 1)`.
 pub(crate) fn tuple(e: &[f64], like: &[f64], digits: usize) -> String {
@@ -180,6 +210,15 @@ mod tests {
         assert_eq!(number_at(-0.000625, 3), "-0.000625");
         assert_eq!(number_at(0.0000625, 3), "6.25e-5");
         assert_eq!(number_at(1500.0, 4), "1500");
+    }
+
+    #[test]
+    fn a_decimal_times_symbols_is_split() {
+        assert_eq!(decimal_times("3.217*m"), Some((3.217, "m")));
+        assert_eq!(decimal_times("-0.4384*k/m"), Some((-0.4384, "k/m")));
+        assert_eq!(decimal_times("0.5*k + 0.2*m"), None);
+        assert_eq!(decimal_times("2*m"), Some((2.0, "m")));
+        assert_eq!(decimal_times("32.2 kg"), None);
     }
 
     #[test]

@@ -6,7 +6,7 @@
 use super::answers::{Given, Item};
 use super::assign::{assign, Fit};
 use super::checker::{Checker, Symbols};
-use super::compare::{ratio_free_of, text};
+use super::compare::{as_typed, ratio_free_of, text};
 use super::diagnoses::{diagnose, Case, Diagnosis};
 use super::display;
 use super::message::{expected, hide, math};
@@ -398,7 +398,7 @@ fn wrong_equation(
         let finding = diagnose(&case);
         notes.push(note(
             &what,
-            &scaled,
+            (&scaled, &item.text),
             e,
             finding.as_ref().map(|f| (f.code, f.why.as_str())),
         ));
@@ -425,7 +425,7 @@ fn wrong_equation(
             let finding = diagnose(&case);
             notes.push(note(
                 &what,
-                &g,
+                (&g, &item.text),
                 &e,
                 finding.as_ref().map(|f| (f.code, f.why.as_str())),
             ));
@@ -460,7 +460,7 @@ fn wrong_equation(
 /// One coefficient that differs: what it is, what it should be, and why.
 fn note(
     what: &str,
-    given: &RatFunc,
+    (given, typed): (&RatFunc, &str),
     expected_value: &RatFunc,
     finding: Option<(Diagnosis, &str)>,
 ) -> String {
@@ -470,11 +470,14 @@ fn note(
             hide(format!(" (it is {})", math(text(expected_value))))
         )
     } else if expected_value.is_zero() {
-        format!("{what} should not be there (you have `{}`)", text(given))
+        format!(
+            "{what} should not be there (you have `{}`)",
+            as_typed(given, typed)
+        )
     } else {
         format!(
             "{what} is `{}`{}",
-            text(given),
+            as_typed(given, typed),
             expected(text(expected_value))
         )
     };

@@ -115,11 +115,10 @@ pub(super) fn check(c: &Checker, part: Part, given: &Given) -> (Outcome, Option<
         if !pair {
             o.say(message);
         }
-        let shown = display::value(
+        let shown = display::value_like(
             &c.scale,
             expected_matrix.get(i, j),
-            &item.text,
-            display::numeric(Some(&g)),
+            (&g, &item.text),
             &entry_name(letter, i, j),
         );
         o.entry(
@@ -255,7 +254,7 @@ fn explain(
     } else {
         format!("{name} = ∂²{en}/∂{qi}∂{qj}")
     };
-    let shown = display::value(&c.scale, e, given_text, display::numeric(Some(g)), &name);
+    let shown = display::value_like(&c.scale, e, (g, given_text), &name);
     let value = c
         .scale
         .value(e)

@@ -3,8 +3,8 @@
 //! problem's normalisation as a set; matched as a global assignment, a value for the mode
 //! at another scale named (`scale`).
 
-use super::assign::{assign, Fit};
 use super::answers::Item;
+use super::assign::{assign, Fit};
 use super::checker::{Checker, Invalid, Symbols};
 use super::compare::text;
 use super::diagnoses::{diagnose, Case, Diagnosis};
@@ -49,60 +49,35 @@ pub(super) fn modal(
     } = values(c, stiffness, student, own_modes);
     let count = expected.len().max(numbers.len());
     let mut o = Outcome::of(if own_modes { modes.len() } else { n });
-    let parsed: Vec<Option<RatFunc>> = items
-        .iter()
-        .enumerate()
-        .map(|(k, item)| match read(c, item, stiffness) {
-            Ok(g) => Some(g),
-            Err(e) => {
-                o.unreadable(
-                    Place::mode(k + 1, None),
-                    format!("a {what}"),
-                    &item.text,
-                    format!(
-                        "Value {} does not read as an expression: {}.",
-                        k + 1,
-                        e.text()
-                    ),
-                );
-                None
-            }
-        })
-        .collect();
+    let parsed = read_all(c, &items, stiffness, what, &mut o);
     let fits = fits_of(c, &parsed, &expected, &numbers, own.as_deref(), size, count);
     let fits = of_wrong_modes(fits, student.filter(|_| own_modes));
     let matched = assign(&fits);
     let mut used = vec![false; count];
+    // the system's mode of each target: for the student's own modes, the one theirs was
+    // matched to
+    let systems: Vec<Option<usize>> = (0..count)
+        .map(|t| match student.filter(|_| own_modes) {
+            Some(m) => m.system.get(t).copied().flatten(),
+            None => Some(t),
+        })
+        .collect();
     for (k, item) in items.iter().enumerate() {
         let Some(g) = &parsed[k] else { continue };
         let Some(t) = matched[k] else {
-            o.entry(
-                Place::mode(k + 1, None),
-                Verdict::Incorrect,
-                format!("{count} values"),
-                &item.text,
-                vec![Diagnosis::ExtraMode],
-            );
-            o.say(format!(
-                "Value {}: the system has only {count} modes {}.",
-                k + 1,
-                Diagnosis::ExtraMode.tag()
-            ));
+            extra(&mut o, k, count, &item.text);
             continue;
         };
         used[t] = true;
-        let place = Place::mode(k + 1, Some(t + 1));
+        let place = Place::mode(k + 1, systems[t].map(|s| s + 1));
         let shown = match expected.get(t).cloned().flatten() {
-            Some(e) => display::value(&c.scale, &e, &item.text, display::numeric(Some(g)), what),
+            Some(e) => display::value_like(&c.scale, &e, (g, &item.text), what),
             None => numbers.get(t).copied().flatten().map_or_else(
                 || what.to_string(),
                 |x| display::number_at(x, display::digits(&item.text)),
             ),
         };
-        let mode = modes
-            .get(t)
-            .map(|u| format!("({})", u.iter().map(text).collect::<Vec<_>>().join(", ")))
-            .unwrap_or_default();
+        let mode = mode_text(student.filter(|_| own_modes), &modes, t);
         match fits[k][t] {
             Fit::Right if own_modes && k != t => {
                 o.right += 1;
@@ -155,14 +130,75 @@ pub(super) fn modal(
             }
         }
     }
-    missing_values(c, &mut o, &used, &expected, &numbers, what);
+    missing_values(c, &mut o, (&used, &systems), &expected, &numbers, what);
     o
+}
+
+/// Mode t as the feedback names it: the student's as typed, else the system's.
+fn mode_text(student: Option<&Modes>, modes: &[Vec<RatFunc>], t: usize) -> String {
+    match student {
+        Some(m) => m.typed.get(t).cloned().unwrap_or_default(),
+        None => modes
+            .get(t)
+            .map(|u| format!("({})", u.iter().map(text).collect::<Vec<_>>().join(", ")))
+            .unwrap_or_default(),
+    }
+}
+
+/// Each value read, or an `invalid` entry for one that does not read.
+fn read_all(
+    c: &Checker,
+    items: &[&Item],
+    stiffness: bool,
+    what: &str,
+    o: &mut Outcome,
+) -> Vec<Option<RatFunc>> {
+    items
+        .iter()
+        .enumerate()
+        .map(|(k, item)| match read(c, item, stiffness) {
+            Ok(g) => Some(g),
+            Err(e) => {
+                o.unreadable(
+                    Place::mode(k + 1, None),
+                    format!("a {what}"),
+                    &item.text,
+                    format!(
+                        "Value {} does not read as an expression: {}.",
+                        k + 1,
+                        e.text()
+                    ),
+                );
+                None
+            }
+        })
+        .collect()
+}
+
+/// Value k matched to no mode: one more than the system has.
+fn extra(o: &mut Outcome, k: usize, count: usize, typed: &str) {
+    o.entry(
+        Place::mode(k + 1, None),
+        Verdict::Incorrect,
+        format!("{count} values"),
+        typed,
+        vec![Diagnosis::ExtraMode],
+    );
+    o.say(format!(
+        "Value {}: the system has only {count} modes {}.",
+        k + 1,
+        Diagnosis::ExtraMode.tag()
+    ));
 }
 
 /// A modal mass or stiffness as written, a unit after it (`32.2 kg`, `141 kN/m`) read as
 /// for frequencies.
 fn read(c: &Checker, item: &Item, stiffness: bool) -> Result<RatFunc, Invalid> {
-    let kind = if stiffness { Kind::Stiffness } else { Kind::Mass };
+    let kind = if stiffness {
+        Kind::Stiffness
+    } else {
+        Kind::Mass
+    };
     let s = quantity::split(&item.text, kind);
     let g = c.parse_text(item, s.body, s.offset, Symbols::Values)?;
     Ok(g.mul(&s.unit.factor))
@@ -255,7 +291,7 @@ fn fits_of(
 fn missing_values(
     c: &Checker,
     o: &mut Outcome,
-    used: &[bool],
+    (used, systems): (&[bool], &[Option<usize>]),
     expected: &[Option<RatFunc>],
     numbers: &[Option<f64>],
     what: &str,
@@ -280,7 +316,7 @@ fn missing_values(
         o.entry(
             Place::Mode {
                 given: None,
-                system: Some(t + 1),
+                system: systems.get(t).copied().flatten().map(|s| s + 1),
             },
             Verdict::Missing,
             shown,

@@ -25,6 +25,10 @@ pub(crate) struct Modes {
     /// Per vector, whether it is one of the system's modes (else its modal mass follows
     /// from a wrong mode: carried forward at most).
     pub(crate) right: Vec<bool>,
+    /// Per vector, the system's mode it was matched to (0-based).
+    pub(crate) system: Vec<Option<usize>>,
+    /// Per vector, as the student typed it: `(1.2808, -1, 1.2808)`.
+    pub(crate) typed: Vec<String>,
 }
 
 /// The modes of the answer, as vectors of entries (rows of mode_shapes, or columns of the
@@ -289,6 +293,12 @@ fn mode_fits(c: &Checker, parsed: &[Option<Vec<RatFunc>>]) -> Vec<Vec<Fit>> {
         .collect()
 }
 
+/// A mode as the student typed it: `(1.2808, -1, 1.2808)`.
+fn typed(entries: &[&Item]) -> String {
+    let parts: Vec<&str> = entries.iter().map(|i| i.text.trim()).collect();
+    format!("({})", parts.join(", "))
+}
+
 /// Check the mode shapes: read, fitted to the system's modes, assigned (a repeated mode
 /// given twice taken back), each given its verdict; the modes left out missing. The
 /// student's modes for the modal masses.
@@ -319,6 +329,8 @@ pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option
         Some(Modes {
             vectors: parsed,
             right,
+            system: matched,
+            typed: answer.modes.iter().map(|m| typed(m)).collect(),
         }),
     )
 }

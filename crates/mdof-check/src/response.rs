@@ -422,13 +422,7 @@ pub(super) fn free(c: &Checker, given: &Given) -> Outcome {
             .map(|e| display::bounded(text(e)))
             .unwrap_or_else(|| format!("{name}(t)"));
         let Some((_, _, g)) = entries.iter().find(|(n, _, _)| n == name) else {
-            o.entry(
-                place,
-                Verdict::Missing,
-                shown,
-                "",
-                Vec::new(),
-            );
+            o.entry(place, Verdict::Missing, shown, "", Vec::new());
             continue;
         };
         let Given::One(item) = g else {
