@@ -19,8 +19,8 @@ enum Against {
     Named,
     /// A problem file, or a folder of variants.
     Path(PathBuf),
-    /// A problem read or built.
-    Problem(Problem),
+    /// A problem read or built (boxed: it is far larger than a path).
+    Problem(Box<Problem>),
     /// A problem already solved.
     Analysis(Analysis),
 }
@@ -34,7 +34,7 @@ impl Against {
             return Ok(Against::Path(path));
         }
         if let Ok(parsed) = p.cast::<ParsedProblem>() {
-            return Ok(Against::Problem(parsed.get().problem.clone()));
+            return Ok(Against::Problem(Box::new(parsed.get().problem.clone())));
         }
         if let Ok(solved) = p.cast::<Analysed>() {
             return Ok(Against::Analysis(solved.get().analysis.clone()));
@@ -73,7 +73,7 @@ fn mark(file: &AnswerFile, against: Against, tolerance: Option<f64>) -> Result<R
                     printable(id)
                 )));
             }
-            mdof::analyse(problem).map_err(Diagnostic::from)?
+            mdof::analyse(*problem).map_err(Diagnostic::from)?
         }
         Against::Analysis(a) => a,
     };
