@@ -23,6 +23,9 @@ pub struct Source {
     pub path: String,
     /// The whole text of the file.
     pub text: Arc<str>,
+    /// For a problem built in code (`Problem::builder`), the builder call that wrote each
+    /// line of the text, by the line's first byte: errors name the call, not a file.
+    pub(crate) calls: Option<Arc<[(usize, &'static str)]>>,
 }
 
 impl Source {
@@ -31,7 +34,34 @@ impl Source {
         Source {
             path: path.into(),
             text: text.into(),
+            calls: None,
         }
+    }
+
+    /// The source of a problem built in code: the problem file it amounts to, and the
+    /// builder call of each line (by the line's first byte, in order).
+    pub(crate) fn built(
+        path: impl Into<String>,
+        text: impl Into<Arc<str>>,
+        calls: Vec<(usize, &'static str)>,
+    ) -> Self {
+        Source {
+            path: path.into(),
+            text: text.into(),
+            calls: Some(calls.into()),
+        }
+    }
+
+    /// Whether the problem was built in code, not read from a file.
+    pub fn is_built(&self) -> bool {
+        self.calls.is_some()
+    }
+
+    /// The builder call that wrote the byte at `offset`, for a problem built in code.
+    pub fn call_at(&self, offset: usize) -> Option<&'static str> {
+        let calls = self.calls.as_ref()?;
+        let i = calls.partition_point(|(start, _)| *start <= offset);
+        Some(calls.get(i.checked_sub(1)?)?.1)
     }
 
     /// 1-based line and column (in characters) of a byte offset.
@@ -422,7 +452,14 @@ impl Diagnostic {
         self.source.as_ref().map(|s| s.path.as_str())
     }
 
-    /// 1-based line and column, when the diagnostic points into a file.
+    /// The builder call the diagnostic concerns (`energies` for `.energies(...)`), when the
+    /// problem was built in code (`Problem::builder`) and the error points at a value.
+    pub fn call(&self) -> Option<&'static str> {
+        self.source.as_ref()?.call_at(self.span.as_ref()?.start)
+    }
+
+    /// 1-based line and column, when the diagnostic points into a file (for a problem
+    /// built in code, into the problem file it amounts to, `Problem::source`).
     pub fn location(&self) -> Option<(usize, usize)> {
         Some(self.source.as_ref()?.line_col(self.span.as_ref()?.start))
     }
@@ -442,7 +479,10 @@ impl fmt::Display for Diagnostic {
                 let text: &str = &src.text;
                 let start = char_floor(text, span.start);
                 let (line, col) = src.line_col(start);
-                write!(f, "  --> {}:{}:{}", printable(&src.path), line, col)?;
+                match src.call_at(start) {
+                    Some(call) => write!(f, "  --> in the builder call .{call}(...)")?,
+                    None => write!(f, "  --> {}:{}:{}", printable(&src.path), line, col)?,
+                }
                 key(f)?;
                 writeln!(f)?;
                 let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);

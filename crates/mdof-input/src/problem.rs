@@ -204,7 +204,7 @@ impl Problem {
 }
 
 impl Reader<'_> {
-    fn problem(&self, doc: &DeTable) -> Result<Problem, Diagnostic> {
+    pub(crate) fn problem(&self, doc: &DeTable) -> Result<Problem, Diagnostic> {
         self.top_level_keys(doc)?;
         let get = |k: &str| doc.get(k);
         let title = self.title(get("title"))?;

@@ -15,8 +15,8 @@ use toml::Spanned;
 
 pub(super) type DeItem<'a> = Spanned<DeValue<'a>>;
 
-pub(super) struct Reader<'s> {
-    pub(super) source: &'s Source,
+pub(crate) struct Reader<'s> {
+    pub(crate) source: &'s Source,
 }
 
 fn edit_distance(a: &str, b: &str) -> usize {

@@ -1,0 +1,375 @@
+//! A problem built in code, without a problem file: every section a problem file has,
+//! each by typed calls. The builder keeps each call's values, in any call order, and hands
+//! them to the reader of problem files as its tree of values (`tree`), so that a problem
+//! built in code is checked exactly as a file is (units, dimensions, symbols, every
+//! section's rules) and gets the same error messages; an error names the builder call and
+//! the key at fault (`in the builder call .energies(...)`, key `energies.potential`,
+//! [`Diagnostic::call`](crate::diagnostic::Diagnostic::call)), and shows the value with the fault marked.
+//!
+//! The calls cover the parameters (values with units, descriptions, symbols), the
+//! energies and dissipation, the forces, the matrices (mass, stiffness, flexibility,
+//! damping, each with a common factor if wanted), a beam ([`Beam`]), an element network
+//! ([`Element`]), the equilibrium, the initial conditions, the forced response, matrix
+//! iteration, Dunkerley, Rayleigh and whirling, and the solve options. A built problem's
+//! [`source`](crate::Problem::source) is the problem file it amounts to (nothing parses
+//! it), which can be saved and solved as a file.
+
+mod parts;
+mod tree;
+
+pub use parts::{BendingSupport, Beam, Element, MatrixKind, Normalisation, Stiffness, Support};
+pub use tree::quoted;
+
+use super::schema::Problem;
+use parts::rows;
+use tree::{Entry, Section, Value};
+
+/// A problem assembled in code: see [`Problem::builder`] (the front crate `mdof` has
+/// examples).
+#[derive(Clone, Debug)]
+pub struct ProblemBuilder {
+    /// The top level (`None`) and each `[section]` with its entries, in call order.
+    sections: Vec<Section>,
+}
+
+/// The order of the sections in the problem file a built problem amounts to (a problem
+/// file's usual order).
+const ORDER: &[&str] = &[
+    "parameters",
+    "energies",
+    "matrices",
+    "forces",
+    "equilibrium",
+    "beam",
+    "elements",
+    "initial",
+    "response",
+    "matrix_iteration",
+    "dunkerley",
+    "rayleigh",
+    "whirling",
+    "solve",
+];
+
+/// The name of a built problem where a file's path would be (`Diagnostic::path`).
+pub const BUILT: &str = "built problem";
+
+impl Problem {
+    /// A problem built in code, titled `title`.
+    pub fn builder(title: impl Into<String>) -> ProblemBuilder {
+        ProblemBuilder {
+            sections: vec![Section {
+                name: None,
+                entries: Vec::new(),
+                call: "Problem::builder",
+            }],
+        }
+        .set(None, "title", Value::Str(title.into()), "Problem::builder")
+    }
+}
+
+impl ProblemBuilder {
+    /// The section of that name (`None`: the top level), opened by `call` if it is new.
+    fn section(&mut self, name: Option<&str>, call: &'static str) -> &mut Vec<Entry> {
+        let i = match self.sections.iter().position(|s| s.name.as_deref() == name) {
+            Some(i) => i,
+            None => {
+                self.sections.push(Section {
+                    name: name.map(str::to_string),
+                    entries: Vec::new(),
+                    call,
+                });
+                self.sections.len() - 1
+            }
+        };
+        &mut self.sections[i].entries
+    }
+
+    /// Sets `key = value` in a section, replacing an earlier one.
+    fn set(mut self, section: Option<&str>, key: &str, value: Value, call: &'static str) -> Self {
+        let entries = self.section(section, call);
+        let entry = Entry {
+            key: key.to_string(),
+            value,
+            call,
+        };
+        match entries.iter_mut().find(|e| e.key == key) {
+            Some(e) => *e = entry,
+            None => entries.push(entry),
+        }
+        self
+    }
+
+    /// Sets `[section] key` to a table with `name = value` added or replaced (initial
+    /// conditions, response amplitudes).
+    fn add_to_table(
+        mut self,
+        section: &str,
+        key: &str,
+        pair: (String, Value),
+        call: &'static str,
+    ) -> Self {
+        let entries = self.section(Some(section), call);
+        let mut pairs = match entries.iter().find(|e| e.key == key).map(|e| &e.value) {
+            Some(Value::Table(pairs)) => pairs.clone(),
+            _ => Vec::new(),
+        };
+        match pairs.iter_mut().find(|(n, _)| *n == pair.0) {
+            Some(p) => *p = pair,
+            None => pairs.push(pair),
+        }
+        self.set(Some(section), key, Value::Table(pairs), call)
+    }
+
+    /// Adds an entry, on a line of its own, to the list `[section] key`.
+    fn push(mut self, section: &str, key: &str, item: Value, call: &'static str) -> Self {
+        let entries = self.section(Some(section), call);
+        match entries.iter_mut().find(|e| e.key == key) {
+            Some(Entry {
+                value: Value::Lines(items),
+                ..
+            }) => items.push((item, call)),
+            _ => {
+                let value = Value::Lines(vec![(item, call)]);
+                return self.set(Some(section), key, value, call);
+            }
+        }
+        self
+    }
+
+    /// The question, in the description's Markdown subset (`{{name}}` is filled with a
+    /// parameter's value as given).
+    pub fn description(self, text: impl Into<String>) -> Self {
+        self.set(None, "description", Value::Str(text.into()), "description")
+    }
+
+    /// The generalised coordinates, in order (for matrices and a beam they default to x1,
+    /// x2, ...).
+    pub fn coordinates<S: Into<String>>(self, names: impl IntoIterator<Item = S>) -> Self {
+        let names: Vec<String> = names.into_iter().map(Into::into).collect();
+        self.set(None, "coordinates", Value::strings(names), "coordinates")
+    }
+
+    /// The question states the energies (T, U, D and the forces), which are then not to
+    /// be derived (`show = ["energies"]`).
+    pub fn show_energies(self) -> Self {
+        self.set(None, "show", Value::strings(["energies"]), "show_energies")
+    }
+
+    /// A parameter with its value as a problem file writes it: `"2 kg"`, `"G*J/L"`.
+    pub fn parameter(self, name: impl Into<String>, value: impl Into<String>) -> Self {
+        let value = Value::Str(value.into());
+        self.set(Some("parameters"), &name.into(), value, "parameter")
+    }
+
+    /// A parameter with its value and what it stands for (shown in the parameter table).
+    pub fn parameter_described(
+        self,
+        name: impl Into<String>,
+        value: impl Into<String>,
+        description: impl Into<String>,
+    ) -> Self {
+        let table = Value::table([
+            ("value", Some(Value::Str(value.into()))),
+            ("description", Some(Value::Str(description.into()))),
+        ]);
+        self.set(Some("parameters"), &name.into(), table, "parameter_described")
+    }
+
+    /// A parameter without a value: results stay in it.
+    pub fn symbol(self, name: impl Into<String>) -> Self {
+        self.set(Some("parameters"), &name.into(), Value::Table(Vec::new()), "symbol")
+    }
+
+    /// A parameter without a value, with what it stands for.
+    pub fn symbol_described(self, name: impl Into<String>, description: impl Into<String>) -> Self {
+        let table = Value::table([("description", Some(Value::Str(description.into())))]);
+        self.set(Some("parameters"), &name.into(), table, "symbol_described")
+    }
+
+    /// A parameter without a value, with its unit (a base motion `h` in m) and, if not
+    /// empty, a description.
+    pub fn symbol_with_unit(
+        self,
+        name: impl Into<String>,
+        unit: impl Into<String>,
+        description: impl Into<String>,
+    ) -> Self {
+        let description = description.into();
+        let table = Value::table([
+            ("unit", Some(Value::Str(unit.into()))),
+            ("description", (!description.is_empty()).then(|| Value::Str(description))),
+        ]);
+        self.set(Some("parameters"), &name.into(), table, "symbol_with_unit")
+    }
+
+    /// The kinetic and potential energies.
+    pub fn energies(self, kinetic: impl Into<String>, potential: impl Into<String>) -> Self {
+        let kinetic = Value::Str(kinetic.into());
+        self.set(Some("energies"), "kinetic", kinetic, "energies").set(
+            Some("energies"),
+            "potential",
+            Value::Str(potential.into()),
+            "energies",
+        )
+    }
+
+    /// Rayleigh's dissipation function (before or after [`energies`](Self::energies)).
+    pub fn dissipation(self, d: impl Into<String>) -> Self {
+        self.set(Some("energies"), "dissipation", Value::Str(d.into()), "dissipation")
+    }
+
+    /// The generalised force on a coordinate (an expression, possibly in t).
+    pub fn force(self, coordinate: impl Into<String>, force: impl Into<String>) -> Self {
+        let force = Value::Str(force.into());
+        self.set(Some("forces"), &coordinate.into(), force, "force")
+    }
+
+    /// A matrix of `[matrices]`, row by row; entries are expressions (`"m"`, `0`, `"2*M"`).
+    pub fn matrix<R, E>(self, kind: MatrixKind, m: impl IntoIterator<Item = R>) -> Self
+    where
+        R: IntoIterator<Item = E>,
+        E: ToString,
+    {
+        self.set(Some("matrices"), kind.key(), Value::rows(rows(m)), "matrix")
+    }
+
+    /// A matrix of `[matrices]` as a common factor times its entries
+    /// (`L^3/(768*EI)` times `[[9, 11, 7], ...]`), the entries shown as given.
+    pub fn matrix_with_factor<R, E>(
+        self,
+        kind: MatrixKind,
+        factor: impl Into<String>,
+        entries: impl IntoIterator<Item = R>,
+    ) -> Self
+    where
+        R: IntoIterator<Item = E>,
+        E: ToString,
+    {
+        let table = Value::table([
+            ("factor", Some(Value::Str(factor.into()))),
+            ("entries", Some(Value::rows(rows(entries)))),
+        ]);
+        self.set(Some("matrices"), kind.key(), table, "matrix_with_factor")
+    }
+
+    /// The mass matrix, row by row.
+    pub fn mass_matrix<R, E>(self, m: impl IntoIterator<Item = R>) -> Self
+    where
+        R: IntoIterator<Item = E>,
+        E: ToString,
+    {
+        self.set(Some("matrices"), "mass", Value::rows(rows(m)), "mass_matrix")
+    }
+
+    /// The stiffness matrix, row by row.
+    pub fn stiffness_matrix<R, E>(self, k: impl IntoIterator<Item = R>) -> Self
+    where
+        R: IntoIterator<Item = E>,
+        E: ToString,
+    {
+        let k = Value::rows(rows(k));
+        self.set(Some("matrices"), "stiffness", k, "stiffness_matrix")
+    }
+
+    /// The damping matrix, row by row.
+    pub fn damping_matrix<R, E>(self, c: impl IntoIterator<Item = R>) -> Self
+    where
+        R: IntoIterator<Item = E>,
+        E: ToString,
+    {
+        let c = Value::rows(rows(c));
+        self.set(Some("matrices"), "damping", c, "damping_matrix")
+    }
+
+    /// The flexibility matrix (influence coefficients), row by row, instead of the stiffness.
+    pub fn flexibility_matrix<R, E>(self, a: impl IntoIterator<Item = R>) -> Self
+    where
+        R: IntoIterator<Item = E>,
+        E: ToString,
+    {
+        let a = Value::rows(rows(a));
+        self.set(Some("matrices"), "flexibility", a, "flexibility_matrix")
+    }
+
+    /// The static equilibrium of a coordinate to linearise about (found and verified when
+    /// not given).
+    pub fn equilibrium(self, coordinate: impl Into<String>, value: impl Into<String>) -> Self {
+        let value = Value::Str(value.into());
+        self.set(Some("equilibrium"), &coordinate.into(), value, "equilibrium")
+    }
+
+    /// The system as a beam with lumped masses (`[beam]`), by flexibility influence
+    /// coefficients; `coordinates` may be left out (x1, x2, ... from x = 0).
+    pub fn beam(mut self, beam: Beam) -> Self {
+        for (k, v) in beam.entries() {
+            self = self.set(Some("beam"), k, v, "beam");
+        }
+        self
+    }
+
+    /// An element of the system as a network (`[elements]`): a mass, a spring, a damper
+    /// or a force, each call adding one.
+    pub fn element(self, element: Element) -> Self {
+        let (list, entry) = element.entry();
+        self.push("elements", list, entry, "element")
+    }
+
+    /// A mass `mass` at a coordinate (or a point): [`Element::mass`].
+    pub fn mass(self, at: impl Into<String>, mass: impl Into<String>) -> Self {
+        let (list, entry) = Element::mass(at, mass).entry();
+        self.push("elements", list, entry, "mass")
+    }
+
+    /// A moment of inertia at an angle: [`Element::inertia`].
+    pub fn inertia(self, at: impl Into<String>, inertia: impl Into<String>) -> Self {
+        let (list, entry) = Element::inertia(at, inertia).entry();
+        self.push("elements", list, entry, "inertia")
+    }
+
+    /// A spring between two ends (a coordinate, `"ground"`, a point): [`Element::spring`].
+    pub fn spring(
+        self,
+        from: impl Into<String>,
+        to: impl Into<String>,
+        k: impl Into<Stiffness>,
+    ) -> Self {
+        let (list, entry) = Element::spring(from, to, k).entry();
+        self.push("elements", list, entry, "spring")
+    }
+
+    /// A viscous damper between two ends: [`Element::damper`].
+    pub fn damper(
+        self,
+        from: impl Into<String>,
+        to: impl Into<String>,
+        c: impl Into<String>,
+    ) -> Self {
+        let (list, entry) = Element::damper(from, to, c).entry();
+        self.push("elements", list, entry, "damper")
+    }
+
+    /// A force on the network at a coordinate or a point: [`Element::force`].
+    pub fn element_force(self, at: impl Into<String>, force: impl Into<String>) -> Self {
+        let (list, entry) = Element::force(at, force).entry();
+        self.push("elements", list, entry, "element_force")
+    }
+
+    /// An initial displacement x(0) of a coordinate (`"10 mm"`, `"2 deg"`).
+    pub fn initial_displacement(
+        self,
+        coordinate: impl Into<String>,
+        value: impl Into<String>,
+    ) -> Self {
+        let pair = (coordinate.into(), Value::Str(value.into()));
+        self.add_to_table("initial", "displacements", pair, "initial_displacement")
+    }
+
+    /// An initial velocity x'(0) of a coordinate (`"3 rad/s"`).
+    pub fn initial_velocity(self, coordinate: impl Into<String>, value: impl Into<String>) -> Self {
+        let pair = (coordinate.into(), Value::Str(value.into()));
+        self.add_to_table("initial", "velocities", pair, "initial_velocity")
+    }
+}
+
+mod methods;
