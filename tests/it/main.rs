@@ -12,6 +12,7 @@
 mod common;
 
 mod architecture;
+mod builder;
 mod check;
 mod cli;
 mod closed_forms;

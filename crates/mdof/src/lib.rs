@@ -59,6 +59,14 @@ pub use mdof_algebra as algebra;
 pub use mdof_analysis::{analyse, Analysis, Lumped, Mode, Sparse};
 pub use mdof_analysis::{Damping, FreeResponse, SpeedCheck, Stability, StabilityBasis, Verdict};
 pub use mdof_input::builder::ProblemBuilder;
+
+/// Building a problem in code: [`Problem::builder`] and the typed parts its calls take.
+pub mod builder {
+    pub use mdof_input::builder::{
+        Beam, BendingSupport, Element, MatrixKind, Normalisation, ProblemBuilder, Stiffness,
+        Support,
+    };
+}
 pub use mdof_input::diagnostic::Diagnostic;
 pub use mdof_input::marking::Marking;
 pub use mdof_input::Problem;
