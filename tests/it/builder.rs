@@ -250,3 +250,157 @@ fn elements_with_a_base_motion_axial_and_bending_members() {
         .element(Element::spring("x3", "ground", "k_v").named("valve spring"));
     same_as_file("valve-train", b);
 }
+
+/// The error of a built problem, as the screen shows it.
+fn error_of(b: mdof::builder::ProblemBuilder) -> mdof::Diagnostic {
+    match b.build().and_then(|p| Ok(mdof::analyse(p)?)) {
+        Ok(_) => panic!("the built problem was accepted"),
+        Err(d) => d,
+    }
+}
+
+/// An error names the call and the key, shows the value with the fault marked, and never
+/// a file's path or line.
+fn names(d: &mdof::Diagnostic, call: &str, key: &str, message: &str) {
+    let screen = d.to_string();
+    assert_eq!(d.call(), Some(call), "{screen}");
+    assert_eq!(d.key.as_deref(), Some(key), "{screen}");
+    assert!(d.message.contains(message), "{screen}");
+    assert!(screen.contains(&format!("--> in the builder call .{call}(...) (key `{key}`)")), "{screen}");
+    assert!(!screen.contains("built problem:"), "{screen}");
+    assert!(!screen.contains(".toml"), "{screen}");
+}
+
+#[test]
+fn an_unknown_symbol_names_the_energies_call() {
+    let d = error_of(
+        Problem::builder("t")
+            .coordinates(["x"])
+            .parameter("m", "1 kg")
+            .energies("1/2*m*x'^2", "1/2*kk*x^2"),
+    );
+    names(&d, "energies", "energies.potential", "unknown symbol `kk`");
+    // the value is shown with the symbol marked
+    let screen = d.to_string();
+    assert!(screen.contains(r#"potential = "1/2*kk*x^2""#), "{screen}");
+    assert!(screen.contains("           ^^\n"), "{screen}");
+}
+
+#[test]
+fn a_beam_mass_names_the_beam_call_and_its_index() {
+    let d = error_of(
+        Problem::builder("t")
+            .parameter("L", "1 m")
+            .parameter("EI", "100 N m^2")
+            .parameter("m", "1 kg")
+            .beam(
+                Beam::new(Support::Cantilever, "L", "EI")
+                    .mass("L/2", "m")
+                    .mass("L", "2 kgg"),
+            ),
+    );
+    names(&d, "beam", "beam.masses[1].mass", "unknown unit");
+}
+
+#[test]
+fn an_element_names_the_call_that_added_it() {
+    let d = error_of(
+        Problem::builder("t")
+            .coordinates(["x1", "x2"])
+            .parameter("m", "1 kg")
+            .parameter("k", "100 N/m")
+            .mass("x1", "m")
+            .mass("x2", "m")
+            .spring("ground", "x1", "k")
+            .spring("x1", "x3", "k"),
+    );
+    names(&d, "spring", "elements.springs[1].to", "x3");
+    let d = error_of(
+        Problem::builder("t")
+            .coordinates(["x1"])
+            .parameter("m", "1 kg")
+            .parameter("c", "2 N s/m")
+            .element(Element::mass("x1", "m").named("a"))
+            .damper("x1", "x1", "c"),
+    );
+    names(&d, "damper", "elements.dampers[0]", "joins a point to itself");
+}
+
+#[test]
+fn a_method_names_its_call() {
+    let d = error_of(
+        Problem::builder("t")
+            .parameter("m", "1 kg")
+            .parameter("k", "100 N/m")
+            .mass_matrix([["m", "0"], ["0", "m"]])
+            .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
+            .rayleigh_trial(["1", "2", "3"]),
+    );
+    names(&d, "rayleigh_trial", "rayleigh.trial", "3 entries but there are 2 coordinates");
+    let d = error_of(
+        Problem::builder("t")
+            .parameter("m", "1 kg")
+            .parameter("k", "100 N/m")
+            .mass_matrix([["m", "0"], ["0", "m"]])
+            .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
+            .matrix_iteration(["1", "1"], Some(99)),
+    );
+    names(&d, "matrix_iteration", "matrix_iteration.iterations", "whole number");
+}
+
+#[test]
+fn a_response_and_an_initial_condition_name_their_calls() {
+    let two = || {
+        Problem::builder("t")
+            .coordinates(["x1", "x2"])
+            .parameter("m", "1 kg")
+            .parameter("k", "100 N/m")
+            .energies(
+                "1/2*m*x1'^2 + 1/2*m*x2'^2",
+                "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2 + 1/2*k*x2^2",
+            )
+    };
+    let d = error_of(two().response(["x9"], ["x1"]));
+    names(&d, "response", "response.inputs[0]", "x9");
+    let d = error_of(two().response(["x1"], [] as [&str; 0]).response_sweep("1 rad/s", "30 rad/s", 0, "log"));
+    names(&d, "response_sweep", "response.frequencies.points", "points");
+    let d = error_of(two().initial_velocity("x2", "3 kg"));
+    assert_eq!(d.call(), Some("initial_velocity"), "{d}");
+    assert!(d.key.as_deref().unwrap_or("").starts_with("initial.velocities"), "{d}");
+}
+
+#[test]
+fn an_error_of_the_analysis_names_the_call_too() {
+    // a mass matrix that is not positive definite is found by the analysis, not the reader
+    let d = error_of(
+        Problem::builder("t")
+            .mass_matrix([["1", "0"], ["0", "-1"]])
+            .stiffness_matrix([["2", "-1"], ["-1", "2"]]),
+    );
+    let screen = d.to_string();
+    assert_eq!(d.call(), Some("mass_matrix"), "{screen}");
+    assert!(screen.contains("--> in the builder call .mass_matrix(...)"), "{screen}");
+}
+
+#[test]
+fn a_built_problem_is_the_file_it_amounts_to() {
+    // the text a built problem carries is a problem file: saved and read, the same problem
+    let built = Problem::builder("Two masses")
+        .coordinates(["x1", "x2"])
+        .parameter_described("m", "1 kg", "each \"mass\"")
+        .parameter("k", "100 N/m")
+        .mass("x1", "m")
+        .mass("x2", "m")
+        .spring("ground", "x1", "k")
+        .spring("x1", "x2", Stiffness::Value("k".into()))
+        .spring("x2", "ground", "k")
+        .response(["x1"], ["x2"])
+        .modal_damping(0.02)
+        .response_sweep("1 rad/s", "30 rad/s", 40, "log")
+        .build()
+        .unwrap_or_else(|d| panic!("{d}"));
+    let text = built.source.text.to_string();
+    let file: Problem = text.parse().unwrap_or_else(|d| panic!("{d}\n{text}"));
+    assert_eq!(json(built), json(file));
+    assert!(text.contains("springs = [\n    { from = \"ground\", to = \"x1\", k = \"k\" },\n"), "{text}");
+}
