@@ -426,3 +426,86 @@ fn the_function_length_guard_sees_a_long_function() {
     );
     assert!(long_functions(&text, 200).is_empty());
 }
+
+/// What names the TOML reader's types in a signature.
+const TOML_NAMES: &[&str] = &["toml", "DeTable", "DeValue", "DeArray", "DeItem", "Spanned"];
+
+/// The public signatures of a source file (an item declared `pub`, not `pub(crate)`, from
+/// its `pub` to its body, `;` or, for a field, its `,`), by line, without comments or
+/// string literals; `#[cfg(test)]` modules left out.
+fn public_signatures(text: &str) -> Vec<(usize, String)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let end = lines
+        .iter()
+        .position(|l| l.trim() == "#[cfg(test)]")
+        .unwrap_or(lines.len());
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < end {
+        let first = code_of(lines[i]);
+        if !first.trim_start().starts_with("pub ") {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        let mut signature = String::new();
+        loop {
+            let code = code_of(lines[i]);
+            signature.push_str(&code);
+            signature.push(' ');
+            let open = signature.matches(['(', '<']).count() > signature.matches([')', '>']).count();
+            let field = code.trim_end().ends_with(',') && !open;
+            let done = code.contains('{') || code.contains(';') || field;
+            i += 1;
+            if done || i >= end {
+                break;
+            }
+        }
+        out.push((start + 1, signature));
+    }
+    out
+}
+
+/// The public signatures of `text` that name the TOML reader's types.
+fn toml_in_signatures(text: &str) -> Vec<(usize, String)> {
+    public_signatures(text)
+        .into_iter()
+        .filter(|(_, s)| {
+            s.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+                .any(|word| TOML_NAMES.contains(&word))
+        })
+        .collect()
+}
+
+/// A library user builds, reads and analyses problems without the toml crate: no public
+/// item of `mdof`, nor of the input crate whose types it re-exports (`Problem`, its
+/// builder and its parts, `Diagnostic`, `Marking`), names a type of toml (issue 24).
+#[test]
+fn the_library_api_does_not_name_toml() {
+    assert!(
+        !dependencies(&manifest("mdof")).iter().any(|d| d == "toml"),
+        "mdof depends on toml"
+    );
+    let mut files = Vec::new();
+    for dir in ["crates/mdof/src", "crates/mdof-input/src"] {
+        rust_files(&root().join(dir), &mut files);
+    }
+    files.sort();
+    assert!(files.iter().any(|f| f.ends_with("builder/mod.rs")), "{files:?}");
+    let mut named = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).expect("a source file");
+        for (line, signature) in toml_in_signatures(&text) {
+            let shown = file.strip_prefix(root()).unwrap_or(file).display();
+            named.push(format!("{shown}:{line}: {}", signature.trim()));
+        }
+    }
+    assert!(named.is_empty(), "public items naming toml:\n{}", named.join("\n"));
+}
+
+#[test]
+fn the_toml_guard_sees_a_table_in_a_signature() {
+    let text = "impl B {\n    /// Any table.\n    pub fn section(\n        self,\n        table: toml::Table,\n    ) -> Self {\n        self\n    }\n    pub(crate) fn tree(t: &DeTable) {}\n    pub fn name(&self) -> &str { \"toml\" }\n}\npub struct S {\n    pub item: Spanned<String>,\n}\n";
+    let found: Vec<usize> = toml_in_signatures(text).into_iter().map(|(l, _)| l).collect();
+    assert_eq!(found, [3, 13]);
+}
