@@ -42,7 +42,7 @@ impl ParsedProblem {
             .collect()
     }
 
-    /// The problem file's text (for a built problem, the file the builder wrote).
+    /// The problem file's text (for a built problem, the problem file it amounts to).
     #[getter]
     fn toml(&self) -> String {
         self.problem.source.text.to_string()
@@ -152,8 +152,8 @@ impl ProblemBuilder {
         self.step(|b| b.damping_matrix(rows))
     }
 
-    /// The problem, checked as a problem file is (errors name the key at fault, in the
-    /// file the builder writes, `built problem`).
+    /// The problem, checked as a problem file is (errors name the builder call and the key
+    /// at fault; their file is `built problem`).
     fn build(&self, py: Python<'_>) -> PyResult<ParsedProblem> {
         let b = self
             .inner

@@ -49,6 +49,35 @@
 //! # Ok::<(), mdof::Diagnostic>(())
 //! ```
 //!
+//! Every section has typed calls (a beam, an element network, the methods, the response;
+//! see [`builder`]), and an error names the builder call and the key, never a file:
+//!
+//! ```
+//! use mdof::builder::{Beam, Support};
+//! let shaft = mdof::Problem::builder("Shaft with two rotors")
+//!     .parameter("EI", "50 kN m^2")
+//!     .parameter("L", "1 m")
+//!     .parameter("m", "10 kg")
+//!     .beam(Beam::new(Support::SimplySupported, "L", "EI").mass("L/3", "m").mass("2*L/3", "m"))
+//!     .dunkerley()
+//!     .whirling()
+//!     .build()?;
+//! let analysis = mdof::analyse(shaft)?;
+//! let methods = &analysis.lumped().expect("exact matrices").methods;
+//! assert!(methods.dunkerley.is_some() && methods.whirling.is_some());
+//!
+//! let wrong = mdof::Problem::builder("t")
+//!     .coordinates(["x"])
+//!     .parameter("m", "1 kg")
+//!     .energies("1/2*m*x'^2", "1/2*kk*x^2")
+//!     .build()
+//!     .unwrap_err();
+//! assert_eq!(wrong.call(), Some("energies"));
+//! assert_eq!(wrong.key.as_deref(), Some("energies.potential"));
+//! assert!(wrong.to_string().contains("--> in the builder call .energies(...)"));
+//! # Ok::<(), mdof::Diagnostic>(())
+//! ```
+//!
 //! The crates behind this front, lowest first: [`algebra`] (`mdof-algebra`, the exact
 //! layer), `mdof-input` (problem files, units, sheets), `mdof-model` (the linear system,
 //! numeric modes, methods and the forced response), `mdof-analysis` (the pipeline),

@@ -373,3 +373,106 @@ impl ProblemBuilder {
 }
 
 mod methods;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_masses(b: ProblemBuilder) -> ProblemBuilder {
+        b.coordinates(["x1", "x2"])
+            .parameter("m", "1 kg")
+            .parameter("k", "100 N/m")
+    }
+
+    #[test]
+    fn strings_are_escaped_and_read_back_as_given() {
+        let p = Problem::builder("a \"quoted\" title\\")
+            .parameter_described("k2", "1 N/m", "a \"spring\"\nof two lines")
+            .mass_matrix([["1"]])
+            .stiffness_matrix([["k2"]])
+            .build()
+            .unwrap_or_else(|d| panic!("{d}"));
+        assert_eq!(p.title, "a \"quoted\" title\\");
+        let k = p.parameter("k2").expect("declared");
+        assert_eq!(k.description.as_deref(), Some("a \"spring\"\nof two lines"));
+        assert!(p.source.text.contains(r#"title = "a \"quoted\" title\\""#));
+    }
+
+    #[test]
+    fn any_call_order_gives_the_same_problem_file() {
+        let a = two_masses(Problem::builder("t"))
+            .dissipation("1/2*c*(x2' - x1')^2")
+            .parameter("c", "2 N s/m")
+            .energies("1/2*m*x1'^2 + 1/2*m*x2'^2", "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2")
+            .dunkerley();
+        let b = Problem::builder("t")
+            .dunkerley()
+            .energies("1/2*m*x1'^2 + 1/2*m*x2'^2", "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2")
+            .coordinates(["x1", "x2"])
+            .parameter("m", "1 kg")
+            .parameter("k", "100 N/m")
+            .parameter("c", "2 N s/m")
+            .dissipation("1/2*c*(x2' - x1')^2");
+        let (a, b) = (a.build().expect("valid"), b.build().expect("valid"));
+        let text = a.source.text.to_string();
+        // the parameters keep their call order; the sections are in a file's order
+        assert!(text.find("[parameters]") < text.find("[energies]"), "{text}");
+        assert!(text.find("[energies]") < text.find("[dunkerley]"), "{text}");
+        assert_eq!(text.matches("dissipation = ").count(), 1, "{text}");
+        assert!(matches!(&a.system, crate::schema::System::Energies(e) if e.dissipation.is_some()));
+        assert!(matches!(&b.system, crate::schema::System::Energies(e) if e.dissipation.is_some()));
+        assert!(a.methods.dunkerley.is_some() && b.methods.dunkerley.is_some());
+    }
+
+    #[test]
+    fn a_later_call_replaces_an_earlier_value() {
+        let p = two_masses(Problem::builder("t"))
+            .parameter("k", "200 N/m")
+            .mass_matrix([["m", "0"], ["0", "m"]])
+            .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
+            .initial_displacement("x1", "1 mm")
+            .initial_displacement("x1", "2 mm")
+            .build()
+            .unwrap_or_else(|d| panic!("{d}"));
+        let k = p.parameter("k").and_then(|k| k.value.as_ref()).expect("a value");
+        assert_eq!(k.text, "200 N/m");
+        assert_eq!(p.source.text.matches("x1 = ").count(), 1, "{}", p.source.text);
+    }
+
+    #[test]
+    fn a_number_that_is_not_finite_is_refused_at_its_call() {
+        let d = two_masses(Problem::builder("t"))
+            .mass_matrix([["m", "0"], ["0", "m"]])
+            .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
+            .response(["x1"], ["x2"])
+            .modal_damping(f64::NAN)
+            .build()
+            .unwrap_err();
+        assert_eq!(d.call(), Some("modal_damping"), "{d}");
+        assert_eq!(d.key.as_deref(), Some("response.modal_damping"), "{d}");
+    }
+
+    #[test]
+    fn every_section_has_a_call() {
+        let p = two_masses(Problem::builder("forced and released"))
+            .symbol("F0")
+            .mass_matrix([["m", "0"], ["0", "m"]])
+            .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
+            .initial_displacement("x1", "10 mm")
+            .initial_velocity("x2", "0.1 m/s")
+            .response(["x1"], ["x1", "x2"])
+            .response_sweep("1 rad/s", "30 rad/s", 50, "log")
+            .response_method("both")
+            .modal_damping(0.02)
+            .response_force("x1", "F0")
+            .matrix_iteration(["1", "1"], Some(3))
+            .rayleigh_trial(["1", "2"])
+            .normalise(Normalisation::Mass)
+            .build()
+            .unwrap_or_else(|d| panic!("{d}"));
+        assert_eq!(p.parameters.len(), 3);
+        assert!(p.initial.is_some() && p.response.is_some());
+        assert!(p.methods.iteration.is_some() && p.methods.rayleigh.is_some());
+        assert_eq!(p.options.normalise, Normalisation::Mass);
+    }
+}
