@@ -453,7 +453,8 @@ fn public_signatures(text: &str) -> Vec<(usize, String)> {
             let code = code_of(lines[i]);
             signature.push_str(&code);
             signature.push(' ');
-            let open = signature.matches(['(', '<']).count() > signature.matches([')', '>']).count();
+            let open =
+                signature.matches(['(', '<']).count() > signature.matches([')', '>']).count();
             let field = code.trim_end().ends_with(',') && !open;
             let done = code.contains('{') || code.contains(';') || field;
             i += 1;
@@ -491,7 +492,10 @@ fn the_library_api_does_not_name_toml() {
         rust_files(&root().join(dir), &mut files);
     }
     files.sort();
-    assert!(files.iter().any(|f| f.ends_with("builder/mod.rs")), "{files:?}");
+    assert!(
+        files.iter().any(|f| f.ends_with("builder/mod.rs")),
+        "{files:?}"
+    );
     let mut named = Vec::new();
     for file in &files {
         let text = std::fs::read_to_string(file).expect("a source file");
@@ -500,12 +504,19 @@ fn the_library_api_does_not_name_toml() {
             named.push(format!("{shown}:{line}: {}", signature.trim()));
         }
     }
-    assert!(named.is_empty(), "public items naming toml:\n{}", named.join("\n"));
+    assert!(
+        named.is_empty(),
+        "public items naming toml:\n{}",
+        named.join("\n")
+    );
 }
 
 #[test]
 fn the_toml_guard_sees_a_table_in_a_signature() {
     let text = "impl B {\n    /// Any table.\n    pub fn section(\n        self,\n        table: toml::Table,\n    ) -> Self {\n        self\n    }\n    pub(crate) fn tree(t: &DeTable) {}\n    pub fn name(&self) -> &str { \"toml\" }\n}\npub struct S {\n    pub item: Spanned<String>,\n}\n";
-    let found: Vec<usize> = toml_in_signatures(text).into_iter().map(|(l, _)| l).collect();
+    let found: Vec<usize> = toml_in_signatures(text)
+        .into_iter()
+        .map(|(l, _)| l)
+        .collect();
     assert_eq!(found, [3, 13]);
 }

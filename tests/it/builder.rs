@@ -4,7 +4,7 @@
 //! formulas, the methods, the forced and free responses); and an error of a built problem
 //! names the builder call and the key, never a line of a file.
 
-use mdof::builder::{BendingSupport, Beam, Element, MatrixKind, Stiffness, Support};
+use mdof::builder::{Beam, BendingSupport, Element, MatrixKind, Stiffness, Support};
 use mdof::Problem;
 
 /// The `mdof.solution` JSON of a problem.
@@ -26,7 +26,12 @@ fn same_as_file(name: &str, built: mdof::builder::ProblemBuilder) {
             .position(|(x, y)| x != y)
             .unwrap_or(0);
         let show = |t: &str| t.lines().skip(line).take(3).collect::<Vec<_>>().join("\n");
-        panic!("{name}: the JSON differs at line {}:\nfile:  {}\nbuilt: {}", line + 1, show(&a), show(&b));
+        panic!(
+            "{name}: the JSON differs at line {}:\nfile:  {}\nbuilt: {}",
+            line + 1,
+            show(&a),
+            show(&b)
+        );
     }
 }
 
@@ -266,7 +271,12 @@ fn names(d: &mdof::Diagnostic, call: &str, key: &str, message: &str) {
     assert_eq!(d.call(), Some(call), "{screen}");
     assert_eq!(d.key.as_deref(), Some(key), "{screen}");
     assert!(d.message.contains(message), "{screen}");
-    assert!(screen.contains(&format!("--> in the builder call .{call}(...) (key `{key}`)")), "{screen}");
+    assert!(
+        screen.contains(&format!(
+            "--> in the builder call .{call}(...) (key `{key}`)"
+        )),
+        "{screen}"
+    );
     assert!(!screen.contains("built problem:"), "{screen}");
     assert!(!screen.contains(".toml"), "{screen}");
 }
@@ -280,10 +290,21 @@ fn an_unknown_symbol_names_the_energies_call() {
             .energies("1/2*m*x'^2", "1/2*kk*x^2"),
     );
     names(&d, "energies", "energies.potential", "unknown symbol `kk`");
-    // the value is shown with the symbol marked
+    // the value is shown with the symbol marked, as the README shows it
     let screen = d.to_string();
-    assert!(screen.contains(r#"potential = "1/2*kk*x^2""#), "{screen}");
-    assert!(screen.contains("           ^^\n"), "{screen}");
+    let expected = r#"error: unknown symbol `kk` in the potential energy
+  --> in the builder call .energies(...) (key `energies.potential`)
+  |
+7 | potential = "1/2*kk*x^2"
+  |                  ^^
+  = help: declare it under [parameters] (`kk = {}` keeps it symbolic), or list it in coordinates
+"#;
+    assert_eq!(screen, expected);
+    let readme = std::fs::read_to_string(format!("{}/README.md", env!("CARGO_MANIFEST_DIR")));
+    assert!(
+        readme.expect("README.md").contains(expected),
+        "the README's screen is not this one"
+    );
 }
 
 #[test]
@@ -323,7 +344,12 @@ fn an_element_names_the_call_that_added_it() {
             .element(Element::mass("x1", "m").named("a"))
             .damper("x1", "x1", "c"),
     );
-    names(&d, "damper", "elements.dampers[0]", "joins a point to itself");
+    names(
+        &d,
+        "damper",
+        "elements.dampers[0]",
+        "joins a point to itself",
+    );
 }
 
 #[test]
@@ -336,7 +362,12 @@ fn a_method_names_its_call() {
             .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
             .rayleigh_trial(["1", "2", "3"]),
     );
-    names(&d, "rayleigh_trial", "rayleigh.trial", "3 entries but there are 2 coordinates");
+    names(
+        &d,
+        "rayleigh_trial",
+        "rayleigh.trial",
+        "3 entries but there are 2 coordinates",
+    );
     let d = error_of(
         Problem::builder("t")
             .parameter("m", "1 kg")
@@ -345,7 +376,12 @@ fn a_method_names_its_call() {
             .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
             .matrix_iteration(["1", "1"], Some(99)),
     );
-    names(&d, "matrix_iteration", "matrix_iteration.iterations", "whole number");
+    names(
+        &d,
+        "matrix_iteration",
+        "matrix_iteration.iterations",
+        "whole number",
+    );
 }
 
 #[test]
@@ -362,11 +398,26 @@ fn a_response_and_an_initial_condition_name_their_calls() {
     };
     let d = error_of(two().response(["x9"], ["x1"]));
     names(&d, "response", "response.inputs[0]", "x9");
-    let d = error_of(two().response(["x1"], [] as [&str; 0]).response_sweep("1 rad/s", "30 rad/s", 0, "log"));
-    names(&d, "response_sweep", "response.frequencies.points", "points");
+    let d = error_of(
+        two()
+            .response(["x1"], [] as [&str; 0])
+            .response_sweep("1 rad/s", "30 rad/s", 0, "log"),
+    );
+    names(
+        &d,
+        "response_sweep",
+        "response.frequencies.points",
+        "points",
+    );
     let d = error_of(two().initial_velocity("x2", "3 kg"));
     assert_eq!(d.call(), Some("initial_velocity"), "{d}");
-    assert!(d.key.as_deref().unwrap_or("").starts_with("initial.velocities"), "{d}");
+    assert!(
+        d.key
+            .as_deref()
+            .unwrap_or("")
+            .starts_with("initial.velocities"),
+        "{d}"
+    );
 }
 
 #[test]
@@ -379,7 +430,10 @@ fn an_error_of_the_analysis_names_the_call_too() {
     );
     let screen = d.to_string();
     assert_eq!(d.call(), Some("mass_matrix"), "{screen}");
-    assert!(screen.contains("--> in the builder call .mass_matrix(...)"), "{screen}");
+    assert!(
+        screen.contains("--> in the builder call .mass_matrix(...)"),
+        "{screen}"
+    );
 }
 
 #[test]
@@ -402,5 +456,8 @@ fn a_built_problem_is_the_file_it_amounts_to() {
     let text = built.source.text.to_string();
     let file: Problem = text.parse().unwrap_or_else(|d| panic!("{d}\n{text}"));
     assert_eq!(json(built), json(file));
-    assert!(text.contains("springs = [\n    { from = \"ground\", to = \"x1\", k = \"k\" },\n"), "{text}");
+    assert!(
+        text.contains("springs = [\n    { from = \"ground\", to = \"x1\", k = \"k\" },\n"),
+        "{text}"
+    );
 }

@@ -85,7 +85,10 @@ fn beam_estimates() -> Result<(), mdof::Diagnostic> {
     let analysis = mdof::analyse(cantilever)?;
     let solution = mdof::render::solution(&analysis);
     let omega = solution.frequencies.natural_frequencies[0].rad_per_s;
-    println!("\ncantilever: omega_1 = {:.3} rad/s", omega.unwrap_or(f64::NAN));
+    println!(
+        "\ncantilever: omega_1 = {:.3} rad/s",
+        omega.unwrap_or(f64::NAN)
+    );
     let exact = |x: &mdof::algebra::RatFunc| {
         let values = analysis.problem().numeric_values();
         let value = x.eval_f64(&|v| values.get(&v).copied());

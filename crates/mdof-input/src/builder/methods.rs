@@ -15,12 +15,25 @@ impl ProblemBuilder {
         inputs: impl IntoIterator<Item = S>,
         outputs: impl IntoIterator<Item = T>,
     ) -> Self {
-        let outputs: Vec<String> = outputs.into_iter().map(|s| s.as_ref().to_string()).collect();
-        let b = self.set(Some("response"), "inputs", Value::strings(inputs), "response");
+        let outputs: Vec<String> = outputs
+            .into_iter()
+            .map(|s| s.as_ref().to_string())
+            .collect();
+        let b = self.set(
+            Some("response"),
+            "inputs",
+            Value::strings(inputs),
+            "response",
+        );
         if outputs.is_empty() {
             return b;
         }
-        b.set(Some("response"), "outputs", Value::strings(outputs), "response")
+        b.set(
+            Some("response"),
+            "outputs",
+            Value::strings(outputs),
+            "response",
+        )
     }
 
     /// The response's frequencies as a sweep: `from` and `to` with units (`"1 Hz"`), the
@@ -44,12 +57,22 @@ impl ProblemBuilder {
     /// The response's frequencies as a list (`["5 rad/s", "1.5 Hz"]`).
     pub fn response_frequencies<S: AsRef<str>>(self, list: impl IntoIterator<Item = S>) -> Self {
         let list = Value::strings(list);
-        self.set(Some("response"), "frequencies", list, "response_frequencies")
+        self.set(
+            Some("response"),
+            "frequencies",
+            list,
+            "response_frequencies",
+        )
     }
 
     /// The route or routes of the response: `"direct"`, `"modal"` or `"both"`.
     pub fn response_method(self, method: &str) -> Self {
-        self.set(Some("response"), "method", Value::str(method), "response_method")
+        self.set(
+            Some("response"),
+            "method",
+            Value::str(method),
+            "response_method",
+        )
     }
 
     /// One modal damping ratio for every mode, replacing the damping matrix in the response.
@@ -61,7 +84,12 @@ impl ProblemBuilder {
     /// A modal damping ratio for each mode, lowest first.
     pub fn modal_damping_ratios(self, ratios: impl IntoIterator<Item = f64>) -> Self {
         let ratios = Value::List(ratios.into_iter().map(Value::float).collect());
-        self.set(Some("response"), "modal_damping", ratios, "modal_damping_ratios")
+        self.set(
+            Some("response"),
+            "modal_damping",
+            ratios,
+            "modal_damping_ratios",
+        )
     }
 
     /// The amplitude of the harmonic force on an input (an expression), for X = H F.
@@ -87,7 +115,12 @@ impl ProblemBuilder {
         let mut b = self;
         b.section(Some("matrix_iteration"), call);
         if !start.is_empty() {
-            b = b.set(Some("matrix_iteration"), "start", Value::strings(start), call);
+            b = b.set(
+                Some("matrix_iteration"),
+                "start",
+                Value::strings(start),
+                call,
+            );
         }
         match iterations {
             Some(n) => b.set(Some("matrix_iteration"), "iterations", Value::int(n), call),
@@ -99,7 +132,12 @@ impl ProblemBuilder {
     /// counted.
     pub fn iteration_tolerance(self, tolerance: f64) -> Self {
         let t = Value::float(tolerance);
-        self.set(Some("matrix_iteration"), "tolerance", t, "iteration_tolerance")
+        self.set(
+            Some("matrix_iteration"),
+            "tolerance",
+            t,
+            "iteration_tolerance",
+        )
     }
 
     /// How many modes matrix iteration finds, by sweeping (default 1).
@@ -147,12 +185,22 @@ impl ProblemBuilder {
     /// A `[solve]` option as a string: `normalise` (`"max"`, `"first"`, `"mass"`) or
     /// `operating_speed` (`"1800 rpm"`).
     pub fn solve_option(self, option: &str, value: impl Into<String>) -> Self {
-        self.set(Some("solve"), option, Value::Str(value.into()), "solve_option")
+        self.set(
+            Some("solve"),
+            option,
+            Value::Str(value.into()),
+            "solve_option",
+        )
     }
 
     /// How mode shapes are scaled (default: largest magnitude 1).
     pub fn normalise(self, n: Normalisation) -> Self {
-        self.set(Some("solve"), "normalise", Value::str(n.name()), "normalise")
+        self.set(
+            Some("solve"),
+            "normalise",
+            Value::str(n.name()),
+            "normalise",
+        )
     }
 
     /// The speed to compare the natural frequencies with (`"1800 rpm"`).
@@ -164,7 +212,12 @@ impl ProblemBuilder {
     /// A damping that is not positive semi-definite is intended (a self-excited system).
     pub fn allow_negative_damping(self) -> Self {
         let yes = Value::Bool(true);
-        self.set(Some("solve"), "allow_negative_damping", yes, "allow_negative_damping")
+        self.set(
+            Some("solve"),
+            "allow_negative_damping",
+            yes,
+            "allow_negative_damping",
+        )
     }
 
     /// The problem, checked as a problem file is; an error names the builder call

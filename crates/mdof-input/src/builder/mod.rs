@@ -17,7 +17,7 @@
 mod parts;
 mod tree;
 
-pub use parts::{BendingSupport, Beam, Element, MatrixKind, Normalisation, Stiffness, Support};
+pub use parts::{Beam, BendingSupport, Element, MatrixKind, Normalisation, Stiffness, Support};
 pub use tree::quoted;
 
 use super::schema::Problem;
@@ -173,12 +173,22 @@ impl ProblemBuilder {
             ("value", Some(Value::Str(value.into()))),
             ("description", Some(Value::Str(description.into()))),
         ]);
-        self.set(Some("parameters"), &name.into(), table, "parameter_described")
+        self.set(
+            Some("parameters"),
+            &name.into(),
+            table,
+            "parameter_described",
+        )
     }
 
     /// A parameter without a value: results stay in it.
     pub fn symbol(self, name: impl Into<String>) -> Self {
-        self.set(Some("parameters"), &name.into(), Value::Table(Vec::new()), "symbol")
+        self.set(
+            Some("parameters"),
+            &name.into(),
+            Value::Table(Vec::new()),
+            "symbol",
+        )
     }
 
     /// A parameter without a value, with what it stands for.
@@ -198,7 +208,10 @@ impl ProblemBuilder {
         let description = description.into();
         let table = Value::table([
             ("unit", Some(Value::Str(unit.into()))),
-            ("description", (!description.is_empty()).then(|| Value::Str(description))),
+            (
+                "description",
+                (!description.is_empty()).then(|| Value::Str(description)),
+            ),
         ]);
         self.set(Some("parameters"), &name.into(), table, "symbol_with_unit")
     }
@@ -206,17 +219,23 @@ impl ProblemBuilder {
     /// The kinetic and potential energies.
     pub fn energies(self, kinetic: impl Into<String>, potential: impl Into<String>) -> Self {
         let kinetic = Value::Str(kinetic.into());
-        self.set(Some("energies"), "kinetic", kinetic, "energies").set(
-            Some("energies"),
-            "potential",
-            Value::Str(potential.into()),
-            "energies",
-        )
+        self.set(Some("energies"), "kinetic", kinetic, "energies")
+            .set(
+                Some("energies"),
+                "potential",
+                Value::Str(potential.into()),
+                "energies",
+            )
     }
 
     /// Rayleigh's dissipation function (before or after [`energies`](Self::energies)).
     pub fn dissipation(self, d: impl Into<String>) -> Self {
-        self.set(Some("energies"), "dissipation", Value::Str(d.into()), "dissipation")
+        self.set(
+            Some("energies"),
+            "dissipation",
+            Value::Str(d.into()),
+            "dissipation",
+        )
     }
 
     /// The generalised force on a coordinate (an expression, possibly in t).
@@ -259,7 +278,12 @@ impl ProblemBuilder {
         R: IntoIterator<Item = E>,
         E: ToString,
     {
-        self.set(Some("matrices"), "mass", Value::rows(rows(m)), "mass_matrix")
+        self.set(
+            Some("matrices"),
+            "mass",
+            Value::rows(rows(m)),
+            "mass_matrix",
+        )
     }
 
     /// The stiffness matrix, row by row.
@@ -296,7 +320,12 @@ impl ProblemBuilder {
     /// not given).
     pub fn equilibrium(self, coordinate: impl Into<String>, value: impl Into<String>) -> Self {
         let value = Value::Str(value.into());
-        self.set(Some("equilibrium"), &coordinate.into(), value, "equilibrium")
+        self.set(
+            Some("equilibrium"),
+            &coordinate.into(),
+            value,
+            "equilibrium",
+        )
     }
 
     /// The system as a beam with lumped masses (`[beam]`), by flexibility influence
@@ -403,11 +432,17 @@ mod tests {
         let a = two_masses(Problem::builder("t"))
             .dissipation("1/2*c*(x2' - x1')^2")
             .parameter("c", "2 N s/m")
-            .energies("1/2*m*x1'^2 + 1/2*m*x2'^2", "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2")
+            .energies(
+                "1/2*m*x1'^2 + 1/2*m*x2'^2",
+                "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2",
+            )
             .dunkerley();
         let b = Problem::builder("t")
             .dunkerley()
-            .energies("1/2*m*x1'^2 + 1/2*m*x2'^2", "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2")
+            .energies(
+                "1/2*m*x1'^2 + 1/2*m*x2'^2",
+                "1/2*k*x1^2 + 1/2*k*(x2 - x1)^2",
+            )
             .coordinates(["x1", "x2"])
             .parameter("m", "1 kg")
             .parameter("k", "100 N/m")
@@ -416,7 +451,10 @@ mod tests {
         let (a, b) = (a.build().expect("valid"), b.build().expect("valid"));
         let text = a.source.text.to_string();
         // the parameters keep their call order; the sections are in a file's order
-        assert!(text.find("[parameters]") < text.find("[energies]"), "{text}");
+        assert!(
+            text.find("[parameters]") < text.find("[energies]"),
+            "{text}"
+        );
         assert!(text.find("[energies]") < text.find("[dunkerley]"), "{text}");
         assert_eq!(text.matches("dissipation = ").count(), 1, "{text}");
         assert!(matches!(&a.system, crate::schema::System::Energies(e) if e.dissipation.is_some()));
@@ -434,9 +472,17 @@ mod tests {
             .initial_displacement("x1", "2 mm")
             .build()
             .unwrap_or_else(|d| panic!("{d}"));
-        let k = p.parameter("k").and_then(|k| k.value.as_ref()).expect("a value");
+        let k = p
+            .parameter("k")
+            .and_then(|k| k.value.as_ref())
+            .expect("a value");
         assert_eq!(k.text, "200 N/m");
-        assert_eq!(p.source.text.matches("x1 = ").count(), 1, "{}", p.source.text);
+        assert_eq!(
+            p.source.text.matches("x1 = ").count(),
+            1,
+            "{}",
+            p.source.text
+        );
     }
 
     #[test]

@@ -98,7 +98,10 @@ impl Beam {
         }
         if !self.masses.is_empty() {
             let masses = self.masses.into_iter().map(|(at, mass)| {
-                Value::table([("at", Some(Value::Str(at))), ("mass", Some(Value::Str(mass)))])
+                Value::table([
+                    ("at", Some(Value::Str(at))),
+                    ("mass", Some(Value::Str(mass))),
+                ])
             });
             out.push(("masses", Value::List(masses.collect())));
         }
@@ -233,7 +236,10 @@ impl Element {
     fn of<const N: usize>(list: &'static str, fields: [(&'static str, String); N]) -> Element {
         Element {
             list,
-            fields: fields.into_iter().map(|(k, v)| (k, Value::Str(v))).collect(),
+            fields: fields
+                .into_iter()
+                .map(|(k, v)| (k, Value::Str(v)))
+                .collect(),
         }
     }
 

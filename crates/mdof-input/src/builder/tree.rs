@@ -209,7 +209,8 @@ impl Layout {
                     self.text.push_str(" = ");
                     table.insert(key, self.value(x));
                 }
-                self.text.push_str(if pairs.is_empty() { "}" } else { " }" });
+                self.text
+                    .push_str(if pairs.is_empty() { "}" } else { " }" });
                 Spanned::new(start..self.text.len(), DeValue::Table(table))
             }
         }
