@@ -210,7 +210,7 @@ impl ProblemBuilder {
             ("unit", Some(Value::Str(unit.into()))),
             (
                 "description",
-                (!description.is_empty()).then(|| Value::Str(description)),
+                (!description.is_empty()).then_some(Value::Str(description)),
             ),
         ]);
         self.set(Some("parameters"), &name.into(), table, "symbol_with_unit")
