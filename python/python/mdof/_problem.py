@@ -85,8 +85,8 @@ class ProblemBuilder:
         return self._do("damping_matrix", _rows(rows))
 
     def build(self) -> "Problem":
-        """The problem, checked as a problem file is (``mdof.Error`` naming the key at fault
-        in the file the builder writes, ``built problem``)."""
+        """The problem, checked as a problem file is (``mdof.Error`` naming the builder call
+        and the key at fault; its file is ``built problem``)."""
         return Problem._of(self._b.build())
 
 
@@ -179,7 +179,7 @@ class Problem:
 
     @property
     def toml(self) -> str:
-        """The problem file's text (for a built problem, the file the builder wrote)."""
+        """The problem file's text (for a built problem, the problem file it amounts to)."""
         return self._p.toml
 
     @property
