@@ -70,8 +70,9 @@ pub(crate) fn parse_text(py: Python<'_>, text: String) -> PyResult<ParsedProblem
     Ok(ParsedProblem { problem })
 }
 
-/// The library's builder (`mdof::Problem::builder`): coordinates, parameters, and the system
-/// by its energies or its matrices; `build` checks it as a problem file is checked.
+/// The library's builder (`mdof::Problem::builder`): coordinates, parameters, the system by
+/// its energies, its matrices, a beam or elements, the methods, the free and forced
+/// responses; `build` checks it as a problem file is checked.
 #[pyclass(module = "mdof._mdof")]
 pub struct ProblemBuilder {
     inner: Option<builder::ProblemBuilder>,
@@ -117,6 +118,16 @@ impl ProblemBuilder {
         self.step(|b| b.parameter(name, value))
     }
 
+    /// A parameter with its value and what it stands for (shown in the parameter table).
+    fn parameter_described(
+        &mut self,
+        name: String,
+        value: String,
+        description: String,
+    ) -> PyResult<()> {
+        self.step(|b| b.parameter_described(name, value, description))
+    }
+
     /// A parameter without a value: results stay in it.
     fn symbol(&mut self, name: String) -> PyResult<()> {
         self.step(|b| b.symbol(name))
@@ -150,6 +161,93 @@ impl ProblemBuilder {
     /// The damping matrix, row by row.
     fn damping_matrix(&mut self, rows: Vec<Vec<String>>) -> PyResult<()> {
         self.step(|b| b.damping_matrix(rows))
+    }
+
+    /// A mass at a coordinate (or a point) of an element network.
+    fn mass(&mut self, at: String, mass: String) -> PyResult<()> {
+        self.step(|b| b.mass(at, mass))
+    }
+
+    /// A moment of inertia at an angle of an element network.
+    fn inertia(&mut self, at: String, inertia: String) -> PyResult<()> {
+        self.step(|b| b.inertia(at, inertia))
+    }
+
+    /// A spring of stiffness `k` between two ends (a coordinate, "ground", a point).
+    fn spring(&mut self, from: String, to: String, k: String) -> PyResult<()> {
+        self.step(|b| b.spring(from, to, k))
+    }
+
+    /// A viscous damper of rate `c` between two ends.
+    fn damper(&mut self, from: String, to: String, c: String) -> PyResult<()> {
+        self.step(|b| b.damper(from, to, c))
+    }
+
+    /// A force on an element network at a coordinate or a point.
+    fn element_force(&mut self, at: String, force: String) -> PyResult<()> {
+        self.step(|b| b.element_force(at, force))
+    }
+
+    /// A beam with lumped masses: its support ("cantilever", "simply-supported",
+    /// "clamped-clamped"), span and EI, point masses `(at, mass)` and, if given, its own
+    /// mass lumped at `stations`.
+    #[pyo3(signature = (support, length, ei, masses, distributed=None))]
+    fn beam(
+        &mut self,
+        support: String,
+        length: String,
+        ei: String,
+        masses: Vec<(String, String)>,
+        distributed: Option<(String, usize)>,
+    ) -> PyResult<()> {
+        let supports = [
+            builder::Support::Cantilever,
+            builder::Support::SimplySupported,
+            builder::Support::ClampedClamped,
+        ];
+        let Some(support) = supports.into_iter().find(|s| s.key() == support) else {
+            return Err(PyValueError::new_err(format!(
+                "unknown support `{support}`: \"cantilever\", \"simply-supported\" or \"clamped-clamped\""
+            )));
+        };
+        let mut beam = builder::Beam::new(support, length, ei);
+        for (at, mass) in masses {
+            beam = beam.mass(at, mass);
+        }
+        if let Some((mass, stations)) = distributed {
+            beam = beam.distributed_mass(mass, stations);
+        }
+        self.step(|b| b.beam(beam))
+    }
+
+    /// An initial displacement x(0) of a coordinate ("10 mm").
+    fn initial_displacement(&mut self, coordinate: String, value: String) -> PyResult<()> {
+        self.step(|b| b.initial_displacement(coordinate, value))
+    }
+
+    /// An initial velocity x'(0) of a coordinate ("0.1 m/s").
+    fn initial_velocity(&mut self, coordinate: String, value: String) -> PyResult<()> {
+        self.step(|b| b.initial_velocity(coordinate, value))
+    }
+
+    /// The forced response: its inputs and the outputs asked (empty: every coordinate).
+    fn response(&mut self, inputs: Vec<String>, outputs: Vec<String>) -> PyResult<()> {
+        self.step(|b| b.response(inputs, outputs))
+    }
+
+    /// Dunkerley's estimate of the lowest natural frequency.
+    fn dunkerley(&mut self) -> PyResult<()> {
+        self.step(|b| b.dunkerley())
+    }
+
+    /// Rayleigh's quotient from the static deflection.
+    fn rayleigh(&mut self) -> PyResult<()> {
+        self.step(|b| b.rayleigh())
+    }
+
+    /// The whirling speed of a shaft with point loads.
+    fn whirling(&mut self) -> PyResult<()> {
+        self.step(|b| b.whirling())
     }
 
     /// The problem, checked as a problem file is (errors name the builder call and the key

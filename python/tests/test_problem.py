@@ -84,3 +84,40 @@ def test_a_builder_step_out_of_order_is_an_error():
     with pytest.raises(mdof.Error) as caught:
         mdof.Problem.builder("No system").coordinates(["x1"]).build()
     assert caught.value.file == "built problem" and caught.value.help
+
+
+SHAFT = """A steel shaft of diameter 40 mm runs in bearings 1.2 m apart (simply supported) and
+carries rotors of 20 kg, 30 kg and 15 kg at 0.3 m, 0.6 m and 0.9 m from the left bearing.
+Neglecting the shaft's mass, estimate its first whirling speed from the static deflections
+by the energy method and by Dunkerley's method, and compare them with the exact value."""
+
+
+def test_a_beam_and_its_methods_built_in_steps_as_the_file():
+    b = mdof.Problem.builder("Shaft with three point loads: whirling speed").description(SHAFT)
+    for name, value in [("E", "200 GPa"), ("d", "40 mm")]:
+        b = b.parameter(name, value)
+    b = b.parameter_described("I", "pi*d^4/64", "second moment of area")
+    for name, value in [("L", "1.2 m"), ("g", "9.81 m/s^2"), ("m1", "20 kg"), ("m2", "30 kg"), ("m3", "15 kg")]:
+        b = b.parameter(name, value)
+    built = (
+        b.beam("simply-supported", "L", "E*I", [("L/4", "m1"), ("L/2", "m2"), ("3*L/4", "m3")])
+        .whirling()
+        .dunkerley()
+        .build()
+    )
+    assert mdof.solve(built).to_dict() == mdof.solve("problems/shaft-three-loads.toml").to_dict()
+
+
+def test_elements_built_in_steps_name_the_call_in_an_error():
+    with pytest.raises(mdof.Error) as caught:
+        (
+            mdof.Problem.builder("Bad spring")
+            .coordinates(["x1"])
+            .parameter("m", "1 kg")
+            .mass("x1", "m")
+            .spring("ground", "x1", "kk")
+            .build()
+        )
+    e = caught.value
+    assert e.key == "elements.springs[0].k"
+    assert "in the builder call .spring(...)" in str(e)

@@ -56,6 +56,10 @@ class ProblemBuilder:
         or a number in SI units)."""
         return self._do("parameter", name, _text(value))
 
+    def parameter_described(self, name: str, value: Value, description: str) -> "ProblemBuilder":
+        """A parameter with its value and what it stands for (shown in the parameter table)."""
+        return self._do("parameter_described", name, _text(value), description)
+
     def symbol(self, name: str) -> "ProblemBuilder":
         """A parameter without a value: results stay in it."""
         return self._do("symbol", name)
@@ -83,6 +87,65 @@ class ProblemBuilder:
     def damping_matrix(self, rows: Sequence[Sequence[Value]]) -> "ProblemBuilder":
         """The damping matrix, row by row."""
         return self._do("damping_matrix", _rows(rows))
+
+    def mass(self, at: str, mass: Value) -> "ProblemBuilder":
+        """A mass at a coordinate (or a point) of an element network."""
+        return self._do("mass", at, _text(mass))
+
+    def inertia(self, at: str, inertia: Value) -> "ProblemBuilder":
+        """A moment of inertia at an angle of an element network."""
+        return self._do("inertia", at, _text(inertia))
+
+    def spring(self, start: str, end: str, k: Value) -> "ProblemBuilder":
+        """A spring of stiffness ``k`` between two ends (a coordinate, ``"ground"``, a point)."""
+        return self._do("spring", start, end, _text(k))
+
+    def damper(self, start: str, end: str, c: Value) -> "ProblemBuilder":
+        """A viscous damper of rate ``c`` between two ends."""
+        return self._do("damper", start, end, _text(c))
+
+    def element_force(self, at: str, force: Value) -> "ProblemBuilder":
+        """A force on an element network at a coordinate or a point."""
+        return self._do("element_force", at, _text(force))
+
+    def beam(
+        self,
+        support: str,
+        length: Value,
+        ei: Value,
+        masses: Iterable[Any] = (),
+        distributed: Any = None,
+    ) -> "ProblemBuilder":
+        """A beam with lumped masses: ``support`` (``"cantilever"``, ``"simply-supported"``,
+        ``"clamped-clamped"``), its span and EI, point masses ``(at, mass)`` and, if given,
+        its own mass lumped at stations, ``(mass, stations)``."""
+        point = [(_text(at), _text(m)) for at, m in masses]
+        own = None if distributed is None else (_text(distributed[0]), int(distributed[1]))
+        return self._do("beam", support, _text(length), _text(ei), point, own)
+
+    def initial_displacement(self, coordinate: str, value: Value) -> "ProblemBuilder":
+        """An initial displacement x(0) of a coordinate (``"10 mm"``)."""
+        return self._do("initial_displacement", coordinate, _text(value))
+
+    def initial_velocity(self, coordinate: str, value: Value) -> "ProblemBuilder":
+        """An initial velocity x'(0) of a coordinate (``"0.1 m/s"``)."""
+        return self._do("initial_velocity", coordinate, _text(value))
+
+    def response(self, inputs: Iterable[str], outputs: Iterable[str] = ()) -> "ProblemBuilder":
+        """The forced response: its inputs and the outputs asked (none: every coordinate)."""
+        return self._do("response", [str(i) for i in inputs], [str(o) for o in outputs])
+
+    def dunkerley(self) -> "ProblemBuilder":
+        """Dunkerley's estimate of the lowest natural frequency."""
+        return self._do("dunkerley")
+
+    def rayleigh(self) -> "ProblemBuilder":
+        """Rayleigh's quotient from the static deflection."""
+        return self._do("rayleigh")
+
+    def whirling(self) -> "ProblemBuilder":
+        """The whirling speed of a shaft with point loads."""
+        return self._do("whirling")
 
     def build(self) -> "Problem":
         """The problem, checked as a problem file is (``mdof.Error`` naming the builder call

@@ -4,7 +4,8 @@
 //! built in code is checked exactly as a file is (units, dimensions, symbols, every
 //! section's rules) and gets the same error messages; an error names the builder call and
 //! the key at fault (`in the builder call .energies(...)`, key `energies.potential`,
-//! [`Diagnostic::call`](crate::diagnostic::Diagnostic::call)), and shows the value with the fault marked.
+//! [`Diagnostic::call`](crate::diagnostic::Diagnostic::call)), and shows the value with
+//! the fault marked.
 //!
 //! The calls cover the parameters (values with units, descriptions, symbols), the
 //! energies and dissipation, the forces, the matrices (mass, stiffness, flexibility,
