@@ -1,7 +1,7 @@
 //! `Problem::builder` against the library's problem files: a problem built in code, call
 //! by call, gives byte for byte the JSON of the file it mirrors, for every kind of problem
 //! (energies, matrices with a factor and flexibility, a beam, an element network with
-//! formulas, the methods, the forced and free responses); and an error of a built problem
+//! formulas, the methods, the forced and free responses, the marking); and an error of a built problem
 //! names the builder call and the key, never a line of a file.
 
 use mdof::builder::{Beam, BendingSupport, Element, MatrixKind, Stiffness, Support};
@@ -460,4 +460,34 @@ fn a_built_problem_is_the_file_it_amounts_to() {
         text.contains("springs = [\n    { from = \"ground\", to = \"x1\", k = \"k\" },\n"),
         "{text}"
     );
+}
+
+#[test]
+fn energies_in_symbols_with_their_marking() {
+    use mdof::builder::Part;
+    let b = Problem::builder("Rotor in bearings with three discs")
+        .description("A rotor turning freely in its bearings carries discs of moment of inertia I, 2I and I,\njoined by two shaft sections of torsional stiffness k. Find the natural frequencies and\nthe modal matrix; explain the zero frequency.")
+        .coordinates(["theta1", "theta2", "theta3"])
+        .marks(Part::MassMatrix, 2.0)
+        .marks(Part::StiffnessMatrix, 2.0)
+        .marks(Part::NaturalFrequencies, 3.0)
+        .marks(Part::ModeShapes, 3.0)
+        .carried_forward(0.5)
+        .symbol_described("I", "moment of inertia of the end discs")
+        .symbol_described("k", "torsional stiffness of each shaft section")
+        .energies(
+            "1/2*I*theta1'^2 + 1/2*(2*I)*theta2'^2 + 1/2*I*theta3'^2",
+            "1/2*k*(theta1 - theta2)^2 + 1/2*k*(theta2 - theta3)^2",
+        );
+    let built = b.clone().build().unwrap_or_else(|d| panic!("{d}"));
+    let path = format!(
+        "{}/problems/rotor-in-bearings.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let file = Problem::from_path(&path).unwrap_or_else(|d| panic!("{d}"));
+    assert_eq!(
+        mdof_input::marking::asked(&built),
+        mdof_input::marking::asked(&file)
+    );
+    same_as_file("rotor-in-bearings", b);
 }

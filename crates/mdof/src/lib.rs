@@ -92,7 +92,7 @@ pub use mdof_input::builder::ProblemBuilder;
 /// Building a problem in code: [`Problem::builder`] and the typed parts its calls take.
 pub mod builder {
     pub use mdof_input::builder::{
-        Beam, BendingSupport, Element, MatrixKind, Normalisation, ProblemBuilder, Stiffness,
+        Beam, BendingSupport, Element, MatrixKind, Normalisation, Part, ProblemBuilder, Stiffness,
         Support,
     };
 }

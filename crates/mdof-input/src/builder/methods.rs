@@ -4,6 +4,7 @@
 use super::tree::{lay_out, Value};
 use super::{Normalisation, ProblemBuilder, BUILT, ORDER};
 use crate::diagnostic::Diagnostic;
+use crate::marking::Part;
 use crate::reader::Reader;
 use crate::schema::Problem;
 
@@ -218,6 +219,31 @@ impl ProblemBuilder {
             yes,
             "allow_negative_damping",
         )
+    }
+
+    /// The marks of a part asked (`[marking.parts]`): once one is given, only the parts
+    /// given are asked, in call order.
+    pub fn marks(self, part: Part, marks: f64) -> Self {
+        let pair = (part.name().to_string(), Value::float(marks));
+        self.add_to_table("marking", "parts", pair, "marks")
+    }
+
+    /// The share (0 to 1) of an item's marks for work carried forward (default 0.5).
+    pub fn carried_forward(self, share: f64) -> Self {
+        let share = Value::float(share);
+        self.set(Some("marking"), "carried_forward", share, "carried_forward")
+    }
+
+    /// The relative tolerance of numeric answers (0.005 for half a per cent).
+    pub fn tolerance(self, relative: f64) -> Self {
+        let t = Value::float(relative);
+        self.set(Some("marking"), "tolerance", t, "tolerance")
+    }
+
+    /// The marks lost per wrong entry of a matrix.
+    pub fn per_entry(self, marks: f64) -> Self {
+        let m = Value::float(marks);
+        self.set(Some("marking"), "per_entry", m, "per_entry")
     }
 
     /// The problem, checked as a problem file is; an error names the builder call

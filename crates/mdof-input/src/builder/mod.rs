@@ -11,13 +11,15 @@
 //! energies and dissipation, the forces, the matrices (mass, stiffness, flexibility,
 //! damping, each with a common factor if wanted), a beam ([`Beam`]), an element network
 //! ([`Element`]), the equilibrium, the initial conditions, the forced response, matrix
-//! iteration, Dunkerley, Rayleigh and whirling, and the solve options. A built problem's
+//! iteration, Dunkerley, Rayleigh and whirling, the solve options and how answers are
+//! marked. A built problem's
 //! [`source`](crate::Problem::source) is the problem file it amounts to (nothing parses
 //! it), which can be saved and solved as a file.
 
 mod parts;
 mod tree;
 
+pub use crate::marking::Part;
 pub use parts::{Beam, BendingSupport, Element, MatrixKind, Normalisation, Stiffness, Support};
 pub use tree::quoted;
 
@@ -50,6 +52,7 @@ const ORDER: &[&str] = &[
     "rayleigh",
     "whirling",
     "solve",
+    "marking",
 ];
 
 /// The name of a built problem where a file's path would be (`Diagnostic::path`).
@@ -497,6 +500,34 @@ mod tests {
             .unwrap_err();
         assert_eq!(d.call(), Some("modal_damping"), "{d}");
         assert_eq!(d.key.as_deref(), Some("response.modal_damping"), "{d}");
+    }
+
+    #[test]
+    fn marking_by_its_calls() {
+        let base = || {
+            two_masses(Problem::builder("t"))
+                .mass_matrix([["m", "0"], ["0", "m"]])
+                .stiffness_matrix([["2*k", "-k"], ["-k", "2*k"]])
+        };
+        let p = base()
+            .marks(Part::NaturalFrequencies, 2.0)
+            .marks(Part::ModeShapes, 1.5)
+            .tolerance(0.01)
+            .carried_forward(0.25)
+            .build()
+            .unwrap_or_else(|d| panic!("{d}"));
+        assert!(p.marking.chosen);
+        assert_eq!(
+            crate::marking::asked(&p),
+            [(Part::NaturalFrequencies, 2.0), (Part::ModeShapes, 1.5)]
+        );
+        assert_eq!(
+            (p.marking.tolerance, p.marking.carried_forward),
+            (0.01, 0.25)
+        );
+        let d = base().tolerance(0.9).build().unwrap_err();
+        assert_eq!(d.call(), Some("tolerance"), "{d}");
+        assert_eq!(d.key.as_deref(), Some("marking.tolerance"), "{d}");
     }
 
     #[test]
