@@ -1,8 +1,8 @@
 //! `Problem::builder` against the library's problem files: a problem built in code, call
 //! by call, gives byte for byte the JSON of the file it mirrors, for every kind of problem
 //! (energies, matrices with a factor and flexibility, a beam, an element network with
-//! formulas, the methods, the forced and free responses, the marking); and an error of a built problem
-//! names the builder call and the key, never a line of a file.
+//! formulas, the methods, the forced and free responses, the marking); and an error of a
+//! built problem names the builder call and the key, never a line of a file.
 
 use mdof::builder::{Beam, BendingSupport, Element, MatrixKind, Stiffness, Support};
 use mdof::Problem;
