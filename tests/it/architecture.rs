@@ -479,8 +479,9 @@ fn toml_in_signatures(text: &str) -> Vec<(usize, String)> {
 }
 
 /// A library user builds, reads and analyses problems without the toml crate: no public
-/// item of `mdof`, nor of the input crate whose types it re-exports (`Problem`, its
-/// builder and its parts, `Diagnostic`, `Marking`), names a type of toml (issue 24).
+/// item of `mdof`, nor of the crates whose types it re-exports (`Problem`, its builder and
+/// its parts, `Diagnostic`, `Marking`, the analysis, the JSON, the checker), names a type
+/// of toml (issue 24).
 #[test]
 fn the_library_api_does_not_name_toml() {
     assert!(
@@ -488,7 +489,15 @@ fn the_library_api_does_not_name_toml() {
         "mdof depends on toml"
     );
     let mut files = Vec::new();
-    for dir in ["crates/mdof/src", "crates/mdof-input/src"] {
+    let crates = [
+        "mdof",
+        "mdof-input",
+        "mdof-model",
+        "mdof-analysis",
+        "mdof-report",
+        "mdof-check",
+    ];
+    for dir in crates.map(|c| format!("crates/{c}/src")) {
         rust_files(&root().join(dir), &mut files);
     }
     files.sort();
