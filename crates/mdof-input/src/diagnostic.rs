@@ -480,6 +480,9 @@ impl fmt::Display for Diagnostic {
                 let start = char_floor(text, span.start);
                 let (line, col) = src.line_col(start);
                 match src.call_at(start) {
+                    Some(call) if call.contains("::") => {
+                        write!(f, "  --> in the builder call {call}(...)")?
+                    }
                     Some(call) => write!(f, "  --> in the builder call .{call}(...)")?,
                     None => write!(f, "  --> {}:{}:{}", printable(&src.path), line, col)?,
                 }
