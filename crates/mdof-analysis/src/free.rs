@@ -142,8 +142,11 @@ pub struct FreeResponse {
     /// The largest |x(0) - x0| and |x'(0) - v0| of the modal sum, relative to the largest
     /// initial value: the self-check.
     pub residual: Option<f64>,
-    /// x(t) sampled over a few periods of the slowest mode: (t, x_i(t) per coordinate).
+    /// x(t) sampled over three periods of the slowest mode, or one period of the beat of
+    /// two close excited frequencies when that is longer: (t, x_i(t) per coordinate).
     pub samples: Vec<(f64, Vec<f64>)>,
+    /// The period of the beat the samples span, when they span one (s).
+    pub beat: Option<f64>,
     /// Why `modes` and `samples` are empty, when they are.
     pub unavailable: Option<Unavailable>,
 }
@@ -157,6 +160,14 @@ pub(crate) fn time() -> Var {
 const SAMPLES: usize = 241;
 /// Periods of the slowest oscillating mode plotted.
 const PERIODS: f64 = 3.0;
+/// Two frequencies beat when they differ by at most this fraction of their mean; the
+/// plot then lasts one period of the beat, unless that is more than `BEAT_PERIODS`
+/// periods of their mean.
+const BEAT: f64 = 0.3;
+const BEAT_PERIODS: f64 = 40.0;
+/// Samples per period of the fastest excited oscillation, and the most samples.
+const POINTS_PER_PERIOD: f64 = 24.0;
+const MOST_SAMPLES: usize = 1201;
 
 pub(super) fn analyse(
     spec: &InitialSpec,
@@ -191,6 +202,7 @@ pub(super) fn analyse(
         exact_at_values: at_values,
         residual: None,
         samples: Vec::new(),
+        beat: None,
         unavailable: None,
     };
     let Some(solution) = solution else {
@@ -255,10 +267,10 @@ pub(super) fn analyse(
         (x, v)
     };
     let (x, v) = state(0.0);
-    let span = plotted_span(&out.modes);
-    let samples: Vec<(f64, Vec<f64>)> = (0..SAMPLES)
+    let (span, count, beat) = plotted_span(&out.modes);
+    let samples: Vec<(f64, Vec<f64>)> = (0..count)
         .map(|k| {
-            let t = span * k as f64 / (SAMPLES - 1) as f64;
+            let t = span * k as f64 / (count - 1) as f64;
             (t, state(t).0)
         })
         .collect();
@@ -286,6 +298,7 @@ pub(super) fn analyse(
         .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
     out.residual = Some(difference / scale);
     out.samples = samples;
+    out.beat = beat;
     out
 }
 
@@ -333,22 +346,58 @@ fn motion(
 }
 
 /// Three periods of the slowest oscillation (or, without one, three time constants).
-fn plotted_span(modes: &[ModalStart]) -> f64 {
+/// How long the plot lasts, how many samples it takes, and the period of the beat it
+/// spans, when it spans one.
+fn plotted_span(modes: &[ModalStart]) -> (f64, usize, Option<f64>) {
+    let rate = |m: &ModalStart| match m.motion {
+        Motion::Oscillating { omega } => Some(omega),
+        Motion::Damped { damped, .. } => Some(damped),
+        Motion::Diverging { rate } => Some(rate),
+        Motion::Rigid => None,
+    };
     let slowest = modes
         .iter()
-        .filter_map(|m| match m.motion {
-            Motion::Oscillating { omega } => Some(omega),
-            Motion::Damped { damped, .. } => Some(damped),
-            Motion::Diverging { rate } => Some(rate),
-            Motion::Rigid => None,
-        })
+        .filter_map(rate)
         .filter(|w| *w > 0.0)
         .fold(f64::INFINITY, f64::min);
-    if slowest.is_finite() {
-        PERIODS * 2.0 * std::f64::consts::PI / slowest
-    } else {
-        1.0
+    if !slowest.is_finite() {
+        return (1.0, SAMPLES, None);
     }
+    let tau = 2.0 * std::f64::consts::PI;
+    let periods = PERIODS * tau / slowest;
+    // the oscillations the initial conditions excite
+    let biggest = modes.iter().fold(0.0f64, |m, s| m.max(s.a.abs()).max(s.b.abs()));
+    let excited: Vec<f64> = modes
+        .iter()
+        .filter(|s| matches!(s.motion, Motion::Oscillating { .. } | Motion::Damped { .. }))
+        .filter(|s| s.a.abs().max(s.b.abs()) > 1e-6 * biggest)
+        .filter_map(rate)
+        .filter(|w| *w > 0.0)
+        .collect();
+    let beat = beat_period(&excited).filter(|&b| b > periods);
+    let span = beat.unwrap_or(periods);
+    let fastest = excited.iter().copied().fold(slowest, f64::max);
+    let per_period = span * fastest / tau * POINTS_PER_PERIOD;
+    let count = (per_period.ceil() as usize).clamp(SAMPLES, MOST_SAMPLES);
+    (span, count, beat)
+}
+
+/// The longest period of the beat between two excited frequencies close enough to beat
+/// (their difference at most `BEAT` of their mean) and slow enough to draw (at most
+/// `BEAT_PERIODS` periods of their mean): 2 pi / |omega_i - omega_j|.
+fn beat_period(omegas: &[f64]) -> Option<f64> {
+    let tau = 2.0 * std::f64::consts::PI;
+    let mut longest: Option<f64> = None;
+    for (i, &a) in omegas.iter().enumerate() {
+        for &b in &omegas[i + 1..] {
+            let (d, mean) = ((a - b).abs(), (a + b) / 2.0);
+            if d > 0.0 && d <= BEAT * mean && mean / d <= BEAT_PERIODS {
+                let beat = tau / d;
+                longest = Some(longest.map_or(beat, |l: f64| l.max(beat)));
+            }
+        }
+    }
+    longest
 }
 
 /// a_r and b_r per mode, x_i(t) per coordinate, and (phi_r, lambda_r) per mode.

@@ -310,6 +310,36 @@ pub(crate) enum Item {
         stroke: Option<Stroke>,
     },
     Text(Text),
+    /// An item that moves in an animated figure (the HTML key's mode shapes): drawn at one
+    /// extreme of its motion, the still frame every other format shows, it swings
+    /// sinusoidally to the other extreme and back.
+    Moving { item: Box<Item>, swing: Swing },
+}
+
+/// How a moving item swings: at phase `phi` of its period, it is at `cos(phi)` of its
+/// excursion from rest; the still frame is phase 0.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Swing {
+    /// Each point of the item (a line's two ends, a polyline's points, a circle's centre)
+    /// is displaced by its entry from its place at rest.
+    Shift(Vec<Point>),
+    /// The item is turned by `degrees` (clockwise on the page, y being downwards) about
+    /// `centre` from its place at rest.
+    Turn { centre: Point, degrees: f64 },
+}
+
+impl Item {
+    /// The points a `Swing::Shift` moves, in order.
+    pub(crate) fn points(&self) -> Vec<Point> {
+        match self {
+            Item::Line { from, to, .. } => vec![*from, *to],
+            Item::Polyline { points, .. } => points.clone(),
+            Item::Circle { centre, .. } => vec![*centre],
+            Item::Rect { rect, .. } => vec![rect.min],
+            Item::Text(t) => vec![t.at],
+            Item::Moving { item, .. } => item.points(),
+        }
+    }
 }
 
 /// A figure: its size and what is drawn, in order (later items on top).
@@ -369,17 +399,45 @@ impl Scene {
     pub(crate) fn text(&mut self, t: Text) {
         self.items.push(Item::Text(t));
     }
+    /// The last item drawn made to move: shifted by `shift` (one entry per point) in its
+    /// still frame from where it rests.
+    pub(crate) fn shifting(&mut self, shift: Vec<Point>) {
+        self.moving(|_| Swing::Shift(shift));
+    }
+    /// The last item drawn made to move: turned by `degrees` about `centre` in its still
+    /// frame from where it rests.
+    pub(crate) fn turning(&mut self, centre: Point, degrees: f64) {
+        self.moving(|_| Swing::Turn { centre, degrees });
+    }
+    fn moving(&mut self, swing: impl FnOnce(&Item) -> Swing) {
+        if let Some(item) = self.items.pop() {
+            let swing = swing(&item);
+            debug_assert!(match &swing {
+                Swing::Shift(d) => d.len() == item.points().len(),
+                Swing::Turn { .. } => true,
+            });
+            self.items.push(Item::Moving {
+                item: Box::new(item),
+                swing,
+            });
+        }
+    }
+    /// Whether anything in the scene moves.
+    pub(crate) fn animated(&self) -> bool {
+        self.items.iter().any(|i| matches!(i, Item::Moving { .. }))
+    }
 
     /// The texts and circles of the scene, for checks of the layout.
     pub(crate) fn marks(&self) -> Vec<Rect> {
-        self.items
-            .iter()
-            .filter_map(|i| match i {
+        fn mark(i: &Item) -> Option<Rect> {
+            match i {
                 Item::Text(t) => Some(t.bounds()),
                 Item::Circle { centre, radius, .. } => Some(Rect::around(*centre, *radius)),
+                Item::Moving { item, .. } => mark(item),
                 _ => None,
-            })
-            .collect()
+            }
+        }
+        self.items.iter().filter_map(mark).collect()
     }
 
     /// The colours used, in palette order.
@@ -390,7 +448,14 @@ impl Scene {
                 used.push(c);
             }
         };
+        let mut items: Vec<&Item> = Vec::new();
         for i in &self.items {
+            match i {
+                Item::Moving { item, .. } => items.push(item),
+                i => items.push(i),
+            }
+        }
+        for i in items {
             match i {
                 Item::Line { stroke, .. } => add(stroke.colour),
                 Item::Polyline { stroke, fill, .. } => {
@@ -406,6 +471,7 @@ impl Scene {
                     stroke.map(|s| add(s.colour));
                 }
                 Item::Text(t) => add(t.colour),
+                Item::Moving { .. } => {}
             }
         }
         used.sort();

@@ -1,7 +1,8 @@
 //! A scene as SVG: one unit is one pixel.
 
 use super::scene::{
-    greek, split_symbol, Anchor, Colour, Dash, Item, Label, Size, Span, Stroke, Text, Weight,
+    greek, split_symbol, Anchor, Colour, Dash, Item, Label, Scene, Size, Span, Stroke, Swing,
+    Text, Weight,
 };
 use std::fmt::Write;
 
@@ -182,7 +183,177 @@ fn points(ps: &[(f64, f64)]) -> String {
         .join(" ")
 }
 
-pub(crate) fn render(scene: &super::scene::Scene) -> String {
+/// One item as an SVG element (a moving item at its still frame).
+fn item(it: &Item) -> String {
+    match it {
+        Item::Line {
+            from,
+            to,
+            stroke: st,
+        } => format!(
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}" {}/>"#,
+            f2(from.0),
+            f2(from.1),
+            f2(to.0),
+            f2(to.1),
+            stroke(st)
+        ),
+        Item::Polyline {
+            points: ps,
+            stroke: st,
+            closed,
+            fill,
+        } => format!(
+            r#"<{} points="{}" fill="{}" {} stroke-linejoin="round"/>"#,
+            if *closed { "polygon" } else { "polyline" },
+            points(ps),
+            fill.map_or("none".into(), colour),
+            stroke(st)
+        ),
+        Item::Circle {
+            centre,
+            radius,
+            fill,
+            stroke: st,
+        } => format!(
+            r#"<circle cx="{}" cy="{}" r="{}" fill="{}"{}/>"#,
+            f2(centre.0),
+            f2(centre.1),
+            f2(*radius),
+            colour(*fill),
+            st.as_ref()
+                .map_or(String::new(), |x| format!(" {}", stroke(x)))
+        ),
+        Item::Rect {
+            rect,
+            fill,
+            stroke: st,
+        } => format!(
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{}"{}/>"#,
+            f2(rect.min.0),
+            f2(rect.min.1),
+            f2(rect.width()),
+            f2(rect.height()),
+            fill.map_or("none".into(), colour),
+            st.as_ref()
+                .map_or(String::new(), |x| format!(" {}", stroke(x)))
+        ),
+        Item::Text(t) => text(t),
+        Item::Moving { item: inner, .. } => item(inner),
+    }
+}
+
+/// The period of an animated figure's motion, in seconds, and the frames of one period.
+const PERIOD: &str = "2.4s";
+const FRAMES: usize = 24;
+
+/// The rules that show an animated figure's motion, or its still frame to a reader who
+/// asked for reduced motion and on paper.
+const MOTION_STYLE: &str = ".mdof-still{display:none}@media (prefers-reduced-motion: reduce){.mdof-moving{display:none}.mdof-still{display:inline}}@media print{.mdof-moving{display:none}.mdof-still{display:inline}}";
+
+/// `element` (one empty element or a `<text>`) with a class and, inside it, `children`.
+fn dressed(element: &str, class: &str, children: &str) -> String {
+    let open = element.find(' ').unwrap_or(element.len());
+    let mut out = format!(r#"{} class="{class}"{}"#, &element[..open], &element[open..]);
+    if children.is_empty() {
+        return out;
+    }
+    if let Some(body) = out.strip_suffix("/>") {
+        let tag = &element[1..open];
+        out = format!("{body}>{children}</{tag}>");
+    } else if let Some(i) = out.rfind("</") {
+        out.insert_str(i, children);
+    }
+    out
+}
+
+fn animate(attribute: &str, values: &[String]) -> String {
+    format!(
+        r#"<animate attributeName="{attribute}" values="{}" dur="{PERIOD}" repeatCount="indefinite"/>"#,
+        values.join(";")
+    )
+}
+
+/// The cosines of one period's frames, from phase 0 back to phase 0.
+fn phases() -> Vec<f64> {
+    (0..=FRAMES)
+        .map(|k| (2.0 * std::f64::consts::PI * k as f64 / FRAMES as f64).cos())
+        .collect()
+}
+
+/// A moving item in an animated figure: the element that moves (SMIL) and the still frame
+/// shown instead with reduced motion and in print.
+fn moving(inner: &Item, swing: &Swing) -> String {
+    let still = item(inner);
+    let moving = match swing {
+        Swing::Shift(shift) => {
+            let rest: Vec<(f64, f64)> = inner
+                .points()
+                .iter()
+                .zip(shift)
+                .map(|(p, d)| (p.0 - d.0, p.1 - d.1))
+                .collect();
+            let frames: Vec<Vec<(f64, f64)>> = phases()
+                .into_iter()
+                .map(|c| {
+                    rest.iter()
+                        .zip(shift)
+                        .map(|(p, d)| (p.0 + c * d.0, p.1 + c * d.1))
+                        .collect()
+                })
+                .collect();
+            let coordinate = |k: usize, x: bool| -> Vec<String> {
+                frames
+                    .iter()
+                    .map(|f| f2(if x { f[k].0 } else { f[k].1 }))
+                    .collect()
+            };
+            let children = match inner {
+                Item::Line { .. } => ["x1", "y1", "x2", "y2"]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, a)| animate(a, &coordinate(i / 2, i % 2 == 0)))
+                    .collect(),
+                Item::Polyline { .. } => {
+                    let values: Vec<String> = frames.iter().map(|f| points(f)).collect();
+                    animate("points", &values)
+                }
+                Item::Circle { .. } => {
+                    animate("cx", &coordinate(0, true)) + &animate("cy", &coordinate(0, false))
+                }
+                _ => animate("x", &coordinate(0, true)) + &animate("y", &coordinate(0, false)),
+            };
+            dressed(&still, "mdof-moving", &children)
+        }
+        Swing::Turn { centre, degrees } => {
+            let (cx, cy) = (f2(centre.0), f2(centre.1));
+            let values: Vec<String> = phases()
+                .into_iter()
+                .map(|c| format!("{} {cx} {cy}", f2((c - 1.0) * degrees)))
+                .collect();
+            format!(
+                r#"<g class="mdof-moving">{still}<animateTransform attributeName="transform" type="rotate" values="{}" dur="{PERIOD}" repeatCount="indefinite"/></g>"#,
+                values.join(";")
+            )
+        }
+    };
+    format!("{moving}\n{}", dressed(&still, "mdof-still", ""))
+}
+
+/// A scene as a still SVG document: a moving item at its still frame (for the Markdown
+/// key's files).
+pub(crate) fn render(scene: &Scene) -> String {
+    document(scene, false)
+}
+
+/// A scene as an SVG document in which the moving items move (SMIL, no script), paused
+/// at the still frame for a reader who asked for reduced motion and in print (for the
+/// HTML key).
+pub(crate) fn animated(scene: &Scene) -> String {
+    document(scene, true)
+}
+
+fn document(scene: &Scene, animated: bool) -> String {
     let mut s = String::new();
     let (w, h) = (f2(scene.width), f2(scene.height));
     let _ = writeln!(
@@ -190,64 +361,16 @@ pub(crate) fn render(scene: &super::scene::Scene) -> String {
         r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif" font-size="12" fill="#{}">"##,
         Colour::Ink.hex().to_ascii_lowercase()
     );
+    let animated = animated && scene.animated();
+    if animated {
+        let _ = writeln!(s, "<style>{MOTION_STYLE}</style>");
+    }
     let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    for item in &scene.items {
-        let line = match item {
-            Item::Line {
-                from,
-                to,
-                stroke: st,
-            } => format!(
-                r#"<line x1="{}" y1="{}" x2="{}" y2="{}" {}/>"#,
-                f2(from.0),
-                f2(from.1),
-                f2(to.0),
-                f2(to.1),
-                stroke(st)
-            ),
-            Item::Polyline {
-                points: ps,
-                stroke: st,
-                closed,
-                fill,
-            } => format!(
-                r#"<{} points="{}" fill="{}" {} stroke-linejoin="round"/>"#,
-                if *closed { "polygon" } else { "polyline" },
-                points(ps),
-                fill.map_or("none".into(), colour),
-                stroke(st)
-            ),
-            Item::Circle {
-                centre,
-                radius,
-                fill,
-                stroke: st,
-            } => format!(
-                r#"<circle cx="{}" cy="{}" r="{}" fill="{}"{}/>"#,
-                f2(centre.0),
-                f2(centre.1),
-                f2(*radius),
-                colour(*fill),
-                st.as_ref()
-                    .map_or(String::new(), |x| format!(" {}", stroke(x)))
-            ),
-            Item::Rect {
-                rect,
-                fill,
-                stroke: st,
-            } => format!(
-                r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{}"{}/>"#,
-                f2(rect.min.0),
-                f2(rect.min.1),
-                f2(rect.width()),
-                f2(rect.height()),
-                fill.map_or("none".into(), colour),
-                st.as_ref()
-                    .map_or(String::new(), |x| format!(" {}", stroke(x)))
-            ),
-            Item::Text(t) => text(t),
-        };
-        s.push_str(&line);
+    for i in &scene.items {
+        match i {
+            Item::Moving { item: inner, swing } if animated => s.push_str(&moving(inner, swing)),
+            i => s.push_str(&item(i)),
+        }
         s.push('\n');
     }
     s.push_str("</svg>\n");

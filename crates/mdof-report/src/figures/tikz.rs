@@ -109,6 +109,10 @@ pub(crate) fn render(scene: &Scene) -> String {
         at((scene.width, scene.height))
     );
     for item in &scene.items {
+        let item = match item {
+            Item::Moving { item, .. } => item,
+            i => i,
+        };
         let line = match item {
             Item::Line {
                 from,
@@ -168,6 +172,7 @@ pub(crate) fn render(scene: &Scene) -> String {
                 )
             }
             Item::Text(t) => node(t),
+            Item::Moving { .. } => unreachable!("a moving item is drawn at its still frame"),
         };
         s.push_str(&line);
         s.push('\n');

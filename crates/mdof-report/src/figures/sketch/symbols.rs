@@ -134,7 +134,8 @@ pub(super) fn fit(mut scene: Scene, placer: &Placer) -> Option<Scene> {
                 ys.extend([rect.min.1, rect.max.1]);
                 xs.extend([rect.min.0, rect.max.0]);
             }
-            Item::Text(_) => {}
+            // a sketch is still
+            Item::Text(_) | Item::Moving { .. } => {}
         }
     }
     for r in &placer.taken {
@@ -174,6 +175,7 @@ pub(super) fn fit(mut scene: Scene, placer: &Placer) -> Option<Scene> {
                 shift(&mut rect.max);
             }
             Item::Text(t) => shift(&mut t.at),
+            Item::Moving { .. } => {}
         }
     }
     scene.height = (bottom + dy + MARGIN).ceil();
