@@ -366,7 +366,9 @@ fn plotted_span(modes: &[ModalStart]) -> (f64, usize, Option<f64>) {
     let tau = 2.0 * std::f64::consts::PI;
     let periods = PERIODS * tau / slowest;
     // the oscillations the initial conditions excite
-    let biggest = modes.iter().fold(0.0f64, |m, s| m.max(s.a.abs()).max(s.b.abs()));
+    let biggest = modes
+        .iter()
+        .fold(0.0f64, |m, s| m.max(s.a.abs()).max(s.b.abs()));
     let excited: Vec<f64> = modes
         .iter()
         .filter(|s| matches!(s.motion, Motion::Oscillating { .. } | Motion::Damped { .. }))

@@ -83,6 +83,18 @@ impl Figure {
         crate::figures::svg::render(&self.scene)
     }
 
+    /// The drawing as an SVG document whose moving parts move (SMIL, no script), paused
+    /// for reduced motion and in print (for HTML); the same as `svg` for a still figure.
+    pub fn animated_svg(&self) -> String {
+        crate::figures::svg::animated(&self.scene)
+    }
+
+    /// Whether the figure moves in HTML: the mode shapes, each system oscillating in its
+    /// mode.
+    pub fn is_animated(&self) -> bool {
+        self.scene.animated()
+    }
+
     /// The same as a TikZ picture (for LaTeX).
     pub fn tikz(&self) -> String {
         crate::figures::tikz::render(&self.scene)

@@ -171,6 +171,17 @@ impl Frame {
     /// A legend, a sample of each series' stroke and its label, in rows from `top`
     /// across the plot; returns where the content below it starts.
     pub(crate) fn legend(&self, scene: &mut Scene, labels: &[&Label], top: f64) -> f64 {
+        self.legend_from(scene, labels, top, 0)
+    }
+
+    /// A legend whose series are the `first`-th onwards (their strokes), as `legend`.
+    pub(crate) fn legend_from(
+        &self,
+        scene: &mut Scene,
+        labels: &[&Label],
+        top: f64,
+        first: usize,
+    ) -> f64 {
         let (left, right) = (self.left, self.right);
         let size = Size::Normal.units();
         let sample = 26.0;
@@ -183,7 +194,7 @@ impl Frame {
                 y += line_h + 4.0;
             }
             let mid = y + ASCENT * size * 0.6;
-            scene.line((x, mid), (x + sample, mid), series_stroke(i));
+            scene.line((x, mid), (x + sample, mid), series_stroke(first + i));
             scene.text(Text::new(
                 (x + sample + 5.0, y + ASCENT * size),
                 (*label).clone(),

@@ -1,5 +1,8 @@
-//! The mode shapes: one panel per mode, the lumped masses as dots on their displacement,
-//! fixed ends at zero with a support symbol.
+//! The mode shapes: one panel per mode, each the system displaced in that mode — a chain's
+//! masses as dots on their displacement joined by a line, a beam's deflected line through
+//! its masses at their stations, a shaft's discs turned, a rigid body in bounce and pitch
+//! as the body displaced with its node marked; fixed ends at zero with a support symbol.
+//! The moving parts swing between the mode and its opposite in an animated figure.
 
 use super::scene::{
     label_width, Anchor, Colour, Dash, Label, Rect, Scene, Size, Stroke, Text, Weight, ASCENT,
@@ -61,6 +64,37 @@ impl Ends {
     };
 }
 
+/// What the panels draw: the system's layout.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum Kind {
+    /// Masses in a line, evenly spaced: dots on their displacement, joined.
+    #[default]
+    Chain,
+    /// A beam of this length with a mass at each station (its distance from the left end):
+    /// the deflected line through them, the masses at scale.
+    Beam {
+        /// The station of each coordinate.
+        stations: Vec<f64>,
+        /// The span.
+        length: f64,
+    },
+    /// Discs on a shaft: each disc turned by its rotation (the largest by `TURN`).
+    Shaft,
+    /// One rigid body in bounce and pitch: the body displaced, `y + x theta` at a point x
+    /// along it, its node (where that vanishes) marked.
+    Body {
+        /// The translation's coordinate.
+        translation: usize,
+        /// The rotation's coordinate.
+        rotation: usize,
+        /// The body's ends, x from the reference point of the translation (m).
+        extent: (f64, f64),
+    },
+}
+
+/// The largest turn of a disc, in degrees.
+const TURN: f64 = 60.0;
+
 /// The mode-shape figure: one panel per mode, in one column, or in two when a column
 /// would be taller than a page allows; beyond that the first modes that fit are drawn,
 /// and a line under them says so.
@@ -72,6 +106,8 @@ pub struct ModeShapes<'a> {
     pub modes: &'a [ModeTrace],
     /// What holds the ends.
     pub ends: Ends,
+    /// What the panels draw.
+    pub kind: Kind,
     /// Significant figures of the frequencies, as in the tables.
     pub digits: usize,
 }
@@ -82,6 +118,7 @@ impl Default for ModeShapes<'_> {
             coordinates: &[],
             modes: &[],
             ends: Ends::FREE,
+            kind: Kind::Chain,
             digits: super::DIGITS,
         }
     }
@@ -168,6 +205,83 @@ impl Plan {
     }
 }
 
+/// Where a panel's plot is: its left and right ends, its zero line, the largest
+/// displacement and the baseline of the names under it.
+struct Band {
+    pa: f64,
+    pb: f64,
+    y0: f64,
+    a: f64,
+    names_row: f64,
+}
+
+/// The thickness of a rigid body.
+const BAR: f64 = 8.0;
+
+/// A rigid body's mode in its own terms: its node, x = -Y/Theta where the displacement
+/// Y + x Theta vanishes (None for a translation without a turn), and the stretch of x
+/// drawn: the body, and the node beside it when it is within a body's length of an end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct BodyGeometry {
+    pub(crate) node: Option<f64>,
+    pub(crate) drawn: (f64, f64),
+}
+
+impl BodyGeometry {
+    pub(crate) fn new(y: f64, theta: f64, (e0, e1): (f64, f64)) -> BodyGeometry {
+        let length = (e1 - e0).abs().max(f64::MIN_POSITIVE);
+        let node = (theta.abs() * length > 1e-9 * y.abs()).then(|| -y / theta);
+        let drawn = match node {
+            Some(x) if x >= e0 - length && x <= e1 + length => (e0.min(x), e1.max(x)),
+            _ => (e0, e1),
+        };
+        BodyGeometry { node, drawn }
+    }
+}
+
+/// A beam's deflected line through `knots` (its supports and masses, left to right): a
+/// cubic between neighbours with the slope of its neighbours' chord at each knot (flat at
+/// a clamp), straight on to a free tip at `tip`; sampled finely.
+fn deflected(knots: &[(f64, f64)], ends: Ends, y0: f64, tip: Option<f64>) -> Vec<(f64, f64)> {
+    let n = knots.len();
+    if n < 2 {
+        return knots.to_vec();
+    }
+    let chord = |i: usize, j: usize| (knots[j].1 - knots[i].1) / (knots[j].0 - knots[i].0);
+    let slopes: Vec<f64> = (0..n)
+        .map(|i| match i {
+            0 if ends.left == End::Clamped => 0.0,
+            0 => chord(0, 1),
+            i if i == n - 1 && ends.right == End::Clamped => 0.0,
+            i if i == n - 1 => chord(n - 2, n - 1),
+            i => chord(i - 1, i + 1),
+        })
+        .collect();
+    let mut out = vec![knots[0]];
+    for i in 0..n - 1 {
+        let ((x0, p0), (x1, p1)) = (knots[i], knots[i + 1]);
+        let h = x1 - x0;
+        let steps = ((h / 4.0).ceil() as usize).max(1);
+        for s in 1..=steps {
+            let t = s as f64 / steps as f64;
+            let (t2, t3) = (t * t, t * t * t);
+            let y = (2.0 * t3 - 3.0 * t2 + 1.0) * p0
+                + (t3 - 2.0 * t2 + t) * h * slopes[i]
+                + (-2.0 * t3 + 3.0 * t2) * p1
+                + (t3 - t2) * h * slopes[i + 1];
+            out.push((x0 + t * h, y));
+        }
+    }
+    if let Some(x) = tip {
+        let (xl, yl) = knots[n - 1];
+        let y = yl + slopes[n - 1] * (x - xl);
+        // the displacement of the tip stays within the band of the largest one
+        let limit = knots.iter().fold(0.0f64, |m, k| m.max((k.1 - y0).abs()));
+        out.push((x, y0 + (y - y0).clamp(-limit, limit)));
+    }
+    out
+}
+
 /// The note under a figure that leaves modes out.
 const NOTE: Size = Size::Small;
 
@@ -187,6 +301,16 @@ impl ModeShapes<'_> {
     /// The x of each point along a plot from `a` to `b`: the fixed ends at its edges,
     /// the masses evenly between (half a space from a free end).
     fn stations(&self, a: f64, b: f64) -> (Option<f64>, Vec<f64>, Option<f64>) {
+        if let Kind::Beam { stations, length } = &self.kind {
+            if *length > 0.0 {
+                let x = |s: f64| a + (b - a) * s / length;
+                return (
+                    self.ends.left.is_fixed().then(|| a),
+                    stations.iter().map(|&s| x(s)).collect(),
+                    self.ends.right.is_fixed().then(|| b),
+                );
+            }
+        }
         let n = self.coordinates.len();
         let (l, r) = (self.ends.left.is_fixed(), self.ends.right.is_fixed());
         let k = n + l as usize + r as usize;
@@ -369,49 +493,49 @@ impl ModeShapes<'_> {
 
     /// One mode's panel with its left edge at `x0` and its top at `top`.
     fn panel(&self, scene: &mut Scene, mode: &ModeTrace, plan: &Plan, x0: f64, top: f64) {
-        let (layout, names) = (plan.layout, &plan.names);
+        let layout = plan.layout;
         let a = layout.amplitude;
         let (pa, pb) = (
             x0 + layout.inset(),
             x0 + layout.panel_width() - layout.inset(),
         );
-        let (left, xs, right) = self.stations(pa, pb);
-        let blue = Stroke::solid(Colour::Blue, 2.0);
-        let stem = Stroke::dashed(Colour::Blue, 1.0, Dash::DOTTED);
-        let zero = Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED);
         let baseline = top + ASCENT * plan.title.units();
         let title_bottom = baseline + DESCENT * plan.title.units();
         let y0 = title_bottom + GAP + a + DOT;
         let band_bottom = y0 + a + DOT;
-        let u = scaled(&mode.shape);
-        let ys: Vec<f64> = (0..xs.len())
-            .map(|i| y0 - u.get(i).copied().unwrap_or(0.0) * a)
-            .collect();
-
+        let names_row = band_bottom + GAP + ASCENT * plan.names.size.units();
+        let zero = Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED);
         scene.line((pa, y0), (pb, y0), zero);
-        Self::support(scene, self.ends.left, pa, y0, -1.0);
-        Self::support(scene, self.ends.right, pb, y0, 1.0);
-        for (&x, &y) in xs.iter().zip(&ys) {
-            if (y - y0).abs() > plan.dot {
-                scene.line((x, y0), (x, y), stem);
-            }
-        }
-        let mut line: Vec<(f64, f64)> = left.map(|x| (x, y0)).into_iter().collect();
-        line.extend(xs.iter().copied().zip(ys.iter().copied()));
-        line.extend(right.map(|x| (x, y0)));
-        if line.len() > 1 {
-            scene.polyline(line, blue);
-        }
-        for (&x, &y) in xs.iter().zip(&ys) {
-            scene.dot((x, y), plan.dot, Colour::Blue);
+        let at = Band {
+            pa,
+            pb,
+            y0,
+            a,
+            names_row,
+        };
+        match &self.kind {
+            Kind::Chain | Kind::Beam { .. } => self.line_of_masses(scene, mode, plan, &at),
+            Kind::Shaft => self.shaft(scene, mode, plan, &at),
+            Kind::Body {
+                translation,
+                rotation,
+                extent,
+            } => self.body(scene, mode, (*translation, *rotation), *extent, &at),
         }
         scene.text(
             Text::new((x0, baseline), self.title(mode), Anchor::Start)
                 .size(plan.title)
                 .bold(),
         );
+        if !matches!(self.kind, Kind::Body { .. }) {
+            self.names_under(scene, plan, x0, names_row);
+        }
+    }
+
+    /// The coordinates' names under their stations.
+    fn names_under(&self, scene: &mut Scene, plan: &Plan, x0: f64, row1: f64) {
+        let names = &plan.names;
         let s = names.size.units();
-        let row1 = band_bottom + GAP + ASCENT * s;
         let row2 = row1 + (ASCENT + DESCENT) * s + 2.0;
         for (i, name) in self.coordinates.iter().enumerate() {
             if !names.shown[i] {
@@ -427,6 +551,196 @@ impl ModeShapes<'_> {
                 .size(names.size)
                 .colour(Colour::Muted),
             );
+        }
+    }
+
+    /// A chain's masses as dots on their displacement joined by straight lines, or a
+    /// beam's deflected line through them (a smooth curve, flat at a clamp); each dot and
+    /// the line swing with the mode.
+    fn line_of_masses(&self, scene: &mut Scene, mode: &ModeTrace, plan: &Plan, at: &Band) {
+        let (left, xs, right) = self.stations(at.pa, at.pb);
+        let blue = Stroke::solid(Colour::Blue, 2.0);
+        let stem = Stroke::dashed(Colour::Blue, 1.0, Dash::DOTTED);
+        let y0 = at.y0;
+        let u = scaled(&mode.shape);
+        let ys: Vec<f64> = (0..xs.len())
+            .map(|i| y0 - u.get(i).copied().unwrap_or(0.0) * at.a)
+            .collect();
+        Self::support(scene, self.ends.left, at.pa, y0, -1.0);
+        Self::support(scene, self.ends.right, at.pb, y0, 1.0);
+        for (&x, &y) in xs.iter().zip(&ys) {
+            if (y - y0).abs() > plan.dot {
+                scene.line((x, y0), (x, y), stem);
+                scene.shifting(vec![(0.0, 0.0), (0.0, y - y0)]);
+            }
+        }
+        let mut knots: Vec<(f64, f64)> = left.map(|x| (x, y0)).into_iter().collect();
+        knots.extend(xs.iter().copied().zip(ys.iter().copied()));
+        knots.extend(right.map(|x| (x, y0)));
+        let line = match &self.kind {
+            Kind::Beam { .. } => {
+                let free_tip = (right.is_none() && xs.last().is_some_and(|&x| x < at.pb - 1.0))
+                    .then_some(at.pb);
+                deflected(&knots, self.ends, y0, free_tip)
+            }
+            _ => knots,
+        };
+        if line.len() > 1 {
+            let shift = line.iter().map(|p| (0.0, p.1 - y0)).collect();
+            scene.polyline(line, blue);
+            scene.shifting(shift);
+        }
+        for (&x, &y) in xs.iter().zip(&ys) {
+            scene.dot((x, y), plan.dot, Colour::Blue);
+            scene.shifting(vec![(0.0, y - y0)]);
+        }
+    }
+
+    /// Discs on a shaft, each turned by its rotation: a spoke from the centre, upright at
+    /// rest (dashed), turned anticlockwise for a positive rotation.
+    fn shaft(&self, scene: &mut Scene, mode: &ModeTrace, plan: &Plan, at: &Band) {
+        let (_, xs, _) = self.stations(at.pa, at.pb);
+        let y0 = at.y0;
+        let spacing = xs
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(f64::INFINITY, f64::min);
+        let r = (at.a + DOT).min(0.42 * spacing).max(plan.dot);
+        let u = scaled(&mode.shape);
+        Self::support(scene, self.ends.left, at.pa, y0, -1.0);
+        Self::support(scene, self.ends.right, at.pb, y0, 1.0);
+        let from = if self.ends.left.is_fixed() {
+            at.pa
+        } else {
+            xs.first().copied().unwrap_or(at.pa)
+        };
+        let to = if self.ends.right.is_fixed() {
+            at.pb
+        } else {
+            xs.last().copied().unwrap_or(at.pb)
+        };
+        scene.line((from, y0), (to, y0), Stroke::solid(Colour::Grey, 3.0));
+        for (i, &x) in xs.iter().enumerate() {
+            let turn = u.get(i).copied().unwrap_or(0.0) * TURN;
+            let alpha = turn.to_radians();
+            scene.ring((x, y0), r, Stroke::solid(Colour::Blue, 1.5));
+            scene.line(
+                (x, y0),
+                (x, y0 - r),
+                Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED),
+            );
+            let tip = (x - r * alpha.sin(), y0 - r * alpha.cos());
+            scene.line((x, y0), tip, Stroke::solid(Colour::Blue, 2.0));
+            scene.turning((x, y0), -turn);
+            scene.dot(tip, plan.dot.min(3.5), Colour::Blue);
+            scene.turning((x, y0), -turn);
+            scene.dot((x, y0), 2.0, Colour::Blue);
+        }
+    }
+
+    /// A rigid body in bounce and pitch: at rest (dashed) and displaced by `y + x theta`
+    /// at each x along it, its node (where that vanishes) marked by a red ring, which
+    /// stays still; the name of the translation under its reference point.
+    fn body(
+        &self,
+        scene: &mut Scene,
+        mode: &ModeTrace,
+        (t, r): (usize, usize),
+        extent: (f64, f64),
+        at: &Band,
+    ) {
+        let y = mode.shape.get(t).copied().unwrap_or(0.0);
+        let theta = mode.shape.get(r).copied().unwrap_or(0.0);
+        let geometry = BodyGeometry::new(y, theta, extent);
+        let (lo, hi) = geometry.drawn;
+        let x_at = |x: f64| at.pa + (at.pb - at.pa) * (x - lo) / (hi - lo);
+        let u = |x: f64| y + x * theta;
+        let biggest = u(extent.0).abs().max(u(extent.1).abs());
+        let k = if biggest > 0.0 { at.a / biggest } else { 0.0 };
+        let dy = |x: f64| -k * u(x);
+        let y0 = at.y0;
+        let h = BAR / 2.0;
+        let (e0, e1) = extent;
+        let corners = |x: f64, lift: f64| [(x_at(x), y0 - h + lift), (x_at(x), y0 + h + lift)];
+        let rest = vec![
+            corners(e0, 0.0)[0],
+            corners(e1, 0.0)[0],
+            corners(e1, 0.0)[1],
+            corners(e0, 0.0)[1],
+        ];
+        scene.polygon(rest, Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED), None);
+        let moved = vec![
+            corners(e0, dy(e0))[0],
+            corners(e1, dy(e1))[0],
+            corners(e1, dy(e1))[1],
+            corners(e0, dy(e0))[1],
+        ];
+        let shift = vec![(0.0, dy(e0)), (0.0, dy(e1)), (0.0, dy(e1)), (0.0, dy(e0))];
+        scene.polygon(moved, Stroke::solid(Colour::Blue, 1.5), Some(Colour::Band));
+        scene.shifting(shift);
+        // the reference point of the translation
+        scene.line(
+            (x_at(0.0), y0 + h + 2.0),
+            (x_at(0.0), y0 + h + 8.0),
+            Stroke::solid(Colour::Grey, 1.0),
+        );
+        let name = self.coordinates.get(t).cloned().unwrap_or_default();
+        let row = at.names_row;
+        let small = Size::Small;
+        let name_label = Label::symbol(name);
+        let name_w = label_width(&name_label, small.units(), Weight::Normal);
+        match geometry.node {
+            Some(xn) if xn >= lo && xn <= hi => {
+                let beyond = if xn > e1 {
+                    Some((e1, xn))
+                } else if xn < e0 {
+                    Some((xn, e0))
+                } else {
+                    None
+                };
+                if let Some((p, q)) = beyond {
+                    scene.line(
+                        (x_at(p), y0 + dy(p)),
+                        (x_at(q), y0 + dy(q)),
+                        Stroke::dashed(Colour::Blue, 1.0, Dash::DASHED),
+                    );
+                    scene.shifting(vec![(0.0, dy(p)), (0.0, dy(q))]);
+                }
+                scene.ring((x_at(xn), y0), 4.0, Stroke::solid(Colour::Red, 2.0));
+                let node = Label::text("node");
+                let node_w = label_width(&node, small.units(), Weight::Normal);
+                let clash = (x_at(xn) - x_at(0.0)).abs() < (node_w + name_w) / 2.0 + 6.0;
+                let node_x =
+                    x_at(xn).clamp(at.pa - 20.0 + node_w / 2.0, at.pb + 20.0 - node_w / 2.0);
+                scene.text(
+                    Text::new((node_x, row), node, Anchor::Middle)
+                        .size(small)
+                        .colour(Colour::Red),
+                );
+                if !clash {
+                    scene.text(
+                        Text::new((x_at(0.0), row), name_label, Anchor::Middle)
+                            .size(small)
+                            .colour(Colour::Muted),
+                    );
+                }
+            }
+            node => {
+                let words = match node {
+                    None => "no node: the body moves without turning",
+                    Some(x) if x > hi => "node beyond the right end",
+                    Some(_) => "node beyond the left end",
+                };
+                scene.text(
+                    Text::new(
+                        ((at.pa + at.pb) / 2.0, row),
+                        Label::text(words),
+                        Anchor::Middle,
+                    )
+                    .size(small)
+                    .colour(Colour::Muted),
+                );
+            }
         }
     }
 

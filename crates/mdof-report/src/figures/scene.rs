@@ -164,7 +164,8 @@ pub(crate) enum Anchor {
 pub(crate) enum Size {
     /// 12 units: `\small` in LaTeX.
     Normal,
-    /// 10.8 units: `\footnotesize`.
+    /// 11 units (`\footnotesize`, 9 pt, in LaTeX): on a screen at its drawn size, the
+    /// smallest text a figure has is 11 px.
     Small,
 }
 
@@ -172,7 +173,7 @@ impl Size {
     pub(crate) fn units(self) -> f64 {
         match self {
             Size::Normal => 12.0,
-            Size::Small => 10.8,
+            Size::Small => 11.0,
         }
     }
 }
@@ -313,7 +314,10 @@ pub(crate) enum Item {
     /// An item that moves in an animated figure (the HTML key's mode shapes): drawn at one
     /// extreme of its motion, the still frame every other format shows, it swings
     /// sinusoidally to the other extreme and back.
-    Moving { item: Box<Item>, swing: Swing },
+    Moving {
+        item: Box<Item>,
+        swing: Swing,
+    },
 }
 
 /// How a moving item swings: at phase `phi` of its period, it is at `cos(phi)` of its

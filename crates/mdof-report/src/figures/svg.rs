@@ -1,8 +1,8 @@
 //! A scene as SVG: one unit is one pixel.
 
 use super::scene::{
-    greek, split_symbol, Anchor, Colour, Dash, Item, Label, Scene, Size, Span, Stroke, Swing,
-    Text, Weight,
+    greek, split_symbol, Anchor, Colour, Dash, Item, Label, Scene, Size, Span, Stroke, Swing, Text,
+    Weight,
 };
 use std::fmt::Write;
 
@@ -254,7 +254,11 @@ const MOTION_STYLE: &str = ".mdof-still{display:none}@media (prefers-reduced-mot
 /// `element` (one empty element or a `<text>`) with a class and, inside it, `children`.
 fn dressed(element: &str, class: &str, children: &str) -> String {
     let open = element.find(' ').unwrap_or(element.len());
-    let mut out = format!(r#"{} class="{class}"{}"#, &element[..open], &element[open..]);
+    let mut out = format!(
+        r#"{} class="{class}"{}"#,
+        &element[..open],
+        &element[open..]
+    );
     if children.is_empty() {
         return out;
     }

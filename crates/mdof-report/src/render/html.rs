@@ -39,6 +39,7 @@ th, td { padding: 0.35em 0.8em; text-align: left; vertical-align: top; border-bo
 thead th { border-bottom: 2px solid var(--ink); font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.92em; }
 figure { margin: 1.2em 0; text-align: center; overflow-x: auto; }
 figure svg { max-width: 100%; height: auto; }
+@media (max-width: 600px) { figure svg { max-width: none; } }
 figcaption { color: var(--muted); font-size: 0.92em; margin-top: 0.3em; }
 .note { background: var(--note); border-left: 4px solid var(--note-rule); padding: 0.5em 0.9em; margin: 1em 0; }
 .note > strong { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.9em; }
@@ -142,13 +143,19 @@ impl Html {
 
     fn figure(&self, f: &Figure) -> String {
         let caption = escape(&f.caption);
-        let svg = inline_svg(&f.svg(), &format!("fig-{}", escape(&f.name)));
+        let svg = inline_svg(&f.animated_svg(), &format!("fig-{}", escape(&f.name)));
         let svg = svg.replacen(
             "<svg ",
             &format!(r#"<svg role="img" aria-label="{caption}" "#),
             1,
         );
-        format!("<figure>\n{svg}\n<figcaption>{caption}</figcaption>\n</figure>\n")
+        // an animated figure is the mode shapes, each system oscillating in its mode
+        let class = if f.is_animated() {
+            r#" class="mode-shapes""#
+        } else {
+            ""
+        };
+        format!("<figure{class}>\n{svg}\n<figcaption>{caption}</figcaption>\n</figure>\n")
     }
 
     /// The blocks as an HTML fragment (no `<html>` or `<head>`), formulas as MathML.

@@ -5,12 +5,14 @@
 use super::frequencies::omega_exact;
 use super::{presentable, s, Context};
 use crate::block::{display, m, note, para, t, table, Block, Figure, Inline, Line};
-use crate::figures::{scene::Label, LineChart, Series};
+use crate::figures::history::{History, Panel};
+use crate::figures::scene::Label;
 use crate::math::{
     bound, column, exact, frac, int, named_matrix, number, op, paren, row, short, sub, sym, text,
     transpose, Fence, Math, Op,
 };
 use crate::note::NoteCode;
+use crate::number::sig;
 use crate::render::tex::{visible_width, Tex, LINE_WIDTH};
 use mdof_algebra::RatFunc;
 use mdof_analysis::Lumped;
@@ -268,7 +270,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         ]));
     }
     if !f.samples.is_empty() {
-        out.push(figure(f, &names, cx));
+        out.push(figure(f, &names, &super::coordinate_units(a), cx));
     }
     out
 }
@@ -615,28 +617,49 @@ fn numeric_terms(
     row(items)
 }
 
-fn figure(f: &FreeResponse, names: &[String], cx: &Context) -> Block {
+/// The free response plotted: a panel per unit (the translations, then the rotations),
+/// over three periods of the slowest mode or one period of a beat.
+fn figure(f: &FreeResponse, names: &[String], units: &[Option<&str>], cx: &Context) -> Block {
     let series_points: Vec<Vec<(f64, f64)>> = (0..names.len())
         .map(|i| f.samples.iter().map(|(t, x)| (*t, x[i])).collect())
         .collect();
-    let series = series_points
+    let mut kinds: Vec<Option<&str>> = Vec::new();
+    for u in units.iter().take(names.len()) {
+        if !kinds.contains(u) {
+            kinds.push(*u);
+        }
+    }
+    // translations above rotations
+    kinds.sort_by_key(|u| *u == Some("rad"));
+    let panels = kinds
         .iter()
-        .zip(names)
-        .map(|(points, name)| Series {
-            points,
-            label: Some(Label::symbol(name.clone())),
-            dots: false,
+        .map(|kind| Panel {
+            series: (0..names.len())
+                .filter(|&i| units.get(i).copied().flatten() == *kind)
+                .map(|i| (series_points[i].as_slice(), Label::symbol(names[i].clone())))
+                .collect(),
+            y_label: match kind {
+                Some("rad") => "rotation (rad)".to_string(),
+                Some(u) => format!("displacement ({u})"),
+                None => "displacement".to_string(),
+            },
         })
         .collect();
-    let chart = LineChart {
-        series,
-        reference: None,
-        x_label: "time $t$ (s)",
-        y_label: "displacement (SI)",
+    let chart = History { panels };
+    let span = f.samples.last().map_or(0.0, |s| s.0);
+    let caption = match f.beat {
+        Some(beat) => format!(
+            "The free response: each coordinate against time, over one period of the beat of its two closest frequencies ({} s).",
+            sig(beat, 3)
+        ),
+        None => format!(
+            "The free response: each coordinate against time, over three periods of the slowest mode ({} s).",
+            sig(span, 3)
+        ),
     };
     Block::Figure(Figure {
         name: format!("{}-free-response", cx.figure_prefix),
-        caption: "The free response: each coordinate against time, over three periods of the slowest mode.".into(),
+        caption,
         scene: chart.scene(),
     })
 }

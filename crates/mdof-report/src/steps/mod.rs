@@ -46,7 +46,7 @@ pub(crate) use estimates::{dunkerley, rayleigh, whirling};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
 use mdof_analysis::{Analysis, Lumped};
-use mdof_input::schema::Problem;
+use mdof_input::schema::{Problem, System};
 
 /// Where a problem's blocks go: the level of its heading and a prefix for its figures.
 #[derive(Clone, Debug)]
@@ -313,4 +313,29 @@ pub(crate) fn abridged_note(paths: &[&str]) -> Block {
 /// The coordinates' names.
 pub(crate) fn coordinates(p: &Problem) -> Vec<String> {
     p.coordinates.iter().map(|c| c.name.clone()).collect()
+}
+
+/// The SI unit of each coordinate, `m` or `rad`: an element network's rotations (the
+/// coordinates with an inertia) and, for energies or matrices, the names of angles; a
+/// beam's coordinates are deflections. None where the problem has no units (given
+/// matrices of numbers).
+pub(crate) fn coordinate_units(a: &Lumped) -> Vec<Option<&'static str>> {
+    let p = &a.problem;
+    let named = || {
+        p.coordinates
+            .iter()
+            .map(|c| Some(if nodes::is_angle(&c.name) { "rad" } else { "m" }))
+            .collect()
+    };
+    match &p.system {
+        System::Elements(el) => el
+            .rotational
+            .iter()
+            .map(|&r| Some(if r { "rad" } else { "m" }))
+            .collect(),
+        System::Beam(_) => vec![Some("m"); p.coordinates.len()],
+        System::Energies(_) => named(),
+        System::Matrices(_) if p.parameters.iter().any(|x| x.unit.is_some()) => named(),
+        System::Matrices(_) | System::MatrixFiles(_) => vec![None; p.coordinates.len()],
+    }
 }

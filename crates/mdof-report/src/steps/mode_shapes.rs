@@ -4,7 +4,7 @@
 
 use super::{list, matrix, nodes, Context};
 use crate::block::{b, m, note, para, prose, t, Block, Figure, Line};
-use crate::figures::{ModeShapes, ModeTrace};
+use crate::figures::{End, Ends, Kind, ModeShapes, ModeTrace};
 use crate::math::{
     exact, grid, indexed, named_matrix, named_vector, number, number_tuple, op, row, short, sub,
     sup, sym, tuple, Fence, Math, Op,
@@ -15,6 +15,7 @@ use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
 use mdof_analysis::{Lumped, Mode};
 use mdof_input::schema::Normalisation;
+use mdof_input::schema::{Support, System};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -483,9 +484,12 @@ fn worked_modes(a: &Lumped) -> Vec<Block> {
 fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     let traces = traces(a)?;
     let names = super::coordinates(&a.problem);
+    let (kind, ends) = kind(a);
     let chart = ModeShapes {
         coordinates: &names,
         modes: &traces,
+        kind,
+        ends,
         ..Default::default()
     };
     Some(Block::Figure(Figure {
@@ -493,6 +497,130 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
         caption: "Mode shapes: the displacement of each coordinate, scaled to the largest.".into(),
         scene: chart.scene(),
     }))
+}
+
+/// What the mode-shape figure draws: a rigid body in bounce and pitch as the body, a
+/// beam's deflected line, a shaft's discs turned, a chain's masses; and what holds the
+/// ends.
+fn kind(a: &Lumped) -> (Kind, Ends) {
+    let value = |v| a.values.get(v);
+    let number = |f: &RatFunc| f.eval_f64(&|v| Some(value(v).unwrap_or(1.0)));
+    let units = super::coordinate_units(a);
+    match (&a.problem.system, super::nodes::layout(a)) {
+        (
+            _,
+            nodes::Layout::BounceAndPitch {
+                translation,
+                rotation,
+            },
+        ) => {
+            let extent = body_extent(a, translation, rotation);
+            (
+                Kind::Body {
+                    translation,
+                    rotation,
+                    extent,
+                },
+                Ends::FREE,
+            )
+        }
+        (System::Beam(spec), _) => {
+            let Some(model) = a.system.beam.as_ref() else {
+                return (Kind::Chain, Ends::FREE);
+            };
+            let stations: Option<Vec<f64>> = model.stations.iter().map(|s| number(&s.at)).collect();
+            let length = number(&model.length);
+            let ends = match spec.support {
+                Support::Cantilever => Ends {
+                    left: End::Clamped,
+                    right: End::Free,
+                },
+                Support::SimplySupported => Ends {
+                    left: End::Supported,
+                    right: End::Supported,
+                },
+                Support::ClampedClamped => Ends::CLAMPED,
+            };
+            match (stations, length) {
+                (Some(stations), Some(length)) if length > 0.0 => {
+                    (Kind::Beam { stations, length }, ends)
+                }
+                _ => (Kind::Chain, ends),
+            }
+        }
+        (System::Elements(el), nodes::Layout::Chain) => {
+            let kind = if units.iter().all(|u| *u == Some("rad")) {
+                Kind::Shaft
+            } else {
+                Kind::Chain
+            };
+            let n = a.problem.coordinates.len();
+            let held = |i: usize| {
+                el.connectors().any(|c| {
+                    let moved = |e: &mdof_input::elements::End| match e {
+                        mdof_input::elements::End::Point(p) => (0..p.coefficients.len())
+                            .filter(|&j| !p.coefficients[j].is_zero())
+                            .collect::<Vec<_>>(),
+                        _ => Vec::new(),
+                    };
+                    (c.from.is_fixed() && moved(&c.to) == [i])
+                        || (c.to.is_fixed() && moved(&c.from) == [i])
+                })
+            };
+            let end = |i: usize| if held(i) { End::Clamped } else { End::Free };
+            (
+                kind,
+                Ends {
+                    left: end(0),
+                    right: end(n - 1),
+                },
+            )
+        }
+        (_, nodes::Layout::Chain) if units.iter().all(|u| *u == Some("rad")) => {
+            (Kind::Shaft, Ends::FREE)
+        }
+        _ => (Kind::Chain, Ends::FREE),
+    }
+}
+
+/// The ends of a rigid body, x from the reference point of its translation: the points
+/// its connectors join (an element network), else those of a uniform bar of the same mass
+/// and moment of inertia (half-length sqrt(3) times the radius of gyration), centred on it.
+fn body_extent(a: &Lumped, t: usize, r: usize) -> (f64, f64) {
+    let value = |v| a.values.get(v);
+    let number = |f: &RatFunc| f.eval_f64(&|v| Some(value(v).unwrap_or(1.0)));
+    let mut xs = vec![0.0f64];
+    if let System::Elements(el) = &a.problem.system {
+        for c in el.connectors() {
+            for e in [&c.from, &c.to] {
+                if let mdof_input::elements::End::Point(p) = e {
+                    let (ct, cr) = (
+                        p.coefficients.get(t).and_then(number),
+                        p.coefficients.get(r).and_then(number),
+                    );
+                    if let (Some(ct), Some(cr)) = (ct, cr) {
+                        if ct.abs() > 1e-12 && cr != 0.0 {
+                            xs.push(cr / ct);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let (lo, hi) = xs
+        .iter()
+        .fold((0.0f64, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    if hi - lo > 0.0 {
+        return (lo, hi);
+    }
+    let mass = &a.system.linear.mass;
+    let (mt, mr) = (number(mass.get(t, t)), number(mass.get(r, r)));
+    let gyration = match (mt, mr) {
+        (Some(mt), Some(mr)) if mt > 0.0 && mr > 0.0 => (mr / mt).sqrt(),
+        _ => 1.0,
+    };
+    let half = 3f64.sqrt() * gyration;
+    (-half, half)
 }
 
 /// The mode shapes in the JSON.

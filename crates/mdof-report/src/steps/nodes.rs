@@ -9,7 +9,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// Angles, by the names the library uses for them.
-fn is_angle(name: &str) -> bool {
+pub(crate) fn is_angle(name: &str) -> bool {
     let stem: String = name
         .chars()
         .take_while(|c| c.is_ascii_alphabetic())
