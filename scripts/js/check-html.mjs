@@ -12,7 +12,13 @@
 //     width, 390 px, and a desktop width, 1000 px), and no element outside a formula's or a
 //     table's scrolling box reaches past the page's right edge;
 //   - no console error and no failed page load;
-//   - no request other than the file itself (every other request is refused and reported).
+//   - no request other than the file itself (every other request is refused and reported);
+//   - figure text is at least 11 px as drawn (its font size times the figure's scale);
+//   - every mode-shape figure (`<figure class="mode-shapes">`, its caption beginning "Mode
+//     shape") animates: it has SMIL <animate>/<animateTransform> elements whose values
+//     change, its moving parts are shown and are elsewhere half a period later; with
+//     `prefers-reduced-motion: reduce` emulated and in print, the moving parts are hidden
+//     and the still frame shown.
 //
 // One line per file, `ok FILE (N formulas)` or `FAIL FILE: reasons`; exit status 1 if any
 // file fails, 2 on bad usage or when Chromium cannot start. With --screenshot DIR, a PNG of
@@ -96,7 +102,64 @@ function inspect() {
       if (wide <= 3) problems.push(`<${e.localName}> reaches ${Math.round(r.right)} px in a ${width} px page: ${e.textContent.trim().slice(0, 60)}`);
     }
   }
+  // figure text as drawn: the font size times the scale of its figure
+  let smallest = Infinity;
+  for (const svg of document.querySelectorAll('figure svg')) {
+    const box = svg.viewBox.baseVal;
+    const shown = svg.getBoundingClientRect().width;
+    if (!box || !box.width || !shown) continue;
+    for (const t of svg.querySelectorAll('text')) {
+      if (t.closest('.mdof-still')) continue;
+      const size = parseFloat(getComputedStyle(t).fontSize) * (shown / box.width);
+      smallest = Math.min(smallest, size);
+    }
+  }
+  if (smallest < 11) problems.push(`figure text ${smallest.toFixed(1)} px as drawn`);
   return { problems, formulas: maths.length };
+}
+
+/** Runs in the page: the mode-shape figures and whether each moves (`motion`) or shows its
+ * still frame (`still`). */
+function motion(expect) {
+  const problems = [];
+  const figures = [...document.querySelectorAll('figure.mode-shapes')];
+  const shown = (e) => getComputedStyle(e).display !== 'none';
+  for (const [k, f] of figures.entries()) {
+    const name = `mode-shape figure ${k + 1}`;
+    const caption = f.querySelector('figcaption');
+    if (!caption || !caption.textContent.trim().startsWith('Mode shape')) {
+      problems.push(`${name}: its caption does not begin "Mode shape"`);
+    }
+    const svg = f.querySelector('svg');
+    const moving = [...f.querySelectorAll('.mdof-moving')];
+    const still = [...f.querySelectorAll('.mdof-still')];
+    if (!svg || moving.length === 0 || still.length === 0) {
+      problems.push(`${name}: no moving parts and still frame`);
+      continue;
+    }
+    if (expect === 'motion') {
+      const anims = [...svg.querySelectorAll('animate, animateTransform')];
+      const changing = anims.filter((a) => new Set((a.getAttribute('values') || '').split(';')).size > 1);
+      if (changing.length === 0) problems.push(`${name}: no <animate> whose values change`);
+      if (!moving.every(shown)) problems.push(`${name}: a moving part is hidden`);
+      if (still.some(shown)) problems.push(`${name}: the still frame shows over the motion`);
+      const boxes = () => moving.map((e) => {
+        const r = e.getBoundingClientRect();
+        return [r.left, r.top, r.width, r.height].map((v) => v.toFixed(1)).join(',');
+      }).join(' ');
+      svg.pauseAnimations();
+      svg.setCurrentTime(0);
+      const before = boxes();
+      svg.setCurrentTime(1.2);
+      const after = boxes();
+      svg.unpauseAnimations();
+      if (before === after) problems.push(`${name}: nothing moves over half a period`);
+    } else {
+      if (moving.some(shown)) problems.push(`${name}: moves with ${expect}`);
+      if (!still.every(shown)) problems.push(`${name}: its still frame is hidden with ${expect}`);
+    }
+  }
+  return { problems, figures: figures.length };
 }
 
 async function main() {
@@ -161,6 +224,16 @@ async function main() {
         const seen = await page.evaluate(inspect);
         formulas = seen.formulas;
         for (const p of seen.problems) problems.push(`at ${width} px: ${p}`);
+        const moves = await page.evaluate(motion, 'motion');
+        for (const p of moves.problems) problems.push(`at ${width} px: ${p}`);
+        if (width === WIDTHS[0] && moves.figures > 0) {
+          await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+          for (const p of (await page.evaluate(motion, 'reduced motion')).problems) problems.push(p);
+          await page.emulateMediaFeatures([]);
+          await page.emulateMediaType('print');
+          for (const p of (await page.evaluate(motion, 'print')).problems) problems.push(p);
+          await page.emulateMediaType('screen');
+        }
         if (shots && width === WIDTHS[0]) {
           const name = path.basename(file, '.html');
           await page.screenshot({ path: path.join(shots, `${name}.png`) });
