@@ -517,3 +517,36 @@ fn exact_response(
     let modes = motions.into_iter().map(|(phi, w, _)| (phi, w)).collect();
     (Some(modal), Some(x), modes)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn close_frequencies_beat_and_the_plot_spans_the_beat() {
+        // 2.0 and 2.2923 rad/s: a beat of 2 pi / 0.2923 = 21.5 s
+        let beat = beat_period(&[2.0, 2.2923]).unwrap();
+        assert!((beat - 21.496).abs() < 1e-3, "{beat}");
+        // far apart, or so close the beat would take more than 40 periods: none
+        assert_eq!(beat_period(&[2.0, 5.0]), None);
+        assert_eq!(beat_period(&[2.0, 2.01]), None);
+        let start = |omega: f64| ModalStart {
+            motion: Motion::Oscillating { omega },
+            q0: 1.0,
+            v0: 0.0,
+            a: 1.0,
+            b: 0.0,
+            a_exact: None,
+            b_exact: None,
+        };
+        let (span, count, beat) = plotted_span(&[start(2.0), start(2.2923)]);
+        assert!((span - 21.496).abs() < 1e-3 && beat == Some(span));
+        // 24 samples per period of the faster: 21.5 * 2.29 / 2 pi * 24 = 189, at least 241
+        assert_eq!(count, 241);
+        // a mode left at rest does not beat
+        let mut quiet = start(2.2923);
+        (quiet.a, quiet.q0) = (0.0, 0.0);
+        let (span, _, beat) = plotted_span(&[start(2.0), quiet]);
+        assert!((span - 3.0 * std::f64::consts::TAU / 2.0).abs() < 1e-9 && beat.is_none());
+    }
+}

@@ -792,3 +792,157 @@ impl ModeShapes<'_> {
         super::tikz::render(&self.scene())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::figures::scene::{Item, Swing};
+
+    fn trace(shape: Vec<f64>) -> ModeTrace {
+        ModeTrace {
+            label: "Mode 1".into(),
+            hz: Some(1.047),
+            shape,
+        }
+    }
+
+    #[test]
+    fn a_body_in_bounce_and_pitch_is_drawn_with_its_node() {
+        // the car of car-bounce-pitch-damped: a bar of the same m and J, half-length
+        // sqrt(3 J/m) = 2.236 m; mode 1 is y = 1, theta = -0.5 rad/m: the node at 2 m
+        let half = (3.0f64 * 2500.0 / 1500.0).sqrt();
+        let g = BodyGeometry::new(1.0, -0.5, (-half, half));
+        assert_eq!(g.node, Some(2.0));
+        assert_eq!(g.drawn, (-half, half));
+        // a node 10 m off is more than a body's length beyond the end: not drawn
+        let far = BodyGeometry::new(1.0, 0.1, (-half, half));
+        assert_eq!((far.node, far.drawn), (Some(-10.0), (-half, half)));
+        // a node 1 m beyond the end widens what is drawn to reach it
+        let near = BodyGeometry::new(1.0, 1.0 / (half + 1.0), (-half, half));
+        assert!((near.drawn.0 + half + 1.0).abs() < 1e-12 && near.drawn.1 == half);
+        assert_eq!(BodyGeometry::new(1.0, 0.0, (-1.0, 1.0)).node, None);
+
+        let names = ["y".to_string(), "theta".to_string()];
+        let modes = [trace(vec![1.0, -0.5])];
+        let chart = ModeShapes {
+            coordinates: &names,
+            modes: &modes,
+            kind: Kind::Body {
+                translation: 0,
+                rotation: 1,
+                extent: (-half, half),
+            },
+            ..Default::default()
+        };
+        let scene = chart.scene();
+        // the node's ring stays still, on the zero line, 2 m along a bar drawn across
+        // the panel from its inset
+        let (pa, pb) = (8.0 + 40.0, WIDTH - 8.0 - 40.0);
+        let ring = scene
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Circle {
+                    centre,
+                    stroke: Some(s),
+                    ..
+                } if s.colour == Colour::Red => Some(*centre),
+                _ => None,
+            })
+            .expect("the node is marked");
+        let expected = pa + (pb - pa) * (2.0 + half) / (2.0 * half);
+        assert!((ring.0 - expected).abs() < 1e-9, "{} {expected}", ring.0);
+        // the body moves: its ends by -k (y + x theta), the left end (x = -2.236 m, u =
+        // 2.118) the largest, at the amplitude
+        let shift = scene
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Moving {
+                    item,
+                    swing: Swing::Shift(d),
+                } if matches!(**item, Item::Polyline { closed: true, .. }) => Some(d.clone()),
+                _ => None,
+            })
+            .expect("the body moves");
+        assert!((shift[0].1 + AMPLITUDE).abs() < 1e-9);
+        let right = -AMPLITUDE * (1.0 - 0.5 * half) / (1.0 + 0.5 * half);
+        assert!((shift[1].1 - right).abs() < 1e-9);
+        assert!(scene.marks().iter().any(|_| true));
+    }
+
+    #[test]
+    fn discs_turn_and_a_beam_deflects_smoothly() {
+        let names = ["theta1".to_string(), "theta2".to_string()];
+        let modes = [trace(vec![1.0, -0.5])];
+        let shaft = ModeShapes {
+            coordinates: &names,
+            modes: &modes,
+            kind: Kind::Shaft,
+            ends: Ends::CLAMPED,
+            ..Default::default()
+        };
+        let turns: Vec<f64> = shaft
+            .scene()
+            .items
+            .iter()
+            .filter_map(|i| match i {
+                Item::Moving {
+                    swing: Swing::Turn { degrees, .. },
+                    item,
+                } if matches!(**item, Item::Line { .. }) => Some(*degrees),
+                _ => None,
+            })
+            .collect();
+        // anticlockwise on the page for a positive rotation: the largest by 60 degrees
+        assert_eq!(turns, vec![-60.0, 30.0]);
+
+        // a cantilever of 2 m, masses at 1 m and 2 m: flat at the clamp, through both
+        let knots = [(0.0, 100.0), (240.0, 90.0), (480.0, 70.0)];
+        let ends = Ends {
+            left: End::Clamped,
+            right: End::Free,
+        };
+        let line = deflected(&knots, ends, 100.0, None);
+        assert!(line.len() > 100);
+        for k in knots {
+            assert!(line
+                .iter()
+                .any(|p| (p.0 - k.0).abs() < 1e-9 && (p.1 - k.1).abs() < 1e-9));
+        }
+        // flat at the clamp: the first step rises far less than the chord would
+        let (p0, p1) = (line[0], line[1]);
+        assert!((p1.1 - p0.1).abs() < 0.02 * (p1.0 - p0.0));
+    }
+
+    #[test]
+    fn the_html_figure_moves_and_the_other_formats_are_still() {
+        let names = ["x1".to_string(), "x2".to_string()];
+        let modes = [trace(vec![1.0, -1.0])];
+        let chart = ModeShapes {
+            coordinates: &names,
+            modes: &modes,
+            ..Default::default()
+        };
+        let scene = chart.scene();
+        assert!(scene.animated());
+        let moving = super::super::svg::animated(&scene);
+        let still = super::super::svg::render(&scene);
+        let tikz = super::super::tikz::render(&scene);
+        assert!(moving.contains("<animate attributeName=\"cy\""));
+        assert!(moving.contains("prefers-reduced-motion: reduce"));
+        assert!(moving.contains("@media print"));
+        assert!(!still.contains("animate") && !still.contains("mdof-still"));
+        assert!(!tikz.contains("animate"));
+        // the first dot swings from 28 above the zero line to 28 below and back
+        let values = moving
+            .split("<animate attributeName=\"cy\" values=\"")
+            .nth(1)
+            .and_then(|s| s.split('"').next())
+            .unwrap();
+        let ys: Vec<f64> = values.split(';').map(|v| v.parse().unwrap()).collect();
+        assert_eq!(ys.len(), 25);
+        assert_eq!(ys[0], ys[24]);
+        assert!((ys[12] - ys[0] - 2.0 * AMPLITUDE).abs() < 0.01);
+    }
+}
