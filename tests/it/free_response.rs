@@ -376,3 +376,54 @@ fn long_histories_are_broken_at_plus_and_minus_into_rows_of_the_line_width() {
         "{text}"
     );
 }
+
+#[test]
+fn a_body_with_close_frequencies_is_plotted_over_its_beat_in_metres_and_radians() {
+    // K = [4.5 0.75; 0.75 5.025]: omega = 1.992 and 2.357 rad/s, a beat of 2 pi / 0.365 s
+    let path = format!(
+        "{}/tests/problems/bounce-pitch-beat.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let a = common::lumped(analyse(Problem::load(&path).unwrap()).unwrap());
+    let f = a.free.as_ref().expect("a free response");
+    let omegas: Vec<f64> = f
+        .modes
+        .iter()
+        .map(|m| match m.motion {
+            Motion::Oscillating { omega } => omega,
+            _ => panic!("undamped"),
+        })
+        .collect();
+    let (mean, half) = ((4.5 + 5.025) / 2.0, (0.2625f64.powi(2) + 0.75f64.powi(2)).sqrt());
+    assert!((omegas[0] - (mean - half).sqrt()).abs() < 1e-9);
+    assert!((omegas[1] - (mean + half).sqrt()).abs() < 1e-9);
+    let beat = 2.0 * std::f64::consts::PI / (omegas[1] - omegas[0]);
+    assert!((beat - 17.2).abs() < 0.1, "{beat}");
+    assert_eq!(f.beat, Some(beat));
+    let span = f.samples.last().unwrap().0;
+    assert!((span - beat).abs() < 1e-12);
+    // the samples resolve the faster oscillation: at least 24 a period
+    let dt = f.samples[1].0 - f.samples[0].0;
+    assert!(dt <= 2.0 * std::f64::consts::PI / omegas[1] / 24.0 + 1e-12);
+
+    // the figure: y in metres above theta in radians, on a time axis ending at the data's
+    // end, the caption naming the beat
+    let doc = mdof_report::document::build(&common::whole(&a), &Default::default());
+    let html = mdof_report::render::html::Html { digits: 4 }.blocks(&doc.solution);
+    let figure = html
+        .split("<figure")
+        .find(|f| f.contains("The free response"))
+        .expect("the free response's figure");
+    assert!(figure.contains(">displacement (m)</text>"));
+    assert!(figure.contains(">rotation (rad)</text>"));
+    assert!(!figure.contains("SI"));
+    assert!(figure.contains("over one period of the beat of its two closest frequencies (17.2 s)"));
+    // the mode shapes: the body displaced, its node ringed, moving
+    let modes = html
+        .split("<figure")
+        .find(|f| f.contains("<figcaption>Mode shapes"))
+        .expect("the mode shapes");
+    assert!(modes.starts_with(r#" class="mode-shapes""#));
+    assert!(modes.contains("the body displaced"));
+    assert!(modes.contains("<animate attributeName=\"points\""));
+}

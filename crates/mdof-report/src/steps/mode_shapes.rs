@@ -485,6 +485,12 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     let traces = traces(a)?;
     let names = super::coordinates(&a.problem);
     let (kind, ends) = kind(a);
+    let caption = match kind {
+        Kind::Chain => "Mode shapes: the displacement of each coordinate, scaled to the largest.",
+        Kind::Beam { .. } => "Mode shapes: the beam's deflected line through its masses at their stations, scaled to the largest deflection.",
+        Kind::Shaft => "Mode shapes: each disc turned by its rotation (the spoke upright at rest), the largest by 60 degrees.",
+        Kind::Body { .. } => "Mode shapes: the body displaced (dashed at rest), scaled to the largest displacement, its node ringed.",
+    };
     let chart = ModeShapes {
         coordinates: &names,
         modes: &traces,
@@ -494,7 +500,7 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     };
     Some(Block::Figure(Figure {
         name: format!("{}-modes", cx.figure_prefix),
-        caption: "Mode shapes: the displacement of each coordinate, scaled to the largest.".into(),
+        caption: caption.into(),
         scene: chart.scene(),
     }))
 }
@@ -548,38 +554,37 @@ fn kind(a: &Lumped) -> (Kind, Ends) {
                 _ => (Kind::Chain, ends),
             }
         }
-        (System::Elements(el), nodes::Layout::Chain) => {
+        (_, nodes::Layout::Chain) => {
             let kind = if units.iter().all(|u| *u == Some("rad")) {
                 Kind::Shaft
             } else {
                 Kind::Chain
             };
-            let n = a.problem.coordinates.len();
-            let held = |i: usize| {
-                el.connectors().any(|c| {
-                    let moved = |e: &mdof_input::elements::End| match e {
-                        mdof_input::elements::End::Point(p) => (0..p.coefficients.len())
-                            .filter(|&j| !p.coefficients[j].is_zero())
-                            .collect::<Vec<_>>(),
-                        _ => Vec::new(),
-                    };
-                    (c.from.is_fixed() && moved(&c.to) == [i])
-                        || (c.to.is_fixed() && moved(&c.from) == [i])
-                })
-            };
-            let end = |i: usize| if held(i) { End::Clamped } else { End::Free };
-            (
-                kind,
-                Ends {
-                    left: end(0),
-                    right: end(n - 1),
-                },
-            )
-        }
-        (_, nodes::Layout::Chain) if units.iter().all(|u| *u == Some("rad")) => {
-            (Kind::Shaft, Ends::FREE)
+            (kind, chain_ends(a, &number))
         }
         _ => (Kind::Chain, Ends::FREE),
+    }
+}
+
+/// What holds a chain's ends: an end coordinate whose row of K sums to more than zero
+/// is tied to the ground (a spring to a wall), drawn clamped at zero.
+fn chain_ends(a: &Lumped, number: &dyn Fn(&RatFunc) -> Option<f64>) -> Ends {
+    let k = &a.system.linear.stiffness;
+    let n = k.rows();
+    let held = |i: usize| {
+        let row: Option<Vec<f64>> = (0..n).map(|j| number(k.get(i, j))).collect();
+        row.is_some_and(|r| {
+            let scale = r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            r.iter().sum::<f64>() > 1e-9 * scale
+        })
+    };
+    let end = |i: usize| if held(i) { End::Clamped } else { End::Free };
+    if n == 0 {
+        return Ends::FREE;
+    }
+    Ends {
+        left: end(0),
+        right: end(n - 1),
     }
 }
 
