@@ -123,6 +123,13 @@ function inspect() {
 function motion(expect) {
   const problems = [];
   const figures = [...document.querySelectorAll('figure.mode-shapes')];
+  // a figure captioned as mode shapes is one of them
+  for (const f of document.querySelectorAll('figure:not(.mode-shapes)')) {
+    const caption = f.querySelector('figcaption');
+    if (caption && caption.textContent.trim().startsWith('Mode shape')) {
+      problems.push(`a mode-shape figure without class="mode-shapes": ${caption.textContent.trim().slice(0, 60)}`);
+    }
+  }
   const shown = (e) => getComputedStyle(e).display !== 'none';
   for (const [k, f] of figures.entries()) {
     const name = `mode-shape figure ${k + 1}`;
@@ -203,6 +210,7 @@ async function main() {
       const url = pathToFileURL(path.resolve(file)).href;
       const problems = [];
       let formulas = 0;
+      let moving = 0;
       for (const width of WIDTHS) {
         const page = await browser.newPage();
         await page.setViewport({ width, height: 900 });
@@ -225,6 +233,7 @@ async function main() {
         formulas = seen.formulas;
         for (const p of seen.problems) problems.push(`at ${width} px: ${p}`);
         const moves = await page.evaluate(motion, 'motion');
+        moving = moves.figures;
         for (const p of moves.problems) problems.push(`at ${width} px: ${p}`);
         if (width === WIDTHS[0] && moves.figures > 0) {
           await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
@@ -242,7 +251,7 @@ async function main() {
       }
       const unique = [...new Set(problems)];
       if (unique.length === 0) {
-        console.log(`ok ${file} (${formulas} formulas)`);
+        console.log(`ok ${file} (${formulas} formulas, ${moving} mode-shape figures moving)`);
       } else {
         failed += 1;
         console.log(`FAIL ${file}: ${unique.join('; ')}`);

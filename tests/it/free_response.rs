@@ -394,7 +394,10 @@ fn a_body_with_close_frequencies_is_plotted_over_its_beat_in_metres_and_radians(
             _ => panic!("undamped"),
         })
         .collect();
-    let (mean, half) = ((4.5 + 5.025) / 2.0, (0.2625f64.powi(2) + 0.75f64.powi(2)).sqrt());
+    let (mean, half) = (
+        (4.5 + 5.025) / 2.0,
+        (0.2625f64.powi(2) + 0.75f64.powi(2)).sqrt(),
+    );
     assert!((omegas[0] - (mean - half).sqrt()).abs() < 1e-9);
     assert!((omegas[1] - (mean + half).sqrt()).abs() < 1e-9);
     let beat = 2.0 * std::f64::consts::PI / (omegas[1] - omegas[0]);

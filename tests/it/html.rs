@@ -401,7 +401,7 @@ fn every_problem_gives_a_well_formed_self_contained_page_with_every_formula() {
             "{name}: tables"
         );
         assert_eq!(
-            page.matches("<figure>").count(),
+            page.matches("<figure").count(),
             page.matches("<svg ").count(),
             "{name}: a figure without its drawing"
         );

@@ -504,8 +504,10 @@ impl ModeShapes<'_> {
         let y0 = title_bottom + GAP + a + DOT;
         let band_bottom = y0 + a + DOT;
         let names_row = band_bottom + GAP + ASCENT * plan.names.size.units();
-        let zero = Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED);
-        scene.line((pa, y0), (pb, y0), zero);
+        if !matches!(self.kind, Kind::Body { .. }) {
+            let zero = Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED);
+            scene.line((pa, y0), (pb, y0), zero);
+        }
         let at = Band {
             pa,
             pb,
@@ -623,7 +625,14 @@ impl ModeShapes<'_> {
         for (i, &x) in xs.iter().enumerate() {
             let turn = u.get(i).copied().unwrap_or(0.0) * TURN;
             let alpha = turn.to_radians();
-            scene.ring((x, y0), r, Stroke::solid(Colour::Blue, 1.5));
+            // the disc's rim, a polygon fine enough to read as a circle
+            let rim = (0..48)
+                .map(|k| {
+                    let phi = std::f64::consts::TAU * k as f64 / 48.0;
+                    (x + r * phi.cos(), y0 + r * phi.sin())
+                })
+                .collect();
+            scene.polygon(rim, Stroke::solid(Colour::Blue, 1.5), Some(Colour::White));
             scene.line(
                 (x, y0),
                 (x, y0 - r),
