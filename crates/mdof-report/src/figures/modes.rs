@@ -305,9 +305,9 @@ impl ModeShapes<'_> {
             if *length > 0.0 {
                 let x = |s: f64| a + (b - a) * s / length;
                 return (
-                    self.ends.left.is_fixed().then(|| a),
+                    self.ends.left.is_fixed().then_some(a),
                     stations.iter().map(|&s| x(s)).collect(),
-                    self.ends.right.is_fixed().then(|| b),
+                    self.ends.right.is_fixed().then_some(b),
                 );
             }
         }
