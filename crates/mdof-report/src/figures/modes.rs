@@ -70,6 +70,9 @@ pub enum Kind {
     /// Masses in a line, evenly spaced: dots on their displacement, joined.
     #[default]
     Chain,
+    /// Coordinates that are not neighbours along a line (several bodies, a ring, a
+    /// translation beside a rotation): each a dot on its stem, not joined.
+    Points,
     /// A beam of this length with a mass at each station (its distance from the left end):
     /// the deflected line through them, the masses at scale.
     Beam {
@@ -516,7 +519,9 @@ impl ModeShapes<'_> {
             names_row,
         };
         match &self.kind {
-            Kind::Chain | Kind::Beam { .. } => self.line_of_masses(scene, mode, plan, &at),
+            Kind::Chain | Kind::Points | Kind::Beam { .. } => {
+                self.line_of_masses(scene, mode, plan, &at)
+            }
             Kind::Shaft => self.shaft(scene, mode, plan, &at),
             Kind::Body {
                 translation,
@@ -587,7 +592,7 @@ impl ModeShapes<'_> {
             }
             _ => knots,
         };
-        if line.len() > 1 {
+        if line.len() > 1 && self.kind != Kind::Points {
             let shift = line.iter().map(|p| (0.0, p.1 - y0)).collect();
             scene.polyline(line, blue);
             scene.shifting(shift);
@@ -922,6 +927,46 @@ mod tests {
         // flat at the clamp: the first step rises far less than the chord would
         let (p0, p1) = (line[0], line[1]);
         assert!((p1.1 - p0.1).abs() < 0.02 * (p1.0 - p0.0));
+    }
+
+    #[test]
+    fn coordinates_that_are_not_a_chain_are_not_joined() {
+        // the half car: y (m), theta (rad), z1, z2 (m); mode 3 a front wheel hop
+        let names: Vec<String> = ["y", "theta", "z1", "z2"].map(String::from).to_vec();
+        let modes = [trace(vec![0.02, -0.01, 1.0, 0.003])];
+        let chart = |kind| ModeShapes {
+            coordinates: &names,
+            modes: &modes,
+            kind,
+            ..Default::default()
+        };
+        let open_lines = |s: &Scene| {
+            s.items
+                .iter()
+                .filter(|i| match i {
+                    Item::Moving { item, .. } => matches!(**item, Item::Polyline { .. }),
+                    _ => false,
+                })
+                .count()
+        };
+        assert_eq!(open_lines(&chart(Kind::Chain).scene()), 1);
+        let points = chart(Kind::Points).scene();
+        assert_eq!(open_lines(&points), 0);
+        // each dot still swings on its own: z1 by the amplitude
+        let dots: Vec<f64> = points
+            .items
+            .iter()
+            .filter_map(|i| match i {
+                Item::Moving {
+                    item,
+                    swing: Swing::Shift(d),
+                } if matches!(**item, Item::Circle { .. }) => Some(d[0].1),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(dots.len(), 4);
+        assert!((dots[2] + AMPLITUDE).abs() < 1e-9);
+        assert!((dots[1] - 0.01 * AMPLITUDE).abs() < 1e-9);
     }
 
     #[test]

@@ -487,6 +487,7 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     let (kind, ends) = kind(a);
     let caption = match kind {
         Kind::Chain => "Mode shapes: the displacement of each coordinate, scaled to the largest.",
+        Kind::Points => "Mode shapes: the displacement of each coordinate on its stem, scaled to the largest; not joined, as the coordinates are not neighbours along a line.",
         Kind::Beam { .. } => "Mode shapes: the beam's deflected line through its masses at their stations, scaled to the largest deflection.",
         Kind::Shaft => "Mode shapes: each disc turned by its rotation (the spoke upright at rest), the largest by 60 degrees.",
         Kind::Body { .. } => "Mode shapes: the body displaced (dashed at rest), scaled to the largest displacement, its node ringed.",
@@ -562,7 +563,7 @@ fn kind(a: &Lumped) -> (Kind, Ends) {
             };
             (kind, chain_ends(a, &number))
         }
-        _ => (Kind::Chain, Ends::FREE),
+        _ => (Kind::Points, Ends::FREE),
     }
 }
 
