@@ -4,7 +4,7 @@
 
 use super::{list, matrix, nodes, Context};
 use crate::block::{b, m, note, para, prose, t, Block, Figure, Line};
-use crate::figures::{ModeShapes, ModeTrace};
+use crate::figures::{End, Ends, Kind, ModeShapes, ModeTrace};
 use crate::math::{
     exact, grid, indexed, named_matrix, named_vector, number, number_tuple, op, row, short, sub,
     sup, sym, tuple, Fence, Math, Op,
@@ -15,6 +15,7 @@ use mdof_algebra::matrix::Matrix;
 use mdof_algebra::RatFunc;
 use mdof_analysis::{Lumped, Mode};
 use mdof_input::schema::Normalisation;
+use mdof_input::schema::{Support, System};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -483,16 +484,149 @@ fn worked_modes(a: &Lumped) -> Vec<Block> {
 fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     let traces = traces(a)?;
     let names = super::coordinates(&a.problem);
+    let (kind, ends) = kind(a);
+    let caption = match kind {
+        Kind::Chain => "Mode shapes: the displacement of each coordinate, scaled to the largest.",
+        Kind::Points => "Mode shapes: the displacement of each coordinate on its stem, scaled to the largest; not joined, as the coordinates are not neighbours along a line.",
+        Kind::Beam { .. } => "Mode shapes: the beam's deflected line through its masses at their stations, scaled to the largest deflection.",
+        Kind::Shaft => "Mode shapes: each disc turned by its rotation (the spoke upright at rest), the largest by 60 degrees.",
+        Kind::Body { .. } => "Mode shapes: the body displaced (dashed at rest), scaled to the largest displacement, its node ringed.",
+    };
     let chart = ModeShapes {
         coordinates: &names,
         modes: &traces,
+        kind,
+        ends,
         ..Default::default()
     };
     Some(Block::Figure(Figure {
         name: format!("{}-modes", cx.figure_prefix),
-        caption: "Mode shapes: the displacement of each coordinate, scaled to the largest.".into(),
+        caption: caption.into(),
         scene: chart.scene(),
     }))
+}
+
+/// What the mode-shape figure draws: a rigid body in bounce and pitch as the body, a
+/// beam's deflected line, a shaft's discs turned, a chain's masses; and what holds the
+/// ends.
+fn kind(a: &Lumped) -> (Kind, Ends) {
+    let value = |v| a.values.get(v);
+    let number = |f: &RatFunc| f.eval_f64(&|v| Some(value(v).unwrap_or(1.0)));
+    let units = super::coordinate_units(a);
+    match (&a.problem.system, super::nodes::layout(a)) {
+        (
+            _,
+            nodes::Layout::BounceAndPitch {
+                translation,
+                rotation,
+            },
+        ) => {
+            let extent = body_extent(a, translation, rotation);
+            (
+                Kind::Body {
+                    translation,
+                    rotation,
+                    extent,
+                },
+                Ends::FREE,
+            )
+        }
+        (System::Beam(spec), _) => {
+            let Some(model) = a.system.beam.as_ref() else {
+                return (Kind::Chain, Ends::FREE);
+            };
+            let stations: Option<Vec<f64>> = model.stations.iter().map(|s| number(&s.at)).collect();
+            let length = number(&model.length);
+            let ends = match spec.support {
+                Support::Cantilever => Ends {
+                    left: End::Clamped,
+                    right: End::Free,
+                },
+                Support::SimplySupported => Ends {
+                    left: End::Supported,
+                    right: End::Supported,
+                },
+                Support::ClampedClamped => Ends::CLAMPED,
+            };
+            match (stations, length) {
+                (Some(stations), Some(length)) if length > 0.0 => {
+                    (Kind::Beam { stations, length }, ends)
+                }
+                _ => (Kind::Chain, ends),
+            }
+        }
+        (_, nodes::Layout::Chain) => {
+            let kind = if units.iter().all(|u| *u == Some("rad")) {
+                Kind::Shaft
+            } else {
+                Kind::Chain
+            };
+            (kind, chain_ends(a, &number))
+        }
+        _ => (Kind::Points, Ends::FREE),
+    }
+}
+
+/// What holds a chain's ends: an end coordinate whose row of K sums to more than zero
+/// is tied to the ground (a spring to a wall), drawn clamped at zero.
+fn chain_ends(a: &Lumped, number: &dyn Fn(&RatFunc) -> Option<f64>) -> Ends {
+    let k = &a.system.linear.stiffness;
+    let n = k.rows();
+    let held = |i: usize| {
+        let row: Option<Vec<f64>> = (0..n).map(|j| number(k.get(i, j))).collect();
+        row.is_some_and(|r| {
+            let scale = r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            r.iter().sum::<f64>() > 1e-9 * scale
+        })
+    };
+    let end = |i: usize| if held(i) { End::Clamped } else { End::Free };
+    if n == 0 {
+        return Ends::FREE;
+    }
+    Ends {
+        left: end(0),
+        right: end(n - 1),
+    }
+}
+
+/// The ends of a rigid body, x from the reference point of its translation: the points
+/// its connectors join (an element network), else those of a uniform bar of the same mass
+/// and moment of inertia (half-length sqrt(3) times the radius of gyration), centred on it.
+fn body_extent(a: &Lumped, t: usize, r: usize) -> (f64, f64) {
+    let value = |v| a.values.get(v);
+    let number = |f: &RatFunc| f.eval_f64(&|v| Some(value(v).unwrap_or(1.0)));
+    let mut xs = vec![0.0f64];
+    if let System::Elements(el) = &a.problem.system {
+        for c in el.connectors() {
+            for e in [&c.from, &c.to] {
+                if let mdof_input::elements::End::Point(p) = e {
+                    let (ct, cr) = (
+                        p.coefficients.get(t).and_then(number),
+                        p.coefficients.get(r).and_then(number),
+                    );
+                    if let (Some(ct), Some(cr)) = (ct, cr) {
+                        if ct.abs() > 1e-12 && cr != 0.0 {
+                            xs.push(cr / ct);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let (lo, hi) = xs
+        .iter()
+        .fold((0.0f64, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    if hi - lo > 0.0 {
+        return (lo, hi);
+    }
+    let mass = &a.system.linear.mass;
+    let (mt, mr) = (number(mass.get(t, t)), number(mass.get(r, r)));
+    let gyration = match (mt, mr) {
+        (Some(mt), Some(mr)) if mt > 0.0 && mr > 0.0 => (mr / mt).sqrt(),
+        _ => 1.0,
+    };
+    let half = 3f64.sqrt() * gyration;
+    (-half, half)
 }
 
 /// The mode shapes in the JSON.
