@@ -6,6 +6,7 @@
 use super::mathml::MathMl;
 use super::tex::{visible_width, Tex};
 use crate::block::{Block, Figure, Inline, Table};
+use crate::figures::scene::Item;
 
 /// The inline stylesheet of every mdof page: a readable column on a screen or a phone, wide
 /// formulas and tables scrolling in their own box, and a print layout that keeps a
@@ -13,7 +14,7 @@ use crate::block::{Block, Figure, Inline, Table};
 pub const STYLE: &str = r#":root { color-scheme: light; --ink: #1b1f24; --muted: #57606a; --rule: #d0d7de; --note: #fff8e5; --note-rule: #d4a72c; }
 * { box-sizing: border-box; }
 html { -webkit-text-size-adjust: 100%; text-size-adjust: 100%; }
-body { margin: 0; color: var(--ink); background: #fff; font: 17px/1.55 Charter, "Bitstream Charter", Georgia, "DejaVu Serif", serif; }
+body { container-type: inline-size; margin: 0; color: var(--ink); background: #fff; font: 17px/1.55 Charter, "Bitstream Charter", Georgia, "DejaVu Serif", serif; }
 main { max-width: 48rem; margin: 0 auto; padding: 1.5rem 1rem 3rem; }
 h1, h2, h3, h4 { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; line-height: 1.25; margin: 1.6em 0 0.6em; break-after: avoid; }
 h1 { font-size: 1.7rem; margin-top: 0.4em; }
@@ -23,7 +24,9 @@ h4 { font-size: 1rem; }
 .course { color: var(--muted); font-style: italic; margin-top: -0.3em; }
 p, li { overflow-wrap: break-word; }
 math { font-family: "STIX Two Math", "Cambria Math", "Latin Modern Math", "STIX Math", "DejaVu Serif", math; font-size: 1.05em; }
-.display { overflow-x: auto; overflow-y: hidden; max-width: 100%; margin: 0.8em 0; padding: 0.2em 0; text-align: center; }
+mover[accent="true"] > mo:last-child { font-weight: bold; font-size: 1.3em; padding-bottom: 0.12em; }
+.display { overflow-x: auto; overflow-y: hidden; margin: 0.8em 0; padding: 0.45em 0; text-align: center; }
+.display, .table, figure, .wide { background: linear-gradient(to right, #fff 40%, rgba(255, 255, 255, 0)) left center / 2.5em 100% no-repeat local, linear-gradient(to left, #fff 40%, rgba(255, 255, 255, 0)) right center / 2.5em 100% no-repeat local, radial-gradient(farthest-side at 0 50%, rgba(27, 31, 36, 0.3), rgba(27, 31, 36, 0)) left center / 0.8em 100% no-repeat scroll, radial-gradient(farthest-side at 100% 50%, rgba(27, 31, 36, 0.3), rgba(27, 31, 36, 0)) right center / 0.8em 100% no-repeat scroll; background-color: #fff; scrollbar-width: thin; scrollbar-color: #8c959f transparent; }
 .display > math { display: inline math; text-align: initial; }
 mtable.align { math-style: normal; }
 mtable.align > mtr > mtd { padding: 0.3em 0; }
@@ -33,7 +36,8 @@ mtable.matrix, mtable.det { math-style: normal; }
 mtable.matrix > mtr > mtd { padding: 0.3em 0.55em; }
 mtable.det { border-left: 1.5px solid currentColor; border-right: 1.5px solid currentColor; margin: 0 0.2em; }
 mtable.det > mtr > mtd { padding: 0.3em 0.55em; }
-.table { overflow-x: auto; max-width: 100%; margin: 1em 0; }
+.table { overflow-x: auto; margin: 1em 0; }
+.display, .table { margin-inline: min(0px, (100% - 100vw) / 2 + 1rem); margin-inline: min(0px, (100% - 100cqw) / 2 + 1rem); }
 table { border-collapse: collapse; margin: 0 auto; }
 th, td { padding: 0.35em 0.8em; text-align: left; vertical-align: top; border-bottom: 1px solid var(--rule); }
 thead th { border-bottom: 2px solid var(--ink); font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.92em; }
@@ -43,13 +47,14 @@ figcaption { color: var(--muted); font-size: 0.92em; margin-top: 0.3em; }
 .note { background: var(--note); border-left: 4px solid var(--note-rule); padding: 0.5em 0.9em; margin: 1em 0; }
 .note > strong { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.9em; }
 code { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 0.9em; background: #f3f4f6; padding: 0.05em 0.3em; border-radius: 3px; }
-.wide { display: inline-block; max-width: 100%; overflow-x: auto; overflow-y: hidden; vertical-align: bottom; }
+.wide { display: inline-block; max-width: 100%; overflow-x: auto; overflow-y: hidden; padding: 0.25em 0; vertical-align: bottom; }
 @media (max-width: 600px) { body { font-size: 16px; } main { padding: 1rem 0.75rem 2rem; } h1 { font-size: 1.4rem; } h2 { font-size: 1.2rem; } th, td { padding: 0.3em 0.5em; } }
 @media print {
   body { font-size: 11pt; }
   main { max-width: none; padding: 0; }
   .display, .table, figure, .note, table, li { break-inside: avoid; }
-  .display, .table, figure, .wide { overflow: visible; }
+  .display, .table, figure, .wide { overflow: visible; background: none; }
+  .display, .table { margin-inline: 0; }
   p:has(+ .display), p:has(+ .table), h1, h2, h3, h4 { break-after: avoid; }
   .note { background: none; }
   a { color: inherit; }
@@ -80,6 +85,27 @@ fn inline_svg(svg: &str, prefix: &str) -> String {
         out = out.replace(reference, &format!("{reference}{prefix}-"));
     }
     out
+}
+
+/// The least size, in CSS pixels, of a figure's text as drawn on the screen.
+pub const LEAST_FIGURE_TEXT: f64 = 11.0;
+
+/// The width (in whole CSS pixels) below which a figure may not be scaled, so that its
+/// smallest text is drawn at [`LEAST_FIGURE_TEXT`] or more; `None` for a figure without
+/// text. A column narrower than this scrolls the figure in its box instead of shrinking it.
+fn least_width(f: &Figure) -> Option<u32> {
+    let smallest = f
+        .scene
+        .items
+        .iter()
+        .filter_map(|i| match i {
+            Item::Text(t) => Some(t.size.units()),
+            _ => None,
+        })
+        .reduce(f64::min)?;
+    // one scene unit is one SVG pixel at the drawing's own width
+    let least = (f.scene.width * LEAST_FIGURE_TEXT / smallest).ceil();
+    Some(least.max(1.0) as u32)
 }
 
 /// Inline formulas wider than this (in LaTeX's visible characters) get a scrolling box.
@@ -143,9 +169,13 @@ impl Html {
     fn figure(&self, f: &Figure) -> String {
         let caption = escape(&f.caption);
         let svg = inline_svg(&f.svg(), &format!("fig-{}", escape(&f.name)));
+        let least = match least_width(f) {
+            Some(w) => format!(r#"style="min-width: {w}px" "#),
+            None => String::new(),
+        };
         let svg = svg.replacen(
             "<svg ",
-            &format!(r#"<svg role="img" aria-label="{caption}" "#),
+            &format!(r#"<svg role="img" aria-label="{caption}" {least}"#),
             1,
         );
         format!("<figure>\n{svg}\n<figcaption>{caption}</figcaption>\n</figure>\n")

@@ -462,6 +462,8 @@ impl Parser {
             "approx" => Some(("is approximately".into(), String::new(), Kind::Operator)),
             "ne" | "neq" => Some(("is not equal to".into(), String::new(), Kind::Operator)),
             "pm" => Some(("plus or minus".into(), String::new(), Kind::Operator)),
+            "mp" => Some(("minus or plus".into(), String::new(), Kind::Operator)),
+            "Rightarrow" | "implies" => Some(("hence".into(), String::new(), Kind::Operator)),
             "to" | "rightarrow" => Some(("tends to".into(), String::new(), Kind::Operator)),
             "partial" => plain("partial"),
             "infty" => plain("infinity"),
@@ -552,6 +554,14 @@ mod tests {
         assert_eq!(
             spoken(r"k \begin{bmatrix} 1 & -1 \\[4pt] -1 & 2 \end{bmatrix}"),
             "k times the matrix 1, minus 1; minus 1, 2 end matrix"
+        );
+        assert_eq!(
+            spoken(r"s = -\zeta \omega \mp j \omega_{d}"),
+            "s equals minus zeta omega minus or plus j omega d"
+        );
+        assert_eq!(
+            spoken(r"m \ddot{x} = -k x \quad \Rightarrow \quad m \ddot{x} + k x = 0"),
+            "m x double dot equals minus k x, hence, m x double dot plus k x equals 0"
         );
         assert_eq!(
             spoken(r"\sqrt{\frac{k}{m}}"),
