@@ -154,12 +154,25 @@ function inspect(phone, leastText) {
       report('cue', `a ${box.className || box.localName} scrolls without a sign that it does (no edge shadow, no scrollbar): ${shown(box)}`);
     }
   }
-  // a determinant seen whole: no wider than the box it scrolls in
+  // a determinant seen whole: one that fits its box is on the screen with all its columns
+  // before any scrolling; one wider than the box (only on a phone) starts its own line,
+  // nothing before it but its relation, and scrolls (with the cue, above)
+  const em = parseFloat(getComputedStyle(document.body).fontSize);
   for (const det of document.querySelectorAll('mtable.det')) {
     const box = det.closest(boxes);
-    const w = det.getBoundingClientRect().width;
-    const room = box ? box.clientWidth : width;
-    if (w > room + 1) report('det', `a determinant ${Math.round(w)} px wide in a ${room} px box, its columns not all seen at once: ${shown(det)}`);
+    if (!box) continue;
+    box.scrollLeft = 0;
+    const d = det.getBoundingClientRect();
+    if (!(d.width > 0)) continue;
+    const b = box.getBoundingClientRect();
+    const left = b.left + box.clientLeft;
+    if (d.width <= box.clientWidth + 1) {
+      if (d.left < left - 1 || d.right > left + box.clientWidth + 1) {
+        report('det', `a determinant ${Math.round(d.width)} px wide in a ${box.clientWidth} px box shown from ${Math.round(d.left - left)} px to ${Math.round(d.right - left)} px, its columns not all on the screen: ${shown(det)}`);
+      }
+    } else if (!phone || d.left - left > 4 * em) {
+      report('det', `a determinant ${Math.round(d.width)} px wide in a ${box.clientWidth} px box, starting ${Math.round(d.left - left)} px into it: ${shown(det)}`);
+    }
   }
   // figure text as drawn: the font size times the scale of the drawing on the screen
   let smallest = Infinity;
@@ -281,10 +294,9 @@ function dotProblem({ width, height, rows }) {
     y += 1;
   }
   const tall = y - top;
-  if (y === height) return 'the dot and the letter are one blot, no clear row between them';
   let below = 0;
   for (let z = y; z < height; z += 1) below += ink[z];
-  if (below === 0) return 'only the dot, no letter under it';
+  if (below === 0) return 'the dot and the letter are one blot of ink, no clear row between them';
   if (tall < 2 || widest < 2 || pixels < 4) return `the dot is ${widest} px by ${tall} px of ink`;
   return null;
 }

@@ -28,7 +28,9 @@ mover[accent="true"] > mo:last-child { font-weight: bold; font-size: 1.3em; padd
 .display { overflow-x: auto; overflow-y: hidden; margin: 0.8em 0; padding: 0.45em 0; text-align: center; }
 .display, .table, figure, .wide { background: linear-gradient(to right, #fff 40%, rgba(255, 255, 255, 0)) left center / 2.5em 100% no-repeat local, linear-gradient(to left, #fff 40%, rgba(255, 255, 255, 0)) right center / 2.5em 100% no-repeat local, radial-gradient(farthest-side at 0 50%, rgba(27, 31, 36, 0.3), rgba(27, 31, 36, 0)) left center / 0.8em 100% no-repeat scroll, radial-gradient(farthest-side at 100% 50%, rgba(27, 31, 36, 0.3), rgba(27, 31, 36, 0)) right center / 0.8em 100% no-repeat scroll; background-color: #fff; scrollbar-width: thin; scrollbar-color: #8c959f transparent; }
 .display > math { display: inline math; text-align: initial; }
-mtable.align { math-style: normal; }
+mtable.align, mtable.broken { math-style: normal; }
+.display mtable.broken { display: none; }
+mtable.broken > mtr > mtd { padding: 0.2em 0; text-align: left; }
 mtable.align > mtr > mtd { padding: 0.3em 0; }
 mtable.align > mtr > mtd:first-child { text-align: right; }
 mtable.align > mtr > mtd:last-child { text-align: left; }
@@ -48,6 +50,7 @@ figcaption { color: var(--muted); font-size: 0.92em; margin-top: 0.3em; }
 .note > strong { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.9em; }
 code { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 0.9em; background: #f3f4f6; padding: 0.05em 0.3em; border-radius: 3px; }
 .wide { display: inline-block; max-width: 100%; overflow-x: auto; overflow-y: hidden; padding: 0.25em 0; vertical-align: bottom; }
+@media (max-width: 600px) { .display mrow.line { display: none; } .display mtable.broken { display: inline-table; } mtable.matrix > mtr > mtd, mtable.det > mtr > mtd { padding: 0.25em 0.3em; } }
 @media (max-width: 600px) { body { font-size: 16px; } main { padding: 1rem 0.75rem 2rem; } h1 { font-size: 1.4rem; } h2 { font-size: 1.2rem; } th, td { padding: 0.3em 0.5em; } }
 @media print {
   body { font-size: 11pt; }

@@ -4,7 +4,7 @@
 //! of `tex` in an `<annotation encoding="application/x-tex">`, for copying, and its spoken
 //! form (`speech`) in `alttext`.
 
-use super::tex::{bound_exponent, term_sign, Cell, Row, Tex};
+use super::tex::{bound_exponent, term_sign, visible_width, Cell, Row, Tex};
 use crate::block::Line;
 use crate::math::{Fence, Math, Notation, NumberStyle, Op};
 use crate::number;
@@ -178,6 +178,10 @@ fn fences(f: Fence, stretchy: bool) -> (String, String) {
         format!("<mo{attr}>{close}</mo>"),
     )
 }
+
+/// Displays wider than this (in LaTeX's visible characters) are also set broken at their
+/// relations, the form a phone shows: about what a 390 px column holds.
+const PHONE_WIDTH: usize = 36;
 
 impl MathMl {
     fn tex(&self) -> Tex {
@@ -370,7 +374,13 @@ impl MathMl {
         let rows: Vec<Row> = lines.iter().flat_map(|l| tex.layout(l)).collect();
         let cells: Vec<(String, String)> = rows.iter().map(|r| self.row_cells(r)).collect();
         let body = match cells.as_slice() {
-            [(lhs, right)] => format!("<mrow>{lhs}{right}</mrow>"),
+            [(lhs, right)] => {
+                let line = format!("<mrow>{lhs}{right}</mrow>");
+                match self.broken(&rows[0], &tex.display(lines)) {
+                    Some(broken) => format!(r#"<mrow class="line">{line}</mrow>{broken}"#),
+                    None => line,
+                }
+            }
             _ => {
                 let body: String = cells
                     .iter()
@@ -380,6 +390,52 @@ impl MathMl {
             }
         };
         Self::wrap(&body, &tex.display(lines), true)
+    }
+
+    /// A one-row display wider than a phone's column, set as a phone sets it: a line
+    /// broken after each relation and each separator (`det A =` / `|...| =` / `0`), so
+    /// that a determinant or a matrix starts a line instead of being pushed off the
+    /// screen. The stylesheet shows this form (`mtable.broken`) instead of the line
+    /// (`mrow.line`) on a narrow screen; one `<math>` holds both, so the formula keeps one
+    /// spoken form and one LaTeX. None when the display is narrow or has nothing to break at.
+    fn broken(&self, row: &Row, tex: &str) -> Option<String> {
+        let lhs = row.lhs?;
+        if visible_width(tex) <= PHONE_WIDTH {
+            return None;
+        }
+        let mut lines: Vec<Vec<Cell>> = vec![Vec::new()];
+        for cell in &row.cells {
+            let ends = matches!(
+                cell,
+                Cell::Op(Op::Eq | Op::Approx | Op::Le | Op::Lt | Op::Ge | Op::Implies | Op::Sep)
+            );
+            lines.last_mut()?.push(cell.clone());
+            if ends {
+                lines.push(Vec::new());
+            }
+        }
+        lines.retain(|l| !l.is_empty());
+        // a short end (`= 0`) stays on the line of what it closes
+        let short_end = match lines.last().map(Vec::as_slice) {
+            Some([Cell::Math(last)]) => visible_width(&self.tex().math(last)) <= 3,
+            _ => false,
+        };
+        if short_end && lines.len() > 2 {
+            if let Some(last) = lines.pop() {
+                lines.last_mut()?.extend(last);
+            }
+        }
+        if lines.len() < 2 {
+            return None;
+        }
+        let mut out = String::from(r#"<mtable class="broken" columnalign="left">"#);
+        for (i, cells) in lines.into_iter().enumerate() {
+            let (_, right) = self.row_cells(&Row { lhs: None, cells });
+            let first = if i == 0 { self.math(lhs) } else { String::new() };
+            out.push_str(&format!("<mtr><mtd>{first}{right}</mtd></mtr>"));
+        }
+        out.push_str("</mtable>");
+        Some(out)
     }
 
     /// A formula typed as TeX in a problem's description, as MathML when it is
