@@ -275,29 +275,31 @@ function luminance(png) {
 }
 
 /**
- * Whether an accent's picture shows the dot: from the top, the first rows with ink (dark
- * pixels, a rule across the box left aside) are the dot, at least 2 px high and 2 px wide,
- * and a clear row parts them from the letter's ink below. A reason when not, else null.
+ * Whether an accent's picture shows the dot: the rows with ink (dark pixels; a rule across
+ * the box left aside) fall into runs parted by clear rows; the letter is the run with the
+ * most ink, and the run just above it is the dot, at least 2 px high and 2 px wide (specks
+ * of a neighbour above it do not count). A reason when not, else null.
  */
-function dotProblem({ width, height, rows }) {
+function dotProblem({ width, rows }) {
   const DARK = 150;
   const ink = rows.map((r) => r.reduce((n, v) => n + (v < DARK ? 1 : 0), 0));
-  let y = 0;
-  while (y < height && (ink[y] === 0 || ink[y] > 0.8 * width)) y += 1;
-  if (y === height) return 'no ink at all';
-  const top = y;
-  let widest = 0;
-  let pixels = 0;
-  while (y < height && ink[y] > 0) {
-    widest = Math.max(widest, ink[y]);
-    pixels += ink[y];
-    y += 1;
-  }
-  const tall = y - top;
-  let below = 0;
-  for (let z = y; z < height; z += 1) below += ink[z];
-  if (below === 0) return 'the dot and the letter are one blot of ink, no clear row between them';
-  if (tall < 2 || widest < 2 || pixels < 4) return `the dot is ${widest} px by ${tall} px of ink`;
+  const runs = [];
+  let run = null;
+  ink.forEach((n, y) => {
+    if (n > 0 && n <= 0.8 * width) {
+      if (!run) runs.push((run = { tall: 0, widest: 0, pixels: 0 }));
+      run.tall += 1;
+      run.widest = Math.max(run.widest, n);
+      run.pixels += n;
+    } else {
+      run = null;
+    }
+  });
+  if (runs.length === 0) return 'no ink at all';
+  const letter = runs.reduce((best, r, i) => (r.pixels > runs[best].pixels ? i : best), 0);
+  if (letter === 0) return 'the dot and the letter are one blot of ink, no clear row between them';
+  const dot = runs[letter - 1];
+  if (dot.tall < 2 || dot.widest < 2 || dot.pixels < 4) return `the dot is ${dot.widest} px by ${dot.tall} px of ink`;
   return null;
 }
 

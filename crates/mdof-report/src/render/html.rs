@@ -172,15 +172,15 @@ impl Html {
     fn figure(&self, f: &Figure) -> String {
         let caption = escape(&f.caption);
         let svg = inline_svg(&f.svg(), &format!("fig-{}", escape(&f.name)));
-        let least = match least_width(f) {
-            Some(w) => format!(r#"style="min-width: {w}px" "#),
-            None => String::new(),
-        };
-        let svg = svg.replacen(
+        let mut svg = svg.replacen(
             "<svg ",
-            &format!(r#"<svg role="img" aria-label="{caption}" {least}"#),
+            &format!(r#"<svg role="img" aria-label="{caption}" "#),
             1,
         );
+        // the least width as the start tag's last attribute
+        if let (Some(w), Some(end)) = (least_width(f), svg.find('>')) {
+            svg.insert_str(end, &format!(r#" style="min-width: {w}px""#));
+        }
         format!("<figure>\n{svg}\n<figcaption>{caption}</figcaption>\n</figure>\n")
     }
 
@@ -262,5 +262,25 @@ mod tests {
             r##"<svg xmlns="http://www.w3.org/2000/svg"><defs><clipPath id="fig-modes-c"><rect/></clipPath><path id="fig-modes-p"/></defs><g clip-path="url(#fig-modes-c)"><use href="#fig-modes-p"/></g></svg>"##
         );
         assert_eq!(inline_svg("not a drawing", "x"), "");
+    }
+
+    #[test]
+    fn a_figure_is_never_narrower_than_its_smallest_text_at_11_px_needs() {
+        use crate::figures::scene::{Anchor, Label, Scene, Size, Text};
+        let mut scene = Scene::new(560.0);
+        let figure = |scene: &Scene| Figure {
+            name: "f".into(),
+            caption: "c".into(),
+            scene: scene.clone(),
+        };
+        assert_eq!(least_width(&figure(&scene)), None);
+        scene.text(Text::new((10.0, 10.0), Label::text("a"), Anchor::Start));
+        // 12 units drawn at 11 px: 560 * 11 / 12 = 513.3
+        assert_eq!(least_width(&figure(&scene)), Some(514));
+        scene.text(Text::new((10.0, 30.0), Label::text("b"), Anchor::Start).size(Size::Small));
+        // 10.8 units: 570.4
+        assert_eq!(least_width(&figure(&scene)), Some(571));
+        let html = Html { digits: 4 }.figure(&figure(&scene));
+        assert!(html.contains(r#" style="min-width: 571px">"#), "{html}");
     }
 }

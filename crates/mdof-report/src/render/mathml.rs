@@ -377,7 +377,9 @@ impl MathMl {
             [(lhs, right)] => {
                 let line = format!("<mrow>{lhs}{right}</mrow>");
                 match self.broken(&rows[0], &tex.display(lines)) {
-                    Some(broken) => format!(r#"<mrow class="line">{line}</mrow>{broken}"#),
+                    Some(broken) => {
+                        format!(r#"<mrow><mrow class="line">{line}</mrow>{broken}</mrow>"#)
+                    }
                     None => line,
                 }
             }
@@ -443,5 +445,32 @@ impl MathMl {
     pub(crate) fn typed_tex(&self, tex: &str) -> Option<String> {
         let m = crate::markup::tex_math(tex)?;
         Some(Self::wrap(&self.math(&m), tex, false))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{frac, int, row, sym};
+
+    #[test]
+    fn a_line_wider_than_a_phone_is_also_set_broken_after_its_relations() {
+        let long = row((1..=6)
+            .map(|i| frac(sym(format!("k{i}")), sym(format!("m{i}"))))
+            .collect());
+        let out = MathMl { digits: 4 }.display(&[Line::eq(sym("D"), long).then(Op::Eq, int(0))]);
+        let (line, broken) = out.split_once("<mtable").expect("a broken form");
+        assert!(line.contains(r#"<semantics><mrow><mrow class="line"><mrow><mi>D</mi>"#));
+        // `D =` on the first line, the rest with its short end `= 0` on the second
+        assert!(broken.starts_with(
+            r#" class="broken" columnalign="left"><mtr><mtd><mi>D</mi><mrow><mo>=</mo></mrow></mtd></mtr><mtr><mtd><mrow><mrow><mfrac>"#
+        ));
+        assert!(broken.ends_with(
+            "<mo>=</mo><mn>0</mn></mrow></mtd></mtr></mtable></mrow><annotation encoding=\"application/x-tex\">D = \\frac{k_{1}}{m_{1}} \\frac{k_{2}}{m_{2}} \\frac{k_{3}}{m_{3}} \\frac{k_{4}}{m_{4}} \\frac{k_{5}}{m_{5}} \\frac{k_{6}}{m_{6}} = 0</annotation></semantics></math>"
+        ));
+        assert_eq!(broken.matches("<mtr>").count(), 2);
+        // a narrow line is only the line
+        let narrow = MathMl { digits: 4 }.display(&[Line::eq(sym("a"), int(1))]);
+        assert!(!narrow.contains("broken") && !narrow.contains("class=\"line\""));
     }
 }
