@@ -433,7 +433,11 @@ impl MathMl {
         let mut out = String::from(r#"<mtable class="broken" columnalign="left">"#);
         for (i, cells) in lines.into_iter().enumerate() {
             let (_, right) = self.row_cells(&Row { lhs: None, cells });
-            let first = if i == 0 { self.math(lhs) } else { String::new() };
+            let first = if i == 0 {
+                self.math(lhs)
+            } else {
+                String::new()
+            };
             out.push_str(&format!("<mtr><mtd>{first}{right}</mtd></mtr>"));
         }
         out.push_str("</mtable>");
@@ -455,19 +459,22 @@ mod tests {
 
     #[test]
     fn a_line_wider_than_a_phone_is_also_set_broken_after_its_relations() {
-        let long = row((1..=6)
+        let long = row((1..=14)
             .map(|i| frac(sym(format!("k{i}")), sym(format!("m{i}"))))
             .collect());
         let out = MathMl { digits: 4 }.display(&[Line::eq(sym("D"), long).then(Op::Eq, int(0))]);
-        let (line, broken) = out.split_once("<mtable").expect("a broken form");
+        let (line, broken) = out
+            .split_once("<mtable")
+            .unwrap_or_else(|| panic!("no broken form: {out}"));
         assert!(line.contains(r#"<semantics><mrow><mrow class="line"><mrow><mi>D</mi>"#));
         // `D =` on the first line, the rest with its short end `= 0` on the second
         assert!(broken.starts_with(
             r#" class="broken" columnalign="left"><mtr><mtd><mi>D</mi><mrow><mo>=</mo></mrow></mtd></mtr><mtr><mtd><mrow><mrow><mfrac>"#
         ));
-        assert!(broken.ends_with(
-            "<mo>=</mo><mn>0</mn></mrow></mtd></mtr></mtable></mrow><annotation encoding=\"application/x-tex\">D = \\frac{k_{1}}{m_{1}} \\frac{k_{2}}{m_{2}} \\frac{k_{3}}{m_{3}} \\frac{k_{4}}{m_{4}} \\frac{k_{5}}{m_{5}} \\frac{k_{6}}{m_{6}} = 0</annotation></semantics></math>"
+        assert!(broken.contains(
+            "<mo>=</mo><mn>0</mn></mrow></mtd></mtr></mtable></mrow><annotation encoding=\"application/x-tex\">D = \\frac{k_{1}}{m_{1}}"
         ));
+        assert!(broken.ends_with("\\frac{k_{14}}{m_{14}} = 0</annotation></semantics></math>"));
         assert_eq!(broken.matches("<mtr>").count(), 2);
         // a narrow line is only the line
         let narrow = MathMl { digits: 4 }.display(&[Line::eq(sym("a"), int(1))]);
