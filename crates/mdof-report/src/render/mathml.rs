@@ -395,22 +395,40 @@ impl MathMl {
     }
 
     /// A one-row display wider than a phone's column, set as a phone sets it: a line
-    /// broken after each relation and each separator (`det A =` / `|...| =` / `0`), so
-    /// that a determinant or a matrix starts a line instead of being pushed off the
-    /// screen. The stylesheet shows this form (`mtable.broken`) instead of the line
+    /// broken after each relation and each separator (`det A =` / `|...| =` / `0`), a row
+    /// of items (`{x} = ..., {v} = ...`) after each separator, so that a determinant or a
+    /// matrix starts a line instead of being pushed off the screen. The stylesheet shows this form (`mtable.broken`) instead of the line
     /// (`mrow.line`) on a narrow screen; one `<math>` holds both, so the formula keeps one
     /// spoken form and one LaTeX. None when the display is narrow or has nothing to break at.
     fn broken(&self, row: &Row, tex: &str) -> Option<String> {
-        let lhs = row.lhs?;
         if visible_width(tex) <= PHONE_WIDTH {
             return None;
         }
+        // a row of items (`{x} = (...), {v} = (...)`) breaks after each separator only
+        let items: Vec<Cell>;
+        let cells: &[Cell] = match (row.lhs, row.cells.as_slice()) {
+            (None, [Cell::Math(Math::Row(parts))]) => {
+                items = parts
+                    .iter()
+                    .map(|m| match m {
+                        Math::Op(o) => Cell::Op(*o),
+                        m => Cell::Math(m),
+                    })
+                    .collect();
+                &items
+            }
+            (None, _) => return None,
+            (Some(_), cells) => cells,
+        };
         let mut lines: Vec<Vec<Cell>> = vec![Vec::new()];
-        for cell in &row.cells {
-            let ends = matches!(
-                cell,
-                Cell::Op(Op::Eq | Op::Approx | Op::Le | Op::Lt | Op::Ge | Op::Implies | Op::Sep)
-            );
+        for cell in cells {
+            let ends = match cell {
+                Cell::Op(Op::Sep) => true,
+                Cell::Op(Op::Eq | Op::Approx | Op::Le | Op::Lt | Op::Ge | Op::Implies) => {
+                    row.lhs.is_some()
+                }
+                _ => false,
+            };
             lines.last_mut()?.push(cell.clone());
             if ends {
                 lines.push(Vec::new());
@@ -433,10 +451,9 @@ impl MathMl {
         let mut out = String::from(r#"<mtable class="broken" columnalign="left">"#);
         for (i, cells) in lines.into_iter().enumerate() {
             let (_, right) = self.row_cells(&Row { lhs: None, cells });
-            let first = if i == 0 {
-                self.math(lhs)
-            } else {
-                String::new()
+            let first = match row.lhs {
+                Some(lhs) if i == 0 => self.math(lhs),
+                _ => String::new(),
             };
             out.push_str(&format!("<mtr><mtd>{first}{right}</mtd></mtr>"));
         }
