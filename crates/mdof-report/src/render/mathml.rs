@@ -4,7 +4,7 @@
 //! of `tex` in an `<annotation encoding="application/x-tex">`, for copying, and its spoken
 //! form (`speech`) in `alttext`.
 
-use super::tex::{bound_exponent, term_sign, Cell, Row, Tex};
+use super::tex::{bound_exponent, term_sign, visible_width, Cell, Row, Tex};
 use crate::block::Line;
 use crate::math::{Fence, Math, Notation, NumberStyle, Op};
 use crate::number;
@@ -178,6 +178,10 @@ fn fences(f: Fence, stretchy: bool) -> (String, String) {
         format!("<mo{attr}>{close}</mo>"),
     )
 }
+
+/// Displays wider than this (in LaTeX's visible characters) are also set broken at their
+/// relations, the form a phone shows: about what a 390 px column holds.
+const PHONE_WIDTH: usize = 36;
 
 impl MathMl {
     fn tex(&self) -> Tex {
@@ -370,7 +374,15 @@ impl MathMl {
         let rows: Vec<Row> = lines.iter().flat_map(|l| tex.layout(l)).collect();
         let cells: Vec<(String, String)> = rows.iter().map(|r| self.row_cells(r)).collect();
         let body = match cells.as_slice() {
-            [(lhs, right)] => format!("<mrow>{lhs}{right}</mrow>"),
+            [(lhs, right)] => {
+                let line = format!("<mrow>{lhs}{right}</mrow>");
+                match self.broken(&rows[0], &tex.display(lines)) {
+                    Some(broken) => {
+                        format!(r#"<mrow><mrow class="line">{line}</mrow>{broken}</mrow>"#)
+                    }
+                    None => line,
+                }
+            }
             _ => {
                 let body: String = cells
                     .iter()
@@ -382,10 +394,107 @@ impl MathMl {
         Self::wrap(&body, &tex.display(lines), true)
     }
 
+    /// A one-row display wider than a phone's column, set as a phone sets it: a line
+    /// broken after each relation and each separator (`det A =` / `|...| =` / `0`), a row
+    /// of items (`{x} = ..., {v} = ...`) after each separator, so that a determinant or a
+    /// matrix starts a line instead of being pushed off the screen. The stylesheet shows this form (`mtable.broken`) instead of the line
+    /// (`mrow.line`) on a narrow screen; one `<math>` holds both, so the formula keeps one
+    /// spoken form and one LaTeX. None when the display is narrow or has nothing to break at.
+    fn broken(&self, row: &Row, tex: &str) -> Option<String> {
+        if visible_width(tex) <= PHONE_WIDTH {
+            return None;
+        }
+        // a row of items (`{x} = (...), {v} = (...)`) breaks after each separator only
+        let items: Vec<Cell>;
+        let cells: &[Cell] = match (row.lhs, row.cells.as_slice()) {
+            (None, [Cell::Math(Math::Row(parts))]) => {
+                items = parts
+                    .iter()
+                    .map(|m| match m {
+                        Math::Op(o) => Cell::Op(*o),
+                        m => Cell::Math(m),
+                    })
+                    .collect();
+                &items
+            }
+            (None, _) => return None,
+            (Some(_), cells) => cells,
+        };
+        let mut lines: Vec<Vec<Cell>> = vec![Vec::new()];
+        for cell in cells {
+            let ends = match cell {
+                Cell::Op(Op::Sep) => true,
+                Cell::Op(Op::Eq | Op::Approx | Op::Le | Op::Lt | Op::Ge | Op::Implies) => {
+                    row.lhs.is_some()
+                }
+                _ => false,
+            };
+            lines.last_mut()?.push(cell.clone());
+            if ends {
+                lines.push(Vec::new());
+            }
+        }
+        lines.retain(|l| !l.is_empty());
+        // a short end (`= 0`) stays on the line of what it closes
+        let short_end = match lines.last().map(Vec::as_slice) {
+            Some([Cell::Math(last)]) => visible_width(&self.tex().math(last)) <= 3,
+            _ => false,
+        };
+        if short_end && lines.len() > 2 {
+            if let Some(last) = lines.pop() {
+                lines.last_mut()?.extend(last);
+            }
+        }
+        if lines.len() < 2 {
+            return None;
+        }
+        let mut out = String::from(r#"<mtable class="broken" columnalign="left">"#);
+        for (i, cells) in lines.into_iter().enumerate() {
+            let (_, right) = self.row_cells(&Row { lhs: None, cells });
+            let first = match row.lhs {
+                Some(lhs) if i == 0 => self.math(lhs),
+                _ => String::new(),
+            };
+            out.push_str(&format!("<mtr><mtd>{first}{right}</mtd></mtr>"));
+        }
+        out.push_str("</mtable>");
+        Some(out)
+    }
+
     /// A formula typed as TeX in a problem's description, as MathML when it is
     /// one this reads (`\theta_1`, `x^2`, `\frac{k}{m}`; see `report::markup`).
     pub(crate) fn typed_tex(&self, tex: &str) -> Option<String> {
         let m = crate::markup::tex_math(tex)?;
         Some(Self::wrap(&self.math(&m), tex, false))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{frac, int, row, sym};
+
+    #[test]
+    fn a_line_wider_than_a_phone_is_also_set_broken_after_its_relations() {
+        let long = row((1..=14)
+            .map(|i| frac(sym(format!("k{i}")), sym(format!("m{i}"))))
+            .collect());
+        let out = MathMl { digits: 4 }.display(&[Line::eq(sym("D"), long).then(Op::Eq, int(0))]);
+        let (line, broken) = out
+            .split_once("<mtable")
+            .unwrap_or_else(|| panic!("no broken form: {out}"));
+        assert!(line.contains(r#"<semantics><mrow><mrow class="line"><mrow><mi>D</mi>"#));
+        // `D =` on the first line, the rest with its short end `= 0` on the second
+        assert!(broken.starts_with(
+            r#" class="broken" columnalign="left"><mtr><mtd><mi>D</mi><mrow><mo>=</mo></mrow></mtd></mtr><mtr><mtd><mrow><mrow><mfrac>"#
+        ));
+        assert!(broken.contains(
+            "<mo>=</mo><mn>0</mn></mrow></mtd></mtr></mtable></mrow><annotation encoding=\"application/x-tex\">D = \\frac{k_{1}}{m_{1}}"
+        ));
+        assert!(broken.ends_with("\\frac{k_{14}}{m_{14}} = 0</annotation></semantics></math>"));
+        assert_eq!(broken.matches("<mtr>").count(), 2);
+        // a narrow line is only the line
+        let narrow = MathMl { digits: 4 }.display(&[Line::eq(sym("a"), int(1))]);
+        assert!(!narrow.contains("broken") && !narrow.contains("class=\"line\""));
     }
 }
