@@ -6,9 +6,9 @@
 
 use super::compare::{is_number, text, Scale};
 use super::solution::Solution;
-use mdof_algebra::print::{Printer, Style};
 use mdof_algebra::RatFunc;
 use mdof_input::schema::Coordinate;
+use mdof_model::mechanics::equations;
 
 /// The longest expected value shown.
 pub(crate) const LONGEST: usize = 240;
@@ -171,26 +171,22 @@ pub(crate) fn tuple(e: &[f64], like: &[f64], digits: usize) -> String {
     format!("({})", parts.join(", "))
 }
 
-/// Equation i of M x'' + C x' + K x = f as a lecturer writes it: the inertia, damping and
-/// stiffness terms of the coordinates in order, each coefficient collected
+/// Equation i of M x'' + C x' + K x = f as a lecturer writes it, as the worked solution
+/// writes it (`mdof_model::mechanics::equations`): the inertia, damping and stiffness
+/// terms of the coordinates in order, each coefficient collected
 /// (`m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1`).
 pub(crate) fn equation(s: &Solution, coordinates: &[Coordinate], i: usize) -> String {
-    let mut terms: Vec<(RatFunc, String)> = Vec::new();
-    for (m, primes) in [(&s.mass, "''"), (&s.damping, "'"), (&s.stiffness, "")] {
-        for (j, q) in coordinates.iter().enumerate() {
-            let c = m.get(i, j);
-            if !c.is_zero() {
-                terms.push((c.clone(), format!("{}{primes}", q.name)));
-            }
-        }
-    }
-    let lhs = if terms.is_empty() {
-        "0".to_string()
-    } else {
-        mdof_algebra::print::linear_combination(&Printer::new(Style::Text), &terms)
-    };
-    let rhs = s.forces.get(i).map_or_else(|| "0".to_string(), text);
-    bounded(format!("{lhs} = {rhs}"))
+    let names: Vec<String> = coordinates.iter().map(|q| q.name.clone()).collect();
+    let force = s.forces.get(i).cloned().unwrap_or_else(RatFunc::zero);
+    let matrices = [&s.mass, &s.damping, &s.stiffness];
+    bounded(equations::equation_of_motion(matrices, &force, &names, i).text())
+}
+
+/// An expression in the coordinates (a step of Lagrange's equation) as the worked
+/// solution writes it: in the lecturer's order, collected.
+pub(crate) fn written(f: &RatFunc, coordinates: &[Coordinate]) -> String {
+    let names: Vec<String> = coordinates.iter().map(|q| q.name.clone()).collect();
+    bounded(equations::written_text(f, &names))
 }
 
 #[cfg(test)]

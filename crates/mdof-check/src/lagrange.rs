@@ -5,7 +5,6 @@
 
 use super::answers::{Given, STEPS};
 use super::checker::{Checker, Symbols};
-use super::compare::text;
 use super::diagnoses::{diagnose, Case, Diagnosis, Share};
 use super::display;
 use super::message::expected;
@@ -98,7 +97,7 @@ pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
                 coordinate: name.clone(),
                 step: step.clone(),
             };
-            let shown = display::bounded(text(value(terms, step)));
+            let shown = display::written(value(terms, step), &c.analysis.problem.coordinates);
             match c.parse(item, Symbols::Motion) {
                 Err(err) => o.unreadable(
                     place,
@@ -220,7 +219,7 @@ fn missing_steps(c: &Checker, o: &mut Outcome, given: &[(usize, String)]) {
             if given.iter().any(|(j, s)| *j == i && s == step) {
                 continue;
             }
-            let shown = display::bounded(text(value(terms, step)));
+            let shown = display::written(value(terms, step), &c.analysis.problem.coordinates);
             let place = Place::Step {
                 equation: i + 1,
                 coordinate: name.clone(),

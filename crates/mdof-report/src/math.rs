@@ -154,6 +154,12 @@ impl Math {
     }
 }
 
+/// Whether a formula is the empty product (a combination's term that is its coefficient
+/// alone).
+pub(crate) fn is_empty(m: &Math) -> bool {
+    matches!(m, Math::Row(items) if items.is_empty())
+}
+
 /// An exact value.
 pub(crate) fn exact(f: &RatFunc) -> Math {
     Math::Exact {

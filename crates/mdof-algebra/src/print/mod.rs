@@ -3,8 +3,11 @@
 //! LaTeX (`\frac{96 E I \left(17 - 5 \sqrt{11}\right)}{7 L^{3} m}`) and presentation MathML
 //! (the same structure as elements: `<mfrac>`, `<msqrt>`, `<msup>`, ...).
 
+mod collect;
 mod mathml;
 mod tree;
+
+pub use collect::{collect, combination, piece, Collected};
 
 pub use mathml::{
     escape as xml_escape, greek_letter, index as mathml_index, mathml_power, mathml_symbol,
@@ -51,6 +54,9 @@ pub struct Printer {
     pub style: Style,
     /// The variable whose descending powers order the terms, if any.
     pub main: Option<Var>,
+    /// Whether a sum leads with a positive term (`b*k2 - a*k1`), as a coefficient is
+    /// written; the terms keep their order otherwise.
+    positive_first: bool,
 }
 
 /// Natural order of names: by character code (capitals first, as is usual in CAS output),
@@ -88,13 +94,33 @@ fn sorted_pairs(m: &Monomial) -> Vec<(Var, u32)> {
 impl Printer {
     /// A printer without a main variable.
     pub fn new(style: Style) -> Self {
-        Printer { style, main: None }
+        Printer {
+            style,
+            main: None,
+            positive_first: false,
+        }
+    }
+    /// A printer with a main variable, or none.
+    pub fn with_main_opt(style: Style, main: Option<Var>) -> Self {
+        Printer {
+            style,
+            main,
+            positive_first: false,
+        }
+    }
+    /// The same printer, its sums led by a positive term where they have one.
+    pub fn positive_first(&self) -> Self {
+        Printer {
+            positive_first: true,
+            ..self.clone()
+        }
     }
     /// A printer whose terms go by descending powers of `main`, which closes each term.
     pub fn with_main(style: Style, main: Var) -> Self {
         Printer {
             style,
             main: Some(main),
+            positive_first: false,
         }
     }
 
@@ -147,6 +173,13 @@ impl Printer {
             // without numbers the polynomial's own (lexicographic, by name) order is the
             // print order once the main variable's powers lead
             terms.sort_by_key(|t| std::cmp::Reverse(t.0.degree(v)));
+        }
+        if self.positive_first && terms.len() > 1 && terms[0].1.is_negative() {
+            // the positive terms first, each part in its order: `b*k2 - a*k1`
+            let (mut plus, minus): (Vec<_>, Vec<_>) =
+                terms.into_iter().partition(|t| !t.1.is_negative());
+            plus.extend(minus);
+            return plus;
         }
         // among purely numeric terms, a positive one leads: `sqrt(2) - 1`, not `-1 + sqrt(2)`
         let numeric = |m: &Monomial| m.pairs().iter().all(|p| p.0.is_numeric());
@@ -632,26 +665,16 @@ pub fn latex_symbol(name: &str) -> String {
 
 /// `sum_j c_j * name_j`, the coefficients printed as factors: `m1*x1'' + (k1 + k2)*x1 - k2*x2`.
 pub fn linear_combination(printer: &Printer, terms: &[(RatFunc, String)]) -> String {
-    let mut pieces = Vec::new();
-    for (c, name) in terms {
-        if c.is_zero() {
-            continue;
-        }
-        let (negative, coeff) = signed_coefficient(printer, c);
-        let sep = printer.times();
-        let body = match coeff {
-            None => name.clone(),
-            Some(k) => format!("{k}{sep}{name}"),
-        };
-        pieces.push((negative, body));
-    }
-    printer.join_signed(pieces)
+    combination(printer, terms)
 }
 
-/// A coefficient as a factor: None for 1, its sign apart; sums parenthesised.
+/// A coefficient as a factor: None for 1, its sign apart (a single term's, or a sum's
+/// whose terms are all negative: `-(k1 + k2)`); sums parenthesised, led by a positive
+/// term (`(b*k2 - a*k1)`).
 pub fn signed_coefficient(printer: &Printer, c: &RatFunc) -> (bool, Option<String>) {
+    let printer = printer.positive_first();
     let single = c.num().is_monomial();
-    let negative = single && c.num().leading_coeff().is_negative();
+    let negative = c.num().terms().iter().all(|(_, q)| q.is_negative());
     let c = if negative { c.neg() } else { c.clone() };
     if c.is_one() {
         return (negative, None);

@@ -1,9 +1,16 @@
 //! The equations of motion of a linear system, one per coordinate:
-//! `sum_j M_ij x_j'' + C_ij x_j' + K_ij x_j = f_i`.
+//! `sum_j M_ij x_j'' + C_ij x_j' + K_ij x_j = f_i`; and every expression in the
+//! coordinates (a Lagrange step, a non-linear equation) in the lecturer's order: the
+//! inertia terms, then the damping (velocity) terms, then the stiffness terms, the
+//! coordinates in order within each, each coordinate's terms collected
+//! (`m*y'' + (k1 + k2)*y + (b*k2 - a*k1)*theta`). The report and the checker both write
+//! equations through this module.
 
 use super::lagrange::Linear;
-use mdof_algebra::print::{linear_combination, Printer, Style};
-use mdof_algebra::RatFunc;
+use mdof_algebra::matrix::Matrix;
+use mdof_algebra::print::{collect, combination, Printer, Style};
+use mdof_algebra::trig::contract;
+use mdof_algebra::{Monomial, Poly, RatFunc, Var};
 
 /// One equation: coefficients of named symbols (`x1''`, `x1'`, `x1`) and the right-hand side.
 #[derive(Clone, Debug)]
@@ -20,7 +27,7 @@ impl LinearEquation {
         let printer = Printer::new(Style::Text);
         format!(
             "{} = {}",
-            linear_combination(&printer, &self.terms),
+            combination(&printer, &self.terms),
             mdof_algebra::print::text(&self.rhs)
         )
     }
@@ -29,22 +36,193 @@ impl LinearEquation {
 /// The equation of motion of each coordinate (`coordinates` names them), row i of
 /// M x'' + C x' + K x = f.
 pub fn equations_of_motion(linear: &Linear, coordinates: &[String]) -> Vec<LinearEquation> {
+    let matrices = [&linear.mass, &linear.damping, &linear.stiffness];
     (0..coordinates.len())
-        .map(|i| {
-            let mut terms = Vec::new();
-            for (matrix, suffix) in [
-                (&linear.mass, "''"),
-                (&linear.damping, "'"),
-                (&linear.stiffness, ""),
-            ] {
-                for (j, c) in coordinates.iter().enumerate() {
-                    terms.push((matrix.get(i, j).clone(), format!("{c}{suffix}")));
-                }
-            }
-            LinearEquation {
-                terms,
-                rhs: linear.forces[i].clone(),
-            }
+        .map(|i| equation_of_motion(matrices, &linear.forces[i], coordinates, i))
+        .collect()
+}
+
+/// Row i of M x'' + C x' + K x = f (`matrices` M, C and K): its terms in the lecturer's
+/// order, zeros left out when printed.
+pub fn equation_of_motion(
+    matrices: [&Matrix; 3],
+    force: &RatFunc,
+    coordinates: &[String],
+    i: usize,
+) -> LinearEquation {
+    let mut terms = Vec::new();
+    for (matrix, suffix) in matrices.into_iter().zip(["''", "'", ""]) {
+        for (j, c) in coordinates.iter().enumerate() {
+            terms.push((matrix.get(i, j).clone(), format!("{c}{suffix}")));
+        }
+    }
+    LinearEquation {
+        terms,
+        rhs: force.clone(),
+    }
+}
+
+/// The lecturer's order of the variables of an equation of motion: every coordinate's
+/// acceleration, then every velocity, then every displacement.
+pub fn motion_order(coordinates: &[String]) -> Vec<Var> {
+    ["''", "'", ""]
+        .iter()
+        .flat_map(|suffix| {
+            coordinates
+                .iter()
+                .map(move |c| Var::symbol(&format!("{c}{suffix}")))
         })
         .collect()
+}
+
+/// A term as written: its coefficient, then its factors side by side (the coordinates'
+/// powers, the sines and cosines, then the rates: `g*m*r*sin(theta)`,
+/// `L1*L2*m2*cos(theta1 - theta2)*theta2''`); no factors for a term free of the
+/// coordinates (`-L0*k`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WrittenTerm {
+    /// The coefficient, free of the coordinates and their rates.
+    pub coefficient: RatFunc,
+    /// The factors, each a product printed as one.
+    pub factors: Vec<RatFunc>,
+}
+
+/// `f`, an expression in the coordinates and their rates, as a lecturer writes it (see
+/// the module): products of sines and cosines of two angles contracted
+/// (`cos(theta1 - theta2)`). One term, `f` itself, where a denominator holds a coordinate.
+pub fn written(f: &RatFunc, coordinates: &[String]) -> Vec<WrittenTerm> {
+    let order = motion_order(coordinates);
+    let Some(collected) = collect(f, &order) else {
+        return vec![WrittenTerm {
+            coefficient: contract(f),
+            factors: Vec::new(),
+        }];
+    };
+    let displacements = &order[2 * coordinates.len()..];
+    let mut out = Vec::new();
+    for t in collected {
+        let c = contract(&t.coefficient);
+        let (at, rates): (Vec<(Var, u32)>, Vec<(Var, u32)>) = t
+            .power
+            .pairs()
+            .iter()
+            .partition(|(v, _)| displacements.contains(v));
+        let product = |pairs: Vec<(Var, u32)>| {
+            let m = Monomial::from_pairs(pairs);
+            (!m.is_one()).then(|| RatFunc::new(Poly::term(m, mdof_algebra::poly::q_int(1)), Poly::one()))
+        };
+        let (at, rates) = (product(at), product(rates));
+        let parts: Vec<RatFunc> = if t.power.is_one() && c.den().is_one() {
+            c.num()
+                .terms()
+                .iter()
+                .map(|(m, q)| RatFunc::new(Poly::term(m.clone(), q.clone()), Poly::one()))
+                .collect()
+        } else {
+            vec![c]
+        };
+        for c in parts {
+            let (c, kernels) = kernels_apart(&c);
+            let factors = [at.clone(), kernels, rates.clone()]
+                .into_iter()
+                .flatten()
+                .collect();
+            out.push(WrittenTerm {
+                coefficient: c,
+                factors,
+            });
+        }
+    }
+    out
+}
+
+/// A coefficient whose numerator is one term with sines, cosines or other functions in
+/// it: the rest, and the functions' product. Otherwise the coefficient as it is.
+fn kernels_apart(c: &RatFunc) -> (RatFunc, Option<RatFunc>) {
+    if !c.num().is_monomial() {
+        return (c.clone(), None);
+    }
+    let (m, q) = &c.num().terms()[0];
+    let (kernels, rest): (Vec<(Var, u32)>, Vec<(Var, u32)>) = m
+        .pairs()
+        .iter()
+        .partition(|(v, _)| v.is_kernel() && !v.is_numeric());
+    if kernels.is_empty() {
+        return (c.clone(), None);
+    }
+    let one = mdof_algebra::poly::q_int(1);
+    (
+        RatFunc::new(Poly::term(Monomial::from_pairs(rest), q.clone()), c.den().clone()),
+        Some(RatFunc::new(
+            Poly::term(Monomial::from_pairs(kernels), one),
+            Poly::one(),
+        )),
+    )
+}
+
+/// [`written`] in the problem-file syntax: `m*y'' + (k1 + k2)*y + (b*k2 - a*k1)*theta`.
+pub fn written_text(f: &RatFunc, coordinates: &[String]) -> String {
+    let printer = Printer::new(Style::Text);
+    let terms: Vec<(RatFunc, String)> = written(f, coordinates)
+        .into_iter()
+        .map(|t| {
+            let factors: Vec<String> = t
+                .factors
+                .iter()
+                .map(|x| printer.ratfunc(x))
+                .collect();
+            (t.coefficient, factors.join("*"))
+        })
+        .collect();
+    combination(&printer, &terms)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(n: &[&str]) -> Vec<String> {
+        n.iter().map(|s| s.to_string()).collect()
+    }
+
+    fn ex(s: &str) -> RatFunc {
+        s.parse().expect("parses")
+    }
+
+    #[test]
+    fn a_bounce_pitch_equation_is_written_as_a_lecturer_writes_it() {
+        let q = names(&["y", "theta"]);
+        assert_eq!(
+            written_text(&ex("-a*k1*theta + b*k2*theta + k1*y + k2*y + m*y''"), &q),
+            "m*y'' + (k1 + k2)*y + (b*k2 - a*k1)*theta"
+        );
+        assert_eq!(
+            written_text(
+                &ex("-c1*l1*theta' + c1*y' + c2*l2*theta' + c2*y' - k1*l1*theta + k1*y + k2*l2*theta + k2*y + m*y''"),
+                &q
+            ),
+            "m*y'' + (c1 + c2)*y' + (c2*l2 - c1*l1)*theta' + (k1 + k2)*y + (k2*l2 - k1*l1)*theta"
+        );
+    }
+
+    #[test]
+    fn a_non_linear_equation_keeps_its_functions_beside_their_terms() {
+        let q = names(&["r", "theta"]);
+        assert_eq!(
+            written_text(&ex("-L0*k - g*m*cos(theta) + k*r - m*r*theta'^2 + m*r''"), &q),
+            "m*r'' - m*r*theta'^2 + k*r - L0*k - g*m*cos(theta)"
+        );
+        assert_eq!(
+            written_text(&ex("g*m*r*sin(theta) + m*r^2*theta'' + 2*m*r*r'*theta'"), &q),
+            "m*r^2*theta'' + 2*m*r*r'*theta' + g*m*r*sin(theta)"
+        );
+        let q = names(&["theta1", "theta2"]);
+        assert_eq!(
+            written_text(
+                &ex("L1*L2*m2*(cos(theta1)*cos(theta2) + sin(theta1)*sin(theta2))*theta2'' + L1^2*(m1 + m2)*theta1''"),
+                &q
+            ),
+            "(L1^2*m1 + L1^2*m2)*theta1'' + L1*L2*m2*cos(theta1 - theta2)*theta2''"
+        );
+    }
 }

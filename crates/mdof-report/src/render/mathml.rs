@@ -9,7 +9,7 @@ use crate::block::Line;
 use crate::math::{Fence, Math, Notation, NumberStyle, Op};
 use crate::number;
 use mdof_algebra::print::{
-    mathml_index, mathml_symbol, mathml_tall, signed_coefficient, tree_mathml,
+    mathml_index, mathml_symbol, mathml_tall, tree_mathml,
     xml_escape as escape, Printer, Style,
 };
 use mdof_algebra::RatFunc;
@@ -21,10 +21,7 @@ pub struct MathMl {
 }
 
 fn printer(main: Option<mdof_algebra::Var>) -> Printer {
-    Printer {
-        style: Style::MathMl,
-        main,
-    }
+    Printer::with_main_opt(Style::MathMl, main)
 }
 
 fn mrow(items: &[String]) -> String {
@@ -288,22 +285,14 @@ impl MathMl {
     }
 
     fn combination(&self, terms: &[(RatFunc, Math)]) -> String {
-        let p = printer(None);
         let mut out = Vec::new();
-        for (c, name) in terms {
-            if c.is_zero() {
-                continue;
-            }
-            let (negative, coeff) = signed_coefficient(&p, c);
+        for (negative, body) in self.pieces(terms) {
             if negative {
                 out.push(mo(MINUS));
             } else if !out.is_empty() {
                 out.push(mo("+"));
             }
-            if let Some(k) = coeff {
-                out.push(k);
-            }
-            out.push(self.math(name));
+            out.push(body);
         }
         if out.is_empty() {
             return "<mn>0</mn>".into();
@@ -311,11 +300,31 @@ impl MathMl {
         mrow(&out)
     }
 
+    /// The signed terms of a combination, zeros left out.
+    fn pieces(&self, terms: &[(RatFunc, Math)]) -> Vec<(bool, String)> {
+        let p = printer(None);
+        terms
+            .iter()
+            .filter(|(c, _)| !c.is_zero())
+            .map(|(c, x)| {
+                let x = if crate::math::is_empty(x) {
+                    String::new()
+                } else {
+                    self.math(x)
+                };
+                mdof_algebra::print::piece(&p, c, &x)
+            })
+            .collect()
+    }
+
     /// The terms of a sum as [`Tex::terms`] orders them, in MathML.
     fn terms(&self, m: &Math) -> Vec<(bool, String)> {
         match m {
             Math::Exact { value, main } if value.den().is_one() && value.num().len() > 1 => {
                 printer(*main).signed_terms(value.num())
+            }
+            Math::Combination(terms) if terms.iter().filter(|t| !t.0.is_zero()).count() > 1 => {
+                self.pieces(terms)
             }
             _ => Vec::new(),
         }

@@ -4,7 +4,7 @@
 use crate::block::Line;
 use crate::math::{Fence, Math, Notation, NumberStyle, Op};
 use crate::number;
-use mdof_algebra::print::{latex_symbol, signed_coefficient, tree_latex, Printer, Style};
+use mdof_algebra::print::{latex_symbol, tree_latex, Printer, Style};
 use mdof_algebra::RatFunc;
 
 /// The widest display line, in visible characters, before a sum is broken.
@@ -17,10 +17,7 @@ pub struct Tex {
 }
 
 fn printer(main: Option<mdof_algebra::Var>) -> Printer {
-    Printer {
-        style: Style::Latex,
-        main,
-    }
+    Printer::with_main_opt(Style::Latex, main)
 }
 
 /// `1.5 \times 10^{-7}` for `1.5e-7`.
@@ -220,18 +217,9 @@ impl Tex {
     }
 
     fn combination(&self, terms: &[(RatFunc, Math)]) -> String {
-        let p = printer(None);
         let mut out = String::new();
-        for (c, name) in terms {
-            if c.is_zero() {
-                continue;
-            }
-            let (negative, coeff) = signed_coefficient(&p, c);
-            let body = match coeff {
-                None => self.math(name),
-                Some(k) => format!("{k} {}", self.math(name)),
-            };
-            match (out.is_empty(), negative) {
+        for (i, (negative, body)) in self.pieces(terms).into_iter().enumerate() {
+            match (i == 0, negative) {
                 (true, true) => out.push('-'),
                 (true, false) => {}
                 (false, true) => out.push_str(" - "),
@@ -245,11 +233,31 @@ impl Tex {
         out
     }
 
+    /// The signed terms of a combination, zeros left out.
+    fn pieces(&self, terms: &[(RatFunc, Math)]) -> Vec<(bool, String)> {
+        let p = printer(None);
+        terms
+            .iter()
+            .filter(|(c, _)| !c.is_zero())
+            .map(|(c, x)| {
+                let x = if crate::math::is_empty(x) {
+                    String::new()
+                } else {
+                    self.math(x)
+                };
+                mdof_algebra::print::piece(&p, c, &x)
+            })
+            .collect()
+    }
+
     /// The signed terms of a sum to break across lines, when the formula is one.
     pub(crate) fn terms(&self, m: &Math) -> Option<Vec<(bool, String)>> {
         match m {
             Math::Exact { value, main } if value.den().is_one() && value.num().len() > 1 => {
                 Some(printer(*main).signed_terms(value.num()))
+            }
+            Math::Combination(terms) if terms.iter().filter(|t| !t.0.is_zero()).count() > 1 => {
+                Some(self.pieces(terms))
             }
             _ => None,
         }

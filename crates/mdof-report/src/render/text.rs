@@ -4,7 +4,7 @@
 use crate::block::{Block, Inline, Line, Table};
 use crate::math::{Fence, Math, Notation, NumberStyle, Op};
 use crate::number;
-use mdof_algebra::print::{signed_coefficient, Printer, Style};
+use mdof_algebra::print::{Printer, Style};
 use mdof_algebra::RatFunc;
 use std::fmt::Write;
 
@@ -15,10 +15,7 @@ pub struct Text {
 }
 
 fn printer(main: Option<mdof_algebra::Var>) -> Printer {
-    Printer {
-        style: Style::Text,
-        main,
-    }
+    Printer::with_main_opt(Style::Text, main)
 }
 
 fn op(o: Op) -> &'static str {
@@ -218,28 +215,20 @@ impl Text {
 
     fn combination(&self, terms: &[(RatFunc, Math)]) -> String {
         let p = printer(None);
-        let mut out = String::new();
-        for (c, name) in terms {
-            if c.is_zero() {
-                continue;
-            }
-            let (negative, coeff) = signed_coefficient(&p, c);
-            let body = match coeff {
-                None => self.math(name),
-                Some(k) => format!("{k}*{}", self.math(name)),
-            };
-            match (out.is_empty(), negative) {
-                (true, true) => out.push('-'),
-                (true, false) => {}
-                (false, true) => out.push_str(" - "),
-                (false, false) => out.push_str(" + "),
-            }
-            out.push_str(&body);
+        let pieces: Vec<(RatFunc, String)> = terms
+            .iter()
+            .map(|(c, x)| (c.clone(), self.factor(x)))
+            .collect();
+        mdof_algebra::print::combination(&p, &pieces)
+    }
+
+    /// A combination's factor: empty for a term that is its coefficient alone.
+    fn factor(&self, x: &Math) -> String {
+        if crate::math::is_empty(x) {
+            String::new()
+        } else {
+            self.math(x)
         }
-        if out.is_empty() {
-            out.push('0');
-        }
-        out
     }
 
     /// A formula laid out over several lines where it holds a matrix.

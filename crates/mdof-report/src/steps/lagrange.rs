@@ -1,12 +1,12 @@
 //! Lagrange's equation worked term by term for each coordinate.
 
-use super::{s, Context};
+use super::{coordinates, Context};
 use crate::block::{m, para, t, Block, Line};
 use crate::math::{exact, op, partial, row, sub, sym, time_derivative, Math, Op};
 use crate::note::{Note, NoteCode};
-use mdof_algebra::trig::contract;
 use mdof_analysis::Lumped;
 use mdof_input::schema::System;
+use mdof_model::mechanics::equations::{written, written_text};
 use mdof_model::mechanics::lagrange::LagrangeTerms;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -102,6 +102,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             t(":"),
         ]),
     ];
+    let names = coordinates(&a.problem);
+    let shown = |f: &mdof_algebra::RatFunc| shown(f, &names);
     for (q, x) in terms {
         let qd = format!("{q}'");
         out.push(para(vec![t("Coordinate "), m(sym(q)), t(":")]));
@@ -131,10 +133,16 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     out
 }
 
-/// A derivation term as shown: products of sines and cosines of two angles contracted
-/// (`cos(theta1 - theta2)`).
-fn shown(f: &mdof_algebra::RatFunc) -> Math {
-    exact(&contract(f))
+/// A derivation term as shown: in the lecturer's order, each coordinate's terms
+/// collected, products of sines and cosines of two angles contracted
+/// (`cos(theta1 - theta2)`); the same form as the JSON's strings.
+fn shown(f: &mdof_algebra::RatFunc, coordinates: &[String]) -> Math {
+    Math::Combination(
+        written(f, coordinates)
+            .into_iter()
+            .map(|t| (t.coefficient, Math::product(t.factors.iter().map(exact).collect())))
+            .collect(),
+    )
 }
 
 /// Lagrange's equation in the JSON.
@@ -145,18 +153,20 @@ pub struct Fragment {
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
+    let names = coordinates(&a.problem);
+    let s = |f: &mdof_algebra::RatFunc| written_text(f, &names);
     let lagrange = terms(a).map(|terms| {
         terms
             .into_iter()
             .map(|(q, x)| LagrangeJson {
                 coordinate: q.to_string(),
-                momentum: s(&contract(&x.momentum)),
-                momentum_rate: s(&contract(&x.momentum_rate)),
-                kinetic_gradient: s(&contract(&x.kinetic_gradient)),
-                potential_gradient: s(&contract(&x.potential_gradient)),
-                dissipation_gradient: s(&contract(&x.dissipation_gradient)),
-                force: s(&contract(&x.force)),
-                equation: format!("{} = {}", s(&contract(&x.lhs)), s(&contract(&x.force))),
+                momentum: s(&x.momentum),
+                momentum_rate: s(&x.momentum_rate),
+                kinetic_gradient: s(&x.kinetic_gradient),
+                potential_gradient: s(&x.potential_gradient),
+                dissipation_gradient: s(&x.dissipation_gradient),
+                force: s(&x.force),
+                equation: format!("{} = {}", s(&x.lhs), s(&x.force)),
             })
             .collect()
     });
