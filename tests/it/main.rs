@@ -30,6 +30,7 @@ mod fuzz;
 mod golden;
 mod html;
 mod large;
+mod lecturer_form;
 mod library;
 mod math_clients;
 mod methods;

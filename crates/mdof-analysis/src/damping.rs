@@ -181,6 +181,20 @@ fn modal_matrix(modes: &[Vec<f64>], c: &Dense) -> Dense {
         .collect()
 }
 
+/// Phi^T C Phi of proportional damping, whose off-diagonal terms are exactly 0: those
+/// below 1e-12 of its largest entry (rounding) set to 0.
+fn diagonal_to_rounding(mut pc: Dense) -> Dense {
+    let largest = pc.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (i, row) in pc.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            if i != j && x.abs() < 1e-12 * largest {
+                *x = 0.0;
+            }
+        }
+    }
+    pc
+}
+
 pub(super) fn analyse(
     lin: &Linear,
     values: &Values,
@@ -227,7 +241,11 @@ pub(super) fn analyse(
                 .filter(|w| *w > 0.0)
                 .map(|w| pc[r][r] / (2.0 * sol.modal_mass[r] * w));
         }
-        modal = Some(pc);
+        modal = Some(if proportional == Some(true) {
+            diagonal_to_rounding(pc)
+        } else {
+            pc
+        });
         if let (Some(mm), Some(kk)) = (numeric(&lin.mass, values), numeric(&lin.stiffness, values))
         {
             let dm = damped::damped_modes(&mm, c, &kk)?;

@@ -399,13 +399,16 @@ pub(crate) fn grid(
     )
 }
 
-/// A matrix of numbers, abridged when large.
+/// A matrix of numbers, abridged when large; an entry below 1e-12 of the largest is 0.
 pub(crate) fn number_grid(fence: Fence, rows: &[Vec<f64>]) -> Math {
+    // an entry below 1e-12 of the largest is rounding (computed from entries that size)
+    let largest = rows.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let shown = |x: f64| if x.abs() < 1e-12 * largest { 0.0 } else { x };
     grid(
         fence,
         rows.len(),
         rows.first().map_or(0, Vec::len),
-        |i, j| short(rows[i][j]),
+        |i, j| short(shown(rows[i][j])),
     )
 }
 

@@ -302,19 +302,7 @@ impl MathMl {
 
     /// The signed terms of a combination, zeros left out.
     fn pieces(&self, terms: &[(RatFunc, Math)]) -> Vec<(bool, String)> {
-        let p = printer(None);
-        terms
-            .iter()
-            .filter(|(c, _)| !c.is_zero())
-            .map(|(c, x)| {
-                let x = if crate::math::is_empty(x) {
-                    String::new()
-                } else {
-                    self.math(x)
-                };
-                mdof_algebra::print::piece(&p, c, &x)
-            })
-            .collect()
+        super::combination_pieces(&printer(None), terms, |x| self.math(x))
     }
 
     /// The terms of a sum as [`Tex::terms`] orders them, in MathML.

@@ -217,37 +217,12 @@ impl Tex {
     }
 
     fn combination(&self, terms: &[(RatFunc, Math)]) -> String {
-        let mut out = String::new();
-        for (i, (negative, body)) in self.pieces(terms).into_iter().enumerate() {
-            match (i == 0, negative) {
-                (true, true) => out.push('-'),
-                (true, false) => {}
-                (false, true) => out.push_str(" - "),
-                (false, false) => out.push_str(" + "),
-            }
-            out.push_str(&body);
-        }
-        if out.is_empty() {
-            out.push('0');
-        }
-        out
+        super::joined(self.pieces(terms))
     }
 
     /// The signed terms of a combination, zeros left out.
     fn pieces(&self, terms: &[(RatFunc, Math)]) -> Vec<(bool, String)> {
-        let p = printer(None);
-        terms
-            .iter()
-            .filter(|(c, _)| !c.is_zero())
-            .map(|(c, x)| {
-                let x = if crate::math::is_empty(x) {
-                    String::new()
-                } else {
-                    self.math(x)
-                };
-                mdof_algebra::print::piece(&p, c, &x)
-            })
-            .collect()
+        super::combination_pieces(&printer(None), terms, |x| self.math(x))
     }
 
     /// The signed terms of a sum to break across lines, when the formula is one.

@@ -214,21 +214,9 @@ impl Text {
     }
 
     fn combination(&self, terms: &[(RatFunc, Math)]) -> String {
-        let p = printer(None);
-        let pieces: Vec<(RatFunc, String)> = terms
-            .iter()
-            .map(|(c, x)| (c.clone(), self.factor(x)))
-            .collect();
-        mdof_algebra::print::combination(&p, &pieces)
-    }
-
-    /// A combination's factor: empty for a term that is its coefficient alone.
-    fn factor(&self, x: &Math) -> String {
-        if crate::math::is_empty(x) {
-            String::new()
-        } else {
+        super::joined(super::combination_pieces(&printer(None), terms, |x| {
             self.math(x)
-        }
+        }))
     }
 
     /// A formula laid out over several lines where it holds a matrix.

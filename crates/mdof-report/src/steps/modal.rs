@@ -144,7 +144,8 @@ impl Coefficient {
     }
 }
 
-/// Phi^T f with numeric modes: `0.7071 f1 + 0.5 f2` (exactly 0 where f is).
+/// Phi^T f with numeric modes: `0.7071 f1 + 0.5 f2` (exactly 0 where f is; `f1`, not
+/// `1 f1`, for a component of 1).
 fn numeric_force(shape: &[f64], forces: &[RatFunc]) -> Math {
     let mut items = Vec::new();
     for (phi, f) in shape.iter().zip(forces) {
@@ -162,7 +163,12 @@ fn numeric_force(shape: &[f64], forces: &[RatFunc]) -> Math {
         } else {
             exact(f)
         };
-        items.push(Math::product(vec![short(phi.abs()), body]));
+        // a component of 1 is no coefficient: `F`, not `1F`
+        if (phi.abs() - 1.0).abs() <= 1e-12 {
+            items.push(body);
+        } else {
+            items.push(Math::product(vec![short(phi.abs()), body]));
+        }
     }
     if items.is_empty() {
         Math::Int(0)

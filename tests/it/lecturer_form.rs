@@ -1,0 +1,143 @@
+//! Issue 26: the keys written as a lecturer writes them. Every equation in the lecturer's
+//! order (inertia, damping, stiffness; the coordinates in order; each coordinate's terms
+//! collected; a sum led by a positive term; forces on the right), the same in every format,
+//! the JSON and the checker's expected values; no rounding noise where the exact answer is
+//! 0, and no coefficient of 1.
+
+use mdof::{analyse, render, Analysis, Problem};
+use mdof_check::answers::AnswerFile;
+use mdof_input::diagnostic::Source;
+use serde_json::Value;
+use std::path::PathBuf;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn load(path: &str) -> Analysis {
+    analyse(Problem::from_path(root().join(path)).unwrap_or_else(|d| panic!("{d}")))
+        .unwrap_or_else(|d| panic!("{d}"))
+}
+
+fn json(a: &Analysis) -> Value {
+    serde_json::from_str(&render::json(a)).expect("the JSON parses")
+}
+
+/// The expected value the checker shows for entry `entry` of part `name`.
+fn expected(a: &Analysis, answers: &str, name: &str, entry: usize) -> String {
+    let a = a.lumped().expect("a lumped model");
+    let file = AnswerFile::parse(Source::new("answers.toml", format!("[answers]\n{answers}")))
+        .expect("answers read");
+    let r = mdof_check::check(a, &file, None);
+    let p = r
+        .parts
+        .iter()
+        .find(|p| p.key.name() == name && p.verdict != mdof_check::Verdict::Missing)
+        .unwrap_or_else(|| panic!("no part {name}: {}", mdof_check::render::text(&r)));
+    p.entries[entry].expected.clone().expect("an expected value")
+}
+
+const Y: &str = "m*y'' + c*y' + b*c*theta' + (k1 + k2)*y + (b*k2 - a*k1)*theta = F";
+const THETA: &str =
+    "J*theta'' + b*c*y' + b^2*c*theta' + (b*k2 - a*k1)*y + (a^2*k1 + b^2*k2)*theta = 0";
+
+#[test]
+fn a_bounce_pitch_equation_is_in_the_lecturers_order_in_every_format() {
+    let a = load("tests/problems/car-bounce-pitch.toml");
+    let j = json(&a);
+    assert_eq!(j["equations_of_motion"], serde_json::json!([Y, THETA]));
+    let y = &j["lagrange"][0];
+    assert_eq!(y["dU_dq"], "(k1 + k2)*y + (b*k2 - a*k1)*theta");
+    assert_eq!(y["dD_dqdot"], "c*y' + b*c*theta'");
+    assert_eq!(y["equation"], Y);
+    assert_eq!(j["lagrange"][1]["equation"], THETA);
+    assert_eq!(
+        j["lagrange"][1]["dU_dq"],
+        "(b*k2 - a*k1)*y + (a^2*k1 + b^2*k2)*theta"
+    );
+    let text = render::text(&a, 6);
+    // the Lagrange step and the matrix form: one form
+    assert_eq!(text.matches(&format!("    {Y}\n")).count(), 1, "{text}");
+    assert!(text.contains("    dU/dy        = (k1 + k2)*y + (b*k2 - a*k1)*theta\n"));
+    assert!(!text.contains("-a*k1*theta + b*k2*theta"), "{text}");
+    let markdown = render::markdown(&a, 4);
+    assert!(
+        markdown.contains(r"\left(k_{1} + k_{2}\right) y + \left(b k_{2} - a k_{1}\right) \theta"),
+        "{markdown}"
+    );
+    let latex = render::latex(&a, 4);
+    assert!(
+        latex.contains(r"m \ddot{y} + c \dot{y} + b c \dot{\theta} + \left(k_{1} + k_{2}\right) y"),
+        "{latex}"
+    );
+    let html = render::html(&a, 4);
+    assert!(
+        !html.contains("<mo>&#x2212;</mo><mi>a</mi><msub><mi>k</mi><mn>1</mn></msub><mi>θ</mi>"),
+        "the HTML keeps the old order"
+    );
+}
+
+#[test]
+fn the_checker_expects_the_form_the_key_prints() {
+    let a = load("tests/problems/car-bounce-pitch.toml");
+    let eq = expected(
+        &a,
+        r#"equations_of_motion = ["m*y'' + (k1 + k2)*y = F", "J*theta'' = 0"]"#,
+        "equations_of_motion",
+        0,
+    );
+    assert_eq!(eq, Y);
+    let step = expected(
+        &a,
+        "[answers.lagrange.y]\ndU_dq = \"k1*y + k2*y\"\n",
+        "lagrange",
+        0,
+    );
+    assert_eq!(step, "(k1 + k2)*y + (b*k2 - a*k1)*theta");
+}
+
+#[test]
+fn a_non_linear_derivation_keeps_its_order() {
+    let j = json(&load("problems/elastic-pendulum.toml"));
+    assert_eq!(
+        j["lagrange"][0]["equation"],
+        "m*r'' - m*r*theta'^2 + k*r - L0*k - g*m*cos(theta) = 0"
+    );
+    assert_eq!(
+        j["lagrange"][1]["equation"],
+        "m*r^2*theta'' + 2*m*r*r'*theta' + g*m*r*sin(theta) = 0"
+    );
+}
+
+#[test]
+fn proportional_damping_is_diagonal_to_the_digit() {
+    let a = load("problems/rayleigh-damped-chain.toml");
+    let text = render::text(&a, 6);
+    let at = text.find("[Phi]^T [C] [Phi] =").expect("the modal damping matrix");
+    let grid: String = text[at.saturating_sub(200)..at + 300].to_string();
+    assert!(!grid.contains("e-1"), "{grid}");
+    let c = &json(&a)["damping"]["modal_damping_matrix"];
+    for i in 0..3 {
+        for k in 0..3 {
+            let x = c[i][k].as_f64().expect("a number");
+            assert!(i == k || x == 0.0, "({i}, {k}) = {x}");
+        }
+    }
+    assert!((c[0][0].as_f64().unwrap() - 39.7407).abs() < 1e-3);
+}
+
+#[test]
+fn a_modal_force_has_no_coefficient_of_one() {
+    let j = json(&load("problems/aircraft-runway.toml"));
+    let equations: Vec<&str> = j["modal_equations"]
+        .as_array()
+        .expect("modal equations")
+        .iter()
+        .map(|e| e.as_str().unwrap())
+        .collect();
+    assert_eq!(
+        equations[1],
+        "4000*p2'' + 15000*p2' + 150000*p2 = c1*h1' + c2*h2' + h1*k1 + h2*k2"
+    );
+    assert!(equations.iter().all(|e| !e.contains("= 1*")), "{equations:?}");
+}
