@@ -508,12 +508,12 @@ fn a_large_problem_is_shown_abridged_and_whole_in_the_json() {
 fn products_of_two_angles_are_contracted_in_the_derivation() {
     let f = formats(&library("double-pendulum"));
     assert!(f.text.contains(
-        "2*L^2*m*theta1'' + L^2*m*theta2'^2*sin(theta1 - theta2) + L^2*m*theta2''*cos(theta1 - theta2) + 2*L*g*m*sin(theta1) = 0"
+        "2*L^2*m*theta1'' + L^2*m*cos(theta1 - theta2)*theta2'' + L^2*m*sin(theta1 - theta2)*theta2'^2 + 2*L*g*m*sin(theta1) = 0"
     ));
     assert!(!f.text.contains("cos(theta1)*cos(theta2)"));
     assert_eq!(
         f.json["lagrange"][1]["dT_dqdot"],
-        "L^2*m*theta1'*cos(theta1 - theta2) + L^2*m*theta2'"
+        "L^2*m*cos(theta1 - theta2)*theta1' + L^2*m*theta2'"
     );
 }
 

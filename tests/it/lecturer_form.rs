@@ -100,13 +100,24 @@ fn the_checker_expects_the_form_the_key_prints() {
 fn a_non_linear_derivation_keeps_its_order() {
     let j = json(&load("problems/elastic-pendulum.toml"));
     assert_eq!(
+        j["lagrange"][0]["dU_dq"],
+        "k*r - L0*k - g*m*cos(theta)"
+    );
+    assert_eq!(
         j["lagrange"][0]["equation"],
-        "m*r'' - m*r*theta'^2 + k*r - L0*k - g*m*cos(theta) = 0"
+        "m*r'' - m*r*theta'^2 + k*r - g*m*cos(theta) = L0*k"
     );
     assert_eq!(
         j["lagrange"][1]["equation"],
         "m*r^2*theta'' + 2*m*r*r'*theta' + g*m*r*sin(theta) = 0"
     );
+    // a moving ground's terms go to the right, as in the matrix form
+    let j = json(&load("problems/aircraft-runway.toml"));
+    assert_eq!(
+        j["lagrange"][0]["equation"],
+        "m*y'' + (c1 + c2)*y' + (b*c2 - a*c1)*theta' + (k1 + k2)*y + (b*k2 - a*k1)*theta = c1*h1' + c2*h2' + h1*k1 + h2*k2"
+    );
+    assert_eq!(j["lagrange"][0]["equation"], j["equations_of_motion"][0]);
 }
 
 #[test]

@@ -160,21 +160,54 @@ fn kernels_apart(c: &RatFunc) -> (RatFunc, Option<RatFunc>) {
     )
 }
 
-/// [`written`] in the problem-file syntax: `m*y'' + (k1 + k2)*y + (b*k2 - a*k1)*theta`.
-pub fn written_text(f: &RatFunc, coordinates: &[String]) -> String {
+/// The equation `lhs = rhs` as a lecturer writes it: on the left the terms in the
+/// coordinates, in the lecturer's order; on the right the forces, with every term of the
+/// left free of the coordinates (a moving ground's `h1*k1`, a constant) taken across.
+pub fn written_equation(
+    lhs: &RatFunc,
+    rhs: &RatFunc,
+    coordinates: &[String],
+) -> (Vec<WrittenTerm>, Vec<WrittenTerm>) {
+    let order = motion_order(coordinates);
+    let moves = |f: &RatFunc| order.iter().any(|v| f.depends_on(*v));
+    let (left, across): (Vec<WrittenTerm>, Vec<WrittenTerm>) = written(lhs, coordinates)
+        .into_iter()
+        .partition(|t| moves(&t.coefficient) || t.factors.iter().any(|x| moves(x)));
+    let right = across.iter().fold(rhs.clone(), |r, t| r.sub(&t.value()));
+    (left, written(&right, coordinates))
+}
+
+impl WrittenTerm {
+    /// The term's value: its coefficient times its factors.
+    pub fn value(&self) -> RatFunc {
+        self.factors
+            .iter()
+            .fold(self.coefficient.clone(), |p, x| p.mul(x))
+    }
+}
+
+/// Written terms in the problem-file syntax.
+fn terms_text(terms: Vec<WrittenTerm>) -> String {
     let printer = Printer::new(Style::Text);
-    let terms: Vec<(RatFunc, String)> = written(f, coordinates)
+    let terms: Vec<(RatFunc, String)> = terms
         .into_iter()
         .map(|t| {
-            let factors: Vec<String> = t
-                .factors
-                .iter()
-                .map(|x| printer.ratfunc(x))
-                .collect();
+            let factors: Vec<String> = t.factors.iter().map(|x| printer.ratfunc(x)).collect();
             (t.coefficient, factors.join("*"))
         })
         .collect();
     combination(&printer, &terms)
+}
+
+/// [`written`] in the problem-file syntax: `m*y'' + (k1 + k2)*y + (b*k2 - a*k1)*theta`.
+pub fn written_text(f: &RatFunc, coordinates: &[String]) -> String {
+    terms_text(written(f, coordinates))
+}
+
+/// [`written_equation`] in the problem-file syntax: `m*y'' + k*y = k*h`.
+pub fn written_equation_text(lhs: &RatFunc, rhs: &RatFunc, coordinates: &[String]) -> String {
+    let (left, right) = written_equation(lhs, rhs, coordinates);
+    format!("{} = {}", terms_text(left), terms_text(right))
 }
 
 #[cfg(test)]
@@ -202,6 +235,24 @@ mod tests {
                 &q
             ),
             "m*y'' + (c1 + c2)*y' + (c2*l2 - c1*l1)*theta' + (k1 + k2)*y + (k2*l2 - k1*l1)*theta"
+        );
+    }
+
+    #[test]
+    fn forces_go_to_the_right() {
+        let q = names(&["y", "theta"]);
+        assert_eq!(
+            written_equation_text(
+                &ex("m*y'' + k1*y - a*k1*theta - h1*k1 - c1*h1'"),
+                &ex("F"),
+                &q
+            ),
+            "m*y'' + k1*y - a*k1*theta = F + c1*h1' + h1*k1"
+        );
+        let q = names(&["r", "theta"]);
+        assert_eq!(
+            written_equation_text(&ex("m*r'' + k*r - L0*k - g*m*cos(theta)"), &ex("0"), &q),
+            "m*r'' + k*r - g*m*cos(theta) = L0*k"
         );
     }
 

@@ -6,7 +6,9 @@ use crate::math::{exact, op, partial, row, sub, sym, time_derivative, Math, Op};
 use crate::note::{Note, NoteCode};
 use mdof_analysis::Lumped;
 use mdof_input::schema::System;
-use mdof_model::mechanics::equations::{written, written_text};
+use mdof_model::mechanics::equations::{
+    written, written_equation, written_equation_text, written_text, WrittenTerm,
+};
 use mdof_model::mechanics::lagrange::LagrangeTerms;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -34,7 +36,8 @@ pub struct LagrangeJson {
     /// The generalised force Q_i, exactly.
     #[serde(rename = "Q")]
     pub force: String,
-    /// `lhs = Q`.
+    /// `lhs = Q` as a lecturer writes it: the terms in the coordinates on the left, the
+    /// forces (with the terms of a moving ground or a constant taken across) on the right.
     pub equation: String,
 }
 
@@ -125,9 +128,10 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         lines.push(Line::eq(sub(sym("Q"), sym(q)), shown(&x.force)));
         out.push(Block::Display(lines));
         out.push(para(vec![t("so the equation of motion is")]));
+        let (left, right) = written_equation(&x.lhs, &x.force, &names);
         out.push(Block::Display(vec![Line::eq(
-            shown(&x.lhs),
-            shown(&x.force),
+            combination(left),
+            combination(right),
         )]));
     }
     out
@@ -137,8 +141,13 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 /// collected, products of sines and cosines of two angles contracted
 /// (`cos(theta1 - theta2)`); the same form as the JSON's strings.
 fn shown(f: &mdof_algebra::RatFunc, coordinates: &[String]) -> Math {
+    combination(written(f, coordinates))
+}
+
+/// Written terms as a formula: each coefficient, then its factors side by side.
+fn combination(terms: Vec<WrittenTerm>) -> Math {
     Math::Combination(
-        written(f, coordinates)
+        terms
             .into_iter()
             .map(|t| (t.coefficient, Math::product(t.factors.iter().map(exact).collect())))
             .collect(),
@@ -166,7 +175,7 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
                 potential_gradient: s(&x.potential_gradient),
                 dissipation_gradient: s(&x.dissipation_gradient),
                 force: s(&x.force),
-                equation: format!("{} = {}", s(&x.lhs), s(&x.force)),
+                equation: written_equation_text(&x.lhs, &x.force, &names),
             })
             .collect()
     });

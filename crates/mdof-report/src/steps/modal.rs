@@ -158,13 +158,14 @@ fn numeric_force(shape: &[f64], forces: &[RatFunc]) -> Math {
         } else if negative {
             items.push(op(Op::Minus));
         }
-        let body = if f.num().len() > 1 {
+        // a component of 1 is no coefficient: `F`, not `1F`
+        let unit = (phi.abs() - 1.0).abs() <= 1e-12;
+        let body = if f.num().len() > 1 && !(unit && !negative) {
             crate::math::paren(exact(f))
         } else {
             exact(f)
         };
-        // a component of 1 is no coefficient: `F`, not `1F`
-        if (phi.abs() - 1.0).abs() <= 1e-12 {
+        if unit {
             items.push(body);
         } else {
             items.push(Math::product(vec![short(phi.abs()), body]));
