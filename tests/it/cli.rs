@@ -178,7 +178,7 @@ fn text_output_shows_the_worked_steps() {
     for needle in [
         "dT/dx1'       = m1*x1'",
         "d/dt(dT/dx1') = m1*x1''",
-        "dU/dx1        = k1*x1 + k2*x1 - k2*x2",
+        "dU/dx1        = (k1 + k2)*x1 - k2*x2",
         "Q_x1          = f1",
         "m1*x1'' + (k1 + k2)*x1 - k2*x2 = f1",
         "det([K] - lambda [M])",

@@ -361,10 +361,8 @@ fn long_histories_are_broken_at_plus_and_minus_into_rows_of_the_line_width() {
         .expect("the display of x(t)");
     // x1 = exact, then ~ numbers over two rows; the same for x2
     assert_eq!(display.len(), 6, "{display:?}");
-    for line in &display {
-        for row in tex.line(line) {
-            assert!(visible_width(&row) <= LINE_WIDTH, "{row}");
-        }
+    for row in tex.lines(&display) {
+        assert!(visible_width(&row) <= LINE_WIDTH, "{row}");
     }
     let text = mdof::render::text(&a, 6);
     assert!(

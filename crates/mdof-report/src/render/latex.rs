@@ -284,7 +284,7 @@ impl Latex {
     }
 
     fn display(&self, lines: &[Line]) -> String {
-        let rows: Vec<String> = lines.iter().flat_map(|l| self.tex.line(l)).collect();
+        let rows: Vec<String> = self.tex.lines(lines);
         let wide = rows.iter().any(|l| visible_width(l) > MAX_DISPLAY_WIDTH);
         if wide {
             // each line on its own, scaled down to the line width

@@ -364,7 +364,7 @@ impl MathMl {
     /// table of right- and left-aligned cells.
     pub fn display(&self, lines: &[Line]) -> String {
         let tex = self.tex();
-        let rows: Vec<Row> = lines.iter().flat_map(|l| tex.layout(l)).collect();
+        let rows: Vec<Row> = tex.layout_all(lines);
         let cells: Vec<(String, String)> = rows.iter().map(|r| self.row_cells(r)).collect();
         let body = match cells.as_slice() {
             [(lhs, right)] => format!("<mrow>{lhs}{right}</mrow>"),

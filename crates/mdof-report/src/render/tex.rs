@@ -238,10 +238,19 @@ impl Tex {
         }
     }
 
+    /// The lines of a display laid out as rows ([`Tex::layout`]): a long combination on
+    /// the left of its relation is broken only in a display of one line (aligned with
+    /// others, its rows would start where their left sides end).
+    pub(crate) fn layout_all<'a>(&self, lines: &'a [Line]) -> Vec<Row<'a>> {
+        let alone = lines.len() == 1;
+        lines.iter().flat_map(|l| self.layout(l, alone)).collect()
+    }
+
     /// A display line laid out as rows of an aligned display (`lhs &= rhs ...`), a sum at
-    /// its end broken at + and - where the line is too wide. The widths are measured in
-    /// LaTeX; every format sets the same rows.
-    pub(crate) fn layout<'a>(&self, line: &'a Line) -> Vec<Row<'a>> {
+    /// its end broken at + and - where the line is too wide (a combination on the left
+    /// only where the line is `alone` in its display). The widths are measured in LaTeX;
+    /// every format sets the same rows.
+    pub(crate) fn layout<'a>(&self, line: &'a Line, alone: bool) -> Vec<Row<'a>> {
         let lhs = self.math(&line.lhs);
         let Some(((first_op, _), _)) = line.chain.split_first() else {
             return vec![Row {
@@ -250,7 +259,8 @@ impl Tex {
             }];
         };
         // a long sum on the left of `= 0`: break the sum, the relation closes the last row
-        if visible_width(&lhs) > LINE_WIDTH {
+        let breaks = alone || !matches!(line.lhs, Math::Combination(_));
+        if visible_width(&lhs) > LINE_WIDTH && breaks {
             if let Some(pieces) = self.terms(&line.lhs) {
                 let mut rows = break_sum(
                     Row {
@@ -299,7 +309,7 @@ impl Tex {
     /// Displayed lines as one formula: a single row as it is, several in an `aligned`
     /// environment (what Markdown shows, and what MathML carries for copying).
     pub fn display(&self, lines: &[Line]) -> String {
-        let rows: Vec<String> = lines.iter().flat_map(|l| self.line(l)).collect();
+        let rows: Vec<String> = self.lines(lines);
         if rows.len() == 1 {
             strip_alignment(&rows[0])
         } else {
@@ -310,9 +320,12 @@ impl Tex {
         }
     }
 
-    /// A display line as rows of an aligned environment (`lhs &= rhs ...`).
-    pub fn line(&self, line: &Line) -> Vec<String> {
-        self.layout(line).iter().map(|r| self.row_tex(r)).collect()
+    /// The lines of a display as rows of an aligned environment (`lhs &= rhs ...`).
+    pub fn lines(&self, lines: &[Line]) -> Vec<String> {
+        self.layout_all(lines)
+            .iter()
+            .map(|r| self.row_tex(r))
+            .collect()
     }
 
     fn row_tex(&self, row: &Row) -> String {
