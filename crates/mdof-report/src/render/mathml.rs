@@ -294,10 +294,12 @@ impl MathMl {
             }
             out.push(body);
         }
-        if out.is_empty() {
-            return "<mn>0</mn>".into();
+        match out.as_slice() {
+            [] => "<mn>0</mn>".into(),
+            // one term: its coefficient and factor as one element
+            [term] => one(term.clone()),
+            _ => mrow(&out),
         }
-        mrow(&out)
     }
 
     /// The signed terms of a combination, zeros left out.
