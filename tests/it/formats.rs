@@ -289,7 +289,10 @@ fn numeric_modes_carry_the_modal_forces() {
         assert!(rhs.ends_with("*F") || rhs == "F", "{e}");
     }
     // a component of 1 is no coefficient: `= F`, not `= 1*F`
-    assert!(equations.iter().any(|e| e.ends_with(" = F")), "{equations:?}");
+    assert!(
+        equations.iter().any(|e| e.ends_with(" = F")),
+        "{equations:?}"
+    );
     assert!(f.markdown.contains(" F"), "{}", f.markdown);
     let values = strings(&f.json["modal_forces"]["values"]);
     assert_eq!(values.len(), 3);

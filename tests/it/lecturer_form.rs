@@ -34,7 +34,10 @@ fn expected(a: &Analysis, answers: &str, name: &str, entry: usize) -> String {
         .iter()
         .find(|p| p.key.name() == name && p.verdict != mdof_check::Verdict::Missing)
         .unwrap_or_else(|| panic!("no part {name}: {}", mdof_check::render::text(&r)));
-    p.entries[entry].expected.clone().expect("an expected value")
+    p.entries[entry]
+        .expected
+        .clone()
+        .expect("an expected value")
 }
 
 const Y: &str = "m*y'' + c*y' + b*c*theta' + (k1 + k2)*y + (b*k2 - a*k1)*theta = F";
@@ -99,10 +102,7 @@ fn the_checker_expects_the_form_the_key_prints() {
 #[test]
 fn a_non_linear_derivation_keeps_its_order() {
     let j = json(&load("problems/elastic-pendulum.toml"));
-    assert_eq!(
-        j["lagrange"][0]["dU_dq"],
-        "k*r - L0*k - g*m*cos(theta)"
-    );
+    assert_eq!(j["lagrange"][0]["dU_dq"], "k*r - L0*k - g*m*cos(theta)");
     assert_eq!(
         j["lagrange"][0]["equation"],
         "m*r'' - m*r*theta'^2 + k*r - g*m*cos(theta) = L0*k"
@@ -124,7 +124,9 @@ fn a_non_linear_derivation_keeps_its_order() {
 fn proportional_damping_is_diagonal_to_the_digit() {
     let a = load("problems/rayleigh-damped-chain.toml");
     let text = render::text(&a, 6);
-    let at = text.find("[Phi]^T [C] [Phi] =").expect("the modal damping matrix");
+    let at = text
+        .find("[Phi]^T [C] [Phi] =")
+        .expect("the modal damping matrix");
     let grid: String = text[at.saturating_sub(200)..at + 300].to_string();
     assert!(!grid.contains("e-1"), "{grid}");
     let c = &json(&a)["damping"]["modal_damping_matrix"];
@@ -150,5 +152,8 @@ fn a_modal_force_has_no_coefficient_of_one() {
         equations[1],
         "4000*p2'' + 15000*p2' + 150000*p2 = c1*h1' + c2*h2' + h1*k1 + h2*k2"
     );
-    assert!(equations.iter().all(|e| !e.contains("= 1*")), "{equations:?}");
+    assert!(
+        equations.iter().all(|e| !e.contains("= 1*")),
+        "{equations:?}"
+    );
 }

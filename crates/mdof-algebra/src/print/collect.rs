@@ -23,10 +23,7 @@ pub struct Collected {
 /// holds (past the end for none), its degree, then its exponents, higher first.
 fn key(m: &Monomial, vars: &[Var]) -> (usize, u32, Vec<std::cmp::Reverse<u32>>) {
     let exponents: Vec<u32> = vars.iter().map(|v| m.degree(*v)).collect();
-    let first = exponents
-        .iter()
-        .position(|e| *e > 0)
-        .unwrap_or(vars.len());
+    let first = exponents.iter().position(|e| *e > 0).unwrap_or(vars.len());
     let degree = exponents.iter().sum();
     (
         first,
@@ -51,7 +48,9 @@ pub fn collect(f: &RatFunc, vars: &[Var]) -> Option<Vec<Collected>> {
             groups.push((power, Vec::new()));
             groups.len() - 1
         });
-        groups[at].1.push((Monomial::from_pairs(outside), c.clone()));
+        groups[at]
+            .1
+            .push((Monomial::from_pairs(outside), c.clone()));
     }
     let mut out: Vec<Collected> = groups
         .into_iter()

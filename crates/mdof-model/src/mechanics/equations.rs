@@ -109,7 +109,8 @@ pub fn written(f: &RatFunc, coordinates: &[String]) -> Vec<WrittenTerm> {
             .partition(|(v, _)| displacements.contains(v));
         let product = |pairs: Vec<(Var, u32)>| {
             let m = Monomial::from_pairs(pairs);
-            (!m.is_one()).then(|| RatFunc::new(Poly::term(m, mdof_algebra::poly::q_int(1)), Poly::one()))
+            (!m.is_one())
+                .then(|| RatFunc::new(Poly::term(m, mdof_algebra::poly::q_int(1)), Poly::one()))
         };
         let (at, rates) = (product(at), product(rates));
         let parts: Vec<RatFunc> = if t.power.is_one() && c.den().is_one() {
@@ -152,7 +153,10 @@ fn kernels_apart(c: &RatFunc) -> (RatFunc, Option<RatFunc>) {
     }
     let one = mdof_algebra::poly::q_int(1);
     (
-        RatFunc::new(Poly::term(Monomial::from_pairs(rest), q.clone()), c.den().clone()),
+        RatFunc::new(
+            Poly::term(Monomial::from_pairs(rest), q.clone()),
+            c.den().clone(),
+        ),
         Some(RatFunc::new(
             Poly::term(Monomial::from_pairs(kernels), one),
             Poly::one(),
@@ -260,11 +264,17 @@ mod tests {
     fn a_non_linear_equation_keeps_its_functions_beside_their_terms() {
         let q = names(&["r", "theta"]);
         assert_eq!(
-            written_text(&ex("-L0*k - g*m*cos(theta) + k*r - m*r*theta'^2 + m*r''"), &q),
+            written_text(
+                &ex("-L0*k - g*m*cos(theta) + k*r - m*r*theta'^2 + m*r''"),
+                &q
+            ),
             "m*r'' - m*r*theta'^2 + k*r - L0*k - g*m*cos(theta)"
         );
         assert_eq!(
-            written_text(&ex("g*m*r*sin(theta) + m*r^2*theta'' + 2*m*r*r'*theta'"), &q),
+            written_text(
+                &ex("g*m*r*sin(theta) + m*r^2*theta'' + 2*m*r*r'*theta'"),
+                &q
+            ),
             "m*r^2*theta'' + 2*m*r*r'*theta' + g*m*r*sin(theta)"
         );
         let q = names(&["theta1", "theta2"]);

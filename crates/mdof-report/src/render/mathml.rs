@@ -9,8 +9,7 @@ use crate::block::Line;
 use crate::math::{Fence, Math, Notation, NumberStyle, Op};
 use crate::number;
 use mdof_algebra::print::{
-    mathml_index, mathml_symbol, mathml_tall, tree_mathml,
-    xml_escape as escape, Printer, Style,
+    mathml_index, mathml_symbol, mathml_tall, tree_mathml, xml_escape as escape, Printer, Style,
 };
 use mdof_algebra::RatFunc;
 

@@ -149,7 +149,12 @@ fn combination(terms: Vec<WrittenTerm>) -> Math {
     Math::Combination(
         terms
             .into_iter()
-            .map(|t| (t.coefficient, Math::product(t.factors.iter().map(exact).collect())))
+            .map(|t| {
+                (
+                    t.coefficient,
+                    Math::product(t.factors.iter().map(exact).collect()),
+                )
+            })
             .collect(),
     )
 }
