@@ -75,8 +75,10 @@ fn a_bounce_pitch_equation_is_in_the_lecturers_order_in_every_format() {
     );
     let html = render::html(&a, 4);
     assert!(
-        !html.contains("<mo>&#x2212;</mo><mi>a</mi><msub><mi>k</mi><mn>1</mn></msub><mi>θ</mi>"),
-        "the HTML keeps the old order"
+        html.contains(
+            r#"alttext="m y double dot plus c y dot plus b c theta dot plus (k 1 plus k 2) times y plus (b k 2 minus a k 1) times theta equals F""#
+        ),
+        "the HTML's equation of motion"
     );
 }
 
@@ -156,4 +158,51 @@ fn a_modal_force_has_no_coefficient_of_one() {
         equations.iter().all(|e| !e.contains("= 1*")),
         "{equations:?}"
     );
+}
+
+/// Every number below 1e-13 a text holds that is not written as a bound (`< 1e-15`),
+/// with its line.
+fn noise(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let part = |c: char| c.is_ascii_digit() || c == '.' || c == '-' || c == '+';
+    for (at, _) in text.match_indices("e-") {
+        let start = text[..at].rfind(|c: char| !part(c)).map_or(0, |s| s + 1);
+        let exponent = text[at + 2..]
+            .find(|c: char| !c.is_ascii_digit())
+            .unwrap_or(text.len() - at - 2);
+        let end = at + 2 + exponent;
+        let Ok(x) = text[start..end].parse::<f64>() else {
+            continue;
+        };
+        if x != 0.0 && x.abs() < 1e-13 && !text[..start].trim_end().ends_with('<') {
+            let from = text[..start].rfind('\n').map_or(0, |s| s + 1);
+            let to = text[end..].find('\n').map_or(text.len(), |e| end + e);
+            out.push(text[from..to].to_string());
+        }
+    }
+    out
+}
+
+#[test]
+fn no_number_below_rounding_stands_in_a_key_but_as_a_bound() {
+    assert_eq!(
+        noise("a\nx = 3.5e-15, y = 2e-3\nr < 1e-15"),
+        vec!["x = 3.5e-15, y = 2e-3".to_string()]
+    );
+    let mut found = Vec::new();
+    for dir in ["problems", "tests/problems"] {
+        let mut paths: Vec<PathBuf> = std::fs::read_dir(root().join(dir))
+            .unwrap()
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .collect();
+        paths.sort();
+        for path in paths {
+            let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
+            for n in noise(&render::text(&a, 6)) {
+                found.push(format!("{}: {n}", path.display()));
+            }
+        }
+    }
+    assert!(found.is_empty(), "{found:#?}");
 }

@@ -453,7 +453,14 @@ fn converged(
     if let (Some(r), Some(e)) = (run.reference, signed_error(run)) {
         items.push(t("; the determinant method gives "));
         items.push(m(quantity(number(r.sqrt()), "rad/s")));
-        items.push(t(format!(" (relative error {e:+.1e})")));
+        if e.abs() < 1e-13 {
+            // rounding: a bound, not a number
+            items.push(t(" (relative error "));
+            items.push(m(crate::math::bound(e.abs())));
+            items.push(t(")"));
+        } else {
+            items.push(t(format!(" (relative error {e:+.1e})")));
+        }
     }
     if let Some(c) = run.cosine {
         items.push(t(format!("; the iterate's M-cosine to the mode is {c:.8}")));
