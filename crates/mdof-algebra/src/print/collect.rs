@@ -4,11 +4,14 @@
 //! and which order they go in, is the caller's choice: the algebra only collects.
 
 use super::{signed_coefficient, Printer};
-use crate::poly::{Monomial, Poly};
+use crate::poly::{Monomial, Poly, Q};
 use crate::ratfunc::RatFunc;
 use crate::var::Var;
 use std::cmp::Ordering;
 use std::collections::HashMap;
+
+/// Variables with their exponents.
+type Powers = Vec<(Var, u32)>;
 
 /// One collected term: `coefficient * power`, the coefficient free of the variables.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,10 +41,10 @@ pub fn collect(f: &RatFunc, vars: &[Var]) -> Option<Vec<Collected>> {
     if vars.iter().any(|v| f.den().contains_var(*v)) {
         return None;
     }
-    let mut groups: Vec<(Monomial, Vec<(Monomial, crate::poly::Q)>)> = Vec::new();
+    let mut groups: Vec<(Monomial, Vec<(Monomial, Q)>)> = Vec::new();
     let mut index: HashMap<Monomial, usize> = HashMap::new();
     for (m, c) in f.num().terms() {
-        let (inside, outside): (Vec<(Var, u32)>, Vec<(Var, u32)>) =
+        let (inside, outside): (Powers, Powers) =
             m.pairs().iter().partition(|(v, _)| vars.contains(v));
         let power = Monomial::from_pairs(inside);
         let at = *index.entry(power.clone()).or_insert_with(|| {

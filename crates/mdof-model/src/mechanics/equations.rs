@@ -12,6 +12,9 @@ use mdof_algebra::print::{collect, combination, Printer, Style};
 use mdof_algebra::trig::contract;
 use mdof_algebra::{Monomial, Poly, RatFunc, Var};
 
+/// Variables with their exponents.
+type Powers = Vec<(Var, u32)>;
+
 /// One equation: coefficients of named symbols (`x1''`, `x1'`, `x1`) and the right-hand side.
 #[derive(Clone, Debug)]
 pub struct LinearEquation {
@@ -102,7 +105,7 @@ pub fn written(f: &RatFunc, coordinates: &[String]) -> Vec<WrittenTerm> {
     let mut out = Vec::new();
     for t in collected {
         let c = contract(&t.coefficient);
-        let (at, rates): (Vec<(Var, u32)>, Vec<(Var, u32)>) = t
+        let (at, rates): (Powers, Powers) = t
             .power
             .pairs()
             .iter()
@@ -144,7 +147,7 @@ fn kernels_apart(c: &RatFunc) -> (RatFunc, Option<RatFunc>) {
         return (c.clone(), None);
     }
     let (m, q) = &c.num().terms()[0];
-    let (kernels, rest): (Vec<(Var, u32)>, Vec<(Var, u32)>) = m
+    let (kernels, rest): (Powers, Powers) = m
         .pairs()
         .iter()
         .partition(|(v, _)| v.is_kernel() && !v.is_numeric());
@@ -176,7 +179,7 @@ pub fn written_equation(
     let moves = |f: &RatFunc| order.iter().any(|v| f.depends_on(*v));
     let (left, across): (Vec<WrittenTerm>, Vec<WrittenTerm>) = written(lhs, coordinates)
         .into_iter()
-        .partition(|t| moves(&t.coefficient) || t.factors.iter().any(|x| moves(x)));
+        .partition(|t| moves(&t.coefficient) || t.factors.iter().any(&moves));
     let right = across.iter().fold(rhs.clone(), |r, t| r.sub(&t.value()));
     (left, written(&right, coordinates))
 }

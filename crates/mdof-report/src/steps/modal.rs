@@ -160,7 +160,7 @@ fn numeric_force(shape: &[f64], forces: &[RatFunc]) -> Math {
         }
         // a component of 1 is no coefficient: `F`, not `1F`
         let unit = (phi.abs() - 1.0).abs() <= 1e-12;
-        let body = if f.num().len() > 1 && !(unit && !negative) {
+        let body = if f.num().len() > 1 && (negative || !unit) {
             crate::math::paren(exact(f))
         } else {
             exact(f)
