@@ -75,25 +75,22 @@ fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson
             }
         }
     }
-    let mut out = String::new();
-    for (name, c) in terms.iter().filter(|(_, c)| *c != 0.0) {
-        let body = match (name.as_str(), c.abs()) {
-            ("1", m) => m.to_string(),
-            (n, 1.0) => n.to_string(),
-            (n, m) => format!("{m}*{n}"),
-        };
-        match (out.is_empty(), *c < 0.0) {
-            (true, true) => out.push('-'),
-            (true, false) => {}
-            (false, true) => out.push_str(" - "),
-            (false, false) => out.push_str(" + "),
-        }
-        out.push_str(&body);
-    }
-    if out.is_empty() {
+    let pieces: Vec<(bool, String)> = terms
+        .iter()
+        .filter(|(_, c)| *c != 0.0)
+        .map(|(name, c)| {
+            let body = match (name.as_str(), c.abs()) {
+                ("1", m) => m.to_string(),
+                (n, 1.0) => n.to_string(),
+                (n, m) => format!("{m}*{n}"),
+            };
+            (*c < 0.0, body)
+        })
+        .collect();
+    if pieces.is_empty() {
         return ValueJson::Number(0.0);
     }
-    ValueJson::Expression(out)
+    ValueJson::Expression(crate::render::joined(pieces))
 }
 
 /// `orthogonality_residual`: the largest off-diagonals of Phi^T M Phi and Phi^T K Phi.
