@@ -9,8 +9,7 @@ use crate::block::Line;
 use crate::math::{Fence, Math, Notation, NumberStyle, Op};
 use crate::number;
 use mdof_algebra::print::{
-    mathml_index, mathml_symbol, mathml_tall, signed_coefficient, tree_mathml,
-    xml_escape as escape, Printer, Style,
+    mathml_index, mathml_symbol, mathml_tall, tree_mathml, xml_escape as escape, Printer, Style,
 };
 use mdof_algebra::RatFunc;
 
@@ -21,10 +20,7 @@ pub struct MathMl {
 }
 
 fn printer(main: Option<mdof_algebra::Var>) -> Printer {
-    Printer {
-        style: Style::MathMl,
-        main,
-    }
+    Printer::with_main_opt(Style::MathMl, main)
 }
 
 fn mrow(items: &[String]) -> String {
@@ -292,27 +288,26 @@ impl MathMl {
     }
 
     fn combination(&self, terms: &[(RatFunc, Math)]) -> String {
-        let p = printer(None);
         let mut out = Vec::new();
-        for (c, name) in terms {
-            if c.is_zero() {
-                continue;
-            }
-            let (negative, coeff) = signed_coefficient(&p, c);
+        for (negative, body) in self.pieces(terms) {
             if negative {
                 out.push(mo(MINUS));
             } else if !out.is_empty() {
                 out.push(mo("+"));
             }
-            if let Some(k) = coeff {
-                out.push(k);
-            }
-            out.push(self.math(name));
+            out.push(body);
         }
-        if out.is_empty() {
-            return "<mn>0</mn>".into();
+        match out.as_slice() {
+            [] => "<mn>0</mn>".into(),
+            // one term: its coefficient and factor as one element
+            [term] => one(term.clone()),
+            _ => mrow(&out),
         }
-        mrow(&out)
+    }
+
+    /// The signed terms of a combination, zeros left out.
+    fn pieces(&self, terms: &[(RatFunc, Math)]) -> Vec<(bool, String)> {
+        super::combination_pieces(&printer(None), terms, |x| self.math(x))
     }
 
     /// The terms of a sum as [`Tex::terms`] orders them, in MathML.
@@ -320,6 +315,9 @@ impl MathMl {
         match m {
             Math::Exact { value, main } if value.den().is_one() && value.num().len() > 1 => {
                 printer(*main).signed_terms(value.num())
+            }
+            Math::Combination(terms) if terms.iter().filter(|t| !t.0.is_zero()).count() > 1 => {
+                self.pieces(terms)
             }
             _ => Vec::new(),
         }
@@ -371,7 +369,7 @@ impl MathMl {
     /// table of right- and left-aligned cells.
     pub fn display(&self, lines: &[Line]) -> String {
         let tex = self.tex();
-        let rows: Vec<Row> = lines.iter().flat_map(|l| tex.layout(l)).collect();
+        let rows: Vec<Row> = tex.layout_all(lines);
         let cells: Vec<(String, String)> = rows.iter().map(|r| self.row_cells(r)).collect();
         let body = match cells.as_slice() {
             [(lhs, right)] => {

@@ -1,12 +1,14 @@
 //! Lagrange's equation worked term by term for each coordinate.
 
-use super::{s, Context};
+use super::{coordinates, Context};
 use crate::block::{m, para, t, Block, Line};
 use crate::math::{exact, op, partial, row, sub, sym, time_derivative, Math, Op};
 use crate::note::{Note, NoteCode};
-use mdof_algebra::trig::contract;
 use mdof_analysis::Lumped;
 use mdof_input::schema::System;
+use mdof_model::mechanics::equations::{
+    written, written_equation, written_equation_text, written_text, WrittenTerm,
+};
 use mdof_model::mechanics::lagrange::LagrangeTerms;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -34,7 +36,8 @@ pub struct LagrangeJson {
     /// The generalised force Q_i, exactly.
     #[serde(rename = "Q")]
     pub force: String,
-    /// `lhs = Q`.
+    /// `lhs = Q` as a lecturer writes it: the terms in the coordinates on the left, the
+    /// forces (with the terms of a moving ground or a constant taken across) on the right.
     pub equation: String,
 }
 
@@ -102,6 +105,8 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             t(":"),
         ]),
     ];
+    let names = coordinates(&a.problem);
+    let shown = |f: &mdof_algebra::RatFunc| shown(f, &names);
     for (q, x) in terms {
         let qd = format!("{q}'");
         out.push(para(vec![t("Coordinate "), m(sym(q)), t(":")]));
@@ -123,18 +128,35 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         lines.push(Line::eq(sub(sym("Q"), sym(q)), shown(&x.force)));
         out.push(Block::Display(lines));
         out.push(para(vec![t("so the equation of motion is")]));
+        let (left, right) = written_equation(&x.lhs, &x.force, &names);
         out.push(Block::Display(vec![Line::eq(
-            shown(&x.lhs),
-            shown(&x.force),
+            combination(left),
+            combination(right),
         )]));
     }
     out
 }
 
-/// A derivation term as shown: products of sines and cosines of two angles contracted
-/// (`cos(theta1 - theta2)`).
-fn shown(f: &mdof_algebra::RatFunc) -> Math {
-    exact(&contract(f))
+/// A derivation term as shown: in the lecturer's order, each coordinate's terms
+/// collected, products of sines and cosines of two angles contracted
+/// (`cos(theta1 - theta2)`); the same form as the JSON's strings.
+fn shown(f: &mdof_algebra::RatFunc, coordinates: &[String]) -> Math {
+    combination(written(f, coordinates))
+}
+
+/// Written terms as a formula: each coefficient, then its factors side by side.
+fn combination(terms: Vec<WrittenTerm>) -> Math {
+    Math::Combination(
+        terms
+            .into_iter()
+            .map(|t| {
+                (
+                    t.coefficient,
+                    Math::product(t.factors.iter().map(exact).collect()),
+                )
+            })
+            .collect(),
+    )
 }
 
 /// Lagrange's equation in the JSON.
@@ -145,18 +167,20 @@ pub struct Fragment {
 }
 
 pub(crate) fn json(a: &Lumped) -> Fragment {
+    let names = coordinates(&a.problem);
+    let s = |f: &mdof_algebra::RatFunc| written_text(f, &names);
     let lagrange = terms(a).map(|terms| {
         terms
             .into_iter()
             .map(|(q, x)| LagrangeJson {
                 coordinate: q.to_string(),
-                momentum: s(&contract(&x.momentum)),
-                momentum_rate: s(&contract(&x.momentum_rate)),
-                kinetic_gradient: s(&contract(&x.kinetic_gradient)),
-                potential_gradient: s(&contract(&x.potential_gradient)),
-                dissipation_gradient: s(&contract(&x.dissipation_gradient)),
-                force: s(&contract(&x.force)),
-                equation: format!("{} = {}", s(&contract(&x.lhs)), s(&contract(&x.force))),
+                momentum: s(&x.momentum),
+                momentum_rate: s(&x.momentum_rate),
+                kinetic_gradient: s(&x.kinetic_gradient),
+                potential_gradient: s(&x.potential_gradient),
+                dissipation_gradient: s(&x.dissipation_gradient),
+                force: s(&x.force),
+                equation: written_equation_text(&x.lhs, &x.force, &names),
             })
             .collect()
     });

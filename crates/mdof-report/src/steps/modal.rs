@@ -75,25 +75,22 @@ fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson
             }
         }
     }
-    let mut out = String::new();
-    for (name, c) in terms.iter().filter(|(_, c)| *c != 0.0) {
-        let body = match (name.as_str(), c.abs()) {
-            ("1", m) => m.to_string(),
-            (n, 1.0) => n.to_string(),
-            (n, m) => format!("{m}*{n}"),
-        };
-        match (out.is_empty(), *c < 0.0) {
-            (true, true) => out.push('-'),
-            (true, false) => {}
-            (false, true) => out.push_str(" - "),
-            (false, false) => out.push_str(" + "),
-        }
-        out.push_str(&body);
-    }
-    if out.is_empty() {
+    let pieces: Vec<(bool, String)> = terms
+        .iter()
+        .filter(|(_, c)| *c != 0.0)
+        .map(|(name, c)| {
+            let body = match (name.as_str(), c.abs()) {
+                ("1", m) => m.to_string(),
+                (n, 1.0) => n.to_string(),
+                (n, m) => format!("{m}*{n}"),
+            };
+            (*c < 0.0, body)
+        })
+        .collect();
+    if pieces.is_empty() {
         return ValueJson::Number(0.0);
     }
-    ValueJson::Expression(out)
+    ValueJson::Expression(crate::render::joined(pieces))
 }
 
 /// `orthogonality_residual`: the largest off-diagonals of Phi^T M Phi and Phi^T K Phi.
@@ -144,7 +141,8 @@ impl Coefficient {
     }
 }
 
-/// Phi^T f with numeric modes: `0.7071 f1 + 0.5 f2` (exactly 0 where f is).
+/// Phi^T f with numeric modes: `0.7071 f1 + 0.5 f2` (exactly 0 where f is; `f1`, not
+/// `1 f1`, for a component of 1).
 fn numeric_force(shape: &[f64], forces: &[RatFunc]) -> Math {
     let mut items = Vec::new();
     for (phi, f) in shape.iter().zip(forces) {
@@ -157,12 +155,18 @@ fn numeric_force(shape: &[f64], forces: &[RatFunc]) -> Math {
         } else if negative {
             items.push(op(Op::Minus));
         }
-        let body = if f.num().len() > 1 {
+        // a component of 1 is no coefficient: `F`, not `1F`
+        let unit = (phi.abs() - 1.0).abs() <= 1e-12;
+        let body = if f.num().len() > 1 && (negative || !unit) {
             crate::math::paren(exact(f))
         } else {
             exact(f)
         };
-        items.push(Math::product(vec![short(phi.abs()), body]));
+        if unit {
+            items.push(body);
+        } else {
+            items.push(Math::product(vec![short(phi.abs()), body]));
+        }
     }
     if items.is_empty() {
         Math::Int(0)
