@@ -322,7 +322,7 @@ fn names_in_svg_are_typeset_like_the_latex() {
         "$x_{2}$",
         "$\\omega_{12}$",
         "$\\phi_{a}$",
-        "$\\mathrm{EI}$",
+        "$\\mathit{EI}$",
     ] {
         assert!(tikz.contains(want), "{want} not in {tikz}");
     }

@@ -31,6 +31,7 @@ mod golden;
 mod html;
 mod large;
 mod library;
+mod names;
 mod math_clients;
 mod methods;
 mod never_panic;

@@ -318,8 +318,13 @@ pub const NOT_A_GAP: &[(&str, &str)] = &[
     ),
     (
         "mode_shapes.nodes.position",
-        "a node of a chain is placed by `after` and `fraction`",
+        "a node of a chain of masses (or without values) is placed by `after` and `fraction`",
     ),
+    (
+        "mode_shapes.nodes.unit",
+        "only with a position in a problem with units",
+    ),
+    ("mode_shapes.nodes.from", "only with a position"),
     (
         "mode_shapes.nodes.after",
         "a node on a rigid body's line is placed by `position`",

@@ -299,6 +299,14 @@ pub(crate) fn du_dq() -> Math {
     partial("U", sym("q"))
 }
 
+/// An angle in degrees, the number with its degree sign (`180°`).
+pub(crate) fn degrees(value: f64) -> Math {
+    row(vec![number(value), Math::Unit(DEGREE.into())])
+}
+
+/// The degree sign as a unit: set close to its number in every format.
+pub(crate) const DEGREE: &str = "°";
+
 /// A value with its unit: `18.70 Hz`.
 pub fn quantity(value: Math, unit: &str) -> Math {
     row(vec![value, Math::Unit(unit.into())])

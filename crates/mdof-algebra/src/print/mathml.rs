@@ -66,11 +66,15 @@ pub fn greek_letter(name: &str) -> Option<char> {
 }
 
 /// The stem of a symbol: a Greek letter (capitals upright, as in LaTeX), one italic
-/// letter, or an upright name.
+/// letter, or a name of several letters set as one italic name (`mB`, as `\mathit` in
+/// LaTeX).
 fn stem(stem: &str) -> String {
     match greek_letter(stem) {
         Some(c) if c.is_uppercase() => format!(r#"<mi mathvariant="normal">{c}</mi>"#),
         Some(c) => format!("<mi>{c}</mi>"),
+        None if stem.chars().count() > 1 => {
+            format!(r#"<mi mathvariant="italic">{}</mi>"#, escape(stem))
+        }
         None => format!("<mi>{}</mi>", escape(stem)),
     }
 }

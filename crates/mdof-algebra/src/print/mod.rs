@@ -438,12 +438,19 @@ impl Printer {
         }
         let negative = g.is_negative();
         let g = g.abs();
+        let head = self.unsigned_term(&mono, &Q::from_integer(g.numer()));
+        // a fraction bar groups its numerator: `\frac{\sqrt{17} - 3}{4}`, not
+        // `\frac{\left(\sqrt{17} - 3\right)}{4}` (text keeps the brackets `/` needs)
+        let bottom = den.scale(&Q::from_integer(g.denom()));
+        let alone_over_bar =
+            self.style != Style::Text && head == self.number(1) && !bottom.is_one();
         let inner = if pp.is_one() {
             String::new()
+        } else if alone_over_bar {
+            self.poly(&pp)
         } else {
             self.poly_factor(&pp)
         };
-        let head = self.unsigned_term(&mono, &Q::from_integer(g.numer()));
         let top = if inner.is_empty() {
             head
         } else if head == self.number(1) {
@@ -451,7 +458,7 @@ impl Printer {
         } else {
             format!("{head}{}{inner}", self.times())
         };
-        let s = self.quotient(top, &den.scale(&Q::from_integer(g.denom())));
+        let s = self.quotient(top, &bottom);
         if negative {
             self.negated(&s)
         } else {
@@ -607,7 +614,9 @@ pub fn latex_symbol(name: &str) -> String {
     let stem_tex = if GREEK.contains(&stem) {
         format!("\\{stem}")
     } else if stem.chars().count() > 1 {
-        format!("\\mathrm{{{stem}}}")
+        // one name of several letters, italic like a one-letter name (`64 \mathit{ma}`
+        // reads as the parameter ma, not m times a, and not as an upright word)
+        format!("\\mathit{{{stem}}}")
     } else {
         stem.to_string()
     };

@@ -56,7 +56,7 @@ fn latex_uses_dots_subscripts_and_greek() {
         print::latex(&ex("g*(2 - sqrt(2))/L")),
         "\\frac{g \\left(2 - \\sqrt{2}\\right)}{L}"
     );
-    assert_eq!(print::latex(&ex("EI*k_2")), "\\mathrm{EI} k_{2}");
+    assert_eq!(print::latex(&ex("EI*k_2")), "\\mathit{EI} k_{2}");
 }
 
 #[test]
@@ -263,7 +263,7 @@ fn mathml_has_the_structure_of_the_latex() {
     // a time derivative as a dot, a name of several letters spaced
     assert_eq!(
         p.ratfunc(&ex("EI*theta1'")),
-        "<mrow><mspace width=\"0.1667em\"/><mi>EI</mi><mspace width=\"0.1667em\"/></mrow><msub><mover accent=\"true\"><mi>θ</mi><mo>&#x2D9;</mo></mover><mn>1</mn></msub>"
+        "<mrow><mspace width=\"0.1667em\"/><mi mathvariant=\"italic\">EI</mi><mspace width=\"0.1667em\"/></mrow><msub><mover accent=\"true\"><mi>θ</mi><mo>&#x2D9;</mo></mover><mn>1</mn></msub>"
     );
     assert_eq!(p.ratfunc(&ex("0")), "<mn>0</mn>");
     assert_eq!(

@@ -231,8 +231,9 @@ pub fn complex_text(c: &Complex) -> String {
     if c.im.is_zero() {
         return re;
     }
-    let single = c.im.num().len() == 1;
     let im = text(&c.im);
+    // one term, or one product such as `(c1 + c2)*omega`: no brackets round it after j
+    let single = c.im.num().len() == 1 || !top_level_sum(&im);
     let (negative, body) = match im.strip_prefix('-') {
         Some(rest) if single => (true, rest.to_string()),
         _ => (false, im),
@@ -254,6 +255,28 @@ pub fn complex_text(c: &Complex) -> String {
         (false, false) => format!("{re} + {body}"),
         (false, true) => format!("{re} - {body}"),
     }
+}
+
+/// Whether printed text is a sum or difference at its top level (a leading sign aside):
+/// `a + b` and `(a + b)/c - d` are, `(c1 + c2)*omega` and `-k*(a - b)` are not.
+fn top_level_sum(s: &str) -> bool {
+    let mut depth = 0i32;
+    let mut previous = None;
+    for (i, c) in s.char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            // a sign after an operator belongs to its operand (`x^-1`, `a*-b`)
+            '+' | '-' if depth == 0 && i > 0 && !matches!(previous, Some('*' | '/' | '^')) => {
+                return true
+            }
+            _ => {}
+        }
+        if c != ' ' {
+            previous = Some(c);
+        }
+    }
+    false
 }
 
 /// A sum of ratios: one for the direct route, one per mode for the modal route.
@@ -571,6 +594,17 @@ mod tests {
                 .map(|r| r.iter().map(|s| rf(s)).collect())
                 .collect(),
         )
+    }
+
+    #[test]
+    fn an_imaginary_product_has_one_pair_of_brackets() {
+        // issue 26: `j*((c1 + c2)*omega)` read as doubled brackets
+        let z = Complex::new(rf("k1 + k2 - m*omega^2"), rf("c1*omega + c2*omega"));
+        assert_eq!(complex_text(&z), "k1 + k2 - m*omega^2 + j*(c1 + c2)*omega");
+        let z = Complex::new(rf("k"), rf("-a*c1*omega - b*c1*omega"));
+        assert_eq!(complex_text(&z), "k + j*(-a*c1 - b*c1)*omega");
+        let z = Complex::new(rf("k"), rf("6*c*k*omega - 4*c*m*omega^3"));
+        assert_eq!(complex_text(&z), "k + j*(6*c*k*omega - 4*c*m*omega^3)");
     }
 
     #[test]

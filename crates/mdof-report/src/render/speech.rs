@@ -494,6 +494,7 @@ fn power(p: &str) -> String {
         "2" => "squared".into(),
         "3" => "cubed".into(),
         "T" => "transpose".into(),
+        "circ" => "degrees".into(),
         "minus 1" => "inverse".into(),
         "prime" => "prime".into(),
         "" => String::new(),

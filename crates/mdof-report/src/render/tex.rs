@@ -132,6 +132,7 @@ impl Tex {
             Math::Literal(s) => scientific(&s.replace('E', "e").replace("e+", "e")),
             Math::Symbol(s) => latex_symbol(s),
             Math::Text(s) => words(s),
+            Math::Unit(u) if u == crate::math::DEGREE => "^{\\circ}".to_string(),
             Math::Unit(u) => format!("\\ {}", unit(u)),
             Math::Op(o) => op(*o).to_string(),
             Math::Row(items) => self.row(items),
@@ -479,6 +480,7 @@ pub fn visible_width(latex: &str) -> usize {
                         | "dfrac"
                         | "tfrac"
                         | "mathrm"
+                        | "mathit"
                         | "text"
                         | "begin"
                         | "end"

@@ -130,6 +130,7 @@ impl Text {
             },
             Math::Int(n) => n.to_string(),
             Math::Symbol(s) | Math::Text(s) | Math::Literal(s) | Math::Index(s) => s.clone(),
+            Math::Unit(u) if u == crate::math::DEGREE => u.clone(),
             Math::Unit(u) => format!(" {u}"),
             Math::Op(o) => op(*o).to_string(),
             Math::Row(items) => self.row(items),

@@ -210,7 +210,7 @@ fn run_blocks(
         out.push(note(
             NoteCode::LongForm,
             "matrix_iteration.runs.iterations",
-            "An exact iterate longer than 240 characters is given in numbers here (or by its estimate alone without values); the JSON output has every iterate exactly.",
+            format!("An exact iterate longer than 240 characters is given in numbers here (or by its estimate alone without values); every iterate is given exactly in {}.", super::IN_FULL),
         ));
     }
     if count > SHOWN {
@@ -218,8 +218,9 @@ fn run_blocks(
             NoteCode::Abridged,
             "matrix_iteration.runs.iterations",
             format!(
-                "Iterations 6 to {} are left out here; the JSON output has every iterate.",
-                count - 5
+                "Iterations 6 to {} are left out here; every iterate is in {}.",
+                count - 5,
+                super::IN_FULL
             ),
         ));
     }
@@ -275,7 +276,7 @@ fn sweeping(a: &Lumped, it: &IterationResult, run: &IterationRun) -> Vec<Block> 
             out.push(note(
                 NoteCode::LongForm,
                 "matrix_iteration.runs.sweeping_matrix",
-                "The exact sweeping matrix has rows longer than 240 characters, so it is given in numbers at the parameter values here; the JSON output has it exactly.",
+                format!("The exact sweeping matrix has rows longer than 240 characters, so it is given in numbers at the parameter values here, and exactly in {}.", super::IN_FULL),
             ));
         }
         if run.start != it.start
@@ -341,7 +342,7 @@ fn exact_iterate(
                     number(n.estimate),
                 ]),
             ),
-            None => Line::eq(lhs, text("(in the JSON output)")).then(
+            None => Line::eq(lhs, text(super::TOO_LONG)).then(
                 Op::Sep,
                 row(vec![
                     sup(sym("omega"), Math::Int(2)),
@@ -349,7 +350,7 @@ fn exact_iterate(
                     if presentable(&e.estimate) {
                         exact(&e.estimate)
                     } else {
-                        text("(in the JSON output)")
+                        text(super::TOO_LONG)
                     },
                 ]),
             ),
@@ -603,7 +604,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         out.push(note(
             NoteCode::LongForm,
             "matrix_iteration.dynamic_matrix",
-            "The exact matrix has rows longer than 240 characters, so it is given in numbers at the parameter values here; the JSON output has it exactly.",
+            format!("The exact matrix has rows longer than 240 characters, so it is given in numbers at the parameter values here, and exactly in {}.", super::IN_FULL),
         ));
     }
     if it.at_values {

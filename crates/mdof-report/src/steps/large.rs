@@ -324,8 +324,9 @@ fn mode_shapes(l: &Sparse, cx: &Context) -> Vec<Block> {
     out.extend(table(header, abridged_rows(rows)));
     if count > shown.len() {
         out.push(prose(format!(
-            "The first {} of the {count} modes are shown; the JSON has every one.",
-            shown.len()
+            "The first {} of the {count} modes are shown; every one is in {}.",
+            shown.len(),
+            super::IN_FULL
         )));
     }
     out

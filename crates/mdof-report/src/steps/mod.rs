@@ -203,6 +203,14 @@ pub(crate) fn json(a: &Analysis) -> (Fragments, Option<large::SparseJson>) {
 /// numbers) with a `long_form` note, and in full in the JSON.
 pub(crate) const PRESENTABLE_CHARS: usize = 240;
 
+/// Where a form too long for the key is given in full, in words a student follows: the
+/// file the command line writes with `--format json` (every key has one).
+pub(crate) const IN_FULL: &str =
+    "the JSON file of this solution (what mdof solve writes in its json format)";
+
+/// In place of a form too long to print inside a formula.
+pub(crate) const TOO_LONG: &str = "(too long to print here)";
+
 /// Whether an exact expression is short enough to print in the keys.
 pub(crate) fn presentable(f: &RatFunc) -> bool {
     s(f).len() <= PRESENTABLE_CHARS
@@ -219,7 +227,7 @@ pub(crate) fn long_form(paths: &[&str], what: &str) -> Block {
     crate::block::remark(
         crate::note::NoteCode::LongForm,
         paths,
-        format!("The closed form of {what} in the parameters is too long to print here; it is given at the parameter values, and in full in the JSON output."),
+        format!("The closed form of {what} in the parameters is too long to print here; it is given at the parameter values, and in full in {IN_FULL}."),
     )
 }
 
@@ -306,7 +314,7 @@ pub(crate) fn abridged_note(paths: &[&str]) -> Block {
     crate::block::remark(
         crate::note::NoteCode::Abridged,
         paths,
-        format!("With more than {LARGE} coordinates, matrices and lists are shown abridged here (the first six and the last two); the JSON output has them whole."),
+        format!("With more than {LARGE} coordinates, matrices and lists are shown abridged here (the first six and the last two); they are whole in {IN_FULL}."),
     )
 }
 

@@ -330,7 +330,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         out.push(crate::block::remark(
             NoteCode::LongForm,
             &paths,
-            "Some modal masses and stiffnesses are too long to print here and there are no parameter values to give them at: they are written M_r and K_r, and in full in the JSON output.",
+            format!("Some modal masses and stiffnesses are too long to print here and there are no parameter values to give them at: they are written M_r and K_r, and in full in {}.", super::IN_FULL),
         ));
     } else if long {
         out.push(long_form(

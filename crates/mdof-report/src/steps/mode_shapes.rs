@@ -3,7 +3,7 @@
 //! a figure of the modes.
 
 use super::{list, matrix, nodes, Context};
-use crate::block::{b, m, note, para, prose, t, Block, Figure, Line};
+use crate::block::{b, m, note, para, prose, t, Block, Figure, Inline, Line};
 use crate::figures::{ModeShapes, ModeTrace};
 use crate::math::{
     exact, grid, indexed, named_matrix, named_vector, number, number_tuple, op, row, short, sub,
@@ -230,35 +230,16 @@ fn nodes_blocks(a: &Lumped) -> Vec<Block> {
     if layout == nodes::Layout::Other {
         return Vec::new();
     }
-    let names = super::coordinates(&a.problem);
+    let geometry = nodes::geometry(a, layout);
     let mut items = Vec::new();
     for (r, mode) in a.modes.iter().enumerate().take(worked(a)) {
-        let Some(list) = nodes::nodes(layout, mode) else {
+        let Some(list) = nodes::nodes(layout, &geometry, mode) else {
             continue;
         };
         let mut line = vec![b(format!("Mode {}:", r + 1)), t(" ")];
-        let words: Vec<Vec<crate::block::Inline>> = list
+        let words: Vec<Vec<Inline>> = list
             .iter()
-            .map(|n| match (n.after, n.fraction, n.position) {
-                (Some(i), Some(0.0), _) => {
-                    vec![m(sym(&names[i - 1])), t(" does not move")]
-                }
-                (Some(i), Some(f), _) => vec![
-                    t("between "),
-                    m(sym(&names[i - 1])),
-                    t(" and "),
-                    m(sym(&names[i])),
-                    t(", "),
-                    m(short(f)),
-                    t(" of the way"),
-                ],
-                (_, _, Some(x)) => vec![
-                    t("at "),
-                    m(row(vec![sym("x"), op(Op::Eq), frac_node(), op(Op::Eq), quantity_node(x)])),
-                    t(" from the reference point (positive where a positive rotation raises the body)"),
-                ],
-                _ => vec![t("none: the body moves without turning")],
-            })
+            .map(|n| node_words(a, layout, &geometry, n))
             .collect();
         if words.is_empty() {
             line.push(t("no node."));
@@ -276,24 +257,128 @@ fn nodes_blocks(a: &Lumped) -> Vec<Block> {
     if items.is_empty() {
         return Vec::new();
     }
-    vec![
-        para(vec![t(match layout {
-            nodes::Layout::BounceAndPitch { .. } => {
-                "The nodes, the points of the body that do not move (where its displacement, the translation plus x times the rotation, vanishes):"
+    let intro = match layout {
+        nodes::Layout::BounceAndPitch {
+            translation,
+            rotation,
+        } => {
+            let names = super::coordinates(&a.problem);
+            vec![
+                t("The nodes, the points of the body that do not move: where its displacement "),
+                m(row(vec![
+                    sym(&names[translation]),
+                    op(Op::Plus),
+                    sym(&geometry.letter),
+                    sym(&names[rotation]),
+                ])),
+                t(" vanishes, "),
+                m(sym(&geometry.letter)),
+                t(format!(
+                    " measured from {}:",
+                    geometry.from.as_deref().unwrap_or("the point whose displacement is y")
+                )),
+            ]
+        }
+        _ if worked(a) < a.modes.len() => vec![t(
+            "The nodes of these modes, where the displacement changes sign between neighbouring coordinates:",
+        )],
+        _ => vec![t(
+            "The nodes, where the displacement changes sign between neighbouring coordinates:",
+        )],
+    };
+    vec![para(intro), Block::Bullets(items)]
+}
+
+/// A coordinate's amplitude by its upper-case name: `y` is Y, `theta` is Theta.
+fn upper(name: &str) -> String {
+    let mut chars = name.chars();
+    chars
+        .next()
+        .map(|c| c.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
+}
+
+/// A distance with the problem's unit of length, if it has units.
+fn length(x: f64, unit: Option<&str>) -> Math {
+    match unit {
+        Some(u) => crate::math::quantity(number(x), u),
+        None => number(x),
+    }
+}
+
+/// The diagonal mass of coordinate i, when M is diagonal (a chain's masses by name).
+fn own_mass(a: &Lumped, i: usize) -> Option<Math> {
+    let mass = &a.system.linear.mass;
+    let n = mass.rows();
+    let diagonal = (0..n).all(|r| (0..n).all(|c| r == c || mass.get(r, c).is_zero()));
+    diagonal.then(|| exact(mass.get(i, i)))
+}
+
+/// One node in words: its place along the beam or shaft, between which masses of a chain,
+/// or its distance on a rigid body from its named point.
+fn node_words(
+    a: &Lumped,
+    layout: nodes::Layout,
+    geometry: &nodes::Geometry,
+    n: &nodes::NodeJson,
+) -> Vec<Inline> {
+    let names = super::coordinates(&a.problem);
+    let unit = n.unit.as_deref();
+    let from = n.from.as_deref().unwrap_or("the first coordinate");
+    match (n.after, n.fraction, n.position) {
+        (Some(i), Some(f), at) if f == 0.0 => {
+            let mut w = vec![m(sym(&names[i - 1])), t(" does not move")];
+            if let Some(x) = at {
+                w.extend([t(" ("), m(length(x, unit)), t(format!(" from {from})"))]);
             }
-            _ if worked(a) < a.modes.len() => "The nodes of these modes, where the displacement changes sign between neighbouring coordinates:",
-            _ => "The nodes, where the displacement changes sign between neighbouring coordinates:",
-        })]),
-        Block::Bullets(items),
-    ]
-}
-
-fn frac_node() -> Math {
-    crate::math::frac(row(vec![op(Op::Minus), sym("Y")]), sym("Theta"))
-}
-
-fn quantity_node(x: f64) -> Math {
-    crate::math::number(x)
+            w
+        }
+        (Some(i), Some(_), Some(x)) => vec![
+            t("between "),
+            m(sym(&names[i - 1])),
+            t(" and "),
+            m(sym(&names[i])),
+            t(", "),
+            m(length(x, unit)),
+            t(format!(" from {from}")),
+        ],
+        (Some(i), Some(f), None) => {
+            let mut w = vec![t("between "), m(sym(&names[i - 1])), t(" and "), m(sym(&names[i]))];
+            if let (Some(p), Some(q)) = (own_mass(a, i - 1), own_mass(a, i)) {
+                let what = if nodes::is_angle(&names[i - 1]) { "discs" } else { "masses" };
+                w.extend([t(format!(" (the {what} ")), m(p), t(" and "), m(q), t(")")]);
+            }
+            w.extend([t(", "), m(short(f)), t(" of the way from "), m(sym(&names[i - 1]))]);
+            w
+        }
+        (_, _, Some(x)) => {
+            let nodes::Layout::BounceAndPitch { translation, rotation } = layout else {
+                return vec![m(length(x, unit)), t(format!(" from {from}"))];
+            };
+            if x == 0.0 {
+                return vec![t(format!("at {from}: the body turns about it"))];
+            }
+            let side = if x > 0.0 { "raises" } else { "lowers" };
+            vec![
+                m(length(x.abs(), unit)),
+                t(format!(" from {from}, on the side a positive ")),
+                m(sym(&names[rotation])),
+                t(format!(" {side} (")),
+                m(row(vec![
+                    sym(&geometry.letter),
+                    op(Op::Eq),
+                    crate::math::frac(
+                        row(vec![op(Op::Minus), sym(upper(&names[translation]))]),
+                        sym(upper(&names[rotation])),
+                    ),
+                    op(Op::Eq),
+                    length(x, unit),
+                ])),
+                t(")"),
+            ]
+        }
+        _ => vec![t("none: the body moves without turning")],
+    }
 }
 
 fn modal_matrix(modes: &[Mode]) -> Option<Math> {
@@ -395,8 +480,9 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             NoteCode::LongForm,
             "mode_shapes.exact",
             format!(
-                "The closed form of mode {} in the parameters is too long to work by hand here, so the mode is worked at the parameter values; the JSON output has the closed form.",
-                long.join(", ")
+                "The closed form of mode {} in the parameters is too long to work by hand here, so the mode is worked at the parameter values; its closed form is in {}.",
+                long.join(", "),
+                super::IN_FULL
             ),
         ));
     }
@@ -531,7 +617,11 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
         nodes: {
             // the layout once (it reads all of K), not once per mode
             let layout = nodes::layout(a);
-            a.modes.iter().map(|x| nodes::nodes(layout, x)).collect()
+            let geometry = nodes::geometry(a, layout);
+            a.modes
+                .iter()
+                .map(|x| nodes::nodes(layout, &geometry, x))
+                .collect()
         },
         at_outputs: None,
     });

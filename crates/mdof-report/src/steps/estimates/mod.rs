@@ -186,7 +186,7 @@ impl Shown {
             Shown::Exact => exact(f),
             Shown::AtValues => at().map_or_else(|| exact(f), |v| exact(&v)),
             Shown::Numbers => a.eval(f).map_or_else(|| exact(f), number),
-            Shown::JsonOnly => Math::Text("(in the JSON output)".into()),
+            Shown::JsonOnly => Math::Text(crate::steps::TOO_LONG.into()),
         }
     }
 
@@ -212,7 +212,7 @@ impl Shown {
         Some(crate::block::remark(
             NoteCode::LongForm,
             paths,
-            format!("The working of {what} in the parameters is longer than 240 characters, {how}; the JSON output has it in full."),
+            format!("The working of {what} in the parameters is longer than 240 characters, {how}; it is given in full in {}.", crate::steps::IN_FULL),
         ))
     }
 }

@@ -61,7 +61,12 @@ pub(super) fn blocks(problem: &Problem, r: &Response) -> Vec<Block> {
         let lhs = sub(sym("X"), sym(name(problem, x.output)));
         let mut line = Line::just(lhs.clone());
         if let Some(f) = form {
-            line = line.then(Op::Eq, typed(&f.text()));
+            // a harmonic force's amplitude is a function of its own frequency, Omega
+            let written = match req.origin {
+                Origin::Section => f.text(),
+                _ => renamed(&f.text(), "omega", "Omega"),
+            };
+            line = line.then(Op::Eq, typed(&written));
         }
         // one frequency: the value
         if let Some(v) = x.values.as_ref().filter(|v| v.len() == 1) {
@@ -128,4 +133,37 @@ pub(super) fn blocks(problem: &Problem, r: &Response) -> Vec<Block> {
         ));
     }
     out
+}
+
+/// `text` with every whole name `from` written `to` (`omega^2` to `Omega^2`, never
+/// `omega_1`).
+pub(super) fn renamed(text: &str, from: &str, to: &str) -> String {
+    let part = |c: char| c.is_ascii_alphanumeric() || c == '_' || c == '\'';
+    let mut out = String::with_capacity(text.len());
+    let mut word = String::new();
+    let flush = |word: &mut String, out: &mut String| {
+        out.push_str(if word == from { to } else { word });
+        word.clear();
+    };
+    for c in text.chars() {
+        if part(c) {
+            word.push(c);
+        } else {
+            flush(&mut word, &mut out);
+            out.push(c);
+        }
+    }
+    flush(&mut word, &mut out);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn only_the_whole_name_is_renamed() {
+        assert_eq!(
+            super::renamed("F0*k2 - F0*m2*omega^2 + omega_1*omegas", "omega", "Omega"),
+            "F0*k2 - F0*m2*Omega^2 + omega_1*omegas"
+        );
+    }
 }

@@ -10,6 +10,7 @@ use crate::math::{
 };
 use mdof_algebra::RatFunc;
 use mdof_analysis::Lumped;
+use mdof_input::schema::Problem;
 use mdof_model::response::{Origin, Response};
 
 pub(super) fn blocks(a: &Lumped, r: &Response) -> Vec<Block> {
@@ -23,9 +24,9 @@ pub(super) fn blocks(a: &Lumped, r: &Response) -> Vec<Block> {
     let bases: Vec<usize> = (0..req.inputs.len())
         .filter(|&i| req.inputs[i].is_base())
         .collect();
-    let mut out = vec![sweep(r, &bases)];
+    let mut out = vec![sweep(&a.problem, r, &bases)];
     if !bases.is_empty() {
-        out.extend(base_motion(r, &bases));
+        out.extend(base_motion(&a.problem, r, &bases));
     }
     if let Some(d) = &req.modal_damping {
         out.push(modal_damping(a, d));
@@ -189,7 +190,7 @@ fn against_natural(r: &Response) -> Option<Block> {
 
 /// Unit forces and base motions swept over frequency: the steady state, the impedance and
 /// the receptance matrix.
-fn sweep(r: &Response, bases: &[usize]) -> Block {
+fn sweep(problem: &Problem, r: &Response, bases: &[usize]) -> Block {
     let req = &r.request;
     let forces: Vec<Math> = req
         .inputs
@@ -210,20 +211,31 @@ fn sweep(r: &Response, bases: &[usize]) -> Block {
         items.push(t(if bases.is_empty() { "" } else { "; " }));
     }
     if !bases.is_empty() {
-        items.push(t(if no_forces {
-            "The base motion "
-        } else {
-            "the base motion "
+        items.push(t(match (no_forces, bases.len() > 1) {
+            (true, false) => "The base motion ",
+            (true, true) => "The base motions ",
+            (false, false) => "the base motion ",
+            (false, true) => "the base motions ",
         }));
         let names: Vec<Math> = bases.iter().map(|&i| input_name(r, i)).collect();
         items.push(m(names_row(names)));
-        items.push(t(" is harmonic, "));
-        items.push(m(row(vec![
-            sym("h"),
-            op(Op::Eq),
-            sym("H"),
-            sup(sym("e"), row(vec![sym("j"), sym("omega"), sym("t")])),
-        ])));
+        items.push(t(if bases.len() == 1 {
+            " is harmonic, "
+        } else {
+            " are harmonic, "
+        }));
+        for (k, &i) in bases.iter().enumerate() {
+            if k > 0 {
+                items.push(t(", "));
+            }
+            let motion = &r.request.inputs[i].name;
+            items.push(m(row(vec![
+                sym(motion.clone()),
+                op(Op::Eq),
+                sym(amplitude_name(problem, motion)),
+                sup(sym("e"), row(vec![sym("j"), sym("omega"), sym("t")])),
+            ])));
+        }
     }
     items.push(t(". The steady state "));
     items.push(m(row(vec![
@@ -272,27 +284,81 @@ fn sweep(r: &Response, bases: &[usize]) -> Block {
     para(items)
 }
 
-/// A base motion's forces b(omega) H, and each input's b.
-fn base_motion(r: &Response, bases: &[usize]) -> Vec<Block> {
+/// The amplitude of a base motion by the problem's own name: its upper-case form (`y` is
+/// `Y`, `h1` is `H1`), unless that names something else already (a coordinate, a
+/// parameter, or the notation of the key: H the receptance, X the response, Z the
+/// impedance...), then with a subscript 0 (`h` is `H_0`).
+pub(crate) fn amplitude_name(problem: &Problem, motion: &str) -> String {
+    const NOTATION: &[&str] = &["H", "X", "Z", "F", "M", "K", "C", "T", "D", "U", "I"];
+    let taken = |n: &str| {
+        NOTATION.contains(&n)
+            || problem.coordinates.iter().any(|c| c.name == n)
+            || problem.parameters.iter().any(|p| p.name == n)
+    };
+    let mut chars = motion.chars();
+    let upper: String = chars
+        .next()
+        .map(|c| c.to_uppercase().chain(chars).collect())
+        .unwrap_or_default();
+    let candidates = [
+        upper.clone(),
+        format!("{upper}_0"),
+        format!("{upper}_b"),
+        format!("{motion}_0"),
+    ];
+    candidates
+        .into_iter()
+        .find(|n| *n != motion && !taken(n))
+        .unwrap_or_else(|| format!("{motion}_amp"))
+}
+
+/// A base motion's forces b(omega) times its amplitude, and each input's b.
+fn base_motion(problem: &Problem, r: &Response, bases: &[usize]) -> Vec<Block> {
     let mut out = Vec::new();
-    out.push(para(vec![
+    let motion = r.request.inputs[bases[0]].name.clone();
+    let amplitude = amplitude_name(problem, &motion);
+    let forces: Vec<Math> = bases
+        .iter()
+        .map(|&i| {
+            let n = &r.request.inputs[i].name;
+            row(vec![
+                sub(named_vector("b"), sym(n.clone())),
+                paren(sym("omega")),
+                sym(amplitude_name(problem, n)),
+            ])
+        })
+        .collect();
+    let mut forces_row = Vec::new();
+    for (k, f) in forces.into_iter().enumerate() {
+        if k > 0 {
+            forces_row.push(op(Op::Plus));
+        }
+        forces_row.push(f);
+    }
+    let mut items = vec![
         t("A base motion moves the springs and dampers it is attached to: its terms in the equations of motion are the forces "),
-        m(row(vec![named_vector("b"), paren(sym("omega")), sym("H")])),
+        m(row(forces_row)),
         t(", with "),
         m(row(vec![
-            named_vector("b"),
+            sub(named_vector("b"), sym(motion.clone())),
             op(Op::Eq),
-            crate::math::partial("f", sym("h")),
+            crate::math::partial("f", sym(motion.clone())),
             op(Op::Plus),
             sym("j"),
             sym("omega"),
-            crate::math::partial("f", sym("h'")),
+            crate::math::partial("f", sym(format!("{motion}'"))),
             op(Op::Minus),
             sup(sym("omega"), Math::Int(2)),
-            crate::math::partial("f", sym("h''")),
+            crate::math::partial("f", sym(format!("{motion}''"))),
         ])),
-        t(". The ratio X/H is a transmissibility:"),
-    ]));
+    ];
+    if bases.len() > 1 {
+        items.push(t(" (and likewise for the others)"));
+    }
+    items.push(t(". The ratio "));
+    items.push(m(frac(sym("X"), sym(amplitude))));
+    items.push(t(" is a transmissibility:"));
+    out.push(para(items));
     let lines: Vec<Line> = bases
         .iter()
         .map(|&i| {

@@ -155,6 +155,6 @@ fn long(paths: &[&str], what: &str) -> Block {
     remark(
         NoteCode::LongForm,
         paths,
-        format!("The closed form of {what} is too long to print here; it is given in full in the JSON output."),
+        format!("The closed form of {what} is too long to print here; it is given in full in {}.", crate::steps::IN_FULL),
     )
 }

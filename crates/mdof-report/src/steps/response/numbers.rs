@@ -83,10 +83,10 @@ pub(crate) fn blocks(problem: &Problem, r: &Response, cx: &Context) -> Vec<Block
 
 /// A table of H at each of a short list of frequencies.
 fn values_table(problem: &Problem, r: &Response) -> Option<Block> {
-    let (_, unit) = omega_unit(r);
+    let (hz, unit) = omega_unit(r);
     let header = vec![
         vec![t("FRF")],
-        vec![m(sym("omega")), t(format!(" ({unit})"))],
+        vec![m(sym(if hz { "f" } else { "omega" })), t(format!(" ({unit})"))],
         vec![m(sym("H"))],
         vec![m(Math::Fenced(Fence::Bar, Box::new(sym("H"))))],
         vec![t("phase (deg)")],

@@ -28,7 +28,9 @@ pub(crate) fn blocks(problem: &Problem, r: &Response) -> Vec<Block> {
         ));
         return out;
     }
-    let (_, unit) = omega_unit(r);
+    let (hz, unit) = omega_unit(r);
+    // a frequency in Hz is f, in rad/s omega: a header never reads "omega (Hz)"
+    let w = if hz { "f" } else { "omega" };
     out.push(para(vec![
         t("Resonance peaks (refined between the sweep's points), with the half-power points where "),
         m(row(vec![
@@ -41,23 +43,24 @@ pub(crate) fn blocks(problem: &Problem, r: &Response) -> Vec<Block> {
             sym("zeta"),
             op(Op::Approx),
             frac(
-                row(vec![sub(sym("omega"), sym("b")), op(Op::Minus), sub(sym("omega"), sym("a"))]),
-                row(vec![Math::Int(2), sub(sym("omega"), text("peak"))]),
+                row(vec![sub(sym(w), sym("b")), op(Op::Minus), sub(sym(w), sym("a"))]),
+                row(vec![Math::Int(2), sub(sym(w), text("peak"))]),
             ),
         ])),
         t(", against the mode's own:"),
     ]));
     let header = vec![
         vec![t("FRF")],
-        vec![m(sub(sym("omega"), text("peak"))), t(format!(" ({unit})"))],
+        vec![m(sub(sym(w), text("peak"))), t(format!(" ({unit})"))],
         vec![m(sub(
             Math::Fenced(Fence::Bar, Box::new(sym("H"))),
             text("max"),
         ))],
         vec![
-            m(sub(sym("omega"), sym("a"))),
+            m(sub(sym(w), sym("a"))),
             t(", "),
-            m(sub(sym("omega"), sym("b"))),
+            m(sub(sym(w), sym("b"))),
+            t(format!(" ({unit})")),
         ],
         vec![m(sym("zeta")), t(" estimate")],
         vec![t("mode, "), m(sym("zeta"))],

@@ -73,7 +73,7 @@ pub(super) fn blocks(problem: &Problem, r: &Response) -> Vec<Block> {
         m(formula),
         t(", with the phase "),
         m(row(vec![sym("phi"), op(Op::Eq), text("arg "), sym("X")])),
-        t(" in radians:"),
+        t(" in degrees:"),
     ]));
     let mut lines = Vec::new();
     for x in &r.time {
@@ -98,7 +98,7 @@ pub(super) fn blocks(problem: &Problem, r: &Response) -> Vec<Block> {
                         short(r.omegas.first().copied().unwrap_or(0.0)),
                         sym("t"),
                         op(if ph < 0.0 { Op::Minus } else { Op::Plus }),
-                        number(ph.abs()),
+                        crate::math::degrees(ph.abs().to_degrees()),
                     ])),
                 ]),
             );
