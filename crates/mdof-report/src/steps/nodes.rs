@@ -40,9 +40,9 @@ pub struct NodeJson {
     /// The unit of `position` (`"m"`); null without a position or when the problem has no
     /// units.
     pub unit: Option<String>,
-    /// The named point `position` is measured from: `"the centre of mass"`, `"the point
-    /// whose displacement is y"`, `"the clamp"`, `"the left support"`, `"the left clamp"` or
-    /// `"the first disc"`; null without a position.
+    /// The named point `position` is measured from: `"the centre of mass"`,
+    /// `"the point whose displacement is y"`, `"the clamp"`, `"the left support"`,
+    /// `"the left clamp"` or `"the first disc"`; null without a position.
     pub from: Option<String>,
 }
 
