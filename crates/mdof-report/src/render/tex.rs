@@ -472,6 +472,12 @@ pub fn visible_width(latex: &str) -> usize {
                 if name.is_empty() {
                     chars.next();
                 }
+                // a name of several letters in text italic sets wider than its letters
+                // counted one by one (pdflatex: 7 of `\mathit{mB}` in a line of 54
+                // counted letters overran it by 6 pt): two letters more per name
+                if name == "mathit" {
+                    n += 2;
+                }
                 if !matches!(
                     name.as_str(),
                     "left"
