@@ -602,7 +602,7 @@ mod tests {
         let z = Complex::new(rf("k1 + k2 - m*omega^2"), rf("c1*omega + c2*omega"));
         assert_eq!(complex_text(&z), "k1 + k2 - m*omega^2 + j*(c1 + c2)*omega");
         let z = Complex::new(rf("k"), rf("-a*c1*omega - b*c1*omega"));
-        assert_eq!(complex_text(&z), "k + j*(-a*c1 - b*c1)*omega");
+        assert_eq!(complex_text(&z), "k - j*(a*c1 + b*c1)*omega");
         let z = Complex::new(rf("k"), rf("6*c*k*omega - 4*c*m*omega^3"));
         assert_eq!(complex_text(&z), "k + j*(6*c*k*omega - 4*c*m*omega^3)");
     }
