@@ -187,3 +187,28 @@ fn no_doubled_brackets() {
     );
     lacks(&md, "j \\left(\\left(");
 }
+
+#[test]
+fn omega_is_exact_when_it_is_a_rational_multiple_of_a_group() {
+    let text = solve("tests/problems/omega-a-multiple.toml", "text");
+    has(&text, "    omega_2 = 2*sqrt(k/m)\n");
+    lacks(&text, "2.00000*sqrt");
+    let md = solve("tests/problems/omega-a-multiple.toml", "md");
+    has(&md, "\\omega_{2} &= 2 \\sqrt{\\frac{k}{m}}");
+    // even powers come out of the root
+    let text = solve("problems/pivoted-rod.toml", "text");
+    has(&text, "    omega_1 = a/L*sqrt(k/m)\n");
+    // a surd stays approximate beside the exact root
+    let text = solve("problems/three-sledges.toml", "text");
+    has(&text, "    omega_3 = sqrt(5*k/(2*M)) ~ 1.58114*sqrt(k/M)\n");
+}
+
+#[test]
+fn a_problem_with_values_iterates_in_decimals() {
+    let text = solve("problems/floor-beam-iteration.toml", "text");
+    has(
+        &text,
+        "    [D] u_0 = (9.57961e-5, 0.000135789, 9.57961e-5) = 9.57961e-5*(1, 1.41748, 1), omega^2 ~ 10438.8\n",
+    );
+    lacks(&text, "6540281047/55661178316800");
+}

@@ -107,6 +107,51 @@ pub(crate) fn natural_group(lambda: &RatFunc) -> Option<(f64, RatFunc)> {
     (c > 0.0).then(|| (c.sqrt(), group))
 }
 
+/// omega exactly as a multiple of the root of a group, when omega^2 is a rational square
+/// times a group and the group's even powers come out of the root: `4*k/m` is
+/// `2*sqrt(k/m)`, `a^2*k/(L^2*m)` is `a/L*sqrt(k/m)`; None when a surd would stay outside.
+pub(crate) fn exact_multiple(lambda: &RatFunc) -> Option<Math> {
+    use mdof_algebra::poly::{Monomial, Poly, Q};
+    let (_, group) = natural_group(lambda)?;
+    let coefficient = lambda.div(&group)?;
+    let c = mdof_algebra::ratfunc::sqrt(&coefficient);
+    if !c.is_constant() {
+        return None;
+    }
+    let one = || Q::from_integer(1.into());
+    // a monomial's root part (halved even powers) and what stays under the root
+    let halves = |p: &Poly| -> Option<(RatFunc, RatFunc)> {
+        let (m, _) = p.terms().first()?;
+        let pick = |outside: bool| {
+            Monomial::from_pairs(
+                m.pairs()
+                    .iter()
+                    .filter_map(|&(v, e)| match outside {
+                        true => (e >= 2).then_some((v, e / 2)),
+                        false => (e % 2 == 1).then_some((v, 1)),
+                    })
+                    .collect(),
+            )
+        };
+        Some((
+            RatFunc::from(Poly::term(pick(true), one())),
+            RatFunc::from(Poly::term(pick(false), one())),
+        ))
+    };
+    if !group.num().is_monomial() || !group.den().is_monomial() {
+        return None;
+    }
+    let (root_top, rest_top) = halves(group.num())?;
+    let (root_bottom, rest_bottom) = halves(group.den())?;
+    let outside = c.mul(&root_top).div(&root_bottom)?;
+    let inside = rest_top.div(&rest_bottom)?;
+    Some(match (outside.is_one(), inside.is_one()) {
+        (_, true) => exact(&outside),
+        (true, false) => Math::Root(Box::new(exact(&inside))),
+        (false, false) => Math::product(vec![exact(&outside), Math::Root(Box::new(exact(&inside)))]),
+    })
+}
+
 /// A short exact number worth showing beside the closed form: `5120*(64 - sqrt(3886))`.
 fn short_value(mode: &Mode) -> Option<&RatFunc> {
     let v = mode.eigenvalue.at_values.as_ref()?;
@@ -201,6 +246,10 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
                 .symbolic
                 .as_ref()
                 .filter(|e| !e.is_zero() && !x.unstable() && presentable_root(e))?;
+            if let Some(w) = exact_multiple(e) {
+                // omega is exactly a multiple of a group's root: no decimals beside it
+                return Some(Line::eq(indexed("omega", r + 1), w));
+            }
             let line = Line::eq(indexed("omega", r + 1), omega_exact(e));
             Some(match natural_group(e) {
                 // omega = sqrt(group) exactly says it all
