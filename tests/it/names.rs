@@ -212,3 +212,22 @@ fn a_problem_with_values_iterates_in_decimals() {
     );
     lacks(&text, "6540281047/55661178316800");
 }
+
+#[test]
+fn the_factors_keep_the_scaling_of_the_equation_above_them() {
+    let text = solve("problems/floor-beam.toml", "text");
+    has(
+        &text,
+        "Expanding the determinant and multiplying through by 7*L^9/9:\n    -35*L^9*m^3*lambda^3 + 20864*EI*L^6*m^2*lambda^2 - 2195456*EI^2*L^3*m*lambda + 12582912*EI^3 = 0\n\nIn factors over the rationals:\n    -(L^3*m*lambda - 128*EI)*(35*L^6*m^2*lambda^2 - 16384*EI*L^3*m*lambda + 98304*EI^2) = 0\n",
+    );
+    lacks(&text, "/(7*L^9) = 0");
+}
+
+#[test]
+fn a_discriminant_that_factors_is_shown_in_its_factors() {
+    let text = solve("tests/problems/double-pendulum-unequal.toml", "text");
+    has(
+        &text,
+        "    Delta = (m2 + m1)*(L1^2*m2 + 2*L1*L2*m2 + L2^2*m2 + L1^2*m1 - 2*L1*L2*m1 + L2^2*m1)\n",
+    );
+}

@@ -299,6 +299,26 @@ pub(crate) fn readable_when_named(f: &RatFunc, longest: usize) -> bool {
     super::steps::s(&named).len() <= longest && definitions <= 2 * longest
 }
 
+/// A discriminant in factors where it has some (`(m1 + m2)*((m1 + m2)*(L1 + L2)^2 -
+/// 4*m1*L1*L2)`): factored in each of its symbols in turn, the split with the most factors
+/// (a content in the other symbols counts); None when no symbol splits it. Only for a
+/// radicand of a few symbols and terms, so the search stays small.
+fn factored_radicand(f: &RatFunc) -> Option<Math> {
+    let vars: Vec<Var> = f.vars().into_iter().filter(|v| v.as_kernel().is_none()).collect();
+    if vars.len() > 6 || f.num().len() > 30 || vars.len() < f.vars().len() {
+        return None;
+    }
+    let pieces = |x: &mdof_algebra::factor::Factorisation| {
+        let content = usize::from(!x.content.num().is_monomial() || !x.content.den().is_monomial());
+        x.factors.len() + content
+    };
+    vars.into_iter()
+        .map(|v| mdof_algebra::factor::factor(f, v))
+        .filter(|x| pieces(x) > 1 || x.factors.iter().any(|p| p.multiplicity > 1))
+        .max_by_key(|x| pieces(x))
+        .map(|x| Math::Factored(Box::new(x)))
+}
+
 /// The blocks with long factors named, each defined after the display that first uses it.
 /// `taken` holds the names already in use (the problem's symbols).
 pub(crate) fn name_long_factors(blocks: Vec<Block>, taken: BTreeSet<String>) -> Vec<Block> {
@@ -333,7 +353,8 @@ pub(crate) fn name_long_factors(blocks: Vec<Block>, taken: BTreeSet<String>) -> 
                     let g = &names.given[i];
                     let value = match g.main {
                         Some(v) => super::math::exact_in(&g.stands_for, v),
-                        None => super::math::exact(&g.stands_for),
+                        None => factored_radicand(&g.stands_for)
+                            .unwrap_or_else(|| super::math::exact(&g.stands_for)),
                     };
                     Line::eq(Math::Symbol(g.symbol.name().to_string()), value)
                 })

@@ -142,9 +142,13 @@ fn expansion(
         return;
     };
     if splits(factored) {
+        // the factors of the equation just displayed, with the same scaling: one
+        // multiplier per display, not `7*L^9/9` above and `/(7*L^9)` again here
+        let mut scaled = factored.clone();
+        scaled.content = scaled.content.mul(&multiplier);
         out.push(prose("In factors over the rationals:"));
         out.push(Block::Display(vec![Line::eq(
-            Math::Factored(Box::new(factored.clone())),
+            Math::Factored(Box::new(scaled)),
             Math::Int(0),
         )]));
     }
