@@ -39,11 +39,8 @@ fn a_shafts_nodes_are_metres_from_the_clamp() {
         "- **Mode 3:** between $\\theta_{1}$ and $\\theta_{2}$, $1.373\\ \\mathrm{m}$ from the clamp; between $\\theta_{2}$ and $\\theta_{3}$, $2.233\\ \\mathrm{m}$ from the clamp.",
     );
     lacks(&md, "of the way");
-    let json: Value = serde_json::from_str(&solve(
-        "problems/clamped-rotor-three-discs.toml",
-        "json",
-    ))
-    .unwrap();
+    let json: Value =
+        serde_json::from_str(&solve("problems/clamped-rotor-three-discs.toml", "json")).unwrap();
     let node = &json["mode_shapes"]["nodes"][1][0];
     assert_eq!(node["after"], 2);
     assert_eq!(node["fraction"], 0.5);
@@ -109,14 +106,20 @@ fn a_rigid_bodys_node_is_metres_from_the_centre_of_mass() {
 fn a_base_motion_keeps_its_own_name_and_an_amplitude_not_taken() {
     // y is the support's name: its amplitude is Y, and H stays the receptance
     let md = solve("tests/problems/base-motion-y.toml", "md");
-    has(&md, "The base motion $y$ is harmonic, $y = Y e^{j \\omega t}$.");
+    has(
+        &md,
+        "The base motion $y$ is harmonic, $y = Y e^{j \\omega t}$.",
+    );
     has(
         &md,
         "its terms in the equations of motion are the forces $\\{b\\}_{y} \\left(\\omega\\right) Y$, with $\\{b\\}_{y} = \\frac{\\partial f}{\\partial y} + j \\omega \\frac{\\partial f}{\\partial \\dot{y}} - \\omega^{2} \\frac{\\partial f}{\\partial \\ddot{y}}$. The ratio $\\frac{X}{Y}$ is a transmissibility:",
     );
     // h: H is the receptance, so the amplitude is H_0
     let md = solve("problems/shear-building-ground.toml", "md");
-    has(&md, "The base motion $h$ is harmonic, $h = H_{0} e^{j \\omega t}$.");
+    has(
+        &md,
+        "The base motion $h$ is harmonic, $h = H_{0} e^{j \\omega t}$.",
+    );
     let md = solve("problems/aircraft-runway.toml", "md");
     has(
         &md,
@@ -138,7 +141,10 @@ fn phases_are_in_degrees_and_amplitudes_in_the_forcing_frequency() {
         "X_{x_{1}} &= \\frac{F_{0} k_{2} - F_{0} m_{2} \\Omega^{2}}{k_{1} k_{2} - \\left(k_{1} m_{2} + k_{2} m_{1} + k_{2} m_{2}\\right) \\Omega^{2} + m_{1} m_{2} \\Omega^{4}} \\approx -0.0006250",
     );
     let text = solve("problems/vibration-absorber.toml", "text");
-    has(&text, "x1(t) = -sin(60*t)/1600 ~ 0.000625000 sin(60 t + 180.000°)");
+    has(
+        &text,
+        "x1(t) = -sin(60*t)/1600 ~ 0.000625000 sin(60 t + 180.000°)",
+    );
 }
 
 #[test]
@@ -154,7 +160,10 @@ fn headers_in_hertz_say_f_and_every_frequency_column_has_its_unit() {
 #[test]
 fn names_of_several_letters_are_one_italic_name() {
     let md = solve("problems/cantilever-accelerometer.toml", "md");
-    has(&md, "\\left(\\frac{\\mathit{mB}}{8} + \\mathit{ma}\\right) \\ddot{x}_{4}");
+    has(
+        &md,
+        "\\left(\\frac{\\mathit{mB}}{8} + \\mathit{ma}\\right) \\ddot{x}_{4}",
+    );
     lacks(&md, "\\mathrm{ma}");
     lacks(&md, "\\mathrm{mB}");
     let html = solve("problems/cantilever-accelerometer.toml", "html");

@@ -304,7 +304,11 @@ pub(crate) fn readable_when_named(f: &RatFunc, longest: usize) -> bool {
 /// (a content in the other symbols counts); None when no symbol splits it. Only for a
 /// radicand of a few symbols and terms, so the search stays small.
 fn factored_radicand(f: &RatFunc) -> Option<Math> {
-    let vars: Vec<Var> = f.vars().into_iter().filter(|v| v.as_kernel().is_none()).collect();
+    let vars: Vec<Var> = f
+        .vars()
+        .into_iter()
+        .filter(|v| v.as_kernel().is_none())
+        .collect();
     if vars.len() > 6 || f.num().len() > 30 || vars.len() < f.vars().len() {
         return None;
     }

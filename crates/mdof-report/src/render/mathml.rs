@@ -207,7 +207,9 @@ impl MathMl {
             Math::Literal(s) => decimal(&s.replace('E', "e").replace("e+", "e")),
             Math::Symbol(s) => mathml_symbol(s),
             Math::Text(s) => words(s),
-            Math::Unit(u) if u == crate::math::DEGREE => r#"<mo lspace="0" rspace="0">°</mo>"#.to_string(),
+            Math::Unit(u) if u == crate::math::DEGREE => {
+                r#"<mo lspace="0" rspace="0">°</mo>"#.to_string()
+            }
             Math::Unit(u) => format!(r#"<mrow><mspace width="0.3333em"/>{}</mrow>"#, unit(u)),
             Math::Op(o) => op(*o),
             Math::Row(items) => self.row(items),

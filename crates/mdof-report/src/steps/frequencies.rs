@@ -148,7 +148,9 @@ pub(crate) fn exact_multiple(lambda: &RatFunc) -> Option<Math> {
     Some(match (outside.is_one(), inside.is_one()) {
         (_, true) => exact(&outside),
         (true, false) => Math::Root(Box::new(exact(&inside))),
-        (false, false) => Math::product(vec![exact(&outside), Math::Root(Box::new(exact(&inside)))]),
+        (false, false) => {
+            Math::product(vec![exact(&outside), Math::Root(Box::new(exact(&inside)))])
+        }
     })
 }
 

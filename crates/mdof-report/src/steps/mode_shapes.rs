@@ -343,16 +343,34 @@ fn node_words(
             t(format!(" from {from}")),
         ],
         (Some(i), Some(f), None) => {
-            let mut w = vec![t("between "), m(sym(&names[i - 1])), t(" and "), m(sym(&names[i]))];
+            let mut w = vec![
+                t("between "),
+                m(sym(&names[i - 1])),
+                t(" and "),
+                m(sym(&names[i])),
+            ];
             if let (Some(p), Some(q)) = (own_mass(a, i - 1), own_mass(a, i)) {
-                let what = if nodes::is_angle(&names[i - 1]) { "discs" } else { "masses" };
+                let what = if nodes::is_angle(&names[i - 1]) {
+                    "discs"
+                } else {
+                    "masses"
+                };
                 w.extend([t(format!(" (the {what} ")), m(p), t(" and "), m(q), t(")")]);
             }
-            w.extend([t(", "), m(short(f)), t(" of the way from "), m(sym(&names[i - 1]))]);
+            w.extend([
+                t(", "),
+                m(short(f)),
+                t(" of the way from "),
+                m(sym(&names[i - 1])),
+            ]);
             w
         }
         (_, _, Some(x)) => {
-            let nodes::Layout::BounceAndPitch { translation, rotation } = layout else {
+            let nodes::Layout::BounceAndPitch {
+                translation,
+                rotation,
+            } = layout
+            else {
                 return vec![m(length(x, unit)), t(format!(" from {from}"))];
             };
             if x == 0.0 {

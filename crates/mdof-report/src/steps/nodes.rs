@@ -66,12 +66,16 @@ fn has_units(a: &Lumped) -> bool {
 }
 
 fn is_length(a: &Lumped, v: Var) -> bool {
-    let metre = [Q::from_integer(0.into()), Q::from_integer(1.into()), Q::from_integer(0.into()), Q::from_integer(0.into())];
+    let metre = [
+        Q::from_integer(0.into()),
+        Q::from_integer(1.into()),
+        Q::from_integer(0.into()),
+        Q::from_integer(0.into()),
+    ];
     a.problem.parameters.iter().any(|p| {
         p.var == v
             && (p.dimension.as_ref().is_some_and(|d| d.0 == metre)
-                || p
-                    .unit
+                || p.unit
                     .as_deref()
                     .and_then(|u| mdof_input::units::parse_unit(u).ok())
                     .is_some_and(|u| u.dims == [0, 1, 0, 0]))

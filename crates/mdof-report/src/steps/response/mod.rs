@@ -155,6 +155,9 @@ fn long(paths: &[&str], what: &str) -> Block {
     remark(
         NoteCode::LongForm,
         paths,
-        format!("The closed form of {what} is too long to print here; it is given in full in {}.", crate::steps::IN_FULL),
+        format!(
+            "The closed form of {what} is too long to print here; it is given in full in {}.",
+            crate::steps::IN_FULL
+        ),
     )
 }

@@ -86,7 +86,10 @@ fn values_table(problem: &Problem, r: &Response) -> Option<Block> {
     let (hz, unit) = omega_unit(r);
     let header = vec![
         vec![t("FRF")],
-        vec![m(sym(if hz { "f" } else { "omega" })), t(format!(" ({unit})"))],
+        vec![
+            m(sym(if hz { "f" } else { "omega" })),
+            t(format!(" ({unit})")),
+        ],
         vec![m(sym("H"))],
         vec![m(Math::Fenced(Fence::Bar, Box::new(sym("H"))))],
         vec![t("phase (deg)")],
