@@ -200,13 +200,16 @@ fn no_doubled_brackets() {
 #[test]
 fn omega_is_exact_when_it_is_a_rational_multiple_of_a_group() {
     let text = solve("tests/problems/omega-a-multiple.toml", "text");
-    has(&text, "    omega_2 = 2*sqrt(k/m)\n");
+    has(&text, "    omega_2 = sqrt(4*k/m) = 2*sqrt(k/m)\n");
     lacks(&text, "2.00000*sqrt");
     let md = solve("tests/problems/omega-a-multiple.toml", "md");
-    has(&md, "\\omega_{2} &= 2 \\sqrt{\\frac{k}{m}}");
+    has(
+        &md,
+        "\\omega_{2} &= \\sqrt{\\frac{4 k}{m}} = 2 \\sqrt{\\frac{k}{m}}",
+    );
     // even powers come out of the root
     let text = solve("problems/pivoted-rod.toml", "text");
-    has(&text, "    omega_1 = a/L*sqrt(k/m)\n");
+    has(&text, "    omega_1 = sqrt(a^2*k/(L^2*m)) = a/L*sqrt(k/m)\n");
     // a surd stays approximate beside the exact root
     let text = solve("problems/three-sledges.toml", "text");
     has(&text, "    omega_3 = sqrt(5*k/(2*M)) ~ 1.58114*sqrt(k/M)\n");
@@ -238,5 +241,18 @@ fn a_discriminant_that_factors_is_shown_in_its_factors() {
     has(
         &text,
         "    Delta = (m2 + m1)*(L1^2*m2 + 2*L1*L2*m2 + L2^2*m2 + L1^2*m1 - 2*L1*L2*m1 + L2^2*m1)\n",
+    );
+}
+
+#[test]
+fn each_beam_coefficient_names_its_load_and_deflection_points() {
+    let text = solve("problems/shaft-three-loads.toml", "text");
+    has(
+        &text,
+        "    a_12 = 11*L^3/(768*E*I), from b*x*(L^2 - b^2 - x^2)/(6*EI*L), b = L - a, at a = L/2, x = L/4\n",
+    );
+    has(
+        &text,
+        "    a_13 = 7*L^3/(768*E*I), from b*x*(L^2 - b^2 - x^2)/(6*EI*L), b = L - a, at a = 3*L/4, x = L/4\n",
     );
 }

@@ -215,7 +215,21 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             )
             .then(
                 crate::math::Op::Sep,
-                Math::Row(vec![text("from"), formula_math(c.formula)]),
+                Math::Row(vec![
+                    text("from"),
+                    formula_math(c.formula),
+                    // this coefficient's own load and deflection point, so the six
+                    // lines are not one formula repeated
+                    crate::math::op(crate::math::Op::Sep),
+                    text("at"),
+                    sym("a"),
+                    crate::math::op(crate::math::Op::Eq),
+                    exact(&beam.stations[c.col].at),
+                    crate::math::op(crate::math::Op::Sep),
+                    sym("x"),
+                    crate::math::op(crate::math::Op::Eq),
+                    exact(&beam.stations[c.row].at),
+                ]),
             )
         })
         .collect();

@@ -8,6 +8,7 @@ use crate::math::{
     exact, indexed, number, omega2, omega_squared, op, quantity, row, sym, text, Math, Op,
 };
 use crate::note::NoteCode;
+use crate::render::tex::Tex;
 use mdof_algebra::RatFunc;
 use mdof_analysis::{Lumped, Mode, StabilityBasis};
 use schemars::JsonSchema;
@@ -248,11 +249,12 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
                 .symbolic
                 .as_ref()
                 .filter(|e| !e.is_zero() && !x.unstable() && presentable_root(e))?;
-            if let Some(w) = exact_multiple(e) {
-                // omega is exactly a multiple of a group's root: no decimals beside it
-                return Some(Line::eq(indexed("omega", r + 1), w));
-            }
             let line = Line::eq(indexed("omega", r + 1), omega_exact(e));
+            if let Some(w) = exact_multiple(e) {
+                // omega is exactly a multiple of a group's root: that form, no decimals
+                let same = Tex { digits: 4 }.math(&w) == Tex { digits: 4 }.math(&omega_exact(e));
+                return Some(if same { line } else { line.then(Op::Eq, w) });
+            }
             Some(match natural_group(e) {
                 // omega = sqrt(group) exactly says it all
                 Some((c, g)) if &g != e => line.then(

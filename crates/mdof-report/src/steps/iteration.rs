@@ -326,25 +326,6 @@ fn exact_iterate(
         24 + chars(&e.product) + chars(&e.vector) + s(&e.factor).len() + s(&e.estimate).len()
             > PRESENTABLE_CHARS;
     let lhs = row(vec![named_matrix("D"), sub(sym("u"), Math::Int(k as i64))]);
-    // a problem with values iterates in decimals, as by hand: exact fractions such as
-    // 6540281047/55661178316800 only for a symbolic problem (the JSON keeps them exactly)
-    let at_values = e.product.iter().all(mdof_algebra::RatFunc::is_constant);
-    if let Some(n) = n.filter(|_| at_values) {
-        let line = Line::eq(lhs, number_tuple(&n.product))
-            .then(
-                Op::Eq,
-                Math::product(vec![number(n.factor), number_tuple(&n.vector)]),
-            )
-            .then(
-                Op::Sep,
-                row(vec![
-                    sup(sym("omega"), Math::Int(2)),
-                    op(Op::Approx),
-                    number(n.estimate),
-                ]),
-            );
-        return (vec![line], false);
-    }
     if long {
         // longer than the rule allows in the parameters or in exact numbers: in numbers
         // where there are values, else the estimate alone (the JSON has every iterate)
@@ -375,6 +356,25 @@ fn exact_iterate(
             ),
         };
         return (vec![line], true);
+    }
+    // a problem with values iterates in decimals, as by hand: exact fractions such as
+    // 6540281047/55661178316800 only for a symbolic problem (the JSON keeps them exactly)
+    let at_values = e.product.iter().all(mdof_algebra::RatFunc::is_constant);
+    if let Some(n) = n.filter(|_| at_values) {
+        let line = Line::eq(lhs, number_tuple(&n.product))
+            .then(
+                Op::Eq,
+                Math::product(vec![number(n.factor), number_tuple(&n.vector)]),
+            )
+            .then(
+                Op::Sep,
+                row(vec![
+                    sup(sym("omega"), Math::Int(2)),
+                    op(Op::Approx),
+                    number(n.estimate),
+                ]),
+            );
+        return (vec![line], false);
     }
     let mut lines = Vec::new();
     let (f, rest) =
