@@ -216,12 +216,13 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
             .then(
                 crate::math::Op::Sep,
                 Math::Row(vec![
-                    text("from"),
+                    // a word in a formula keeps its space from what follows (`\text{at }`)
+                    text("from "),
                     formula_math(c.formula),
                     // this coefficient's own load and deflection point, so the six
                     // lines are not one formula repeated
                     crate::math::op(crate::math::Op::Sep),
-                    text("at"),
+                    text("at "),
                     sym("a"),
                     crate::math::op(crate::math::Op::Eq),
                     exact(&beam.stations[c.col].at),

@@ -326,7 +326,7 @@ fn node_words(
     let unit = n.unit.as_deref();
     let from = n.from.as_deref().unwrap_or("the first coordinate");
     match (n.after, n.fraction, n.position) {
-        (Some(i), Some(f), at) if f == 0.0 => {
+        (Some(i), Some(0.0), at) => {
             let mut w = vec![m(sym(&names[i - 1])), t(" does not move")];
             if let Some(x) = at {
                 w.extend([t(" ("), m(length(x, unit)), t(format!(" from {from})"))]);
