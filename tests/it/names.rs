@@ -240,7 +240,7 @@ fn a_discriminant_that_factors_is_shown_in_its_factors() {
     let text = solve("tests/problems/double-pendulum-unequal.toml", "text");
     has(
         &text,
-        "    Delta = (m2 + m1)*(L1^2*m2 + 2*L1*L2*m2 + L2^2*m2 + L1^2*m1 - 2*L1*L2*m1 + L2^2*m1)\n",
+        "          = (m2 + m1)*(L1^2*m2 + 2*L1*L2*m2 + L2^2*m2 + L1^2*m1 - 2*L1*L2*m1 + L2^2*m1)\n",
     );
 }
 

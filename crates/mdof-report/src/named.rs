@@ -353,14 +353,22 @@ pub(crate) fn name_long_factors(blocks: Vec<Block>, taken: BTreeSet<String>) -> 
         out.push(Block::Display(
             fresh
                 .iter()
-                .map(|&i| {
+                .flat_map(|&i| {
                     let g = &names.given[i];
                     let value = match g.main {
                         Some(v) => super::math::exact_in(&g.stands_for, v),
-                        None => factored_radicand(&g.stands_for)
-                            .unwrap_or_else(|| super::math::exact(&g.stands_for)),
+                        None => super::math::exact(&g.stands_for),
                     };
-                    Line::eq(Math::Symbol(g.symbol.name().to_string()), value)
+                    let mut lines =
+                        vec![Line::eq(Math::Symbol(g.symbol.name().to_string()), value)];
+                    // a discriminant that factors: its factors on the next line
+                    if let Some(f) = factored_radicand(&g.stands_for).filter(|_| g.radicand) {
+                        lines.push(Line {
+                            lhs: Math::Text(String::new()),
+                            chain: vec![(super::math::Op::Eq, f)],
+                        });
+                    }
+                    lines
                 })
                 .collect(),
         ));
