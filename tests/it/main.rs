@@ -35,6 +35,7 @@ mod lecturer_form;
 mod library;
 mod math_clients;
 mod methods;
+mod names;
 mod never_panic;
 mod response;
 mod schema;

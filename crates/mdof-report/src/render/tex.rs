@@ -129,6 +129,7 @@ impl Tex {
             Math::Literal(s) => scientific(&s.replace('E', "e").replace("e+", "e")),
             Math::Symbol(s) => latex_symbol(s),
             Math::Text(s) => words(s),
+            Math::Unit(u) if u == crate::math::DEGREE => "^{\\circ}".to_string(),
             Math::Unit(u) => format!("\\ {}", unit(u)),
             Math::Op(o) => op(*o).to_string(),
             Math::Row(items) => self.row(items),
@@ -467,6 +468,12 @@ pub fn visible_width(latex: &str) -> usize {
                 if name.is_empty() {
                     chars.next();
                 }
+                // a name of several letters in text italic sets wider than its letters
+                // counted one by one (pdflatex: 7 of `\mathit{mB}` in a line of 54
+                // counted letters overran it by 6 pt): two letters more per name
+                if name == "mathit" {
+                    n += 2;
+                }
                 if !matches!(
                     name.as_str(),
                     "left"
@@ -475,6 +482,7 @@ pub fn visible_width(latex: &str) -> usize {
                         | "dfrac"
                         | "tfrac"
                         | "mathrm"
+                        | "mathit"
                         | "text"
                         | "begin"
                         | "end"
