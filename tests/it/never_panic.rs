@@ -355,37 +355,52 @@ fn mutated_library_problems_never_hang_abort_or_panic() {
 }
 
 /// issue 22: reading was quadratic in places (43.5 s for a chain of 50,000 parameters,
-/// 13.8 s for 60,000 values of a variant); both are linear now (about 2 s and 1 s in a
-/// release build), and a quadratic reading would be far over these bounds. A debug build
-/// reads a chain of 5,000 (the 4 s deadline of one expression would cut 50,000 there).
+/// 13.8 s for 60,000 values of a variant, 25 s for a chain of 50,000 that resolves, its
+/// dimensions found by a linear search per name); all are linear now, and a quadratic
+/// reading would be far over these bounds. The chain resolves (`p0 = "p1"`, ...,
+/// `p{n-1} = "1"`, used in the kinetic energy), so every stage reads all of it: the
+/// dimensions, the values, the statement. It is followed link by link in dependency order
+/// (a debug build's stack overflowed on the recursion at 20,000 links).
 #[test]
 fn long_parameter_chains_and_variant_lists_are_read_in_linear_time() {
     let n = if cfg!(debug_assertions) {
-        5_000
+        20_000
     } else {
         50_000
     };
-    let mut chain = String::from("title = \"links\"\ncoordinates = [\"x1\"]\n\n[parameters]\nm = \"1 kg\"\nk = \"100 N/m\"\nq = \"1/(p0 - 1)\"\n");
+    let mut chain = String::from(
+        "title = \"links\"\ncoordinates = [\"x1\"]\n\n[parameters]\nm = \"1 kg\"\nk = \"100 N/m\"\n",
+    );
     for i in 0..n - 1 {
         chain.push_str(&format!("p{i} = \"p{}\"\n", i + 1));
     }
     chain.push_str(&format!(
-        "p{} = \"1\"\n\n[energies]\nkinetic = \"1/2*m*x1'^2\"\npotential = \"1/2*k*x1^2\"\n",
+        "p{} = \"1\"\n\n[energies]\nkinetic = \"1/2*p0*m*x1'^2\"\npotential = \"1/2*k*x1^2\"\n",
         n - 1
     ));
+    let path = scratch("chain.toml");
+    std::fs::write(&path, &chain).unwrap();
+    let limit = seconds(8);
+    let (status, out, err, took) = solve_bounded(&path, "json", limit)
+        .unwrap_or_else(|| panic!("the chain of {n} was not solved in {limit:?}"));
+    assert_eq!(status, 0, "{err}");
+    let json: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let omega = json["natural_frequencies"][0]["rad_per_s"]
+        .as_f64()
+        .unwrap();
+    assert!((omega - 10.0).abs() < 1e-9, "omega = {omega}");
+    println!("resolving chain of {n}: {took:?}");
+
+    // a chain that does not resolve is refused at the link that divides by zero
+    let broken = chain.replace("k = \"100 N/m\"\n", "k = \"100 N/m\"\nq = \"1/(p0 - 1)\"\n");
     let values: Vec<String> = (1..=60_000).map(|v| format!("\"{v} kg\"")).collect();
     let variants = format!(
         "title = \"t\"\ncoordinates = [\"x1\"]\n[parameters]\nm = \"2 kg\"\nk = \"100 N/m\"\n[energies]\nkinetic = \"1/2*m*x1'^2\"\npotential = \"1/2*k*x1^2\"\n[variants]\nm = [{}, \"7 kg\"]\n",
         values.join(", ")
     );
     for (name, text, message, release_seconds) in [
-        ("chain.toml", chain, "the value of `q` divides by zero", 8),
-        (
-            "values.toml",
-            variants,
-            "`7 kg` is listed twice",
-            5,
-        ),
+        ("broken.toml", broken, "the value of `q` divides by zero", 8),
+        ("values.toml", variants, "`7 kg` is listed twice", 5),
     ] {
         let path = scratch(name);
         std::fs::write(&path, text).unwrap();

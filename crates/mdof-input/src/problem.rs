@@ -9,7 +9,7 @@ use crate::diagnostic::{Diagnostic, Source, PROBLEM_FILE};
 use mdof_algebra::matrix::Matrix;
 use mdof_algebra::parse::FUNCTIONS;
 use mdof_algebra::{calculus, RatFunc, Var};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use toml::de::{DeTable, DeValue};
 
 const TOP_KEYS: &[&str] = &[
@@ -115,7 +115,7 @@ impl Problem {
     pub fn exact_values(&self) -> HashMap<Var, RatFunc> {
         let mut out = HashMap::new();
         let index = self.definitions();
-        for p in &self.parameters {
+        for p in self.in_dependency_order() {
             if p.value.is_some() && self.resolve_value(p.var, &index, &mut out).is_err() {
                 out.insert(p.var, RatFunc::var(p.var));
             }
@@ -129,7 +129,7 @@ impl Problem {
     pub(crate) fn resolve_values(&self) -> Result<HashMap<Var, RatFunc>, (&Parameter, ChainError)> {
         let mut out = HashMap::new();
         let index = self.definitions();
-        for p in &self.parameters {
+        for p in self.in_dependency_order() {
             if p.value.is_none() {
                 continue;
             }
@@ -149,6 +149,34 @@ impl Problem {
             }
         }
         Ok(out)
+    }
+
+    /// Every parameter, each after the parameters its value names (a circle cut where it
+    /// closes), found without recursion: a chain of any length is then resolved link by
+    /// link, each link's definitions already known, in linear time and on a bounded stack.
+    pub(crate) fn in_dependency_order(&self) -> Vec<&Parameter> {
+        let index = self.definitions();
+        let mut seen: HashSet<Var> = HashSet::new();
+        let mut order = Vec::with_capacity(self.parameters.len());
+        for p in &self.parameters {
+            let mut stack = vec![(p, false)];
+            while let Some((q, named_done)) = stack.pop() {
+                if named_done {
+                    order.push(q);
+                    continue;
+                }
+                if !seen.insert(q.var) {
+                    continue;
+                }
+                stack.push((q, true));
+                for s in q.value.iter().flat_map(|v| v.value.symbols()) {
+                    if let Some(r) = index.get(&s).filter(|_| !seen.contains(&s)) {
+                        stack.push((r, false));
+                    }
+                }
+            }
+        }
+        order
     }
 
     /// The parameters by their symbol, so that a chain is followed in linear time.
@@ -209,7 +237,7 @@ impl Reader<'_> {
         let get = |k: &str| doc.get(k);
         let title = self.title(get("title"))?;
         let description = get("description")
-            .map(|d| self.string(d, "description").map(str::to_string))
+            .map(|d| self.text(d, "description").map(str::to_string))
             .transpose()?;
         self.one_system(doc)?;
         let matrices = get("matrices").or(get("beam"));
@@ -387,12 +415,12 @@ impl Reader<'_> {
     /// `title`, else the file's name.
     fn title(&self, item: Option<&DeItem>) -> Result<String, Diagnostic> {
         Ok(match item {
-            Some(t) => self.string(t, "title")?.to_string(),
+            Some(t) => self.text(t, "title")?.to_string(),
             None => std::path::Path::new(&self.source.path)
                 .file_stem()
                 .map_or_else(
                     || "Untitled problem".into(),
-                    |s| s.to_string_lossy().into_owned(),
+                    |s| crate::diagnostic::printable(&s.to_string_lossy()),
                 ),
         })
     }
@@ -744,7 +772,7 @@ impl Reader<'_> {
                     let d = t
                         .get("description")
                         .map(|d| {
-                            self.string(d, &format!("{key}.description"))
+                            self.text(d, &format!("{key}.description"))
                                 .map(str::to_string)
                         })
                         .transpose()?;

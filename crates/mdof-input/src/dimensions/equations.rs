@@ -144,6 +144,8 @@ pub(super) struct Builder<'p> {
     unknowns: Vec<Unknown>,
     pub(super) constraints: Vec<Constraint>,
     pub(super) kinds: HashMap<&'p str, Kind>,
+    /// The parameters by name (a chain of definitions is read in linear time).
+    by_name: HashMap<&'p str, &'p Parameter>,
     /// Each parameter's dimension once worked out (None: it is zero, any dimension).
     pub(super) params: HashMap<String, Option<Lin>>,
     /// The parameters whose unit is set aside (for finding the one at fault).
@@ -200,7 +202,13 @@ impl<'p> Builder<'p> {
             .iter()
             .map(|p| (p.name.as_str(), kind(p)))
             .collect();
+        let by_name = problem
+            .parameters
+            .iter()
+            .map(|p| (p.name.as_str(), p))
+            .collect();
         Builder {
+            by_name,
             problem,
             unknowns,
             constraints: Vec::new(),
@@ -250,7 +258,7 @@ impl<'p> Builder<'p> {
         if let Some(l) = self.params.get(name) {
             return l.clone();
         }
-        let p = self.problem.parameter(name);
+        let p = self.by_name.get(name).copied();
         let kind = self.kinds.get(name).cloned().unwrap_or(Kind::Symbolic);
         let freed = self.freed.contains(&name);
         let lin = match (kind, p.and_then(|p| p.value.as_ref())) {

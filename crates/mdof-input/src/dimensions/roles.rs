@@ -30,6 +30,10 @@ impl<'p> Builder<'p> {
     /// Each parameter's dimension; an expression with a `unit` key has that unit's.
     fn parameters(&mut self) {
         let problem = self.problem;
+        // each link of a chain after those it names: the recursion of `param` stays shallow
+        for p in problem.in_dependency_order() {
+            self.param(&p.name);
+        }
         for p in &problem.parameters {
             self.param(&p.name);
             if let (Some(Kind::Defined), Some(v), Some(u)) = (
