@@ -609,6 +609,47 @@ fn batch_marking_isolates_bad_files() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// issue 22: a gradebook inside the feedback folder, named as a student's sheet, was
+/// written first and the clash found only at that sheet (exit 2, the gradebook's CSV left
+/// in `fb/s017.md`); every output is claimed before anything is written.
+#[test]
+fn an_output_clash_is_found_before_anything_is_written() {
+    let dir = std::env::temp_dir().join(format!("mdof-clash-{}", std::process::id()));
+    let answers = dir.join("answers");
+    let fb = dir.join("fb");
+    std::fs::create_dir_all(&answers).unwrap();
+    std::fs::create_dir_all(&fb).unwrap();
+    std::fs::copy(
+        root().join("problems/answers/rotor-in-bearings-s017.toml"),
+        answers.join("a.toml"),
+    )
+    .unwrap();
+    let book = fb.join("s017.md");
+    std::fs::write(&book, "an earlier sheet\n").unwrap();
+    let run = mdof(&[
+        "check",
+        "--problem",
+        "problems/rotor-in-bearings.toml",
+        &answers.to_string_lossy(),
+        "--gradebook",
+        &book.to_string_lossy(),
+        "--feedback-dir",
+        &fb.to_string_lossy(),
+    ]);
+    let err = String::from_utf8_lossy(&run.stderr).into_owned();
+    assert_eq!(run.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("would be written twice, as --gradebook and as a feedback sheet"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&book).unwrap(),
+        "an earlier sheet\n"
+    );
+    assert_eq!(std::fs::read_dir(&fb).unwrap().count(), 1);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
 

@@ -628,6 +628,11 @@ pub fn mark_folder(
         plan.claim(path, "--gradebook").map_err(FolderError::from)?;
     }
     let rows = mark(&problems, &files, options.tolerance, options.seconds);
+    // every output claimed before anything is written: a clash leaves every file as it was
+    let sheets = match options.feedback_dir {
+        Some(folder) => feedback_paths(folder, &rows, &mut plan)?,
+        None => Vec::new(),
+    };
     let mut written = Vec::new();
     if let Some(path) = options.gradebook {
         let target = files::output_target(path, &[])?;
@@ -635,7 +640,7 @@ pub fn mark_folder(
         written.push(path.to_path_buf());
     }
     if let Some(folder) = options.feedback_dir {
-        written.extend(write_feedback(folder, &rows, &mut plan)?);
+        written.extend(write_feedback(folder, &sheets)?);
     }
     let summary = summary(&rows, &problems);
     Ok(FolderMarks {
@@ -645,22 +650,15 @@ pub fn mark_folder(
     })
 }
 
-/// One feedback sheet per row in `dir`, named after the student (`s017.md`, `s017-2.md`
-/// for a second file of the same student).
-fn write_feedback(
+/// The path of each row's feedback sheet in `dir`, named after the student (`s017.md`,
+/// `s017-2.md` for a second file of the same student), each claimed in the plan.
+fn feedback_paths<'r>(
     dir: &Path,
-    rows: &[Row],
+    rows: &'r [Row],
     plan: &mut files::Plan,
-) -> Result<Vec<PathBuf>, FolderError> {
-    std::fs::create_dir_all(dir).map_err(|e| {
-        FolderError::Write(format!(
-            "cannot create `{}`: {}",
-            printable(&dir.to_string_lossy()),
-            describe_io(&e)
-        ))
-    })?;
+) -> Result<Vec<(PathBuf, &'r Row)>, FolderError> {
     let mut taken = std::collections::HashSet::new();
-    let mut written = Vec::new();
+    let mut out = Vec::new();
     for row in rows {
         let base = sheet_name(row);
         let mut name = format!("{base}.md");
@@ -671,8 +669,24 @@ fn write_feedback(
         }
         let path = dir.join(name);
         plan.claim(&path, "a feedback sheet")?;
+        out.push((path, row));
+    }
+    Ok(out)
+}
+
+/// The feedback sheets, written in `dir` at the paths claimed.
+fn write_feedback(dir: &Path, sheets: &[(PathBuf, &Row)]) -> Result<Vec<PathBuf>, FolderError> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        FolderError::Write(format!(
+            "cannot create `{}`: {}",
+            printable(&dir.to_string_lossy()),
+            describe_io(&e)
+        ))
+    })?;
+    let mut written = Vec::new();
+    for (path, row) in sheets {
         files::write_target(&files::Target::File(path.clone()), &sheet(row))?;
-        written.push(path);
+        written.push(path.clone());
     }
     Ok(written)
 }
