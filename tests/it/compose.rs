@@ -835,3 +835,45 @@ fn modes_numbered_by_size_of_one_polynomial_are_in_proven_order() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// issue 22: a symbolic tridiagonal chain given by `[matrices]` in m and k only (M = m I,
+/// K = k T with T numbers) has eigenvalues c_i k / m with c_i numbers, so the order of its
+/// modes is fixed for every positive m and k; a note listing every neighbouring pair
+/// ("which of modes 1 and 2 ... depends on the parameter values") was false.
+#[test]
+fn modes_of_matrices_one_scalar_times_numbers_are_in_proven_order() {
+    let dir = folder("scaled-order");
+    // over the 64 coordinates whose frequency equation is expanded: numeric modes only
+    let n = 70;
+    let coordinates: Vec<String> = (1..=n).map(|i| format!("\"x{i}\"")).collect();
+    let row = |i: usize, f: &dyn Fn(usize, usize) -> String| -> String {
+        let cells: Vec<String> = (0..n).map(|j| f(i, j)).collect();
+        format!("[{}]", cells.join(", "))
+    };
+    let mass: Vec<String> = (0..n)
+        .map(|i| row(i, &|i, j| if i == j { "\"m\"".into() } else { "0".into() }))
+        .collect();
+    let stiffness: Vec<String> = (0..n)
+        .map(|i| {
+            row(i, &|i, j| match i.abs_diff(j) {
+                0 => "\"2*k\"".into(),
+                1 => "\"-k\"".into(),
+                _ => "0".into(),
+            })
+        })
+        .collect();
+    let text = format!(
+        "title = \"tridiagonal\"\ncoordinates = [{}]\n[parameters]\nm = {{}}\nk = {{}}\n[matrices]\nmass = [{}]\nstiffness = [{}]\n",
+        coordinates.join(", "),
+        mass.join(", "),
+        stiffness.join(", ")
+    );
+    let v = solve_json(&dir, "tri.toml", &text);
+    let notes = v["notes"].as_array().unwrap();
+    assert!(
+        !notes.iter().any(|n| n["code"] == "order_depends_on_values"),
+        "{notes:?}"
+    );
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), n);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -206,6 +206,7 @@ pub(crate) fn analyse(problem: Problem) -> Result<Lumped, Error> {
         found.solution.is_some(),
         found.frequency_equation.symbolic.as_ref(),
         found.lambda,
+        (&lin.mass, &lin.stiffness),
     );
     let speed = speed::check(&problem, &found.modes, &values);
     let methods = methods_stage(&problem, &system, &found, &values, &mut cuts)?;

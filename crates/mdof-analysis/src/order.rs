@@ -1,9 +1,12 @@
 //! The order of the modes of a symbolic problem: without values they are ordered at
 //! parameter values of 1, and a pair of neighbours is proven in order for every positive
-//! value when the difference of their eigenvalues has terms of one sign.
+//! value when the difference of their eigenvalues has terms of one sign, or every pair at
+//! once when M and K are each one positive scalar times a matrix of numbers (the
+//! eigenvalues are then numbers times one ratio: their order is that of the numbers).
 
 use crate::lumped::Polynomial;
 use crate::modes::Mode;
+use mdof_algebra::matrix::Matrix;
 use mdof_algebra::{RatFunc, Var};
 
 /// Pairs of neighbouring modes (1-based) whose order is not proven for every positive value
@@ -16,8 +19,9 @@ pub(crate) fn unproven(
     numbers: bool,
     equation: Option<&Polynomial>,
     lambda: Var,
+    (mass, stiffness): (&Matrix, &Matrix),
 ) -> Vec<(usize, usize)> {
-    if numbers {
+    if numbers || scaled_numbers(mass, stiffness) {
         return Vec::new();
     }
     let one_open_factor = match equation.and_then(|p| p.factored.as_ref()) {
@@ -45,6 +49,27 @@ pub(crate) fn unproven(
         })
         .map(|r| (r, r + 1))
         .collect()
+}
+
+/// Whether M = a M0 and K = b K0 with M0 and K0 matrices of numbers and b / a positive for
+/// every positive value of the parameters: each eigenvalue is then b / a times an eigenvalue
+/// of (M0, K0), a number, so the modes keep the order they have at any one set of values.
+fn scaled_numbers(mass: &Matrix, stiffness: &Matrix) -> bool {
+    let scalar = |a: &Matrix| -> Option<RatFunc> {
+        let entries = a.to_rows_ref();
+        let first = entries.iter().find(|x| !x.is_zero())?;
+        entries
+            .iter()
+            .filter(|x| !x.is_zero())
+            .all(|x| x.div(first).is_some_and(|r| r.symbols().is_empty()))
+            .then(|| (*first).clone())
+    };
+    match (scalar(mass), scalar(stiffness)) {
+        (Some(a), Some(b)) => b
+            .div(&a)
+            .is_some_and(|r| provably_ordered(&RatFunc::zero(), &r)),
+        _ => false,
+    }
 }
 
 /// a <= b for every positive value of the parameters: b - a has a numerator and a
