@@ -301,7 +301,7 @@ fn printable_width(c: char) -> usize {
 }
 
 /// Characters that show nothing, or change how the rest of a line shows.
-fn invisible(c: char) -> bool {
+pub(crate) fn invisible(c: char) -> bool {
     matches!(c,
         '\u{80}'..='\u{9f}'
         | '\u{ad}'
@@ -321,6 +321,25 @@ fn invisible(c: char) -> bool {
         | '\u{1d173}'..='\u{1d17a}'
         | '\u{e0000}'..='\u{e0fff}'
     )
+}
+
+/// What an invisible character is, for a message (`U+200B, a zero-width space`).
+pub(crate) fn invisible_name(c: char) -> String {
+    let what = match c {
+        '\u{ad}' => "a soft hyphen",
+        '\u{200b}' => "a zero-width space",
+        '\u{200c}' => "a zero-width non-joiner",
+        '\u{200d}' => "a zero-width joiner",
+        '\u{200e}' | '\u{200f}' | '\u{61c}' => "a direction mark",
+        '\u{202a}'..='\u{202c}' => "a direction embedding",
+        '\u{202d}' | '\u{202e}' => "a direction override",
+        '\u{2066}'..='\u{2069}' => "a direction isolate",
+        '\u{2028}' | '\u{2029}' => "a line or paragraph separator",
+        '\u{feff}' => "a byte-order mark",
+        c if c.is_control() => "a control character",
+        _ => "a character that shows nothing",
+    };
+    format!("U+{:04X}, {what}", c as u32)
 }
 
 /// Text from a file or the command line as a diagnostic may print it (see `push_printable`).

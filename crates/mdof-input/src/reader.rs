@@ -171,6 +171,39 @@ impl Reader<'_> {
         }
     }
 
+    /// Free text the solution shows (a title, a description): a string without characters
+    /// that show nothing or reorder the line (a zero-width space, a right-to-left
+    /// override, a control character other than a line break or tab), which every format
+    /// would print as they are; refused at the character.
+    pub(super) fn text<'d>(&self, item: &'d DeItem, key: &str) -> Result<&'d str, Diagnostic> {
+        let s = self.string(item, key)?;
+        let hidden = |c: char| {
+            crate::diagnostic::invisible(c) || (c.is_control() && !matches!(c, '\n' | '\t' | '\r'))
+        };
+        let Some(c) = s.chars().find(|&c| hidden(c)) else {
+            return Ok(s);
+        };
+        let span = item.span();
+        let at = self
+            .source
+            .text
+            .get(span.clone())
+            .and_then(|raw| raw.find(c))
+            .map_or(span.clone(), |i| {
+                span.start + i..span.start + i + c.len_utf8()
+            });
+        Err(self
+            .err(
+                format!(
+                    "`{key}` holds an invisible character ({}): the solution would print it as it is",
+                    crate::diagnostic::invisible_name(c)
+                ),
+                at,
+                key,
+            )
+            .help("delete it (text pasted from a word processor often brings one); a character meant to show is written as itself"))
+    }
+
     pub(super) fn table<'d>(
         &self,
         item: &'d DeItem<'d>,
