@@ -546,6 +546,20 @@ fn an_indefinite_stiffness_gives_its_negative_eigenvalues_not_the_nearest_to_zer
     let text = render::text(&a, 6);
     assert!(text.contains("K is not positive semi-definite"), "{text}");
     assert!(text.contains("1 eigenvalue omega^2 is negative"), "{text}");
+    // issue 24: the unstable mode's frequencies are null, with the note at their path
+    let v: Value = serde_json::from_str(&render::json(&a)).unwrap();
+    assert!(v["natural_frequencies"][0]["rad_per_s"].is_null());
+    let gaps = mdof_report::json::unexplained(&v);
+    assert!(
+        !gaps.iter().any(|g| g.starts_with("natural_frequencies")),
+        "{gaps:?}"
+    );
+    let unstable = v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|n| n["code"] == "unstable" && n["path"] == "natural_frequencies");
+    assert!(unstable.is_some(), "{}", v["notes"]);
     // 2,000 degrees of freedom (Lanczos): the "5 lowest" started at 4.9e-6, the lowest
     // being about -52.04 (numpy.linalg.eigvalsh: -52.0370243, 9.85024438e-06, ...)
     let n = 2000;

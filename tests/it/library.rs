@@ -169,7 +169,7 @@ fn floor_beam_with_three_machines() {
     );
     let v = s.verdict.as_ref().expect("the frequencies have numbers");
     assert!(v.safe);
-    assert_eq!(v.nearest, 1, "67.37 Hz is the nearest to 30 Hz");
+    assert_eq!(v.nearest, Some(1), "67.37 Hz is the nearest to 30 Hz");
 }
 
 #[test]

@@ -14,11 +14,14 @@ pub const RESONANCE_BAND: f64 = 0.2;
 pub struct Verdict {
     /// operating speed / natural frequency, per mode (None for rigid-body modes).
     pub ratios: Vec<Option<f64>>,
-    /// The mode whose frequency is nearest the operating speed.
-    pub nearest: usize,
+    /// The mode whose frequency is nearest the operating speed (None when no mode has a
+    /// positive frequency).
+    pub nearest: Option<usize>,
     /// |speed - omega| / omega for that mode.
-    pub margin: f64,
-    /// Outside the resonance band of every mode.
+    pub margin: Option<f64>,
+    /// The unstable modes (omega^2 < 0, 1-based): they diverge at any speed.
+    pub unstable: Vec<usize>,
+    /// Outside the resonance band of every mode, and no mode unstable.
     pub safe: bool,
 }
 
@@ -46,16 +49,27 @@ pub(super) fn check(problem: &Problem, modes: &[Mode], values: &Values) -> Optio
             .iter()
             .map(|o| o.filter(|&o| o > 0.0).map(|o| w / o))
             .collect();
-        let (nearest, margin) = omegas
+        let nearest = omegas
             .iter()
             .enumerate()
             .filter_map(|(i, o)| o.filter(|&o| o > 0.0).map(|o| (i, (w - o).abs() / o)))
-            .min_by(|a, b| a.1.total_cmp(&b.1))?;
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let unstable: Vec<usize> = modes
+            .iter()
+            .enumerate()
+            .filter(|(_, m)| m.unstable())
+            .map(|(i, _)| i + 1)
+            .collect();
+        // a system with no frequency to compare and nothing unstable has no verdict
+        if nearest.is_none() && unstable.is_empty() {
+            return None;
+        }
         Some(Verdict {
             ratios,
-            nearest,
-            margin,
-            safe: margin >= RESONANCE_BAND,
+            nearest: nearest.map(|n| n.0),
+            margin: nearest.map(|n| n.1),
+            safe: unstable.is_empty() && nearest.is_some_and(|n| n.1 >= RESONANCE_BAND),
+            unstable,
         })
     });
     Some(SpeedCheck {

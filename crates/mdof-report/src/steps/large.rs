@@ -240,7 +240,12 @@ fn frequencies(l: &Sparse, cx: &Context) -> Vec<Block> {
     };
     out.push(prose(format!("{method} {shift} Each mode is checked by its residual ||K phi - lambda M phi|| / ||K phi||.")));
     if l.below_zero > 0 {
-        out.push(note(NoteCode::Unstable, "stability", below_zero(l)));
+        // the unstable modes' frequencies are null: the note is theirs too
+        out.push(remark(
+            NoteCode::Unstable,
+            &["stability", "natural_frequencies"],
+            below_zero(l),
+        ));
     }
     let header = vec![
         vec![t("Mode")],

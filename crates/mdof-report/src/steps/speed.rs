@@ -25,11 +25,12 @@ pub struct SpeedJson {
     /// Operating speed / natural frequency, per mode (null for a rigid-body mode);
     /// null when the frequencies have no numbers.
     pub ratios: Option<Vec<Option<f64>>>,
-    /// 1-based; null without numbers.
+    /// 1-based; null without numbers, or when no mode has a positive frequency.
     pub nearest_mode: Option<usize>,
     /// |speed - omega| / omega for the nearest mode.
     pub margin: Option<f64>,
-    /// Outside the resonance band of every mode (±20 %).
+    /// Outside the resonance band of every mode (±20 %), and no mode unstable (an
+    /// unstable equilibrium is never safe).
     pub safe: Option<bool>,
 }
 
@@ -90,32 +91,61 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         })
         .collect();
     out.extend(table(header, rows));
-    let band = format!("{:.0}", RESONANCE_BAND * 100.0);
-    let verdict = if v.safe {
-        format!("Safe: the nearest natural frequency (mode {}) is {:.0}% away from the operating speed, outside the ±{band}% resonance band.", v.nearest + 1, v.margin * 100.0)
-    } else {
-        format!("Not safe: the operating speed is within {:.0}% of natural frequency {} (inside the ±{band}% resonance band).", v.margin * 100.0, v.nearest + 1)
-    };
-    let unstable: Vec<String> = a
-        .modes
-        .iter()
-        .enumerate()
-        .filter(|(_, m)| m.unstable())
-        .map(|(i, _)| (i + 1).to_string())
-        .collect();
-    let verdict = match unstable.len() {
-        0 => verdict,
-        1 => format!(
-            "{verdict} The equilibrium is unstable, though: mode {} diverges at any speed.",
-            unstable[0]
-        ),
-        _ => format!(
-            "{verdict} The equilibrium is unstable, though: modes {} diverge at any speed.",
-            unstable.join(", ")
-        ),
-    };
-    out.push(para(vec![b("Verdict."), t(format!(" {verdict}"))]));
+    if !v.unstable.is_empty() {
+        out.push(note(
+            NoteCode::Unstable,
+            "operating_speed.ratios",
+            format!(
+                "{} no natural frequency ({} negative), so {} ratio to the operating speed is null.",
+                modes_have(&v.unstable),
+                if v.unstable.len() == 1 { "its omega^2 is" } else { "their omega^2 are" },
+                if v.unstable.len() == 1 { "its" } else { "their" }
+            ),
+        ));
+    }
+    out.push(para(vec![b("Verdict."), t(format!(" {}", verdict(v)))]));
     out
+}
+
+/// "Mode 1 is unstable: it has" or "Modes 1 and 3 are unstable: they have".
+fn modes_have(modes: &[usize]) -> String {
+    let list: Vec<String> = modes.iter().map(ToString::to_string).collect();
+    match list.as_slice() {
+        [one] => format!("Mode {one} is unstable: it has"),
+        [init @ .., last] => format!(
+            "Modes {} and {last} are unstable: they have",
+            init.join(", ")
+        ),
+        [] => String::new(),
+    }
+}
+
+/// The verdict: safe outside every resonance band with nothing unstable; an unstable
+/// equilibrium is never safe, whatever the speed.
+fn verdict(v: &mdof_analysis::Verdict) -> String {
+    let band = format!("{:.0}", RESONANCE_BAND * 100.0);
+    let nearest = v.nearest.zip(v.margin);
+    if !v.unstable.is_empty() {
+        let list: Vec<String> = v.unstable.iter().map(ToString::to_string).collect();
+        let diverge = if list.len() == 1 {
+            format!("mode {} diverges", list[0])
+        } else {
+            format!("modes {} diverge", list.join(", "))
+        };
+        let near = nearest.map_or(String::new(), |(n, margin)| {
+            format!(
+                " The nearest natural frequency (mode {}) is {:.0}% away from the operating speed.",
+                n + 1,
+                margin * 100.0
+            )
+        });
+        return format!("Not safe: the equilibrium is unstable, so {diverge} at any speed.{near}");
+    }
+    match nearest {
+        Some((n, margin)) if v.safe => format!("Safe: the nearest natural frequency (mode {}) is {:.0}% away from the operating speed, outside the ±{band}% resonance band.", n + 1, margin * 100.0),
+        Some((n, margin)) => format!("Not safe: the operating speed is within {:.0}% of natural frequency {} (inside the ±{band}% resonance band).", margin * 100.0, n + 1),
+        None => "No mode has a natural frequency to compare the speed with.".to_string(),
+    }
 }
 
 /// The operating speed in the JSON.
@@ -134,8 +164,8 @@ pub(crate) fn json(a: &Lumped) -> Fragment {
         hz: sp.rad_per_s / (2.0 * std::f64::consts::PI),
         hz_exact: s(&hz_exact(&sp.exact)),
         ratios: sp.verdict.as_ref().map(|v| v.ratios.clone()),
-        nearest_mode: sp.verdict.as_ref().map(|v| v.nearest + 1),
-        margin: sp.verdict.as_ref().map(|v| v.margin),
+        nearest_mode: sp.verdict.as_ref().and_then(|v| v.nearest).map(|n| n + 1),
+        margin: sp.verdict.as_ref().and_then(|v| v.margin),
         safe: sp.verdict.as_ref().map(|v| v.safe),
     });
     Fragment { operating_speed }
