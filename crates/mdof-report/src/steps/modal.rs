@@ -144,6 +144,20 @@ impl Coefficient {
     }
 }
 
+/// Phi_r^T f with a numeric mode, at the values: one number where every parameter of f
+/// has a value (`6.13999`, never `0.613999*F` with F valued), else the forces with the
+/// values substituted, scaled by the mode's components.
+fn valued_force(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> Math {
+    if let ValueJson::Number(x) = modal_force_value(a, shape, forces) {
+        return short(x);
+    }
+    let valued: Vec<RatFunc> = forces
+        .iter()
+        .map(|f| mdof_algebra::calculus::substitute(f, &a.values.exact))
+        .collect();
+    numeric_force(shape, &valued)
+}
+
 /// Phi^T f with numeric modes: `0.7071 f1 + 0.5 f2` (exactly 0 where f is).
 fn numeric_force(shape: &[f64], forces: &[RatFunc]) -> Math {
     let mut items = Vec::new();
@@ -227,7 +241,7 @@ fn modal(a: &Lumped) -> Option<Modal> {
             .modes
             .iter()
             .filter_map(|x| x.shape.numeric.as_deref())
-            .map(|shape| numeric_force(shape, forces_vec))
+            .map(|shape| valued_force(a, shape, forces_vec))
             .collect(),
         exact: false,
     })
