@@ -101,6 +101,54 @@ pub struct MethodResults {
     pub not_applicable: Vec<NotApplicable>,
 }
 
+/// Why K, invertible in the parameters, is singular at their values (`k = 0 N/m makes K
+/// singular at the values`); None when it is not, or when some entry has no value.
+fn singular_at_values(problem: &Problem, system: &LinearSystem) -> Option<String> {
+    let k = &system.linear.stiffness;
+    if k.det().is_zero() {
+        return None;
+    }
+    let values = problem.exact_values();
+    let rows: Option<Vec<Vec<RatFunc>>> = k
+        .to_rows()
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|x| mdof_algebra::calculus::try_substitute(x, &values))
+                .collect()
+        })
+        .collect();
+    let at_values = Matrix::from_rows(rows?);
+    if at_values
+        .to_rows_ref()
+        .iter()
+        .any(|x| !x.symbols().is_empty())
+        || !at_values.det().is_zero()
+    {
+        return None;
+    }
+    let symbols: std::collections::BTreeSet<_> =
+        k.to_rows_ref().iter().flat_map(|x| x.symbols()).collect();
+    let zeros: Vec<String> = problem
+        .parameters
+        .iter()
+        .filter(|p| symbols.contains(&p.var) && values.get(&p.var).is_some_and(RatFunc::is_zero))
+        .map(|p| match &p.value {
+            Some(v) => format!("{} = {}", p.name, v.text),
+            None => format!("{} = 0", p.name),
+        })
+        .collect();
+    Some(if zeros.is_empty() {
+        "K is singular at the parameter values (det K = 0 there)".to_string()
+    } else {
+        format!(
+            "{} {} K singular at the values (det K = 0 there)",
+            zeros.join(", "),
+            if zeros.len() == 1 { "makes" } else { "make" }
+        )
+    })
+}
+
 /// F, with D = F M: the flexibility matrix where the problem has one, else K^-1.
 fn flexibility(system: &LinearSystem) -> Option<Matrix> {
     system
@@ -174,10 +222,23 @@ pub fn run(
             .and_then(|s| s.eigenvalues.iter().copied().find(|&l| l > 0.0)),
         ..Default::default()
     };
+    // K invertible in the parameters but singular at their values (a stiffness of 0 N/m):
+    // the methods that need K^-1 there do not apply
+    let singular_at_values = singular_at_values(problem, system);
     if let Some(spec) = &methods.iteration {
-        out.iteration = Some(matrix_iteration::iterate(
-            problem, system, solution, value, spec,
-        )?);
+        match &singular_at_values {
+            Some(why) if !spec.highest && spec.shift.is_none() => {
+                out.not_applicable.push(NotApplicable {
+                    method: "matrix_iteration",
+                    reason: format!("Matrix iteration iterates D = K^-1 M, and {why}; a shift (`shift` in [matrix_iteration]) iterates (K + s M)^-1 M instead"),
+                });
+            }
+            _ => {
+                out.iteration = Some(matrix_iteration::iterate(
+                    problem, system, solution, value, spec,
+                )?);
+            }
+        }
     }
     let needs_dynamic = methods.dunkerley.is_some()
         || matches!(
@@ -194,6 +255,15 @@ pub fn run(
     };
     if methods.dunkerley.is_some() {
         match (&swept, unstable(solution)) {
+            (_, None) if singular_at_values.is_some() && system.flexibility.is_none() => {
+                not_applicable(
+                    "dunkerley",
+                    format!(
+                        "Dunkerley's method needs the flexibility matrix K^-1, and {}",
+                        singular_at_values.as_deref().unwrap_or_default()
+                    ),
+                );
+            }
             (_, Some(l)) => not_applicable(
                 "dunkerley",
                 format!("Dunkerley's lower bound needs every eigenvalue positive, and the equilibrium is unstable (lambda = {} s^-2)", (l * 1e6).round() / 1e6),
@@ -207,24 +277,44 @@ pub fn run(
     }
     if let Some(spec) = &methods.rayleigh {
         let trial = match &spec.trial {
-            Trial::Vector(v) => Some((iteration::q_vector(v), None)),
-            Trial::Static => swept.as_ref().map(|d| {
-                let (u, ramp) = estimates::static_shape(&d.dynamic);
-                (u, Some((d.rigid.len(), ramp)))
-            }),
+            Trial::Vector(v) => Ok((iteration::q_vector(v), None)),
+            Trial::Static => match (&singular_at_values, &swept) {
+                (Some(why), _) if system.flexibility.is_none() => {
+                    Err(format!("the static deflection needs K^-1, and {why}"))
+                }
+                (_, Some(d)) => {
+                    let (u, ramp) = estimates::static_shape(&d.dynamic);
+                    Ok((u, Some((d.rigid.len(), ramp))))
+                }
+                (_, None) => Err("the static deflection needs K to be invertible or a rigid-body mode to sweep out, and neither holds".into()),
+            },
         };
         match trial {
-            Some((trial, swept)) => {
+            Ok((trial, swept)) => {
                 out.rayleigh = estimates::rayleigh(lin, trial, swept, solution, value);
             }
-            None => not_applicable(
-                "rayleigh",
-                "the static deflection needs K to be invertible or a rigid-body mode to sweep out, and neither holds".into(),
-            ),
+            Err(reason) => not_applicable("rayleigh", reason),
         }
     }
     if methods.whirling.is_some() {
         match flexibility(system) {
+            // as for Dunkerley's estimate, which the whirling speed's working includes
+            _ if unstable(solution).is_some() => not_applicable(
+                "whirling",
+                format!(
+                    "the whirling speed is the shaft's lowest natural frequency, with Dunkerley's lower bound beside it, and the equilibrium is unstable (lambda = {} s^-2): its lowest mode has no frequency",
+                    unstable(solution).map_or(0.0, |l| (l * 1e6).round() / 1e6)
+                ),
+            ),
+            Some(_) if singular_at_values.is_some() && system.flexibility.is_none() => {
+                not_applicable(
+                    "whirling",
+                    format!(
+                        "the whirling speed needs the shaft's flexibility K^-1, and {}",
+                        singular_at_values.as_deref().unwrap_or_default()
+                    ),
+                );
+            }
             Some(f) => {
                 let g = match problem.parameter("g") {
                     Some(p) => RatFunc::var(p.var),

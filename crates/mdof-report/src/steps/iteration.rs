@@ -511,7 +511,7 @@ fn exact_only(run: &IterationRun, count: usize) -> Vec<Block> {
 
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let Some(it) = &a.methods.iteration else {
-        return Vec::new();
+        return super::estimates::not_applicable(a, cx, "matrix_iteration", "Matrix iteration");
     };
     let mut out = vec![Block::Heading(cx.sub(), "Matrix iteration".into())];
     if it.singular_stiffness {
