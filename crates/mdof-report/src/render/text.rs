@@ -62,6 +62,70 @@ fn wrap(s: String) -> String {
     }
 }
 
+/// The longest line of a display, its indent included (README: every line within 240
+/// characters).
+pub(crate) const MAX_LINE: usize = 240;
+
+/// A one-line display too long for `MAX_LINE` (with the display's indent of four), broken
+/// before a `+` or `-` of a sum or after the comma of a list, outside every bracket; each
+/// continuation indented by `indent` (past the relation; four when that is far in). A
+/// line with no such place is left whole.
+fn break_line(line: &str, indent: usize) -> Vec<String> {
+    let limit = MAX_LINE - 4;
+    let chars: Vec<char> = line.chars().collect();
+    if chars.len() <= limit {
+        return vec![line.to_string()];
+    }
+    // where a continuation may start: at `+ x` / `- x` of " + ", or after ", "
+    let mut starts = Vec::new();
+    let mut depth = 0i32;
+    for i in 0..chars.len() {
+        match chars[i] {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            ' ' if depth == 0
+                && i + 2 < chars.len()
+                && matches!(chars[i + 1], '+' | '-')
+                && chars[i + 2] == ' '
+                && i > 0 =>
+            {
+                starts.push((i, i + 1));
+            }
+            ',' if depth == 0 && chars.get(i + 1) == Some(&' ') => starts.push((i + 1, i + 2)),
+            _ => {}
+        }
+    }
+    // past the relation, or four columns in when the left-hand side is itself long
+    let pad = if indent <= limit / 2 { indent } else { 4 };
+    let mut out = Vec::new();
+    let (mut from, mut used) = (0usize, 0usize);
+    let mut last: Option<(usize, usize)> = None;
+    for &(end, next) in &starts {
+        if end - from + used > limit {
+            if let Some((e, n)) = last.take() {
+                out.push(chars[from..e].iter().collect::<String>());
+                from = n;
+                used = pad;
+            }
+        }
+        if end - from + used <= limit {
+            last = Some((end, next));
+        }
+    }
+    if chars.len() - from + used > limit {
+        if let Some((e, n)) = last {
+            out.push(chars[from..e].iter().collect::<String>());
+            from = n;
+        }
+    }
+    out.push(chars[from..].iter().collect::<String>());
+    let mut lines = out.into_iter();
+    let first = lines.next().unwrap_or_default();
+    std::iter::once(first)
+        .chain(lines.map(|l| format!("{}{l}", " ".repeat(pad))))
+        .collect()
+}
+
 /// A block of text lines with a baseline, for formulas that span several lines.
 struct TextBox {
     lines: Vec<String>,
@@ -333,7 +397,11 @@ impl Text {
                     boxes.push(self.layout(x));
                 }
             }
-            out.extend(hconcat(boxes).lines);
+            let laid = hconcat(boxes).lines;
+            match laid.as_slice() {
+                [one] => out.extend(break_line(one, width + 3)),
+                _ => out.extend(laid),
+            }
         }
         out
     }

@@ -68,10 +68,19 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         ],
     }));
     let mut items = Vec::new();
-    for (k, (c, v)) in a.problem.coordinates.iter().zip(&d.equilibrium).enumerate() {
+    // above 12 coordinates the first six and the last two, like every list
+    for (k, shown) in crate::math::abridged(d.equilibrium.len())
+        .into_iter()
+        .enumerate()
+    {
         if k > 0 {
             items.push(op(Op::Sep));
         }
+        let Some(i) = shown else {
+            items.push(Math::Notation(crate::math::Notation::HDots));
+            continue;
+        };
+        let (c, v) = (&a.problem.coordinates[i], &d.equilibrium[i]);
         items.push(sym(&c.name));
         items.push(op(Op::Eq));
         items.push(exact(v));
@@ -83,6 +92,9 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         }
     }
     out.push(Block::Display(vec![Line::just(row(items))]));
+    if d.equilibrium.len() > super::LARGE {
+        out.push(super::abridged_note(&["equilibrium"]));
+    }
     if let Some([t2, u2, d2]) = &d.quadratic {
         out.push(para(vec![
             t("The energies are not quadratic. For small motions about the equilibrium (small angles: "),
