@@ -735,11 +735,25 @@ fn the_speed_verdict_names_unstable_modes() {
         "{}",
         run.stdout
     );
+    // issue 24: an unstable system is never called safe, and the null ratio has its note
     assert!(
         run.stdout
-            .contains("The equilibrium is unstable, though: mode 1 diverges at any speed."),
+            .contains("Not safe: the equilibrium is unstable, so mode 1 diverges at any speed."),
         "{}",
         run.stdout
+    );
+    assert!(!run.stdout.contains("Safe:"), "{}", run.stdout);
+    let v = solve_json(&dir, "u.toml", &std::fs::read_to_string(&path).unwrap());
+    let speed = &v["operating_speed"];
+    assert_eq!(speed["safe"], false, "{speed}");
+    assert!(
+        speed["ratios"][0].is_null() && speed["ratios"][1] == 0.5,
+        "{speed}"
+    );
+    let gaps = mdof_report::json::unexplained(&v);
+    assert!(
+        !gaps.iter().any(|g| g.starts_with("operating_speed")),
+        "{gaps:?}"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -875,5 +889,176 @@ fn modes_of_matrices_one_scalar_times_numbers_are_in_proven_order() {
         "{notes:?}"
     );
     assert_eq!(v["eigenvalues"].as_array().unwrap().len(), n);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Values are values (issue 24): with numeric modes and every force valued (F = 10 N), the
+/// modal equations end in numbers (`= 12.9022`), never `0.613999*F` or `1*F`, at the
+/// digits of the rest of the key; the modal forces in the JSON are the same numbers.
+#[test]
+fn modal_equations_at_the_values_end_in_numbers() {
+    let dir = folder("modal-values");
+    let text = "title = \"three masses forced\"\ncoordinates = [\"x1\", \"x2\", \"x3\"]\n[parameters]\nm1 = \"1 kg\"\nm2 = \"2 kg\"\nm3 = \"3 kg\"\nk1 = \"7 N/m\"\nk2 = \"5 N/m\"\nk3 = \"4 N/m\"\nF = \"10 N\"\n[energies]\nkinetic = \"1/2*m1*x1'^2 + 1/2*m2*x2'^2 + 1/2*m3*x3'^2\"\npotential = \"1/2*k1*x1^2 + 1/2*k2*(x2 - x1)^2 + 1/2*k3*(x3 - x2)^2\"\n[forces]\nx1 = \"F\"\nx3 = \"F\"\n";
+    let v = solve_json(&dir, "f.toml", text);
+    let equations: Vec<&str> = v["modal_equations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e.as_str().unwrap())
+        .collect();
+    let forces = v["modal_forces"]["values"].as_array().unwrap();
+    assert_eq!(equations.len(), 3);
+    for (e, f) in equations.iter().zip(forces) {
+        assert!(!e.contains('F'), "{e}");
+        let rhs: f64 = e.rsplit(" = ").next().unwrap().parse().unwrap();
+        let f = f.as_f64().unwrap();
+        assert!((rhs - f).abs() <= 1e-5 * f.abs(), "{e} against {f}");
+    }
+    let md = mdof(&[
+        "solve",
+        dir.join("f.toml").to_str().unwrap(),
+        "--format",
+        "md",
+    ]);
+    assert_eq!(md.status, 0, "{}", md.stderr);
+    let uncoupled = md.stdout.split("the equations uncouple:").nth(1).unwrap();
+    let block = uncoupled.split("\\end{aligned}").next().unwrap();
+    assert!(block.contains("p_{1}") && !block.contains('F'), "{block}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A method that does not apply is a note (issue 23): with `k = "0 N/m"` K is invertible
+/// in the parameters but singular at the values, so matrix iteration (D = K^-1 M, which
+/// stopped the whole solution with "D u vanished"), Dunkerley's estimate (which said
+/// "omega_1^2 ~ 0 ... as a lower bound it holds") and the static Rayleigh trial do not
+/// apply: each is a `not_applicable` note naming the zero value, and the rest is written.
+#[test]
+fn a_zero_stiffness_value_makes_the_methods_needing_k_inverse_not_applicable() {
+    let dir = folder("zero-stiffness");
+    let text = "title = \"e\"\ncoordinates = [\"x1\", \"x2\"]\n[parameters]\nm = { value = \"1 kg\" }\nk = { value = \"0 N/m\" }\n[energies]\nkinetic = \"1/2*m*x1'^2 + 1/2*m*x2'^2\"\npotential = \"1/2*k*x1^2 + 1/2*k*(x2-x1)^2\"\n[dunkerley]\n[rayleigh]\ntrial = \"static\"\n[matrix_iteration]\n";
+    let v = solve_json(&dir, "e.toml", text);
+    let notes = v["notes"].as_array().unwrap();
+    for method in ["matrix_iteration", "dunkerley", "rayleigh"] {
+        assert!(v[method].is_null(), "{method}: {}", v[method]);
+        let n = notes
+            .iter()
+            .find(|n| n["code"] == "not_applicable" && n["path"] == method)
+            .unwrap_or_else(|| panic!("no note for {method}: {notes:?}"));
+        assert!(
+            n["message"]
+                .as_str()
+                .unwrap()
+                .contains("k = 0 N/m makes K singular at the values"),
+            "{n}"
+        );
+    }
+    assert!(v["natural_frequencies"]
+        .as_array()
+        .is_some_and(|f| f.len() == 2));
+    let run = mdof(&["solve", dir.join("e.toml").to_str().unwrap()]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert!(!run.stdout.contains("lower bound holds"), "{}", run.stdout);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The same rule for every estimate (issue 23): on an unstable system (M = I,
+/// K = diag(-100, 400)) Dunkerley's estimate does not apply, so neither does the whirling
+/// speed, whose working includes Dunkerley's bound; it compared -70.59 with "20.0000 rad/s"
+/// and said the upper bound FAILS, and its Dunkerley part said the bound holds. Rayleigh's
+/// quotient is compared with the lowest eigenvalue, -100, which it bounds.
+#[test]
+fn the_whirling_speed_of_an_unstable_system_is_not_applicable() {
+    let dir = folder("unstable-whirling");
+    let text = "title = \"u\"\ncoordinates = [\"x1\", \"x2\"]\n[matrices]\nmass = [[1, 0], [0, 1]]\nstiffness = [[-100, 0], [0, 400]]\n[dunkerley]\n[rayleigh]\ntrial = \"static\"\n[whirling]\n";
+    let v = solve_json(&dir, "u.toml", text);
+    let notes = v["notes"].as_array().unwrap();
+    for method in ["dunkerley", "whirling"] {
+        assert!(v[method].is_null(), "{method}: {}", v[method]);
+        let n = notes
+            .iter()
+            .find(|n| n["code"] == "not_applicable" && n["path"] == method)
+            .unwrap_or_else(|| panic!("no note for {method}: {notes:?}"));
+        assert!(
+            n["message"]
+                .as_str()
+                .unwrap()
+                .contains("lambda = -100 s^-2"),
+            "{n}"
+        );
+    }
+    let run = mdof(&["solve", dir.join("u.toml").to_str().unwrap()]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert!(!run.stdout.contains("FAILS"), "{}", run.stdout);
+    assert!(
+        !run.stdout
+            .contains("20.0000 rad/s by the determinant method"),
+        "{}",
+        run.stdout
+    );
+    assert!(
+        run.stdout.contains("against omega_1^2 = -100.000 s^-2"),
+        "{}",
+        run.stdout
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The 240-character rule in the text output (issue 23): the 30-mass chain's expanded
+/// frequency equation was one line of 933 characters and its equilibrium one of 263; the
+/// polynomial is broken before a `+` or `-` of its sum, the equilibrium abridged like every
+/// list above 12 coordinates.
+#[test]
+fn text_lines_of_a_thirty_mass_chain_keep_the_240_character_rule() {
+    let dir = folder("chain-30");
+    let n = 30;
+    let coordinates: Vec<String> = (1..=n).map(|i| format!("\"x{i}\"")).collect();
+    let kinetic: Vec<String> = (1..=n).map(|i| format!("1/2*m*x{i}'^2")).collect();
+    let mut potential = vec!["1/2*k*x1^2".to_string()];
+    potential.extend((2..=n).map(|i| format!("1/2*k*(x{i} - x{})^2", i - 1)));
+    potential.push(format!("1/2*k*x{n}^2"));
+    let text = format!(
+        "title = \"c\"\ncoordinates = [{}]\n[parameters]\nm = {{ value = \"1 kg\" }}\nk = {{ value = \"1 N/m\" }}\n[energies]\nkinetic = \"{}\"\npotential = \"{}\"\n",
+        coordinates.join(", "),
+        kinetic.join(" + "),
+        potential.join(" + ")
+    );
+    let path = dir.join("c.toml");
+    std::fs::write(&path, text).unwrap();
+    let run = mdof(&["solve", path.to_str().unwrap()]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    let long: Vec<&str> = run
+        .stdout
+        .lines()
+        .filter(|l| l.chars().count() > 240)
+        .collect();
+    assert!(long.is_empty(), "{long:?}");
+    // the polynomial is all there, over several lines, ending in its constant term
+    let expanded = run
+        .stdout
+        .split("Expanding the determinant:\n")
+        .nth(1)
+        .unwrap();
+    let lines: Vec<&str> = expanded.lines().take_while(|l| !l.is_empty()).collect();
+    assert!(lines.len() > 1, "{lines:?}");
+    assert!(
+        lines[0]
+            .trim_start()
+            .starts_with("m^30*lambda^30 - 60*k*m^29*lambda^29"),
+        "{lines:?}"
+    );
+    assert!(
+        lines[1].trim_start().starts_with("+ ") || lines[1].trim_start().starts_with("- "),
+        "{lines:?}"
+    );
+    assert!(
+        lines.last().unwrap().ends_with("+ 31*k^30 = 0"),
+        "{lines:?}"
+    );
+    assert!(
+        run.stdout
+            .contains("x1 = 0, x2 = 0, x3 = 0, x4 = 0, x5 = 0, x6 = 0, ⋯, x29 = 0, x30 = 0"),
+        "{}",
+        run.stdout
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
