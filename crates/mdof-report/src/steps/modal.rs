@@ -57,26 +57,10 @@ fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson
             .collect();
         return ValueJson::Expression(parts.join(" + "));
     }
-    // sum the coefficient of each monomial over the coordinates, in numbers
-    let mut terms: Vec<(String, f64)> = Vec::new();
-    for (u, f) in shape.iter().zip(&valued) {
-        let den = f.den().as_constant().and_then(|d| d.to_f64());
-        for (mono, q) in f.num().terms() {
-            let (Some(d), Some(q)) = (den, q.to_f64()) else {
-                continue;
-            };
-            let name = mdof_algebra::print::text(&RatFunc::new(
-                Poly::term(mono.clone(), Q::one()),
-                Poly::one(),
-            ));
-            match terms.iter_mut().find(|(n, _)| *n == name) {
-                Some((_, c)) => *c += u * q / d,
-                None => terms.push((name, u * q / d)),
-            }
-        }
-    }
+    let terms = combined_terms(shape, &valued);
     let mut out = String::new();
-    for (name, c) in terms.iter().filter(|(_, c)| *c != 0.0) {
+    for (mono, c) in &terms {
+        let name = mdof_algebra::print::text(mono);
         let body = match (name.as_str(), c.abs()) {
             ("1", m) => m.to_string(),
             (n, 1.0) => n.to_string(),
@@ -94,6 +78,32 @@ fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson
         return ValueJson::Number(0.0);
     }
     ValueJson::Expression(out)
+}
+
+/// Phi_r^T f as one coefficient per monomial of what has no value, summed over the
+/// coordinates in numbers (`44840*h1 + 12404*h2`), the zero ones left out; the forces'
+/// denominators numbers.
+fn combined_terms(shape: &[f64], valued: &[RatFunc]) -> Vec<(RatFunc, f64)> {
+    let mut terms: Vec<(String, RatFunc, f64)> = Vec::new();
+    for (u, f) in shape.iter().zip(valued) {
+        let den = f.den().as_constant().and_then(|d| d.to_f64());
+        for (mono, q) in f.num().terms() {
+            let (Some(d), Some(q)) = (den, q.to_f64()) else {
+                continue;
+            };
+            let m = RatFunc::new(Poly::term(mono.clone(), Q::one()), Poly::one());
+            let name = mdof_algebra::print::text(&m);
+            match terms.iter_mut().find(|(n, ..)| *n == name) {
+                Some((_, _, c)) => *c += u * q / d,
+                None => terms.push((name, m, u * q / d)),
+            }
+        }
+    }
+    terms
+        .into_iter()
+        .filter(|(.., c)| *c != 0.0)
+        .map(|(_, m, c)| (m, c))
+        .collect()
 }
 
 /// `orthogonality_residual`: the largest off-diagonals of Phi^T M Phi and Phi^T K Phi.
@@ -155,7 +165,29 @@ fn valued_force(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> Math {
         .iter()
         .map(|f| mdof_algebra::calculus::substitute(f, &a.values.exact))
         .collect();
-    numeric_force(shape, &valued)
+    if valued.iter().any(|f| f.den().as_constant().is_none()) {
+        return numeric_force(shape, &valued);
+    }
+    // one number per monomial of what has no value: `44840 h1 + 12404 h2`
+    let mut items = Vec::new();
+    for (mono, c) in combined_terms(shape, &valued) {
+        match (items.is_empty(), c < 0.0) {
+            (true, true) => items.push(op(Op::Minus)),
+            (true, false) => {}
+            (false, true) => items.push(op(Op::Minus)),
+            (false, false) => items.push(op(Op::Plus)),
+        }
+        items.push(match mono.is_one() {
+            true => short(c.abs()),
+            false if c.abs() == 1.0 => exact(&mono),
+            false => Math::product(vec![short(c.abs()), exact(&mono)]),
+        });
+    }
+    if items.is_empty() {
+        Math::Int(0)
+    } else {
+        row(items)
+    }
 }
 
 /// Phi^T f with numeric modes: `0.7071 f1 + 0.5 f2` (exactly 0 where f is).
