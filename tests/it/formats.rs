@@ -286,7 +286,8 @@ fn numeric_modes_carry_the_modal_forces() {
     assert_eq!(equations.len(), 3);
     for e in &equations {
         let rhs = e.split(" = ").nth(1).unwrap();
-        assert!(rhs.ends_with("*F") && rhs != "0", "{e}");
+        // F has no value: it stays, with its coefficient, never `1*F`
+        assert!(rhs.ends_with('F') && !rhs.starts_with("1*"), "{e}");
     }
     assert!(f.markdown.contains(" F"), "{}", f.markdown);
     let values = strings(&f.json["modal_forces"]["values"]);
