@@ -138,7 +138,8 @@ fn latex_refuses_characters_the_fonts_cannot_show() {
     let (status, _, err) = mdof(&["solve", &p, "--format", "tex"]);
     assert_eq!(status, 2, "{err}");
     assert!(
-        err.contains("the description of `zz` contains the control character U+0007")
+        // refused when read, in every format (issue 22: printed raw in text and Markdown)
+        err.contains("holds an invisible character (U+0007, a control character)")
             && err.contains("(key `parameters.zz.description`)")
             && !err.contains('\u{7}'),
         "{err}"
