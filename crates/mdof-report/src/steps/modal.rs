@@ -57,28 +57,10 @@ fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson
             .collect();
         return ValueJson::Expression(parts.join(" + "));
     }
-    // sum the coefficient of each monomial over the coordinates, in numbers
-    let mut terms: Vec<(String, f64)> = Vec::new();
-    for (u, f) in shape.iter().zip(&valued) {
-        let den = f.den().as_constant().and_then(|d| d.to_f64());
-        for (mono, q) in f.num().terms() {
-            let (Some(d), Some(q)) = (den, q.to_f64()) else {
-                continue;
-            };
-            let name = mdof_algebra::print::text(&RatFunc::new(
-                Poly::term(mono.clone(), Q::one()),
-                Poly::one(),
-            ));
-            match terms.iter_mut().find(|(n, _)| *n == name) {
-                Some((_, c)) => *c += u * q / d,
-                None => terms.push((name, u * q / d)),
-            }
-        }
-    }
-    let pieces: Vec<(bool, String)> = terms
+    let pieces: Vec<(bool, String)> = combined_terms(shape, &valued)
         .iter()
-        .filter(|(_, c)| *c != 0.0)
-        .map(|(name, c)| {
+        .map(|(mono, c)| {
+            let name = mdof_algebra::print::text(mono);
             let body = match (name.as_str(), c.abs()) {
                 ("1", m) => m.to_string(),
                 (n, 1.0) => n.to_string(),
@@ -91,6 +73,32 @@ fn modal_force_value(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> ValueJson
         return ValueJson::Number(0.0);
     }
     ValueJson::Expression(crate::render::joined(pieces))
+}
+
+/// Phi_r^T f as one coefficient per monomial of what has no value, summed over the
+/// coordinates in numbers (`44840*h1 + 12404*h2`), the zero ones left out; the forces'
+/// denominators numbers.
+fn combined_terms(shape: &[f64], valued: &[RatFunc]) -> Vec<(RatFunc, f64)> {
+    let mut terms: Vec<(String, RatFunc, f64)> = Vec::new();
+    for (u, f) in shape.iter().zip(valued) {
+        let den = f.den().as_constant().and_then(|d| d.to_f64());
+        for (mono, q) in f.num().terms() {
+            let (Some(d), Some(q)) = (den, q.to_f64()) else {
+                continue;
+            };
+            let m = RatFunc::new(Poly::term(mono.clone(), Q::one()), Poly::one());
+            let name = mdof_algebra::print::text(&m);
+            match terms.iter_mut().find(|(n, ..)| *n == name) {
+                Some((_, _, c)) => *c += u * q / d,
+                None => terms.push((name, m, u * q / d)),
+            }
+        }
+    }
+    terms
+        .into_iter()
+        .filter(|(.., c)| *c != 0.0)
+        .map(|(_, m, c)| (m, c))
+        .collect()
 }
 
 /// `orthogonality_residual`: the largest off-diagonals of Phi^T M Phi and Phi^T K Phi.
@@ -138,6 +146,42 @@ impl Coefficient {
             Coefficient::Number(x) => *x == 0.0,
             Coefficient::Named(..) => false,
         }
+    }
+}
+
+/// Phi_r^T f with a numeric mode, at the values: one number where every parameter of f
+/// has a value (`6.13999`, never `0.613999*F` with F valued), else the forces with the
+/// values substituted, scaled by the mode's components.
+fn valued_force(a: &Lumped, shape: &[f64], forces: &[RatFunc]) -> Math {
+    if let ValueJson::Number(x) = modal_force_value(a, shape, forces) {
+        return short(x);
+    }
+    let valued: Vec<RatFunc> = forces
+        .iter()
+        .map(|f| mdof_algebra::calculus::substitute(f, &a.values.exact))
+        .collect();
+    if valued.iter().any(|f| f.den().as_constant().is_none()) {
+        return numeric_force(shape, &valued);
+    }
+    // one number per monomial of what has no value: `44840 h1 + 12404 h2`
+    let mut items = Vec::new();
+    for (mono, c) in combined_terms(shape, &valued) {
+        match (items.is_empty(), c < 0.0) {
+            (true, true) => items.push(op(Op::Minus)),
+            (true, false) => {}
+            (false, true) => items.push(op(Op::Minus)),
+            (false, false) => items.push(op(Op::Plus)),
+        }
+        items.push(match mono.is_one() {
+            true => short(c.abs()),
+            false if c.abs() == 1.0 => exact(&mono),
+            false => Math::product(vec![short(c.abs()), exact(&mono)]),
+        });
+    }
+    if items.is_empty() {
+        Math::Int(0)
+    } else {
+        row(items)
     }
 }
 
@@ -231,7 +275,7 @@ fn modal(a: &Lumped) -> Option<Modal> {
             .modes
             .iter()
             .filter_map(|x| x.shape.numeric.as_deref())
-            .map(|shape| numeric_force(shape, forces_vec))
+            .map(|shape| valued_force(a, shape, forces_vec))
             .collect(),
         exact: false,
     })
