@@ -1858,3 +1858,42 @@ fn a_modal_mass_names_the_system_mode_and_the_mode_as_typed() {
     let f = p.feedback.join(" ");
     assert!(f.contains("is `-2.5*k`") && !f.contains("5*k/2"), "{f}");
 }
+
+/// A sign slip inside a factor of a factored frequency equation: `sign`, the factor and the
+/// determinant's entry (or the entries taken out before it) named.
+#[test]
+fn a_sign_slip_inside_a_factor_is_named() {
+    let a = sledges();
+    let r = mark(
+        a,
+        r#"characteristic_polynomial = "lambda*(2*M*lambda - k)*(2*M*lambda + 5*k) = 0""#,
+    );
+    let p = part(&r, "characteristic_polynomial");
+    assert_eq!(
+        (p.verdict, codes(&p.diagnosis)),
+        (Verdict::Incorrect, vec!["sign"]),
+        "{}",
+        render::text(&r)
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("your factor `2*M*lambda + 5*k` has the wrong sign")
+            && f.contains(
+                "`+5*k` where the factor `2*M*lambda - 5*k` of det(K - lambda M) has `-5*k`"
+            )
+            && f.contains("once `lambda` and K11 - lambda*M11 = `-2*M*lambda + k` are taken out"),
+        "{f}"
+    );
+    // the slip in the factor that is an entry of K - lambda M names the entry
+    let r = mark(
+        a,
+        r#"characteristic_polynomial = "-3*lambda*(2*M*lambda + k)*(2*M*lambda - 5*k) = 0""#,
+    );
+    let p = part(&r, "characteristic_polynomial");
+    assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
+    assert!(
+        p.feedback[0].contains("(it is the entry K11 - lambda*M11 = `-2*M*lambda + k`)"),
+        "{:?}",
+        p.feedback
+    );
+}

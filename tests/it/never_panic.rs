@@ -380,12 +380,7 @@ fn long_parameter_chains_and_variant_lists_are_read_in_linear_time() {
     );
     for (name, text, message, release_seconds) in [
         ("chain.toml", chain, "the value of `q` divides by zero", 8),
-        (
-            "values.toml",
-            variants,
-            "`7 kg` is listed twice",
-            5,
-        ),
+        ("values.toml", variants, "`7 kg` is listed twice", 5),
     ] {
         let path = scratch(name);
         std::fs::write(&path, text).unwrap();

@@ -15,7 +15,7 @@ use super::solution::Solution;
 use super::wrong_shape;
 use mdof_algebra::calculus::try_substitute;
 use mdof_algebra::matrix::Matrix;
-use mdof_algebra::poly::Poly;
+use mdof_algebra::poly::{Poly, Q};
 use mdof_algebra::{RatFunc, Var};
 use std::collections::HashMap;
 
@@ -295,7 +295,118 @@ fn determinant_slip(c: &Checker, pl: &RatFunc) -> Option<(Diagnosis, String)> {
             return Some(found);
         }
     }
-    None
+    factor_slip(c, &pencil, &g, &e)
+}
+
+/// A sign slip inside one factor of a factored equation: the student's factors are the
+/// determinant's but one, which is the determinant's with some of its terms negated; named
+/// with the entry of K - lambda M it is, or the entries taken out before it.
+fn factor_slip(
+    c: &Checker,
+    pencil: &Matrix,
+    g: &RatFunc,
+    e: &RatFunc,
+) -> Option<(Diagnosis, String)> {
+    let (fg, fe) = (
+        mdof_algebra::factor::factor(g, c.lambda),
+        mdof_algebra::factor::factor(e, c.lambda),
+    );
+    let mut theirs: Vec<Poly> = Vec::new();
+    for f in &fg.factors {
+        theirs.extend(std::iter::repeat_n(f.poly.clone(), f.multiplicity as usize));
+    }
+    let mut left: Vec<Poly> = Vec::new();
+    for f in &fe.factors {
+        for _ in 0..f.multiplicity {
+            match theirs.iter().position(|t| *t == f.poly) {
+                Some(k) => {
+                    theirs.remove(k);
+                }
+                None => left.push(f.poly.clone()),
+            }
+        }
+    }
+    let ([yours], [right]) = (theirs.as_slice(), left.as_slice()) else {
+        return None;
+    };
+    let flipped = |a: &Poly, b: &Poly| -> Option<Vec<(mdof_algebra::poly::Monomial, Q)>> {
+        let mut out = Vec::new();
+        for (m, q) in b.terms() {
+            let mine = a
+                .terms()
+                .iter()
+                .find(|(n, _)| n == m)
+                .map(|(_, r)| r.clone());
+            match mine {
+                Some(r) if r == *q => {}
+                Some(r) if r == -q.clone() => out.push((m.clone(), q.clone())),
+                _ => return None,
+            }
+        }
+        (a.terms().len() == b.terms().len() && !out.is_empty() && out.len() < b.terms().len())
+            .then_some(out)
+    };
+    let wrong = [flipped(yours, right), flipped(&yours.neg(), right)]
+        .into_iter()
+        .flatten()
+        .min_by_key(|w| w.len())?;
+    let poly_text = |p: &Poly| text(&RatFunc::from(p.clone()));
+    let shown = |sign: i64| -> Vec<String> {
+        wrong
+            .iter()
+            .map(|(m, q)| {
+                let t = poly_text(&Poly::term(m.clone(), q.clone() * Q::int(sign)));
+                format!("`{}{t}`", if t.starts_with('-') { "" } else { "+" })
+            })
+            .collect()
+    };
+    let (mine, theirs_terms) = (shown(-1), shown(1));
+    // the entries of K - lambda M the factors are (up to a number)
+    let n = pencil.rows();
+    let entry = |f: &Poly| -> Option<String> {
+        (0..n).find_map(|i| {
+            let x = pencil.get(i, i);
+            let r = x.div(&RatFunc::from(f.clone()))?;
+            (!x.is_zero() && r.as_constant().is_some())
+                .then(|| format!("K{a}{a} - lambda*M{a}{a} = {}", math(text(x)), a = i + 1))
+        })
+    };
+    let whence = match entry(right) {
+        Some(name) => format!("it is the entry {name}"),
+        None => {
+            let out: Vec<String> = fe
+                .factors
+                .iter()
+                .filter(|f| f.poly != *right)
+                .map(|f| match entry(&f.poly) {
+                    Some(name) => name,
+                    None => math(poly_text(&f.poly)),
+                })
+                .collect();
+            if out.is_empty() {
+                "the whole determinant".to_string()
+            } else {
+                format!(
+                    "what is left once {} {} taken out",
+                    super::diagnoses::and_list(&out),
+                    if out.len() == 1 { "is" } else { "are" }
+                )
+            }
+        }
+    };
+    Some((
+        Diagnosis::Sign,
+        format!(
+            "a term of your factor {} has the wrong sign{}",
+            math(poly_text(yours)),
+            hide(format!(
+                ": {} where the factor {} of det(K - lambda M) has {} ({whence})",
+                super::diagnoses::and_list(&mine),
+                math(poly_text(right)),
+                super::diagnoses::and_list(&theirs_terms),
+            ))
+        ),
+    ))
 }
 
 /// Every permutation of 0..n with its sign.

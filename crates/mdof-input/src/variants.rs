@@ -543,7 +543,9 @@ impl Reader<'_> {
                         return Err(self
                             .err(
                                 if text == out[j].text {
-                                    format!("`{text}` is listed twice: `{key}[{j}]` and `{key}[{i}]`")
+                                    format!(
+                                        "`{text}` is listed twice: `{key}[{j}]` and `{key}[{i}]`"
+                                    )
                                 } else {
                                     format!("`{text}` is the value `{}` again", out[j].text)
                                 },

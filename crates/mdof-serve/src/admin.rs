@@ -7,9 +7,9 @@
 use super::classroom::{Classroom, Viewer};
 use super::course_pages::shell;
 use super::form;
+use super::pool::Lane;
 use super::records::{self, counting, Policy};
 use super::reply::{respond, Body, Failure, HTML};
-use super::pool::Lane;
 use super::routes::work;
 use super::server::State;
 use super::storage::{Attempt, Store};
@@ -35,9 +35,11 @@ pub(crate) async fn route(
     }
     let r = Arc::clone(room);
     match rest {
-        [] | [""] => work(state, Lane::Quick, move |st| overview(&r, st.options.budget))
-            .await
-            .map(|p| respond(200, HTML, p)),
+        [] | [""] => work(state, Lane::Quick, move |st| {
+            overview(&r, st.options.budget)
+        })
+        .await
+        .map(|p| respond(200, HTML, p)),
         ["students", id] => {
             let id = form::decode(id, false).unwrap_or_default();
             work(state, Lane::Quick, move |_| student(&r, &id))

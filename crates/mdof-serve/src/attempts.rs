@@ -4,7 +4,6 @@
 //! the lecturer) the feedback comes back on the question page. The page of a stored attempt
 //! shows the feedback under the sheet's reveal policy at the time it is viewed.
 
-use crate::Options;
 use super::api::{self, Against};
 use super::classroom::{Classroom, Viewer};
 use super::course::{CourseSheet, Late};
@@ -15,6 +14,7 @@ use super::pages::address;
 use super::problems::{plausible, Library, NameError};
 use super::reply::Failure;
 use super::storage::{Attempt, NewAttempt, Refused};
+use crate::Options;
 use mdof_check::answers::{AnswerFile, ANSWER_FILE};
 use mdof_check::{Report, Reveal};
 use mdof_input::diagnostic::{printable, Source};

@@ -4,13 +4,13 @@
 //! summary), the released keys, the page that says how to get a link (403) and error pages
 //! that say what to do — each with a way back.
 
-use crate::Options;
 use super::classroom::{Classroom, Viewer};
 use super::course::{CourseSheet, Late};
 use super::pages::{self, address, asked, html, problem_with, DIGITS, PAGE_STYLE};
 use super::problems::Library;
 use super::reply::{seconds, Failure};
 use super::storage::Attempt;
+use crate::Options;
 use mdof_check::render::marks;
 use mdof_check::{Report, Reveal, Verdict};
 use mdof_report::document;

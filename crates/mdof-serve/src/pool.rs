@@ -231,7 +231,11 @@ mod tests {
             }
             std::thread::sleep(Duration::from_millis(1));
         }
-        assert_eq!(taken.len(), 2, "the queue takes a job while both threads are busy");
+        assert_eq!(
+            taken.len(),
+            2,
+            "the queue takes a job while both threads are busy"
+        );
         assert!(
             pool.submit(Lane::Quick, || 9).is_err(),
             "a fourth job does not fit"

@@ -35,7 +35,10 @@ fn main() -> ExitCode {
                 for part in report.parts.iter().filter(|p| p.counted) {
                     println!(
                         "  {:<28} {:?} {}/{}",
-                        part.part.name(), part.verdict, part.marks, part.max
+                        part.part.name(),
+                        part.verdict,
+                        part.marks,
+                        part.max
                     );
                 }
             }
