@@ -1897,3 +1897,40 @@ fn a_sign_slip_inside_a_factor_is_named() {
         p.feedback
     );
 }
+
+/// A sign slip in a Lagrange step is `sign`, explained by the energy term it comes from.
+#[test]
+fn a_sign_slip_in_a_lagrange_step_is_named_from_its_spring() {
+    let a = sledges();
+    let r = check(
+        a,
+        &answers("[answers.lagrange.x1]\ndU_dq = \"k*x1 + k*x2\""),
+        None,
+    );
+    let p = part(&r, "lagrange");
+    let e = p
+        .entries
+        .iter()
+        .find(|e| e.verdict == Verdict::Incorrect)
+        .expect("the wrong step");
+    assert_eq!(codes(&e.diagnosis), ["sign"], "{}", render::text(&r));
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("a term from the spring k between x1 and x2 has the wrong sign in dU/dx1")
+            && f.contains("`k*x2` where `-k*x2` belongs")
+            && f.contains("gives `k*x1 - k*x2`"),
+        "{f}"
+    );
+    // the example script's own slip
+    let text = std::fs::read_to_string(root().join("problems/answers/three-sledges-mistakes.toml"))
+        .unwrap();
+    let r = check(a, &answers(&text), None);
+    let p = part(&r, "lagrange");
+    assert!(
+        p.feedback
+            .iter()
+            .any(|f| f.starts_with("dU/dx1") && f.contains("(diagnosis `sign`)")),
+        "{:?}",
+        p.feedback
+    );
+}

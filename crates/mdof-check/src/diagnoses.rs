@@ -486,6 +486,34 @@ pub(crate) fn sign(case: &Case) -> Option<Finding> {
             ));
         }
     }
+    // one term of one contribution with its sign flipped (the -k*x2 of a spring's
+    // k*(x1 - x2))
+    for s in &case.shares {
+        let own = case.scale.expand(&s.value);
+        let ts = terms(&own);
+        if ts.len() < 2 {
+            continue;
+        }
+        for t in &ts {
+            if case.is(&case.expected.sub(&t.scale(&Q::int(2)))) {
+                return Some(Finding::new(
+                    Diagnosis::Sign,
+                    format!(
+                        "a term from {} has the wrong sign in {}{}",
+                        s.about,
+                        case.what,
+                        hide(format!(
+                            ": {} where {} belongs, as {} gives {}",
+                            math(text(&t.neg())),
+                            math(text(t)),
+                            s.about,
+                            math(text(&own))
+                        ))
+                    ),
+                ));
+            }
+        }
+    }
     if case.shares.is_empty() {
         let (g, e) = (
             case.scale.expand(&case.given),
