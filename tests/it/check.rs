@@ -1007,7 +1007,7 @@ fn every_library_problem_flags_only_a_wrong_mode_listed_first() {
 }
 
 #[test]
-fn every_library_problem_names_a_sign_a_factor_and_a_unit_slip() {
+fn every_library_problem_names_a_doubled_mass_a_sign_and_a_unit_slip() {
     use mdof_algebra::print::text;
     let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("problems"))
         .unwrap()
@@ -1056,8 +1056,12 @@ fn every_library_problem_names_a_sign_a_factor_and_a_unit_slip() {
         }
         let r = mark(&a, &text_);
         let mut problems = Vec::new();
-        if !codes(&part(&r, "mass_matrix").diagnosis).contains(&"factor") {
-            problems.push("factor");
+        // M11 doubled: its one contribution counted twice, else a factor of 2
+        let single = mdof_model::mechanics::contributions::contributions(&a.problem, &a.system)
+            .is_some_and(|c| c.mass[0][0].len() == 1);
+        let doubled = if single { "wrong_term" } else { "factor" };
+        if !codes(&part(&r, "mass_matrix").diagnosis).contains(&doubled) {
+            problems.push(doubled);
         }
         if coupled && !codes(&part(&r, "stiffness_matrix").diagnosis).contains(&"sign") {
             problems.push("sign");
@@ -1932,5 +1936,44 @@ fn a_sign_slip_in_a_lagrange_step_is_named_from_its_spring() {
             .any(|f| f.starts_with("dU/dx1") && f.contains("(diagnosis `sign`)")),
         "{:?}",
         p.feedback
+    );
+}
+
+/// One contribution doubled is `wrong_term`, the contribution counted twice named, never
+/// the energy's 1/2; the only one halved stays `factor` (the 1/2 kept).
+#[test]
+fn a_contribution_counted_twice_is_named() {
+    let a = sledges();
+    let r = mark(
+        a,
+        r#"mass_matrix = [["4*M", 0, 0], [0, "2*M", 0], [0, 0, "2*M"]]"#,
+    );
+    let p = part(&r, "mass_matrix");
+    let by: Vec<(mdof_check::Place, Vec<&str>)> = p
+        .entries
+        .iter()
+        .map(|e| (e.place.clone(), codes(&e.diagnosis)))
+        .collect();
+    assert_eq!(
+        by,
+        [
+            (
+                mdof_check::Place::Entry { row: 1, col: 1 },
+                vec!["wrong_term"]
+            ),
+            (
+                mdof_check::Place::Entry { row: 2, col: 2 },
+                vec!["wrong_term"]
+            )
+        ],
+        "{}",
+        render::text(&r)
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("the mass 2*M moving with x1 is counted twice in M11")
+            && f.contains("the mass M moving with x2 is counted twice in M22")
+            && !f.contains("1/2 of the energy"),
+        "{f}"
     );
 }

@@ -408,30 +408,41 @@ pub(crate) fn terms(f: &RatFunc) -> Vec<RatFunc> {
         .collect()
 }
 
-/// `wrong_term`: one of several contributions counted twice or by half, or another
-/// element's in its place.
+/// `wrong_term`: a contribution counted twice (the only one too: a mass 2*M written 4*M),
+/// one of several counted by half, or another element's in its place.
 pub(crate) fn wrong_term(case: &Case) -> Option<Finding> {
-    if case.shares.len() < 2 {
+    if case.shares.is_empty() {
         return None;
     }
     let g = case.scale.expand(&case.given);
+    let several = case.shares.len() > 1;
     for s in &case.shares {
         let rest = case.expected.sub(&s.value);
         if let Some(r) = g.sub(&rest).div(&s.value).and_then(|r| r.as_constant()) {
             // counted twice or by half: any other multiple of one contribution is no
-            // explanation (every multiple of k is one of k's when all shares are in k)
-            if r == Q::int(2) || r == Q::new(1.into(), 2.into()) {
+            // explanation (every multiple of k is one of k's when all shares are in k); the
+            // only contribution by half is the 1/2 of the energy kept (`factor`)
+            let how = if r == Q::int(2) {
+                "is counted twice in"
+            } else if r == Q::new(1.into(), 2.into()) && several {
+                "is counted by half in"
+            } else {
+                ""
+            };
+            if !how.is_empty() {
                 return Some(Finding::new(
                     Diagnosis::WrongTerm,
                     format!(
-                        "{} enters {} multiplied by {}{}",
+                        "{} {how} {}{}",
                         capital(&s.about),
                         case.what,
-                        text(&RatFunc::constant(r)),
                         composition(case)
                     ),
                 ));
             }
+        }
+        if !several {
+            continue;
         }
         for o in &case.others {
             if o.about != s.about && case.is(&rest.add(&o.value)) {
@@ -992,9 +1003,24 @@ mod tests {
         assert_eq!(f.code, Diagnosis::WrongTerm);
         assert!(
             f.why
-                .starts_with("The spring 2*k between x1 and x2 enters K11 multiplied by 2"),
+                .starts_with("The spring 2*k between x1 and x2 is counted twice in K11"),
             "{}",
             f.why
+        );
+        // the only contribution counted twice: named, not a factor of the energy's 1/2
+        let mass = vec![share("the mass 2*M moving with x1", "2*M")];
+        let f = diagnose(&case(&s, "4*M", "2*M", mass.clone())).unwrap();
+        assert_eq!(f.code, Diagnosis::WrongTerm);
+        assert!(
+            f.why
+                .starts_with("The mass 2*M moving with x1 is counted twice in K11"),
+            "{}",
+            f.why
+        );
+        // the only contribution by half is the energy's 1/2 kept
+        assert_eq!(
+            diagnose(&case(&s, "M", "2*M", mass)).unwrap().code,
+            Diagnosis::Factor
         );
         // another element in its place
         let f = wrong_term(&case(&s, "k3 + 2*k", "3*k", wall_and_coupling())).unwrap();
