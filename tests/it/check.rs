@@ -1977,3 +1977,42 @@ fn a_contribution_counted_twice_is_named() {
         "{f}"
     );
 }
+
+/// A modal mass is `scale` only when it is u^T M u of the student's own mode at a scale
+/// they may have used; any other wrong value is wrong, with the value for their vector.
+#[test]
+fn scale_is_said_only_for_the_mode_at_another_scale() {
+    let a = sledges();
+    let modes = "mode_shapes = [[1, -4, 1], [1, 1, 1], [1, 0, -1]]\n";
+    let r = mark(
+        a,
+        &format!("{modes}modal_mass = [\"20*M\", \"5*M\", \"3*M\"]"),
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(p.entries.len(), 1, "{}", render::text(&r));
+    let e = &p.entries[0];
+    assert_eq!(
+        (codes(&e.diagnosis), e.expected.as_deref()),
+        (vec![], Some("4*M")),
+        "{}",
+        render::text(&r)
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("it is not u^T [M] u for your mode (1, 0, -1). It is `4*M`.")
+            && !f.contains("another scale"),
+        "{f}"
+    );
+    // (1, 0, -1) at unit length: 2*M, a scale the student may have used
+    let r = mark(
+        a,
+        &format!("{modes}modal_mass = [\"20*M\", \"5*M\", \"2*M\"]"),
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(codes(&p.diagnosis), ["scale"], "{}", render::text(&r));
+    assert!(
+        p.feedback[0].contains("yours is for the mode scaled to unit length"),
+        "{:?}",
+        p.feedback
+    );
+}

@@ -261,7 +261,7 @@ impl<'a> RatioTargets<'a> {
                     what: format!("zeta_{}", self.modes[t] + 1),
                     shares: Vec::new(),
                     others: Vec::new(),
-                    modal: false,
+                    scales: Vec::new(),
                 })
             });
         let why = finding

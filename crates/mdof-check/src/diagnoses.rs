@@ -221,8 +221,10 @@ pub(crate) struct Case<'a> {
     pub(crate) shares: Vec<Share>,
     /// Contributions of the same kind to other entries: what may be added by mistake.
     pub(crate) others: Vec<Share>,
-    /// A modal quantity, which depends on how the mode is scaled.
-    pub(crate) modal: bool,
+    /// For a modal quantity (which depends on how the mode is scaled): its value for the
+    /// mode at the other scales a student may have used, each with how it is scaled
+    /// (`scaled to unit length`); empty for any other value.
+    pub(crate) scales: Vec<(String, RatFunc)>,
 }
 
 impl Case<'_> {
@@ -613,43 +615,26 @@ pub(crate) fn extra_term(case: &Case) -> Option<Finding> {
     None
 }
 
-/// `scale`: a modal mass or stiffness of the mode at another scale (a positive factor).
+/// `scale`: a modal mass or stiffness of the mode at another scale — only when it is the
+/// value at one of the scales a student may have used (a component 1, unit length, mass
+/// normalised, twice or half the vector), never any positive ratio.
 pub(crate) fn scale(case: &Case) -> Option<Finding> {
-    if !case.modal {
-        return None;
-    }
-    let r = ratio(case)?;
-    (r > 0.0 && (r - 1.0).abs() > case.scale.tolerance).then(|| {
-        Finding::new(
-            Diagnosis::Scale,
-            format!(
-                "{} depends on how the mode is scaled, u^T M u; yours is for the mode at another scale",
-                case.what
-            ),
-        )
-    })
-}
-
-/// The ratio given / expected: exactly when it is a constant, else at the values.
-fn ratio(case: &Case) -> Option<f64> {
-    let (g, e) = (
-        case.scale.expand(&case.given),
-        case.scale.expand(&case.expected),
-    );
-    if let Some(r) = g.div(&e).and_then(|r| r.as_constant()) {
-        return RatFunc::constant(r).eval_f64(&|_| None);
-    }
-    if !is_number(&g) {
-        return None;
-    }
-    Some(case.scale.value(&g)? / case.scale.value(&e)?)
+    let (how, _) = case.scales.iter().find(|(_, v)| case.is(v))?;
+    Some(Finding::new(
+        Diagnosis::Scale,
+        format!(
+            "{} depends on how the mode is scaled; yours is for the mode {how}",
+            case.what
+        ),
+    ))
 }
 
 /// `factor`: the value times a plain number (exactly, or a whole number or half of one at
 /// the values), when no contribution explains it; with the 1/2 of an energy named when the
 /// factor is 2 or 1/2 and the contributions have it.
 pub(crate) fn factor(case: &Case) -> Option<Finding> {
-    if case.expected.is_zero() || case.given.is_zero() {
+    // a modal value is right, at another scale or wrong: a factor says nothing of it
+    if case.expected.is_zero() || case.given.is_zero() || !case.scales.is_empty() {
         return None;
     }
     let (g, e) = (
@@ -946,7 +931,7 @@ mod tests {
             what: "K11".into(),
             shares,
             others: vec![share("the spring k3 between x2 and the ground", "k3")],
-            modal: false,
+            scales: Vec::new(),
         }
     }
 
@@ -1097,9 +1082,15 @@ mod tests {
     fn a_modal_mass_at_another_scale() {
         let s = units();
         let mut c = case(&s, "20*M", "5*M", vec![]);
-        c.modal = true;
-        assert_eq!(scale(&c).map(|f| f.code), Some(Diagnosis::Scale));
-        c.modal = false;
+        c.scales = vec![("doubled".into(), rf("20*M"))];
+        let f = scale(&c).unwrap();
+        assert_eq!(f.code, Diagnosis::Scale);
+        assert!(f.why.ends_with("for the mode doubled"), "{}", f.why);
+        // another ratio is no scale a student used
+        c.given = rf("15*M");
+        assert!(scale(&c).is_none() && diagnose(&c).is_none());
+        c.scales.clear();
+        c.given = rf("20*M");
         assert!(scale(&c).is_none());
     }
 

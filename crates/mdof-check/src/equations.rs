@@ -393,7 +393,7 @@ fn wrong_equation(
             what: what.clone(),
             shares: c.shares(v.energy, i, v.coordinate),
             others: c.others(v.energy, i, v.coordinate),
-            modal: false,
+            scales: Vec::new(),
         };
         let finding = diagnose(&case);
         notes.push(note(
@@ -420,7 +420,7 @@ fn wrong_equation(
                 what: what.clone(),
                 shares: Vec::new(),
                 others: Vec::new(),
-                modal: false,
+                scales: Vec::new(),
             };
             let finding = diagnose(&case);
             notes.push(note(

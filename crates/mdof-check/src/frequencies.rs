@@ -416,7 +416,7 @@ fn wrong_value(
             what: format!("{} {}", spec.noun, k + 1),
             shares: Vec::new(),
             others: Vec::new(),
-            modal: false,
+            scales: Vec::new(),
         })
     });
     let codes: Vec<Diagnosis> = finding.iter().map(|f| f.code).collect();
@@ -620,7 +620,7 @@ pub(crate) fn single(
             what: label.to_string(),
             shares: Vec::new(),
             others: Vec::new(),
-            modal: false,
+            scales: Vec::new(),
         })
     });
     let codes: Vec<Diagnosis> = finding.iter().map(|f| f.code).collect();

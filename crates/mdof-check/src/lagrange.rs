@@ -119,7 +119,7 @@ pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
                         what: reads.clone(),
                         shares: step_shares(c, i, step, &e),
                         others: Vec::new(),
-                        modal: false,
+                        scales: Vec::new(),
                     };
                     let finding = diagnose(&case);
                     let why = advice(step, name, finding.as_ref().map(|f| f.code));

@@ -242,7 +242,7 @@ fn explain(
         what: name.clone(),
         shares: c.shares(energy, i, j),
         others: c.others(energy, i, j),
-        modal: false,
+        scales: Vec::new(),
     };
     let finding = diagnose(&case);
     let (qi, qj) = (coordinate(c, i, by_velocity), coordinate(c, j, by_velocity));

@@ -118,12 +118,16 @@ pub(super) fn modal(
                     mode
                 };
                 let e = expected.get(t).cloned().flatten();
+                let at = match (&e, modes.get(t)) {
+                    (Some(e), Some(u)) => scales(c, u, e),
+                    _ => Vec::new(),
+                };
                 wrong_value(
                     c,
                     &mut o,
                     (k, place),
                     (g, &item.text),
-                    e,
+                    (e, at),
                     shown,
                     (letter, what, whose, &mode),
                 );
@@ -339,7 +343,7 @@ fn wrong_value(
     o: &mut Outcome,
     (k, place): (usize, Place),
     (g, typed): (&RatFunc, &str),
-    expected: Option<RatFunc>,
+    (expected, at): (Option<RatFunc>, Vec<(String, RatFunc)>),
     shown: String,
     (letter, what, whose, mode): (&str, &str, &str, &str),
 ) {
@@ -351,7 +355,7 @@ fn wrong_value(
             what: format!("the {what}"),
             shares: Vec::new(),
             others: Vec::new(),
-            modal: true,
+            scales: at,
         })
     });
     let why = finding
@@ -370,6 +374,44 @@ fn wrong_value(
         typed,
         finding.map(|f| f.code).into_iter().collect(),
     );
+}
+
+/// The modal value `e` of the mode `u` at the other scales a student may have used, each
+/// with how the mode is scaled: a component 1 (each one that is not zero), unit length,
+/// mass normalised, and the vector doubled, tripled, halved or divided by 3; those equal to
+/// `e` left out.
+fn scales(c: &Checker, u: &[RatFunc], e: &RatFunc) -> Vec<(String, RatFunc)> {
+    let expand = |x: &RatFunc| c.scale.expand(x);
+    let mut out: Vec<(String, RatFunc)> = Vec::new();
+    let mut push = |how: String, squared: Option<RatFunc>| {
+        let Some(v) = squared.map(|a2| expand(&a2.mul(e))) else {
+            return;
+        };
+        if v != *e && !v.is_zero() && !out.iter().any(|(_, w)| *w == v) {
+            out.push((how, v));
+        }
+    };
+    for (i, x) in u.iter().enumerate() {
+        if !x.is_zero() {
+            push(
+                format!("scaled so that its component {} is 1", i + 1),
+                RatFunc::one().div(&x.mul(x)),
+            );
+        }
+    }
+    let length = u.iter().fold(RatFunc::zero(), |s, x| s.add(&x.mul(x)));
+    push("scaled to unit length".into(), RatFunc::one().div(&length));
+    let m = expand(&c.reference.mass.inner(u, u));
+    push(
+        "mass-normalised (u^T M u = 1)".into(),
+        RatFunc::one().div(&m),
+    );
+    for (k, up, down) in [(2, "doubled", "halved"), (3, "tripled", "divided by 3")] {
+        let k2 = RatFunc::int(k * k);
+        push(up.into(), Some(k2.clone()));
+        push(down.into(), RatFunc::one().div(&k2));
+    }
+    out
 }
 
 /// What the values are compared with.
