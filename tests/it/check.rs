@@ -2016,3 +2016,46 @@ fn scale_is_said_only_for_the_mode_at_another_scale() {
         p.feedback
     );
 }
+
+/// `m*x3` for `m*x3''`: a derivative left out, said so, not a mass missing and a stiffness
+/// changed; the same in a Lagrange step.
+#[test]
+fn a_missing_derivative_is_named() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(
+        &tm,
+        r#"equations_of_motion = ["m*x1'' + 3*k*x1 - 2*k*x2 = 0", "2*m*x2'' - 2*k*x1 + 4*k*x2 - 2*k*x3 = 0", "m*x3 + 3*k*x3 - 2*k*x2 = 0"]"#,
+    );
+    let p = part(&r, "equations_of_motion");
+    assert_eq!(
+        (p.marks, codes(&p.diagnosis)),
+        (2.0, vec!["missing_derivative"]),
+        "{}",
+        render::text(&r)
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("`m*x3` stands where `m*x3''` belongs")
+            && f.contains("the inertia force is the mass times the acceleration")
+            && !f.contains("3*k + m")
+            && !f.contains("missing from"),
+        "{f}"
+    );
+    let r = check(
+        sledges(),
+        &answers("[answers.lagrange.x3]\nd_dt_dT_dqdot = \"2*M*x3\""),
+        None,
+    );
+    let p = part(&r, "lagrange");
+    assert_eq!(
+        codes(&p.diagnosis),
+        ["missing_derivative", "missing_step"],
+        "{}",
+        render::text(&r)
+    );
+    assert!(
+        p.feedback[0].contains("you have a coordinate where its acceleration belongs"),
+        "{:?}",
+        p.feedback
+    );
+}

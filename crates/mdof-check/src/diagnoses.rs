@@ -27,6 +27,9 @@ pub enum Diagnosis {
     WrongTerm,
     /// A term or coupling with the wrong sign.
     Sign,
+    /// An acceleration or velocity written without its derivative (`m*x3` for `m*x3''`):
+    /// an inertia force written as a spring's.
+    MissingDerivative,
     /// A contribution that does not belong (an element that does not act there).
     ExtraTerm,
     /// A modal quantity for another scaling of the mode.
@@ -85,6 +88,7 @@ impl Diagnosis {
             Diagnosis::MissingTerm => "missing_term",
             Diagnosis::WrongTerm => "wrong_term",
             Diagnosis::Sign => "sign",
+            Diagnosis::MissingDerivative => "missing_derivative",
             Diagnosis::ExtraTerm => "extra_term",
             Diagnosis::Scale => "scale",
             Diagnosis::Factor => "factor",
@@ -152,6 +156,7 @@ pub(crate) const REGISTRY: &[(Diagnosis, Detector)] = &[
         Diagnosis::IterationCount,
         Detector::Reading(iteration_count),
     ),
+    (Diagnosis::MissingDerivative, Detector::Part),
     (Diagnosis::NotSymmetric, Detector::Part),
     (Diagnosis::Size, Detector::Part),
     (Diagnosis::MissingRigidBodyMode, Detector::Part),
@@ -187,7 +192,7 @@ impl Finding {
         inside(self.why.trim_end_matches('.'))
     }
 
-    fn new(code: Diagnosis, why: String) -> Finding {
+    pub(crate) fn new(code: Diagnosis, why: String) -> Finding {
         Finding {
             code,
             why,

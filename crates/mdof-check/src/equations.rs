@@ -367,6 +367,22 @@ fn wrong_equation(
     let factor = scale_of(gc, ec);
     let mut codes: Vec<Diagnosis> = Vec::new();
     let mut notes = Vec::new();
+    let (gc, derivatives) = derivatives_left_out(gc, ec, vars, &factor);
+    let gc = gc.as_slice();
+    for (from, to, inertia) in derivatives {
+        notes.push(format!(
+            "`{from}` stands where `{to}` belongs {}: a derivative is missing, {}",
+            Diagnosis::MissingDerivative.tag(),
+            if inertia {
+                "the inertia force is the mass times the acceleration"
+            } else {
+                "the damping force is the coefficient times the velocity"
+            }
+        ));
+        if !codes.contains(&Diagnosis::MissingDerivative) {
+            codes.push(Diagnosis::MissingDerivative);
+        }
+    }
     let letter = |e: Energy| match e {
         Energy::Kinetic => "M",
         Energy::Dissipation => "C",
@@ -455,6 +471,47 @@ fn wrong_equation(
         &item.text,
         codes,
     );
+}
+
+/// The coefficients of an acceleration (or velocity) written on a lower derivative of the
+/// same coordinate (`m*x3` for `m*x3''`): the coefficients with each such term moved back,
+/// and the terms moved (as written, as they should be, whether an inertia force).
+fn derivatives_left_out(
+    gc: &[RatFunc],
+    ec: &[RatFunc],
+    vars: &[MotionVar],
+    factor: &RatFunc,
+) -> (Vec<RatFunc>, Vec<(String, String, bool)>) {
+    let mut g: Vec<RatFunc> = gc.to_vec();
+    let mut moved = Vec::new();
+    let index = |j: usize, e: Energy| vars.iter().position(|v| v.coordinate == j && v.energy == e);
+    let coordinates = vars.iter().map(|v| v.coordinate).max().map_or(0, |m| m + 1);
+    for j in 0..coordinates {
+        for (high, low) in [
+            (Energy::Kinetic, Energy::Potential),
+            (Energy::Kinetic, Energy::Dissipation),
+            (Energy::Dissipation, Energy::Potential),
+        ] {
+            let (Some(h), Some(l)) = (index(j, high), index(j, low)) else {
+                continue;
+            };
+            let Some(gh) = g[h].div(factor) else { continue };
+            let Some(gl) = g[l].div(factor) else { continue };
+            let lost = ec[h].sub(&gh);
+            if lost.is_zero() || gl.sub(&ec[l]) != lost {
+                continue;
+            }
+            let term = lost.mul(factor);
+            moved.push((
+                text(&term.mul(&RatFunc::var(vars[l].var))),
+                text(&term.mul(&RatFunc::var(vars[h].var))),
+                vars[h].energy == Energy::Kinetic,
+            ));
+            g[h] = g[h].add(&term);
+            g[l] = g[l].sub(&term);
+        }
+    }
+    (g, moved)
 }
 
 /// One coefficient that differs: what it is, what it should be, and why.

@@ -121,7 +121,7 @@ pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
                         others: Vec::new(),
                         scales: Vec::new(),
                     };
-                    let finding = diagnose(&case);
+                    let finding = undifferentiated(c, &g, &e).or_else(|| diagnose(&case));
                     let why = advice(step, name, finding.as_ref().map(|f| f.code));
                     let code = finding
                         .as_ref()
@@ -145,6 +145,37 @@ pub(super) fn lagrange(c: &Checker, given: &Given) -> Outcome {
     }
     missing_steps(c, &mut o, &given_steps);
     o
+}
+
+/// A step right once the coordinates are read as their velocities or accelerations (or
+/// the velocities as accelerations): a derivative left out (`2*M*x3` for `2*M*x3''`).
+fn undifferentiated(c: &Checker, g: &RatFunc, e: &RatFunc) -> Option<super::diagnoses::Finding> {
+    let q = &c.analysis.problem.coordinates;
+    let maps: [(Vec<(Var, Var)>, &str); 3] = [
+        (
+            q.iter().map(|x| (x.var, x.acceleration)).collect(),
+            "a coordinate where its acceleration belongs",
+        ),
+        (
+            q.iter().map(|x| (x.var, x.velocity)).collect(),
+            "a coordinate where its velocity belongs",
+        ),
+        (
+            q.iter().map(|x| (x.velocity, x.acceleration)).collect(),
+            "a velocity where its acceleration belongs",
+        ),
+    ];
+    maps.iter().find_map(|(m, what)| {
+        let map: std::collections::HashMap<Var, RatFunc> =
+            m.iter().map(|(a, b)| (*a, RatFunc::var(*b))).collect();
+        let moved = mdof_algebra::calculus::try_substitute(g, &map)?;
+        (moved != *g && c.scale.expand(&moved) == *e).then(|| {
+            super::diagnoses::Finding::new(
+                Diagnosis::MissingDerivative,
+                format!("a derivative is missing: you have {what}"),
+            )
+        })
+    })
 }
 
 /// `dU/dx1`.
