@@ -2059,3 +2059,49 @@ fn a_missing_derivative_is_named() {
         p.feedback
     );
 }
+
+/// With every parameter valued, expected values in numbers at the student's digits (a
+/// modal value in the parameters with its unit); plurals and the modal stiffness's u^T K u.
+#[test]
+fn valued_problems_show_expected_values_in_numbers() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(&tm, "mode_shapes = [[1, 1.28, 1], [1, 0, -1]]");
+    let p = part(&r, "mode_shapes");
+    let missing: Vec<Option<&str>> = p
+        .entries
+        .iter()
+        .filter(|e| e.verdict == Verdict::Missing)
+        .map(|e| e.expected.as_deref())
+        .collect();
+    assert_eq!(missing, [Some("(1, -0.781, 1)")], "{}", render::text(&r));
+    let r = mark(
+        &tm,
+        "mode_shapes = [[-2, 0, 2], [1.2808, -1, 1.2808], [0.3904, 0.5, 0.3904]]\n\
+         modal_mass = [\"8*m\", \"5.2809*m\", \"m\"]",
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(p.entries.len(), 1, "{}", render::text(&r));
+    assert_eq!(p.entries[0].expected.as_deref(), Some("8.048 kg"));
+    assert!(!p.feedback.join(" ").contains("781250"), "{:?}", p.feedback);
+    // carried forward: "natural frequencies", not "frequencys"
+    let a = sledges();
+    let r = mark(
+        a,
+        r#"mass_matrix = [["2*M", 0, 0], [0, "2*M", 0], [0, 0, "2*M"]]
+natural_frequencies = ["0", "sqrt(k/(2*M))", "sqrt(3*k/(2*M))"]"#,
+    );
+    let f = part(&r, "natural_frequencies").feedback.join(" ");
+    assert!(
+        f.contains("the natural frequencies are") && !f.contains("frequencys"),
+        "{f}"
+    );
+    // a modal stiffness at another scale speaks of u^T K u
+    let r = mark(
+        a,
+        "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, -4, 1]]\nmodal_stiffness = [0, \"2*k\", \"200*k\"]",
+    );
+    let p = part(&r, "modal_stiffness");
+    assert_eq!(codes(&p.diagnosis), ["scale"], "{}", render::text(&r));
+    let f = p.feedback.join(" ");
+    assert!(f.contains("u^T [K] u") && !f.contains("u^T M u"), "{f}");
+}

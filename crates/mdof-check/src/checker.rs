@@ -82,6 +82,42 @@ const MOTION_HINT: &str =
     "a velocity is written `x1'` and an acceleration `x1''`, e.g. `m*x1'' + c*x1' + k*x1 = f1`";
 
 impl Checker<'_> {
+    /// Whether every parameter of the problem has a value: expected values are then shown
+    /// in numbers (a mode `(1, -0.781, 1)`, not its closed form).
+    pub(crate) fn valued(&self) -> bool {
+        self.analysis
+            .problem
+            .parameters
+            .iter()
+            .all(|p| self.scale.numeric.contains_key(&p.var))
+    }
+
+    /// The SI unit of a value in the parameters (`kg`, `N/m`), from their dimensions.
+    pub(crate) fn unit_of(&self, e: &RatFunc) -> Option<String> {
+        use mdof_algebra::poly::Q;
+        let e = self.scale.expand(e);
+        let mut d = [Q::int(0), Q::int(0), Q::int(0), Q::int(0)];
+        let mut add = |m: &mdof_algebra::poly::Monomial, sign: i64| -> Option<()> {
+            for (v, power) in m.pairs() {
+                let p = self
+                    .analysis
+                    .problem
+                    .parameters
+                    .iter()
+                    .find(|p| p.var == *v)?;
+                let dim = p.dimension.as_ref()?;
+                for (k, x) in d.iter_mut().enumerate() {
+                    *x = x.clone() + dim.0[k].clone() * Q::int(sign * i64::from(*power));
+                }
+            }
+            Some(())
+        };
+        add(&e.num().terms().first()?.0, 1)?;
+        add(&e.den().terms().first()?.0, -1)?;
+        let dim = mdof_input::dimensions::Dimension(d);
+        (!dim.is_dimensionless()).then(|| dim.si())
+    }
+
     pub(crate) fn coordinates(&self) -> Vec<String> {
         self.analysis
             .problem

@@ -76,6 +76,17 @@ pub(crate) fn numeric(given: Option<&RatFunc>) -> bool {
     given.is_some_and(is_number)
 }
 
+/// Whether an exact form reads at a glance: no surd, no number of more than three digits,
+/// no denominator over 12 (`4*M`, `5*k/(2*M)`; not `401*m/200`).
+pub(crate) fn plain(t: &str) -> bool {
+    let runs: Vec<&str> = t.split(|ch: char| !ch.is_ascii_digit()).collect();
+    let over = t.split('/').skip(1).any(|d| {
+        let n: String = d.chars().take_while(char::is_ascii_digit).collect();
+        n.parse::<u64>().is_ok_and(|n| n > 12)
+    });
+    !t.contains("sqrt") && runs.iter().all(|r| r.len() <= 3) && !over
+}
+
 /// A form no longer than 240 characters: cut with its length said.
 pub(crate) fn bounded(s: String) -> String {
     if s.chars().count() <= LONGEST {

@@ -333,13 +333,13 @@ fn carried_note(c: &Checker, spec: &Spec, o: &mut Outcome, from: &[String]) {
         "Your values that are not the system's follow correctly from {} (carried forward).{}",
         from.join(" and "),
         hide(format!(
-            " With the correct {} the {}s are {}.",
+            " With the correct {} the {} are {}.",
             if from.iter().any(|s| s.contains("equation")) {
                 "frequency equation"
             } else {
                 "matrices"
             },
-            spec.noun,
+            plural(spec.noun),
             all.iter().map(math).collect::<Vec<_>>().join(", ")
         ))
     ));
@@ -501,7 +501,7 @@ pub(crate) fn shown(c: &Checker, spec: &Spec, t: usize, given: Option<(&Item, &R
         .or_else(|| target.exact.as_ref().and_then(|e| c.scale.value(e)));
     if spec.quantity == Quantity::Eigenvalue || unit.as_ref().is_some_and(|u| u.squared) {
         return match (&target.exact, number) {
-            (Some(e), _) if !numeric && text(e).len() <= display::SHORT => text(e),
+            (Some(e), _) if !numeric && readable(c, &text(e)) => text(e),
             (_, Some(x)) => display::number_at(x, digits),
             (Some(e), None) => display::bounded(text(e)),
             _ => format!("lambda_{}", t + 1),
@@ -512,7 +512,7 @@ pub(crate) fn shown(c: &Checker, spec: &Spec, t: usize, given: Option<(&Item, &R
         .or(target.exact.as_ref())
         .map(omega_text);
     match (omega_exact, number) {
-        (Some(w), _) if !numeric && w.len() <= display::SHORT => w,
+        (Some(w), _) if !numeric && readable(c, &w) => w,
         (_, Some(l)) => {
             let w = l.max(0.0).sqrt();
             match unit.filter(|u| !u.text.is_empty()) {
@@ -526,6 +526,20 @@ pub(crate) fn shown(c: &Checker, spec: &Spec, t: usize, given: Option<(&Item, &R
         (Some(w), None) => display::bounded(w),
         _ => format!("omega_{}", t + 1),
     }
+}
+
+/// `natural frequencies`, `eigenvalues`.
+fn plural(noun: &str) -> String {
+    match noun.strip_suffix('y') {
+        Some(stem) => format!("{stem}ies"),
+        None => format!("{noun}s"),
+    }
+}
+
+/// An exact form shown as it is: short, and plain when every parameter has a value (else
+/// its number reads better).
+fn readable(c: &Checker, t: &str) -> bool {
+    t.len() <= display::SHORT && (!c.valued() || display::plain(t))
 }
 
 /// omega = sqrt(lambda) as text: the square root simplified where it is exact.

@@ -71,7 +71,8 @@ pub(super) fn modal(
         used[t] = true;
         let place = Place::mode(k + 1, systems[t].map(|s| s + 1));
         let shown = match expected.get(t).cloned().flatten() {
-            Some(e) => display::value_like(&c.scale, &e, (g, &item.text), what),
+            Some(e) => in_numbers(c, &e, &item.text, stiffness)
+                .unwrap_or_else(|| display::value_like(&c.scale, &e, (g, &item.text), what)),
             None => numbers.get(t).copied().flatten().map_or_else(
                 || what.to_string(),
                 |x| display::number_at(x, display::digits(&item.text)),
@@ -136,6 +137,42 @@ pub(super) fn modal(
     }
     missing_values(c, &mut o, (&used, &systems), &expected, &numbers, what);
     o
+}
+
+/// With every parameter valued, a modal value whose exact form is not plain in numbers at
+/// the student's digits, in their unit or the SI one: `8.048 kg`, not `628769*m/781250`.
+fn in_numbers(c: &Checker, e: &RatFunc, typed: &str, stiffness: bool) -> Option<String> {
+    // a decimal times symbols (`5.2*m`) is answered in its own form
+    let decimal_times = typed.contains('.') && typed.contains('*');
+    if !c.valued() || display::plain(&text(e)) || decimal_times {
+        return None;
+    }
+    let kind = if stiffness {
+        Kind::Stiffness
+    } else {
+        Kind::Mass
+    };
+    let unit = quantity::split(typed, kind).unit;
+    let x = c.scale.value(e)?;
+    let digits = display::digits(typed);
+    let split = quantity::split(typed, kind);
+    let symbolic = split.body.chars().any(char::is_alphabetic);
+    if unit.text.is_empty() {
+        // a bare number is answered bare, a value in the parameters with its SI unit
+        let si = c
+            .unit_of(e)
+            .filter(|_| symbolic)
+            .map(|u| format!(" {u}"))
+            .unwrap_or_default();
+        Some(format!("{}{si}", display::number_at(x, digits)))
+    } else {
+        let per = c.scale.value(&unit.factor)?;
+        Some(format!(
+            "{} {}",
+            display::number_at(x / per, digits),
+            unit.text
+        ))
+    }
 }
 
 /// Mode t as the feedback names it: the student's as typed, else the system's.

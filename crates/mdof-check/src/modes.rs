@@ -320,7 +320,14 @@ pub(super) fn shapes(c: &Checker, part: Part, given: &Given) -> (Outcome, Option
     repeated(c, &parsed, &fits, &mut matched, &mut o, noun, &answer.modes);
     let tally = answer.verdicts(&mut o, &parsed, &fits, &matched);
     answer.order(&mut o, &parsed, &tally.order);
-    missing(c, &mut o, &tally.used, tally.carried_rigid);
+    let all: Vec<&str> = answer
+        .modes
+        .iter()
+        .flatten()
+        .map(|i| i.text.as_str())
+        .collect();
+    let digits = display::digits(&all.join(" "));
+    missing(c, &mut o, &tally.used, (tally.carried_rigid, digits));
     let right = (0..parsed.len())
         .map(|k| matched[k].is_some_and(|t| fits[k][t] == Fit::Right))
         .collect();
@@ -415,7 +422,7 @@ fn shown(c: &Checker, m: &ModeRef, u: &[RatFunc], items: &[&Item]) -> String {
             return t;
         }
     }
-    if let (true, Some(e)) = (numeric, &m.shape_number) {
+    if let (true, Some(e)) = (numeric || c.valued(), &m.shape_number) {
         return display::tuple(e, &like, digits);
     }
     if let Some(s) = scaled_like(c, m, u) {
@@ -577,16 +584,30 @@ fn differing(c: &Checker, m: &ModeRef, u: &[RatFunc]) -> (Vec<(usize, String, St
 }
 
 /// The system modes no vector was matched to: `missing` entries; the rigid-body mode named.
-fn missing(c: &Checker, o: &mut Outcome, used: &[bool], carried_rigid: bool) {
+/// (With every parameter valued, a mode whose exact form is not plain is shown in numbers
+/// at the student's digits.)
+fn missing(c: &Checker, o: &mut Outcome, used: &[bool], (carried_rigid, digits): (bool, usize)) {
     let mut left = 0;
     for (t, m) in c.reference.modes.iter().enumerate() {
         if used[t] {
             continue;
         }
-        let shape = m
+        let exact = m
             .shape
             .as_ref()
-            .map(|s| format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", ")))
+            .map(|s| format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", ")));
+        let shape = exact
+            .filter(|e| !c.valued() || display::plain(e))
+            .or_else(|| {
+                m.shape_number
+                    .as_ref()
+                    .map(|e| display::tuple(e, e, digits))
+            })
+            .or_else(|| {
+                m.shape
+                    .as_ref()
+                    .map(|s| format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", ")))
+            })
             .or_else(|| m.shape_number.as_ref().map(|e| display::tuple(e, e, 4)))
             .unwrap_or_else(|| format!("mode {}", t + 1));
         let shape = display::bounded(shape);
