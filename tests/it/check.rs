@@ -2105,3 +2105,48 @@ natural_frequencies = ["0", "sqrt(k/(2*M))", "sqrt(3*k/(2*M))"]"#,
     let f = p.feedback.join(" ");
     assert!(f.contains("u^T [K] u") && !f.contains("u^T M u"), "{f}");
 }
+
+/// A value that does not read is reported once: invalid, standing for the system's value
+/// left over (in numbers), never also "1 value is missing".
+#[test]
+fn an_unreadable_value_is_reported_once() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(
+        &tm,
+        r#"natural_frequencies = ["10.54 Hz", "27.57 Hz", "sqrt(k*(5+sqrt(17))/2m)"]
+mode_shapes = [[0.78, 1, 0.78], [1, 0, -1], [1, "-0.78(", 1]]"#,
+    );
+    for name in ["natural_frequencies", "mode_shapes"] {
+        let p = part(&r, name);
+        assert!(
+            !codes(&p.diagnosis).contains(&"missing_mode")
+                && p.feedback.iter().all(|f| !f.contains("missing")),
+            "{}",
+            render::text(&r)
+        );
+        let bad: Vec<_> = p
+            .entries
+            .iter()
+            .filter(|e| e.verdict != Verdict::Correct)
+            .collect();
+        assert_eq!(bad.len(), 1, "{name}: {}", render::text(&r));
+        assert_eq!(bad[0].verdict, Verdict::Invalid);
+        assert!(
+            matches!(
+                bad[0].place,
+                mdof_check::Place::Mode {
+                    given: Some(3),
+                    system: Some(3)
+                }
+            ),
+            "{:?}",
+            bad[0].place
+        );
+        let expected = if name == "mode_shapes" {
+            "(1, -0.781, 1)"
+        } else {
+            "213.6"
+        };
+        assert_eq!(bad[0].expected.as_deref(), Some(expected));
+    }
+}

@@ -448,6 +448,8 @@ fn missing(c: &Checker, spec: &Spec, o: &mut Outcome, used: &[bool], reads: &[Op
             .as_ref()
             .is_some_and(|l| l.is_zero() || c.scale.value(l).is_some_and(|x| x.abs() <= 1e-12))
     });
+    let mut used = used.to_vec();
+    o.unreadable_take(&mut used, |t| shown(c, spec, t, None));
     let mut left = 0;
     for t in (0..spec.targets.len()).filter(|&t| !used[t]) {
         let shown = shown(c, spec, t, None);

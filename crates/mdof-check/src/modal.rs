@@ -338,14 +338,15 @@ fn missing_values(
     what: &str,
 ) {
     let count = used.len();
-    let mut left = 0;
-    for t in (0..count).filter(|&t| !used[t]) {
-        left += 1;
-        let shown = expected
+    let shown = |t: usize| {
+        expected
             .get(t)
             .cloned()
             .flatten()
-            .map(|e| display::value(&c.scale, &e, "", false, what))
+            .map(|e| {
+                in_numbers(c, &e, "", what.contains("stiffness"))
+                    .unwrap_or_else(|| display::value(&c.scale, &e, "", false, what))
+            })
             .or_else(|| {
                 numbers
                     .get(t)
@@ -353,7 +354,14 @@ fn missing_values(
                     .flatten()
                     .map(|x| display::number_at(x, 4))
             })
-            .unwrap_or_else(|| what.to_string());
+            .unwrap_or_else(|| what.to_string())
+    };
+    let mut used = used.to_vec();
+    o.unreadable_take(&mut used, shown);
+    let mut left = 0;
+    for t in (0..count).filter(|&t| !used[t]) {
+        left += 1;
+        let shown = shown(t);
         o.entry(
             Place::Mode {
                 given: None,

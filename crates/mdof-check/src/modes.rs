@@ -587,30 +587,33 @@ fn differing(c: &Checker, m: &ModeRef, u: &[RatFunc]) -> (Vec<(usize, String, St
 /// (With every parameter valued, a mode whose exact form is not plain is shown in numbers
 /// at the student's digits.)
 fn missing(c: &Checker, o: &mut Outcome, used: &[bool], (carried_rigid, digits): (bool, usize)) {
-    let mut left = 0;
-    for (t, m) in c.reference.modes.iter().enumerate() {
-        if used[t] {
-            continue;
-        }
+    let modes = &c.reference.modes;
+    let shown = |t: usize| {
+        let m = &modes[t];
         let exact = m
             .shape
             .as_ref()
             .map(|s| format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", ")));
         let shape = exact
+            .clone()
             .filter(|e| !c.valued() || display::plain(e))
             .or_else(|| {
                 m.shape_number
                     .as_ref()
                     .map(|e| display::tuple(e, e, digits))
             })
-            .or_else(|| {
-                m.shape
-                    .as_ref()
-                    .map(|s| format!("({})", s.iter().map(text).collect::<Vec<_>>().join(", ")))
-            })
-            .or_else(|| m.shape_number.as_ref().map(|e| display::tuple(e, e, 4)))
+            .or(exact)
             .unwrap_or_else(|| format!("mode {}", t + 1));
-        let shape = display::bounded(shape);
+        display::bounded(shape)
+    };
+    let mut used = used.to_vec();
+    o.unreadable_take(&mut used, shown);
+    let mut left = 0;
+    for (t, m) in modes.iter().enumerate() {
+        if used[t] {
+            continue;
+        }
+        let shape = shown(t);
         let place = Place::Mode {
             given: None,
             system: Some(t + 1),

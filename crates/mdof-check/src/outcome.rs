@@ -106,6 +106,35 @@ impl Outcome {
         );
     }
 
+    /// The targets no value was matched to taken by the values that did not read (value k
+    /// by target k where it is free, else the first free): each reported once, invalid with
+    /// the value it stands for (`shown`), never also missing; `used` marks the targets taken.
+    pub(crate) fn unreadable_take(&mut self, used: &mut [bool], shown: impl Fn(usize) -> String) {
+        for e in self
+            .entries
+            .iter_mut()
+            .filter(|e| e.verdict == Verdict::Invalid)
+        {
+            let Place::Mode {
+                given: Some(k),
+                system: None,
+            } = e.place
+            else {
+                continue;
+            };
+            let own = k.checked_sub(1).filter(|&t| t < used.len() && !used[t]);
+            let Some(t) = own.or_else(|| (0..used.len()).find(|&t| !used[t])) else {
+                break;
+            };
+            used[t] = true;
+            e.place = Place::Mode {
+                given: Some(k),
+                system: Some(t + 1),
+            };
+            e.expected = Some(shown(t));
+        }
+    }
+
     /// Whether a diagnosis is named by some entry.
     pub(crate) fn names(&self, d: Diagnosis) -> bool {
         self.entries.iter().any(|e| e.diagnosis.contains(&d))
