@@ -959,7 +959,7 @@ mod tests {
             assert!(listed.contains(d.code()), "{d:?} not in the schema");
             assert_eq!(serde_json::to_value(d).unwrap(), d.code());
         }
-        assert_eq!(seen.len(), 27);
+        assert_eq!(seen.len(), 28);
     }
 
     #[test]

@@ -209,6 +209,16 @@ mod tests {
     use super::*;
 
     #[test]
+    fn plain_forms_read_at_a_glance() {
+        for t in ["4*M", "5*k/(2*M)", "(1, -4, 1)", "3*k/m"] {
+            assert!(plain(t), "{t}");
+        }
+        for t in ["401*m/200", "(1, (1 - sqrt(17))/4, 1)", "4125701*m/781250"] {
+            assert!(!plain(t), "{t}");
+        }
+    }
+
+    #[test]
     fn digits_are_the_students() {
         assert_eq!(digits("0.7071 Hz"), 4);
         assert_eq!(digits("[1, 0.1, -1]"), 3);
