@@ -1048,7 +1048,7 @@ fn every_library_problem_flags_only_a_wrong_mode_listed_first() {
 }
 
 #[test]
-fn every_library_problem_names_a_sign_a_factor_and_a_unit_slip() {
+fn every_library_problem_names_a_doubled_mass_a_sign_and_a_unit_slip() {
     use mdof_algebra::print::text;
     let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("problems"))
         .unwrap()
@@ -1097,8 +1097,12 @@ fn every_library_problem_names_a_sign_a_factor_and_a_unit_slip() {
         }
         let r = mark(&a, &text_);
         let mut problems = Vec::new();
-        if !codes(&part(&r, "mass_matrix").diagnosis).contains(&"factor") {
-            problems.push("factor");
+        // M11 doubled: its one contribution counted twice, else a factor of 2
+        let single = mdof_model::mechanics::contributions::contributions(&a.problem, &a.system)
+            .is_some_and(|c| c.mass[0][0].len() == 1);
+        let doubled = if single { "wrong_term" } else { "factor" };
+        if !codes(&part(&r, "mass_matrix").diagnosis).contains(&doubled) {
+            problems.push(doubled);
         }
         if coupled && !codes(&part(&r, "stiffness_matrix").diagnosis).contains(&"sign") {
             problems.push("sign");
@@ -1898,4 +1902,292 @@ fn a_modal_mass_names_the_system_mode_and_the_mode_as_typed() {
     let p = part(&r, "equations_of_motion");
     let f = p.feedback.join(" ");
     assert!(f.contains("is `-2.5*k`") && !f.contains("5*k/2"), "{f}");
+}
+
+/// A sign slip inside a factor of a factored frequency equation: `sign`, the factor and the
+/// determinant's entry (or the entries taken out before it) named.
+#[test]
+fn a_sign_slip_inside_a_factor_is_named() {
+    let a = sledges();
+    let r = mark(
+        a,
+        r#"characteristic_polynomial = "lambda*(2*M*lambda - k)*(2*M*lambda + 5*k) = 0""#,
+    );
+    let p = part(&r, "characteristic_polynomial");
+    assert_eq!(
+        (p.verdict, codes(&p.diagnosis)),
+        (Verdict::Incorrect, vec!["sign"]),
+        "{}",
+        render::text(&r)
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("your factor `2*M*lambda + 5*k` has the wrong sign")
+            && f.contains(
+                "`+5*k` where the factor `2*M*lambda - 5*k` of det(K - lambda M) has `-5*k`"
+            )
+            && f.contains("once `lambda` and K11 - lambda*M11 = `-2*M*lambda + k` are taken out"),
+        "{f}"
+    );
+    // the slip in the factor that is an entry of K - lambda M names the entry
+    let r = mark(
+        a,
+        r#"characteristic_polynomial = "-3*lambda*(2*M*lambda + k)*(2*M*lambda - 5*k) = 0""#,
+    );
+    let p = part(&r, "characteristic_polynomial");
+    assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
+    assert!(
+        p.feedback[0].contains("(it is the entry K11 - lambda*M11 = `-2*M*lambda + k`)"),
+        "{:?}",
+        p.feedback
+    );
+}
+
+/// A sign slip in a Lagrange step is `sign`, explained by the energy term it comes from.
+#[test]
+fn a_sign_slip_in_a_lagrange_step_is_named_from_its_spring() {
+    let a = sledges();
+    let r = check(
+        a,
+        &answers("[answers.lagrange.x1]\ndU_dq = \"k*x1 + k*x2\""),
+        None,
+    );
+    let p = part(&r, "lagrange");
+    let e = p
+        .entries
+        .iter()
+        .find(|e| e.verdict == Verdict::Incorrect)
+        .expect("the wrong step");
+    assert_eq!(codes(&e.diagnosis), ["sign"], "{}", render::text(&r));
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("a term from the spring k between x1 and x2 has the wrong sign in dU/dx1")
+            && f.contains("`k*x2` where `-k*x2` belongs")
+            && f.contains("gives `k*x1 - k*x2`"),
+        "{f}"
+    );
+    // the example script's own slip
+    let text = std::fs::read_to_string(root().join("problems/answers/three-sledges-mistakes.toml"))
+        .unwrap();
+    let r = check(a, &answers(&text), None);
+    let p = part(&r, "lagrange");
+    assert!(
+        p.feedback
+            .iter()
+            .any(|f| f.starts_with("dU/dx1") && f.contains("(diagnosis `sign`)")),
+        "{:?}",
+        p.feedback
+    );
+}
+
+/// One contribution doubled is `wrong_term`, the contribution counted twice named, never
+/// the energy's 1/2; the only one halved stays `factor` (the 1/2 kept).
+#[test]
+fn a_contribution_counted_twice_is_named() {
+    let a = sledges();
+    let r = mark(
+        a,
+        r#"mass_matrix = [["4*M", 0, 0], [0, "2*M", 0], [0, 0, "2*M"]]"#,
+    );
+    let p = part(&r, "mass_matrix");
+    let by: Vec<(mdof_check::Place, Vec<&str>)> = p
+        .entries
+        .iter()
+        .map(|e| (e.place.clone(), codes(&e.diagnosis)))
+        .collect();
+    assert_eq!(
+        by,
+        [
+            (
+                mdof_check::Place::Entry { row: 1, col: 1 },
+                vec!["wrong_term"]
+            ),
+            (
+                mdof_check::Place::Entry { row: 2, col: 2 },
+                vec!["wrong_term"]
+            )
+        ],
+        "{}",
+        render::text(&r)
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("the mass 2*M moving with x1 is counted twice in M11")
+            && f.contains("the mass M moving with x2 is counted twice in M22")
+            && !f.contains("1/2 of the energy"),
+        "{f}"
+    );
+}
+
+/// A modal mass is `scale` only when it is u^T M u of the student's own mode at a scale
+/// they may have used; any other wrong value is wrong, with the value for their vector.
+#[test]
+fn scale_is_said_only_for_the_mode_at_another_scale() {
+    let a = sledges();
+    let modes = "mode_shapes = [[1, -4, 1], [1, 1, 1], [1, 0, -1]]\n";
+    let r = mark(
+        a,
+        &format!("{modes}modal_mass = [\"20*M\", \"5*M\", \"3*M\"]"),
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(p.entries.len(), 1, "{}", render::text(&r));
+    let e = &p.entries[0];
+    assert_eq!(
+        (codes(&e.diagnosis), e.expected.as_deref()),
+        (vec![], Some("4*M")),
+        "{}",
+        render::text(&r)
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("it is not u^T [M] u for your mode (1, 0, -1). It is `4*M`.")
+            && !f.contains("another scale"),
+        "{f}"
+    );
+    // (1, 0, -1) at unit length: 2*M, a scale the student may have used
+    let r = mark(
+        a,
+        &format!("{modes}modal_mass = [\"20*M\", \"5*M\", \"2*M\"]"),
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(codes(&p.diagnosis), ["scale"], "{}", render::text(&r));
+    assert!(
+        p.feedback[0].contains("yours is for the mode scaled to unit length"),
+        "{:?}",
+        p.feedback
+    );
+}
+
+/// `m*x3` for `m*x3''`: a derivative left out, said so, not a mass missing and a stiffness
+/// changed; the same in a Lagrange step.
+#[test]
+fn a_missing_derivative_is_named() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(
+        &tm,
+        r#"equations_of_motion = ["m*x1'' + 3*k*x1 - 2*k*x2 = 0", "2*m*x2'' - 2*k*x1 + 4*k*x2 - 2*k*x3 = 0", "m*x3 + 3*k*x3 - 2*k*x2 = 0"]"#,
+    );
+    let p = part(&r, "equations_of_motion");
+    assert_eq!(
+        (p.marks, codes(&p.diagnosis)),
+        (2.0, vec!["missing_derivative"]),
+        "{}",
+        render::text(&r)
+    );
+    let f = p.feedback.join(" ");
+    assert!(
+        f.contains("`m*x3` stands where `m*x3''` belongs")
+            && f.contains("the inertia force is the mass times the acceleration")
+            && !f.contains("3*k + m")
+            && !f.contains("missing from"),
+        "{f}"
+    );
+    let r = check(
+        sledges(),
+        &answers("[answers.lagrange.x3]\nd_dt_dT_dqdot = \"2*M*x3\""),
+        None,
+    );
+    let p = part(&r, "lagrange");
+    assert_eq!(
+        codes(&p.diagnosis),
+        ["missing_derivative", "missing_step"],
+        "{}",
+        render::text(&r)
+    );
+    assert!(
+        p.feedback[0].contains("you have a coordinate where its acceleration belongs"),
+        "{:?}",
+        p.feedback
+    );
+}
+
+/// With every parameter valued, expected values in numbers at the student's digits (a
+/// modal value in the parameters with its unit); plurals and the modal stiffness's u^T K u.
+#[test]
+fn valued_problems_show_expected_values_in_numbers() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(&tm, "mode_shapes = [[1, 1.28, 1], [1, 0, -1]]");
+    let p = part(&r, "mode_shapes");
+    let missing: Vec<Option<&str>> = p
+        .entries
+        .iter()
+        .filter(|e| e.verdict == Verdict::Missing)
+        .map(|e| e.expected.as_deref())
+        .collect();
+    assert_eq!(missing, [Some("(1, -0.781, 1)")], "{}", render::text(&r));
+    let r = mark(
+        &tm,
+        "mode_shapes = [[-2, 0, 2], [1.2808, -1, 1.2808], [0.3904, 0.5, 0.3904]]\n\
+         modal_mass = [\"8*m\", \"5.2809*m\", \"m\"]",
+    );
+    let p = part(&r, "modal_mass");
+    assert_eq!(p.entries.len(), 1, "{}", render::text(&r));
+    assert_eq!(p.entries[0].expected.as_deref(), Some("8.048 kg"));
+    assert!(!p.feedback.join(" ").contains("781250"), "{:?}", p.feedback);
+    // carried forward: "natural frequencies", not "frequencys"
+    let a = sledges();
+    let r = mark(
+        a,
+        r#"mass_matrix = [["2*M", 0, 0], [0, "2*M", 0], [0, 0, "2*M"]]
+natural_frequencies = ["0", "sqrt(k/(2*M))", "sqrt(3*k/(2*M))"]"#,
+    );
+    let f = part(&r, "natural_frequencies").feedback.join(" ");
+    assert!(
+        f.contains("the natural frequencies are") && !f.contains("frequencys"),
+        "{f}"
+    );
+    // a modal stiffness at another scale speaks of u^T K u
+    let r = mark(
+        a,
+        "mode_shapes = [[1, 1, 1], [1, 0, -1], [1, -4, 1]]\nmodal_stiffness = [0, \"2*k\", \"200*k\"]",
+    );
+    let p = part(&r, "modal_stiffness");
+    assert_eq!(codes(&p.diagnosis), ["scale"], "{}", render::text(&r));
+    let f = p.feedback.join(" ");
+    assert!(f.contains("u^T [K] u") && !f.contains("u^T M u"), "{f}");
+}
+
+/// A value that does not read is reported once: invalid, standing for the system's value
+/// left over (in numbers), never also "1 value is missing".
+#[test]
+fn an_unreadable_value_is_reported_once() {
+    let tm = analysis("three-masses-four-springs");
+    let r = mark(
+        &tm,
+        r#"natural_frequencies = ["10.54 Hz", "27.57 Hz", "sqrt(k*(5+sqrt(17))/2m)"]
+mode_shapes = [[0.78, 1, 0.78], [1, 0, -1], [1, "-0.78(", 1]]"#,
+    );
+    for name in ["natural_frequencies", "mode_shapes"] {
+        let p = part(&r, name);
+        assert!(
+            !codes(&p.diagnosis).contains(&"missing_mode")
+                && p.feedback.iter().all(|f| !f.contains("missing")),
+            "{}",
+            render::text(&r)
+        );
+        let bad: Vec<_> = p
+            .entries
+            .iter()
+            .filter(|e| e.verdict != Verdict::Correct)
+            .collect();
+        assert_eq!(bad.len(), 1, "{name}: {}", render::text(&r));
+        assert_eq!(bad[0].verdict, Verdict::Invalid);
+        assert!(
+            matches!(
+                bad[0].place,
+                mdof_check::Place::Mode {
+                    given: Some(3),
+                    system: Some(3)
+                }
+            ),
+            "{:?}",
+            bad[0].place
+        );
+        let expected = if name == "mode_shapes" {
+            "(1, -0.781, 1)"
+        } else {
+            "213.6"
+        };
+        assert_eq!(bad[0].expected.as_deref(), Some(expected));
+    }
 }

@@ -27,6 +27,9 @@ pub enum Diagnosis {
     WrongTerm,
     /// A term or coupling with the wrong sign.
     Sign,
+    /// An acceleration or velocity written without its derivative (`m*x3` for `m*x3''`):
+    /// an inertia force written as a spring's.
+    MissingDerivative,
     /// A contribution that does not belong (an element that does not act there).
     ExtraTerm,
     /// A modal quantity for another scaling of the mode.
@@ -85,6 +88,7 @@ impl Diagnosis {
             Diagnosis::MissingTerm => "missing_term",
             Diagnosis::WrongTerm => "wrong_term",
             Diagnosis::Sign => "sign",
+            Diagnosis::MissingDerivative => "missing_derivative",
             Diagnosis::ExtraTerm => "extra_term",
             Diagnosis::Scale => "scale",
             Diagnosis::Factor => "factor",
@@ -152,6 +156,7 @@ pub(crate) const REGISTRY: &[(Diagnosis, Detector)] = &[
         Diagnosis::IterationCount,
         Detector::Reading(iteration_count),
     ),
+    (Diagnosis::MissingDerivative, Detector::Part),
     (Diagnosis::NotSymmetric, Detector::Part),
     (Diagnosis::Size, Detector::Part),
     (Diagnosis::MissingRigidBodyMode, Detector::Part),
@@ -187,7 +192,7 @@ impl Finding {
         inside(self.why.trim_end_matches('.'))
     }
 
-    fn new(code: Diagnosis, why: String) -> Finding {
+    pub(crate) fn new(code: Diagnosis, why: String) -> Finding {
         Finding {
             code,
             why,
@@ -221,8 +226,10 @@ pub(crate) struct Case<'a> {
     pub(crate) shares: Vec<Share>,
     /// Contributions of the same kind to other entries: what may be added by mistake.
     pub(crate) others: Vec<Share>,
-    /// A modal quantity, which depends on how the mode is scaled.
-    pub(crate) modal: bool,
+    /// For a modal quantity (which depends on how the mode is scaled): its value for the
+    /// mode at the other scales a student may have used, each with how it is scaled
+    /// (`scaled to unit length`); empty for any other value.
+    pub(crate) scales: Vec<(String, RatFunc)>,
 }
 
 impl Case<'_> {
@@ -408,30 +415,41 @@ pub(crate) fn terms(f: &RatFunc) -> Vec<RatFunc> {
         .collect()
 }
 
-/// `wrong_term`: one of several contributions counted twice or by half, or another
-/// element's in its place.
+/// `wrong_term`: a contribution counted twice (the only one too: a mass 2*M written 4*M),
+/// one of several counted by half, or another element's in its place.
 pub(crate) fn wrong_term(case: &Case) -> Option<Finding> {
-    if case.shares.len() < 2 {
+    if case.shares.is_empty() {
         return None;
     }
     let g = case.scale.expand(&case.given);
+    let several = case.shares.len() > 1;
     for s in &case.shares {
         let rest = case.expected.sub(&s.value);
         if let Some(r) = g.sub(&rest).div(&s.value).and_then(|r| r.as_constant()) {
             // counted twice or by half: any other multiple of one contribution is no
-            // explanation (every multiple of k is one of k's when all shares are in k)
-            if r == Q::int(2) || r == Q::new(1.into(), 2.into()) {
+            // explanation (every multiple of k is one of k's when all shares are in k); the
+            // only contribution by half is the 1/2 of the energy kept (`factor`)
+            let how = if r == Q::int(2) {
+                "is counted twice in"
+            } else if r == Q::new(1.into(), 2.into()) && several {
+                "is counted by half in"
+            } else {
+                ""
+            };
+            if !how.is_empty() {
                 return Some(Finding::new(
                     Diagnosis::WrongTerm,
                     format!(
-                        "{} enters {} multiplied by {}{}",
+                        "{} {how} {}{}",
                         capital(&s.about),
                         case.what,
-                        text(&RatFunc::constant(r)),
                         composition(case)
                     ),
                 ));
             }
+        }
+        if !several {
+            continue;
         }
         for o in &case.others {
             if o.about != s.about && case.is(&rest.add(&o.value)) {
@@ -484,6 +502,34 @@ pub(crate) fn sign(case: &Case) -> Option<Finding> {
                     composition(case)
                 ),
             ));
+        }
+    }
+    // one term of one contribution with its sign flipped (the -k*x2 of a spring's
+    // k*(x1 - x2))
+    for s in &case.shares {
+        let own = case.scale.expand(&s.value);
+        let ts = terms(&own);
+        if ts.len() < 2 {
+            continue;
+        }
+        for t in &ts {
+            if case.is(&case.expected.sub(&t.scale(&Q::int(2)))) {
+                return Some(Finding::new(
+                    Diagnosis::Sign,
+                    format!(
+                        "a term from {} has the wrong sign in {}{}",
+                        s.about,
+                        case.what,
+                        hide(format!(
+                            ": {} where {} belongs, as {} gives {}",
+                            math(text(&t.neg())),
+                            math(text(t)),
+                            s.about,
+                            math(text(&own))
+                        ))
+                    ),
+                ));
+            }
         }
     }
     if case.shares.is_empty() {
@@ -574,43 +620,26 @@ pub(crate) fn extra_term(case: &Case) -> Option<Finding> {
     None
 }
 
-/// `scale`: a modal mass or stiffness of the mode at another scale (a positive factor).
+/// `scale`: a modal mass or stiffness of the mode at another scale — only when it is the
+/// value at one of the scales a student may have used (a component 1, unit length, mass
+/// normalised, twice or half the vector), never any positive ratio.
 pub(crate) fn scale(case: &Case) -> Option<Finding> {
-    if !case.modal {
-        return None;
-    }
-    let r = ratio(case)?;
-    (r > 0.0 && (r - 1.0).abs() > case.scale.tolerance).then(|| {
-        Finding::new(
-            Diagnosis::Scale,
-            format!(
-                "{} depends on how the mode is scaled, u^T M u; yours is for the mode at another scale",
-                case.what
-            ),
-        )
-    })
-}
-
-/// The ratio given / expected: exactly when it is a constant, else at the values.
-fn ratio(case: &Case) -> Option<f64> {
-    let (g, e) = (
-        case.scale.expand(&case.given),
-        case.scale.expand(&case.expected),
-    );
-    if let Some(r) = g.div(&e).and_then(|r| r.as_constant()) {
-        return RatFunc::constant(r).eval_f64(&|_| None);
-    }
-    if !is_number(&g) {
-        return None;
-    }
-    Some(case.scale.value(&g)? / case.scale.value(&e)?)
+    let (how, _) = case.scales.iter().find(|(_, v)| case.is(v))?;
+    Some(Finding::new(
+        Diagnosis::Scale,
+        format!(
+            "{} depends on how the mode is scaled; yours is for the mode {how}",
+            case.what
+        ),
+    ))
 }
 
 /// `factor`: the value times a plain number (exactly, or a whole number or half of one at
 /// the values), when no contribution explains it; with the 1/2 of an energy named when the
 /// factor is 2 or 1/2 and the contributions have it.
 pub(crate) fn factor(case: &Case) -> Option<Finding> {
-    if case.expected.is_zero() || case.given.is_zero() {
+    // a modal value is right, at another scale or wrong: a factor says nothing of it
+    if case.expected.is_zero() || case.given.is_zero() || !case.scales.is_empty() {
         return None;
     }
     let (g, e) = (
@@ -907,7 +936,7 @@ mod tests {
             what: "K11".into(),
             shares,
             others: vec![share("the spring k3 between x2 and the ground", "k3")],
-            modal: false,
+            scales: Vec::new(),
         }
     }
 
@@ -930,7 +959,7 @@ mod tests {
             assert!(listed.contains(d.code()), "{d:?} not in the schema");
             assert_eq!(serde_json::to_value(d).unwrap(), d.code());
         }
-        assert_eq!(seen.len(), 27);
+        assert_eq!(seen.len(), 28);
     }
 
     #[test]
@@ -964,9 +993,24 @@ mod tests {
         assert_eq!(f.code, Diagnosis::WrongTerm);
         assert!(
             f.why
-                .starts_with("The spring 2*k between x1 and x2 enters K11 multiplied by 2"),
+                .starts_with("The spring 2*k between x1 and x2 is counted twice in K11"),
             "{}",
             f.why
+        );
+        // the only contribution counted twice: named, not a factor of the energy's 1/2
+        let mass = vec![share("the mass 2*M moving with x1", "2*M")];
+        let f = diagnose(&case(&s, "4*M", "2*M", mass.clone())).unwrap();
+        assert_eq!(f.code, Diagnosis::WrongTerm);
+        assert!(
+            f.why
+                .starts_with("The mass 2*M moving with x1 is counted twice in K11"),
+            "{}",
+            f.why
+        );
+        // the only contribution by half is the energy's 1/2 kept
+        assert_eq!(
+            diagnose(&case(&s, "M", "2*M", mass)).unwrap().code,
+            Diagnosis::Factor
         );
         // another element in its place
         let f = wrong_term(&case(&s, "k3 + 2*k", "3*k", wall_and_coupling())).unwrap();
@@ -1043,9 +1087,15 @@ mod tests {
     fn a_modal_mass_at_another_scale() {
         let s = units();
         let mut c = case(&s, "20*M", "5*M", vec![]);
-        c.modal = true;
-        assert_eq!(scale(&c).map(|f| f.code), Some(Diagnosis::Scale));
-        c.modal = false;
+        c.scales = vec![("doubled".into(), rf("20*M"))];
+        let f = scale(&c).unwrap();
+        assert_eq!(f.code, Diagnosis::Scale);
+        assert!(f.why.ends_with("for the mode doubled"), "{}", f.why);
+        // another ratio is no scale a student used
+        c.given = rf("15*M");
+        assert!(scale(&c).is_none() && diagnose(&c).is_none());
+        c.scales.clear();
+        c.given = rf("20*M");
         assert!(scale(&c).is_none());
     }
 

@@ -71,7 +71,8 @@ pub(super) fn modal(
         used[t] = true;
         let place = Place::mode(k + 1, systems[t].map(|s| s + 1));
         let shown = match expected.get(t).cloned().flatten() {
-            Some(e) => display::value_like(&c.scale, &e, (g, &item.text), what),
+            Some(e) => in_numbers(c, &e, &item.text, stiffness)
+                .unwrap_or_else(|| display::value_like(&c.scale, &e, (g, &item.text), what)),
             None => numbers.get(t).copied().flatten().map_or_else(
                 || what.to_string(),
                 |x| display::number_at(x, display::digits(&item.text)),
@@ -118,12 +119,16 @@ pub(super) fn modal(
                     mode
                 };
                 let e = expected.get(t).cloned().flatten();
+                let at = match (&e, modes.get(t)) {
+                    (Some(e), Some(u)) => scales(c, u, e),
+                    _ => Vec::new(),
+                };
                 wrong_value(
                     c,
                     &mut o,
                     (k, place),
                     (g, &item.text),
-                    e,
+                    (e, at),
                     shown,
                     (letter, what, whose, &mode),
                 );
@@ -132,6 +137,42 @@ pub(super) fn modal(
     }
     missing_values(c, &mut o, (&used, &systems), &expected, &numbers, what);
     o
+}
+
+/// With every parameter valued, a modal value whose exact form is not plain in numbers at
+/// the student's digits, in their unit or the SI one: `8.048 kg`, not `628769*m/781250`.
+fn in_numbers(c: &Checker, e: &RatFunc, typed: &str, stiffness: bool) -> Option<String> {
+    // a decimal times symbols (`5.2*m`) is answered in its own form
+    let decimal_times = typed.contains('.') && typed.contains('*');
+    if !c.valued() || display::plain(&text(e)) || decimal_times {
+        return None;
+    }
+    let kind = if stiffness {
+        Kind::Stiffness
+    } else {
+        Kind::Mass
+    };
+    let unit = quantity::split(typed, kind).unit;
+    let x = c.scale.value(e)?;
+    let digits = display::digits(typed);
+    let split = quantity::split(typed, kind);
+    let symbolic = split.body.chars().any(char::is_alphabetic);
+    if unit.text.is_empty() {
+        // a bare number is answered bare, a value in the parameters with its SI unit
+        let si = c
+            .unit_of(e)
+            .filter(|_| symbolic)
+            .map(|u| format!(" {u}"))
+            .unwrap_or_default();
+        Some(format!("{}{si}", display::number_at(x, digits)))
+    } else {
+        let per = c.scale.value(&unit.factor)?;
+        Some(format!(
+            "{} {}",
+            display::number_at(x / per, digits),
+            unit.text
+        ))
+    }
 }
 
 /// Mode t as the feedback names it: the student's as typed, else the system's.
@@ -297,14 +338,15 @@ fn missing_values(
     what: &str,
 ) {
     let count = used.len();
-    let mut left = 0;
-    for t in (0..count).filter(|&t| !used[t]) {
-        left += 1;
-        let shown = expected
+    let shown = |t: usize| {
+        expected
             .get(t)
             .cloned()
             .flatten()
-            .map(|e| display::value(&c.scale, &e, "", false, what))
+            .map(|e| {
+                in_numbers(c, &e, "", what.contains("stiffness"))
+                    .unwrap_or_else(|| display::value(&c.scale, &e, "", false, what))
+            })
             .or_else(|| {
                 numbers
                     .get(t)
@@ -312,7 +354,14 @@ fn missing_values(
                     .flatten()
                     .map(|x| display::number_at(x, 4))
             })
-            .unwrap_or_else(|| what.to_string());
+            .unwrap_or_else(|| what.to_string())
+    };
+    let mut used = used.to_vec();
+    o.unreadable_take(&mut used, shown);
+    let mut left = 0;
+    for t in (0..count).filter(|&t| !used[t]) {
+        left += 1;
+        let shown = shown(t);
         o.entry(
             Place::Mode {
                 given: None,
@@ -339,7 +388,7 @@ fn wrong_value(
     o: &mut Outcome,
     (k, place): (usize, Place),
     (g, typed): (&RatFunc, &str),
-    expected: Option<RatFunc>,
+    (expected, at): (Option<RatFunc>, Vec<(String, RatFunc)>),
     shown: String,
     (letter, what, whose, mode): (&str, &str, &str, &str),
 ) {
@@ -351,7 +400,7 @@ fn wrong_value(
             what: format!("the {what}"),
             shares: Vec::new(),
             others: Vec::new(),
-            modal: true,
+            scales: at,
         })
     });
     let why = finding
@@ -370,6 +419,44 @@ fn wrong_value(
         typed,
         finding.map(|f| f.code).into_iter().collect(),
     );
+}
+
+/// The modal value `e` of the mode `u` at the other scales a student may have used, each
+/// with how the mode is scaled: a component 1 (each one that is not zero), unit length,
+/// mass normalised, and the vector doubled, tripled, halved or divided by 3; those equal to
+/// `e` left out.
+fn scales(c: &Checker, u: &[RatFunc], e: &RatFunc) -> Vec<(String, RatFunc)> {
+    let expand = |x: &RatFunc| c.scale.expand(x);
+    let mut out: Vec<(String, RatFunc)> = Vec::new();
+    let mut push = |how: String, squared: Option<RatFunc>| {
+        let Some(v) = squared.map(|a2| expand(&a2.mul(e))) else {
+            return;
+        };
+        if v != *e && !v.is_zero() && !out.iter().any(|(_, w)| *w == v) {
+            out.push((how, v));
+        }
+    };
+    for (i, x) in u.iter().enumerate() {
+        if !x.is_zero() {
+            push(
+                format!("scaled so that its component {} is 1", i + 1),
+                RatFunc::one().div(&x.mul(x)),
+            );
+        }
+    }
+    let length = u.iter().fold(RatFunc::zero(), |s, x| s.add(&x.mul(x)));
+    push("scaled to unit length".into(), RatFunc::one().div(&length));
+    let m = expand(&c.reference.mass.inner(u, u));
+    push(
+        "mass-normalised (u^T M u = 1)".into(),
+        RatFunc::one().div(&m),
+    );
+    for (k, up, down) in [(2, "doubled", "halved"), (3, "tripled", "divided by 3")] {
+        let k2 = RatFunc::int(k * k);
+        push(up.into(), Some(k2.clone()));
+        push(down.into(), RatFunc::one().div(&k2));
+    }
+    out
 }
 
 /// What the values are compared with.
