@@ -287,7 +287,10 @@ fn numeric_modes_carry_the_modal_forces() {
     for e in &equations {
         let rhs = e.split(" = ").nth(1).unwrap();
         // F has no value: it stays, with its coefficient, never `1*F`
-        assert!((rhs.ends_with("*F") || rhs == "F") && !rhs.starts_with("1*"), "{e}");
+        assert!(
+            (rhs.ends_with("*F") || rhs == "F") && !rhs.starts_with("1*"),
+            "{e}"
+        );
     }
     // a component of 1 is no coefficient: `= F`, not `= 1*F`
     assert!(
