@@ -152,7 +152,9 @@ fn a_modal_force_has_no_coefficient_of_one() {
         .collect();
     assert_eq!(
         equations[1],
-        "4000*p2'' + 15000*p2' + 150000*p2 = c1*h1' + c2*h2' + h1*k1 + h2*k2"
+        // c1, c2, k1, k2 have values: the right-hand side is in numbers, each ground input
+        // once, no coefficient of 1
+        "4000*p2'' + 15000*p2' + 150000*p2 = 30000*h1 + 3000*h1' + 120000*h2 + 12000*h2'"
     );
     assert!(
         equations.iter().all(|e| !e.contains("= 1*")),
