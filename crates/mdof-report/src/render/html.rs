@@ -285,9 +285,9 @@ mod tests {
         // 12 units drawn at 11 px: 560 * 11 / 12 = 513.3
         assert_eq!(least_width(&figure(&scene)), Some(514));
         scene.text(Text::new((10.0, 30.0), Label::text("b"), Anchor::Start).size(Size::Small));
-        // 10.8 units: 570.4
-        assert_eq!(least_width(&figure(&scene)), Some(571));
+        // small text is 11 units: the drawing's own width
+        assert_eq!(least_width(&figure(&scene)), Some(560));
         let html = Html { digits: 4 }.figure(&figure(&scene));
-        assert!(html.contains(r#" style="min-width: 571px">"#), "{html}");
+        assert!(html.contains(r#" style="min-width: 560px">"#), "{html}");
     }
 }
