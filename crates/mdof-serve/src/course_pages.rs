@@ -123,7 +123,7 @@ fn scrollable(html: String) -> String {
         "<div class=\"table\">",
         "<div class=\"table\" tabindex=\"0\">",
     )
-    .replace("<figure>", "<figure tabindex=\"0\">")
+    .replace("<figure", "<figure tabindex=\"0\"")
 }
 
 /// A course page: the head, the trail back (the course, then `trail`), the body.
