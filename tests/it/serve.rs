@@ -216,8 +216,8 @@ fn scratch(name: &str) -> PathBuf {
 
 /// A chain of eight masses, each mass and spring a sum of three of sixteen symbols: its
 /// exact frequency equation is over the work budget (cut with a note), and its analysis
-/// takes seconds in a debug build.
-fn heavy() -> String {
+/// takes seconds in a debug build (the course tests use it too).
+pub(crate) fn heavy() -> String {
     let masses = [
         "a + b + c",
         "d + e + f",

@@ -877,56 +877,6 @@ fn phone_punctuation_is_read_and_a_number_in_the_pages_unit_gets_a_hint() {
     assert!(!si.body.contains("units-hint"), "no hint for SI values");
 }
 
-/// Eight masses, each mass and spring a sum of three of sixteen symbols: its analysis takes
-/// seconds in a debug build (as in `serve.rs`).
-fn heavy() -> String {
-    let masses = [
-        "a + b + c",
-        "d + e + f",
-        "g + h + l",
-        "n + o + p",
-        "q + r + s",
-        "u + v + w",
-        "a + e + z",
-        "b + h + q",
-    ];
-    let springs = [
-        "c + d + g",
-        "f + l + n",
-        "o + r + u",
-        "p + s + w",
-        "v + z + a",
-        "e + q + b",
-        "h + c + d",
-        "g + l + o",
-    ];
-    let mut names: Vec<char> = masses
-        .iter()
-        .chain(&springs)
-        .flat_map(|s| s.chars())
-        .filter(char::is_ascii_lowercase)
-        .collect();
-    names.sort_unstable();
-    names.dedup();
-    let coords: Vec<String> = (1..=8).map(|i| format!("\"x{i}\"")).collect();
-    let kinetic: Vec<String> = masses
-        .iter()
-        .enumerate()
-        .map(|(i, m)| format!("1/2*({m})*x{}'^2", i + 1))
-        .collect();
-    let mut potential = vec![format!("1/2*({})*x1^2", springs[0])];
-    for (i, k) in springs.iter().enumerate().skip(1) {
-        potential.push(format!("1/2*({k})*(x{} - x{})^2", i + 1, i));
-    }
-    let params: String = names.iter().map(|c| format!("{c} = {{}}\n")).collect();
-    format!(
-        "title = \"Eight masses\"\ncoordinates = [{}]\n[parameters]\n{params}[energies]\nkinetic = \"{}\"\npotential = \"{}\"\n",
-        coords.join(", "),
-        kinetic.join(" + "),
-        potential.join(" + ")
-    )
-}
-
 #[test]
 fn a_check_does_not_wait_behind_the_playgrounds_solves() {
     let dir = course_dir("queues", COURSE);
@@ -948,7 +898,13 @@ fn a_check_does_not_wait_behind_the_playgrounds_solves() {
         .map(|_| {
             std::thread::spawn(move || {
                 let started = std::time::Instant::now();
-                let r = request(addr, "POST", "/api/solve", &[], heavy().as_bytes());
+                let r = request(
+                    addr,
+                    "POST",
+                    "/api/solve",
+                    &[],
+                    crate::serve::heavy().as_bytes(),
+                );
                 (r.status, started.elapsed())
             })
         })
