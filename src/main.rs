@@ -361,7 +361,9 @@ fn run() -> ExitCode {
             }
         }
     };
-    finish(result, &mut terminal)
+    let status = finish(result, &mut terminal);
+    mdof_algebra::stopwatch::report();
+    status
 }
 
 /// The arguments as a command's options, and the command called.

@@ -4,6 +4,7 @@
 
 use super::{emit, output_target};
 use crate::{CommandError, Outcome};
+use mdof_algebra::stopwatch;
 use mdof_analysis::{analyse, Analysis};
 use mdof_input::diagnostic::Diagnostic;
 use mdof_input::Problem;
@@ -51,17 +52,23 @@ pub fn solve(options: &SolveOptions) -> Result<Outcome, CommandError> {
     let input = options.file.as_path();
     let modes_target = output_target(options.modes_out.as_deref(), input)?;
     let target = output_target(options.output.as_deref(), input)?;
-    let problem = Problem::load(&input.to_string_lossy())?;
+    let problem = stopwatch::time("read the problem", || {
+        Problem::load(&input.to_string_lossy())
+    })?;
     claim_outputs(&problem, options)?;
     if options.format == SolveFormat::Tex {
         files::check_problem_latex(&problem)?;
     }
-    let analysis = analyse(problem).map_err(Diagnostic::from)?;
+    let analysis = stopwatch::time("analyse", || analyse(problem)).map_err(Diagnostic::from)?;
     if let Some(t) = &modes_target {
         write_modes(&analysis, t)?;
     }
-    let doc = document::build(&analysis, &Context::default());
-    let mut outcome = render(&doc, &analysis, options, target.as_ref())?;
+    let doc = stopwatch::time("build the document", || {
+        document::build(&analysis, &Context::default())
+    });
+    let mut outcome = stopwatch::time("render and write", || {
+        render(&doc, &analysis, options, target.as_ref())
+    })?;
     if let Some(t) = modes_target {
         outcome.written.insert(0, t.path().to_path_buf());
     }

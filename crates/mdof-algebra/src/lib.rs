@@ -62,6 +62,7 @@ mod rational_roots;
 mod rootisolation;
 mod search;
 mod sqfree;
+pub mod stopwatch;
 pub mod trig;
 pub mod var;
 

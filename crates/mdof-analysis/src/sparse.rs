@@ -162,13 +162,15 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
                 factor: &factor,
                 threads: std::thread::available_parallelism().map_or(1, |p| p.get()),
             };
-            let (r, x) = mdof_model::response::sparse::solve(
-                &setup,
-                mdof_model::response::Request::from_spec(spec),
-                spec.residual_flexibility,
-                spec.direct_checks
-                    .unwrap_or(mdof_model::response::sparse::CHECKS),
-            )
+            let (r, x) = mdof_algebra::stopwatch::time("forced response", || {
+                mdof_model::response::sparse::solve(
+                    &setup,
+                    mdof_model::response::Request::from_spec(spec),
+                    spec.residual_flexibility,
+                    spec.direct_checks
+                        .unwrap_or(mdof_model::response::sparse::CHECKS),
+                )
+            })
             .map_err(|error| {
                 fail(
                     &problem,

@@ -239,7 +239,8 @@ pub(crate) struct Expect {
 /// its size line bounded by the file's length and the memory a matrix may take before
 /// anything is allocated, lines of at most [`MAX_LINE_BYTES`].
 pub(crate) fn read(path: &Path, expect: Expect) -> Result<(SparseSymmetric, Symmetry), Diagnostic> {
-    read_faults(path, expect).map_err(|f| diagnostic(path, f))
+    mdof_algebra::stopwatch::time("read .mtx", || read_faults(path, expect))
+        .map_err(|f| diagnostic(path, f))
 }
 
 fn diagnostic(path: &Path, f: Fault) -> Diagnostic {

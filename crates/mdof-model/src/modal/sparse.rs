@@ -32,7 +32,11 @@ pub struct Lower<'a> {
 
 impl Lower<'_> {
     /// Y = A X for the whole symmetric A, column by column.
-    pub(crate) fn mul(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+    pub(crate) fn mul(&self, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
+        mdof_algebra::stopwatch::time("sparse product", || self.mul_timed(x, y))
+    }
+
+    fn mul_timed(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
         for c in 0..x.ncols() {
             let xc = x.col(c).try_as_col_major().expect("a column").as_slice();
             let yc = y
@@ -130,6 +134,7 @@ impl Factor {
     ) -> Result<Factor, ModalError> {
         let pattern = SymbolicSparseColMatRef::new_checked(a.n, a.n, a.col_ptr, None, a.row_idx);
         let matrix = SparseColMatRef::new(pattern, a.values);
+        let started = std::time::Instant::now();
         let symbolic = factorize_symbolic_cholesky(
             pattern,
             Side::Lower,
@@ -140,6 +145,11 @@ impl Factor {
             },
         )
         .map_err(|_| ModalError::OutOfMemory)?;
+        mdof_algebra::stopwatch::add(
+            "factor: ordering, symbolic",
+            started.elapsed().as_secs_f64(),
+        );
+        let started = std::time::Instant::now();
         mdof_algebra::budget::reserve((symbolic.len_val() as u64).saturating_mul(8));
         let mut values = Vec::new();
         values
@@ -165,6 +175,7 @@ impl Factor {
             return Err(ModalError::SingularShift);
         }
         let factor_entries = symbolic.len_val();
+        mdof_algebra::stopwatch::add("factor: numeric LDL^T", started.elapsed().as_secs_f64());
         Ok(Factor {
             symbolic,
             values,
@@ -214,6 +225,10 @@ impl Factor {
 
     /// X = A^-1 X in place, for every column of X.
     pub(crate) fn solve(&self, x: MatMut<'_, f64>) {
+        mdof_algebra::stopwatch::time("solve with the factor", || self.solve_timed(x))
+    }
+
+    fn solve_timed(&self, x: MatMut<'_, f64>) {
         let mut scratch = MemBuffer::new(
             self.symbolic
                 .solve_in_place_scratch::<f64>(x.ncols(), Par::Seq),
@@ -886,14 +901,18 @@ fn lanczos(
             w.copy_from(&mw);
             factor.solve(w.as_mut());
             effort.solves += b;
-            let c = q.project(&mut w, current + b);
+            let c = mdof_algebra::stopwatch::time("lanczos: project", || {
+                q.project(&mut w, current + b)
+            });
             for i in 0..current + b {
                 for k in 0..b {
                     h[(i, current + k)] = c[(i, k)];
                     h[(current + k, i)] = c[(i, k)];
                 }
             }
-            let r = q.orthonormalise(&mut w, current + b, &mut fresh);
+            let r = mdof_algebra::stopwatch::time("lanczos: orthonormalise", || {
+                q.orthonormalise(&mut w, current + b, &mut fresh)
+            });
             if current + 2 * b <= basis {
                 q.q.as_mut().subcols_mut(current + b, b).copy_from(&w);
                 for i in 0..b {
