@@ -1,0 +1,245 @@
+//! The LDL^T factorisation of a sparse symmetric matrix (faer's supernodal or simplicial
+//! factor after an approximate-minimum-degree ordering), its inertia (Sylvester's law), and
+//! solves with it.
+
+use super::blocked;
+use super::lower::{threads, Lower};
+use super::ModalError;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, simplicial, supernodal, LdltRef, SymbolicCholesky,
+    SymbolicCholeskyRaw, SymmetricOrdering,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par, Side};
+
+/// a K + b M on the union of their patterns, by the lower triangle.
+fn combine(k: Lower<'_>, m: Lower<'_>, a: f64, b: f64) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
+    let n = k.n;
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    let mut row_idx = Vec::with_capacity(k.values.len() + m.values.len());
+    let mut values = Vec::with_capacity(k.values.len() + m.values.len());
+    col_ptr.push(0);
+    for j in 0..n {
+        let (mut p, mut q) = (k.col_ptr[j], m.col_ptr[j]);
+        let (pe, qe) = (k.col_ptr[j + 1], m.col_ptr[j + 1]);
+        while p < pe || q < qe {
+            let ik = if p < pe { k.row_idx[p] } else { usize::MAX };
+            let im = if q < qe { m.row_idx[q] } else { usize::MAX };
+            let i = ik.min(im);
+            let mut v = 0.0;
+            if ik == i {
+                v += a * k.values[p];
+                p += 1;
+            }
+            if im == i {
+                v += b * m.values[q];
+                q += 1;
+            }
+            row_idx.push(i);
+            values.push(v);
+        }
+        col_ptr.push(row_idx.len());
+    }
+    (col_ptr, row_idx, values)
+}
+
+/// The LDL^T factorisation of a sparse symmetric matrix, with its fill-reducing ordering.
+pub struct Factor {
+    symbolic: SymbolicCholesky<usize>,
+    values: Vec<f64>,
+    /// Entries of the factor L.
+    pub(crate) factor_entries: usize,
+}
+
+impl Factor {
+    /// Factorise the symmetric matrix given by its lower triangle.
+    pub(crate) fn new(a: Lower<'_>) -> Result<Factor, ModalError> {
+        Factor::with(a, Default::default())
+    }
+
+    /// Factorise with the given choice of simplicial or supernodal factor.
+    pub(super) fn with(
+        a: Lower<'_>,
+        supernodal: faer::sparse::linalg::SupernodalThreshold,
+    ) -> Result<Factor, ModalError> {
+        let pattern = SymbolicSparseColMatRef::new_checked(a.n, a.n, a.col_ptr, None, a.row_idx);
+        let matrix = SparseColMatRef::new(pattern, a.values);
+        let started = std::time::Instant::now();
+        let symbolic = factorize_symbolic_cholesky(
+            pattern,
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            faer::sparse::linalg::cholesky::CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: supernodal,
+                ..Default::default()
+            },
+        )
+        .map_err(|_| ModalError::OutOfMemory)?;
+        mdof_algebra::stopwatch::add(
+            "factor: ordering, symbolic",
+            started.elapsed().as_secs_f64(),
+        );
+        let started = std::time::Instant::now();
+        mdof_algebra::budget::reserve((symbolic.len_val() as u64).saturating_mul(8));
+        let mut values = Vec::new();
+        values
+            .try_reserve_exact(symbolic.len_val())
+            .map_err(|_| ModalError::OutOfMemory)?;
+        values.resize(symbolic.len_val(), 0.0);
+        let mut scratch = MemBuffer::try_new(
+            symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
+        )
+        .map_err(|_| ModalError::OutOfMemory)?;
+        symbolic
+            .factorize_numeric_ldlt(
+                &mut values,
+                matrix,
+                Side::Lower,
+                Default::default(),
+                Par::Seq,
+                MemStack::new(&mut scratch),
+                Default::default(),
+            )
+            .map_err(|_| ModalError::SingularShift)?;
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(ModalError::SingularShift);
+        }
+        let factor_entries = symbolic.len_val();
+        if std::env::var_os("MDOF_FACTOR_STATS").is_some() {
+            if let SymbolicCholeskyRaw::Supernodal(s) = symbolic.raw() {
+                let ns = s.n_supernodes();
+                let mut hist = [0usize; 8];
+                let mut entries = [0usize; 8];
+                for k in 0..ns {
+                    let w = s.supernode_end()[k] - s.supernode_begin()[k];
+                    let b = (usize::BITS - w.leading_zeros()) as usize;
+                    hist[b.min(7)] += 1;
+                    entries[b.min(7)] += s.col_ptr_for_val()[k + 1] - s.col_ptr_for_val()[k];
+                }
+                eprintln!("n {} supernodes {} len {} width-log2 hist {:?} entries {:?}", s.nrows(), ns, s.len_val(), hist, entries);
+            }
+        }
+        mdof_algebra::stopwatch::add("factor: numeric LDL^T", started.elapsed().as_secs_f64());
+        Ok(Factor {
+            symbolic,
+            values,
+            factor_entries,
+        })
+    }
+
+    /// The inertia of A = L D L^T: how many pivots of D are negative and how many zero.
+    /// By Sylvester's law of inertia, A has that many negative and zero eigenvalues (the
+    /// pencil (K, M) that many below and at sigma, when A is K - sigma M and M is positive
+    /// definite).
+    pub(crate) fn inertia(&self) -> Inertia {
+        let mut inertia = Inertia::default();
+        let mut count = |d: f64| {
+            if d < 0.0 {
+                inertia.negative += 1;
+            } else if d == 0.0 || d.is_nan() {
+                inertia.zero += 1;
+            }
+        };
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => {
+                let l = simplicial::SimplicialLdltRef::new(s, &self.values);
+                // each column of L starts with its diagonal, which holds D
+                let (col_ptr, values) = (s.col_ptr(), l.values());
+                for j in 0..s.nrows() {
+                    count(if col_ptr[j] < col_ptr[j + 1] {
+                        values[col_ptr[j]]
+                    } else {
+                        0.0
+                    });
+                }
+            }
+            SymbolicCholeskyRaw::Supernodal(s) => {
+                let l = supernodal::SupernodalLdltRef::new(s, &self.values);
+                for k in 0..s.n_supernodes() {
+                    // the diagonal of the supernode's diagonal block holds D
+                    let v = l.supernode(k).val();
+                    for i in 0..v.ncols() {
+                        count(v[(i, i)]);
+                    }
+                }
+            }
+        }
+        inertia
+    }
+
+    /// X = A^-1 X in place, for every column of X.
+    pub(crate) fn solve(&self, x: MatMut<'_, f64>) {
+        mdof_algebra::stopwatch::time("solve with the factor", || self.solve_timed(x))
+    }
+
+    fn solve_timed(&self, x: MatMut<'_, f64>) {
+        let mode = std::env::var("MDOF_SOLVE").unwrap_or_default();
+        let SymbolicCholeskyRaw::Supernodal(symbolic) = self.symbolic.raw() else {
+            return self.solve_with(x, Par::Seq);
+        };
+        if mode == "faer" {
+            return self.solve_with(x, Par::Seq);
+        }
+        let perm = self.symbolic.perm();
+        let threads = if mode == "one" { 1 } else { threads().min(x.ncols()) };
+        if threads < 2 || x.nrows() < 10_000 {
+            return blocked::solve(symbolic, &self.values, perm, x);
+        }
+        // the columns shared among the threads, each solving its own with the one factor
+        let per = x.ncols().div_ceil(threads);
+        std::thread::scope(|scope| {
+            let mut rest = x;
+            while rest.ncols() > 0 {
+                let take = per.min(rest.ncols());
+                let (mine, others) = rest.split_at_col_mut(take);
+                rest = others;
+                scope.spawn(move || blocked::solve(symbolic, &self.values, perm, mine));
+            }
+        });
+    }
+
+    fn solve_with(&self, x: MatMut<'_, f64>, par: Par) {
+        let mut scratch = MemBuffer::new(
+            self.symbolic
+                .solve_in_place_scratch::<f64>(x.ncols(), par),
+        );
+        LdltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
+            Conj::No,
+            x,
+            par,
+            MemStack::new(&mut scratch),
+        );
+    }
+}
+
+/// How many pivots of an LDL^T factorisation are negative, and how many zero.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Inertia {
+    pub(crate) negative: usize,
+    pub(crate) zero: usize,
+}
+
+/// M is positive definite: every pivot of its LDL^T positive.
+pub(super) fn check_mass(mass: Lower<'_>) -> Result<(), ModalError> {
+    match Factor::new(mass) {
+        Ok(f) if f.inertia() == Inertia::default() => Ok(()),
+        Err(ModalError::OutOfMemory) => Err(ModalError::OutOfMemory),
+        _ => Err(ModalError::MassNotPositiveDefinite),
+    }
+}
+
+/// K - sigma M factorised; SingularShift when a pivot is zero.
+pub(super) fn factor_at(mass: Lower<'_>, stiffness: Lower<'_>, sigma: f64) -> Result<Factor, ModalError> {
+    let (cp, ri, va) = combine(stiffness, mass, 1.0, -sigma);
+    let factor = Factor::new(Lower {
+        n: mass.n,
+        col_ptr: &cp,
+        row_idx: &ri,
+        values: &va,
+    })?;
+    if factor.inertia().zero > 0 {
+        return Err(ModalError::SingularShift);
+    }
+    Ok(factor)
+}

@@ -1,0 +1,362 @@
+//! Thick-restart block Lanczos on (K - sigma M)^-1 M in the M inner product, with full
+//! reorthogonalisation: the basis, its Gram-Schmidt, and the iteration.
+
+use super::factor::Factor;
+use super::lower::{times_into, transpose_times, Lower};
+use super::{Effort, ModalError};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, MatRef, Par, Side};
+
+/// A reproducible pseudo-random block (the output does not depend on the run).
+fn random_block(n: usize, b: usize, seed: u64) -> Mat<f64> {
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15 ^ seed.wrapping_mul(0xD1B5_4A32_D192_ED03);
+    Mat::from_fn(n, b, |_, _| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    })
+}
+
+/// The basis and the M inner product.
+struct Basis<'a> {
+    mass: Lower<'a>,
+    q: Mat<f64>,
+}
+
+impl Basis<'_> {
+    /// Remove from W its M-components along the first `j` basis vectors by classical
+    /// Gram-Schmidt; the coefficients (j x b). The last `local` vectors (the blocks W was
+    /// made from, where its large components lie) go first, then the whole basis, repeated
+    /// while a column loses more than half its length (the DGKS criterion), so one pass over
+    /// the whole basis usually suffices.
+    fn project(&self, w: &mut Mat<f64>, j: usize, local: usize) -> Mat<f64> {
+        let b = w.ncols();
+        let mut total = Mat::<f64>::zeros(j, b);
+        if j == 0 {
+            return total;
+        }
+        let mut mw = Mat::<f64>::zeros(w.nrows(), b);
+        self.mass.mul(w.as_ref(), mw.as_mut());
+        let local = local.min(j);
+        if local > 0 && local < j {
+            let c = self.remove(w, &mw, j - local, local);
+            total.as_mut().subrows_mut(j - local, local).copy_from(&c);
+            self.mass.mul(w.as_ref(), mw.as_mut());
+        }
+        let mut before = column_norms(w.as_ref(), mw.as_ref());
+        for _ in 0..3 {
+            total += self.remove(w, &mw, 0, j);
+            self.mass.mul(w.as_ref(), mw.as_mut());
+            let after = column_norms(w.as_ref(), mw.as_ref());
+            if after.iter().zip(&before).all(|(a, b)| *a > 0.5 * b) {
+                break;
+            }
+            before = after;
+        }
+        total
+    }
+
+    /// W -= Q C for the basis vectors first..first + count, C = Q^T (M W); C.
+    fn remove(&self, w: &mut Mat<f64>, mw: &Mat<f64>, first: usize, count: usize) -> Mat<f64> {
+        let q = self.q.as_ref().subcols(first, count);
+        let c = transpose_times(q, mw.as_ref());
+        times_into(w.as_mut(), true, q, c.as_ref(), -1.0);
+        c
+    }
+
+    /// M-orthonormalise W's columns among themselves by Cholesky QR in the M inner product,
+    /// twice: W = V R, R upper triangular. Falls back to column-wise Gram-Schmidt where the
+    /// block is nearly dependent.
+    fn orthonormalise(&self, w: &mut Mat<f64>, j: usize, fresh: &mut u64) -> Mat<f64> {
+        let (n, b) = (w.nrows(), w.ncols());
+        let mut r_total = Mat::<f64>::identity(b, b);
+        let mut mw = Mat::<f64>::zeros(n, b);
+        for _ in 0..2 {
+            self.mass.mul(w.as_ref(), mw.as_mut());
+            let mut g = Mat::<f64>::zeros(b, b);
+            matmul(
+                g.as_mut(),
+                Accum::Replace,
+                w.transpose(),
+                mw.as_ref(),
+                1.0,
+                Par::Seq,
+            );
+            let biggest = (0..b).map(|i| g[(i, i)]).fold(0.0f64, f64::max);
+            let Ok(llt) = g.llt(Side::Lower) else {
+                return self.gram_schmidt(w, j, fresh, r_total);
+            };
+            let l = llt.L();
+            if (0..b).any(|i| l[(i, i)] * l[(i, i)] <= 1e-12 * biggest) {
+                return self.gram_schmidt(w, j, fresh, r_total);
+            }
+            // W <- W L^-T, R <- L^T R
+            let mut rt = Mat::<f64>::zeros(b, b);
+            for i in 0..b {
+                for k in 0..=i {
+                    rt[(k, i)] = l[(i, k)];
+                }
+            }
+            let mut inv = Mat::<f64>::identity(b, b);
+            faer::linalg::triangular_solve::solve_upper_triangular_in_place(
+                rt.as_ref(),
+                inv.as_mut(),
+                Par::Seq,
+            );
+            let copy = w.to_owned();
+            matmul(
+                w.as_mut(),
+                Accum::Replace,
+                copy.as_ref(),
+                inv.as_ref(),
+                1.0,
+                Par::Seq,
+            );
+            let prev = r_total.clone();
+            matmul(
+                r_total.as_mut(),
+                Accum::Replace,
+                rt.as_ref(),
+                prev.as_ref(),
+                1.0,
+                Par::Seq,
+            );
+        }
+        r_total
+    }
+
+    /// Column-wise Gram-Schmidt of W = V R (on top of the factor `r` so far), replacing a
+    /// column that vanishes (the Krylov space is invariant) by a fresh direction.
+    fn gram_schmidt(
+        &self,
+        w: &mut Mat<f64>,
+        j: usize,
+        fresh: &mut u64,
+        so_far: Mat<f64>,
+    ) -> Mat<f64> {
+        let (n, b) = (w.nrows(), w.ncols());
+        let mut r = Mat::<f64>::zeros(b, b);
+        let mut mcol = Mat::<f64>::zeros(n, 1);
+        for c in 0..b {
+            let before = self.norm(w.as_ref().subcols(c, 1), &mut mcol);
+            for _ in 0..2 {
+                for p in 0..c {
+                    self.mass.mul(w.as_ref().subcols(c, 1), mcol.as_mut());
+                    let h = dot(w.as_ref().col(p), mcol.as_ref().col(0));
+                    for i in 0..n {
+                        let v = w[(i, p)];
+                        w[(i, c)] -= h * v;
+                    }
+                    r[(p, c)] += h;
+                }
+            }
+            let after = self.norm(w.as_ref().subcols(c, 1), &mut mcol);
+            if after > 1e-10 * before && after > 0.0 {
+                r[(c, c)] = after;
+                for i in 0..n {
+                    w[(i, c)] /= after;
+                }
+                continue;
+            }
+            // an invariant subspace: continue with a fresh direction orthogonal to all so
+            // far; W's column is its components along the earlier ones (R's diagonal 0)
+            *fresh += 1;
+            let mut x = random_block(n, 1, *fresh);
+            let _ = self.project(&mut x, j, 0);
+            for _ in 0..2 {
+                for p in 0..c {
+                    self.mass.mul(x.as_ref(), mcol.as_mut());
+                    let h = dot(w.as_ref().col(p), mcol.as_ref().col(0));
+                    for i in 0..n {
+                        x[(i, 0)] -= h * w[(i, p)];
+                    }
+                }
+            }
+            let norm = self.norm(x.as_ref(), &mut mcol).max(f64::MIN_POSITIVE);
+            for i in 0..n {
+                w[(i, c)] = x[(i, 0)] / norm;
+            }
+        }
+        let mut total = Mat::<f64>::zeros(b, b);
+        matmul(
+            total.as_mut(),
+            Accum::Replace,
+            r.as_ref(),
+            so_far.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        total
+    }
+
+    fn norm(&self, x: MatRef<'_, f64>, scratch: &mut Mat<f64>) -> f64 {
+        self.mass.mul(x, scratch.as_mut());
+        dot(x.col(0), scratch.as_ref().col(0)).max(0.0).sqrt()
+    }
+}
+
+/// x_c^T (M x)_c for each column.
+fn column_norms(x: MatRef<'_, f64>, mx: MatRef<'_, f64>) -> Vec<f64> {
+    (0..x.ncols()).map(|c| dot(x.col(c), mx.col(c))).collect()
+}
+
+pub(super) fn dot(a: faer::ColRef<'_, f64>, b: faer::ColRef<'_, f64>) -> f64 {
+    (0..a.nrows()).map(|i| a[i] * b[i]).sum()
+}
+
+/// The Ritz pairs of the basis so far: the eigenpairs of H, largest |theta| first, and how
+/// many of the wanted ones have converged.
+struct Ritz {
+    theta: Vec<f64>,
+    /// The eigenvectors of H, a column each, in the order of `theta`.
+    s: Mat<f64>,
+    converged: usize,
+}
+
+/// The Ritz pairs of H's leading `end` x `end` block; `r_last` is the R of the block that
+/// would follow the basis (its columns end - b..end), whose product with a Ritz vector's last
+/// b components is that pair's residual.
+fn ritz(
+    h: &Mat<f64>,
+    end: usize,
+    r_last: &Mat<f64>,
+    count: usize,
+    tolerance: f64,
+) -> Result<Ritz, ModalError> {
+    let b = r_last.ncols();
+    let evd = h
+        .as_ref()
+        .submatrix(0, 0, end, end)
+        .to_owned()
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|_| ModalError::NoConvergence)?;
+    let (theta, s) = (evd.S().column_vector(), evd.U());
+    let mut order: Vec<usize> = (0..end).collect();
+    order.sort_by(|&a, &bb| theta[bb].abs().total_cmp(&theta[a].abs()));
+    let residual = |i: usize| -> f64 {
+        (0..b)
+            .map(|row| {
+                (0..b)
+                    .map(|k| r_last[(row, k)] * s[(end - b + k, i)])
+                    .sum::<f64>()
+                    .powi(2)
+            })
+            .sum::<f64>()
+            .sqrt()
+    };
+    let converged = order[..count.min(end)]
+        .iter()
+        .take_while(|&&i| residual(i) <= tolerance * theta[i].abs())
+        .count();
+    Ok(Ritz {
+        theta: order.iter().map(|&i| theta[i]).collect(),
+        s: Mat::from_fn(end, end, |r, c| s[(r, order[c])]),
+        converged,
+    })
+}
+
+/// The first `keep` Ritz vectors of the basis's first `end` vectors: Q Y.
+fn ritz_vectors(q: &Mat<f64>, end: usize, ritz: &Ritz, keep: usize) -> Mat<f64> {
+    let mut vectors = Mat::<f64>::zeros(q.nrows(), keep);
+    times_into(
+        vectors.as_mut(),
+        false,
+        q.as_ref().subcols(0, end),
+        ritz.s.as_ref().subcols(0, keep),
+        1.0,
+    );
+    vectors
+}
+
+/// Thick-restart block Lanczos for the largest |theta| of (K - sigma M)^-1 M, which is
+/// self-adjoint in the M inner product. Every new block is projected against the whole
+/// basis, so the projected matrix H = Q^T M OP Q is formed exactly, arrowhead after a
+/// restart included. Convergence is tested after every block once the basis holds the
+/// modes asked for and one block more, so the iteration stops as soon as they have
+/// converged rather than at the end of a cycle.
+pub(super) fn lanczos(
+    mass: Lower<'_>,
+    factor: &Factor,
+    count: usize,
+    block: usize,
+    basis: usize,
+    effort: &mut Effort,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(Vec<f64>, Mat<f64>), ModalError> {
+    // ||OP y - theta y||_M <= 1e-8 |theta|: eigenvalues to about 1e-14, mode residuals
+    // ||K phi - lambda M phi|| / ||K phi|| to about 1e-8
+    let tolerance = 1e-8;
+    const MAX_RESTARTS: usize = 500;
+    let n = mass.n;
+    let b = block;
+    let mut q = Basis {
+        mass,
+        q: Mat::<f64>::zeros(n, basis),
+    };
+    let mut fresh = 0u64;
+    let mut w = random_block(n, b, 0);
+    q.orthonormalise(&mut w, 0, &mut fresh);
+    q.q.as_mut().subcols_mut(0, b).copy_from(&w);
+    let mut h = Mat::<f64>::zeros(basis, basis);
+    let mut current = 0usize;
+    let mut mw = Mat::<f64>::zeros(n, b);
+    for restart in 0..=MAX_RESTARTS {
+        mdof_algebra::budget::checkpoint();
+        effort.restarts = restart;
+        // expand the basis block by block
+        let (end, found, next) = loop {
+            let mut w = q.q.as_ref().subcols(current, b).to_owned();
+            mass.mul(w.as_ref(), mw.as_mut());
+            w.copy_from(&mw);
+            factor.solve(w.as_mut());
+            effort.solves += b;
+            let c = mdof_algebra::stopwatch::time("lanczos: project", || {
+                q.project(&mut w, current + b, 2 * b)
+            });
+            for i in 0..current + b {
+                for k in 0..b {
+                    h[(i, current + k)] = c[(i, k)];
+                    h[(current + k, i)] = c[(i, k)];
+                }
+            }
+            let r = mdof_algebra::stopwatch::time("lanczos: orthonormalise", || {
+                q.orthonormalise(&mut w, current + b, &mut fresh)
+            });
+            let end = current + b;
+            let full = end + b > basis;
+            if full || end >= count + b {
+                let found = mdof_algebra::stopwatch::time("lanczos: Ritz pairs", || {
+                    ritz(&h, end, &r, count, tolerance)
+                })?;
+                progress(found.converged, count);
+                if full || found.converged == count {
+                    break (end, found, w);
+                }
+            }
+            q.q.as_mut().subcols_mut(end, b).copy_from(&w);
+            for i in 0..b {
+                for k in 0..b {
+                    h[(end + i, current + k)] = r[(i, k)];
+                    h[(current + k, end + i)] = r[(i, k)];
+                }
+            }
+            current = end;
+        };
+        if found.converged == count {
+            let vectors = ritz_vectors(&q.q, end, &found, count);
+            return Ok((found.theta[..count].to_vec(), vectors));
+        }
+        // thick restart: keep the best Ritz vectors, then the last block
+        let keep = (count + (end - count) / 2).min(basis - 2 * b).max(count);
+        let kept = ritz_vectors(&q.q, end, &found, keep);
+        q.q.as_mut().subcols_mut(0, keep).copy_from(&kept);
+        q.q.as_mut().subcols_mut(keep, b).copy_from(&next);
+        h.fill(0.0);
+        for c in 0..keep {
+            h[(c, c)] = found.theta[c];
+        }
+        current = keep;
+    }
+    Err(ModalError::NoConvergence)
+}

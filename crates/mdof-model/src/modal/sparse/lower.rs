@@ -1,0 +1,200 @@
+//! A sparse symmetric matrix by its lower triangle, its product with a block of vectors, and
+//! the threads the sparse solver may use.
+
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, MatMut, MatRef, Par};
+
+/// A symmetric matrix by its lower triangle in compressed sparse columns (rows ascending).
+#[derive(Copy, Clone, Debug)]
+pub struct Lower<'a> {
+    /// The order of the matrix.
+    pub n: usize,
+    /// Where each column starts in `row_idx` and `values`; n + 1 entries.
+    pub col_ptr: &'a [usize],
+    /// The row of each stored entry.
+    pub row_idx: &'a [usize],
+    /// The value of each stored entry.
+    pub values: &'a [f64],
+}
+
+impl Lower<'_> {
+    /// Y = A X for the whole symmetric A, column by column.
+    pub(crate) fn mul(&self, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
+        mdof_algebra::stopwatch::time("sparse product", || self.mul_timed(x, y))
+    }
+
+    fn mul_timed(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+        if let Some(d) = self.diagonal() {
+            for c in 0..x.ncols() {
+                let (xc, yc) = (column(x, c), column_mut(y.as_mut(), c));
+                for ((y, x), d) in yc.iter_mut().zip(xc).zip(d) {
+                    *y = d * x;
+                }
+            }
+            return;
+        }
+        // columns shared among the threads when there is enough to share
+        let threads = if x.ncols() >= 2 && self.values.len() * x.ncols() >= 1 << 20 {
+            threads().min(x.ncols())
+        } else {
+            1
+        };
+        if threads == 1 {
+            for c in 0..x.ncols() {
+                self.mul_column(column(x, c), column_mut(y.as_mut(), c));
+            }
+            return;
+        }
+        let per = x.ncols().div_ceil(threads);
+        std::thread::scope(|scope| {
+            let mut rest = y;
+            let mut first = 0;
+            while first < x.ncols() {
+                let take = per.min(x.ncols() - first);
+                let (mut mine, others) = rest.split_at_col_mut(take);
+                rest = others;
+                let xs = x.subcols(first, take);
+                scope.spawn(move || {
+                    for c in 0..take {
+                        self.mul_column(column(xs, c), column_mut(mine.as_mut(), c));
+                    }
+                });
+                first += take;
+            }
+        });
+    }
+
+    /// The diagonal, when the matrix is diagonal (a lumped mass matrix).
+    fn diagonal(&self) -> Option<&[f64]> {
+        let diagonal = self.values.len() == self.n
+            && self.row_idx.iter().enumerate().all(|(k, &i)| i == k)
+            && self.col_ptr.iter().enumerate().all(|(j, &p)| p == j);
+        diagonal.then_some(self.values)
+    }
+
+    /// y = A x for one column.
+    fn mul_column(&self, xc: &[f64], yc: &mut [f64]) {
+        yc.fill(0.0);
+        for j in 0..self.n {
+            let xj = xc[j];
+            let mut acc = 0.0;
+            for k in self.col_ptr[j]..self.col_ptr[j + 1] {
+                let i = self.row_idx[k];
+                let v = self.values[k];
+                if i == j {
+                    acc += v * xj;
+                } else {
+                    yc[i] += v * xj;
+                    acc += v * xc[i];
+                }
+            }
+            yc[j] += acc;
+        }
+    }
+
+    pub(super) fn finite(&self) -> bool {
+        self.values.iter().all(|v| v.is_finite())
+    }
+
+    pub(super) fn diagonal_sum(&self) -> f64 {
+        (0..self.n)
+            .map(|j| {
+                let k = self.col_ptr[j];
+                if k < self.col_ptr[j + 1] && self.row_idx[k] == j {
+                    self.values[k]
+                } else {
+                    0.0
+                }
+            })
+            .sum()
+    }
+}
+
+/// Column c of a column-major matrix as a slice.
+pub(super) fn column<'a>(x: MatRef<'a, f64>, c: usize) -> &'a [f64] {
+    x.col(c).try_as_col_major().expect("a column").as_slice()
+}
+
+/// Column c of a column-major matrix as a mutable slice.
+pub(super) fn column_mut<'a>(x: MatMut<'a, f64>, c: usize) -> &'a mut [f64] {
+    x.col_mut(c)
+        .try_as_col_major_mut()
+        .expect("a column")
+        .as_slice_mut()
+}
+
+/// The threads the solver may use: the machine's cores.
+pub(super) fn threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |p| p.get())
+}
+
+/// Row ranges for the threads: at most `threads()` of them, none when the work (rows times
+/// the other sizes of a product) is too small to share.
+fn row_ranges(rows: usize, work: usize) -> Vec<(usize, usize)> {
+    let threads = if work >= 1 << 21 { threads() } else { 1 };
+    let per = rows.div_ceil(threads.max(1)).max(1);
+    (0..rows)
+        .step_by(per)
+        .map(|start| (start, per.min(rows - start)))
+        .collect()
+}
+
+/// A^T B for tall A (n x j) and B (n x k), the rows shared among the threads.
+pub(super) fn transpose_times(a: MatRef<'_, f64>, b: MatRef<'_, f64>) -> Mat<f64> {
+    let ranges = row_ranges(a.nrows(), a.nrows() * a.ncols() * b.ncols());
+    let part = |(start, len): (usize, usize)| {
+        let mut c = Mat::<f64>::zeros(a.ncols(), b.ncols());
+        matmul(
+            c.as_mut(),
+            Accum::Replace,
+            a.subrows(start, len).transpose(),
+            b.subrows(start, len),
+            1.0,
+            Par::Seq,
+        );
+        c
+    };
+    if ranges.len() <= 1 {
+        return part((0, a.nrows()));
+    }
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = ranges
+            .iter()
+            .map(|&r| scope.spawn(move || part(r)))
+            .collect();
+        let mut sum = Mat::<f64>::zeros(a.ncols(), b.ncols());
+        for h in handles {
+            sum += h.join().expect("a product thread");
+        }
+        sum
+    })
+}
+
+/// Y = beta Y + alpha A C for tall A (n x j), C (j x k), the rows shared among the threads
+/// (`accumulate` false: Y is replaced).
+pub(super) fn times_into(
+    y: MatMut<'_, f64>,
+    accumulate: bool,
+    a: MatRef<'_, f64>,
+    c: MatRef<'_, f64>,
+    alpha: f64,
+) {
+    let accum = if accumulate {
+        Accum::Add
+    } else {
+        Accum::Replace
+    };
+    let ranges = row_ranges(a.nrows(), a.nrows() * a.ncols() * c.ncols());
+    if ranges.len() <= 1 {
+        return matmul(y, accum, a, c, alpha, Par::Seq);
+    }
+    std::thread::scope(|scope| {
+        let mut rest = y;
+        for (start, len) in ranges {
+            let (mine, others) = rest.split_at_row_mut(len);
+            rest = others;
+            let a = a.subrows(start, len);
+            scope.spawn(move || matmul(mine, accum, a, c, alpha, Par::Seq));
+        }
+    });
+}
