@@ -48,6 +48,47 @@ fn the_lowest_modes_are_scipys() {
 }
 
 #[test]
+fn the_modes_and_receptances_of_a_2000_dof_lattice_are_the_dense_solutions() {
+    let a = solve("lattice-2000.toml");
+    let l = a.sparse().expect("a model given by files");
+    let reference = &reference()["dense_2000"];
+    assert_eq!(l.n, 2000);
+    assert!(!l.effort.dense, "solved by the sparse route");
+    let want: Vec<f64> = reference["eigenvalues"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(l.eigenvalues.len(), 30);
+    for (got, want) in l.eigenvalues.iter().zip(&want) {
+        assert!(close(*got, *want, 1e-9), "{got} against {want}");
+    }
+    assert!(l.residuals.iter().all(|r| *r < 1e-7), "{:?}", l.residuals);
+    let r = a.response().unwrap();
+    let want: Vec<(f64, f64)> = reference["modal"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| (v[0].as_f64().unwrap(), v[1].as_f64().unwrap()))
+        .collect();
+    assert_eq!(r.frf.len(), 2);
+    for (k, f) in r.frf.iter().enumerate() {
+        let got = f.modal().unwrap();
+        assert_eq!(got.len(), 5);
+        for (w, h) in got.iter().enumerate() {
+            let h = h.unwrap();
+            let (re, im) = want[5 * k + w];
+            let scale = (re * re + im * im).sqrt();
+            assert!(
+                ((h.re - re).powi(2) + (h.im - im).powi(2)).sqrt() <= 1e-9 * scale,
+                "output {k} frequency {w}: {h:?} against {re} {im}"
+            );
+        }
+    }
+}
+
+#[test]
 fn the_receptances_are_scipys_by_both_routes() {
     let a = solve("lattice.toml");
     let r = a.response().unwrap();

@@ -262,6 +262,33 @@ fn diagnostic(path: &Path, f: Fault) -> Diagnostic {
     }
 }
 
+/// A matrix file named by the problem file: where it is and what it must hold.
+struct Located {
+    /// The path as the problem file writes it.
+    path: String,
+    /// The path from the working directory.
+    resolved: PathBuf,
+    expect: Expect,
+    /// The problem file's key (`matrices.stiffness.file`).
+    key: String,
+    loc: Loc,
+}
+
+impl Located {
+    /// The file read; a fault located at its key.
+    fn read(self) -> Result<MatrixFile, Diagnostic> {
+        let (matrix, symmetry) =
+            read(&self.resolved, self.expect).map_err(|d| d.key(self.key.clone()))?;
+        Ok(MatrixFile {
+            path: self.path,
+            resolved: self.resolved,
+            symmetry,
+            matrix,
+            loc: self.loc,
+        })
+    }
+}
+
 /// The stages of reading a file: open it, its header, its size line, its entries, and the
 /// check that a `general` file is symmetric.
 fn read_faults(path: &Path, expect: Expect) -> Result<(SparseSymmetric, Symmetry), Fault> {
@@ -815,7 +842,8 @@ impl Reader<'_> {
             .map_err(|d| {
                 d.help("[matrices] given by files has mass, stiffness and (optionally) damping, each as { file = \"NAME.mtx\" }")
             })?;
-        let file = |name: &str, order: Option<usize>| -> Result<Option<MatrixFile>, Diagnostic> {
+        // where each file is and what it must hold, from the problem file
+        let locate = |name: &str, order: Option<usize>| -> Result<Option<Located>, Diagnostic> {
             let key = format!("matrices.{name}");
             let Some(v) = table.get(name) else {
                 return Ok(None);
@@ -836,31 +864,42 @@ impl Reader<'_> {
             let base = Path::new(&self.source.path)
                 .parent()
                 .unwrap_or(Path::new(""));
-            let resolved = base.join(written);
-            let expect = Expect {
-                full_rows: name != "damping",
-                order,
-            };
-            let (matrix, symmetry) =
-                read(&resolved, expect).map_err(|d| d.key(format!("{key}.file")))?;
-            Ok(Some(MatrixFile {
+            Ok(Some(Located {
                 path: written.to_string(),
-                resolved,
-                symmetry,
-                matrix,
+                resolved: base.join(written),
+                expect: Expect {
+                    full_rows: name != "damping",
+                    order,
+                },
+                key: format!("{key}.file"),
                 loc: self.loc(&format!("{key}.file"), f),
             }))
         };
-        let mass = file("mass", None)?.ok_or_else(|| {
+        let mass = locate("mass", None)?.ok_or_else(|| {
             self.err("[matrices] has no `mass`", item.span(), "matrices")
                 .help("add mass = { file = \"M.mtx\" }")
         })?;
+        let mass = mass.read()?;
         let order = Some(mass.matrix.n);
-        let stiffness = file("stiffness", order)?.ok_or_else(|| {
+        let stiffness = locate("stiffness", order)?.ok_or_else(|| {
             self.err("[matrices] has no `stiffness`", item.span(), "matrices")
                 .help("add stiffness = { file = \"K.mtx\" } (a flexibility matrix cannot be given by a file)")
         })?;
-        let damping = file("damping", order)?;
+        let damping = locate("damping", order)?;
+        // the two large files side by side, each on its own thread; the stiffness's fault,
+        // if both have one, reported first
+        let (stiffness, damping) = match damping {
+            Some(d) => std::thread::scope(|scope| {
+                let damping = scope.spawn(move || d.read());
+                let stiffness = stiffness.read();
+                let damping = damping
+                    .join()
+                    .unwrap_or_else(|p| std::panic::resume_unwind(p));
+                (stiffness, damping.map(Some))
+            }),
+            None => (stiffness.read(), Ok(None)),
+        };
+        let (stiffness, damping) = (stiffness?, damping?);
         let n = mass.matrix.n;
         for other in std::iter::once(&stiffness).chain(&damping) {
             if other.matrix.n != n {

@@ -51,8 +51,7 @@ fn pass<const B: usize>(
     x: MatMut<'_, f64>,
 ) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-    {
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
         // SAFETY: the processor has the features the function is compiled for
         return unsafe { pass_avx2::<B>(factor, perm, x) };
     }

@@ -14,7 +14,12 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 
 /// a K + b M on the union of their patterns, by the lower triangle.
-fn combine(k: Lower<'_>, m: Lower<'_>, a: f64, b: f64) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
+pub(super) fn combine(
+    k: Lower<'_>,
+    m: Lower<'_>,
+    a: f64,
+    b: f64,
+) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
     let n = k.n;
     let mut col_ptr = Vec::with_capacity(n + 1);
     let mut row_idx = Vec::with_capacity(k.values.len() + m.values.len());
@@ -106,26 +111,18 @@ impl Factor {
             return Err(ModalError::SingularShift);
         }
         let factor_entries = symbolic.len_val();
-        if std::env::var_os("MDOF_FACTOR_STATS").is_some() {
-            if let SymbolicCholeskyRaw::Supernodal(s) = symbolic.raw() {
-                let ns = s.n_supernodes();
-                let mut hist = [0usize; 8];
-                let mut entries = [0usize; 8];
-                for k in 0..ns {
-                    let w = s.supernode_end()[k] - s.supernode_begin()[k];
-                    let b = (usize::BITS - w.leading_zeros()) as usize;
-                    hist[b.min(7)] += 1;
-                    entries[b.min(7)] += s.col_ptr_for_val()[k + 1] - s.col_ptr_for_val()[k];
-                }
-                eprintln!("n {} supernodes {} len {} width-log2 hist {:?} entries {:?}", s.nrows(), ns, s.len_val(), hist, entries);
-            }
-        }
         mdof_algebra::stopwatch::add("factor: numeric LDL^T", started.elapsed().as_secs_f64());
         Ok(Factor {
             symbolic,
             values,
             factor_entries,
         })
+    }
+
+    /// Whether the factor is supernodal (dense blocks) rather than simplicial.
+    #[cfg(test)]
+    pub(super) fn supernodal(&self) -> bool {
+        matches!(self.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_))
     }
 
     /// The inertia of A = L D L^T: how many pivots of D are negative and how many zero.
@@ -174,15 +171,12 @@ impl Factor {
     }
 
     fn solve_timed(&self, x: MatMut<'_, f64>) {
-        let mode = std::env::var("MDOF_SOLVE").unwrap_or_default();
+        // a small problem's simplicial factor: faer's own solve
         let SymbolicCholeskyRaw::Supernodal(symbolic) = self.symbolic.raw() else {
             return self.solve_with(x, Par::Seq);
         };
-        if mode == "faer" {
-            return self.solve_with(x, Par::Seq);
-        }
         let perm = self.symbolic.perm();
-        let threads = if mode == "one" { 1 } else { threads().min(x.ncols()) };
+        let threads = threads().min(x.ncols());
         if threads < 2 || x.nrows() < 10_000 {
             return blocked::solve(symbolic, &self.values, perm, x);
         }
@@ -200,10 +194,8 @@ impl Factor {
     }
 
     fn solve_with(&self, x: MatMut<'_, f64>, par: Par) {
-        let mut scratch = MemBuffer::new(
-            self.symbolic
-                .solve_in_place_scratch::<f64>(x.ncols(), par),
-        );
+        let mut scratch =
+            MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(x.ncols(), par));
         LdltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
             Conj::No,
             x,
@@ -230,7 +222,11 @@ pub(super) fn check_mass(mass: Lower<'_>) -> Result<(), ModalError> {
 }
 
 /// K - sigma M factorised; SingularShift when a pivot is zero.
-pub(super) fn factor_at(mass: Lower<'_>, stiffness: Lower<'_>, sigma: f64) -> Result<Factor, ModalError> {
+pub(super) fn factor_at(
+    mass: Lower<'_>,
+    stiffness: Lower<'_>,
+    sigma: f64,
+) -> Result<Factor, ModalError> {
     let (cp, ri, va) = combine(stiffness, mass, 1.0, -sigma);
     let factor = Factor::new(Lower {
         n: mass.n,

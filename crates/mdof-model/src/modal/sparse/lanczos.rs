@@ -205,6 +205,49 @@ pub(super) fn dot(a: faer::ColRef<'_, f64>, b: faer::ColRef<'_, f64>) -> f64 {
     (0..a.nrows()).map(|i| a[i] * b[i]).sum()
 }
 
+/// What the modes must satisfy: each one's residual ||K phi - lambda M phi|| below
+/// [`RESIDUAL`] of ||K phi|| (of ||lambda M phi|| when larger, of the scale of M phi for a
+/// rigid-body mode), the self-check the solution reports. The Ritz residual of
+/// (K - sigma M)^-1 M bounds it only up to the spread of the spectrum, so the modes are
+/// checked against K itself before they are accepted.
+pub(super) struct Target<'a> {
+    pub(super) stiffness: Lower<'a>,
+    pub(super) sigma: f64,
+    /// trace(K) / trace(M): the scale of the eigenvalues.
+    pub(super) scale: f64,
+}
+
+/// The largest residual the modes are accepted with.
+pub(super) const RESIDUAL: f64 = 5e-9;
+
+impl Target<'_> {
+    /// The largest relative residual of the vectors as modes with lambda = sigma + 1/theta.
+    fn worst(&self, mass: Lower<'_>, vectors: &Mat<f64>, thetas: &[f64]) -> f64 {
+        let (n, count) = (vectors.nrows(), vectors.ncols());
+        let mut kv = Mat::<f64>::zeros(n, count);
+        let mut mv = Mat::<f64>::zeros(n, count);
+        self.stiffness.mul(vectors.as_ref(), kv.as_mut());
+        mass.mul(vectors.as_ref(), mv.as_mut());
+        let norm = |c: faer::ColRef<'_, f64>| dot(c, c).sqrt();
+        (0..count)
+            .map(|c| {
+                let l = self.sigma + 1.0 / thetas[c];
+                let (k, m) = (kv.col(c), mv.col(c));
+                let r: f64 = (0..n)
+                    .map(|i| (k[i] - l * m[i]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                let denominator = if l.abs() <= 1e-9 * self.scale {
+                    self.scale * norm(m)
+                } else {
+                    norm(k).max(l.abs() * norm(m))
+                };
+                r / denominator.max(f64::MIN_POSITIVE)
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
 /// The Ritz pairs of the basis so far: the eigenpairs of H, largest |theta| first, and how
 /// many of the wanted ones have converged.
 struct Ritz {
@@ -269,6 +312,26 @@ fn ritz_vectors(q: &Mat<f64>, end: usize, ritz: &Ritz, keep: usize) -> Mat<f64> 
     vectors
 }
 
+/// The next block W (W = Q_next R) appended to the basis after the block at `current`, R
+/// in H below and beside it; where the next block starts.
+fn append(
+    q: &mut Basis<'_>,
+    h: &mut Mat<f64>,
+    (w, r): (&Mat<f64>, &Mat<f64>),
+    current: usize,
+) -> usize {
+    let b = w.ncols();
+    let end = current + b;
+    q.q.as_mut().subcols_mut(end, b).copy_from(w);
+    for i in 0..b {
+        for k in 0..b {
+            h[(end + i, current + k)] = r[(i, k)];
+            h[(current + k, end + i)] = r[(i, k)];
+        }
+    }
+    end
+}
+
 /// Thick-restart block Lanczos for the largest |theta| of (K - sigma M)^-1 M, which is
 /// self-adjoint in the M inner product. Every new block is projected against the whole
 /// basis, so the projected matrix H = Q^T M OP Q is formed exactly, arrowhead after a
@@ -278,15 +341,14 @@ fn ritz_vectors(q: &Mat<f64>, end: usize, ritz: &Ritz, keep: usize) -> Mat<f64> 
 pub(super) fn lanczos(
     mass: Lower<'_>,
     factor: &Factor,
-    count: usize,
-    block: usize,
-    basis: usize,
+    target: &Target<'_>,
+    (count, block, basis): (usize, usize, usize),
     effort: &mut Effort,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<(Vec<f64>, Mat<f64>), ModalError> {
-    // ||OP y - theta y||_M <= 1e-8 |theta|: eigenvalues to about 1e-14, mode residuals
-    // ||K phi - lambda M phi|| / ||K phi|| to about 1e-8
-    let tolerance = 1e-8;
+    // ||OP y - theta y||_M <= tolerance |theta|, tightened while the modes miss the target
+    // (eigenvalues to about 1e-14); below 1e-14 the modes are as good as the factor allows
+    let mut tolerance = 1e-8;
     const MAX_RESTARTS: usize = 500;
     let n = mass.n;
     let b = block;
@@ -330,23 +392,27 @@ pub(super) fn lanczos(
                     ritz(&h, end, &r, count, tolerance)
                 })?;
                 progress(found.converged, count);
-                if full || found.converged == count {
+                if found.converged == count {
+                    let vectors = ritz_vectors(&q.q, end, &found, count);
+                    let worst = mdof_algebra::stopwatch::time("lanczos: check against K", || {
+                        target.worst(mass, &vectors, &found.theta[..count])
+                    });
+                    if worst <= RESIDUAL || tolerance < 1e-14 {
+                        return Ok((found.theta[..count].to_vec(), vectors));
+                    }
+                    tolerance *= 0.01;
+                    if !full {
+                        // go on with this basis
+                        current = append(&mut q, &mut h, (&w, &r), current);
+                        continue;
+                    }
+                }
+                if full {
                     break (end, found, w);
                 }
             }
-            q.q.as_mut().subcols_mut(end, b).copy_from(&w);
-            for i in 0..b {
-                for k in 0..b {
-                    h[(end + i, current + k)] = r[(i, k)];
-                    h[(current + k, end + i)] = r[(i, k)];
-                }
-            }
-            current = end;
+            current = append(&mut q, &mut h, (&w, &r), current);
         };
-        if found.converged == count {
-            let vectors = ritz_vectors(&q.q, end, &found, count);
-            return Ok((found.theta[..count].to_vec(), vectors));
-        }
         // thick restart: keep the best Ritz vectors, then the last block
         let keep = (count + (end - count) / 2).min(basis - 2 * b).max(count);
         let kept = ritz_vectors(&q.q, end, &found, keep);

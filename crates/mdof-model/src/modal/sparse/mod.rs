@@ -14,14 +14,14 @@ mod lower;
 
 use super::eigen::{ModalError, Scaling};
 pub use factor::Factor;
-#[cfg(test)]
-use factor::Inertia;
 use factor::{check_mass, factor_at};
+#[cfg(test)]
+use factor::{combine, Inertia};
 use faer::linalg::matmul::matmul;
-use faer::{Accum, Mat};
-use lanczos::{dot, lanczos};
-pub use lower::Lower;
 use faer::Par;
+use faer::{Accum, Mat};
+use lanczos::{dot, lanczos, Target};
+pub use lower::Lower;
 
 /// The shifts of a solution and their factors.
 struct Shifts {
@@ -117,6 +117,7 @@ fn nearest(
     pencil: (Lower<'_>, Lower<'_>),
     (sigma, factor): (f64, &Factor),
     count: usize,
+    scale: f64,
     effort: &mut Effort,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<(Vec<f64>, Mat<f64>), ModalError> {
@@ -136,7 +137,19 @@ fn nearest(
         effort.dense = true;
         dense(mass, stiffness, sigma, count)?
     } else {
-        lanczos(mass, factor, count, block, basis, effort, progress)?
+        let target = Target {
+            stiffness,
+            sigma,
+            scale,
+        };
+        lanczos(
+            mass,
+            factor,
+            &target,
+            (count, block, basis),
+            effort,
+            progress,
+        )?
     };
     // lambda = sigma + 1/theta
     Ok((thetas.iter().map(|t| sigma + 1.0 / t).collect(), vectors))
@@ -200,9 +213,8 @@ pub struct SparseModes {
 
 /// Sizes: the block, and the basis (a multiple of the block, at most n).
 fn sizes(count: usize) -> (usize, usize) {
-    let env = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<usize>().ok());
-    let block = env("MDOF_BLOCK").unwrap_or((count / 7).clamp(1, 4));
-    let basis = env("MDOF_BASIS").unwrap_or((3 * count + 10).max(count + 6 * block).max(24));
+    let block = count.div_ceil(4).clamp(1, blocked::LANES);
+    let basis = (4 * count).max(count + 10 * block).max(24);
     let basis = basis.div_ceil(block) * block;
     (block, basis)
 }
@@ -251,6 +263,7 @@ pub fn solve(
             (mass, stiffness),
             (*sigma, f),
             wanted,
+            scale,
             &mut effort,
             progress,
         )?;
@@ -262,6 +275,7 @@ pub fn solve(
             (mass, stiffness),
             (shift, &factor),
             count,
+            scale,
             &mut effort,
             progress,
         )?;
@@ -283,8 +297,6 @@ pub fn solve(
         modes.col_mut(c).copy_from(sets[set].col(r));
     }
     let mut eigenvalues: Vec<f64> = pairs.iter().map(|p| p.0).collect();
-    let mut km = Mat::<f64>::zeros(n, count);
-    let mut mm = Mat::<f64>::zeros(n, count);
     // rigid-body modes: lambda zero to the accuracy of the shifted solve
     let zero = 1e-9 * scale;
     for l in &mut eigenvalues {
@@ -293,11 +305,54 @@ pub fn solve(
         }
     }
     scale_modes(&mut modes, mass, request.scaling);
+    let checks = mdof_algebra::stopwatch::time("modes: self-checks", || {
+        self_checks((mass, stiffness), &eigenvalues, &modes, scale)
+    });
+    Ok((
+        SparseModes {
+            shift,
+            eigenvalues,
+            modes,
+            modal_mass: checks.modal_mass,
+            modal_stiffness: checks.modal_stiffness,
+            residuals: checks.residuals,
+            orthogonality: checks.orthogonality,
+            effort,
+            below_zero,
+            under_shift: under.as_ref().map(|u| u.0),
+        },
+        factor,
+    ))
+}
+
+/// The self-checks of the modes found.
+struct Checks {
+    residuals: Vec<f64>,
+    modal_mass: Vec<f64>,
+    modal_stiffness: Vec<f64>,
+    orthogonality: f64,
+}
+
+/// Each mode's residual ||K phi - lambda M phi|| / ||K phi|| (against ||lambda M phi|| when
+/// larger, and the scale of M phi for a rigid-body mode), modal mass and stiffness, and the
+/// largest |phi_r^T M phi_s| off the diagonal relative to the largest modal mass.
+fn self_checks(
+    (mass, stiffness): (Lower<'_>, Lower<'_>),
+    eigenvalues: &[f64],
+    modes: &Mat<f64>,
+    scale: f64,
+) -> Checks {
+    let (n, count) = (modes.nrows(), modes.ncols());
+    let mut km = Mat::<f64>::zeros(n, count);
+    let mut mm = Mat::<f64>::zeros(n, count);
     stiffness.mul(modes.as_ref(), km.as_mut());
     mass.mul(modes.as_ref(), mm.as_mut());
-    let mut residuals = Vec::with_capacity(count);
-    let mut modal_mass = Vec::with_capacity(count);
-    let mut modal_stiffness = Vec::with_capacity(count);
+    let mut checks = Checks {
+        residuals: Vec::with_capacity(count),
+        modal_mass: Vec::with_capacity(count),
+        modal_stiffness: Vec::with_capacity(count),
+        orthogonality: 0.0,
+    };
     for (r, &l) in eigenvalues.iter().enumerate() {
         let (k, m, x) = (km.col(r), mm.col(r), modes.col(r));
         let res: f64 = (0..n)
@@ -305,14 +360,16 @@ pub fn solve(
             .sum::<f64>()
             .sqrt();
         let kn: f64 = (0..n).map(|i| k[i] * k[i]).sum::<f64>().sqrt();
-        let lm: f64 = l.abs() * (0..n).map(|i| m[i] * m[i]).sum::<f64>().sqrt();
         let mn: f64 = (0..n).map(|i| m[i] * m[i]).sum::<f64>().sqrt();
+        let lm = l.abs() * mn;
         // a rigid-body mode: K phi is zero, measured against the scale of M phi
         let denominator = if l == 0.0 { scale * mn } else { kn.max(lm) };
-        residuals.push(res / denominator.max(f64::MIN_POSITIVE));
-        modal_mass.push(dot(x, m));
+        checks
+            .residuals
+            .push(res / denominator.max(f64::MIN_POSITIVE));
+        checks.modal_mass.push(dot(x, m));
         let ks = dot(x, k);
-        modal_stiffness.push(if l == 0.0 { 0.0 } else { ks });
+        checks.modal_stiffness.push(if l == 0.0 { 0.0 } else { ks });
     }
     let mut gram = Mat::<f64>::zeros(count, count);
     matmul(
@@ -323,33 +380,19 @@ pub fn solve(
         1.0,
         Par::Seq,
     );
-    let largest = modal_mass
+    let largest = checks
+        .modal_mass
         .iter()
         .fold(0.0f64, |a, &b| a.max(b))
         .max(f64::MIN_POSITIVE);
-    let mut orthogonality = 0.0f64;
     for i in 0..count {
         for j in 0..count {
             if i != j {
-                orthogonality = orthogonality.max(gram[(i, j)].abs() / largest);
+                checks.orthogonality = checks.orthogonality.max(gram[(i, j)].abs() / largest);
             }
         }
     }
-    Ok((
-        SparseModes {
-            shift,
-            eigenvalues,
-            modes,
-            modal_mass,
-            modal_stiffness,
-            residuals,
-            orthogonality,
-            effort,
-            below_zero,
-            under_shift: under.as_ref().map(|u| u.0),
-        },
-        factor,
-    ))
+    checks
 }
 
 /// Scale each mode as asked; afterwards its first clearly non-zero component is positive.
@@ -616,7 +659,7 @@ mod tests {
                 let sigma = 0.5 * (dense.eigenvalues[r] + dense.eigenvalues[r + 1]);
                 let (cp, ri, va) = combine(lower(n, &k), lower(n, &m), 1.0, -sigma);
                 let f = Factor::with(lower(n, &(cp, ri, va)), threshold).unwrap();
-                let supernodal = matches!(f.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_));
+                let supernodal = f.supernodal();
                 assert_eq!(
                     supernodal,
                     threshold == SupernodalThreshold::FORCE_SUPERNODAL
