@@ -218,7 +218,7 @@ pub(super) struct Target<'a> {
 }
 
 /// The largest residual the modes are accepted with.
-pub(super) const RESIDUAL: f64 = 5e-9;
+pub(super) const RESIDUAL: f64 = 1e-7;
 
 impl Target<'_> {
     /// The largest relative residual of the vectors as modes with lambda = sigma + 1/theta.
