@@ -1,6 +1,13 @@
-"""SymPy baselines for the benchmarks in benches/exact.rs (an independent implementation,
-BSD licensed): the characteristic polynomial of an n-mass chain with distinct parameters,
-and the linearised n-link pendulum's M, K and det(K - lambda M).
+"""SymPy baselines for the benchmarks in benches/exact.rs and scripts/compare_sympy.py (an
+independent implementation, BSD licensed): the characteristic polynomial of an n-mass chain
+with distinct parameters, and the linearised n-link pendulum's M, K and det(K - lambda M).
+
+Both cases do the derivation mdof does from a problem file: the kinetic and potential
+energies T and U written out, M and K as their second derivatives (Lagrange's equation,
+linearised at the origin for the pendulum), then det(K - lambda M) by Berkowitz and
+expanded. Nothing is handed to SymPy ready-made (the chain's matrix is not written down),
+and nothing mdof does beyond this (factors, roots, modes, the worked solution) is asked of
+SymPy.
 
     python3 scripts/sympy_baseline.py          # prints seconds per case
 """
@@ -9,15 +16,20 @@ import sympy as sp
 
 
 def chain(n):
+    """The n-mass chain as mdof derives it from its problem file
+    (benches/problems/chain6.toml): T and U written as energies, M and K their second
+    derivatives by Lagrange's equation, then the expanded Berkowitz det(K - lambda M)."""
     lam = sp.Symbol("lambda")
-    k = sp.symbols(f"k0:{n + 1}")
+    x = sp.symbols(f"x1:{n + 1}")
+    dx = sp.symbols(f"dx1:{n + 1}")
+    k = sp.symbols(f"k1:{n + 2}")
     m = sp.symbols(f"m1:{n + 1}")
-    a = sp.zeros(n, n)
-    for i in range(n):
-        a[i, i] = k[i] + k[i + 1] - m[i] * lam
-        if i + 1 < n:
-            a[i, i + 1] = a[i + 1, i] = -k[i + 1]
-    return sp.expand(a.det(method="berkowitz"))
+    T = sum(sp.Rational(1, 2) * m[i] * dx[i] ** 2 for i in range(n))
+    U = sp.Rational(1, 2) * k[0] * x[0] ** 2 + sp.Rational(1, 2) * k[n] * x[n - 1] ** 2
+    U += sum(sp.Rational(1, 2) * k[i] * (x[i] - x[i - 1]) ** 2 for i in range(1, n))
+    M = sp.Matrix(n, n, lambda i, j: sp.diff(T, dx[i], dx[j]))
+    K = sp.Matrix(n, n, lambda i, j: sp.diff(U, x[i], x[j]))
+    return sp.expand((K - lam * M).det(method="berkowitz"))
 
 
 def pendulum(n):

@@ -63,11 +63,14 @@ pub fn solve(options: &SolveOptions) -> Result<Outcome, CommandError> {
     if let Some(t) = &modes_target {
         write_modes(&analysis, t)?;
     }
-    let doc = stopwatch::time("build the document", || {
-        document::build(&analysis, &Context::default())
+    // the JSON reads only the document's notes: it is built only for the other formats
+    let doc = (options.format != SolveFormat::Json).then(|| {
+        stopwatch::time("build the document", || {
+            document::build(&analysis, &Context::default())
+        })
     });
     let mut outcome = stopwatch::time("render and write", || {
-        render(&doc, &analysis, options, target.as_ref())
+        render(doc.as_ref(), &analysis, options, target.as_ref())
     })?;
     if let Some(t) = modes_target {
         outcome.written.insert(0, t.path().to_path_buf());
@@ -132,14 +135,18 @@ fn write_modes(analysis: &Analysis, target: &Target) -> Result<(), CommandError>
     Ok(files::write_target(target, &text)?)
 }
 
-/// Render a solved problem in its format, and write it or hand it back for printing.
+/// Render a solved problem in its format (`doc` is its document, None for the JSON), and
+/// write it or hand it back for printing.
 fn render(
-    doc: &Document,
+    doc: Option<&Document>,
     analysis: &Analysis,
     options: &SolveOptions,
     target: Option<&Target>,
 ) -> Result<Outcome, CommandError> {
     let key_digits = options.digits.unwrap_or(4);
+    let Some(doc) = doc else {
+        return emit(json::render_alone(analysis), target);
+    };
     let rendered = match options.format {
         SolveFormat::Text => Text {
             digits: options.digits.unwrap_or(6),

@@ -19,6 +19,24 @@ pub struct Document {
 
 /// The document of an analysis, its headings and figure names placed by `cx`.
 pub fn build(a: &Analysis, cx: &Context) -> Document {
+    let (question, solution) = parts(a, cx);
+    Document {
+        title: a.problem().title.clone(),
+        question,
+        solution: super::named::name_long_factors(solution, taken_names(a)),
+    }
+}
+
+/// Every note of the document `build(a, cx)` makes, in its order, without the pass that
+/// names long factors (it changes formulas, never notes): what the JSON reads of the
+/// worked solution.
+pub(crate) fn notes(a: &Analysis, cx: &Context) -> Vec<Note> {
+    let (question, solution) = parts(a, cx);
+    question.iter().chain(&solution).flat_map(notes_of).collect()
+}
+
+/// The question's and the solution's blocks, step by step, before long factors are named.
+fn parts(a: &Analysis, cx: &Context) -> (Vec<Block>, Vec<Block>) {
     let collect = |list: &[steps::Step]| -> Vec<Block> {
         list.iter().flat_map(|s| steps::blocks(*s, a, cx)).collect()
     };
@@ -42,10 +60,14 @@ pub fn build(a: &Analysis, cx: &Context) -> Document {
                 .collect(),
         )
     };
-    Document {
-        title: a.problem().title.clone(),
-        question: collect(&question),
-        solution: super::named::name_long_factors(collect(&solution), taken_names(a)),
+    (collect(&question), collect(&solution))
+}
+
+/// The notes of one block (none unless it is a note).
+fn notes_of(b: &Block) -> Vec<Note> {
+    match b {
+        Block::Note(n) => n.notes().collect(),
+        _ => Vec::new(),
     }
 }
 
@@ -76,11 +98,7 @@ impl Document {
         self.question
             .iter()
             .chain(&self.solution)
-            .filter_map(|b| match b {
-                Block::Note(n) => Some(n.notes()),
-                _ => None,
-            })
-            .flatten()
+            .flat_map(notes_of)
             .collect()
     }
 }

@@ -35,11 +35,11 @@ pub fn html(a: &Analysis, digits: usize) -> String {
 
 /// The JSON solution (schema `mdof.solution/2`).
 pub fn json(a: &Analysis) -> String {
-    crate::json::render(a, &document(a))
+    crate::json::render_alone(a)
 }
 
 /// The JSON document typed (`mdof.solution/2`), as [`json`] writes it: its fields are the
 /// keys, and it reads back with `serde_json::from_str::<Solution>`.
 pub fn solution(a: &Analysis) -> crate::json::Solution {
-    crate::json::solution(a, &document(a))
+    crate::json::solution_alone(a)
 }

@@ -4,8 +4,10 @@
 //! document is assembled here from every step's fragment (`steps::Fragments`), in the
 //! schema's order of the keys, and its JSON Schema generated from the same types.
 
+mod nulls;
+
 use super::document::Document;
-use super::steps::{self, large, Fragments};
+use super::steps::{self, large, Context, Fragments};
 use super::steps::{beam, checks, damping, element_energies, energies, equilibrium};
 use super::steps::{dunkerley, rayleigh, whirling};
 use super::steps::{free_response, frequencies, frequency_equation, given, influence, iteration};
@@ -204,6 +206,18 @@ pub struct Solution {
 
 /// The solution as a JSON value with every step's part and the document's notes.
 pub(crate) fn solution(a: &Analysis, doc: &Document) -> Solution {
+    assemble(a, doc.notes())
+}
+
+/// The solution of an analysis whose document is not built: the notes are those the
+/// document would hold (`document::notes`), so the value is the same as
+/// `solution(a, &document::build(a, &Context::default()))`.
+pub(crate) fn solution_alone(a: &Analysis) -> Solution {
+    assemble(a, super::document::notes(a, &Context::default()))
+}
+
+/// Every step's part, the document's notes (`notes`) and the JSON's own.
+fn assemble(a: &Analysis, mut notes: Vec<Note>) -> Solution {
     let (fragments, sparse) = steps::json(a);
     // every field named: a step left out of the document does not compile
     let Fragments {
@@ -234,7 +248,6 @@ pub(crate) fn solution(a: &Analysis, doc: &Document) -> Solution {
         whirling,
         checks,
     } = fragments;
-    let mut notes = doc.notes();
     // the input's warnings: in the JSON and on standard error, not in the worked solution
     notes.extend(a.problem().warnings.iter().map(|w| {
         let code = match w.kind {
@@ -418,9 +431,14 @@ pub fn unexplained(v: &serde_json::Value) -> Vec<String> {
         .unwrap_or_default();
     let mut out = Vec::new();
     walk(v, &mut Vec::new(), &mut out);
+    retain_unexplained(&notes, out)
+}
+
+/// The paths of `found` (in order, each once) that are gaps no note at `notes` explains.
+fn retain_unexplained(notes: &[&str], mut found: Vec<String>) -> Vec<String> {
     let mut seen = std::collections::HashSet::new();
-    out.retain(|p| !not_a_gap(p) && !explains(&notes, p) && seen.insert(p.clone()));
-    out
+    found.retain(|p| !not_a_gap(p) && !explains(notes, p) && seen.insert(p.clone()));
+    found
 }
 
 /// A note at `path`, a parent of it, or the whole document.
@@ -458,12 +476,14 @@ fn walk(v: &serde_json::Value, path: &mut Vec<String>, out: &mut Vec<String>) {
 /// The JSON's own notes: for each null or empty list that the worked solution's notes do
 /// not explain, the reason the analysis gives (`steps::gaps::explain`).
 fn gap_notes(l: &mdof_analysis::Lumped, solution: &Solution) -> Vec<Note> {
-    let Ok(v) = serde_json::to_value(solution) else {
+    // the paths `unexplained` finds in `serde_json::to_value(solution)`, without the value
+    let Some(found) = nulls::paths(solution, "notes") else {
         return Vec::new();
     };
+    let notes: Vec<&str> = solution.notes.iter().map(|n| n.path.as_str()).collect();
     let mut paths: Vec<String> = Vec::new();
     let mut out = Vec::new();
-    for p in unexplained(&v) {
+    for p in retain_unexplained(&notes, found) {
         let covered: Vec<&str> = paths.iter().map(String::as_str).collect();
         if explains(&covered, &p) {
             continue;
@@ -478,7 +498,18 @@ fn gap_notes(l: &mdof_analysis::Lumped, solution: &Solution) -> Vec<Note> {
 
 /// The JSON text, pretty-printed, with a final newline.
 pub fn render(a: &Analysis, doc: &Document) -> String {
-    let mut s = serde_json::to_string_pretty(&solution(a, doc))
+    text(&solution(a, doc))
+}
+
+/// The JSON text of an analysis without its document built (the same text as `render`
+/// with the document of `Context::default()`): for a caller that wants only the JSON.
+pub fn render_alone(a: &Analysis) -> String {
+    text(&solution_alone(a))
+}
+
+/// A solution pretty-printed, with a final newline.
+fn text(solution: &Solution) -> String {
+    let mut s = serde_json::to_string_pretty(solution)
         .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
     s.push('\n');
     s

@@ -13,8 +13,6 @@ use mdof_check::answers::{AnswerFile, ANSWER_FILE};
 use mdof_check::{check, Report};
 use mdof_input::diagnostic::{printable, Diagnostic, Source, PROBLEM_FILE};
 use mdof_input::Problem;
-use mdof_report::document;
-use mdof_report::steps::Context;
 use std::time::Instant;
 
 /// The name a posted answer file gives a posted problem, for messages.
@@ -159,7 +157,7 @@ fn parse(text: Vec<u8>) -> Result<Problem, Failure> {
 
 /// The `mdof.solution/2` JSON of an analysis, as `mdof solve --format json` writes it.
 pub(crate) fn solution_json(a: &Analysis) -> String {
-    mdof_report::json::render(a, &document::build(a, &Context::default()))
+    mdof_report::json::render_alone(a)
 }
 
 #[cfg(test)]
