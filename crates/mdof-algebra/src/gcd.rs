@@ -266,7 +266,7 @@ fn heu_gcd(a: &Poly, b: &Poly) -> Option<(Poly, Poly, Poly)> {
         (Some(x), None) | (None, Some(x)) => x,
         (None, None) => {
             let (x, y) = (a.as_constant()?.to_integer(), b.as_constant()?.to_integer());
-            let g = x.gcd(&y);
+            let g = crate::rational::gcd_big(&x, &y);
             if g.is_zero() {
                 return None;
             }
@@ -275,7 +275,7 @@ fn heu_gcd(a: &Poly, b: &Poly) -> Option<(Poly, Poly, Poly)> {
         }
     };
     // integer content common to both
-    let g = integer_content(a).gcd(&integer_content(b));
+    let g = crate::rational::gcd_big(&integer_content(a), &integer_content(b));
     let (a, b) = (divide_integer(a, &g), divide_integer(b, &g));
     let (na, nb) = (max_norm(&a), max_norm(&b));
     let bound: BigInt = BigInt::from(2) * na.clone().min(nb.clone()) + 29;
@@ -316,7 +316,9 @@ fn heu_gcd(a: &Poly, b: &Poly) -> Option<(Poly, Poly, Poly)> {
 fn integer_content(p: &Poly) -> BigInt {
     p.terms()
         .iter()
-        .fold(BigInt::zero(), |g, (_, c)| g.gcd(&c.to_integer()))
+        .fold(BigInt::zero(), |g, (_, c)| {
+            crate::rational::gcd_big(&g, &c.to_integer())
+        })
 }
 
 fn divide_integer(p: &Poly, g: &BigInt) -> Poly {

@@ -3,7 +3,7 @@
 //! representation (small whenever it fits, always reduced), so equality and hashing
 //! are structural.
 
-use num_bigint::BigInt;
+use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::cmp::Ordering;
@@ -30,11 +30,11 @@ fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
     a
 }
 
-/// gcd(a, b) >= 0. num-integer's binary gcd needs a step per bit of the larger operand, so
-/// gcd(huge, small) costs the square of the huge one's length: one remainder first brings
-/// both to the smaller size (a denominator is usually far shorter than its numerator).
-fn gcd_big(a: &BigInt, b: &BigInt) -> BigInt {
-    use num_integer::Integer;
+/// gcd(a, b) >= 0. num-integer's binary gcd needs a step (a shift and a subtraction of
+/// the whole number) per bit of the larger operand, so gcd(huge, small) costs the square of
+/// the huge one's length: one remainder first brings both to the smaller size (a
+/// denominator is usually far shorter than its numerator), then Lehmer's algorithm.
+pub(crate) fn gcd_big(a: &BigInt, b: &BigInt) -> BigInt {
     let (a, b) = (a.magnitude(), b.magnitude());
     let (large, small) = if a >= b { (a, b) } else { (b, a) };
     if small.is_zero() {
@@ -47,10 +47,61 @@ fn gcd_big(a: &BigInt, b: &BigInt) -> BigInt {
     if r.is_zero() {
         return BigInt::from(small.clone());
     }
-    if let (Some(x), Some(y)) = (small.to_u128(), r.to_u128()) {
-        return BigInt::from(gcd_u128(x, y));
+    BigInt::from(lehmer(small.clone(), r))
+}
+
+/// lcm(a, b) >= 0 (0 when either is 0), by `gcd_big`.
+pub(crate) fn lcm_big(a: &BigInt, b: &BigInt) -> BigInt {
+    if a.is_zero() || b.is_zero() {
+        return BigInt::zero();
     }
-    BigInt::from(small.gcd(&r))
+    let g = gcd_big(a, b);
+    (a.abs() / g) * b.abs()
+}
+
+/// gcd(u, v) for u >= v by Lehmer's algorithm (Knuth 4.5.2, Algorithm L): while the
+/// numbers are long, Euclid's steps run on their leading 63 bits in machine integers, as
+/// long as the quotient is the same for both ends of the leading bits' range, and the
+/// steps' cofactors then update the long numbers in one pass (about 30 bits of quotients
+/// per pass, where the binary gcd makes a pass per bit); when no step is certain, one
+/// long remainder.
+fn lehmer(mut u: BigUint, mut v: BigUint) -> BigUint {
+    loop {
+        if v.is_zero() {
+            return u;
+        }
+        if let (Some(x), Some(y)) = (u.to_u128(), v.to_u128()) {
+            return BigUint::from(gcd_u128(x, y));
+        }
+        let shift = u.bits().saturating_sub(63);
+        let lead = |x: &BigUint| i128::from((x >> shift).to_u64().unwrap_or(0));
+        let (mut uh, mut vh) = (lead(&u), lead(&v));
+        let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
+        while vh + c > 0 && vh + d > 0 && uh + a >= 0 && uh + b >= 0 {
+            let q = (uh + a) / (vh + c);
+            if q != (uh + b) / (vh + d) {
+                break;
+            }
+            (a, c) = (c, a - q * c);
+            (b, d) = (d, b - q * d);
+            (uh, vh) = (vh, uh - q * vh);
+        }
+        let combined = (b != 0)
+            .then(|| {
+                let (su, sv) = (BigInt::from(u.clone()), BigInt::from(v.clone()));
+                let t = &su * BigInt::from(a) + &sv * BigInt::from(b);
+                let w = su * BigInt::from(c) + sv * BigInt::from(d);
+                Some((t.to_biguint()?, w.to_biguint()?))
+            })
+            .flatten();
+        match combined {
+            Some((t, w)) if t >= w => (u, v) = (t, w),
+            _ => {
+                let r = &u % &v;
+                (u, v) = (v, r);
+            }
+        }
+    }
 }
 
 /// (a/b)(c/d) of reduced fractions, cancelled crosswise (Knuth 4.5.1), so the result is
@@ -500,6 +551,39 @@ mod tests {
             proptest::prop_assert_eq!((&x + &y).big(), &rx + &ry);
             proptest::prop_assert_eq!((&x - &y).big(), &rx - &ry);
         }
+    }
+
+    #[test]
+    fn lehmer_gcd_agrees_with_the_binary_gcd() {
+        use num_integer::Integer;
+        // a deterministic stream of 64-bit words
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut word = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut number = |words: usize| {
+            let digits: Vec<u32> = (0..words * 2).map(|_| word() as u32).collect();
+            BigInt::from(BigUint::new(digits))
+        };
+        for (n, m, k) in [(1, 1, 0), (3, 2, 1), (8, 8, 3), (20, 5, 7), (40, 39, 12), (2, 9, 2)] {
+            let common: BigInt = number(k) + 1;
+            let a: BigInt = number(n) * &common;
+            let b: BigInt = -(number(m) * &common);
+            assert_eq!(gcd_big(&a, &b), a.gcd(&b), "{n} {m} {k}");
+            assert_eq!(lcm_big(&a, &b), a.lcm(&b), "{n} {m} {k}");
+        }
+        // consecutive Fibonacci numbers: every quotient 1, the longest Euclid
+        let (mut f, mut g) = (BigInt::one(), BigInt::one());
+        for _ in 0..3000 {
+            (f, g) = (g.clone(), f + g);
+        }
+        assert!(gcd_big(&f, &g).is_one());
+        let h = BigInt::from(3).pow(700u32);
+        assert_eq!(gcd_big(&(&f * &h), &(&g * &h * 2)), h);
+        assert_eq!(lcm_big(&BigInt::zero(), &g), BigInt::zero());
     }
 
     #[test]

@@ -7,7 +7,6 @@ use crate::budget;
 use crate::hash::FxBuild;
 use crate::var::Var;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Zero};
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
@@ -342,8 +341,8 @@ impl Poly {
         let mut num = BigInt::zero();
         let mut den = BigInt::one();
         for (_, c) in &self.terms {
-            num = num.gcd(&c.numer());
-            den = den.lcm(&c.denom());
+            num = crate::rational::gcd_big(&num, &c.numer());
+            den = crate::rational::lcm_big(&den, &c.denom());
         }
         if num.is_zero() {
             Q::one()
