@@ -74,6 +74,22 @@ fn every_solution_validates_and_has_every_key() {
     }
 }
 
+/// `mdof solve --format json` builds no document (only its notes): the same bytes as the
+/// JSON of the document that the other formats render.
+#[test]
+fn the_json_without_a_document_is_the_json_of_the_document() {
+    use mdof_report::{document, steps::Context};
+    for path in problems() {
+        let a = analyse(Problem::from_path(&path).unwrap()).unwrap();
+        let with = mdof_report::json::render(&a, &document::build(&a, &Context::default()));
+        assert!(
+            with == mdof_report::json::render_alone(&a),
+            "{}: the JSON differs",
+            path.display()
+        );
+    }
+}
+
 #[test]
 fn the_schema_rejects_what_breaks_the_contract() {
     let schema: Value = serde_json::from_str(&mdof_report::json::schema()).unwrap();

@@ -19,7 +19,7 @@ pub struct Document {
 
 /// The document of an analysis, its headings and figure names placed by `cx`.
 pub fn build(a: &Analysis, cx: &Context) -> Document {
-    let (question, solution) = parts(a, cx);
+    let (question, solution) = parts(a, cx, steps::blocks);
     Document {
         title: a.problem().title.clone(),
         question,
@@ -28,17 +28,23 @@ pub fn build(a: &Analysis, cx: &Context) -> Document {
 }
 
 /// Every note of the document `build(a, cx)` makes, in its order, without the pass that
-/// names long factors (it changes formulas, never notes): what the JSON reads of the
-/// worked solution.
+/// names long factors (it changes formulas, never notes) and without the formulas of a step
+/// whose notes do not need them (`steps::note_blocks`): what the JSON reads of the worked
+/// solution.
 pub(crate) fn notes(a: &Analysis, cx: &Context) -> Vec<Note> {
-    let (question, solution) = parts(a, cx);
+    let (question, solution) = parts(a, cx, steps::note_blocks);
     question.iter().chain(&solution).flat_map(notes_of).collect()
 }
 
-/// The question's and the solution's blocks, step by step, before long factors are named.
-fn parts(a: &Analysis, cx: &Context) -> (Vec<Block>, Vec<Block>) {
+/// The question's and the solution's blocks, step by step (each step's by `blocks`), before
+/// long factors are named.
+fn parts(
+    a: &Analysis,
+    cx: &Context,
+    blocks: fn(steps::Step, &Analysis, &Context) -> Vec<Block>,
+) -> (Vec<Block>, Vec<Block>) {
     let collect = |list: &[steps::Step]| -> Vec<Block> {
-        list.iter().flat_map(|s| steps::blocks(*s, a, cx)).collect()
+        list.iter().flat_map(|s| blocks(*s, a, cx)).collect()
     };
     // the energies are data where the question states them, else the solution's start
     let energies_given = a

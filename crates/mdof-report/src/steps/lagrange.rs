@@ -85,12 +85,21 @@ fn no_derivation(a: &Lumped) -> Option<Note> {
     }
 }
 
-pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
-    let Some(terms) = terms(a) else {
-        return no_derivation(a)
+/// The notes among `blocks(a, _)`: only why there is no derivation, so the JSON (which reads
+/// the worked solution's notes, not its formulas) need not write the derivation twice.
+pub(crate) fn notes(a: &Lumped) -> Vec<Block> {
+    match terms(a) {
+        Some(_) => Vec::new(),
+        None => no_derivation(a)
             .map(|n| Block::Note(n.into()))
             .into_iter()
-            .collect();
+            .collect(),
+    }
+}
+
+pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
+    let Some(terms) = terms(a) else {
+        return notes(a);
     };
     let has_dissipation = terms.iter().any(|(_, t)| !t.dissipation_gradient.is_zero())
         || matches!(&a.problem.system, mdof_input::schema::System::Energies(e) if e.dissipation.is_some())

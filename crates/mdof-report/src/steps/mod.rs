@@ -190,6 +190,15 @@ pub(crate) fn blocks(step: Step, a: &Analysis, cx: &Context) -> Vec<Block> {
     }
 }
 
+/// The blocks of a step that hold its notes: all of them, but for a step whose notes are
+/// known without its formulas (Lagrange's), only those: for the JSON, which reads the notes.
+pub(crate) fn note_blocks(step: Step, a: &Analysis, cx: &Context) -> Vec<Block> {
+    match (step, a) {
+        (Step::Lagrange, Analysis::Lumped(l)) => lagrange::notes(l),
+        _ => blocks(step, a, cx),
+    }
+}
+
 /// Every step's part of the JSON, and what a model given by files adds (`sparse`).
 pub(crate) fn json(a: &Analysis) -> (Fragments, Option<large::SparseJson>) {
     match a {
