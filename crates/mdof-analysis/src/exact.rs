@@ -179,15 +179,46 @@ pub(crate) fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> 
         return None;
     }
     let phi = Matrix::from_fn(n, n, |i, j| shapes[j][i].clone());
-    let pt = phi.transpose();
-    let mm = pt.mul(mass).mul(&phi);
-    let kk = pt.mul(stiffness).mul(&phi);
+    let mm = congruence(&phi, mass);
+    let kk = congruence(&phi, stiffness);
     let orthogonal = (0..n)
         .all(|i| (0..n).all(|j| i == j || (mm.get(i, j).is_zero() && kk.get(i, j).is_zero())));
     Some(ExactModal {
         modal_mass: (0..n).map(|i| mm.get(i, i).clone()).collect(),
         modal_stiffness: (0..n).map(|i| kk.get(i, i).clone()).collect(),
         orthogonal,
+    })
+}
+
+/// phi^T a phi. For a symmetric `a` (M and K from energies or elements always are) the
+/// product is symmetric: entry (i, j) for j >= i is phi_i^T (a phi_j), mirrored below the
+/// diagonal, a third fewer exact products and sums than two full matrix products.
+fn congruence(phi: &Matrix, a: &Matrix) -> Matrix {
+    let n = phi.cols();
+    let symmetric = (0..a.rows()).all(|i| (0..i).all(|j| a.get(i, j) == a.get(j, i)));
+    if !symmetric {
+        return phi.transpose().mul(a).mul(phi);
+    }
+    let a_phi = a.mul(phi);
+    let upper: Vec<Vec<RatFunc>> = (0..n)
+        .map(|i| {
+            (i..n)
+                .map(|j| {
+                    (0..phi.rows()).fold(RatFunc::zero(), |s, k| {
+                        let (x, y) = (phi.get(k, i), a_phi.get(k, j));
+                        if x.is_zero() || y.is_zero() {
+                            s
+                        } else {
+                            s.add(&x.mul(y))
+                        }
+                    })
+                })
+                .collect()
+        })
+        .collect();
+    Matrix::from_fn(n, n, |i, j| {
+        let (i, j) = (i.min(j), i.max(j));
+        upper[i][j - i].clone()
     })
 }
 
