@@ -382,13 +382,18 @@ pub fn parse_decimal(text: &str) -> Option<Q> {
     {
         return None;
     }
+    let scale = exponent - frac_part.len() as i32;
+    // a decimal of up to 18 digits and a power of ten that fit machine integers (every
+    // number of a problem file but the rare long one): no big integers
+    if let Some(q) = small_decimal(int_part, frac_part, scale) {
+        return Some(q);
+    }
     let digits = format!("{int_part}{frac_part}");
     let n: BigInt = if digits.is_empty() {
         BigInt::zero()
     } else {
         digits.parse().ok()?
     };
-    let scale = exponent - frac_part.len() as i32;
     if scale.unsigned_abs() > 4000 {
         return None;
     }
@@ -398,4 +403,22 @@ pub fn parse_decimal(text: &str) -> Option<Q> {
     } else {
         Q::new(n, num_traits::pow(ten, (-scale) as usize))
     })
+}
+
+/// The decimal of digits `int_part` and `frac_part` times 10^scale, in machine integers:
+/// None where the digits or the power of ten do not fit (then by big integers).
+fn small_decimal(int_part: &str, frac_part: &str, scale: i32) -> Option<Q> {
+    if int_part.len() + frac_part.len() > 18 || scale.unsigned_abs() > 18 {
+        return None;
+    }
+    let n = int_part
+        .bytes()
+        .chain(frac_part.bytes())
+        .fold(0i128, |n, c| n * 10 + i128::from(c - b'0'));
+    let power = 10i128.pow(scale.unsigned_abs());
+    if scale >= 0 {
+        Q::small(n * power, 1)
+    } else {
+        Q::small(n, power)
+    }
 }

@@ -133,7 +133,7 @@ fn add_big(x: &BigRational, y: &BigRational) -> BigRational {
 
 impl Q {
     /// n/d from wide integers, reduced; None when it does not fit `Small`.
-    fn small(n: i128, d: i128) -> Option<Q> {
+    pub(crate) fn small(n: i128, d: i128) -> Option<Q> {
         debug_assert!(d != 0);
         let (n, d) = if d < 0 {
             (n.checked_neg()?, d.checked_neg()?)

@@ -8,6 +8,19 @@ use mdof_model::mechanics::equations::equations_of_motion;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+/// The notes among `blocks(a, _)`: only that a large problem's matrices are abridged.
+pub(crate) fn notes(a: &Lumped) -> Vec<Block> {
+    if !super::large(&a.problem) {
+        return Vec::new();
+    }
+    vec![super::abridged_note(&[
+        "equations_of_motion",
+        "mass_matrix",
+        "stiffness_matrix",
+        "damping_matrix",
+    ])]
+}
+
 pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
     let lin = &a.system.linear;
     let names = coordinates(&a.problem);
@@ -16,14 +29,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         cx.sub(),
         "Equations of motion in matrix form".into(),
     )];
-    if super::large(&a.problem) {
-        out.push(super::abridged_note(&[
-            "equations_of_motion",
-            "mass_matrix",
-            "stiffness_matrix",
-            "damping_matrix",
-        ]));
-    }
+    out.extend(notes(a));
     out.push(Block::Display(super::abridged_lines(
         equations
             .iter()

@@ -191,10 +191,12 @@ pub(crate) fn blocks(step: Step, a: &Analysis, cx: &Context) -> Vec<Block> {
 }
 
 /// The blocks of a step that hold its notes: all of them, but for a step whose notes are
-/// known without its formulas (Lagrange's), only those: for the JSON, which reads the notes.
+/// known without its formulas (Lagrange's, the matrix form's), only those: for the JSON,
+/// which reads the notes.
 pub(crate) fn note_blocks(step: Step, a: &Analysis, cx: &Context) -> Vec<Block> {
     match (step, a) {
         (Step::Lagrange, Analysis::Lumped(l)) => lagrange::notes(l),
+        (Step::MatrixForm, Analysis::Lumped(l)) => matrix_form::notes(l),
         _ => blocks(step, a, cx),
     }
 }
