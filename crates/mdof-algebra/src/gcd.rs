@@ -314,11 +314,9 @@ fn heu_gcd(a: &Poly, b: &Poly) -> Option<(Poly, Poly, Poly)> {
 
 /// The gcd of the (integer) coefficients.
 fn integer_content(p: &Poly) -> BigInt {
-    p.terms()
-        .iter()
-        .fold(BigInt::zero(), |g, (_, c)| {
-            crate::rational::gcd_big(&g, &c.to_integer())
-        })
+    p.terms().iter().fold(BigInt::zero(), |g, (_, c)| {
+        crate::rational::gcd_big(&g, &c.to_integer())
+    })
 }
 
 fn divide_integer(p: &Poly, g: &BigInt) -> Poly {

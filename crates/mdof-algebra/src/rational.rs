@@ -568,7 +568,14 @@ mod tests {
             let digits: Vec<u32> = (0..words * 2).map(|_| word() as u32).collect();
             BigInt::from(BigUint::new(digits))
         };
-        for (n, m, k) in [(1, 1, 0), (3, 2, 1), (8, 8, 3), (20, 5, 7), (40, 39, 12), (2, 9, 2)] {
+        for (n, m, k) in [
+            (1, 1, 0),
+            (3, 2, 1),
+            (8, 8, 3),
+            (20, 5, 7),
+            (40, 39, 12),
+            (2, 9, 2),
+        ] {
             let common: BigInt = number(k) + 1;
             let a: BigInt = number(n) * &common;
             let b: BigInt = -(number(m) * &common);

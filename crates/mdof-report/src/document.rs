@@ -33,7 +33,11 @@ pub fn build(a: &Analysis, cx: &Context) -> Document {
 /// solution.
 pub(crate) fn notes(a: &Analysis, cx: &Context) -> Vec<Note> {
     let (question, solution) = parts(a, cx, steps::note_blocks);
-    question.iter().chain(&solution).flat_map(notes_of).collect()
+    question
+        .iter()
+        .chain(&solution)
+        .flat_map(notes_of)
+        .collect()
 }
 
 /// The question's and the solution's blocks, step by step (each step's by `blocks`), before

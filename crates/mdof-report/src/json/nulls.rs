@@ -377,7 +377,11 @@ impl ser::Serializer for KeyText {
         serialize_char(char),
         serialize_str(&str),
     );
-    key_refused!(serialize_f32(f32), serialize_f64(f64), serialize_bytes(&[u8]));
+    key_refused!(
+        serialize_f32(f32),
+        serialize_f64(f64),
+        serialize_bytes(&[u8])
+    );
 
     fn serialize_none(self) -> Result<String, Unsupported> {
         Err(Unsupported)
@@ -519,11 +523,17 @@ mod tests {
         let inner = |z: Option<u8>, a: Vec<u8>| Inner {
             z,
             a,
-            m: [(10, None), (2, Some(1.0)), (3, None)].into_iter().collect(),
+            m: [(10, None), (2, Some(1.0)), (3, None)]
+                .into_iter()
+                .collect(),
         };
         let value = Outer {
             notes: None,
-            list: vec![inner(None, vec![]), inner(Some(1), vec![1]), inner(None, vec![])],
+            list: vec![
+                inner(None, vec![]),
+                inner(Some(1), vec![1]),
+                inner(None, vec![]),
+            ],
             b: (),
             flat: inner(None, vec![2]),
             shapes: vec![
