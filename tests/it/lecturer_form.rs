@@ -208,3 +208,36 @@ fn no_number_below_rounding_stands_in_a_key_but_as_a_bound() {
     }
     assert!(found.is_empty(), "{found:#?}");
 }
+
+fn text_of(path: &str) -> String {
+    render::text(&load(path), 6)
+}
+
+#[test]
+fn x_of_t_in_the_parameters_names_omega_r() {
+    // a pendulum on a free cart: omega_1 = 0 (rigid), omega_2^2 = g*(M + m)/(L*M)
+    let path = "tests/problems/cart-pendulum-released.toml";
+    let text = text_of(path);
+    assert!(
+        text.contains("    x(t)     = L*X*m/(M + m) - L*X*m/(M + m)*cos(omega_2 t)\n"),
+        "{text}"
+    );
+    assert!(text.contains("    theta(t) = X*cos(omega_2 t)\n"), "{text}");
+    assert!(text.contains("omega_2 = sqrt(g*(M + m)/(L*M))"), "{text}");
+    assert!(text.contains("a rigid-body mode moves as q_r = a_r + b_r t"), "{text}");
+    let summed = &text[text.find("Summed over the modes").expect("x(t)")..];
+    assert!(!summed[..200].contains("sqrt("), "{summed}");
+    let md = render::markdown(&load(path), 4);
+    assert!(
+        md.contains(r"\theta \left(t\right) &= X \cos \left(\omega_{2} t\right)"),
+        "{md}"
+    );
+    // the JSON keeps x(t) exactly in t, a form that parses back
+    let j = json(&load(path));
+    let theta: mdof_algebra::RatFunc = j["free_response"]["expression"][1]
+        .as_str()
+        .expect("x(t) exactly")
+        .parse()
+        .expect("parses");
+    assert_eq!(theta, "X*cos(t*sqrt(g*(M + m)/(L*M)))".parse().expect("parses"));
+}

@@ -231,7 +231,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
         ])),
     ]
     .into_iter()
-    .chain(motion_remark(&f.modes))
+    .chain(motion_remark(&f.modes, f.exact_modes.iter().any(|m| m.1.is_zero())))
     .collect()));
     match &f.unavailable {
         Some(Unavailable::NoValues) if f.modal_exact.is_none() => {
@@ -276,7 +276,7 @@ pub(crate) fn blocks(a: &Lumped, cx: &Context) -> Vec<Block> {
 }
 
 /// What the other kinds of modal motion are, when the problem has them.
-fn motion_remark(modes: &[ModalStart]) -> Vec<Inline> {
+fn motion_remark(modes: &[ModalStart], rigid_exact: bool) -> Vec<Inline> {
     let has = |kind: fn(&Motion) -> bool| modes.iter().any(|m| kind(&m.motion));
     let r = || sym("r");
     let (a, b, q, v0) = (
@@ -287,7 +287,7 @@ fn motion_remark(modes: &[ModalStart]) -> Vec<Inline> {
     );
     let st = |f: &str, s: Math| row(vec![text(f), s, sym("t")]);
     let mut out = Vec::new();
-    if has(|m| matches!(m, Motion::Rigid)) {
+    if rigid_exact || has(|m| matches!(m, Motion::Rigid)) {
         out.extend([
             t("; a rigid-body mode moves as "),
             m(row(vec![q(), op(Op::Eq), a(), op(Op::Plus), b(), sym("t")])),
@@ -528,23 +528,26 @@ fn summands(m: &Math) -> Vec<Vec<Math>> {
 }
 
 /// x_i(t) exactly as a sum over the modes in their order (`cos(10 t)/200 +
-/// cos(10 sqrt(3) t)/200`); None with a rigid-body mode, whose constant term is not a
-/// multiple of a function of t.
+/// cos(10 sqrt(3) t)/200`): a frequency in numbers as it is, one in the parameters by its
+/// name omega_r (defined in the natural frequencies above), a rigid-body mode as a + b t.
 fn by_mode(f: &FreeResponse, i: usize) -> Option<Math> {
     let modal = f.modal_exact.as_ref()?;
     let mut terms = Vec::new();
-    for ((phi, lambda), (a, b)) in f.exact_modes.iter().zip(modal) {
+    for (r, ((phi, lambda), (a, b))) in f.exact_modes.iter().zip(modal).enumerate() {
+        let b = b.as_ref()?;
         if lambda.is_zero() {
-            return None;
+            terms.push((phi[i].mul(a), row(Vec::new())));
+            terms.push((phi[i].mul(b), sym("t")));
+            continue;
         }
         let omega = if lambda.is_constant() {
             exact(&mdof_algebra::elementary::sqrt(lambda))
         } else {
-            omega_exact(lambda)
+            sub(sym("omega"), int(r + 1))
         };
         let arg = || paren(row(vec![omega.clone(), sym("t")]));
         terms.push((phi[i].mul(a), row(vec![text("cos"), arg()])));
-        terms.push((phi[i].mul(b.as_ref()?), row(vec![text("sin"), arg()])));
+        terms.push((phi[i].mul(b), row(vec![text("sin"), arg()])));
     }
     Some(Math::Combination(terms))
 }
