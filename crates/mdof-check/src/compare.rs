@@ -157,7 +157,7 @@ pub(crate) fn is_number(f: &RatFunc) -> bool {
 
 /// A value as the problem file would write it (angles contracted: `cos(theta1 - theta2)`).
 pub(crate) fn text(f: &RatFunc) -> String {
-    print::text(&mdof_algebra::trig::contract(f))
+    print::text_led(&mdof_algebra::trig::contract(f))
 }
 
 /// Whether a value is written with a decimal point (`0.6622`, `3.`, `.5`).

@@ -86,6 +86,10 @@ pub fn combination(printer: &Printer, terms: &[(RatFunc, String)]) -> String {
 /// (none for 1), `x` empty for a term that is its coefficient alone.
 pub fn piece(printer: &Printer, c: &RatFunc, x: &str) -> (bool, String) {
     let (negative, coeff) = signed_coefficient(printer, c);
+    if x.is_empty() && !negative && !c.is_one() {
+        // a term that is its coefficient alone needs no brackets after a + sign
+        return (false, printer.positive_first().ratfunc(c));
+    }
     let body = match (coeff, x.is_empty()) {
         (None, true) => printer.number(1),
         (None, false) => x.to_string(),

@@ -37,6 +37,12 @@ pub fn text(f: &RatFunc) -> String {
     Printer::new(Style::Text).ratfunc(f)
 }
 
+/// Problem-file syntax with a sum led by a positive term (`b*k2 - a*k1`), as a coefficient
+/// of the equations of motion is written: the form of a key's matrix entries and strings.
+pub fn text_led(f: &RatFunc) -> String {
+    Printer::new(Style::Text).positive_first().ratfunc(f)
+}
+
 /// LaTeX math (without delimiters).
 pub fn latex(f: &RatFunc) -> String {
     Printer::new(Style::Latex).ratfunc(f)
@@ -432,6 +438,11 @@ impl Printer {
                 .any(|(m, _)| m.pairs().iter().any(|x| x.0.is_numeric()))
         };
         if den.is_one() && !(num.len() > 1 && numeric(num)) {
+            if self.positive_first && num.len() > 1 {
+                if let Some(s) = content_out(self, num) {
+                    return s;
+                }
+            }
             return self.poly(num);
         }
         let den_monomial = den.is_monomial();
@@ -688,6 +699,32 @@ pub fn signed_coefficient(printer: &Printer, c: &RatFunc) -> (bool, Option<Strin
     if c.is_one() {
         return (negative, None);
     }
+    if !single && c.den().is_one() {
+        if let Some(s) = content_out(&printer, c.num()) {
+            return (negative, Some(s));
+        }
+    }
     let s = printer.ratfunc(&c);
     (negative, Some(if single { s } else { printer.paren(&s) }))
+}
+
+/// A sum with what its terms have in common written in front: `L1^2*(m1 + m2)`,
+/// `2*(k1 + k2)`, `-L1^2*(m1 + m2)` when every term is negative; None when the terms share no symbol and no integer factor.
+fn content_out(printer: &Printer, p: &Poly) -> Option<String> {
+    let common = p.monomial_content();
+    let k = p.content();
+    let k = if k.is_integer() { k } else { Q::one() };
+    if common.is_one() && k.is_one() {
+        return None;
+    }
+    // every term negative: the sign goes with the factor in front, `-L1^2*(m1 + m2)`
+    let k = if p.terms().iter().all(|(_, c)| c.is_negative()) {
+        -k
+    } else {
+        k
+    };
+    let outside = Poly::term(common, k);
+    let rest = p.exact_div(&outside)?;
+    let rest = printer.paren(&printer.poly(&rest));
+    Some(format!("{}{}{rest}", printer.poly(&outside), printer.times()))
 }

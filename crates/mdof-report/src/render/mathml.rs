@@ -20,7 +20,7 @@ pub struct MathMl {
 }
 
 fn printer(main: Option<mdof_algebra::Var>) -> Printer {
-    Printer::with_main_opt(Style::MathMl, main)
+    super::lead(Printer::with_main_opt(Style::MathMl, main))
 }
 
 fn mrow(items: &[String]) -> String {

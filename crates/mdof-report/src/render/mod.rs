@@ -13,6 +13,17 @@ use crate::math::Math;
 use mdof_algebra::print::Printer;
 use mdof_algebra::RatFunc;
 
+/// A format's printer of exact values: without a main variable, a sum is led by a positive
+/// term (`b k2 - a k1`), as the equations of motion write their coefficients, so a matrix
+/// entry reads as its equation's coefficient.
+pub(crate) fn lead(p: Printer) -> Printer {
+    if p.main.is_none() {
+        p.positive_first()
+    } else {
+        p
+    }
+}
+
 /// The signed terms of a combination `sum c_j x_j` in one format (`math` writes an `x_j`),
 /// zeros left out, a term that is its coefficient alone (an empty product) written whole.
 pub(crate) fn combination_pieces(

@@ -17,7 +17,7 @@ pub struct Tex {
 }
 
 fn printer(main: Option<mdof_algebra::Var>) -> Printer {
-    Printer::with_main_opt(Style::Latex, main)
+    super::lead(Printer::with_main_opt(Style::Latex, main))
 }
 
 /// `1.5 \times 10^{-7}` for `1.5e-7`.

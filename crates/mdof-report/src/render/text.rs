@@ -15,7 +15,7 @@ pub struct Text {
 }
 
 fn printer(main: Option<mdof_algebra::Var>) -> Printer {
-    Printer::with_main_opt(Style::Text, main)
+    super::lead(Printer::with_main_opt(Style::Text, main))
 }
 
 fn op(o: Op) -> &'static str {

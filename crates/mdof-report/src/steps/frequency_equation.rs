@@ -183,26 +183,13 @@ fn factor_remark(f: &Factorisation, lambda: Var) -> Option<&'static str> {
     }
 }
 
-/// An entry of K - lambda M as a lecturer writes it: `k_ij - m_ij lambda`.
+/// An entry of K - lambda M as a lecturer writes it: `k_ij - m_ij lambda`, each
+/// coefficient as the equations of motion write theirs (`L1^2 (m1 + m2) lambda`).
 fn pencil_entry(k: &RatFunc, m: &RatFunc) -> Math {
     if m.is_zero() {
         return exact(k);
     }
-    let negative = m.num().is_monomial() && m.num().leading_coeff().is_negative();
-    let mm = if negative { m.neg() } else { m.clone() };
-    let lambda = if mm.is_one() {
-        sym("lambda")
-    } else if mm.num().len() > 1 {
-        Math::product(vec![crate::math::paren(exact(&mm)), sym("lambda")])
-    } else {
-        Math::product(vec![exact(&mm), sym("lambda")])
-    };
-    match (k.is_zero(), negative) {
-        (true, true) => lambda,
-        (true, false) => row(vec![op(Op::Minus), lambda]),
-        (false, true) => row(vec![exact(k), op(Op::Plus), lambda]),
-        (false, false) => row(vec![exact(k), op(Op::Minus), lambda]),
-    }
+    Math::Combination(vec![(k.clone(), row(Vec::new())), (m.neg(), sym("lambda"))])
 }
 
 /// The keys of the factored frequency equation at the values.

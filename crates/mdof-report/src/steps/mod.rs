@@ -233,7 +233,7 @@ pub(crate) fn long_form(paths: &[&str], what: &str) -> Block {
 
 /// An exact expression as a string in the problem-file syntax.
 pub(crate) fn s(f: &RatFunc) -> String {
-    mdof_algebra::print::text(f)
+    mdof_algebra::print::text_led(f)
 }
 
 /// Every entry of a matrix as strings.
