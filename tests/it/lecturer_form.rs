@@ -241,3 +241,59 @@ fn x_of_t_in_the_parameters_names_omega_r() {
         .expect("parses");
     assert_eq!(theta, "X*cos(t*sqrt(g*(M + m)/(L*M)))".parse().expect("parses"));
 }
+
+#[test]
+fn matrix_entries_read_as_the_equations_coefficients() {
+    // the sum led by a positive term, as in (b*k2 - a*k1)*theta, in every format and the JSON
+    let a = load("tests/problems/car-bounce-pitch.toml");
+    let j = json(&a);
+    assert_eq!(j["stiffness_matrix"][0][1], "b*k2 - a*k1");
+    assert_eq!(j["stiffness_matrix"][1][0], "b*k2 - a*k1");
+    let text = render::text(&a, 6);
+    assert!(text.contains("[K] = ⎡     k1 + k2      b*k2 - a*k1 ⎤"), "{text}");
+    assert!(!text.contains("-a*k1 + b*k2"), "{text}");
+    let md = render::markdown(&a, 4);
+    assert!(md.contains(r"k_{1} + k_{2} & b k_{2} - a k_{1} \\"), "{md}");
+    let d = json(&load("problems/car-bounce-pitch-damped.toml"));
+    assert_eq!(d["damping_matrix"][0][1], "c2*l2 - c1*l1");
+    assert_eq!(d["stiffness_matrix"][0][1], "k2*l2 - k1*l1");
+}
+
+#[test]
+fn a_coefficient_has_its_common_factor_in_front() {
+    let a = load("tests/problems/double-pendulum-unequal.toml");
+    let text = render::text(&a, 6);
+    assert!(
+        text.contains(
+            "    L1^2*(m1 + m2)*theta1'' + L1*L2*m2*theta2'' + L1*g*(m1 + m2)*theta1 = 0\n"
+        ),
+        "{text}"
+    );
+    assert!(text.contains("[M] = ⎡ L1^2*(m1 + m2)  L1*L2*m2 ⎤"), "{text}");
+    assert!(
+        text.contains("| L1*g*(m1 + m2) - L1^2*(m1 + m2)*lambda          -L1*L2*m2*lambda |"),
+        "{text}"
+    );
+    assert!(!text.contains("L1^2*m1 + L1^2*m2"), "{text}");
+    let j = json(&a);
+    assert_eq!(j["mass_matrix"][0][0], "L1^2*(m1 + m2)");
+    assert_eq!(
+        j["equations_of_motion"][0],
+        "L1^2*(m1 + m2)*theta1'' + L1*L2*m2*theta2'' + L1*g*(m1 + m2)*theta1 = 0"
+    );
+}
+
+#[test]
+fn matrices_at_the_values_are_decimals_where_their_fractions_are_long() {
+    let a = load("problems/elastic-pendulum.toml");
+    let text = render::text(&a, 6);
+    let at = &text[text.find("With the parameter values (SI units):").expect("valued")..];
+    assert!(
+        at.starts_with("With the parameter values (SI units):\n    [M] = ⎡ 1/2          0 ⎤\n          ⎣   0  0.0901107 ⎦\n    [K] = ⎡ 200        0 ⎤\n          ⎣   0  2.08230 ⎦\n"),
+        "{at}"
+    );
+    for key in [text, render::markdown(&a, 4), render::latex(&a, 4)] {
+        assert!(!key.contains("16658361"), "{key}");
+        assert!(!key.contains("288354361"), "{key}");
+    }
+}

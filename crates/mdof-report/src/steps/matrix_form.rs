@@ -91,20 +91,50 @@ fn valued(a: &Lumped) -> Vec<Block> {
     let at = |m: &mdof_algebra::matrix::Matrix| {
         m.map(|x| mdof_algebra::calculus::substitute(x, &a.values.exact))
     };
-    let mut lines = vec![Line::eq(named_matrix("M"), matrix(&at(&lin.mass)))];
+    let mut lines = vec![Line::eq(named_matrix("M"), at_values(&at(&lin.mass)))];
     let c = at(&lin.damping);
     if !lin.damping.is_zero()
         && c.to_rows_ref()
             .iter()
             .all(|x| x.vars().iter().all(|v| v.is_numeric()))
     {
-        lines.push(Line::eq(named_matrix("C"), matrix(&c)));
+        lines.push(Line::eq(named_matrix("C"), at_values(&c)));
     }
-    lines.push(Line::eq(named_matrix("K"), matrix(&at(&lin.stiffness))));
+    lines.push(Line::eq(named_matrix("K"), at_values(&at(&lin.stiffness))));
     vec![
         prose("With the parameter values (SI units):"),
         Block::Display(lines),
     ]
+}
+
+/// The most digits of a numerator or denominator of a fraction a key prints as it is at the values
+/// (`1/2`, `75/2`); a longer one (`16658361/8000000`) is a decimal to the key's digits, as
+/// by hand.
+const SMALL_FRACTION: usize = 4;
+
+/// Whether a value is a rational number too long to read as a fraction.
+fn long_fraction(x: &mdof_algebra::RatFunc) -> bool {
+    let digits = |n: String| n.trim_start_matches('-').len();
+    x.as_constant().is_some_and(|q| {
+        !q.is_integer()
+            && (digits(q.numer().to_string()) > SMALL_FRACTION
+                || digits(q.denom().to_string()) > SMALL_FRACTION)
+    })
+}
+
+/// A matrix at the parameter values: exactly, unless an entry is a long fraction; then
+/// every entry that is one as a decimal (the JSON keeps them exactly).
+fn at_values(mat: &mdof_algebra::matrix::Matrix) -> Math {
+    if !mat.to_rows_ref().iter().any(|x| long_fraction(x)) {
+        return matrix(mat);
+    }
+    crate::math::grid(crate::math::Fence::Bracket, mat.rows(), mat.cols(), |i, j| {
+        let x = mat.get(i, j);
+        match x.eval_f64(&|_| None).filter(|_| long_fraction(x)) {
+            Some(v) => crate::math::number(v),
+            None => exact(x),
+        }
+    })
 }
 
 /// The matrices and the equations of motion in the JSON.
