@@ -22,7 +22,8 @@
 //   - a determinant (`mtable.det`) is never wider than its box, so all its columns can be
 //     seen at once (after scrolling to it);
 //   - every figure's text is drawn at 11 px or more on the screen: the <text>'s font size
-//     times the figure's scale, and its box's height;
+//     times the figure's scale, and its box's height; each sized <tspan> (a subscript) at
+//     its own font size the same way, and subscript digit glyphs counted at 0.65 of theirs;
 //   - at 1366 px, the dot accents (`mover[accent]`, the first few of a page) are legible at
 //     100 % with the page's math font and with none (the formulas set in DejaVu Serif): in
 //     the picture of the accented symbol the dot is ink of its own, at least 2 px by 2 px,
@@ -182,15 +183,19 @@ function inspect(phone, leastText) {
   }
   // figure text as drawn: the font size times the scale of the drawing on the screen
   let smallest = Infinity;
-  for (const t of document.querySelectorAll('svg text')) {
+  // a subscript or superscript is a <tspan> of its own size, measured as its text is; a
+  // font's own subscript digits (U+2080-2089) are drawn at about 0.65 of the size
+  for (const t of document.querySelectorAll('svg text, svg text tspan[font-size]')) {
     const r = t.getBoundingClientRect();
     if (!(r.width > 0 && r.height > 0)) continue;
     const m = t.getScreenCTM();
     const scale = m ? Math.sqrt(Math.abs(m.a * m.d - m.b * m.c)) : 1;
-    const drawn = parseFloat(getComputedStyle(t).fontSize) * scale;
-    // the box's height across the line of text: its width when the text is turned
+    const glyphs = t.localName === 'text' && /[\u2080-\u2089]/.test(t.textContent) ? 0.65 : 1;
+    const drawn = parseFloat(getComputedStyle(t).fontSize) * scale * glyphs;
+    // the box's height across the line of text: its width when the text is turned (a
+    // tspan's box is its line's, so its own font size alone)
     const turned = m && Math.abs(m.b) > Math.abs(m.a);
-    const size = Math.min(drawn, turned ? r.width : r.height);
+    const size = t.localName === 'tspan' ? drawn : Math.min(drawn, turned ? r.width : r.height);
     smallest = Math.min(smallest, size);
     if (size < leastText - 0.01) {
       report('text', `figure text drawn at ${drawn.toFixed(1)} px (box ${r.height.toFixed(1)} px high), under ${leastText} px: "${shown(t)}"`);

@@ -55,7 +55,6 @@ fn stroke(s: &Stroke) -> String {
     out
 }
 
-const SUBSCRIPTS: [char; 10] = ['₀', '₁', '₂', '₃', '₄', '₅', '₆', '₇', '₈', '₉'];
 const SUPERSCRIPTS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
 
 fn digits_as(s: &str, table: &[char; 10]) -> String {
@@ -105,16 +104,12 @@ fn content(label: &Label, size: f64) -> String {
                 };
                 let italic =
                     stem.chars().count() == 1 || greek(stem).is_some_and(char::is_lowercase);
-                let mut piece = if italic {
+                let piece = if italic {
                     format!(r#"<tspan font-style="italic">{letter}{dots}</tspan>"#)
                 } else {
                     format!("{letter}{dots}")
                 };
                 match sub {
-                    Some(d) if d.chars().all(|c| c.is_ascii_digit()) => {
-                        piece.push_str(&digits_as(d, &SUBSCRIPTS));
-                        pieces.push((piece, false));
-                    }
                     Some(x) => {
                         pieces.push((piece, false));
                         pieces.push((escape_xml(x), true));
@@ -125,6 +120,9 @@ fn content(label: &Label, size: f64) -> String {
         }
     }
     let shift = f2(0.3 * size);
+    // a subscript is lowered and smaller, but never under the least size of figure text (a
+    // font's own subscript digits, about 0.65 of the size, would be drawn at 8 px)
+    let small = f2((0.72 * size).max(Size::Small.units().min(size)));
     let mut out = String::new();
     let mut lowered = false;
     for (piece, low) in pieces {
@@ -132,8 +130,7 @@ fn content(label: &Label, size: f64) -> String {
             (false, true) => {
                 let _ = write!(
                     out,
-                    r#"<tspan dy="{shift}" font-size="{}">{piece}</tspan>"#,
-                    f2(0.72 * size)
+                    r#"<tspan dy="{shift}" font-size="{small}">{piece}</tspan>"#
                 );
             }
             (true, false) => {
@@ -142,8 +139,7 @@ fn content(label: &Label, size: f64) -> String {
             (true, true) => {
                 let _ = write!(
                     out,
-                    r#"<tspan font-size="{}">{piece}</tspan>"#,
-                    f2(0.72 * size)
+                    r#"<tspan font-size="{small}">{piece}</tspan>"#
                 );
             }
             (false, false) => out.push_str(&piece),
@@ -390,12 +386,12 @@ mod tests {
         let l = Label::symbol("theta12");
         assert_eq!(
             content(&l, 12.0),
-            r#"<tspan font-style="italic">θ</tspan>₁₂"#
+            r#"<tspan font-style="italic">θ</tspan><tspan dy="3.60" font-size="11.00">12</tspan>"#
         );
         let l = Label::symbol("x_left").then_text(" & more");
         assert_eq!(
             content(&l, 10.0),
-            r#"<tspan font-style="italic">x</tspan><tspan dy="3.00" font-size="7.20">left</tspan><tspan dy="-3.00"> &amp; more</tspan>"#
+            r#"<tspan font-style="italic">x</tspan><tspan dy="3.00" font-size="10.00">left</tspan><tspan dy="-3.00"> &amp; more</tspan>"#
         );
         assert_eq!(content(&Label::symbol("EI"), 12.0), "EI");
         assert_eq!(content(&Label::symbol("Omega"), 12.0), "Ω");
