@@ -306,14 +306,19 @@ fn names_in_svg_are_typeset_like_the_latex() {
     };
     let svg = chart.svg();
     let shown: Vec<String> = texts(&svg).into_iter().map(|t| t.text).collect();
-    for want in ["θ₁", "x₂", "ω₁₂", "ϕa", "EI"] {
+    for want in ["θ1", "x2", "ω12", "ϕa", "EI"] {
         assert!(shown.iter().any(|s| s == want), "{want} not in {shown:?}");
     }
     assert!(!svg.contains("theta") && !svg.contains("omega"), "{svg}");
     // the subscript of `phi_a` is lowered, the Greek letters italic like LaTeX's
-    assert!(svg.contains(r#"<tspan font-style="italic">θ</tspan>₁"#));
+    // subscripts (digits too) lowered at 11 units: drawn at 11 px or more, never a font's
+    // subscript digits (about 8 px)
+    assert!(svg.contains(
+        r#"<tspan font-style="italic">θ</tspan><tspan dy="3.60" font-size="11.00">1</tspan>"#
+    ));
+    assert!(!svg.contains('₁'), "{svg}");
     assert!(
-        svg.contains(r#"<tspan dy="3.60" font-size="8.64">a</tspan>"#),
+        svg.contains(r#"<tspan dy="3.60" font-size="11.00">a</tspan>"#),
         "{svg}"
     );
     let tikz = chart.tikz();
@@ -401,7 +406,7 @@ fn figure_numbers_have_the_tables_significant_figures() {
         ..Default::default()
     };
     let shown: Vec<String> = texts(&f.svg()).into_iter().map(|t| t.text).collect();
-    for want in ["f₁ = 18.70 Hz", "f₂ = 57.88 Hz", "operating 30.00 Hz"] {
+    for want in ["f1 = 18.70 Hz", "f2 = 57.88 Hz", "operating 30.00 Hz"] {
         assert!(shown.iter().any(|s| s == want), "{want} not in {shown:?}");
     }
     assert!(f.tikz().contains("{$f_{1}$ = 18.70 Hz}"));
@@ -667,7 +672,7 @@ fn fixed_ends_sit_at_zero_with_a_hatched_support() {
 fn many_modes_go_in_columns_within_a_page() {
     let mut heights = Vec::new();
     // (modes and masses, columns, modes drawn)
-    for (n, want_columns, drawn) in [(2usize, 1, 2), (4, 1, 4), (6, 2, 6), (9, 2, 9), (16, 2, 12)] {
+    for (n, want_columns, drawn) in [(2usize, 1, 2), (4, 1, 4), (6, 2, 6), (9, 2, 9), (16, 2, 10)] {
         let coords: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
         let modes: Vec<ModeTrace> = (1..=n)
             .map(|k| {
@@ -837,4 +842,64 @@ fn figures_are_deterministic() {
     let a: Vec<_> = library_figures();
     let b: Vec<_> = library_figures();
     assert_eq!(a, b);
+}
+
+/// The caption and the still SVG of a library problem's mode-shape figure.
+fn modes_figure(name: &str) -> (String, String) {
+    let a = common::solve(name);
+    let doc = document::build(&common::whole(&a), &Context::default());
+    doc.blocks(true, &Context::default())
+        .into_iter()
+        .find_map(|b| match b {
+            Block::Figure(f) if f.name.ends_with("modes") => {
+                Some((f.caption().to_string(), f.svg()))
+            }
+            _ => None,
+        })
+        .expect("a mode-shape figure")
+}
+
+#[test]
+fn a_half_car_is_drawn_as_its_body_on_springs_and_wheels() {
+    let (caption, svg) = modes_figure("half-car");
+    assert!(
+        caption.starts_with("Mode shapes: the body displaced (dashed at rest) on its suspension springs, the wheels on their tyres"),
+        "{caption}"
+    );
+    // four panels, each the body (at rest and moved), two wheels on two springs each
+    let wheels: Vec<(f64, f64, f64)> = circles(&svg).into_iter().filter(|c| c.2 == 7.0).collect();
+    assert_eq!(wheels.len(), 8, "{svg}");
+    let springs = polylines(&svg).into_iter().filter(|p| p.len() == 10).count();
+    assert_eq!(springs, 16, "{svg}");
+    let bodies = elements(&svg, "polygon").len();
+    assert!(bodies >= 8, "{bodies}");
+    let shown: Vec<String> = texts(&svg).into_iter().map(|t| t.text).collect();
+    assert_eq!(shown.iter().filter(|t| *t == "z1").count(), 4, "{shown:?}");
+    assert_eq!(shown.iter().filter(|t| *t == "z2").count(), 4, "{shown:?}");
+    // the front wheel (z1, at the left) hops in mode 3 (11.51 Hz) and the rear one
+    // hardly; in mode 1 (1.093 Hz, bounce) both wheels ride with the body, close together
+    let by_panel: Vec<&[(f64, f64, f64)]> = wheels.chunks(2).collect();
+    let (front, rear) = (by_panel[2][0], by_panel[2][1]);
+    assert!(front.0 < rear.0 && front.1 - rear.1 > 10.0, "{wheels:?}");
+    assert!((by_panel[0][0].1 - by_panel[0][1].1).abs() < 5.0, "{wheels:?}");
+    assert_nothing_overlaps(&svg, "half-car");
+}
+
+#[test]
+fn an_aircraft_stands_on_its_undercarriage_in_its_mode_shapes() {
+    for name in ["aircraft-undercarriage", "aircraft-undercarriage-elements"] {
+        let (caption, svg) = modes_figure(name);
+        assert!(
+            caption.starts_with("Mode shapes: the body displaced (dashed at rest) on its springs"),
+            "{name}: {caption}"
+        );
+        // the nose gear 4 m ahead and the main gear 1 m behind the centre of mass: a spring
+        // at each end of the body, the body from x = -4 m to 1 m across the panel
+        let springs: Vec<Vec<(f64, f64)>> =
+            polylines(&svg).into_iter().filter(|p| p.len() == 10).collect();
+        assert_eq!(springs.len(), 4, "{name}: {svg}");
+        let (nose, main) = (springs[0][0].0, springs[1][0].0);
+        assert!((nose - 48.0).abs() < 5.0 && (main - 512.0).abs() < 5.0, "{name}: {nose} {main}");
+        assert_nothing_overlaps(&svg, name);
+    }
 }

@@ -78,6 +78,11 @@ pub struct Figure {
 }
 
 impl Figure {
+    /// The caption, plain text.
+    pub fn caption(&self) -> &str {
+        &self.caption
+    }
+
     /// The drawing as an SVG document (for Markdown and HTML).
     pub fn svg(&self) -> String {
         crate::figures::svg::render(&self.scene)

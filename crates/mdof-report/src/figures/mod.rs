@@ -26,7 +26,7 @@ pub(crate) mod tikz;
 pub(crate) use bode::{Bode, BodeSeries, Nyquist};
 pub use frequencies::Frequencies;
 pub use line::{LineChart, Series};
-pub use modes::{End, Ends, Kind, ModeShapes, ModeTrace};
+pub use modes::{End, Ends, Kind, Leg, ModeShapes, ModeTrace};
 
 /// The width of every figure, in scene units (SVG px; 10/12 pt in TikZ).
 pub(crate) const WIDTH: f64 = 560.0;

@@ -1,7 +1,8 @@
 //! The mode shapes: one panel per mode, each the system displaced in that mode — a chain's
 //! masses as dots on their displacement joined by a line, a beam's deflected line through
 //! its masses at their stations, a shaft's discs turned, a rigid body in bounce and pitch
-//! as the body displaced with its node marked; fixed ends at zero with a support symbol.
+//! as the body displaced with its node marked, on its springs (and wheels, a half car's);
+//! fixed ends at zero with a support symbol.
 //! The moving parts swing between the mode and its opposite in an animated figure.
 
 use super::scene::{
@@ -92,8 +93,25 @@ pub enum Kind {
         rotation: usize,
         /// The body's ends, x from the reference point of the translation (m).
         extent: (f64, f64),
+        /// What the body stands on: springs to the ground or to wheels, left to right.
+        legs: Vec<Leg>,
     },
 }
+
+/// A spring under a rigid body at `at` (m from the reference point of the translation):
+/// to the ground, or to a wheel (a coordinate of its own, a translation) on a tyre.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Leg {
+    /// Where the spring meets the body.
+    pub at: f64,
+    /// The wheel's coordinate, if the spring stands on one.
+    pub wheel: Option<usize>,
+}
+
+/// Below a body: the least length of a spring, a wheel's radius and the ground's hatching.
+const SPRING: f64 = 18.0;
+const WHEEL: f64 = 7.0;
+const HATCH: f64 = 5.0;
 
 /// The largest turn of a disc, in degrees.
 const TURN: f64 = 60.0;
@@ -168,7 +186,8 @@ impl Layout {
 struct Names {
     centres: Vec<f64>,
     shown: Vec<bool>,
-    second_row: Vec<bool>,
+    /// The row of each name: 0, or 1 and 2 when neighbours are staggered.
+    row: Vec<usize>,
     size: Size,
 }
 
@@ -178,12 +197,10 @@ impl Names {
     }
     fn height(&self) -> f64 {
         let h = (ASCENT + DESCENT) * self.size.units();
-        if self.second_row.iter().any(|&s| s) {
-            2.0 * h + 2.0
-        } else {
-            h
-        }
+        let rows = self.row.iter().max().map_or(1, |r| r + 1) as f64;
+        rows * h + (rows - 1.0) * 2.0
     }
+
 }
 
 /// A layout worked out: the sizes, how many modes are drawn, how high the figure is.
@@ -193,6 +210,8 @@ struct Plan {
     title: Size,
     names: Names,
     dot: f64,
+    /// The height of what a body stands on, below its band (0 for other kinds).
+    legs: f64,
     rows: usize,
     drawn: usize,
     height: f64,
@@ -203,8 +222,44 @@ impl Plan {
         (ASCENT + DESCENT) * self.title.units()
             + 2.0 * GAP
             + 2.0 * (self.layout.amplitude + DOT)
+            + self.legs
             + self.names.height()
             + PANEL_GAP
+    }
+}
+
+/// Where a body's legs are drawn, at rest: the spring's foot (the ground or a wheel's top),
+/// a wheel's centre and the ground under it (page y, downwards), for a band at `y0` with
+/// the largest displacement `a`.
+struct Legs {
+    foot: f64,
+    wheel: f64,
+    ground: f64,
+}
+
+impl Legs {
+    fn new(y0: f64, a: f64, wheels: bool) -> Legs {
+        // the body's underside moves by a either way from y0 + BAR/2, a wheel too: each
+        // spring keeps at least SPRING
+        let low = y0 + BAR / 2.0 + a + SPRING;
+        if !wheels {
+            return Legs {
+                foot: low,
+                wheel: low,
+                ground: low,
+            };
+        }
+        let foot = low + a;
+        let wheel = foot + WHEEL;
+        Legs {
+            foot,
+            wheel,
+            ground: wheel + WHEEL + a + SPRING,
+        }
+    }
+    /// The height below the band (y0 + a + DOT) that the legs take, with the hatching.
+    fn height(y0: f64, a: f64, wheels: bool) -> f64 {
+        Legs::new(y0, a, wheels).ground + HATCH - (y0 + a + DOT)
     }
 }
 
@@ -240,6 +295,29 @@ impl BodyGeometry {
         };
         BodyGeometry { node, drawn }
     }
+}
+
+/// A vertical spring from `a` to `b` at rest, its ends moved by `(da, db)` (downwards) in
+/// the still frame: a zigzag whose every point moves in proportion along it, so that it
+/// stretches and shortens as it swings.
+fn spring(scene: &mut Scene, a: (f64, f64), b: (f64, f64), (da, db): (f64, f64)) {
+    let peaks = 6;
+    let zig = 4.0;
+    // fractions along the spring and the zigzag's side
+    let mut along = vec![(0.0, 0.0), (0.2, 0.0)];
+    for k in 0..peaks {
+        let f = 0.2 + 0.6 * (k as f64 + 0.5) / peaks as f64;
+        along.push((f, if k % 2 == 0 { zig } else { -zig }));
+    }
+    along.extend([(0.8, 0.0), (1.0, 0.0)]);
+    let (top, bottom) = (a.1 + da, b.1 + db);
+    let points = along
+        .iter()
+        .map(|&(f, side)| (a.0 + side, top + f * (bottom - top)))
+        .collect();
+    let shift = along.iter().map(|&(f, _)| (0.0, da + f * (db - da))).collect();
+    scene.polyline(points, Stroke::solid(Colour::Grey, 1.2));
+    scene.shifting(shift);
 }
 
 /// A beam's deflected line through `knots` (its supports and masses, left to right): a
@@ -374,13 +452,14 @@ impl ModeShapes<'_> {
             shown
                 .iter()
                 .zip(shown.iter().skip(step))
-                .all(|(&i, &j)| xs[j] - xs[i] >= (w[i] + w[j]) / 2.0 + 6.0)
+                .all(|(&i, &j)| xs[j] - xs[i] >= (w[i] + w[j]) / 2.0 + 5.0)
         };
         let options = [
             (Size::Normal, 1),
             (Size::Small, 1),
             (Size::Normal, 2),
             (Size::Small, 2),
+            (Size::Small, 3),
         ];
         let (size, step, every) = options
             .into_iter()
@@ -400,7 +479,7 @@ impl ModeShapes<'_> {
                 .map(|(&x, &w)| x.clamp(w / 2.0, (width - w / 2.0).max(w / 2.0)))
                 .collect(),
             shown: (0..xs.len()).map(|i| i % every == 0).collect(),
-            second_row: (0..xs.len()).map(|i| step == 2 && i % 2 == 1).collect(),
+            row: (0..xs.len()).map(|i| i % step).collect(),
             size,
         }
     }
@@ -423,6 +502,13 @@ impl ModeShapes<'_> {
                 title: self.title_size(width),
                 names: self.names(&xs, width),
                 dot: DOT.min(0.4 * spacing),
+                legs: match &self.kind {
+                    Kind::Body { legs, .. } if !legs.is_empty() => {
+                        let wheels = legs.iter().any(|l| l.wheel.is_some());
+                        Legs::height(0.0, layout.amplitude, wheels)
+                    }
+                    _ => 0.0,
+                },
                 rows: 0,
                 drawn: all,
                 height: 0.0,
@@ -505,7 +591,7 @@ impl ModeShapes<'_> {
         let baseline = top + ASCENT * plan.title.units();
         let title_bottom = baseline + DESCENT * plan.title.units();
         let y0 = title_bottom + GAP + a + DOT;
-        let band_bottom = y0 + a + DOT;
+        let band_bottom = y0 + a + DOT + plan.legs;
         let names_row = band_bottom + GAP + ASCENT * plan.names.size.units();
         if !matches!(self.kind, Kind::Body { .. }) {
             let zero = Stroke::dashed(Colour::Grey, 1.0, Dash::DASHED);
@@ -527,7 +613,8 @@ impl ModeShapes<'_> {
                 translation,
                 rotation,
                 extent,
-            } => self.body(scene, mode, (*translation, *rotation), *extent, &at),
+                legs,
+            } => self.body(scene, mode, (*translation, *rotation), (*extent, legs), &at),
         }
         scene.text(
             Text::new((x0, baseline), self.title(mode), Anchor::Start)
@@ -543,12 +630,12 @@ impl ModeShapes<'_> {
     fn names_under(&self, scene: &mut Scene, plan: &Plan, x0: f64, row1: f64) {
         let names = &plan.names;
         let s = names.size.units();
-        let row2 = row1 + (ASCENT + DESCENT) * s + 2.0;
+        let line = (ASCENT + DESCENT) * s + 2.0;
         for (i, name) in self.coordinates.iter().enumerate() {
             if !names.shown[i] {
                 continue;
             }
-            let row = if names.second_row[i] { row2 } else { row1 };
+            let row = row1 + names.row[i] as f64 * line;
             scene.text(
                 Text::new(
                     (x0 + names.centres[i], row),
@@ -660,7 +747,7 @@ impl ModeShapes<'_> {
         scene: &mut Scene,
         mode: &ModeTrace,
         (t, r): (usize, usize),
-        extent: (f64, f64),
+        (extent, legs): ((f64, f64), &[Leg]),
         at: &Band,
     ) {
         let y = mode.shape.get(t).copied().unwrap_or(0.0);
@@ -669,12 +756,35 @@ impl ModeShapes<'_> {
         let (lo, hi) = geometry.drawn;
         let x_at = |x: f64| at.pa + (at.pb - at.pa) * (x - lo) / (hi - lo);
         let u = |x: f64| y + x * theta;
-        let biggest = u(extent.0).abs().max(u(extent.1).abs());
+        let wheel = |l: &Leg| l.wheel.and_then(|w| mode.shape.get(w).copied());
+        // one scale for the body and its wheels: both displacements in metres
+        let biggest = legs
+            .iter()
+            .filter_map(wheel)
+            .fold(u(extent.0).abs().max(u(extent.1).abs()), |m, z| m.max(z.abs()));
         let k = if biggest > 0.0 { at.a / biggest } else { 0.0 };
         let dy = |x: f64| -k * u(x);
         let y0 = at.y0;
         let h = BAR / 2.0;
         let (e0, e1) = extent;
+        let below = Legs::new(y0, at.a, legs.iter().any(|l| l.wheel.is_some()));
+        for leg in legs {
+            let x = x_at(leg.at);
+            let dz = wheel(leg).map(|z| -k * z);
+            self.leg(scene, x, (y0 + h, dy(leg.at)), dz, &below);
+            if let (Some(w), Some(_)) = (leg.wheel, dz) {
+                let name = self.coordinates.get(w).cloned().unwrap_or_default();
+                scene.text(
+                    Text::new(
+                        (x + WHEEL + 4.0, below.wheel + 4.0),
+                        Label::symbol(name),
+                        Anchor::Start,
+                    )
+                    .size(Size::Small)
+                    .colour(Colour::Muted),
+                );
+            }
+        }
         let corners = |x: f64, lift: f64| [(x_at(x), y0 - h + lift), (x_at(x), y0 + h + lift)];
         let rest = vec![
             corners(e0, 0.0)[0],
@@ -755,6 +865,27 @@ impl ModeShapes<'_> {
                     .colour(Colour::Muted),
                 );
             }
+        }
+    }
+
+    /// A leg under a body at page x: a spring from the body's underside (at `top`, moving
+    /// by `lift`) to the ground, or to a wheel (moving by `dz`) on a tyre spring to the
+    /// ground; the ground hatched. The springs stretch as their ends move.
+    fn leg(&self, scene: &mut Scene, x: f64, (top, lift): (f64, f64), dz: Option<f64>, at: &Legs) {
+        let grey = Stroke::solid(Colour::Grey, 1.0);
+        match dz {
+            None => spring(scene, (x, top), (x, at.foot), (lift, 0.0)),
+            Some(dz) => {
+                spring(scene, (x, top), (x, at.foot), (lift, dz));
+                scene.ring((x, at.wheel + dz), WHEEL, Stroke::solid(Colour::Blue, 1.5));
+                scene.shifting(vec![(0.0, dz)]);
+                spring(scene, (x, at.wheel + WHEEL), (x, at.ground), (dz, 0.0));
+            }
+        }
+        scene.line((x - 10.0, at.ground), (x + 10.0, at.ground), Stroke::solid(Colour::Grey, 1.5));
+        for k in 0..4 {
+            let x1 = x - 8.0 + k as f64 * 5.5;
+            scene.line((x1, at.ground), (x1 - HATCH, at.ground + HATCH), grey);
         }
     }
 
@@ -845,6 +976,7 @@ mod tests {
                 translation: 0,
                 rotation: 1,
                 extent: (-half, half),
+                legs: Vec::new(),
             },
             ..Default::default()
         };

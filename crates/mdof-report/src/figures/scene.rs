@@ -539,6 +539,12 @@ pub fn split_symbol(name: &str) -> (&str, Option<&str>, usize) {
     }
 }
 
+/// The size of a subscript in text of size `s`: smaller, but never under the least size
+/// of figure text (or the text's own, when that is less).
+pub(crate) fn subscript_size(s: f64) -> f64 {
+    (0.72 * s).max(Size::Small.units().min(s))
+}
+
 /// The width of a label at size `s` (in units).
 pub(crate) fn label_width(label: &Label, s: f64, weight: Weight) -> f64 {
     let em: f64 = label
@@ -553,7 +559,8 @@ pub(crate) fn label_width(label: &Label, s: f64, weight: Weight) -> f64 {
                     Some(_) => 0.68,
                     None => str_width(stem),
                 };
-                stem + sub.map_or(0.0, |x| 0.72 * str_width(x) + 0.05) + 0.2 * primes as f64
+                let scale = subscript_size(s) / s.max(f64::MIN_POSITIVE);
+                stem + sub.map_or(0.0, |x| scale * str_width(x) + 0.05) + 0.2 * primes as f64
             }
         })
         .sum();

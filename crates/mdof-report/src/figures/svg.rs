@@ -122,7 +122,7 @@ fn content(label: &Label, size: f64) -> String {
     let shift = f2(0.3 * size);
     // a subscript is lowered and smaller, but never under the least size of figure text (a
     // font's own subscript digits, about 0.65 of the size, would be drawn at 8 px)
-    let small = f2((0.72 * size).max(Size::Small.units().min(size)));
+    let small = f2(super::scene::subscript_size(size));
     let mut out = String::new();
     let mut lowered = false;
     for (piece, low) in pieces {

@@ -4,7 +4,7 @@
 
 use super::{list, matrix, nodes, Context};
 use crate::block::{b, m, note, para, prose, t, Block, Figure, Inline, Line};
-use crate::figures::{End, Ends, Kind, ModeShapes, ModeTrace};
+use crate::figures::{End, Ends, Kind, Leg, ModeShapes, ModeTrace};
 use crate::math::{
     exact, grid, indexed, named_matrix, named_vector, number, number_tuple, op, row, short, sub,
     sup, sym, tuple, Fence, Math, Op,
@@ -589,11 +589,13 @@ fn figure(a: &Lumped, cx: &Context) -> Option<Block> {
     let traces = traces(a)?;
     let names = super::coordinates(&a.problem);
     let (kind, ends) = kind(a);
-    let caption = match kind {
+    let caption = match &kind {
         Kind::Chain => "Mode shapes: the displacement of each coordinate, scaled to the largest.",
         Kind::Points => "Mode shapes: the displacement of each coordinate on its stem, scaled to the largest; not joined, as the coordinates are not neighbours along a line.",
         Kind::Beam { .. } => "Mode shapes: the beam's deflected line through its masses at their stations, scaled to the largest deflection.",
         Kind::Shaft => "Mode shapes: each disc turned by its rotation (the spoke upright at rest), the largest by 60 degrees.",
+        Kind::Body { legs, .. } if legs.iter().any(|l| l.wheel.is_some()) => "Mode shapes: the body displaced (dashed at rest) on its suspension springs, the wheels on their tyres, body and wheels to one scale, the largest displacement the same in each mode, the body's node ringed.",
+        Kind::Body { legs, .. } if !legs.is_empty() => "Mode shapes: the body displaced (dashed at rest) on its springs, scaled to the largest displacement, its node ringed.",
         Kind::Body { .. } => "Mode shapes: the body displaced (dashed at rest), scaled to the largest displacement, its node ringed.",
     };
     let chart = ModeShapes {
@@ -625,16 +627,19 @@ fn kind(a: &Lumped) -> (Kind, Ends) {
                 rotation,
             },
         ) => {
-            let extent = body_extent(a, translation, rotation);
+            let legs = body_legs(a, translation, rotation);
+            let extent = body_extent(a, translation, rotation, &legs);
             (
                 Kind::Body {
                     translation,
                     rotation,
                     extent,
+                    legs,
                 },
                 Ends::FREE,
             )
         }
+
         (System::Beam(spec), _) => {
             let Some(model) = a.system.beam.as_ref() else {
                 return (Kind::Chain, Ends::FREE);
@@ -667,7 +672,21 @@ fn kind(a: &Lumped) -> (Kind, Ends) {
             };
             (kind, chain_ends(a, &number))
         }
-        _ => (Kind::Points, Ends::FREE),
+        _ => match body_on_wheels(a) {
+            Some((translation, rotation, legs)) => {
+                let extent = body_extent(a, translation, rotation, &legs);
+                (
+                    Kind::Body {
+                        translation,
+                        rotation,
+                        extent,
+                        legs,
+                    },
+                    Ends::FREE,
+                )
+            }
+            None => (Kind::Points, Ends::FREE),
+        },
     }
 }
 
@@ -694,32 +713,14 @@ fn chain_ends(a: &Lumped, number: &dyn Fn(&RatFunc) -> Option<f64>) -> Ends {
 }
 
 /// The ends of a rigid body, x from the reference point of its translation: the points
-/// its connectors join (an element network), else those of a uniform bar of the same mass
-/// and moment of inertia (half-length sqrt(3) times the radius of gyration), centred on it.
-fn body_extent(a: &Lumped, t: usize, r: usize) -> (f64, f64) {
+/// its legs stand at, else those of a uniform bar of the same mass and moment of inertia
+/// (half-length sqrt(3) times the radius of gyration), centred on it.
+fn body_extent(a: &Lumped, t: usize, r: usize, legs: &[Leg]) -> (f64, f64) {
     let value = |v| a.values.get(v);
     let number = |f: &RatFunc| f.eval_f64(&|v| Some(value(v).unwrap_or(1.0)));
-    let mut xs = vec![0.0f64];
-    if let System::Elements(el) = &a.problem.system {
-        for c in el.connectors() {
-            for e in [&c.from, &c.to] {
-                if let mdof_input::elements::End::Point(p) = e {
-                    let (ct, cr) = (
-                        p.coefficients.get(t).and_then(number),
-                        p.coefficients.get(r).and_then(number),
-                    );
-                    if let (Some(ct), Some(cr)) = (ct, cr) {
-                        if ct.abs() > 1e-12 && cr != 0.0 {
-                            xs.push(cr / ct);
-                        }
-                    }
-                }
-            }
-        }
-    }
-    let (lo, hi) = xs
+    let (lo, hi) = legs
         .iter()
-        .fold((0.0f64, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        .fold((0.0f64, 0.0f64), |(lo, hi), l| (lo.min(l.at), hi.max(l.at)));
     if hi - lo > 0.0 {
         return (lo, hi);
     }
@@ -731,6 +732,134 @@ fn body_extent(a: &Lumped, t: usize, r: usize) -> (f64, f64) {
     };
     let half = 3f64.sqrt() * gyration;
     (-half, half)
+}
+
+/// x along the body of a point `c_t t + c_r theta` (its displacement is c_t (t + x theta)),
+/// at the values (1 for a parameter without one); None off the body.
+fn on_body(coefficients: &[RatFunc], t: usize, r: usize, a: &Lumped) -> Option<f64> {
+    let number = |f: &RatFunc| f.eval_f64(&|v| Some(a.values.get(v).unwrap_or(1.0)));
+    let (ct, cr) = (number(coefficients.get(t)?)?, number(coefficients.get(r)?)?);
+    let others = coefficients
+        .iter()
+        .enumerate()
+        .any(|(i, c)| i != t && i != r && !c.is_zero());
+    (ct.abs() > 1e-12 && !others).then(|| cr / ct)
+}
+
+/// The one coordinate a point is (its coefficient on the others zero), if it is one.
+fn single(coefficients: &[RatFunc]) -> Option<usize> {
+    let mut it = coefficients.iter().enumerate().filter(|(_, c)| !c.is_zero());
+    let (i, _) = it.next()?;
+    it.next().is_none().then_some(i)
+}
+
+/// What a rigid body stands on: an element network's springs and dampers from a point
+/// of the body to the ground or to a wheel; the squared stretches `(y - a theta)^2` of
+/// the potential energy as typed. Left to right, one leg a point.
+fn body_legs(a: &Lumped, t: usize, r: usize) -> Vec<Leg> {
+    use mdof_input::elements::End as At;
+    let mut legs: Vec<Leg> = Vec::new();
+    match &a.problem.system {
+        System::Elements(el) => {
+            for c in el.connectors() {
+                for (here, there) in [(&c.from, &c.to), (&c.to, &c.from)] {
+                    let At::Point(p) = here else { continue };
+                    let Some(x) = on_body(&p.coefficients, t, r, a) else {
+                        continue;
+                    };
+                    let wheel = match there {
+                        At::Point(q) => match single(&q.coefficients) {
+                            Some(w) if w != t && w != r => Some(w),
+                            _ => continue,
+                        },
+                        _ => None,
+                    };
+                    legs.push(Leg { at: x, wheel });
+                }
+            }
+        }
+        System::Energies(e) => {
+            let mut squares = Vec::new();
+            squared(&e.potential.tree, &mut squares);
+            let coordinates = &a.problem.coordinates;
+            for base in squares {
+                let coefficients: Vec<RatFunc> = coordinates
+                    .iter()
+                    .map(|c| mdof_algebra::calculus::partial(&base, c.var))
+                    .collect();
+                if let Some(x) = on_body(&coefficients, t, r, a) {
+                    legs.push(Leg { at: x, wheel: None });
+                }
+            }
+        }
+        _ => {}
+    }
+    legs.sort_by(|p, q| p.at.total_cmp(&q.at));
+    legs.dedup_by(|q, p| {
+        let same = (q.at - p.at).abs() < 1e-9;
+        if same && p.wheel.is_none() {
+            p.wheel = q.wheel;
+        }
+        same
+    });
+    legs
+}
+
+/// The bases of the squares (`(...)^2`) of an energy as typed, each as a value.
+fn squared(tree: &mdof_algebra::parse::Expr, out: &mut Vec<RatFunc>) {
+    use mdof_algebra::parse::ExprKind as K;
+    match &tree.kind {
+        K::Pow(base, power) => {
+            if matches!(&power.kind, K::Number(q) if *q == mdof_algebra::poly::q_int(2)) {
+                let value = mdof_algebra::canon::canonical(base, &mut |n, _, _| {
+                    Ok(mdof_algebra::Var::symbol(n))
+                });
+                if let Ok(v) = value {
+                    out.push(v);
+                }
+            }
+            squared(base, out);
+        }
+        K::Neg(x) | K::Call(_, x) => squared(x, out),
+        K::Add(x, y) | K::Sub(x, y) | K::Mul(x, y) | K::Div(x, y) => {
+            squared(x, out);
+            squared(y, out);
+        }
+        K::Number(_) | K::Symbol(..) => {}
+    }
+}
+
+/// A body on wheels (a half car): an element network with one rotation, the translation
+/// its points share, and every other coordinate a wheel, a translation joined to a point
+/// of the body. None for anything else.
+fn body_on_wheels(a: &Lumped) -> Option<(usize, usize, Vec<Leg>)> {
+    let coordinates = &a.problem.coordinates;
+    let angles: Vec<usize> = (0..coordinates.len())
+        .filter(|&i| nodes::is_angle(&coordinates[i].name))
+        .collect();
+    let [r] = angles.as_slice() else {
+        return None;
+    };
+    let System::Elements(el) = &a.problem.system else {
+        return None;
+    };
+    // the translation of the body: the other coordinate of a point that turns with it
+    let t = el.connectors().find_map(|c| {
+        [&c.from, &c.to].into_iter().find_map(|e| match e {
+            mdof_input::elements::End::Point(p) if p.coefficients.get(*r).is_some_and(|c| !c.is_zero()) => {
+                p.coefficients
+                    .iter()
+                    .enumerate()
+                    .find(|(i, c)| *i != *r && !c.is_zero())
+                    .map(|(i, _)| i)
+            }
+            _ => None,
+        })
+    })?;
+    let legs = body_legs(a, t, *r);
+    let wheels: Vec<usize> = legs.iter().filter_map(|l| l.wheel).collect();
+    let every = (0..coordinates.len()).all(|i| i == t || i == *r || wheels.contains(&i));
+    (coordinates.len() > 2 && every).then_some((t, *r, legs))
 }
 
 /// The mode shapes in the JSON.
