@@ -19,8 +19,8 @@
 //     it scrolls (overflow-x auto) and shows that it does: a shadow at the edge where more
 //     is hidden (gradients with `local` and `scroll` attachment) or a scrollbar that takes
 //     room;
-//   - a determinant (`mtable.det`) is never wider than its box, so all its columns can be
-//     seen at once (after scrolling to it);
+//   - a determinant (`mtable.det`) is never wider than its box, at either width, so all its
+//     columns are seen at once;
 //   - every figure's text is drawn at 11 px or more on the screen: the <text>'s font size
 //     times the figure's scale, and its box's height; each sized <tspan> (a subscript) at
 //     its own font size the same way, and subscript digit glyphs counted at 0.65 of theirs;
@@ -161,10 +161,9 @@ function inspect(phone, leastText) {
       report('cue', `a ${box.className || box.localName} scrolls without a sign that it does (no edge shadow, no scrollbar): ${shown(box)}`);
     }
   }
-  // a determinant seen whole: one that fits its box is on the screen with all its columns
-  // before any scrolling; one wider than the box (only on a phone) starts its own line,
-  // nothing before it but its relation, and scrolls (with the cue, above)
-  const em = parseFloat(getComputedStyle(document.body).fontSize);
+  // a determinant seen whole at both widths: never wider than its box (on a phone its
+  // entries are stacked and it starts its own line), and on the screen with all its
+  // columns before any scrolling
   for (const det of document.querySelectorAll('mtable.det')) {
     const box = det.closest(boxes);
     if (!box) continue;
@@ -177,8 +176,8 @@ function inspect(phone, leastText) {
       if (d.left < left - 1 || d.right > left + box.clientWidth + 1) {
         report('det', `a determinant ${Math.round(d.width)} px wide in a ${box.clientWidth} px box shown from ${Math.round(d.left - left)} px to ${Math.round(d.right - left)} px, its columns not all on the screen: ${shown(det)}`);
       }
-    } else if (!phone || d.left - left > 4 * em) {
-      report('det', `a determinant ${Math.round(d.width)} px wide in a ${box.clientWidth} px box, starting ${Math.round(d.left - left)} px into it: ${shown(det)}`);
+    } else {
+      report('det', `a determinant ${Math.round(d.width)} px wide in a ${box.clientWidth} px box, its columns not all visible at once: ${shown(det)}`);
     }
   }
   // figure text as drawn: the font size times the scale of the drawing on the screen

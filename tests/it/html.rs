@@ -613,3 +613,24 @@ fn solve_writes_one_html_file_and_nothing_beside_it() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_determinant_wider_than_a_phone_is_stacked_in_the_phone_form() {
+    // the half car's 4x4 det(K - lambda M): on a screen one line, on a phone (the broken
+    // form) each sum on two lines, its lambda term under the rest, set a little smaller
+    let a = load(&root().join("problems/half-car.toml"));
+    let page = Html { digits: 4 }.document(
+        "t",
+        None,
+        &render::document(&a).blocks(true, &Default::default()),
+    );
+    let stacked = "<mtable class=\"det dense\"><mtr><mtd><mtable class=\"stack\" columnalign=\"left\"><mtr><mtd><mrow><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub></mrow></mtd></mtr><mtr><mtd><mrow><mo>&#x2212;</mo><mi>m</mi><mi>λ</mi></mrow></mtd></mtr></mtable></mtd>";
+    assert!(page.contains(stacked), "{page}");
+    let det = page.find(stacked).expect("stacked");
+    let broken = page[..det].rfind("<mtable class=\"broken\"").expect("a phone form");
+    let line = page[..broken].rfind("<mrow class=\"line\">").expect("the screen form");
+    assert!(line < broken && broken < det);
+    // the screen form keeps the entry on one line
+    assert!(page[line..broken].contains("<mtable class=\"det\"><mtr><mtd><mrow><mrow><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub></mrow><mo>&#x2212;</mo><mi>m</mi><mi>λ</mi></mrow></mtd>"));
+    assert!(page.contains("mtable.det.dense { font-size: 0.85em; }"));
+}

@@ -38,6 +38,7 @@ mtable.matrix, mtable.det { math-style: normal; }
 mtable.matrix > mtr > mtd { padding: 0.3em 0.55em; }
 mtable.det { border-left: 1.5px solid currentColor; border-right: 1.5px solid currentColor; margin: 0 0.2em; }
 mtable.det > mtr > mtd { padding: 0.3em 0.55em; }
+mtable.stack > mtr > mtd { padding: 0; }
 .table { overflow-x: auto; margin: 1em 0; }
 .display, .table { margin-inline: min(0px, (100% - 100vw) / 2 + 1rem); margin-inline: min(0px, (100% - 100cqw) / 2 + 1rem); }
 table { border-collapse: collapse; margin: 0 auto; }
@@ -51,7 +52,7 @@ figcaption { color: var(--muted); font-size: 0.92em; margin-top: 0.3em; }
 .note > strong { font-family: system-ui, -apple-system, "Segoe UI", "DejaVu Sans", sans-serif; font-size: 0.9em; }
 code { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 0.9em; background: #f3f4f6; padding: 0.05em 0.3em; border-radius: 3px; }
 .wide { display: inline-block; max-width: 100%; overflow-x: auto; overflow-y: hidden; padding: 0.25em 0; vertical-align: bottom; }
-@media (max-width: 600px) { .display mrow.line { display: none; } .display mtable.broken { display: inline-table; } mtable.matrix > mtr > mtd, mtable.det > mtr > mtd { padding: 0.25em 0.3em; } }
+@media (max-width: 600px) { .display mrow.line { display: none; } .display mtable.broken { display: inline-table; } mtable.matrix > mtr > mtd, mtable.det > mtr > mtd { padding: 0.25em 0.3em; } mtable.det.dense { font-size: 0.85em; } }
 @media (max-width: 600px) { body { font-size: 16px; } main { padding: 1rem 0.75rem 2rem; } h1 { font-size: 1.4rem; } h2 { font-size: 1.2rem; } th, td { padding: 0.3em 0.5em; } }
 @media print {
   body { font-size: 11pt; }

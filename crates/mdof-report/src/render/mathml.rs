@@ -179,6 +179,10 @@ fn fences(f: Fence, stretchy: bool) -> (String, String) {
 /// relations, the form a phone shows: about what a 390 px column holds.
 const PHONE_WIDTH: usize = 36;
 
+/// A stacked determinant wider than this (in LaTeX's visible characters, `stacked_width`)
+/// is set at 0.85 of the size on a phone (`mtable.det.dense`).
+const DENSE_WIDTH: usize = 44;
+
 impl MathMl {
     fn tex(&self) -> Tex {
         Tex {
@@ -451,7 +455,17 @@ impl MathMl {
         }
         let mut out = String::from(r#"<mtable class="broken" columnalign="left">"#);
         for (i, cells) in lines.into_iter().enumerate() {
-            let (_, right) = self.row_cells(&Row { lhs: None, cells });
+            let right = match cells.iter().any(|c| self.wide_det(c).is_some()) {
+                // a determinant wider than a phone: its entries stacked, each on two lines
+                true => cells
+                    .iter()
+                    .map(|c| match self.wide_det(c) {
+                        Some(rows) => self.stacked_det(rows),
+                        None => self.row_cells(&Row { lhs: None, cells: vec![c.clone()] }).1,
+                    })
+                    .collect(),
+                false => self.row_cells(&Row { lhs: None, cells }).1,
+            };
             let first = match row.lhs {
                 Some(lhs) if i == 0 => self.math(lhs),
                 _ => String::new(),
@@ -460,6 +474,87 @@ impl MathMl {
         }
         out.push_str("</mtable>");
         Some(out)
+    }
+
+    /// The rows of a determinant wider than a phone's column, if the cell is one.
+    fn wide_det<'c>(&self, cell: &'c Cell) -> Option<&'c [Vec<Math>]> {
+        match cell {
+            Cell::Math(m @ Math::Matrix(Fence::Bar, rows))
+                if visible_width(&self.tex().math(m)) > PHONE_WIDTH =>
+            {
+                Some(rows)
+            }
+            _ => None,
+        }
+    }
+
+    /// A determinant as a phone sets it: each entry that is a sum (`k1 + k2 - m1 lambda`)
+    /// on two lines, its last term (the lambda term) under the rest, so that every column
+    /// is on the screen at once.
+    fn stacked_det(&self, rows: &[Vec<Math>]) -> String {
+        let body: String = rows
+            .iter()
+            .map(|r| {
+                let cells: String = r
+                    .iter()
+                    .map(|x| format!("<mtd>{}</mtd>", self.stacked_entry(x)))
+                    .collect();
+                format!("<mtr>{cells}</mtr>")
+            })
+            .collect();
+        // a wide one (four columns, or long entries) set a little smaller as well
+        let class = if rows.len() >= 4 || self.stacked_width(rows) > DENSE_WIDTH {
+            "det dense"
+        } else {
+            "det"
+        };
+        format!(r#"<mrow><mtable class="{class}">{body}</mtable></mrow>"#)
+    }
+
+    /// The width of a stacked determinant in LaTeX's visible characters: each column as
+    /// wide as its widest line, and a character of room each side.
+    fn stacked_width(&self, rows: &[Vec<Math>]) -> usize {
+        let tex = self.tex();
+        let width = |x: &Math| match x {
+            Math::Combination(terms) if terms.iter().filter(|t| !t.0.is_zero()).count() > 1 => {
+                let mut pieces = tex.terms(x).unwrap_or_default();
+                let last = pieces.pop().map_or(0, |(_, b)| visible_width(&b) + 1);
+                let first: usize = pieces.iter().map(|(_, b)| visible_width(b) + 3).sum();
+                first.max(last)
+            }
+            x => visible_width(&tex.math(x)),
+        };
+        let columns = rows.first().map_or(0, Vec::len);
+        (0..columns)
+            .map(|j| rows.iter().filter_map(|r| r.get(j)).map(width).max().unwrap_or(0) + 2)
+            .sum()
+    }
+
+    fn stacked_entry(&self, x: &Math) -> String {
+        let Math::Combination(terms) = x else {
+            return self.math(x);
+        };
+        let mut pieces = self.pieces(terms);
+        let Some(last) = pieces.pop().filter(|_| !pieces.is_empty()) else {
+            return self.math(x);
+        };
+        let signed = |pieces: Vec<(bool, String)>, lead: bool| {
+            let mut out = Vec::new();
+            for (negative, body) in pieces {
+                if negative {
+                    out.push(mo(MINUS));
+                } else if lead || !out.is_empty() {
+                    out.push(mo("+"));
+                }
+                out.push(body);
+            }
+            mrow(&out)
+        };
+        format!(
+            r#"<mtable class="stack" columnalign="left"><mtr><mtd>{}</mtd></mtr><mtr><mtd>{}</mtd></mtr></mtable>"#,
+            signed(pieces, false),
+            signed(vec![last], true)
+        )
     }
 
     /// A formula typed as TeX in a problem's description, as MathML when it is
