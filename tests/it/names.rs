@@ -240,7 +240,14 @@ fn a_discriminant_that_factors_is_shown_in_its_factors() {
     let text = solve("tests/problems/double-pendulum-unequal.toml", "text");
     has(
         &text,
-        "          = (m2 + m1)*(L1^2*m2 + 2*L1*L2*m2 + L2^2*m2 + L1^2*m1 - 2*L1*L2*m1 + L2^2*m1)\n",
+        "          = (m1 + m2)*(m1*(L1 - L2)^2 + m2*(L1 + L2)^2)\n",
+    );
+    // in LaTeX too: each factor led by a positive term, the second collected by the masses
+    // with its coefficients squares, as (m1 + m2)[(m1 + m2)(L1 + L2)^2 - 4 m1 L1 L2] is
+    let latex = solve("tests/problems/double-pendulum-unequal.toml", "tex");
+    has(
+        &latex,
+        r" &= \left(m_{1} + m_{2}\right) \left(m_{1} {\left(L_{1} - L_{2}\right)}^{2} + m_{2} {\left(L_{1} + L_{2}\right)}^{2}\right)",
     );
 }
 

@@ -320,7 +320,106 @@ fn factored_radicand(f: &RatFunc) -> Option<Math> {
         .map(|v| mdof_algebra::factor::factor(f, v))
         .filter(|x| pieces(x) > 1 || x.factors.iter().any(|p| p.multiplicity > 1))
         .max_by_key(|x| pieces(x))
-        .map(|x| Math::Factored(Box::new(x)))
+        .map(|x| lecturer_product(&x))
+}
+
+/// A factorisation as a lecturer writes it: the content, then each factor with its terms
+/// led by a positive one (`(m1 + m2)`), a factor linear in a family of symbols (m1, m2)
+/// collected by them with each coefficient in its factors (`m1*(L1 - L2)^2 + m2*(L1 +
+/// L2)^2`).
+fn lecturer_product(f: &mdof_algebra::factor::Factorisation) -> Math {
+    use super::math::{exact, paren, sup, Math as M};
+    let factor = |p: &RatFunc| {
+        if p.num().len() > 1 {
+            paren(collected_by_family(p).unwrap_or_else(|| exact(p)))
+        } else {
+            exact(p)
+        }
+    };
+    let mut items = Vec::new();
+    let (negative, content) = if f.content.num().terms().iter().all(|(_, q)| q.is_negative()) {
+        (true, f.content.neg())
+    } else {
+        (false, f.content.clone())
+    };
+    if !content.is_one() {
+        items.push(factor(&content));
+    }
+    for x in &f.factors {
+        let body = factor(&RatFunc::from(x.poly.clone()));
+        items.push(match x.multiplicity {
+            1 => body,
+            k => sup(body, M::Int(i64::from(k))),
+        });
+    }
+    let product = M::product(items);
+    match negative {
+        true => M::Row(vec![M::Op(super::math::Op::Minus), product]),
+        false => product,
+    }
+}
+
+/// The name of a symbol without its trailing digits: its family (`m` of m1 and m2).
+fn family(v: Var) -> String {
+    v.name().trim_end_matches(|c: char| c.is_ascii_digit()).to_string()
+}
+
+/// A polynomial linear in each term in one family of symbols (m1, m2: every term holds
+/// exactly one of them, once), written as the sum over them of its coefficient in its
+/// factors, where some coefficient has factors (`(L1 + L2)^2`); None otherwise.
+fn collected_by_family(p: &RatFunc) -> Option<Math> {
+    use super::math::{exact, Math as M, Op};
+    if !p.den().is_one() {
+        return None;
+    }
+    let symbols: Vec<Var> = p.vars().into_iter().filter(|v| v.as_kernel().is_none() && !v.is_numeric()).collect();
+    let families: BTreeSet<String> = symbols.iter().map(|v| family(*v)).collect();
+    for name in families {
+        let members: Vec<Var> = symbols.iter().copied().filter(|v| family(*v) == name).collect();
+        let linear = p.num().terms().iter().all(|(m, _)| members.iter().map(|v| m.degree(*v)).sum::<u32>() == 1);
+        if !linear || members.len() < 2 {
+            continue;
+        }
+        let terms = mdof_algebra::print::collect(p, &members)?;
+        let mut items = Vec::new();
+        let mut factored = false;
+        for (k, t) in terms.iter().enumerate() {
+            let c = &t.coefficient;
+            let negative = c.num().terms().iter().all(|(_, q)| q.is_negative());
+            let c = if negative { c.neg() } else { c.clone() };
+            match (k, negative) {
+                (0, true) => items.push(M::Op(Op::Minus)),
+                (0, false) => {}
+                (_, true) => items.push(M::Op(Op::Minus)),
+                (_, false) => items.push(M::Op(Op::Plus)),
+            }
+            let power = exact(&RatFunc::from(Poly::term(t.power.clone(), mdof_algebra::poly::q_int(1))));
+            let split = c
+                .vars()
+                .into_iter()
+                .find(|v| v.as_kernel().is_none() && !v.is_numeric())
+                .map(|v| mdof_algebra::factor::factor(&c, v))
+                .filter(|x| {
+                    c.num().len() > 1
+                        && (x.factors.len() > 1 || x.factors.iter().any(|f| f.multiplicity > 1))
+                });
+            match split {
+                Some(x) => {
+                    factored = true;
+                    items.push(M::product(vec![power, lecturer_product(&x)]));
+                }
+                None if c.is_one() => items.push(power),
+                None if c.num().len() > 1 => {
+                    items.push(M::product(vec![power, super::math::paren(exact(&c))]));
+                }
+                None => items.push(M::product(vec![exact(&c), power])),
+            }
+        }
+        if factored {
+            return Some(M::Row(items));
+        }
+    }
+    None
 }
 
 /// The blocks with long factors named, each defined after the display that first uses it.
