@@ -181,10 +181,17 @@ impl Printer {
             terms.sort_by_key(|t| std::cmp::Reverse(t.0.degree(v)));
         }
         if self.positive_first && terms.len() > 1 && terms[0].1.is_negative() {
-            // the positive terms first, each part in its order: `b*k2 - a*k1`
+            // the positive terms first, each part in its order: `b*k2 - a*k1`; terms with
+            // a kernel (`sqrt(Delta)`) stay at the end where the symbols alone have a
+            // positive term to lead
+            let kernel = |t: &&(Monomial, Q)| t.0.pairs().iter().any(|p| p.0.is_kernel());
+            let plain_leads = terms.iter().any(|t| !kernel(t) && !t.1.is_negative());
+            let (tail, rest): (Vec<_>, Vec<_>) =
+                terms.into_iter().partition(|t| plain_leads && kernel(t));
             let (mut plus, minus): (Vec<_>, Vec<_>) =
-                terms.into_iter().partition(|t| !t.1.is_negative());
+                rest.into_iter().partition(|t| !t.1.is_negative());
             plus.extend(minus);
+            plus.extend(tail);
             return plus;
         }
         // among purely numeric terms, a positive one leads: `sqrt(2) - 1`, not `-1 + sqrt(2)`
@@ -699,7 +706,7 @@ pub fn signed_coefficient(printer: &Printer, c: &RatFunc) -> (bool, Option<Strin
     if c.is_one() {
         return (negative, None);
     }
-    if !single && c.den().is_one() {
+    if !single && led_as_product(&c) {
         if let Some(s) = content_out(&printer, c.num()) {
             return (negative, Some(s));
         }
@@ -708,16 +715,21 @@ pub fn signed_coefficient(printer: &Printer, c: &RatFunc) -> (bool, Option<Strin
     (negative, Some(if single { s } else { printer.paren(&s) }))
 }
 
-/// A sum with what its terms have in common written in front: `L1^2*(m1 + m2)`,
-/// `2*(k1 + k2)`, `-L1^2*(m1 + m2)` when every term is negative; None when the terms share no symbol and no integer factor.
-fn content_out(printer: &Printer, p: &Poly) -> Option<String> {
+/// What the terms of a sum have in common in its symbols, and the rest: `L1^2*(m1 + m2)`,
+/// `-L1^2*(m1 + m2)` when every term is negative (with an integer content too,
+/// `2*L*(k1 + k2)`). None when they share no symbol, when a number (`sqrt(2)`) is among
+/// them, or when the rest would have fractions (`L*(L*k*x^2/2 - ...)` reads worse than
+/// the sum).
+fn content_split(p: &Poly) -> Option<(Poly, Poly)> {
     let common = p.monomial_content();
-    let k = p.content();
-    let k = if k.is_integer() { k } else { Q::one() };
-    if common.is_one() && k.is_one() {
+    if p.len() < 2 || common.is_one() || common.pairs().iter().any(|(v, _)| v.is_numeric()) {
         return None;
     }
-    // every term negative: the sign goes with the factor in front, `-L1^2*(m1 + m2)`
+    let k = p.content();
+    if !k.is_integer() {
+        return None;
+    }
+    // every term negative: the sign goes with the factor in front
     let k = if p.terms().iter().all(|(_, c)| c.is_negative()) {
         -k
     } else {
@@ -725,6 +737,22 @@ fn content_out(printer: &Printer, p: &Poly) -> Option<String> {
     };
     let outside = Poly::term(common, k);
     let rest = p.exact_div(&outside)?;
+    Some((outside, rest))
+}
+
+/// Whether a sum prints as a product (`L1^2*(m1 + m2)`), so needs no brackets as a factor.
+pub fn led_as_product(f: &RatFunc) -> bool {
+    let numeric = f
+        .num()
+        .terms()
+        .iter()
+        .any(|(m, _)| m.pairs().iter().any(|x| x.0.is_numeric()));
+    f.den().is_one() && !numeric && content_split(f.num()).is_some()
+}
+
+/// A sum with what its terms have in common in front (`content_split`).
+fn content_out(printer: &Printer, p: &Poly) -> Option<String> {
+    let (outside, rest) = content_split(p)?;
     let rest = printer.paren(&printer.poly(&rest));
     Some(format!("{}{}{rest}", printer.poly(&outside), printer.times()))
 }

@@ -381,7 +381,7 @@ fn exact_iterate(
         mdof_algebra::matrix::Matrix::from_rows(vec![e.product.clone()]).common_factor();
     let product = match f {
         Some(f) => Math::product(vec![
-            if f.num().len() > 1 {
+            if f.num().len() > 1 && !mdof_algebra::print::led_as_product(&f) {
                 paren(exact(&f))
             } else {
                 exact(&f)
@@ -390,7 +390,7 @@ fn exact_iterate(
         ]),
         None => tuple(&e.product),
     };
-    let factor = if e.factor.num().len() > 1 {
+    let factor = if e.factor.num().len() > 1 && !mdof_algebra::print::led_as_product(&e.factor) {
         paren(exact(&e.factor))
     } else {
         exact(&e.factor)

@@ -255,7 +255,9 @@ pub(crate) fn matrix(mat: &Matrix) -> Math {
         exact(rest.get(i, j))
     });
     match factor {
-        Some(f) if f.num().len() > 1 => row(vec![paren(exact(&f)), body]),
+        Some(f) if f.num().len() > 1 && !mdof_algebra::print::led_as_product(&f) => {
+            row(vec![paren(exact(&f)), body])
+        }
         Some(f) => row(vec![exact(&f), body]),
         None => body,
     }
