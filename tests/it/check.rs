@@ -1926,7 +1926,7 @@ fn a_sign_slip_inside_a_factor_is_named() {
             && f.contains(
                 "`+5*k` where the factor `2*M*lambda - 5*k` of det(K - lambda M) has `-5*k`"
             )
-            && f.contains("once `lambda` and K11 - lambda*M11 = `-2*M*lambda + k` are taken out"),
+            && f.contains("once `lambda` and K11 - lambda*M11 = `k - 2*M*lambda` are taken out"),
         "{f}"
     );
     // the slip in the factor that is an entry of K - lambda M names the entry
@@ -1937,7 +1937,7 @@ fn a_sign_slip_inside_a_factor_is_named() {
     let p = part(&r, "characteristic_polynomial");
     assert_eq!(codes(&p.diagnosis), ["sign"], "{}", render::text(&r));
     assert!(
-        p.feedback[0].contains("(it is the entry K11 - lambda*M11 = `-2*M*lambda + k`)"),
+        p.feedback[0].contains("(it is the entry K11 - lambda*M11 = `k - 2*M*lambda`)"),
         "{:?}",
         p.feedback
     );
@@ -1963,7 +1963,7 @@ fn a_sign_slip_in_a_lagrange_step_is_named_from_its_spring() {
     assert!(
         f.contains("a term from the spring k between x1 and x2 has the wrong sign in dU/dx1")
             && f.contains("`k*x2` where `-k*x2` belongs")
-            && f.contains("gives `k*x1 - k*x2`"),
+            && f.contains("gives `k*(x1 - x2)`"),
         "{f}"
     );
     // the example script's own slip

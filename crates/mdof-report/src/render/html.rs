@@ -34,7 +34,7 @@ mtable.broken > mtr > mtd { padding: 0.2em 0; text-align: left; }
 mtable.align > mtr > mtd { padding: 0.3em 0; }
 mtable.align > mtr > mtd:first-child { text-align: right; }
 mtable.align > mtr > mtd:last-child { text-align: left; }
-mtable.matrix, mtable.det { math-style: normal; }
+mtable.matrix, mtable.det, mtable.stack { math-style: normal; }
 mtable.matrix > mtr > mtd { padding: 0.3em 0.55em; }
 mtable.det { border-left: 1.5px solid currentColor; border-right: 1.5px solid currentColor; margin: 0 0.2em; }
 mtable.det > mtr > mtd { padding: 0.3em 0.55em; }
