@@ -286,7 +286,7 @@ mod tests {
                 &ex("L1*L2*m2*(cos(theta1)*cos(theta2) + sin(theta1)*sin(theta2))*theta2'' + L1^2*(m1 + m2)*theta1''"),
                 &q
             ),
-            "(L1^2*m1 + L1^2*m2)*theta1'' + L1*L2*m2*cos(theta1 - theta2)*theta2''"
+            "L1^2*(m1 + m2)*theta1'' + L1*L2*m2*cos(theta1 - theta2)*theta2''"
         );
     }
 }
