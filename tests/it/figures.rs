@@ -869,7 +869,10 @@ fn a_half_car_is_drawn_as_its_body_on_springs_and_wheels() {
     // four panels, each the body (at rest and moved), two wheels on two springs each
     let wheels: Vec<(f64, f64, f64)> = circles(&svg).into_iter().filter(|c| c.2 == 7.0).collect();
     assert_eq!(wheels.len(), 8, "{svg}");
-    let springs = polylines(&svg).into_iter().filter(|p| p.len() == 10).count();
+    let springs = polylines(&svg)
+        .into_iter()
+        .filter(|p| p.len() == 10)
+        .count();
     assert_eq!(springs, 16, "{svg}");
     let bodies = elements(&svg, "polygon").len();
     assert!(bodies >= 8, "{bodies}");
@@ -881,7 +884,10 @@ fn a_half_car_is_drawn_as_its_body_on_springs_and_wheels() {
     let by_panel: Vec<&[(f64, f64, f64)]> = wheels.chunks(2).collect();
     let (front, rear) = (by_panel[2][0], by_panel[2][1]);
     assert!(front.0 < rear.0 && front.1 - rear.1 > 10.0, "{wheels:?}");
-    assert!((by_panel[0][0].1 - by_panel[0][1].1).abs() < 5.0, "{wheels:?}");
+    assert!(
+        (by_panel[0][0].1 - by_panel[0][1].1).abs() < 5.0,
+        "{wheels:?}"
+    );
     assert_nothing_overlaps(&svg, "half-car");
 }
 
@@ -895,11 +901,16 @@ fn an_aircraft_stands_on_its_undercarriage_in_its_mode_shapes() {
         );
         // the nose gear 4 m ahead and the main gear 1 m behind the centre of mass: a spring
         // at each end of the body, the body from x = -4 m to 1 m across the panel
-        let springs: Vec<Vec<(f64, f64)>> =
-            polylines(&svg).into_iter().filter(|p| p.len() == 10).collect();
+        let springs: Vec<Vec<(f64, f64)>> = polylines(&svg)
+            .into_iter()
+            .filter(|p| p.len() == 10)
+            .collect();
         assert_eq!(springs.len(), 4, "{name}: {svg}");
         let (nose, main) = (springs[0][0].0, springs[1][0].0);
-        assert!((nose - 48.0).abs() < 5.0 && (main - 512.0).abs() < 5.0, "{name}: {nose} {main}");
+        assert!(
+            (nose - 48.0).abs() < 5.0 && (main - 512.0).abs() < 5.0,
+            "{name}: {nose} {main}"
+        );
         assert_nothing_overlaps(&svg, name);
     }
 }

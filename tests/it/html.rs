@@ -627,8 +627,12 @@ fn a_determinant_wider_than_a_phone_is_stacked_in_the_phone_form() {
     let stacked = "<mtable class=\"det dense\"><mtr><mtd><mtable class=\"stack\" columnalign=\"left\"><mtr><mtd><mrow><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub></mrow></mtd></mtr><mtr><mtd><mrow><mo>&#x2212;</mo><mi>m</mi><mi>λ</mi></mrow></mtd></mtr></mtable></mtd>";
     assert!(page.contains(stacked), "{page}");
     let det = page.find(stacked).expect("stacked");
-    let broken = page[..det].rfind("<mtable class=\"broken\"").expect("a phone form");
-    let line = page[..broken].rfind("<mrow class=\"line\">").expect("the screen form");
+    let broken = page[..det]
+        .rfind("<mtable class=\"broken\"")
+        .expect("a phone form");
+    let line = page[..broken]
+        .rfind("<mrow class=\"line\">")
+        .expect("the screen form");
     assert!(line < broken && broken < det);
     // the screen form keeps the entry on one line
     assert!(page[line..broken].contains("<mtable class=\"det\"><mtr><mtd><mrow><mrow><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub></mrow><mo>&#x2212;</mo><mi>m</mi><mi>λ</mi></mrow></mtd>"));

@@ -224,7 +224,10 @@ fn x_of_t_in_the_parameters_names_omega_r() {
     );
     assert!(text.contains("    theta(t) = X*cos(omega_2 t)\n"), "{text}");
     assert!(text.contains("omega_2 = sqrt(g*(M + m)/(L*M))"), "{text}");
-    assert!(text.contains("a rigid-body mode moves as q_r = a_r + b_r t"), "{text}");
+    assert!(
+        text.contains("a rigid-body mode moves as q_r = a_r + b_r t"),
+        "{text}"
+    );
     let summed = &text[text.find("Summed over the modes").expect("x(t)")..];
     assert!(!summed[..200].contains("sqrt("), "{summed}");
     let md = render::markdown(&load(path), 4);
@@ -239,7 +242,10 @@ fn x_of_t_in_the_parameters_names_omega_r() {
         .expect("x(t) exactly")
         .parse()
         .expect("parses");
-    assert_eq!(theta, "X*cos(t*sqrt(g*(M + m)/(L*M)))".parse().expect("parses"));
+    assert_eq!(
+        theta,
+        "X*cos(t*sqrt(g*(M + m)/(L*M)))".parse().expect("parses")
+    );
 }
 
 #[test]
@@ -250,7 +256,10 @@ fn matrix_entries_read_as_the_equations_coefficients() {
     assert_eq!(j["stiffness_matrix"][0][1], "b*k2 - a*k1");
     assert_eq!(j["stiffness_matrix"][1][0], "b*k2 - a*k1");
     let text = render::text(&a, 6);
-    assert!(text.contains("[K] = ⎡     k1 + k2      b*k2 - a*k1 ⎤"), "{text}");
+    assert!(
+        text.contains("[K] = ⎡     k1 + k2      b*k2 - a*k1 ⎤"),
+        "{text}"
+    );
     assert!(!text.contains("-a*k1 + b*k2"), "{text}");
     let md = render::markdown(&a, 4);
     assert!(md.contains(r"k_{1} + k_{2} & b k_{2} - a k_{1} \\"), "{md}");
@@ -269,7 +278,10 @@ fn a_coefficient_has_its_common_factor_in_front() {
         ),
         "{text}"
     );
-    assert!(text.contains("[M] = ⎡ L1^2*(m1 + m2)  L1*L2*m2 ⎤"), "{text}");
+    assert!(
+        text.contains("[M] = ⎡ L1^2*(m1 + m2)  L1*L2*m2 ⎤"),
+        "{text}"
+    );
     assert!(
         text.contains("| L1*g*(m1 + m2) - L1^2*(m1 + m2)*lambda          -L1*L2*m2*lambda |"),
         "{text}"
@@ -287,7 +299,9 @@ fn a_coefficient_has_its_common_factor_in_front() {
 fn matrices_at_the_values_are_decimals_where_their_fractions_are_long() {
     let a = load("problems/elastic-pendulum.toml");
     let text = render::text(&a, 6);
-    let at = &text[text.find("With the parameter values (SI units):").expect("valued")..];
+    let at = &text[text
+        .find("With the parameter values (SI units):")
+        .expect("valued")..];
     assert!(
         at.starts_with("With the parameter values (SI units):\n    [M] = ⎡ 1/2          0 ⎤\n          ⎣   0  0.0901107 ⎦\n    [K] = ⎡ 200        0 ⎤\n          ⎣   0  2.08230 ⎦\n"),
         "{at}"

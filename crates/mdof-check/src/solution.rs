@@ -157,7 +157,11 @@ impl Solution {
     ) -> Option<Solution> {
         let rows = |m: &Matrix| -> Vec<Vec<String>> {
             (0..m.rows())
-                .map(|i| (0..m.cols()).map(|j| print::text_led(m.get(i, j))).collect())
+                .map(|i| {
+                    (0..m.cols())
+                        .map(|j| print::text_led(m.get(i, j)))
+                        .collect()
+                })
                 .collect()
         };
         let build = |with_values: bool| {

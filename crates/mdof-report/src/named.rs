@@ -361,7 +361,9 @@ fn lecturer_product(f: &mdof_algebra::factor::Factorisation) -> Math {
 
 /// The name of a symbol without its trailing digits: its family (`m` of m1 and m2).
 fn family(v: Var) -> String {
-    v.name().trim_end_matches(|c: char| c.is_ascii_digit()).to_string()
+    v.name()
+        .trim_end_matches(|c: char| c.is_ascii_digit())
+        .to_string()
 }
 
 /// A polynomial linear in each term in one family of symbols (m1, m2: every term holds
@@ -372,11 +374,23 @@ fn collected_by_family(p: &RatFunc) -> Option<Math> {
     if !p.den().is_one() {
         return None;
     }
-    let symbols: Vec<Var> = p.vars().into_iter().filter(|v| v.as_kernel().is_none() && !v.is_numeric()).collect();
+    let symbols: Vec<Var> = p
+        .vars()
+        .into_iter()
+        .filter(|v| v.as_kernel().is_none() && !v.is_numeric())
+        .collect();
     let families: BTreeSet<String> = symbols.iter().map(|v| family(*v)).collect();
     for name in families {
-        let members: Vec<Var> = symbols.iter().copied().filter(|v| family(*v) == name).collect();
-        let linear = p.num().terms().iter().all(|(m, _)| members.iter().map(|v| m.degree(*v)).sum::<u32>() == 1);
+        let members: Vec<Var> = symbols
+            .iter()
+            .copied()
+            .filter(|v| family(*v) == name)
+            .collect();
+        let linear = p
+            .num()
+            .terms()
+            .iter()
+            .all(|(m, _)| members.iter().map(|v| m.degree(*v)).sum::<u32>() == 1);
         if !linear || members.len() < 2 {
             continue;
         }
@@ -393,7 +407,10 @@ fn collected_by_family(p: &RatFunc) -> Option<Math> {
                 (_, true) => items.push(M::Op(Op::Minus)),
                 (_, false) => items.push(M::Op(Op::Plus)),
             }
-            let power = exact(&RatFunc::from(Poly::term(t.power.clone(), mdof_algebra::poly::q_int(1))));
+            let power = exact(&RatFunc::from(Poly::term(
+                t.power.clone(),
+                mdof_algebra::poly::q_int(1),
+            )));
             let split = c
                 .vars()
                 .into_iter()

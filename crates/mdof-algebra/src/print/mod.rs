@@ -754,5 +754,9 @@ pub fn led_as_product(f: &RatFunc) -> bool {
 fn content_out(printer: &Printer, p: &Poly) -> Option<String> {
     let (outside, rest) = content_split(p)?;
     let rest = printer.paren(&printer.poly(&rest));
-    Some(format!("{}{}{rest}", printer.poly(&outside), printer.times()))
+    Some(format!(
+        "{}{}{rest}",
+        printer.poly(&outside),
+        printer.times()
+    ))
 }

@@ -200,7 +200,6 @@ impl Names {
         let rows = self.row.iter().max().map_or(1, |r| r + 1) as f64;
         rows * h + (rows - 1.0) * 2.0
     }
-
 }
 
 /// A layout worked out: the sizes, how many modes are drawn, how high the figure is.
@@ -315,7 +314,10 @@ fn spring(scene: &mut Scene, a: (f64, f64), b: (f64, f64), (da, db): (f64, f64))
         .iter()
         .map(|&(f, side)| (a.0 + side, top + f * (bottom - top)))
         .collect();
-    let shift = along.iter().map(|&(f, _)| (0.0, da + f * (db - da))).collect();
+    let shift = along
+        .iter()
+        .map(|&(f, _)| (0.0, da + f * (db - da)))
+        .collect();
     scene.polyline(points, Stroke::solid(Colour::Grey, 1.2));
     scene.shifting(shift);
 }
@@ -761,7 +763,9 @@ impl ModeShapes<'_> {
         let biggest = legs
             .iter()
             .filter_map(wheel)
-            .fold(u(extent.0).abs().max(u(extent.1).abs()), |m, z| m.max(z.abs()));
+            .fold(u(extent.0).abs().max(u(extent.1).abs()), |m, z| {
+                m.max(z.abs())
+            });
         let k = if biggest > 0.0 { at.a / biggest } else { 0.0 };
         let dy = |x: f64| -k * u(x);
         let y0 = at.y0;
@@ -882,7 +886,11 @@ impl ModeShapes<'_> {
                 spring(scene, (x, at.wheel + WHEEL), (x, at.ground), (dz, 0.0));
             }
         }
-        scene.line((x - 10.0, at.ground), (x + 10.0, at.ground), Stroke::solid(Colour::Grey, 1.5));
+        scene.line(
+            (x - 10.0, at.ground),
+            (x + 10.0, at.ground),
+            Stroke::solid(Colour::Grey, 1.5),
+        );
         for k in 0..4 {
             let x1 = x - 8.0 + k as f64 * 5.5;
             scene.line((x1, at.ground), (x1 - HATCH, at.ground + HATCH), grey);

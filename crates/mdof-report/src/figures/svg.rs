@@ -137,10 +137,7 @@ fn content(label: &Label, size: f64) -> String {
                 let _ = write!(out, r#"<tspan dy="-{shift}">{piece}</tspan>"#);
             }
             (true, true) => {
-                let _ = write!(
-                    out,
-                    r#"<tspan font-size="{small}">{piece}</tspan>"#
-                );
+                let _ = write!(out, r#"<tspan font-size="{small}">{piece}</tspan>"#);
             }
             (false, false) => out.push_str(&piece),
         }

@@ -461,7 +461,13 @@ impl MathMl {
                     .iter()
                     .map(|c| match self.wide_det(c) {
                         Some(rows) => self.stacked_det(rows),
-                        None => self.row_cells(&Row { lhs: None, cells: vec![c.clone()] }).1,
+                        None => {
+                            self.row_cells(&Row {
+                                lhs: None,
+                                cells: vec![c.clone()],
+                            })
+                            .1
+                        }
                     })
                     .collect(),
                 false => self.row_cells(&Row { lhs: None, cells }).1,
@@ -526,7 +532,14 @@ impl MathMl {
         };
         let columns = rows.first().map_or(0, Vec::len);
         (0..columns)
-            .map(|j| rows.iter().filter_map(|r| r.get(j)).map(width).max().unwrap_or(0) + 2)
+            .map(|j| {
+                rows.iter()
+                    .filter_map(|r| r.get(j))
+                    .map(width)
+                    .max()
+                    .unwrap_or(0)
+                    + 2
+            })
             .sum()
     }
 

@@ -128,13 +128,18 @@ fn at_values(mat: &mdof_algebra::matrix::Matrix) -> Math {
     if !mat.to_rows_ref().iter().any(|x| long_fraction(x)) {
         return matrix(mat);
     }
-    crate::math::grid(crate::math::Fence::Bracket, mat.rows(), mat.cols(), |i, j| {
-        let x = mat.get(i, j);
-        match x.eval_f64(&|_| None).filter(|_| long_fraction(x)) {
-            Some(v) => crate::math::number(v),
-            None => exact(x),
-        }
-    })
+    crate::math::grid(
+        crate::math::Fence::Bracket,
+        mat.rows(),
+        mat.cols(),
+        |i, j| {
+            let x = mat.get(i, j);
+            match x.eval_f64(&|_| None).filter(|_| long_fraction(x)) {
+                Some(v) => crate::math::number(v),
+                None => exact(x),
+            }
+        },
+    )
 }
 
 /// The matrices and the equations of motion in the JSON.

@@ -748,7 +748,10 @@ fn on_body(coefficients: &[RatFunc], t: usize, r: usize, a: &Lumped) -> Option<f
 
 /// The one coordinate a point is (its coefficient on the others zero), if it is one.
 fn single(coefficients: &[RatFunc]) -> Option<usize> {
-    let mut it = coefficients.iter().enumerate().filter(|(_, c)| !c.is_zero());
+    let mut it = coefficients
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| !c.is_zero());
     let (i, _) = it.next()?;
     it.next().is_none().then_some(i)
 }
@@ -846,7 +849,9 @@ fn body_on_wheels(a: &Lumped) -> Option<(usize, usize, Vec<Leg>)> {
     // the translation of the body: the other coordinate of a point that turns with it
     let t = el.connectors().find_map(|c| {
         [&c.from, &c.to].into_iter().find_map(|e| match e {
-            mdof_input::elements::End::Point(p) if p.coefficients.get(*r).is_some_and(|c| !c.is_zero()) => {
+            mdof_input::elements::End::Point(p)
+                if p.coefficients.get(*r).is_some_and(|c| !c.is_zero()) =>
+            {
                 p.coefficients
                     .iter()
                     .enumerate()
