@@ -38,7 +38,7 @@ mtable.matrix, mtable.det, mtable.stack { math-style: normal; }
 mtable.matrix > mtr > mtd { padding: 0.3em 0.55em; }
 mtable.det { border-left: 1.5px solid currentColor; border-right: 1.5px solid currentColor; margin: 0 0.2em; }
 mtable.det > mtr > mtd { padding: 0.3em 0.55em; }
-mtable.stack > mtr > mtd { padding: 0; }
+mtable.stack > mtr > mtd { padding: 0.25em 0; }
 .table { overflow-x: auto; margin: 1em 0; }
 .display, .table { margin-inline: min(0px, (100% - 100vw) / 2 + 1rem); margin-inline: min(0px, (100% - 100cqw) / 2 + 1rem); }
 table { border-collapse: collapse; margin: 0 auto; }
