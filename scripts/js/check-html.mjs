@@ -19,10 +19,11 @@
 //     it scrolls (overflow-x auto) and shows that it does: a shadow at the edge where more
 //     is hidden (gradients with `local` and `scroll` attachment) or a scrollbar that takes
 //     room;
-//   - a determinant (`mtable.det`) is never wider than its box, so all its columns can be
-//     seen at once (after scrolling to it);
+//   - a determinant (`mtable.det`) is never wider than its box, at either width, so all its
+//     columns are seen at once;
 //   - every figure's text is drawn at 11 px or more on the screen: the <text>'s font size
-//     times the figure's scale, and its box's height;
+//     times the figure's scale, and its box's height; each sized <tspan> (a subscript) at
+//     its own font size the same way, and subscript digit glyphs counted at 0.65 of theirs;
 //   - at 1366 px, the dot accents (`mover[accent]`, the first few of a page) are legible at
 //     100 % with the page's math font and with none (the formulas set in DejaVu Serif): in
 //     the picture of the accented symbol the dot is ink of its own, at least 2 px by 2 px,
@@ -160,10 +161,9 @@ function inspect(phone, leastText) {
       report('cue', `a ${box.className || box.localName} scrolls without a sign that it does (no edge shadow, no scrollbar): ${shown(box)}`);
     }
   }
-  // a determinant seen whole: one that fits its box is on the screen with all its columns
-  // before any scrolling; one wider than the box (only on a phone) starts its own line,
-  // nothing before it but its relation, and scrolls (with the cue, above)
-  const em = parseFloat(getComputedStyle(document.body).fontSize);
+  // a determinant seen whole at both widths: never wider than its box (on a phone its
+  // entries are stacked and it starts its own line), and on the screen with all its
+  // columns before any scrolling
   for (const det of document.querySelectorAll('mtable.det')) {
     const box = det.closest(boxes);
     if (!box) continue;
@@ -176,21 +176,25 @@ function inspect(phone, leastText) {
       if (d.left < left - 1 || d.right > left + box.clientWidth + 1) {
         report('det', `a determinant ${Math.round(d.width)} px wide in a ${box.clientWidth} px box shown from ${Math.round(d.left - left)} px to ${Math.round(d.right - left)} px, its columns not all on the screen: ${shown(det)}`);
       }
-    } else if (!phone || d.left - left > 4 * em) {
-      report('det', `a determinant ${Math.round(d.width)} px wide in a ${box.clientWidth} px box, starting ${Math.round(d.left - left)} px into it: ${shown(det)}`);
+    } else {
+      report('det', `a determinant ${Math.round(d.width)} px wide in a ${box.clientWidth} px box, its columns not all visible at once: ${shown(det)}`);
     }
   }
   // figure text as drawn: the font size times the scale of the drawing on the screen
   let smallest = Infinity;
-  for (const t of document.querySelectorAll('svg text')) {
+  // a subscript or superscript is a <tspan> of its own size, measured as its text is; a
+  // font's own subscript digits (U+2080-2089) are drawn at about 0.65 of the size
+  for (const t of document.querySelectorAll('svg text, svg text tspan[font-size]')) {
     const r = t.getBoundingClientRect();
     if (!(r.width > 0 && r.height > 0)) continue;
     const m = t.getScreenCTM();
     const scale = m ? Math.sqrt(Math.abs(m.a * m.d - m.b * m.c)) : 1;
-    const drawn = parseFloat(getComputedStyle(t).fontSize) * scale;
-    // the box's height across the line of text: its width when the text is turned
+    const glyphs = t.localName === 'text' && /[\u2080-\u2089]/.test(t.textContent) ? 0.65 : 1;
+    const drawn = parseFloat(getComputedStyle(t).fontSize) * scale * glyphs;
+    // the box's height across the line of text: its width when the text is turned (a
+    // tspan's box is its line's, so its own font size alone)
     const turned = m && Math.abs(m.b) > Math.abs(m.a);
-    const size = Math.min(drawn, turned ? r.width : r.height);
+    const size = t.localName === 'tspan' ? drawn : Math.min(drawn, turned ? r.width : r.height);
     smallest = Math.min(smallest, size);
     if (size < leastText - 0.01) {
       report('text', `figure text drawn at ${drawn.toFixed(1)} px (box ${r.height.toFixed(1)} px high), under ${leastText} px: "${shown(t)}"`);

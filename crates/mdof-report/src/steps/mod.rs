@@ -244,7 +244,7 @@ pub(crate) fn long_form(paths: &[&str], what: &str) -> Block {
 
 /// An exact expression as a string in the problem-file syntax.
 pub(crate) fn s(f: &RatFunc) -> String {
-    mdof_algebra::print::text(f)
+    mdof_algebra::print::text_led(f)
 }
 
 /// Every entry of a matrix as strings.
@@ -266,7 +266,9 @@ pub(crate) fn matrix(mat: &Matrix) -> Math {
         exact(rest.get(i, j))
     });
     match factor {
-        Some(f) if f.num().len() > 1 => row(vec![paren(exact(&f)), body]),
+        Some(f) if f.num().len() > 1 && !mdof_algebra::print::led_as_product(&f) => {
+            row(vec![paren(exact(&f)), body])
+        }
         Some(f) => row(vec![exact(&f), body]),
         None => body,
     }
