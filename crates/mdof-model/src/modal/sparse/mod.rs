@@ -533,7 +533,7 @@ mod tests {
             let (a, b) = (sparse.eigenvalues[r], dense.eigenvalues[r]);
             assert!((a - b).abs() <= 1e-9 * top, "mode {r}: {a} vs {b}");
             assert!(
-                sparse.residuals[r] < 1e-8,
+                sparse.residuals[r] < lanczos::RESIDUAL,
                 "residual {}",
                 sparse.residuals[r]
             );
