@@ -72,17 +72,10 @@ impl Basis<'_> {
         let (n, b) = (w.nrows(), w.ncols());
         let mut r_total = Mat::<f64>::identity(b, b);
         let mut mw = Mat::<f64>::zeros(n, b);
+        let mut copy = Mat::<f64>::zeros(n, b);
         for _ in 0..2 {
             self.mass.mul(w.as_ref(), mw.as_mut());
-            let mut g = Mat::<f64>::zeros(b, b);
-            matmul(
-                g.as_mut(),
-                Accum::Replace,
-                w.transpose(),
-                mw.as_ref(),
-                1.0,
-                Par::Seq,
-            );
+            let g = transpose_times(w.as_ref(), mw.as_ref());
             let biggest = (0..b).map(|i| g[(i, i)]).fold(0.0f64, f64::max);
             let Ok(llt) = g.llt(Side::Lower) else {
                 return self.gram_schmidt(w, j, fresh, r_total);
@@ -104,15 +97,8 @@ impl Basis<'_> {
                 inv.as_mut(),
                 Par::Seq,
             );
-            let copy = w.to_owned();
-            matmul(
-                w.as_mut(),
-                Accum::Replace,
-                copy.as_ref(),
-                inv.as_ref(),
-                1.0,
-                Par::Seq,
-            );
+            copy.copy_from(&*w);
+            times_into(w.as_mut(), false, copy.as_ref(), inv.as_ref(), 1.0);
             let prev = r_total.clone();
             matmul(
                 r_total.as_mut(),
@@ -400,7 +386,8 @@ pub(super) fn lanczos(
                     if worst <= RESIDUAL || tolerance < 1e-14 {
                         return Ok((found.theta[..count].to_vec(), vectors));
                     }
-                    tolerance *= 0.01;
+                    // the residuals scale with the Ritz residuals: tighten by what is missing
+                    tolerance *= (0.3 * RESIDUAL / worst).clamp(1e-3, 0.5);
                     if !full {
                         // go on with this basis
                         current = append(&mut q, &mut h, (&w, &r), current);

@@ -40,10 +40,7 @@ impl Lower<'_> {
             1
         };
         if threads == 1 {
-            for c in 0..x.ncols() {
-                self.mul_column(column(x, c), column_mut(y.as_mut(), c));
-            }
-            return;
+            return self.mul_columns(x, y);
         }
         let per = x.ncols().div_ceil(threads);
         std::thread::scope(|scope| {
@@ -51,14 +48,10 @@ impl Lower<'_> {
             let mut first = 0;
             while first < x.ncols() {
                 let take = per.min(x.ncols() - first);
-                let (mut mine, others) = rest.split_at_col_mut(take);
+                let (mine, others) = rest.split_at_col_mut(take);
                 rest = others;
                 let xs = x.subcols(first, take);
-                scope.spawn(move || {
-                    for c in 0..take {
-                        self.mul_column(column(xs, c), column_mut(mine.as_mut(), c));
-                    }
-                });
+                scope.spawn(move || self.mul_columns(xs, mine));
                 first += take;
             }
         });
@@ -72,23 +65,64 @@ impl Lower<'_> {
         diagonal.then_some(self.values)
     }
 
-    /// y = A x for one column.
-    fn mul_column(&self, xc: &[f64], yc: &mut [f64]) {
-        yc.fill(0.0);
-        for j in 0..self.n {
-            let xj = xc[j];
-            let mut acc = 0.0;
+    /// Y = A X, at most eight columns a pass over A: the rows of X and Y interleaved, so
+    /// each stored entry is read once a pass; each column's sums are those of one column at
+    /// a time, in the same order.
+    fn mul_columns(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+        let mut first = 0;
+        while first < x.ncols() {
+            let take = 8.min(x.ncols() - first);
+            let (xs, ys) = (x.subcols(first, take), y.as_mut().subcols_mut(first, take));
+            match take {
+                1 => self.mul_rows::<1>(xs, ys),
+                2 => self.mul_rows::<2>(xs, ys),
+                3 => self.mul_rows::<3>(xs, ys),
+                4 => self.mul_rows::<4>(xs, ys),
+                5 => self.mul_rows::<5>(xs, ys),
+                6 => self.mul_rows::<6>(xs, ys),
+                7 => self.mul_rows::<7>(xs, ys),
+                _ => self.mul_rows::<8>(xs, ys),
+            }
+            first += take;
+        }
+    }
+
+    /// Y = A X for exactly B columns.
+    fn mul_rows<const B: usize>(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+        let n = self.n;
+        let mut xr = vec![[0.0f64; B]; n];
+        for c in 0..B {
+            for (row, v) in xr.iter_mut().zip(column(x, c)) {
+                row[c] = *v;
+            }
+        }
+        let mut yr = vec![[0.0f64; B]; n];
+        for j in 0..n {
+            let xj = xr[j];
+            let mut acc = [0.0f64; B];
             for k in self.col_ptr[j]..self.col_ptr[j + 1] {
-                let i = self.row_idx[k];
-                let v = self.values[k];
+                let (i, v) = (self.row_idx[k], self.values[k]);
                 if i == j {
-                    acc += v * xj;
+                    for l in 0..B {
+                        acc[l] += v * xj[l];
+                    }
                 } else {
-                    yc[i] += v * xj;
-                    acc += v * xc[i];
+                    let xi = xr[i];
+                    let yi = &mut yr[i];
+                    for l in 0..B {
+                        yi[l] += v * xj[l];
+                        acc[l] += v * xi[l];
+                    }
                 }
             }
-            yc[j] += acc;
+            for l in 0..B {
+                yr[j][l] += acc[l];
+            }
+        }
+        for c in 0..B {
+            for (v, row) in column_mut(y.as_mut(), c).iter_mut().zip(&yr) {
+                *v = row[c];
+            }
         }
     }
 
