@@ -6,6 +6,10 @@ and the solver's effort. Models are written under target/large/ (never committed
 
     python3 scripts/large_scale.py                  # every size
     python3 scripts/large_scale.py --only plane-1e4 solid-1e5
+
+A million degrees of freedom of a plane lattice, and the solid one (its factor fills more),
+need more memory than an analysis may hold by default (2 GiB), so every model is solved
+with `--memory 16` (GiB).
 """
 
 import argparse
@@ -65,7 +69,9 @@ def main():
             entries = int(f.readline().split()[2])
         # the sweep of large_vs_scipy.py needs the frequencies first: a fixed decade here
         path = problem(folder, 30, 200, [f"x{n}", f"x{n // 2}"], "modal", 0, 1.0, 100.0)
-        t, peak, doc, size = run_mdof(args.binary, path)
+        # the million-DOF plane and the solid lattice need more than the default 2 GiB
+        extra = ["--memory", "16"]
+        t, peak, doc, size = run_mdof(args.binary, path, extra)
         s = doc["sparse"]
         print(f"| {kind} | {n:,} | {entries:,} | {s['factor_entries']:,} | {s['solves']} | {t:.2f} s "
               f"| {peak / 1024:.0f} MiB | {size / 1e6:.1f} MB |", flush=True)

@@ -55,10 +55,10 @@ direct_checks = {checks}
     return path
 
 
-def run_mdof(binary, path):
+def run_mdof(binary, path, extra=()):
     t = time.perf_counter()
     out = subprocess.run(
-        ["/usr/bin/time", "-f", "%M", binary, "solve", path, "--format", "json"],
+        ["/usr/bin/time", "-f", "%M", binary, "solve", path, "--format", "json", *extra],
         capture_output=True,
         text=True,
         check=True,

@@ -46,6 +46,11 @@ enum Command {
         /// coordinate to this Matrix Market array file (one column per mode).
         #[arg(long, value_name = "FILE")]
         modes_out: Option<String>,
+        /// The memory the analysis may hold, in GiB (default 2): a large model from Matrix
+        /// Market files may need more (about 3 GiB a million degrees of freedom of a plane
+        /// mesh, 30 modes).
+        #[arg(long, value_name = "GIB", value_parser = clap::value_parser!(u16).range(1..=4096))]
+        memory: Option<u16>,
     },
     /// Write a tutorial sheet's question sheet and answer key (.md, .tex, .html, .pdf, figures).
     Sheet {
@@ -375,13 +380,19 @@ fn call(command: Command, console: &mut dyn Console) -> Result<Outcome, CommandE
             output,
             digits,
             modes_out,
-        } => commands::solve::solve(&SolveOptions {
-            file: file.into(),
-            format: format.into(),
-            output: output.map(PathBuf::from),
-            digits: digits.map(usize::from),
-            modes_out: modes_out.map(PathBuf::from),
-        }),
+            memory,
+        } => {
+            if let Some(gib) = memory {
+                mdof_cli::limits::allow_memory(u64::from(gib) << 30);
+            }
+            commands::solve::solve(&SolveOptions {
+                file: file.into(),
+                format: format.into(),
+                output: output.map(PathBuf::from),
+                digits: digits.map(usize::from),
+                modes_out: modes_out.map(PathBuf::from),
+            })
+        }
         Command::Sheet {
             file,
             all,

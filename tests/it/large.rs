@@ -514,6 +514,19 @@ fn by_files(
     stiffness: &[(usize, usize, f64)],
     rest: &str,
 ) -> Result<mdof::Analysis, String> {
+    let path = files(name, n, mass, stiffness, rest);
+    let problem = Problem::from_path(&path).map_err(|d| d.to_string())?;
+    analyse(problem).map_err(|e| mdof_input::diagnostic::Diagnostic::from(e).to_string())
+}
+
+/// The problem file and its two Matrix Market files under target/large-tests/NAME/.
+fn files(
+    name: &str,
+    n: usize,
+    mass: &[(usize, usize, f64)],
+    stiffness: &[(usize, usize, f64)],
+    rest: &str,
+) -> PathBuf {
     let dir = root().join("target/large-tests").join(name);
     std::fs::create_dir_all(&dir).unwrap();
     let mtx = |entries: &[(usize, usize, f64)]| {
@@ -534,8 +547,7 @@ fn by_files(
         format!("title = \"{name}\"\n[matrices]\nmass = {{ file = \"M.mtx\" }}\nstiffness = {{ file = \"K.mtx\" }}\n{rest}"),
     )
     .unwrap();
-    let problem = Problem::from_path(&path).map_err(|d| d.to_string())?;
-    analyse(problem).map_err(|e| mdof_input::diagnostic::Diagnostic::from(e).to_string())
+    path
 }
 
 fn diagonal(values: &[f64]) -> Vec<(usize, usize, f64)> {
@@ -749,5 +761,41 @@ fn a_sparse_solution_too_large_for_memory_is_refused_before_it_is_allocated() {
         "{e}"
     );
     assert!(e.contains("ask for fewer modes"), "{e}");
+    assert!(e.contains("mdof solve --memory"), "{e}");
     assert!(started.elapsed() < std::time::Duration::from_secs(60));
+}
+
+#[test]
+fn the_memory_an_analysis_may_hold_is_the_commands_to_set() {
+    // 60,000 degrees of freedom and 300 modes: about 1.3 GB, within the default 2 GiB but
+    // past the 1 GiB asked for, so refused at once, before anything is allocated
+    let n = 60_000;
+    let path = files(
+        "memory-asked",
+        n,
+        &diagonal(&vec![1.0; n]),
+        &chain_with_dip(n, 1, 0.0),
+        "[solve]\nmodes = 300\n",
+    );
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_mdof"))
+            .arg("solve")
+            .arg(&path)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let out = run(&["--memory", "1", "--format", "json"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("needs more memory than an analysis may hold"),
+        "{err}"
+    );
+    assert!(err.contains("--memory"), "{err}");
+    // nothing under a GiB, nor an amount past what the option takes
+    for bad in ["0", "5000", "lots"] {
+        let out = run(&["--memory", bad]);
+        assert_eq!(out.status.code(), Some(2), "--memory {bad}");
+    }
 }

@@ -4,7 +4,8 @@
 //!
 //! The modules, one concern each (after SymPy's `polys` package):
 //!
-//! - work budgets: [`budget`] (every exact operation below charges it);
+//! - work budgets: [`budget`] (every exact operation below charges it); where a run's time
+//!   goes: [`stopwatch`] (`MDOF_TIMINGS=1`);
 //! - numbers and variables: [`rational`] (Q), [`var`] (interned symbols and kernels);
 //! - polynomials: [`poly`] (sparse multivariate, dense univariate), `galois` (dense
 //!   over GF(p)), [`gcd`], `sqfree` (Yun), `rootisolation` (Sturm sequences),

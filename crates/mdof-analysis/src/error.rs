@@ -110,7 +110,7 @@ impl fmt::Display for Kind {
             } => write!(
                 f,
                 "{what} needs more memory than an analysis may hold ({} MiB)",
-                crate::budgets::MEMORY_BYTES >> 20
+                crate::budgets::memory_bytes() >> 20
             ),
             Kind::SpeedWithoutValue { text, .. } => write!(f, "the operating speed `{text}` has no value, so it cannot be compared with the natural frequencies"),
             Kind::DegenerateValue { name, value, entry, .. } => write!(f, "the value {name} = {value} makes a denominator zero: {entry} is undefined there"),
@@ -134,7 +134,7 @@ impl Cause for Kind {
             Kind::TooLarge { .. } => "the expressions are too large to work exactly in seconds: give parameter values, fewer distinct symbols, lower powers, or the matrices in numbers".into(),
             Kind::Sparse { error, .. } => match error {
                 ModalError::SingularShift => "move [solve] shift away from the natural frequency (or leave it out for the lowest modes)".into(),
-                ModalError::OutOfMemory => "ask for fewer modes ([solve] modes = N), or give a smaller model".into(),
+                ModalError::OutOfMemory => "ask for fewer modes ([solve] modes = N), give a smaller model, or allow the analysis more memory (mdof solve --memory GIB)".into(),
                 ModalError::MassNotPositiveDefinite => "every degree of freedom needs a positive mass on the diagonal of M".into(),
                 ModalError::NotFinite => "check the matrices' entries".into(),
                 ModalError::Overflow => "give the matrices in units that keep their entries within a few orders of magnitude of each other".into(),

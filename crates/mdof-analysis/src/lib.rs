@@ -116,7 +116,7 @@ pub fn analyse(problem: Problem) -> Result<Analysis, Error> {
     }
     let total = Budget::work(budgets::TOTAL)
         .within(std::time::Duration::from_secs(budgets::DEADLINE_SECONDS))
-        .memory(budgets::MEMORY_BYTES);
+        .memory(budgets::memory_bytes());
     let at = mass_loc(&problem);
     let source = problem.source.clone();
     budget::run(total, move || {

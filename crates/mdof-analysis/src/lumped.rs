@@ -119,9 +119,23 @@ pub mod budgets {
     pub(crate) const TOTAL: u64 = 10_000_000;
     /// The backstop deadline of the whole analysis, in seconds.
     pub(crate) const DEADLINE_SECONDS: u64 = 20;
-    /// The memory the whole analysis may hold: 2 GiB, under the address space of a command
-    /// (3 GiB) with room for the program, the problem and the report.
-    pub(crate) const MEMORY_BYTES: u64 = 2 << 30;
+    /// The memory the whole analysis may hold unless the program allows more
+    /// ([`set_memory_bytes`]): 2 GiB, under the address space of a
+    /// command (3 GiB) with room for the program, the problem and the report.
+    pub const MEMORY_BYTES: u64 = 2 << 30;
+
+    static MEMORY: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(MEMORY_BYTES);
+
+    /// The memory an analysis may hold now.
+    pub fn memory_bytes() -> u64 {
+        MEMORY.load(std::sync::atomic::Ordering::Relaxed)
+    }
+
+    /// Allow every analysis of this process to hold `bytes` (a command asked for more, to
+    /// solve a large model from Matrix Market files).
+    pub fn set_memory_bytes(bytes: u64) {
+        MEMORY.store(bytes, std::sync::atomic::Ordering::Relaxed);
+    }
 }
 
 /// A polynomial in lambda, expanded, and its factors where it was factored.

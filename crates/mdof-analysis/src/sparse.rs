@@ -94,7 +94,7 @@ fn modes(
 ) -> Result<(sparse::SparseModes, sparse::Factor), Error> {
     use mdof_model::modal::eigen::ModalError;
     let options = &problem.options;
-    let budget = Budget::work(u64::MAX).memory(crate::budgets::MEMORY_BYTES);
+    let budget = Budget::work(u64::MAX).memory(crate::budgets::memory_bytes());
     budget::run(budget, || {
         sparse::solve(
             lower(&files.mass),

@@ -48,7 +48,7 @@ impl std::fmt::Display for ModalError {
                 "K - sigma M is singular: the shift is (very nearly) a natural frequency"
             }
             ModalError::OutOfMemory => {
-                "the sparse solution (the factor of K - sigma M and the Lanczos basis) needs more memory than an analysis may hold (2 GiB)"
+                "the sparse solution (the factor of K - sigma M and the Lanczos basis) needs more memory than an analysis may hold"
             }
         })
     }

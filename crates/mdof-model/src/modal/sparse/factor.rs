@@ -49,6 +49,9 @@ pub(super) fn combine(
     (col_ptr, row_idx, values)
 }
 
+/// Factors with at least this many entries are factorised over every core.
+const PARALLEL_FACTOR_ENTRIES: usize = 20_000_000;
+
 /// The LDL^T factorisation of a sparse symmetric matrix, with its fill-reducing ordering.
 pub struct Factor {
     symbolic: SymbolicCholesky<usize>,
@@ -92,8 +95,14 @@ impl Factor {
             .try_reserve_exact(symbolic.len_val())
             .map_err(|_| ModalError::OutOfMemory)?;
         values.resize(symbolic.len_val(), 0.0);
+        // a factor of dense blocks large enough to share (a solid mesh's) is factorised
+        // over every core; a small one on this thread
+        let par = match threads() {
+            t if t > 1 && symbolic.len_val() >= PARALLEL_FACTOR_ENTRIES => Par::rayon(t),
+            _ => Par::Seq,
+        };
         let mut scratch = MemBuffer::try_new(
-            symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.factorize_numeric_ldlt_scratch::<f64>(par, Default::default()),
         )
         .map_err(|_| ModalError::OutOfMemory)?;
         symbolic
@@ -102,7 +111,7 @@ impl Factor {
                 matrix,
                 Side::Lower,
                 Default::default(),
-                Par::Seq,
+                par,
                 MemStack::new(&mut scratch),
                 Default::default(),
             )
