@@ -16,7 +16,6 @@ import argparse
 import os
 import sys
 
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from lattice import lattice, lattice3d, write_mtx_fast  # noqa: E402
@@ -76,7 +75,7 @@ def main():
         print(f"| {kind} | {n:,} | {entries:,} | {s['factor_entries']:,} | {s['solves']} | {t:.2f} s "
               f"| {peak / 1024:.0f} MiB | {size / 1e6:.1f} MB |", flush=True)
         assert len(doc["natural_frequencies"]) == 30
-        assert np.all(np.array(s["residuals"]) < 1e-7) if "residuals" in s else True
+        assert max(s["residuals"]) < 1e-7
 
 
 if __name__ == "__main__":

@@ -47,7 +47,7 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         modes_out: Option<String>,
         /// The memory the analysis may hold, in GiB (default 2): a large model from Matrix
-        /// Market files may need more (about 3 GiB a million degrees of freedom of a plane
+        /// Market files may need more (about 4 GiB a million degrees of freedom of a plane
         /// mesh, 30 modes).
         #[arg(long, value_name = "GIB", value_parser = clap::value_parser!(u16).range(1..=4096))]
         memory: Option<u16>,

@@ -449,7 +449,7 @@ fn explains(notes: &[&str], path: &str) -> bool {
 }
 
 /// The bare dotted paths of every null and empty list.
-fn walk(v: &serde_json::Value, path: &mut Vec<String>, out: &mut Vec<String>) {
+pub(super) fn walk(v: &serde_json::Value, path: &mut Vec<String>, out: &mut Vec<String>) {
     use serde_json::Value;
     match v {
         Value::Null => out.push(path.join(".")),

@@ -494,29 +494,7 @@ mod tests {
     }
 
     /// The walk of the serde_json value these paths replace.
-    fn walk(v: &serde_json::Value, path: &mut Vec<String>, out: &mut Vec<String>) {
-        use serde_json::Value;
-        match v {
-            Value::Null => out.push(path.join(".")),
-            Value::Array(items) => {
-                if items.is_empty() {
-                    out.push(path.join("."));
-                }
-                items.iter().for_each(|x| walk(x, path, out));
-            }
-            Value::Object(map) => {
-                for (k, x) in map {
-                    if path.is_empty() && k == "notes" {
-                        continue;
-                    }
-                    path.push(k.clone());
-                    walk(x, path, out);
-                    path.pop();
-                }
-            }
-            _ => {}
-        }
-    }
+    use super::super::walk;
 
     #[test]
     fn the_paths_are_those_of_a_walk_of_the_json_value() {

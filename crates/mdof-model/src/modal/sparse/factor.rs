@@ -3,7 +3,7 @@
 //! solves with it.
 
 use super::blocked;
-use super::lower::{threads, Lower};
+use super::lower::{share_columns, threads, Lower};
 use super::ModalError;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::cholesky::{
@@ -182,33 +182,26 @@ impl Factor {
     fn solve_timed(&self, x: MatMut<'_, f64>) {
         // a small problem's simplicial factor: faer's own solve
         let SymbolicCholeskyRaw::Supernodal(symbolic) = self.symbolic.raw() else {
-            return self.solve_with(x, Par::Seq);
+            return self.simplicial_solve(x);
         };
         let perm = self.symbolic.perm();
-        let threads = threads().min(x.ncols());
-        if threads < 2 || x.nrows() < 10_000 {
-            return blocked::solve(symbolic, &self.values, perm, x);
-        }
         // the columns shared among the threads, each solving its own with the one factor
-        let per = x.ncols().div_ceil(threads);
-        std::thread::scope(|scope| {
-            let mut rest = x;
-            while rest.ncols() > 0 {
-                let take = per.min(rest.ncols());
-                let (mine, others) = rest.split_at_col_mut(take);
-                rest = others;
-                scope.spawn(move || blocked::solve(symbolic, &self.values, perm, mine));
-            }
+        let threads = if x.nrows() < 10_000 { 1 } else { threads() };
+        share_columns(x, threads, |_, mine| {
+            blocked::solve(symbolic, &self.values, perm, mine)
         });
     }
 
-    fn solve_with(&self, x: MatMut<'_, f64>, par: Par) {
-        let mut scratch =
-            MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(x.ncols(), par));
+    /// X = A^-1 X by faer's solve, on this thread.
+    fn simplicial_solve(&self, x: MatMut<'_, f64>) {
+        let mut scratch = MemBuffer::new(
+            self.symbolic
+                .solve_in_place_scratch::<f64>(x.ncols(), Par::Seq),
+        );
         LdltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
             Conj::No,
             x,
-            par,
+            Par::Seq,
             MemStack::new(&mut scratch),
         );
     }

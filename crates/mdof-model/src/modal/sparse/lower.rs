@@ -18,7 +18,8 @@ pub struct Lower<'a> {
 }
 
 impl Lower<'_> {
-    /// Y = A X for the whole symmetric A, column by column.
+    /// Y = A X for the whole symmetric A (a diagonal A at once; any other eight columns a
+    /// pass, the columns shared among the threads).
     pub(crate) fn mul(&self, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
         mdof_algebra::stopwatch::time("sparse product", || self.mul_timed(x, y))
     }
@@ -35,25 +36,12 @@ impl Lower<'_> {
         }
         // columns shared among the threads when there is enough to share
         let threads = if x.ncols() >= 2 && self.values.len() * x.ncols() >= 1 << 20 {
-            threads().min(x.ncols())
+            threads()
         } else {
             1
         };
-        if threads == 1 {
-            return self.mul_columns(x, y);
-        }
-        let per = x.ncols().div_ceil(threads);
-        std::thread::scope(|scope| {
-            let mut rest = y;
-            let mut first = 0;
-            while first < x.ncols() {
-                let take = per.min(x.ncols() - first);
-                let (mine, others) = rest.split_at_col_mut(take);
-                rest = others;
-                let xs = x.subcols(first, take);
-                scope.spawn(move || self.mul_columns(xs, mine));
-                first += take;
-            }
+        share_columns(y, threads, |first, mine| {
+            self.mul_columns(x.subcols(first, mine.ncols()), mine)
         });
     }
 
@@ -155,6 +143,31 @@ pub(super) fn column_mut<'a>(x: MatMut<'a, f64>, c: usize) -> &'a mut [f64] {
         .try_as_col_major_mut()
         .expect("a column")
         .as_slice_mut()
+}
+
+/// `work(first, part)` for consecutive parts of X's columns (`first` the part's first
+/// column), one part a thread, on at most `threads` threads (all on this one for 1).
+pub(super) fn share_columns(
+    x: MatMut<'_, f64>,
+    threads: usize,
+    work: impl Fn(usize, MatMut<'_, f64>) + Sync,
+) {
+    let threads = threads.clamp(1, x.ncols().max(1));
+    if threads == 1 {
+        return work(0, x);
+    }
+    let per = x.ncols().div_ceil(threads);
+    std::thread::scope(|scope| {
+        let (mut rest, mut first, work) = (x, 0, &work);
+        while rest.ncols() > 0 {
+            let take = per.min(rest.ncols());
+            let (mine, others) = rest.split_at_col_mut(take);
+            rest = others;
+            let at = first;
+            first += mine.ncols();
+            scope.spawn(move || work(at, mine));
+        }
+    });
 }
 
 /// The threads the solver may use: the machine's cores.
