@@ -136,7 +136,9 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
         w * w
     });
     let mut progress = Progress::default();
-    let found = modes(&problem, files, requested, shift, &mut progress)?;
+    let found = mdof_algebra::stopwatch::time("modes", || {
+        modes(&problem, files, requested, shift, &mut progress)
+    })?;
     let (found, factor) = found;
     let outputs: Vec<usize> = problem
         .response

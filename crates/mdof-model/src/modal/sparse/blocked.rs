@@ -19,27 +19,57 @@ const GROUP: usize = 4;
 /// X = A^-1 X for A = P^T L D L^T P (P the factor's ordering), every column of X, in passes
 /// of at most [`LANES`] columns.
 pub(super) fn solve(
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    values: &[f64],
+    (symbolic, values): (&SymbolicSupernodalCholesky<usize>, &[f64]),
     perm: Option<PermRef<'_, usize>>,
+    rows: &Rows,
     mut x: MatMut<'_, f64>,
 ) {
     let factor = SupernodalLdltRef::new(symbolic, values);
+    let mut buffer = rows.take(x.nrows() * LANES.min(x.ncols()));
     let mut first = 0;
     while first < x.ncols() {
         let take = LANES.min(x.ncols() - first);
         let part = x.as_mut().subcols_mut(first, take);
+        let y = &mut buffer[..part.nrows() * take];
         match take {
-            1 => pass::<1>(factor, perm, part),
-            2 => pass::<2>(factor, perm, part),
-            3 => pass::<3>(factor, perm, part),
-            4 => pass::<4>(factor, perm, part),
-            5 => pass::<5>(factor, perm, part),
-            6 => pass::<6>(factor, perm, part),
-            7 => pass::<7>(factor, perm, part),
-            _ => pass::<8>(factor, perm, part),
+            1 => pass::<1>(factor, perm, part, y),
+            2 => pass::<2>(factor, perm, part, y),
+            3 => pass::<3>(factor, perm, part, y),
+            4 => pass::<4>(factor, perm, part, y),
+            5 => pass::<5>(factor, perm, part, y),
+            6 => pass::<6>(factor, perm, part, y),
+            7 => pass::<7>(factor, perm, part, y),
+            _ => pass::<8>(factor, perm, part, y),
         }
         first += take;
+    }
+    rows.give(buffer);
+}
+
+/// The buffers the passes hold the right-hand sides in by rows, kept between solves (a
+/// fresh one each pass costs the faults of its pages): one for each thread solving at once.
+#[derive(Default)]
+pub(super) struct Rows(std::sync::Mutex<Vec<Vec<f64>>>);
+
+impl Rows {
+    /// A buffer of at least `len` values (their contents left as they were).
+    fn take(&self, len: usize) -> Vec<f64> {
+        let mut v = self
+            .0
+            .lock()
+            .ok()
+            .and_then(|mut pool| pool.pop())
+            .unwrap_or_default();
+        if v.len() < len {
+            v.resize(len, 0.0);
+        }
+        v
+    }
+
+    fn give(&self, v: Vec<f64>) {
+        if let Ok(mut pool) = self.0.lock() {
+            pool.push(v);
+        }
     }
 }
 
@@ -49,13 +79,14 @@ fn pass<const B: usize>(
     factor: SupernodalLdltRef<'_, usize, f64>,
     perm: Option<PermRef<'_, usize>>,
     x: MatMut<'_, f64>,
+    y: &mut [f64],
 ) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
         // SAFETY: the processor has the features the function is compiled for
-        return unsafe { pass_avx2::<B>(factor, perm, x) };
+        return unsafe { pass_avx2::<B>(factor, perm, x, y) };
     }
-    pass_with::<B>(factor, perm, x)
+    pass_with::<B>(factor, perm, x, y)
 }
 
 /// [`pass_with`] compiled for AVX2 and FMA.
@@ -65,20 +96,21 @@ unsafe fn pass_avx2<const B: usize>(
     factor: SupernodalLdltRef<'_, usize, f64>,
     perm: Option<PermRef<'_, usize>>,
     x: MatMut<'_, f64>,
+    y: &mut [f64],
 ) {
-    pass_with::<B>(factor, perm, x)
+    pass_with::<B>(factor, perm, x, y)
 }
 
-/// One pass for exactly B columns: gathered by rows in the factor's order, solved, scattered
-/// back.
+/// One pass for exactly B columns: gathered by rows (in `y`, n x B values) in the factor's
+/// order, solved, scattered back.
 #[inline(always)]
 fn pass_with<const B: usize>(
     factor: SupernodalLdltRef<'_, usize, f64>,
     perm: Option<PermRef<'_, usize>>,
     mut x: MatMut<'_, f64>,
+    y: &mut [f64],
 ) {
-    let n = x.nrows();
-    let mut y = vec![[0.0f64; B]; n];
+    let (y, _) = y.as_chunks_mut::<B>();
     let forward = perm.map(|p| p.arrays().0);
     for c in 0..B {
         let col = x.as_ref().col(c);
@@ -86,9 +118,9 @@ fn pass_with<const B: usize>(
             row[c] = col[forward.map_or(i, |f| f[i])];
         }
     }
-    lower_solve(factor, &mut y);
-    diagonal_solve(factor, &mut y);
-    upper_solve(factor, &mut y);
+    lower_solve(factor, y);
+    diagonal_solve(factor, y);
+    upper_solve(factor, y);
     for c in 0..B {
         let mut col = x.as_mut().col_mut(c);
         match forward {

@@ -1,9 +1,11 @@
 //! The LDL^T factorisation of a sparse symmetric matrix (faer's supernodal or simplicial
-//! factor after an approximate-minimum-degree ordering), its inertia (Sylvester's law), and
+//! factor after an approximate-minimum-degree ordering, or for a large matrix a
+//! nested-dissection one when its factor is smaller), its inertia (Sylvester's law), and
 //! solves with it.
 
 use super::blocked;
 use super::lower::{share_columns, threads, Lower};
+use super::ordering::nested_dissection;
 use super::ModalError;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::cholesky::{
@@ -49,6 +51,12 @@ pub(super) fn combine(
     (col_ptr, row_idx, values)
 }
 
+/// Matrices of at least this order are ordered by nested dissection as well as by AMD, and
+/// factorised in the ordering with the smaller factor: AMD's is smaller on some plane
+/// meshes (400,000 DOF: 3 % smaller), nested dissection's on others (100,000 DOF: 16 %) and
+/// far smaller on solid ones (98,304 DOF: 44 %).
+const DISSECT_FROM: usize = 20_000;
+
 /// Factors with at least this many entries are factorised over every core.
 const PARALLEL_FACTOR_ENTRIES: usize = 20_000_000;
 
@@ -56,6 +64,8 @@ const PARALLEL_FACTOR_ENTRIES: usize = 20_000_000;
 pub struct Factor {
     symbolic: SymbolicCholesky<usize>,
     values: Vec<f64>,
+    /// The buffers of its solves.
+    rows: blocked::Rows,
     /// Entries of the factor L.
     pub(crate) factor_entries: usize,
 }
@@ -74,16 +84,29 @@ impl Factor {
         let pattern = SymbolicSparseColMatRef::new_checked(a.n, a.n, a.col_ptr, None, a.row_idx);
         let matrix = SparseColMatRef::new(pattern, a.values);
         let started = std::time::Instant::now();
-        let symbolic = factorize_symbolic_cholesky(
-            pattern,
-            Side::Lower,
-            SymmetricOrdering::Amd,
-            faer::sparse::linalg::cholesky::CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: supernodal,
-                ..Default::default()
-            },
-        )
-        .map_err(|_| ModalError::OutOfMemory)?;
+        let symbolic = |ordering| {
+            factorize_symbolic_cholesky(
+                pattern,
+                Side::Lower,
+                ordering,
+                faer::sparse::linalg::cholesky::CholeskySymbolicParams {
+                    supernodal_flop_ratio_threshold: supernodal,
+                    ..Default::default()
+                },
+            )
+            .map_err(|_| ModalError::OutOfMemory)
+        };
+        let mut symbolic_factor = symbolic(SymmetricOrdering::Amd)?;
+        if a.n >= DISSECT_FROM {
+            // nested dissection too, and the ordering with the smaller factor
+            let nd = nested_dissection(a.n, a.col_ptr, a.row_idx);
+            let perm = faer::perm::PermRef::new_checked(&nd.forward, &nd.inverse, a.n);
+            let dissected = symbolic(SymmetricOrdering::Custom(perm))?;
+            if dissected.len_val() < symbolic_factor.len_val() {
+                symbolic_factor = dissected;
+            }
+        }
+        let symbolic = symbolic_factor;
         mdof_algebra::stopwatch::add(
             "factor: ordering, symbolic",
             started.elapsed().as_secs_f64(),
@@ -124,6 +147,7 @@ impl Factor {
         Ok(Factor {
             symbolic,
             values,
+            rows: Default::default(),
             factor_entries,
         })
     }
@@ -185,10 +209,11 @@ impl Factor {
             return self.simplicial_solve(x);
         };
         let perm = self.symbolic.perm();
-        // the columns shared among the threads, each solving its own with the one factor
         let threads = if x.nrows() < 10_000 { 1 } else { threads() };
+        let factor = (symbolic, &self.values[..]);
+        // the columns shared among the threads, each solving its own with the one factor
         share_columns(x, threads, |_, mine| {
-            blocked::solve(symbolic, &self.values, perm, mine)
+            blocked::solve(factor, perm, &self.rows, mine)
         });
     }
 
@@ -216,6 +241,14 @@ pub(crate) struct Inertia {
 
 /// M is positive definite: every pivot of its LDL^T positive.
 pub(super) fn check_mass(mass: Lower<'_>) -> Result<(), ModalError> {
+    if let Some(d) = mass.diagonal() {
+        // a lumped mass matrix: its own pivots
+        return if d.iter().all(|&m| m > 0.0) {
+            Ok(())
+        } else {
+            Err(ModalError::MassNotPositiveDefinite)
+        };
+    }
     match Factor::new(mass) {
         Ok(f) if f.inertia() == Inertia::default() => Ok(()),
         Err(ModalError::OutOfMemory) => Err(ModalError::OutOfMemory),

@@ -2,7 +2,8 @@
 //! reorthogonalisation: the basis, its Gram-Schmidt, and the iteration.
 
 use super::factor::Factor;
-use super::lower::{times_into, transpose_times, Lower};
+use super::lower::Lower;
+use super::tall::{times_into, transpose_times};
 use super::{Effort, ModalError};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatRef, Par, Side};
@@ -22,6 +23,10 @@ fn random_block(n: usize, b: usize, seed: u64) -> Mat<f64> {
 struct Basis<'a> {
     mass: Lower<'a>,
     q: Mat<f64>,
+    /// M W and a copy of W for a block W: kept between blocks, as a fresh n x b block each
+    /// time costs the faults of its pages.
+    mw: Mat<f64>,
+    copy: Mat<f64>,
 }
 
 impl Basis<'_> {
@@ -30,13 +35,13 @@ impl Basis<'_> {
     /// made from, where its large components lie) go first, then the whole basis, repeated
     /// while a column loses more than half its length (the DGKS criterion), so one pass over
     /// the whole basis usually suffices.
-    fn project(&self, w: &mut Mat<f64>, j: usize, local: usize) -> Mat<f64> {
+    fn project(&mut self, w: &mut Mat<f64>, j: usize, local: usize) -> Mat<f64> {
         let b = w.ncols();
         let mut total = Mat::<f64>::zeros(j, b);
         if j == 0 {
             return total;
         }
-        let mut mw = Mat::<f64>::zeros(w.nrows(), b);
+        let mut mw = self.scratch(w.nrows(), b);
         self.mass.mul(w.as_ref(), mw.as_mut());
         let local = local.min(j);
         if local > 0 && local < j {
@@ -54,7 +59,18 @@ impl Basis<'_> {
             }
             before = after;
         }
+        self.mw = mw;
         total
+    }
+
+    /// The kept n x b buffer for M W (taken; put back by the caller), or a new one.
+    fn scratch(&mut self, n: usize, b: usize) -> Mat<f64> {
+        let mw = std::mem::replace(&mut self.mw, Mat::new());
+        if mw.nrows() == n && mw.ncols() == b {
+            mw
+        } else {
+            Mat::zeros(n, b)
+        }
     }
 
     /// W -= Q C for the basis vectors first..first + count, C = Q^T (M W); C.
@@ -68,22 +84,26 @@ impl Basis<'_> {
     /// M-orthonormalise W's columns among themselves by Cholesky QR in the M inner product,
     /// twice: W = V R, R upper triangular. Falls back to column-wise Gram-Schmidt where the
     /// block is nearly dependent.
-    fn orthonormalise(&self, w: &mut Mat<f64>, j: usize, fresh: &mut u64) -> Mat<f64> {
+    fn orthonormalise(&mut self, w: &mut Mat<f64>, j: usize, fresh: &mut u64) -> Mat<f64> {
         let (n, b) = (w.nrows(), w.ncols());
         let mut r_total = Mat::<f64>::identity(b, b);
-        let mut mw = Mat::<f64>::zeros(n, b);
-        let mut copy = Mat::<f64>::zeros(n, b);
+        let mut mw = self.scratch(n, b);
+        let mut copy = std::mem::replace(&mut self.copy, Mat::new());
+        if copy.nrows() != n || copy.ncols() != b {
+            copy = Mat::zeros(n, b);
+        }
         for _ in 0..2 {
             self.mass.mul(w.as_ref(), mw.as_mut());
             let g = transpose_times(w.as_ref(), mw.as_ref());
             let biggest = (0..b).map(|i| g[(i, i)]).fold(0.0f64, f64::max);
-            let Ok(llt) = g.llt(Side::Lower) else {
-                return self.gram_schmidt(w, j, fresh, r_total);
+            let l = match g.llt(Side::Lower) {
+                Ok(llt) if (0..b).all(|i| llt.L()[(i, i)].powi(2) > 1e-12 * biggest) => llt,
+                _ => {
+                    (self.mw, self.copy) = (mw, copy);
+                    return self.gram_schmidt(w, j, fresh, r_total);
+                }
             };
-            let l = llt.L();
-            if (0..b).any(|i| l[(i, i)] * l[(i, i)] <= 1e-12 * biggest) {
-                return self.gram_schmidt(w, j, fresh, r_total);
-            }
+            let l = l.L();
             // W <- W L^-T, R <- L^T R
             let mut rt = Mat::<f64>::zeros(b, b);
             for i in 0..b {
@@ -109,13 +129,14 @@ impl Basis<'_> {
                 Par::Seq,
             );
         }
+        (self.mw, self.copy) = (mw, copy);
         r_total
     }
 
     /// Column-wise Gram-Schmidt of W = V R (on top of the factor `r` so far), replacing a
     /// column that vanishes (the Krylov space is invariant) by a fresh direction.
     fn gram_schmidt(
-        &self,
+        &mut self,
         w: &mut Mat<f64>,
         j: usize,
         fresh: &mut u64,
@@ -334,13 +355,15 @@ pub(super) fn lanczos(
 ) -> Result<(Vec<f64>, Mat<f64>), ModalError> {
     // ||OP y - theta y||_M <= tolerance |theta|, tightened while the modes miss the target
     // (eigenvalues to about 1e-14); below 1e-14 the modes are as good as the factor allows
-    let mut tolerance = 1e-8;
+    let mut tolerance = 1e-10;
     const MAX_RESTARTS: usize = 500;
     let n = mass.n;
     let b = block;
     let mut q = Basis {
         mass,
         q: Mat::<f64>::zeros(n, basis),
+        mw: Mat::zeros(n, b),
+        copy: Mat::zeros(n, b),
     };
     let mut fresh = 0u64;
     let mut w = random_block(n, b, 0);
@@ -348,15 +371,13 @@ pub(super) fn lanczos(
     q.q.as_mut().subcols_mut(0, b).copy_from(&w);
     let mut h = Mat::<f64>::zeros(basis, basis);
     let mut current = 0usize;
-    let mut mw = Mat::<f64>::zeros(n, b);
     for restart in 0..=MAX_RESTARTS {
         mdof_algebra::budget::checkpoint();
         effort.restarts = restart;
         // expand the basis block by block
-        let (end, found, next) = loop {
-            let mut w = q.q.as_ref().subcols(current, b).to_owned();
-            mass.mul(w.as_ref(), mw.as_mut());
-            w.copy_from(&mw);
+        let (end, found) = loop {
+            // W = OP Q_current = (K - sigma M)^-1 M Q_current
+            mass.mul(q.q.as_ref().subcols(current, b), w.as_mut());
             factor.solve(w.as_mut());
             effort.solves += b;
             let c = mdof_algebra::stopwatch::time("lanczos: project", || {
@@ -395,7 +416,7 @@ pub(super) fn lanczos(
                     }
                 }
                 if full {
-                    break (end, found, w);
+                    break (end, found);
                 }
             }
             current = append(&mut q, &mut h, (&w, &r), current);
@@ -404,7 +425,7 @@ pub(super) fn lanczos(
         let keep = (count + (end - count) / 2).min(basis - 2 * b).max(count);
         let kept = ritz_vectors(&q.q, end, &found, keep);
         q.q.as_mut().subcols_mut(0, keep).copy_from(&kept);
-        q.q.as_mut().subcols_mut(keep, b).copy_from(&next);
+        q.q.as_mut().subcols_mut(keep, b).copy_from(&w);
         h.fill(0.0);
         for c in 0..keep {
             h[(c, c)] = found.theta[c];

@@ -1,8 +1,7 @@
 //! A sparse symmetric matrix by its lower triangle, its product with a block of vectors, and
 //! the threads the sparse solver may use.
 
-use faer::linalg::matmul::matmul;
-use faer::{Accum, Mat, MatMut, MatRef, Par};
+use faer::{MatMut, MatRef};
 
 /// A symmetric matrix by its lower triangle in compressed sparse columns (rows ascending).
 #[derive(Copy, Clone, Debug)]
@@ -46,7 +45,7 @@ impl Lower<'_> {
     }
 
     /// The diagonal, when the matrix is diagonal (a lumped mass matrix).
-    fn diagonal(&self) -> Option<&[f64]> {
+    pub(super) fn diagonal(&self) -> Option<&[f64]> {
         let diagonal = self.values.len() == self.n
             && self.row_idx.iter().enumerate().all(|(k, &i)| i == k)
             && self.col_ptr.iter().enumerate().all(|(j, &p)| p == j);
@@ -170,78 +169,9 @@ pub(super) fn share_columns(
     });
 }
 
-/// The threads the solver may use: the machine's cores.
+/// The threads the solver may use: the machine's cores, asked once (the standard library
+/// reads the process's cgroup files at every call).
 pub(super) fn threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |p| p.get())
-}
-
-/// Row ranges for the threads: at most `threads()` of them, none when the work (rows times
-/// the other sizes of a product) is too small to share.
-fn row_ranges(rows: usize, work: usize) -> Vec<(usize, usize)> {
-    let threads = if work >= 1 << 21 { threads() } else { 1 };
-    let per = rows.div_ceil(threads.max(1)).max(1);
-    (0..rows)
-        .step_by(per)
-        .map(|start| (start, per.min(rows - start)))
-        .collect()
-}
-
-/// A^T B for tall A (n x j) and B (n x k), the rows shared among the threads.
-pub(super) fn transpose_times(a: MatRef<'_, f64>, b: MatRef<'_, f64>) -> Mat<f64> {
-    let ranges = row_ranges(a.nrows(), a.nrows() * a.ncols() * b.ncols());
-    let part = |(start, len): (usize, usize)| {
-        let mut c = Mat::<f64>::zeros(a.ncols(), b.ncols());
-        matmul(
-            c.as_mut(),
-            Accum::Replace,
-            a.subrows(start, len).transpose(),
-            b.subrows(start, len),
-            1.0,
-            Par::Seq,
-        );
-        c
-    };
-    if ranges.len() <= 1 {
-        return part((0, a.nrows()));
-    }
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = ranges
-            .iter()
-            .map(|&r| scope.spawn(move || part(r)))
-            .collect();
-        let mut sum = Mat::<f64>::zeros(a.ncols(), b.ncols());
-        for h in handles {
-            sum += h.join().expect("a product thread");
-        }
-        sum
-    })
-}
-
-/// Y = beta Y + alpha A C for tall A (n x j), C (j x k), the rows shared among the threads
-/// (`accumulate` false: Y is replaced).
-pub(super) fn times_into(
-    y: MatMut<'_, f64>,
-    accumulate: bool,
-    a: MatRef<'_, f64>,
-    c: MatRef<'_, f64>,
-    alpha: f64,
-) {
-    let accum = if accumulate {
-        Accum::Add
-    } else {
-        Accum::Replace
-    };
-    let ranges = row_ranges(a.nrows(), a.nrows() * a.ncols() * c.ncols());
-    if ranges.len() <= 1 {
-        return matmul(y, accum, a, c, alpha, Par::Seq);
-    }
-    std::thread::scope(|scope| {
-        let mut rest = y;
-        for (start, len) in ranges {
-            let (mine, others) = rest.split_at_row_mut(len);
-            rest = others;
-            let a = a.subrows(start, len);
-            scope.spawn(move || matmul(mine, accum, a, c, alpha, Par::Seq));
-        }
-    });
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *THREADS.get_or_init(|| std::thread::available_parallelism().map_or(1, |p| p.get()))
 }

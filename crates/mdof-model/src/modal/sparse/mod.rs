@@ -1,6 +1,6 @@
 //! The modes of K phi = lambda M phi nearest a shift sigma for sparse symmetric M and K of
-//! any size: K - sigma M factorised once (sparse LDL^T after an approximate-minimum-degree
-//! ordering), then shift-invert block Lanczos on (K - sigma M)^-1 M in the M inner product
+//! any size: K - sigma M factorised once (sparse LDL^T after a fill-reducing ordering:
+//! approximate minimum degree, or nested dissection where its factor is smaller), then shift-invert block Lanczos on (K - sigma M)^-1 M in the M inner product
 //! with full reorthogonalisation and thick restarts; each mode's residual
 //! ||K phi - lambda M phi|| / ||K phi|| and the modal masses as the self-checks. What the
 //! method assumes is checked by the inertia of LDL^T factors (Sylvester's law): M positive
@@ -11,6 +11,8 @@ mod blocked;
 mod factor;
 mod lanczos;
 mod lower;
+mod ordering;
+mod tall;
 
 use super::eigen::{ModalError, Scaling};
 pub use factor::Factor;
@@ -142,14 +144,16 @@ fn nearest(
             sigma,
             scale,
         };
-        lanczos(
-            mass,
-            factor,
-            &target,
-            (count, block, basis),
-            effort,
-            progress,
-        )?
+        mdof_algebra::stopwatch::time("modes: lanczos", || {
+            lanczos(
+                mass,
+                factor,
+                &target,
+                (count, block, basis),
+                effort,
+                progress,
+            )
+        })?
     };
     // lambda = sigma + 1/theta
     Ok((thetas.iter().map(|t| sigma + 1.0 / t).collect(), vectors))
@@ -248,7 +252,9 @@ pub fn solve(
         factor,
         below_zero,
         under,
-    } = shifts(mass, stiffness, request.shift, scale)?;
+    } = mdof_algebra::stopwatch::time("modes: shifts and their factors", || {
+        shifts(mass, stiffness, request.shift, scale)
+    })?;
     let mut effort = Effort {
         factor_entries: factor.factor_entries,
         ..Effort::default()
