@@ -134,15 +134,10 @@ pub fn factor_with_search(f: &RatFunc, x: Var, search_work: u64) -> Factorisatio
     }
     if rest.degree(x) > 0 {
         let found = factor_primitive(&rest, x);
-        let mut product = Poly::one();
-        for f in &found {
-            product = product.mul(&f.poly.pow(f.multiplicity));
-        }
-        let ratio = rest
-            .leading_coeff()
-            .checked_div(&product.leading_coeff())
-            .expect("a product of factors is not zero");
-        if product.scale(&ratio) == rest {
+        if matches!(found.as_slice(), [f] if f.multiplicity == 1 && f.poly == rest) {
+            // rest itself: the product is rest
+            factors.extend(found);
+        } else if let Some(ratio) = ratio_to(&found, &rest) {
             scalar *= ratio;
             factors.extend(found);
         } else {
@@ -167,6 +162,19 @@ pub fn factor_with_search(f: &RatFunc, x: Var, search_work: u64) -> Factorisatio
     }
 }
 
+/// The number r with r times the product of the factors equal to p, when there is one.
+fn ratio_to(found: &[Factor], p: &Poly) -> Option<Q> {
+    let mut product = Poly::one();
+    for f in found {
+        product = product.mul(&f.poly.pow(f.multiplicity));
+    }
+    let ratio = p
+        .leading_coeff()
+        .checked_div(&product.leading_coeff())
+        .expect("a product of factors is not zero");
+    (product.scale(&ratio) == *p).then_some(ratio)
+}
+
 /// The work budget of the search for factors of degree 1 and 2 in one factor of degree 3
 /// or more that the rules above left unsplit (at most half of what the caller's budget has
 /// left).
@@ -186,6 +194,13 @@ fn complete_small_factors(
     for f in factors {
         if f.irreducible || f.poly.degree(x) < 3 {
             out.push(f);
+            continue;
+        }
+        if search::irreducible(&f.poly, x) {
+            out.push(Factor {
+                irreducible: true,
+                ..f
+            });
             continue;
         }
         // at most half of what the caller has left, so that a search cut leaves enough
@@ -333,6 +348,13 @@ fn factor_primitive(p: &Poly, x: Var) -> Vec<Factor> {
     };
     if d == 1 {
         return unfactored();
+    }
+    if search::irreducible(p, x) {
+        return vec![Factor {
+            poly: p.clone(),
+            multiplicity: 1,
+            irreducible: true,
+        }];
     }
     let Some((numeric, n_mono, d_mono)) = numeric_form(p, x) else {
         return parametric_linear_factors(p, x);

@@ -300,6 +300,87 @@ impl Field {
     }
 }
 
+/// The highest degree whose factor degrees [`Field::factor_degree_sums`] describes.
+pub(crate) const MAX_SUMS_DEGREE: usize = 127;
+
+impl Field {
+    /// x^e modulo a monic m of degree >= 1: a squaring per bit of e, and for each set bit
+    /// a product by x (a shift and one reduction step).
+    pub fn x_pow_mod(self, e: u64, m: &[u64]) -> GfPoly {
+        let n = m.len() - 1;
+        let mut r: GfPoly = vec![1];
+        for bit in (0..u64::BITS - e.leading_zeros()).rev() {
+            r = self.rem(&self.mul_poly(&r, &r), m);
+            if e >> bit & 1 == 1 {
+                r.insert(0, 0);
+                if r.len() > n {
+                    let c = r.pop().expect("degree n");
+                    for (ri, &mi) in r.iter_mut().zip(m) {
+                        *ri = self.sub(*ri, self.mul(c, mi));
+                    }
+                }
+                r = self.trim(r);
+            }
+        }
+        r
+    }
+
+    /// The degrees of the products of irreducible factors of a monic square-free f of
+    /// degree 1 to [`MAX_SUMS_DEGREE`] over GF(p): bit d is set when some product of its
+    /// irreducible factors has degree d (bits 0 and deg f always). By distinct-degree
+    /// factorisation: the gcd of f with x^(p^d) - x is the product of its factors of degree
+    /// dividing d, and x^(p^d) comes from x^(p^(d-1)) by the Frobenius map g -> g^p, which
+    /// is linear: the matrix of x^(ip) modulo f, i < deg f.
+    pub fn factor_degree_sums(self, f: &[u64]) -> u128 {
+        let n = f.len() - 1;
+        debug_assert!((1..=MAX_SUMS_DEGREE).contains(&n) && f[n] == 1);
+        let xp = self.x_pow_mod(self.p, f);
+        let mut frobenius: Vec<GfPoly> = vec![vec![1]];
+        for i in 1..n {
+            let next = self.rem(&self.mul_poly(&frobenius[i - 1], &xp), f);
+            frobenius.push(next);
+        }
+        let mut sums: u128 = 1;
+        let mut rest = f.to_vec();
+        let mut power = xp;
+        let mut d = 1;
+        while 2 * d < rest.len() {
+            // rest has degree >= 2d: a factor of degree d is possible
+            let g = self.gcd(&self.sub_poly(&power, &[0, 1]), &rest);
+            for _ in 0..(g.len() - 1) / d {
+                sums |= sums << d;
+            }
+            if g.len() > 1 {
+                rest = self.monic(&self.divrem(&rest, &g).0);
+            }
+            power = self.frobenius(&power, &frobenius);
+            d += 1;
+        }
+        if rest.len() > 1 {
+            // what is left is one irreducible factor
+            sums |= sums << (rest.len() - 1);
+        }
+        sums
+    }
+
+    /// g^p modulo f, for g of degree below deg f: the sum of g_i x^(ip).
+    fn frobenius(self, g: &[u64], rows: &[GfPoly]) -> GfPoly {
+        let n = rows.len();
+        crate::budget::charge((g.len() * n) as u64 / 4 + 1);
+        let mut acc = vec![0u128; n];
+        for (&gi, row) in g.iter().zip(rows) {
+            if gi == 0 {
+                continue;
+            }
+            for (a, &r) in acc.iter_mut().zip(row) {
+                *a += (gi * r) as u128;
+            }
+        }
+        let p = self.p as u128;
+        self.trim(acc.into_iter().map(|c| (c % p) as u64).collect())
+    }
+}
+
 /// What one good prime says about a polynomial over Z: square-free there, with these
 /// roots and this many irreducible quadratic factors.
 pub(crate) struct Reduction {
@@ -395,6 +476,28 @@ mod tests {
         let mut roots = f.split_linear(&f.mul_poly(&[1, 1], &[2, 1]));
         roots.sort();
         assert_eq!(roots, vec![f.neg(2), f.neg(1)]);
+    }
+
+    #[test]
+    fn degrees_of_factors_by_distinct_degrees() {
+        // p = 2^31 - 1: -1 and -4 are not squares (p = 3 mod 4), 5 is not a cube
+        let f = Field::new(PRIMES[0]);
+        assert_eq!(f.x_pow_mod(f.p, &[f.neg(1), 1]), vec![1]);
+        let xp = f.x_pow_mod(12345, &[1, 0, 1]);
+        assert_eq!(xp, f.powmod(&[0, 1], 12345, &[1, 0, 1]));
+        let cubic = [f.neg(5), 0, 0, 1];
+        let quadratics = f.mul_poly(&[1, 0, 1], &[4, 0, 1]);
+        let bits = |ds: &[u32]| ds.iter().fold(0u128, |b, &d| b | 1 << d);
+        assert_eq!(f.factor_degree_sums(&cubic), bits(&[0, 3]));
+        assert_eq!(f.factor_degree_sums(&quadratics), bits(&[0, 2, 4]));
+        let all = f.mul_poly(&f.mul_poly(&cubic, &quadratics), &[3, 1]);
+        // degrees 1, 2, 2, 3: every sum from 0 to 8
+        assert_eq!(f.factor_degree_sums(&all), bits(&[0, 1, 2, 3, 4, 5, 6, 7, 8]));
+        let no_linear = f.mul_poly(&cubic, &[1, 0, 1]);
+        assert_eq!(f.factor_degree_sums(&no_linear), bits(&[0, 2, 3, 5]));
+        // x^p - x over GF(p) of degree 1: every linear factor
+        let linear = f.mul_poly(&f.mul_poly(&[1, 1], &[2, 1]), &[5, 1]);
+        assert_eq!(f.factor_degree_sums(&linear), bits(&[0, 1, 2, 3]));
     }
 
     #[test]

@@ -20,6 +20,10 @@
 //! 7. An image nothing lifts from is the image of a larger factor, or the integers were
 //!    too small for some coefficient: the next attempt, on what is left, uses larger ones.
 //!
+//! Before all this, the driver asks [`irreducible`] for a certificate from the same
+//! images: when every degree of a possible factor but 0 and deg p is ruled out, p is
+//! irreducible and no search is needed.
+//!
 //! Deterministic: fixed primes, a fixed sequence of points, integers from the bounds.
 //! Every factor returned divides exactly; the caller runs the search under a work budget.
 
@@ -37,6 +41,7 @@ use kronecker::Point;
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{Signed, Zero};
+pub(crate) use screen::irreducible;
 use screen::{may_divide, not_a_square, parameters, screen};
 
 /// What the search finds in a polynomial.
@@ -277,6 +282,34 @@ mod tests {
         assert_eq!(polys, vec![&f, &h]);
         assert!(found.factors.iter().all(|f| f.2));
         assert!(found.rest.is_empty());
+    }
+
+    #[test]
+    fn images_certify_irreducible_polynomials_only() {
+        let x = Var::symbol("x");
+        // det(K - x M) of a three-mass chain, every mass and spring distinct
+        let chain = poly(
+            "(k1 + k2 - m1*x)*((k2 + k3 - m2*x)*(k3 + k4 - m3*x) - k3^2) - k2^2*(k3 + k4 - m3*x)",
+        );
+        assert!(irreducible(&chain, x));
+        // irreducible, though its images modulo primes of the form 4n + 3 all split
+        assert!(irreducible(&poly("x^4 + a"), x));
+        assert!(irreducible(&poly("x^6 + a*x + b"), x));
+        // reducible: no image can rule out the degree of a factor
+        for reducible in [
+            "(x^3 + a*x + b)*(x^3 + b*x^2 + a)",
+            "(x^2 + a)*(x^2 + b)",
+            "(a*x - 1)*(x^2 + b*x + a)",
+            "(x^3 + a)^2",
+        ] {
+            assert!(!irreducible(&poly(reducible), x), "{reducible}");
+        }
+        // irreducible, but every image splits into factors of degree 2 (its Galois group
+        // is Klein's): no certificate, the caller searches
+        assert!(!irreducible(&poly("x^4 - 10*a^2*x^2 + a^4"), x));
+        assert!(!irreducible(&poly("x^4 - 10*x^2 + 1"), x));
+        // degree 2 is the discriminant's business
+        assert!(!irreducible(&poly("x^2 + a"), x));
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! irreducible quadratic factor of it or two roots. One image allowing neither proves
 //! that no such factor exists; most irreducible polynomials are proven so by a few images.
 
-use crate::galois::{Field, GfPoly, PRIMES};
+use crate::galois::{Field, GfPoly, MAX_SUMS_DEGREE, PRIMES};
 use crate::poly::Poly;
 use crate::var::Var;
 
@@ -134,6 +134,56 @@ pub(crate) fn screen(p: &Poly, x: Var) -> Screen {
         }
     }
     out
+}
+
+/// How many square-free images in a row that rule out no further degree end the
+/// certificate of [`irreducible`] (a reducible polynomial never gets one).
+const STALL: usize = 4;
+
+/// Whether p (degree 3 to [`MAX_SUMS_DEGREE`] in x) is proven irreducible over
+/// Q(parameters) by its images. A factorisation p = g h with both factors of positive
+/// degree in x would give, at a point where the leading coefficient in x does not vanish
+/// modulo the prime, a factorisation of the image with the same degrees; so deg g is a
+/// sum of the degrees of some irreducible factors of every image of full degree. When the
+/// square-free images together leave no degree but 0 and deg p, p is irreducible.
+/// False when that is not shown (a reducible p, an unlucky run of points, or an
+/// irreducible p whose every image splits alike, as x^4 - 10 x^2 + 1 does): the caller
+/// falls back to the search.
+pub(crate) fn irreducible(p: &Poly, x: Var) -> bool {
+    let n = p.degree(x) as usize;
+    if !(3..=MAX_SUMS_DEGREE).contains(&n) {
+        return false;
+    }
+    let vars = parameters(p, x);
+    let proven: u128 = 1 | 1 << n;
+    let mut possible: u128 = u128::MAX >> (MAX_SUMS_DEGREE - n);
+    let (mut stalled, mut repeated) = (0, 0);
+    for k in 0..SCREENS {
+        let point = ModPoint::new(&vars, k);
+        let f = point.field;
+        let Some(image) = point.image(p, x) else {
+            continue;
+        };
+        let image = f.monic(&image);
+        if !f.coprime(&image, &f.derivative(&image)) {
+            // two images with repeated factors: most likely p has one
+            repeated += 1;
+            if repeated >= 2 && possible.count_ones() as usize == n + 1 {
+                return false;
+            }
+            continue;
+        }
+        let left = possible & f.factor_degree_sums(&image);
+        if left == proven {
+            return true;
+        }
+        stalled = if left == possible { stalled + 1 } else { 0 };
+        if stalled >= STALL {
+            return false;
+        }
+        possible = left;
+    }
+    false
 }
 
 /// Whether f may divide p: false when their images at a point prove it does not.

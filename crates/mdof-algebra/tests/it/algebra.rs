@@ -234,10 +234,11 @@ fn a_thirty_mass_numeric_chain_factors_exactly() {
     let det = numeric_chain(30);
     let f = factor::factor(&det, x);
     assert_eq!(f.expand(), det);
-    // distinct real eigenvalues of an irreducible degree-30 polynomial: nothing splits off
+    // distinct real eigenvalues of an irreducible degree-30 polynomial: nothing splits
+    // off, and its images modulo primes prove it irreducible
     assert_eq!(f.factors.len(), 1);
     assert_eq!(f.factors[0].poly.degree(x), 30);
-    assert!(!f.complete());
+    assert!(f.complete());
     // a planted rational root and a planted quadratic are found
     let planted = numeric_chain(8).mul(&ex("(7*lambda - 3)*(lambda^2 - 2)"));
     let g = factor::factor(&planted, x);

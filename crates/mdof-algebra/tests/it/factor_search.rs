@@ -235,3 +235,77 @@ fn inside_a_callers_budget_a_cut_search_leaves_the_factorisation_to_finish() {
     assert!(cut_but_returned > 0);
     assert!(complete > 0);
 }
+
+/// A factor of degree 1 to 3 in lambda with coefficients in the first n symbols.
+fn planted_upto_cubic(n: usize) -> impl Strategy<Value = Poly> {
+    (1usize..=3)
+        .prop_flat_map(move |d| proptest::collection::vec(coefficient(n), d + 1))
+        .prop_map(|coeffs| Poly::from_coefficients(&coeffs, lambda()))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// A product is never reported irreducible: no factor proven irreducible has a degree
+    /// above the largest planted one, and the product is never a single proven factor.
+    #[test]
+    fn a_product_is_never_proven_irreducible(
+        factors in (2usize..=3).prop_flat_map(|n| proptest::collection::vec(planted_upto_cubic(n), 2..=3))
+    ) {
+        let x = lambda();
+        prop_assume!(factors.iter().all(|f| f.degree(x) >= 1));
+        let product = factors.iter().fold(Poly::one(), |p, f| p.mul(f));
+        let f = factor::factor(&RatFunc::from(product.clone()), x);
+        prop_assert_eq!(&f.expand(), &RatFunc::from(product));
+        let largest = factors.iter().map(|f| f.degree(x)).max().unwrap();
+        for g in f.factors.iter().filter(|g| g.irreducible) {
+            prop_assert!(g.poly.degree(x) <= largest, "{} proven irreducible", g.poly);
+        }
+        let single = f.factors.len() == 1 && f.factors[0].multiplicity == 1;
+        prop_assert!(!(single && f.factors[0].irreducible));
+    }
+}
+
+fn matrix_of(rows: &[Vec<String>]) -> mdof_algebra::matrix::Matrix {
+    let rows: Vec<Vec<&str>> = rows
+        .iter()
+        .map(|row| row.iter().map(String::as_str).collect())
+        .collect();
+    matrix(&rows.iter().map(Vec::as_slice).collect::<Vec<_>>())
+}
+
+#[test]
+fn a_chain_of_six_distinct_masses_is_proven_irreducible() {
+    let x = lambda();
+    let mass = |i: usize| format!("m{i}");
+    let mut k_rows = Vec::new();
+    let mut m_rows = Vec::new();
+    for i in 1..=6usize {
+        let (mut k, mut m) = (Vec::new(), Vec::new());
+        for j in 1..=6 {
+            k.push(match i.abs_diff(j) {
+                0 => format!("k{i} + k{}", i + 1),
+                1 => format!("-k{}", i.max(j)),
+                _ => "0".to_string(),
+            });
+            m.push(if i == j { mass(i) } else { "0".to_string() });
+        }
+        k_rows.push(k);
+        m_rows.push(m);
+    }
+    let k = matrix_of(&k_rows);
+    let m = matrix_of(&m_rows);
+    let det = k.sub(&m.scale(&RatFunc::var(x))).det();
+    assert_eq!(det.num().len(), 377);
+    let f = factor::factor(&det, x);
+    assert_eq!(f.factors.len(), 1);
+    assert_eq!(f.factors[0].poly.degree(x), 6);
+    assert!(f.complete() && !f.search_cut);
+    assert_eq!(f.expand(), det);
+    // Swinnerton-Dyer's quartic: irreducible, yet split modulo every prime; no certificate,
+    // and the search finds no factor of degree 1 or 2, so it is not claimed irreducible
+    let sd = ex("lambda^4 - 10*a^2*lambda^2 + a^4");
+    let f = factor::factor(&sd, x);
+    assert_eq!(f.factors.len(), 1);
+    assert!(!f.complete());
+}
