@@ -337,6 +337,7 @@ static ALLOCATOR: mdof_algebra::budget::Counting = mdof_algebra::budget::Countin
 
 fn main() -> ExitCode {
     mdof_cli::limits::limit_address_space();
+    mdof_model::threads::defer_thread_pool();
     quiet_panics();
     match std::thread::Builder::new()
         .name("mdof".into())

@@ -327,9 +327,8 @@ fn split_rational_quadratics(factors: Vec<Factor>, x: Var, scalar: &mut Q) -> Ve
 
 /// Make p primitive with positive leading coefficient in x; returns the removed scalar.
 pub(crate) fn normalise_in(p: &mut Poly, x: Var) -> Q {
-    let lead = p.coefficients_in(x).pop().unwrap_or_default();
     let mut c = p.content();
-    if lead.leading_coeff().is_negative() {
+    if p.leading_coeff_in(x).is_negative() {
         c = -c;
     }
     *p = p.scale(&c.recip());

@@ -6,7 +6,7 @@ use crate::lumped::ExactModal;
 use crate::modes::Mode;
 use mdof_algebra::factor::{self, Factorisation};
 use mdof_algebra::matrix::Matrix;
-use mdof_algebra::{ratfunc, RatFunc, Var};
+use mdof_algebra::{ratfunc, Poly, RatFunc, Var};
 use mdof_input::schema::Normalisation;
 
 /// How far the exact solution goes, by the size of the problem.
@@ -192,20 +192,33 @@ pub(crate) fn exact_modal(modes: &[Mode], mass: &Matrix, stiffness: &Matrix) -> 
 
 /// phi^T a phi. For a symmetric `a` (M and K from energies or elements always are) the
 /// product is symmetric: entry (i, j) for j >= i is phi_i^T (a phi_j), mirrored below the
-/// diagonal, a third fewer exact products and sums than two full matrix products.
+/// diagonal, a third fewer exact products and sums than two full matrix products. Each
+/// column of phi and the matrix a are written over one denominator, so that the sum of an
+/// entry is polynomial work, brought to its canonical form once (not a canonical form,
+/// with its gcds, after every product and every partial sum).
 fn congruence(phi: &Matrix, a: &Matrix) -> Matrix {
     let n = phi.cols();
-    let symmetric = (0..a.rows()).all(|i| (0..i).all(|j| a.get(i, j) == a.get(j, i)));
+    let rows = a.rows();
+    let symmetric = (0..rows).all(|i| (0..i).all(|j| a.get(i, j) == a.get(j, i)));
     if !symmetric {
         return phi.transpose().mul(a).mul(phi);
     }
-    let a_phi = a.mul(phi);
-    let upper: Vec<Vec<RatFunc>> = (0..n)
-        .map(|i| {
-            (i..n)
-                .map(|j| {
-                    (0..phi.rows()).fold(RatFunc::zero(), |s, k| {
-                        let (x, y) = (phi.get(k, i), a_phi.get(k, j));
+    let entries: Vec<RatFunc> = (0..rows)
+        .flat_map(|i| (0..rows).map(move |j| (i, j)))
+        .map(|(i, j)| a.get(i, j).clone())
+        .collect();
+    let (a_num, a_den) = over_one_denominator(&entries);
+    let columns: Vec<(Vec<Poly>, Poly)> = (0..n)
+        .map(|j| over_one_denominator(&(0..phi.rows()).map(|k| phi.get(k, j).clone()).collect::<Vec<_>>()))
+        .collect();
+    // a's numerators times each column's numerators
+    let a_psi: Vec<Vec<Poly>> = columns
+        .iter()
+        .map(|(psi, _)| {
+            (0..rows)
+                .map(|r| {
+                    (0..rows).fold(Poly::zero(), |s, c| {
+                        let (x, y) = (&a_num[r * rows + c], &psi[c]);
                         if x.is_zero() || y.is_zero() {
                             s
                         } else {
@@ -216,10 +229,57 @@ fn congruence(phi: &Matrix, a: &Matrix) -> Matrix {
                 .collect()
         })
         .collect();
+    let upper: Vec<Vec<RatFunc>> = (0..n)
+        .map(|i| {
+            (i..n)
+                .map(|j| {
+                    let (psi, d_i) = &columns[i];
+                    let sum = psi.iter().zip(&a_psi[j]).fold(Poly::zero(), |s, (x, y)| {
+                        if x.is_zero() || y.is_zero() {
+                            s
+                        } else {
+                            s.add(&x.mul(y))
+                        }
+                    });
+                    RatFunc::new(sum, a_den.mul(d_i).mul(&columns[j].1))
+                })
+                .collect()
+        })
+        .collect();
     Matrix::from_fn(n, n, |i, j| {
         let (i, j) = (i.min(j), i.max(j));
         upper[i][j - i].clone()
     })
+}
+
+/// Rational functions as numerators over one denominator, the least common multiple of
+/// theirs (up to a number): (numerators, denominator).
+fn over_one_denominator(v: &[RatFunc]) -> (Vec<Poly>, Poly) {
+    let mut den = Poly::one();
+    for x in v {
+        let d = x.den();
+        if d.is_one() || *d == den {
+            continue;
+        }
+        let g = if den.is_one() {
+            Poly::one()
+        } else {
+            mdof_algebra::gcd::gcd(&den, d)
+        };
+        den = den.mul(&d.exact_div(&g).expect("a gcd divides"));
+    }
+    let nums = v
+        .iter()
+        .map(|x| {
+            if *x.den() == den {
+                x.num().clone()
+            } else {
+                x.num()
+                    .mul(&den.exact_div(x.den()).expect("a multiple of every denominator"))
+            }
+        })
+        .collect();
+    (nums, den)
 }
 
 fn normalise_exact(

@@ -160,7 +160,7 @@ pub(crate) fn analyse(problem: Problem) -> Result<Sparse, Error> {
                 modal_mass: &found.modal_mass,
                 shift: found.shift,
                 factor: &factor,
-                threads: std::thread::available_parallelism().map_or(1, |p| p.get()),
+                threads: mdof_model::threads::available(),
             };
             let (r, x) = mdof_algebra::stopwatch::time("forced response", || {
                 mdof_model::response::sparse::solve(

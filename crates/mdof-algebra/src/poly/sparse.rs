@@ -392,6 +392,17 @@ impl Poly {
             })
             .collect()
     }
+    /// The leading number of the coefficient of the highest power of v: that of
+    /// `coefficients_in(v).pop()`, without building the other coefficients.
+    pub fn leading_coeff_in(&self, v: Var) -> Q {
+        let deg = self.degree(v);
+        self.terms
+            .iter()
+            .filter(|(m, _)| m.degree(v) == deg)
+            .map(|(m, c)| (m.without(v), c))
+            .max_by(|x, y| x.0.cmp(&y.0))
+            .map_or_else(Q::zero, |(_, c)| c.clone())
+    }
     /// Inverse of `coefficients_in`.
     pub fn from_coefficients(coeffs: &[Poly], v: Var) -> Poly {
         let mut terms = Vec::new();

@@ -40,6 +40,8 @@ impl ModPoint {
         let n = p.degree(x) as usize;
         crate::budget::charge(p.len() as u64);
         let mut out = vec![0u64; n + 1];
+        // powers[i][k]: the i-th value to the power k, as far as needed
+        let mut powers: Vec<Vec<u64>> = vec![vec![1]; self.values.len()];
         for (m, c) in p.terms() {
             let mut t = f.q(c)?;
             let mut e = 0;
@@ -48,8 +50,16 @@ impl ModPoint {
                     e = k as usize;
                     continue;
                 }
-                let value = self.values.iter().find(|w| w.0 == v).map_or(1, |w| w.1);
-                t = f.mul(t, f.pow(value, k as u64));
+                let Some(i) = self.values.iter().position(|w| w.0 == v) else {
+                    // a variable without a value counts as 1
+                    continue;
+                };
+                let table = &mut powers[i];
+                while table.len() <= k as usize {
+                    let next = f.mul(table[table.len() - 1], self.values[i].1);
+                    table.push(next);
+                }
+                t = f.mul(t, table[k as usize]);
             }
             out[e] = f.add(out[e], t);
         }

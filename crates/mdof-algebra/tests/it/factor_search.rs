@@ -309,3 +309,19 @@ fn a_chain_of_six_distinct_masses_is_proven_irreducible() {
     assert_eq!(f.factors.len(), 1);
     assert!(!f.complete());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The leading number of the leading coefficient in lambda, found without the other
+    /// coefficients, is that of the leading coefficient.
+    #[test]
+    fn the_leading_number_in_lambda_is_that_of_the_leading_coefficient(
+        factors in proptest::collection::vec(planted_upto_cubic(3), 1..=2)
+    ) {
+        let p = factors.iter().fold(Poly::one(), |p, f| p.mul(f));
+        let x = lambda();
+        let lead = p.coefficients_in(x).pop().unwrap_or_default();
+        prop_assert_eq!(p.leading_coeff_in(x), lead.leading_coeff());
+    }
+}
