@@ -146,9 +146,11 @@ pub(crate) fn screen(p: &Poly, x: Var) -> Screen {
     out
 }
 
-/// How many square-free images in a row that rule out no further degree end the
-/// certificate of [`irreducible`] (a reducible polynomial never gets one).
-const STALL: usize = 4;
+/// How many square-free images the certificate of [`irreducible`] looks at, at most: an
+/// irreducible polynomial whose Galois group is the whole symmetric group (a frequency
+/// equation's, as a rule) is proven so by 3 to 4 on average and by 8 in 96 cases of 100;
+/// a reducible one, which no image can prove irreducible, costs no more than 8.
+const CERTIFICATE_IMAGES: usize = 8;
 
 /// Whether p (degree 3 to [`MAX_SUMS_DEGREE`] in x) is proven irreducible over
 /// Q(parameters) by its images. A factorisation p = g h with both factors of positive
@@ -167,7 +169,7 @@ pub(crate) fn irreducible(p: &Poly, x: Var) -> bool {
     let vars = parameters(p, x);
     let proven: u128 = 1 | 1 << n;
     let mut possible: u128 = u128::MAX >> (MAX_SUMS_DEGREE - n);
-    let (mut stalled, mut repeated) = (0, 0);
+    let (mut squarefree, mut repeated) = (0, 0);
     for k in 0..SCREENS {
         let point = ModPoint::new(&vars, k);
         let f = point.field;
@@ -176,22 +178,21 @@ pub(crate) fn irreducible(p: &Poly, x: Var) -> bool {
         };
         let image = f.monic(&image);
         if !f.coprime(&image, &f.derivative(&image)) {
-            // two images with repeated factors: most likely p has one
+            // two images with repeated factors first: most likely p has one
             repeated += 1;
-            if repeated >= 2 && possible.count_ones() as usize == n + 1 {
+            if repeated >= 2 && squarefree == 0 {
                 return false;
             }
             continue;
         }
-        let left = possible & f.factor_degree_sums(&image);
-        if left == proven {
+        possible &= f.factor_degree_sums(&image);
+        if possible == proven {
             return true;
         }
-        stalled = if left == possible { stalled + 1 } else { 0 };
-        if stalled >= STALL {
+        squarefree += 1;
+        if squarefree >= CERTIFICATE_IMAGES {
             return false;
         }
-        possible = left;
     }
     false
 }
@@ -217,3 +218,4 @@ pub(crate) fn not_a_square(p: &Poly) -> bool {
             .is_some_and(|v| v != 0 && f.pow(v, (f.p - 1) / 2) == f.p - 1)
     })
 }
+
