@@ -492,7 +492,10 @@ mod tests {
         assert_eq!(f.factor_degree_sums(&quadratics), bits(&[0, 2, 4]));
         let all = f.mul_poly(&f.mul_poly(&cubic, &quadratics), &[3, 1]);
         // degrees 1, 2, 2, 3: every sum from 0 to 8
-        assert_eq!(f.factor_degree_sums(&all), bits(&[0, 1, 2, 3, 4, 5, 6, 7, 8]));
+        assert_eq!(
+            f.factor_degree_sums(&all),
+            bits(&[0, 1, 2, 3, 4, 5, 6, 7, 8])
+        );
         let no_linear = f.mul_poly(&cubic, &[1, 0, 1]);
         assert_eq!(f.factor_degree_sums(&no_linear), bits(&[0, 2, 3, 5]));
         // x^p - x over GF(p) of degree 1: every linear factor

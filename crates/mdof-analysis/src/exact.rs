@@ -209,7 +209,13 @@ fn congruence(phi: &Matrix, a: &Matrix) -> Matrix {
         .collect();
     let (a_num, a_den) = over_one_denominator(&entries);
     let columns: Vec<(Vec<Poly>, Poly)> = (0..n)
-        .map(|j| over_one_denominator(&(0..phi.rows()).map(|k| phi.get(k, j).clone()).collect::<Vec<_>>()))
+        .map(|j| {
+            over_one_denominator(
+                &(0..phi.rows())
+                    .map(|k| phi.get(k, j).clone())
+                    .collect::<Vec<_>>(),
+            )
+        })
         .collect();
     // a's numerators times each column's numerators
     let a_psi: Vec<Vec<Poly>> = columns
@@ -274,8 +280,10 @@ fn over_one_denominator(v: &[RatFunc]) -> (Vec<Poly>, Poly) {
             if *x.den() == den {
                 x.num().clone()
             } else {
-                x.num()
-                    .mul(&den.exact_div(x.den()).expect("a multiple of every denominator"))
+                x.num().mul(
+                    &den.exact_div(x.den())
+                        .expect("a multiple of every denominator"),
+                )
             }
         })
         .collect();

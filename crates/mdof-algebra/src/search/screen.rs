@@ -218,4 +218,3 @@ pub(crate) fn not_a_square(p: &Poly) -> bool {
             .is_some_and(|v| v != 0 && f.pow(v, (f.p - 1) / 2) == f.p - 1)
     })
 }
-
