@@ -142,14 +142,17 @@ pub fn factor_with_search(f: &RatFunc, x: Var, search_work: u64) -> Factorisatio
             factors.extend(found);
         } else {
             factors.push(Factor {
-                poly: rest,
+                poly: rest.clone(),
                 multiplicity: 1,
                 irreducible: false,
             });
         }
     }
     let mut search_cut = false;
-    let factors = complete_small_factors(factors, x, search_work, &mut scalar, &mut search_cut);
+    // factor_primitive has tried the certificate on rest
+    let tried = (rest.degree(x) >= 3).then_some(&rest);
+    let factors =
+        complete_small_factors(factors, x, search_work, tried, &mut scalar, &mut search_cut);
     let factors = split_rational_quadratics(factors, x, &mut scalar);
     let content = RatFunc::from(g.scale(&scalar))
         .div(&den)
@@ -180,13 +183,15 @@ fn ratio_to(found: &[Factor], p: &Poly) -> Option<Q> {
 /// left).
 pub const SEARCH_WORK: u64 = 400_000;
 
-/// Each factor of degree >= 3 not proven irreducible, searched for factors of degree 1
-/// and 2 (`search`): replaced by those found and what is left. A search stopped by its
+/// Each factor of degree >= 3 not proven irreducible, certified irreducible by its images
+/// (unless it is `tried`, the polynomial whose certificate already failed) or searched for
+/// factors of degree 1 and 2 (`search`): replaced by those found and what is left. A search stopped by its
 /// budget leaves its factor as it was and sets `cut`.
 fn complete_small_factors(
     factors: Vec<Factor>,
     x: Var,
     work: u64,
+    tried: Option<&Poly>,
     scalar: &mut Q,
     cut: &mut bool,
 ) -> Vec<Factor> {
@@ -196,7 +201,7 @@ fn complete_small_factors(
             out.push(f);
             continue;
         }
-        if search::irreducible(&f.poly, x) {
+        if tried != Some(&f.poly) && search::irreducible(&f.poly, x) {
             out.push(Factor {
                 irreducible: true,
                 ..f
