@@ -134,27 +134,25 @@ pub fn factor_with_search(f: &RatFunc, x: Var, search_work: u64) -> Factorisatio
     }
     if rest.degree(x) > 0 {
         let found = factor_primitive(&rest, x);
-        let mut product = Poly::one();
-        for f in &found {
-            product = product.mul(&f.poly.pow(f.multiplicity));
-        }
-        let ratio = rest
-            .leading_coeff()
-            .checked_div(&product.leading_coeff())
-            .expect("a product of factors is not zero");
-        if product.scale(&ratio) == rest {
+        if matches!(found.as_slice(), [f] if f.multiplicity == 1 && f.poly == rest) {
+            // rest itself: the product is rest
+            factors.extend(found);
+        } else if let Some(ratio) = ratio_to(&found, &rest) {
             scalar *= ratio;
             factors.extend(found);
         } else {
             factors.push(Factor {
-                poly: rest,
+                poly: rest.clone(),
                 multiplicity: 1,
                 irreducible: false,
             });
         }
     }
     let mut search_cut = false;
-    let factors = complete_small_factors(factors, x, search_work, &mut scalar, &mut search_cut);
+    // factor_primitive has tried the certificate on rest
+    let tried = (rest.degree(x) >= 3).then_some(&rest);
+    let factors =
+        complete_small_factors(factors, x, search_work, tried, &mut scalar, &mut search_cut);
     let factors = split_rational_quadratics(factors, x, &mut scalar);
     let content = RatFunc::from(g.scale(&scalar))
         .div(&den)
@@ -167,18 +165,33 @@ pub fn factor_with_search(f: &RatFunc, x: Var, search_work: u64) -> Factorisatio
     }
 }
 
+/// The number r with r times the product of the factors equal to p, when there is one.
+fn ratio_to(found: &[Factor], p: &Poly) -> Option<Q> {
+    let mut product = Poly::one();
+    for f in found {
+        product = product.mul(&f.poly.pow(f.multiplicity));
+    }
+    let ratio = p
+        .leading_coeff()
+        .checked_div(&product.leading_coeff())
+        .expect("a product of factors is not zero");
+    (product.scale(&ratio) == *p).then_some(ratio)
+}
+
 /// The work budget of the search for factors of degree 1 and 2 in one factor of degree 3
 /// or more that the rules above left unsplit (at most half of what the caller's budget has
 /// left).
 pub const SEARCH_WORK: u64 = 400_000;
 
-/// Each factor of degree >= 3 not proven irreducible, searched for factors of degree 1
-/// and 2 (`search`): replaced by those found and what is left. A search stopped by its
+/// Each factor of degree >= 3 not proven irreducible, certified irreducible by its images
+/// (unless it is `tried`, the polynomial whose certificate already failed) or searched for
+/// factors of degree 1 and 2 (`search`): replaced by those found and what is left. A search stopped by its
 /// budget leaves its factor as it was and sets `cut`.
 fn complete_small_factors(
     factors: Vec<Factor>,
     x: Var,
     work: u64,
+    tried: Option<&Poly>,
     scalar: &mut Q,
     cut: &mut bool,
 ) -> Vec<Factor> {
@@ -186,6 +199,13 @@ fn complete_small_factors(
     for f in factors {
         if f.irreducible || f.poly.degree(x) < 3 {
             out.push(f);
+            continue;
+        }
+        if tried != Some(&f.poly) && search::irreducible(&f.poly, x) {
+            out.push(Factor {
+                irreducible: true,
+                ..f
+            });
             continue;
         }
         // at most half of what the caller has left, so that a search cut leaves enough
@@ -312,9 +332,8 @@ fn split_rational_quadratics(factors: Vec<Factor>, x: Var, scalar: &mut Q) -> Ve
 
 /// Make p primitive with positive leading coefficient in x; returns the removed scalar.
 pub(crate) fn normalise_in(p: &mut Poly, x: Var) -> Q {
-    let lead = p.coefficients_in(x).pop().unwrap_or_default();
     let mut c = p.content();
-    if lead.leading_coeff().is_negative() {
+    if p.leading_coeff_in(x).is_negative() {
         c = -c;
     }
     *p = p.scale(&c.recip());
@@ -333,6 +352,13 @@ fn factor_primitive(p: &Poly, x: Var) -> Vec<Factor> {
     };
     if d == 1 {
         return unfactored();
+    }
+    if search::irreducible(p, x) {
+        return vec![Factor {
+            poly: p.clone(),
+            multiplicity: 1,
+            irreducible: true,
+        }];
     }
     let Some((numeric, n_mono, d_mono)) = numeric_form(p, x) else {
         return parametric_linear_factors(p, x);

@@ -6,7 +6,7 @@
 //! irreducible quadratic factor of it or two roots. One image allowing neither proves
 //! that no such factor exists; most irreducible polynomials are proven so by a few images.
 
-use crate::galois::{Field, GfPoly, PRIMES};
+use crate::galois::{Field, GfPoly, MAX_SUMS_DEGREE, PRIMES};
 use crate::poly::Poly;
 use crate::var::Var;
 
@@ -40,6 +40,8 @@ impl ModPoint {
         let n = p.degree(x) as usize;
         crate::budget::charge(p.len() as u64);
         let mut out = vec![0u64; n + 1];
+        // powers[i][k]: the i-th value to the power k, as far as needed
+        let mut powers: Vec<Vec<u64>> = vec![vec![1]; self.values.len()];
         for (m, c) in p.terms() {
             let mut t = f.q(c)?;
             let mut e = 0;
@@ -48,8 +50,16 @@ impl ModPoint {
                     e = k as usize;
                     continue;
                 }
-                let value = self.values.iter().find(|w| w.0 == v).map_or(1, |w| w.1);
-                t = f.mul(t, f.pow(value, k as u64));
+                let Some(i) = self.values.iter().position(|w| w.0 == v) else {
+                    // a variable without a value counts as 1
+                    continue;
+                };
+                let table = &mut powers[i];
+                while table.len() <= k as usize {
+                    let next = f.mul(table[table.len() - 1], self.values[i].1);
+                    table.push(next);
+                }
+                t = f.mul(t, table[k as usize]);
             }
             out[e] = f.add(out[e], t);
         }
@@ -134,6 +144,57 @@ pub(crate) fn screen(p: &Poly, x: Var) -> Screen {
         }
     }
     out
+}
+
+/// How many square-free images the certificate of [`irreducible`] looks at, at most: an
+/// irreducible polynomial whose Galois group is the whole symmetric group (a frequency
+/// equation's, as a rule) is proven so by 3 to 4 on average and by 8 in 96 cases of 100;
+/// a reducible one, which no image can prove irreducible, costs no more than 8.
+const CERTIFICATE_IMAGES: usize = 8;
+
+/// Whether p (degree 3 to [`MAX_SUMS_DEGREE`] in x) is proven irreducible over
+/// Q(parameters) by its images. A factorisation p = g h with both factors of positive
+/// degree in x would give, at a point where the leading coefficient in x does not vanish
+/// modulo the prime, a factorisation of the image with the same degrees; so deg g is a
+/// sum of the degrees of some irreducible factors of every image of full degree. When the
+/// square-free images together leave no degree but 0 and deg p, p is irreducible.
+/// False when that is not shown (a reducible p, an unlucky run of points, or an
+/// irreducible p whose every image splits alike, as x^4 - 10 x^2 + 1 does): the caller
+/// falls back to the search.
+pub(crate) fn irreducible(p: &Poly, x: Var) -> bool {
+    let n = p.degree(x) as usize;
+    if !(3..=MAX_SUMS_DEGREE).contains(&n) {
+        return false;
+    }
+    let vars = parameters(p, x);
+    let proven: u128 = 1 | 1 << n;
+    let mut possible: u128 = u128::MAX >> (MAX_SUMS_DEGREE - n);
+    let (mut squarefree, mut repeated) = (0, 0);
+    for k in 0..SCREENS {
+        let point = ModPoint::new(&vars, k);
+        let f = point.field;
+        let Some(image) = point.image(p, x) else {
+            continue;
+        };
+        let image = f.monic(&image);
+        if !f.coprime(&image, &f.derivative(&image)) {
+            // two images with repeated factors first: most likely p has one
+            repeated += 1;
+            if repeated >= 2 && squarefree == 0 {
+                return false;
+            }
+            continue;
+        }
+        possible &= f.factor_degree_sums(&image);
+        if possible == proven {
+            return true;
+        }
+        squarefree += 1;
+        if squarefree >= CERTIFICATE_IMAGES {
+            return false;
+        }
+    }
+    false
 }
 
 /// Whether f may divide p: false when their images at a point prove it does not.
