@@ -55,7 +55,7 @@ pub(super) fn combine(
 /// factorised in the ordering with the smaller factor: AMD's is smaller on some plane
 /// meshes (400,000 DOF: 3 % smaller), nested dissection's on others (100,000 DOF: 16 %) and
 /// far smaller on solid ones (98,304 DOF: 44 %).
-const DISSECT_FROM: usize = 20_000;
+pub(super) const DISSECT_FROM: usize = 20_000;
 
 /// Factors with at least this many entries are factorised over every core.
 const PARALLEL_FACTOR_ENTRIES: usize = 20_000_000;
@@ -273,4 +273,26 @@ pub(super) fn factor_at(
         return Err(ModalError::SingularShift);
     }
     Ok(factor)
+}
+
+/// The entries of the factor of K - sigma M (sigma just below zero, as the solver takes it)
+/// in one ordering: nested dissection or AMD.
+#[cfg(test)]
+pub(super) fn symbolic_entries(mass: Lower<'_>, stiffness: Lower<'_>, dissect: bool) -> usize {
+    let (cp, ri, _) = combine(stiffness, mass, 1.0, 1.0);
+    let n = mass.n;
+    let pattern = SymbolicSparseColMatRef::new_checked(n, n, &cp, None, &ri);
+    let nd = nested_dissection(n, &cp, &ri);
+    let ordering = if dissect {
+        SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(
+            &nd.forward,
+            &nd.inverse,
+            n,
+        ))
+    } else {
+        SymmetricOrdering::Amd
+    };
+    factorize_symbolic_cholesky(pattern, Side::Lower, ordering, Default::default())
+        .expect("a symbolic factor")
+        .len_val()
 }

@@ -169,9 +169,7 @@ pub(super) fn share_columns(
     });
 }
 
-/// The threads the solver may use: the machine's cores, asked once (the standard library
-/// reads the process's cgroup files at every call).
+/// The threads the solver may use: the machine's cores.
 pub(super) fn threads() -> usize {
-    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    *THREADS.get_or_init(|| std::thread::available_parallelism().map_or(1, |p| p.get()))
+    crate::threads::available()
 }

@@ -554,6 +554,64 @@ mod tests {
         assert!(!sparse.effort.dense);
     }
 
+    /// The lowest modes of a clamped nx x ny membrane (the five-point Laplacian, M = I), a
+    /// model large enough to be ordered by nested dissection as well as by AMD, are the
+    /// closed-form ones: 4 - 2 cos(i pi / (nx + 1)) - 2 cos(j pi / (ny + 1)).
+    #[test]
+    fn a_membrane_large_enough_to_be_dissected_has_its_closed_form_modes() {
+        let (nx, ny) = (150, 140);
+        let n = nx * ny;
+        assert!(n >= factor::DISSECT_FROM);
+        let (mut kc, mut kr, mut kv) = (vec![0], Vec::new(), Vec::new());
+        for j in 0..n {
+            let (x, y) = (j % nx, j / nx);
+            kr.push(j);
+            kv.push(4.0);
+            if x + 1 < nx {
+                kr.push(j + 1);
+                kv.push(-1.0);
+            }
+            if y + 1 < ny {
+                kr.push(j + nx);
+                kv.push(-1.0);
+            }
+            kc.push(kr.len());
+        }
+        let (kk, mm): (Csc, Csc) = (
+            (kc, kr, kv),
+            ((0..=n).collect(), (0..n).collect(), vec![1.0; n]),
+        );
+        let (k, m) = (lower(n, &kk), lower(n, &mm));
+        let count = 6;
+        let request = Request {
+            count,
+            shift: None,
+            scaling: Scaling::UnitModalMass,
+        };
+        let (sparse, factor) = solve(m, k, request, &mut |_, _| {}).expect("solves");
+        let mut exact: Vec<f64> = (1..=8)
+            .flat_map(|i| (1..=8).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let c =
+                    |p: usize, q: usize| (p as f64 * std::f64::consts::PI / (q + 1) as f64).cos();
+                4.0 - 2.0 * c(i, nx) - 2.0 * c(j, ny)
+            })
+            .collect();
+        exact.sort_by(f64::total_cmp);
+        for r in 0..count {
+            let (a, b) = (sparse.eigenvalues[r], exact[r]);
+            assert!((a - b).abs() <= 1e-9 * b, "mode {r}: {a} vs {b}");
+            assert!(sparse.residuals[r] < lanczos::RESIDUAL);
+        }
+        // the factor is the smaller of the two orderings'
+        let smaller = [true, false]
+            .map(|dissect| factor::symbolic_entries(m, k, dissect))
+            .into_iter()
+            .min()
+            .expect("two orderings");
+        assert_eq!(factor.factor_entries, smaller);
+    }
+
     #[test]
     fn clamped_chain_matches_the_dense_solver() {
         check_against_dense(300, true, 8);
