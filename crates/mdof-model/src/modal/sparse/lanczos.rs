@@ -51,7 +51,9 @@ impl Basis<'_> {
         }
         let mut before = column_norms(w.as_ref(), mw.as_ref());
         for _ in 0..3 {
-            total += self.remove(w, &mw, 0, j);
+            total += mdof_algebra::stopwatch::time("lanczos: a pass over the basis", || {
+                self.remove(w, &mw, 0, j)
+            });
             self.mass.mul(w.as_ref(), mw.as_mut());
             let after = column_norms(w.as_ref(), mw.as_ref());
             if after.iter().zip(&before).all(|(a, b)| *a > 0.5 * b) {

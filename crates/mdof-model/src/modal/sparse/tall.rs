@@ -11,8 +11,9 @@ use faer::{Accum, Mat, MatMut, MatRef, Par};
 /// The most columns of B or C the streamed products take.
 const NARROW: usize = 8;
 
-/// Rows of a chunk: B's (or Y's) chunk by rows, ROWS x 8, fits the first-level cache.
-const ROWS: usize = 256;
+/// Rows of a chunk: B's (or Y's) chunk by rows, ROWS x 8 (64 KiB), stays in the
+/// second-level cache while each column of A is read in runs long enough to stream.
+const ROWS: usize = 1024;
 
 /// Row ranges for the threads: at most `threads()` of them, none when the work (rows times
 /// the other sizes of a product) is too small to share.
@@ -239,11 +240,12 @@ fn times_into_rows<const FUSED: bool>(
             let cols: [&[f64]; 4] = std::array::from_fn(|g| &column(a, p + g)[start..start + len]);
             let cs: [[f64; NARROW]; 4] = std::array::from_fn(|g| coefficients[p + g]);
             for (i, row) in rows.iter_mut().enumerate() {
-                for g in 0..4 {
-                    let x = cols[g][i];
-                    for l in 0..NARROW {
-                        row[l] = add_product::<FUSED>(row[l], x, cs[g][l]);
-                    }
+                // two short sums rather than one chain of four, so the products overlap
+                let x: [f64; 4] = std::array::from_fn(|g| cols[g][i]);
+                for l in 0..NARROW {
+                    let first = add_product::<FUSED>(x[0] * cs[0][l], x[1], cs[1][l]);
+                    let second = add_product::<FUSED>(x[2] * cs[2][l], x[3], cs[3][l]);
+                    row[l] += first + second;
                 }
             }
             p += 4;
