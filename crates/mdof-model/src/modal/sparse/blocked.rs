@@ -110,7 +110,7 @@ fn pass_with<const B: usize>(
     mut x: MatMut<'_, f64>,
     y: &mut [f64],
 ) {
-    let (y, _) = y.as_chunks_mut::<B>();
+    let y = as_rows::<B>(y);
     let forward = perm.map(|p| p.arrays().0);
     for c in 0..B {
         let col = x.as_ref().col(c);
@@ -136,6 +136,14 @@ fn pass_with<const B: usize>(
             }
         }
     }
+}
+
+/// A buffer of n x B values as n rows of B (the rows' values side by side).
+fn as_rows<const B: usize>(y: &mut [f64]) -> &mut [[f64; B]] {
+    let rows = y.len() / B;
+    // SAFETY: [f64; B] has f64's alignment and no padding, so the first rows * B values are
+    // `rows` arrays of B; the borrow of y is carried over
+    unsafe { std::slice::from_raw_parts_mut(y.as_mut_ptr().cast::<[f64; B]>(), rows) }
 }
 
 /// A supernode's columns start..start + width, its rows below them, and its values (column

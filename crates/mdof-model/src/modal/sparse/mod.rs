@@ -598,8 +598,8 @@ mod tests {
             })
             .collect();
         exact.sort_by(f64::total_cmp);
-        for r in 0..count {
-            let (a, b) = (sparse.eigenvalues[r], exact[r]);
+        for (r, &b) in exact.iter().enumerate().take(count) {
+            let a = sparse.eigenvalues[r];
             assert!((a - b).abs() <= 1e-9 * b, "mode {r}: {a} vs {b}");
             assert!(sparse.residuals[r] < lanczos::RESIDUAL);
         }

@@ -192,8 +192,7 @@ fn best_level(g: &Graph, l: &Levels) -> Option<(f64, usize)> {
     let total: usize = weights.iter().sum();
     let mut below = 0usize;
     let mut best: Option<(f64, usize)> = None;
-    for k in 0..depth {
-        let s = weights[k];
+    for (k, &s) in weights.iter().enumerate() {
         let above = total - below - s;
         if k > 0 && k + 1 < depth {
             let lighter = below.min(above);
