@@ -183,6 +183,22 @@ fn the_issues_two_frequency_equations_split() {
     assert_eq!(f.exact_roots().len(), 3);
 }
 
+/// A known gap of the search (CI's random case of 2026-12-22, on the code before that day
+/// too): this product of a linear and two quadratic homogeneous factors is not split. It is
+/// left whole and sound: the product as it was, not cut, and not claimed irreducible (its
+/// images cannot certify it, having factors of degrees 1 and 2).
+#[test]
+fn a_product_the_search_does_not_split_is_left_whole_and_unproven() {
+    let product = ex("a^4*b*lambda^5 + a^4*d*lambda^4 + 3*a^3*b^2*lambda^5 + a^3*b*c*lambda^4 + 2*a^3*c*d*lambda^3 - 2*a^3*d^2*lambda^3 + 3*a^2*b^3*lambda^5 + 2*a^2*b^2*c*lambda^4 - 3*a^2*b^2*d*lambda^4 - a^2*b*c*d*lambda^3 - 2*a^2*b*d^2*lambda^3 + a^2*c^2*d*lambda^2 - 6*a^2*c*d^2*lambda^2 + a*b^4*lambda^5 + a*b^3*c*lambda^4 - 2*a*b^3*d*lambda^4 - 5*a*b^2*c*d*lambda^3 - a*b*c^2*d*lambda^2 - 4*a*b*c*d^2*lambda^2 - 6*a*c^2*d^2*lambda - 2*b^3*c*d*lambda^3 - 2*b^2*c^2*d*lambda^2 - 2*b*c^2*d^2*lambda - 2*c^3*d^2");
+    let f = factor::factor(&product, lambda());
+    assert_eq!(f.expand(), product);
+    for x in &f.factors {
+        if x.poly.degree(lambda()) >= 3 {
+            assert!(!x.irreducible, "claimed irreducible: {}", x.poly);
+        }
+    }
+}
+
 #[test]
 fn irreducible_and_over_budget_factors_are_left_as_they_are() {
     let x = lambda();
