@@ -111,29 +111,42 @@ impl Screen {
 /// How many images are tried at most.
 const SCREENS: u64 = 16;
 
+/// The square-free monic images of p (in x) at the first [`SCREENS`] points where its
+/// leading coefficient does not vanish, in order; none more after two images with repeated
+/// factors come before any square-free one (most likely p has a repeated factor).
+fn squarefree_images(p: &Poly, x: Var) -> impl Iterator<Item = (Field, GfPoly)> + '_ {
+    let vars = parameters(p, x);
+    let (mut k, mut seen, mut repeated) = (0, false, 0);
+    std::iter::from_fn(move || {
+        while k < SCREENS {
+            let point = ModPoint::new(&vars, k);
+            k += 1;
+            let f = point.field;
+            let Some(image) = point.image(p, x) else {
+                continue;
+            };
+            let image = f.monic(&image);
+            if f.coprime(&image, &f.derivative(&image)) {
+                seen = true;
+                return Some((f, image));
+            }
+            repeated += 1;
+            if !seen && repeated >= 2 {
+                k = SCREENS;
+            }
+        }
+        None
+    })
+}
+
 /// The factors of degree 1 and 2 that p (degree >= 1 in x) may have, from its images.
 pub(crate) fn screen(p: &Poly, x: Var) -> Screen {
-    let vars = parameters(p, x);
     let mut out = Screen {
         squarefree: false,
         linear: true,
         quadratic: true,
     };
-    let mut repeated = 0;
-    for k in 0..SCREENS {
-        let point = ModPoint::new(&vars, k);
-        let f = point.field;
-        let Some(image) = point.image(p, x) else {
-            continue;
-        };
-        let image = f.monic(&image);
-        if !f.coprime(&image, &f.derivative(&image)) {
-            repeated += 1;
-            if !out.squarefree && repeated >= 2 {
-                return out;
-            }
-            continue;
-        }
+    for (f, image) in squarefree_images(p, x) {
         out.squarefree = true;
         let (linear, quadratic) = f.small_parts(&image);
         let roots = linear.len() - 1;
@@ -166,25 +179,10 @@ pub(crate) fn irreducible(p: &Poly, x: Var) -> bool {
     if !(3..=MAX_SUMS_DEGREE).contains(&n) {
         return false;
     }
-    let vars = parameters(p, x);
     let proven: u128 = 1 | 1 << n;
     let mut possible: u128 = u128::MAX >> (MAX_SUMS_DEGREE - n);
-    let (mut squarefree, mut repeated) = (0, 0);
-    for k in 0..SCREENS {
-        let point = ModPoint::new(&vars, k);
-        let f = point.field;
-        let Some(image) = point.image(p, x) else {
-            continue;
-        };
-        let image = f.monic(&image);
-        if !f.coprime(&image, &f.derivative(&image)) {
-            // two images with repeated factors first: most likely p has one
-            repeated += 1;
-            if repeated >= 2 && squarefree == 0 {
-                return false;
-            }
-            continue;
-        }
+    let mut squarefree = 0;
+    for (f, image) in squarefree_images(p, x) {
         possible &= f.factor_degree_sums(&image);
         if possible == proven {
             return true;

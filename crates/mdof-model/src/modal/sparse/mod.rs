@@ -509,19 +509,9 @@ mod tests {
     }
 
     fn check_against_dense(n: usize, fixed: bool, count: usize) {
-        let ((kc, kr, kv), (mc, mr, mv)) = chain(n, fixed);
-        let k = Lower {
-            n,
-            col_ptr: &kc,
-            row_idx: &kr,
-            values: &kv,
-        };
-        let m = Lower {
-            n,
-            col_ptr: &mc,
-            row_idx: &mr,
-            values: &mv,
-        };
+        let (stiffness, mass) = chain(n, fixed);
+        let (k, m) = (lower(n, &stiffness), lower(n, &mass));
+        let ((kc, kr, kv), (mc, mr, mv)) = (&stiffness, &mass);
         let request = Request {
             count,
             shift: None,
@@ -529,8 +519,8 @@ mod tests {
         };
         let (sparse, _) = solve(m, k, request, &mut |_, _| {}).expect("solves");
         let dense = super::super::eigen::solve(
-            &dense_of(n, &mc, &mr, &mv),
-            &dense_of(n, &kc, &kr, &kv),
+            &dense_of(n, mc, mr, mv),
+            &dense_of(n, kc, kr, kv),
             Scaling::UnitModalMass,
         )
         .expect("solves");
@@ -655,22 +645,12 @@ mod tests {
     #[test]
     fn a_shift_finds_the_modes_around_it() {
         let n = 300;
-        let ((kc, kr, kv), (mc, mr, mv)) = chain(n, true);
-        let k = Lower {
-            n,
-            col_ptr: &kc,
-            row_idx: &kr,
-            values: &kv,
-        };
-        let m = Lower {
-            n,
-            col_ptr: &mc,
-            row_idx: &mr,
-            values: &mv,
-        };
+        let (stiffness, mass) = chain(n, true);
+        let (k, m) = (lower(n, &stiffness), lower(n, &mass));
+        let ((kc, kr, kv), (mc, mr, mv)) = (&stiffness, &mass);
         let dense = super::super::eigen::solve(
-            &dense_of(n, &mc, &mr, &mv),
-            &dense_of(n, &kc, &kr, &kv),
+            &dense_of(n, mc, mr, mv),
+            &dense_of(n, kc, kr, kv),
             Scaling::UnitModalMass,
         )
         .unwrap();
